@@ -1,0 +1,40 @@
+project('jamscope', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>=0.63',
+  default_options : [
+    'c_std=c11',
+    'warning_level=3',
+    'buildtype=release',
+    'b_ndebug=if-release',
+  ])
+
+cc = meson.get_compiler('c')
+add_project_arguments(cc.get_supported_arguments([
+  '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wundef',
+  '-Wno-overlength-strings',
+]), language : 'c')
+# POSIX (getopt_long, sigaction, mkstemp) for the CLI; the core uses C11 only.
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE',
+  language : 'c')
+
+m_dep = cc.find_library('m', required : false)
+
+conf = configuration_data()
+conf.set_quoted('JAM_VERSION', meson.project_version())
+version_h = configure_file(output : 'jam_version.h', configuration : conf)
+
+subdir('src')
+subdir('src/cli')
+
+jamscope_exe = executable('jamscope', cli_sources, version_h,
+  dependencies : core_dep,
+  install : true)
+
+subdir('tests')
+subdir('bench')
+
+summary({
+  'buildtype' : get_option('buildtype'),
+  'sanitizers' : get_option('b_sanitize'),
+}, section : 'jamscope')

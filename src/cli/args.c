@@ -1,0 +1,139 @@
+/* Failing with one line, parsing numbers, and the shared model options. */
+#include <getopt.h>
+#include <stdarg.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+/* The most steps a run may ask for: far beyond any run that finishes, and
+ * small enough that t, 2t and t + N never overflow. */
+#define STEPS_MAX ((uint64_t)1 << 60)
+
+int cli_fail(int code, const char *what, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "jamscope: %s: ", what);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    return code;
+}
+
+int cli_parse_u64(const char *what, const char *text, uint64_t max,
+                  uint64_t *out)
+{
+    uint64_t v = 0;
+    if (*text == '\0')
+        return cli_fail(CLI_USAGE, what, "empty value");
+    for (const char *p = text; *p; p++) {
+        if (*p < '0' || *p > '9')
+            return cli_fail(CLI_USAGE, what,
+                            "'%s' is not a non-negative integer", text);
+        unsigned d = (unsigned)(*p - '0');
+        if (v > (UINT64_MAX - d) / 10 || v * 10 + d > max)
+            return cli_fail(CLI_USAGE, what, "'%s' is too large (at most %llu)",
+                            text, (unsigned long long)max);
+        v = v * 10 + d;
+    }
+    *out = v;
+    return CLI_OK;
+}
+
+int cli_bad_option(const char *command, int opt, char **argv)
+{
+    const char *text = argv[optind - 1];
+    if (opt == ':')
+        return cli_fail(CLI_USAGE, command, "option '%s' needs a value (see --help)",
+                        text);
+    if (optopt && optopt < 256 && text[0] == '-' && text[1] != '-')
+        return cli_fail(CLI_USAGE, command, "unknown option '-%c' (see --help)",
+                        optopt);
+    return cli_fail(CLI_USAGE, command, "unknown option '%s' (see --help)", text);
+}
+
+void cli_run_defaults(struct cli_run *run)
+{
+    *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
+}
+
+int cli_run_option(struct cli_run *run, int opt, const char *arg)
+{
+    switch (opt) {
+    case OPT_MODEL:
+        if (jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--model",
+                            "unknown model '%s' (expected slow or speedy)", arg);
+        return CLI_OK;
+    case OPT_DUAL:
+        run->model.dual = true;
+        return CLI_OK;
+    case OPT_INIT:
+        run->init_text = arg;
+        return CLI_OK;
+    case OPT_STEPS:
+    case 'T':
+        return cli_parse_u64("--steps", arg, STEPS_MAX, &run->steps);
+    case OPT_SITES:
+    case 'N':
+        if (cli_parse_u64("-N", arg, UINT64_MAX, &run->sites_given) != CLI_OK)
+            return CLI_USAGE;
+        if (run->sites_given == 0)
+            return cli_fail(CLI_USAGE, "-N", "the ring needs at least one site");
+        return CLI_OK;
+    case 'o':
+        run->output = arg;
+        return CLI_OK;
+    }
+    return 1;
+}
+
+/* Physical memory in bytes, or 0 if the system does not say. */
+static uint64_t physical_memory(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES);
+    long page = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || page <= 0)
+        return 0;
+    return (uint64_t)pages * (uint64_t)page;
+}
+
+int cli_run_finish(struct cli_run *run, unsigned rings_needed)
+{
+    char why[256];
+    if (!run->init_text)
+        return cli_fail(CLI_USAGE, "--init", "an initial configuration is required "
+                        "(e.g. --init 0011011100010)");
+    if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK ||
+        jam_init_sites(&run->init, run->sites_given, &run->sites, why,
+                       sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, "--init", "%s", why);
+
+    size_t bytes;
+    if (jam_ring_bytes(run->sites, &bytes) != JAM_OK)
+        return cli_fail(CLI_USAGE, "-N", "N=%llu is too large",
+                        (unsigned long long)run->sites);
+    uint64_t need = (uint64_t)bytes * rings_needed;
+    uint64_t have = physical_memory();
+    if (have && (need / rings_needed != bytes || need > have))
+        return cli_fail(CLI_USAGE, "-N",
+                        "N=%llu needs %llu MiB of state, more than this "
+                        "machine's %llu MiB of memory",
+                        (unsigned long long)run->sites,
+                        (unsigned long long)(need >> 20),
+                        (unsigned long long)(have >> 20));
+    return CLI_OK;
+}
+
+jam_ring *cli_run_initial(const struct cli_run *run)
+{
+    jam_ring *ring = jam_ring_create((size_t)run->sites);
+    if (!ring) {
+        cli_fail(CLI_FAILED, "--init", "cannot allocate a ring of %llu sites",
+                 (unsigned long long)run->sites);
+        return NULL;
+    }
+    jam_init_fill(&run->init, ring);
+    return ring;
+}

@@ -1,0 +1,388 @@
+/*
+ * The claims of section 2 (Theorem 1D-th, Lemma cluster-length, Lemma
+ * dual-def and its Corollary, the Remark on N = 2m) and of section 4
+ * (Theorem 1D-speedy-th), checked on every configuration of every ring up
+ * to max_n sites and on random large rings.
+ *
+ * Claims about one step (free particles never decrease, no cluster grows,
+ * the dual relations, the speedy velocity) are checked on the step X -> TX
+ * of every X: the enumeration then covers every step of every orbit.
+ * Claims about orbits (transient, period, velocity in the periodic regime)
+ * run the period search on every X.  Rings are enumerated by size, then by
+ * X read as a binary number with site 0 as the lowest bit, so the first
+ * counterexample met is the smallest one.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "jamscope.h"
+
+enum {
+    C_TRANSIENT, C_PERIOD, C_VELOCITY, C_FREE, C_CLUSTER, C_MOVES,
+    C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
+    C_LONGEST, C_SINGLE, C_DUAL_FORMULA, C_COUNT
+};
+
+static const struct claim templates[C_COUNT] = {
+    [C_TRANSIENT] = { "slow: transient <= min(m, N-m)", "Theorem 1D-th", CLAIM_MATH },
+    [C_PERIOD] = { "slow: the period divides N", "Theorem 1D-th", CLAIM_MATH },
+    [C_VELOCITY] = { "slow: periodic velocity = min(1, N/m - 1)", "Theorem 1D-th", CLAIM_MATH },
+    [C_FREE] = { "slow: free particles never decrease", "Lemma cluster-length", CLAIM_MATH },
+    [C_CLUSTER] = { "slow: no cluster grows", "Lemma cluster-length", CLAIM_MATH },
+    [C_MOVES] = { "slow, speedy: particle moves give TX", "sections 2, 4", CLAIM_MATH },
+    [C_DUAL_REL] = { "slow: TX = (T*X*)*", "Lemma dual-def", CLAIM_MATH },
+    [C_DUAL_THEOREM] = { "slow: T* obeys Theorem 1D-th", "Corollary cor-dual", CLAIM_MATH },
+    [C_SPEEDY_V] = { "speedy: velocity = N/m - 1 at every step", "Theorem 1D-speedy-th", CLAIM_MATH },
+    [C_SPEEDY_DUAL] = { "speedy: T*X* = TX*", "Theorem 1D-speedy-th", CLAIM_MATH },
+    [C_PERIOD2] = { "slow: N = 2m has a period-2 configuration", "Remark after 1D-th", CLAIM_MATH },
+    [C_LONGEST] = { "slow: longest transient = min(m, N-m) - 1", "measured here", CLAIM_MEASURED },
+    [C_SINGLE] = { "slow: one cluster, m < N-m, has transient m", "paper, after 1D-th", CLAIM_PAPER },
+    [C_DUAL_FORMULA] = { "slow: eq. 1D-map-dual as printed is T*", "eq. 1D-map-dual", CLAIM_PAPER },
+};
+
+unsigned check_claim_count(void) { return C_COUNT; }
+
+static const struct jam_model slow = { JAM_RULE_SLOW, false };
+static const struct jam_model slow_dual = { JAM_RULE_SLOW, true };
+static const struct jam_model speedy = { JAM_RULE_SPEEDY, false };
+
+struct ctx {
+    struct claim *claims;
+    size_t n;
+    jam_ring *a, *b, *c, *d; /* scratch rings of n sites */
+    uint64_t *disp;          /* n entries */
+    uint64_t *max_mu;        /* longest transient per m, n + 1 entries */
+    bool period2;            /* N = 2m: a period-2 configuration seen */
+    bool random;             /* trying random rings */
+};
+
+static uint64_t min_u64(uint64_t a, uint64_t b) { return a < b ? a : b; }
+
+/* Counts one trial of a claim on a ring of n sites. */
+static void tried(struct ctx *c, int id)
+{
+    struct claim *cl = &c->claims[id];
+    cl->configs++;
+    if (c->random) {
+        if (c->n > cl->random_max)
+            cl->random_max = c->n;
+        return;
+    }
+    if (!cl->n_min || c->n < cl->n_min)
+        cl->n_min = c->n;
+    if (c->n > cl->n_max)
+        cl->n_max = c->n;
+}
+
+/* Records a counterexample; only the first (smallest) one is kept. */
+static void refute(struct ctx *c, int id, const jam_ring *x, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static void refute(struct ctx *c, int id, const jam_ring *x, const char *fmt, ...)
+{
+    struct claim *cl = &c->claims[id];
+    if (cl->failed)
+        return;
+    cl->failed = true;
+    char bits[48];
+    size_t n = jam_ring_sites(x), shown = n < 40 ? n : 36;
+    for (size_t i = 0; i < shown; i++)
+        bits[i] = jam_ring_get(x, i) ? '1' : '0';
+    strcpy(bits + shown, n > shown ? "..." : "");
+    int len = snprintf(cl->example, sizeof cl->example, "N=%zu m=%zu %s: ", n,
+                       jam_ring_count(x), bits);
+    va_list ap;
+    va_start(ap, fmt);
+    if (len > 0 && (size_t)len < sizeof cl->example)
+        vsnprintf(cl->example + len, sizeof cl->example - (size_t)len, fmt, ap);
+    va_end(ap);
+}
+
+/* Site x + off of the ring, off in -2..1; unsigned wrap-around keeps
+ * x + 2n + off right for negative off. */
+static bool site(const jam_ring *r, size_t n, size_t x, int off)
+{
+    return jam_ring_get(r, (x + 2 * n + (size_t)off) % n);
+}
+
+/* Lemma cluster-length, site by site: every cluster [a, b] of TX comes from
+ * a cluster of X that covers [a+1, b+1], i.e. it lost its front particle and
+ * gained at most one from behind, so it is not longer. */
+static bool cluster_grew(const jam_ring *x, const jam_ring *tx, size_t n)
+{
+    for (size_t y = 0; y < n; y++) {
+        if (jam_ring_get(x, y))
+            continue;
+        bool in_cluster = site(tx, n, y, -1) && site(tx, n, y, 0);
+        bool cluster_front = site(tx, n, y, -2) && site(tx, n, y, -1) &&
+                             !site(tx, n, y, 0);
+        if (n >= 2 && (in_cluster || cluster_front))
+            return true;
+    }
+    return false;
+}
+
+/* Eq. 1D-map-dual exactly as the paper prints it. */
+static void paper_dual(const jam_ring *x, jam_ring *out, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        bool here = site(x, n, i, 0);
+        bool zero = (here && !site(x, n, i, 1)) || (!here && site(x, n, i, -1));
+        jam_ring_set(out, i, !zero);
+    }
+}
+
+/* Whether moving every particle of x by its displacement gives tx; `sign`
+ * is the direction of motion. */
+static bool moves_match(struct ctx *c, const struct jam_model *model,
+                        const jam_ring *x, const jam_ring *tx, long sign)
+{
+    size_t n = c->n, m = jam_ring_count(x);
+    jam_model_displacements(model, x, c->disp, m);
+    jam_ring_clear(c->d);
+    size_t k = 0;
+    for (size_t p = jam_ring_next_set(x, 0); p < n; p = jam_ring_next_set(x, p + 1)) {
+        size_t d = (size_t)(c->disp[k++] % n);
+        jam_ring_set(c->d, sign > 0 ? (p + d) % n : (p + n - d) % n, true);
+    }
+    return jam_ring_equal(c->d, tx);
+}
+
+/* The one-step claims on X -> TX. */
+static void step_claims(struct ctx *c, const jam_ring *x)
+{
+    size_t n = c->n, m = jam_ring_count(x);
+    struct jam_observables o0, o1;
+    jam_model_step(&slow, x, c->a);
+
+    jam_observe(&slow, x, &o0);
+    jam_observe(&slow, c->a, &o1);
+    tried(c, C_FREE);
+    if (o1.free < o0.free)
+        refute(c, C_FREE, x, "free %llu -> %llu", (unsigned long long)o0.free,
+               (unsigned long long)o1.free);
+    tried(c, C_CLUSTER);
+    if (cluster_grew(x, c->a, n))
+        refute(c, C_CLUSTER, x, "a cluster of TX is longer than its source");
+    tried(c, C_MOVES);
+    if (!moves_match(c, &slow, x, c->a, 1))
+        refute(c, C_MOVES, x, "slow moves do not give TX");
+
+    /* (T* X*)* with jamscope's dual map. */
+    jam_ring_copy(c->b, x);
+    jam_ring_complement(c->b);
+    jam_model_step(&slow_dual, c->b, c->c);
+    tried(c, C_MOVES);
+    if (!moves_match(c, &slow_dual, c->b, c->c, -1))
+        refute(c, C_MOVES, x, "moves of the dual do not give T*X*");
+    jam_ring_complement(c->c);
+    tried(c, C_DUAL_REL);
+    if (!jam_ring_equal(c->a, c->c))
+        refute(c, C_DUAL_REL, x, "(T*X*)* differs from TX");
+
+    /* The paper's explicit formula against T*X. */
+    jam_model_step(&slow_dual, x, c->b);
+    paper_dual(x, c->c, n);
+    tried(c, C_DUAL_FORMULA);
+    if (!jam_ring_equal(c->b, c->c))
+        refute(c, C_DUAL_FORMULA, x, "it gives %zu particle%s, T* keeps %zu",
+               jam_ring_count(c->c), jam_ring_count(c->c) == 1 ? "" : "s", m);
+
+    /* Speedy: total move N - m, and T X* = (T X)*. */
+    jam_model_step(&speedy, x, c->a);
+    tried(c, C_MOVES);
+    if (!moves_match(c, &speedy, x, c->a, 1))
+        refute(c, C_MOVES, x, "speedy moves do not give TX");
+    uint64_t total = 0;
+    for (size_t i = 0; i < m; i++)
+        total += c->disp[i];
+    uint64_t want = (m == 0 || m == n) ? 0 : n - m;
+    tried(c, C_SPEEDY_V);
+    if (total != want)
+        refute(c, C_SPEEDY_V, x, "moves %llu, N - m = %llu",
+               (unsigned long long)total, (unsigned long long)want);
+    jam_ring_copy(c->b, x);
+    jam_ring_complement(c->b);
+    jam_model_step(&speedy, c->b, c->c);
+    jam_ring_complement(c->c);
+    tried(c, C_SPEEDY_DUAL);
+    if (!jam_ring_equal(c->a, c->c))
+        refute(c, C_SPEEDY_DUAL, x, "T X* differs from (T X)*");
+}
+
+/* Steps `from` t times into c->a and returns the free particles there. */
+static uint64_t free_after(struct ctx *c, const struct jam_model *model,
+                           const jam_ring *from, uint64_t t)
+{
+    jam_ring_copy(c->a, from);
+    for (uint64_t i = 0; i < t; i++) {
+        jam_model_step(model, c->a, c->b);
+        jam_ring_copy(c->a, c->b);
+    }
+    struct jam_observables o;
+    jam_observe(model, c->a, &o);
+    return o.free;
+}
+
+/* Theorem 1D-th for T (and, with `dual`, for T*) on the orbit of x. */
+static void orbit_claims(struct ctx *c, const jam_ring *x, bool dual)
+{
+    const struct jam_model *model = dual ? &slow_dual : &slow;
+    size_t n = c->n, m = jam_ring_count(x);
+    uint64_t bound = min_u64(m, n - m), mu, lambda;
+    enum jam_status st = jam_cycle_find(model, x, 16 * (uint64_t)n + 1024, &mu, &lambda);
+    int id_t = dual ? C_DUAL_THEOREM : C_TRANSIENT;
+    int id_p = dual ? C_DUAL_THEOREM : C_PERIOD;
+    int id_v = dual ? C_DUAL_THEOREM : C_VELOCITY;
+    tried(c, id_t);
+    if (st != JAM_OK) {
+        refute(c, id_t, x, "no period found: %s", jam_strerror(st));
+        return;
+    }
+    if (mu > bound)
+        refute(c, id_t, x, "transient %llu", (unsigned long long)mu);
+    if (!dual)
+        tried(c, id_p);
+    if (n % lambda != 0)
+        refute(c, id_p, x, "period %llu", (unsigned long long)lambda);
+    if (!dual)
+        tried(c, id_v);
+    uint64_t f = free_after(c, model, x, mu);
+    if (f != bound)
+        refute(c, id_v, x, "%llu free of %zu in the periodic regime",
+               (unsigned long long)f, m);
+    if (dual)
+        return;
+
+    if (mu > c->max_mu[m])
+        c->max_mu[m] = mu;
+    if (2 * m == n && lambda == 2)
+        c->period2 = true;
+    struct jam_observables o;
+    jam_observe(&slow, x, &o);
+    if (m >= 2 && m < n - m && o.clusters == 1 && o.free == 1) {
+        tried(c, C_SINGLE);
+        if (mu != m)
+            refute(c, C_SINGLE, x, "transient %llu = m - 1, the paper says %zu",
+                   (unsigned long long)mu, m);
+    }
+}
+
+/* The per-size claims, once every configuration of n sites was seen. */
+static void size_claims(struct ctx *c, jam_ring *x)
+{
+    size_t n = c->n;
+    for (size_t m = 1; m < n; m++) {
+        uint64_t want = min_u64(m, n - m) - 1;
+        tried(c, C_LONGEST);
+        if (c->max_mu[m] != want) {
+            jam_ring_clear(x);
+            refute(c, C_LONGEST, x, "m=%zu: longest transient %llu", m,
+                   (unsigned long long)c->max_mu[m]);
+        }
+    }
+    if (n % 2 == 0) {
+        tried(c, C_PERIOD2);
+        if (!c->period2) {
+            jam_ring_clear(x);
+            refute(c, C_PERIOD2, x, "no configuration of period 2");
+        }
+    }
+}
+
+static bool ctx_open(struct ctx *c, struct claim *claims, size_t n)
+{
+    *c = (struct ctx){ .claims = claims, .n = n };
+    c->a = jam_ring_create(n);
+    c->b = jam_ring_create(n);
+    c->c = jam_ring_create(n);
+    c->d = jam_ring_create(n);
+    c->disp = malloc(n * sizeof *c->disp);
+    c->max_mu = calloc(n + 1, sizeof *c->max_mu);
+    return c->a && c->b && c->c && c->d && c->disp && c->max_mu;
+}
+
+static void ctx_close(struct ctx *c)
+{
+    jam_ring_destroy(c->a);
+    jam_ring_destroy(c->b);
+    jam_ring_destroy(c->c);
+    jam_ring_destroy(c->d);
+    free(c->disp);
+    free(c->max_mu);
+}
+
+static bool exhaustive(struct claim *claims, unsigned max_n)
+{
+    for (size_t n = 1; n <= max_n; n++) {
+        struct ctx c = { 0 };
+        jam_ring *x = jam_ring_create(n);
+        bool ok = x && ctx_open(&c, claims, n);
+        for (uint64_t bits = 0; ok && bits < (uint64_t)1 << n; bits++) {
+            jam_ring_words_mut(x)[0] = bits;
+            step_claims(&c, x);
+            orbit_claims(&c, x, false);
+            orbit_claims(&c, x, true);
+        }
+        if (ok)
+            size_claims(&c, x);
+        ctx_close(&c);
+        jam_ring_destroy(x);
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
+/* Random rings: sizes around word boundaries and some large ones, all
+ * densities; the step claims along the whole orbit where it is short
+ * enough to walk site by site. */
+static bool random_rings(struct claim *claims, uint64_t seed)
+{
+    static const size_t walked[] = { 65, 1000, 4097 };
+    static const size_t large[] = { 100003 };
+    static const double rhos[] = { 0.1, 0.3, 0.5, 0.7, 0.9 };
+    char spec_text[64];
+    for (size_t s = 0; s < sizeof walked / sizeof walked[0] + sizeof large / sizeof large[0]; s++) {
+        bool walk = s < sizeof walked / sizeof walked[0];
+        size_t n = walk ? walked[s] : large[s - sizeof walked / sizeof walked[0]];
+        struct ctx c = { 0 };
+        jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n);
+        bool ok = x && y && ctx_open(&c, claims, n);
+        c.random = true;
+        for (size_t r = 0; ok && r < sizeof rhos / sizeof rhos[0]; r++) {
+            struct jam_init_spec spec;
+            snprintf(spec_text, sizeof spec_text, "random:rho=%g,seed=%llu",
+                     rhos[r], (unsigned long long)(seed + s));
+            jam_init_parse(spec_text, &spec, NULL, 0);
+            jam_init_fill(&spec, x);
+            orbit_claims(&c, x, false);
+            orbit_claims(&c, x, true);
+            if (!walk)
+                continue;
+            /* Walk the transient (at most n/2 steps) and a little more. */
+            jam_ring_copy(y, x);
+            for (size_t t = 0; t < n / 2 + 64; t++) {
+                step_claims(&c, y);
+                jam_model_step(&slow, y, c.a);
+                jam_ring_copy(y, c.a);
+            }
+        }
+        ctx_close(&c);
+        jam_ring_destroy(x);
+        jam_ring_destroy(y);
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
+bool check_run(const struct check_options *opt, struct claim *claims)
+{
+    memcpy(claims, templates, sizeof templates);
+    if (!exhaustive(claims, opt->max_n))
+        return false;
+    return !opt->random || random_rings(claims, opt->seed);
+}

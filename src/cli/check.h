@@ -1,0 +1,38 @@
+/*
+ * The claims `jamscope check` verifies and the table it prints.  A claim is
+ * either mathematics that must hold (a failure is a bug in jamscope and
+ * makes the command fail), or a statement of the paper that measurement may
+ * contradict (shown with the smallest counterexample, not a failure), or a
+ * measurement of ours stated as a formula.
+ */
+#ifndef JAM_CHECK_H
+#define JAM_CHECK_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+enum claim_kind { CLAIM_MATH, CLAIM_PAPER, CLAIM_MEASURED };
+
+struct claim {
+    const char *text;
+    const char *source;
+    enum claim_kind kind;
+    uint64_t configs;     /* configurations (or steps) tried */
+    uint64_t n_min, n_max; /* ring sizes enumerated; n_min = 0: none */
+    uint64_t random_max;   /* largest random ring tried; 0: none */
+    bool failed;
+    char example[200];    /* the smallest counterexample */
+};
+
+struct check_options {
+    unsigned max_n;    /* exhaustive up to this ring size */
+    uint64_t seed;     /* for the random rings */
+    bool random;       /* also check random large rings */
+};
+
+/* Runs every claim; fills `claims` (check_claim_count() entries).  Returns
+ * false only when memory ran out. */
+bool check_run(const struct check_options *opt, struct claim *claims);
+unsigned check_claim_count(void);
+
+#endif

@@ -1,0 +1,107 @@
+/* jamscope check: verify the paper's claims and print them as a table. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "cli.h"
+
+static const char help[] =
+    "usage: jamscope check [--max-n N] [--seed S] [--no-random]\n\n"
+    "Verifies the claims of sections 2 and 4 of the paper on every\n"
+    "configuration of every ring of 1..N sites (all 2^N of each size) and on\n"
+    "random rings of up to 100003 sites, and prints a table.  Exits 1 if a\n"
+    "claim that holds mathematically fails (a bug in jamscope); a claim of\n"
+    "the paper that measurement contradicts is shown with its smallest\n"
+    "counterexample and does not fail the command.\n\n"
+    "  --max-n N    largest ring enumerated exhaustively (default 16, at most 26)\n"
+    "  --seed S     seed of the random rings (default 1)\n"
+    "  --no-random  only the exhaustive enumeration\n"
+    "  -h, --help   this text\n";
+
+enum { OPT_MAX_N = 3000, OPT_SEED, OPT_NO_RANDOM };
+
+static const char *verdict(const struct claim *c)
+{
+    if (!c->configs)
+        return "not tried";
+    switch (c->kind) {
+    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
+    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
+    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
+    }
+    return "?";
+}
+
+int cmd_check(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        { "max-n", required_argument, NULL, OPT_MAX_N },
+        { "seed", required_argument, NULL, OPT_SEED },
+        { "no-random", no_argument, NULL, OPT_NO_RANDOM },
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct check_options opt = { .max_n = 16, .seed = 1, .random = true };
+    uint64_t v;
+    int o, rc;
+    opterr = 0;
+    while ((o = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
+        switch (o) {
+        case 'h':
+            fputs(help, stdout);
+            return CLI_OK;
+        case OPT_MAX_N:
+            if ((rc = cli_parse_u64("--max-n", optarg, 26, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--max-n", "at least 1");
+            opt.max_n = (unsigned)v;
+            break;
+        case OPT_SEED:
+            if ((rc = cli_parse_u64("--seed", optarg, UINT64_MAX, &opt.seed)))
+                return rc;
+            break;
+        case OPT_NO_RANDOM:
+            opt.random = false;
+            break;
+        default:
+            return cli_bad_option("check", o, argv);
+        }
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "check", "unexpected argument '%s'", argv[optind]);
+
+    unsigned count = check_claim_count();
+    struct claim *claims = calloc(count, sizeof *claims);
+    if (!claims || !check_run(&opt, claims)) {
+        free(claims);
+        return cli_fail(CLI_FAILED, "check", "out of memory");
+    }
+
+    printf("%-46s %-22s %-20s %10s  %s\n", "claim", "source", "sizes", "tried",
+           "verdict");
+    bool bug = false;
+    for (unsigned i = 0; i < count; i++) {
+        const struct claim *c = &claims[i];
+        char sizes[48], extra[24] = "";
+        if (c->random_max)
+            snprintf(extra, sizeof extra, " r<=%llu",
+                     (unsigned long long)c->random_max);
+        snprintf(sizes, sizeof sizes, "N=%llu..%llu%s",
+                 (unsigned long long)c->n_min, (unsigned long long)c->n_max, extra);
+        printf("%-46s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
+               (unsigned long long)c->configs, verdict(c));
+        if (c->failed)
+            printf(" (%s)", c->example);
+        putchar('\n');
+        bug |= c->kind == CLAIM_MATH && (c->failed || !c->configs);
+    }
+    printf("\nsizes: every configuration of each ring size N; r<=: also random\n"
+           "rings up to that size (seed %llu).  tried: configurations or steps.\n",
+           (unsigned long long)opt.seed);
+    free(claims);
+    if (fflush(stdout) != 0 || ferror(stdout))
+        return cli_fail(CLI_FAILED, "stdout", "write failed");
+    return bug ? CLI_FAILED : CLI_OK;
+}

@@ -1,0 +1,84 @@
+/* jamscope print: the configurations t = 0..T, one line each, in the form
+ * of the paper's figures: "0011011100010  t=0". */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: jamscope print --init SPEC [OPTIONS]\n\n"
+    "Prints T+1 lines; line t is the configuration at time t, site 0 first,\n"
+    "then two spaces and t=<t>, as in the paper's figures.\n\n"
+    CLI_RUN_HELP
+    "  -h, --help           this text\n";
+
+/* The N sites of a configuration as '0'/'1', site 0 first. */
+static void format_line(const jam_ring *ring, char *line)
+{
+    const uint64_t *w = jam_ring_words(ring);
+    size_t n = jam_ring_sites(ring);
+    for (size_t x = 0; x < n; x++)
+        line[x] = (char)('0' + ((w[x >> 6] >> (x & 63)) & 1));
+}
+
+int cmd_print(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        CLI_RUN_LONG_OPTIONS,
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct cli_run run;
+    cli_run_defaults(&run);
+    int opt;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
+                              NULL)) != -1) {
+        if (opt == 'h') {
+            fputs(help, stdout);
+            return CLI_OK;
+        }
+        if (opt == '?' || opt == ':')
+            return cli_bad_option("print", opt, argv);
+        int rc = cli_run_option(&run, opt, optarg);
+        if (rc != CLI_OK)
+            return rc == 1 ? cli_bad_option("print", '?', argv) : rc;
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "print", "unexpected argument '%s'", argv[optind]);
+    int rc = cli_run_finish(&run, 2);
+    if (rc != CLI_OK)
+        return rc;
+
+    jam_ring *cur = cli_run_initial(&run);
+    jam_ring *next = jam_ring_create((size_t)run.sites);
+    char *line = malloc((size_t)run.sites + 1);
+    struct cli_output out = { 0 };
+    if (!cur || !next || !line) {
+        rc = cli_fail(CLI_FAILED, "print", "out of memory");
+        goto done;
+    }
+    if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
+        goto done;
+
+    for (uint64_t t = 0;; t++) {
+        format_line(cur, line);
+        fwrite(line, 1, (size_t)run.sites, out.fp);
+        /* A failed write leaves the stream's error flag set, which
+         * cli_output_close reports; there is no point going on. */
+        if (fprintf(out.fp, "  t=%llu\n", (unsigned long long)t) < 0 ||
+            t == run.steps)
+            break;
+        jam_model_step(&run.model, cur, next);
+        jam_ring *tmp = cur;
+        cur = next;
+        next = tmp;
+    }
+    rc = cli_output_close(&out, true);
+done:
+    free(line);
+    jam_ring_destroy(next);
+    jam_ring_destroy(cur);
+    return rc;
+}

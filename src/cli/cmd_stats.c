@@ -1,0 +1,279 @@
+/* jamscope stats: the observables of every step t = 0..T as CSV or JSON,
+ * then the run's summary: transient, period, final and predicted
+ * velocity. */
+#include <getopt.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const char help[] =
+    "usage: jamscope stats --init SPEC [OPTIONS]\n\n"
+    "One record per step t = 0..T with the columns\n"
+    "  t,density,velocity,free,clusters,hole_clusters,m,moves,\n"
+    "  longest_cluster,longest_hole_cluster\n"
+    "(velocity = moves/m for the next step, the paper's average velocity;\n"
+    "longest_* = 0 when there is no cluster), then the summary: transient\n"
+    "(first t with T^(t+p) X = T^t X), smallest period p, the velocity in\n"
+    "the periodic regime and the paper's prediction.  CSV puts the summary\n"
+    "in '# key=value' lines after the records.\n\n"
+    CLI_RUN_HELP
+    "  --format csv|json    output format (default csv)\n"
+    "  --cycle-limit S      give up the period search after S steps\n"
+    "                       (default 16 N + 1024)\n"
+    "  --no-cycle           skip the transient and period search\n"
+    "  -h, --help           this text\n";
+
+enum { OPT_FORMAT = 2000, OPT_CYCLE_LIMIT, OPT_NO_CYCLE };
+
+struct summary {
+    bool searched;
+    enum jam_status status;
+    uint64_t transient, period;
+    uint64_t final_num, final_den;
+    uint64_t pred_num, pred_den;
+};
+
+static uint64_t gcd(uint64_t a, uint64_t b)
+{
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+static double ratio(uint64_t num, uint64_t den)
+{
+    return den ? (double)num / (double)den : 0.0;
+}
+
+/* Writes a JSON string literal. */
+static void json_string(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(fp, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(fp, "\\u%04x", c);
+        else
+            fputc(c, fp);
+    }
+    fputc('"', fp);
+}
+
+static void record(FILE *fp, bool json, bool first, uint64_t t,
+                   const struct jam_observables *o)
+{
+    double density = (double)o->particles / (double)o->sites;
+    double v = jam_observables_velocity(o);
+    if (!json) {
+        fprintf(fp, "%llu,%.12g,%.12g,%llu,%llu,%llu,%llu,%llu,%llu,%llu\n",
+                (unsigned long long)t, density, v,
+                (unsigned long long)o->free, (unsigned long long)o->clusters,
+                (unsigned long long)o->hole_clusters,
+                (unsigned long long)o->particles, (unsigned long long)o->moves,
+                (unsigned long long)o->longest_cluster,
+                (unsigned long long)o->longest_hole_cluster);
+        return;
+    }
+    fprintf(fp,
+            "%s    {\"t\": %llu, \"density\": %.12g, \"velocity\": %.12g, "
+            "\"free\": %llu, \"clusters\": %llu, \"hole_clusters\": %llu, "
+            "\"m\": %llu, \"moves\": %llu, \"longest_cluster\": %llu, "
+            "\"longest_hole_cluster\": %llu}",
+            first ? "" : ",\n", (unsigned long long)t, density, v,
+            (unsigned long long)o->free, (unsigned long long)o->clusters,
+            (unsigned long long)o->hole_clusters,
+            (unsigned long long)o->particles, (unsigned long long)o->moves,
+            (unsigned long long)o->longest_cluster,
+            (unsigned long long)o->longest_hole_cluster);
+}
+
+static void write_summary(FILE *fp, bool json, const struct summary *s)
+{
+    char fin[48], pred[48];
+    snprintf(fin, sizeof fin, "%llu/%llu", (unsigned long long)s->final_num,
+             (unsigned long long)s->final_den);
+    snprintf(pred, sizeof pred, "%llu/%llu", (unsigned long long)s->pred_num,
+             (unsigned long long)s->pred_den);
+    bool found = s->searched && s->status == JAM_OK;
+    if (!json) {
+        if (found)
+            fprintf(fp, "# transient=%llu\n# period=%llu\n"
+                        "# final_velocity=%.12g\n# final_velocity_exact=%s\n",
+                    (unsigned long long)s->transient,
+                    (unsigned long long)s->period,
+                    ratio(s->final_num, s->final_den), fin);
+        else
+            fprintf(fp, "# transient=\n# period=\n# final_velocity=\n"
+                        "# final_velocity_exact=\n# cycle_search=%s\n",
+                    s->searched ? "step limit reached" : "skipped");
+        fprintf(fp, "# predicted_velocity=%.12g\n# predicted_velocity_exact=%s\n",
+                ratio(s->pred_num, s->pred_den), pred);
+        return;
+    }
+    fputs("  \"summary\": {", fp);
+    if (found)
+        fprintf(fp, "\"transient\": %llu, \"period\": %llu, "
+                    "\"final_velocity\": %.12g, \"final_velocity_exact\": \"%s\", ",
+                (unsigned long long)s->transient, (unsigned long long)s->period,
+                ratio(s->final_num, s->final_den), fin);
+    else
+        fprintf(fp, "\"transient\": null, \"period\": null, "
+                    "\"final_velocity\": null, \"final_velocity_exact\": null, "
+                    "\"cycle_search\": \"%s\", ",
+                s->searched ? "step limit reached" : "skipped");
+    fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"}\n",
+            ratio(s->pred_num, s->pred_den), pred);
+}
+
+/* The transient and period of the orbit of x0, and the velocity at the
+ * start of its periodic regime. */
+static int summarise(const struct jam_model *model, const jam_ring *x0,
+                     uint64_t limit, struct summary *s)
+{
+    size_t n = jam_ring_sites(x0);
+    uint64_t m = jam_ring_count(x0);
+    jam_model_predicted_velocity(model, n, m, &s->pred_num, &s->pred_den);
+    s->final_num = 0;
+    s->final_den = 1;
+    if (!s->searched)
+        return CLI_OK;
+    s->status = jam_cycle_find(model, x0, limit, &s->transient, &s->period);
+    if (s->status == JAM_ENOMEM)
+        return cli_fail(CLI_FAILED, "stats", "out of memory in the period search");
+    if (s->status != JAM_OK)
+        return CLI_OK;
+
+    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    if (!a || !b) {
+        jam_ring_destroy(a);
+        jam_ring_destroy(b);
+        return cli_fail(CLI_FAILED, "stats", "out of memory");
+    }
+    jam_ring_copy(a, x0);
+    for (uint64_t t = 0; t < s->transient; t++) {
+        jam_model_step(model, a, b);
+        jam_ring *tmp = a;
+        a = b;
+        b = tmp;
+    }
+    struct jam_observables o;
+    jam_observe(model, a, &o);
+    if (o.particles) {
+        uint64_t g = gcd(o.moves, o.particles);
+        s->final_num = o.moves / g;
+        s->final_den = o.particles / g;
+    }
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    return CLI_OK;
+}
+
+int cmd_stats(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        CLI_RUN_LONG_OPTIONS,
+        { "format", required_argument, NULL, OPT_FORMAT },
+        { "cycle-limit", required_argument, NULL, OPT_CYCLE_LIMIT },
+        { "no-cycle", no_argument, NULL, OPT_NO_CYCLE },
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct cli_run run;
+    cli_run_defaults(&run);
+    bool json = false;
+    struct summary sum = { .searched = true };
+    uint64_t limit = 0;
+    int opt, rc;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
+                              NULL)) != -1) {
+        switch (opt) {
+        case 'h':
+            fputs(help, stdout);
+            return CLI_OK;
+        case '?':
+        case ':':
+            return cli_bad_option("stats", opt, argv);
+        case OPT_FORMAT:
+            if (strcmp(optarg, "json") != 0 && strcmp(optarg, "csv") != 0)
+                return cli_fail(CLI_USAGE, "--format",
+                                "unknown format '%s' (expected csv or json)", optarg);
+            json = strcmp(optarg, "json") == 0;
+            break;
+        case OPT_CYCLE_LIMIT:
+            if ((rc = cli_parse_u64("--cycle-limit", optarg, UINT64_MAX, &limit)))
+                return rc;
+            break;
+        case OPT_NO_CYCLE:
+            sum.searched = false;
+            break;
+        default:
+            rc = cli_run_option(&run, opt, optarg);
+            if (rc != CLI_OK)
+                return rc == 1 ? cli_bad_option("stats", '?', argv) : rc;
+        }
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
+    /* Two rings to step, and the period search's five. */
+    if ((rc = cli_run_finish(&run, 7)) != CLI_OK)
+        return rc;
+    if (limit == 0)
+        limit = run.sites * 16 + 1024;
+
+    jam_ring *x0 = cli_run_initial(&run);
+    jam_ring *cur = jam_ring_create((size_t)run.sites);
+    jam_ring *next = jam_ring_create((size_t)run.sites);
+    struct cli_output out = { 0 };
+    rc = CLI_FAILED;
+    if (!x0 || !cur || !next) {
+        cli_fail(CLI_FAILED, "stats", "out of memory");
+        goto done;
+    }
+    if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
+        goto done;
+
+    FILE *fp = out.fp;
+    if (json) {
+        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"init\": ",
+                jam_rule_name(run.model.rule), run.model.dual ? "true" : "false");
+        json_string(fp, run.init_text);
+        fprintf(fp, ", \"N\": %llu, \"m\": %llu, \"steps\": %llu,\n  \"records\": [\n",
+                (unsigned long long)run.sites,
+                (unsigned long long)jam_ring_count(x0),
+                (unsigned long long)run.steps);
+    } else {
+        fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
+              "longest_cluster,longest_hole_cluster\n", fp);
+    }
+    jam_ring_copy(cur, x0);
+    for (uint64_t t = 0;; t++) {
+        struct jam_observables o;
+        jam_observe(&run.model, cur, &o);
+        record(fp, json, t == 0, t, &o);
+        if (t == run.steps || ferror(fp))
+            break;
+        jam_model_step(&run.model, cur, next);
+        jam_ring *tmp = cur;
+        cur = next;
+        next = tmp;
+    }
+    if (json)
+        fputs("\n  ],\n", fp);
+    rc = summarise(&run.model, x0, limit, &sum);
+    if (rc == CLI_OK)
+        write_summary(fp, json, &sum);
+    if (json)
+        fputs("}\n", fp);
+    rc = cli_output_close(&out, rc == CLI_OK);
+done:
+    jam_ring_destroy(next);
+    jam_ring_destroy(cur);
+    jam_ring_destroy(x0);
+    return rc;
+}

@@ -1,0 +1,48 @@
+/* jamscope: the command dispatcher. */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+static const struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} commands[] = {
+    { "print", cmd_print, "print the configurations t = 0..T as 0/1 lines" },
+    { "stats", cmd_stats, "observables per step and the run's summary (CSV, JSON)" },
+    { "check", cmd_check, "verify the paper's claims on every small ring" },
+};
+
+static void usage(FILE *fp)
+{
+    fputs("usage: jamscope COMMAND [OPTIONS]   (jamscope COMMAND --help)\n\n"
+          "Simulates the traffic models of M. Blank, \"Variational principles in\n"
+          "the analysis of traffic flows\" (2000).\n\ncommands:\n", fp);
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(fp, "  %-8s %s\n", commands[i].name, commands[i].summary);
+    fputs("\n  --version  print the version\n  --help     this text\n", fp);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return CLI_USAGE;
+    }
+    const char *name = argv[1];
+    if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
+        strcmp(name, "help") == 0) {
+        usage(stdout);
+        return CLI_OK;
+    }
+    if (strcmp(name, "--version") == 0) {
+        printf("jamscope %s\n", jam_version());
+        return CLI_OK;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(name, commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1);
+    return cli_fail(CLI_USAGE, name,
+                    "unknown command (expected print, stats or check; see --help)");
+}

@@ -1,0 +1,11 @@
+# The command-line front end; the executable itself is declared at the top
+# so that it lands in the build folder's root (build/jamscope).
+cli_sources = files(
+  'args.c',
+  'check.c',
+  'cmd_check.c',
+  'cmd_print.c',
+  'cmd_stats.c',
+  'main.c',
+  'output.c',
+)

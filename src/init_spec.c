@@ -1,0 +1,297 @@
+/*
+ * Initial configurations from a spec string (the CLI's --init):
+ *
+ *   0011011100010          a literal, site 0 first; N is its length
+ *   random:rho=R[,seed=S]  each site independently occupied with
+ *                          probability R (R also as P/Q)
+ *   random:m=M[,seed=S]    exactly M particles, every placement equally
+ *                          likely
+ *   pattern:BITS           BITS repeated from site 0 to fill N
+ *   jam:m=M[,at=X]         one cluster of M particles from site X on
+ *
+ * Randomness is SplitMix64 (splitmix.c) with the spec's seed, 1 by default.
+ * random:rho: site x is occupied iff (out(x + 1) >> 11) * 2^-53 < R, so a
+ * site's value depends on x and the seed alone.  random:m: Knuth's
+ * selection sampling (TAOCP 3.4.2, Algorithm S) walks x = 0..N-1 and takes
+ * site x iff a uniform integer below N - x is below the number still to
+ * place; uniform integers come from outputs 1, 2, ... in order, rejecting
+ * those below 2^64 mod b and reducing the rest mod b.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ring_internal.h"
+
+static enum jam_status fail(enum jam_status status, char *why, size_t len,
+                            const char *fmt, ...)
+{
+    if (why && len) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(why, len, fmt, ap);
+        va_end(ap);
+    }
+    return status;
+}
+
+/* A run of bits; `offset` is where it starts in the whole spec, so that a
+ * bad character is reported at its position in what the user typed. */
+static enum jam_status parse_bits(const char *s, size_t len, size_t offset,
+                                  char *why, size_t why_len)
+{
+    if (len == 0)
+        return fail(JAM_EINVAL, why, why_len, "no sites given");
+    for (size_t i = 0; i < len; i++) {
+        if (s[i] != '0' && s[i] != '1')
+            return fail(JAM_EINVAL, why, why_len,
+                        "invalid character '%c' at position %zu (expected 0 or 1)",
+                        s[i], offset + i + 1);
+    }
+    return JAM_OK;
+}
+
+static enum jam_status parse_u64(const char *key, const char *s, size_t len,
+                                 uint64_t *out, char *why, size_t why_len)
+{
+    if (len == 0 || len > 20)
+        goto bad;
+    uint64_t v = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (s[i] < '0' || s[i] > '9')
+            goto bad;
+        unsigned d = (unsigned)(s[i] - '0');
+        if (v > (UINT64_MAX - d) / 10)
+            return fail(JAM_ERANGE, why, why_len, "%s=%.*s is too large", key,
+                        (int)len, s);
+        v = v * 10 + d;
+    }
+    *out = v;
+    return JAM_OK;
+bad:
+    return fail(JAM_EINVAL, why, why_len,
+                "%s=%.*s is not a non-negative integer", key, (int)len, s);
+}
+
+static bool parse_double(const char *s, size_t len, double *out)
+{
+    char buf[64];
+    if (len == 0 || len >= sizeof buf || s[0] == '+' || s[0] == ' ')
+        return false;
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    char *end;
+    errno = 0;
+    double v = strtod(buf, &end);
+    if (*end != '\0' || errno || !isfinite(v))
+        return false;
+    *out = v;
+    return true;
+}
+
+/* A density: a decimal or a fraction P/Q, within [0, 1]. */
+static enum jam_status parse_rho(const char *s, size_t len, double *out,
+                                 char *why, size_t why_len)
+{
+    const char *slash = memchr(s, '/', len);
+    double v, num, den;
+    bool ok;
+    if (slash) {
+        size_t nl = (size_t)(slash - s);
+        ok = parse_double(s, nl, &num) &&
+             parse_double(slash + 1, len - nl - 1, &den) && den != 0;
+        v = ok ? num / den : 0;
+    } else {
+        ok = parse_double(s, len, &v);
+    }
+    if (!ok)
+        return fail(JAM_EINVAL, why, why_len, "rho=%.*s is not a number",
+                    (int)len, s);
+    if (!(v >= 0.0 && v <= 1.0))
+        return fail(JAM_ERANGE, why, why_len,
+                    "rho=%.*s is outside [0, 1]", (int)len, s);
+    *out = v;
+    return JAM_OK;
+}
+
+/* Parses "key=value,key=value" for the generators; `allowed` lists the
+ * keys this generator takes, `seen` collects which appeared (bit i for
+ * allowed[i]). */
+static enum jam_status parse_params(const char *gen, const char *s,
+                                    const char *const *allowed,
+                                    struct jam_init_spec *spec, unsigned *seen,
+                                    char *why, size_t why_len)
+{
+    *seen = 0;
+    if (*s == '\0')
+        return fail(JAM_EINVAL, why, why_len, "%s: no parameters given", gen);
+    while (*s) {
+        size_t len = strcspn(s, ",");
+        const char *eq = memchr(s, '=', len);
+        if (!eq)
+            return fail(JAM_EINVAL, why, why_len,
+                        "%s: expected key=value, got '%.*s'", gen, (int)len, s);
+        size_t klen = (size_t)(eq - s);
+        const char *val = eq + 1;
+        size_t vlen = len - klen - 1;
+        unsigned i = 0;
+        while (allowed[i] && (strlen(allowed[i]) != klen ||
+                              strncmp(allowed[i], s, klen) != 0))
+            i++;
+        if (!allowed[i])
+            return fail(JAM_EINVAL, why, why_len, "%s: unknown parameter '%.*s'",
+                        gen, (int)klen, s);
+        if (*seen & (1u << i))
+            return fail(JAM_EINVAL, why, why_len, "%s: '%s' given twice", gen,
+                        allowed[i]);
+        *seen |= 1u << i;
+
+        enum jam_status st;
+        const char *key = allowed[i];
+        if (strcmp(key, "rho") == 0)
+            st = parse_rho(val, vlen, &spec->rho, why, why_len);
+        else if (strcmp(key, "m") == 0)
+            st = parse_u64(key, val, vlen, &spec->m, why, why_len);
+        else if (strcmp(key, "seed") == 0)
+            st = parse_u64(key, val, vlen, &spec->seed, why, why_len);
+        else
+            st = parse_u64(key, val, vlen, &spec->at, why, why_len);
+        if (st != JAM_OK)
+            return st;
+        s += len;
+        if (*s == ',') {
+            s++;
+            if (*s == '\0')
+                return fail(JAM_EINVAL, why, why_len, "%s: trailing ','", gen);
+        }
+    }
+    return JAM_OK;
+}
+
+enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
+                               char *why, size_t why_len)
+{
+    *spec = (struct jam_init_spec){ .kind = JAM_INIT_LITERAL, .seed = 1 };
+    const char *colon = strchr(text, ':');
+    if (!colon) {
+        spec->bits = text;
+        spec->bits_len = strlen(text);
+        return parse_bits(text, spec->bits_len, 0, why, why_len);
+    }
+
+    size_t glen = (size_t)(colon - text);
+    const char *rest = colon + 1;
+    unsigned seen;
+    enum jam_status st;
+    if (glen == 7 && strncmp(text, "pattern", 7) == 0) {
+        spec->kind = JAM_INIT_PATTERN;
+        spec->bits = rest;
+        spec->bits_len = strlen(rest);
+        return parse_bits(rest, spec->bits_len, glen + 1, why, why_len);
+    }
+    if (glen == 6 && strncmp(text, "random", 6) == 0) {
+        static const char *const keys[] = { "rho", "m", "seed", NULL };
+        st = parse_params("random", rest, keys, spec, &seen, why, why_len);
+        if (st != JAM_OK)
+            return st;
+        if ((seen & 3u) == 0 || (seen & 3u) == 3u)
+            return fail(JAM_EINVAL, why, why_len,
+                        "random: give exactly one of rho=R and m=M");
+        spec->kind = (seen & 1u) ? JAM_INIT_RANDOM_RHO : JAM_INIT_RANDOM_M;
+        return JAM_OK;
+    }
+    if (glen == 3 && strncmp(text, "jam", 3) == 0) {
+        static const char *const keys[] = { "m", "at", NULL };
+        st = parse_params("jam", rest, keys, spec, &seen, why, why_len);
+        if (st != JAM_OK)
+            return st;
+        if (!(seen & 1u))
+            return fail(JAM_EINVAL, why, why_len, "jam: m=M is required");
+        spec->kind = JAM_INIT_JAM;
+        return JAM_OK;
+    }
+    return fail(JAM_EINVAL, why, why_len,
+                "unknown generator '%.*s' (expected random, pattern or jam)",
+                (int)glen, text);
+}
+
+enum jam_status jam_init_sites(const struct jam_init_spec *spec,
+                               uint64_t n_given, uint64_t *n, char *why,
+                               size_t why_len)
+{
+    uint64_t sites = n_given;
+    if (spec->kind == JAM_INIT_LITERAL) {
+        if (n_given && n_given != spec->bits_len)
+            return fail(JAM_EINVAL, why, why_len,
+                        "the literal has %zu sites but -N is %llu",
+                        spec->bits_len, (unsigned long long)n_given);
+        sites = spec->bits_len;
+    } else if (n_given == 0) {
+        return fail(JAM_EINVAL, why, why_len,
+                    "this generator needs the ring size (-N)");
+    }
+    if (sites > JAM_RING_MAX_SITES)
+        return fail(JAM_ERANGE, why, why_len,
+                    "N=%llu exceeds the largest ring, %llu sites",
+                    (unsigned long long)sites,
+                    (unsigned long long)JAM_RING_MAX_SITES);
+    if ((spec->kind == JAM_INIT_RANDOM_M || spec->kind == JAM_INIT_JAM) &&
+        spec->m > sites)
+        return fail(JAM_ERANGE, why, why_len, "m=%llu exceeds N=%llu",
+                    (unsigned long long)spec->m, (unsigned long long)sites);
+    if (spec->kind == JAM_INIT_JAM && spec->at >= sites)
+        return fail(JAM_ERANGE, why, why_len, "at=%llu is not a site of N=%llu",
+                    (unsigned long long)spec->at, (unsigned long long)sites);
+    *n = sites;
+    return JAM_OK;
+}
+
+/* A uniform integer below `bound` (> 0) from the stream, by rejection. */
+static uint64_t uniform_below(uint64_t seed, uint64_t *k, uint64_t bound)
+{
+    uint64_t reject_below = (0 - bound) % bound; /* 2^64 mod bound */
+    for (;;) {
+        uint64_t v = jam_splitmix64(seed, ++*k);
+        if (v >= reject_below)
+            return v % bound;
+    }
+}
+
+void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring)
+{
+    const size_t n = ring->sites;
+    jam_ring_clear(ring);
+    switch (spec->kind) {
+    case JAM_INIT_LITERAL:
+    case JAM_INIT_PATTERN:
+        for (size_t x = 0; x < n; x++)
+            if (spec->bits[x % spec->bits_len] == '1')
+                ring->w[x >> 6] |= (uint64_t)1 << (x & 63);
+        return;
+    case JAM_INIT_RANDOM_RHO:
+        for (size_t x = 0; x < n; x++) {
+            uint64_t v = jam_splitmix64(spec->seed, (uint64_t)x + 1);
+            if ((double)(v >> 11) * 0x1p-53 < spec->rho)
+                ring->w[x >> 6] |= (uint64_t)1 << (x & 63);
+        }
+        return;
+    case JAM_INIT_RANDOM_M: {
+        uint64_t need = spec->m, k = 0;
+        for (size_t x = 0; x < n && need; x++) {
+            uint64_t left = n - x;
+            if (need == left || uniform_below(spec->seed, &k, left) < need) {
+                ring->w[x >> 6] |= (uint64_t)1 << (x & 63);
+                need--;
+            }
+        }
+        return;
+    }
+    case JAM_INIT_JAM:
+        for (uint64_t i = 0; i < spec->m; i++)
+            jam_ring_set(ring, (size_t)((spec->at + i) % n), true);
+        return;
+    }
+}

@@ -1,0 +1,197 @@
+/*
+ * jamscope core: the deterministic traffic models of M. Blank, "Variational
+ * principles in the analysis of traffic flows" (2000), with no I/O.
+ *
+ * Conventions: sites x = 0..N-1, particles move towards larger x, periodic
+ * boundary at N.  A configuration is a jam_ring, bit-packed 64 sites per
+ * word, site x in bit x % 64 of word x / 64; bits past N are always zero.
+ *
+ * Errors come back as enum jam_status; results through out-parameters;
+ * constructors return NULL on failure.  The library never prints.
+ */
+#ifndef JAMSCOPE_H
+#define JAMSCOPE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum jam_status {
+    JAM_OK = 0,
+    JAM_EINVAL,  /* malformed or inconsistent input */
+    JAM_ERANGE,  /* a number or size outside what is allowed */
+    JAM_ENOMEM,  /* an allocation failed */
+    JAM_ELIMIT,  /* a search gave up at its step limit */
+    JAM_EIO      /* reading or writing failed */
+};
+
+/* A static, human-readable description of a status. */
+const char *jam_strerror(enum jam_status status);
+
+/* The library's version, "MAJOR.MINOR.PATCH". */
+const char *jam_version(void);
+
+/* ---- rings ------------------------------------------------------------ */
+
+typedef struct jam_ring jam_ring;
+
+/* The largest ring size the library accepts (sites). */
+#define JAM_RING_MAX_SITES ((uint64_t)1 << 40)
+
+/* Checks that a ring of n sites is allowed and stores the bytes its words
+ * take in *bytes.  JAM_EINVAL for n = 0, JAM_ERANGE above
+ * JAM_RING_MAX_SITES. */
+enum jam_status jam_ring_bytes(uint64_t n, size_t *bytes);
+
+/* A ring of n >= 1 empty sites, or NULL (bad size or out of memory). */
+jam_ring *jam_ring_create(size_t n);
+void jam_ring_destroy(jam_ring *ring);
+
+size_t jam_ring_sites(const jam_ring *ring);
+size_t jam_ring_word_count(const jam_ring *ring);
+/* The packed words; writers must keep the bits past N zero. */
+const uint64_t *jam_ring_words(const jam_ring *ring);
+uint64_t *jam_ring_words_mut(jam_ring *ring);
+
+bool jam_ring_get(const jam_ring *ring, size_t x);
+void jam_ring_set(jam_ring *ring, size_t x, bool occupied);
+void jam_ring_clear(jam_ring *ring);
+/* Number of occupied sites. */
+size_t jam_ring_count(const jam_ring *ring);
+/* Copies src into dst; both must have the same size. */
+void jam_ring_copy(jam_ring *dst, const jam_ring *src);
+bool jam_ring_equal(const jam_ring *a, const jam_ring *b);
+/* Replaces every site by its complement (X -> X*). */
+void jam_ring_complement(jam_ring *ring);
+/* The first occupied site at or after x (no wrap), or N if there is none. */
+size_t jam_ring_next_set(const jam_ring *ring, size_t x);
+/* The first empty site at or after x (no wrap), or N if there is none. */
+size_t jam_ring_next_clear(const jam_ring *ring, size_t x);
+/* A 64-bit hash of size and contents, equal on every machine. */
+uint64_t jam_ring_hash(const jam_ring *ring);
+
+/* ---- models ----------------------------------------------------------- */
+
+enum jam_rule {
+    JAM_RULE_SLOW,   /* section 2, eq. 1D-map: rule 184 */
+    JAM_RULE_SPEEDY  /* section 4: move up to the next particle */
+};
+
+struct jam_model {
+    enum jam_rule rule;
+    bool dual;       /* apply T*Y = (T Y*)* instead of T */
+};
+
+/* The model's name as the CLI spells it ("slow", "speedy"); NULL if the
+ * rule is unknown. */
+const char *jam_rule_name(enum jam_rule rule);
+/* Looks a rule up by that name. */
+enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule);
+
+/* One step of the model: dst = T src (or T* src).  Both rings must have
+ * the same size and be distinct. */
+void jam_model_step(const struct jam_model *model, const jam_ring *src,
+                    jam_ring *dst);
+
+/* The displacement (sites, always >= 0 along the model's direction of
+ * motion: +x for T, -x for the slow dual) of each particle of `ring` in
+ * the next step, particles taken in increasing site order.  `disp` holds
+ * `count` entries, count = jam_ring_count(ring).  O(N/64 + m). */
+void jam_model_displacements(const struct jam_model *model,
+                             const jam_ring *ring, uint64_t *disp,
+                             size_t count);
+
+/* ---- observables ------------------------------------------------------ */
+
+/* What the paper measures on one configuration.  A cluster is a group of
+ * more than one consecutive particles (or empty sites), section 2. */
+struct jam_observables {
+    uint64_t sites;                /* N */
+    uint64_t particles;            /* m */
+    uint64_t free;                 /* particles that move in the next step */
+    uint64_t moves;                /* total displacement of the next step */
+    uint64_t clusters;             /* particle clusters (runs of >= 2) */
+    uint64_t hole_clusters;        /* clusters of empty sites */
+    uint64_t longest_cluster;      /* sites; 0 when there is no cluster */
+    uint64_t longest_hole_cluster; /* sites; 0 when there is no cluster */
+};
+
+/* Measures `ring` under `model`.  O(N/64 + number of runs). */
+void jam_observe(const struct jam_model *model, const jam_ring *ring,
+                 struct jam_observables *out);
+
+/* Average velocity, the paper's definition for each model: moves / m
+ * (free particles / m for the slow model); 0 when m = 0. */
+double jam_observables_velocity(const struct jam_observables *obs);
+
+/* The paper's prediction for the average velocity in the periodic regime
+ * as an exact fraction num/den: min(1, N/m - 1) for slow (Theorem 1D-th),
+ * N/m - 1 for speedy (Theorem 1D-speedy-th); 0/1 without particles or
+ * without empty sites. */
+void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
+                                  uint64_t m, uint64_t *num, uint64_t *den);
+
+/* ---- cycles ----------------------------------------------------------- */
+
+/* Finds the transient (first t with T^(t+p) X = T^t X) and the smallest
+ * period p of the orbit of x0 with Brent's method: O(1) states stored,
+ * at most about 2 (transient + period) + period steps.  Gives up with
+ * JAM_ELIMIT once more than `max_steps` steps would be needed. */
+enum jam_status jam_cycle_find(const struct jam_model *model,
+                               const jam_ring *x0, uint64_t max_steps,
+                               uint64_t *transient, uint64_t *period);
+
+/* ---- random numbers --------------------------------------------------- */
+
+/* SplitMix64 (Steele, Lea and Flood 2014): output k >= 1 of the generator
+ * seeded with `seed` is mix(seed + k * 0x9E3779B97F4A7C15).  A pure
+ * function of (seed, k), identical on every machine. */
+uint64_t jam_splitmix64(uint64_t seed, uint64_t k);
+
+/* ---- initial configurations ------------------------------------------ */
+
+enum jam_init_kind {
+    JAM_INIT_LITERAL,    /* "0011011100010": N is its length */
+    JAM_INIT_RANDOM_RHO, /* random:rho=R[,seed=S] */
+    JAM_INIT_RANDOM_M,   /* random:m=M[,seed=S] */
+    JAM_INIT_PATTERN,    /* pattern:BITS */
+    JAM_INIT_JAM         /* jam:m=M[,at=X] */
+};
+
+/* A parsed --init spec.  `bits` points into the parsed string, which must
+ * outlive the spec. */
+struct jam_init_spec {
+    enum jam_init_kind kind;
+    const char *bits;  /* literal and pattern */
+    size_t bits_len;
+    double rho;
+    uint64_t m;
+    uint64_t seed;     /* 1 unless given */
+    uint64_t at;
+};
+
+/* Parses an init spec.  On failure stores a one-line reason naming the
+ * bad part in why[why_len] (if why is not NULL). */
+enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
+                               char *why, size_t why_len);
+
+/* The ring size the spec asks for: the literal's length, or `n_given`
+ * (0 meaning "not given") for the generators.  Checks that the spec fits
+ * that size (m <= N, at < N, literal length = N when both are given). */
+enum jam_status jam_init_sites(const struct jam_init_spec *spec,
+                               uint64_t n_given, uint64_t *n, char *why,
+                               size_t why_len);
+
+/* Writes the spec's configuration into `ring` (whose size is the one
+ * jam_init_sites gave). */
+void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,24 @@
+# The core: plain C11, libc and libm only, no render dependency.
+core_sources = files(
+  'cycle.c',
+  'init_spec.c',
+  'model.c',
+  'observe.c',
+  'ring.c',
+  'slow.c',
+  'speedy.c',
+  'splitmix.c',
+  'status.c',
+)
+
+core_inc = include_directories('.', '..')
+
+jam_core = static_library('jamscope', core_sources, version_h,
+  include_directories : core_inc,
+  dependencies : m_dep,
+  install : false)
+
+core_dep = declare_dependency(
+  link_with : jam_core,
+  include_directories : core_inc,
+  dependencies : m_dep)

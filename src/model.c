@@ -1,0 +1,84 @@
+/*
+ * The model table: names, one step, per-particle moves and the paper's
+ * predicted velocities, dispatched on the rule and on the dual flag.
+ */
+#include <string.h>
+
+#include "ring_internal.h"
+
+static const char *const rule_names[] = {
+    [JAM_RULE_SLOW] = "slow",
+    [JAM_RULE_SPEEDY] = "speedy",
+};
+
+const char *jam_rule_name(enum jam_rule rule)
+{
+    if ((unsigned)rule >= sizeof rule_names / sizeof rule_names[0])
+        return NULL;
+    return rule_names[rule];
+}
+
+enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule)
+{
+    for (unsigned i = 0; i < sizeof rule_names / sizeof rule_names[0]; i++) {
+        if (strcmp(name, rule_names[i]) == 0) {
+            *rule = (enum jam_rule)i;
+            return JAM_OK;
+        }
+    }
+    return JAM_EINVAL;
+}
+
+void jam_model_step(const struct jam_model *model, const jam_ring *src,
+                    jam_ring *dst)
+{
+    switch (model->rule) {
+    case JAM_RULE_SLOW:
+        slow_step(src, dst, model->dual);
+        return;
+    case JAM_RULE_SPEEDY:
+        speedy_step(src, dst); /* self-dual */
+        return;
+    }
+}
+
+void jam_model_displacements(const struct jam_model *model,
+                             const jam_ring *ring, uint64_t *disp,
+                             size_t count)
+{
+    switch (model->rule) {
+    case JAM_RULE_SLOW:
+        slow_displacements(ring, model->dual, disp, count);
+        return;
+    case JAM_RULE_SPEEDY:
+        speedy_displacements(ring, disp, count);
+        return;
+    }
+}
+
+static uint64_t gcd(uint64_t a, uint64_t b)
+{
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
+                                  uint64_t m, uint64_t *num, uint64_t *den)
+{
+    uint64_t p = 0, q = 1;
+    if (m > 0 && m < n) {
+        /* N/m - 1 = (N - m)/m, capped at 1 for the slow model (its dual
+         * obeys the same law with m counting the dual's particles). */
+        p = n - m;
+        q = m;
+        if (model->rule == JAM_RULE_SLOW && p > q)
+            p = q = 1;
+    }
+    uint64_t g = gcd(p, q);
+    *num = p / g;
+    *den = q / g;
+}

@@ -1,0 +1,96 @@
+/*
+ * Observables of one configuration (section 2): free particles, clusters of
+ * particles and of empty sites, their longest lengths, and the total move
+ * of the next step.
+ *
+ * On a ring every maximal run of particles ends in exactly one particle
+ * with an empty site ahead, so counts of runs, of clusters (runs of length
+ * >= 2) and of free particles are popcounts of neighbour patterns, one word
+ * at a time: a run of ones starts where X & ~L, it is a cluster where also
+ * R, and a run of zeros is a hole cluster where ~X & L & ~R.  Only the
+ * longest lengths need the runs themselves, walked with find-next-bit.
+ */
+#include "ring_internal.h"
+
+/* The next site at or after `pos` (an index on the unrolled ring, below
+ * 2N) holding `want`, or `limit` if there is none before it. */
+static size_t next_circ(const jam_ring *r, size_t pos, bool want, size_t limit)
+{
+    size_t n = r->sites;
+    for (size_t base = pos >= n ? n : 0; base <= n && pos < limit; base += n) {
+        size_t x = want ? jam_ring_next_set(r, pos - base)
+                        : jam_ring_next_clear(r, pos - base);
+        if (x < n)
+            return base + x < limit ? base + x : limit;
+        pos = base + n;
+    }
+    return limit;
+}
+
+static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
+{
+    /* Start at a run of ones that has an empty site behind it, so that no
+     * run is split by the wrap; the caller has excluded m = 0 and m = N. */
+    size_t n = r->sites;
+    size_t start = jam_ring_next_set(r, jam_ring_next_clear(r, 0));
+    if (start == n)
+        start = jam_ring_next_set(r, 0); /* the zeros are all at the end */
+    size_t limit = start + n;
+    *ones = *zeros = 0;
+    for (size_t pos = start; pos < limit;) {
+        size_t end1 = next_circ(r, pos, false, limit);
+        size_t end0 = next_circ(r, end1, true, limit);
+        if (end1 - pos > *ones)
+            *ones = end1 - pos;
+        if (end0 - end1 > *zeros)
+            *zeros = end0 - end1;
+        pos = end0;
+    }
+}
+
+void jam_observe(const struct jam_model *model, const jam_ring *ring,
+                 struct jam_observables *out)
+{
+    const uint64_t n = ring->sites;
+    uint64_t m = 0, runs = 0, clusters = 0, hole_clusters = 0;
+    for (size_t i = 0; i < ring->words; i++) {
+        uint64_t x = ring->w[i];
+        uint64_t l = ring_left_word(ring, i);
+        uint64_t r = ring_right_word(ring, i);
+        uint64_t valid = i == ring->words - 1 ? ring->last_mask : ~(uint64_t)0;
+        m += (uint64_t)__builtin_popcountll(x);
+        runs += (uint64_t)__builtin_popcountll(x & ~l);
+        clusters += (uint64_t)__builtin_popcountll(x & ~l & r);
+        hole_clusters += (uint64_t)__builtin_popcountll(~x & l & ~r & valid);
+    }
+
+    *out = (struct jam_observables){ .sites = n, .particles = m };
+    if (m == 0 || m == n) {
+        /* One run round the whole ring, with no end and nobody free. */
+        uint64_t *longest = m ? &out->longest_cluster : &out->longest_hole_cluster;
+        uint64_t *count = m ? &out->clusters : &out->hole_clusters;
+        *count = n >= 2;
+        *longest = n >= 2 ? n : 0;
+        return;
+    }
+
+    out->clusters = clusters;
+    out->hole_clusters = hole_clusters;
+    /* Slow particles and their dual move one site when their target is
+     * empty; a speedy particle moves iff the site ahead is empty, and all
+     * of them together cross every empty site once. */
+    out->free = runs;
+    out->moves = model->rule == JAM_RULE_SPEEDY ? n - m : runs;
+    longest_runs(ring, &out->longest_cluster, &out->longest_hole_cluster);
+    if (out->longest_cluster < 2)
+        out->longest_cluster = 0;
+    if (out->longest_hole_cluster < 2)
+        out->longest_hole_cluster = 0;
+}
+
+double jam_observables_velocity(const struct jam_observables *obs)
+{
+    if (obs->particles == 0)
+        return 0.0;
+    return (double)obs->moves / (double)obs->particles;
+}

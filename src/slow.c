@@ -1,0 +1,71 @@
+/*
+ * The model with slow particles (section 2, eq. 1D-map), elementary
+ * cellular automaton 184:
+ *
+ *     TX(x) = 1  if X(x) = 0 and X(x-1) = 1   (a particle arrives)
+ *             1  if X(x) = 1 and X(x+1) = 1   (a blocked particle stays)
+ *             0  otherwise,
+ *
+ * i.e. TX = (L & ~X) | (X & R) with L, R the configuration seen one site
+ * back and ahead.  All sites update at once from the old configuration;
+ * particles are conserved and never overtake.
+ *
+ * The step works on 64 sites per word: each output word needs its own word
+ * and one carry bit from each neighbour word; the ring's wrap at N enters
+ * only through the first and the last word.  The dual T*Y = (T Y*)* is the
+ * same kernel on complemented words (complementing commutes with the
+ * shifts), so it costs nothing extra.
+ */
+#include "ring_internal.h"
+
+static inline uint64_t rule184(uint64_t left, uint64_t self, uint64_t right)
+{
+    return (left & ~self) | (self & right);
+}
+
+/* Output word i through the wrap-aware neighbour helpers. */
+static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
+                                 uint64_t inv)
+{
+    uint64_t x = src->w[i] ^ inv;
+    uint64_t l = ring_left_word(src, i) ^ inv;
+    uint64_t r = ring_right_word(src, i) ^ inv;
+    return rule184(l, x, r) ^ inv;
+}
+
+void slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
+{
+    const uint64_t inv = dual ? ~(uint64_t)0 : 0;
+    const uint64_t *s = src->w;
+    uint64_t *d = dst->w;
+    const size_t words = src->words;
+
+    d[0] = edge_word(src, 0, inv);
+    /* The interior, free of wrap logic so the compiler can vectorise it. */
+    for (size_t i = 1; i + 1 < words; i++) {
+        uint64_t x = s[i] ^ inv;
+        uint64_t l = (x << 1) | ((s[i - 1] ^ inv) >> 63);
+        uint64_t r = (x >> 1) | ((s[i + 1] ^ inv) << 63);
+        d[i] = rule184(l, x, r) ^ inv;
+    }
+    if (words > 1)
+        d[words - 1] = edge_word(src, words - 1, inv);
+    d[words - 1] &= src->last_mask;
+}
+
+void slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
+                        size_t count)
+{
+    /* A particle moves iff the site it moves to (x+1, or x-1 for the dual)
+     * is empty: that is one bit of the neighbour word. */
+    size_t k = 0;
+    for (size_t i = 0; i < r->words && k < count; i++) {
+        uint64_t word = r->w[i];
+        uint64_t target = dual ? ring_left_word(r, i) : ring_right_word(r, i);
+        while (word && k < count) {
+            unsigned b = (unsigned)__builtin_ctzll(word);
+            disp[k++] = ((target >> b) & 1) ? 0 : 1;
+            word &= word - 1;
+        }
+    }
+}
