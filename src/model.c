@@ -34,10 +34,10 @@ void jam_model_step(const struct jam_model *model, const jam_ring *src,
 {
     switch (model->rule) {
     case JAM_RULE_SLOW:
-        slow_step(src, dst, model->dual);
+        jam_slow_step(src, dst, model->dual);
         return;
     case JAM_RULE_SPEEDY:
-        speedy_step(src, dst); /* self-dual */
+        jam_speedy_step(src, dst); /* self-dual */
         return;
     }
 }
@@ -48,10 +48,10 @@ void jam_model_displacements(const struct jam_model *model,
 {
     switch (model->rule) {
     case JAM_RULE_SLOW:
-        slow_displacements(ring, model->dual, disp, count);
+        jam_slow_displacements(ring, model->dual, disp, count);
         return;
     case JAM_RULE_SPEEDY:
-        speedy_displacements(ring, disp, count);
+        jam_speedy_displacements(ring, disp, count);
         return;
     }
 }

@@ -44,11 +44,11 @@ static inline uint64_t ring_right_word(const struct jam_ring *r, size_t i)
 }
 
 /* The kernels behind jam_model_step and jam_model_displacements. */
-void slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual);
-void slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
+void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual);
+void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
                         size_t count);
-void speedy_step(const struct jam_ring *src, struct jam_ring *dst);
-void speedy_displacements(const struct jam_ring *r, uint64_t *disp,
+void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst);
+void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count);
 
 #endif

@@ -33,7 +33,7 @@ static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
     return rule184(l, x, r) ^ inv;
 }
 
-void slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
+void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
 {
     const uint64_t inv = dual ? ~(uint64_t)0 : 0;
     const uint64_t *s = src->w;
@@ -53,7 +53,7 @@ void slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
     d[words - 1] &= src->last_mask;
 }
 
-void slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
+void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
                         size_t count)
 {
     /* A particle moves iff the site it moves to (x+1, or x-1 for the dual)

@@ -15,13 +15,13 @@
  */
 #include "ring_internal.h"
 
-void speedy_step(const struct jam_ring *src, struct jam_ring *dst)
+void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst)
 {
     for (size_t i = 0; i < src->words; i++)
         dst->w[i] = ring_right_word(src, i);
 }
 
-void speedy_displacements(const struct jam_ring *r, uint64_t *disp,
+void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count)
 {
     if (count == 0)

@@ -1,1 +1,115 @@
+# Suites: core (library against its oracle), cli (the commands as users run
+# them), check (the paper's claims).  `meson test --suite long` holds the
+# checks too slow for every run.
+oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
+oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
+foreach t : ['kernels', 'cycle', 'init']
+  exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
+  test(t, exe, suite : 'core', timeout : 300)
+endforeach
+
+if add_languages('cpp', required : false, native : false)
+  test('header-cpp', executable('test_header_cpp', 'test_header.cpp',
+                                dependencies : core_dep), suite : 'core')
+endif
+
+python = find_program('python3')
+nm = find_program('nm', required : false)
+if nm.found()
+  test('symbols', python, args : [files('check_symbols.py'), nm.full_path(), jam_core],
+       suite : 'core')
+endif
+
+cli = files('cli.py')
+golden = meson.current_source_dir() / 'golden'
+
+# The paper's figures, byte for byte.
+foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
+               ['slow', '1011011100110', 'fig-1d-ex-b'],
+               ['speedy', '0011011100010', 'fig-1d-ex-speedy-a'],
+               ['speedy', '1011011100110', 'fig-1d-ex-speedy-b']]
+  test(fig[2], python, suite : 'cli',
+       args : [cli, jamscope_exe, '--stdout', golden / fig[2] + '.txt', '--',
+               'print', '--model', fig[0], '--init', fig[1], '--steps', '7'])
+endforeach
+
+test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+
+# Usage that works.
+ok_cases = {
+  'version' : [['--stdout-re', '^jamscope \\d+\\.\\d+\\.\\d+$'], ['--version']],
+  'help' : [['--stdout-re', 'commands:'], ['--help']],
+  'print-help' : [['--stdout-re=--init SPEC'], ['print', '--help']],
+  'stats-help' : [['--stdout-re', 'hole_clusters'], ['stats', '--help']],
+  'check-help' : [['--stdout-re=--max-n'], ['check', '--help']],
+  'print-pattern' : [['--stdout-re', '^011011011  t=0$', '--stdout-re', '^110110110  t=1$'],
+                     ['print', '--init', 'pattern:011', '-N', '9', '--steps', '1']],
+  'print-jam-wrap' : [['--stdout-re', '^1000011  t=0$'],
+                      ['print', '--init', 'jam:m=3,at=5', '-N', '7']],
+  'print-dual' : [['--stdout-re', '^0110  t=0\n1010  t=1$'],
+                  ['print', '--dual', '--init', '0110', '--steps', '1']],
+}
+foreach name, c : ok_cases
+  test(name, python, args : [cli, jamscope_exe] + c[0] + ['--'] + c[1], suite : 'cli')
+endforeach
+
+# Bad input: one clear line on stderr and exit 2, one test each.
+bad_cases = {
+  'bad-literal-char' : ['invalid character .a. at position 3', ['print', '--init', '01a1']],
+  'bad-n-zero' : ['-N: the ring needs at least one site', ['print', '--init', 'jam:m=1', '-N', '0']],
+  'bad-n-text' : ['-N: .x12. is not a non-negative integer', ['print', '--init', 'jam:m=1', '-N', 'x12']],
+  'bad-density-high' : ['rho=1.5 is outside \\[0, 1\\]', ['print', '--init', 'random:rho=1.5,seed=1', '-N', '10']],
+  'bad-density-negative' : ['outside \\[0, 1\\]', ['stats', '--init', 'random:rho=-0.2', '-N', '10']],
+  'bad-m-above-n' : ['m=20 exceeds N=10', ['print', '--init', 'random:m=20,seed=1', '-N', '10']],
+  'bad-jam-above-n' : ['m=11 exceeds N=10', ['print', '--init', 'jam:m=11', '-N', '10']],
+  'bad-steps-negative' : ['--steps: .-3. is not a non-negative integer', ['print', '--init', '0101', '--steps', '-3']],
+  'bad-steps-text' : ['--steps: .ten. is not', ['stats', '--init', '0101', '--steps', 'ten']],
+  'bad-steps-huge' : ['--steps: .* is too large', ['print', '--init', '0101', '--steps', '99999999999999999999999']],
+  'bad-model' : ['unknown model .fast.', ['print', '--model', 'fast', '--init', '0101']],
+  'bad-option' : ['unknown option .--frobnicate.', ['print', '--frobnicate', '--init', '0101']],
+  'bad-short-option' : ['unknown option .-z.', ['stats', '-z', '--init', '0101']],
+  'bad-missing-value' : ['needs a value', ['print', '--init']],
+  'bad-command' : ['frob: unknown command', ['frob']],
+  'bad-no-init' : ['--init: an initial configuration is required', ['print', '--steps', '3']],
+  'bad-generator' : ['unknown generator .wave.', ['print', '--init', 'wave:m=2', '-N', '10']],
+  'bad-literal-length' : ['literal has 4 sites but -N is 6', ['print', '--init', '0101', '-N', '6']],
+  'bad-n-too-large-memory' : ['more than this machine.s .* of memory', ['print', '--init', 'random:rho=0.5', '-N', '1000000000000']],
+  'bad-n-too-large-ring' : ['exceeds the largest ring', ['stats', '--init', 'jam:m=1', '-N', '999999999999999999']],
+  'bad-format' : ['unknown format .xml.', ['stats', '--format', 'xml', '--init', '0101']],
+  'bad-max-n' : ['--max-n: .40. is too large', ['check', '--max-n', '40']],
+  'bad-extra-arg' : ['unexpected argument .stray.', ['print', '--init', '0101', 'stray']],
+}
+foreach name, c : bad_cases
+  test(name, python, suite : 'cli',
+       args : [cli, jamscope_exe, '--exit', '2', '--stderr-re', c[0], '--'] + c[1])
+endforeach
+
+# Failures while working: exit 1, one line.
+test('fail-disk-full', python, suite : 'cli',
+     args : [cli, jamscope_exe, '--exit', '1', '--redirect', '/dev/full',
+             '--stderr-re', 'stdout: write failed: No space left on device', '--',
+             'print', '--init', 'random:rho=0.5', '-N', '5000', '--steps', '100'])
+test('fail-output-folder', python, suite : 'cli',
+     args : [cli, jamscope_exe, '--exit', '1', '--stderr-re', 'cannot create a file here',
+             '--', 'stats', '--init', '0101', '-o', '/nonexistent-folder/x.csv'])
+
+# The paper's claims: exhaustive up to N = 16 plus random rings; the known
+# contradictions are reported and do not fail the command.
+test('check', python, suite : 'check', timeout : 600,
+     args : [cli, jamscope_exe,
+             '--stdout-re', '^slow: transient <= min\\(m, N-m\\) .* N=1\\.\\.16 .* holds$',
+             '--stdout-re', '^speedy: velocity = N/m - 1 at every step .* holds$',
+             '--stdout-re', 'contradicted \\(N=5 m=2 11000: transient 1 = m - 1, the paper says 2\\)',
+             '--stdout-re', '^slow: longest transient = min\\(m, N-m\\) - 1 .* holds$',
+             '--', 'check'])
+test('check-n20', python, suite : 'check', timeout : 600,
+     args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',
+             'check', '--max-n', '20', '--seed', '7', '--no-random'])
+test('check-n24', python, suite : 'long', timeout : 7200,
+     args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.24 ', '--',
+             'check', '--max-n', '24', '--seed', '11'])
+
+# The default run leaves out the long suite: meson test --setup long.
+add_test_setup('default', exclude_suites : ['long'], is_default : true)
+add_test_setup('long')

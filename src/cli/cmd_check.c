@@ -84,7 +84,7 @@ int cmd_check(int argc, char **argv)
     bool bug = false;
     for (unsigned i = 0; i < count; i++) {
         const struct claim *c = &claims[i];
-        char sizes[48], extra[24] = "";
+        char sizes[64], extra[32] = "";
         if (c->random_max)
             snprintf(extra, sizeof extra, " r<=%llu",
                      (unsigned long long)c->random_max);

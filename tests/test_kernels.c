@@ -1,0 +1,157 @@
+/*
+ * The word-parallel step, particle moves and observables against the
+ * per-site oracle, bit for bit, for every model variant on random rings of
+ * every size 1..300 and of sizes around multiples of 64 up to 4160, for
+ * many steps; plus a seeded sweep whose summed hashes are pinned.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "oracle.h"
+
+static const struct jam_model models[] = {
+    { JAM_RULE_SLOW, false },
+    { JAM_RULE_SLOW, true },
+    { JAM_RULE_SPEEDY, false },
+    { JAM_RULE_SPEEDY, true },
+};
+
+static int failures;
+
+#define EXPECT(cond, ...)                                    \
+    do {                                                     \
+        if (!(cond)) {                                       \
+            if (failures++ < 20) {                           \
+                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); \
+                fprintf(stderr, __VA_ARGS__);                \
+                fputc('\n', stderr);                         \
+            }                                                \
+        }                                                    \
+    } while (0)
+
+static void fill_random(jam_ring *r, double rho, uint64_t seed)
+{
+    char text[64];
+    struct jam_init_spec spec;
+    snprintf(text, sizeof text, "random:rho=%.3f,seed=%llu", rho,
+             (unsigned long long)seed);
+    if (jam_init_parse(text, &spec, NULL, 0) != JAM_OK)
+        abort();
+    jam_init_fill(&spec, r);
+}
+
+static bool same_obs(const struct jam_observables *a, const struct jam_observables *b)
+{
+    return memcmp(a, b, sizeof *a) == 0;
+}
+
+/* Runs `steps` steps of every model from one random ring of n sites. */
+static void compare(size_t n, double rho, uint64_t seed, unsigned steps)
+{
+    jam_ring *cur = jam_ring_create(n), *next = jam_ring_create(n);
+    uint8_t *x = malloc(n), *y = malloc(n), *got = malloc(n);
+    uint64_t *disp = malloc(n * sizeof *disp), *want = malloc(n * sizeof *want);
+    if (!cur || !next || !x || !y || !got || !disp || !want)
+        abort();
+    for (size_t mi = 0; mi < sizeof models / sizeof models[0]; mi++) {
+        const struct jam_model *model = &models[mi];
+        fill_random(cur, rho, seed);
+        oracle_from_ring(cur, x);
+        for (unsigned t = 0; t < steps; t++) {
+            struct jam_observables fast, slow;
+            jam_observe(model, cur, &fast);
+            oracle_observe(model, x, n, &slow);
+            EXPECT(same_obs(&fast, &slow),
+                   "observables differ: model %zu N=%zu t=%u (free %llu/%llu, "
+                   "clusters %llu/%llu, longest %llu/%llu)",
+                   mi, n, t, (unsigned long long)fast.free,
+                   (unsigned long long)slow.free,
+                   (unsigned long long)fast.clusters,
+                   (unsigned long long)slow.clusters,
+                   (unsigned long long)fast.longest_cluster,
+                   (unsigned long long)slow.longest_cluster);
+
+            size_t m = jam_ring_count(cur);
+            jam_model_displacements(model, cur, disp, m);
+            jam_model_step(model, cur, next);
+            oracle_step(model, x, y, n, want);
+            oracle_from_ring(next, got);
+            EXPECT(memcmp(got, y, n) == 0, "step differs: model %zu N=%zu t=%u",
+                   mi, n, t);
+            EXPECT(m == 0 || memcmp(disp, want, m * sizeof *disp) == 0,
+                   "moves differ: model %zu N=%zu t=%u", mi, n, t);
+            /* The padding past N stays zero. */
+            const uint64_t *w = jam_ring_words(next);
+            size_t words = jam_ring_word_count(next);
+            EXPECT(n % 64 == 0 || (w[words - 1] >> (n % 64)) == 0,
+                   "padding bits set: model %zu N=%zu", mi, n);
+            jam_ring *tmp = cur;
+            cur = next;
+            next = tmp;
+            memcpy(x, y, n);
+        }
+    }
+    jam_ring_destroy(cur);
+    jam_ring_destroy(next);
+    free(x);
+    free(y);
+    free(got);
+    free(disp);
+    free(want);
+}
+
+/* The seeded sweep: for seeds 1..32 run 200 steps of each model on a ring
+ * of 1000 sites and add the final states' hashes.  A changed constant means
+ * changed dynamics; JAM_SWEEP_SEED=s prints one seed's hashes to bisect. */
+static uint64_t sweep(int only_seed)
+{
+    uint64_t total = 0;
+    jam_ring *a = jam_ring_create(1000), *b = jam_ring_create(1000);
+    for (uint64_t seed = 1; seed <= 32; seed++) {
+        for (size_t mi = 0; mi < sizeof models / sizeof models[0]; mi++) {
+            fill_random(a, 0.1 + 0.025 * (double)seed, seed);
+            for (int t = 0; t < 200; t++) {
+                jam_model_step(&models[mi], a, b);
+                jam_ring *tmp = a;
+                a = b;
+                b = tmp;
+            }
+            uint64_t h = jam_ring_hash(a);
+            if (only_seed == (int)seed)
+                printf("seed %llu model %zu hash %016llx\n",
+                       (unsigned long long)seed, mi, (unsigned long long)h);
+            total += h;
+        }
+    }
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    return total;
+}
+
+int main(void)
+{
+    const char *only = getenv("JAM_SWEEP_SEED");
+    if (only) {
+        sweep(atoi(only));
+        return 0;
+    }
+    uint64_t seed = 1;
+    for (size_t n = 1; n <= 300; n++)
+        compare(n, (double)(n % 11) / 10.0, seed++, 40);
+    for (size_t k = 2; k <= 65; k++)
+        for (long d = -1; d <= 1; d++)
+            compare((size_t)((long)(64 * k) + d), 0.2 + 0.6 * (double)(k % 4) / 3.0,
+                    seed++, 25);
+    /* Densities near 1/2 over long runs, through the whole transient. */
+    compare(257, 0.5, 99, 400);
+    compare(1000, 0.55, 100, 600);
+
+    uint64_t total = sweep(0);
+    const uint64_t expected = UINT64_C(0xc1e437b3a0178898);
+    EXPECT(total == expected, "sweep hash %016llx, expected %016llx",
+           (unsigned long long)total, (unsigned long long)expected);
+    if (failures)
+        fprintf(stderr, "%d failures\n", failures);
+    return failures ? 1 : 0;
+}
