@@ -127,6 +127,9 @@ void jam_observe(const struct jam_model *model, const jam_ring *ring,
 /* Average velocity, the paper's definition for each model: moves / m
  * (free particles / m for the slow model); 0 when m = 0. */
 double jam_observables_velocity(const struct jam_observables *obs);
+/* The same as an exact reduced fraction num/den (0/1 when m = 0). */
+void jam_observables_velocity_exact(const struct jam_observables *obs,
+                                    uint64_t *num, uint64_t *den);
 
 /* The paper's prediction for the average velocity in the periodic regime
  * as an exact fraction num/den: min(1, N/m - 1) for slow (Theorem 1D-th),

@@ -56,16 +56,6 @@ void jam_model_displacements(const struct jam_model *model,
     }
 }
 
-static uint64_t gcd(uint64_t a, uint64_t b)
-{
-    while (b) {
-        uint64_t t = a % b;
-        a = b;
-        b = t;
-    }
-    return a;
-}
-
 void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
                                   uint64_t m, uint64_t *num, uint64_t *den)
 {
@@ -78,7 +68,5 @@ void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
         if (model->rule == JAM_RULE_SLOW && p > q)
             p = q = 1;
     }
-    uint64_t g = gcd(p, q);
-    *num = p / g;
-    *den = q / g;
+    jam_fraction_reduce(p, q, num, den);
 }

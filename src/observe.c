@@ -94,3 +94,22 @@ double jam_observables_velocity(const struct jam_observables *obs)
         return 0.0;
     return (double)obs->moves / (double)obs->particles;
 }
+
+void jam_fraction_reduce(uint64_t p, uint64_t q, uint64_t *num, uint64_t *den)
+{
+    uint64_t a = p, b = q;
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    *num = a ? p / a : 0;
+    *den = a ? q / a : 1;
+}
+
+void jam_observables_velocity_exact(const struct jam_observables *obs,
+                                    uint64_t *num, uint64_t *den)
+{
+    jam_fraction_reduce(obs->particles ? obs->moves : 0,
+                        obs->particles ? obs->particles : 1, num, den);
+}

@@ -51,4 +51,7 @@ void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst);
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count);
 
+/* p/q in lowest terms (0/1 for p = 0). */
+void jam_fraction_reduce(uint64_t p, uint64_t q, uint64_t *num, uint64_t *den);
+
 #endif

@@ -33,16 +33,6 @@ struct summary {
     uint64_t pred_num, pred_den;
 };
 
-static uint64_t gcd(uint64_t a, uint64_t b)
-{
-    while (b) {
-        uint64_t t = a % b;
-        a = b;
-        b = t;
-    }
-    return a;
-}
-
 static double ratio(uint64_t num, uint64_t den)
 {
     return den ? (double)num / (double)den : 0.0;
@@ -163,11 +153,7 @@ static int summarise(const struct jam_model *model, const jam_ring *x0,
     }
     struct jam_observables o;
     jam_observe(model, a, &o);
-    if (o.particles) {
-        uint64_t g = gcd(o.moves, o.particles);
-        s->final_num = o.moves / g;
-        s->final_den = o.particles / g;
-    }
+    jam_observables_velocity_exact(&o, &s->final_num, &s->final_den);
     jam_ring_destroy(a);
     jam_ring_destroy(b);
     return CLI_OK;
