@@ -25,16 +25,22 @@ conf.set_quoted('JAM_VERSION', meson.project_version())
 version_h = configure_file(output : 'jam_version.h', configuration : conf)
 
 subdir('src')
+subdir('render')
 subdir('src/cli')
 
-jamscope_exe = executable('jamscope', cli_sources, version_h,
-  dependencies : core_dep,
+cfg = configuration_data()
+cfg.set10('JAM_HAS_PNG', png_dep.found())
+config_h = configure_file(output : 'jam_config.h', configuration : cfg)
+
+jamscope_exe = executable('jamscope', cli_sources, version_h, config_h,
+  dependencies : [core_dep, render_dep],
   install : true)
 
 subdir('tests')
 subdir('bench')
 
 summary({
+  'PNG diagrams (libpng)' : png_dep.found(),
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')

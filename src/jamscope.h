@@ -105,6 +105,27 @@ void jam_model_displacements(const struct jam_model *model,
                              const jam_ring *ring, uint64_t *disp,
                              size_t count);
 
+/* Marks, in `out` (jam_ring_word_count(ring) words, same layout as the
+ * ring), the particles that move in the next step: those whose target site
+ * is empty.  Word-parallel. */
+void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
+                      uint64_t *out);
+
+/* ---- frames ----------------------------------------------------------- */
+
+/* One time step as the renderers see it: a borrowed, read-only view, valid
+ * until the simulation steps again.  Rows are bit rows of `stride` words,
+ * site x of row y in bit x % 64 of word y * stride + x / 64. */
+struct jam_frame {
+    uint64_t t;                     /* the step */
+    const struct jam_model *model;
+    size_t sites;                   /* N */
+    size_t rows;                    /* K; 1 for a ring */
+    size_t stride;                  /* words per row */
+    const uint64_t *occupied;
+    const uint64_t *moving;         /* particles that move next; may be NULL */
+};
+
 /* ---- observables ------------------------------------------------------ */
 
 /* What the paper measures on one configuration.  A cluster is a group of

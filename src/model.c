@@ -70,3 +70,15 @@ void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
     }
     jam_fraction_reduce(p, q, num, den);
 }
+
+void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
+                      uint64_t *out)
+{
+    /* Slow particles and speedy ones move iff the site ahead is empty; the
+     * slow dual's iff the site behind is. */
+    bool back = model->rule == JAM_RULE_SLOW && model->dual;
+    for (size_t i = 0; i < ring->words; i++) {
+        uint64_t target = back ? ring_left_word(ring, i) : ring_right_word(ring, i);
+        out[i] = ring->w[i] & ~target;
+    }
+}

@@ -1,6 +1,7 @@
 /* Failing with one line, parsing numbers, and the shared model options. */
 #include <getopt.h>
 #include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -136,4 +137,42 @@ jam_ring *cli_run_initial(const struct cli_run *run)
     }
     jam_init_fill(&run->init, ring);
     return ring;
+}
+
+static char *command_line;
+
+void cli_set_command_line(int argc, char **argv)
+{
+    /* Quote what a shell would split or expand, so the line re-runs. */
+    size_t len = 16;
+    for (int i = 0; i < argc; i++)
+        len += 4 * strlen(argv[i]) + 3;
+    char *p = command_line = malloc(len);
+    if (!p)
+        return;
+    for (int i = 0; i < argc; i++) {
+        const char *a = i == 0 ? "jamscope" : argv[i];
+        bool plain = *a && strspn(a, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                     "0123456789-_=:,./+%@") == strlen(a);
+        if (i)
+            *p++ = ' ';
+        if (!plain)
+            *p++ = '\'';
+        for (; *a; a++) {
+            if (*a == '\'' && !plain) {
+                memcpy(p, "'\\''", 4);
+                p += 4;
+            } else {
+                *p++ = *a;
+            }
+        }
+        if (!plain)
+            *p++ = '\'';
+    }
+    *p = '\0';
+}
+
+const char *cli_command_line(void)
+{
+    return command_line ? command_line : "jamscope";
 }

@@ -81,9 +81,14 @@ int cli_output_open(struct cli_output *out, const char *path);
  * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);
 
+/* The command line as typed, shell-quoted, for the record in outputs. */
+void cli_set_command_line(int argc, char **argv);
+const char *cli_command_line(void);
+
 /* The commands. */
 int cmd_print(int argc, char **argv);
 int cmd_stats(int argc, char **argv);
 int cmd_check(int argc, char **argv);
+int cmd_diagram(int argc, char **argv);
 
 #endif

@@ -11,6 +11,7 @@ static const struct {
 } commands[] = {
     { "print", cmd_print, "print the configurations t = 0..T as 0/1 lines" },
     { "stats", cmd_stats, "observables per step and the run's summary (CSV, JSON)" },
+    { "diagram", cmd_diagram, "draw the space-time diagram as a PNG" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
 };
 
@@ -30,6 +31,7 @@ int main(int argc, char **argv)
         usage(stderr);
         return CLI_USAGE;
     }
+    cli_set_command_line(argc, argv);
     const char *name = argv[1];
     if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
         strcmp(name, "help") == 0) {
@@ -44,5 +46,5 @@ int main(int argc, char **argv)
         if (strcmp(name, commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1);
     return cli_fail(CLI_USAGE, name,
-                    "unknown command (expected print, stats or check; see --help)");
+                    "unknown command (expected print, stats, diagram or check; see --help)");
 }

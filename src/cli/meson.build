@@ -4,6 +4,7 @@ cli_sources = files(
   'args.c',
   'check.c',
   'cmd_check.c',
+  'cmd_diagram.c',
   'cmd_print.c',
   'cmd_stats.c',
   'main.c',

@@ -32,6 +32,17 @@ int cli_output_open(struct cli_output *out, const char *path)
         out->path = NULL;
         return CLI_OK;
     }
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return cli_fail(CLI_FAILED, path, "is a folder, not a file");
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        /* A device or a pipe (/dev/stdout, /dev/full): write to it as it
+         * is; renaming over it would replace the device with a file. */
+        out->fp = fopen(path, "w");
+        if (!out->fp)
+            return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(errno));
+        return CLI_OK;
+    }
     size_t len = strlen(path);
     out->tmp = malloc(len + sizeof ".tmp.XXXXXX");
     if (!out->tmp)
@@ -72,7 +83,9 @@ int cli_output_close(struct cli_output *out, bool ok)
     int err = 0;
     if (fflush(out->fp) != 0 || ferror(out->fp))
         err = errno ? errno : EIO;
-    if (!out->path) {
+    if (!out->tmp) {
+        if (out->path && fclose(out->fp) != 0 && !err)
+            err = errno;
         if (ok && err)
             return cli_fail(CLI_FAILED, name, "write failed: %s", strerror(err));
         return ok ? CLI_OK : CLI_FAILED;

@@ -1,0 +1,87 @@
+/*
+ * jamscope sinks: consumers of frames (jamscope.h's struct jam_frame), one
+ * at a time.  A sink is created for an output, receives begin / frame /
+ * end, and is destroyed; its errors are sticky: after the first failure
+ * every later call does nothing and returns the same status, and
+ * jam_sink_error() says what went wrong in one line.
+ */
+#ifndef JAMSCOPE_RENDER_H
+#define JAMSCOPE_RENDER_H
+
+#include <stdio.h>
+
+#include "jamscope.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct jam_sink jam_sink;
+
+/* What a sink learns before the first frame. */
+struct jam_sink_info {
+    size_t sites;      /* N */
+    uint64_t frames;   /* frames that will come: T + 1 */
+};
+
+enum jam_status jam_sink_begin(jam_sink *sink, const struct jam_sink_info *info);
+enum jam_status jam_sink_frame(jam_sink *sink, const struct jam_frame *frame);
+/* Finishes the output; the status of the whole run. */
+enum jam_status jam_sink_end(jam_sink *sink);
+/* The first failure, in one line; "" while there is none. */
+const char *jam_sink_error(const jam_sink *sink);
+void jam_sink_destroy(jam_sink *sink);
+
+/* ---- space-time diagrams --------------------------------------------- */
+
+enum jam_style {
+    JAM_STYLE_PAPER,   /* black particles on white */
+    JAM_STYLE_FLOW,    /* moving and blocked particles in two colours */
+    JAM_STYLE_HOLES,   /* the empty places drawn, particles white */
+    JAM_STYLE_DENSITY  /* grey level = local density */
+};
+
+const char *jam_style_name(enum jam_style style);
+enum jam_status jam_style_from_name(const char *name, enum jam_style *style);
+
+/* A key/value pair written into the PNG as a tEXt chunk. */
+struct jam_png_text {
+    const char *key;
+    const char *value;
+};
+
+struct jam_diagram_options {
+    enum jam_style style;
+    unsigned scale;     /* pixels per cell; 0: chosen from the size */
+    uint64_t width;     /* the image's size to fit into; 0: not given */
+    uint64_t height;
+    bool grid;          /* lines between cells when the scale is >= 4 */
+    unsigned window;    /* density style: sites each side averaged (>= 1) */
+    int zlib_level;     /* -1: jamscope's default */
+    const struct jam_png_text *text;
+    size_t text_count;
+};
+
+void jam_diagram_options_defaults(struct jam_diagram_options *options);
+
+/* The image a diagram of `sites` x `frames` cells gets under `options`:
+ * either every cell drawn as scale x scale pixels (*scale > 0), or the
+ * cells area-averaged into width x height pixels (*scale = 0).  JAM_ERANGE
+ * with a reason in why[] if the image would be too large for PNG or for
+ * memory. */
+enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
+                                     size_t sites, uint64_t frames,
+                                     uint64_t *width, uint64_t *height,
+                                     unsigned *scale, char *why, size_t why_len);
+
+/* A sink that writes a space-time diagram as PNG to `fp` (which the caller
+ * opened and closes), streaming: one image row is held, not the image.
+ * The options (and the text they point to) must outlive the sink.
+ * Returns NULL when out of memory. */
+jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

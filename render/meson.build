@@ -1,0 +1,19 @@
+# The sinks.  Each depends on the core's public header and on one outside
+# library; only the CLI links them.
+png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
+
+render_sources = files('geometry.c', 'palette.c', 'raster.c', 'sink.c')
+render_deps = [core_dep]
+if png_dep.found()
+  render_sources += files('png_sink.c')
+  render_deps += png_dep
+endif
+
+jam_render = static_library('jamrender', render_sources, version_h,
+  include_directories : include_directories('.'),
+  dependencies : render_deps)
+
+render_dep = declare_dependency(
+  link_with : jam_render,
+  include_directories : include_directories('.'),
+  dependencies : render_deps)

@@ -1,0 +1,50 @@
+/* Styles: names, colours, and which colour each cell class gets. */
+#include <string.h>
+
+#include "palette.h"
+
+#define WHITE { 255, 255, 255 }
+#define BLACK { 0, 0, 0 }
+#define GRID { 200, 200, 200 }
+/* ColorBrewer RdYlBu end points: tell apart in print and for most forms of
+ * colour blindness. */
+#define FREE { 44, 123, 182 }
+#define JAMMED { 215, 25, 28 }
+
+static const struct {
+    const char *name;
+    struct style_palette palette;
+} styles[] = {
+    [JAM_STYLE_PAPER] = { "paper", { { WHITE, BLACK, GRID }, 3, 2,
+                                     { 0, 1, 1 }, true } },
+    [JAM_STYLE_FLOW] = { "flow", { { WHITE, FREE, JAMMED, GRID }, 4, 3,
+                                   { 0, 1, 2 }, false } },
+    [JAM_STYLE_HOLES] = { "holes", { { WHITE, BLACK, GRID }, 3, 2,
+                                     { 1, 0, 0 }, true } },
+    /* Density draws grey levels; the table gives its end points. */
+    [JAM_STYLE_DENSITY] = { "density", { { WHITE, BLACK, GRID }, 3, 2,
+                                         { 0, 1, 1 }, true } },
+};
+
+const struct style_palette *palette_of(enum jam_style style)
+{
+    return &styles[style].palette;
+}
+
+const char *jam_style_name(enum jam_style style)
+{
+    if ((unsigned)style >= sizeof styles / sizeof styles[0])
+        return NULL;
+    return styles[style].name;
+}
+
+enum jam_status jam_style_from_name(const char *name, enum jam_style *style)
+{
+    for (unsigned i = 0; i < sizeof styles / sizeof styles[0]; i++) {
+        if (strcmp(name, styles[i].name) == 0) {
+            *style = (enum jam_style)i;
+            return JAM_OK;
+        }
+    }
+    return JAM_EINVAL;
+}

@@ -1,0 +1,30 @@
+/*
+ * The one palette table: the colours of every style and what each kind of
+ * cell is drawn with.  Not a public header.
+ */
+#ifndef JAM_PALETTE_H
+#define JAM_PALETTE_H
+
+#include <stdint.h>
+
+#include "jamscope_render.h"
+
+/* What a cell holds, as the styles tell it apart. */
+enum cell_class { CELL_HOLE, CELL_MOVING, CELL_BLOCKED, CELL_CLASSES };
+
+struct rgb {
+    uint8_t r, g, b;
+};
+
+struct style_palette {
+    /* Palette entries; entry `grid` (the last) draws the grid. */
+    struct rgb colours[4];
+    unsigned count;             /* entries including the grid colour */
+    unsigned grid;
+    uint8_t entry[CELL_CLASSES]; /* the entry each cell class is drawn in */
+    bool grey;                  /* every colour is a grey */
+};
+
+const struct style_palette *palette_of(enum jam_style style);
+
+#endif

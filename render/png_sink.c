@@ -1,0 +1,170 @@
+/*
+ * The PNG sink: space-time diagram rows from the rasteriser, written with
+ * libpng as they come, so memory is one row whatever the number of steps.
+ *
+ * libpng reports errors by longjmp; every entry point that calls libpng
+ * sets the jump target first, and the jump never leaves this file: it
+ * becomes the sink's sticky status and error text.  No tIME chunk is
+ * written, so equal runs give byte-identical files.
+ */
+#include <errno.h>
+#include <png.h>
+#include <setjmp.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "raster.h"
+#include "sink_internal.h"
+
+struct png_sink {
+    jam_sink base;
+    FILE *fp;
+    const struct jam_diagram_options *opt;
+    struct raster *raster;
+    png_structp png;
+    png_infop info;
+    char png_error[160];  /* libpng's own message, kept for the sink's */
+};
+
+static void on_png_error(png_structp png, png_const_charp msg)
+{
+    struct png_sink *s = png_get_error_ptr(png);
+    snprintf(s->png_error, sizeof s->png_error, "%s", msg);
+    png_longjmp(png, 1);
+}
+
+static void on_png_warning(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg; /* warnings are not errors; the library never prints */
+}
+
+/* zlib settings chosen by measurement on space-time diagrams (see
+ * bench/bench_png.c): level and strategy per kind of image. */
+static void set_compression(png_structp png, const struct raster_layout *l, int level)
+{
+    if (l->bit_depth < 8) {
+        /* Packed rows compress well with no filter at all. */
+        png_set_filter(png, 0, PNG_FILTER_NONE);
+        png_set_compression_level(png, level >= 0 ? level : 6);
+    } else {
+        png_set_filter(png, 0, PNG_FILTER_NONE);
+        png_set_compression_level(png, level >= 0 ? level : 6);
+    }
+}
+
+static enum jam_status fail_png(struct png_sink *s, const char *when)
+{
+    int e = ferror(s->fp) ? errno : 0;
+    if (e)
+        return jam_sink_fail(&s->base, JAM_EIO, "write failed: %s", strerror(e));
+    return jam_sink_fail(&s->base, JAM_EIO, "libpng %s: %s", when,
+                         s->png_error[0] ? s->png_error : "failed");
+}
+
+static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *info)
+{
+    struct png_sink *s = (struct png_sink *)base;
+    char why[240];
+    enum jam_status st;
+    s->raster = raster_create(s->opt, info->sites, info->frames, &st, why, sizeof why);
+    if (!s->raster)
+        return jam_sink_fail(base, st, "%s", why);
+    const struct raster_layout *l = raster_layout(s->raster);
+
+    s->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, s, on_png_error,
+                                     on_png_warning);
+    s->info = s->png ? png_create_info_struct(s->png) : NULL;
+    if (!s->info)
+        return jam_sink_fail(base, JAM_ENOMEM, "out of memory for libpng");
+    if (setjmp(png_jmpbuf(s->png)))
+        return fail_png(s, "header");
+
+    png_init_io(s->png, s->fp);
+    /* libpng refuses images over a million pixels a side unless told. */
+    png_set_user_limits(s->png, 0x7fffffff, 0x7fffffff);
+    int type = l->format == RASTER_RGB8 ? PNG_COLOR_TYPE_RGB
+               : l->format == RASTER_INDEXED ? PNG_COLOR_TYPE_PALETTE
+                                             : PNG_COLOR_TYPE_GRAY;
+    png_set_IHDR(s->png, s->info, (png_uint_32)l->width, (png_uint_32)l->height,
+                 (int)l->bit_depth, type, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (l->format == RASTER_INDEXED) {
+        png_color colours[16];
+        for (unsigned i = 0; i < l->palette->count; i++)
+            colours[i] = (png_color){ l->palette->colours[i].r,
+                                      l->palette->colours[i].g,
+                                      l->palette->colours[i].b };
+        png_set_PLTE(s->png, s->info, colours, (int)l->palette->count);
+    }
+    png_text text[16];
+    size_t count = s->opt->text_count < 16 ? s->opt->text_count : 16;
+    for (size_t i = 0; i < count; i++)
+        text[i] = (png_text){ .compression = PNG_TEXT_COMPRESSION_NONE,
+                              .key = (char *)s->opt->text[i].key,
+                              .text = (char *)s->opt->text[i].value };
+    if (count)
+        png_set_text(s->png, s->info, text, (int)count);
+    set_compression(s->png, l, s->opt->zlib_level);
+    png_write_info(s->png, s->info);
+    return JAM_OK;
+}
+
+static enum jam_status write_row(void *ctx, const uint8_t *row)
+{
+    struct png_sink *s = ctx;
+    png_write_row(s->png, row); /* errors longjmp to the caller's target */
+    return JAM_OK;
+}
+
+static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
+{
+    struct png_sink *s = (struct png_sink *)base;
+    if (setjmp(png_jmpbuf(s->png)))
+        return fail_png(s, "row");
+    enum jam_status st = raster_frame(s->raster, frame, write_row, s);
+    if (st == JAM_EINVAL)
+        return jam_sink_fail(base, st, "more frames than announced, or of another size");
+    return st;
+}
+
+static enum jam_status png_end(jam_sink *base)
+{
+    struct png_sink *s = (struct png_sink *)base;
+    if (raster_finish(s->raster) != JAM_OK)
+        return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
+    if (setjmp(png_jmpbuf(s->png)))
+        return fail_png(s, "end");
+    png_write_end(s->png, NULL);
+    if (fflush(s->fp) != 0 || ferror(s->fp))
+        return jam_sink_fail(base, JAM_EIO, "write failed: %s",
+                             strerror(errno ? errno : EIO));
+    return JAM_OK;
+}
+
+static void png_destroy(jam_sink *base)
+{
+    struct png_sink *s = (struct png_sink *)base;
+    if (s->png)
+        png_destroy_write_struct(&s->png, s->info ? &s->info : NULL);
+    raster_destroy(s->raster);
+    free(s);
+}
+
+static const struct jam_sink_impl png_impl = {
+    .begin = png_begin,
+    .frame = png_frame,
+    .end = png_end,
+    .destroy = png_destroy,
+};
+
+jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options)
+{
+    struct png_sink *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->base.impl = &png_impl;
+    s->fp = fp;
+    s->opt = options;
+    return &s->base;
+}

@@ -1,0 +1,412 @@
+/*
+ * Space-time diagram rows from frames (see raster.h).
+ *
+ * Cell mode (scale s >= 1): every cell becomes s x s pixels of its class's
+ * palette entry; grid lines, when asked for and s >= 4, take the first
+ * pixel row and column of every cell but the first.  The two-colour styles
+ * at scale 1 pack the bit row straight into PNG bytes.
+ *
+ * Area mode (scale 0): pixel (i, j) is the exact area-weighted fraction of
+ * moving and of blocked particles over the cells it covers.  In units where
+ * a cell is W/g wide and a pixel N/g (g = gcd(N, W)), every overlap is an
+ * integer, and the same holds in time; a pixel's total area is
+ * pix_u * pixh_u.  Fully covered cells are counted with popcount over the
+ * bit row, partly covered ones with their overlap, so nothing is dropped and
+ * nothing aliases.  Only one accumulator row is open at a time, because
+ * frames arrive in order: memory is O(W + N / 64), whatever T.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "raster.h"
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && \
+    !defined(__clang__)
+#define JAM_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#else
+#define JAM_POPCNT_CLONES
+#endif
+
+/* The cells under one pixel column, in area mode: the partly covered cells
+ * first and last with their overlaps, the fully covered ones between. */
+struct column {
+    uint64_t first, last;        /* cells; first == last: inside one cell */
+    uint64_t w_first, w_last;    /* overlaps, in units */
+};
+
+struct raster {
+    struct raster_layout lay;
+    const struct jam_diagram_options *opt;
+    size_t sites;
+    uint64_t frames, seen;      /* frames announced and received */
+    uint64_t rows_out;          /* image rows emitted */
+    uint8_t *row;               /* one packed image row */
+    uint8_t *grid_row;          /* the packed row of a horizontal grid line */
+    uint8_t *px;                /* one unpacked row: entry or grey per pixel */
+    uint8_t *cell;              /* per cell: entry or grey (cell mode) */
+    uint8_t *occ;               /* density style: occupancy per cell */
+    /* area mode */
+    uint64_t cell_u, pix_u, row_u, pixh_u;
+    struct column *cols;        /* per pixel column: the cells it covers */
+    uint64_t *h_mov, *h_blk;    /* this frame's horizontal sums per pixel */
+    uint64_t *a_mov, *a_blk;    /* the open pixel row's accumulators */
+    uint64_t *blocked;          /* scratch bit row */
+    size_t stride;
+};
+
+static uint64_t gcd(uint64_t a, uint64_t b)
+{
+    while (b) {
+        uint64_t t = a % b;
+        a = b;
+        b = t;
+    }
+    return a;
+}
+
+static void pack(const struct raster *r, uint8_t *out);
+
+static enum jam_status refuse(enum jam_status *status, enum jam_status st,
+                              char *why, size_t len, const char *msg)
+{
+    *status = st;
+    if (why && msg)
+        snprintf(why, len, "%s", msg);
+    return st;
+}
+
+struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
+                             uint64_t frames, enum jam_status *status,
+                             char *why, size_t why_len)
+{
+    struct raster_layout lay = { .palette = palette_of(o->style) };
+    *status = jam_diagram_geometry(o, sites, frames, &lay.width, &lay.height,
+                                   &lay.scale, why, why_len);
+    if (*status != JAM_OK)
+        return NULL;
+    lay.grid = lay.scale >= 4 && o->grid;
+    if (lay.scale == 0) {
+        lay.format = lay.palette->grey ? RASTER_GREY8 : RASTER_RGB8;
+    } else if (o->style == JAM_STYLE_DENSITY) {
+        lay.format = RASTER_GREY8;
+    } else if (lay.palette->grey && !lay.grid) {
+        lay.format = RASTER_GREY1;
+    } else {
+        lay.format = RASTER_INDEXED;
+    }
+    lay.bit_depth = lay.format == RASTER_GREY1 ? 1
+                    : lay.format == RASTER_INDEXED ? (lay.palette->count <= 2 ? 1
+                                                      : lay.palette->count <= 4 ? 2 : 4)
+                    : 8;
+    uint64_t bits = lay.width * lay.bit_depth * (lay.format == RASTER_RGB8 ? 3 : 1);
+    lay.row_bytes = (size_t)((bits + 7) / 8);
+
+    struct raster *r = calloc(1, sizeof *r);
+    if (!r) {
+        refuse(status, JAM_ENOMEM, why, why_len, "out of memory");
+        return NULL;
+    }
+    r->lay = lay;
+    r->opt = o;
+    r->sites = sites;
+    r->frames = frames;
+    r->stride = (sites + 63) / 64;
+    r->row = calloc(lay.row_bytes + 8, 1);
+    r->px = calloc(lay.width + 8, 1);
+    bool ok = r->row && r->px;
+    if (lay.scale) {
+        r->cell = calloc(sites, 1);
+        r->occ = o->style == JAM_STYLE_DENSITY ? calloc(sites, 1) : NULL;
+        r->grid_row = lay.grid ? calloc(lay.row_bytes + 8, 1) : NULL;
+        ok = ok && r->cell && (o->style != JAM_STYLE_DENSITY || r->occ) &&
+             (!lay.grid || r->grid_row);
+        if (ok && lay.grid) {
+            memset(r->px, (int)lay.palette->grid, (size_t)lay.width);
+            pack(r, r->grid_row);
+        }
+    } else {
+        uint64_t g = gcd(sites, lay.width), gh = gcd(frames, lay.height);
+        r->cell_u = lay.width / g;
+        r->pix_u = sites / g;
+        r->row_u = lay.height / gh;
+        r->pixh_u = frames / gh;
+        uint64_t total;
+        if (__builtin_mul_overflow(r->pix_u, r->pixh_u, &total) || total >> 54) {
+            raster_destroy(r);
+            refuse(status, JAM_ERANGE, why, why_len,
+                   "the diagram's size and the image's have too few common "
+                   "factors to average exactly; choose --width/--height that "
+                   "divide N and T+1");
+            return NULL;
+        }
+        size_t w = (size_t)lay.width;
+        r->cols = calloc(w, sizeof *r->cols);
+        for (size_t i = 0; r->cols && i < w; i++) {
+            uint64_t lo = i * r->pix_u, hi = lo + r->pix_u;
+            struct column *c = &r->cols[i];
+            c->first = lo / r->cell_u;
+            c->last = (hi - 1) / r->cell_u;
+            c->w_first = c->first == c->last ? r->pix_u
+                                             : (c->first + 1) * r->cell_u - lo;
+            c->w_last = hi - c->last * r->cell_u;
+        }
+        r->h_mov = calloc(w, sizeof *r->h_mov);
+        r->h_blk = calloc(w, sizeof *r->h_blk);
+        r->a_mov = calloc(w, sizeof *r->a_mov);
+        r->a_blk = calloc(w, sizeof *r->a_blk);
+        r->blocked = calloc(r->stride, sizeof *r->blocked);
+        ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
+    }
+    if (!ok) {
+        raster_destroy(r);
+        refuse(status, JAM_ENOMEM, why, why_len, "out of memory for one image row");
+        return NULL;
+    }
+    return r;
+}
+
+const struct raster_layout *raster_layout(const struct raster *r)
+{
+    return &r->lay;
+}
+
+void raster_destroy(struct raster *r)
+{
+    if (!r)
+        return;
+    free(r->row);
+    free(r->grid_row);
+    free(r->px);
+    free(r->cell);
+    free(r->occ);
+    free(r->cols);
+    free(r->h_mov);
+    free(r->h_blk);
+    free(r->a_mov);
+    free(r->a_blk);
+    free(r->blocked);
+    free(r);
+}
+
+/* ---- cell mode ---- */
+
+static bool bit(const uint64_t *w, size_t x)
+{
+    return (w[x >> 6] >> (x & 63)) & 1;
+}
+
+/* Packs r->px (one entry per pixel) into `out` at the layout's depth. */
+static void pack(const struct raster *r, uint8_t *out)
+{
+    const struct raster_layout *l = &r->lay;
+    size_t w = (size_t)l->width;
+    if (l->bit_depth == 8) {
+        memcpy(out, r->px, w);
+        return;
+    }
+    unsigned depth = l->bit_depth, per = 8 / depth;
+    memset(out, 0, l->row_bytes);
+    for (size_t x = 0; x < w; x++) {
+        unsigned v = r->px[x];
+        if (l->format == RASTER_GREY1)
+            v = v == 0; /* entry 0 is white, grey sample 1 */
+        out[x / per] |= (uint8_t)(v << (8 - depth * (x % per + 1)));
+    }
+}
+
+/* The two-colour styles at scale 1: PNG packs the leftmost pixel into the
+ * top bit, the ring the lowest site into the lowest bit. */
+static void pack_bits(struct raster *r, const uint64_t *occ)
+{
+    static uint8_t rev[256];
+    if (!rev[1])
+        for (unsigned i = 0; i < 256; i++) {
+            unsigned v = 0;
+            for (unsigned b = 0; b < 8; b++)
+                v |= ((i >> b) & 1u) << (7 - b);
+            rev[i] = (uint8_t)v;
+        }
+    /* Paper: a particle is black (sample 0); holes: a particle is white. */
+    uint8_t flip = r->lay.palette->entry[CELL_HOLE] == 0 ? 0xff : 0x00;
+    for (size_t k = 0; k < r->lay.row_bytes; k++)
+        r->row[k] = rev[(occ[k >> 3] >> (8 * (k & 7))) & 0xff] ^ flip;
+}
+
+static void cell_entries(struct raster *r, const struct jam_frame *f)
+{
+    const struct style_palette *p = r->lay.palette;
+    const size_t n = r->sites;
+    if (r->opt->style == JAM_STYLE_DENSITY) {
+        /* Grey = 255 (1 - local density) over 2w+1 sites round the cell,
+         * rounded half up; the window wraps round the ring. */
+        size_t win = r->opt->window, span = 2 * win + 1, count = 0;
+        for (size_t x = 0; x < n; x++)
+            r->occ[x] = bit(f->occupied, x);
+        for (size_t d = 0; d < span; d++)
+            count += r->occ[(n * (span / n + 1) + d - win) % n];
+        for (size_t x = 0; x < n; x++) {
+            r->cell[x] = (uint8_t)((255 * (span - count) * 2 + span) / (2 * span));
+            count += r->occ[(x + win + 1) % n];
+            count -= r->occ[(x + n * (span / n + 1) - win) % n];
+        }
+        return;
+    }
+    for (size_t x = 0; x < n; x++) {
+        enum cell_class c = !bit(f->occupied, x) ? CELL_HOLE
+                            : (!f->moving || bit(f->moving, x)) ? CELL_MOVING
+                                                                : CELL_BLOCKED;
+        r->cell[x] = p->entry[c];
+    }
+}
+
+static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
+                                  raster_emit emit, void *ctx)
+{
+    const struct raster_layout *l = &r->lay;
+    const unsigned s = l->scale;
+    if (s == 1 && l->format == RASTER_GREY1)
+        pack_bits(r, f->occupied);
+    else {
+        cell_entries(r, f);
+        for (size_t x = 0, p = 0; x < r->sites; x++)
+            for (unsigned k = 0; k < s; k++, p++)
+                r->px[p] = (l->grid && k == 0 && x > 0) ? (uint8_t)l->palette->grid
+                                                        : r->cell[x];
+        pack(r, r->row);
+    }
+    for (unsigned k = 0; k < s; k++) {
+        bool line = l->grid && k == 0 && r->seen > 0;
+        enum jam_status st = emit(ctx, line ? r->grid_row : r->row);
+        if (st != JAM_OK)
+            return st;
+        r->rows_out++;
+    }
+    return JAM_OK;
+}
+
+/* ---- area mode ---- */
+
+/* Set bits among sites [a, b). */
+static inline __attribute__((always_inline)) uint64_t
+count_range(const uint64_t *w, uint64_t a, uint64_t b)
+{
+    if (a >= b)
+        return 0;
+    uint64_t wa = a >> 6, wb = (b - 1) >> 6;
+    uint64_t lo = ~UINT64_C(0) << (a & 63);
+    uint64_t hi = ~UINT64_C(0) >> (63 - ((b - 1) & 63));
+    if (wa == wb)
+        return (uint64_t)__builtin_popcountll(w[wa] & lo & hi);
+    uint64_t c = (uint64_t)__builtin_popcountll(w[wa] & lo) +
+                 (uint64_t)__builtin_popcountll(w[wb] & hi);
+    for (uint64_t i = wa + 1; i < wb; i++)
+        c += (uint64_t)__builtin_popcountll(w[i]);
+    return c;
+}
+
+/* Area-weighted occupancy of every pixel column, in cell units.  Cloned
+ * for processors with the popcnt instruction (chosen at load time), since
+ * the portable build would otherwise call libgcc for every popcount. */
+JAM_POPCNT_CLONES
+static void horizontal(const struct raster *r, const uint64_t *w, uint64_t *h)
+{
+    const uint64_t cu = r->cell_u;
+    const size_t width = (size_t)r->lay.width;
+    for (size_t i = 0; i < width; i++) {
+        const struct column *c = &r->cols[i];
+        uint64_t v = bit(w, (size_t)c->first) * c->w_first;
+        if (c->last != c->first)
+            v += count_range(w, c->first + 1, c->last) * cu +
+                 bit(w, (size_t)c->last) * c->w_last;
+        h[i] = v;
+    }
+}
+
+static uint8_t blend(uint8_t hole, uint8_t mov, uint8_t blk, uint64_t am,
+                     uint64_t ab, uint64_t total)
+{
+    uint64_t v = (uint64_t)hole * (total - am - ab) + (uint64_t)mov * am +
+                 (uint64_t)blk * ab;
+    return (uint8_t)((2 * v + total) / (2 * total));
+}
+
+static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
+{
+    const struct style_palette *p = r->lay.palette;
+    const struct rgb *hole = &p->colours[p->entry[CELL_HOLE]];
+    const struct rgb *mov = &p->colours[p->entry[CELL_MOVING]];
+    const struct rgb *blk = &p->colours[p->entry[CELL_BLOCKED]];
+    const uint64_t total = r->pix_u * r->pixh_u;
+    const size_t w = (size_t)r->lay.width;
+    for (size_t i = 0; i < w; i++) {
+        uint64_t am = r->a_mov[i], ab = r->a_blk[i];
+        if (r->lay.format == RASTER_GREY8) {
+            r->row[i] = blend(hole->r, mov->r, blk->r, am, ab, total);
+        } else {
+            r->row[3 * i] = blend(hole->r, mov->r, blk->r, am, ab, total);
+            r->row[3 * i + 1] = blend(hole->g, mov->g, blk->g, am, ab, total);
+            r->row[3 * i + 2] = blend(hole->b, mov->b, blk->b, am, ab, total);
+        }
+    }
+    memset(r->a_mov, 0, w * sizeof *r->a_mov);
+    memset(r->a_blk, 0, w * sizeof *r->a_blk);
+    r->rows_out++;
+    return emit(ctx, r->row);
+}
+
+static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
+                                  raster_emit emit, void *ctx)
+{
+    const size_t w = (size_t)r->lay.width;
+    /* Moving particles in h_mov, blocked ones in h_blk; styles that draw
+     * both alike need only one pass. */
+    const struct style_palette *p = r->lay.palette;
+    bool split = f->moving && p->entry[CELL_MOVING] != p->entry[CELL_BLOCKED] &&
+                 r->opt->style != JAM_STYLE_DENSITY;
+    if (split) {
+        for (size_t k = 0; k < r->stride; k++)
+            r->blocked[k] = f->occupied[k] & ~f->moving[k];
+        horizontal(r, r->blocked, r->h_blk);
+        for (size_t k = 0; k < r->stride; k++)
+            r->blocked[k] = f->occupied[k] & f->moving[k];
+        horizontal(r, r->blocked, r->h_mov);
+    } else {
+        horizontal(r, f->occupied, r->h_mov);
+    }
+
+    uint64_t start = r->seen * r->row_u, end = start + r->row_u;
+    while (start < end) {
+        uint64_t pix_end = (r->rows_out + 1) * r->pixh_u;
+        uint64_t seg = (end < pix_end ? end : pix_end) - start;
+        for (size_t i = 0; i < w; i++)
+            r->a_mov[i] += seg * r->h_mov[i];
+        if (split)
+            for (size_t i = 0; i < w; i++)
+                r->a_blk[i] += seg * r->h_blk[i];
+        start += seg;
+        if (start == pix_end) {
+            enum jam_status st = area_emit(r, emit, ctx);
+            if (st != JAM_OK)
+                return st;
+        }
+    }
+    return JAM_OK;
+}
+
+enum jam_status raster_frame(struct raster *r, const struct jam_frame *f,
+                             raster_emit emit, void *ctx)
+{
+    if (r->seen >= r->frames || f->sites != r->sites)
+        return JAM_EINVAL;
+    enum jam_status st = r->lay.scale ? cell_frame(r, f, emit, ctx)
+                                      : area_frame(r, f, emit, ctx);
+    r->seen++;
+    return st;
+}
+
+enum jam_status raster_finish(const struct raster *r)
+{
+    return r->seen == r->frames && r->rows_out == r->lay.height ? JAM_OK
+                                                                 : JAM_EINVAL;
+}

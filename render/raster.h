@@ -1,0 +1,46 @@
+/*
+ * The rasteriser of space-time diagrams: frames in, finished image rows out
+ * (already in the PNG's sample layout), with no file format in sight, so the
+ * pixel logic is one place that any image writer can use.  Not a public
+ * header.
+ */
+#ifndef JAM_RASTER_H
+#define JAM_RASTER_H
+
+#include "palette.h"
+
+enum raster_format {
+    RASTER_GREY1,   /* 1-bit grey: the two-colour styles */
+    RASTER_INDEXED, /* palette entries, bit_depth bits each */
+    RASTER_GREY8,   /* 8-bit grey levels */
+    RASTER_RGB8     /* 8-bit red, green, blue */
+};
+
+struct raster_layout {
+    uint64_t width, height;  /* pixels */
+    unsigned scale;          /* pixels per cell; 0 when area-averaged */
+    bool grid;               /* grid lines drawn */
+    enum raster_format format;
+    unsigned bit_depth;
+    size_t row_bytes;
+    const struct style_palette *palette;
+};
+
+struct raster;
+
+/* Receives one finished image row, top to bottom. */
+typedef enum jam_status (*raster_emit)(void *ctx, const uint8_t *row);
+
+/* A rasteriser for `frames` frames of `sites` cells; NULL with *status and
+ * why[] set when the image is impossible or memory is short. */
+struct raster *raster_create(const struct jam_diagram_options *options,
+                             size_t sites, uint64_t frames,
+                             enum jam_status *status, char *why, size_t why_len);
+const struct raster_layout *raster_layout(const struct raster *r);
+enum jam_status raster_frame(struct raster *r, const struct jam_frame *frame,
+                             raster_emit emit, void *ctx);
+/* Checks that every announced frame came and every row went out. */
+enum jam_status raster_finish(const struct raster *r);
+void raster_destroy(struct raster *r);
+
+#endif

@@ -1,0 +1,54 @@
+/* The sink calls, with the sticky status: after a failure every call
+ * returns it without doing anything. */
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "sink_internal.h"
+
+enum jam_status jam_sink_fail(jam_sink *sink, enum jam_status status,
+                              const char *fmt, ...)
+{
+    if (sink->status == JAM_OK) {
+        sink->status = status;
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(sink->error, sizeof sink->error, fmt, ap);
+        va_end(ap);
+    }
+    return sink->status;
+}
+
+enum jam_status jam_sink_begin(jam_sink *sink, const struct jam_sink_info *info)
+{
+    if (sink->status != JAM_OK)
+        return sink->status;
+    enum jam_status st = sink->impl->begin(sink, info);
+    return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
+}
+
+enum jam_status jam_sink_frame(jam_sink *sink, const struct jam_frame *frame)
+{
+    if (sink->status != JAM_OK)
+        return sink->status;
+    enum jam_status st = sink->impl->frame(sink, frame);
+    return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
+}
+
+enum jam_status jam_sink_end(jam_sink *sink)
+{
+    if (sink->status != JAM_OK)
+        return sink->status;
+    enum jam_status st = sink->impl->end(sink);
+    return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
+}
+
+const char *jam_sink_error(const jam_sink *sink)
+{
+    return sink->error;
+}
+
+void jam_sink_destroy(jam_sink *sink)
+{
+    if (sink)
+        sink->impl->destroy(sink);
+}

@@ -1,0 +1,30 @@
+/*
+ * The sink interface behind jamscope_render.h: a const table of functions
+ * in the manner of wlroots' renderer interface, and the sticky status every
+ * sink shares.  Not a public header.
+ */
+#ifndef JAM_SINK_INTERNAL_H
+#define JAM_SINK_INTERNAL_H
+
+#include "jamscope_render.h"
+
+struct jam_sink_impl {
+    enum jam_status (*begin)(jam_sink *sink, const struct jam_sink_info *info);
+    enum jam_status (*frame)(jam_sink *sink, const struct jam_frame *frame);
+    enum jam_status (*end)(jam_sink *sink);
+    void (*destroy)(jam_sink *sink);
+};
+
+struct jam_sink {
+    const struct jam_sink_impl *impl;
+    enum jam_status status;  /* the first failure, JAM_OK until then */
+    char error[256];
+};
+
+/* Records the first failure (later ones are ignored) and returns the
+ * sticky status. */
+enum jam_status jam_sink_fail(jam_sink *sink, enum jam_status status,
+                              const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+#endif

@@ -1,0 +1,210 @@
+/* jamscope diagram: the space-time diagram as a PNG, streamed frame by
+ * frame from the simulation into the PNG sink. */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "jam_config.h"
+#include "jamscope_render.h"
+
+static const char help[] =
+    "usage: jamscope diagram --init SPEC [OPTIONS] -o FILE.png\n\n"
+    "Draws the configurations t = 0..T as rows of an image, time running\n"
+    "downwards, site 0 on the left.  Small diagrams get square cells of\n"
+    "--scale pixels; a diagram with more cells than the image has pixels is\n"
+    "area-averaged (each pixel the exact fraction of occupied cells it\n"
+    "covers).  Without a size, cells of up to 16 pixels and images of up\n"
+    "to 2048 pixels a side.\n\n"
+    CLI_RUN_HELP
+    "  --scale S            pixels per cell\n"
+    "  --width W            image width to fit the diagram into\n"
+    "  --height H           image height to fit the diagram into\n"
+    "  --style STYLE        paper (default): black particles on white;\n"
+    "                       flow: moving particles blue, blocked ones red;\n"
+    "                       holes: the empty places black;\n"
+    "                       density: grey level = local density\n"
+    "  --grid               lines between cells (at 4 or more pixels a cell)\n"
+    "  --window R           density style: sites averaged each side (default 4)\n"
+    "  --zlib-level L       PNG compression 0..9 (default: chosen per image kind)\n"
+    "  -h, --help           this text\n";
+
+enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
+       OPT_WINDOW, OPT_ZLIB };
+
+#define SIDE_MAX UINT64_C(0x7fffffff)
+
+int cmd_diagram(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        CLI_RUN_LONG_OPTIONS,
+        { "scale", required_argument, NULL, OPT_SCALE },
+        { "width", required_argument, NULL, OPT_WIDTH },
+        { "height", required_argument, NULL, OPT_HEIGHT },
+        { "style", required_argument, NULL, OPT_STYLE },
+        { "grid", no_argument, NULL, OPT_GRID },
+        { "window", required_argument, NULL, OPT_WINDOW },
+        { "zlib-level", required_argument, NULL, OPT_ZLIB },
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct cli_run run;
+    struct jam_diagram_options dopt;
+    cli_run_defaults(&run);
+    jam_diagram_options_defaults(&dopt);
+    uint64_t v;
+    int opt, rc;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
+                              NULL)) != -1) {
+        switch (opt) {
+        case 'h':
+            fputs(help, stdout);
+            return CLI_OK;
+        case '?':
+        case ':':
+            return cli_bad_option("diagram", opt, argv);
+        case OPT_SCALE:
+            if ((rc = cli_parse_u64("--scale", optarg, 4096, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--scale", "at least 1 pixel per cell");
+            dopt.scale = (unsigned)v;
+            break;
+        case OPT_WIDTH:
+        case OPT_HEIGHT: {
+            const char *what = opt == OPT_WIDTH ? "--width" : "--height";
+            if ((rc = cli_parse_u64(what, optarg, SIDE_MAX, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, what, "at least 1 pixel");
+            *(opt == OPT_WIDTH ? &dopt.width : &dopt.height) = v;
+            break;
+        }
+        case OPT_STYLE:
+            if (jam_style_from_name(optarg, &dopt.style) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--style",
+                                "unknown style '%s' (expected paper, flow, holes "
+                                "or density)", optarg);
+            break;
+        case OPT_GRID:
+            dopt.grid = true;
+            break;
+        case OPT_WINDOW:
+            if ((rc = cli_parse_u64("--window", optarg, 1u << 20, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--window", "at least 1 site");
+            dopt.window = (unsigned)v;
+            break;
+        case OPT_ZLIB:
+            if ((rc = cli_parse_u64("--zlib-level", optarg, 9, &v)))
+                return rc;
+            dopt.zlib_level = (int)v;
+            break;
+        default:
+            rc = cli_run_option(&run, opt, optarg);
+            if (rc != CLI_OK)
+                return rc == 1 ? cli_bad_option("diagram", '?', argv) : rc;
+        }
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "diagram", "unexpected argument '%s'", argv[optind]);
+    if (!run.output)
+        return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png");
+    if (dopt.scale && (dopt.width || dopt.height))
+        return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
+    if ((rc = cli_run_finish(&run, 3)) != CLI_OK)
+        return rc;
+#if !JAM_HAS_PNG
+    return cli_fail(CLI_FAILED, "diagram", "this jamscope was built without libpng");
+#else
+    char why[256];
+    uint64_t frames = run.steps + 1, w, h;
+    unsigned scale;
+    if (jam_diagram_geometry(&dopt, (size_t)run.sites, frames, &w, &h, &scale, why,
+                             sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, run.output, "%s", why);
+
+    /* What made the figure, so it can be traced back and redrawn. */
+    char n_text[24], t_text[24], model_text[32];
+    snprintf(n_text, sizeof n_text, "%llu", (unsigned long long)run.sites);
+    snprintf(t_text, sizeof t_text, "%llu", (unsigned long long)run.steps);
+    snprintf(model_text, sizeof model_text, "%s%s", jam_rule_name(run.model.rule),
+             run.model.dual ? " (dual)" : "");
+    char software[48];
+    snprintf(software, sizeof software, "jamscope %s", jam_version());
+    const struct jam_png_text text[] = {
+        { "Software", software },
+        { "Title", "space-time diagram" },
+        { "Command", cli_command_line() },
+        { "Model", model_text },
+        { "Init", run.init_text },
+        { "N", n_text },
+        { "T", t_text },
+        { "Style", jam_style_name(dopt.style) },
+    };
+    dopt.text = text;
+    dopt.text_count = sizeof text / sizeof text[0];
+
+    jam_ring *cur = cli_run_initial(&run);
+    jam_ring *next = jam_ring_create((size_t)run.sites);
+    uint64_t *moving = cur ? calloc(jam_ring_word_count(cur), sizeof *moving) : NULL;
+    struct cli_output out = { 0 };
+    jam_sink *sink = NULL;
+    rc = CLI_FAILED;
+    if (!cur || !next || !moving) {
+        cli_fail(CLI_FAILED, "diagram", "out of memory");
+        goto done;
+    }
+    if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
+        goto done;
+    sink = jam_png_sink_create(out.fp, &dopt);
+    if (!sink) {
+        cli_fail(CLI_FAILED, "diagram", "out of memory");
+        cli_output_close(&out, false);
+        rc = CLI_FAILED;
+        goto done;
+    }
+
+    bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
+    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames };
+    enum jam_status st = jam_sink_begin(sink, &info);
+    for (uint64_t t = 0; st == JAM_OK; t++) {
+        jam_model_moving(&run.model, cur, moving);
+        struct jam_frame frame = {
+            .t = t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
+            .stride = jam_ring_word_count(cur), .occupied = jam_ring_words(cur),
+            .moving = moving,
+        };
+        st = jam_sink_frame(sink, &frame);
+        if (progress && t % (run.steps / 100) == 0)
+            fprintf(stderr, "\rjamscope: diagram: %3llu%%",
+                    (unsigned long long)(100 * t / run.steps));
+        if (t == run.steps)
+            break;
+        jam_model_step(&run.model, cur, next);
+        jam_ring *tmp = cur;
+        cur = next;
+        next = tmp;
+    }
+    if (progress)
+        fputs("\r                          \r", stderr);
+    if (st == JAM_OK)
+        st = jam_sink_end(sink);
+    if (st != JAM_OK) {
+        cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
+        cli_output_close(&out, false);
+        rc = CLI_FAILED;
+    } else {
+        rc = cli_output_close(&out, true);
+    }
+done:
+    jam_sink_destroy(sink);
+    free(moving);
+    jam_ring_destroy(next);
+    jam_ring_destroy(cur);
+    return rc;
+#endif
+}
