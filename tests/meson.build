@@ -14,6 +14,11 @@ if add_languages('cpp', required : false, native : false)
                                 dependencies : core_dep), suite : 'core')
 endif
 
+if png_dep.found()
+  test('png', executable('test_png', 'test_png.c', dependencies : [core_dep, png_dep]),
+       args : [jamscope_exe], suite : 'cli', timeout : 300)
+endif
+
 python = find_program('python3')
 nm = find_program('nm', required : false)
 if nm.found()
