@@ -5,3 +5,11 @@ bench_step = executable('bench_step', 'bench_step.c',
   dependencies : oracle_dep)
 
 run_target('bench', command : [bench_step])
+
+if png_dep.found()
+  zlib_dep = dependency('zlib')
+  bench_png = executable('bench_png', 'bench_png.c',
+    include_directories : include_directories('../render'),
+    dependencies : [render_dep, png_dep, zlib_dep])
+  run_target('bench-png', command : [bench_png])
+endif

@@ -9,6 +9,7 @@
  */
 #include <errno.h>
 #include <png.h>
+#include <zlib.h>
 #include <setjmp.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,18 +40,18 @@ static void on_png_warning(png_structp png, png_const_charp msg)
     (void)msg; /* warnings are not errors; the library never prints */
 }
 
-/* zlib settings chosen by measurement on space-time diagrams (see
- * bench/bench_png.c): level and strategy per kind of image. */
+/* zlib settings chosen by measurement on space-time diagrams (bench_png,
+ * 4096 x 4096, all filters x strategies x levels): no PNG filter and
+ * Z_FILTERED everywhere; level 6 for packed rows (1-bit: 1.05x the smallest
+ * file at ~2000 Mpixel/s; 2-bit: 1.22x at ~900), level 8 for 8-bit rows
+ * (1.001x the smallest at ~130 Mpixel/s, where level 6 is twice the size).
+ * The diagrams repeat along the diagonals, which filters do not see and
+ * long matches do. */
 static void set_compression(png_structp png, const struct raster_layout *l, int level)
 {
-    if (l->bit_depth < 8) {
-        /* Packed rows compress well with no filter at all. */
-        png_set_filter(png, 0, PNG_FILTER_NONE);
-        png_set_compression_level(png, level >= 0 ? level : 6);
-    } else {
-        png_set_filter(png, 0, PNG_FILTER_NONE);
-        png_set_compression_level(png, level >= 0 ? level : 6);
-    }
+    png_set_filter(png, 0, PNG_FILTER_NONE);
+    png_set_compression_strategy(png, Z_FILTERED);
+    png_set_compression_level(png, level >= 0 ? level : l->bit_depth < 8 ? 6 : 8);
 }
 
 static enum jam_status fail_png(struct png_sink *s, const char *when)

@@ -46,6 +46,7 @@ struct raster {
     uint8_t *px;                /* one unpacked row: entry or grey per pixel */
     uint8_t *cell;              /* per cell: entry or grey (cell mode) */
     uint8_t *occ;               /* density style: occupancy per cell */
+    uint8_t *grey;              /* density style: grey level per count */
     /* area mode */
     uint64_t cell_u, pix_u, row_u, pixh_u;
     struct column *cols;        /* per pixel column: the cells it covers */
@@ -117,9 +118,14 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
     bool ok = r->row && r->px;
     if (lay.scale) {
         r->cell = calloc(sites, 1);
-        r->occ = o->style == JAM_STYLE_DENSITY ? calloc(sites, 1) : NULL;
+        bool density = o->style == JAM_STYLE_DENSITY;
+        size_t span = 2 * (size_t)o->window + 1;
+        r->occ = density ? calloc(sites, 1) : NULL;
+        r->grey = density ? calloc(span + 1, 1) : NULL;
+        for (size_t c = 0; r->grey && c <= span; c++)
+            r->grey[c] = (uint8_t)((255 * (span - c) * 2 + span) / (2 * span));
         r->grid_row = lay.grid ? calloc(lay.row_bytes + 8, 1) : NULL;
-        ok = ok && r->cell && (o->style != JAM_STYLE_DENSITY || r->occ) &&
+        ok = ok && r->cell && (!density || (r->occ && r->grey)) &&
              (!lay.grid || r->grid_row);
         if (ok && lay.grid) {
             memset(r->px, (int)lay.palette->grid, (size_t)lay.width);
@@ -180,6 +186,7 @@ void raster_destroy(struct raster *r)
     free(r->px);
     free(r->cell);
     free(r->occ);
+    free(r->grey);
     free(r->cols);
     free(r->h_mov);
     free(r->h_blk);
@@ -239,16 +246,23 @@ static void cell_entries(struct raster *r, const struct jam_frame *f)
     const size_t n = r->sites;
     if (r->opt->style == JAM_STYLE_DENSITY) {
         /* Grey = 255 (1 - local density) over 2w+1 sites round the cell,
-         * rounded half up; the window wraps round the ring. */
+         * rounded half up (r->grey, by count); the window wraps round the
+         * ring, several times over if it is longer than the ring. */
         size_t win = r->opt->window, span = 2 * win + 1, count = 0;
         for (size_t x = 0; x < n; x++)
             r->occ[x] = bit(f->occupied, x);
+        size_t base = n * (span / n + 1); /* keeps x - win + base >= 0 */
         for (size_t d = 0; d < span; d++)
-            count += r->occ[(n * (span / n + 1) + d - win) % n];
+            count += r->occ[(base + d - win) % n];
+        size_t in = (win + 1) % n, out = (base - win) % n;
         for (size_t x = 0; x < n; x++) {
-            r->cell[x] = (uint8_t)((255 * (span - count) * 2 + span) / (2 * span));
-            count += r->occ[(x + win + 1) % n];
-            count -= r->occ[(x + n * (span / n + 1) - win) % n];
+            r->cell[x] = r->grey[count];
+            count += r->occ[in];
+            count -= r->occ[out];
+            if (++in == n)
+                in = 0;
+            if (++out == n)
+                out = 0;
         }
         return;
     }
