@@ -13,7 +13,6 @@
 #include <png.h>
 #include <signal.h>
 #include <spawn.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -71,18 +70,17 @@ static int run_argv(char *const *argv, long *maxrss_kib, int kill_after_ms)
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-static int run(const char *first, ...)
+/* run("diagram", "--init", ...): the arguments after the program name. */
+static int run_list(const char *const *args)
 {
     char *argv[40] = { (char *)jamscope };
     int n = 1;
-    va_list ap;
-    va_start(ap, first);
-    for (const char *a = first; a && n < 39; a = va_arg(ap, const char *))
-        argv[n++] = (char *)a;
-    va_end(ap);
+    for (; args[n - 1] && n < 39; n++)
+        argv[n] = (char *)args[n - 1];
     argv[n] = NULL;
     return run_argv(argv, NULL, 0);
 }
+#define run(...) run_list((const char *const[]){ __VA_ARGS__, NULL })
 
 struct image {
     png_uint_32 width, height;
@@ -259,7 +257,7 @@ static void figure_cells(void)
         char what[96];
         snprintf(what, sizeof what, "%s %s scale 1", figs[i].model, figs[i].init);
         EXPECT(run("diagram", "--model", figs[i].model, "--init", figs[i].init,
-                   "--steps", "7", "--scale", "1", "-o", path("a.png"), NULL) == 0,
+                   "--steps", "7", "--scale", "1", "-o", path("a.png")) == 0,
                "%s: failed", what);
         if (decode(path("a.png"), &img)) {
             check_cells(what, &img, &o, PAPER, 1, false, 0);
@@ -270,14 +268,14 @@ static void figure_cells(void)
         }
         snprintf(what, sizeof what, "%s %s scale 5", figs[i].model, figs[i].init);
         run("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
-            "7", "--scale", "5", "-o", path("b.png"), NULL);
+            "7", "--scale", "5", "-o", path("b.png"));
         if (decode(path("b.png"), &img)) {
             check_cells(what, &img, &o, PAPER, 5, false, 0);
             free(img.rgb);
         }
         snprintf(what, sizeof what, "%s %s scale 5 grid", figs[i].model, figs[i].init);
         run("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
-            "7", "--scale", "5", "--grid", "-o", path("c.png"), NULL);
+            "7", "--scale", "5", "--grid", "-o", path("c.png"));
         if (decode(path("c.png"), &img)) {
             check_cells(what, &img, &o, PAPER, 5, true, 0);
             EXPECT(img.colour_type == PNG_COLOR_TYPE_PALETTE && img.bit_depth == 2,
@@ -298,27 +296,27 @@ static void styles(void)
     struct orbit od = simulate(dual, init, 150, 99);
 
     run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "flow",
-        "--scale", "3", "-o", path("flow.png"), NULL);
+        "--scale", "3", "-o", path("flow.png"));
     if (decode(path("flow.png"), &img)) {
         check_cells("flow", &img, &o, FLOW, 3, false, 0);
         EXPECT(img.colour_type == PNG_COLOR_TYPE_PALETTE, "flow is not indexed");
         free(img.rgb);
     }
     run("diagram", "--dual", "--init", init, "-N", "150", "--steps", "99", "--style",
-        "flow", "--scale", "4", "--grid", "-o", path("flowd.png"), NULL);
+        "flow", "--scale", "4", "--grid", "-o", path("flowd.png"));
     if (decode(path("flowd.png"), &img)) {
         check_cells("flow --dual --grid", &img, &od, FLOW, 4, true, 0);
         free(img.rgb);
     }
     run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "holes",
-        "--scale", "1", "-o", path("holes.png"), NULL);
+        "--scale", "1", "-o", path("holes.png"));
     if (decode(path("holes.png"), &img)) {
         check_cells("holes", &img, &o, HOLES, 1, false, 0);
         EXPECT(img.bit_depth == 1, "holes is not 1-bit");
         free(img.rgb);
     }
     run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style",
-        "density", "--window", "3", "--scale", "2", "-o", path("density.png"), NULL);
+        "density", "--window", "3", "--scale", "2", "-o", path("density.png"));
     if (decode(path("density.png"), &img)) {
         check_cells("density", &img, &o, DENSITY, 2, false, 3);
         EXPECT(img.bit_depth == 8 && img.colour_type == PNG_COLOR_TYPE_GRAY,
@@ -373,7 +371,7 @@ static void downsampling(void)
                  cases[c].w, cases[c].h);
         EXPECT(run("diagram", "--init", cases[c].init, "-N", cases[c].n, "--steps",
                    cases[c].steps, "--width", cases[c].w, "--height", cases[c].h,
-                   "-o", path("down.png"), NULL) == 0, "%s: failed", what);
+                   "-o", path("down.png")) == 0, "%s: failed", what);
         if (!decode(path("down.png"), &img)) {
             EXPECT(0, "%s: not decoded", what);
             continue;
@@ -404,7 +402,7 @@ static void downsampling(void)
      * every pixel is 1/4 of the moving colour and 3/4 white. */
     run("diagram", "--init", "pattern:0100", "-N", "400", "--steps", "399",
         "--style", "flow", "--width", "100", "--height", "100", "-o",
-        path("blend.png"), NULL);
+        path("blend.png"));
     if (decode(path("blend.png"), &img)) {
         struct rgb want = { (3 * 255 + 44 + 2) / 4, (3 * 255 + 123 + 2) / 4,
                             (3 * 255 + 182 + 2) / 4 };
@@ -491,19 +489,19 @@ static void files(void)
 
     /* Failures: one line, exit 1, nothing half-written left behind. */
     clean_dir();
-    EXPECT(run("diagram", "--init", "0101", "--steps", "3", "-o", "/dev/full", NULL) == 1,
+    EXPECT(run("diagram", "--init", "0101", "--steps", "3", "-o", "/dev/full") == 1,
            "/dev/full did not fail");
-    EXPECT(run("diagram", "--init", "0101", "-o", path("missing/x.png"), NULL) == 1,
+    EXPECT(run("diagram", "--init", "0101", "-o", path("missing/x.png")) == 1,
            "a missing folder did not fail");
     mkdir(path("folder.png"), 0755);
-    EXPECT(run("diagram", "--init", "0101", "-o", path("folder.png"), NULL) == 1,
+    EXPECT(run("diagram", "--init", "0101", "-o", path("folder.png")) == 1,
            "writing onto a folder did not fail");
     rmdir(path("folder.png"));
     EXPECT(stray_files(NULL) == 0, "failed runs left files");
 
     /* Too large for PNG: bad input, refused before anything is written. */
     EXPECT(run("diagram", "--init", "jam:m=1", "-N", "1000000", "--scale", "4096",
-               "-o", path("huge.png"), NULL) == 2, "a 4e9-pixel-wide image was accepted");
+               "-o", path("huge.png")) == 2, "a 4e9-pixel-wide image was accepted");
     EXPECT(stray_files(NULL) == 0, "a refused run left files");
 
     /* Interrupted: the existing target stays as it was, no temporary left. */
