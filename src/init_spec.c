@@ -8,6 +8,8 @@
  *                          likely
  *   pattern:BITS           BITS repeated from site 0 to fill N
  *   jam:m=M[,at=X]         one cluster of M particles from site X on
+ *   sturmian:rho=R[,phase=P]  X(x) = floor((x+1)R + P) - floor(xR + P)
+ *   halves:left=SPEC,right=SPEC  SPEC's sites x < 0 and x >= 0
  *
  * Randomness is SplitMix64 (splitmix.c) with the spec's seed, 1 by default.
  * random:rho: site x is occupied iff (out(x + 1) >> 11) * 2^-53 < R, so a
@@ -16,6 +18,11 @@
  * site x iff a uniform integer below N - x is below the number still to
  * place; uniform integers come from outputs 1, 2, ... in order, rejecting
  * those below 2^64 mod b and reducing the rest mod b.
+ *
+ * Every generator but random:m is a pure function of the site x in Z
+ * (jam_init_site), so any window of the unbounded line is reproducible from
+ * the spec alone; a ring of N sites holds the line's sites 0..N-1, except
+ * that pattern and jam wrap round the ring.
  */
 #include <errno.h>
 #include <math.h>
@@ -74,6 +81,20 @@ static enum jam_status parse_u64(const char *key, const char *s, size_t len,
 bad:
     return fail(JAM_EINVAL, why, why_len,
                 "%s=%.*s is not a non-negative integer", key, (int)len, s);
+}
+
+static enum jam_status parse_i64(const char *key, const char *s, size_t len,
+                                 int64_t *out, char *why, size_t why_len)
+{
+    bool neg = len > 0 && s[0] == '-';
+    uint64_t v = 0;
+    enum jam_status st = parse_u64(key, s + neg, len - neg, &v, why, why_len);
+    if (st != JAM_OK)
+        return fail(st, why, why_len, "%s=%.*s is not an integer", key, (int)len, s);
+    if (v > (uint64_t)INT64_MAX)
+        return fail(JAM_ERANGE, why, why_len, "%s=%.*s is too large", key, (int)len, s);
+    *out = neg ? -(int64_t)v : (int64_t)v;
+    return JAM_OK;
 }
 
 static bool parse_double(const char *s, size_t len, double *out)
@@ -157,8 +178,13 @@ static enum jam_status parse_params(const char *gen, const char *s,
             st = parse_u64(key, val, vlen, &spec->m, why, why_len);
         else if (strcmp(key, "seed") == 0)
             st = parse_u64(key, val, vlen, &spec->seed, why, why_len);
+        else if (strcmp(key, "phase") == 0)
+            st = parse_double(val, vlen, &spec->phase)
+                     ? JAM_OK
+                     : fail(JAM_EINVAL, why, why_len, "phase=%.*s is not a number",
+                            (int)vlen, val);
         else
-            st = parse_u64(key, val, vlen, &spec->at, why, why_len);
+            st = parse_i64(key, val, vlen, &spec->at, why, why_len);
         if (st != JAM_OK)
             return st;
         s += len;
@@ -169,6 +195,58 @@ static enum jam_status parse_params(const char *gen, const char *s,
         }
     }
     return JAM_OK;
+}
+
+/* halves:left=SPEC,right=SPEC.  The specs may hold commas themselves, so
+ * the right one starts after the last ",right=". */
+static enum jam_status parse_halves(const char *rest, struct jam_init_spec *spec,
+                                    char *why, size_t why_len)
+{
+    const char *split = NULL;
+    for (const char *p = strstr(rest, ",right="); p; p = strstr(p + 1, ",right="))
+        split = p;
+    if (strncmp(rest, "left=", 5) != 0 || !split)
+        return fail(JAM_EINVAL, why, why_len,
+                    "halves: expected halves:left=SPEC,right=SPEC");
+    size_t len = (size_t)(split - rest) - 5;
+    /* The left spec must be a string of its own; it lives after the spec
+     * struct in one allocation, so jam_init_finish frees both. */
+    struct jam_init_spec *left = calloc(1, sizeof *left + len + 1);
+    struct jam_init_spec *right = calloc(1, sizeof *right);
+    if (!left || !right) {
+        free(left);
+        free(right);
+        return fail(JAM_ENOMEM, why, why_len, "out of memory");
+    }
+    char *left_text = (char *)(left + 1);
+    memcpy(left_text, rest + 5, len);
+    char sub[200];
+    enum jam_status st = jam_init_parse(left_text, left, sub, sizeof sub);
+    if (st != JAM_OK) {
+        fail(st, why, why_len, "halves: left: %s", sub);
+        goto bad;
+    }
+    st = jam_init_parse(split + 7, right, sub, sizeof sub);
+    if (st != JAM_OK) {
+        jam_init_finish(left);
+        fail(st, why, why_len, "halves: right: %s", sub);
+        goto bad;
+    }
+    if (left->kind == JAM_INIT_RANDOM_M || right->kind == JAM_INIT_RANDOM_M) {
+        jam_init_finish(left);
+        jam_init_finish(right);
+        st = fail(JAM_EINVAL, why, why_len,
+                  "halves: random:m is not defined on a half-line; use random:rho");
+        goto bad;
+    }
+    spec->kind = JAM_INIT_HALVES;
+    spec->left = left;
+    spec->right = right;
+    return JAM_OK;
+bad:
+    free(left);
+    free(right);
+    return st;
 }
 
 enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
@@ -213,9 +291,32 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
         spec->kind = JAM_INIT_JAM;
         return JAM_OK;
     }
+    if (glen == 8 && strncmp(text, "sturmian", 8) == 0) {
+        static const char *const keys[] = { "rho", "phase", NULL };
+        st = parse_params("sturmian", rest, keys, spec, &seen, why, why_len);
+        if (st != JAM_OK)
+            return st;
+        if (!(seen & 1u))
+            return fail(JAM_EINVAL, why, why_len, "sturmian: rho=R is required");
+        spec->kind = JAM_INIT_STURMIAN;
+        return JAM_OK;
+    }
+    if (glen == 6 && strncmp(text, "halves", 6) == 0)
+        return parse_halves(rest, spec, why, why_len);
     return fail(JAM_EINVAL, why, why_len,
-                "unknown generator '%.*s' (expected random, pattern or jam)",
-                (int)glen, text);
+                "unknown generator '%.*s' (expected random, pattern, jam, "
+                "sturmian or halves)", (int)glen, text);
+}
+
+void jam_init_finish(struct jam_init_spec *spec)
+{
+    if (spec->left)
+        jam_init_finish(spec->left);
+    if (spec->right)
+        jam_init_finish(spec->right);
+    free(spec->left);
+    free(spec->right);
+    spec->left = spec->right = NULL;
 }
 
 enum jam_status jam_init_sites(const struct jam_init_spec *spec,
@@ -242,9 +343,9 @@ enum jam_status jam_init_sites(const struct jam_init_spec *spec,
         spec->m > sites)
         return fail(JAM_ERANGE, why, why_len, "m=%llu exceeds N=%llu",
                     (unsigned long long)spec->m, (unsigned long long)sites);
-    if (spec->kind == JAM_INIT_JAM && spec->at >= sites)
-        return fail(JAM_ERANGE, why, why_len, "at=%llu is not a site of N=%llu",
-                    (unsigned long long)spec->at, (unsigned long long)sites);
+    if (spec->kind == JAM_INIT_JAM && (spec->at < 0 || (uint64_t)spec->at >= sites))
+        return fail(JAM_ERANGE, why, why_len, "at=%lld is not a site of N=%llu",
+                    (long long)spec->at, (unsigned long long)sites);
     *n = sites;
     return JAM_OK;
 }
@@ -291,7 +392,82 @@ void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring)
     }
     case JAM_INIT_JAM:
         for (uint64_t i = 0; i < spec->m; i++)
-            jam_ring_set(ring, (size_t)((spec->at + i) % n), true);
+            jam_ring_set(ring, (size_t)(((uint64_t)spec->at + i) % n), true);
+        return;
+    case JAM_INIT_STURMIAN:
+    case JAM_INIT_HALVES:
+        jam_init_fill_line(spec, 0, ring);
         return;
     }
+}
+
+bool jam_init_on_line(const struct jam_init_spec *spec)
+{
+    if (spec->kind == JAM_INIT_HALVES)
+        return jam_init_on_line(spec->left) && jam_init_on_line(spec->right);
+    return spec->kind != JAM_INIT_RANDOM_M;
+}
+
+bool jam_init_site(const struct jam_init_spec *spec, int64_t x)
+{
+    switch (spec->kind) {
+    case JAM_INIT_LITERAL:
+        return x >= 0 && (uint64_t)x < spec->bits_len && spec->bits[x] == '1';
+    case JAM_INIT_PATTERN: {
+        int64_t len = (int64_t)spec->bits_len, i = x % len;
+        return spec->bits[i < 0 ? i + len : i] == '1';
+    }
+    case JAM_INIT_RANDOM_RHO: {
+        /* k = x + 1 in two's complement: the ring's site x >= 0 is the
+         * line's site x. */
+        uint64_t v = jam_splitmix64(spec->seed, (uint64_t)x + 1);
+        return (double)(v >> 11) * 0x1p-53 < spec->rho;
+    }
+    case JAM_INIT_JAM:
+        return x >= spec->at && (uint64_t)(x - spec->at) < spec->m;
+    case JAM_INIT_STURMIAN: {
+        double xd = (double)x;
+        return floor((xd + 1) * spec->rho + spec->phase) -
+                   floor(xd * spec->rho + spec->phase) != 0;
+    }
+    case JAM_INIT_HALVES:
+        return jam_init_site(x < 0 ? spec->left : spec->right, x);
+    case JAM_INIT_RANDOM_M:
+        break;
+    }
+    return false;
+}
+
+void jam_init_fill_line(const struct jam_init_spec *spec, int64_t origin,
+                        jam_ring *ring)
+{
+    jam_ring_clear(ring);
+    for (size_t i = 0; i < ring->sites; i++)
+        if (jam_init_site(spec, origin + (int64_t)i))
+            ring->w[i >> 6] |= (uint64_t)1 << (i & 63);
+}
+
+bool jam_init_line_density(const struct jam_init_spec *spec, double *rho)
+{
+    switch (spec->kind) {
+    case JAM_INIT_RANDOM_RHO:
+    case JAM_INIT_STURMIAN:
+        *rho = spec->rho;
+        return true;
+    case JAM_INIT_PATTERN: {
+        size_t ones = 0;
+        for (size_t i = 0; i < spec->bits_len; i++)
+            ones += spec->bits[i] == '1';
+        *rho = (double)ones / (double)spec->bits_len;
+        return true;
+    }
+    case JAM_INIT_LITERAL:
+    case JAM_INIT_JAM:
+        *rho = 0;
+        return true;
+    case JAM_INIT_HALVES:
+    case JAM_INIT_RANDOM_M:
+        break;
+    }
+    return false;
 }

@@ -74,6 +74,10 @@ size_t jam_ring_next_clear(const jam_ring *ring, size_t x);
 /* A 64-bit hash of size and contents, equal on every machine. */
 uint64_t jam_ring_hash(const jam_ring *ring);
 
+/* Copies sites first .. first + N(dst) - 1 of src into dst's sites 0..;
+ * they must lie within src (no wrap). */
+void jam_ring_copy_range(jam_ring *dst, const jam_ring *src, size_t first);
+
 /* ---- models ----------------------------------------------------------- */
 
 enum jam_rule {
@@ -145,6 +149,15 @@ struct jam_observables {
 void jam_observe(const struct jam_model *model, const jam_ring *ring,
                  struct jam_observables *out);
 
+/* The same measures on sites first .. first + count - 1 of `ring` only,
+ * for a window of a larger lattice: moves look at the true neighbours in
+ * `ring` (which must exist: first >= 1 and first + count < N), runs are
+ * clipped to the segment.  A speedy particle's move needs the next particle
+ * ahead: JAM_ELIMIT if it is not in `ring`. */
+enum jam_status jam_observe_segment(const struct jam_model *model,
+                                    const jam_ring *ring, size_t first,
+                                    size_t count, struct jam_observables *out);
+
 /* Average velocity, the paper's definition for each model: moves / m
  * (free particles / m for the slow model); 0 when m = 0. */
 double jam_observables_velocity(const struct jam_observables *obs);
@@ -169,6 +182,47 @@ enum jam_status jam_cycle_find(const struct jam_model *model,
                                const jam_ring *x0, uint64_t max_steps,
                                uint64_t *transient, uint64_t *period);
 
+/* ---- the unbounded line (sections 3 and 4) ---------------------------- */
+
+/* A window [first, last] of the infinite line, computed exactly.  The slow
+ * rule and its dual have radius 1, so after t steps the window depends only
+ * on the initial sites first - t .. last + t: the line keeps that light
+ * cone (plus `reach` sites each side) in a ring buffer whose wrap never
+ * reaches the window.  A speedy step shifts the configuration one site to
+ * the left (see speedy.c), so its buffer holds first .. last + steps, plus
+ * `reach` each side and `JAM_LINE_LOOKAHEAD` sites where the next particle
+ * ahead of the window is looked for. */
+typedef struct jam_line jam_line;
+struct jam_init_spec;
+
+#define JAM_LINE_LOOKAHEAD 65536
+
+struct jam_line_options {
+    int64_t first, last;  /* the window, sites */
+    uint64_t steps;       /* the steps that will be taken */
+    uint64_t reach;       /* extra exact sites either side (tagged particles) */
+};
+
+/* The sites the line's buffer needs, checked for overflow. */
+enum jam_status jam_line_sites(const struct jam_model *model,
+                               const struct jam_line_options *options,
+                               uint64_t *sites);
+
+/* NULL if out of memory or the options are impossible; the spec must be
+ * defined on the line (jam_init_on_line). */
+jam_line *jam_line_create(const struct jam_model *model,
+                          const struct jam_init_spec *spec,
+                          const struct jam_line_options *options);
+void jam_line_destroy(jam_line *line);
+/* One step; at most options.steps of them. */
+void jam_line_step(jam_line *line);
+uint64_t jam_line_time(const jam_line *line);
+/* The buffer and the line site its site 0 stands for: buffer site i is
+ * line site origin + i, exact for every site the window and the reach
+ * cover. */
+const jam_ring *jam_line_buffer(const jam_line *line);
+int64_t jam_line_origin(const jam_line *line);
+
 /* ---- random numbers --------------------------------------------------- */
 
 /* SplitMix64 (Steele, Lea and Flood 2014): output k >= 1 of the generator
@@ -181,31 +235,38 @@ uint64_t jam_splitmix64(uint64_t seed, uint64_t k);
 enum jam_init_kind {
     JAM_INIT_LITERAL,    /* "0011011100010": N is its length */
     JAM_INIT_RANDOM_RHO, /* random:rho=R[,seed=S] */
-    JAM_INIT_RANDOM_M,   /* random:m=M[,seed=S] */
+    JAM_INIT_RANDOM_M,   /* random:m=M[,seed=S] (rings only) */
     JAM_INIT_PATTERN,    /* pattern:BITS */
-    JAM_INIT_JAM         /* jam:m=M[,at=X] */
+    JAM_INIT_JAM,        /* jam:m=M[,at=X] */
+    JAM_INIT_STURMIAN,   /* sturmian:rho=R[,phase=P] */
+    JAM_INIT_HALVES      /* halves:left=SPEC,right=SPEC */
 };
 
 /* A parsed --init spec.  `bits` points into the parsed string, which must
- * outlive the spec. */
+ * outlive the spec; jam_init_finish releases what halves: allocates. */
 struct jam_init_spec {
     enum jam_init_kind kind;
     const char *bits;  /* literal and pattern */
     size_t bits_len;
     double rho;
+    double phase;      /* sturmian, 0 unless given */
     uint64_t m;
     uint64_t seed;     /* 1 unless given */
-    uint64_t at;
+    int64_t at;        /* jam: first site of the cluster */
+    struct jam_init_spec *left, *right; /* halves: x < 0 and x >= 0 */
 };
 
 /* Parses an init spec.  On failure stores a one-line reason naming the
- * bad part in why[why_len] (if why is not NULL). */
+ * bad part in why[why_len] (if why is not NULL); the spec then needs no
+ * jam_init_finish. */
 enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
                                char *why, size_t why_len);
+void jam_init_finish(struct jam_init_spec *spec);
 
 /* The ring size the spec asks for: the literal's length, or `n_given`
  * (0 meaning "not given") for the generators.  Checks that the spec fits
- * that size (m <= N, at < N, literal length = N when both are given). */
+ * that size (m <= N, 0 <= at < N, literal length = N when both are
+ * given). */
 enum jam_status jam_init_sites(const struct jam_init_spec *spec,
                                uint64_t n_given, uint64_t *n, char *why,
                                size_t why_len);
@@ -213,6 +274,23 @@ enum jam_status jam_init_sites(const struct jam_init_spec *spec,
 /* Writes the spec's configuration into `ring` (whose size is the one
  * jam_init_sites gave). */
 void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring);
+
+/* Whether the spec defines a configuration on the whole line Z (all but
+ * random:m; a literal stands on sites 0..len-1 of an empty line, a jam on
+ * an empty line). */
+bool jam_init_on_line(const struct jam_init_spec *spec);
+
+/* Site x of the spec's configuration on the line: a pure function of x. */
+bool jam_init_site(const struct jam_init_spec *spec, int64_t x);
+
+/* Writes line sites origin, origin + 1, ... into ring sites 0, 1, .... */
+void jam_init_fill_line(const struct jam_init_spec *spec, int64_t origin,
+                        jam_ring *ring);
+
+/* The density the spec has on the line (R for random:rho and sturmian,
+ * the pattern's share of ones, 0 for a literal or a jam); false for
+ * halves, whose two sides differ. */
+bool jam_init_line_density(const struct jam_init_spec *spec, double *rho);
 
 #ifdef __cplusplus
 }

@@ -88,6 +88,67 @@ void jam_observe(const struct jam_model *model, const jam_ring *ring,
         out->longest_hole_cluster = 0;
 }
 
+enum jam_status jam_observe_segment(const struct jam_model *model,
+                                    const jam_ring *ring, size_t first,
+                                    size_t count, struct jam_observables *out)
+{
+    const size_t end = first + count;
+    if (count == 0 || first == 0 || end >= ring->sites)
+        return JAM_EINVAL;
+    *out = (struct jam_observables){ .sites = count };
+    const bool back = model->rule == JAM_RULE_SLOW && model->dual;
+    const size_t w0 = first >> 6, w1 = (end - 1) >> 6;
+    for (size_t i = w0; i <= w1; i++) {
+        uint64_t mask = ~(uint64_t)0;
+        if (i == w0)
+            mask &= ~(uint64_t)0 << (first & 63);
+        if (i == w1)
+            mask &= ~(uint64_t)0 >> (63 - ((end - 1) & 63));
+        uint64_t fbit = i == w0 ? (uint64_t)1 << (first & 63) : 0;
+        uint64_t ebit = i == w1 ? (uint64_t)1 << ((end - 1) & 63) : 0;
+        uint64_t x = ring->w[i], l = ring_left_word(ring, i), r = ring_right_word(ring, i);
+        uint64_t starts = x & (~l | fbit) & mask;
+        uint64_t hole_starts = ~x & (l | fbit) & mask;
+        out->particles += (uint64_t)__builtin_popcountll(x & mask);
+        out->free += (uint64_t)__builtin_popcountll(x & ~(back ? l : r) & mask);
+        out->clusters += (uint64_t)__builtin_popcountll(starts & r & ~ebit);
+        out->hole_clusters += (uint64_t)__builtin_popcountll(hole_starts & ~r & ~ebit);
+    }
+    out->moves = out->free;
+
+    /* The longest runs, clipped, and the last particle for speedy moves. */
+    size_t last = end;
+    for (size_t pos = first; pos < end;) {
+        size_t one = jam_ring_next_set(ring, pos);
+        if (one > end)
+            one = end;
+        if (one - pos > out->longest_hole_cluster)
+            out->longest_hole_cluster = one - pos;
+        if (one == end)
+            break;
+        size_t zero = jam_ring_next_clear(ring, one);
+        if (zero > end)
+            zero = end;
+        if (zero - one > out->longest_cluster)
+            out->longest_cluster = zero - one;
+        last = zero - 1;
+        pos = zero;
+    }
+    if (out->longest_cluster < 2)
+        out->longest_cluster = 0;
+    if (out->longest_hole_cluster < 2)
+        out->longest_hole_cluster = 0;
+    if (model->rule == JAM_RULE_SPEEDY && out->particles) {
+        /* Each particle crosses the empty sites up to the next one: in all,
+         * from the first to the next particle after the last, less m. */
+        size_t next = jam_ring_next_set(ring, last + 1);
+        if (next >= ring->sites)
+            return JAM_ELIMIT;
+        out->moves = next - jam_ring_next_set(ring, first) - out->particles;
+    }
+    return JAM_OK;
+}
+
 double jam_observables_velocity(const struct jam_observables *obs)
 {
     if (obs->particles == 0)

@@ -135,3 +135,16 @@ uint64_t jam_ring_hash(const jam_ring *ring)
         h = jam_splitmix64(h ^ ring->w[i], i + 2);
     return h;
 }
+
+void jam_ring_copy_range(jam_ring *dst, const jam_ring *src, size_t first)
+{
+    const size_t shift = first & 63, base = first >> 6;
+    for (size_t i = 0; i < dst->words; i++) {
+        uint64_t lo = src->w[base + i] >> shift;
+        uint64_t hi = shift && base + i + 1 < src->words
+                          ? src->w[base + i + 1] << (64 - shift)
+                          : 0;
+        dst->w[i] = lo | hi;
+    }
+    dst->w[dst->words - 1] &= dst->last_mask;
+}

@@ -316,7 +316,7 @@ static void styles(void)
         free(img.rgb);
     }
     run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style",
-        "density", "--window", "3", "--scale", "2", "-o", path("density.png"));
+        "density", "--density-window", "3", "--scale", "2", "-o", path("density.png"));
     if (decode(path("density.png"), &img)) {
         check_cells("density", &img, &o, DENSITY, 2, false, 3);
         EXPECT(img.bit_depth == 8 && img.colour_type == PNG_COLOR_TYPE_GRAY,

@@ -86,8 +86,47 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     case 'o':
         run->output = arg;
         return CLI_OK;
+    case OPT_LATTICE:
+        if (strcmp(arg, "ring") != 0 && strcmp(arg, "line") != 0)
+            return cli_fail(CLI_USAGE, "--lattice",
+                            "unknown lattice '%s' (expected ring or line)", arg);
+        run->line = strcmp(arg, "line") == 0;
+        return CLI_OK;
+    case OPT_WINDOW:
+        run->windowed = true;
+        return cli_parse_range("--window", arg, &run->first, &run->last);
     }
     return 1;
+}
+
+static int parse_i64(const char *what, const char *text, size_t len, int64_t *out)
+{
+    char buf[32];
+    if (len == 0 || len >= sizeof buf)
+        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
+    memcpy(buf, text, len);
+    buf[len] = '\0';
+    bool neg = buf[0] == '-';
+    uint64_t v;
+    if (!buf[neg] || strspn(buf + neg, "0123456789") != strlen(buf + neg))
+        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
+    if (cli_parse_u64(what, buf + neg, (uint64_t)1 << 62, &v) != CLI_OK)
+        return CLI_USAGE;
+    *out = neg ? -(int64_t)v : (int64_t)v;
+    return CLI_OK;
+}
+
+int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b)
+{
+    const char *colon = strchr(text + (text[0] == '-'), ':');
+    if (!colon)
+        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
+    if (parse_i64(what, text, (size_t)(colon - text), a) != CLI_OK ||
+        parse_i64(what, colon + 1, strlen(colon + 1), b) != CLI_OK)
+        return CLI_USAGE;
+    if (*b < *a)
+        return cli_fail(CLI_USAGE, what, "'%s' ends before it starts", text);
+    return CLI_OK;
 }
 
 /* Physical memory in bytes, or 0 if the system does not say. */
@@ -106,25 +145,56 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
     if (!run->init_text)
         return cli_fail(CLI_USAGE, "--init", "an initial configuration is required "
                         "(e.g. --init 0011011100010)");
-    if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK ||
-        jam_init_sites(&run->init, run->sites_given, &run->sites, why,
-                       sizeof why) != JAM_OK)
+    if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK)
         return cli_fail(CLI_USAGE, "--init", "%s", why);
+    run->parsed = true;
 
     size_t bytes;
-    if (jam_ring_bytes(run->sites, &bytes) != JAM_OK)
-        return cli_fail(CLI_USAGE, "-N", "N=%llu is too large",
-                        (unsigned long long)run->sites);
+    if (run->line) {
+        /* The line: the window is what is shown, the buffer what is held. */
+        if (!run->windowed)
+            return cli_fail(CLI_USAGE, "--lattice", "the line needs --window A:B");
+        if (run->sites_given)
+            return cli_fail(CLI_USAGE, "-N", "the line has no size; give --window A:B");
+        if (!jam_init_on_line(&run->init))
+            return cli_fail(CLI_USAGE, "--init", "random:m=M is not defined on the "
+                            "line; use random:rho=R");
+        struct jam_line_options lo = { run->first, run->last, run->steps,
+                                       run->reach };
+        uint64_t buffer;
+        if (jam_line_sites(&run->model, &lo, &buffer) != JAM_OK ||
+            jam_ring_bytes(buffer, &bytes) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--window", "the window and its light cone "
+                            "are too large");
+        run->sites = (uint64_t)(run->last - run->first) + 1;
+        rings_needed += 1; /* the buffer's moving mask */
+    } else {
+        if (run->windowed)
+            return cli_fail(CLI_USAGE, "--window", "a window needs --lattice line");
+        if (jam_init_sites(&run->init, run->sites_given, &run->sites, why,
+                           sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--init", "%s", why);
+        if (jam_ring_bytes(run->sites, &bytes) != JAM_OK)
+            return cli_fail(CLI_USAGE, "-N", "N=%llu is too large",
+                            (unsigned long long)run->sites);
+    }
     uint64_t need = (uint64_t)bytes * rings_needed;
     uint64_t have = physical_memory();
     if (have && (need / rings_needed != bytes || need > have))
-        return cli_fail(CLI_USAGE, "-N",
+        return cli_fail(CLI_USAGE, run->line ? "--window" : "-N",
                         "N=%llu needs %llu MiB of state, more than this "
                         "machine's %llu MiB of memory",
                         (unsigned long long)run->sites,
                         (unsigned long long)(need >> 20),
                         (unsigned long long)(have >> 20));
     return CLI_OK;
+}
+
+void cli_run_release(struct cli_run *run)
+{
+    if (run->parsed)
+        jam_init_finish(&run->init);
+    run->parsed = false;
 }
 
 jam_ring *cli_run_initial(const struct cli_run *run)

@@ -25,22 +25,30 @@ int cli_parse_u64(const char *what, const char *text, uint64_t max,
 /* The options every simulating command takes. */
 struct cli_run {
     struct jam_model model;
+    bool line;            /* --lattice line */
+    int64_t first, last;  /* --window A:B */
+    bool windowed;
     const char *init_text;
     struct jam_init_spec init;
     uint64_t sites_given; /* -N, 0 when absent */
-    uint64_t sites;       /* N, after cli_run_finish */
+    uint64_t sites;       /* N (the window's width on the line) */
     uint64_t steps;       /* T */
     const char *output;   /* -o, NULL for stdout */
+    uint64_t reach;       /* line: exact sites needed round the window */
+    bool parsed;          /* init holds a parsed spec */
 };
 
 /* getopt_long codes and table entries of the shared options. */
-enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES };
+enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
+       OPT_WINDOW };
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
     { "dual", no_argument, NULL, OPT_DUAL },                       \
     { "init", required_argument, NULL, OPT_INIT },                 \
     { "steps", required_argument, NULL, OPT_STEPS },               \
     { "sites", required_argument, NULL, OPT_SITES },               \
+    { "lattice", required_argument, NULL, OPT_LATTICE },           \
+    { "window", required_argument, NULL, OPT_WINDOW },             \
     { "output", required_argument, NULL, 'o' }
 #define CLI_RUN_SHORT_OPTIONS "N:T:o:"
 #define CLI_RUN_HELP                                                        \
@@ -52,7 +60,12 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES };
     "                         random:m=M[,seed=S]     exactly M particles\n"\
     "                         pattern:BITS    BITS repeated to fill N\n"    \
     "                         jam:m=M[,at=X]  one cluster from site X\n"    \
+    "                         sturmian:rho=R[,phase=P]  regular, density R\n"\
+    "                         halves:left=SPEC,right=SPEC  x < 0 and x >= 0\n"\
     "  -N, --sites N        ring size (taken from a literal's length)\n"    \
+    "  --lattice ring|line  periodic ring of N sites (default), or the\n"   \
+    "                       unbounded line, computed exactly\n"             \
+    "  --window A:B         the sites A..B of the line that are shown\n"    \
     "  -T, --steps T        steps to run (default 0)\n"                     \
     "  -o, --output FILE    write to FILE (atomically) instead of stdout\n"
 
@@ -62,8 +75,42 @@ void cli_run_defaults(struct cli_run *run);
 int cli_run_option(struct cli_run *run, int opt, const char *arg);
 /* Validates the options together and fixes N; CLI_OK or CLI_USAGE. */
 int cli_run_finish(struct cli_run *run, unsigned rings_needed);
+/* Releases the parsed init spec. */
+void cli_run_release(struct cli_run *run);
 /* The ring filled from the init spec, or NULL after printing why. */
 jam_ring *cli_run_initial(const struct cli_run *run);
+
+/* A running simulation as the commands see it: the ring, or the window of
+ * the line; `view` is the configuration shown at the current step. */
+struct cli_sim {
+    const struct cli_run *run;
+    jam_ring *cur, *next;  /* ring lattice */
+    jam_line *line;        /* line lattice */
+    jam_ring *view;        /* the window, copied out of the line's buffer */
+    uint64_t *moving;      /* view-sized */
+    uint64_t *moving_line; /* buffer-sized */
+    uint64_t t;
+    /* Two tagged particles (line sites at the current step), if any. */
+    bool tagged;
+    int64_t tag[2];
+};
+
+/* Sets up the simulation; CLI_OK or CLI_FAILED (printed).  `tags` may be
+ * NULL; else the initial sites of two particles, tags[0] < tags[1]. */
+int cli_sim_open(struct cli_sim *sim, const struct cli_run *run,
+                 const int64_t *tags);
+const jam_ring *cli_sim_view(const struct cli_sim *sim);
+/* The particles of the view that move in the next step. */
+const uint64_t *cli_sim_moving(struct cli_sim *sim);
+/* The view's observables; CLI_OK or CLI_FAILED (printed). */
+int cli_sim_observe(const struct cli_sim *sim, struct jam_observables *obs);
+/* The observables between the tagged particles (Proposition var-pr-unb). */
+int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs);
+void cli_sim_step(struct cli_sim *sim);
+void cli_sim_close(struct cli_sim *sim);
+
+/* Parses "A:B" (signed integers, A <= B). */
+int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b);
 
 /* Reports an unknown option or a missing argument seen by getopt_long. */
 int cli_bad_option(const char *command, int opt, char **argv);

@@ -26,14 +26,18 @@ static const char help[] =
     "                       holes: the empty places black;\n"
     "                       density: grey level = local density\n"
     "  --grid               lines between cells (at 4 or more pixels a cell)\n"
-    "  --window R           density style: sites averaged each side (default 4)\n"
+    "  --density-window R   density style: sites averaged each side (default 4)\n"
     "  --zlib-level L       PNG compression 0..9 (default: chosen per image kind)\n"
     "  -h, --help           this text\n";
 
 enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
-       OPT_WINDOW, OPT_ZLIB };
+       OPT_DENSITY_WINDOW, OPT_ZLIB };
 
 #define SIDE_MAX UINT64_C(0x7fffffff)
+
+#if JAM_HAS_PNG
+static int draw(const struct cli_run *run, struct jam_diagram_options *opts);
+#endif
 
 int cmd_diagram(int argc, char **argv)
 {
@@ -44,7 +48,7 @@ int cmd_diagram(int argc, char **argv)
         { "height", required_argument, NULL, OPT_HEIGHT },
         { "style", required_argument, NULL, OPT_STYLE },
         { "grid", no_argument, NULL, OPT_GRID },
-        { "window", required_argument, NULL, OPT_WINDOW },
+        { "density-window", required_argument, NULL, OPT_DENSITY_WINDOW },
         { "zlib-level", required_argument, NULL, OPT_ZLIB },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
@@ -91,11 +95,11 @@ int cmd_diagram(int argc, char **argv)
         case OPT_GRID:
             dopt.grid = true;
             break;
-        case OPT_WINDOW:
-            if ((rc = cli_parse_u64("--window", optarg, 1u << 20, &v)))
+        case OPT_DENSITY_WINDOW:
+            if ((rc = cli_parse_u64("--density-window", optarg, 1u << 20, &v)))
                 return rc;
             if (v == 0)
-                return cli_fail(CLI_USAGE, "--window", "at least 1 site");
+                return cli_fail(CLI_USAGE, "--density-window", "at least 1 site");
             dopt.window = (unsigned)v;
             break;
         case OPT_ZLIB:
@@ -115,11 +119,26 @@ int cmd_diagram(int argc, char **argv)
         return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png");
     if (dopt.scale && (dopt.width || dopt.height))
         return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
-    if ((rc = cli_run_finish(&run, 3)) != CLI_OK)
-        return rc;
+    rc = cli_run_finish(&run, 3);
 #if !JAM_HAS_PNG
-    return cli_fail(CLI_FAILED, "diagram", "this jamscope was built without libpng");
+    cli_run_release(&run);
+    return rc != CLI_OK ? rc
+                        : cli_fail(CLI_FAILED, "diagram", "this jamscope was built without libpng");
 #else
+    if (rc == CLI_OK)
+        rc = draw(&run, &dopt);
+    cli_run_release(&run);
+    return rc;
+#endif
+}
+
+#if JAM_HAS_PNG
+/* Streams the run's frames into the PNG sink. */
+static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
+{
+    const struct cli_run run = *run_;
+    struct jam_diagram_options dopt = *opts;
+    int rc;
     char why[256];
     uint64_t frames = run.steps + 1, w, h;
     unsigned scale;
@@ -148,16 +167,11 @@ int cmd_diagram(int argc, char **argv)
     dopt.text = text;
     dopt.text_count = sizeof text / sizeof text[0];
 
-    jam_ring *cur = cli_run_initial(&run);
-    jam_ring *next = jam_ring_create((size_t)run.sites);
-    uint64_t *moving = cur ? calloc(jam_ring_word_count(cur), sizeof *moving) : NULL;
+    struct cli_sim sim;
+    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK)
+        return rc;
     struct cli_output out = { 0 };
     jam_sink *sink = NULL;
-    rc = CLI_FAILED;
-    if (!cur || !next || !moving) {
-        cli_fail(CLI_FAILED, "diagram", "out of memory");
-        goto done;
-    }
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
     sink = jam_png_sink_create(out.fp, &dopt);
@@ -172,11 +186,11 @@ int cmd_diagram(int argc, char **argv)
     struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames };
     enum jam_status st = jam_sink_begin(sink, &info);
     for (uint64_t t = 0; st == JAM_OK; t++) {
-        jam_model_moving(&run.model, cur, moving);
+        const jam_ring *view = cli_sim_view(&sim);
         struct jam_frame frame = {
             .t = t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
-            .stride = jam_ring_word_count(cur), .occupied = jam_ring_words(cur),
-            .moving = moving,
+            .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
+            .moving = cli_sim_moving(&sim),
         };
         st = jam_sink_frame(sink, &frame);
         if (progress && t % (run.steps / 100) == 0)
@@ -184,10 +198,7 @@ int cmd_diagram(int argc, char **argv)
                     (unsigned long long)(100 * t / run.steps));
         if (t == run.steps)
             break;
-        jam_model_step(&run.model, cur, next);
-        jam_ring *tmp = cur;
-        cur = next;
-        next = tmp;
+        cli_sim_step(&sim);
     }
     if (progress)
         fputs("\r                          \r", stderr);
@@ -202,9 +213,7 @@ int cmd_diagram(int argc, char **argv)
     }
 done:
     jam_sink_destroy(sink);
-    free(moving);
-    jam_ring_destroy(next);
-    jam_ring_destroy(cur);
+    cli_sim_close(&sim);
     return rc;
-#endif
 }
+#endif

@@ -48,14 +48,19 @@ int cmd_print(int argc, char **argv)
     if (optind < argc)
         return cli_fail(CLI_USAGE, "print", "unexpected argument '%s'", argv[optind]);
     int rc = cli_run_finish(&run, 2);
-    if (rc != CLI_OK)
+    if (rc != CLI_OK) {
+        cli_run_release(&run);
         return rc;
+    }
 
-    jam_ring *cur = cli_run_initial(&run);
-    jam_ring *next = jam_ring_create((size_t)run.sites);
+    struct cli_sim sim;
+    if ((rc = cli_sim_open(&sim, &run, NULL)) != CLI_OK) {
+        cli_run_release(&run);
+        return rc;
+    }
     char *line = malloc((size_t)run.sites + 1);
     struct cli_output out = { 0 };
-    if (!cur || !next || !line) {
+    if (!line) {
         rc = cli_fail(CLI_FAILED, "print", "out of memory");
         goto done;
     }
@@ -63,22 +68,19 @@ int cmd_print(int argc, char **argv)
         goto done;
 
     for (uint64_t t = 0;; t++) {
-        format_line(cur, line);
+        format_line(cli_sim_view(&sim), line);
         fwrite(line, 1, (size_t)run.sites, out.fp);
         /* A failed write leaves the stream's error flag set, which
          * cli_output_close reports; there is no point going on. */
         if (fprintf(out.fp, "  t=%llu\n", (unsigned long long)t) < 0 ||
             t == run.steps)
             break;
-        jam_model_step(&run.model, cur, next);
-        jam_ring *tmp = cur;
-        cur = next;
-        next = tmp;
+        cli_sim_step(&sim);
     }
     rc = cli_output_close(&out, true);
 done:
     free(line);
-    jam_ring_destroy(next);
-    jam_ring_destroy(cur);
+    cli_sim_close(&sim);
+    cli_run_release(&run);
     return rc;
 }

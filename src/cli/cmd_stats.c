@@ -16,16 +16,26 @@ static const char help[] =
     "(first t with T^(t+p) X = T^t X), smallest period p, the velocity in\n"
     "the periodic regime and the paper's prediction.  CSV puts the summary\n"
     "in '# key=value' lines after the records.\n\n"
+    "On the line (--lattice line) the records describe the window A..B with\n"
+    "its true neighbours (runs clipped to the window); --tag X1,X2 follows the\n"
+    "particles starting at sites X1 < X2 and adds the columns\n"
+    "tag_left,tag_right,tag_velocity (their positions and the velocity of the\n"
+    "subconfiguration between them, Proposition var-pr-unb); the summary has\n"
+    "no period (the line never repeats) and the final velocity is the window's\n"
+    "at t = T.\n\n"
     CLI_RUN_HELP
     "  --format csv|json    output format (default csv)\n"
     "  --cycle-limit S      give up the period search after S steps\n"
     "                       (default 16 N + 1024)\n"
     "  --no-cycle           skip the transient and period search\n"
+    "  --tag X1,X2          follow two particles (line, slow model and dual)\n"
     "  -h, --help           this text\n";
 
-enum { OPT_FORMAT = 2000, OPT_CYCLE_LIMIT, OPT_NO_CYCLE };
+enum { OPT_FORMAT = 2000, OPT_CYCLE_LIMIT, OPT_NO_CYCLE, OPT_TAG };
 
 struct summary {
+    bool line;           /* no cycle search; prediction from the density */
+    double line_prediction; /* < 0: none */
     bool searched;
     enum jam_status status;
     uint64_t transient, period;
@@ -54,32 +64,47 @@ static void json_string(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+/* The tagged particles' columns, if any. */
+struct tags {
+    bool on;
+    int64_t left, right;
+    double velocity;
+};
+
 static void record(FILE *fp, bool json, bool first, uint64_t t,
-                   const struct jam_observables *o)
+                   const struct jam_observables *o, const struct tags *tg)
 {
     double density = (double)o->particles / (double)o->sites;
     double v = jam_observables_velocity(o);
     if (!json) {
-        fprintf(fp, "%llu,%.12g,%.12g,%llu,%llu,%llu,%llu,%llu,%llu,%llu\n",
+        fprintf(fp, "%llu,%.12g,%.12g,%llu,%llu,%llu,%llu,%llu,%llu,%llu",
                 (unsigned long long)t, density, v,
                 (unsigned long long)o->free, (unsigned long long)o->clusters,
                 (unsigned long long)o->hole_clusters,
                 (unsigned long long)o->particles, (unsigned long long)o->moves,
                 (unsigned long long)o->longest_cluster,
                 (unsigned long long)o->longest_hole_cluster);
+        if (tg->on)
+            fprintf(fp, ",%lld,%lld,%.12g", (long long)tg->left,
+                    (long long)tg->right, tg->velocity);
+        fputc('\n', fp);
         return;
     }
     fprintf(fp,
             "%s    {\"t\": %llu, \"density\": %.12g, \"velocity\": %.12g, "
             "\"free\": %llu, \"clusters\": %llu, \"hole_clusters\": %llu, "
             "\"m\": %llu, \"moves\": %llu, \"longest_cluster\": %llu, "
-            "\"longest_hole_cluster\": %llu}",
+            "\"longest_hole_cluster\": %llu",
             first ? "" : ",\n", (unsigned long long)t, density, v,
             (unsigned long long)o->free, (unsigned long long)o->clusters,
             (unsigned long long)o->hole_clusters,
             (unsigned long long)o->particles, (unsigned long long)o->moves,
             (unsigned long long)o->longest_cluster,
             (unsigned long long)o->longest_hole_cluster);
+    if (tg->on)
+        fprintf(fp, ", \"tag_left\": %lld, \"tag_right\": %lld, \"tag_velocity\": %.12g",
+                (long long)tg->left, (long long)tg->right, tg->velocity);
+    fputc('}', fp);
 }
 
 static void write_summary(FILE *fp, bool json, const struct summary *s)
@@ -90,6 +115,31 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
     snprintf(pred, sizeof pred, "%llu/%llu", (unsigned long long)s->pred_num,
              (unsigned long long)s->pred_den);
     bool found = s->searched && s->status == JAM_OK;
+    const char *why_not = s->line ? "not on the unbounded line"
+                          : s->searched ? "step limit reached" : "skipped";
+    if (s->line) {
+        if (!json) {
+            fprintf(fp, "# transient=\n# period=\n# final_velocity=%.12g\n"
+                        "# final_velocity_exact=%s\n# cycle_search=%s\n",
+                    ratio(s->final_num, s->final_den), fin, why_not);
+            if (s->line_prediction >= 0)
+                fprintf(fp, "# predicted_velocity=%.12g\n", s->line_prediction);
+            else
+                fputs("# predicted_velocity=\n", fp);
+            fputs("# predicted_velocity_exact=\n", fp);
+            return;
+        }
+        fprintf(fp, "  \"summary\": {\"transient\": null, \"period\": null, "
+                    "\"final_velocity\": %.12g, \"final_velocity_exact\": \"%s\", "
+                    "\"cycle_search\": \"%s\", \"predicted_velocity\": ",
+                ratio(s->final_num, s->final_den), fin, why_not);
+        if (s->line_prediction >= 0)
+            fprintf(fp, "%.12g", s->line_prediction);
+        else
+            fputs("null", fp);
+        fputs(", \"predicted_velocity_exact\": null}\n", fp);
+        return;
+    }
     if (!json) {
         if (found)
             fprintf(fp, "# transient=%llu\n# period=%llu\n"
@@ -99,8 +149,7 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
                     ratio(s->final_num, s->final_den), fin);
         else
             fprintf(fp, "# transient=\n# period=\n# final_velocity=\n"
-                        "# final_velocity_exact=\n# cycle_search=%s\n",
-                    s->searched ? "step limit reached" : "skipped");
+                        "# final_velocity_exact=\n# cycle_search=%s\n", why_not);
         fprintf(fp, "# predicted_velocity=%.12g\n# predicted_velocity_exact=%s\n",
                 ratio(s->pred_num, s->pred_den), pred);
         return;
@@ -114,8 +163,7 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
     else
         fprintf(fp, "\"transient\": null, \"period\": null, "
                     "\"final_velocity\": null, \"final_velocity_exact\": null, "
-                    "\"cycle_search\": \"%s\", ",
-                s->searched ? "step limit reached" : "skipped");
+                    "\"cycle_search\": \"%s\", ", why_not);
     fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"}\n",
             ratio(s->pred_num, s->pred_den), pred);
 }
@@ -166,6 +214,7 @@ int cmd_stats(int argc, char **argv)
         { "format", required_argument, NULL, OPT_FORMAT },
         { "cycle-limit", required_argument, NULL, OPT_CYCLE_LIMIT },
         { "no-cycle", no_argument, NULL, OPT_NO_CYCLE },
+        { "tag", required_argument, NULL, OPT_TAG },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -174,6 +223,8 @@ int cmd_stats(int argc, char **argv)
     bool json = false;
     struct summary sum = { .searched = true };
     uint64_t limit = 0;
+    int64_t tags[2];
+    bool tagged = false;
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
@@ -198,6 +249,20 @@ int cmd_stats(int argc, char **argv)
         case OPT_NO_CYCLE:
             sum.searched = false;
             break;
+        case OPT_TAG: {
+            char *comma = strchr(optarg, ',');
+            if (!comma)
+                return cli_fail(CLI_USAGE, "--tag", "expected X1,X2, got '%s'", optarg);
+            *comma = ':';
+            rc = cli_parse_range("--tag", optarg, &tags[0], &tags[1]);
+            *comma = ',';
+            if (rc)
+                return rc;
+            if (tags[0] == tags[1])
+                return cli_fail(CLI_USAGE, "--tag", "the two particles must differ");
+            tagged = true;
+            break;
+        }
         default:
             rc = cli_run_option(&run, opt, optarg);
             if (rc != CLI_OK)
@@ -206,60 +271,101 @@ int cmd_stats(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
+    if (tagged && !run.line)
+        return cli_fail(CLI_USAGE, "--tag", "tagged particles need --lattice line");
+    if (tagged && run.model.rule != JAM_RULE_SLOW)
+        return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the slow model "
+                        "(and its dual)");
+    /* The tagged particles move at most one site a step either way. */
+    run.reach = tagged ? run.steps + 2 +
+                             (uint64_t)(tags[0] < run.first ? run.first - tags[0] : 0) +
+                             (uint64_t)(tags[1] > run.last ? tags[1] - run.last : 0)
+                       : 0;
     /* Two rings to step, and the period search's five. */
-    if ((rc = cli_run_finish(&run, 7)) != CLI_OK)
+    if ((rc = cli_run_finish(&run, 7)) != CLI_OK) {
+        cli_run_release(&run);
         return rc;
+    }
     if (limit == 0)
         limit = run.sites * 16 + 1024;
 
-    jam_ring *x0 = cli_run_initial(&run);
-    jam_ring *cur = jam_ring_create((size_t)run.sites);
-    jam_ring *next = jam_ring_create((size_t)run.sites);
+    struct cli_sim sim;
+    if ((rc = cli_sim_open(&sim, &run, tagged ? tags : NULL)) != CLI_OK) {
+        cli_run_release(&run);
+        return rc;
+    }
+    jam_ring *x0 = NULL;
     struct cli_output out = { 0 };
     rc = CLI_FAILED;
-    if (!x0 || !cur || !next) {
-        cli_fail(CLI_FAILED, "stats", "out of memory");
-        goto done;
+    if (!run.line) {
+        x0 = jam_ring_create((size_t)run.sites);
+        if (!x0) {
+            cli_fail(CLI_FAILED, "stats", "out of memory");
+            goto done;
+        }
+        jam_ring_copy(x0, cli_sim_view(&sim));
     }
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
     FILE *fp = out.fp;
     if (json) {
-        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"init\": ",
-                jam_rule_name(run.model.rule), run.model.dual ? "true" : "false");
+        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", \"init\": ",
+                jam_rule_name(run.model.rule), run.model.dual ? "true" : "false",
+                run.line ? "line" : "ring");
         json_string(fp, run.init_text);
+        if (run.line)
+            fprintf(fp, ", \"window\": [%lld, %lld]", (long long)run.first,
+                    (long long)run.last);
         fprintf(fp, ", \"N\": %llu, \"m\": %llu, \"steps\": %llu,\n  \"records\": [\n",
                 (unsigned long long)run.sites,
-                (unsigned long long)jam_ring_count(x0),
+                (unsigned long long)jam_ring_count(cli_sim_view(&sim)),
                 (unsigned long long)run.steps);
     } else {
         fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
-              "longest_cluster,longest_hole_cluster\n", fp);
+              "longest_cluster,longest_hole_cluster", fp);
+        fputs(tagged ? ",tag_left,tag_right,tag_velocity\n" : "\n", fp);
     }
-    jam_ring_copy(cur, x0);
+    struct jam_observables o;
     for (uint64_t t = 0;; t++) {
-        struct jam_observables o;
-        jam_observe(&run.model, cur, &o);
-        record(fp, json, t == 0, t, &o);
+        struct tags tg = { .on = tagged };
+        if ((rc = cli_sim_observe(&sim, &o)) != CLI_OK)
+            break;
+        if (tagged) {
+            struct jam_observables between;
+            if ((rc = cli_sim_observe_tags(&sim, &between)) != CLI_OK)
+                break;
+            tg.left = sim.tag[0];
+            tg.right = sim.tag[1];
+            tg.velocity = jam_observables_velocity(&between);
+        }
+        record(fp, json, t == 0, t, &o, &tg);
         if (t == run.steps || ferror(fp))
             break;
-        jam_model_step(&run.model, cur, next);
-        jam_ring *tmp = cur;
-        cur = next;
-        next = tmp;
+        cli_sim_step(&sim);
     }
     if (json)
         fputs("\n  ],\n", fp);
-    rc = summarise(&run.model, x0, limit, &sum);
+    if (rc == CLI_OK && run.line) {
+        double rho;
+        sum.line = true;
+        sum.line_prediction = -1;
+        if (jam_init_line_density(&run.init, &rho) && rho > 0)
+            sum.line_prediction = run.model.rule == JAM_RULE_SPEEDY
+                                      ? 1 / rho - 1
+                                      : (1 / rho - 1 < 1 ? 1 / rho - 1 : 1);
+        jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
+    } else if (rc == CLI_OK) {
+        rc = summarise(&run.model, x0, limit, &sum);
+    }
     if (rc == CLI_OK)
         write_summary(fp, json, &sum);
     if (json)
         fputs("}\n", fp);
-    rc = cli_output_close(&out, rc == CLI_OK);
+    rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
 done:
-    jam_ring_destroy(next);
-    jam_ring_destroy(cur);
     jam_ring_destroy(x0);
+    cli_sim_close(&sim);
+    cli_run_release(&run);
     return rc;
 }

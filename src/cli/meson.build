@@ -9,4 +9,5 @@ cli_sources = files(
   'cmd_stats.c',
   'main.c',
   'output.c',
+  'sim.c',
 )

@@ -1,0 +1,149 @@
+/*
+ * The simulation behind print, stats and diagram: a ring stepped in place,
+ * or the unbounded line's exact window copied out of its light-cone buffer
+ * at every step.  Tagged particles (Proposition var-pr-unb) are followed on
+ * the line by the rule itself: a slow particle moves iff the site ahead is
+ * empty (the dual's iff the site behind is).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static size_t window_offset(const struct cli_sim *sim)
+{
+    return (size_t)(sim->run->first - jam_line_origin(sim->line));
+}
+
+int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *tags)
+{
+    *sim = (struct cli_sim){ .run = run };
+    size_t n = (size_t)run->sites;
+    sim->moving = calloc((n + 63) / 64, sizeof *sim->moving);
+    if (!sim->moving)
+        goto oom;
+    if (!run->line) {
+        sim->cur = cli_run_initial(run);
+        sim->next = jam_ring_create(n);
+        if (!sim->cur || !sim->next)
+            goto oom;
+        return CLI_OK;
+    }
+    struct jam_line_options lo = { run->first, run->last, run->steps, run->reach };
+    sim->line = jam_line_create(&run->model, &run->init, &lo);
+    sim->view = jam_ring_create(n);
+    if (!sim->line || !sim->view)
+        goto oom;
+    sim->moving_line = calloc(jam_ring_word_count(jam_line_buffer(sim->line)),
+                              sizeof *sim->moving_line);
+    if (!sim->moving_line)
+        goto oom;
+    jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
+    if (tags) {
+        sim->tagged = true;
+        sim->tag[0] = tags[0];
+        sim->tag[1] = tags[1];
+        for (int i = 0; i < 2; i++)
+            if (!jam_init_site(&run->init, tags[i])) {
+                cli_sim_close(sim);
+                return cli_fail(CLI_USAGE, "--tag", "site %lld holds no particle at t=0",
+                                (long long)tags[i]);
+            }
+    }
+    return CLI_OK;
+oom:
+    cli_sim_close(sim);
+    return cli_fail(CLI_FAILED, "simulation", "out of memory");
+}
+
+const jam_ring *cli_sim_view(const struct cli_sim *sim)
+{
+    return sim->line ? sim->view : sim->cur;
+}
+
+const uint64_t *cli_sim_moving(struct cli_sim *sim)
+{
+    if (!sim->line) {
+        jam_model_moving(&sim->run->model, sim->cur, sim->moving);
+        return sim->moving;
+    }
+    /* The moving mask needs the window's true neighbours: take it on the
+     * whole buffer and copy the window's part. */
+    const jam_ring *buf = jam_line_buffer(sim->line);
+    jam_model_moving(&sim->run->model, buf, sim->moving_line);
+    size_t first = window_offset(sim), shift = first & 63, base = first >> 6;
+    size_t words = jam_ring_word_count(sim->view), all = jam_ring_word_count(buf);
+    for (size_t i = 0; i < words; i++) {
+        uint64_t lo = sim->moving_line[base + i] >> shift;
+        uint64_t hi = shift && base + i + 1 < all ? sim->moving_line[base + i + 1] << (64 - shift)
+                                                  : 0;
+        sim->moving[i] = lo | hi;
+    }
+    size_t n = jam_ring_sites(sim->view);
+    if (n % 64)
+        sim->moving[words - 1] &= ((uint64_t)1 << (n % 64)) - 1;
+    return sim->moving;
+}
+
+static int observe_line(const struct cli_sim *sim, size_t first, size_t count,
+                        struct jam_observables *obs)
+{
+    enum jam_status st = jam_observe_segment(&sim->run->model, jam_line_buffer(sim->line),
+                                             first, count, obs);
+    if (st == JAM_ELIMIT)
+        return cli_fail(CLI_FAILED, "speedy",
+                        "no particle within %d sites ahead of the window at t=%llu; "
+                        "the speedy model needs one", JAM_LINE_LOOKAHEAD,
+                        (unsigned long long)sim->t);
+    return st == JAM_OK ? CLI_OK : cli_fail(CLI_FAILED, "observe", "%s", jam_strerror(st));
+}
+
+int cli_sim_observe(const struct cli_sim *sim, struct jam_observables *obs)
+{
+    if (!sim->line) {
+        jam_observe(&sim->run->model, sim->cur, obs);
+        return CLI_OK;
+    }
+    return observe_line(sim, window_offset(sim), (size_t)sim->run->sites, obs);
+}
+
+int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs)
+{
+    /* X between x' and x'' - 1: the paper's V(X_{x'}^{x''}). */
+    int64_t origin = jam_line_origin(sim->line);
+    return observe_line(sim, (size_t)(sim->tag[0] - origin),
+                        (size_t)(sim->tag[1] - sim->tag[0]), obs);
+}
+
+void cli_sim_step(struct cli_sim *sim)
+{
+    sim->t++;
+    if (!sim->line) {
+        jam_model_step(&sim->run->model, sim->cur, sim->next);
+        jam_ring *tmp = sim->cur;
+        sim->cur = sim->next;
+        sim->next = tmp;
+        return;
+    }
+    if (sim->tagged) {
+        const jam_ring *buf = jam_line_buffer(sim->line);
+        int64_t origin = jam_line_origin(sim->line);
+        int dir = sim->run->model.dual ? -1 : 1;
+        for (int i = 0; i < 2; i++)
+            if (!jam_ring_get(buf, (size_t)(sim->tag[i] + dir - origin)))
+                sim->tag[i] += dir;
+    }
+    jam_line_step(sim->line);
+    jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
+}
+
+void cli_sim_close(struct cli_sim *sim)
+{
+    jam_ring_destroy(sim->cur);
+    jam_ring_destroy(sim->next);
+    jam_line_destroy(sim->line);
+    jam_ring_destroy(sim->view);
+    free(sim->moving);
+    free(sim->moving_line);
+    memset(sim, 0, sizeof *sim);
+}

@@ -1,0 +1,90 @@
+/*
+ * The unbounded line (sections 3 and 4): a window of Z computed exactly
+ * from the light cone of its initial sites, in a ring buffer.
+ *
+ * Slow rule and dual: after s steps, buffer sites s .. L-1-s are exact
+ * (the wrap's error moves in one site a step from each end).  The buffer
+ * holds first - steps - reach .. last + steps + reach, so the window and
+ * `reach` sites round it stay exact through every step.
+ *
+ * Speedy: T shifts the whole configuration one site left, which on the
+ * buffer is the ring step itself; what wraps in at the right end is wrong,
+ * one more site a step.  The buffer holds first - reach .. last + steps +
+ * reach + lookahead, so the window, its reach and the lookahead (where the
+ * next particle ahead is found) stay exact.
+ */
+#include <stdlib.h>
+
+#include "ring_internal.h"
+
+struct jam_line {
+    struct jam_model model;
+    jam_ring *cur, *next;
+    int64_t origin;     /* line site of buffer site 0 */
+    uint64_t t, steps;
+};
+
+enum jam_status jam_line_sites(const struct jam_model *model,
+                               const struct jam_line_options *o, uint64_t *sites)
+{
+    if (o->last < o->first)
+        return JAM_EINVAL;
+    uint64_t width = (uint64_t)(o->last - o->first) + 1, total, extra;
+    bool speedy = model->rule == JAM_RULE_SPEEDY;
+    if (__builtin_add_overflow(o->steps, o->reach, &extra) ||
+        __builtin_mul_overflow(extra, speedy ? 1 : 2, &extra) ||
+        __builtin_add_overflow(extra, speedy ? o->reach + JAM_LINE_LOOKAHEAD : 0,
+                               &extra) ||
+        __builtin_add_overflow(width, extra, &total) || total > JAM_RING_MAX_SITES)
+        return JAM_ERANGE;
+    *sites = total;
+    return JAM_OK;
+}
+
+jam_line *jam_line_create(const struct jam_model *model,
+                          const struct jam_init_spec *spec,
+                          const struct jam_line_options *o)
+{
+    uint64_t sites;
+    if (jam_line_sites(model, o, &sites) != JAM_OK || !jam_init_on_line(spec))
+        return NULL;
+    jam_line *line = calloc(1, sizeof *line);
+    if (!line)
+        return NULL;
+    line->model = *model;
+    line->steps = o->steps;
+    line->cur = jam_ring_create((size_t)sites);
+    line->next = jam_ring_create((size_t)sites);
+    if (!line->cur || !line->next) {
+        jam_line_destroy(line);
+        return NULL;
+    }
+    uint64_t left = o->reach + (model->rule == JAM_RULE_SPEEDY ? 0 : o->steps);
+    line->origin = o->first - (int64_t)left;
+    jam_init_fill_line(spec, line->origin, line->cur);
+    return line;
+}
+
+void jam_line_destroy(jam_line *line)
+{
+    if (!line)
+        return;
+    jam_ring_destroy(line->cur);
+    jam_ring_destroy(line->next);
+    free(line);
+}
+
+void jam_line_step(jam_line *line)
+{
+    if (line->t >= line->steps)
+        return;
+    jam_model_step(&line->model, line->cur, line->next);
+    jam_ring *tmp = line->cur;
+    line->cur = line->next;
+    line->next = tmp;
+    line->t++;
+}
+
+uint64_t jam_line_time(const jam_line *line) { return line->t; }
+const jam_ring *jam_line_buffer(const jam_line *line) { return line->cur; }
+int64_t jam_line_origin(const jam_line *line) { return line->origin; }
