@@ -4,7 +4,7 @@
 oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
 oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
-foreach t : ['kernels', 'cycle', 'init']
+foreach t : ['kernels', 'cycle', 'init', 'line']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
   test(t, exe, suite : 'core', timeout : 300)
 endforeach
@@ -52,6 +52,21 @@ ok_cases = {
                      ['print', '--init', 'pattern:011', '-N', '9', '--steps', '1']],
   'print-jam-wrap' : [['--stdout-re', '^1000011  t=0$'],
                       ['print', '--init', 'jam:m=3,at=5', '-N', '7']],
+  'line-print' : [['--stdout-re', '^00101001010010100101001010  t=0$',
+                    '--stdout-re', '^10010100101001010010100101  t=1$'],
+                   ['print', '--lattice', 'line', '--window', '-5:20', '--init',
+                    'sturmian:rho=0.4', '--steps', '1']],
+  'line-far' : [['--stdout-re', '^0+  t=0\n0+  t=1$'],
+                ['print', '--lattice', 'line', '--window', '1000000000000:1000000000009',
+                 '--init', 'jam:m=5', '--steps', '1']],
+  'line-stats-tags' : [['--stdout-re', '^t,density,velocity,free,clusters,hole_clusters,m,moves,longest_cluster,longest_hole_cluster,tag_left,tag_right,tag_velocity$',
+                        '--stdout-re', '^0,.*,0,2,1$', '--stdout-re', '^1,.*,1,2,0$',
+                        '--stdout-re', '^# cycle_search=not on the unbounded line$'],
+                       ['stats', '--lattice', 'line', '--window', '0:3', '--init', '1011',
+                        '--steps', '1', '--tag', '0,2']],
+  'line-halves' : [['--stdout-re', '^111111111100000000  t=0$'],
+                   ['print', '--lattice', 'line', '--window', '-10:7', '--init',
+                    'halves:left=pattern:1,right=pattern:0']],
   'print-dual' : [['--stdout-re', '^0110  t=0\n1010  t=1$'],
                   ['print', '--dual', '--init', '0110', '--steps', '1']],
 }
@@ -83,6 +98,16 @@ bad_cases = {
   'bad-n-too-large-ring' : ['exceeds the largest ring', ['stats', '--init', 'jam:m=1', '-N', '999999999999999999']],
   'bad-format' : ['unknown format .xml.', ['stats', '--format', 'xml', '--init', '0101']],
   'bad-max-n' : ['--max-n: .40. is too large', ['check', '--max-n', '40']],
+  'bad-window-ring' : ['--window: a window needs --lattice line', ['print', '--init', '0101', '--window', '0:3']],
+  'bad-line-no-window' : ['the line needs --window A:B', ['print', '--lattice', 'line', '--init', 'pattern:01']],
+  'bad-line-random-m' : ['random:m=M is not defined on the line', ['print', '--lattice', 'line', '--window', '0:9', '--init', 'random:m=3']],
+  'bad-window-order' : ['--window: .5:3. ends before it starts', ['print', '--lattice', 'line', '--window', '5:3', '--init', 'pattern:01']],
+  'bad-window-text' : ['--window: .a:b. is not a range', ['print', '--lattice', 'line', '--window', 'a:b', '--init', 'pattern:01']],
+  'bad-lattice' : ['unknown lattice .torus.', ['print', '--lattice', 'torus', '--init', '0101']],
+  'bad-line-n' : ['-N: the line has no size', ['print', '--lattice', 'line', '--window', '0:9', '-N', '10', '--init', 'pattern:01']],
+  'bad-tag-ring' : ['--tag: tagged particles need --lattice line', ['stats', '--init', '0101', '--tag', '1,3']],
+  'bad-tag-empty' : ['--tag: site 1 holds no particle at t=0', ['stats', '--lattice', 'line', '--window', '0:3', '--init', '1011', '--tag', '1,2']],
+  'bad-sturmian' : ['sturmian: rho=R is required', ['print', '--lattice', 'line', '--window', '0:3', '--init', 'sturmian:phase=1']],
   'bad-extra-arg' : ['unexpected argument .stray.', ['print', '--init', '0101', 'stray']],
 }
 foreach name, c : bad_cases
@@ -107,6 +132,9 @@ test('check', python, suite : 'check', timeout : 600,
              '--stdout-re', '^speedy: velocity = N/m - 1 at every step .* holds$',
              '--stdout-re', 'contradicted \\(N=5 m=2 11000: transient 1 = m - 1, the paper says 2\\)',
              '--stdout-re', '^slow: longest transient = min\\(m, N-m\\) - 1 .* holds$',
+             '--stdout-re', '^line: Sturmian v -> .* holds$',
+             '--stdout-re', '^line: rho = 1/2, tagged velocity -> 1 .* holds$',
+             '--stdout-re', 'contradicted \\(1011, tags at 0,2: velocity 1 -> 0 at t=0\\)',
              '--', 'check'])
 test('check-n20', python, suite : 'check', timeout : 600,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',

@@ -12,6 +12,7 @@
  * X read as a binary number with site 0 as the lowest bit, so the first
  * counterexample met is the smallest one.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,7 +24,9 @@
 enum {
     C_TRANSIENT, C_PERIOD, C_VELOCITY, C_FREE, C_CLUSTER, C_MOVES,
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
-    C_LONGEST, C_SINGLE, C_DUAL_FORMULA, C_COUNT
+    C_LONGEST, C_SINGLE, C_DUAL_FORMULA,
+    C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
+    C_COUNT
 };
 
 static const struct claim templates[C_COUNT] = {
@@ -41,6 +44,11 @@ static const struct claim templates[C_COUNT] = {
     [C_LONGEST] = { "slow: longest transient = min(m, N-m) - 1", "measured here", CLAIM_MEASURED },
     [C_SINGLE] = { "slow: one cluster, m < N-m, has transient m", "paper, after 1D-th", CLAIM_PAPER },
     [C_DUAL_FORMULA] = { "slow: eq. 1D-map-dual as printed is T*", "eq. 1D-map-dual", CLAIM_PAPER },
+    [C_UNB_VELOCITY] = { "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", "Theorem 1D-unb-th", CLAIM_MATH, true },
+    [C_UNB_TRANSIENT] = { "line: Sturmian transient <= 1/(2|1/2-rho|)", "proof of 1D-unb-th", CLAIM_PAPER, true },
+    [C_UNB_HALF] = { "line: rho = 1/2, tagged velocity -> 1", "Theorem 1D-unb-half-th", CLAIM_MATH, true },
+    [C_UNB_REGULAR] = { "line: Sturmian stays regular, phi(N) = 1/N", "Lemma ref-inv", CLAIM_PAPER, true },
+    [C_UNB_MONOTONE] = { "line: tagged velocity never decreases", "Prop. var-pr-unb", CLAIM_PAPER, true },
 };
 
 unsigned check_claim_count(void) { return C_COUNT; }
@@ -379,10 +387,231 @@ static bool random_rings(struct claim *claims, uint64_t seed)
     return true;
 }
 
+/* ---- section 3: the unbounded line ---- */
+
+/* Counts a trial on the line: `size` is the window's width. */
+static void tried_line(struct claim *claims, int id, size_t size)
+{
+    struct ctx c = { .claims = claims, .n = size };
+    tried(&c, id);
+}
+
+static void refute_line(struct claim *claims, int id, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void refute_line(struct claim *claims, int id, const char *fmt, ...)
+{
+    struct claim *cl = &claims[id];
+    if (cl->failed)
+        return;
+    cl->failed = true;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(cl->example, sizeof cl->example, fmt, ap);
+    va_end(ap);
+}
+
+/* Theorem 1D-unb-th and Lemma ref-inv on Sturmian configurations of many
+ * densities and phases: a window of W sites watched for T steps. */
+static bool sturmian_claims(struct claim *claims)
+{
+    enum { W = 600, T = 1500, LEN = 80 };
+    static const double phases[] = { 0.0, 0.31, 0.77 };
+    const struct jam_model model = { JAM_RULE_SLOW, false };
+    char text[80];
+    for (int k = 1; k <= 39; k++) {
+        double rho = k == 20 ? 0.6180339887498949 : k / 40.0;
+        for (size_t p = 0; p < 3; p++) {
+            snprintf(text, sizeof text, "sturmian:rho=%.17g,phase=%g", rho, phases[p]);
+            struct jam_init_spec spec;
+            jam_init_parse(text, &spec, NULL, 0);
+            struct jam_line_options lo = { 0, W - 1, T, 0 };
+            jam_line *line = jam_line_create(&model, &spec, &lo);
+            if (!line)
+                return false;
+            /* The last step that broke the limit law, and the window's
+             * velocity there. */
+            uint64_t last_bad = 0;
+            bool ever_bad = false, regular = true;
+            double v_star = rho < 0.5 ? 1 : 1 / rho - 1;
+            for (uint64_t t = 0; t <= T; t++) {
+                const jam_ring *buf = jam_line_buffer(line);
+                size_t off = (size_t)(0 - jam_line_origin(line));
+                struct jam_observables o;
+                jam_observe_segment(&model, buf, off, W, &o);
+                double v = jam_observables_velocity(&o);
+                bool ok = rho < 0.5 ? (o.clusters == 0 && o.free == o.particles)
+                                    : (o.hole_clusters == 0 &&
+                                       v >= v_star - 2.0 / (double)o.particles &&
+                                       v <= v_star + 2.0 / (double)o.particles);
+                if (!ok) {
+                    last_bad = t;
+                    ever_bad = true;
+                }
+                if (regular && t % 5 == 0) {
+                    /* Every interval of up to LEN sites in the window holds
+                     * rho * len particles, give or take one. */
+                    static int prefix[W + 1];
+                    for (size_t i = 0; i < W; i++)
+                        prefix[i + 1] = prefix[i] + jam_ring_get(buf, off + i);
+                    for (int len = 1; len <= LEN && regular; len++)
+                        for (int s0 = 0; s0 + len <= W; s0++) {
+                            double d = prefix[s0 + len] - prefix[s0] - rho * len;
+                            if (d > 1 + 1e-9 || d < -1 - 1e-9) {
+                                regular = false;
+                                refute_line(claims, C_UNB_REGULAR,
+                                            "%s: %d particles in the %d sites from %d "
+                                            "at t=%llu", text, prefix[s0 + len] - prefix[s0],
+                                            len, s0, (unsigned long long)t);
+                                break;
+                            }
+                        }
+                }
+                jam_line_step(line);
+            }
+            jam_line_destroy(line);
+            uint64_t settled = ever_bad ? last_bad + 1 : 0;
+            tried_line(claims, C_UNB_VELOCITY, W);
+            if (settled >= T)
+                refute_line(claims, C_UNB_VELOCITY, "%s: not settled in %d steps", text, T);
+            tried_line(claims, C_UNB_REGULAR, W);
+            if (rho != 0.5) {
+                double bound = 1 / (2 * fabs(0.5 - rho));
+                tried_line(claims, C_UNB_TRANSIENT, W);
+                if ((double)settled > bound)
+                    refute_line(claims, C_UNB_TRANSIENT,
+                                "%s: settles at t=%llu, the estimate is %.1f", text,
+                                (unsigned long long)settled, bound);
+            }
+        }
+    }
+    return true;
+}
+
+/* The velocity of the subconfiguration between tagged particles at x1 < x2
+ * (line sites), for the slow model, over `steps` steps; calls back with
+ * each step's value.  Returns false if out of memory. */
+typedef bool (*tag_visit)(void *ctx, uint64_t t, double v, int64_t a, int64_t b);
+
+static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t last,
+                        int64_t x1, int64_t x2, uint64_t steps, tag_visit visit,
+                        void *ctx)
+{
+    const struct jam_model model = { JAM_RULE_SLOW, false };
+    struct jam_line_options lo = { first, last, steps, steps + 2 };
+    jam_line *line = jam_line_create(&model, spec, &lo);
+    if (!line)
+        return false;
+    int64_t tag[2] = { x1, x2 };
+    for (uint64_t t = 0; t <= steps; t++) {
+        const jam_ring *buf = jam_line_buffer(line);
+        int64_t origin = jam_line_origin(line);
+        struct jam_observables o;
+        jam_observe_segment(&model, buf, (size_t)(tag[0] - origin),
+                            (size_t)(tag[1] - tag[0]), &o);
+        if (!visit(ctx, t, jam_observables_velocity(&o), tag[0], tag[1]))
+            break;
+        for (int i = 0; i < 2; i++)
+            if (!jam_ring_get(buf, (size_t)(tag[i] + 1 - origin)))
+                tag[i]++;
+        jam_line_step(line);
+    }
+    jam_line_destroy(line);
+    return true;
+}
+
+struct half_ctx { double last; };
+
+static bool half_visit(void *ctx, uint64_t t, double v, int64_t a, int64_t b)
+{
+    (void)t;
+    (void)a;
+    (void)b;
+    ((struct half_ctx *)ctx)->last = v;
+    return true;
+}
+
+struct mono_ctx {
+    double prev;
+    bool failed;
+    uint64_t t;
+    double from, to;
+};
+
+static bool mono_visit(void *ctx, uint64_t t, double v, int64_t a, int64_t b)
+{
+    (void)a;
+    (void)b;
+    struct mono_ctx *m = ctx;
+    if (t > 0 && v < m->prev - 1e-12) {
+        m->failed = true;
+        m->t = t - 1;
+        m->from = m->prev;
+        m->to = v;
+        return false;
+    }
+    m->prev = v;
+    return true;
+}
+
+/* Theorem 1D-unb-half-th on regular configurations of density 1/2, and
+ * Proposition var-pr-unb on every small configuration of an empty line and
+ * every pair of its particles. */
+static bool tagged_claims(struct claim *claims)
+{
+    static const char *halves[] = {
+        "pattern:10", "pattern:1100", "pattern:111000", "pattern:11110000",
+        "pattern:1110100100", "pattern:11111111110000000000",
+        "sturmian:rho=0.5", "sturmian:rho=0.5,phase=0.5",
+    };
+    for (size_t i = 0; i < sizeof halves / sizeof halves[0]; i++) {
+        struct jam_init_spec spec;
+        jam_init_parse(halves[i], &spec, NULL, 0);
+        int64_t x1 = 0, x2;
+        while (!jam_init_site(&spec, x1))
+            x1++;
+        x2 = x1 + 400;
+        while (!jam_init_site(&spec, x2))
+            x2++;
+        struct half_ctx h = { 0 };
+        if (!follow_tags(&spec, x1, x2, x1, x2, 2000, half_visit, &h))
+            return false;
+        tried_line(claims, C_UNB_HALF, (size_t)(x2 - x1 + 1));
+        if (h.last != 1.0)
+            refute_line(claims, C_UNB_HALF, "%s, tags %lld,%lld: velocity %.6f at t=2000",
+                        halves[i], (long long)x1, (long long)x2, h.last);
+    }
+
+    char text[32];
+    for (unsigned len = 2; len <= 10; len++)
+        for (unsigned bits = 0; bits < 1u << len; bits++) {
+            for (unsigned i = 0; i < len; i++)
+                text[i] = (bits >> i) & 1 ? '1' : '0';
+            text[len] = '\0';
+            struct jam_init_spec spec;
+            jam_init_parse(text, &spec, NULL, 0);
+            for (unsigned a = 0; a < len; a++)
+                for (unsigned b = a + 1; b < len; b++) {
+                    if (!((bits >> a) & 1) || !((bits >> b) & 1))
+                        continue;
+                    struct mono_ctx m = { 0 };
+                    if (!follow_tags(&spec, 0, len - 1, a, b, 2 * len, mono_visit, &m))
+                        return false;
+                    tried_line(claims, C_UNB_MONOTONE, len);
+                    if (m.failed)
+                        refute_line(claims, C_UNB_MONOTONE,
+                                    "%s, tags at %u,%u: velocity %.3g -> %.3g at t=%llu",
+                                    text, a, b, m.from, m.to, (unsigned long long)m.t);
+                }
+        }
+    return true;
+}
+
 bool check_run(const struct check_options *opt, struct claim *claims)
 {
     memcpy(claims, templates, sizeof templates);
     if (!exhaustive(claims, opt->max_n))
         return false;
-    return !opt->random || random_rings(claims, opt->seed);
+    if (opt->random && !random_rings(claims, opt->seed))
+        return false;
+    return sturmian_claims(claims) && tagged_claims(claims);
 }

@@ -17,6 +17,7 @@ struct claim {
     const char *text;
     const char *source;
     enum claim_kind kind;
+    bool on_line;         /* sizes are window widths on the line */
     uint64_t configs;     /* configurations (or steps) tried */
     uint64_t n_min, n_max; /* ring sizes enumerated; n_min = 0: none */
     uint64_t random_max;   /* largest random ring tried; 0: none */

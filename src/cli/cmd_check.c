@@ -10,7 +10,10 @@ static const char help[] =
     "usage: jamscope check [--max-n N] [--seed S] [--no-random]\n\n"
     "Verifies the claims of sections 2 and 4 of the paper on every\n"
     "configuration of every ring of 1..N sites (all 2^N of each size) and on\n"
-    "random rings of up to 100003 sites, and prints a table.  Exits 1 if a\n"
+    "random rings of up to 100003 sites, and those of section 3 on windows of\n"
+    "the unbounded line (Sturmian configurations of 117 densities and\n"
+    "phases, every small configuration with tagged particles), and prints a\n"
+    "table.  Exits 1 if a\n"
     "claim that holds mathematically fails (a bug in jamscope); a claim of\n"
     "the paper that measurement contradicts is shown with its smallest\n"
     "counterexample and does not fail the command.\n\n"
@@ -88,7 +91,7 @@ int cmd_check(int argc, char **argv)
         if (c->random_max)
             snprintf(extra, sizeof extra, " r<=%llu",
                      (unsigned long long)c->random_max);
-        snprintf(sizes, sizeof sizes, "N=%llu..%llu%s",
+        snprintf(sizes, sizeof sizes, "%s=%llu..%llu%s", c->on_line ? "W" : "N",
                  (unsigned long long)c->n_min, (unsigned long long)c->n_max, extra);
         printf("%-46s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
                (unsigned long long)c->configs, verdict(c));
@@ -98,7 +101,8 @@ int cmd_check(int argc, char **argv)
         bug |= c->kind == CLAIM_MATH && (c->failed || !c->configs);
     }
     printf("\nsizes: every configuration of each ring size N; r<=: also random\n"
-           "rings up to that size (seed %llu).  tried: configurations or steps.\n",
+           "rings up to that size (seed %llu); W: windows of the unbounded line.\n"
+           "tried: configurations, steps or (line) runs.\n",
            (unsigned long long)opt.seed);
     free(claims);
     if (fflush(stdout) != 0 || ferror(stdout))
