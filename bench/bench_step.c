@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "oracle.h"
@@ -106,5 +107,28 @@ int main(int argc, char **argv)
         free(x);
         free(y);
     }
+
+    /* The unbounded line: a window of 10^4 sites over 10^5 steps, computed
+     * through its light cone (2 x 10^5 + 10^4 sites at the start). */
+    printf("\nunbounded line, window of 10^4 sites, 10^5 steps (slow model)\n");
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.45,seed=3", &spec, NULL, 0);
+    struct jam_model slow = { JAM_RULE_SLOW, false };
+    struct jam_line_options lo = { -5000, 4999, 100000, 0 };
+    double t0 = now();
+    jam_line *line = jam_line_create(&slow, &spec, &lo);
+    double t1 = now();
+    for (int t = 0; t < 100000; t++)
+        jam_line_step(line);
+    double t2 = now();
+    uint64_t buffer = jam_ring_sites(jam_line_buffer(line));
+    jam_line_destroy(line);
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    printf("  buffer %llu sites; fill %.3f s, steps %.3f s\n",
+           (unsigned long long)buffer, t1 - t0, t2 - t1);
+    printf("  window site updates/s %.3g, buffer site updates/s %.3g, "
+           "peak RSS of this benchmark %ld KiB\n",
+           1e4 * 1e5 / (t2 - t1), (double)buffer * 1e5 / (t2 - t1), ru.ru_maxrss);
     return 0;
 }
