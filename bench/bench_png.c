@@ -74,13 +74,13 @@ static struct rows rasterise(const struct run *r, const struct jam_diagram_optio
 {
     struct rows rs = { 0 };
     enum jam_status st;
-    rs.raster = raster_create(o, r->n, r->frames, &st, NULL, 0);
+    rs.raster = raster_create(o, r->n, r->frames, 0, &st, NULL, 0);
     rs.lay = raster_layout(rs.raster);
     rs.data = malloc(rs.lay->row_bytes * rs.lay->height);
     struct jam_model model = { JAM_RULE_SLOW, false };
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride };
+                               r->mov + t * r->stride, NULL, 0, true };
         raster_frame(rs.raster, &f, keep_row, &rs);
     }
     return rs;
@@ -111,7 +111,7 @@ static double encode(const struct rows *rs, int level, int filter, int strategy,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (type == PNG_COLOR_TYPE_PALETTE) {
         png_color c[4] = { { 255, 255, 255 }, { 0, 0, 0 }, { 9, 9, 9 }, { 1, 1, 1 } };
-        png_set_PLTE(png, info, c, (int)l->palette->count);
+        png_set_PLTE(png, info, c, (int)l->entries);
     }
     png_set_filter(png, 0, filter);
     png_set_compression_level(png, level);
@@ -163,13 +163,13 @@ static void end_to_end(const char *name, const struct run *r,
 {
     FILE *fp = tmpfile();
     jam_sink *sink = jam_png_sink_create(fp, o);
-    struct jam_sink_info info = { r->n, r->frames };
+    struct jam_sink_info info = { r->n, r->frames, 0 };
     struct jam_model model = { JAM_RULE_SLOW, false };
     double t0 = now();
     jam_sink_begin(sink, &info);
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride };
+                               r->mov + t * r->stride, NULL, 0, true };
         jam_sink_frame(sink, &f);
     }
     enum jam_status st = jam_sink_end(sink);
@@ -226,12 +226,13 @@ int main(int argc, char **argv)
         double sim = 0, t0 = now();
         FILE *fp = tmpfile();
         jam_sink *sink = jam_png_sink_create(fp, &down);
-        struct jam_sink_info info = { n, frames };
+        struct jam_sink_info info = { n, frames, 0 };
         jam_sink_begin(sink, &info);
         for (size_t t = 0; t < frames; t++) {
             double s0 = now();
             jam_model_moving(&model, a, mov);
-            struct jam_frame f = { t, &model, n, 1, (n + 63) / 64, jam_ring_words(a), mov };
+            struct jam_frame f = { t, &model, n, 1, (n + 63) / 64, jam_ring_words(a), mov,
+                                   NULL, 0, true };
             double s1 = now();
             jam_sink_frame(sink, &f);
             double s2 = now();

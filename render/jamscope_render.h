@@ -22,6 +22,7 @@ typedef struct jam_sink jam_sink;
 struct jam_sink_info {
     size_t sites;      /* N */
     uint64_t frames;   /* frames that will come: T + 1 */
+    size_t tracers;    /* tracers in every frame (at most 8) */
 };
 
 enum jam_status jam_sink_begin(jam_sink *sink, const struct jam_sink_info *info);
@@ -73,6 +74,10 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
                                      size_t sites, uint64_t frames,
                                      uint64_t *width, uint64_t *height,
                                      unsigned *scale, char *why, size_t why_len);
+
+/* Tracers' world lines are drawn over the diagram as staircases through the
+ * cells' centres: the jump along row t, then down to row t+1, one pixel
+ * wide, in a colour of their own (wrapping round the ring's edges). */
 
 /* A sink that writes a space-time diagram as PNG to `fp` (which the caller
  * opened and closes), streaming: one image row is held, not the image.

@@ -26,6 +26,12 @@ static const struct {
                                          { 0, 1, 1 }, true } },
 };
 
+/* ColorBrewer Set1 without its red and blue, which the flow style uses. */
+const struct rgb tracer_colours[TRACER_COLOURS] = {
+    { 255, 127, 0 }, { 77, 175, 74 }, { 152, 78, 163 }, { 166, 86, 40 },
+    { 247, 129, 191 }, { 230, 171, 2 }, { 0, 191, 196 }, { 102, 102, 0 },
+};
+
 const struct style_palette *palette_of(enum jam_style style)
 {
     return &styles[style].palette;

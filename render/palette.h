@@ -27,4 +27,8 @@ struct style_palette {
 
 const struct style_palette *palette_of(enum jam_style style);
 
+/* The tracers' colours, in order. */
+#define TRACER_COLOURS 8
+extern const struct rgb tracer_colours[TRACER_COLOURS];
+
 #endif

@@ -68,7 +68,8 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     struct png_sink *s = (struct png_sink *)base;
     char why[240];
     enum jam_status st;
-    s->raster = raster_create(s->opt, info->sites, info->frames, &st, why, sizeof why);
+    s->raster = raster_create(s->opt, info->sites, info->frames, info->tracers, &st,
+                              why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
     const struct raster_layout *l = raster_layout(s->raster);
@@ -92,11 +93,13 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (l->format == RASTER_INDEXED) {
         png_color colours[16];
-        for (unsigned i = 0; i < l->palette->count; i++)
-            colours[i] = (png_color){ l->palette->colours[i].r,
-                                      l->palette->colours[i].g,
-                                      l->palette->colours[i].b };
-        png_set_PLTE(s->png, s->info, colours, (int)l->palette->count);
+        for (unsigned i = 0; i < l->entries; i++) {
+            const struct rgb *c = i < l->palette->count
+                                      ? &l->palette->colours[i]
+                                      : &tracer_colours[i - l->palette->count];
+            colours[i] = (png_color){ c->r, c->g, c->b };
+        }
+        png_set_PLTE(s->png, s->info, colours, (int)l->entries);
     }
     png_text text[16];
     size_t count = s->opt->text_count < 16 ? s->opt->text_count : 16;

@@ -44,6 +44,8 @@ struct raster {
     uint8_t *row;               /* one packed image row */
     uint8_t *grid_row;          /* the packed row of a horizontal grid line */
     uint8_t *px;                /* one unpacked row: entry or grey per pixel */
+    uint8_t *mark;              /* tracer k + 1 on a pixel of this row, or 0 */
+    uint8_t *scratch;           /* a packed row with tracers drawn */
     uint8_t *cell;              /* per cell: entry or grey (cell mode) */
     uint8_t *occ;               /* density style: occupancy per cell */
     uint8_t *grey;              /* density style: grey level per count */
@@ -78,27 +80,32 @@ static enum jam_status refuse(enum jam_status *status, enum jam_status st,
 }
 
 struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
-                             uint64_t frames, enum jam_status *status,
+                             uint64_t frames, size_t tracers, enum jam_status *status,
                              char *why, size_t why_len)
 {
-    struct raster_layout lay = { .palette = palette_of(o->style) };
+    struct raster_layout lay = { .palette = palette_of(o->style), .tracers = tracers };
+    if (tracers > TRACER_COLOURS) {
+        refuse(status, JAM_ERANGE, why, why_len, "at most 8 tracers can be drawn");
+        return NULL;
+    }
+    lay.entries = lay.palette->count + (unsigned)tracers;
     *status = jam_diagram_geometry(o, sites, frames, &lay.width, &lay.height,
                                    &lay.scale, why, why_len);
     if (*status != JAM_OK)
         return NULL;
     lay.grid = lay.scale >= 4 && o->grid;
     if (lay.scale == 0) {
-        lay.format = lay.palette->grey ? RASTER_GREY8 : RASTER_RGB8;
+        lay.format = lay.palette->grey && !tracers ? RASTER_GREY8 : RASTER_RGB8;
     } else if (o->style == JAM_STYLE_DENSITY) {
-        lay.format = RASTER_GREY8;
-    } else if (lay.palette->grey && !lay.grid) {
+        lay.format = tracers ? RASTER_RGB8 : RASTER_GREY8;
+    } else if (lay.palette->grey && !lay.grid && !tracers) {
         lay.format = RASTER_GREY1;
     } else {
         lay.format = RASTER_INDEXED;
     }
     lay.bit_depth = lay.format == RASTER_GREY1 ? 1
-                    : lay.format == RASTER_INDEXED ? (lay.palette->count <= 2 ? 1
-                                                      : lay.palette->count <= 4 ? 2 : 4)
+                    : lay.format == RASTER_INDEXED ? (lay.entries <= 2 ? 1
+                                                      : lay.entries <= 4 ? 2 : 4)
                     : 8;
     uint64_t bits = lay.width * lay.bit_depth * (lay.format == RASTER_RGB8 ? 3 : 1);
     lay.row_bytes = (size_t)((bits + 7) / 8);
@@ -115,7 +122,9 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
     r->stride = (sites + 63) / 64;
     r->row = calloc(lay.row_bytes + 8, 1);
     r->px = calloc(lay.width + 8, 1);
-    bool ok = r->row && r->px;
+    r->mark = tracers ? calloc(lay.width + 8, 1) : NULL;
+    r->scratch = tracers ? calloc(lay.row_bytes + 8, 1) : NULL;
+    bool ok = r->row && r->px && (!tracers || (r->mark && r->scratch));
     if (lay.scale) {
         r->cell = calloc(sites, 1);
         bool density = o->style == JAM_STYLE_DENSITY;
@@ -184,6 +193,8 @@ void raster_destroy(struct raster *r)
     free(r->row);
     free(r->grid_row);
     free(r->px);
+    free(r->mark);
+    free(r->scratch);
     free(r->cell);
     free(r->occ);
     free(r->grey);
@@ -203,11 +214,22 @@ static bool bit(const uint64_t *w, size_t x)
     return (w[x >> 6] >> (x & 63)) & 1;
 }
 
-/* Packs r->px (one entry per pixel) into `out` at the layout's depth. */
+/* Packs r->px (one entry per pixel, or a grey level for density) into
+ * `out` at the layout's depth, tracer marks (if any) drawn over it. */
 static void pack(const struct raster *r, uint8_t *out)
 {
     const struct raster_layout *l = &r->lay;
     size_t w = (size_t)l->width;
+    const uint8_t *mark = r->mark;
+    if (l->format == RASTER_RGB8) {
+        for (size_t x = 0; x < w; x++) {
+            const struct rgb *c = mark && mark[x] ? &tracer_colours[mark[x] - 1] : NULL;
+            out[3 * x] = c ? c->r : r->px[x];
+            out[3 * x + 1] = c ? c->g : r->px[x];
+            out[3 * x + 2] = c ? c->b : r->px[x];
+        }
+        return;
+    }
     if (l->bit_depth == 8) {
         memcpy(out, r->px, w);
         return;
@@ -215,7 +237,7 @@ static void pack(const struct raster *r, uint8_t *out)
     unsigned depth = l->bit_depth, per = 8 / depth;
     memset(out, 0, l->row_bytes);
     for (size_t x = 0; x < w; x++) {
-        unsigned v = r->px[x];
+        unsigned v = mark && mark[x] ? l->palette->count + mark[x] - 1u : r->px[x];
         if (l->format == RASTER_GREY1)
             v = v == 0; /* entry 0 is white, grey sample 1 */
         out[x / per] |= (uint8_t)(v << (8 - depth * (x % per + 1)));
@@ -274,6 +296,61 @@ static void cell_entries(struct raster *r, const struct jam_frame *f)
     }
 }
 
+static int64_t floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
+}
+
+/* Marks pixels p0..p1 (unwrapped, either order) of the tracer row with
+ * `id`: round the row on a ring, clipped to it on the line. */
+static void mark_span(struct raster *r, int64_t p0, int64_t p1, bool wrap, uint8_t id)
+{
+    const int64_t w = (int64_t)r->lay.width;
+    if (p1 < p0) {
+        int64_t t = p0;
+        p0 = p1;
+        p1 = t;
+    }
+    if (wrap && p1 - p0 + 1 >= w) {
+        memset(r->mark, id, (size_t)w);
+        return;
+    }
+    if (!wrap) {
+        p0 = p0 < 0 ? 0 : p0;
+        p1 = p1 >= w ? w - 1 : p1;
+    }
+    for (int64_t p = p0; p <= p1; p++) {
+        int64_t q = wrap ? ((p % w) + w) % w : p;
+        r->mark[q] = id;
+    }
+}
+
+/* The tracers' pixels in pixel row k of the current cell row: down from
+ * the row above to the centre, the jump along the centre, down from the
+ * centre towards the next row. */
+static bool cell_marks(struct raster *r, const struct jam_frame *f, unsigned k)
+{
+    const unsigned s = r->lay.scale, c = s / 2;
+    bool any = false;
+    memset(r->mark, 0, (size_t)r->lay.width);
+    for (size_t i = 0; i < f->tracer_count && i < r->lay.tracers; i++) {
+        const struct jam_frame_tracer *tr = &f->tracers[i];
+        int64_t from = tr->y * (int64_t)s + c, to = (tr->y + tr->jump) * (int64_t)s + c;
+        uint8_t id = (uint8_t)(i + 1);
+        if (k < c && r->seen > 0)
+            mark_span(r, from, from, f->periodic, id);
+        else if (k == c)
+            mark_span(r, from, to, f->periodic, id);
+        else if (k > c && r->seen + 1 < r->frames)
+            mark_span(r, to, to, f->periodic, id);
+        else
+            continue;
+        any = true;
+    }
+    return any;
+}
+
 static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
                                   raster_emit emit, void *ctx)
 {
@@ -287,11 +364,33 @@ static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
             for (unsigned k = 0; k < s; k++, p++)
                 r->px[p] = (l->grid && k == 0 && x > 0) ? (uint8_t)l->palette->grid
                                                         : r->cell[x];
+        if (r->mark)
+            memset(r->mark, 0, (size_t)l->width);
         pack(r, r->row);
     }
     for (unsigned k = 0; k < s; k++) {
         bool line = l->grid && k == 0 && r->seen > 0;
-        enum jam_status st = emit(ctx, line ? r->grid_row : r->row);
+        const uint8_t *row = line ? r->grid_row : r->row;
+        if (r->mark && cell_marks(r, f, k)) {
+            /* Draw the tracers over this pixel row: re-pack it from the
+             * cells (or the grid line) with the marks on top. */
+            uint8_t *saved = NULL;
+            if (line) {
+                saved = malloc((size_t)l->width);
+                if (!saved)
+                    return JAM_ENOMEM;
+                memcpy(saved, r->px, (size_t)l->width);
+                memset(r->px, (int)l->palette->grid, (size_t)l->width);
+            }
+            uint8_t *out = r->scratch;
+            pack(r, out);
+            if (saved) {
+                memcpy(r->px, saved, (size_t)l->width);
+                free(saved);
+            }
+            row = out;
+        }
+        enum jam_status st = emit(ctx, row);
         if (st != JAM_OK)
             return st;
         r->rows_out++;
@@ -355,7 +454,12 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
     const size_t w = (size_t)r->lay.width;
     for (size_t i = 0; i < w; i++) {
         uint64_t am = r->a_mov[i], ab = r->a_blk[i];
-        if (r->lay.format == RASTER_GREY8) {
+        if (r->mark && r->mark[i]) {
+            const struct rgb *c = &tracer_colours[r->mark[i] - 1];
+            r->row[3 * i] = c->r;
+            r->row[3 * i + 1] = c->g;
+            r->row[3 * i + 2] = c->b;
+        } else if (r->lay.format == RASTER_GREY8) {
             r->row[i] = blend(hole->r, mov->r, blk->r, am, ab, total);
         } else {
             r->row[3 * i] = blend(hole->r, mov->r, blk->r, am, ab, total);
@@ -365,6 +469,8 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
     }
     memset(r->a_mov, 0, w * sizeof *r->a_mov);
     memset(r->a_blk, 0, w * sizeof *r->a_blk);
+    if (r->mark)
+        memset(r->mark, 0, w);
     r->rows_out++;
     return emit(ctx, r->row);
 }
@@ -391,6 +497,15 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
 
     uint64_t start = r->seen * r->row_u, end = start + r->row_u;
     while (start < end) {
+        /* The tracers' jumps of this step, on every image row it touches:
+         * cells y..y+jump map to columns floor(x W / N). */
+        for (size_t i = 0; i < f->tracer_count && i < r->lay.tracers; i++) {
+            const struct jam_frame_tracer *tr = &f->tracers[i];
+            int64_t w64 = (int64_t)r->lay.width, n64 = (int64_t)r->sites;
+            mark_span(r, floor_div(tr->y * w64, n64),
+                      floor_div((tr->y + tr->jump) * w64, n64), f->periodic,
+                      (uint8_t)(i + 1));
+        }
         uint64_t pix_end = (r->rows_out + 1) * r->pixh_u;
         uint64_t seg = (end < pix_end ? end : pix_end) - start;
         for (size_t i = 0; i < w; i++)

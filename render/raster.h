@@ -24,6 +24,8 @@ struct raster_layout {
     unsigned bit_depth;
     size_t row_bytes;
     const struct style_palette *palette;
+    size_t tracers;          /* tracer colours follow the style's entries */
+    unsigned entries;        /* palette entries in all */
 };
 
 struct raster;
@@ -34,7 +36,7 @@ typedef enum jam_status (*raster_emit)(void *ctx, const uint8_t *row);
 /* A rasteriser for `frames` frames of `sites` cells; NULL with *status and
  * why[] set when the image is impossible or memory is short. */
 struct raster *raster_create(const struct jam_diagram_options *options,
-                             size_t sites, uint64_t frames,
+                             size_t sites, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len);
 const struct raster_layout *raster_layout(const struct raster *r);
 enum jam_status raster_frame(struct raster *r, const struct jam_frame *frame,

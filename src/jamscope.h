@@ -69,6 +69,8 @@ bool jam_ring_equal(const jam_ring *a, const jam_ring *b);
 void jam_ring_complement(jam_ring *ring);
 /* The first occupied site at or after x (no wrap), or N if there is none. */
 size_t jam_ring_next_set(const jam_ring *ring, size_t x);
+/* The last occupied site at or before x (no wrap), or SIZE_MAX if none. */
+size_t jam_ring_prev_set(const jam_ring *ring, size_t x);
 /* The first empty site at or after x (no wrap), or N if there is none. */
 size_t jam_ring_next_clear(const jam_ring *ring, size_t x);
 /* A 64-bit hash of size and contents, equal on every machine. */
@@ -115,6 +117,41 @@ void jam_model_displacements(const struct jam_model *model,
 void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
                       uint64_t *out);
 
+/* ---- the passive tracer (section 6) ------------------------------------ */
+
+/* Before each flow step the tracer jumps, in its direction, to the nearest
+ * particle strictly beyond its position (on a ring the jump is 1..N sites);
+ * then the flow steps.  S(t) is the signed sum of the first t jumps and
+ * v(t) = S(t)/t.  Each jump is a find-next-set-bit over whole words. */
+enum jam_direction { JAM_BACKWARD = -1, JAM_FORWARD = 1 };
+
+struct jam_tracer {
+    enum jam_direction dir;
+    int64_t y;     /* position at the start of the current step */
+    int64_t s;     /* S(t), sites */
+    uint64_t t;    /* jumps made */
+};
+
+/* The jump from y on a ring of configuration x: the signed distance to the
+ * nearest particle strictly beyond y (the full circle when y holds the only
+ * particle); 0 when there are no particles.  y is a site 0..N-1. */
+int64_t jam_tracer_jump_ring(const jam_ring *x, size_t y, enum jam_direction dir);
+
+/* Makes the jump of the current step on a ring: y moves (mod N), s grows. */
+void jam_tracer_step_ring(struct jam_tracer *tracer, const jam_ring *x);
+
+/* The exact asymptotic speed of a tracer started at y0 on the orbit of x0
+ * (m >= 2): Brent's method over the joint state (configuration, position)
+ * gives the joint transient and period, and the speed is S over one period
+ * divided by its length, num/den in lowest terms (num signed). */
+enum jam_status jam_tracer_speed(const struct jam_model *model,
+                                 const jam_ring *x0, size_t y0,
+                                 enum jam_direction dir, uint64_t max_steps,
+                                 int64_t *num, uint64_t *den,
+                                 uint64_t *transient, uint64_t *period);
+
+struct jam_frame_tracer;
+
 /* ---- frames ----------------------------------------------------------- */
 
 /* One time step as the renderers see it: a borrowed, read-only view, valid
@@ -128,6 +165,17 @@ struct jam_frame {
     size_t stride;                  /* words per row */
     const uint64_t *occupied;
     const uint64_t *moving;         /* particles that move next; may be NULL */
+    /* Tracers: the position at the start of step t (site of the frame,
+     * which on a window of the line may lie outside it) and the signed
+     * jump of step t (0 in the last frame). */
+    const struct jam_frame_tracer *tracers;
+    size_t tracer_count;
+    bool periodic;                  /* a ring: world lines wrap at N */
+};
+
+struct jam_frame_tracer {
+    int64_t y;
+    int64_t jump;
 };
 
 /* ---- observables ------------------------------------------------------ */
@@ -222,6 +270,8 @@ uint64_t jam_line_time(const jam_line *line);
  * cover. */
 const jam_ring *jam_line_buffer(const jam_line *line);
 int64_t jam_line_origin(const jam_line *line);
+/* The buffer sites lo..hi that are exact at the current step. */
+void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi);
 
 /* ---- random numbers --------------------------------------------------- */
 

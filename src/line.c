@@ -88,3 +88,12 @@ void jam_line_step(jam_line *line)
 uint64_t jam_line_time(const jam_line *line) { return line->t; }
 const jam_ring *jam_line_buffer(const jam_line *line) { return line->cur; }
 int64_t jam_line_origin(const jam_line *line) { return line->origin; }
+
+void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi)
+{
+    /* The wrap's error enters one site a step: from both ends for the slow
+     * rule, from the right end only for the speedy shift. */
+    size_t n = jam_ring_sites(line->cur), t = (size_t)line->t;
+    *lo = line->model.rule == JAM_RULE_SPEEDY ? 0 : t;
+    *hi = n - 1 - t;
+}

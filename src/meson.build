@@ -10,6 +10,7 @@ core_sources = files(
   'speedy.c',
   'splitmix.c',
   'status.c',
+  'tracer.c',
 )
 
 core_inc = include_directories('.', '..')

@@ -148,3 +148,18 @@ void jam_ring_copy_range(jam_ring *dst, const jam_ring *src, size_t first)
     }
     dst->w[dst->words - 1] &= dst->last_mask;
 }
+
+size_t jam_ring_prev_set(const jam_ring *ring, size_t x)
+{
+    if (x >= ring->sites)
+        x = ring->sites - 1;
+    size_t i = x >> 6;
+    uint64_t word = ring->w[i] & (~(uint64_t)0 >> (63 - (x & 63)));
+    for (;;) {
+        if (word)
+            return i * 64 + 63 - (size_t)__builtin_clzll(word);
+        if (i == 0)
+            return SIZE_MAX;
+        word = ring->w[--i];
+    }
+}

@@ -59,6 +59,8 @@ void cli_run_defaults(struct cli_run *run)
     *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
 }
 
+static int parse_i64(const char *what, const char *text, size_t len, int64_t *out);
+
 int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
     switch (opt) {
@@ -92,6 +94,26 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
                             "unknown lattice '%s' (expected ring or line)", arg);
         run->line = strcmp(arg, "line") == 0;
         return CLI_OK;
+    case OPT_TRACER: {
+        if (run->tracers == CLI_TRACERS)
+            return cli_fail(CLI_USAGE, "--tracer", "at most %d tracers", CLI_TRACERS);
+        const char *at = strchr(arg, '@');
+        size_t len = at ? (size_t)(at - arg) : strlen(arg);
+        enum jam_direction dir;
+        if (len == 7 && strncmp(arg, "forward", 7) == 0)
+            dir = JAM_FORWARD;
+        else if (len == 8 && strncmp(arg, "backward", 8) == 0)
+            dir = JAM_BACKWARD;
+        else
+            return cli_fail(CLI_USAGE, "--tracer", "expected forward or backward[@X], "
+                            "got '%s'", arg);
+        int64_t start = 0;
+        if (at && parse_i64("--tracer", at + 1, strlen(at + 1), &start) != CLI_OK)
+            return CLI_USAGE;
+        run->tracer_dir[run->tracers] = dir;
+        run->tracer_start[run->tracers++] = start;
+        return CLI_OK;
+    }
     case OPT_WINDOW:
         run->windowed = true;
         return cli_parse_range("--window", arg, &run->first, &run->last);
@@ -103,13 +125,13 @@ static int parse_i64(const char *what, const char *text, size_t len, int64_t *ou
 {
     char buf[32];
     if (len == 0 || len >= sizeof buf)
-        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
+        return cli_fail(CLI_USAGE, what, "'%.*s' is not a site", (int)len, text);
     memcpy(buf, text, len);
     buf[len] = '\0';
     bool neg = buf[0] == '-';
     uint64_t v;
     if (!buf[neg] || strspn(buf + neg, "0123456789") != strlen(buf + neg))
-        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
+        return cli_fail(CLI_USAGE, what, "'%s' is not a site", buf);
     if (cli_parse_u64(what, buf + neg, (uint64_t)1 << 62, &v) != CLI_OK)
         return CLI_USAGE;
     *out = neg ? -(int64_t)v : (int64_t)v;
@@ -159,6 +181,18 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (!jam_init_on_line(&run->init))
             return cli_fail(CLI_USAGE, "--init", "random:m=M is not defined on the "
                             "line; use random:rho=R");
+        if (run->tracers) {
+            /* A tracer may wander: give it room, and stop with a clear
+             * message if it still leaves (cli_sim_tracers). */
+            uint64_t room = 4 * run->steps + 1024;
+            for (size_t i = 0; i < run->tracers; i++) {
+                int64_t y = run->tracer_start[i];
+                uint64_t out = y < run->first ? (uint64_t)(run->first - y)
+                               : y > run->last ? (uint64_t)(y - run->last) : 0;
+                if (out + room > run->reach)
+                    run->reach = out + room;
+            }
+        }
         struct jam_line_options lo = { run->first, run->last, run->steps,
                                        run->reach };
         uint64_t buffer;
@@ -177,6 +211,11 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (jam_ring_bytes(run->sites, &bytes) != JAM_OK)
             return cli_fail(CLI_USAGE, "-N", "N=%llu is too large",
                             (unsigned long long)run->sites);
+        for (size_t i = 0; i < run->tracers; i++)
+            if (run->tracer_start[i] < 0 || (uint64_t)run->tracer_start[i] >= run->sites)
+                return cli_fail(CLI_USAGE, "--tracer", "site %lld is not on the ring of "
+                                "N=%llu", (long long)run->tracer_start[i],
+                                (unsigned long long)run->sites);
     }
     uint64_t need = (uint64_t)bytes * rings_needed;
     uint64_t have = physical_memory();

@@ -35,12 +35,17 @@ struct cli_run {
     uint64_t steps;       /* T */
     const char *output;   /* -o, NULL for stdout */
     uint64_t reach;       /* line: exact sites needed round the window */
+    /* --tracer forward|backward[@X], up to CLI_TRACERS of them */
+    size_t tracers;
+    enum jam_direction tracer_dir[8];
+    int64_t tracer_start[8];
     bool parsed;          /* init holds a parsed spec */
 };
 
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
-       OPT_WINDOW };
+       OPT_WINDOW, OPT_TRACER };
+#define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
     { "dual", no_argument, NULL, OPT_DUAL },                       \
@@ -49,6 +54,7 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "sites", required_argument, NULL, OPT_SITES },               \
     { "lattice", required_argument, NULL, OPT_LATTICE },           \
     { "window", required_argument, NULL, OPT_WINDOW },             \
+    { "tracer", required_argument, NULL, OPT_TRACER },             \
     { "output", required_argument, NULL, 'o' }
 #define CLI_RUN_SHORT_OPTIONS "N:T:o:"
 #define CLI_RUN_HELP                                                        \
@@ -66,6 +72,8 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  --lattice ring|line  periodic ring of N sites (default), or the\n"   \
     "                       unbounded line, computed exactly\n"             \
     "  --window A:B         the sites A..B of the line that are shown\n"    \
+    "  --tracer forward|backward[@X]  a passive tracer starting at site X\n"\
+    "                       (default 0); repeat for several\n"             \
     "  -T, --steps T        steps to run (default 0)\n"                     \
     "  -o, --output FILE    write to FILE (atomically) instead of stdout\n"
 
@@ -93,6 +101,10 @@ struct cli_sim {
     /* Two tagged particles (line sites at the current step), if any. */
     bool tagged;
     int64_t tag[2];
+    /* The tracers, and the jumps of the current step once computed. */
+    struct jam_tracer tracer[CLI_TRACERS];
+    struct jam_frame_tracer frame_tracer[CLI_TRACERS];
+    bool jumps_known;
 };
 
 /* Sets up the simulation; CLI_OK or CLI_FAILED (printed).  `tags` may be
@@ -106,7 +118,11 @@ const uint64_t *cli_sim_moving(struct cli_sim *sim);
 int cli_sim_observe(const struct cli_sim *sim, struct jam_observables *obs);
 /* The observables between the tagged particles (Proposition var-pr-unb). */
 int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs);
-void cli_sim_step(struct cli_sim *sim);
+/* The tracers' positions and this step's jumps, in the view's sites;
+ * CLI_OK or CLI_FAILED (printed: a tracer left the computed region). */
+int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out);
+/* Steps the tracers (jump first) and the flow; CLI_OK or CLI_FAILED. */
+int cli_sim_step(struct cli_sim *sim);
 void cli_sim_close(struct cli_sim *sim);
 
 /* Parses "A:B" (signed integers, A <= B). */

@@ -183,14 +183,26 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
     }
 
     bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
-    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames };
+    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
+                                  .tracers = run.tracers };
     enum jam_status st = jam_sink_begin(sink, &info);
     for (uint64_t t = 0; st == JAM_OK; t++) {
         const jam_ring *view = cli_sim_view(&sim);
+        const struct jam_frame_tracer *tracers = NULL;
+        struct jam_frame_tracer last[CLI_TRACERS];
+        if (run.tracers && cli_sim_tracers(&sim, &tracers) != CLI_OK)
+            break;
+        if (run.tracers && t == run.steps) {
+            /* The last row: no jump leads anywhere from it. */
+            for (size_t i = 0; i < run.tracers; i++)
+                last[i] = (struct jam_frame_tracer){ tracers[i].y, 0 };
+            tracers = last;
+        }
         struct jam_frame frame = {
             .t = t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
             .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
-            .moving = cli_sim_moving(&sim),
+            .moving = cli_sim_moving(&sim), .tracers = tracers,
+            .tracer_count = run.tracers, .periodic = !run.line,
         };
         st = jam_sink_frame(sink, &frame);
         if (progress && t % (run.steps / 100) == 0)
@@ -198,10 +210,17 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
                     (unsigned long long)(100 * t / run.steps));
         if (t == run.steps)
             break;
-        cli_sim_step(&sim);
+        if (cli_sim_step(&sim) != CLI_OK)
+            break;
     }
     if (progress)
         fputs("\r                          \r", stderr);
+    if (st == JAM_OK && sim.t != run.steps) {
+        /* The simulation stopped early and said why. */
+        cli_output_close(&out, false);
+        rc = CLI_FAILED;
+        goto done;
+    }
     if (st == JAM_OK)
         st = jam_sink_end(sink);
     if (st != JAM_OK) {

@@ -9,7 +9,9 @@
 static const char help[] =
     "usage: jamscope print --init SPEC [OPTIONS]\n\n"
     "Prints T+1 lines; line t is the configuration at time t, site 0 first,\n"
-    "then two spaces and t=<t>, as in the paper's figures.\n\n"
+    "then two spaces and t=<t>, as in the paper's figures; with tracers, each\n"
+    "adds \"  y=<position>  S=<S(t)>\" (position at the start of step t, the\n"
+    "signed sum of its first t jumps).\n\n"
     CLI_RUN_HELP
     "  -h, --help           this text\n";
 
@@ -67,17 +69,24 @@ int cmd_print(int argc, char **argv)
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
+    bool ok = true;
     for (uint64_t t = 0;; t++) {
         format_line(cli_sim_view(&sim), line);
         fwrite(line, 1, (size_t)run.sites, out.fp);
+        fprintf(out.fp, "  t=%llu", (unsigned long long)t);
+        for (size_t i = 0; i < run.tracers; i++)
+            fprintf(out.fp, "  y=%lld  S=%lld", (long long)sim.tracer[i].y,
+                    (long long)sim.tracer[i].s);
         /* A failed write leaves the stream's error flag set, which
          * cli_output_close reports; there is no point going on. */
-        if (fprintf(out.fp, "  t=%llu\n", (unsigned long long)t) < 0 ||
-            t == run.steps)
+        if (fputc('\n', out.fp) == EOF || t == run.steps)
             break;
-        cli_sim_step(&sim);
+        if (cli_sim_step(&sim) != CLI_OK) {
+            ok = false;
+            break;
+        }
     }
-    rc = cli_output_close(&out, true);
+    rc = cli_output_close(&out, ok);
 done:
     free(line);
     cli_sim_close(&sim);

@@ -71,8 +71,41 @@ struct tags {
     double velocity;
 };
 
+/* Column names of tracer k (0-based): tracer_x, then tracer2_x, ... */
+static void tracer_key(char *buf, size_t len, size_t k, const char *what)
+{
+    if (k == 0)
+        snprintf(buf, len, "tracer_%s", what);
+    else
+        snprintf(buf, len, "tracer%zu_%s", k + 1, what);
+}
+
+static void tracer_fields(FILE *fp, bool json, uint64_t t, const struct cli_sim *sim)
+{
+    for (size_t k = 0; k < sim->run->tracers; k++) {
+        const struct jam_tracer *tr = &sim->tracer[k];
+        if (!json) {
+            fprintf(fp, ",%lld,%lld,", (long long)tr->y, (long long)tr->s);
+            if (t > 0)
+                fprintf(fp, "%.12g", (double)tr->s / (double)t);
+            continue;
+        }
+        char kx[40], ks[40], kv[40];
+        tracer_key(kx, sizeof kx, k, "x");
+        tracer_key(ks, sizeof ks, k, "s");
+        tracer_key(kv, sizeof kv, k, "v");
+        fprintf(fp, ", \"%s\": %lld, \"%s\": %lld, \"%s\": ", kx, (long long)tr->y, ks,
+                (long long)tr->s, kv);
+        if (t > 0)
+            fprintf(fp, "%.12g", (double)tr->s / (double)t);
+        else
+            fputs("null", fp);
+    }
+}
+
 static void record(FILE *fp, bool json, bool first, uint64_t t,
-                   const struct jam_observables *o, const struct tags *tg)
+                   const struct jam_observables *o, const struct tags *tg,
+                   const struct cli_sim *sim)
 {
     double density = (double)o->particles / (double)o->sites;
     double v = jam_observables_velocity(o);
@@ -87,6 +120,7 @@ static void record(FILE *fp, bool json, bool first, uint64_t t,
         if (tg->on)
             fprintf(fp, ",%lld,%lld,%.12g", (long long)tg->left,
                     (long long)tg->right, tg->velocity);
+        tracer_fields(fp, json, t, sim);
         fputc('\n', fp);
         return;
     }
@@ -104,6 +138,7 @@ static void record(FILE *fp, bool json, bool first, uint64_t t,
     if (tg->on)
         fprintf(fp, ", \"tag_left\": %lld, \"tag_right\": %lld, \"tag_velocity\": %.12g",
                 (long long)tg->left, (long long)tg->right, tg->velocity);
+    tracer_fields(fp, json, t, sim);
     fputc('}', fp);
 }
 
@@ -137,7 +172,7 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
             fprintf(fp, "%.12g", s->line_prediction);
         else
             fputs("null", fp);
-        fputs(", \"predicted_velocity_exact\": null}\n", fp);
+        fputs(", \"predicted_velocity_exact\": null}", fp);
         return;
     }
     if (!json) {
@@ -164,8 +199,106 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
         fprintf(fp, "\"transient\": null, \"period\": null, "
                     "\"final_velocity\": null, \"final_velocity_exact\": null, "
                     "\"cycle_search\": \"%s\", ", why_not);
-    fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"}\n",
+    fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"}",
             ratio(s->pred_num, s->pred_den), pred);
+}
+
+/* Writes one key/value pair of the tracer summary (value NULL: empty). */
+static void summary_pair(FILE *fp, bool json, bool *first, const char *key,
+                         const char *value, bool quoted)
+{
+    if (!json) {
+        fprintf(fp, "# %s=%s\n", key, value ? value : "");
+        return;
+    }
+    fprintf(fp, "%s\"%s\": ", *first ? "" : ", ", key);
+    if (!value)
+        fputs("null", fp);
+    else if (quoted)
+        fprintf(fp, "\"%s\"", value);
+    else
+        fputs(value, fp);
+    *first = false;
+}
+
+/* The tracers' asymptotic speeds: exact on a ring (the joint periodic
+ * regime), v(T) on the line; and the paper's prediction (Theorem tr-th,
+ * for the slow model): forward 1 if rho <= 1/2 (it depends on the
+ * configuration above), backward -max(1, N/m - 1). */
+static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
+                          const jam_ring *x0, const struct cli_sim *sim, uint64_t limit)
+{
+    bool first = true;
+    if (json)
+        fputs(",\n  \"tracers\": {", fp);
+    for (size_t k = 0; k < run->tracers; k++) {
+        char key[40], val[64], exact[64], suffix[8] = "";
+        if (k)
+            snprintf(suffix, sizeof suffix, "%zu", k + 1);
+        enum jam_direction dir = run->tracer_dir[k];
+        bool have = false;
+        int64_t num = 0;
+        uint64_t den = 1;
+        if (!run->line) {
+            uint64_t mu, lambda;
+            enum jam_status st = jam_tracer_speed(&run->model, x0,
+                                                  (size_t)run->tracer_start[k], dir,
+                                                  limit, &num, &den, &mu, &lambda);
+            if (st == JAM_ENOMEM)
+                return cli_fail(CLI_FAILED, "stats", "out of memory");
+            have = st == JAM_OK;
+            if (have) {
+                snprintf(key, sizeof key, "tracer%s_transient", suffix);
+                snprintf(val, sizeof val, "%llu", (unsigned long long)mu);
+                summary_pair(fp, json, &first, key, val, false);
+                snprintf(key, sizeof key, "tracer%s_period", suffix);
+                snprintf(val, sizeof val, "%llu", (unsigned long long)lambda);
+                summary_pair(fp, json, &first, key, val, false);
+            }
+        } else if (sim->t > 0) {
+            uint64_t a, b, mag = (uint64_t)(sim->tracer[k].s < 0 ? -sim->tracer[k].s
+                                                                  : sim->tracer[k].s);
+            jam_observables_velocity_exact(&(struct jam_observables){
+                                               .particles = sim->t, .moves = mag },
+                                           &a, &b);
+            num = sim->tracer[k].s < 0 ? -(int64_t)a : (int64_t)a;
+            den = b;
+            have = true;
+        }
+        snprintf(key, sizeof key, "tracer%s_speed", suffix);
+        snprintf(val, sizeof val, "%.12g", (double)num / (double)den);
+        summary_pair(fp, json, &first, key, have ? val : NULL, false);
+        snprintf(key, sizeof key, "tracer%s_speed_exact", suffix);
+        snprintf(exact, sizeof exact, "%lld/%llu", (long long)num, (unsigned long long)den);
+        summary_pair(fp, json, &first, key, have ? exact : NULL, true);
+
+        /* The paper's prediction, for the slow model on a ring. */
+        bool predicted = false;
+        if (!run->line && run->model.rule == JAM_RULE_SLOW && !run->model.dual) {
+            uint64_t n = run->sites, m = jam_ring_count(x0);
+            if (dir == JAM_FORWARD && 2 * m <= n) {
+                snprintf(val, sizeof val, "1");
+                snprintf(exact, sizeof exact, "1/1");
+                predicted = true;
+            } else if (dir == JAM_BACKWARD) {
+                uint64_t p = n - m > m ? n - m : m, a, b;
+                jam_observables_velocity_exact(&(struct jam_observables){
+                                                   .particles = m, .moves = p },
+                                               &a, &b);
+                snprintf(val, sizeof val, "%.12g", -(double)a / (double)b);
+                snprintf(exact, sizeof exact, "-%llu/%llu", (unsigned long long)a,
+                         (unsigned long long)b);
+                predicted = true;
+            }
+        }
+        snprintf(key, sizeof key, "tracer%s_predicted", suffix);
+        summary_pair(fp, json, &first, key, predicted ? val : NULL, false);
+        snprintf(key, sizeof key, "tracer%s_predicted_exact", suffix);
+        summary_pair(fp, json, &first, key, predicted ? exact : NULL, true);
+    }
+    if (json)
+        fputs("}", fp);
+    return CLI_OK;
 }
 
 /* The transient and period of the orbit of x0, and the velocity at the
@@ -324,7 +457,16 @@ int cmd_stats(int argc, char **argv)
     } else {
         fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
               "longest_cluster,longest_hole_cluster", fp);
-        fputs(tagged ? ",tag_left,tag_right,tag_velocity\n" : "\n", fp);
+        if (tagged)
+            fputs(",tag_left,tag_right,tag_velocity", fp);
+        for (size_t k = 0; k < run.tracers; k++) {
+            char kx[40], ks[40], kv[40];
+            tracer_key(kx, sizeof kx, k, "x");
+            tracer_key(ks, sizeof ks, k, "s");
+            tracer_key(kv, sizeof kv, k, "v");
+            fprintf(fp, ",%s,%s,%s", kx, ks, kv);
+        }
+        fputc('\n', fp);
     }
     struct jam_observables o;
     for (uint64_t t = 0;; t++) {
@@ -339,10 +481,11 @@ int cmd_stats(int argc, char **argv)
             tg.right = sim.tag[1];
             tg.velocity = jam_observables_velocity(&between);
         }
-        record(fp, json, t == 0, t, &o, &tg);
+        record(fp, json, t == 0, t, &o, &tg, &sim);
         if (t == run.steps || ferror(fp))
             break;
-        cli_sim_step(&sim);
+        if ((rc = cli_sim_step(&sim)) != CLI_OK)
+            break;
     }
     if (json)
         fputs("\n  ],\n", fp);
@@ -360,8 +503,10 @@ int cmd_stats(int argc, char **argv)
     }
     if (rc == CLI_OK)
         write_summary(fp, json, &sum);
+    if (rc == CLI_OK && run.tracers)
+        rc = tracer_summary(fp, json, &run, x0, &sim, limit);
     if (json)
-        fputs("}\n", fp);
+        fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
 done:
     jam_ring_destroy(x0);

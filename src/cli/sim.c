@@ -22,11 +22,19 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
     sim->moving = calloc((n + 63) / 64, sizeof *sim->moving);
     if (!sim->moving)
         goto oom;
+    for (size_t i = 0; i < run->tracers; i++)
+        sim->tracer[i] = (struct jam_tracer){ run->tracer_dir[i], run->tracer_start[i], 0, 0 };
     if (!run->line) {
         sim->cur = cli_run_initial(run);
         sim->next = jam_ring_create(n);
         if (!sim->cur || !sim->next)
             goto oom;
+        size_t m = jam_ring_count(sim->cur);
+        if (run->tracers && m < 2) {
+            cli_sim_close(sim);
+            return cli_fail(CLI_USAGE, "--tracer", "a tracer needs at least two particles "
+                            "on the ring (m=%zu)", m);
+        }
         return CLI_OK;
     }
     struct jam_line_options lo = { run->first, run->last, run->steps, run->reach };
@@ -115,15 +123,72 @@ int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs)
                         (size_t)(sim->tag[1] - sim->tag[0]), obs);
 }
 
-void cli_sim_step(struct cli_sim *sim)
+/* A tracer's jump on the line, found in the exact part of the buffer. */
+static int line_jump(const struct cli_sim *sim, const struct jam_tracer *tr,
+                     int64_t *jump)
 {
+    const jam_ring *buf = jam_line_buffer(sim->line);
+    int64_t origin = jam_line_origin(sim->line);
+    size_t lo, hi, y = (size_t)(tr->y - origin), p;
+    jam_line_exact(sim->line, &lo, &hi);
+    if (tr->y - origin < (int64_t)lo || tr->y - origin > (int64_t)hi)
+        p = SIZE_MAX;
+    else if (tr->dir == JAM_FORWARD)
+        p = y < hi ? jam_ring_next_set(buf, y + 1) : SIZE_MAX;
+    else
+        p = y > lo ? jam_ring_prev_set(buf, y - 1) : SIZE_MAX;
+    if (p == SIZE_MAX || p < lo || p > hi)
+        return cli_fail(CLI_FAILED, "--tracer",
+                        "at t=%llu the tracer at site %lld finds no particle in the "
+                        "computed part of the line; widen --window",
+                        (unsigned long long)sim->t, (long long)tr->y);
+    *jump = (int64_t)p - (int64_t)y;
+    return CLI_OK;
+}
+
+int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out)
+{
+    const struct cli_run *run = sim->run;
+    *out = sim->frame_tracer;
+    if (sim->jumps_known)
+        return CLI_OK;
+    for (size_t i = 0; i < run->tracers; i++) {
+        const struct jam_tracer *tr = &sim->tracer[i];
+        int64_t jump = 0;
+        if (!sim->line)
+            jump = jam_tracer_jump_ring(sim->cur, (size_t)tr->y, tr->dir);
+        else if (line_jump(sim, tr, &jump) != CLI_OK)
+            return CLI_FAILED;
+        sim->frame_tracer[i] = (struct jam_frame_tracer){
+            .y = tr->y - (sim->line ? run->first : 0), .jump = jump };
+    }
+    sim->jumps_known = true;
+    return CLI_OK;
+}
+
+int cli_sim_step(struct cli_sim *sim)
+{
+    const struct jam_frame_tracer *ft;
+    if (sim->run->tracers && cli_sim_tracers(sim, &ft) != CLI_OK)
+        return CLI_FAILED;
+    for (size_t i = 0; i < sim->run->tracers; i++) {
+        struct jam_tracer *tr = &sim->tracer[i];
+        int64_t jump = sim->frame_tracer[i].jump;
+        tr->y += jump;
+        if (!sim->line)
+            tr->y = (tr->y % (int64_t)sim->run->sites + (int64_t)sim->run->sites) %
+                    (int64_t)sim->run->sites;
+        tr->s += jump;
+        tr->t++;
+    }
+    sim->jumps_known = false;
     sim->t++;
     if (!sim->line) {
         jam_model_step(&sim->run->model, sim->cur, sim->next);
         jam_ring *tmp = sim->cur;
         sim->cur = sim->next;
         sim->next = tmp;
-        return;
+        return CLI_OK;
     }
     if (sim->tagged) {
         const jam_ring *buf = jam_line_buffer(sim->line);
@@ -135,6 +200,7 @@ void cli_sim_step(struct cli_sim *sim)
     }
     jam_line_step(sim->line);
     jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
+    return CLI_OK;
 }
 
 void cli_sim_close(struct cli_sim *sim)
