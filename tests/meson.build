@@ -102,7 +102,7 @@ bad_cases = {
   'bad-line-no-window' : ['the line needs --window A:B', ['print', '--lattice', 'line', '--init', 'pattern:01']],
   'bad-line-random-m' : ['random:m=M is not defined on the line', ['print', '--lattice', 'line', '--window', '0:9', '--init', 'random:m=3']],
   'bad-window-order' : ['--window: .5:3. ends before it starts', ['print', '--lattice', 'line', '--window', '5:3', '--init', 'pattern:01']],
-  'bad-window-text' : ['--window: .a:b. is not a range', ['print', '--lattice', 'line', '--window', 'a:b', '--init', 'pattern:01']],
+  'bad-window-text' : ['--window: .a. is not a site', ['print', '--lattice', 'line', '--window', 'a:b', '--init', 'pattern:01']],
   'bad-lattice' : ['unknown lattice .torus.', ['print', '--lattice', 'torus', '--init', '0101']],
   'bad-line-n' : ['-N: the line has no size', ['print', '--lattice', 'line', '--window', '0:9', '-N', '10', '--init', 'pattern:01']],
   'bad-tag-ring' : ['--tag: tagged particles need --lattice line', ['stats', '--init', '0101', '--tag', '1,3']],
