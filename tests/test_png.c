@@ -413,6 +413,67 @@ static void downsampling(void)
     }
 }
 
+/* Tracers' world lines: every pixel of a diagram with two tracers, the
+ * staircase computed here from the orbit by scanning for the nearest
+ * particle, as section 6 defines the jump. */
+static void tracers(void)
+{
+    static const struct rgb colours[] = { { 255, 127, 0 }, { 77, 175, 74 } };
+    const unsigned s = 6, c = s / 2;
+    struct jam_model slow = { JAM_RULE_SLOW, false };
+    struct orbit o = simulate(slow, "random:rho=0.3,seed=8", 40, 30);
+    int sense[2] = { 1, -1 };
+    long y[2] = { 5, 33 }, ys[2][32], jumps[2][32];
+    for (size_t t = 0; t < o.rows; t++)
+        for (int k = 0; k < 2; k++) {
+            long d = 0;
+            do
+                d++;
+            while (!o.occ[t * o.n + (size_t)(((y[k] + sense[k] * d) % 40 + 40) % 40)]);
+            ys[k][t] = y[k];
+            jumps[k][t] = t + 1 < o.rows ? sense[k] * d : 0;
+            y[k] = ((y[k] + sense[k] * d) % 40 + 40) % 40;
+        }
+    EXPECT(run("diagram", "--init", "random:rho=0.3,seed=8", "-N", "40", "--steps", "30",
+               "--scale", "6", "--tracer", "forward@5", "--tracer", "backward@33", "-o",
+               path("tracer.png")) == 0, "tracer diagram failed");
+    struct image img;
+    if (!decode(path("tracer.png"), &img))
+        return;
+    size_t w = 40 * s, wrong = 0, on_line = 0;
+    for (size_t py = 0; py < img.height && img.width == w; py++)
+        for (size_t px = 0; px < w; px++) {
+            size_t t = py / s, k = py % s;
+            struct rgb want = cell_colour(&o, PAPER, px / s, t, 0);
+            for (int i = 0; i < 2; i++) {
+                long from = ys[i][t] * (long)s + (long)c;
+                long to = (ys[i][t] + jumps[i][t]) * (long)s + (long)c;
+                bool hit = false;
+                if (k < c && t > 0)
+                    hit = (long)px == from;
+                else if (k == c) {
+                    long lo = from < to ? from : to, hi = from < to ? to : from;
+                    for (long p = lo; p <= hi && !hit; p++)
+                        hit = (size_t)(((p % (long)w) + (long)w) % (long)w) == px;
+                } else if (k > c && t + 1 < o.rows)
+                    hit = (size_t)(((to % (long)w) + (long)w) % (long)w) == px;
+                if (hit)
+                    want = colours[i];
+            }
+            on_line += !same(want, cell_colour(&o, PAPER, px / s, t, 0));
+            if (!same(pixel(&img, px, py), want) && wrong++ < 3)
+                fprintf(stderr, "tracer: pixel (%zu,%zu) %d,%d,%d, expected %d,%d,%d\n",
+                        px, py, pixel(&img, px, py).r, pixel(&img, px, py).g,
+                        pixel(&img, px, py).b, want.r, want.g, want.b);
+        }
+    EXPECT(img.width == w && img.height == 31 * s, "tracer image %ux%u", img.width,
+           img.height);
+    EXPECT(wrong == 0 && on_line > 200, "tracer: %zu pixels wrong, %zu on world lines",
+           wrong, on_line);
+    free(img.rgb);
+    orbit_free(&o);
+}
+
 static bool same_file(const char *a, const char *b)
 {
     FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
@@ -552,6 +613,7 @@ int main(int argc, char **argv)
     figure_cells();
     styles();
     downsampling();
+    tracers();
     files();
     memory();
     clean_dir();

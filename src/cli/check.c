@@ -26,6 +26,7 @@ enum {
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
     C_LONGEST, C_SINGLE, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
+    C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_RANGE,
     C_COUNT
 };
 
@@ -48,6 +49,10 @@ static const struct claim templates[C_COUNT] = {
     [C_UNB_TRANSIENT] = { "line: Sturmian transient <= 1/(2|1/2-rho|)", "proof of 1D-unb-th", CLAIM_PAPER, true },
     [C_UNB_HALF] = { "line: rho = 1/2, tagged velocity -> 1", "Theorem 1D-unb-half-th", CLAIM_MATH, true },
     [C_UNB_REGULAR] = { "line: Sturmian stays regular, phi(N) = 1/N", "Lemma ref-inv", CLAIM_PAPER, true },
+    [C_TR_FORWARD] = { "tracer: forward speed 1 for rho <= 1/2", "Theorem tr-th", CLAIM_MATH },
+    [C_TR_BACKWARD] = { "tracer: backward speed -max(1, 1/rho - 1)", "Theorem tr-th", CLAIM_MATH },
+    [C_TR_EXAMPLES] = { "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", "proof of tr-th", CLAIM_PAPER },
+    [C_TR_RANGE] = { "tracer: forward, rho > 1/2, depends on X", "proof of tr-th", CLAIM_MEASURED },
     [C_UNB_MONOTONE] = { "line: tagged velocity never decreases", "Prop. var-pr-unb", CLAIM_PAPER, true },
 };
 
@@ -606,6 +611,182 @@ static bool tagged_claims(struct claim *claims)
     return true;
 }
 
+/* ---- section 6: the passive tracer ---- */
+
+/* Products of two 64-bit numbers, for comparing fractions exactly. */
+__extension__ typedef __int128 wide;
+
+struct speed_range {
+    int64_t lo_num, hi_num;
+    uint64_t lo_den, hi_den;
+    bool any;
+};
+
+static bool below(int64_t a, uint64_t b, int64_t c, uint64_t d)
+{
+    return (wide)a * (wide)d < (wide)c * (wide)b;
+}
+
+/* Theorem tr-th for the tracer started at every site of x. */
+static bool tracer_claims_on(struct ctx *c, const jam_ring *x, struct speed_range *range)
+{
+    size_t n = c->n, m = jam_ring_count(x);
+    if (m < 2)
+        return true;
+    for (size_t y = 0; y < n; y++)
+        for (int d = 0; d < 2; d++) {
+            enum jam_direction dir = d ? JAM_BACKWARD : JAM_FORWARD;
+            int64_t num;
+            uint64_t den, mu, lambda;
+            enum jam_status st = jam_tracer_speed(&slow, x, y, dir, 64 * (uint64_t)n * n + 4096,
+                                                  &num, &den, &mu, &lambda);
+            int id = d ? C_TR_BACKWARD : C_TR_FORWARD;
+            if (st == JAM_ENOMEM)
+                return false;
+            if (dir == JAM_FORWARD && 2 * m > n) {
+                /* The paper makes no claim here: record what is found. */
+                if (st == JAM_OK && (!range->any || below(num, den, range->lo_num, range->lo_den))) {
+                    range->lo_num = num;
+                    range->lo_den = den;
+                }
+                if (st == JAM_OK && (!range->any || below(range->hi_num, range->hi_den, num, den))) {
+                    range->hi_num = num;
+                    range->hi_den = den;
+                }
+                range->any |= st == JAM_OK;
+                tried(c, C_TR_RANGE);
+                continue;
+            }
+            tried(c, id);
+            /* forward: 1; backward: -(N-m)/m below half, -1 from it on */
+            int64_t want_num = dir == JAM_FORWARD ? 1 : -(int64_t)(n - m > m ? n - m : m);
+            uint64_t want_den = dir == JAM_FORWARD ? 1 : m;
+            if (st != JAM_OK)
+                refute(c, id, x, "tracer at %zu: %s", y, jam_strerror(st));
+            else if ((wide)num * (wide)want_den != (wide)want_num * (wide)den)
+                refute(c, id, x, "tracer at %zu: speed %lld/%llu, the theorem says %lld/%llu",
+                       y, (long long)num, (unsigned long long)den, (long long)want_num,
+                       (unsigned long long)want_den);
+        }
+    return true;
+}
+
+/* The paper's two N = 8 examples, through the tracer itself. */
+static void tracer_examples(struct claim *claims)
+{
+    struct ctx c = { .claims = claims, .n = 8 };
+    jam_ring *x = jam_ring_create(8), *y = jam_ring_create(8);
+    static const char *const inits[] = { "01011111", "01111011" };
+    int64_t num[2];
+    uint64_t den[2], mu, lambda;
+    int64_t jumps[3] = { 0 };
+    for (int k = 0; k < 2; k++) {
+        for (size_t i = 0; i < 8; i++)
+            jam_ring_set(x, i, inits[k][i] == '1');
+        jam_tracer_speed(&slow, x, 0, JAM_FORWARD, 100000, &num[k], &den[k], &mu, &lambda);
+        if (k == 1) {
+            /* The jumps of the periodic regime: step past the transient. */
+            struct jam_tracer tr = { JAM_FORWARD, 0, 0, 0 };
+            for (uint64_t t = 0; t < mu + 3; t++) {
+                int64_t before = tr.s;
+                jam_tracer_step_ring(&tr, x);
+                if (t >= mu)
+                    jumps[t - mu] = tr.s - before;
+                jam_model_step(&slow, x, y);
+                jam_ring_copy(x, y);
+            }
+        }
+    }
+    tried(&c, C_TR_EXAMPLES);
+    tried(&c, C_TR_EXAMPLES);
+    bool jumps_ok = (jumps[0] + jumps[1] + jumps[2] == 5) &&
+                    ((jumps[0] == 1) + (jumps[1] == 1) + (jumps[2] == 1) == 1);
+    if (num[0] != 1 || den[0] != 1 || num[1] != 5 || den[1] != 3 || !jumps_ok)
+        refute_line(claims, C_TR_EXAMPLES,
+                    "speeds %lld/%llu and %lld/%llu, periodic jumps %lld %lld %lld",
+                    (long long)num[0], (unsigned long long)den[0], (long long)num[1],
+                    (unsigned long long)den[1], (long long)jumps[0], (long long)jumps[1],
+                    (long long)jumps[2]);
+    else
+        snprintf(claims[C_TR_EXAMPLES].note, sizeof claims[C_TR_EXAMPLES].note,
+                 "speeds 1/1 and 5/3, jumps %lld %lld %lld", (long long)jumps[0],
+                 (long long)jumps[1], (long long)jumps[2]);
+    jam_ring_destroy(x);
+    jam_ring_destroy(y);
+}
+
+static bool tracer_claims(struct claim *claims, const struct check_options *opt)
+{
+    struct speed_range range = { 0 };
+    for (size_t n = 2; n <= opt->tracer_max_n; n++) {
+        struct ctx c = { 0 };
+        jam_ring *x = jam_ring_create(n);
+        bool ok = x && ctx_open(&c, claims, n);
+        for (uint64_t bits = 0; ok && bits < (uint64_t)1 << n; bits++) {
+            jam_ring_words_mut(x)[0] = bits;
+            ok = tracer_claims_on(&c, x, &range);
+        }
+        ctx_close(&c);
+        jam_ring_destroy(x);
+        if (!ok)
+            return false;
+    }
+    if (opt->random) {
+        /* Random rings: a few starting sites each, both directions. */
+        static const size_t sizes[] = { 1000, 4097 };
+        static const double rhos[] = { 0.1, 0.35, 0.5, 0.65, 0.9 };
+        char text[64];
+        for (size_t s = 0; s < 2; s++) {
+            struct ctx c = { 0 };
+            jam_ring *x = jam_ring_create(sizes[s]);
+            bool ok = x && ctx_open(&c, claims, sizes[s]);
+            c.random = true;
+            for (size_t r = 0; ok && r < 5; r++) {
+                struct jam_init_spec spec;
+                snprintf(text, sizeof text, "random:rho=%g,seed=%llu", rhos[r],
+                         (unsigned long long)(opt->seed + 100 + s));
+                jam_init_parse(text, &spec, NULL, 0);
+                jam_init_fill(&spec, x);
+                for (int k = 0; k < 3 && ok; k++) {
+                    size_t y = (size_t)(jam_splitmix64(opt->seed, r * 3 + (uint64_t)k + 1) %
+                                        sizes[s]);
+                    for (int d = 0; d < 2; d++) {
+                        enum jam_direction dir = d ? JAM_BACKWARD : JAM_FORWARD;
+                        size_t m = jam_ring_count(x), n = sizes[s];
+                        if (dir == JAM_FORWARD && 2 * m > n)
+                            continue;
+                        int64_t num;
+                        uint64_t den, mu, lambda;
+                        enum jam_status st = jam_tracer_speed(&slow, x, y, dir,
+                                                              UINT64_C(1) << 32, &num,
+                                                              &den, &mu, &lambda);
+                        int id = d ? C_TR_BACKWARD : C_TR_FORWARD;
+                        int64_t wn = dir == JAM_FORWARD ? 1 : -(int64_t)(n - m > m ? n - m : m);
+                        uint64_t wd = dir == JAM_FORWARD ? 1 : m;
+                        tried(&c, id);
+                        if (st != JAM_OK ||
+                            (wide)num * (wide)wd != (wide)wn * (wide)den)
+                            refute(&c, id, x, "tracer at %zu: speed %lld/%llu (%s)", y,
+                                   (long long)num, (unsigned long long)den,
+                                   jam_strerror(st));
+                    }
+                }
+            }
+            ctx_close(&c);
+            jam_ring_destroy(x);
+            if (!ok)
+                return false;
+        }
+    }
+    if (range.any)
+        snprintf(claims[C_TR_RANGE].note, sizeof claims[C_TR_RANGE].note,
+                 "speeds from %lld/%llu to %lld/%llu", (long long)range.lo_num,
+                 (unsigned long long)range.lo_den, (long long)range.hi_num,
+                 (unsigned long long)range.hi_den);
+    tracer_examples(claims);
+    return true;
+}
+
 bool check_run(const struct check_options *opt, struct claim *claims)
 {
     memcpy(claims, templates, sizeof templates);
@@ -613,5 +794,6 @@ bool check_run(const struct check_options *opt, struct claim *claims)
         return false;
     if (opt->random && !random_rings(claims, opt->seed))
         return false;
-    return sturmian_claims(claims) && tagged_claims(claims);
+    return sturmian_claims(claims) && tagged_claims(claims) &&
+           tracer_claims(claims, opt);
 }

@@ -23,10 +23,12 @@ struct claim {
     uint64_t random_max;   /* largest random ring tried; 0: none */
     bool failed;
     char example[200];    /* the smallest counterexample */
+    char note[200];       /* what was measured, shown when it holds */
 };
 
 struct check_options {
     unsigned max_n;    /* exhaustive up to this ring size */
+    unsigned tracer_max_n; /* the tracer claims, exhaustive up to this size */
     uint64_t seed;     /* for the random rings */
     bool random;       /* also check random large rings */
 };

@@ -17,7 +17,8 @@ static const char help[] =
     "claim that holds mathematically fails (a bug in jamscope); a claim of\n"
     "the paper that measurement contradicts is shown with its smallest\n"
     "counterexample and does not fail the command.\n\n"
-    "  --max-n N    largest ring enumerated exhaustively (default 16, at most 26)\n"
+    "  --max-n N    largest ring enumerated exhaustively (default 16, at most 26;\n"
+    "               the tracer claims go up to min(N, 14), every starting site)\n"
     "  --seed S     seed of the random rings (default 1)\n"
     "  --no-random  only the exhaustive enumeration\n"
     "  -h, --help   this text\n";
@@ -45,7 +46,8 @@ int cmd_check(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct check_options opt = { .max_n = 16, .seed = 1, .random = true };
+    struct check_options opt = { .max_n = 16, .tracer_max_n = 14, .seed = 1,
+                                 .random = true };
     uint64_t v;
     int o, rc;
     opterr = 0;
@@ -60,6 +62,7 @@ int cmd_check(int argc, char **argv)
             if (v == 0)
                 return cli_fail(CLI_USAGE, "--max-n", "at least 1");
             opt.max_n = (unsigned)v;
+            opt.tracer_max_n = opt.max_n < 14 ? opt.max_n : 14;
             break;
         case OPT_SEED:
             if ((rc = cli_parse_u64("--seed", optarg, UINT64_MAX, &opt.seed)))
@@ -97,6 +100,8 @@ int cmd_check(int argc, char **argv)
                (unsigned long long)c->configs, verdict(c));
         if (c->failed)
             printf(" (%s)", c->example);
+        else if (c->note[0])
+            printf(" (%s)", c->note);
         putchar('\n');
         bug |= c->kind == CLAIM_MATH && (c->failed || !c->configs);
     }
