@@ -23,6 +23,9 @@ static const char help[] =
     "subconfiguration between them, Proposition var-pr-unb); the summary has\n"
     "no period (the line never repeats) and the final velocity is the window's\n"
     "at t = T.\n\n"
+    "With --tracer: the columns tracer_x,tracer_s,tracer_v (tracer2_x, ... for\n"
+    "more), and in the summary each tracer's asymptotic speed (exact on a\n"
+    "ring) and the paper's prediction for the slow model (Theorem tr-th).\n\n"
     CLI_RUN_HELP
     "  --format csv|json    output format (default csv)\n"
     "  --cycle-limit S      give up the period search after S steps\n"
