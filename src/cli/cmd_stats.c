@@ -235,7 +235,7 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
     if (json)
         fputs(",\n  \"tracers\": {", fp);
     for (size_t k = 0; k < run->tracers; k++) {
-        char key[40], val[64], exact[64], suffix[8] = "";
+        char key[64], val[64], exact[64], suffix[24] = "";
         if (k)
             snprintf(suffix, sizeof suffix, "%zu", k + 1);
         enum jam_direction dir = run->tracer_dir[k];
