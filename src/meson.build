@@ -5,6 +5,7 @@ core_sources = files(
   'line.c',
   'model.c',
   'observe.c',
+  'orbit.c',
   'ring.c',
   'slow.c',
   'speedy.c',

@@ -12,6 +12,7 @@
  */
 #include <stdlib.h>
 
+#include "orbit.h"
 #include "ring_internal.h"
 
 int64_t jam_tracer_jump_ring(const jam_ring *x, size_t y, enum jam_direction dir)
@@ -40,28 +41,44 @@ void jam_tracer_step_ring(struct jam_tracer *tr, const jam_ring *x)
     tr->t++;
 }
 
-/* The joint state: a configuration and a tracer, stepped together. */
-struct joint {
-    jam_ring *x;
-    struct jam_tracer tr;
+/* The joint state (configuration, tracer) in two slots, for orbit.c. */
+struct joint_orbit {
+    const struct jam_model *model;
+    const jam_ring *x0;
+    struct jam_tracer start;
+    jam_ring *x[2], *scratch;
+    struct jam_tracer tr[2];
 };
 
-static void joint_step(const struct jam_model *model, struct joint *j, jam_ring *scratch)
+static void joint_reset(void *ctx, int slot)
 {
-    jam_tracer_step_ring(&j->tr, j->x);
-    jam_model_step(model, j->x, scratch);
-    jam_ring_copy(j->x, scratch);
+    struct joint_orbit *o = ctx;
+    jam_ring_copy(o->x[slot], o->x0);
+    o->tr[slot] = o->start;
 }
 
-static bool joint_equal(const struct joint *a, const struct joint *b)
+static void joint_step(void *ctx, int slot)
 {
-    return a->tr.y == b->tr.y && jam_ring_equal(a->x, b->x);
+    struct joint_orbit *o = ctx;
+    jam_tracer_step_ring(&o->tr[slot], o->x[slot]);
+    jam_model_step(o->model, o->x[slot], o->scratch);
+    jam_ring *t = o->x[slot];
+    o->x[slot] = o->scratch;
+    o->scratch = t;
 }
 
-static void joint_copy(struct joint *dst, const struct joint *src)
+static void joint_save(void *ctx)
 {
-    jam_ring_copy(dst->x, src->x);
-    dst->tr = src->tr;
+    struct joint_orbit *o = ctx;
+    jam_ring_copy(o->x[0], o->x[1]);
+    o->tr[0] = o->tr[1];
+}
+
+/* S is not part of the state: only the configuration and the position. */
+static bool joint_equal(void *ctx)
+{
+    struct joint_orbit *o = ctx;
+    return o->tr[0].y == o->tr[1].y && jam_ring_equal(o->x[0], o->x[1]);
 }
 
 enum jam_status jam_tracer_speed(const struct jam_model *model,
@@ -73,55 +90,27 @@ enum jam_status jam_tracer_speed(const struct jam_model *model,
     const size_t n = x0->sites;
     if (jam_ring_count(x0) < 2 || y0 >= n)
         return JAM_EINVAL;
+    struct joint_orbit o = { model, x0, { dir, (int64_t)y0, 0, 0 },
+                             { jam_ring_create(n), jam_ring_create(n) },
+                             jam_ring_create(n), { { 0 }, { 0 } } };
     enum jam_status status = JAM_ENOMEM;
-    struct joint saved = { jam_ring_create(n), { 0 } };
-    struct joint hare = { jam_ring_create(n), { 0 } };
-    jam_ring *scratch = jam_ring_create(n);
-    if (!saved.x || !hare.x || !scratch)
-        goto out;
-
-    status = JAM_ELIMIT;
-    struct joint start = { (jam_ring *)x0, { dir, (int64_t)y0, 0, 0 } };
-    uint64_t steps = 1, power = 1, lambda = 1;
-    joint_copy(&saved, &start);
-    joint_copy(&hare, &start);
-    joint_step(model, &hare, scratch);
-    while (!joint_equal(&saved, &hare)) {
-        if (power == lambda) {
-            joint_copy(&saved, &hare);
-            power *= 2;
-            lambda = 0;
-        }
-        if (steps++ >= max_steps)
-            goto out;
-        joint_step(model, &hare, scratch);
-        lambda++;
+    uint64_t mu, lambda;
+    if (o.x[0] && o.x[1] && o.scratch) {
+        struct orbit_ops ops = { &o, joint_reset, joint_step, joint_save, joint_equal };
+        status = jam_orbit_find(&ops, max_steps, &mu, &lambda);
     }
-    /* The transient: two copies lambda apart, from the start. */
-    joint_copy(&saved, &start);
-    joint_copy(&hare, &start);
-    for (uint64_t i = 0; i < lambda; i++)
-        joint_step(model, &hare, scratch);
-    uint64_t mu = 0;
-    while (!joint_equal(&saved, &hare)) {
-        if ((steps += 2) >= max_steps)
-            goto out;
-        joint_step(model, &saved, scratch);
-        joint_step(model, &hare, scratch);
-        mu++;
+    if (status == JAM_OK) {
+        /* Slot 1 is one period ahead of slot 0 on the cycle. */
+        int64_t s = o.tr[1].s - o.tr[0].s;
+        uint64_t mag = (uint64_t)(s < 0 ? -s : s), a, b;
+        jam_fraction_reduce(mag, lambda, &a, &b);
+        *num = s < 0 ? -(int64_t)a : (int64_t)a;
+        *den = b;
+        *transient = mu;
+        *period = lambda;
     }
-    /* hare is lambda steps ahead of saved on the cycle: S between them. */
-    int64_t s = hare.tr.s - saved.tr.s;
-    uint64_t mag = (uint64_t)(s < 0 ? -s : s), a, b;
-    jam_fraction_reduce(mag, lambda, &a, &b);
-    *num = s < 0 ? -(int64_t)a : (int64_t)a;
-    *den = b;
-    *transient = mu;
-    *period = lambda;
-    status = JAM_OK;
-out:
-    jam_ring_destroy(scratch);
-    jam_ring_destroy(hare.x);
-    jam_ring_destroy(saved.x);
+    jam_ring_destroy(o.scratch);
+    jam_ring_destroy(o.x[1]);
+    jam_ring_destroy(o.x[0]);
     return status;
 }
