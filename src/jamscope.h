@@ -273,6 +273,95 @@ int64_t jam_line_origin(const jam_line *line);
 /* The buffer sites lo..hi that are exact at the current step. */
 void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi);
 
+/* ---- the multi-row road (section 5) ----------------------------------- */
+
+/* An N x K strip: rows y = 0..K-1 of N sites each, periodic in x.  "Left"
+ * is y + 1, "right" is y - 1.  Row y is a bit row of `stride` words at
+ * word y * stride, laid out as a ring's. */
+typedef struct jam_road jam_road;
+
+enum jam_rows {
+    JAM_ROWS_CLOSED,   /* rows outside 0..K-1 are virtual: full, never move */
+    JAM_ROWS_PERIODIC  /* row K-1's left neighbour is row 0 */
+};
+
+enum jam_lane_change {
+    JAM_LANE_LEFT_FIRST,  /* the paper's: forward, else left, else right */
+    JAM_LANE_RIGHT_FIRST, /* forward, else right, else left */
+    JAM_LANE_NONE         /* K independent rings */
+};
+
+struct jam_road_rules {
+    enum jam_rows rows;
+    enum jam_lane_change lanes;
+    bool dual;         /* T*Y = (T Y*)* */
+};
+
+/* The paper's rules: closed rows, left first, not dual. */
+void jam_road_rules_defaults(struct jam_road_rules *rules);
+
+/* Checks an N x K road's size; the bytes one road takes (with scratch). */
+enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes);
+/* An empty road, or NULL (bad size, out of memory). */
+jam_road *jam_road_create(size_t n, size_t k);
+void jam_road_destroy(jam_road *road);
+size_t jam_road_sites(const jam_road *road);  /* N */
+size_t jam_road_rows(const jam_road *road);   /* K */
+size_t jam_road_stride(const jam_road *road); /* words per row */
+const uint64_t *jam_road_words(const jam_road *road);
+uint64_t *jam_road_words_mut(jam_road *road);
+bool jam_road_get(const jam_road *road, size_t x, size_t y);
+void jam_road_set(jam_road *road, size_t x, size_t y, bool occupied);
+size_t jam_road_count(const jam_road *road);
+void jam_road_copy(jam_road *dst, const jam_road *src);
+bool jam_road_equal(const jam_road *a, const jam_road *b);
+void jam_road_complement(jam_road *road);
+
+/* Which particles of a step moved how: K * stride words each, the
+ * particles of the source road that move forward, left (to y + 1) and
+ * right (to y - 1).  The dual's are its own particles' moves. */
+struct jam_road_moves {
+    uint64_t *forward, *left, *right;
+};
+
+/* One step dst = T src (or T* src) under the rules; src and dst distinct,
+ * of one size.  `moves` may be NULL.  Word-parallel over each row, reading
+ * the rows two below and two above. */
+void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
+                   jam_road *dst, const struct jam_road_moves *moves);
+
+struct jam_road_observables {
+    uint64_t sites;          /* N K */
+    uint64_t particles;
+    uint64_t forward;        /* particles that move forward next */
+    uint64_t left, right;    /* particles that change rows next */
+    uint64_t clusters, hole_clusters; /* runs of >= 2 along the rows */
+    uint64_t longest_cluster, longest_hole_cluster;
+};
+
+/* Measures a road, with the moves its next step makes (as jam_road_step
+ * reported them); row_particles and row_forward (K entries each, may be
+ * NULL) get each row's particles and forward moves.  Runs are counted
+ * along each row (round its ring). */
+enum jam_status jam_road_observe(const struct jam_road_rules *rules,
+                                 const jam_road *road,
+                                 const struct jam_road_moves *moves,
+                                 struct jam_road_observables *out,
+                                 uint64_t *row_particles, uint64_t *row_forward);
+
+/* Transient and smallest period of the road's orbit (Brent). */
+enum jam_status jam_road_cycle_find(const struct jam_road_rules *rules,
+                                    const jam_road *x0, uint64_t max_steps,
+                                    uint64_t *transient, uint64_t *period);
+
+/* A road from an init spec: rows joined by '/' (row 0 first; N and K from
+ * them), blocked:k=K0[+SPEC] (rows 0..K0-1 full, row K0 alternating
+ * 0101..., the rows above from SPEC or empty: the X_k of Theorem 2D-th),
+ * or any 1D spec applied to every row (row y with seed S + y).  n_given
+ * and k_given are 0 when not given.  NULL with why[] on bad input. */
+jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
+                             enum jam_status *status, char *why, size_t why_len);
+
 /* ---- random numbers --------------------------------------------------- */
 
 /* SplitMix64 (Steele, Lea and Flood 2014): output k >= 1 of the generator

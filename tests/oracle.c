@@ -108,3 +108,85 @@ void oracle_to_ring(const uint8_t *x, jam_ring *ring)
     for (size_t i = 0; i < jam_ring_sites(ring); i++)
         jam_ring_set(ring, i, x[i]);
 }
+
+/* Site (x, y) of the road; rows outside 0..K-1 are full (closed) or wrap
+ * (periodic).  `inv` complements for the dual. */
+static int road_at(const struct jam_road_rules *r, const uint8_t *x, size_t n, size_t k,
+                   long px, long py, int inv)
+{
+    px = ((px % (long)n) + (long)n) % (long)n;
+    if (py < 0 || py >= (long)k) {
+        if (r->rows == JAM_ROWS_CLOSED)
+            return 1;
+        py = ((py % (long)k) + (long)k) % (long)k;
+    }
+    return x[(size_t)py * n + (size_t)px] ^ inv;
+}
+
+void oracle_road_step(const struct jam_road_rules *r, const uint8_t *x, uint8_t *y,
+                      size_t n, size_t k, uint8_t *arrivals, uint8_t *forward,
+                      uint8_t *left, uint8_t *right)
+{
+    int inv = r->dual ? 1 : 0;
+    uint8_t count[4096];
+    uint8_t *arr = arrivals ? arrivals : count;
+    memset(arr, 0, n * k);
+    if (forward)
+        memset(forward, 0, n * k);
+    if (left)
+        memset(left, 0, n * k);
+    if (right)
+        memset(right, 0, n * k);
+    for (size_t py = 0; py < k; py++)
+        for (size_t px = 0; px < n; px++) {
+            long X = (long)px, Y = (long)py;
+            if (!road_at(r, x, n, k, X, Y, inv))
+                continue;
+            long tx = X, ty = Y;
+            int kind = 0; /* 0 stay, 1 forward, 2 left, 3 right */
+            bool left_ok = r->lanes != JAM_LANE_NONE && !road_at(r, x, n, k, X, Y + 1, inv) &&
+                           !road_at(r, x, n, k, X - 1, Y + 1, inv);
+            bool right_ok = r->lanes != JAM_LANE_NONE && !road_at(r, x, n, k, X, Y - 1, inv) &&
+                            !road_at(r, x, n, k, X - 1, Y - 1, inv);
+            if (!road_at(r, x, n, k, X + 1, Y, inv)) {
+                tx = X + 1;
+                kind = 1;
+            } else if (r->lanes == JAM_LANE_LEFT_FIRST) {
+                if (left_ok) {
+                    ty = Y + 1;
+                    kind = 2;
+                } else if (right_ok && !road_at(r, x, n, k, X, Y - 2, inv)) {
+                    ty = Y - 1;
+                    kind = 3;
+                }
+            } else if (r->lanes == JAM_LANE_RIGHT_FIRST) {
+                if (right_ok) {
+                    ty = Y - 1;
+                    kind = 3;
+                } else if (left_ok && !road_at(r, x, n, k, X, Y + 2, inv)) {
+                    ty = Y + 1;
+                    kind = 2;
+                }
+            }
+            /* Periodic rows wrap; closed ones never send anyone outside
+             * (the virtual rows are full). */
+            tx = ((tx % (long)n) + (long)n) % (long)n;
+            ty = ((ty % (long)k) + (long)k) % (long)k;
+            arr[(size_t)ty * n + (size_t)tx]++;
+            size_t at = py * n + px;
+            if (r->dual) {
+                /* The dual's particles move where the holes came from:
+                 * reported at the hole's target (see road.c). */
+                at = (size_t)ty * n + (size_t)tx;
+                kind = kind == 2 ? 3 : kind == 3 ? 2 : kind;
+            }
+            if (kind == 1 && forward)
+                forward[at] = 1;
+            if (kind == 2 && left)
+                left[at] = 1;
+            if (kind == 3 && right)
+                right[at] = 1;
+        }
+    for (size_t i = 0; i < n * k; i++)
+        y[i] = (uint8_t)((arr[i] > 0) ^ inv);
+}

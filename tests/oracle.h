@@ -25,4 +25,14 @@ void oracle_observe(const struct jam_model *model, const uint8_t *x, size_t n,
 void oracle_from_ring(const jam_ring *ring, uint8_t *x);
 void oracle_to_ring(const uint8_t *x, jam_ring *ring);
 
+
+
+/* The multi-row road, site by site from the rule's words: x is K rows of
+ * N bytes (row y at x + y * n).  Counts, per target site, how many
+ * particles aim at it into `arrivals` (n * k entries, may be NULL), so a
+ * collision is visible; the moves' masks (bytes, may be NULL) are of the
+ * particles of x as they move forward, left or right. */
+void oracle_road_step(const struct jam_road_rules *rules, const uint8_t *x,
+                      uint8_t *y, size_t n, size_t k, uint8_t *arrivals,
+                      uint8_t *forward, uint8_t *left, uint8_t *right);
 #endif

@@ -1,0 +1,293 @@
+/*
+ * The multi-row road of section 5, with the paper's verbal rule as the
+ * specification (its formula 2D-map is inconsistent with the words; see
+ * DESIGN.md).  A particle at (x, y), left first:
+ *
+ *   forward to (x+1, y)  if (x+1, y) is empty;
+ *   else left to (x, y+1) if (x, y+1) and (x-1, y+1) are empty;
+ *   else right to (x, y-1) if (x, y-1) and (x-1, y-1) are empty and
+ *        (x, y-2) holds no particle;
+ *   else it stays.
+ *
+ * Closed rows: rows outside 0..K-1 are virtual, full, and never move.
+ * Periodic rows: row y +- 1 and y +- 2 are taken mod K.  Right first swaps
+ * the two lane changes (the left move then needs (x, y+2) free); none
+ * keeps every particle in its row.  All sites update at once from the old
+ * configuration.  The extra conditions ((x-1, y+-1) empty, (x, y-+2) free)
+ * are what makes targets unique: no two particles ever aim at one site,
+ * so particles are conserved (check verifies both).
+ *
+ * Word-parallel, one row at a time: with L/R the row seen one site back or
+ * ahead, F = X & ~R(X) move forward, B = X & R(X) are blocked, the lane
+ * masks come from the neighbouring rows' words, and
+ *     new(y) = L(F(y)) | stay(y) | LM(y-1) | RM(y+1).
+ * The dual T*Y = (T Y*)* reads complemented words (virtual rows full in
+ * the complemented road) and complements the result.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ring_internal.h"
+
+struct jam_road {
+    size_t n, k, stride;
+    uint64_t last_mask;
+    uint64_t *w;        /* k * stride */
+    uint64_t *x;        /* scratch: (k + 4) * stride, rows -2 .. k+1 */
+    uint64_t *f, *lm, *rm; /* scratch: k * stride each */
+};
+
+void jam_road_rules_defaults(struct jam_road_rules *rules)
+{
+    *rules = (struct jam_road_rules){ JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false };
+}
+
+enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes)
+{
+    size_t row;
+    if (n == 0 || k == 0)
+        return JAM_EINVAL;
+    if (jam_ring_bytes(n, &row) != JAM_OK || k > (UINT64_C(1) << 32))
+        return JAM_ERANGE;
+    uint64_t total;
+    /* the road, rows -2..K+1 loaded, and the three move masks */
+    if (__builtin_mul_overflow((uint64_t)row, 5 * k + 4, &total) || total > SIZE_MAX)
+        return JAM_ERANGE;
+    *bytes = (size_t)total;
+    return JAM_OK;
+}
+
+jam_road *jam_road_create(size_t n, size_t k)
+{
+    size_t bytes;
+    if (jam_road_bytes(n, k, &bytes) != JAM_OK)
+        return NULL;
+    jam_road *r = calloc(1, sizeof *r);
+    uint64_t *all = calloc(1, bytes);
+    if (!r || !all) {
+        free(r);
+        free(all);
+        return NULL;
+    }
+    r->n = n;
+    r->k = k;
+    r->stride = (n + 63) / 64;
+    r->last_mask = (n % 64) ? (((uint64_t)1 << (n % 64)) - 1) : ~(uint64_t)0;
+    r->w = all;
+    r->x = all + k * r->stride;
+    r->f = r->x + (k + 4) * r->stride;
+    r->lm = r->f + k * r->stride;
+    r->rm = r->lm + k * r->stride;
+    return r;
+}
+
+void jam_road_destroy(jam_road *road)
+{
+    if (!road)
+        return;
+    free(road->w);
+    free(road);
+}
+
+size_t jam_road_sites(const jam_road *road) { return road->n; }
+size_t jam_road_rows(const jam_road *road) { return road->k; }
+size_t jam_road_stride(const jam_road *road) { return road->stride; }
+const uint64_t *jam_road_words(const jam_road *road) { return road->w; }
+uint64_t *jam_road_words_mut(jam_road *road) { return road->w; }
+
+bool jam_road_get(const jam_road *road, size_t x, size_t y)
+{
+    return (road->w[y * road->stride + (x >> 6)] >> (x & 63)) & 1;
+}
+
+void jam_road_set(jam_road *road, size_t x, size_t y, bool occupied)
+{
+    uint64_t *word = &road->w[y * road->stride + (x >> 6)], bit = (uint64_t)1 << (x & 63);
+    *word = occupied ? *word | bit : *word & ~bit;
+}
+
+size_t jam_road_count(const jam_road *road)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < road->k * road->stride; i++)
+        c += (size_t)__builtin_popcountll(road->w[i]);
+    return c;
+}
+
+void jam_road_copy(jam_road *dst, const jam_road *src)
+{
+    memcpy(dst->w, src->w, src->k * src->stride * sizeof(uint64_t));
+}
+
+bool jam_road_equal(const jam_road *a, const jam_road *b)
+{
+    return a->n == b->n && a->k == b->k &&
+           memcmp(a->w, b->w, a->k * a->stride * sizeof(uint64_t)) == 0;
+}
+
+void jam_road_complement(jam_road *road)
+{
+    for (size_t y = 0; y < road->k; y++) {
+        uint64_t *row = road->w + y * road->stride;
+        for (size_t i = 0; i < road->stride; i++)
+            row[i] = ~row[i];
+        row[road->stride - 1] &= road->last_mask;
+    }
+}
+
+/* A bit row seen as a ring, for the neighbour-word helpers. */
+static struct jam_ring row_ring(const jam_road *r, uint64_t *words)
+{
+    return (struct jam_ring){ r->n, r->stride, r->last_mask, words };
+}
+
+/* Row y of the (complemented, for the dual) road, with the virtual or
+ * periodic rows round it, into the scratch rows -2 .. K+1. */
+static void load_rows(const jam_road *src, jam_road *dst, enum jam_rows rows, uint64_t inv)
+{
+    const size_t k = src->k, st = src->stride;
+    for (long y = -2; y < (long)k + 2; y++) {
+        uint64_t *out = dst->x + (size_t)(y + 2) * st;
+        if (y >= 0 && y < (long)k) {
+            const uint64_t *in = src->w + (size_t)y * st;
+            for (size_t i = 0; i < st; i++)
+                out[i] = in[i] ^ inv;
+        } else if (rows == JAM_ROWS_PERIODIC) {
+            long wrapped = ((y % (long)k) + (long)k) % (long)k;
+            const uint64_t *in = src->w + (size_t)wrapped * st;
+            for (size_t i = 0; i < st; i++)
+                out[i] = in[i] ^ inv;
+        } else {
+            memset(out, 0xff, st * sizeof(uint64_t));
+        }
+        out[st - 1] &= src->last_mask;
+    }
+}
+
+/* The moves in the source road's own terms.  For the dual, a move of a
+ * particle of Y* from p to q is a move of a particle of Y from q to p: a
+ * forward move becomes one back, left becomes right. */
+static void report_moves(const struct jam_road_rules *rules, const jam_road *src,
+                         const jam_road *dst, const struct jam_road_moves *moves)
+{
+    const size_t k = src->k, st = src->stride, words = k * st;
+    if (!rules->dual) {
+        if (moves->forward)
+            memcpy(moves->forward, dst->f, words * sizeof(uint64_t));
+        if (moves->left)
+            memcpy(moves->left, dst->lm, words * sizeof(uint64_t));
+        if (moves->right)
+            memcpy(moves->right, dst->rm, words * sizeof(uint64_t));
+        return;
+    }
+    for (size_t y = 0; y < k; y++) {
+        struct jam_ring fr = row_ring(src, dst->f + y * st);
+        bool from_above = y + 1 < k || rules->rows == JAM_ROWS_PERIODIC;
+        bool from_below = y > 0 || rules->rows == JAM_ROWS_PERIODIC;
+        const uint64_t *rm_above = dst->rm + ((y + 1) % k) * st;
+        const uint64_t *lm_below = dst->lm + ((y + k - 1) % k) * st;
+        for (size_t i = 0; i < st; i++) {
+            if (moves->forward)
+                moves->forward[y * st + i] = ring_left_word(&fr, i);
+            if (moves->left)
+                moves->left[y * st + i] = from_above ? rm_above[i] : 0;
+            if (moves->right)
+                moves->right[y * st + i] = from_below ? lm_below[i] : 0;
+        }
+    }
+}
+
+void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
+                   jam_road *dst, const struct jam_road_moves *moves)
+{
+    const size_t k = src->k, st = src->stride;
+    const uint64_t inv = rules->dual ? ~(uint64_t)0 : 0;
+    load_rows(src, dst, rules->rows, inv);
+    bool left_first = rules->lanes == JAM_LANE_LEFT_FIRST;
+    bool lanes = rules->lanes != JAM_LANE_NONE;
+
+    /* The moves of every row. */
+    for (size_t y = 0; y < k; y++) {
+        struct jam_ring xr = row_ring(src, dst->x + (y + 2) * st);
+        struct jam_ring up = row_ring(src, dst->x + (y + 3) * st);
+        struct jam_ring dn = row_ring(src, dst->x + (y + 1) * st);
+        const uint64_t *up2 = dst->x + (y + 4) * st, *dn2 = dst->x + y * st;
+        uint64_t *f = dst->f + y * st, *lm = dst->lm + y * st, *rm = dst->rm + y * st;
+        for (size_t i = 0; i < st; i++) {
+            uint64_t x = xr.w[i], ahead = ring_right_word(&xr, i);
+            uint64_t blocked = x & ahead;
+            f[i] = x & ~ahead;
+            uint64_t left_free = ~up.w[i] & ~ring_left_word(&up, i);
+            uint64_t right_free = ~dn.w[i] & ~ring_left_word(&dn, i);
+            if (!lanes) {
+                lm[i] = rm[i] = 0;
+            } else if (left_first) {
+                lm[i] = blocked & left_free;
+                rm[i] = blocked & ~lm[i] & right_free & ~dn2[i];
+            } else {
+                rm[i] = blocked & right_free;
+                lm[i] = blocked & ~rm[i] & left_free & ~up2[i];
+            }
+            if (i == st - 1) {
+                lm[i] &= src->last_mask;
+                rm[i] &= src->last_mask;
+            }
+        }
+    }
+    /* Where they arrive.  Closed rows: the virtual rows send nobody. */
+    for (size_t y = 0; y < k; y++) {
+        struct jam_ring fr = row_ring(src, dst->f + y * st);
+        const uint64_t *x = dst->x + (y + 2) * st;
+        const uint64_t *lm = dst->lm + y * st, *rm = dst->rm + y * st;
+        size_t below = (y + k - 1) % k, above = (y + 1) % k;
+        bool from_below = y > 0 || rules->rows == JAM_ROWS_PERIODIC;
+        bool from_above = y + 1 < k || rules->rows == JAM_ROWS_PERIODIC;
+        const uint64_t *lm_in = dst->lm + below * st, *rm_in = dst->rm + above * st;
+        uint64_t *out = dst->w + y * st;
+        for (size_t i = 0; i < st; i++) {
+            uint64_t stay = x[i] & ~fr.w[i] & ~lm[i] & ~rm[i];
+            uint64_t v = ring_left_word(&fr, i) | stay | (from_below ? lm_in[i] : 0) |
+                         (from_above ? rm_in[i] : 0);
+            out[i] = v ^ inv;
+        }
+        out[st - 1] &= src->last_mask;
+    }
+    if (moves)
+        report_moves(rules, src, dst, moves);
+}
+
+enum jam_status jam_road_observe(const struct jam_road_rules *rules,
+                                 const jam_road *road,
+                                 const struct jam_road_moves *moves,
+                                 struct jam_road_observables *out,
+                                 uint64_t *row_particles, uint64_t *row_forward)
+{
+    (void)rules;
+    const size_t st = road->stride;
+    const struct jam_model along = { JAM_RULE_SLOW, false };
+    *out = (struct jam_road_observables){ .sites = (uint64_t)road->n * road->k };
+    for (size_t y = 0; y < road->k; y++) {
+        struct jam_ring row = row_ring(road, road->w + y * st);
+        struct jam_observables o;
+        jam_observe(&along, &row, &o);
+        uint64_t fw = 0;
+        for (size_t i = 0; i < st; i++) {
+            fw += (uint64_t)__builtin_popcountll(moves->forward[y * st + i]);
+            out->left += (uint64_t)__builtin_popcountll(moves->left[y * st + i]);
+            out->right += (uint64_t)__builtin_popcountll(moves->right[y * st + i]);
+        }
+        out->particles += o.particles;
+        out->forward += fw;
+        out->clusters += o.clusters;
+        out->hole_clusters += o.hole_clusters;
+        if (o.longest_cluster > out->longest_cluster)
+            out->longest_cluster = o.longest_cluster;
+        if (o.longest_hole_cluster > out->longest_hole_cluster)
+            out->longest_hole_cluster = o.longest_hole_cluster;
+        if (row_particles)
+            row_particles[y] = o.particles;
+        if (row_forward)
+            row_forward[y] = fw;
+    }
+    return JAM_OK;
+}
