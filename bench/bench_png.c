@@ -74,13 +74,13 @@ static struct rows rasterise(const struct run *r, const struct jam_diagram_optio
 {
     struct rows rs = { 0 };
     enum jam_status st;
-    rs.raster = raster_create(o, r->n, r->frames, 0, &st, NULL, 0);
+    rs.raster = raster_create(o, r->n, 1, r->frames, 0, &st, NULL, 0);
     rs.lay = raster_layout(rs.raster);
     rs.data = malloc(rs.lay->row_bytes * rs.lay->height);
     struct jam_model model = { JAM_RULE_SLOW, false };
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride, NULL, 0, true };
+                               r->mov + t * r->stride, NULL, 0, true, NULL };
         raster_frame(rs.raster, &f, keep_row, &rs);
     }
     return rs;
@@ -163,21 +163,21 @@ static void end_to_end(const char *name, const struct run *r,
 {
     FILE *fp = tmpfile();
     jam_sink *sink = jam_png_sink_create(fp, o);
-    struct jam_sink_info info = { r->n, r->frames, 0 };
+    struct jam_sink_info info = { r->n, r->frames, 0, 1 };
     struct jam_model model = { JAM_RULE_SLOW, false };
     double t0 = now();
     jam_sink_begin(sink, &info);
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride, NULL, 0, true };
+                               r->mov + t * r->stride, NULL, 0, true, NULL };
         jam_sink_frame(sink, &f);
     }
     enum jam_status st = jam_sink_end(sink);
     double enc = now() - t0;
     long bytes = ftell(fp);
-    uint64_t w, h;
+    uint64_t w, pw, h;
     unsigned scale;
-    jam_diagram_geometry(o, r->n, r->frames, &w, &h, &scale, NULL, 0);
+    jam_diagram_geometry(o, r->n, 1, r->frames, &w, &pw, &h, &scale, NULL, 0);
     printf("  %-34s sim %7.3f s  encode %7.3f s  %8.0f Mpixel/s  %9ld bytes  %s\n",
            name, r->seconds, enc, (double)w * (double)h / enc / 1e6, bytes,
            st == JAM_OK ? "" : jam_sink_error(sink));
@@ -226,13 +226,13 @@ int main(int argc, char **argv)
         double sim = 0, t0 = now();
         FILE *fp = tmpfile();
         jam_sink *sink = jam_png_sink_create(fp, &down);
-        struct jam_sink_info info = { n, frames, 0 };
+        struct jam_sink_info info = { n, frames, 0, 1 };
         jam_sink_begin(sink, &info);
         for (size_t t = 0; t < frames; t++) {
             double s0 = now();
             jam_model_moving(&model, a, mov);
             struct jam_frame f = { t, &model, n, 1, (n + 63) / 64, jam_ring_words(a), mov,
-                                   NULL, 0, true };
+                                   NULL, 0, true, NULL };
             double s1 = now();
             jam_sink_frame(sink, &f);
             double s2 = now();

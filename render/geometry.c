@@ -36,22 +36,31 @@ static enum jam_status too_large(char *why, size_t len, uint64_t w, uint64_t h,
 }
 
 enum jam_status jam_diagram_geometry(const struct jam_diagram_options *o,
-                                     size_t sites, uint64_t frames,
-                                     uint64_t *width, uint64_t *height,
-                                     unsigned *scale, char *why, size_t why_len)
+                                     size_t sites, size_t rows, uint64_t frames,
+                                     uint64_t *width, uint64_t *panel_width,
+                                     uint64_t *height, unsigned *scale, char *why,
+                                     size_t why_len)
 {
-    const uint64_t n = sites, r = frames;
-    uint64_t w = 0, h = 0;
+    /* With K rows the diagram is K panels of N cells side by side, with a
+     * rule of JAM_PANEL_GAP pixels between them; each panel is fitted as
+     * a one-row diagram would be, into its share of the width. */
+    const uint64_t n = sites, r = frames, k = rows ? rows : 1;
+    const uint64_t gaps = (k - 1) * JAM_PANEL_GAP;
+    uint64_t w = 0, h = 0, cells;
     unsigned s = 0;
-    if (n == 0 || r == 0)
+    if (n == 0 || r == 0 || __builtin_mul_overflow(n, k, &cells))
         return JAM_EINVAL;
+    if (o->width && o->width < gaps + k)
+        return too_large(why, why_len, o->width, o->height,
+                         "nothing: the width cannot hold the rows' panels");
+    uint64_t box = o->width ? (o->width - gaps) / k : 0; /* one panel's share */
     if (o->scale) {
         s = o->scale;
         if (__builtin_mul_overflow(n, (uint64_t)s, &w) ||
             __builtin_mul_overflow(r, (uint64_t)s, &h))
             return too_large(why, why_len, UINT64_MAX, UINT64_MAX, "PNG's 2^31-1 pixels a side");
     } else if (o->width || o->height) {
-        uint64_t fit_w = o->width ? o->width / n : UINT64_MAX;
+        uint64_t fit_w = box ? box / n : UINT64_MAX;
         uint64_t fit_h = o->height ? o->height / r : UINT64_MAX;
         uint64_t fit = fit_w < fit_h ? fit_w : fit_h;
         if (fit >= 1) {
@@ -59,20 +68,20 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *o,
             w = n * s;
             h = r * s;
         } else {
-            w = o->width ? o->width : rounded_ratio(n, o->height, r);
-            h = o->height ? o->height : rounded_ratio(r, o->width, n);
+            w = box ? box : rounded_ratio(n, o->height, r);
+            h = o->height ? o->height : rounded_ratio(r, box, n);
         }
-    } else if (n <= AUTO_BOX && r <= AUTO_BOX) {
-        uint64_t big = n > r ? n : r;
+    } else if (cells <= AUTO_BOX && r <= AUTO_BOX) {
+        uint64_t big = cells > r ? cells : r;
         s = (unsigned)(640 / big);
         s = s < 1 ? 1 : s > 16 ? 16 : s;
         w = n * s;
         h = r * s;
     } else {
         /* Keep the aspect: the longer side gets AUTO_BOX pixels. */
-        if (n >= r) {
-            w = AUTO_BOX;
-            h = rounded_ratio(r, AUTO_BOX, n);
+        if (cells >= r) {
+            w = (AUTO_BOX - gaps) / k;
+            h = rounded_ratio(r, AUTO_BOX, cells);
         } else {
             h = AUTO_BOX;
             w = rounded_ratio(n, AUTO_BOX, r);
@@ -81,12 +90,17 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *o,
             w = n;
         if (h > r)
             h = r;
+        if (w == 0)
+            w = 1;
     }
-    if (w > PNG_SIDE_MAX || h > PNG_SIDE_MAX)
-        return too_large(why, why_len, w, h, "PNG's 2^31-1 pixels a side");
-    if (w * 3 > ROW_BYTES_MAX)
-        return too_large(why, why_len, w, h, "the 4 GiB a row may take");
-    *width = w;
+    uint64_t total;
+    if (__builtin_mul_overflow(w, k, &total) || __builtin_add_overflow(total, gaps, &total) ||
+        total > PNG_SIDE_MAX || h > PNG_SIDE_MAX)
+        return too_large(why, why_len, total, h, "PNG's 2^31-1 pixels a side");
+    if (total * 3 > ROW_BYTES_MAX)
+        return too_large(why, why_len, total, h, "the 4 GiB a row may take");
+    *width = total;
+    *panel_width = w;
     *height = h;
     *scale = s;
     return JAM_OK;

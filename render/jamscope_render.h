@@ -23,6 +23,7 @@ struct jam_sink_info {
     size_t sites;      /* N */
     uint64_t frames;   /* frames that will come: T + 1 */
     size_t tracers;    /* tracers in every frame (at most 8) */
+    size_t rows;       /* K: rows drawn side by side; 0 or 1 for a ring */
 };
 
 enum jam_status jam_sink_begin(jam_sink *sink, const struct jam_sink_info *info);
@@ -65,15 +66,20 @@ struct jam_diagram_options {
 
 void jam_diagram_options_defaults(struct jam_diagram_options *options);
 
-/* The image a diagram of `sites` x `frames` cells gets under `options`:
- * either every cell drawn as scale x scale pixels (*scale > 0), or the
- * cells area-averaged into width x height pixels (*scale = 0).  JAM_ERANGE
+/* The image a diagram of `sites` x `frames` cells (and `rows` rows side by
+ * side, each a panel of panel_width pixels) gets under `options`: either
+ * every cell drawn as scale x scale pixels (*scale > 0), or the cells
+ * area-averaged into the panels (*scale = 0).  JAM_ERANGE
  * with a reason in why[] if the image would be too large for PNG or for
  * memory. */
 enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
-                                     size_t sites, uint64_t frames,
-                                     uint64_t *width, uint64_t *height,
-                                     unsigned *scale, char *why, size_t why_len);
+                                     size_t sites, size_t rows, uint64_t frames,
+                                     uint64_t *width, uint64_t *panel_width,
+                                     uint64_t *height, unsigned *scale, char *why,
+                                     size_t why_len);
+
+/* Pixels between the panels of a multi-row road's diagram. */
+#define JAM_PANEL_GAP 2
 
 /* Tracers' world lines are drawn over the diagram as staircases through the
  * cells' centres: the jump along row t, then down to row t+1, one pixel

@@ -15,16 +15,21 @@ static const struct {
     const char *name;
     struct style_palette palette;
 } styles[] = {
+    /* entry[] per class: hole, moving, blocked, changing rows; flow's
+     * changing entry (4) is the one after the style's own, added by the
+     * rasteriser only for roads. */
     [JAM_STYLE_PAPER] = { "paper", { { WHITE, BLACK, GRID }, 3, 2,
-                                     { 0, 1, 1 }, true } },
+                                     { 0, 1, 1, 1 }, true } },
     [JAM_STYLE_FLOW] = { "flow", { { WHITE, FREE, JAMMED, GRID }, 4, 3,
-                                   { 0, 1, 2 }, false } },
+                                   { 0, 1, 2, 4 }, false } },
     [JAM_STYLE_HOLES] = { "holes", { { WHITE, BLACK, GRID }, 3, 2,
-                                     { 1, 0, 0 }, true } },
+                                     { 1, 0, 0, 0 }, true } },
     /* Density draws grey levels; the table gives its end points. */
     [JAM_STYLE_DENSITY] = { "density", { { WHITE, BLACK, GRID }, 3, 2,
-                                         { 0, 1, 1 }, true } },
+                                         { 0, 1, 1, 1 }, true } },
 };
+
+const struct rgb lane_change_colour = { 255, 191, 0 };
 
 /* ColorBrewer Set1 without its red and blue, which the flow style uses. */
 const struct rgb tracer_colours[TRACER_COLOURS] = {

@@ -10,7 +10,7 @@
 #include "jamscope_render.h"
 
 /* What a cell holds, as the styles tell it apart. */
-enum cell_class { CELL_HOLE, CELL_MOVING, CELL_BLOCKED, CELL_CLASSES };
+enum cell_class { CELL_HOLE, CELL_MOVING, CELL_BLOCKED, CELL_CHANGING, CELL_CLASSES };
 
 struct rgb {
     uint8_t r, g, b;
@@ -26,6 +26,9 @@ struct style_palette {
 };
 
 const struct style_palette *palette_of(enum jam_style style);
+
+/* The colour of particles changing rows, in the flow style of a road. */
+extern const struct rgb lane_change_colour;
 
 /* The tracers' colours, in order. */
 #define TRACER_COLOURS 8

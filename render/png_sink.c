@@ -68,8 +68,8 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     struct png_sink *s = (struct png_sink *)base;
     char why[240];
     enum jam_status st;
-    s->raster = raster_create(s->opt, info->sites, info->frames, info->tracers, &st,
-                              why, sizeof why);
+    s->raster = raster_create(s->opt, info->sites, info->rows, info->frames, info->tracers,
+                              &st, why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
     const struct raster_layout *l = raster_layout(s->raster);
@@ -94,10 +94,8 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     if (l->format == RASTER_INDEXED) {
         png_color colours[16];
         for (unsigned i = 0; i < l->entries; i++) {
-            const struct rgb *c = i < l->palette->count
-                                      ? &l->palette->colours[i]
-                                      : &tracer_colours[i - l->palette->count];
-            colours[i] = (png_color){ c->r, c->g, c->b };
+            struct rgb c = raster_entry_colour(l, i);
+            colours[i] = (png_color){ c.r, c.g, c.b };
         }
         png_set_PLTE(s->png, s->info, colours, (int)l->entries);
     }

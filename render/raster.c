@@ -39,6 +39,8 @@ struct raster {
     struct raster_layout lay;
     const struct jam_diagram_options *opt;
     size_t sites;
+    size_t panels;              /* rows drawn side by side */
+    uint64_t panel_w, pitch;    /* pixels of a panel; panel + gap */
     uint64_t frames, seen;      /* frames announced and received */
     uint64_t rows_out;          /* image rows emitted */
     uint8_t *row;               /* one packed image row */
@@ -80,17 +82,21 @@ static enum jam_status refuse(enum jam_status *status, enum jam_status st,
 }
 
 struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
-                             uint64_t frames, size_t tracers, enum jam_status *status,
-                             char *why, size_t why_len)
+                             size_t rows, uint64_t frames, size_t tracers,
+                             enum jam_status *status, char *why, size_t why_len)
 {
-    struct raster_layout lay = { .palette = palette_of(o->style), .tracers = tracers };
+    struct raster_layout lay = { .palette = palette_of(o->style), .tracers = tracers,
+                                 .panels = rows ? rows : 1 };
     if (tracers > TRACER_COLOURS) {
         refuse(status, JAM_ERANGE, why, why_len, "at most 8 tracers can be drawn");
         return NULL;
     }
-    lay.entries = lay.palette->count + (unsigned)tracers;
-    *status = jam_diagram_geometry(o, sites, frames, &lay.width, &lay.height,
-                                   &lay.scale, why, why_len);
+    /* A road's flow style adds the lane-change colour; tracers follow. */
+    bool lane_colour = lay.panels > 1 && o->style == JAM_STYLE_FLOW;
+    lay.tracer_base = lay.palette->count + (lane_colour ? 1u : 0u);
+    lay.entries = lay.tracer_base + (unsigned)tracers;
+    *status = jam_diagram_geometry(o, sites, lay.panels, frames, &lay.width,
+                                   &lay.panel_width, &lay.height, &lay.scale, why, why_len);
     if (*status != JAM_OK)
         return NULL;
     lay.grid = lay.scale >= 4 && o->grid;
@@ -98,7 +104,7 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         lay.format = lay.palette->grey && !tracers ? RASTER_GREY8 : RASTER_RGB8;
     } else if (o->style == JAM_STYLE_DENSITY) {
         lay.format = tracers ? RASTER_RGB8 : RASTER_GREY8;
-    } else if (lay.palette->grey && !lay.grid && !tracers) {
+    } else if (lay.palette->grey && !lay.grid && !tracers && lay.panels == 1) {
         lay.format = RASTER_GREY1;
     } else {
         lay.format = RASTER_INDEXED;
@@ -118,6 +124,9 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
     r->lay = lay;
     r->opt = o;
     r->sites = sites;
+    r->panels = lay.panels;
+    r->panel_w = lay.panel_width;
+    r->pitch = lay.panel_width + JAM_PANEL_GAP;
     r->frames = frames;
     r->stride = (sites + 63) / 64;
     r->row = calloc(lay.row_bytes + 8, 1);
@@ -126,7 +135,7 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
     r->scratch = tracers ? calloc(lay.row_bytes + 8, 1) : NULL;
     bool ok = r->row && r->px && (!tracers || (r->mark && r->scratch));
     if (lay.scale) {
-        r->cell = calloc(sites, 1);
+        r->cell = calloc(sites * lay.panels, 1);
         bool density = o->style == JAM_STYLE_DENSITY;
         size_t span = 2 * (size_t)o->window + 1;
         r->occ = density ? calloc(sites, 1) : NULL;
@@ -141,8 +150,8 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
             pack(r, r->grid_row);
         }
     } else {
-        uint64_t g = gcd(sites, lay.width), gh = gcd(frames, lay.height);
-        r->cell_u = lay.width / g;
+        uint64_t g = gcd(sites, lay.panel_width), gh = gcd(frames, lay.height);
+        r->cell_u = lay.panel_width / g;
         r->pix_u = sites / g;
         r->row_u = lay.height / gh;
         r->pixh_u = frames / gh;
@@ -157,7 +166,7 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         }
         size_t w = (size_t)lay.width;
         r->cols = calloc(w, sizeof *r->cols);
-        for (size_t i = 0; r->cols && i < w; i++) {
+        for (size_t i = 0; r->cols && i < (size_t)lay.panel_width; i++) {
             uint64_t lo = i * r->pix_u, hi = lo + r->pix_u;
             struct column *c = &r->cols[i];
             c->first = lo / r->cell_u;
@@ -179,6 +188,15 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         return NULL;
     }
     return r;
+}
+
+struct rgb raster_entry_colour(const struct raster_layout *l, unsigned i)
+{
+    if (i < l->palette->count)
+        return l->palette->colours[i];
+    if (i < l->tracer_base)
+        return lane_change_colour;
+    return tracer_colours[i - l->tracer_base];
 }
 
 const struct raster_layout *raster_layout(const struct raster *r)
@@ -237,7 +255,7 @@ static void pack(const struct raster *r, uint8_t *out)
     unsigned depth = l->bit_depth, per = 8 / depth;
     memset(out, 0, l->row_bytes);
     for (size_t x = 0; x < w; x++) {
-        unsigned v = mark && mark[x] ? l->palette->count + mark[x] - 1u : r->px[x];
+        unsigned v = mark && mark[x] ? l->tracer_base + mark[x] - 1u : r->px[x];
         if (l->format == RASTER_GREY1)
             v = v == 0; /* entry 0 is white, grey sample 1 */
         out[x / per] |= (uint8_t)(v << (8 - depth * (x % per + 1)));
@@ -262,23 +280,28 @@ static void pack_bits(struct raster *r, const uint64_t *occ)
         r->row[k] = rev[(occ[k >> 3] >> (8 * (k & 7))) & 0xff] ^ flip;
 }
 
-static void cell_entries(struct raster *r, const struct jam_frame *f)
+/* The cells of road row p (the ring: p = 0) into r->cell + p N. */
+static void cell_entries_row(struct raster *r, const struct jam_frame *f, size_t p)
 {
-    const struct style_palette *p = r->lay.palette;
+    const struct style_palette *pal = r->lay.palette;
     const size_t n = r->sites;
+    const uint64_t *occ = f->occupied + p * f->stride;
+    const uint64_t *mov = f->moving ? f->moving + p * f->stride : NULL;
+    const uint64_t *chg = f->changing ? f->changing + p * f->stride : NULL;
+    uint8_t *cell = r->cell + p * n;
     if (r->opt->style == JAM_STYLE_DENSITY) {
         /* Grey = 255 (1 - local density) over 2w+1 sites round the cell,
          * rounded half up (r->grey, by count); the window wraps round the
          * ring, several times over if it is longer than the ring. */
         size_t win = r->opt->window, span = 2 * win + 1, count = 0;
         for (size_t x = 0; x < n; x++)
-            r->occ[x] = bit(f->occupied, x);
+            r->occ[x] = bit(occ, x);
         size_t base = n * (span / n + 1); /* keeps x - win + base >= 0 */
         for (size_t d = 0; d < span; d++)
             count += r->occ[(base + d - win) % n];
         size_t in = (win + 1) % n, out = (base - win) % n;
         for (size_t x = 0; x < n; x++) {
-            r->cell[x] = r->grey[count];
+            cell[x] = r->grey[count];
             count += r->occ[in];
             count -= r->occ[out];
             if (++in == n)
@@ -288,12 +311,21 @@ static void cell_entries(struct raster *r, const struct jam_frame *f)
         }
         return;
     }
+    bool lanes = r->lay.tracer_base > pal->count;
     for (size_t x = 0; x < n; x++) {
-        enum cell_class c = !bit(f->occupied, x) ? CELL_HOLE
-                            : (!f->moving || bit(f->moving, x)) ? CELL_MOVING
-                                                                : CELL_BLOCKED;
-        r->cell[x] = p->entry[c];
+        enum cell_class c = !bit(occ, x) ? CELL_HOLE
+                            : (chg && bit(chg, x)) ? CELL_CHANGING
+                            : (!mov || bit(mov, x)) ? CELL_MOVING
+                                                    : CELL_BLOCKED;
+        unsigned e = pal->entry[c];
+        cell[x] = (uint8_t)(c == CELL_CHANGING && !lanes ? pal->entry[CELL_MOVING] : e);
     }
+}
+
+static void cell_entries(struct raster *r, const struct jam_frame *f)
+{
+    for (size_t p = 0; p < r->panels && p < f->rows; p++)
+        cell_entries_row(r, f, p);
 }
 
 static int64_t floor_div(int64_t a, int64_t b)
@@ -360,10 +392,16 @@ static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
         pack_bits(r, f->occupied);
     else {
         cell_entries(r, f);
-        for (size_t x = 0, p = 0; x < r->sites; x++)
-            for (unsigned k = 0; k < s; k++, p++)
-                r->px[p] = (l->grid && k == 0 && x > 0) ? (uint8_t)l->palette->grid
-                                                        : r->cell[x];
+        /* Panels side by side, the rule between them in the grid colour. */
+        memset(r->px, (int)l->palette->grid, (size_t)l->width);
+        for (size_t pn = 0; pn < r->panels; pn++) {
+            uint8_t *px = r->px + pn * r->pitch;
+            const uint8_t *cell = r->cell + pn * r->sites;
+            for (size_t x = 0, p = 0; x < r->sites; x++)
+                for (unsigned k = 0; k < s; k++, p++)
+                    px[p] = (l->grid && k == 0 && x > 0) ? (uint8_t)l->palette->grid
+                                                         : cell[x];
+        }
         if (r->mark)
             memset(r->mark, 0, (size_t)l->width);
         pack(r, r->row);
@@ -425,7 +463,7 @@ JAM_POPCNT_CLONES
 static void horizontal(const struct raster *r, const uint64_t *w, uint64_t *h)
 {
     const uint64_t cu = r->cell_u;
-    const size_t width = (size_t)r->lay.width;
+    const size_t width = (size_t)r->panel_w;
     for (size_t i = 0; i < width; i++) {
         const struct column *c = &r->cols[i];
         uint64_t v = bit(w, (size_t)c->first) * c->w_first;
@@ -454,7 +492,16 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
     const size_t w = (size_t)r->lay.width;
     for (size_t i = 0; i < w; i++) {
         uint64_t am = r->a_mov[i], ab = r->a_blk[i];
-        if (r->mark && r->mark[i]) {
+        if (r->panels > 1 && i % r->pitch >= r->panel_w) {
+            const struct rgb *g = &p->colours[p->grid];
+            if (r->lay.format == RASTER_GREY8) {
+                r->row[i] = g->r;
+            } else {
+                r->row[3 * i] = g->r;
+                r->row[3 * i + 1] = g->g;
+                r->row[3 * i + 2] = g->b;
+            }
+        } else if (r->mark && r->mark[i]) {
             const struct rgb *c = &tracer_colours[r->mark[i] - 1];
             r->row[3 * i] = c->r;
             r->row[3 * i + 1] = c->g;
@@ -484,15 +531,20 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
     const struct style_palette *p = r->lay.palette;
     bool split = f->moving && p->entry[CELL_MOVING] != p->entry[CELL_BLOCKED] &&
                  r->opt->style != JAM_STYLE_DENSITY;
-    if (split) {
-        for (size_t k = 0; k < r->stride; k++)
-            r->blocked[k] = f->occupied[k] & ~f->moving[k];
-        horizontal(r, r->blocked, r->h_blk);
-        for (size_t k = 0; k < r->stride; k++)
-            r->blocked[k] = f->occupied[k] & f->moving[k];
-        horizontal(r, r->blocked, r->h_mov);
-    } else {
-        horizontal(r, f->occupied, r->h_mov);
+    for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
+        const uint64_t *occ = f->occupied + pn * f->stride;
+        const uint64_t *mov = split ? f->moving + pn * f->stride : NULL;
+        uint64_t *hm = r->h_mov + pn * r->pitch, *hb = r->h_blk + pn * r->pitch;
+        if (split) {
+            for (size_t k = 0; k < r->stride; k++)
+                r->blocked[k] = occ[k] & ~mov[k];
+            horizontal(r, r->blocked, hb);
+            for (size_t k = 0; k < r->stride; k++)
+                r->blocked[k] = occ[k] & mov[k];
+            horizontal(r, r->blocked, hm);
+        } else {
+            horizontal(r, occ, hm);
+        }
     }
 
     uint64_t start = r->seen * r->row_u, end = start + r->row_u;
@@ -526,7 +578,8 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
 enum jam_status raster_frame(struct raster *r, const struct jam_frame *f,
                              raster_emit emit, void *ctx)
 {
-    if (r->seen >= r->frames || f->sites != r->sites)
+    if (r->seen >= r->frames || f->sites != r->sites ||
+        (f->rows ? f->rows : 1) != r->panels)
         return JAM_EINVAL;
     enum jam_status st = r->lay.scale ? cell_frame(r, f, emit, ctx)
                                       : area_frame(r, f, emit, ctx);

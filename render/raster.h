@@ -25,8 +25,15 @@ struct raster_layout {
     size_t row_bytes;
     const struct style_palette *palette;
     size_t tracers;          /* tracer colours follow the style's entries */
+    unsigned tracer_base;    /* the first tracer's entry */
     unsigned entries;        /* palette entries in all */
+    size_t panels;           /* rows of a road, side by side */
+    uint64_t panel_width;    /* pixels of one panel */
 };
+
+/* The colour of palette entry i: the style's, the lane-change colour of a
+ * road's flow style, then the tracers'. */
+struct rgb raster_entry_colour(const struct raster_layout *l, unsigned i);
 
 struct raster;
 
@@ -36,7 +43,7 @@ typedef enum jam_status (*raster_emit)(void *ctx, const uint8_t *row);
 /* A rasteriser for `frames` frames of `sites` cells; NULL with *status and
  * why[] set when the image is impossible or memory is short. */
 struct raster *raster_create(const struct jam_diagram_options *options,
-                             size_t sites, uint64_t frames, size_t tracers,
+                             size_t sites, size_t rows, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len);
 const struct raster_layout *raster_layout(const struct raster *r);
 enum jam_status raster_frame(struct raster *r, const struct jam_frame *frame,

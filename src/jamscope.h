@@ -171,6 +171,7 @@ struct jam_frame {
     const struct jam_frame_tracer *tracers;
     size_t tracer_count;
     bool periodic;                  /* a ring: world lines wrap at N */
+    const uint64_t *changing;       /* road: particles changing rows next */
 };
 
 struct jam_frame_tracer {

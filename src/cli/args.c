@@ -57,6 +57,7 @@ int cli_bad_option(const char *command, int opt, char **argv)
 void cli_run_defaults(struct cli_run *run)
 {
     *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
+    jam_road_rules_defaults(&run->road_rules);
 }
 
 static int parse_i64(const char *what, const char *text, size_t len, int64_t *out);
@@ -65,12 +66,41 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
     switch (opt) {
     case OPT_MODEL:
-        if (jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
+        run->road = strcmp(arg, "road2d") == 0;
+        if (!run->road && jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
             return cli_fail(CLI_USAGE, "--model",
-                            "unknown model '%s' (expected slow or speedy)", arg);
+                            "unknown model '%s' (expected slow, speedy or road2d)", arg);
         return CLI_OK;
     case OPT_DUAL:
         run->model.dual = true;
+        run->road_rules.dual = true;
+        return CLI_OK;
+    case OPT_ROWS_K:
+    case 'K':
+        if (cli_parse_u64("-K", arg, UINT64_C(1) << 32, &run->rows_given) != CLI_OK)
+            return CLI_USAGE;
+        if (run->rows_given == 0)
+            return cli_fail(CLI_USAGE, "-K", "the road needs at least one row");
+        return CLI_OK;
+    case OPT_ROWS:
+        if (strcmp(arg, "closed") == 0)
+            run->road_rules.rows = JAM_ROWS_CLOSED;
+        else if (strcmp(arg, "periodic") == 0)
+            run->road_rules.rows = JAM_ROWS_PERIODIC;
+        else
+            return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed or "
+                            "periodic)", arg);
+        return CLI_OK;
+    case OPT_LANES:
+        if (strcmp(arg, "left-first") == 0)
+            run->road_rules.lanes = JAM_LANE_LEFT_FIRST;
+        else if (strcmp(arg, "right-first") == 0)
+            run->road_rules.lanes = JAM_LANE_RIGHT_FIRST;
+        else if (strcmp(arg, "none") == 0)
+            run->road_rules.lanes = JAM_LANE_NONE;
+        else
+            return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%s' (expected "
+                            "left-first, right-first or none)", arg);
         return CLI_OK;
     case OPT_INIT:
         run->init_text = arg;
@@ -151,7 +181,6 @@ int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b)
     return CLI_OK;
 }
 
-/* Physical memory in bytes, or 0 if the system does not say. */
 static uint64_t physical_memory(void)
 {
     long pages = sysconf(_SC_PHYS_PAGES);
@@ -161,12 +190,53 @@ static uint64_t physical_memory(void)
     return (uint64_t)pages * (uint64_t)page;
 }
 
+/* Physical memory in bytes, or 0 if the system does not say. */
+static uint64_t physical_memory(void);
+
+/* The road: sizes from the spec (or -N, -K), checked against memory; the
+ * road itself is built from the spec by cli_sim_open. */
+static int road_finish(struct cli_run *run, unsigned roads_needed)
+{
+    if (run->line)
+        return cli_fail(CLI_USAGE, "--lattice", "road2d is a ring road (no --lattice line)");
+    if (run->tracers)
+        return cli_fail(CLI_USAGE, "--tracer", "tracers follow the 1D models");
+    const char *t = run->init_text;
+    uint64_t n = run->sites_given, k = run->rows_given;
+    if (strchr(t, '/') || strspn(t, "01") == strlen(t)) {
+        n = strcspn(t, "/");
+        k = 1;
+        for (const char *p = t; *p; p++)
+            k += *p == '/';
+    }
+    if (!n || !k)
+        return cli_fail(CLI_USAGE, "--init", "this generator needs the road's size "
+                        "(-N and -K)");
+    size_t bytes;
+    if (jam_road_bytes(n, k, &bytes) != JAM_OK)
+        return cli_fail(CLI_USAGE, "-K", "a %llu x %llu road is too large",
+                        (unsigned long long)n, (unsigned long long)k);
+    uint64_t have = physical_memory(), need = (uint64_t)bytes * roads_needed;
+    if (have && need > have)
+        return cli_fail(CLI_USAGE, "-K", "a %llu x %llu road needs %llu MiB, more than "
+                        "this machine's %llu MiB of memory", (unsigned long long)n,
+                        (unsigned long long)k, (unsigned long long)(need >> 20),
+                        (unsigned long long)(have >> 20));
+    run->sites = n;
+    run->rows = k;
+    return CLI_OK;
+}
+
 int cli_run_finish(struct cli_run *run, unsigned rings_needed)
 {
     char why[256];
     if (!run->init_text)
         return cli_fail(CLI_USAGE, "--init", "an initial configuration is required "
                         "(e.g. --init 0011011100010)");
+    if (run->road)
+        return road_finish(run, rings_needed);
+    if (run->rows_given)
+        return cli_fail(CLI_USAGE, "-K", "rows need --model road2d");
     if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK)
         return cli_fail(CLI_USAGE, "--init", "%s", why);
     run->parsed = true;

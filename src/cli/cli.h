@@ -25,6 +25,10 @@ int cli_parse_u64(const char *what, const char *text, uint64_t max,
 /* The options every simulating command takes. */
 struct cli_run {
     struct jam_model model;
+    bool road;            /* --model road2d */
+    uint64_t rows;        /* -K: the road's rows (after cli_run_finish) */
+    uint64_t rows_given;
+    struct jam_road_rules road_rules;
     bool line;            /* --lattice line */
     int64_t first, last;  /* --window A:B */
     bool windowed;
@@ -44,7 +48,7 @@ struct cli_run {
 
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
-       OPT_WINDOW, OPT_TRACER };
+       OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -55,10 +59,13 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "lattice", required_argument, NULL, OPT_LATTICE },           \
     { "window", required_argument, NULL, OPT_WINDOW },             \
     { "tracer", required_argument, NULL, OPT_TRACER },             \
+    { "lanes", required_argument, NULL, OPT_ROWS_K },              \
+    { "rows", required_argument, NULL, OPT_ROWS },                 \
+    { "lane-change", required_argument, NULL, OPT_LANES },         \
     { "output", required_argument, NULL, 'o' }
-#define CLI_RUN_SHORT_OPTIONS "N:T:o:"
+#define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
-    "  --model slow|speedy  the model (default slow)\n"                     \
+    "  --model slow|speedy|road2d  the model (default slow)\n"              \
     "  --dual               run the dual map T*Y = (T Y*)* on the init\n"   \
     "  --init SPEC          initial configuration (required):\n"            \
     "                         0011011100010   a literal, site 0 first\n"    \
@@ -72,6 +79,11 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  --lattice ring|line  periodic ring of N sites (default), or the\n"   \
     "                       unbounded line, computed exactly\n"             \
     "  --window A:B         the sites A..B of the line that are shown\n"    \
+    "  -K, --lanes K        road2d: the number of rows\n"                  \
+    "  --rows closed|periodic  road2d: virtual full rows beyond 0..K-1\n"   \
+    "                       (default) or row K-1 next to row 0\n"          \
+    "  --lane-change left-first|right-first|none  road2d (default\n"       \
+    "                       left-first, the paper's)\n"                    \
     "  --tracer forward|backward[@X]  a passive tracer starting at site X\n"\
     "                       (default 0); repeat for several\n"             \
     "  -T, --steps T        steps to run (default 0)\n"                     \
@@ -93,6 +105,9 @@ jam_ring *cli_run_initial(const struct cli_run *run);
 struct cli_sim {
     const struct cli_run *run;
     jam_ring *cur, *next;  /* ring lattice */
+    jam_road *road, *road_next; /* the road */
+    struct jam_road_moves moves; /* of the road's next step */
+    bool road_stepped;     /* road_next and moves hold the next step */
     jam_line *line;        /* line lattice */
     jam_ring *view;        /* the window, copied out of the line's buffer */
     uint64_t *moving;      /* view-sized */
@@ -124,6 +139,9 @@ int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out);
 /* Steps the tracers (jump first) and the flow; CLI_OK or CLI_FAILED. */
 int cli_sim_step(struct cli_sim *sim);
 void cli_sim_close(struct cli_sim *sim);
+/* The road's next step, computed once (its moves feed observables and
+ * the diagram); cli_sim_step then only swaps. */
+const struct jam_road_moves *cli_sim_road_moves(struct cli_sim *sim);
 
 /* Parses "A:B" (signed integers, A <= B). */
 int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b);

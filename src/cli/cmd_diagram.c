@@ -140,10 +140,10 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
     struct jam_diagram_options dopt = *opts;
     int rc;
     char why[256];
-    uint64_t frames = run.steps + 1, w, h;
+    uint64_t frames = run.steps + 1, w, pw, h;
     unsigned scale;
-    if (jam_diagram_geometry(&dopt, (size_t)run.sites, frames, &w, &h, &scale, why,
-                             sizeof why) != JAM_OK)
+    if (jam_diagram_geometry(&dopt, (size_t)run.sites, run.road ? (size_t)run.rows : 1,
+                             frames, &w, &pw, &h, &scale, why, sizeof why) != JAM_OK)
         return cli_fail(CLI_USAGE, run.output, "%s", why);
 
     /* What made the figure, so it can be traced back and redrawn. */
@@ -184,9 +184,28 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
 
     bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
     struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
-                                  .tracers = run.tracers };
+                                  .tracers = run.tracers,
+                                  .rows = run.road ? (size_t)run.rows : 1 };
     enum jam_status st = jam_sink_begin(sink, &info);
     for (uint64_t t = 0; st == JAM_OK; t++) {
+        if (run.road) {
+            /* A road's frame: its K rows, the forward movers, and the
+             * particles changing rows (left or right) in this step. */
+            const struct jam_road_moves *mv = cli_sim_road_moves(&sim);
+            size_t stride = jam_road_stride(sim.road), words = stride * (size_t)run.rows;
+            for (size_t i = 0; i < words; i++)
+                sim.moving[i] = mv->left[i] | mv->right[i];
+            struct jam_frame frame = {
+                .t = t, .sites = (size_t)run.sites, .rows = (size_t)run.rows,
+                .stride = stride, .occupied = jam_road_words(sim.road),
+                .moving = mv->forward, .changing = sim.moving, .periodic = true,
+            };
+            st = jam_sink_frame(sink, &frame);
+            if (t == run.steps)
+                break;
+            cli_sim_step(&sim);
+            continue;
+        }
         const jam_ring *view = cli_sim_view(&sim);
         const struct jam_frame_tracer *tracers = NULL;
         struct jam_frame_tracer last[CLI_TRACERS];

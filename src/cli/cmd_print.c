@@ -60,7 +60,10 @@ int cmd_print(int argc, char **argv)
         cli_run_release(&run);
         return rc;
     }
-    char *line = malloc((size_t)run.sites + 1);
+    /* A road prints its rows joined by '/', row 0 first. */
+    size_t rows = run.road ? (size_t)run.rows : 1;
+    size_t width = (size_t)run.sites * rows + rows - 1;
+    char *line = malloc(width + 1);
     struct cli_output out = { 0 };
     if (!line) {
         rc = cli_fail(CLI_FAILED, "print", "out of memory");
@@ -71,8 +74,18 @@ int cmd_print(int argc, char **argv)
 
     bool ok = true;
     for (uint64_t t = 0;; t++) {
-        format_line(cli_sim_view(&sim), line);
-        fwrite(line, 1, (size_t)run.sites, out.fp);
+        if (run.road) {
+            for (size_t y = 0; y < rows; y++) {
+                char *row = line + y * ((size_t)run.sites + 1);
+                for (size_t x = 0; x < run.sites; x++)
+                    row[x] = jam_road_get(sim.road, x, y) ? '1' : '0';
+                if (y + 1 < rows)
+                    row[run.sites] = '/';
+            }
+        } else {
+            format_line(cli_sim_view(&sim), line);
+        }
+        fwrite(line, 1, width, out.fp);
         fprintf(out.fp, "  t=%llu", (unsigned long long)t);
         for (size_t i = 0; i < run.tracers; i++)
             fprintf(out.fp, "  y=%lld  S=%lld", (long long)sim.tracer[i].y,

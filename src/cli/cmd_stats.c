@@ -2,6 +2,7 @@
  * then the run's summary: transient, period, final and predicted
  * velocity. */
 #include <getopt.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -343,6 +344,146 @@ static int summarise(const struct jam_model *model, const jam_ring *x0,
     return CLI_OK;
 }
 
+/* stats for the road: the 1D columns (along x, runs along each row), then
+ * lane_left,lane_right and row<y>_density,row<y>_velocity. */
+static int road_stats(struct cli_run *run, bool json, const struct summary *sum_opts,
+                      uint64_t limit)
+{
+    struct cli_sim sim;
+    int rc = cli_sim_open(&sim, run, NULL);
+    if (rc != CLI_OK)
+        return rc;
+    const size_t k = (size_t)run->rows;
+    const uint64_t n = run->sites;
+    uint64_t *rp = calloc(k, sizeof *rp), *rf = calloc(k, sizeof *rf);
+    jam_road *x0 = jam_road_create((size_t)n, k);
+    struct cli_output out = { 0 };
+    rc = CLI_FAILED;
+    if (!rp || !rf || !x0) {
+        cli_fail(CLI_FAILED, "stats", "out of memory");
+        goto done;
+    }
+    jam_road_copy(x0, sim.road);
+    if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
+        goto done;
+    FILE *fp = out.fp;
+    if (json) {
+        fprintf(fp, "{\n  \"model\": \"road2d\", \"dual\": %s, \"rows\": \"%s\", "
+                    "\"lane_change\": \"%s\", \"init\": ",
+                run->road_rules.dual ? "true" : "false",
+                run->road_rules.rows == JAM_ROWS_PERIODIC ? "periodic" : "closed",
+                run->road_rules.lanes == JAM_LANE_NONE ? "none"
+                : run->road_rules.lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first");
+        json_string(fp, run->init_text);
+        fprintf(fp, ", \"N\": %llu, \"K\": %zu, \"m\": %zu, \"steps\": %llu,\n  \"records\": [\n",
+                (unsigned long long)n, k, jam_road_count(sim.road),
+                (unsigned long long)run->steps);
+    } else {
+        fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,longest_cluster,"
+              "longest_hole_cluster,lane_left,lane_right", fp);
+        for (size_t y = 0; y < k; y++)
+            fprintf(fp, ",row%zu_density,row%zu_velocity", y, y);
+        fputc('\n', fp);
+    }
+    for (uint64_t t = 0;; t++) {
+        struct jam_road_observables o;
+        jam_road_observe(&run->road_rules, sim.road, cli_sim_road_moves(&sim), &o, rp, rf);
+        double density = (double)o.particles / (double)o.sites;
+        double v = o.particles ? (double)o.forward / (double)o.particles : 0;
+        if (!json) {
+            fprintf(fp, "%llu,%.12g,%.12g,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu,%llu",
+                    (unsigned long long)t, density, v, (unsigned long long)o.forward,
+                    (unsigned long long)o.clusters, (unsigned long long)o.hole_clusters,
+                    (unsigned long long)o.particles, (unsigned long long)o.forward,
+                    (unsigned long long)o.longest_cluster,
+                    (unsigned long long)o.longest_hole_cluster,
+                    (unsigned long long)o.left, (unsigned long long)o.right);
+            for (size_t y = 0; y < k; y++)
+                fprintf(fp, ",%.12g,%.12g", (double)rp[y] / (double)n,
+                        rp[y] ? (double)rf[y] / (double)rp[y] : 0.0);
+            fputc('\n', fp);
+        } else {
+            fprintf(fp, "%s    {\"t\": %llu, \"density\": %.12g, \"velocity\": %.12g, "
+                        "\"free\": %llu, \"clusters\": %llu, \"hole_clusters\": %llu, "
+                        "\"m\": %llu, \"moves\": %llu, \"longest_cluster\": %llu, "
+                        "\"longest_hole_cluster\": %llu, \"lane_left\": %llu, "
+                        "\"lane_right\": %llu, \"row_density\": [",
+                    t ? ",\n" : "", (unsigned long long)t, density, v,
+                    (unsigned long long)o.forward, (unsigned long long)o.clusters,
+                    (unsigned long long)o.hole_clusters, (unsigned long long)o.particles,
+                    (unsigned long long)o.forward, (unsigned long long)o.longest_cluster,
+                    (unsigned long long)o.longest_hole_cluster, (unsigned long long)o.left,
+                    (unsigned long long)o.right);
+            for (size_t y = 0; y < k; y++)
+                fprintf(fp, "%s%.12g", y ? ", " : "", (double)rp[y] / (double)n);
+            fputs("], \"row_velocity\": [", fp);
+            for (size_t y = 0; y < k; y++)
+                fprintf(fp, "%s%.12g", y ? ", " : "",
+                        rp[y] ? (double)rf[y] / (double)rp[y] : 0.0);
+            fputs("]}", fp);
+        }
+        if (t == run->steps || ferror(fp))
+            break;
+        cli_sim_step(&sim);
+    }
+    if (json)
+        fputs("\n  ],\n", fp);
+
+    /* The summary: period and transient; the velocity at the start of the
+     * periodic regime; Theorem 2D-th's upper bound min(1, 1/rho - 1). */
+    struct summary sum = *sum_opts;
+    uint64_t m = jam_road_count(x0), cells = n * k;
+    uint64_t bound_num = m && m < cells ? cells - m : 0, bound_den = m ? m : 1;
+    if (bound_num > bound_den)
+        bound_num = bound_den = 1;
+    jam_observables_velocity_exact(&(struct jam_observables){ .particles = bound_den,
+                                                              .moves = bound_num },
+                                   &sum.pred_num, &sum.pred_den);
+    sum.final_num = 0;
+    sum.final_den = 1;
+    if (sum.searched) {
+        sum.status = jam_road_cycle_find(&run->road_rules, x0, limit, &sum.transient,
+                                         &sum.period);
+        if (sum.status == JAM_OK) {
+            jam_road *a = jam_road_create((size_t)n, k), *b = jam_road_create((size_t)n, k);
+            size_t words = k * jam_road_stride(x0);
+            uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
+            if (a && b && f && l && r) {
+                struct jam_road_moves mv = { f, l, r };
+                jam_road_copy(a, x0);
+                for (uint64_t t = 0; t < sum.transient; t++) {
+                    jam_road_step(&run->road_rules, a, b, NULL);
+                    jam_road_copy(a, b);
+                }
+                jam_road_step(&run->road_rules, a, b, &mv);
+                struct jam_road_observables o;
+                jam_road_observe(&run->road_rules, a, &mv, &o, NULL, NULL);
+                jam_observables_velocity_exact(&(struct jam_observables){
+                                                   .particles = o.particles,
+                                                   .moves = o.forward },
+                                               &sum.final_num, &sum.final_den);
+            }
+            free(f);
+            free(l);
+            free(r);
+            jam_road_destroy(a);
+            jam_road_destroy(b);
+        }
+    }
+    write_summary(fp, json, &sum);
+    if (json)
+        fputs(",\n  \"prediction\": \"upper bound (Theorem 2D-th)\"\n}\n", fp);
+    else
+        fputs("# prediction=upper bound (Theorem 2D-th)\n", fp);
+    rc = cli_output_close(&out, true);
+done:
+    free(rp);
+    free(rf);
+    jam_road_destroy(x0);
+    cli_sim_close(&sim);
+    return rc;
+}
+
 int cmd_stats(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -407,6 +548,14 @@ int cmd_stats(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
+    if (run.road) {
+        if (tagged)
+            return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the 1D models");
+        if ((rc = cli_run_finish(&run, 9)) != CLI_OK)
+            return rc;
+        return road_stats(&run, json, &sum,
+                          limit ? limit : 64 * run.sites * run.rows + 4096);
+    }
     if (tagged && !run.line)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles need --lattice line");
     if (tagged && run.model.rule != JAM_RULE_SLOW)

@@ -19,6 +19,24 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
 {
     *sim = (struct cli_sim){ .run = run };
     size_t n = (size_t)run->sites;
+    if (run->road) {
+        char why[256];
+        enum jam_status st;
+        sim->road = jam_road_from_spec(run->init_text, run->sites, run->rows, &st, why,
+                                       sizeof why);
+        if (!sim->road)
+            return cli_fail(st == JAM_ENOMEM ? CLI_FAILED : CLI_USAGE, "--init", "%s", why);
+        size_t words = (size_t)run->rows * jam_road_stride(sim->road);
+        sim->road_next = jam_road_create(n, (size_t)run->rows);
+        sim->moves.forward = calloc(words, sizeof(uint64_t));
+        sim->moves.left = calloc(words, sizeof(uint64_t));
+        sim->moves.right = calloc(words, sizeof(uint64_t));
+        sim->moving = calloc(words, sizeof(uint64_t));
+        if (!sim->road_next || !sim->moves.forward || !sim->moves.left || !sim->moves.right ||
+            !sim->moving)
+            goto oom;
+        return CLI_OK;
+    }
     sim->moving = calloc((n + 63) / 64, sizeof *sim->moving);
     if (!sim->moving)
         goto oom;
@@ -166,8 +184,26 @@ int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out)
     return CLI_OK;
 }
 
+const struct jam_road_moves *cli_sim_road_moves(struct cli_sim *sim)
+{
+    if (!sim->road_stepped) {
+        jam_road_step(&sim->run->road_rules, sim->road, sim->road_next, &sim->moves);
+        sim->road_stepped = true;
+    }
+    return &sim->moves;
+}
+
 int cli_sim_step(struct cli_sim *sim)
 {
+    if (sim->road) {
+        cli_sim_road_moves(sim);
+        jam_road *tmp = sim->road;
+        sim->road = sim->road_next;
+        sim->road_next = tmp;
+        sim->road_stepped = false;
+        sim->t++;
+        return CLI_OK;
+    }
     const struct jam_frame_tracer *ft;
     if (sim->run->tracers && cli_sim_tracers(sim, &ft) != CLI_OK)
         return CLI_FAILED;
@@ -205,6 +241,11 @@ int cli_sim_step(struct cli_sim *sim)
 
 void cli_sim_close(struct cli_sim *sim)
 {
+    jam_road_destroy(sim->road);
+    jam_road_destroy(sim->road_next);
+    free(sim->moves.forward);
+    free(sim->moves.left);
+    free(sim->moves.right);
     jam_ring_destroy(sim->cur);
     jam_ring_destroy(sim->next);
     jam_line_destroy(sim->line);
