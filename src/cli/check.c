@@ -27,6 +27,7 @@ enum {
     C_LONGEST, C_SINGLE, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
     C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_RANGE,
+    C_RD_CONSERVE, C_RD_XK, C_RD_BOUND, C_RD_MIRROR1, C_RD_MIRROR2, C_RD_MIRROR3, C_RD_MIRROR3N,
     C_COUNT
 };
 
@@ -53,6 +54,13 @@ static const struct claim templates[C_COUNT] = {
     [C_TR_BACKWARD] = { "tracer: backward speed -max(1, 1/rho - 1)", "Theorem tr-th", CLAIM_MATH },
     [C_TR_EXAMPLES] = { "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", "proof of tr-th", CLAIM_PAPER },
     [C_TR_RANGE] = { "tracer: forward, rho > 1/2, depends on X", "proof of tr-th", CLAIM_MEASURED },
+    [C_RD_CONSERVE] = { "road2d: particles conserved, one per site", "section 5 (all rules)", CLAIM_MATH },
+    [C_RD_XK] = { "road2d: X_k period 2, v = 1/(2k+1)", "proof of 2D-th", CLAIM_MATH },
+    [C_RD_BOUND] = { "road2d: v <= min(1, 1/rho - 1) when periodic", "Theorem 2D-th", CLAIM_PAPER },
+    [C_RD_MIRROR1] = { "road2d: T* = T mirrored in x and y, K = 1", "Lemma of section 5", CLAIM_PAPER },
+    [C_RD_MIRROR2] = { "road2d: T* = T mirrored in x and y, K = 2", "Lemma of section 5", CLAIM_PAPER },
+    [C_RD_MIRROR3] = { "road2d: T* = T mirrored in x and y, K >= 3", "Lemma of section 5", CLAIM_PAPER },
+    [C_RD_MIRROR3N] = { "road2d: the same, K >= 3 and N >= 3", "Lemma of section 5", CLAIM_PAPER },
     [C_UNB_MONOTONE] = { "line: tagged velocity never decreases", "Prop. var-pr-unb", CLAIM_PAPER, true },
 };
 
@@ -787,6 +795,165 @@ static bool tracer_claims(struct claim *claims, const struct check_options *opt)
     return true;
 }
 
+/* ---- section 5: the multi-row road ---- */
+
+static void road_text(const jam_road *r, char *buf, size_t len)
+{
+    size_t n = jam_road_sites(r), k = jam_road_rows(r), p = 0;
+    for (size_t y = 0; y < k && p + n + 2 < len; y++) {
+        for (size_t x = 0; x < n; x++)
+            buf[p++] = jam_road_get(r, x, y) ? '1' : '0';
+        if (y + 1 < k)
+            buf[p++] = '/';
+    }
+    buf[p] = '\0';
+}
+
+static void road_refute(struct claim *claims, int id, const jam_road *r, const char *what)
+{
+    if (claims[id].failed)
+        return;
+    char text[80];
+    road_text(r, text, sizeof text);
+    refute_line(claims, id, "N=%zu K=%zu %s: %s", jam_road_sites(r), jam_road_rows(r), text,
+                what);
+}
+
+static void road_tried(struct claim *claims, int id, size_t n, size_t k)
+{
+    struct ctx c = { .claims = claims, .n = n * k };
+    tried(&c, id);
+}
+
+/* (x, y) -> (N-1-x, K-1-y). */
+static void road_mirror(const jam_road *src, jam_road *dst)
+{
+    size_t n = jam_road_sites(src), k = jam_road_rows(src);
+    for (size_t y = 0; y < k; y++)
+        for (size_t x = 0; x < n; x++)
+            jam_road_set(dst, n - 1 - x, k - 1 - y, jam_road_get(src, x, y));
+}
+
+static bool road_claims(struct claim *claims)
+{
+    struct jam_road_rules paper;
+    jam_road_rules_defaults(&paper);
+    for (size_t cells = 1; cells <= 16; cells++)
+        for (size_t k = 1; k <= cells; k++) {
+            if (cells % k)
+                continue;
+            size_t n = cells / k;
+            jam_road *x = jam_road_create(n, k), *a = jam_road_create(n, k),
+                     *b = jam_road_create(n, k), *c = jam_road_create(n, k);
+            size_t words = k * jam_road_stride(x);
+            uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
+            if (!x || !a || !b || !c || !f || !l || !r)
+                return false;
+            struct jam_road_moves mv = { f, l, r };
+            int mirror_id = k == 1 ? C_RD_MIRROR1 : k == 2 ? C_RD_MIRROR2 : C_RD_MIRROR3;
+            for (uint64_t bits = 0; bits < (uint64_t)1 << cells; bits++) {
+                for (size_t y = 0; y < k; y++)
+                    for (size_t i = 0; i < n; i++)
+                        jam_road_set(x, i, y, (bits >> (y * n + i)) & 1);
+                size_t m = jam_road_count(x);
+                /* Conservation, for every rule the road offers. */
+                for (int v = 0; v < 12; v++) {
+                    struct jam_road_rules rules = {
+                        v % 2 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED,
+                        (enum jam_lane_change)((v / 2) % 3), v >= 6 };
+                    jam_road_step(&rules, x, a, NULL);
+                    road_tried(claims, C_RD_CONSERVE, n, k);
+                    if (jam_road_count(a) != m)
+                        road_refute(claims, C_RD_CONSERVE, x, "a particle lost or doubled");
+                }
+                /* The mirror duality: (T X*)* against M T M X. */
+                struct jam_road_rules dual = paper;
+                dual.dual = true;
+                jam_road_step(&dual, x, a, NULL);
+                road_mirror(x, b);
+                jam_road_step(&paper, b, c, NULL);
+                road_mirror(c, b);
+                road_tried(claims, mirror_id, n, k);
+                if (!jam_road_equal(a, b))
+                    road_refute(claims, mirror_id, x, "T* and mirrored T differ");
+                if (k >= 3 && n >= 3) {
+                    /* Without the one- and two-site rings, where x-1 and
+                     * x+1 coincide. */
+                    road_tried(claims, C_RD_MIRROR3N, n, k);
+                    if (!jam_road_equal(a, b))
+                        road_refute(claims, C_RD_MIRROR3N, x, "T* and mirrored T differ");
+                }
+
+                /* Theorem 2D-th's bound over the periodic regime. */
+                uint64_t mu, lambda;
+                if (m == 0 || jam_road_cycle_find(&paper, x, 1 << 20, &mu, &lambda) != JAM_OK)
+                    continue;
+                jam_road_copy(a, x);
+                for (uint64_t t = 0; t < mu; t++) {
+                    jam_road_step(&paper, a, b, NULL);
+                    jam_road_copy(a, b);
+                }
+                uint64_t bound_num = cells - m < m ? cells - m : m; /* v <= this / m */
+                road_tried(claims, C_RD_BOUND, n, k);
+                for (uint64_t t = 0; t < lambda; t++) {
+                    jam_road_step(&paper, a, b, &mv);
+                    struct jam_road_observables o;
+                    jam_road_observe(&paper, a, &mv, &o, NULL, NULL);
+                    if (o.forward > bound_num) {
+                        char what[96];
+                        snprintf(what, sizeof what, "v = %llu/%zu in the periodic regime, "
+                                 "above the bound", (unsigned long long)o.forward, m);
+                        road_refute(claims, C_RD_BOUND, x, what);
+                        break;
+                    }
+                    jam_road_copy(a, b);
+                }
+            }
+            free(f);
+            free(l);
+            free(r);
+            jam_road_destroy(x);
+            jam_road_destroy(a);
+            jam_road_destroy(b);
+            jam_road_destroy(c);
+        }
+
+    /* X_k: k full rows under an alternating one, the rest empty. */
+    char spec[32];
+    for (size_t k0 = 1; k0 <= 4; k0++)
+        for (size_t k = k0 + 1; k <= 8; k++)
+            for (size_t n = 2; n <= 64; n += 2) {
+                snprintf(spec, sizeof spec, "blocked:k=%zu", k0);
+                enum jam_status st;
+                jam_road *x = jam_road_from_spec(spec, n, k, &st, NULL, 0);
+                jam_road *a = x ? jam_road_create(n, k) : NULL;
+                size_t words = k * (x ? jam_road_stride(x) : 1);
+                uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
+                if (!x || !a || !f || !l || !r)
+                    return false;
+                struct jam_road_moves mv = { f, l, r };
+                uint64_t mu = 0, lambda = 0;
+                jam_road_cycle_find(&paper, x, 4096, &mu, &lambda);
+                bool ok = mu == 0 && lambda == 2;
+                for (int t = 0; t < 2 && ok; t++) {
+                    jam_road_step(&paper, x, a, &mv);
+                    struct jam_road_observables o;
+                    jam_road_observe(&paper, x, &mv, &o, NULL, NULL);
+                    ok = o.forward * (2 * k0 + 1) == o.particles;
+                    jam_road_copy(x, a);
+                }
+                road_tried(claims, C_RD_XK, n, k);
+                if (!ok)
+                    road_refute(claims, C_RD_XK, x, "not period 2 at 1/(2k+1)");
+                free(f);
+                free(l);
+                free(r);
+                jam_road_destroy(x);
+                jam_road_destroy(a);
+            }
+    return true;
+}
+
 bool check_run(const struct check_options *opt, struct claim *claims)
 {
     memcpy(claims, templates, sizeof templates);
@@ -795,5 +962,5 @@ bool check_run(const struct check_options *opt, struct claim *claims)
     if (opt->random && !random_rings(claims, opt->seed))
         return false;
     return sturmian_claims(claims) && tagged_claims(claims) &&
-           tracer_claims(claims, opt);
+           tracer_claims(claims, opt) && road_claims(claims);
 }
