@@ -130,5 +130,47 @@ int main(int argc, char **argv)
     printf("  window site updates/s %.3g, buffer site updates/s %.3g, "
            "peak RSS of this benchmark %ld KiB\n",
            1e4 * 1e5 / (t2 - t1), (double)buffer * 1e5 / (t2 - t1), ru.ru_maxrss);
+
+    /* The multi-row road against its per-site oracle: N = 2^16, K = 8. */
+    {
+        enum { RN = 1 << 16, RK = 8 };
+        enum jam_status st;
+        jam_road *a = jam_road_from_spec("random:rho=0.4,seed=5", RN, RK, &st, NULL, 0);
+        jam_road *b = jam_road_create(RN, RK);
+        struct jam_road_rules rules;
+        jam_road_rules_defaults(&rules);
+        uint8_t *x = malloc((size_t)RN * RK), *y = malloc((size_t)RN * RK);
+        uint8_t *arr = malloc((size_t)RN * RK);
+        for (size_t r = 0; r < RK; r++)
+            for (size_t i = 0; i < RN; i++)
+                x[r * RN + i] = jam_road_get(a, i, r);
+        uint64_t steps = 0;
+        double r0 = now(), t;
+        do {
+            jam_road_step(&rules, a, b, NULL);
+            jam_road *tmp = a;
+            a = b;
+            b = tmp;
+            steps++;
+        } while ((t = now() - r0) < budget);
+        double fast = (double)steps * RN * RK / t;
+        steps = 0;
+        r0 = now();
+        do {
+            oracle_road_step(&rules, x, y, RN, RK, arr, NULL, NULL, NULL);
+            uint8_t *tmp = x;
+            x = y;
+            y = tmp;
+            steps++;
+        } while ((t = now() - r0) < budget);
+        double site = (double)steps * RN * RK / t;
+        printf("\nroad2d, N = 2^16, K = 8: %.3g site updates/s, per-site oracle %.3g: %.0fx\n",
+               fast, site, fast / site);
+        jam_road_destroy(a);
+        jam_road_destroy(b);
+        free(x);
+        free(y);
+        free(arr);
+    }
     return 0;
 }
