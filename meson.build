@@ -30,10 +30,12 @@ subdir('src/cli')
 
 cfg = configuration_data()
 cfg.set10('JAM_HAS_PNG', png_dep.found())
+cfg.set10('JAM_HAS_CAIRO', cairo_dep.found())
 config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 
+threads_dep = dependency('threads')
 jamscope_exe = executable('jamscope', cli_sources, version_h, config_h,
-  dependencies : [core_dep, render_dep],
+  dependencies : [core_dep, render_dep, threads_dep],
   install : true)
 
 subdir('tests')
@@ -41,6 +43,7 @@ subdir('bench')
 
 summary({
   'PNG diagrams (libpng)' : png_dep.found(),
+  'figures (cairo)' : cairo_dep.found(),
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')

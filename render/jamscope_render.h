@@ -91,6 +91,55 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
  * Returns NULL when out of memory. */
 jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options);
 
+/* ---- figures for papers (cairo) --------------------------------------- */
+
+enum jam_figure_format { JAM_FIGURE_PNG, JAM_FIGURE_PDF, JAM_FIGURE_SVG };
+
+/* The format a file name asks for by its extension (.png, .pdf, .svg). */
+enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *format);
+
+enum jam_series_kind {
+    JAM_SERIES_LINE,    /* a polyline through the points */
+    JAM_SERIES_POINTS,  /* a small disc at each point */
+    JAM_SERIES_BAND     /* the area between lo and hi, with y as a line */
+};
+
+struct jam_plot_series {
+    const char *label;        /* legend entry; NULL for none */
+    enum jam_series_kind kind;
+    size_t count;
+    const double *x, *y;
+    const double *lo, *hi;    /* JAM_SERIES_BAND */
+    unsigned colour;          /* 0: black (theory), 1.. the series colours */
+    bool dashed;
+};
+
+struct jam_plot_panel {
+    const char *ylabel;
+    double ymin, ymax;        /* the y range; ymin == ymax: from the data */
+    const struct jam_plot_series *series;
+    size_t count;
+    bool zero_line;           /* a thin line at y = 0 (residuals) */
+    bool legend_low;          /* the legend bottom left, not top right */
+};
+
+/* A figure of one or two panels sharing the x axis (the second, a third
+ * of the height, for residuals), sized for a column of a paper: 3.4 x 2.6
+ * inches (PDF and SVG in points; PNG at 300 dpi).  Text is set by cairo
+ * in DejaVu Sans. */
+struct jam_plot {
+    const char *title, *xlabel;
+    double xmin, xmax;
+    struct jam_plot_panel panels[2];
+    size_t panel_count;
+};
+
+/* Draws the plot to fp (opened and closed by the caller) in the format;
+ * cairo's stream status is checked after the surface is finished.
+ * JAM_EIO with why[] on failure. */
+enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
+                               FILE *fp, char *why, size_t why_len);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,11 +2,17 @@
 # library; only the CLI links them.
 png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 
+cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
+
 render_sources = files('geometry.c', 'palette.c', 'raster.c', 'sink.c')
 render_deps = [core_dep]
 if png_dep.found()
   render_sources += files('png_sink.c')
   render_deps += png_dep
+endif
+if cairo_dep.found()
+  render_sources += files('plot.c')
+  render_deps += [cairo_dep, m_dep]
 endif
 
 jam_render = static_library('jamrender', render_sources, version_h,

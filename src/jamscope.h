@@ -363,6 +363,25 @@ enum jam_status jam_road_cycle_find(const struct jam_road_rules *rules,
 jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
                              enum jam_status *status, char *why, size_t why_len);
 
+/* ---- density sweeps -------------------------------------------------- */
+
+/* One point of a sweep: a ring of N sites with exactly round(rho N)
+ * particles placed by random:m=M,seed=S, run to its periodic regime (or
+ * `steps` steps when that is not 0), measured there. */
+struct jam_sweep_result {
+    uint64_t m;
+    uint64_t v_num, v_den;        /* the velocity, exact */
+    bool periodic;                /* transient and period were found */
+    uint64_t transient, period;
+    bool tracers;                 /* tracer speeds were measured */
+    int64_t fw_num, bw_num;       /* tracer speeds from site 0, exact */
+    uint64_t fw_den, bw_den;
+};
+
+enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double rho,
+                                uint64_t seed, uint64_t steps, bool tracers,
+                                struct jam_sweep_result *out);
+
 /* ---- random numbers --------------------------------------------------- */
 
 /* SplitMix64 (Steele, Lea and Flood 2014): output k >= 1 of the generator

@@ -14,6 +14,7 @@ core_sources = files(
   'speedy.c',
   'splitmix.c',
   'status.c',
+  'sweep.c',
   'tracer.c',
 )
 

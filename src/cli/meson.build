@@ -5,9 +5,12 @@ cli_sources = files(
   'check.c',
   'cmd_check.c',
   'cmd_diagram.c',
+  'cmd_plot.c',
   'cmd_print.c',
   'cmd_stats.c',
+  'cmd_sweep.c',
   'main.c',
   'output.c',
   'sim.c',
+  'sweep_run.c',
 )
