@@ -40,6 +40,10 @@ foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
 endforeach
 
 test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+if cairo_dep.found()
+  test('figures', python, args : [files('test_figures.py'), jamscope_exe], suite : 'cli',
+       timeout : 300)
+endif
 
 # Usage that works.
 ok_cases = {

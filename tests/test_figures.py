@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Figures and sweeps as users get them: the sweep's CSV equals the theory
+where the paper proves it and does not depend on the thread count; every
+named plot is written as PDF (one page, its text extractable), SVG (well
+formed XML of the right size) and PNG (decoded here: white paper, a dark
+axis frame where the layout puts it); the same command gives the same
+bytes; bad input is refused."""
+import fractions
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+import zlib
+
+jamscope = sys.argv[1]
+failures = []
+
+
+def expect(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+def run(*args, code=0):
+    p = subprocess.run([jamscope, *args], capture_output=True, text=True)
+    if p.returncode != code:
+        failures.append(f"{args}: exit {p.returncode}, expected {code}: {p.stderr.strip()}")
+    return p
+
+
+def png_pixels(path):
+    """Decodes an 8-bit RGB/RGBA PNG (what cairo writes) with zlib alone."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w = 8, b"", None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and ctype in (2, 6), (depth, ctype)
+            bpp = 3 if ctype == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw, stride = zlib.decompress(idat), w * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return w, h, lambda x, y: tuple(rows[y][x * bpp:x * bpp + 3])
+
+
+with tempfile.TemporaryDirectory() as d:
+    # The sweep: v = min(1, N/m - 1) exactly, on every ring (Theorem 1D-th).
+    csv1, csv2 = os.path.join(d, "one.csv"), os.path.join(d, "two.csv")
+    run("sweep", "-N", "60", "--densities", "0.05:0.95:0.05", "--seeds", "3",
+        "--threads", "1", "--tracer", "-o", csv1)
+    run("sweep", "-N", "60", "--densities", "0.05:0.95:0.05", "--seeds", "3",
+        "--threads", "2", "--tracer", "-o", csv2)
+    lines = open(csv1).read().splitlines()
+    expect(lines[0] == "rho,seed,velocity,flow,transient,period,tracer_forward,"
+           "tracer_backward,m,velocity_exact", f"sweep header {lines[0]}")
+    expect(len(lines) == 1 + 19 * 3, f"{len(lines) - 1} sweep rows")
+    expect(open(csv1, "rb").read() == open(csv2, "rb").read(), "1 and 2 threads differ")
+    for line in lines[1:]:
+        f = dict(zip(lines[0].split(","), line.split(",")))
+        m, n = int(f["m"]), 60
+        want = min(fractions.Fraction(1), fractions.Fraction(n, m) - 1) if m else 0
+        expect(fractions.Fraction(f["velocity_exact"]) == want, f"sweep row {line}")
+        expect(int(f["transient"]) <= min(m, n - m), f"transient in {line}")
+        if m >= 2:
+            bw = -max(1, n / m - 1)
+            expect(abs(float(f["tracer_backward"]) - bw) < 1e-9, f"backward tracer in {line}")
+            if 2 * m <= n:
+                expect(float(f["tracer_forward"]) == 1, f"forward tracer in {line}")
+
+    # Every named plot, every format.
+    pdftotext, pdfinfo = shutil.which("pdftotext"), shutil.which("pdfinfo")
+    texts = {"fundamental": ["fundamental diagram", "density rho", "velocity v", "flow"],
+             "tracer": ["against the flow", "tracer speed"],
+             "variational": ["variational principle", "time t"],
+             "transient": ["Transients", "particles m"]}
+    for name, words in texts.items():
+        pdf, svg, png = (os.path.join(d, f"{name}.{e}") for e in ("pdf", "svg", "png"))
+        for out in (pdf, svg, png):
+            run("plot", name, "-N", "120", "--seeds", "2", "-o", out)
+        head = open(pdf, "rb").read()
+        expect(head.startswith(b"%PDF-") and b"%%EOF" in head[-64:], f"{name}: not a PDF")
+        if pdfinfo:
+            info = subprocess.run([pdfinfo, pdf], capture_output=True, text=True).stdout
+            import re
+            expect(re.search(r"^Pages:\s+1$", info, re.M) and "246 x 187 pts" in info,
+                   f"{name}: pdfinfo says {info}")
+        if pdftotext:
+            text = subprocess.run([pdftotext, pdf, "-"], capture_output=True, text=True).stdout
+            for word in words:
+                expect(word in text, f"{name}: '{word}' not in the PDF's text")
+        root = ET.parse(svg).getroot()
+        expect(root.tag.endswith("svg") and root.get("width", "").startswith("246"),
+               f"{name}: SVG root {root.tag} {root.attrib}")
+        expect(len(list(root.iter())) > 50, f"{name}: SVG has almost nothing in it")
+        w, h, px = png_pixels(png)
+        expect((w, h) == (1025, 780), f"{name}: PNG {w}x{h}")
+        expect(px(3, 3) == (255, 255, 255), f"{name}: the corner is {px(3, 3)}")
+        # The frame's left edge: x = 38 pt, half way down the first panel.
+        edge = [px(x, 300) for x in range(155, 162)]
+        expect(min(sum(c) for c in edge) < 200, f"{name}: no axis near x=158: {edge}")
+        again = os.path.join(d, f"{name}-again.pdf")
+        run("plot", name, "-N", "120", "--seeds", "2", "-o", again)
+        # the same command: only the output's name differs, which is not in the file
+        expect(open(again, "rb").read() == head, f"{name}: two runs differ")
+
+    run("sweep", "-N", "50", "--densities", "0.9:0.1:0.1", "-o", csv1, code=2)
+    run("sweep", "-N", "50", "--densities", "0.1:0.9:0", "-o", csv1, code=2)
+    run("sweep", "-N", "50", "--densities", "0.1:1.5:0.1", "-o", csv1, code=2)
+    run("sweep", "--densities", "0.1:0.9:0.1", "-o", csv1, code=2)
+    run("sweep", "-N", "50", "--densities", "0.1:0.9:0.1", "-o", os.path.join(d, "x.txt"), code=2)
+    run("plot", "sideways", "-o", os.path.join(d, "x.png"), code=2)
+    run("plot", "fundamental", "-o", "/nonexistent-folder/x.pdf", code=1)
+    left = sorted(f for f in os.listdir(d) if ".tmp." in f)
+    expect(not left, f"temporary files left: {left}")
+
+if failures:
+    print("\n".join("FAIL: " + f for f in failures))
+sys.exit(1 if failures else 0)
