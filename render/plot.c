@@ -7,22 +7,15 @@
  * finished.  The PDF's creation date is pinned, so equal plots give equal
  * bytes.
  */
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
-#include <cairo.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <strings.h>
 
-#include "jamscope_render.h"
+#include "figure_surface.h"
 
-#define WIDTH_PT 246.0   /* 3.4 in: one column */
+#define WIDTH_PT FIGURE_WIDTH_PT
 #define HEIGHT_PT 187.0  /* 2.6 in */
-#define PNG_SCALE (300.0 / 72.0)
-#define FONT "DejaVu Sans"
-#define FONT_PT 7.5
 
 static const double series_rgb[][3] = {
     { 0, 0, 0 },                            /* theory */
@@ -30,36 +23,14 @@ static const double series_rgb[][3] = {
     { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 },
 };
 
-enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *format)
-{
-    const char *dot = strrchr(path, '.');
-    if (!dot)
-        return JAM_EINVAL;
-    if (strcasecmp(dot, ".png") == 0)
-        *format = JAM_FIGURE_PNG;
-    else if (strcasecmp(dot, ".pdf") == 0)
-        *format = JAM_FIGURE_PDF;
-    else if (strcasecmp(dot, ".svg") == 0)
-        *format = JAM_FIGURE_SVG;
-    else
-        return JAM_EINVAL;
-    return JAM_OK;
-}
-
-static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int len)
-{
-    FILE *fp = closure;
-    return fwrite(data, 1, len, fp) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
 /* A tick step of 1, 2 or 5 times a power of ten giving about 5 ticks. */
-static double tick_step(double span)
+double figure_tick_step(double span)
 {
     double raw = span / 5, p = pow(10, floor(log10(raw))), f = raw / p;
     return p * (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10);
 }
 
-static void format_tick(char *buf, size_t len, double v, double step)
+void figure_format_tick(char *buf, size_t len, double v, double step)
 {
     int decimals = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
     if (fabs(v) < step * 1e-9)
@@ -82,7 +53,7 @@ static double py(const struct frame *f, double y)
     return f->y0 + f->h - (y - f->ymin) / (f->ymax - f->ymin) * f->h;
 }
 
-static void text_at(cairo_t *cr, double x, double y, const char *s, double ax, double ay)
+void figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay)
 {
     cairo_text_extents_t e;
     cairo_text_extents(cr, s, &e);
@@ -166,22 +137,22 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     cairo_rectangle(cr, f->x0, f->y0, f->w, f->h);
     cairo_stroke(cr);
     char buf[32];
-    double xs = tick_step(f->xmax - f->xmin), ys = tick_step(f->ymax - f->ymin);
+    double xs = figure_tick_step(f->xmax - f->xmin), ys = figure_tick_step(f->ymax - f->ymin);
     for (double v = ceil(f->xmin / xs - 1e-9) * xs; v <= f->xmax + xs * 1e-9; v += xs) {
         cairo_move_to(cr, px(f, v), f->y0 + f->h);
         cairo_line_to(cr, px(f, v), f->y0 + f->h - 2.5);
         cairo_stroke(cr);
         if (x_labels) {
-            format_tick(buf, sizeof buf, v, xs);
-            text_at(cr, px(f, v), f->y0 + f->h + 2.5, buf, 0.5, 0);
+            figure_format_tick(buf, sizeof buf, v, xs);
+            figure_text(cr, px(f, v), f->y0 + f->h + 2.5, buf, 0.5, 0);
         }
     }
     for (double v = ceil(f->ymin / ys - 1e-9) * ys; v <= f->ymax + ys * 1e-9; v += ys) {
         cairo_move_to(cr, f->x0, py(f, v));
         cairo_line_to(cr, f->x0 + 2.5, py(f, v));
         cairo_stroke(cr);
-        format_tick(buf, sizeof buf, v, ys);
-        text_at(cr, f->x0 - 2.5, py(f, v), buf, 1, 0.5);
+        figure_format_tick(buf, sizeof buf, v, ys);
+        figure_text(cr, f->x0 - 2.5, py(f, v), buf, 1, 0.5);
     }
     if (p->zero_line && f->ymin < 0 && f->ymax > 0) {
         cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
@@ -197,13 +168,13 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         cairo_translate(cr, 8, f->y0 + f->h / 2);
         cairo_rotate(cr, -M_PI / 2);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text_at(cr, 0, 0, p->ylabel, 0.5, 0.5);
+        figure_text(cr, 0, 0, p->ylabel, 0.5, 0.5);
         cairo_restore(cr);
     }
     if (!legend)
         return;
     /* The legend, top right inside the panel, on white. */
-    double lh = FONT_PT + 2, wmax = 0;
+    double lh = FIGURE_FONT_PT + 2, wmax = 0;
     size_t entries = 0;
     for (size_t i = 0; i < p->count; i++) {
         if (!p->series[i].label)
@@ -236,7 +207,7 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         cairo_stroke(cr);
         cairo_set_dash(cr, dash, 0, 0);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        text_at(cr, lx - bw + 16, yy, s->label, 0, 0.5);
+        figure_text(cr, lx - bw + 16, yy, s->label, 0, 0.5);
         row++;
     }
     (void)plot;
@@ -245,28 +216,9 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len)
 {
-    cairo_surface_t *surface;
-    if (format == JAM_FIGURE_PDF) {
-        surface = cairo_pdf_surface_create_for_stream(write_stream, fp, WIDTH_PT, HEIGHT_PT);
-        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE,
-                                       "2000-01-17T00:00:00");
-        cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "jamscope");
-        if (plot->title)
-            cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, plot->title);
-    } else if (format == JAM_FIGURE_SVG) {
-        surface = cairo_svg_surface_create_for_stream(write_stream, fp, WIDTH_PT, HEIGHT_PT);
-    } else {
-        surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
-                                             (int)ceil(WIDTH_PT * PNG_SCALE),
-                                             (int)ceil(HEIGHT_PT * PNG_SCALE));
-    }
-    cairo_t *cr = cairo_create(surface);
-    if (format == JAM_FIGURE_PNG)
-        cairo_scale(cr, PNG_SCALE, PNG_SCALE);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_select_font_face(cr, FONT, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, FONT_PT);
+    cairo_surface_t *surface = figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
+                                                     plot->title);
+    cairo_t *cr = figure_context(surface, format);
 
     const double left = 38, right = 8, top = plot->title ? 16 : 6, bottom = 26;
     double total = HEIGHT_PT - top - bottom, gap = plot->panel_count > 1 ? 6 : 0;
@@ -282,31 +234,11 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (plot->xlabel)
-        text_at(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
+        figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
     if (plot->title) {
-        cairo_set_font_size(cr, FONT_PT + 1);
-        text_at(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title, 0.5, 0);
+        cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
+        figure_text(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title, 0.5, 0);
     }
     cairo_destroy(cr);
-
-    cairo_status_t st;
-    if (format == JAM_FIGURE_PNG) {
-        cairo_surface_flush(surface);
-        st = cairo_surface_write_to_png_stream(surface, write_stream, fp);
-        cairo_surface_destroy(surface);
-    } else {
-        cairo_surface_finish(surface);
-        st = cairo_surface_status(surface);
-        cairo_surface_destroy(surface);
-    }
-    if (st == CAIRO_STATUS_SUCCESS && (fflush(fp) != 0 || ferror(fp)))
-        st = CAIRO_STATUS_WRITE_ERROR;
-    if (st != CAIRO_STATUS_SUCCESS) {
-        if (why)
-            snprintf(why, why_len, "%s",
-                     st == CAIRO_STATUS_WRITE_ERROR && errno ? strerror(errno)
-                                                             : cairo_status_to_string(st));
-        return JAM_EIO;
-    }
-    return JAM_OK;
+    return figure_surface_finish(surface, format, fp, why, why_len);
 }
