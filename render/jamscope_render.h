@@ -140,6 +140,14 @@ struct jam_plot {
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len);
 
+/* A sink that draws the space-time diagram as a figure with axes (sites,
+ * steps), a title, a legend and the tracers' world lines as vector paths,
+ * in PDF, SVG or PNG.  It keeps the picture (at most 2048 x 2048 pixels,
+ * area-averaged above) until the end, where it is drawn.  The options and
+ * title must outlive the sink. */
+jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
+                                 const struct jam_diagram_options *options, const char *title);
+
 #ifdef __cplusplus
 }
 #endif

@@ -28,16 +28,66 @@ static const char help[] =
     "  --grid               lines between cells (at 4 or more pixels a cell)\n"
     "  --density-window R   density style: sites averaged each side (default 4)\n"
     "  --zlib-level L       PNG compression 0..9 (default: chosen per image kind)\n"
+    "  --axes               a figure for papers (cairo): FILE.pdf, .svg or .png with\n"
+    "                       axes in sites and steps, a title, a legend and the\n"
+    "                       tracers' world lines as vector paths\n"
     "  -h, --help           this text\n";
 
 enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
-       OPT_DENSITY_WINDOW, OPT_ZLIB };
+       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES };
 
 #define SIDE_MAX UINT64_C(0x7fffffff)
 
 #if JAM_HAS_PNG
 static int draw(const struct cli_run *run, struct jam_diagram_options *opts);
 #endif
+
+/* Streams the run's frames into a sink; CLI_OK or CLI_FAILED (printed). */
+static int stream(const struct cli_run *run, jam_sink *sink, struct cli_output *out);
+
+/* diagram --axes: the figure sink, for PDF, SVG or PNG. */
+static int figure(const struct cli_run *run, struct jam_diagram_options *dopt)
+{
+#if !JAM_HAS_CAIRO
+    (void)dopt;
+    (void)stream;
+    return cli_fail(CLI_FAILED, run->output, "--axes needs cairo, and this jamscope was "
+                    "built without it");
+#else
+    enum jam_figure_format format;
+    if (jam_figure_format_of(run->output, &format) != JAM_OK)
+        return cli_fail(CLI_USAGE, run->output, "a figure is a .pdf, .svg or .png file");
+    if (run->road)
+        return cli_fail(CLI_USAGE, "--axes", "figures of the road are not drawn yet; "
+                        "use the PNG diagram");
+    struct cli_sim sim;
+    int rc = cli_sim_open(&sim, run, NULL);
+    if (rc != CLI_OK)
+        return rc;
+    size_t m = jam_ring_count(cli_sim_view(&sim));
+    cli_sim_close(&sim);
+    char title[128];
+    if (run->line)
+        snprintf(title, sizeof title, "%s%s, sites %lld..%lld of the line",
+                 jam_rule_name(run->model.rule), run->model.dual ? " (dual)" : "",
+                 (long long)run->first, (long long)run->last);
+    else
+        snprintf(title, sizeof title, "%s%s, N = %llu, m = %zu, rho = %.3g",
+                 jam_rule_name(run->model.rule), run->model.dual ? " (dual)" : "",
+                 (unsigned long long)run->sites, m, (double)m / (double)run->sites);
+    struct cli_output out;
+    if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
+        return rc;
+    jam_sink *sink = jam_figure_sink_create(out.fp, format, dopt, title);
+    if (!sink) {
+        cli_output_close(&out, false);
+        return cli_fail(CLI_FAILED, "diagram", "out of memory");
+    }
+    rc = stream(run, sink, &out);
+    jam_sink_destroy(sink);
+    return rc;
+#endif
+}
 
 int cmd_diagram(int argc, char **argv)
 {
@@ -50,11 +100,13 @@ int cmd_diagram(int argc, char **argv)
         { "grid", no_argument, NULL, OPT_GRID },
         { "density-window", required_argument, NULL, OPT_DENSITY_WINDOW },
         { "zlib-level", required_argument, NULL, OPT_ZLIB },
+        { "axes", no_argument, NULL, OPT_AXES },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct cli_run run;
     struct jam_diagram_options dopt;
+    bool axes = false;
     cli_run_defaults(&run);
     jam_diagram_options_defaults(&dopt);
     uint64_t v;
@@ -102,6 +154,9 @@ int cmd_diagram(int argc, char **argv)
                 return cli_fail(CLI_USAGE, "--density-window", "at least 1 site");
             dopt.window = (unsigned)v;
             break;
+        case OPT_AXES:
+            axes = true;
+            break;
         case OPT_ZLIB:
             if ((rc = cli_parse_u64("--zlib-level", optarg, 9, &v)))
                 return rc;
@@ -120,6 +175,12 @@ int cmd_diagram(int argc, char **argv)
     if (dopt.scale && (dopt.width || dopt.height))
         return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
     rc = cli_run_finish(&run, 3);
+    if (axes) {
+        if (rc == CLI_OK)
+            rc = figure(&run, &dopt);
+        cli_run_release(&run);
+        return rc;
+    }
 #if !JAM_HAS_PNG
     cli_run_release(&run);
     return rc != CLI_OK ? rc
@@ -167,20 +228,30 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
     dopt.text = text;
     dopt.text_count = sizeof text / sizeof text[0];
 
-    struct cli_sim sim;
-    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK)
-        return rc;
     struct cli_output out = { 0 };
-    jam_sink *sink = NULL;
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
-        goto done;
-    sink = jam_png_sink_create(out.fp, &dopt);
+        return rc;
+    jam_sink *sink = jam_png_sink_create(out.fp, &dopt);
     if (!sink) {
-        cli_fail(CLI_FAILED, "diagram", "out of memory");
         cli_output_close(&out, false);
-        rc = CLI_FAILED;
-        goto done;
+        return cli_fail(CLI_FAILED, "diagram", "out of memory");
     }
+    rc = stream(run_, sink, &out);
+    jam_sink_destroy(sink);
+    return rc;
+}
+#endif
+
+static int stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
+{
+    struct cli_sim sim;
+    int rc;
+    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK) {
+        cli_output_close(out, false);
+        return rc;
+    }
+    const struct cli_run run = *run_;
+    uint64_t frames = run.steps + 1;
 
     bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
     struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
@@ -236,7 +307,7 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
         fputs("\r                          \r", stderr);
     if (st == JAM_OK && sim.t != run.steps) {
         /* The simulation stopped early and said why. */
-        cli_output_close(&out, false);
+        cli_output_close(out, false);
         rc = CLI_FAILED;
         goto done;
     }
@@ -244,14 +315,12 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
         st = jam_sink_end(sink);
     if (st != JAM_OK) {
         cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
-        cli_output_close(&out, false);
+        cli_output_close(out, false);
         rc = CLI_FAILED;
     } else {
-        rc = cli_output_close(&out, true);
+        rc = cli_output_close(out, true);
     }
 done:
-    jam_sink_destroy(sink);
     cli_sim_close(&sim);
     return rc;
 }
-#endif

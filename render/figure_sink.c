@@ -1,0 +1,301 @@
+/*
+ * The space-time diagram as a figure (diagram --axes): the raster embedded
+ * as an image drawn with nearest-neighbour filtering, so cells stay crisp;
+ * axes in sites and steps with ticks and labels, a title, a legend of the
+ * style's colours, and tracer world lines as vector staircases, split at
+ * the ring's edges rather than drawn across the figure.  A figure needs the
+ * whole picture before it can be drawn, so this sink keeps the image (at
+ * most 2048 x 2048 pixels, area-averaged above that) and the tracers' path.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "figure_surface.h"
+#include "raster.h"
+#include "sink_internal.h"
+
+#define IMAGE_MAX 2048
+
+struct figure_sink {
+    jam_sink base;
+    FILE *fp;
+    enum jam_figure_format format;
+    const struct jam_diagram_options *opt;
+    struct jam_diagram_options raster_opt;
+    const char *title;
+    struct raster *raster;
+    cairo_surface_t *image;
+    uint32_t *pixels;
+    int image_stride;            /* in uint32 */
+    uint64_t row;                /* image rows written */
+    size_t sites, tracers;
+    uint64_t frames, seen;
+    struct jam_frame_tracer *path; /* frames x tracers */
+    bool periodic;
+};
+
+struct legend_item {
+    const char *label;
+    struct rgb c;
+};
+
+static uint32_t pack_rgb(struct rgb c)
+{
+    return (uint32_t)c.r << 16 | (uint32_t)c.g << 8 | c.b;
+}
+
+/* One raster row into the image, whatever its sample layout. */
+static enum jam_status keep_row(void *ctx, const uint8_t *row)
+{
+    struct figure_sink *s = ctx;
+    const struct raster_layout *l = raster_layout(s->raster);
+    uint32_t *out = s->pixels + s->row++ * (size_t)s->image_stride;
+    for (uint64_t x = 0; x < l->width; x++) {
+        unsigned v;
+        switch (l->format) {
+        case RASTER_GREY1:
+            v = (row[x / 8] >> (7 - x % 8)) & 1;
+            out[x] = v ? 0xffffff : 0;
+            break;
+        case RASTER_INDEXED: {
+            unsigned per = 8 / l->bit_depth;
+            v = (row[x / per] >> (8 - l->bit_depth * (x % per + 1))) & ((1u << l->bit_depth) - 1);
+            out[x] = pack_rgb(raster_entry_colour(l, v));
+            break;
+        }
+        case RASTER_GREY8:
+            out[x] = (uint32_t)row[x] * 0x010101u;
+            break;
+        case RASTER_RGB8:
+            out[x] = (uint32_t)row[3 * x] << 16 | (uint32_t)row[3 * x + 1] << 8 | row[3 * x + 2];
+            break;
+        }
+    }
+    return JAM_OK;
+}
+
+static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *info)
+{
+    struct figure_sink *s = (struct figure_sink *)base;
+    if (info->rows > 1)
+        return jam_sink_fail(base, JAM_EINVAL, "figures draw one-row lattices");
+    s->sites = info->sites;
+    s->frames = info->frames;
+    s->tracers = info->tracers;
+    /* One pixel a cell, or the cells averaged into IMAGE_MAX a side. */
+    s->raster_opt = *s->opt;
+    s->raster_opt.scale = 0;
+    s->raster_opt.grid = false;
+    s->raster_opt.width = info->sites < IMAGE_MAX ? info->sites : IMAGE_MAX;
+    s->raster_opt.height = info->frames < IMAGE_MAX ? info->frames : IMAGE_MAX;
+    char why[200];
+    enum jam_status st;
+    s->raster = raster_create(&s->raster_opt, info->sites, 1, info->frames, 0, &st, why,
+                              sizeof why);
+    if (!s->raster)
+        return jam_sink_fail(base, st, "%s", why);
+    const struct raster_layout *l = raster_layout(s->raster);
+    s->image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)l->width, (int)l->height);
+    if (cairo_surface_status(s->image) != CAIRO_STATUS_SUCCESS)
+        return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the figure's image");
+    s->pixels = (uint32_t *)(void *)cairo_image_surface_get_data(s->image);
+    s->image_stride = cairo_image_surface_get_stride(s->image) / 4;
+    if (s->tracers) {
+        size_t count;
+        if (__builtin_mul_overflow((size_t)info->frames, s->tracers, &count) ||
+            !(s->path = calloc(count, sizeof *s->path)))
+            return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the world lines");
+    }
+    return JAM_OK;
+}
+
+static enum jam_status fig_frame(jam_sink *base, const struct jam_frame *f)
+{
+    struct figure_sink *s = (struct figure_sink *)base;
+    struct jam_frame plain = *f;
+    plain.tracers = NULL;
+    plain.tracer_count = 0;
+    enum jam_status st = raster_frame(s->raster, &plain, keep_row, s);
+    if (st != JAM_OK)
+        return jam_sink_fail(base, st, "more frames than announced, or of another size");
+    for (size_t i = 0; i < s->tracers && i < f->tracer_count; i++)
+        s->path[s->seen * s->tracers + i] = f->tracers[i];
+    s->periodic = f->periodic;
+    s->seen++;
+    return JAM_OK;
+}
+
+/* One tracer's staircase: the jump along row t, then down to row t+1;
+ * a jump across the ring's edge leaves on one side and enters on the
+ * other. */
+static void draw_path(cairo_t *cr, const struct figure_sink *s, size_t i, double x0,
+                      double y0, double w, double h)
+{
+    const double n = (double)s->sites, rows = (double)s->frames;
+    for (uint64_t t = 0; t < s->frames; t++) {
+        const struct jam_frame_tracer *tr = &s->path[t * s->tracers + i];
+        double yy = y0 + ((double)t + 0.5) / rows * h;
+        double from = (double)tr->y + 0.5, to = from + (double)tr->jump;
+        if (s->periodic && (to < 0 || to > n)) {
+            double edge = to > n ? n : 0;
+            cairo_move_to(cr, x0 + from / n * w, yy);
+            cairo_line_to(cr, x0 + edge / n * w, yy);
+            to -= to > n ? n : -n;
+            cairo_move_to(cr, x0 + (n - edge) / n * w, yy);
+            cairo_line_to(cr, x0 + to / n * w, yy);
+        } else {
+            cairo_move_to(cr, x0 + from / n * w, yy);
+            cairo_line_to(cr, x0 + to / n * w, yy);
+        }
+        if (t + 1 < s->frames) {
+            cairo_line_to(cr, x0 + to / n * w, yy + h / rows);
+        }
+    }
+    cairo_stroke(cr);
+}
+
+static enum jam_status fig_end(jam_sink *base)
+{
+    struct figure_sink *s = (struct figure_sink *)base;
+    if (raster_finish(s->raster) != JAM_OK)
+        return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
+    cairo_surface_mark_dirty(s->image);
+
+    const double left = 38, right = 8, top = s->title ? 16 : 6, bottom = 38;
+    const double w = FIGURE_WIDTH_PT - left - right;
+    double h = w * (double)s->frames / (double)s->sites;
+    h = h < 60 ? 60 : h > 320 ? 320 : h;
+    const double height = top + h + bottom;
+    cairo_surface_t *surface = figure_surface_create(s->format, s->fp, FIGURE_WIDTH_PT, height,
+                                                     s->title);
+    cairo_t *cr = figure_context(surface, s->format);
+
+    cairo_save(cr);
+    cairo_translate(cr, left, top);
+    cairo_scale(cr, w / cairo_image_surface_get_width(s->image),
+                h / cairo_image_surface_get_height(s->image));
+    cairo_set_source_surface(cr, s->image, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+
+    for (size_t i = 0; i < s->tracers; i++) {
+        struct rgb c = tracer_colours[i % TRACER_COLOURS];
+        cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+        cairo_set_line_width(cr, 0.8);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo_save(cr);
+        cairo_rectangle(cr, left, top, w, h);
+        cairo_clip(cr);
+        draw_path(cr, s, i, left, top, w, h);
+        cairo_restore(cr);
+    }
+
+    /* The frame, ticks in sites (x) and steps (t, downwards). */
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.6);
+    cairo_rectangle(cr, left, top, w, h);
+    cairo_stroke(cr);
+    char buf[32];
+    double n = (double)s->sites, rows = (double)s->frames;
+    double xs = figure_tick_step(n), ts = figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
+    xs = xs < 1 ? 1 : xs;
+    ts = ts < 1 ? 1 : ts;
+    for (double v = 0; v < n + 1e-9; v += xs) {
+        double x = left + (v + 0.5 < n ? v + 0.5 : v) / n * w;
+        cairo_move_to(cr, x, top + h);
+        cairo_line_to(cr, x, top + h + 2.5);
+        cairo_stroke(cr);
+        figure_format_tick(buf, sizeof buf, v, xs);
+        figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
+    }
+    for (double v = 0; v < rows - 1 + 1e-9; v += ts) {
+        double y = top + (v + 0.5) / rows * h;
+        cairo_move_to(cr, left, y);
+        cairo_line_to(cr, left - 2.5, y);
+        cairo_stroke(cr);
+        figure_format_tick(buf, sizeof buf, v, ts);
+        figure_text(cr, left - 3.5, y, buf, 1, 0.5);
+    }
+    figure_text(cr, left + w / 2, top + h + 13, "site x", 0.5, 0);
+    cairo_save(cr);
+    cairo_translate(cr, 8, top + h / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    figure_text(cr, 0, 0, "time t", 0.5, 0.5);
+    cairo_restore(cr);
+    if (s->title) {
+        cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
+        figure_text(cr, left + w / 2, 4, s->title, 0.5, 0);
+        cairo_set_font_size(cr, FIGURE_FONT_PT);
+    }
+
+    /* The legend, one line under the axis label. */
+    const struct style_palette *p = palette_of(s->opt->style);
+    struct legend_item items[12];
+    size_t count = 0;
+    if (s->opt->style == JAM_STYLE_FLOW) {
+        items[count++] = (struct legend_item){ "moving", p->colours[p->entry[CELL_MOVING]] };
+        items[count++] = (struct legend_item){ "blocked", p->colours[p->entry[CELL_BLOCKED]] };
+    } else if (s->opt->style == JAM_STYLE_HOLES) {
+        items[count++] = (struct legend_item){ "empty place", p->colours[p->entry[CELL_HOLE]] };
+    } else if (s->opt->style == JAM_STYLE_PAPER) {
+        items[count++] = (struct legend_item){ "particle", p->colours[p->entry[CELL_MOVING]] };
+    }
+    static const char *const tracer_names[] = { "tracer 1", "tracer 2", "tracer 3", "tracer 4",
+                                                "tracer 5", "tracer 6", "tracer 7", "tracer 8" };
+    for (size_t i = 0; i < s->tracers && count < 12; i++)
+        items[count++] = (struct legend_item){ tracer_names[i % 8], tracer_colours[i % 8] };
+    double lx = left, ly = top + h + 27;
+    for (size_t i = 0; i < count; i++) {
+        cairo_set_source_rgb(cr, items[i].c.r / 255.0, items[i].c.g / 255.0,
+                             items[i].c.b / 255.0);
+        cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+        cairo_set_line_width(cr, 0.3);
+        cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        figure_text(cr, lx + 7, ly, items[i].label, 0, 0.5);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, items[i].label, &e);
+        lx += 7 + e.x_advance + 8;
+    }
+    cairo_destroy(cr);
+    char why[200];
+    if (figure_surface_finish(surface, s->format, s->fp, why, sizeof why) != JAM_OK)
+        return jam_sink_fail(base, JAM_EIO, "write failed: %s", why);
+    return JAM_OK;
+}
+
+static void fig_destroy(jam_sink *base)
+{
+    struct figure_sink *s = (struct figure_sink *)base;
+    raster_destroy(s->raster);
+    if (s->image)
+        cairo_surface_destroy(s->image);
+    free(s->path);
+    free(s);
+}
+
+static const struct jam_sink_impl figure_impl = {
+    .begin = fig_begin,
+    .frame = fig_frame,
+    .end = fig_end,
+    .destroy = fig_destroy,
+};
+
+jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
+                                 const struct jam_diagram_options *options, const char *title)
+{
+    struct figure_sink *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->base.impl = &figure_impl;
+    s->fp = fp;
+    s->format = format;
+    s->opt = options;
+    s->title = title;
+    return &s->base;
+}
