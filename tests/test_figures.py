@@ -128,6 +128,49 @@ with tempfile.TemporaryDirectory() as d:
         # the same command: only the output's name differs, which is not in the file
         expect(open(again, "rb").read() == head, f"{name}: two runs differ")
 
+    # diagram --axes: the figure of Fig. 1D-ex-fig (a) in the flow style.
+    fig = {e: os.path.join(d, f"fig.{e}") for e in ("pdf", "svg", "png")}
+    for e, out in fig.items():
+        run("diagram", "--axes", "--init", "0011011100010", "--steps", "7", "--style", "flow",
+            "-o", out)
+    if pdftotext:
+        text = subprocess.run([pdftotext, fig["pdf"], "-"], capture_output=True, text=True).stdout
+        for word in ("slow, N = 13, m = 6, rho = 0.462", "site x", "time t", "moving", "blocked"):
+            expect(word in text, f"figure: '{word}' not in the PDF's text")
+    ET.parse(fig["svg"])
+    w, h, px = png_pixels(fig["png"])
+    scale = 300 / 72
+    # 38 pt left, 16 pt top, 200 pt wide, 200 * 8 / 13 pt high; cell centres:
+    def cell(x, t):
+        return (int((38 + (x + 0.5) / 13 * 200) * scale),
+                int((16 + (t + 0.5) / 8 * (200 * 8 / 13)) * scale))
+    expect(px(*cell(2, 0)) == (215, 25, 28), f"figure: blocked cell (2,0) is {px(*cell(2, 0))}")
+    expect(px(*cell(3, 0)) == (44, 123, 182), f"figure: moving cell (3,0) is {px(*cell(3, 0))}")
+    expect(px(*cell(0, 0)) == (255, 255, 255), f"figure: empty cell (0,0) is {px(*cell(0, 0))}")
+    expect(sum(px(int(38 * scale), cell(0, 4)[1])) < 300, "figure: no frame at x = 38 pt")
+    again = os.path.join(d, "fig-again.pdf")
+    run("diagram", "--axes", "--init", "0011011100010", "--steps", "7", "--style", "flow",
+        "-o", again)
+    expect(open(again, "rb").read() == open(fig["pdf"], "rb").read(), "figure: two runs differ")
+
+    # A world line across the ring's edge is split there, never drawn across
+    # the figure: a tracer riding a jam that straddles site 0.
+    wrap = os.path.join(d, "wrap.png")
+    run("diagram", "--axes", "--init", "jam:m=8,at=36", "-N", "40", "--steps", "3",
+        "--tracer", "forward@38", "-o", wrap)
+    w, h, px = png_pixels(wrap)
+    area_h = 200 * 4 / 40 if 200 * 4 / 40 >= 60 else 60
+    orange = 0
+    for y in range(int(16 * scale), int((16 + area_h) * scale)):
+        for x in range(int((38 + 10 / 40 * 200) * scale), int((38 + 30 / 40 * 200) * scale)):
+            r, g, b = px(x, y)
+            orange += r > 200 and 60 < g < 200 and b < 100
+    expect(orange == 0, f"wrap: {orange} tracer pixels across the middle of the figure")
+    edge = [px(x, int((16 + 0.5 / 4 * area_h) * scale)) for x in range(int(38 * scale), w - 40)]
+    expect(any(r > 200 and 60 < g < 200 and b < 100 for r, g, b in edge),
+           "wrap: the tracer is not drawn at all")
+
+    run("diagram", "--axes", "--init", "0101", "-o", os.path.join(d, "x.gif"), code=2)
     run("sweep", "-N", "50", "--densities", "0.9:0.1:0.1", "-o", csv1, code=2)
     run("sweep", "-N", "50", "--densities", "0.1:0.9:0", "-o", csv1, code=2)
     run("sweep", "-N", "50", "--densities", "0.1:1.5:0.1", "-o", csv1, code=2)
