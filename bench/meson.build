@@ -13,3 +13,5 @@ if png_dep.found()
     dependencies : [render_dep, png_dep, zlib_dep])
   run_target('bench-png', command : [bench_png])
 endif
+
+run_target('bench-figures', command : [find_program('bench_figures.sh'), jamscope_exe])
