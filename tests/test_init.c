@@ -11,17 +11,7 @@
 
 #include "jamscope.h"
 
-static int failures;
-
-#define EXPECT(cond, ...)                                         \
-    do {                                                          \
-        if (!(cond)) {                                            \
-            failures++;                                           \
-            fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);       \
-            fprintf(stderr, __VA_ARGS__);                         \
-            fputc('\n', stderr);                                  \
-        }                                                         \
-    } while (0)
+#include "expect.h"
 
 /* Builds the ring of a spec; NULL (and a test failure) if it is refused. */
 static jam_ring *build(const char *text, uint64_t n_given)

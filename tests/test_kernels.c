@@ -17,18 +17,7 @@ static const struct jam_model models[] = {
     { JAM_RULE_SPEEDY, true },
 };
 
-static int failures;
-
-#define EXPECT(cond, ...)                                    \
-    do {                                                     \
-        if (!(cond)) {                                       \
-            if (failures++ < 20) {                           \
-                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); \
-                fprintf(stderr, __VA_ARGS__);                \
-                fputc('\n', stderr);                         \
-            }                                                \
-        }                                                    \
-    } while (0)
+#include "expect.h"
 
 static void fill_random(jam_ring *r, double rho, uint64_t seed)
 {

@@ -28,17 +28,7 @@ extern char **environ;
 
 static const char *jamscope;
 static char dir[64];
-static int failures;
-
-#define EXPECT(cond, ...)                                         \
-    do {                                                          \
-        if (!(cond)) {                                            \
-            failures++;                                           \
-            fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);       \
-            fprintf(stderr, __VA_ARGS__);                         \
-            fputc('\n', stderr);                                  \
-        }                                                         \
-    } while (0)
+#include "expect.h"
 
 struct rgb { int r, g, b; };
 static const struct rgb WHITE = { 255, 255, 255 }, BLACK = { 0, 0, 0 },

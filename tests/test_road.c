@@ -10,18 +10,7 @@
 
 #include "oracle.h"
 
-static int failures;
-
-#define EXPECT(cond, ...)                                         \
-    do {                                                          \
-        if (!(cond)) {                                            \
-            if (failures++ < 20) {                                \
-                fprintf(stderr, "%s:%d: ", __FILE__, __LINE__);   \
-                fprintf(stderr, __VA_ARGS__);                     \
-                fputc('\n', stderr);                              \
-            }                                                     \
-        }                                                         \
-    } while (0)
+#include "expect.h"
 
 static void to_bytes(const jam_road *r, uint8_t *b)
 {
