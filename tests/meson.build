@@ -1,3 +1,8 @@
+# Under AddressSanitizer, fontconfig's process-long caches are not leaks.
+add_test_setup('default', exclude_suites : ['long'], is_default : true,
+  env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp' +
+         ':print_suppressions=0'])
+
 # Suites: core (library against its oracle), cli (the commands as users run
 # them), check (the paper's claims).  `meson test --suite long` holds the
 # checks too slow for every run.
@@ -202,6 +207,7 @@ test('check-n24', python, suite : 'long', timeout : 7200,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.24 ', '--',
              'check', '--max-n', '24', '--seed', '11'])
 
-# The default run leaves out the long suite: meson test --setup long.
-add_test_setup('default', exclude_suites : ['long'], is_default : true)
-add_test_setup('long')
+# The default run (above) leaves out the long suite: meson test --setup long.
+add_test_setup('long',
+  env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp' +
+         ':print_suppressions=0'])
