@@ -31,6 +31,8 @@ subdir('src/cli')
 cfg = configuration_data()
 cfg.set10('JAM_HAS_PNG', png_dep.found())
 cfg.set10('JAM_HAS_CAIRO', cairo_dep.found())
+cfg.set10('JAM_HAS_OSMESA', osmesa_dep.found() and cairo_dep.found())
+cfg.set10('JAM_HAS_GIF', gif_dep.found())
 config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 
 threads_dep = dependency('threads')
@@ -44,6 +46,8 @@ subdir('bench')
 summary({
   'PNG diagrams (libpng)' : png_dep.found(),
   'figures (cairo)' : cairo_dep.found(),
+  'animations (OSMesa)' : osmesa_dep.found() and cairo_dep.found(),
+  'GIF (giflib)' : gif_dep.found(),
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')

@@ -148,6 +148,38 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
 jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
                                  const struct jam_diagram_options *options, const char *title);
 
+/* ---- road animations (OpenGL in an OSMesa context) -------------------- */
+
+struct jam_anim_options {
+    unsigned width, height;  /* pixels of a frame */
+    unsigned substeps;       /* images per model step (>= 1), eased between */
+    const char *title;       /* the caption's first words: the model */
+};
+
+/* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */
+typedef enum jam_status (*jam_image_fn)(void *ctx, const uint8_t *rgba, unsigned width,
+                                        unsigned height);
+
+/* A sink that draws each frame with GLSL shaders in an off-screen OpenGL
+ * 3.3 core context (OSMesa): the road as a strip of K rows, cars as
+ * instanced quads shaded as rounded rectangles with an anti-aliased edge
+ * (moving blue, blocked red, changing rows amber), tracers as orange
+ * markers, and a caption (t, rho, v) set by cairo into a texture.  Between
+ * model steps `substeps` images interpolate the moves.  The context is
+ * made at begin; a shader that fails to compile fails it with its log. */
+jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn,
+                             void *ctx);
+
+/* GIF89a through giflib to fp: a looping animation with a global 256-colour
+ * palette (a 6x6x6 cube and 40 greys), delays in centiseconds (at least 2),
+ * each frame only the rectangle that changed. */
+typedef struct jam_gif jam_gif;
+jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps);
+enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
+/* Writes the trailer; errors giflib reports only at close come back here.
+ * Frees the writer either way; why[] says what failed. */
+enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len);
+
 #ifdef __cplusplus
 }
 #endif

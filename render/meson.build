@@ -15,6 +15,25 @@ if cairo_dep.found()
   render_deps += [cairo_dep, m_dep]
 endif
 
+osmesa_dep = dependency('osmesa', required : get_option('osmesa'))
+gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : get_option('gif'))
+if gif_dep.found()
+  render_sources += files('gif_writer.c')
+  render_deps += gif_dep
+endif
+if osmesa_dep.found() and cairo_dep.found()
+  shader_files = files('../shaders/car.vert', '../shaders/car.frag', '../shaders/road.vert',
+                       '../shaders/road.frag', '../shaders/caption.vert',
+                       '../shaders/caption.frag')
+  shaders_c = custom_target('shaders',
+    input : shader_files,
+    output : ['shaders.c', 'shaders.h'],
+    command : [find_program('python3'), files('../shaders/embed.py'), '@OUTPUT0@',
+               '@OUTPUT1@', '@INPUT@'])
+  render_sources += [files('gl_sink.c'), shaders_c]
+  render_deps += osmesa_dep
+endif
+
 jam_render = static_library('jamrender', render_sources, version_h,
   include_directories : include_directories('.'),
   dependencies : render_deps)

@@ -172,6 +172,7 @@ struct jam_frame {
     size_t tracer_count;
     bool periodic;                  /* a ring: world lines wrap at N */
     const uint64_t *changing;       /* road: particles changing rows next */
+    const uint64_t *left, *right;   /* road: ... to y + 1 and to y - 1 */
 };
 
 struct jam_frame_tracer {

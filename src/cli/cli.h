@@ -162,6 +162,11 @@ int cli_output_open(struct cli_output *out, const char *path);
  * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);
 
+/* Streams the run's frames into a sink (begin, frames, end); closes `out`
+ * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */
+struct jam_sink;
+int cli_stream(const struct cli_run *run, struct jam_sink *sink, struct cli_output *out);
+
 /* The command line as typed, shell-quoted, for the record in outputs. */
 void cli_set_command_line(int argc, char **argv);
 const char *cli_command_line(void);
@@ -173,5 +178,6 @@ int cmd_check(int argc, char **argv);
 int cmd_diagram(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_plot(int argc, char **argv);
+int cmd_animate(int argc, char **argv);
 
 #endif

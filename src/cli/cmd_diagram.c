@@ -42,15 +42,12 @@ enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
 static int draw(const struct cli_run *run, struct jam_diagram_options *opts);
 #endif
 
-/* Streams the run's frames into a sink; CLI_OK or CLI_FAILED (printed). */
-static int stream(const struct cli_run *run, jam_sink *sink, struct cli_output *out);
 
 /* diagram --axes: the figure sink, for PDF, SVG or PNG. */
 static int figure(const struct cli_run *run, struct jam_diagram_options *dopt)
 {
 #if !JAM_HAS_CAIRO
     (void)dopt;
-    (void)stream;
     return cli_fail(CLI_FAILED, run->output, "--axes needs cairo, and this jamscope was "
                     "built without it");
 #else
@@ -83,7 +80,7 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt)
         cli_output_close(&out, false);
         return cli_fail(CLI_FAILED, "diagram", "out of memory");
     }
-    rc = stream(run, sink, &out);
+    rc = cli_stream(run, sink, &out);
     jam_sink_destroy(sink);
     return rc;
 #endif
@@ -236,18 +233,19 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
         cli_output_close(&out, false);
         return cli_fail(CLI_FAILED, "diagram", "out of memory");
     }
-    rc = stream(run_, sink, &out);
+    rc = cli_stream(run_, sink, &out);
     jam_sink_destroy(sink);
     return rc;
 }
 #endif
 
-static int stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
+int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
 {
     struct cli_sim sim;
     int rc;
     if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK) {
-        cli_output_close(out, false);
+        if (out)
+            cli_output_close(out, false);
         return rc;
     }
     const struct cli_run run = *run_;
@@ -270,6 +268,7 @@ static int stream(const struct cli_run *run_, jam_sink *sink, struct cli_output 
                 .t = t, .sites = (size_t)run.sites, .rows = (size_t)run.rows,
                 .stride = stride, .occupied = jam_road_words(sim.road),
                 .moving = mv->forward, .changing = sim.moving, .periodic = true,
+                .left = mv->left, .right = mv->right,
             };
             st = jam_sink_frame(sink, &frame);
             if (t == run.steps)
@@ -307,7 +306,8 @@ static int stream(const struct cli_run *run_, jam_sink *sink, struct cli_output 
         fputs("\r                          \r", stderr);
     if (st == JAM_OK && sim.t != run.steps) {
         /* The simulation stopped early and said why. */
-        cli_output_close(out, false);
+        if (out)
+            cli_output_close(out, false);
         rc = CLI_FAILED;
         goto done;
     }
@@ -315,10 +315,11 @@ static int stream(const struct cli_run *run_, jam_sink *sink, struct cli_output 
         st = jam_sink_end(sink);
     if (st != JAM_OK) {
         cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
-        cli_output_close(out, false);
+        if (out)
+            cli_output_close(out, false);
         rc = CLI_FAILED;
     } else {
-        rc = cli_output_close(out, true);
+        rc = out ? cli_output_close(out, true) : CLI_OK;
     }
 done:
     cli_sim_close(&sim);

@@ -12,6 +12,7 @@ static const struct {
     { "print", cmd_print, "print the configurations t = 0..T as 0/1 lines" },
     { "stats", cmd_stats, "observables per step and the run's summary (CSV, JSON)" },
     { "diagram", cmd_diagram, "draw the space-time diagram as a PNG" },
+    { "animate", cmd_animate, "the road as an animation (OpenGL): GIF or PNG frames" },
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
     { "plot", cmd_plot, "the paper's plots: fundamental, tracer, variational, transient" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
@@ -48,5 +49,5 @@ int main(int argc, char **argv)
         if (strcmp(name, commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1);
     return cli_fail(CLI_USAGE, name,
-                    "unknown command (expected print, stats, diagram, sweep, plot or check; see --help)");
+                    "unknown command (expected print, stats, diagram, animate, sweep, plot or check; see --help)");
 }

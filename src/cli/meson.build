@@ -2,6 +2,7 @@
 # so that it lands in the build folder's root (build/jamscope).
 cli_sources = files(
   'args.c',
+  'cmd_animate.c',
   'check.c',
   'cmd_check.c',
   'cmd_diagram.c',

@@ -1,0 +1,376 @@
+/*
+ * Road animations with OpenGL 3.3 core in an OSMesa context (Mesa's
+ * software rasteriser, no display, no GPU).  Per model step the sink knows
+ * every car's move (forward, left, right, or a speedy jump), so it renders
+ * `substeps` images easing each car from its site to its target; a car
+ * crossing the ring's edge is drawn at x and x - N, the viewport clips.
+ * The GLSL lives in shaders/ and is embedded at build time (shaders.c);
+ * compile and link logs become the sink's error.  glReadPixels returns
+ * rows bottom-up: they are flipped so the first row handed on is the top.
+ */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <cairo.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "palette.h"
+#include "shaders.h"
+#include "sink_internal.h"
+
+struct instance {
+    float x, y;        /* cell coordinates */
+    float r, g, b;
+};
+
+struct gl_sink {
+    jam_sink base;
+    struct jam_anim_options opt;
+    jam_image_fn fn;
+    void *ctx;
+    OSMesaContext gl;
+    uint8_t *buffer, *flipped;
+    GLuint car_prog, road_prog, cap_prog, vao, quad_vbo, inst_vbo, cap_tex;
+    size_t sites, rows;
+    uint64_t frames, seen;
+    /* this step's cars: from, to (cells), colour */
+    float *from, *to;
+    struct instance *inst;
+    size_t cars, cap;
+    float road_px[4];  /* x0, y0, x1, y1 in pixels (GL: y up) */
+    float cell_px;
+    cairo_surface_t *caption;
+    unsigned caption_h;
+};
+
+static const float quad[] = { -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f };
+
+static GLuint compile(struct gl_sink *s, GLenum type, const char *src, const char *name)
+{
+    GLuint sh = glCreateShader(type);
+    glShaderSource(sh, 1, &src, NULL);
+    glCompileShader(sh);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetShaderInfoLog(sh, sizeof log, NULL, log);
+        log[strcspn(log, "\n")] = '\0';
+        jam_sink_fail(&s->base, JAM_EINVAL, "shader %s: %s", name, log);
+        return 0;
+    }
+    return sh;
+}
+
+static GLuint program(struct gl_sink *s, const char *vs, const char *fs, const char *name)
+{
+    GLuint v = compile(s, GL_VERTEX_SHADER, vs, name), f = compile(s, GL_FRAGMENT_SHADER, fs, name);
+    if (!v || !f)
+        return 0;
+    GLuint p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        log[strcspn(log, "\n")] = '\0';
+        jam_sink_fail(&s->base, JAM_EINVAL, "shader program %s: %s", name, log);
+        return 0;
+    }
+    return p;
+}
+
+static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info)
+{
+    struct gl_sink *s = (struct gl_sink *)base;
+    const unsigned w = s->opt.width, h = s->opt.height;
+    s->sites = info->sites;
+    s->rows = info->rows ? info->rows : 1;
+    s->frames = info->frames;
+    static const int attrs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                                 OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                                 OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                                 OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
+    s->gl = OSMesaCreateContextAttribs(attrs, NULL);
+    s->buffer = malloc((size_t)w * h * 4);
+    s->flipped = malloc((size_t)w * h * 4);
+    if (!s->gl)
+        return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
+    if (!s->buffer || !s->flipped || !OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE,
+                                                        (GLsizei)w, (GLsizei)h))
+        return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
+    s->car_prog = program(s, jam_shader_car_vert, jam_shader_car_frag, "car");
+    s->road_prog = program(s, jam_shader_road_vert, jam_shader_road_frag, "road");
+    s->cap_prog = program(s, jam_shader_caption_vert, jam_shader_caption_frag, "caption");
+    if (!s->car_prog || !s->road_prog || !s->cap_prog)
+        return base->status;
+
+    /* Layout: the caption band on top, the road centred below it. */
+    s->caption_h = h / 10 < 18 ? 18 : h / 10;
+    float margin = 8, avail_h = (float)(h - s->caption_h) - 2 * margin;
+    s->cell_px = ((float)w - 2 * margin) / (float)s->sites;
+    float lane = s->cell_px * 1.6f < 6 ? 6 : s->cell_px * 1.6f;
+    if (lane * (float)s->rows > avail_h)
+        lane = avail_h / (float)s->rows;
+    float road_h = lane * (float)s->rows, y0 = ((float)(h - s->caption_h) - road_h) / 2;
+    s->road_px[0] = margin;
+    s->road_px[1] = y0;
+    s->road_px[2] = (float)w - margin;
+    s->road_px[3] = y0 + road_h;
+
+    glGenVertexArrays(1, &s->vao);
+    glBindVertexArray(s->vao);
+    glGenBuffers(1, &s->quad_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    glGenBuffers(1, &s->inst_vbo);
+    glGenTextures(1, &s->cap_tex);
+    s->caption = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, (int)w, (int)s->caption_h);
+    if (glGetError() != GL_NO_ERROR)
+        return jam_sink_fail(base, JAM_EINVAL, "OpenGL failed while setting up");
+    return JAM_OK;
+}
+
+static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
+{
+    cairo_t *cr = cairo_create(s->caption);
+    cairo_set_source_rgb(cr, 0.12, 0.12, 0.14);
+    cairo_paint(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, s->caption_h * 0.55);
+    char text[160];
+    snprintf(text, sizeof text, "%s    t = %llu    rho = %.3f    v = %.3f",
+             s->opt.title ? s->opt.title : "", (unsigned long long)t, rho, v);
+    cairo_move_to(cr, 10, s->caption_h * 0.72);
+    cairo_show_text(cr, text);
+    cairo_destroy(cr);
+    cairo_surface_flush(s->caption);
+    glBindTexture(GL_TEXTURE_2D, s->cap_tex);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, cairo_image_surface_get_stride(s->caption) / 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)s->opt.width, (GLsizei)s->caption_h, 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, cairo_image_surface_get_data(s->caption));
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+static bool bit(const uint64_t *w, size_t x)
+{
+    return w && ((w[x >> 6] >> (x & 63)) & 1);
+}
+
+static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, struct rgb c)
+{
+    if (s->cars == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 1024;
+        float *f = realloc(s->from, cap * 2 * sizeof *f), *t = NULL;
+        if (f)
+            s->from = f;
+        t = f ? realloc(s->to, cap * 2 * sizeof *t) : NULL;
+        if (t)
+            s->to = t;
+        struct instance *in = t ? realloc(s->inst, cap * 3 * sizeof *in) : NULL;
+        if (!in)
+            return false;
+        s->inst = in;
+        s->cap = cap;
+    }
+    s->from[2 * s->cars] = x;
+    s->from[2 * s->cars + 1] = y;
+    s->to[2 * s->cars] = tx;
+    s->to[2 * s->cars + 1] = ty;
+    s->inst[3 * s->cars] = (struct instance){ 0, 0, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f };
+    s->cars++;
+    return true;
+}
+
+static enum jam_status render(struct gl_sink *s, float a)
+{
+    const unsigned w = s->opt.width, h = s->opt.height;
+    glViewport(0, 0, (GLsizei)w, (GLsizei)h);
+    glDisable(GL_BLEND);
+    glUseProgram(s->road_prog);
+    glUniform2f(glGetUniformLocation(s->road_prog, "cells"), (float)s->sites, (float)s->rows);
+    glUniform4fv(glGetUniformLocation(s->road_prog, "area_px"), 1, s->road_px);
+    glUniform1f(glGetUniformLocation(s->road_prog, "cell_px"), s->cell_px);
+    glBindVertexArray(s->vao);
+    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    glVertexAttribDivisor(0, 0);
+    glDisableVertexAttribArray(1);
+    glDisableVertexAttribArray(2);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+
+    /* Cars eased from site to target: smoothstep. */
+    float e = a * a * (3 - 2 * a), n = (float)s->sites;
+    size_t count = 0;
+    for (size_t i = 0; i < s->cars; i++) {
+        float x = s->from[2 * i] + (s->to[2 * i] - s->from[2 * i]) * e;
+        float y = s->from[2 * i + 1] + (s->to[2 * i + 1] - s->from[2 * i + 1]) * e;
+        x = fmodf(fmodf(x, n) + n, n);
+        struct instance c = s->inst[3 * i];
+        c.x = x;
+        c.y = y;
+        s->inst[3 * s->cars + count++] = c; /* the car ... */
+        c.x = x - n;
+        s->inst[3 * s->cars + count++] = c; /* ... and its copy across the edge */
+    }
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glUseProgram(s->car_prog);
+    float ndc[4] = { s->road_px[0] / (float)w * 2 - 1, s->road_px[1] / (float)h * 2 - 1,
+                     s->road_px[2] / (float)w * 2 - 1, s->road_px[3] / (float)h * 2 - 1 };
+    float lane_px = (s->road_px[3] - s->road_px[1]) / (float)s->rows;
+    glUniform2f(glGetUniformLocation(s->car_prog, "cells"), n, (float)s->rows);
+    glUniform4fv(glGetUniformLocation(s->car_prog, "area"), 1, ndc);
+    glUniform2f(glGetUniformLocation(s->car_prog, "car_size"), 0.82f, 0.62f);
+    glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
+                lane_px * 0.62f);
+    glBindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
+                 s->inst + 3 * s->cars, GL_STREAM_DRAW);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+    glVertexAttribDivisor(1, 1);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+                          (void *)(2 * sizeof(float)));
+    glVertexAttribDivisor(2, 1);
+    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
+    glDisableVertexAttribArray(1);
+    glDisableVertexAttribArray(2);
+
+    /* The caption band on top. */
+    glUseProgram(s->cap_prog);
+    float top = 1 - (float)s->caption_h / (float)h * 2;
+    glUniform4f(glGetUniformLocation(s->cap_prog, "rect"), -1, top, 1, 1);
+    glUniform1i(glGetUniformLocation(s->cap_prog, "text"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, s->cap_tex);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+
+    glFinish();
+    glReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
+    if (glGetError() != GL_NO_ERROR)
+        return jam_sink_fail(&s->base, JAM_EINVAL, "OpenGL failed while drawing");
+    for (unsigned y = 0; y < h; y++) /* bottom-up to top-down */
+        memcpy(s->flipped + (size_t)y * w * 4, s->buffer + (size_t)(h - 1 - y) * w * 4,
+               (size_t)w * 4);
+    return s->fn(s->ctx, s->flipped, w, h);
+}
+
+static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
+{
+    struct gl_sink *s = (struct gl_sink *)base;
+    const size_t n = s->sites;
+    bool last = s->seen + 1 == s->frames;
+    bool road = f->rows > 1 || f->left;
+    bool back = !road && f->model && f->model->rule == JAM_RULE_SLOW && f->model->dual;
+    bool speedy = !road && f->model && f->model->rule == JAM_RULE_SPEEDY;
+    const struct style_palette *flow = palette_of(JAM_STYLE_FLOW);
+    s->cars = 0;
+    uint64_t m = 0, moving = 0;
+    for (size_t y = 0; y < s->rows; y++) {
+        const uint64_t *occ = f->occupied + y * f->stride;
+        const uint64_t *mov = f->moving ? f->moving + y * f->stride : NULL;
+        const uint64_t *lf = f->left ? f->left + y * f->stride : NULL;
+        const uint64_t *rt = f->right ? f->right + y * f->stride : NULL;
+        for (size_t x = 0; x < n; x++) {
+            if (!bit(occ, x))
+                continue;
+            m++;
+            float tx = (float)x, ty = (float)y;
+            struct rgb c = flow->colours[flow->entry[CELL_BLOCKED]];
+            if (bit(lf, x) || bit(rt, x)) {
+                ty += bit(lf, x) ? 1 : -1;
+                c = lane_change_colour;
+            } else if (bit(mov, x)) {
+                moving++;
+                c = flow->colours[flow->entry[CELL_MOVING]];
+                if (speedy) {
+                    size_t d = 1; /* up to the site behind the next car */
+                    while (d < n && !bit(occ, (x + d) % n))
+                        d++;
+                    tx += (float)(d - 1);
+                } else {
+                    tx += back ? -1.0f : 1.0f;
+                }
+            }
+            if (last)
+                tx = (float)x, ty = (float)y;
+            if (!add_car(s, (float)x, (float)y, tx, ty, c))
+                return jam_sink_fail(base, JAM_ENOMEM, "out of memory");
+        }
+    }
+    for (size_t i = 0; i < f->tracer_count; i++) {
+        const struct jam_frame_tracer *tr = &f->tracers[i];
+        float x = (float)tr->y, to = last ? x : x + (float)tr->jump;
+        if (!add_car(s, x, -0.0f, to, 0.0f, tracer_colours[i % TRACER_COLOURS]))
+            return jam_sink_fail(base, JAM_ENOMEM, "out of memory");
+    }
+    double moves = road ? (double)moving : (double)moving;
+    set_caption(s, f->t, (double)m / ((double)n * (double)s->rows), m ? moves / (double)m : 0);
+    unsigned images = last ? 1 : s->opt.substeps;
+    for (unsigned k = 0; k < images; k++) {
+        enum jam_status st = render(s, (float)k / (float)images);
+        if (st != JAM_OK)
+            return st;
+    }
+    s->seen++;
+    return JAM_OK;
+}
+
+static enum jam_status gl_end(jam_sink *base)
+{
+    struct gl_sink *s = (struct gl_sink *)base;
+    return s->seen == s->frames ? JAM_OK
+                                : jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
+}
+
+static void gl_destroy(jam_sink *base)
+{
+    struct gl_sink *s = (struct gl_sink *)base;
+    if (s->gl)
+        OSMesaDestroyContext(s->gl);
+    if (s->caption)
+        cairo_surface_destroy(s->caption);
+    free(s->buffer);
+    free(s->flipped);
+    free(s->from);
+    free(s->to);
+    free(s->inst);
+    free(s);
+}
+
+static const struct jam_sink_impl gl_impl = {
+    .begin = gl_begin,
+    .frame = gl_frame,
+    .end = gl_end,
+    .destroy = gl_destroy,
+};
+
+jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn, void *ctx)
+{
+    struct gl_sink *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->base.impl = &gl_impl;
+    s->opt = *options;
+    if (s->opt.substeps == 0)
+        s->opt.substeps = 1;
+    s->fn = fn;
+    s->ctx = ctx;
+    return &s->base;
+}

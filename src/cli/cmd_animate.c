@@ -1,0 +1,208 @@
+/* jamscope animate: the road (or ring) as an animation drawn with OpenGL
+ * shaders in an off-screen context, to an animated GIF or a sequence of
+ * PNG files. */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "jam_config.h"
+#include "jamscope_render.h"
+#if JAM_HAS_PNG
+#include <png.h>
+#endif
+
+static const char help[] =
+    "usage: jamscope animate --init SPEC [OPTIONS] -o OUT.gif|frames/%05d.png\n\n"
+    "Draws every step with OpenGL 3.3 shaders in an OSMesa context (no display\n"
+    "needed): the road as a strip of its rows, cars as shaded rounded\n"
+    "rectangles (moving blue, blocked red, changing rows amber), tracers as\n"
+    "orange markers, and a caption with t, rho and v.  --substeps images per\n"
+    "step glide the cars between sites.  OUT.gif loops; a name with %d (or\n"
+    "%05d) gets one PNG per image.\n\n"
+    CLI_RUN_HELP
+    "  --size WxH           frame size in pixels (default 960x540)\n"
+    "  --fps F              frames per second (default 25)\n"
+    "  --substeps S         images per model step (default 4)\n"
+    "  --view strip         the road as a straight band (the ring view is not\n"
+    "                       drawn yet)\n"
+    "  --gl osmesa          the OpenGL backend (osmesa; egl is not built yet)\n"
+    "  -h, --help           this text\n";
+
+enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
+
+/* Where the images go. */
+struct images {
+    const char *pattern;  /* a PNG sequence, or NULL */
+    jam_gif *gif;
+    unsigned long index;
+    int rc;
+};
+
+#if JAM_HAS_OSMESA
+static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, unsigned h)
+{
+    struct images *im = ctx;
+    if (im->gif)
+        return jam_gif_add(im->gif, rgba);
+#if JAM_HAS_PNG
+    char path[4096];
+    snprintf(path, sizeof path, im->pattern, im->index++);
+    struct cli_output out;
+    if ((im->rc = cli_output_open(&out, path)) != CLI_OK)
+        return JAM_EIO;
+    png_image img = { .version = PNG_IMAGE_VERSION, .width = w, .height = h,
+                      .format = PNG_FORMAT_RGBA };
+    bool ok = png_image_write_to_stdio(&img, out.fp, 0, rgba, 0, NULL) != 0;
+    png_image_free(&img);
+    if ((im->rc = cli_output_close(&out, ok)) != CLI_OK || !ok)
+        return JAM_EIO;
+    return JAM_OK;
+#else
+    (void)rgba;
+    (void)w;
+    (void)h;
+    return JAM_EIO;
+#endif
+}
+#endif
+
+/* A PNG pattern holds one %d conversion (with an optional 0-padded width). */
+static bool png_pattern(const char *s)
+{
+    const char *p = strchr(s, '%');
+    if (!p || strchr(p + 1, '%'))
+        return false;
+    p++;
+    while (*p >= '0' && *p <= '9')
+        p++;
+    return *p == 'd';
+}
+
+int cmd_animate(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        CLI_RUN_LONG_OPTIONS,
+        { "size", required_argument, NULL, OPT_SIZE },
+        { "fps", required_argument, NULL, OPT_FPS },
+        { "substeps", required_argument, NULL, OPT_SUBSTEPS },
+        { "view", required_argument, NULL, OPT_VIEW },
+        { "gl", required_argument, NULL, OPT_GL },
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct cli_run run;
+    cli_run_defaults(&run);
+    struct jam_anim_options ao = { .width = 960, .height = 540, .substeps = 4 };
+    uint64_t fps = 25, v;
+    int opt, rc;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts, NULL)) != -1) {
+        switch (opt) {
+        case 'h':
+            fputs(help, stdout);
+            return CLI_OK;
+        case '?':
+        case ':':
+            return cli_bad_option("animate", opt, argv);
+        case OPT_SIZE: {
+            char *x = strchr(optarg, 'x');
+            uint64_t w, h;
+            if (!x)
+                return cli_fail(CLI_USAGE, "--size", "expected WxH, got '%s'", optarg);
+            *x = '\0';
+            rc = cli_parse_u64("--size", optarg, 8192, &w);
+            *x = 'x';
+            if (rc || (rc = cli_parse_u64("--size", x + 1, 8192, &h)))
+                return rc;
+            if (w < 64 || h < 48)
+                return cli_fail(CLI_USAGE, "--size", "at least 64x48 pixels");
+            ao.width = (unsigned)w;
+            ao.height = (unsigned)h;
+            break;
+        }
+        case OPT_FPS:
+            if ((rc = cli_parse_u64("--fps", optarg, 100, &fps)))
+                return rc;
+            if (fps == 0)
+                return cli_fail(CLI_USAGE, "--fps", "at least 1 frame per second");
+            break;
+        case OPT_SUBSTEPS:
+            if ((rc = cli_parse_u64("--substeps", optarg, 100, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--substeps", "at least 1");
+            ao.substeps = (unsigned)v;
+            break;
+        case OPT_VIEW:
+            if (strcmp(optarg, "strip") != 0)
+                return cli_fail(CLI_USAGE, "--view", strcmp(optarg, "ring") == 0
+                                    ? "the ring view is not drawn yet; use strip"
+                                    : "unknown view (expected strip)");
+            break;
+        case OPT_GL:
+            if (strcmp(optarg, "osmesa") != 0)
+                return cli_fail(CLI_USAGE, "--gl", strcmp(optarg, "egl") == 0
+                                    ? "this jamscope has no EGL backend yet; use osmesa"
+                                    : "unknown backend (expected osmesa)");
+            break;
+        default:
+            rc = cli_run_option(&run, opt, optarg);
+            if (rc != CLI_OK)
+                return rc == 1 ? cli_bad_option("animate", '?', argv) : rc;
+        }
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "animate", "unexpected argument '%s'", argv[optind]);
+    if (!run.output)
+        return cli_fail(CLI_USAGE, "animate", "give the output with -o OUT.gif or "
+                        "-o frames/%%05d.png");
+    const char *dot = strrchr(run.output, '.');
+    bool gif = dot && strcmp(dot, ".gif") == 0;
+    if (!gif && !(dot && strcmp(dot, ".png") == 0 && png_pattern(run.output)))
+        return cli_fail(CLI_USAGE, run.output, "expected OUT.gif or a PNG pattern with one "
+                        "%%d, such as frames/%%05d.png");
+    if ((rc = cli_run_finish(&run, 3)) != CLI_OK) {
+        cli_run_release(&run);
+        return rc;
+    }
+#if !JAM_HAS_OSMESA || !JAM_HAS_GIF
+    cli_run_release(&run);
+    (void)gif;
+    (void)take_image;
+    return cli_fail(CLI_FAILED, "animate", "this jamscope was built without OSMesa or giflib");
+#else
+    char title[64];
+    snprintf(title, sizeof title, "%s%s", run.road ? "road2d" : jam_rule_name(run.model.rule),
+             run.model.dual ? " (dual)" : "");
+    ao.title = title;
+    struct images im = { .pattern = gif ? NULL : run.output, .rc = CLI_OK };
+    struct cli_output out = { 0 };
+    if (gif) {
+        if ((rc = cli_output_open(&out, run.output)) != CLI_OK) {
+            cli_run_release(&run);
+            return rc;
+        }
+        im.gif = jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps);
+        if (!im.gif) {
+            cli_output_close(&out, false);
+            cli_run_release(&run);
+            return cli_fail(CLI_FAILED, "animate", "cannot start the GIF");
+        }
+    }
+    jam_sink *sink = jam_gl_sink_create(&ao, take_image, &im);
+    rc = sink ? cli_stream(&run, sink, NULL) : cli_fail(CLI_FAILED, "animate", "out of memory");
+    jam_sink_destroy(sink);
+    if (gif) {
+        char why[200];
+        bool ok = jam_gif_finish(im.gif, why, sizeof why) == JAM_OK;
+        if (!ok && rc == CLI_OK)
+            rc = cli_fail(CLI_FAILED, run.output, "%s", why);
+        int closed = cli_output_close(&out, ok && rc == CLI_OK);
+        if (rc == CLI_OK)
+            rc = closed;
+    }
+    cli_run_release(&run);
+    return rc;
+#endif
+}
