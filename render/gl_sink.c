@@ -226,7 +226,8 @@ static enum jam_status render(struct gl_sink *s, float a)
         s->inst[3 * s->cars + count++] = c; /* ... and its copy across the edge */
     }
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    /* Colour blends over the road; the frame stays opaque. */
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glUseProgram(s->car_prog);
     float ndc[4] = { s->road_px[0] / (float)w * 2 - 1, s->road_px[1] / (float)h * 2 - 1,
                      s->road_px[2] / (float)w * 2 - 1, s->road_px[3] / (float)h * 2 - 1 };

@@ -24,6 +24,11 @@ if png_dep.found()
        args : [jamscope_exe], suite : 'cli', timeout : 300)
 endif
 
+if osmesa_dep.found() and gif_dep.found() and png_dep.found()
+  test('animate', executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep]),
+       args : [jamscope_exe], suite : 'cli', timeout : 300)
+endif
+
 python = find_program('python3')
 nm = find_program('nm', required : false)
 if nm.found()
