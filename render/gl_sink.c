@@ -38,7 +38,7 @@ struct gl_sink {
     uint64_t frames, seen;
     /* this step's cars: from, to (cells), colour */
     float *from, *to;
-    struct instance *inst;
+    struct instance *inst; /* the cars' colours, then this image's instances */
     size_t cars, cap;
     float road_px[4];  /* x0, y0, x1, y1 in pixels (GL: y up) */
     float cell_px;
@@ -188,7 +188,7 @@ static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, str
     s->from[2 * s->cars + 1] = y;
     s->to[2 * s->cars] = tx;
     s->to[2 * s->cars + 1] = ty;
-    s->inst[3 * s->cars] = (struct instance){ 0, 0, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f };
+    s->inst[s->cars] = (struct instance){ 0, 0, c.r / 255.0f, c.g / 255.0f, c.b / 255.0f };
     s->cars++;
     return true;
 }
@@ -218,12 +218,12 @@ static enum jam_status render(struct gl_sink *s, float a)
         float x = s->from[2 * i] + (s->to[2 * i] - s->from[2 * i]) * e;
         float y = s->from[2 * i + 1] + (s->to[2 * i + 1] - s->from[2 * i + 1]) * e;
         x = fmodf(fmodf(x, n) + n, n);
-        struct instance c = s->inst[3 * i];
+        struct instance c = s->inst[i];
         c.x = x;
         c.y = y;
-        s->inst[3 * s->cars + count++] = c; /* the car ... */
+        s->inst[s->cars + count++] = c; /* the car ... */
         c.x = x - n;
-        s->inst[3 * s->cars + count++] = c; /* ... and its copy across the edge */
+        s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
     }
     glEnable(GL_BLEND);
     /* Colour blends over the road; the frame stays opaque. */
@@ -239,7 +239,7 @@ static enum jam_status render(struct gl_sink *s, float a)
                 lane_px * 0.62f);
     glBindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
-                 s->inst + 3 * s->cars, GL_STREAM_DRAW);
+                 s->inst + s->cars, GL_STREAM_DRAW);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
     glVertexAttribDivisor(1, 1);

@@ -145,6 +145,12 @@ int main(int argc, char **argv)
         DGifCloseFile(g, &err);
     }
 
+    /* Many cars: the instance buffers grow (2400 sites, 720 cars). */
+    char *many[] = { argv[1], "animate", "--model", "road2d", "--init", "random:rho=0.3,seed=1",
+                     "-N", "400", "-K", "6", "--steps", "2", "--substeps", "2", "--size",
+                     "640x360", "-o", gifpath, NULL };
+    EXPECT(run(many) == 0, "a 400 x 6 road failed");
+
     char *bad[] = { argv[1], "animate", "--init", "0110", "--view", "ring", "-o", gifpath, NULL };
     EXPECT(run(bad) == 2, "the ring view was accepted");
     snprintf(path, sizeof path, "rm -rf %s", dir);
