@@ -117,7 +117,7 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     s->caption_h = h / 10 < 18 ? 18 : h / 10;
     float margin = 8, avail_h = (float)(h - s->caption_h) - 2 * margin;
     s->cell_px = ((float)w - 2 * margin) / (float)s->sites;
-    float lane = s->cell_px * 1.6f < 6 ? 6 : s->cell_px * 1.6f;
+    float lane = s->cell_px * 3.0f < 8 ? 8 : s->cell_px * 3.0f;
     if (lane * (float)s->rows > avail_h)
         lane = avail_h / (float)s->rows;
     float road_h = lane * (float)s->rows, y0 = ((float)(h - s->caption_h) - road_h) / 2;
