@@ -42,6 +42,7 @@ struct gl_sink {
     size_t cars, cap;
     float road_px[4];  /* x0, y0, x1, y1 in pixels (GL: y up) */
     float cell_px;
+    float ring[3], ring_lane; /* ring view: centre, outer radius, row width */
     cairo_surface_t *caption;
     unsigned caption_h;
 };
@@ -125,6 +126,16 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     s->road_px[1] = y0;
     s->road_px[2] = (float)w - margin;
     s->road_px[3] = y0 + road_h;
+    /* The ring view: the annulus fills the frame below the caption. */
+    float below = (float)(h - s->caption_h);
+    s->ring[0] = (float)w / 2;
+    s->ring[1] = below / 2;
+    s->ring[2] = (below < (float)w ? below : (float)w) / 2 - margin;
+    /* Rows about as wide as a car is long, within a third of the radius. */
+    float arc = 6.2831853f * s->ring[2] / (float)s->sites;
+    s->ring_lane = s->ring[2] * 0.3f / (float)s->rows;
+    if (s->ring_lane > (arc > 6 ? arc : 6))
+        s->ring_lane = arc > 6 ? arc : 6;
 
     glGenVertexArrays(1, &s->vao);
     glBindVertexArray(s->vao);
@@ -150,6 +161,10 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     char text[160];
     snprintf(text, sizeof text, "%s    t = %llu    rho = %.3f    v = %.3f",
              s->opt.title ? s->opt.title : "", (unsigned long long)t, rho, v);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text, &e);
+    if (e.x_advance > s->opt.width - 20.0) /* narrow frames: smaller text */
+        cairo_set_font_size(cr, s->caption_h * 0.55 * (s->opt.width - 20.0) / e.x_advance);
     cairo_move_to(cr, 10, s->caption_h * 0.72);
     cairo_show_text(cr, text);
     cairo_destroy(cr);
@@ -202,6 +217,9 @@ static enum jam_status render(struct gl_sink *s, float a)
     glUniform2f(glGetUniformLocation(s->road_prog, "cells"), (float)s->sites, (float)s->rows);
     glUniform4fv(glGetUniformLocation(s->road_prog, "area_px"), 1, s->road_px);
     glUniform1f(glGetUniformLocation(s->road_prog, "cell_px"), s->cell_px);
+    glUniform1i(glGetUniformLocation(s->road_prog, "ring_view"), s->opt.ring_view);
+    glUniform3fv(glGetUniformLocation(s->road_prog, "ring"), 1, s->ring);
+    glUniform1f(glGetUniformLocation(s->road_prog, "lane_px"), s->ring_lane);
     glBindVertexArray(s->vao);
     glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
     glEnableVertexAttribArray(0);
@@ -223,7 +241,8 @@ static enum jam_status render(struct gl_sink *s, float a)
         c.y = y;
         s->inst[s->cars + count++] = c; /* the car ... */
         c.x = x - n;
-        s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
+        if (!s->opt.ring_view)
+            s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
     }
     glEnable(GL_BLEND);
     /* Colour blends over the road; the frame stays opaque. */
@@ -235,8 +254,20 @@ static enum jam_status render(struct gl_sink *s, float a)
     glUniform2f(glGetUniformLocation(s->car_prog, "cells"), n, (float)s->rows);
     glUniform4fv(glGetUniformLocation(s->car_prog, "area"), 1, ndc);
     glUniform2f(glGetUniformLocation(s->car_prog, "car_size"), 0.82f, 0.62f);
-    glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
-                lane_px * 0.62f);
+    glUniform1i(glGetUniformLocation(s->car_prog, "ring_view"), s->opt.ring_view);
+    glUniform2f(glGetUniformLocation(s->car_prog, "viewport"), (float)w, (float)h);
+    glUniform3fv(glGetUniformLocation(s->car_prog, "ring"), 1, s->ring);
+    glUniform1f(glGetUniformLocation(s->car_prog, "lane_px"), s->ring_lane);
+    if (s->opt.ring_view) {
+        /* Cars as long as their arc at the annulus' middle, as wide as a
+         * row allows. */
+        float mid = s->ring[2] - s->ring_lane * (float)s->rows / 2;
+        glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"),
+                    6.2831853f * mid / n * 0.82f, s->ring_lane * 0.62f);
+    } else {
+        glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
+                    lane_px * 0.62f);
+    }
     glBindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
     glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
                  s->inst + s->cars, GL_STREAM_DRAW);

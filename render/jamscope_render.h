@@ -154,6 +154,7 @@ struct jam_anim_options {
     unsigned width, height;  /* pixels of a frame */
     unsigned substeps;       /* images per model step (>= 1), eased between */
     const char *title;       /* the caption's first words: the model */
+    bool ring_view;          /* an annulus per row instead of the strip */
 };
 
 /* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */

@@ -151,8 +151,30 @@ int main(int argc, char **argv)
                      "640x360", "-o", gifpath, NULL };
     EXPECT(run(many) == 0, "a 400 x 6 road failed");
 
-    char *bad[] = { argv[1], "animate", "--init", "0110", "--view", "ring", "-o", gifpath, NULL };
-    EXPECT(run(bad) == 2, "the ring view was accepted");
+    /* The ring view: one moving car at site 0, just clockwise of the top
+     * (gl_sink.c: centre (200, 180) up from the bottom, outer radius 172,
+     * rows 51.6 wide, the car's centre at radius 146.2, angle pi/10). */
+    char *ring[] = { argv[1], "animate", "--view", "ring", "--init", "1000000000", "--size",
+                     "400x400", "--substeps", "1", "-o", pattern, NULL };
+    EXPECT(run(ring) == 0, "the ring view failed");
+    snprintf(path, sizeof path, "%s/f000.png", dir);
+    px = read_png(path, &w, &h);
+    if (px && w == 400 && h == 400) {
+        const uint8_t *car = px + (80 * w + 245) * 3, *hole = px + (220 * w + 200) * 3;
+        const uint8_t *road = px + (220 * w + 200 + 146) * 3;
+        EXPECT(car[2] > 120 && car[0] < 90, "ring: the car is %d,%d,%d", car[0], car[1], car[2]);
+        EXPECT(hole[0] > 220 && hole[1] > 220, "ring: the middle is %d,%d,%d", hole[0], hole[1],
+               hole[2]);
+        EXPECT(road[0] > 60 && road[0] < 110, "ring: the road at 3 o'clock is %d,%d,%d", road[0],
+               road[1], road[2]);
+    } else {
+        EXPECT(0, "ring frame %ux%u", w, h);
+    }
+    free(px);
+
+    char *bad[] = { argv[1], "animate", "--init", "0110", "--view", "spiral", "-o", gifpath,
+                    NULL };
+    EXPECT(run(bad) == 2, "an unknown view was accepted");
     snprintf(path, sizeof path, "rm -rf %s", dir);
     if (system(path) != 0)
         return 1;

@@ -24,8 +24,8 @@ static const char help[] =
     "  --size WxH           frame size in pixels (default 960x540)\n"
     "  --fps F              frames per second (default 25)\n"
     "  --substeps S         images per model step (default 4)\n"
-    "  --view strip         the road as a straight band (the ring view is not\n"
-    "                       drawn yet)\n"
+    "  --view strip|ring    the road as a straight band (default) or bent into\n"
+    "                       an annulus, one ring per row (row 0 outermost)\n"
     "  --gl osmesa          the OpenGL backend (osmesa; egl is not built yet)\n"
     "  -h, --help           this text\n";
 
@@ -135,10 +135,10 @@ int cmd_animate(int argc, char **argv)
             ao.substeps = (unsigned)v;
             break;
         case OPT_VIEW:
-            if (strcmp(optarg, "strip") != 0)
-                return cli_fail(CLI_USAGE, "--view", strcmp(optarg, "ring") == 0
-                                    ? "the ring view is not drawn yet; use strip"
-                                    : "unknown view (expected strip)");
+            if (strcmp(optarg, "strip") != 0 && strcmp(optarg, "ring") != 0)
+                return cli_fail(CLI_USAGE, "--view", "unknown view '%s' (expected strip or "
+                                "ring)", optarg);
+            ao.ring_view = strcmp(optarg, "ring") == 0;
             break;
         case OPT_GL:
             if (strcmp(optarg, "osmesa") != 0)
