@@ -33,6 +33,7 @@ cfg.set10('JAM_HAS_PNG', png_dep.found())
 cfg.set10('JAM_HAS_CAIRO', cairo_dep.found())
 cfg.set10('JAM_HAS_OSMESA', osmesa_dep.found() and cairo_dep.found())
 cfg.set10('JAM_HAS_GIF', gif_dep.found())
+cfg.set10('JAM_HAS_EGL', egl_dep.found() and osmesa_dep.found() and cairo_dep.found())
 config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 
 threads_dep = dependency('threads')
@@ -48,6 +49,7 @@ summary({
   'figures (cairo)' : cairo_dep.found(),
   'animations (OSMesa)' : osmesa_dep.found() and cairo_dep.found(),
   'GIF (giflib)' : gif_dep.found(),
+  'EGL backend' : egl_dep.found(),
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')

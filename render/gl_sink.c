@@ -8,10 +8,15 @@
  * compile and link logs become the sink's error.  glReadPixels returns
  * rows bottom-up: they are flipped so the first row handed on is the top.
  */
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include "gl_api.h" /* first: it asks for the GL prototypes */
+#include "jam_config.h"
+#if JAM_HAS_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
 #include <GL/osmesa.h>
+#include <stdbool.h>
+
 #include <cairo.h>
 #include <math.h>
 #include <stdlib.h>
@@ -32,6 +37,11 @@ struct gl_sink {
     jam_image_fn fn;
     void *ctx;
     OSMesaContext gl;
+#if JAM_HAS_EGL
+    EGLDisplay dpy;
+    EGLContext egl;
+#endif
+    GLuint fbo, rbo;
     uint8_t *buffer, *flipped;
     GLuint car_prog, road_prog, cap_prog, vao, quad_vbo, inst_vbo, cap_tex;
     size_t sites, rows;
@@ -47,18 +57,21 @@ struct gl_sink {
     unsigned caption_h;
 };
 
+/* The entry points of the current context; one sink renders at a time. */
+static struct gl_api GL;
+
 static const float quad[] = { -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f };
 
 static GLuint compile(struct gl_sink *s, GLenum type, const char *src, const char *name)
 {
-    GLuint sh = glCreateShader(type);
-    glShaderSource(sh, 1, &src, NULL);
-    glCompileShader(sh);
+    GLuint sh = GL.CreateShader(type);
+    GL.ShaderSource(sh, 1, &src, NULL);
+    GL.CompileShader(sh);
     GLint ok = 0;
-    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    GL.GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         char log[512] = "";
-        glGetShaderInfoLog(sh, sizeof log, NULL, log);
+        GL.GetShaderInfoLog(sh, sizeof log, NULL, log);
         log[strcspn(log, "\n")] = '\0';
         jam_sink_fail(&s->base, JAM_EINVAL, "shader %s: %s", name, log);
         return 0;
@@ -71,17 +84,17 @@ static GLuint program(struct gl_sink *s, const char *vs, const char *fs, const c
     GLuint v = compile(s, GL_VERTEX_SHADER, vs, name), f = compile(s, GL_FRAGMENT_SHADER, fs, name);
     if (!v || !f)
         return 0;
-    GLuint p = glCreateProgram();
-    glAttachShader(p, v);
-    glAttachShader(p, f);
-    glLinkProgram(p);
-    glDeleteShader(v);
-    glDeleteShader(f);
+    GLuint p = GL.CreateProgram();
+    GL.AttachShader(p, v);
+    GL.AttachShader(p, f);
+    GL.LinkProgram(p);
+    GL.DeleteShader(v);
+    GL.DeleteShader(f);
     GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    GL.GetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
         char log[512] = "";
-        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        GL.GetProgramInfoLog(p, sizeof log, NULL, log);
         log[strcspn(log, "\n")] = '\0';
         jam_sink_fail(&s->base, JAM_EINVAL, "shader program %s: %s", name, log);
         return 0;
@@ -96,18 +109,58 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     s->sites = info->sites;
     s->rows = info->rows ? info->rows : 1;
     s->frames = info->frames;
-    static const int attrs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                                 OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                                 OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                                 OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
-    s->gl = OSMesaCreateContextAttribs(attrs, NULL);
     s->buffer = malloc((size_t)w * h * 4);
     s->flipped = malloc((size_t)w * h * 4);
-    if (!s->gl)
-        return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
-    if (!s->buffer || !s->flipped || !OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE,
-                                                        (GLsizei)w, (GLsizei)h))
-        return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
+    if (!s->buffer || !s->flipped)
+        return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the frames");
+    bool loaded;
+    if (s->opt.backend == JAM_GL_EGL) {
+#if JAM_HAS_EGL
+        /* Mesa's surfaceless platform: no display, no window, an FBO. */
+        PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
+            (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+        s->dpy = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
+                                           NULL)
+                             : EGL_NO_DISPLAY;
+        if (s->dpy == EGL_NO_DISPLAY || !eglInitialize(s->dpy, NULL, NULL))
+            return jam_sink_fail(base, JAM_EINVAL, "EGL: no surfaceless display");
+        static const EGLint cattrs[] = { EGL_CONTEXT_MAJOR_VERSION, 3,
+                                         EGL_CONTEXT_MINOR_VERSION, 3,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+        eglBindAPI(EGL_OPENGL_API);
+        s->egl = eglCreateContext(s->dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, cattrs);
+        if (s->egl == EGL_NO_CONTEXT ||
+            !eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s->egl))
+            return jam_sink_fail(base, JAM_EINVAL, "EGL gave no OpenGL 3.3 core context "
+                                 "(error 0x%x)", eglGetError());
+        loaded = gl_api_load(&GL, (gl_lookup)eglGetProcAddress);
+#else
+        return jam_sink_fail(base, JAM_EINVAL, "this jamscope was built without EGL");
+#endif
+    } else {
+        static const int attrs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                                     OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                                     OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                                     OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
+        s->gl = OSMesaCreateContextAttribs(attrs, NULL);
+        if (!s->gl)
+            return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
+        if (!OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE, (GLsizei)w, (GLsizei)h))
+            return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
+        loaded = gl_api_load(&GL, (gl_lookup)OSMesaGetProcAddress);
+    }
+    if (!loaded)
+        return jam_sink_fail(base, JAM_EINVAL, "the OpenGL context lacks 3.3 entry points");
+    /* Both backends draw into the same kind of framebuffer object. */
+    GL.GenFramebuffers(1, &s->fbo);
+    GL.BindFramebuffer(GL_FRAMEBUFFER, s->fbo);
+    GL.GenRenderbuffers(1, &s->rbo);
+    GL.BindRenderbuffer(GL_RENDERBUFFER, s->rbo);
+    GL.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, (GLsizei)w, (GLsizei)h);
+    GL.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rbo);
+    if (GL.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        return jam_sink_fail(base, JAM_EINVAL, "OpenGL: the framebuffer is incomplete");
     s->car_prog = program(s, jam_shader_car_vert, jam_shader_car_frag, "car");
     s->road_prog = program(s, jam_shader_road_vert, jam_shader_road_frag, "road");
     s->cap_prog = program(s, jam_shader_caption_vert, jam_shader_caption_frag, "caption");
@@ -137,15 +190,15 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     if (s->ring_lane > (arc > 6 ? arc : 6))
         s->ring_lane = arc > 6 ? arc : 6;
 
-    glGenVertexArrays(1, &s->vao);
-    glBindVertexArray(s->vao);
-    glGenBuffers(1, &s->quad_vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-    glGenBuffers(1, &s->inst_vbo);
-    glGenTextures(1, &s->cap_tex);
+    GL.GenVertexArrays(1, &s->vao);
+    GL.BindVertexArray(s->vao);
+    GL.GenBuffers(1, &s->quad_vbo);
+    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    GL.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    GL.GenBuffers(1, &s->inst_vbo);
+    GL.GenTextures(1, &s->cap_tex);
     s->caption = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, (int)w, (int)s->caption_h);
-    if (glGetError() != GL_NO_ERROR)
+    if (GL.GetError() != GL_NO_ERROR)
         return jam_sink_fail(base, JAM_EINVAL, "OpenGL failed while setting up");
     return JAM_OK;
 }
@@ -169,13 +222,13 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     cairo_show_text(cr, text);
     cairo_destroy(cr);
     cairo_surface_flush(s->caption);
-    glBindTexture(GL_TEXTURE_2D, s->cap_tex);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, cairo_image_surface_get_stride(s->caption) / 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)s->opt.width, (GLsizei)s->caption_h, 0,
+    GL.BindTexture(GL_TEXTURE_2D, s->cap_tex);
+    GL.PixelStorei(GL_UNPACK_ROW_LENGTH, cairo_image_surface_get_stride(s->caption) / 4);
+    GL.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)s->opt.width, (GLsizei)s->caption_h, 0,
                  GL_RGBA, GL_UNSIGNED_BYTE, cairo_image_surface_get_data(s->caption));
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    GL.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    GL.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    GL.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 }
 
 static bool bit(const uint64_t *w, size_t x)
@@ -211,23 +264,23 @@ static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, str
 static enum jam_status render(struct gl_sink *s, float a)
 {
     const unsigned w = s->opt.width, h = s->opt.height;
-    glViewport(0, 0, (GLsizei)w, (GLsizei)h);
-    glDisable(GL_BLEND);
-    glUseProgram(s->road_prog);
-    glUniform2f(glGetUniformLocation(s->road_prog, "cells"), (float)s->sites, (float)s->rows);
-    glUniform4fv(glGetUniformLocation(s->road_prog, "area_px"), 1, s->road_px);
-    glUniform1f(glGetUniformLocation(s->road_prog, "cell_px"), s->cell_px);
-    glUniform1i(glGetUniformLocation(s->road_prog, "ring_view"), s->opt.ring_view);
-    glUniform3fv(glGetUniformLocation(s->road_prog, "ring"), 1, s->ring);
-    glUniform1f(glGetUniformLocation(s->road_prog, "lane_px"), s->ring_lane);
-    glBindVertexArray(s->vao);
-    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
-    glVertexAttribDivisor(0, 0);
-    glDisableVertexAttribArray(1);
-    glDisableVertexAttribArray(2);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    GL.Viewport(0, 0, (GLsizei)w, (GLsizei)h);
+    GL.Disable(GL_BLEND);
+    GL.UseProgram(s->road_prog);
+    GL.Uniform2f(GL.GetUniformLocation(s->road_prog, "cells"), (float)s->sites, (float)s->rows);
+    GL.Uniform4fv(GL.GetUniformLocation(s->road_prog, "area_px"), 1, s->road_px);
+    GL.Uniform1f(GL.GetUniformLocation(s->road_prog, "cell_px"), s->cell_px);
+    GL.Uniform1i(GL.GetUniformLocation(s->road_prog, "ring_view"), s->opt.ring_view);
+    GL.Uniform3fv(GL.GetUniformLocation(s->road_prog, "ring"), 1, s->ring);
+    GL.Uniform1f(GL.GetUniformLocation(s->road_prog, "lane_px"), s->ring_lane);
+    GL.BindVertexArray(s->vao);
+    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    GL.EnableVertexAttribArray(0);
+    GL.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    GL.VertexAttribDivisor(0, 0);
+    GL.DisableVertexAttribArray(1);
+    GL.DisableVertexAttribArray(2);
+    GL.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
     /* Cars eased from site to target: smoothstep. */
     float e = a * a * (3 - 2 * a), n = (float)s->sites;
@@ -244,58 +297,58 @@ static enum jam_status render(struct gl_sink *s, float a)
         if (!s->opt.ring_view)
             s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
     }
-    glEnable(GL_BLEND);
+    GL.Enable(GL_BLEND);
     /* Colour blends over the road; the frame stays opaque. */
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(s->car_prog);
+    GL.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    GL.UseProgram(s->car_prog);
     float ndc[4] = { s->road_px[0] / (float)w * 2 - 1, s->road_px[1] / (float)h * 2 - 1,
                      s->road_px[2] / (float)w * 2 - 1, s->road_px[3] / (float)h * 2 - 1 };
     float lane_px = (s->road_px[3] - s->road_px[1]) / (float)s->rows;
-    glUniform2f(glGetUniformLocation(s->car_prog, "cells"), n, (float)s->rows);
-    glUniform4fv(glGetUniformLocation(s->car_prog, "area"), 1, ndc);
-    glUniform2f(glGetUniformLocation(s->car_prog, "car_size"), 0.82f, 0.62f);
-    glUniform1i(glGetUniformLocation(s->car_prog, "ring_view"), s->opt.ring_view);
-    glUniform2f(glGetUniformLocation(s->car_prog, "viewport"), (float)w, (float)h);
-    glUniform3fv(glGetUniformLocation(s->car_prog, "ring"), 1, s->ring);
-    glUniform1f(glGetUniformLocation(s->car_prog, "lane_px"), s->ring_lane);
+    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "cells"), n, (float)s->rows);
+    GL.Uniform4fv(GL.GetUniformLocation(s->car_prog, "area"), 1, ndc);
+    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_size"), 0.82f, 0.62f);
+    GL.Uniform1i(GL.GetUniformLocation(s->car_prog, "ring_view"), s->opt.ring_view);
+    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "viewport"), (float)w, (float)h);
+    GL.Uniform3fv(GL.GetUniformLocation(s->car_prog, "ring"), 1, s->ring);
+    GL.Uniform1f(GL.GetUniformLocation(s->car_prog, "lane_px"), s->ring_lane);
     if (s->opt.ring_view) {
         /* Cars as long as their arc at the annulus' middle, as wide as a
          * row allows. */
         float mid = s->ring[2] - s->ring_lane * (float)s->rows / 2;
-        glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"),
+        GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_pixels"),
                     6.2831853f * mid / n * 0.82f, s->ring_lane * 0.62f);
     } else {
-        glUniform2f(glGetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
+        GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
                     lane_px * 0.62f);
     }
-    glBindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
+    GL.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+    GL.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
                  s->inst + s->cars, GL_STREAM_DRAW);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-    glVertexAttribDivisor(1, 1);
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+    GL.EnableVertexAttribArray(1);
+    GL.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+    GL.VertexAttribDivisor(1, 1);
+    GL.EnableVertexAttribArray(2);
+    GL.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
                           (void *)(2 * sizeof(float)));
-    glVertexAttribDivisor(2, 1);
-    glBindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
-    glDisableVertexAttribArray(1);
-    glDisableVertexAttribArray(2);
+    GL.VertexAttribDivisor(2, 1);
+    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    GL.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    GL.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
+    GL.DisableVertexAttribArray(1);
+    GL.DisableVertexAttribArray(2);
 
     /* The caption band on top. */
-    glUseProgram(s->cap_prog);
+    GL.UseProgram(s->cap_prog);
     float top = 1 - (float)s->caption_h / (float)h * 2;
-    glUniform4f(glGetUniformLocation(s->cap_prog, "rect"), -1, top, 1, 1);
-    glUniform1i(glGetUniformLocation(s->cap_prog, "text"), 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, s->cap_tex);
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    GL.Uniform4f(GL.GetUniformLocation(s->cap_prog, "rect"), -1, top, 1, 1);
+    GL.Uniform1i(GL.GetUniformLocation(s->cap_prog, "text"), 0);
+    GL.ActiveTexture(GL_TEXTURE0);
+    GL.BindTexture(GL_TEXTURE_2D, s->cap_tex);
+    GL.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
-    glFinish();
-    glReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
-    if (glGetError() != GL_NO_ERROR)
+    GL.Finish();
+    GL.ReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
+    if (GL.GetError() != GL_NO_ERROR)
         return jam_sink_fail(&s->base, JAM_EINVAL, "OpenGL failed while drawing");
     for (unsigned y = 0; y < h; y++) /* bottom-up to top-down */
         memcpy(s->flipped + (size_t)y * w * 4, s->buffer + (size_t)(h - 1 - y) * w * 4,
@@ -376,6 +429,14 @@ static void gl_destroy(jam_sink *base)
     struct gl_sink *s = (struct gl_sink *)base;
     if (s->gl)
         OSMesaDestroyContext(s->gl);
+#if JAM_HAS_EGL
+    if (s->egl) {
+        eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(s->dpy, s->egl);
+    }
+    if (s->dpy)
+        eglTerminate(s->dpy);
+#endif
     if (s->caption)
         cairo_surface_destroy(s->caption);
     free(s->buffer);

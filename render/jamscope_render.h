@@ -155,6 +155,7 @@ struct jam_anim_options {
     unsigned substeps;       /* images per model step (>= 1), eased between */
     const char *title;       /* the caption's first words: the model */
     bool ring_view;          /* an annulus per row instead of the strip */
+    enum jam_gl_backend { JAM_GL_OSMESA, JAM_GL_EGL } backend;
 };
 
 /* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */

@@ -16,6 +16,7 @@ if cairo_dep.found()
 endif
 
 osmesa_dep = dependency('osmesa', required : get_option('osmesa'))
+egl_dep = dependency('egl', required : get_option('egl'))
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : get_option('gif'))
 if gif_dep.found()
   render_sources += files('gif_writer.c')
@@ -30,8 +31,11 @@ if osmesa_dep.found() and cairo_dep.found()
     output : ['shaders.c', 'shaders.h'],
     command : [find_program('python3'), files('../shaders/embed.py'), '@OUTPUT0@',
                '@OUTPUT1@', '@INPUT@'])
-  render_sources += [files('gl_sink.c'), shaders_c]
+  render_sources += [files('gl_api.c', 'gl_sink.c'), shaders_c]
   render_deps += osmesa_dep
+  if egl_dep.found()
+    render_deps += egl_dep
+  endif
 endif
 
 jam_render = static_library('jamrender', render_sources, version_h,

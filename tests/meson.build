@@ -25,8 +25,9 @@ if png_dep.found()
 endif
 
 if osmesa_dep.found() and gif_dep.found() and png_dep.found()
-  test('animate', executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep]),
-       args : [jamscope_exe], suite : 'cli', timeout : 300)
+  test_anim = executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep])
+  test('animate', test_anim, args : [jamscope_exe], suite : 'cli', timeout : 300)
+  test('animate-egl', test_anim, args : [jamscope_exe, 'egl'], suite : 'cli', timeout : 300)
 endif
 
 python = find_program('python3')

@@ -48,6 +48,43 @@ static uint8_t *read_png(const char *path, unsigned *w, unsigned *h)
     return buf;
 }
 
+/* test_anim JAMSCOPE egl: the EGL backend draws what OSMesa draws (77,
+ * skipped, where EGL was not built). */
+static int egl_matches(const char *jamscope, const char *dir)
+{
+    char a[160], b[160];
+    snprintf(a, sizeof a, "%s/o%%03d.png", dir);
+    snprintf(b, sizeof b, "%s/e%%03d.png", dir);
+    char *osm[] = { (char *)jamscope, "animate", "--gl", "osmesa", "--view", "ring", "--model",
+                    "road2d", "--init", "random:rho=0.3,seed=2", "-N", "40", "-K", "3",
+                    "--steps", "2", "--substeps", "2", "--size", "320x240", "-o", a, NULL };
+    EXPECT(run(osm) == 0, "OSMesa run failed");
+    char *egl[] = { (char *)jamscope, "animate", "--gl", "egl", "--view", "ring", "--model",
+                    "road2d", "--init", "random:rho=0.3,seed=2", "-N", "40", "-K", "3",
+                    "--steps", "2", "--substeps", "2", "--size", "320x240", "-o", b, NULL };
+    int rc = run(egl);
+    if (rc == 2)
+        return 77;
+    EXPECT(rc == 0, "EGL run failed");
+    int worst = 0;
+    for (int i = 0; i < 5; i++) {
+        char pa[200], pb[200];
+        snprintf(pa, sizeof pa, "%s/o%03d.png", dir, i);
+        snprintf(pb, sizeof pb, "%s/e%03d.png", dir, i);
+        unsigned wa, ha, wb, hb;
+        uint8_t *x = read_png(pa, &wa, &ha), *y = read_png(pb, &wb, &hb);
+        EXPECT(x && y && wa == wb && ha == hb, "frame %d missing or of another size", i);
+        for (size_t p = 0; x && y && wa == wb && ha == hb && p < (size_t)wa * ha * 3; p++) {
+            int d = abs(x[p] - y[p]);
+            worst = d > worst ? d : worst;
+        }
+        free(x);
+        free(y);
+    }
+    EXPECT(worst <= 4, "EGL and OSMesa frames differ by %d", worst);
+    return failures ? 1 : 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2)
@@ -55,6 +92,13 @@ int main(int argc, char **argv)
     char dir[] = "/tmp/jamscope-anim-XXXXXX", pattern[128], gifpath[128], path[160];
     if (!mkdtemp(dir))
         return 1;
+    if (argc > 2 && strcmp(argv[2], "egl") == 0) {
+        int rc = egl_matches(argv[1], dir);
+        snprintf(path, sizeof path, "rm -rf %s", dir);
+        if (system(path) != 0)
+            return 1;
+        return rc;
+    }
     snprintf(pattern, sizeof pattern, "%s/f%%03d.png", dir);
 
     /* One frame of a ring of 10: a blocked car at 0, a moving one at 1. */

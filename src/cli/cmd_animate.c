@@ -26,7 +26,8 @@ static const char help[] =
     "  --substeps S         images per model step (default 4)\n"
     "  --view strip|ring    the road as a straight band (default) or bent into\n"
     "                       an annulus, one ring per row (row 0 outermost)\n"
-    "  --gl osmesa          the OpenGL backend (osmesa; egl is not built yet)\n"
+    "  --gl osmesa|egl      the OpenGL backend: OSMesa (default) or EGL's\n"
+    "                       surfaceless platform (Mesa 25.1 dropped OSMesa)\n"
     "  -h, --help           this text\n";
 
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
@@ -141,10 +142,17 @@ int cmd_animate(int argc, char **argv)
             ao.ring_view = strcmp(optarg, "ring") == 0;
             break;
         case OPT_GL:
-            if (strcmp(optarg, "osmesa") != 0)
-                return cli_fail(CLI_USAGE, "--gl", strcmp(optarg, "egl") == 0
-                                    ? "this jamscope has no EGL backend yet; use osmesa"
-                                    : "unknown backend (expected osmesa)");
+            if (strcmp(optarg, "osmesa") == 0)
+                ao.backend = JAM_GL_OSMESA;
+            else if (strcmp(optarg, "egl") == 0)
+                ao.backend = JAM_GL_EGL;
+            else
+                return cli_fail(CLI_USAGE, "--gl", "unknown backend '%s' (expected osmesa or "
+                                "egl)", optarg);
+#if !JAM_HAS_EGL
+            if (ao.backend == JAM_GL_EGL)
+                return cli_fail(CLI_USAGE, "--gl", "this jamscope was built without EGL");
+#endif
             break;
         default:
             rc = cli_run_option(&run, opt, optarg);
