@@ -15,3 +15,9 @@ if png_dep.found()
 endif
 
 run_target('bench-figures', command : [find_program('bench_figures.sh'), jamscope_exe])
+
+if osmesa_dep.found() and gif_dep.found() and png_dep.found()
+  bench_anim = executable('bench_anim', 'bench_anim.c',
+    dependencies : [render_dep, png_dep, gif_dep])
+  run_target('bench-anim', command : [bench_anim])
+endif

@@ -4,6 +4,8 @@
 #include <getopt.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "jam_config.h"
@@ -38,12 +40,36 @@ struct images {
     jam_gif *gif;
     unsigned long index;
     int rc;
+    unsigned long done, total; /* for the progress line */
+    bool progress;
+    double start;
 };
+
+static double seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Frames done, frames per second and time left, on a terminal only. */
+static void progress(struct images *im)
+{
+    im->done++;
+    if (!im->progress || (im->done % 10 && im->done != im->total))
+        return;
+    double t = seconds() - im->start, fps = t > 0 ? (double)im->done / t : 0;
+    fprintf(stderr, "\rjamscope: animate: %lu/%lu frames, %.0f fps, %.0f s left   ", im->done,
+            im->total, fps, fps > 0 ? (double)(im->total - im->done) / fps : 0);
+    if (im->done == im->total)
+        fputc('\n', stderr);
+}
 
 #if JAM_HAS_OSMESA
 static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, unsigned h)
 {
     struct images *im = ctx;
+    progress(im);
     if (im->gif)
         return jam_gif_add(im->gif, rgba);
 #if JAM_HAS_PNG
@@ -178,13 +204,16 @@ int cmd_animate(int argc, char **argv)
     cli_run_release(&run);
     (void)gif;
     (void)take_image;
+    (void)seconds;
     return cli_fail(CLI_FAILED, "animate", "this jamscope was built without OSMesa or giflib");
 #else
     char title[64];
     snprintf(title, sizeof title, "%s%s", run.road ? "road2d" : jam_rule_name(run.model.rule),
              run.model.dual ? " (dual)" : "");
     ao.title = title;
-    struct images im = { .pattern = gif ? NULL : run.output, .rc = CLI_OK };
+    struct images im = { .pattern = gif ? NULL : run.output, .rc = CLI_OK,
+                         .total = (unsigned long)(run.steps * ao.substeps + 1),
+                         .progress = isatty(STDERR_FILENO), .start = seconds() };
     struct cli_output out = { 0 };
     if (gif) {
         if ((rc = cli_output_open(&out, run.output)) != CLI_OK) {
