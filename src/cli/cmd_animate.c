@@ -34,6 +34,7 @@ static const char help[] =
 
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
 
+#if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Where the images go. */
 struct images {
     const char *pattern;  /* a PNG sequence, or NULL */
@@ -65,7 +66,6 @@ static void progress(struct images *im)
         fputc('\n', stderr);
 }
 
-#if JAM_HAS_OSMESA
 static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, unsigned h)
 {
     struct images *im = ctx;
@@ -203,8 +203,6 @@ int cmd_animate(int argc, char **argv)
 #if !JAM_HAS_OSMESA || !JAM_HAS_GIF
     cli_run_release(&run);
     (void)gif;
-    (void)take_image;
-    (void)seconds;
     return cli_fail(CLI_FAILED, "animate", "this jamscope was built without OSMesa or giflib");
 #else
     char title[64];
