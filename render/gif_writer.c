@@ -1,7 +1,12 @@
 /*
- * Animated GIF through giflib: a fixed global palette (the 216-colour cube
- * and a 40-step grey ramp), so quantisation is a table look-up and equal
- * frames give equal bytes; the NETSCAPE2.0 block for looping; a graphics
+ * Animated GIF through giflib: a global palette chosen for the rendered
+ * colours by median cut over the first frame's colours (5 bits a channel;
+ * a frame with at most 256 such colours keeps them all), then a look-up
+ * table from every 15-bit colour to its nearest entry (a 5-level colour
+ * cube fills the rest of the palette, for colours that appear later), so
+ * later frames
+ * quantise by table and equal runs give equal bytes; the NETSCAPE2.0 block
+ * for looping; a graphics
  * control block per frame with the delay in centiseconds; and only the
  * rectangle that differs from the previous frame is written.  giflib
  * writes through our output function, so it never creates files itself.
@@ -14,6 +19,7 @@
 
 struct jam_gif {
     GifFileType *g;
+    uint8_t lut[32768];    /* 15-bit colour -> palette entry */
     FILE *fp;
     unsigned w, h, delay;
     uint8_t *prev, *cur;   /* palette indices of the last frame and this one */
@@ -26,15 +32,160 @@ static int write_out(GifFileType *g, const GifByteType *data, int len)
     return (int)fwrite(data, 1, (size_t)len, fp);
 }
 
-static uint8_t quantise(const uint8_t *p)
+static unsigned key(const uint8_t *p)
 {
-    int r = p[0], g = p[1], b = p[2];
-    int hi = r > g ? (r > b ? r : b) : (g > b ? g : b);
-    int lo = r < g ? (r < b ? r : b) : (g < b ? g : b);
-    if (hi - lo < 10)
-        return (uint8_t)(216 + ((r + g + b) / 3 * 39 + 127) / 255);
-    return (uint8_t)(36 * ((r * 5 + 127) / 255) + 6 * ((g * 5 + 127) / 255) +
-                     (b * 5 + 127) / 255);
+    return (unsigned)(p[0] >> 3) << 10 | (unsigned)(p[1] >> 3) << 5 | (unsigned)(p[2] >> 3);
+}
+
+struct bin {
+    unsigned key;
+    uint64_t count, r, g, b;
+};
+
+static int channel;  /* the channel qsort orders bins by */
+
+static unsigned chan(unsigned k, int c)
+{
+    return (k >> (10 - 5 * c)) & 31;
+}
+
+static int by_channel(const void *a, const void *b)
+{
+    unsigned x = chan(((const struct bin *)a)->key, channel);
+    unsigned y = chan(((const struct bin *)b)->key, channel);
+    if (x != y)
+        return x < y ? -1 : 1;
+    unsigned ka = ((const struct bin *)a)->key, kb = ((const struct bin *)b)->key;
+    return ka < kb ? -1 : ka > kb;
+}
+
+/* Median cut: boxes of bins split at the median of their widest channel,
+ * the most populous first, until 256 boxes or none splits; an entry per
+ * box, the count-weighted mean of its colours. */
+static int choose_palette(struct bin *bins, size_t n, GifColorType *out, int limit)
+{
+    struct { size_t lo, hi; } box[256];
+    int boxes = 1;
+    box[0].lo = 0;
+    box[0].hi = n;
+    if (n == 0)
+        return 0;
+    while (boxes < limit) {
+        int best = -1;
+        uint64_t most = 0;
+        int best_c = 0;
+        for (int i = 0; i < boxes; i++) {
+            if (box[i].hi - box[i].lo < 2)
+                continue;
+            unsigned lo[3] = { 31, 31, 31 }, hi[3] = { 0, 0, 0 };
+            uint64_t count = 0;
+            for (size_t j = box[i].lo; j < box[i].hi; j++) {
+                count += bins[j].count;
+                for (int c = 0; c < 3; c++) {
+                    unsigned v = chan(bins[j].key, c);
+                    lo[c] = v < lo[c] ? v : lo[c];
+                    hi[c] = v > hi[c] ? v : hi[c];
+                }
+            }
+            int wide = 0;
+            for (int c = 1; c < 3; c++)
+                if (hi[c] - lo[c] > hi[wide] - lo[wide])
+                    wide = c;
+            uint64_t score = count * (hi[wide] - lo[wide] + 1);
+            if (hi[wide] > lo[wide] && score > most) {
+                most = score;
+                best = i;
+                best_c = wide;
+            }
+        }
+        if (best < 0)
+            break;
+        channel = best_c;
+        qsort(bins + box[best].lo, box[best].hi - box[best].lo, sizeof *bins, by_channel);
+        uint64_t total = 0, half = 0;
+        for (size_t j = box[best].lo; j < box[best].hi; j++)
+            total += bins[j].count;
+        size_t cut = box[best].lo + 1;
+        for (size_t j = box[best].lo; j < box[best].hi - 1; j++) {
+            half += bins[j].count;
+            cut = j + 1;
+            if (2 * half >= total)
+                break;
+        }
+        box[boxes].lo = cut;
+        box[boxes].hi = box[best].hi;
+        box[best].hi = cut;
+        boxes++;
+    }
+    for (int i = 0; i < boxes; i++) {
+        uint64_t c = 0, r = 0, g = 0, b = 0;
+        for (size_t j = box[i].lo; j < box[i].hi; j++) {
+            c += bins[j].count;
+            r += bins[j].r;
+            g += bins[j].g;
+            b += bins[j].b;
+        }
+        out[i] = (GifColorType){ (GifByteType)((r + c / 2) / c), (GifByteType)((g + c / 2) / c),
+                                 (GifByteType)((b + c / 2) / c) };
+    }
+    return boxes;
+}
+
+/* The palette from the first frame, the look-up table, and the header. */
+static bool start(jam_gif *gif, const uint8_t *rgba)
+{
+    size_t pixels = (size_t)gif->w * gif->h;
+    struct bin *all = calloc(32768, sizeof *all);
+    if (!all)
+        return false;
+    for (size_t i = 0; i < pixels; i++) {
+        struct bin *b = &all[key(rgba + 4 * i)];
+        b->count++;
+        b->r += rgba[4 * i];
+        b->g += rgba[4 * i + 1];
+        b->b += rgba[4 * i + 2];
+    }
+    size_t n = 0;
+    for (unsigned k = 0; k < 32768; k++)
+        if (all[k].count) {
+            all[k].key = k;
+            all[n++] = all[k];
+        }
+    /* 131 entries for this frame's colours, and a 5-level cube so colours
+     * that appear later (a car changing rows, new digits) stay close. */
+    GifColorType colours[256] = { { 0, 0, 0 } };
+    int used = choose_palette(all, n, colours, 131);
+    free(all);
+    for (int i = 0; i < 125; i++)
+        colours[used++] = (GifColorType){ (GifByteType)(i / 25 * 255 / 4),
+                                          (GifByteType)(i / 5 % 5 * 255 / 4),
+                                          (GifByteType)(i % 5 * 255 / 4) };
+    for (unsigned k = 0; k < 32768; k++) {
+        int r = (int)chan(k, 0) * 8 + 4, g = (int)chan(k, 1) * 8 + 4, b = (int)chan(k, 2) * 8 + 4;
+        int best = 0, dist = 1 << 30;
+        for (int i = 0; i < used; i++) {
+            int dr = r - colours[i].Red, dg = g - colours[i].Green, db = b - colours[i].Blue;
+            int d = 2 * dr * dr + 4 * dg * dg + 3 * db * db;
+            if (d < dist) {
+                dist = d;
+                best = i;
+            }
+        }
+        gif->lut[k] = (uint8_t)best;
+    }
+    ColorMapObject *map = GifMakeMapObject(256, colours);
+    EGifSetGifVersion(gif->g, true);
+    if (!map || EGifPutScreenDesc(gif->g, (int)gif->w, (int)gif->h, 8, 0, map) == GIF_ERROR) {
+        GifFreeMapObject(map);
+        return false;
+    }
+    GifFreeMapObject(map);
+    /* Loop for ever: NETSCAPE2.0, sub-block 1, count 0. */
+    static const GifByteType loop[3] = { 1, 0, 0 };
+    return EGifPutExtensionLeader(gif->g, APPLICATION_EXT_FUNC_CODE) != GIF_ERROR &&
+           EGifPutExtensionBlock(gif->g, 11, "NETSCAPE2.0") != GIF_ERROR &&
+           EGifPutExtensionBlock(gif->g, 3, loop) != GIF_ERROR &&
+           EGifPutExtensionTrailer(gif->g) != GIF_ERROR;
 }
 
 jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps)
@@ -60,37 +211,18 @@ jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps)
         free(gif);
         return NULL;
     }
-    GifColorType colours[256];
-    for (int i = 0; i < 216; i++)
-        colours[i] = (GifColorType){ (GifByteType)(i / 36 * 51), (GifByteType)(i / 6 % 6 * 51),
-                                     (GifByteType)(i % 6 * 51) };
-    for (int i = 0; i < 40; i++) {
-        GifByteType v = (GifByteType)((i * 255 + 19) / 39);
-        colours[216 + i] = (GifColorType){ v, v, v };
-    }
-    ColorMapObject *map = GifMakeMapObject(256, colours);
-    EGifSetGifVersion(gif->g, true);
-    if (!map || EGifPutScreenDesc(gif->g, (int)width, (int)height, 8, 0, map) == GIF_ERROR)
-        gif->failed = true;
-    GifFreeMapObject(map);
-    /* Loop for ever: NETSCAPE2.0, sub-block 1, count 0. */
-    static const GifByteType loop[3] = { 1, 0, 0 };
-    if (!gif->failed &&
-        (EGifPutExtensionLeader(gif->g, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
-         EGifPutExtensionBlock(gif->g, 11, "NETSCAPE2.0") == GIF_ERROR ||
-         EGifPutExtensionBlock(gif->g, 3, loop) == GIF_ERROR ||
-         EGifPutExtensionTrailer(gif->g) == GIF_ERROR))
-        gif->failed = true;
     return gif;
 }
 
 enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba)
 {
-    if (gif->failed)
+    if (gif->failed || (gif->first && !start(gif, rgba))) {
+        gif->failed = true;
         return JAM_EIO;
+    }
     const unsigned w = gif->w, h = gif->h;
     for (size_t i = 0; i < (size_t)w * h; i++)
-        gif->cur[i] = quantise(rgba + 4 * i);
+        gif->cur[i] = gif->lut[key(rgba + 4 * i)];
     /* The rectangle that changed (all of it the first time). */
     unsigned x0 = 0, y0 = 0, x1 = w - 1, y1 = h - 1;
     if (!gif->first) {

@@ -173,8 +173,8 @@ jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_f
                              void *ctx);
 
 /* GIF89a through giflib to fp: a looping animation with a global 256-colour
- * palette (a 6x6x6 cube and 40 greys), delays in centiseconds (at least 2),
- * each frame only the rectangle that changed. */
+ * palette chosen for the first frame's colours (median cut), delays in
+ * centiseconds (at least 2), each frame only the rectangle that changed. */
 typedef struct jam_gif jam_gif;
 jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps);
 enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
