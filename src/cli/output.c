@@ -49,7 +49,21 @@ int cli_output_open(struct cli_output *out, const char *path)
         return cli_fail(CLI_FAILED, path, "out of memory");
     memcpy(out->tmp, path, len);
     memcpy(out->tmp + len, ".tmp.XXXXXX", sizeof ".tmp.XXXXXX");
+    /* The handler is in place, and the signals held, before the temporary
+     * file exists: no moment where an interrupt would leave it behind. */
+    struct sigaction sa = { .sa_handler = on_signal };
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigset_t block, old;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    sigprocmask(SIG_BLOCK, &block, &old);
     int fd = mkstemp(out->tmp);
+    if (fd >= 0)
+        pending_tmp = out->tmp;
+    sigprocmask(SIG_SETMASK, &old, NULL);
     if (fd < 0) {
         int e = errno;
         free(out->tmp);
@@ -65,15 +79,11 @@ int cli_output_open(struct cli_output *out, const char *path)
     if (!out->fp) {
         close(fd);
         unlink(out->tmp);
+        pending_tmp = NULL;
         free(out->tmp);
         out->tmp = NULL;
         return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(errno));
     }
-    pending_tmp = out->tmp;
-    struct sigaction sa = { .sa_handler = on_signal };
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
     return CLI_OK;
 }
 
