@@ -11,7 +11,7 @@ static const struct {
 } commands[] = {
     { "print", cmd_print, "print the configurations t = 0..T as 0/1 lines" },
     { "stats", cmd_stats, "observables per step and the run's summary (CSV, JSON)" },
-    { "diagram", cmd_diagram, "draw the space-time diagram as a PNG" },
+    { "diagram", cmd_diagram, "the space-time diagram: PNG, or a figure with --axes" },
     { "animate", cmd_animate, "the road as an animation (OpenGL): GIF or PNG frames" },
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
     { "plot", cmd_plot, "the paper's plots: fundamental, tracer, variational, transient" },
