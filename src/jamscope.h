@@ -103,6 +103,11 @@ enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule);
 void jam_model_step(const struct jam_model *model, const jam_ring *src,
                     jam_ring *dst);
 
+/* Steps `ring` forward `steps` times in place (one scratch ring is
+ * allocated for it); JAM_ENOMEM if that fails. */
+enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
+                                  uint64_t steps);
+
 /* The displacement (sites, always >= 0 along the model's direction of
  * motion: +x for T, -x for the slow dual) of each particle of `ring` in
  * the next step, particles taken in increasing site order.  `disp` holds

@@ -42,6 +42,25 @@ void jam_model_step(const struct jam_model *model, const jam_ring *src,
     }
 }
 
+enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
+                                  uint64_t steps)
+{
+    if (steps == 0)
+        return JAM_OK;
+    jam_ring *scratch = jam_ring_create(ring->sites);
+    if (!scratch)
+        return JAM_ENOMEM;
+    /* Swap the word arrays, not the rings, so `ring` keeps its identity. */
+    for (uint64_t t = 0; t < steps; t++) {
+        jam_model_step(model, ring, scratch);
+        uint64_t *w = ring->w;
+        ring->w = scratch->w;
+        scratch->w = w;
+    }
+    jam_ring_destroy(scratch);
+    return JAM_OK;
+}
+
 void jam_model_displacements(const struct jam_model *model,
                              const jam_ring *ring, uint64_t *disp,
                              size_t count)

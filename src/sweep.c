@@ -33,12 +33,8 @@ enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double 
         run = out->transient;
     }
     jam_ring_copy(y, x);
-    for (uint64_t t = 0; t < run; t++) {
-        jam_model_step(model, y, x);
-        jam_ring *tmp = x;
-        x = y;
-        y = tmp;
-    }
+    if ((st = jam_model_advance(model, y, run)) != JAM_OK)
+        goto out;
     struct jam_observables o;
     jam_observe(model, y, &o);
     jam_observables_velocity_exact(&o, &out->v_num, &out->v_den);

@@ -238,10 +238,8 @@ static uint64_t free_after(struct ctx *c, const struct jam_model *model,
                            const jam_ring *from, uint64_t t)
 {
     jam_ring_copy(c->a, from);
-    for (uint64_t i = 0; i < t; i++) {
-        jam_model_step(model, c->a, c->b);
-        jam_ring_copy(c->a, c->b);
-    }
+    if (jam_model_advance(model, c->a, t) != JAM_OK)
+        return UINT64_MAX; /* out of memory: no count matches it */
     struct jam_observables o;
     jam_observe(model, c->a, &o);
     return o.free;

@@ -323,24 +323,18 @@ static int summarise(const struct jam_model *model, const jam_ring *x0,
     if (s->status != JAM_OK)
         return CLI_OK;
 
-    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
-    if (!a || !b) {
-        jam_ring_destroy(a);
-        jam_ring_destroy(b);
+    jam_ring *a = jam_ring_create(n);
+    if (!a)
         return cli_fail(CLI_FAILED, "stats", "out of memory");
-    }
     jam_ring_copy(a, x0);
-    for (uint64_t t = 0; t < s->transient; t++) {
-        jam_model_step(model, a, b);
-        jam_ring *tmp = a;
-        a = b;
-        b = tmp;
+    if (jam_model_advance(model, a, s->transient) != JAM_OK) {
+        jam_ring_destroy(a);
+        return cli_fail(CLI_FAILED, "stats", "out of memory");
     }
     struct jam_observables o;
     jam_observe(model, a, &o);
     jam_observables_velocity_exact(&o, &s->final_num, &s->final_den);
     jam_ring_destroy(a);
-    jam_ring_destroy(b);
     return CLI_OK;
 }
 
