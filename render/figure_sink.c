@@ -3,19 +3,29 @@
  * as an image drawn with nearest-neighbour filtering, so cells stay crisp;
  * axes in sites and steps with ticks and labels, a title, a legend of the
  * style's colours, and tracer world lines as vector staircases, split at
- * the ring's edges rather than drawn across the figure.  A figure needs the
- * whole picture before it can be drawn, so this sink keeps the image (at
- * most 2048 x 2048 pixels, area-averaged above that) and the tracers' path.
+ * the ring's edges rather than drawn across the figure; with `worldlines`,
+ * every particle's path too (a speedy particle's jump is one slanted
+ * segment).  A figure needs the whole picture before it can be drawn, so
+ * this sink keeps the image (at most 2048 x 2048 pixels, area-averaged
+ * above that), the tracers' path and the particles' moves.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "figure_surface.h"
+#include "frame_moves.h"
 #include "raster.h"
 #include "sink_internal.h"
 
 #define IMAGE_MAX 2048
+/* World lines beyond this many segments would be an unreadable smear. */
+#define MOVES_MAX (UINT64_C(1) << 20)
+
+struct particle_move {
+    uint32_t x;
+    int32_t d;
+};
 
 struct figure_sink {
     jam_sink base;
@@ -33,6 +43,9 @@ struct figure_sink {
     uint64_t frames, seen;
     struct jam_frame_tracer *path; /* frames x tracers */
     bool periodic;
+    struct particle_move *moves;   /* every particle of frames 0..T-1 */
+    size_t move_count;
+    size_t *frame_moves_end;       /* frames entries: end of frame t's moves */
 };
 
 struct legend_item {
@@ -107,6 +120,42 @@ static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *inf
             !(s->path = calloc(count, sizeof *s->path)))
             return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the world lines");
     }
+    if (s->opt->worldlines) {
+        if (info->sites > UINT32_MAX)
+            return jam_sink_fail(base, JAM_EINVAL, "world lines are drawn for rings of up to "
+                                 "2^32 - 1 sites");
+        if (!(s->frame_moves_end = calloc((size_t)info->frames, sizeof *s->frame_moves_end)))
+            return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the world lines");
+    }
+    return JAM_OK;
+}
+
+/* Keeps the moves of every particle of the frame (none in the last). */
+static enum jam_status keep_moves(struct figure_sink *s, const struct jam_frame *f)
+{
+    if (s->seen + 1 < s->frames) {
+        for (size_t k = 0; k < (f->sites + 63) / 64; k++) {
+            for (uint64_t w = f->occupied[k]; w; w &= w - 1) {
+                size_t x = k * 64 + (size_t)__builtin_ctzll(w);
+                if (s->move_count == MOVES_MAX)
+                    return jam_sink_fail(&s->base, JAM_EINVAL, "--worldlines draws at most "
+                                         "%llu particle steps (particles x steps); draw fewer "
+                                         "steps or a smaller ring",
+                                         (unsigned long long)MOVES_MAX);
+                if (!(s->move_count & (s->move_count + 1))) {
+                    size_t cap = 2 * s->move_count + 2;
+                    struct particle_move *grown = realloc(s->moves, cap * sizeof *grown);
+                    if (!grown)
+                        return jam_sink_fail(&s->base, JAM_ENOMEM,
+                                             "out of memory for the world lines");
+                    s->moves = grown;
+                }
+                s->moves[s->move_count++] =
+                    (struct particle_move){ (uint32_t)x, (int32_t)frame_move(f, x) };
+            }
+        }
+    }
+    s->frame_moves_end[s->seen] = s->move_count;
     return JAM_OK;
 }
 
@@ -122,6 +171,8 @@ static enum jam_status fig_frame(jam_sink *base, const struct jam_frame *f)
     for (size_t i = 0; i < s->tracers && i < f->tracer_count; i++)
         s->path[s->seen * s->tracers + i] = f->tracers[i];
     s->periodic = f->periodic;
+    if (s->frame_moves_end && (st = keep_moves(s, f)) != JAM_OK)
+        return st;
     s->seen++;
     return JAM_OK;
 }
@@ -155,6 +206,32 @@ static void draw_path(cairo_t *cr, const struct figure_sink *s, size_t i, double
     cairo_stroke(cr);
 }
 
+/* Every particle's world line: from its cell's centre at row t to its
+ * cell at row t + 1; a move across the ring's edge leaves on one side and
+ * enters on the other. */
+static void draw_worldlines(cairo_t *cr, const struct figure_sink *s, double x0, double y0,
+                            double w, double h)
+{
+    const double n = (double)s->sites, rows = (double)s->frames;
+    size_t at = 0;
+    for (uint64_t t = 0; t + 1 < s->frames; t++) {
+        double ya = y0 + ((double)t + 0.5) / rows * h, yb = ya + h / rows;
+        for (; at < s->frame_moves_end[t]; at++) {
+            double from = s->moves[at].x + 0.5, to = from + s->moves[at].d;
+            cairo_move_to(cr, x0 + from / n * w, ya);
+            if (s->periodic && (to < 0 || to > n)) {
+                /* Where the segment crosses the edge, and its rest. */
+                double edge = to > n ? n : 0, cut = (edge - from) / (to - from);
+                cairo_line_to(cr, x0 + edge / n * w, ya + cut * (yb - ya));
+                cairo_move_to(cr, x0 + (n - edge) / n * w, ya + cut * (yb - ya));
+                to -= to > n ? n : -n;
+            }
+            cairo_line_to(cr, x0 + to / n * w, yb);
+        }
+    }
+    cairo_stroke(cr);
+}
+
 static enum jam_status fig_end(jam_sink *base)
 {
     struct figure_sink *s = (struct figure_sink *)base;
@@ -180,6 +257,17 @@ static enum jam_status fig_end(jam_sink *base)
     cairo_paint(cr);
     cairo_restore(cr);
 
+    if (s->frame_moves_end) {
+        cairo_save(cr);
+        cairo_rectangle(cr, left, top, w, h);
+        cairo_clip(cr);
+        cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+        cairo_set_line_width(cr, 0.5);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        draw_worldlines(cr, s, left, top, w, h);
+        cairo_restore(cr);
+    }
+
     for (size_t i = 0; i < s->tracers; i++) {
         struct rgb c = tracer_colours[i % TRACER_COLOURS];
         cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
@@ -202,12 +290,17 @@ static enum jam_status fig_end(jam_sink *base)
     double xs = figure_tick_step(n), ts = figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
     xs = xs < 1 ? 1 : xs;
     ts = ts < 1 ? 1 : ts;
-    for (double v = 0; v < n + 1e-9; v += xs) {
+    /* Sites as they are; far from 0, counted from the first one, which the
+     * label names (ten-digit ticks would run into each other). */
+    const int64_t first = s->opt->first_site;
+    const bool offset = first > 99999 || first < -99999;
+    const double origin = offset ? 0 : (double)first;
+    for (double v = ceil(origin / xs) * xs - origin; v < n + 1e-9; v += xs) {
         double x = left + (v + 0.5 < n ? v + 0.5 : v) / n * w;
         cairo_move_to(cr, x, top + h);
         cairo_line_to(cr, x, top + h + 2.5);
         cairo_stroke(cr);
-        figure_format_tick(buf, sizeof buf, v, xs);
+        figure_format_tick(buf, sizeof buf, v + origin, xs);
         figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
     }
     for (double v = 0; v < rows - 1 + 1e-9; v += ts) {
@@ -218,7 +311,10 @@ static enum jam_status fig_end(jam_sink *base)
         figure_format_tick(buf, sizeof buf, v, ts);
         figure_text(cr, left - 3.5, y, buf, 1, 0.5);
     }
-    figure_text(cr, left + w / 2, top + h + 13, "site x", 0.5, 0);
+    char xlabel[64] = "site x";
+    if (offset)
+        snprintf(xlabel, sizeof xlabel, "site x \xe2\x88\x92 %lld", (long long)first);
+    figure_text(cr, left + w / 2, top + h + 13, xlabel, 0.5, 0);
     cairo_save(cr);
     cairo_translate(cr, 8, top + h / 2);
     cairo_rotate(cr, -M_PI / 2);
@@ -276,6 +372,8 @@ static void fig_destroy(jam_sink *base)
     if (s->image)
         cairo_surface_destroy(s->image);
     free(s->path);
+    free(s->moves);
+    free(s->frame_moves_end);
     free(s);
 }
 

@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "frame_moves.h"
 #include "palette.h"
 #include "shaders.h"
 #include "sink_internal.h"
@@ -362,8 +363,6 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
     const size_t n = s->sites;
     bool last = s->seen + 1 == s->frames;
     bool road = f->rows > 1 || f->left;
-    bool back = !road && f->model && f->model->rule == JAM_RULE_SLOW && f->model->dual;
-    bool speedy = !road && f->model && f->model->rule == JAM_RULE_SPEEDY;
     const struct style_palette *flow = palette_of(JAM_STYLE_FLOW);
     s->cars = 0;
     uint64_t m = 0, moving = 0;
@@ -384,14 +383,7 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
             } else if (bit(mov, x)) {
                 moving++;
                 c = flow->colours[flow->entry[CELL_MOVING]];
-                if (speedy) {
-                    size_t d = 1; /* up to the site behind the next car */
-                    while (d < n && !bit(occ, (x + d) % n))
-                        d++;
-                    tx += (float)(d - 1);
-                } else {
-                    tx += back ? -1.0f : 1.0f;
-                }
+                tx += road ? 1.0f : (float)frame_move(f, x);
             }
             if (last)
                 tx = (float)x, ty = (float)y;

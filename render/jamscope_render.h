@@ -62,6 +62,9 @@ struct jam_diagram_options {
     int zlib_level;     /* -1: jamscope's default */
     const struct jam_png_text *text;
     size_t text_count;
+    /* Figures only: */
+    bool worldlines;    /* every particle's world line (one-row lattices) */
+    int64_t first_site; /* the site of column 0 (a window of the line) */
 };
 
 void jam_diagram_options_defaults(struct jam_diagram_options *options);

@@ -31,10 +31,12 @@ static const char help[] =
     "  --axes               a figure for papers (cairo): FILE.pdf, .svg or .png with\n"
     "                       axes in sites and steps, a title, a legend and the\n"
     "                       tracers' world lines as vector paths\n"
+    "  --worldlines         with --axes: every particle's world line too (a\n"
+    "                       speedy particle's jump is one slanted segment)\n"
     "  -h, --help           this text\n";
 
 enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
-       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES };
+       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES, OPT_WORLDLINES };
 
 #define SIDE_MAX UINT64_C(0x7fffffff)
 
@@ -98,6 +100,7 @@ int cmd_diagram(int argc, char **argv)
         { "density-window", required_argument, NULL, OPT_DENSITY_WINDOW },
         { "zlib-level", required_argument, NULL, OPT_ZLIB },
         { "axes", no_argument, NULL, OPT_AXES },
+        { "worldlines", no_argument, NULL, OPT_WORLDLINES },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -154,6 +157,9 @@ int cmd_diagram(int argc, char **argv)
         case OPT_AXES:
             axes = true;
             break;
+        case OPT_WORLDLINES:
+            dopt.worldlines = true;
+            break;
         case OPT_ZLIB:
             if ((rc = cli_parse_u64("--zlib-level", optarg, 9, &v)))
                 return rc;
@@ -171,7 +177,11 @@ int cmd_diagram(int argc, char **argv)
         return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png");
     if (dopt.scale && (dopt.width || dopt.height))
         return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
+    if (dopt.worldlines && !axes)
+        return cli_fail(CLI_USAGE, "--worldlines", "world lines are drawn in figures: add --axes");
     rc = cli_run_finish(&run, 3);
+    if (run.line)
+        dopt.first_site = run.first;
     if (axes) {
         if (rc == CLI_OK)
             rc = figure(&run, &dopt);

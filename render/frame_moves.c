@@ -1,0 +1,35 @@
+#include "frame_moves.h"
+
+/* The distance from x to the next set bit of a ring of n sites, going
+ * up (n when x holds the only one). */
+static size_t next_set_distance(const uint64_t *w, size_t n, size_t x)
+{
+    size_t y = x + 1;
+    for (size_t scanned = 0; scanned < n;) {
+        if (y == n)
+            y = 0;
+        size_t k = y >> 6;
+        size_t end = (k + 1) * 64 < n ? (k + 1) * 64 : n;
+        size_t len = end - y;
+        uint64_t word = w[k] >> (y & 63);
+        if (len < 64)
+            word &= (UINT64_C(1) << len) - 1;
+        if (word) {
+            size_t z = y + (size_t)__builtin_ctzll(word);
+            return z > x ? z - x : z + n - x;
+        }
+        scanned += len;
+        y = end;
+    }
+    return n;
+}
+
+int64_t frame_move(const struct jam_frame *f, size_t x)
+{
+    if (!frame_bit(f->moving, x))
+        return 0;
+    const struct jam_model *model = f->model;
+    if (model && model->rule == JAM_RULE_SPEEDY)
+        return (int64_t)next_set_distance(f->occupied, f->sites, x) - 1;
+    return model && model->dual ? -1 : 1;
+}
