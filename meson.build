@@ -53,3 +53,12 @@ summary({
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')
+
+# The gallery: every figure of the paper, into build/gallery; the images
+# gallery/README.md shows are copied into gallery/images.
+if cairo_dep.found() and osmesa_dep.found() and gif_dep.found() and png_dep.found()
+  run_target('gallery', command : [jamscope_exe, 'gallery',
+                                   '-o', meson.current_build_dir() / 'gallery',
+                                   '--images', meson.current_source_dir() / 'gallery' / 'images',
+                                   meson.current_source_dir() / 'gallery' / 'README.md'])
+endif

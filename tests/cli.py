@@ -36,7 +36,7 @@ def main():
         problems.append(f"exit {proc.returncode}, expected {opt.exit}")
     if opt.exit != 0:
         lines = stderr.splitlines()
-        if len(lines) != 1 or not re.match(r"^jamscope: [^:]+: .+", lines[0]):
+        if len(lines) != 1 or not re.match(r"^jamscope: \S[^ ]*: .+", lines[0]):
             problems.append("stderr is not one 'jamscope: what: why' line")
     if opt.stderr_re and not re.search(opt.stderr_re, stderr):
         problems.append(f"stderr does not match {opt.stderr_re!r}")

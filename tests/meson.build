@@ -220,3 +220,38 @@ test('check-n24', python, suite : 'long', timeout : 7200,
 add_test_setup('long',
   env : ['LSAN_OPTIONS=suppressions=' + meson.current_source_dir() / 'lsan.supp' +
          ':print_suppressions=0'])
+
+# The gallery (gallery/README.md), rendered twice and checked entry by
+# entry, with the committed images compared by their decoded pixels.
+if cairo_dep.found() and osmesa_dep.found() and gif_dep.found() and png_dep.found()
+  image_pixels = executable('image_pixels', 'image_pixels.c',
+                            dependencies : [png_dep, gif_dep])
+  test('gallery', python, suite : 'gallery', timeout : 600,
+       args : [files('test_gallery.py'), jamscope_exe, image_pixels,
+               meson.project_source_root() / 'gallery' / 'README.md', golden])
+endif
+
+# The gallery's spec: commands, errors that name the line and column.
+specs = meson.current_source_dir() / 'gallery-specs'
+spec_out = meson.current_build_dir() / 'gallery-spec-out'
+test('gallery-spec-good', python, suite : 'cli',
+     args : [cli, jamscope_exe, '--stdout-re', '^  ok.txt +[0-9.]+ s$',
+             '--stdout-re', '^gallery: 1 files in ', '--',
+             'gallery', '-o', spec_out, specs / 'good.md'])
+gallery_bad = {
+  'bad-quote' : 'bad-quote.md:4:23: character .". is not allowed',
+  'bad-no-output' : 'bad-no-output.md:2:1: every command writes one file: add -o NAME',
+  'bad-image' : 'bad-image.md:1:1: images/missing.png is not written by any command',
+  'bad-unclosed' : 'bad-unclosed.md:2:1: this code block is never closed',
+  'bad-command' : 'bad-command.md:4: broken.txt: --init: invalid character .a. at position 3',
+  'bad-output-path' : 'bad-output-path.md:2:1: the output name is a plain file name',
+  'bad-duplicate' : 'bad-duplicate.md:3:1: another command already writes this file',
+}
+foreach name, re : gallery_bad
+  test('gallery-spec-' + name, python, suite : 'cli',
+       args : [cli, jamscope_exe, '--exit', '2', '--stderr-re', re, '--',
+               'gallery', '-o', spec_out, specs / name + '.md'])
+endforeach
+test('gallery-no-spec', python, suite : 'cli',
+     args : [cli, jamscope_exe, '--exit', '2', '--stderr-re', 'give the gallery.s README', '--',
+             'gallery', '-o', spec_out])

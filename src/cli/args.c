@@ -323,6 +323,8 @@ static char *command_line;
 void cli_set_command_line(int argc, char **argv)
 {
     /* Quote what a shell would split or expand, so the line re-runs. */
+    free(command_line);
+    command_line = NULL;
     size_t len = 16;
     for (int i = 0; i < argc; i++)
         len += 4 * strlen(argv[i]) + 3;

@@ -179,5 +179,9 @@ int cmd_diagram(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_plot(int argc, char **argv);
 int cmd_animate(int argc, char **argv);
+int cmd_gallery(int argc, char **argv);
+
+/* Runs the command argv[0] ("print", ...) with its options. */
+int cli_dispatch(int argc, char **argv);
 
 #endif

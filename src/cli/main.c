@@ -16,6 +16,7 @@ static const struct {
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
     { "plot", cmd_plot, "the paper's plots: fundamental, tracer, variational, transient" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
+    { "gallery", cmd_gallery, "render a gallery (gallery/README.md: the paper's figures)" },
 };
 
 static void usage(FILE *fp)
@@ -45,9 +46,16 @@ int main(int argc, char **argv)
         printf("jamscope %s\n", jam_version());
         return CLI_OK;
     }
+    return cli_dispatch(argc - 1, argv + 1);
+}
+
+int cli_dispatch(int argc, char **argv)
+{
+    const char *name = argv[0];
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(name, commands[i].name) == 0)
-            return commands[i].run(argc - 1, argv + 1);
+            return commands[i].run(argc, argv);
     return cli_fail(CLI_USAGE, name,
-                    "unknown command (expected print, stats, diagram, animate, sweep, plot or check; see --help)");
+                    "unknown command (expected print, stats, diagram, animate, sweep, plot, "
+                    "check or gallery; see --help)");
 }
