@@ -215,6 +215,11 @@ try:
             continue
         check(pixels(committed) == pixels(path(name)),
               f'images/{name} is current (run: meson compile -C build gallery)')
+    # The top-level README shows some of them.
+    top = open(os.path.join(os.path.dirname(README), '..', 'README.md')).read()
+    top_shown = re.findall(r'\]\(gallery/images/([^)]+)\)', top)
+    check(len(top_shown) >= 4 and set(top_shown) <= set(shown),
+          f'the top README shows committed gallery images ({top_shown})')
 finally:
     shutil.rmtree(tmp)
 
