@@ -61,87 +61,28 @@ static enum jam_status parse_bits(const char *s, size_t len, size_t offset,
     return JAM_OK;
 }
 
-static enum jam_status parse_u64(const char *key, const char *s, size_t len,
-                                 uint64_t *out, char *why, size_t why_len)
+/* A parameter's value, `offset` bytes into the whole spec: why names the
+ * key and the bad character's position in what the user typed. */
+static enum jam_status keyed(enum jam_status st, const char *key, char *why, size_t why_len)
 {
-    if (len == 0 || len > 20)
-        goto bad;
-    uint64_t v = 0;
-    for (size_t i = 0; i < len; i++) {
-        if (s[i] < '0' || s[i] > '9')
-            goto bad;
-        unsigned d = (unsigned)(s[i] - '0');
-        if (v > (UINT64_MAX - d) / 10)
-            return fail(JAM_ERANGE, why, why_len, "%s=%.*s is too large", key,
-                        (int)len, s);
-        v = v * 10 + d;
+    if (st != JAM_OK && why && why_len) {
+        /* "'VALUE' is ..." reads "key=VALUE is ...". */
+        char detail[200];
+        snprintf(detail, sizeof detail, "%s", why);
+        const char *close = detail[0] == '\'' ? strchr(detail + 1, '\'') : NULL;
+        if (close)
+            fail(st, why, why_len, "%s=%.*s%s", key, (int)(close - detail - 1), detail + 1,
+                 close + 1);
+        else
+            fail(st, why, why_len, "%s: %s", key, detail);
     }
-    *out = v;
-    return JAM_OK;
-bad:
-    return fail(JAM_EINVAL, why, why_len,
-                "%s=%.*s is not a non-negative integer", key, (int)len, s);
-}
-
-static enum jam_status parse_i64(const char *key, const char *s, size_t len,
-                                 int64_t *out, char *why, size_t why_len)
-{
-    bool neg = len > 0 && s[0] == '-';
-    uint64_t v = 0;
-    enum jam_status st = parse_u64(key, s + neg, len - neg, &v, why, why_len);
-    if (st != JAM_OK)
-        return fail(st, why, why_len, "%s=%.*s is not an integer", key, (int)len, s);
-    if (v > (uint64_t)INT64_MAX)
-        return fail(JAM_ERANGE, why, why_len, "%s=%.*s is too large", key, (int)len, s);
-    *out = neg ? -(int64_t)v : (int64_t)v;
-    return JAM_OK;
-}
-
-static bool parse_double(const char *s, size_t len, double *out)
-{
-    char buf[64];
-    if (len == 0 || len >= sizeof buf || s[0] == '+' || s[0] == ' ')
-        return false;
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    char *end;
-    errno = 0;
-    double v = strtod(buf, &end);
-    if (*end != '\0' || errno || !isfinite(v))
-        return false;
-    *out = v;
-    return true;
-}
-
-/* A density: a decimal or a fraction P/Q, within [0, 1]. */
-static enum jam_status parse_rho(const char *s, size_t len, double *out,
-                                 char *why, size_t why_len)
-{
-    const char *slash = memchr(s, '/', len);
-    double v, num, den;
-    bool ok;
-    if (slash) {
-        size_t nl = (size_t)(slash - s);
-        ok = parse_double(s, nl, &num) &&
-             parse_double(slash + 1, len - nl - 1, &den) && den != 0;
-        v = ok ? num / den : 0;
-    } else {
-        ok = parse_double(s, len, &v);
-    }
-    if (!ok)
-        return fail(JAM_EINVAL, why, why_len, "rho=%.*s is not a number",
-                    (int)len, s);
-    if (!(v >= 0.0 && v <= 1.0))
-        return fail(JAM_ERANGE, why, why_len,
-                    "rho=%.*s is outside [0, 1]", (int)len, s);
-    *out = v;
-    return JAM_OK;
+    return st;
 }
 
 /* Parses "key=value,key=value" for the generators; `allowed` lists the
  * keys this generator takes, `seen` collects which appeared (bit i for
  * allowed[i]). */
-static enum jam_status parse_params(const char *gen, const char *s,
+static enum jam_status parse_params(const char *gen, const char *text, const char *s,
                                     const char *const *allowed,
                                     struct jam_init_spec *spec, unsigned *seen,
                                     char *why, size_t why_len)
@@ -172,19 +113,18 @@ static enum jam_status parse_params(const char *gen, const char *s,
 
         enum jam_status st;
         const char *key = allowed[i];
+        size_t at = (size_t)(val - text);
         if (strcmp(key, "rho") == 0)
-            st = parse_rho(val, vlen, &spec->rho, why, why_len);
+            st = jam_parse_density(val, vlen, at, &spec->rho, why, why_len);
         else if (strcmp(key, "m") == 0)
-            st = parse_u64(key, val, vlen, &spec->m, why, why_len);
+            st = jam_parse_u64(val, vlen, at, UINT64_MAX, &spec->m, why, why_len);
         else if (strcmp(key, "seed") == 0)
-            st = parse_u64(key, val, vlen, &spec->seed, why, why_len);
+            st = jam_parse_u64(val, vlen, at, UINT64_MAX, &spec->seed, why, why_len);
         else if (strcmp(key, "phase") == 0)
-            st = parse_double(val, vlen, &spec->phase)
-                     ? JAM_OK
-                     : fail(JAM_EINVAL, why, why_len, "phase=%.*s is not a number",
-                            (int)vlen, val);
+            st = jam_parse_real(val, vlen, at, &spec->phase, why, why_len);
         else
-            st = parse_i64(key, val, vlen, &spec->at, why, why_len);
+            st = jam_parse_i64(val, vlen, at, INT64_MIN, INT64_MAX, &spec->at, why, why_len);
+        st = keyed(st, key, why, why_len);
         if (st != JAM_OK)
             return st;
         s += len;
@@ -272,7 +212,7 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
     }
     if (glen == 6 && strncmp(text, "random", 6) == 0) {
         static const char *const keys[] = { "rho", "m", "seed", NULL };
-        st = parse_params("random", rest, keys, spec, &seen, why, why_len);
+        st = parse_params("random", text, rest, keys, spec, &seen, why, why_len);
         if (st != JAM_OK)
             return st;
         if ((seen & 3u) == 0 || (seen & 3u) == 3u)
@@ -283,7 +223,7 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
     }
     if (glen == 3 && strncmp(text, "jam", 3) == 0) {
         static const char *const keys[] = { "m", "at", NULL };
-        st = parse_params("jam", rest, keys, spec, &seen, why, why_len);
+        st = parse_params("jam", text, rest, keys, spec, &seen, why, why_len);
         if (st != JAM_OK)
             return st;
         if (!(seen & 1u))
@@ -293,7 +233,7 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
     }
     if (glen == 8 && strncmp(text, "sturmian", 8) == 0) {
         static const char *const keys[] = { "rho", "phase", NULL };
-        st = parse_params("sturmian", rest, keys, spec, &seen, why, why_len);
+        st = parse_params("sturmian", text, rest, keys, spec, &seen, why, why_len);
         if (st != JAM_OK)
             return st;
         if (!(seen & 1u))

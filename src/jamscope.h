@@ -185,6 +185,38 @@ struct jam_frame_tracer {
     int64_t jump;
 };
 
+/* ---- numbers ---------------------------------------------------------- */
+
+/* The one place jamscope reads numbers (parse.c): each reads exactly `len`
+ * bytes of `s` and, on failure, writes why into `why` naming the bad
+ * character by its position, counted from 1 plus `offset` (where `s` sits
+ * in a larger text, such as an init spec).  JAM_EINVAL for bad syntax,
+ * JAM_ERANGE for a value out of range. */
+
+/* Decimal digits only: no sign, no spaces, no hex; at most `max`. */
+enum jam_status jam_parse_u64(const char *s, size_t len, size_t offset, uint64_t max,
+                              uint64_t *out, char *why, size_t why_len);
+/* An optional '-' and decimal digits, within [min, max]. */
+enum jam_status jam_parse_i64(const char *s, size_t len, size_t offset, int64_t min,
+                              int64_t max, int64_t *out, char *why, size_t why_len);
+/* A finite decimal (an optional '-', digits, '.', an exponent) or a
+ * fraction P/Q of two of them; never inf or nan. */
+enum jam_status jam_parse_real(const char *s, size_t len, size_t offset, double *out,
+                               char *why, size_t why_len);
+/* A real number within [0, 1]. */
+enum jam_status jam_parse_density(const char *s, size_t len, size_t offset, double *out,
+                                  char *why, size_t why_len);
+/* "A:B", sites A <= B, each within +-2^62. */
+enum jam_status jam_parse_site_range(const char *s, size_t len, int64_t *a, int64_t *b,
+                                     char *why, size_t why_len);
+/* "WxH", both sides 1..max. */
+enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
+                               uint64_t *h, char *why, size_t why_len);
+/* "A:B:STEP": densities A, A + STEP, ... up to B, at most max_count of them. */
+enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
+                                        double *first, double *step, size_t *count, char *why,
+                                        size_t why_len);
+
 /* ---- observables ------------------------------------------------------ */
 
 /* What the paper measures on one configuration.  A cluster is a group of

@@ -2,6 +2,7 @@
 core_sources = files(
   'cycle.c',
   'init_spec.c',
+  'parse.c',
   'line.c',
   'model.c',
   'observe.c',

@@ -119,6 +119,8 @@ ok_cases = {
                     ['print', '--model', 'road2d', '--init', '0011011100010', '--steps', '1']],
   'road-no-lanes' : [['--stdout-re', '^111/000  t=1$'],
                      ['print', '--model', 'road2d', '--lane-change', 'none', '--init', '111/000', '--steps', '1']],
+  'line-last-step-velocity' : [['--stdout-re', '^1,1,0,0,1,0,4,0,4,0$'],
+                              ['stats', '--lattice', 'line', '--window', '0:3', '--init', 'jam:m=6', '--steps', '1']],
   'print-dual' : [['--stdout-re', '^0110  t=0\n1010  t=1$'],
                   ['print', '--dual', '--init', '0110', '--steps', '1']],
 }
@@ -154,7 +156,7 @@ bad_cases = {
   'bad-line-no-window' : ['the line needs --window A:B', ['print', '--lattice', 'line', '--init', 'pattern:01']],
   'bad-line-random-m' : ['random:m=M is not defined on the line', ['print', '--lattice', 'line', '--window', '0:9', '--init', 'random:m=3']],
   'bad-window-order' : ['--window: .5:3. ends before it starts', ['print', '--lattice', 'line', '--window', '5:3', '--init', 'pattern:01']],
-  'bad-window-text' : ['--window: .a. is not a site', ['print', '--lattice', 'line', '--window', 'a:b', '--init', 'pattern:01']],
+  'bad-window-text' : ['--window: .a. is not an integer: invalid character .a. at position 1', ['print', '--lattice', 'line', '--window', 'a:b', '--init', 'pattern:01']],
   'bad-lattice' : ['unknown lattice .torus.', ['print', '--lattice', 'torus', '--init', '0101']],
   'bad-line-n' : ['-N: the line has no size', ['print', '--lattice', 'line', '--window', '0:9', '-N', '10', '--init', 'pattern:01']],
   'bad-tag-ring' : ['--tag: tagged particles need --lattice line', ['stats', '--init', '0101', '--tag', '1,3']],
@@ -255,3 +257,17 @@ endforeach
 test('gallery-no-spec', python, suite : 'cli',
      args : [cli, jamscope_exe, '--exit', '2', '--stderr-re', 'give the gallery.s README', '--',
              'gallery', '-o', spec_out])
+
+# The reliability catalogue (tests/test_catalogue.py holds the table): one
+# test per row; the rows that need gigabytes are in the long suite.
+catalogue = files('test_catalogue.py')
+foreach suite : ['cli', 'long']
+  list = run_command(python, catalogue, '--list', suite == 'long' ? ['--long'] : [],
+                     check : true).stdout().strip().split('\n')
+  foreach name : list
+    if name != ''
+      test('catalogue-' + name, python, args : [catalogue, jamscope_exe, name], suite : suite,
+           timeout : 300)
+    endif
+  endforeach
+endforeach

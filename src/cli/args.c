@@ -25,20 +25,9 @@ int cli_fail(int code, const char *what, const char *fmt, ...)
 int cli_parse_u64(const char *what, const char *text, uint64_t max,
                   uint64_t *out)
 {
-    uint64_t v = 0;
-    if (*text == '\0')
-        return cli_fail(CLI_USAGE, what, "empty value");
-    for (const char *p = text; *p; p++) {
-        if (*p < '0' || *p > '9')
-            return cli_fail(CLI_USAGE, what,
-                            "'%s' is not a non-negative integer", text);
-        unsigned d = (unsigned)(*p - '0');
-        if (v > (UINT64_MAX - d) / 10 || v * 10 + d > max)
-            return cli_fail(CLI_USAGE, what, "'%s' is too large (at most %llu)",
-                            text, (unsigned long long)max);
-        v = v * 10 + d;
-    }
-    *out = v;
+    char why[256];
+    if (jam_parse_u64(text, strlen(text), 0, max, out, why, sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, what, "%s", why);
     return CLI_OK;
 }
 
@@ -59,8 +48,6 @@ void cli_run_defaults(struct cli_run *run)
     *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
     jam_road_rules_defaults(&run->road_rules);
 }
-
-static int parse_i64(const char *what, const char *text, size_t len, int64_t *out);
 
 int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
@@ -138,8 +125,11 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "--tracer", "expected forward or backward[@X], "
                             "got '%s'", arg);
         int64_t start = 0;
-        if (at && parse_i64("--tracer", at + 1, strlen(at + 1), &start) != CLI_OK)
-            return CLI_USAGE;
+        char why[256];
+        if (at && jam_parse_i64(at + 1, strlen(at + 1), (size_t)(at + 1 - arg),
+                                -(INT64_C(1) << 62), INT64_C(1) << 62, &start, why,
+                                sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--tracer", "%s", why);
         run->tracer_dir[run->tracers] = dir;
         run->tracer_start[run->tracers++] = start;
         return CLI_OK;
@@ -151,33 +141,11 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     return 1;
 }
 
-static int parse_i64(const char *what, const char *text, size_t len, int64_t *out)
-{
-    char buf[32];
-    if (len == 0 || len >= sizeof buf)
-        return cli_fail(CLI_USAGE, what, "'%.*s' is not a site", (int)len, text);
-    memcpy(buf, text, len);
-    buf[len] = '\0';
-    bool neg = buf[0] == '-';
-    uint64_t v;
-    if (!buf[neg] || strspn(buf + neg, "0123456789") != strlen(buf + neg))
-        return cli_fail(CLI_USAGE, what, "'%s' is not a site", buf);
-    if (cli_parse_u64(what, buf + neg, (uint64_t)1 << 62, &v) != CLI_OK)
-        return CLI_USAGE;
-    *out = neg ? -(int64_t)v : (int64_t)v;
-    return CLI_OK;
-}
-
 int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b)
 {
-    const char *colon = strchr(text + (text[0] == '-'), ':');
-    if (!colon)
-        return cli_fail(CLI_USAGE, what, "'%s' is not a range A:B of sites", text);
-    if (parse_i64(what, text, (size_t)(colon - text), a) != CLI_OK ||
-        parse_i64(what, colon + 1, strlen(colon + 1), b) != CLI_OK)
-        return CLI_USAGE;
-    if (*b < *a)
-        return cli_fail(CLI_USAGE, what, "'%s' ends before it starts", text);
+    char why[256];
+    if (jam_parse_site_range(text, strlen(text), a, b, why, sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, what, "%s", why);
     return CLI_OK;
 }
 
@@ -263,6 +231,11 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                     run->reach = out + room;
             }
         }
+        /* The observables and the moving mask of step t read one site
+         * beyond each side of the window at step t: it must be exact too,
+         * up to the last step. */
+        if (run->reach < 1)
+            run->reach = 1;
         struct jam_line_options lo = { run->first, run->last, run->steps,
                                        run->reach };
         uint64_t buffer;

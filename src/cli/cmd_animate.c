@@ -32,6 +32,10 @@ static const char help[] =
     "                       surfaceless platform (Mesa 25.1 dropped OSMesa)\n"
     "  -h, --help           this text\n";
 
+/* The largest frame side: within what llvmpipe renders (8192) and far
+ * below GIF's 65535. */
+#define FRAME_SIDE_MAX 8192u
+
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
 
 #if JAM_HAS_OSMESA && JAM_HAS_GIF
@@ -133,15 +137,11 @@ int cmd_animate(int argc, char **argv)
         case ':':
             return cli_bad_option("animate", opt, argv);
         case OPT_SIZE: {
-            char *x = strchr(optarg, 'x');
             uint64_t w, h;
-            if (!x)
-                return cli_fail(CLI_USAGE, "--size", "expected WxH, got '%s'", optarg);
-            *x = '\0';
-            rc = cli_parse_u64("--size", optarg, 8192, &w);
-            *x = 'x';
-            if (rc || (rc = cli_parse_u64("--size", x + 1, 8192, &h)))
-                return rc;
+            char why[256];
+            if (jam_parse_size(optarg, strlen(optarg), FRAME_SIDE_MAX, &w, &h, why,
+                               sizeof why) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--size", "%s", why);
             if (w < 64 || h < 48)
                 return cli_fail(CLI_USAGE, "--size", "at least 64x48 pixels");
             ao.width = (unsigned)w;

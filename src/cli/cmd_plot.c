@@ -285,11 +285,12 @@ int cmd_plot(int argc, char **argv)
                 return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
             break;
         case OPT_DENSITY_P: {
-            char *end;
-            rho = strtod(optarg, &end);
-            if (*end || !(rho > 0 && rho < 1))
-                return cli_fail(CLI_USAGE, "--density", "'%s' is not a density in (0, 1)",
-                                optarg);
+            char why[256];
+            if (jam_parse_density(optarg, strlen(optarg), 0, &rho, why, sizeof why) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--density", "%s", why);
+            if (!(rho > 0 && rho < 1))
+                return cli_fail(CLI_USAGE, "--density", "'%s': the plot needs a density "
+                                "strictly between 0 and 1", optarg);
             break;
         }
         case OPT_THREADS_P:

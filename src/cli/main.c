@@ -1,4 +1,5 @@
 /* jamscope: the command dispatcher. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -36,6 +37,9 @@ int main(int argc, char **argv)
         return CLI_USAGE;
     }
     cli_set_command_line(argc, argv);
+    /* A closed pipe is a failed write, reported like any other, not a
+     * silent death by SIGPIPE. */
+    signal(SIGPIPE, SIG_IGN);
     const char *name = argv[1];
     if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
         strcmp(name, "help") == 0) {

@@ -79,42 +79,20 @@ void sweep_free(struct sweep *sw)
     sw->results = NULL;
 }
 
-static int parse_double(const char *what, const char *s, size_t len, double *out)
-{
-    char buf[64], *end;
-    if (len == 0 || len >= sizeof buf)
-        return cli_fail(CLI_USAGE, what, "expected A:B:STEP");
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    *out = strtod(buf, &end);
-    if (*end || !isfinite(*out))
-        return cli_fail(CLI_USAGE, what, "'%s' is not a number", buf);
-    return CLI_OK;
-}
-
 int sweep_parse_densities(struct sweep *sw, const char *text)
 {
-    const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
-    double a = 0, b = 0, step = 0;
-    if (!c1 || !c2)
-        return cli_fail(CLI_USAGE, "--densities", "expected A:B:STEP, got '%s'", text);
-    if (parse_double("--densities", text, (size_t)(c1 - text), &a) ||
-        parse_double("--densities", c1 + 1, (size_t)(c2 - c1 - 1), &b) ||
-        parse_double("--densities", c2 + 1, strlen(c2 + 1), &step))
-        return CLI_USAGE;
-    if (a < 0 || b > 1 || a > b)
-        return cli_fail(CLI_USAGE, "--densities", "'%s': densities lie in [0, 1], A <= B", text);
-    if (!(step > 0))
-        return cli_fail(CLI_USAGE, "--densities", "'%s': the step must be positive", text);
-    double count = floor((b - a) / step + 1e-9) + 1;
-    if (count > 1e6)
-        return cli_fail(CLI_USAGE, "--densities", "'%s' makes more than 10^6 densities", text);
-    sw->rho_count = (size_t)count;
+    double first, step;
+    size_t count;
+    char why[256];
+    if (jam_parse_density_steps(text, strlen(text), 1000000, &first, &step, &count, why,
+                                sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, "--densities", "%s", why);
+    sw->rho_count = count;
     sw->rhos = malloc(sw->rho_count * sizeof *sw->rhos);
     if (!sw->rhos)
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
     for (size_t i = 0; i < sw->rho_count; i++)
-        sw->rhos[i] = a + (double)i * step;
+        sw->rhos[i] = first + (double)i * step;
     return CLI_OK;
 }
 
