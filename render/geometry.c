@@ -15,7 +15,6 @@
 
 #define PNG_SIDE_MAX UINT64_C(0x7fffffff) /* PNG's limit on each side */
 #define AUTO_BOX 2048
-#define ROW_BYTES_MAX (UINT64_C(1) << 32)  /* one image row in memory */
 
 static uint64_t rounded_ratio(uint64_t a, uint64_t b, uint64_t c)
 {
@@ -97,8 +96,6 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *o,
     if (__builtin_mul_overflow(w, k, &total) || __builtin_add_overflow(total, gaps, &total) ||
         total > PNG_SIDE_MAX || h > PNG_SIDE_MAX)
         return too_large(why, why_len, total, h, "PNG's 2^31-1 pixels a side");
-    if (total * 3 > ROW_BYTES_MAX)
-        return too_large(why, why_len, total, h, "the 4 GiB a row may take");
     *width = total;
     *panel_width = w;
     *height = h;

@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "raster.h"
 
@@ -115,6 +116,23 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
                     : 8;
     uint64_t bits = lay.width * lay.bit_depth * (lay.format == RASTER_RGB8 ? 3 : 1);
     lay.row_bytes = (size_t)((bits + 7) / 8);
+    /* What the rows below take, before any of it is allocated: the row
+     * buffers, a byte a pixel, and the cells (cell mode) or the exact
+     * accumulators (area mode); at most half the machine's memory. */
+    uint64_t need = (bits + 7) / 8 * (1 + (o->grid ? 1 : 0) + (tracers ? 1 : 0)) +
+                    lay.width * (1 + (tracers ? 1 : 0)) +
+                    (lay.scale ? (uint64_t)sites * lay.panels * (o->style == JAM_STYLE_DENSITY ? 2 : 1)
+                               : lay.width * (sizeof(struct column) + 4 * sizeof(uint64_t)));
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    uint64_t half = pages > 0 && page > 0 ? (uint64_t)pages * (uint64_t)page / 2 : UINT64_MAX;
+    if (need > half) {
+        *status = JAM_ENOMEM;
+        snprintf(why, why_len, "a %llu x %llu-pixel image needs %llu MiB for its rows, more "
+                 "than half this machine's %llu MiB; use --width/--height or a smaller "
+                 "--scale", (unsigned long long)lay.width, (unsigned long long)lay.height,
+                 (unsigned long long)(need >> 20), (unsigned long long)(half >> 19));
+        return NULL;
+    }
 
     struct raster *r = calloc(1, sizeof *r);
     if (!r) {
