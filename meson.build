@@ -24,6 +24,11 @@ conf = configuration_data()
 conf.set_quoted('JAM_VERSION', meson.project_version())
 version_h = configure_file(output : 'jam_version.h', configuration : conf)
 
+# A fuzzing build instruments everything the targets reach.
+if get_option('fuzz').enabled()
+  add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
+endif
+
 subdir('src')
 subdir('render')
 subdir('src/cli')

@@ -361,7 +361,7 @@ static enum jam_status fig_end(jam_sink *base)
     cairo_destroy(cr);
     char why[200];
     if (figure_surface_finish(surface, s->format, s->fp, why, sizeof why) != JAM_OK)
-        return jam_sink_fail(base, JAM_EIO, "write failed: %s", why);
+        return jam_sink_fail(base, JAM_EIO, "%s", why);
     return JAM_OK;
 }
 

@@ -65,7 +65,7 @@ enum jam_status figure_surface_finish(cairo_surface_t *surface, enum jam_figure_
         st = CAIRO_STATUS_WRITE_ERROR;
     if (st != CAIRO_STATUS_SUCCESS) {
         if (why)
-            snprintf(why, why_len, "%s",
+            snprintf(why, why_len, "write failed: %s",
                      st == CAIRO_STATUS_WRITE_ERROR && errno ? strerror(errno)
                                                              : cairo_status_to_string(st));
         return JAM_EIO;

@@ -11,6 +11,7 @@
  * rectangle that differs from the previous frame is written.  giflib
  * writes through our output function, so it never creates files itself.
  */
+#include <errno.h>
 #include <gif_lib.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,12 +25,16 @@ struct jam_gif {
     unsigned w, h, delay;
     uint8_t *prev, *cur;   /* palette indices of the last frame and this one */
     bool first, failed;
+    int write_errno;       /* the first failed write's errno */
 };
 
 static int write_out(GifFileType *g, const GifByteType *data, int len)
 {
-    FILE *fp = g->UserData;
-    return (int)fwrite(data, 1, (size_t)len, fp);
+    jam_gif *gif = g->UserData;
+    size_t n = fwrite(data, 1, (size_t)len, gif->fp);
+    if (n != (size_t)len && !gif->write_errno)
+        gif->write_errno = errno ? errno : EIO;
+    return (int)n;
 }
 
 static unsigned key(const uint8_t *p)
@@ -204,7 +209,7 @@ jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps)
     gif->cur = malloc((size_t)width * height);
     gif->first = true;
     int err = 0;
-    gif->g = gif->prev && gif->cur ? EGifOpen(fp, write_out, &err) : NULL;
+    gif->g = gif->prev && gif->cur ? EGifOpen(gif, write_out, &err) : NULL;
     if (!gif->g) {
         free(gif->prev);
         free(gif->cur);
@@ -264,6 +269,11 @@ enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba)
     return JAM_OK;
 }
 
+const char *jam_gif_error(const jam_gif *gif)
+{
+    return gif->write_errno ? strerror(gif->write_errno) : "the GIF encoder failed";
+}
+
 enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len)
 {
     int err = 0;
@@ -272,9 +282,13 @@ enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len)
         ok = false;
     if (ok && (fflush(gif->fp) != 0 || ferror(gif->fp)))
         ok = false;
-    if (!ok && why)
-        snprintf(why, why_len, "GIF write failed%s%s", err ? ": " : "",
-                 err ? GifErrorString(err) : "");
+    if (!ok && why) {
+        if (gif->write_errno)
+            snprintf(why, why_len, "write failed: %s", strerror(gif->write_errno));
+        else
+            snprintf(why, why_len, "GIF write failed%s%s", err ? ": " : "",
+                     err ? GifErrorString(err) : "");
+    }
     free(gif->prev);
     free(gif->cur);
     free(gif);

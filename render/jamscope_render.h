@@ -184,6 +184,8 @@ enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
 /* Writes the trailer; errors giflib reports only at close come back here.
  * Frees the writer either way; why[] says what failed. */
 enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len);
+/* Why jam_gif_add failed: the failed write's strerror, or the encoder's. */
+const char *jam_gif_error(const jam_gif *gif);
 
 #ifdef __cplusplus
 }

@@ -271,3 +271,17 @@ foreach suite : ['cli', 'long']
     endif
   endforeach
 endforeach
+subdir('fuzz')
+
+# One end-to-end run under valgrind: no errors, no leaks (the sanitizer
+# builds skip it: the two do not mix).
+valgrind = find_program('valgrind', required : false)
+if valgrind.found() and get_option('b_sanitize') == 'none' and png_dep.found()
+  test('valgrind-diagram', valgrind, suite : 'cli', timeout : 300,
+       args : ['-q', '--error-exitcode=1', '--leak-check=full',
+               '--errors-for-leak-kinds=definite,indirect',
+               '--show-leak-kinds=definite,indirect', jamscope_exe, 'diagram',
+               '--init', 'random:rho=0.4,seed=3', '-N', '300', '--steps', '200', '--style',
+               'flow', '--tracer', 'forward@3', '--scale', '2',
+               '-o', meson.current_build_dir() / 'valgrind-diagram.png'])
+endif

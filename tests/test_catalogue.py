@@ -21,9 +21,9 @@ P = 'pattern:01'
 ROWS = {}
 
 
-def row(name, args, code=0, msg=None, leaves=(), long=False, check=None):
+def row(name, args, code=0, msg=None, leaves=(), long=False, check=None, setup=None):
     ROWS[name] = dict(args=args, code=code, msg=msg, leaves=list(leaves), long=long,
-                      check=check)
+                      check=check, setup=setup)
 
 
 def png_size(path):
@@ -114,6 +114,15 @@ row('output-dev-full', ['stats', '--init', P, '-N', '5000', '--steps', '100', '-
                         '/dev/full'], 1, r'write failed: No space left on device')
 row('output-dev-full-png', ['diagram', '--init', P, '-N', '5000', '--steps', '100', '-o',
                             '/dev/full'], 1, r'write failed')
+# Errors cairo and giflib report only when the file is finished.
+for ext, args in (('pdf', ['diagram', '--axes', '--init', 'random:rho=0.5', '-N', '400',
+                           '--steps', '400']),
+                  ('svg', ['plot', 'fundamental', '-N', '50', '--seeds', '1']),
+                  ('png', ['diagram', '--axes', '--init', '0110']),
+                  ('gif', ['animate', '--init', 'random:rho=0.5', '-N', '50', '--steps', '5',
+                           '--size', '320x200'])):
+    row('output-dev-full-' + ext, args + ['-o', 'full.' + ext], 1, r'write failed',
+        leaves=['full.' + ext], setup=lambda ext=ext: os.symlink('/dev/full', 'full.' + ext))
 row('output-closed-pipe', ['print', '--init', P, '-N', '1000', '--steps', '1000', '-o', '-'],
     1, r'stdout: write failed: Broken pipe')
 row('output-closed-pipe-png', ['diagram', '--init', P, '-N', '1000', '--steps', '1000', '-o',
@@ -168,6 +177,9 @@ def run_row(jamscope, name):
     problems = []
     with tempfile.TemporaryDirectory(prefix='jamscope-cat-') as d:
         os.chdir(d)
+        os.umask(0o022)
+        if r['setup']:
+            r['setup']()
         args = [jamscope] + r['args']
         if 'signal' in r:
             # An existing target, a long run, an interrupt once it is busy.
@@ -209,6 +221,10 @@ def run_row(jamscope, name):
         left = sorted(os.listdir('.'))
         if left != sorted(r['leaves']):
             problems.append(f'files left: {left}, expected {sorted(r["leaves"])}')
+        for f in r['leaves'] if r['code'] == 0 else []:
+            mode = os.stat(f).st_mode & 0o777
+            if mode != 0o644:
+                problems.append(f'{f} has mode {mode:o}, not 644 (umask 022)')
         if not problems and r['check'] and not r['check']():
             problems.append('the output is not what the row expects')
         os.chdir('/')

@@ -11,9 +11,17 @@
  * small enough that t, 2t and t + N never overflow. */
 #define STEPS_MAX ((uint64_t)1 << 60)
 
+static bool reported;
+
+bool cli_reported(void)
+{
+    return reported;
+}
+
 int cli_fail(int code, const char *what, const char *fmt, ...)
 {
     va_list ap;
+    reported = true;
     fprintf(stderr, "jamscope: %s: ", what);
     va_start(ap, fmt);
     vfprintf(stderr, fmt, ap);

@@ -17,6 +17,10 @@ enum { CLI_OK = 0, CLI_FAILED = 1, CLI_USAGE = 2 };
 int cli_fail(int code, const char *what, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Whether cli_fail has printed: a failure is reported once, by whoever
+ * knows most about it. */
+bool cli_reported(void);
+
 /* Parses a non-negative decimal integer no larger than `max`; on failure
  * prints why (naming `what`) and returns CLI_USAGE. */
 int cli_parse_u64(const char *what, const char *text, uint64_t max,

@@ -42,6 +42,7 @@ enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
 /* Where the images go. */
 struct images {
     const char *pattern;  /* a PNG sequence, or NULL */
+    const char *path;     /* the GIF, for messages */
     jam_gif *gif;
     unsigned long index;
     int rc;
@@ -74,8 +75,12 @@ static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, un
 {
     struct images *im = ctx;
     progress(im);
-    if (im->gif)
-        return jam_gif_add(im->gif, rgba);
+    if (im->gif) {
+        enum jam_status st = jam_gif_add(im->gif, rgba);
+        if (st != JAM_OK)
+            im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s", jam_gif_error(im->gif));
+        return st;
+    }
 #if JAM_HAS_PNG
     char path[4096];
     snprintf(path, sizeof path, im->pattern, im->index++);
@@ -209,7 +214,7 @@ int cmd_animate(int argc, char **argv)
     snprintf(title, sizeof title, "%s%s", run.road ? "road2d" : jam_rule_name(run.model.rule),
              run.model.dual ? " (dual)" : "");
     ao.title = title;
-    struct images im = { .pattern = gif ? NULL : run.output, .rc = CLI_OK,
+    struct images im = { .pattern = gif ? NULL : run.output, .path = run.output, .rc = CLI_OK,
                          .total = (unsigned long)(run.steps * ao.substeps + 1),
                          .progress = isatty(STDERR_FILENO), .start = seconds() };
     struct cli_output out = { 0 };
@@ -231,7 +236,7 @@ int cmd_animate(int argc, char **argv)
     if (gif) {
         char why[200];
         bool ok = jam_gif_finish(im.gif, why, sizeof why) == JAM_OK;
-        if (!ok && rc == CLI_OK)
+        if (!ok && rc == CLI_OK && !cli_reported())
             rc = cli_fail(CLI_FAILED, run.output, "%s", why);
         int closed = cli_output_close(&out, ok && rc == CLI_OK);
         if (rc == CLI_OK)

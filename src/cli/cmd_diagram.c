@@ -324,7 +324,8 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     if (st == JAM_OK)
         st = jam_sink_end(sink);
     if (st != JAM_OK) {
-        cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
+        if (!cli_reported())
+            cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
         if (out)
             cli_output_close(out, false);
         rc = CLI_FAILED;

@@ -1,0 +1,28 @@
+# Fuzz targets, one per parser.  Without -Dfuzz=enabled each is linked with
+# a plain main (replay.c) and `meson test` replays its corpus (seeds and
+# every crash found, corpus/NAME/) under the build's sanitizers; with it
+# (clang), each is a libFuzzer binary:
+#   CC=clang meson setup build-fuzz -Dfuzz=enabled -Db_sanitize=address,undefined
+#   build-fuzz/tests/fuzz/fuzz_init_spec tests/fuzz/corpus/init_spec
+fuzz_inc = include_directories('.', '../../src/cli')
+fuzz_targets = {
+  'init_spec' : [files('fuzz_init_spec.c'), [core_dep]],
+  'numbers' : [files('fuzz_numbers.c'), [core_dep]],
+  'gallery_spec' : [files('fuzz_gallery_spec.c', '../../src/cli/gallery_spec.c'), []],
+}
+libfuzzer = get_option('fuzz').enabled()
+if libfuzzer and meson.get_compiler('c').get_id() != 'clang'
+  error('-Dfuzz=enabled needs clang (CC=clang meson setup ...)')
+endif
+foreach name, t : fuzz_targets
+  corpus = meson.current_source_dir() / 'corpus' / name
+  if libfuzzer
+    exe = executable('fuzz_' + name, t[0], dependencies : t[1], include_directories : fuzz_inc,
+                     c_args : ['-fsanitize=fuzzer'], link_args : ['-fsanitize=fuzzer'])
+    test('fuzz-' + name, exe, args : ['-runs=0', corpus], suite : 'fuzz')
+  else
+    exe = executable('fuzz_' + name + '_replay', t[0], files('replay.c'), dependencies : t[1],
+                     include_directories : fuzz_inc)
+    test('fuzz-' + name, exe, args : [corpus], suite : 'fuzz')
+  endif
+endforeach
