@@ -303,12 +303,16 @@ static enum jam_status fig_end(jam_sink *base)
         figure_format_tick(buf, sizeof buf, v + origin, xs);
         figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
     }
-    for (double v = 0; v < rows - 1 + 1e-9; v += ts) {
+    /* Steps likewise: a late start is counted from its first step. */
+    const uint64_t t0 = s->opt->first_step;
+    const bool t_offset = t0 > 99999;
+    const double t_origin = t_offset ? 0 : (double)t0;
+    for (double v = ceil(t_origin / ts) * ts - t_origin; v < rows - 1 + 1e-9; v += ts) {
         double y = top + (v + 0.5) / rows * h;
         cairo_move_to(cr, left, y);
         cairo_line_to(cr, left - 2.5, y);
         cairo_stroke(cr);
-        figure_format_tick(buf, sizeof buf, v, ts);
+        figure_format_tick(buf, sizeof buf, v + t_origin, ts);
         figure_text(cr, left - 3.5, y, buf, 1, 0.5);
     }
     char xlabel[64] = "site x";
@@ -318,7 +322,10 @@ static enum jam_status fig_end(jam_sink *base)
     cairo_save(cr);
     cairo_translate(cr, 8, top + h / 2);
     cairo_rotate(cr, -M_PI / 2);
-    figure_text(cr, 0, 0, "time t", 0.5, 0.5);
+    char tlabel[64] = "time t";
+    if (t_offset)
+        snprintf(tlabel, sizeof tlabel, "time t \xe2\x88\x92 %llu", (unsigned long long)t0);
+    figure_text(cr, 0, 0, tlabel, 0.5, 0.5);
     cairo_restore(cr);
     if (s->title) {
         cairo_set_font_size(cr, FIGURE_FONT_PT + 1);

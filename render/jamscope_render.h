@@ -65,6 +65,7 @@ struct jam_diagram_options {
     /* Figures only: */
     bool worldlines;    /* every particle's world line (one-row lattices) */
     int64_t first_site; /* the site of column 0 (a window of the line) */
+    uint64_t first_step; /* the step of row 0 (diagram --start) */
 };
 
 void jam_diagram_options_defaults(struct jam_diagram_options *options);

@@ -108,6 +108,13 @@ void jam_model_step(const struct jam_model *model, const jam_ring *src,
 enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
                                   uint64_t steps);
 
+/* The configuration after `steps` steps, in place, computed directly in
+ * O(N) whatever the number of steps (jump.c: the slow model's exact
+ * solution by Nishinari and Takahashi; the speedy model is a rotation).
+ * JAM_ENOMEM if its scratch memory (about 48 bytes a site) is not there. */
+enum jam_status jam_model_jump(const struct jam_model *model, jam_ring *ring,
+                               uint64_t steps);
+
 /* The displacement (sites, always >= 0 along the model's direction of
  * motion: +x for T, -x for the slow dual) of each particle of `ring` in
  * the next step, particles taken in increasing site order.  `disp` holds

@@ -2,6 +2,7 @@
 core_sources = files(
   'cycle.c',
   'init_spec.c',
+  'jump.c',
   'parse.c',
   'line.c',
   'model.c',

@@ -9,7 +9,7 @@ add_test_setup('default', exclude_suites : ['long'], is_default : true,
 oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
 oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
-foreach t : ['kernels', 'cycle', 'init', 'line', 'road']
+foreach t : ['kernels', 'cycle', 'init', 'line', 'road', 'jump']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
   test(t, exe, suite : 'core', timeout : 300)
 endforeach
@@ -121,6 +121,10 @@ ok_cases = {
                      ['print', '--model', 'road2d', '--lane-change', 'none', '--init', '111/000', '--steps', '1']],
   'line-last-step-velocity' : [['--stdout-re', '^1,1,0,0,1,0,4,0,4,0$'],
                               ['stats', '--lattice', 'line', '--window', '0:3', '--init', 'jam:m=6', '--steps', '1']],
+  'print-start' : [['--stdout-re', '^0010101010101  t=5\n1001010101010  t=6\n0100101010101  t=7$'],
+                   ['print', '--init', '0011011100010', '--start', '5', '--steps', '2']],
+  'print-start-huge' : [['--stdout-re', '^1001010101010  t=1000000000005$'],
+                        ['print', '--init', '0011011100010', '--start', '1000000000005']],
   'print-dual' : [['--stdout-re', '^0110  t=0\n1010  t=1$'],
                   ['print', '--dual', '--init', '0110', '--steps', '1']],
 }
@@ -176,6 +180,9 @@ bad_cases = {
   'bad-road-lanes' : ['unknown rule .sideways.', ['print', '--model', 'road2d', '--lane-change', 'sideways', '--init', '11/00']],
   'bad-road-blocked' : ['blocked: k=3 needs at least 4 rows', ['print', '--model', 'road2d', '--init', 'blocked:k=3', '-N', '8', '-K', '3']],
   'bad-road-k-zero' : ['-K: the road needs at least one row', ['print', '--model', 'road2d', '-K', '0', '--init', 'pattern:01', '-N', '4']],
+  'bad-start-stats' : ['--start: stats runs from t = 0', ['stats', '--init', '0101', '--start', '3']],
+  'bad-start-road' : ['--start: the road runs from t = 0', ['print', '--model', 'road2d', '--init', '11/00', '--start', '3']],
+  'bad-start-line' : ['--start: the line runs from t = 0', ['print', '--lattice', 'line', '--window', '0:3', '--init', 'pattern:01', '--start', '3']],
   'bad-extra-arg' : ['unexpected argument .stray.', ['print', '--init', '0101', 'stray']],
 }
 foreach name, c : bad_cases

@@ -100,6 +100,8 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     case OPT_INIT:
         run->init_text = arg;
         return CLI_OK;
+    case OPT_START:
+        return cli_parse_u64("--start", arg, UINT64_MAX - STEPS_MAX, &run->start);
     case OPT_STEPS:
     case 'T':
         return cli_parse_u64("--steps", arg, STEPS_MAX, &run->steps);
@@ -209,8 +211,14 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
     if (!run->init_text)
         return cli_fail(CLI_USAGE, "--init", "an initial configuration is required "
                         "(e.g. --init 0011011100010)");
+    if (run->start && run->road)
+        return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
+                        "rings of the slow and speedy models");
     if (run->road)
         return road_finish(run, rings_needed);
+    if (run->start && run->line)
+        return cli_fail(CLI_USAGE, "--start", "the line runs from t = 0; --start is for "
+                        "rings");
     if (run->rows_given)
         return cli_fail(CLI_USAGE, "-K", "rows need --model road2d");
     if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK)

@@ -41,6 +41,7 @@ struct cli_run {
     uint64_t sites_given; /* -N, 0 when absent */
     uint64_t sites;       /* N (the window's width on the line) */
     uint64_t steps;       /* T */
+    uint64_t start;       /* --start: the first step shown (ring, 1D models) */
     const char *output;   /* -o, NULL for stdout */
     uint64_t reach;       /* line: exact sites needed round the window */
     /* --tracer forward|backward[@X], up to CLI_TRACERS of them */
@@ -52,13 +53,14 @@ struct cli_run {
 
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
-       OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES };
+       OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
     { "dual", no_argument, NULL, OPT_DUAL },                       \
     { "init", required_argument, NULL, OPT_INIT },                 \
     { "steps", required_argument, NULL, OPT_STEPS },               \
+    { "start", required_argument, NULL, OPT_START },               \
     { "sites", required_argument, NULL, OPT_SITES },               \
     { "lattice", required_argument, NULL, OPT_LATTICE },           \
     { "window", required_argument, NULL, OPT_WINDOW },             \
@@ -91,6 +93,8 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  --tracer forward|backward[@X]  a passive tracer starting at site X\n"\
     "                       (default 0); repeat for several\n"             \
     "  -T, --steps T        steps to run (default 0)\n"                     \
+    "  --start T0           begin at step T0 (computed exactly and at once,\n"\
+    "                       whatever T0: a ring of the 1D models)\n"        \
     "  -o, --output FILE    write to FILE (atomically) instead of stdout\n"
 
 void cli_run_defaults(struct cli_run *run);

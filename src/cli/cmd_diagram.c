@@ -182,6 +182,7 @@ int cmd_diagram(int argc, char **argv)
     rc = cli_run_finish(&run, 3);
     if (run.line)
         dopt.first_site = run.first;
+    dopt.first_step = run.start;
     if (axes) {
         if (rc == CLI_OK)
             rc = figure(&run, &dopt);
@@ -298,7 +299,7 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
             tracers = last;
         }
         struct jam_frame frame = {
-            .t = t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
+            .t = run.start + t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
             .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
             .moving = cli_sim_moving(&sim), .tracers = tracers,
             .tracer_count = run.tracers, .periodic = !run.line,

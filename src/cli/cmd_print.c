@@ -86,7 +86,7 @@ int cmd_print(int argc, char **argv)
             format_line(cli_sim_view(&sim), line);
         }
         fwrite(line, 1, width, out.fp);
-        fprintf(out.fp, "  t=%llu", (unsigned long long)t);
+        fprintf(out.fp, "  t=%llu", (unsigned long long)(run.start + t));
         for (size_t i = 0; i < run.tracers; i++)
             fprintf(out.fp, "  y=%lld  S=%lld", (long long)sim.tracer[i].y,
                     (long long)sim.tracer[i].s);

@@ -542,6 +542,9 @@ int cmd_stats(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
+    if (run.start)
+        return cli_fail(CLI_USAGE, "--start", "stats runs from t = 0 (its summary is the "
+                        "orbit's); --start is for print, diagram and animate");
     if (run.road) {
         if (tagged)
             return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the 1D models");

@@ -47,6 +47,9 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
         sim->next = jam_ring_create(n);
         if (!sim->cur || !sim->next)
             goto oom;
+        /* --start: the configuration at step T0, computed at once. */
+        if (run->start && jam_model_advance(&run->model, sim->cur, run->start) != JAM_OK)
+            goto oom;
         size_t m = jam_ring_count(sim->cur);
         if (run->tracers && m < 2) {
             cli_sim_close(sim);

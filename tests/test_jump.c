@@ -1,0 +1,103 @@
+/*
+ * jam_model_jump, the exact jump ahead (jump.c), against stepping: every
+ * configuration of every ring up to 12 sites and every t <= 2N + 2, for
+ * the slow model, its dual and the speedy model; random rings up to 300
+ * sites and around 64k at huge t (10^12, 2^64 - 1, ...), checked through
+ * the slow model's orbit (transient at most N, period dividing N:
+ * Theorem 1D-th), so T^t = T^t' with t' = N + (t - N) mod N.
+ */
+#include <stdlib.h>
+
+#include "expect.h"
+#include "jamscope.h"
+
+static const struct jam_model models[] = {
+    { JAM_RULE_SLOW, false }, { JAM_RULE_SLOW, true }, { JAM_RULE_SPEEDY, false },
+};
+
+static uint64_t rng = 0x9E3779B97F4A7C15u;
+static uint64_t next(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return rng;
+}
+
+static void exhaustive(void)
+{
+    unsigned long tried = 0;
+    for (size_t mi = 0; mi < 3; mi++)
+        for (size_t n = 1; n <= 12; n++) {
+            jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n), *z = jam_ring_create(n),
+                     *tmp = jam_ring_create(n);
+            for (unsigned long c = 0; c < (1ul << n); c++) {
+                for (size_t s = 0; s < n; s++)
+                    jam_ring_set(x, s, (c >> s) & 1);
+                jam_ring_copy(y, x);
+                for (uint64_t t = 1; t <= 2 * n + 2; t++) {
+                    jam_model_step(&models[mi], y, tmp);
+                    jam_ring_copy(y, tmp);
+                    jam_ring_copy(z, x);
+                    EXPECT(jam_model_jump(&models[mi], z, t) == JAM_OK, "jump failed");
+                    EXPECT(jam_ring_equal(z, y), "model %zu N=%zu config %lx t=%llu differs",
+                           mi, n, c, (unsigned long long)t);
+                    tried++;
+                }
+            }
+            jam_ring_destroy(x);
+            jam_ring_destroy(y);
+            jam_ring_destroy(z);
+            jam_ring_destroy(tmp);
+        }
+    printf("exhaustive: %lu jumps equal to stepping\n", tried);
+}
+
+static void huge_steps(size_t n, const struct jam_model *model)
+{
+    jam_ring *x = jam_ring_create(n), *a = jam_ring_create(n), *b = jam_ring_create(n);
+    unsigned percent = 5 + (unsigned)(next() % 90);
+    for (size_t s = 0; s < n; s++)
+        jam_ring_set(x, s, next() % 100 < percent);
+    const uint64_t ts[] = { n - 1, n, n + 1, 2 * n, 3 * n + 7, 1000000007, UINT64_C(1000000000000),
+                            UINT64_MAX, UINT64_MAX - 1, next() };
+    for (size_t k = 0; k < sizeof ts / sizeof ts[0]; k++) {
+        uint64_t t = ts[k];
+        if (t == 0)
+            continue;
+        uint64_t reduced = t < n ? t : n + (t - n) % n;
+        jam_ring_copy(a, x);
+        EXPECT(jam_model_jump(model, a, t) == JAM_OK, "jump failed");
+        jam_ring *s = jam_ring_create(n), *tmp = jam_ring_create(n);
+        jam_ring_copy(s, x);
+        for (uint64_t i = 0; i < reduced; i++) {
+            jam_model_step(model, s, tmp);
+            jam_ring_copy(s, tmp);
+        }
+        EXPECT(jam_ring_equal(a, s), "N=%zu t=%llu (reduced %llu) differs", n,
+               (unsigned long long)t, (unsigned long long)reduced);
+        /* jam_model_advance takes the jump beyond a few thousand steps. */
+        jam_ring_copy(b, x);
+        EXPECT(jam_model_advance(model, b, t < 100000 ? t : reduced) == JAM_OK &&
+                   jam_ring_equal(b, s),
+               "advance N=%zu t=%llu differs", n, (unsigned long long)t);
+        jam_ring_destroy(s);
+        jam_ring_destroy(tmp);
+    }
+    jam_ring_destroy(x);
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+}
+
+int main(void)
+{
+    exhaustive();
+    unsigned rings = 0;
+    for (size_t n = 1; n <= 300; n += 1 + n / 16, rings++)
+        for (size_t mi = 0; mi < 2; mi++)
+            huge_steps(n, &models[mi]);
+    for (size_t n = 65535; n <= 65537; n++, rings++)
+        huge_steps(n, &models[0]);
+    printf("huge t: %u rings\n", rings);
+    return failures != 0;
+}
