@@ -398,6 +398,9 @@ jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     if (!s)
         return NULL;
     s->base.impl = &figure_impl;
+    const struct style_palette *p = palette_of(options->style);
+    s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED] &&
+                           !options->worldlines;
     s->fp = fp;
     s->format = format;
     s->opt = options;

@@ -30,6 +30,9 @@ enum jam_status jam_sink_begin(jam_sink *sink, const struct jam_sink_info *info)
 enum jam_status jam_sink_frame(jam_sink *sink, const struct jam_frame *frame);
 /* Finishes the output; the status of the whole run. */
 enum jam_status jam_sink_end(jam_sink *sink);
+/* Whether the sink reads frames' moving masks: a caller may skip
+ * computing them (and pass NULL) when it does not. */
+bool jam_sink_uses_moving(const jam_sink *sink);
 /* The first failure, in one line; "" while there is none. */
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);

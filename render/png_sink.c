@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "raster.h"
+#include "palette.h"
 #include "sink_internal.h"
 
 struct png_sink {
@@ -166,6 +167,8 @@ jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *option
     if (!s)
         return NULL;
     s->base.impl = &png_impl;
+    const struct style_palette *p = palette_of(options->style);
+    s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED];
     s->fp = fp;
     s->opt = options;
     return &s->base;

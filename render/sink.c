@@ -42,6 +42,11 @@ enum jam_status jam_sink_end(jam_sink *sink)
     return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
 }
 
+bool jam_sink_uses_moving(const jam_sink *sink)
+{
+    return !sink->skips_moving;
+}
+
 const char *jam_sink_error(const jam_sink *sink)
 {
     return sink->error;

@@ -18,6 +18,7 @@ struct jam_sink_impl {
 struct jam_sink {
     const struct jam_sink_impl *impl;
     enum jam_status status;  /* the first failure, JAM_OK until then */
+    bool skips_moving;       /* draws no difference between moving and blocked */
     char error[256];
 };
 

@@ -235,6 +235,8 @@ add_test_setup('long',
 if cairo_dep.found() and osmesa_dep.found() and gif_dep.found() and png_dep.found()
   image_pixels = executable('image_pixels', 'image_pixels.c',
                             dependencies : [png_dep, gif_dep])
+  test('threads', python, suite : 'cli', timeout : 300,
+       args : [files('test_threads.py'), jamscope_exe, image_pixels])
   test('gallery', python, suite : 'gallery', timeout : 600,
        args : [files('test_gallery.py'), jamscope_exe, image_pixels,
                meson.project_source_root() / 'gallery' / 'README.md', golden])

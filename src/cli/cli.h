@@ -42,6 +42,7 @@ struct cli_run {
     uint64_t sites;       /* N (the window's width on the line) */
     uint64_t steps;       /* T */
     uint64_t start;       /* --start: the first step shown (ring, 1D models) */
+    unsigned threads;     /* --threads of diagram and animate; 0: automatic */
     const char *output;   /* -o, NULL for stdout */
     uint64_t reach;       /* line: exact sites needed round the window */
     /* --tracer forward|backward[@X], up to CLI_TRACERS of them */
@@ -174,6 +175,8 @@ int cli_output_close(struct cli_output *out, bool ok);
  * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */
 struct jam_sink;
 int cli_stream(const struct cli_run *run, struct jam_sink *sink, struct cli_output *out);
+/* The threads cli_stream uses: --threads, else 2 on two or more cores. */
+unsigned cli_stream_threads(const struct cli_run *run);
 
 /* The command line as typed, shell-quoted, for the record in outputs. */
 void cli_set_command_line(int argc, char **argv);

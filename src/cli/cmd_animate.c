@@ -30,13 +30,15 @@ static const char help[] =
     "                       an annulus, one ring per row (row 0 outermost)\n"
     "  --gl osmesa|egl      the OpenGL backend: OSMesa (default) or EGL's\n"
     "                       surfaceless platform (Mesa 25.1 dropped OSMesa)\n"
+    "  --threads 1|2        2 (the default on two or more cores): simulate the\n"
+    "                       next steps while the previous frames are drawn\n"
     "  -h, --help           this text\n";
 
 /* The largest frame side: within what llvmpipe renders (8192) and far
  * below GIF's 65535. */
 #define FRAME_SIDE_MAX 8192u
 
-enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL };
+enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A };
 
 #if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Where the images go. */
@@ -124,6 +126,7 @@ int cmd_animate(int argc, char **argv)
         { "substeps", required_argument, NULL, OPT_SUBSTEPS },
         { "view", required_argument, NULL, OPT_VIEW },
         { "gl", required_argument, NULL, OPT_GL },
+        { "threads", required_argument, NULL, OPT_THREADS_A },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -184,6 +187,14 @@ int cmd_animate(int argc, char **argv)
             if (ao.backend == JAM_GL_EGL)
                 return cli_fail(CLI_USAGE, "--gl", "this jamscope was built without EGL");
 #endif
+            break;
+        case OPT_THREADS_A:
+            if ((rc = cli_parse_u64("--threads", optarg, 2, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--threads", "1 (everything in one thread) or 2 "
+                                "(simulate while the previous frames are drawn)");
+            run.threads = (unsigned)v;
             break;
         default:
             rc = cli_run_option(&run, opt, optarg);

@@ -33,10 +33,12 @@ static const char help[] =
     "                       tracers' world lines as vector paths\n"
     "  --worldlines         with --axes: every particle's world line too (a\n"
     "                       speedy particle's jump is one slanted segment)\n"
+    "  --threads 1|2        2 (the default on two or more cores): simulate the\n"
+    "                       next steps while the previous frames are drawn\n"
     "  -h, --help           this text\n";
 
 enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
-       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES, OPT_WORLDLINES };
+       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES, OPT_WORLDLINES, OPT_THREADS_D };
 
 #define SIDE_MAX UINT64_C(0x7fffffff)
 
@@ -101,6 +103,7 @@ int cmd_diagram(int argc, char **argv)
         { "zlib-level", required_argument, NULL, OPT_ZLIB },
         { "axes", no_argument, NULL, OPT_AXES },
         { "worldlines", no_argument, NULL, OPT_WORLDLINES },
+        { "threads", required_argument, NULL, OPT_THREADS_D },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -164,6 +167,14 @@ int cmd_diagram(int argc, char **argv)
             if ((rc = cli_parse_u64("--zlib-level", optarg, 9, &v)))
                 return rc;
             dopt.zlib_level = (int)v;
+            break;
+        case OPT_THREADS_D:
+            if ((rc = cli_parse_u64("--threads", optarg, 2, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--threads", "1 (everything in one thread) or 2 "
+                                "(simulate while the previous frames are drawn)");
+            run.threads = (unsigned)v;
             break;
         default:
             rc = cli_run_option(&run, opt, optarg);
@@ -250,90 +261,3 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
 }
 #endif
 
-int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
-{
-    struct cli_sim sim;
-    int rc;
-    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK) {
-        if (out)
-            cli_output_close(out, false);
-        return rc;
-    }
-    const struct cli_run run = *run_;
-    uint64_t frames = run.steps + 1;
-
-    bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
-    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
-                                  .tracers = run.tracers,
-                                  .rows = run.road ? (size_t)run.rows : 1 };
-    enum jam_status st = jam_sink_begin(sink, &info);
-    for (uint64_t t = 0; st == JAM_OK; t++) {
-        if (run.road) {
-            /* A road's frame: its K rows, the forward movers, and the
-             * particles changing rows (left or right) in this step. */
-            const struct jam_road_moves *mv = cli_sim_road_moves(&sim);
-            size_t stride = jam_road_stride(sim.road), words = stride * (size_t)run.rows;
-            for (size_t i = 0; i < words; i++)
-                sim.moving[i] = mv->left[i] | mv->right[i];
-            struct jam_frame frame = {
-                .t = t, .sites = (size_t)run.sites, .rows = (size_t)run.rows,
-                .stride = stride, .occupied = jam_road_words(sim.road),
-                .moving = mv->forward, .changing = sim.moving, .periodic = true,
-                .left = mv->left, .right = mv->right,
-            };
-            st = jam_sink_frame(sink, &frame);
-            if (t == run.steps)
-                break;
-            cli_sim_step(&sim);
-            continue;
-        }
-        const jam_ring *view = cli_sim_view(&sim);
-        const struct jam_frame_tracer *tracers = NULL;
-        struct jam_frame_tracer last[CLI_TRACERS];
-        if (run.tracers && cli_sim_tracers(&sim, &tracers) != CLI_OK)
-            break;
-        if (run.tracers && t == run.steps) {
-            /* The last row: no jump leads anywhere from it. */
-            for (size_t i = 0; i < run.tracers; i++)
-                last[i] = (struct jam_frame_tracer){ tracers[i].y, 0 };
-            tracers = last;
-        }
-        struct jam_frame frame = {
-            .t = run.start + t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
-            .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
-            .moving = cli_sim_moving(&sim), .tracers = tracers,
-            .tracer_count = run.tracers, .periodic = !run.line,
-        };
-        st = jam_sink_frame(sink, &frame);
-        if (progress && t % (run.steps / 100) == 0)
-            fprintf(stderr, "\rjamscope: diagram: %3llu%%",
-                    (unsigned long long)(100 * t / run.steps));
-        if (t == run.steps)
-            break;
-        if (cli_sim_step(&sim) != CLI_OK)
-            break;
-    }
-    if (progress)
-        fputs("\r                          \r", stderr);
-    if (st == JAM_OK && sim.t != run.steps) {
-        /* The simulation stopped early and said why. */
-        if (out)
-            cli_output_close(out, false);
-        rc = CLI_FAILED;
-        goto done;
-    }
-    if (st == JAM_OK)
-        st = jam_sink_end(sink);
-    if (st != JAM_OK) {
-        if (!cli_reported())
-            cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
-        if (out)
-            cli_output_close(out, false);
-        rc = CLI_FAILED;
-    } else {
-        rc = out ? cli_output_close(out, true) : CLI_OK;
-    }
-done:
-    cli_sim_close(&sim);
-    return rc;
-}

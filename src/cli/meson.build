@@ -15,5 +15,6 @@ cli_sources = files(
   'main.c',
   'output.c',
   'sim.c',
+  'stream.c',
   'sweep_run.c',
 )

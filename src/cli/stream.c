@@ -1,0 +1,260 @@
+/*
+ * cli_stream: the run's frames into a sink.  On two or more cores the
+ * simulation runs ahead in this thread while a second thread hands frames
+ * to the sink (encoding PNG rows, drawing with GL), through a short queue
+ * of frame copies: memory stays O(N) (PIPE_DEPTH frames), and the sink
+ * sees the same frames in the same order, so the output is the same bytes
+ * either way.
+ */
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "jamscope_render.h"
+
+#define PIPE_DEPTH 4
+/* Below this many cells a second thread costs more than it saves. */
+#define PIPE_MIN_CELLS (UINT64_C(1) << 20)
+
+enum { ARR_OCCUPIED, ARR_MOVING, ARR_CHANGING, ARR_LEFT, ARR_RIGHT, ARRAYS };
+
+struct slot {
+    struct jam_frame frame;
+    uint64_t *arr[ARRAYS];
+    struct jam_frame_tracer tracers[CLI_TRACERS];
+};
+
+struct pipe {
+    pthread_mutex_t lock;
+    pthread_cond_t changed;
+    struct slot slot[PIPE_DEPTH];
+    size_t words;           /* of each array */
+    uint64_t pushed, popped;
+    bool closed;            /* no more frames will come */
+    enum jam_status status; /* the sink's first failure */
+    jam_sink *sink;
+};
+
+/* The frame, copied: the simulation's buffers change with the next step. */
+static void copy_frame(struct slot *s, const struct jam_frame *f, size_t words)
+{
+    const uint64_t *src[ARRAYS] = { f->occupied, f->moving, f->changing, f->left, f->right };
+    s->frame = *f;
+    const uint64_t **dst[ARRAYS] = { &s->frame.occupied, &s->frame.moving, &s->frame.changing,
+                                     &s->frame.left, &s->frame.right };
+    for (int a = 0; a < ARRAYS; a++) {
+        if (src[a])
+            memcpy(s->arr[a], src[a], words * sizeof(uint64_t));
+        *dst[a] = src[a] ? s->arr[a] : NULL;
+    }
+    if (f->tracer_count)
+        memcpy(s->tracers, f->tracers, f->tracer_count * sizeof *f->tracers);
+    s->frame.tracers = f->tracer_count ? s->tracers : NULL;
+}
+
+static void *consume(void *arg)
+{
+    struct pipe *p = arg;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        while (p->popped == p->pushed && !p->closed)
+            pthread_cond_wait(&p->changed, &p->lock);
+        if (p->popped == p->pushed)
+            break;
+        struct slot *s = &p->slot[p->popped % PIPE_DEPTH];
+        pthread_mutex_unlock(&p->lock);
+        enum jam_status st = jam_sink_frame(p->sink, &s->frame);
+        pthread_mutex_lock(&p->lock);
+        if (st != JAM_OK && p->status == JAM_OK)
+            p->status = st;
+        p->popped++;
+        pthread_cond_broadcast(&p->changed);
+        if (st != JAM_OK)
+            break;
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+/* Hands a frame over (or to the sink directly, without a pipe). */
+static enum jam_status emit(struct pipe *p, jam_sink *sink, const struct jam_frame *f)
+{
+    if (!p)
+        return jam_sink_frame(sink, f);
+    pthread_mutex_lock(&p->lock);
+    while (p->pushed - p->popped == PIPE_DEPTH && p->status == JAM_OK)
+        pthread_cond_wait(&p->changed, &p->lock);
+    enum jam_status st = p->status;
+    pthread_mutex_unlock(&p->lock);
+    if (st != JAM_OK)
+        return st;
+    /* The slot is the producer's until pushed counts it. */
+    copy_frame(&p->slot[p->pushed % PIPE_DEPTH], f, p->words);
+    pthread_mutex_lock(&p->lock);
+    p->pushed++;
+    pthread_cond_broadcast(&p->changed);
+    pthread_mutex_unlock(&p->lock);
+    return JAM_OK;
+}
+
+/* Waits for the sink to take every frame; its first failure. */
+static enum jam_status drain(struct pipe *p, pthread_t thread)
+{
+    pthread_mutex_lock(&p->lock);
+    p->closed = true;
+    pthread_cond_broadcast(&p->changed);
+    pthread_mutex_unlock(&p->lock);
+    pthread_join(thread, NULL);
+    return p->status;
+}
+
+static void pipe_free(struct pipe *p)
+{
+    if (!p)
+        return;
+    for (int k = 0; k < PIPE_DEPTH; k++)
+        for (int a = 0; a < ARRAYS; a++)
+            free(p->slot[k].arr[a]);
+    pthread_mutex_destroy(&p->lock);
+    pthread_cond_destroy(&p->changed);
+    free(p);
+}
+
+static struct pipe *pipe_create(jam_sink *sink, size_t words)
+{
+    struct pipe *p = calloc(1, sizeof *p);
+    if (!p)
+        return NULL;
+    p->sink = sink;
+    p->words = words;
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->changed, NULL);
+    for (int k = 0; k < PIPE_DEPTH; k++)
+        for (int a = 0; a < ARRAYS; a++)
+            if (!(p->slot[k].arr[a] = malloc(words * sizeof(uint64_t)))) {
+                pipe_free(p);
+                return NULL;
+            }
+    return p;
+}
+
+unsigned cli_stream_threads(const struct cli_run *run)
+{
+    if (run->threads)
+        return run->threads;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    return cores >= 2 ? 2 : 1;
+}
+
+int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
+{
+    struct cli_sim sim;
+    int rc;
+    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK) {
+        if (out)
+            cli_output_close(out, false);
+        return rc;
+    }
+    const struct cli_run run = *run_;
+    uint64_t frames = run.steps + 1;
+
+    bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
+    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
+                                  .tracers = run.tracers,
+                                  .rows = run.road ? (size_t)run.rows : 1 };
+    enum jam_status st = jam_sink_begin(sink, &info);
+    const bool moving = jam_sink_uses_moving(sink);
+
+    /* The second thread, for runs big enough to gain from it. */
+    struct pipe *pipe = NULL;
+    pthread_t consumer;
+    uint64_t cells = frames * run.sites * (run.road ? run.rows : 1);
+    if (st == JAM_OK && cli_stream_threads(&run) >= 2 && cells >= PIPE_MIN_CELLS &&
+        frames > 1) {
+        size_t words = run.road ? jam_road_stride(sim.road) * (size_t)run.rows
+                                : jam_ring_word_count(cli_sim_view(&sim));
+        pipe = pipe_create(sink, words);
+        if (pipe && pthread_create(&consumer, NULL, consume, pipe) != 0) {
+            pipe_free(pipe);
+            pipe = NULL;
+        }
+    }
+
+    for (uint64_t t = 0; st == JAM_OK; t++) {
+        if (run.road) {
+            /* A road's frame: its K rows, the forward movers, and the
+             * particles changing rows (left or right) in this step. */
+            const struct jam_road_moves *mv = cli_sim_road_moves(&sim);
+            size_t stride = jam_road_stride(sim.road), words = stride * (size_t)run.rows;
+            for (size_t i = 0; i < words; i++)
+                sim.moving[i] = mv->left[i] | mv->right[i];
+            struct jam_frame frame = {
+                .t = t, .sites = (size_t)run.sites, .rows = (size_t)run.rows,
+                .stride = stride, .occupied = jam_road_words(sim.road),
+                .moving = mv->forward, .changing = sim.moving, .periodic = true,
+                .left = mv->left, .right = mv->right,
+            };
+            st = emit(pipe, sink, &frame);
+            if (t == run.steps)
+                break;
+            cli_sim_step(&sim);
+            continue;
+        }
+        const jam_ring *view = cli_sim_view(&sim);
+        const struct jam_frame_tracer *tracers = NULL;
+        struct jam_frame_tracer last[CLI_TRACERS];
+        if (run.tracers && cli_sim_tracers(&sim, &tracers) != CLI_OK)
+            break;
+        if (run.tracers && t == run.steps) {
+            /* The last row: no jump leads anywhere from it. */
+            for (size_t i = 0; i < run.tracers; i++)
+                last[i] = (struct jam_frame_tracer){ tracers[i].y, 0 };
+            tracers = last;
+        }
+        struct jam_frame frame = {
+            .t = run.start + t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
+            .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
+            .moving = moving ? cli_sim_moving(&sim) : NULL, .tracers = tracers,
+            .tracer_count = run.tracers, .periodic = !run.line,
+        };
+        st = emit(pipe, sink, &frame);
+        if (progress && t % (run.steps / 100) == 0)
+            fprintf(stderr, "\rjamscope: diagram: %3llu%%",
+                    (unsigned long long)(100 * t / run.steps));
+        if (t == run.steps)
+            break;
+        if (cli_sim_step(&sim) != CLI_OK)
+            break;
+    }
+    if (pipe) {
+        enum jam_status sunk = drain(pipe, consumer);
+        if (st == JAM_OK)
+            st = sunk;
+        pipe_free(pipe);
+    }
+    if (progress)
+        fputs("\r                          \r", stderr);
+    if (st == JAM_OK && sim.t != run.steps) {
+        /* The simulation stopped early and said why. */
+        if (out)
+            cli_output_close(out, false);
+        rc = CLI_FAILED;
+        goto done;
+    }
+    if (st == JAM_OK)
+        st = jam_sink_end(sink);
+    if (st != JAM_OK) {
+        if (!cli_reported())
+            cli_fail(CLI_FAILED, run.output, "%s", jam_sink_error(sink));
+        if (out)
+            cli_output_close(out, false);
+        rc = CLI_FAILED;
+    } else {
+        rc = out ? cli_output_close(out, true) : CLI_OK;
+    }
+done:
+    cli_sim_close(&sim);
+    return rc;
+}
