@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
+#include "queue.h"
 #if JAM_HAS_PNG
 #include <png.h>
 #endif
@@ -45,6 +46,7 @@ enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A }
 struct images {
     const char *pattern;  /* a PNG sequence, or NULL */
     const char *path;     /* the GIF, for messages */
+    struct cli_queue *encoder; /* the GIF encoder's thread, if there is one */
     jam_gif *gif;
     unsigned long index;
     int rc;
@@ -73,16 +75,36 @@ static void progress(struct images *im)
         fputc('\n', stderr);
 }
 
+static enum jam_status encode(struct images *im, const uint8_t *rgba)
+{
+    enum jam_status st = jam_gif_add(im->gif, rgba);
+    if (st != JAM_OK)
+        im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s", jam_gif_error(im->gif));
+    return st;
+}
+
+/* The encoder thread's side of the queue. */
+static enum jam_status encode_slot(void *ctx, void *slot)
+{
+    return encode(ctx, slot);
+}
+
 static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, unsigned h)
 {
     struct images *im = ctx;
     progress(im);
-    if (im->gif) {
-        enum jam_status st = jam_gif_add(im->gif, rgba);
-        if (st != JAM_OK)
-            im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s", jam_gif_error(im->gif));
-        return st;
+    if (im->encoder) {
+        /* The image to the encoder's thread; the next one is drawn
+         * meanwhile. */
+        uint8_t *slot = cli_queue_slot(im->encoder);
+        if (!slot)
+            return JAM_EIO; /* the encoder failed and said why */
+        memcpy(slot, rgba, (size_t)w * h * 4);
+        cli_queue_push(im->encoder);
+        return JAM_OK;
     }
+    if (im->gif)
+        return encode(im, rgba);
 #if JAM_HAS_PNG
     char path[4096];
     snprintf(path, sizeof path, im->pattern, im->index++);
@@ -241,9 +263,15 @@ int cmd_animate(int argc, char **argv)
             return cli_fail(CLI_FAILED, "animate", "cannot start the GIF");
         }
     }
+    /* With two threads, the GIF is encoded while the next images are
+     * drawn (three images in flight). */
+    if (gif && cli_stream_threads(&run) >= 2)
+        im.encoder = cli_queue_start(3, (size_t)ao.width * ao.height * 4, encode_slot, &im);
     jam_sink *sink = jam_gl_sink_create(&ao, take_image, &im);
     rc = sink ? cli_stream(&run, sink, NULL) : cli_fail(CLI_FAILED, "animate", "out of memory");
     jam_sink_destroy(sink);
+    if (im.encoder && cli_queue_finish(im.encoder) != JAM_OK && rc == CLI_OK)
+        rc = CLI_FAILED;
     if (gif) {
         char why[200];
         bool ok = jam_gif_finish(im.gif, why, sizeof why) == JAM_OK;

@@ -14,6 +14,7 @@ cli_sources = files(
   'gallery_spec.c',
   'main.c',
   'output.c',
+  'queue.c',
   'sim.c',
   'stream.c',
   'sweep_run.c',

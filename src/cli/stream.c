@@ -6,13 +6,13 @@
  * sees the same frames in the same order, so the output is the same bytes
  * either way.
  */
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "jamscope_render.h"
+#include "queue.h"
 
 #define PIPE_DEPTH 4
 /* Below this many cells a second thread costs more than it saves. */
@@ -20,20 +20,16 @@
 
 enum { ARR_OCCUPIED, ARR_MOVING, ARR_CHANGING, ARR_LEFT, ARR_RIGHT, ARRAYS };
 
+/* A queued frame: the frame, its tracers, then ARRAYS arrays of `words`. */
 struct slot {
     struct jam_frame frame;
-    uint64_t *arr[ARRAYS];
     struct jam_frame_tracer tracers[CLI_TRACERS];
+    uint64_t words[];
 };
 
 struct pipe {
-    pthread_mutex_t lock;
-    pthread_cond_t changed;
-    struct slot slot[PIPE_DEPTH];
-    size_t words;           /* of each array */
-    uint64_t pushed, popped;
-    bool closed;            /* no more frames will come */
-    enum jam_status status; /* the sink's first failure */
+    struct cli_queue *queue;
+    size_t words;
     jam_sink *sink;
 };
 
@@ -45,99 +41,33 @@ static void copy_frame(struct slot *s, const struct jam_frame *f, size_t words)
     const uint64_t **dst[ARRAYS] = { &s->frame.occupied, &s->frame.moving, &s->frame.changing,
                                      &s->frame.left, &s->frame.right };
     for (int a = 0; a < ARRAYS; a++) {
+        uint64_t *arr = s->words + (size_t)a * words;
         if (src[a])
-            memcpy(s->arr[a], src[a], words * sizeof(uint64_t));
-        *dst[a] = src[a] ? s->arr[a] : NULL;
+            memcpy(arr, src[a], words * sizeof(uint64_t));
+        *dst[a] = src[a] ? arr : NULL;
     }
     if (f->tracer_count)
         memcpy(s->tracers, f->tracers, f->tracer_count * sizeof *f->tracers);
     s->frame.tracers = f->tracer_count ? s->tracers : NULL;
 }
 
-static void *consume(void *arg)
+static enum jam_status take_frame(void *ctx, void *slot)
 {
-    struct pipe *p = arg;
-    pthread_mutex_lock(&p->lock);
-    for (;;) {
-        while (p->popped == p->pushed && !p->closed)
-            pthread_cond_wait(&p->changed, &p->lock);
-        if (p->popped == p->pushed)
-            break;
-        struct slot *s = &p->slot[p->popped % PIPE_DEPTH];
-        pthread_mutex_unlock(&p->lock);
-        enum jam_status st = jam_sink_frame(p->sink, &s->frame);
-        pthread_mutex_lock(&p->lock);
-        if (st != JAM_OK && p->status == JAM_OK)
-            p->status = st;
-        p->popped++;
-        pthread_cond_broadcast(&p->changed);
-        if (st != JAM_OK)
-            break;
-    }
-    pthread_mutex_unlock(&p->lock);
-    return NULL;
+    struct pipe *p = ctx;
+    return jam_sink_frame(p->sink, &((struct slot *)slot)->frame);
 }
 
 /* Hands a frame over (or to the sink directly, without a pipe). */
 static enum jam_status emit(struct pipe *p, jam_sink *sink, const struct jam_frame *f)
 {
-    if (!p)
+    if (!p->queue)
         return jam_sink_frame(sink, f);
-    pthread_mutex_lock(&p->lock);
-    while (p->pushed - p->popped == PIPE_DEPTH && p->status == JAM_OK)
-        pthread_cond_wait(&p->changed, &p->lock);
-    enum jam_status st = p->status;
-    pthread_mutex_unlock(&p->lock);
-    if (st != JAM_OK)
-        return st;
-    /* The slot is the producer's until pushed counts it. */
-    copy_frame(&p->slot[p->pushed % PIPE_DEPTH], f, p->words);
-    pthread_mutex_lock(&p->lock);
-    p->pushed++;
-    pthread_cond_broadcast(&p->changed);
-    pthread_mutex_unlock(&p->lock);
+    struct slot *s = cli_queue_slot(p->queue);
+    if (!s)
+        return JAM_EIO; /* the sink failed; it says why */
+    copy_frame(s, f, p->words);
+    cli_queue_push(p->queue);
     return JAM_OK;
-}
-
-/* Waits for the sink to take every frame; its first failure. */
-static enum jam_status drain(struct pipe *p, pthread_t thread)
-{
-    pthread_mutex_lock(&p->lock);
-    p->closed = true;
-    pthread_cond_broadcast(&p->changed);
-    pthread_mutex_unlock(&p->lock);
-    pthread_join(thread, NULL);
-    return p->status;
-}
-
-static void pipe_free(struct pipe *p)
-{
-    if (!p)
-        return;
-    for (int k = 0; k < PIPE_DEPTH; k++)
-        for (int a = 0; a < ARRAYS; a++)
-            free(p->slot[k].arr[a]);
-    pthread_mutex_destroy(&p->lock);
-    pthread_cond_destroy(&p->changed);
-    free(p);
-}
-
-static struct pipe *pipe_create(jam_sink *sink, size_t words)
-{
-    struct pipe *p = calloc(1, sizeof *p);
-    if (!p)
-        return NULL;
-    p->sink = sink;
-    p->words = words;
-    pthread_mutex_init(&p->lock, NULL);
-    pthread_cond_init(&p->changed, NULL);
-    for (int k = 0; k < PIPE_DEPTH; k++)
-        for (int a = 0; a < ARRAYS; a++)
-            if (!(p->slot[k].arr[a] = malloc(words * sizeof(uint64_t)))) {
-                pipe_free(p);
-                return NULL;
-            }
-    return p;
 }
 
 unsigned cli_stream_threads(const struct cli_run *run)
@@ -168,18 +98,15 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     const bool moving = jam_sink_uses_moving(sink);
 
     /* The second thread, for runs big enough to gain from it. */
-    struct pipe *pipe = NULL;
-    pthread_t consumer;
+    struct pipe pipe_ = { .sink = sink }, *pipe = &pipe_;
     uint64_t cells = frames * run.sites * (run.road ? run.rows : 1);
     if (st == JAM_OK && cli_stream_threads(&run) >= 2 && cells >= PIPE_MIN_CELLS &&
         frames > 1) {
-        size_t words = run.road ? jam_road_stride(sim.road) * (size_t)run.rows
-                                : jam_ring_word_count(cli_sim_view(&sim));
-        pipe = pipe_create(sink, words);
-        if (pipe && pthread_create(&consumer, NULL, consume, pipe) != 0) {
-            pipe_free(pipe);
-            pipe = NULL;
-        }
+        pipe->words = run.road ? jam_road_stride(sim.road) * (size_t)run.rows
+                               : jam_ring_word_count(cli_sim_view(&sim));
+        pipe->queue = cli_queue_start(PIPE_DEPTH, sizeof(struct slot) +
+                                      ARRAYS * pipe->words * sizeof(uint64_t),
+                                      take_frame, pipe);
     }
 
     for (uint64_t t = 0; st == JAM_OK; t++) {
@@ -228,11 +155,10 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
         if (cli_sim_step(&sim) != CLI_OK)
             break;
     }
-    if (pipe) {
-        enum jam_status sunk = drain(pipe, consumer);
-        if (st == JAM_OK)
+    if (pipe->queue) {
+        enum jam_status sunk = cli_queue_finish(pipe->queue);
+        if (sunk != JAM_OK)
             st = sunk;
-        pipe_free(pipe);
     }
     if (progress)
         fputs("\r                          \r", stderr);
