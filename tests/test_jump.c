@@ -89,6 +89,60 @@ static void huge_steps(size_t n, const struct jam_model *model)
     jam_ring_destroy(b);
 }
 
+/* T^t x, by stepping. */
+static jam_ring *stepped(const struct jam_model *model, const jam_ring *x, size_t n, uint64_t t)
+{
+    jam_ring *a = jam_ring_create(n), *tmp = jam_ring_create(n);
+    jam_ring_copy(a, x);
+    for (uint64_t i = 0; i < t; i++) {
+        jam_model_step(model, a, tmp);
+        jam_ring_copy(a, tmp);
+    }
+    jam_ring_destroy(tmp);
+    return a;
+}
+
+/* jam_cycle_find on big rings (the jump's shortcut) against stepping: at
+ * the transient mu the orbit repeats after p, not one step earlier, and no
+ * proper divisor of p repeats. */
+static void cycles(size_t n, const struct jam_model *model, unsigned percent)
+{
+    jam_ring *x = jam_ring_create(n);
+    for (size_t s = 0; s < n; s++)
+        jam_ring_set(x, s, next() % 100 < percent);
+    uint64_t mu = 0, p = 0;
+    EXPECT(jam_cycle_find(model, x, UINT64_MAX, &mu, &p) == JAM_OK, "cycle search failed");
+    jam_ring *a = stepped(model, x, n, mu), *b = stepped(model, x, n, mu + p);
+    EXPECT(jam_ring_equal(a, b), "N=%zu: T^(mu+p) != T^mu (mu %llu p %llu)", n,
+           (unsigned long long)mu, (unsigned long long)p);
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    if (mu > 0) {
+        a = stepped(model, x, n, mu - 1);
+        b = stepped(model, x, n, mu - 1 + p);
+        EXPECT(!jam_ring_equal(a, b), "N=%zu: the transient is below %llu", n,
+               (unsigned long long)mu);
+        jam_ring_destroy(a);
+        jam_ring_destroy(b);
+    }
+    jam_ring *y = stepped(model, x, n, mu);
+    for (uint64_t q = 2; q <= p; q++) {
+        if (p % q)
+            continue;
+        bool prime = true;
+        for (uint64_t r = 2; r * r <= q && prime; r++)
+            prime = q % r != 0;
+        if (!prime)
+            continue;
+        a = stepped(model, y, n, p / q);
+        EXPECT(!jam_ring_equal(a, y), "N=%zu: period %llu is not the smallest (%llu)", n,
+               (unsigned long long)p, (unsigned long long)(p / q));
+        jam_ring_destroy(a);
+    }
+    jam_ring_destroy(y);
+    jam_ring_destroy(x);
+}
+
 int main(void)
 {
     exhaustive();
@@ -99,5 +153,19 @@ int main(void)
     for (size_t n = 65535; n <= 65537; n++, rings++)
         huge_steps(n, &models[0]);
     printf("huge t: %u rings\n", rings);
+    const size_t sizes[] = { 4096, 4097, 4099, 6000, 8192 };
+    for (size_t i = 0; i < sizeof sizes / sizeof sizes[0]; i++)
+        for (size_t mi = 0; mi < 3; mi++)
+            for (unsigned percent = 10; percent < 100; percent += 25)
+                cycles(sizes[i], &models[mi], percent);
+    /* A period below N: a pattern of period 12 on 4104 sites. */
+    jam_ring *x = jam_ring_create(4104);
+    for (size_t s = 0; s < 4104; s++)
+        jam_ring_set(x, s, (0xB37u >> (s % 12)) & 1);
+    uint64_t mu, p;
+    EXPECT(jam_cycle_find(&models[0], x, UINT64_MAX, &mu, &p) == JAM_OK && p == 12,
+           "the 12-site pattern has period %llu", (unsigned long long)p);
+    jam_ring_destroy(x);
+    printf("cycles on big rings: as stepping says\n");
     return failures != 0;
 }
