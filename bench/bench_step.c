@@ -2,7 +2,9 @@
  * Site updates per second of the ring kernels against baselines measured in
  * the same run: the per-site oracle (tests/oracle.c) and a memcpy of the
  * ring's bytes (what any kernel that streams its state once per step must
- * pay).  Prints figures; it passes or fails nothing.
+ * pay), and a plain scalar 64-bit word loop of rule 184; then the jump,
+ * the cycle search and the tracer against theirs.  Prints figures; it
+ * passes or fails nothing.
  *
  *   bench_step [SECONDS]   time per measurement, default 0.3
  */
@@ -71,6 +73,139 @@ static double rate_memcpy(void *dst, const void *src, size_t bytes)
     return (double)copies / t;
 }
 
+/* The baseline the issue measures against: rule 184 as a plain scalar
+ * 64-bit word loop (N a multiple of 64), kept scalar on purpose. */
+__attribute__((optimize("no-tree-vectorize"))) static void
+plain_word_step(const uint64_t *a, uint64_t *b, size_t words)
+{
+    for (size_t i = 0; i < words; i++) {
+        uint64_t w = a[i], prev = a[i ? i - 1 : words - 1], next = a[i + 1 < words ? i + 1 : 0];
+        uint64_t left = w << 1 | prev >> 63, right = w >> 1 | next << 63;
+        b[i] = (~w & left) | (w & right);
+    }
+}
+
+static double rate_plain(jam_ring *a, jam_ring *b)
+{
+    uint64_t *x = jam_ring_words_mut(a), *y = jam_ring_words_mut(b);
+    size_t words = jam_ring_word_count(a);
+    uint64_t steps = 0;
+    double t0 = now(), t;
+    do {
+        for (int i = 0; i < 8; i++) {
+            plain_word_step(x, y, words);
+            uint64_t *tmp = x;
+            x = y;
+            y = tmp;
+        }
+        steps += 8;
+    } while ((t = now() - t0) < budget);
+    sink += x[0];
+    return (double)steps / t;
+}
+
+static void table_row(const char *kernel, const char *size, double figure, const char *unit,
+                      const char *baseline, double base)
+{
+    printf("%-30s %-10s %11.3g %-16s %-26s %11.3g %9.2fx\n", kernel, size, figure, unit,
+           baseline, base, figure / base);
+}
+
+/* The kernels the word step does not cover, each with its baseline. */
+static void other_kernels(void)
+{
+    printf("\nother kernels, baselines in the same run\n\n");
+    printf("%-30s %-10s %11s %-16s %-26s %11s %10s\n", "kernel", "size", "figure", "unit",
+           "baseline", "baseline", "ratio");
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.47,seed=3", &spec, NULL, 0);
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+
+    /* The exact jump against stepping the same number of steps. */
+    {
+        size_t n = 1 << 20;
+        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_init_fill(&spec, a);
+        double t0 = now();
+        jam_model_jump(&slow, a, 1000000000);
+        double jump = now() - t0;
+        jam_init_fill(&spec, b);
+        double step = 1 / rate_fast(&slow, a, b); /* seconds a step */
+        char sz[32];
+        snprintf(sz, sizeof sz, "2^20");
+        table_row("jump 10^9 steps (exact)", sz, 1e9 * (double)n / jump, "site-steps/s",
+                  "stepping, word kernel", (double)n / step);
+        jam_ring_destroy(a);
+        jam_ring_destroy(b);
+    }
+    /* Cycle detection: the jump's shortcut (N >= 4096) against Brent's
+     * stepping, the first at 2^20 and the other at 4095, per site-step of
+     * the orbit found. */
+    {
+        size_t n = 1 << 20;
+        jam_ring *a = jam_ring_create(n);
+        jam_init_fill(&spec, a);
+        uint64_t mu, p;
+        double t0 = now();
+        jam_cycle_find(&slow, a, UINT64_MAX, &mu, &p);
+        double t = now() - t0;
+        double brent_small;
+        {
+            size_t m = 4095;
+            jam_ring *c = jam_ring_create(m);
+            jam_init_fill(&spec, c);
+            uint64_t mu2, p2;
+            double t1 = now();
+            int reps = 0;
+            do {
+                jam_cycle_find(&slow, c, UINT64_MAX, &mu2, &p2);
+                reps++;
+            } while (now() - t1 < budget);
+            brent_small = (double)reps * (double)(mu2 + p2) * (double)m / (now() - t1);
+            jam_ring_destroy(c);
+        }
+        table_row("cycle search, jump shortcut", "2^20", (double)(mu + p) * (double)n / t,
+                  "orbit site-steps/s", "Brent's stepping, N=4095", brent_small);
+        jam_ring_destroy(a);
+    }
+    /* Tracer jumps: find-next-set-bit over words against a site walk. */
+    {
+        size_t n = 1 << 20;
+        jam_ring *a = jam_ring_create(n);
+        struct jam_init_spec sp;
+        jam_init_parse("random:rho=0.05,seed=9", &sp, NULL, 0);
+        jam_init_fill(&sp, a);
+        uint64_t jumps = 0, walked = 0;
+        double t0 = now(), t;
+        size_t y = 0;
+        do {
+            for (int i = 0; i < 1000; i++) {
+                int64_t d = jam_tracer_jump_ring(a, y, JAM_FORWARD);
+                y = (y + (size_t)d) % n;
+                walked += (uint64_t)d;
+            }
+            jumps += 1000;
+        } while ((t = now() - t0) < budget);
+        double fast = (double)walked / t;
+        uint64_t sites = 0;
+        t0 = now();
+        y = 0;
+        do {
+            for (int i = 0; i < 1000; i++) {
+                size_t z = (y + 1) % n;
+                while (!jam_ring_get(a, z))
+                    z = (z + 1) % n, sites++;
+                sites++;
+                y = z;
+            }
+        } while ((t = now() - t0) < budget);
+        table_row("tracer jumps (rho 0.05)", "2^20", fast, "sites passed/s", "site-by-site walk",
+                  (double)sites / t);
+        sink += jumps;
+        jam_ring_destroy(a);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1)
@@ -81,9 +216,9 @@ int main(int argc, char **argv)
         { "speedy", { JAM_RULE_SPEEDY, false } },
     };
     printf("ring step, site updates per second (one core); baselines in the same run\n\n");
-    printf("%-12s %10s %12s %12s %12s %10s %10s\n", "kernel", "N", "fast",
-           "per-site", "memcpy", "fast/site", "fast/copy");
-    for (int e = 10; e <= 24; e += e < 16 ? 6 : 4) {
+    printf("%-12s %10s %12s %12s %12s %12s %10s %10s %10s\n", "kernel", "N", "fast",
+           "plain word", "per-site", "memcpy", "fast/plain", "fast/site", "fast/copy");
+    for (int e = 10; e <= 26; e += e < 16 ? 6 : e < 24 ? 4 : 2) {
         size_t n = (size_t)1 << e;
         jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
         uint8_t *x = malloc(n), *y = malloc(n);
@@ -99,14 +234,18 @@ int main(int argc, char **argv)
             oracle_from_ring(a, x);
             double fast = rate_fast(&kernels[k].model, a, b) * (double)n;
             double site = rate_oracle(&kernels[k].model, x, y, n) * (double)n;
-            printf("%-12s %10zu %12.3g %12.3g %12.3g %9.0fx %9.2fx\n",
-                   kernels[k].name, n, fast, site, copy, fast / site, fast / copy);
+            double plain = rate_plain(a, b) * (double)n;
+            printf("%-12s %10zu %12.3g %12.3g %12.3g %12.3g %11.2fx %9.0fx %9.2fx\n",
+                   kernels[k].name, n, fast, plain, site, copy, fast / plain, fast / site,
+                   fast / copy);
         }
         jam_ring_destroy(a);
         jam_ring_destroy(b);
         free(x);
         free(y);
     }
+
+    other_kernels();
 
     /* The unbounded line: a window of 10^4 sites over 10^5 steps, computed
      * through its light cone (2 x 10^5 + 10^4 sites at the start). */

@@ -21,3 +21,6 @@ if osmesa_dep.found() and gif_dep.found() and png_dep.found()
     dependencies : [render_dep, png_dep, gif_dep])
   run_target('bench-anim', command : [bench_anim])
 endif
+
+run_target('bench-memory', command : [find_program('bench_memory.sh'), jamscope_exe,
+                                      meson.project_source_root() / 'gallery' / 'README.md'])
