@@ -54,6 +54,8 @@ foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
 endforeach
 
 test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+test('sweep-parts', python, args : [files('test_sweep_parts.py'), jamscope_exe], suite : 'cli',
+     timeout : 300)
 if cairo_dep.found()
   test('figures', python, args : [files('test_figures.py'), jamscope_exe], suite : 'cli',
        timeout : 300)

@@ -10,6 +10,7 @@
 #include "jam_config.h"
 #include "jamscope_render.h"
 #include "sweep.h"
+#include "sweep_parts.h"
 
 static const char help[] =
     "usage: jamscope sweep --densities A:B:STEP -N N --seeds S [OPTIONS] -o FILE\n\n"
@@ -20,7 +21,9 @@ static const char help[] =
     "--tracer also tracer_forward,tracer_backward), then m,velocity_exact;\n"
     "FILE.png|.pdf|.svg gets the plot: mean velocity with its min-max band\n"
     "against density, the paper's curve, and the residual (measured minus\n"
-    "theory).  Points run on all cores; the output does not depend on it.\n\n"
+    "theory).  Points run on all cores; the output does not depend on it.\n"
+    "Finished rows go to FILE.partial as they come: run the same command\n"
+    "again after an interruption and it resumes from them.\n\n"
     "  --model slow|speedy  the model (default slow)\n"
     "  --dual               the dual map\n"
     "  -N, --sites N        ring size (required)\n"
@@ -29,40 +32,18 @@ static const char help[] =
     "  -T, --steps T        measure after T steps instead of the periodic regime\n"
     "  --tracer             also the tracers' exact speeds from site 0\n"
     "  --threads J          worker threads (default: all cores)\n"
+    "  --shard I/N          only the I-th of N shards (points i with i mod N =\n"
+    "                       I - 1): a CSV for --merge, for job arrays\n"
+    "  --merge              the arguments are shard CSVs: check that they are one\n"
+    "                       sweep's, every shard once and complete, and merge\n"
+    "                       them into FILE (the unsharded sweep's CSV, or its plot)\n"
     "  -o, --output FILE    .csv, .png, .pdf or .svg (required)\n"
     "  -h, --help           this text\n";
 
-enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS };
+enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
+       OPT_SHARD, OPT_MERGE };
 
 static double frac(uint64_t num, uint64_t den) { return den ? (double)num / (double)den : 0; }
-
-static void write_csv(FILE *fp, const struct sweep *sw)
-{
-    fputs("rho,seed,velocity,flow,transient,period", fp);
-    fputs(sw->tracers ? ",tracer_forward,tracer_backward,m,velocity_exact\n"
-                      : ",m,velocity_exact\n", fp);
-    for (size_t i = 0; i < sw->rho_count * (size_t)sw->seeds; i++) {
-        const struct jam_sweep_result *r = &sw->results[i];
-        double v = frac(r->v_num, r->v_den);
-        fprintf(fp, "%.12g,%llu,%.12g,%.12g,", sw->rhos[i / sw->seeds],
-                (unsigned long long)(1 + i % sw->seeds), v,
-                (double)r->m / (double)sw->n * v);
-        if (r->periodic)
-            fprintf(fp, "%llu,%llu", (unsigned long long)r->transient,
-                    (unsigned long long)r->period);
-        else
-            fputc(',', fp);
-        if (sw->tracers) {
-            if (r->tracers)
-                fprintf(fp, ",%.12g,%.12g", (double)r->fw_num / (double)r->fw_den,
-                        (double)r->bw_num / (double)r->bw_den);
-            else
-                fputs(",,", fp);
-        }
-        fprintf(fp, ",%llu,%llu/%llu\n", (unsigned long long)r->m,
-                (unsigned long long)r->v_num, (unsigned long long)r->v_den);
-    }
-}
 
 #if JAM_HAS_CAIRO
 /* Mean, min and max of the velocity over the seeds, per density; the
@@ -144,13 +125,16 @@ int cmd_sweep(int argc, char **argv)
         { "steps", required_argument, NULL, 'T' },
         { "tracer", no_argument, NULL, OPT_TRACER_S },
         { "threads", required_argument, NULL, OPT_THREADS },
+        { "shard", required_argument, NULL, OPT_SHARD },
+        { "merge", no_argument, NULL, OPT_MERGE },
         { "output", required_argument, NULL, 'o' },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1 };
     const char *output = NULL, *densities = NULL;
-    uint64_t v;
+    uint64_t v, shard = 0, shards = 0;
+    bool merge = false;
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":hN:T:o:", longopts, NULL)) != -1) {
@@ -194,6 +178,13 @@ int cmd_sweep(int argc, char **argv)
                 return rc;
             sw.threads = (unsigned)v;
             break;
+        case OPT_SHARD:
+            if ((rc = sweep_parse_shard(optarg, &shard, &shards)))
+                return rc;
+            break;
+        case OPT_MERGE:
+            merge = true;
+            break;
         case 'o':
             output = optarg;
             break;
@@ -201,14 +192,10 @@ int cmd_sweep(int argc, char **argv)
             return cli_bad_option("sweep", opt, argv);
         }
     }
-    if (optind < argc)
+    if (optind < argc && !merge)
         return cli_fail(CLI_USAGE, "sweep", "unexpected argument '%s'", argv[optind]);
     if (!output)
         return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg");
-    if (!sw.n)
-        return cli_fail(CLI_USAGE, "-N", "give the ring size");
-    if (!densities)
-        return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
     const char *dot = strrchr(output, '.');
     bool csv = dot && strcmp(dot, ".csv") == 0;
 #if JAM_HAS_CAIRO
@@ -219,20 +206,122 @@ int cmd_sweep(int argc, char **argv)
     if (!csv)
         return cli_fail(CLI_USAGE, output, "this jamscope was built without cairo: .csv only");
 #endif
-    if ((rc = sweep_parse_densities(&sw, densities)) != CLI_OK)
-        return rc;
-    if ((rc = sweep_run(&sw)) != CLI_OK) {
-        sweep_free(&sw);
-        return rc;
+    if (shard && !csv)
+        return cli_fail(CLI_USAGE, "--shard", "a shard is a .csv file, merged with --merge");
+    char **rows = NULL;
+    struct sweep_progress progress = { 0 };
+    uint8_t *skip = NULL;
+    size_t total = 0;
+    if (merge) {
+        if (shard || densities || sw.n)
+            return cli_fail(CLI_USAGE, "--merge", "takes only the shard files and -o (their "
+                            "sweep's options are in them)");
+        if (optind == argc)
+            return cli_fail(CLI_USAGE, "--merge", "give the shard CSVs to merge");
+        if ((rc = sweep_merge(argv + optind, (size_t)(argc - optind), &sw, &rows)) != CLI_OK) {
+            sweep_free(&sw);
+            return rc;
+        }
+        total = sw.rho_count * (size_t)sw.seeds;
+    } else {
+        if (!sw.n)
+            return cli_fail(CLI_USAGE, "-N", "give the ring size");
+        if (!densities)
+            return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
+        if ((rc = sweep_parse_densities(&sw, densities)) != CLI_OK)
+            return rc;
+        total = sw.rho_count * (size_t)sw.seeds;
+        sw.results = calloc(total ? total : 1, sizeof *sw.results);
+        skip = calloc(total ? total : 1, 1);
+        if (!sw.results || !skip) {
+            free(skip);
+            sweep_free(&sw);
+            return cli_fail(CLI_FAILED, "sweep", "out of memory");
+        }
+        /* A shard leaves out the other shards' points. */
+        for (size_t i = 0; shard && i < total; i++)
+            skip[i] = i % shards != shard - 1;
+        char identity[512];
+        sweep_identity(&sw, identity, sizeof identity);
+        char id[600];
+        if (shard)
+            snprintf(id, sizeof id, "shard %llu/%llu %s", (unsigned long long)shard,
+                     (unsigned long long)shards, identity);
+        else
+            snprintf(id, sizeof id, "%s", identity);
+        bool resumable = strcmp(output, "-") != 0 && strncmp(output, "/dev/", 5) != 0;
+        if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK) {
+            sweep_progress_close(&progress, false);
+            free(skip);
+            sweep_free(&sw);
+            return rc;
+        }
+        if (progress.resumed)
+            printf("sweep: resumed %zu of %zu points from %s\n", progress.resumed, total,
+                   progress.path);
+        sw.skip = skip;
+        if ((rc = sweep_run(&sw)) != CLI_OK || progress.write_failed) {
+            if (rc == CLI_OK)
+                rc = cli_fail(CLI_FAILED, progress.path, "write failed");
+            sweep_progress_close(&progress, false);
+            free(skip);
+            sweep_free(&sw);
+            return rc;
+        }
+        rows = progress.rows;
+        if (!rows) {
+            /* Not resumable (stdout): the rows from the results. */
+            rows = calloc(total ? total : 1, sizeof *rows);
+            for (size_t i = 0; rows && i < total; i++) {
+                char row[256];
+                if (skip[i])
+                    continue;
+                sweep_format_row(&sw, i, row, sizeof row);
+                rows[i] = strdup(row);
+            }
+        } else {
+            progress.rows = NULL; /* ours now */
+        }
+        if (shard)
+            snprintf(id, sizeof id, "# jamscope sweep shard %llu/%llu: %s\n",
+                     (unsigned long long)shard, (unsigned long long)shards, identity);
+        sw.skip = NULL;
+        if (shard) {
+            /* The shard's comment line goes first. */
+            struct cli_output o;
+            bool good = rows != NULL;
+            if ((rc = cli_output_open(&o, output)) == CLI_OK) {
+                fputs(id, o.fp);
+                fputs(sweep_csv_header(&sw), o.fp);
+                for (size_t i = 0; good && i < total; i++)
+                    if (!skip[i])
+                        fprintf(o.fp, "%s\n", rows[i]);
+                rc = cli_output_close(&o, good);
+            }
+            sweep_progress_close(&progress, rc == CLI_OK);
+            for (size_t i = 0; rows && i < total; i++)
+                free(rows[i]);
+            free(rows);
+            free(skip);
+            sweep_free(&sw);
+            return rc;
+        }
     }
     struct cli_output out;
     if ((rc = cli_output_open(&out, output)) != CLI_OK) {
+        sweep_progress_close(&progress, false);
+        for (size_t i = 0; rows && i < total; i++)
+            free(rows[i]);
+        free(rows);
+        free(skip);
         sweep_free(&sw);
         return rc;
     }
-    bool ok = true;
+    bool ok = rows != NULL;
     if (csv) {
-        write_csv(out.fp, &sw);
+        fputs(sweep_csv_header(&sw), out.fp);
+        for (size_t i = 0; ok && i < total; i++)
+            fprintf(out.fp, "%s\n", rows[i] ? rows[i] : "");
     } else {
 #if JAM_HAS_CAIRO
         char title[96];
@@ -243,6 +332,11 @@ int cmd_sweep(int argc, char **argv)
 #endif
     }
     rc = cli_output_close(&out, ok);
+    sweep_progress_close(&progress, ok && rc == CLI_OK);
+    for (size_t i = 0; rows && i < total; i++)
+        free(rows[i]);
+    free(rows);
+    free(skip);
     sweep_free(&sw);
     return ok ? rc : CLI_FAILED;
 }

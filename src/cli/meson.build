@@ -17,5 +17,6 @@ cli_sources = files(
   'queue.c',
   'sim.c',
   'stream.c',
+  'sweep_parts.c',
   'sweep_run.c',
 )

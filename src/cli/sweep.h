@@ -15,10 +15,24 @@ struct sweep {
     bool tracers;
     unsigned threads;      /* 0: all cores */
     struct jam_sweep_result *results; /* rho_count * seeds, rho-major */
+    /* Points not to compute (another shard's, or resumed), or NULL. */
+    const uint8_t *skip;
+    /* Called for every point computed, one call at a time, in a worker. */
+    void (*done)(void *ctx, size_t point);
+    void *done_ctx;
 };
 
-/* Runs every point; CLI_OK or CLI_FAILED (printed).  The results do not
- * depend on the number of threads. */
+/* The CSV header of a sweep (with its newline). */
+const char *sweep_csv_header(const struct sweep *sw);
+/* Point i's CSV row, without its newline. */
+void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len);
+/* Reads back the velocity and m of a row (for plots of merged or resumed
+ * sweeps); false if the row is not one of this sweep's. */
+bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r);
+
+/* Runs every point but the skipped ones; CLI_OK or CLI_FAILED (printed).
+ * The results do not depend on the number of threads.  sw->results must
+ * be NULL (allocated here) or hold rho_count * seeds entries. */
 int sweep_run(struct sweep *sw);
 void sweep_free(struct sweep *sw);
 

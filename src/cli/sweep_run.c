@@ -7,6 +7,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -18,6 +19,7 @@ struct work {
     struct sweep *sw;
     atomic_size_t next;
     atomic_int failed;
+    pthread_mutex_t lock; /* one done() at a time */
 };
 
 static void *worker(void *arg)
@@ -29,11 +31,18 @@ static void *worker(void *arg)
         size_t i = atomic_fetch_add(&w->next, 1);
         if (i >= total || atomic_load(&w->failed))
             break;
+        if (sw->skip && sw->skip[i])
+            continue;
         double rho = sw->rhos[i / sw->seeds];
         uint64_t seed = 1 + i % sw->seeds;
         if (jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps, sw->tracers,
-                            &sw->results[i]) == JAM_ENOMEM)
+                            &sw->results[i]) == JAM_ENOMEM) {
             atomic_store(&w->failed, 1);
+        } else if (sw->done) {
+            pthread_mutex_lock(&w->lock);
+            sw->done(sw->done_ctx, i);
+            pthread_mutex_unlock(&w->lock);
+        }
     }
     return NULL;
 }
@@ -41,7 +50,8 @@ static void *worker(void *arg)
 int sweep_run(struct sweep *sw)
 {
     size_t total = sw->rho_count * (size_t)sw->seeds;
-    sw->results = calloc(total ? total : 1, sizeof *sw->results);
+    if (!sw->results)
+        sw->results = calloc(total ? total : 1, sizeof *sw->results);
     if (!sw->results)
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
     unsigned threads = sw->threads;
@@ -51,7 +61,7 @@ int sweep_run(struct sweep *sw)
     }
     if (threads > total)
         threads = total ? (unsigned)total : 1;
-    struct work w = { .sw = sw };
+    struct work w = { .sw = sw, .lock = PTHREAD_MUTEX_INITIALIZER };
     atomic_init(&w.next, 0);
     atomic_init(&w.failed, 0);
     pthread_t *ids = calloc(threads, sizeof *ids);
@@ -77,6 +87,64 @@ void sweep_free(struct sweep *sw)
     free(sw->results);
     sw->rhos = NULL;
     sw->results = NULL;
+}
+
+static double frac(uint64_t num, uint64_t den)
+{
+    return den ? (double)num / (double)den : 0;
+}
+
+const char *sweep_csv_header(const struct sweep *sw)
+{
+    return sw->tracers ? "rho,seed,velocity,flow,transient,period,tracer_forward,"
+                         "tracer_backward,m,velocity_exact\n"
+                       : "rho,seed,velocity,flow,transient,period,m,velocity_exact\n";
+}
+
+void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
+{
+    const struct jam_sweep_result *r = &sw->results[i];
+    double v = frac(r->v_num, r->v_den);
+    int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,", sw->rhos[i / sw->seeds],
+                     (unsigned long long)(1 + i % sw->seeds), v,
+                     (double)r->m / (double)sw->n * v);
+    size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+    if (r->periodic)
+        n = snprintf(buf + at, len - at, "%llu,%llu", (unsigned long long)r->transient,
+                     (unsigned long long)r->period);
+    else
+        n = snprintf(buf + at, len - at, ",");
+    at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
+    if (sw->tracers) {
+        if (r->tracers)
+            n = snprintf(buf + at, len - at, ",%.12g,%.12g", (double)r->fw_num / (double)r->fw_den,
+                         (double)r->bw_num / (double)r->bw_den);
+        else
+            n = snprintf(buf + at, len - at, ",,");
+        at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
+    }
+    snprintf(buf + at, len - at, ",%llu,%llu/%llu", (unsigned long long)r->m,
+             (unsigned long long)r->v_num, (unsigned long long)r->v_den);
+}
+
+bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r)
+{
+    /* The last two fields: m and velocity_exact (num/den). */
+    const char *last = strrchr(row, ',');
+    if (!last || last == row)
+        return false;
+    const char *prev = last - 1;
+    while (prev > row && *prev != ',')
+        prev--;
+    if (*prev != ',')
+        return false;
+    unsigned long long m, num, den;
+    char tail;
+    if (sscanf(prev + 1, "%llu,%llu/%llu%c", &m, &num, &den, &tail) != 3 || den == 0 ||
+        m > sw->n)
+        return false;
+    *r = (struct jam_sweep_result){ .m = m, .v_num = num, .v_den = den };
+    return true;
 }
 
 int sweep_parse_densities(struct sweep *sw, const char *text)
