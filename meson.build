@@ -33,7 +33,12 @@ subdir('src')
 subdir('render')
 subdir('src/cli')
 
+# MPI sweeps (-Dmpi=enabled): OpenMPI from Debian, through meson's mpi
+# dependency.
+mpi_dep = dependency('mpi', language : 'c', required : get_option('mpi'))
+
 cfg = configuration_data()
+cfg.set10('JAM_HAS_MPI', mpi_dep.found())
 cfg.set10('JAM_HAS_PNG', png_dep.found())
 cfg.set10('JAM_HAS_CAIRO', cairo_dep.found())
 cfg.set10('JAM_HAS_OSMESA', osmesa_dep.found() and cairo_dep.found())
@@ -43,7 +48,7 @@ config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 
 threads_dep = dependency('threads')
 jamscope_exe = executable('jamscope', cli_sources, version_h, config_h,
-  dependencies : [core_dep, render_dep, threads_dep],
+  dependencies : [core_dep, render_dep, threads_dep, mpi_dep],
   install : true)
 
 subdir('tests')
@@ -55,6 +60,7 @@ summary({
   'animations (OSMesa)' : osmesa_dep.found() and cairo_dep.found(),
   'GIF (giflib)' : gif_dep.found(),
   'EGL backend' : egl_dep.found(),
+  'MPI sweeps' : mpi_dep.found(),
   'buildtype' : get_option('buildtype'),
   'sanitizers' : get_option('b_sanitize'),
 }, section : 'jamscope')

@@ -24,3 +24,7 @@ endif
 
 run_target('bench-memory', command : [find_program('bench_memory.sh'), jamscope_exe,
                                       meson.project_source_root() / 'gallery' / 'README.md'])
+
+mpirun_bench = find_program('mpirun', required : false)
+run_target('bench-sweep-parts', command : [find_program('bench_sweep_parts.sh'), jamscope_exe]
+           + (mpi_dep.found() and mpirun_bench.found() ? [mpirun_bench.full_path()] : []))

@@ -54,6 +54,10 @@ foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
 endforeach
 
 test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+mpirun = find_program('mpirun', required : false)
+test('mpi', python, suite : 'cli', timeout : 300,
+     args : [files('test_mpi.py'), jamscope_exe, mpi_dep.found() and mpirun.found() ? 'yes' : 'no']
+            + (mpirun.found() ? [mpirun.full_path()] : []))
 test('sweep-parts', python, args : [files('test_sweep_parts.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
 if cairo_dep.found()

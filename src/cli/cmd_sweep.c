@@ -10,6 +10,7 @@
 #include "jam_config.h"
 #include "jamscope_render.h"
 #include "sweep.h"
+#include "sweep_mpi.h"
 #include "sweep_parts.h"
 
 static const char help[] =
@@ -249,7 +250,15 @@ int cmd_sweep(int argc, char **argv)
                      (unsigned long long)shards, identity);
         else
             snprintf(id, sizeof id, "%s", identity);
-        bool resumable = strcmp(output, "-") != 0 && strncmp(output, "/dev/", 5) != 0;
+        /* Under mpirun: this rank's points; rank 0 gathers and writes. */
+        struct sweep_mpi mpi;
+        if ((rc = sweep_mpi_begin(&mpi, &sw, skip)) != CLI_OK) {
+            free(skip);
+            sweep_free(&sw);
+            return rc;
+        }
+        bool resumable = strcmp(output, "-") != 0 && strncmp(output, "/dev/", 5) != 0 &&
+                         mpi.size == 1;
         if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK) {
             sweep_progress_close(&progress, false);
             free(skip);
@@ -260,7 +269,22 @@ int cmd_sweep(int argc, char **argv)
             printf("sweep: resumed %zu of %zu points from %s\n", progress.resumed, total,
                    progress.path);
         sw.skip = skip;
-        if ((rc = sweep_run(&sw)) != CLI_OK || progress.write_failed) {
+        if ((rc = sweep_run(&sw)) == CLI_OK && mpi.size > 1) {
+            rc = sweep_mpi_gather(&mpi, &sw);
+            bool writer = mpi.rank == 0;
+            sweep_mpi_end(&mpi);
+            if (!writer || rc != CLI_OK) {
+                free(skip);
+                sweep_free(&sw);
+                return rc;
+            }
+            /* Rank 0 holds every point now (the shard's, if --shard). */
+            for (size_t i = 0; i < total; i++)
+                skip[i] = shard && i % shards != shard - 1;
+        } else {
+            sweep_mpi_end(&mpi);
+        }
+        if (rc != CLI_OK || progress.write_failed) {
             if (rc == CLI_OK)
                 rc = cli_fail(CLI_FAILED, progress.path, "write failed");
             sweep_progress_close(&progress, false);

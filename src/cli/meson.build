@@ -17,6 +17,7 @@ cli_sources = files(
   'queue.c',
   'sim.c',
   'stream.c',
+  'sweep_mpi.c',
   'sweep_parts.c',
   'sweep_run.c',
 )

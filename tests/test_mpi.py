@@ -1,0 +1,39 @@
+#!/usr/bin/env python3
+"""Sweeps on MPI: `mpirun -n 1`, `-n 2` and `-n 3` (oversubscribed on two
+cores, as root with the flags OpenMPI asks for there) write the CSV and the
+plot the plain run writes, byte for byte.  Skipped (exit 77) when jamscope
+was built without MPI.
+
+usage: test_mpi.py JAMSCOPE MPI_BUILT [MPIRUN]
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+if sys.argv[2] != 'yes' or len(sys.argv) < 4:
+    print('jamscope was built without MPI (-Dmpi=enabled): skipped')
+    sys.exit(77)
+J, MPIRUN = os.path.abspath(sys.argv[1]), sys.argv[3]
+A = ['sweep', '-N', '3000', '--densities', '0.02:0.98:0.04', '--seeds', '3', '--tracer']
+flags = ['--oversubscribe'] + (['--allow-run-as-root'] if os.geteuid() == 0 else [])
+bad = 0
+with tempfile.TemporaryDirectory() as d:
+    os.chdir(d)
+    subprocess.run([J] + A + ['-o', 'plain.csv'], check=True)
+    subprocess.run([J] + A + ['-o', 'plain.svg'], check=True)
+    for n in (1, 2, 3):
+        for ext in ('csv', 'svg') if n == 3 else ('csv',):
+            out = f'mpi{n}.{ext}'
+            p = subprocess.run([MPIRUN] + flags + ['-n', str(n), J] + A + ['-o', out],
+                               capture_output=True, text=True)
+            same = p.returncode == 0 and open(out, 'rb').read() == open('plain.' + ext, 'rb').read()
+            print(('ok  ' if same else 'FAIL') + f' mpirun -n {n}: {out} is the plain run\'s')
+            if not same:
+                print(p.stdout, p.stderr)
+                bad += 1
+    left = sorted(f for f in os.listdir('.') if 'partial' in f or '.tmp.' in f)
+    if left:
+        print('FAIL files left:', left)
+        bad += 1
+sys.exit(1 if bad else 0)
