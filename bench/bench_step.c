@@ -104,6 +104,27 @@ static double rate_plain(jam_ring *a, jam_ring *b)
     return (double)steps / t;
 }
 
+/* Steps per second with a stepper of `threads` threads. */
+static double rate_threads(const struct jam_model *model, jam_ring *a, jam_ring *b,
+                           unsigned threads)
+{
+    jam_stepper *st = jam_stepper_create(model, threads);
+    uint64_t steps = 0;
+    double t0 = now(), t;
+    do {
+        for (int i = 0; i < 8; i++) {
+            jam_stepper_step(st, a, b);
+            jam_ring *tmp = a;
+            a = b;
+            b = tmp;
+        }
+        steps += 8;
+    } while ((t = now() - t0) < budget);
+    jam_stepper_destroy(st);
+    sink += jam_ring_words(a)[0];
+    return (double)steps / t;
+}
+
 static void table_row(const char *kernel, const char *size, double figure, const char *unit,
                       const char *baseline, double base)
 {
@@ -121,6 +142,19 @@ static void other_kernels(void)
     jam_init_parse("random:rho=0.47,seed=3", &spec, NULL, 0);
     const struct jam_model slow = { JAM_RULE_SLOW, false };
 
+    /* Two threads on one ring against one. */
+    for (int e = 20; e <= 26; e += 2) {
+        size_t n = (size_t)1 << e;
+        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_init_fill(&spec, a);
+        double one = rate_threads(&slow, a, b, 1) * (double)n;
+        double two = rate_threads(&slow, a, b, 2) * (double)n;
+        char sz[32];
+        snprintf(sz, sizeof sz, "2^%d", e);
+        table_row("slow step, 2 threads", sz, two, "site updates/s", "1 thread", one);
+        jam_ring_destroy(a);
+        jam_ring_destroy(b);
+    }
     /* The exact jump against stepping the same number of steps. */
     {
         size_t n = 1 << 20;

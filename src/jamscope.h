@@ -108,6 +108,17 @@ void jam_model_step(const struct jam_model *model, const jam_ring *src,
 enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
                                   uint64_t steps);
 
+/* A ring stepped by several threads (stepper.c), each on its share of the
+ * words; the threads live as long as the stepper.  Worth it from about
+ * 2^20 sites.  NULL if out of memory; with fewer threads than asked if
+ * they cannot be made. */
+typedef struct jam_stepper jam_stepper;
+jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads);
+/* dst = T src (src and dst of one size, not the same ring). */
+void jam_stepper_step(jam_stepper *stepper, const jam_ring *src, jam_ring *dst);
+unsigned jam_stepper_threads(const jam_stepper *stepper);
+void jam_stepper_destroy(jam_stepper *stepper);
+
 /* The configuration after `steps` steps, in place, computed directly in
  * O(N) whatever the number of steps (jump.c: the slow model's exact
  * solution by Nishinari and Takahashi; the speedy model is a rotation).

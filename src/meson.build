@@ -14,6 +14,7 @@ core_sources = files(
   'road_init.c',
   'slow.c',
   'speedy.c',
+  'stepper.c',
   'splitmix.c',
   'status.c',
   'sweep.c',
@@ -22,12 +23,15 @@ core_sources = files(
 
 core_inc = include_directories('.', '..')
 
+# POSIX threads for the stepper (part of libc in glibc 2.34 and later).
+core_threads = dependency('threads')
+
 jam_core = static_library('jamscope', core_sources, version_h,
   include_directories : core_inc,
-  dependencies : m_dep,
+  dependencies : [m_dep, core_threads],
   install : false)
 
 core_dep = declare_dependency(
   link_with : jam_core,
   include_directories : core_inc,
-  dependencies : m_dep)
+  dependencies : [m_dep, core_threads])

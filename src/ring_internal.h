@@ -48,6 +48,11 @@ void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual);
 void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
                         size_t count);
 void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst);
+/* The same, for the output words [first, end) only (threads split a step). */
+void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
+                         size_t first, size_t end);
+void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
+                           size_t end);
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count);
 

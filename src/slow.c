@@ -33,24 +33,36 @@ static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
     return rule184(l, x, r) ^ inv;
 }
 
-void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
+void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
+                         size_t first, size_t end)
 {
     const uint64_t inv = dual ? ~(uint64_t)0 : 0;
     const uint64_t *s = src->w;
     uint64_t *d = dst->w;
     const size_t words = src->words;
 
-    d[0] = edge_word(src, 0, inv);
+    size_t a = first, b = end;
+    if (a == 0 && b > 0)
+        d[a++] = edge_word(src, 0, inv);
+    if (b == words && b > a)
+        b--;
     /* The interior, free of wrap logic so the compiler can vectorise it. */
-    for (size_t i = 1; i + 1 < words; i++) {
+    for (size_t i = a; i < b; i++) {
         uint64_t x = s[i] ^ inv;
         uint64_t l = (x << 1) | ((s[i - 1] ^ inv) >> 63);
         uint64_t r = (x >> 1) | ((s[i + 1] ^ inv) << 63);
         d[i] = rule184(l, x, r) ^ inv;
     }
-    if (words > 1)
-        d[words - 1] = edge_word(src, words - 1, inv);
-    d[words - 1] &= src->last_mask;
+    if (end == words) {
+        if (words > 1 && b >= a && first < words)
+            d[words - 1] = edge_word(src, words - 1, inv);
+        d[words - 1] &= src->last_mask;
+    }
+}
+
+void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
+{
+    jam_slow_step_words(src, dst, dual, 0, src->words);
 }
 
 void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,

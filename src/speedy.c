@@ -15,10 +15,16 @@
  */
 #include "ring_internal.h"
 
+void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
+                           size_t end)
+{
+    for (size_t i = first; i < end; i++)
+        dst->w[i] = ring_right_word(src, i);
+}
+
 void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst)
 {
-    for (size_t i = 0; i < src->words; i++)
-        dst->w[i] = ring_right_word(src, i);
+    jam_speedy_step_words(src, dst, 0, src->words);
 }
 
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,

@@ -114,6 +114,7 @@ jam_ring *cli_run_initial(const struct cli_run *run);
 struct cli_sim {
     const struct cli_run *run;
     jam_ring *cur, *next;  /* ring lattice */
+    jam_stepper *stepper;  /* two threads for a big ring, or NULL */
     jam_road *road, *road_next; /* the road */
     struct jam_road_moves moves; /* of the road's next step */
     bool road_stepped;     /* road_next and moves hold the next step */

@@ -7,6 +7,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -47,6 +48,10 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
         sim->next = jam_ring_create(n);
         if (!sim->cur || !sim->next)
             goto oom;
+        /* A big ring is stepped by two threads (from 2^20 sites a step
+         * takes long enough to share). */
+        if (n >= (size_t)1 << 20 && run->threads != 1 && sysconf(_SC_NPROCESSORS_ONLN) >= 2)
+            sim->stepper = jam_stepper_create(&run->model, 2);
         /* --start: the configuration at step T0, computed at once. */
         if (run->start && jam_model_advance(&run->model, sim->cur, run->start) != JAM_OK)
             goto oom;
@@ -223,7 +228,10 @@ int cli_sim_step(struct cli_sim *sim)
     sim->jumps_known = false;
     sim->t++;
     if (!sim->line) {
-        jam_model_step(&sim->run->model, sim->cur, sim->next);
+        if (sim->stepper)
+            jam_stepper_step(sim->stepper, sim->cur, sim->next);
+        else
+            jam_model_step(&sim->run->model, sim->cur, sim->next);
         jam_ring *tmp = sim->cur;
         sim->cur = sim->next;
         sim->next = tmp;
@@ -244,6 +252,7 @@ int cli_sim_step(struct cli_sim *sim)
 
 void cli_sim_close(struct cli_sim *sim)
 {
+    jam_stepper_destroy(sim->stepper);
     jam_road_destroy(sim->road);
     jam_road_destroy(sim->road_next);
     free(sim->moves.forward);
