@@ -2,8 +2,9 @@
  * One ring stepped by several threads: each takes a contiguous share of
  * the output words (every word depends only on its own and its two
  * neighbours', so the shares are independent).  The threads are made once
- * and meet at a barrier twice a step, which costs microseconds: worth it
- * from about 2^20 sites, where a step takes ~10 us.
+ * and meet at a barrier twice a step, which costs tens of microseconds:
+ * worth it from about 2^22 sites (measured: 0.43x at 2^20, 1.1x at 2^22,
+ * 1.4x at 2^24, 1.8x at 2^26 with two threads).
  */
 #include <pthread.h>
 #include <stdlib.h>
