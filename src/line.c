@@ -78,7 +78,16 @@ void jam_line_step(jam_line *line)
 {
     if (line->t >= line->steps)
         return;
-    jam_model_step(&line->model, line->cur, line->next);
+    /* The slow rule: only the sites still exact after this step,
+     * [t + 1, n - 2 - t], are worth computing (the rest is outside the cone
+     * the remaining steps read), which halves the work over a run. */
+    size_t n = line->cur->sites, t = (size_t)line->t;
+    if (line->model.rule == JAM_RULE_SLOW && n >= 2 * t + 3) {
+        size_t first = (t + 1) / 64, end = (n - 2 - t) / 64 + 1;
+        jam_slow_step_words(line->cur, line->next, line->model.dual, first, end);
+    } else {
+        jam_model_step(&line->model, line->cur, line->next);
+    }
     jam_ring *tmp = line->cur;
     line->cur = line->next;
     line->next = tmp;
