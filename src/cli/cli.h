@@ -178,6 +178,8 @@ struct jam_sink;
 int cli_stream(const struct cli_run *run, struct jam_sink *sink, struct cli_output *out);
 /* The threads cli_stream uses: --threads, else 2 on two or more cores. */
 unsigned cli_stream_threads(const struct cli_run *run);
+/* --threads 1|2 of the streaming commands. */
+int cli_parse_stream_threads(const char *text, unsigned *threads);
 
 /* The command line as typed, shell-quoted, for the record in outputs. */
 void cli_set_command_line(int argc, char **argv);

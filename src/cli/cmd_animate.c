@@ -211,12 +211,8 @@ int cmd_animate(int argc, char **argv)
 #endif
             break;
         case OPT_THREADS_A:
-            if ((rc = cli_parse_u64("--threads", optarg, 2, &v)))
+            if ((rc = cli_parse_stream_threads(optarg, &run.threads)))
                 return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--threads", "1 (everything in one thread) or 2 "
-                                "(simulate while the previous frames are drawn)");
-            run.threads = (unsigned)v;
             break;
         default:
             rc = cli_run_option(&run, opt, optarg);

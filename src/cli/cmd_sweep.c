@@ -115,6 +115,19 @@ out:
 }
 #endif
 
+/* What a sweep holds while it runs, released on every way out. */
+static int finish(int rc, struct sweep *sw, struct sweep_progress *progress, bool complete,
+                  char **rows, size_t total, uint8_t *skip)
+{
+    sweep_progress_close(progress, complete);
+    for (size_t i = 0; rows && i < total; i++)
+        free(rows[i]);
+    free(rows);
+    free(skip);
+    sweep_free(sw);
+    return rc;
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -322,25 +335,12 @@ int cmd_sweep(int argc, char **argv)
                         fprintf(o.fp, "%s\n", rows[i]);
                 rc = cli_output_close(&o, good);
             }
-            sweep_progress_close(&progress, rc == CLI_OK);
-            for (size_t i = 0; rows && i < total; i++)
-                free(rows[i]);
-            free(rows);
-            free(skip);
-            sweep_free(&sw);
-            return rc;
+            return finish(rc, &sw, &progress, rc == CLI_OK, rows, total, skip);
         }
     }
     struct cli_output out;
-    if ((rc = cli_output_open(&out, output)) != CLI_OK) {
-        sweep_progress_close(&progress, false);
-        for (size_t i = 0; rows && i < total; i++)
-            free(rows[i]);
-        free(rows);
-        free(skip);
-        sweep_free(&sw);
-        return rc;
-    }
+    if ((rc = cli_output_open(&out, output)) != CLI_OK)
+        return finish(rc, &sw, &progress, false, rows, total, skip);
     bool ok = rows != NULL;
     if (csv) {
         fputs(sweep_csv_header(&sw), out.fp);
@@ -356,11 +356,5 @@ int cmd_sweep(int argc, char **argv)
 #endif
     }
     rc = cli_output_close(&out, ok);
-    sweep_progress_close(&progress, ok && rc == CLI_OK);
-    for (size_t i = 0; rows && i < total; i++)
-        free(rows[i]);
-    free(rows);
-    free(skip);
-    sweep_free(&sw);
-    return ok ? rc : CLI_FAILED;
+    return finish(ok ? rc : CLI_FAILED, &sw, &progress, ok && rc == CLI_OK, rows, total, skip);
 }

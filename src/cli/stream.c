@@ -70,6 +70,18 @@ static enum jam_status emit(struct pipe *p, jam_sink *sink, const struct jam_fra
     return JAM_OK;
 }
 
+int cli_parse_stream_threads(const char *text, unsigned *threads)
+{
+    uint64_t v;
+    int rc = cli_parse_u64("--threads", text, 2, &v);
+    if (rc == CLI_OK && v == 0)
+        rc = cli_fail(CLI_USAGE, "--threads", "1 (everything in one thread) or 2 (simulate "
+                      "while the previous frames are drawn)");
+    if (rc == CLI_OK)
+        *threads = (unsigned)v;
+    return rc;
+}
+
 unsigned cli_stream_threads(const struct cli_run *run)
 {
     if (run->threads)
