@@ -108,13 +108,12 @@ jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_give
     const char *num = text + 10, *plus = strchr(num, '+');
     size_t digits = plus ? (size_t)(plus - num) : strlen(num);
     uint64_t k0 = 0;
-    if (digits == 0 || digits > 9 || strspn(num, "0123456789") < digits) {
+    char detail[200];
+    if (jam_parse_u64(num, digits, 10, UINT32_MAX, &k0, detail, sizeof detail) != JAM_OK) {
         jam_road_destroy(road);
-        return fail(status, JAM_EINVAL, why, why_len,
-                    "blocked: expected blocked:k=K0[+SPEC]");
+        return fail(status, JAM_EINVAL, why, why_len, "blocked: k: %s (expected "
+                    "blocked:k=K0[+SPEC])", detail);
     }
-    for (size_t i = 0; i < digits; i++)
-        k0 = k0 * 10 + (uint64_t)(num[i] - '0');
     if (k0 >= k_given) {
         jam_road_destroy(road);
         return fail(status, JAM_ERANGE, why, why_len,
