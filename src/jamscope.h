@@ -109,8 +109,8 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
                                   uint64_t steps);
 
 /* A ring stepped by several threads (stepper.c), each on its share of the
- * words; the threads live as long as the stepper.  Worth it from about
- * 2^22 sites.  NULL if out of memory; with fewer threads than asked if
+ * words; the threads live as long as the stepper and wait for the next
+ * step spinning briefly, then asleep.  Worth it from about 2^20 sites.  NULL if out of memory; with fewer threads than asked if
  * they cannot be made. */
 typedef struct jam_stepper jam_stepper;
 jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads);

@@ -2,11 +2,10 @@
  * One ring stepped by several threads: each takes a contiguous share of
  * the output words (every word depends only on its own and its two
  * neighbours', so the shares are independent).  The threads are made once
- * and meet at a barrier twice a step, which costs tens of microseconds:
- * worth it from about 2^22 sites (measured: 0.43x at 2^20, 1.1x at 2^22,
- * 1.4x at 2^24, 1.8x at 2^26 with two threads).
+ * and wait for the next step spinning briefly, then asleep.
  */
 #include <pthread.h>
+#include <stdatomic.h>
 #include <stdlib.h>
 
 #include "ring_internal.h"
@@ -17,11 +16,25 @@ struct jam_stepper {
     struct jam_model model;
     unsigned threads;
     pthread_t id[STEPPER_MAX];
-    pthread_barrier_t start, done;
+    /* A step starts when gen moves on; workers spin a little for it (the
+     * next step usually comes within microseconds), then sleep on wake. */
+    atomic_uint_fast64_t gen;
+    atomic_uint finished;  /* workers done with the current step */
+    pthread_mutex_t lock;
+    pthread_cond_t wake;
     const struct jam_ring *src;
     struct jam_ring *dst;
-    bool stop;
+    atomic_bool stop;
 };
+
+#define SPINS 4096
+
+static inline void relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+}
 
 struct share {
     jam_stepper *s;
@@ -44,15 +57,36 @@ static void *worker(void *arg)
 {
     struct share *sh = arg;
     jam_stepper *s = sh->s;
+    uint_fast64_t seen = 0;
     for (;;) {
-        pthread_barrier_wait(&s->start);
-        if (s->stop) {
+        uint_fast64_t g = atomic_load_explicit(&s->gen, memory_order_acquire);
+        for (int spin = 0; g == seen && spin < SPINS; spin++) {
+            relax();
+            g = atomic_load_explicit(&s->gen, memory_order_acquire);
+        }
+        if (g == seen) {
+            pthread_mutex_lock(&s->lock);
+            while ((g = atomic_load_explicit(&s->gen, memory_order_acquire)) == seen)
+                pthread_cond_wait(&s->wake, &s->lock);
+            pthread_mutex_unlock(&s->lock);
+        }
+        seen = g;
+        if (atomic_load(&s->stop)) {
             free(sh);
             return NULL;
         }
         step_share(s, sh->k);
-        pthread_barrier_wait(&s->done);
+        atomic_fetch_add_explicit(&s->finished, 1, memory_order_release);
     }
+}
+
+/* Starts the next step (or the stop) on every worker. */
+static void release_workers(jam_stepper *s)
+{
+    pthread_mutex_lock(&s->lock);
+    atomic_fetch_add_explicit(&s->gen, 1, memory_order_release);
+    pthread_cond_broadcast(&s->wake);
+    pthread_mutex_unlock(&s->lock);
 }
 
 jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads)
@@ -66,8 +100,11 @@ jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads)
         return NULL;
     s->model = *model;
     s->threads = threads;
-    pthread_barrier_init(&s->start, NULL, threads);
-    pthread_barrier_init(&s->done, NULL, threads);
+    atomic_init(&s->gen, 0);
+    atomic_init(&s->finished, 0);
+    atomic_init(&s->stop, false);
+    pthread_mutex_init(&s->lock, NULL);
+    pthread_cond_init(&s->wake, NULL);
     unsigned started = 1;
     for (; started < threads; started++) {
         struct share *sh = malloc(sizeof *sh);
@@ -88,8 +125,8 @@ jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads)
             return NULL;
         s->model = *model;
         s->threads = 1;
-        pthread_barrier_init(&s->start, NULL, 1);
-        pthread_barrier_init(&s->done, NULL, 1);
+        pthread_mutex_init(&s->lock, NULL);
+        pthread_cond_init(&s->wake, NULL);
     }
     return s;
 }
@@ -102,9 +139,12 @@ void jam_stepper_step(jam_stepper *s, const jam_ring *src, jam_ring *dst)
     }
     s->src = src;
     s->dst = dst;
-    pthread_barrier_wait(&s->start);
+    atomic_store_explicit(&s->finished, 0, memory_order_relaxed);
+    release_workers(s);
     step_share(s, 0);
-    pthread_barrier_wait(&s->done);
+    /* The shares are equal: the others finish about when this one does. */
+    while (atomic_load_explicit(&s->finished, memory_order_acquire) < s->threads - 1)
+        relax();
 }
 
 unsigned jam_stepper_threads(const jam_stepper *s)
@@ -117,12 +157,12 @@ void jam_stepper_destroy(jam_stepper *s)
     if (!s)
         return;
     if (s->threads > 1) {
-        s->stop = true;
-        pthread_barrier_wait(&s->start);
+        atomic_store(&s->stop, true);
+        release_workers(s);
         for (unsigned k = 1; k < s->threads; k++)
             pthread_join(s->id[k], NULL);
     }
-    pthread_barrier_destroy(&s->start);
-    pthread_barrier_destroy(&s->done);
+    pthread_mutex_destroy(&s->lock);
+    pthread_cond_destroy(&s->wake);
     free(s);
 }

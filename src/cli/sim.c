@@ -48,10 +48,10 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
         sim->next = jam_ring_create(n);
         if (!sim->cur || !sim->next)
             goto oom;
-        /* A big ring is stepped by two threads: measured (bench), 0.43x at
-         * 2^20 sites (the barriers cost more than half a step), 1.1x at
-         * 2^22, 1.4x at 2^24, 1.8x at 2^26. */
-        if (n >= (size_t)1 << 22 && run->threads != 1 && sysconf(_SC_NPROCESSORS_ONLN) >= 2)
+        /* A big ring is stepped by two threads (measured, bench: 1.8x at
+         * 2^20 sites, 1.95x at 2^24), unless a sink's thread needs the
+         * core (cli_stream). */
+        if (n >= (size_t)1 << 20 && run->threads != 1 && sysconf(_SC_NPROCESSORS_ONLN) >= 2)
             sim->stepper = jam_stepper_create(&run->model, 2);
         /* --start: the configuration at step T0, computed at once. */
         if (run->start && jam_model_advance(&run->model, sim->cur, run->start) != JAM_OK)
