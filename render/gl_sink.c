@@ -232,11 +232,6 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     GL.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 }
 
-static bool bit(const uint64_t *w, size_t x)
-{
-    return w && ((w[x >> 6] >> (x & 63)) & 1);
-}
-
 static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, struct rgb c)
 {
     if (s->cars == s->cap) {
@@ -372,15 +367,15 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
         const uint64_t *lf = f->left ? f->left + y * f->stride : NULL;
         const uint64_t *rt = f->right ? f->right + y * f->stride : NULL;
         for (size_t x = 0; x < n; x++) {
-            if (!bit(occ, x))
+            if (!frame_bit(occ, x))
                 continue;
             m++;
             float tx = (float)x, ty = (float)y;
             struct rgb c = flow->colours[flow->entry[CELL_BLOCKED]];
-            if (bit(lf, x) || bit(rt, x)) {
-                ty += bit(lf, x) ? 1 : -1;
+            if (frame_bit(lf, x) || frame_bit(rt, x)) {
+                ty += frame_bit(lf, x) ? 1 : -1;
                 c = lane_change_colour;
-            } else if (bit(mov, x)) {
+            } else if (frame_bit(mov, x)) {
                 moving++;
                 c = flow->colours[flow->entry[CELL_MOVING]];
                 tx += road ? 1.0f : (float)frame_move(f, x);

@@ -78,9 +78,9 @@ static enum jam_status cycle_by_jumps(const struct jam_model *model, const jam_r
     if (!jam_ring_equal(a, y))
         return JAM_EINVAL; /* the period does not divide N */
     uint64_t p = n, rest = n;
-    for (uint64_t q = 2; q * q <= rest || rest > 1; q++) {
+    for (uint64_t q = 2; rest > 1; q++) {
         if (q * q > rest)
-            q = rest; /* the last prime factor */
+            q = rest; /* what is left is prime */
         if (rest % q)
             continue;
         while (rest % q == 0)

@@ -24,7 +24,6 @@
  * the spec alone; a ring of N sites holds the line's sites 0..N-1, except
  * that pattern and jam wrap round the ring.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>

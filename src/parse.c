@@ -4,7 +4,6 @@
  * these, so they all accept the same spellings and refuse the rest with a
  * message that points at the bad character.  Pure functions of the text.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -120,7 +119,6 @@ static enum jam_status decimal(const char *s, size_t len, size_t offset, double 
         return fail(JAM_EINVAL, why, why_len, "'%.*s' is not a number", (int)len, s);
     memcpy(buf, s, len);
     buf[len] = '\0';
-    errno = 0;
     char *end;
     double v = strtod(buf, &end);
     if (*end || !isfinite(v))

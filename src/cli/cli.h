@@ -146,6 +146,9 @@ int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs)
 /* The tracers' positions and this step's jumps, in the view's sites;
  * CLI_OK or CLI_FAILED (printed: a tracer left the computed region). */
 int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out);
+/* From now on a big ring is stepped by two threads: for callers with no
+ * other thread at work (a sink's thread would want the second core). */
+void cli_sim_share_steps(struct cli_sim *sim);
 /* Steps the tracers (jump first) and the flow; CLI_OK or CLI_FAILED. */
 int cli_sim_step(struct cli_sim *sim);
 void cli_sim_close(struct cli_sim *sim);

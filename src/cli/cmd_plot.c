@@ -35,7 +35,6 @@ static const char help[] =
 enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P };
 
 #if JAM_HAS_CAIRO
-static double frac(uint64_t num, uint64_t den) { return den ? (double)num / (double)den : 0; }
 
 struct arrays {
     double *p[8];
@@ -62,7 +61,7 @@ static void means(const struct sweep *sw, double *out, int what)
         out[d] = 0;
         for (uint64_t s = 0; s < sw->seeds; s++) {
             const struct jam_sweep_result *r = &sw->results[d * sw->seeds + s];
-            double v = what == 0 ? frac(r->v_num, r->v_den)
+            double v = what == 0 ? sweep_velocity(r)
                        : what == 1 ? fabs((double)r->fw_num / (double)r->fw_den)
                                    : fabs((double)r->bw_num / (double)r->bw_den);
             out[d] += v / (double)sw->seeds;

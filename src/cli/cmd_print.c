@@ -60,6 +60,7 @@ int cmd_print(int argc, char **argv)
         cli_run_release(&run);
         return rc;
     }
+    cli_sim_share_steps(&sim);
     /* A road prints its rows joined by '/', row 0 first. */
     size_t rows = run.road ? (size_t)run.rows : 1;
     size_t width = (size_t)run.sites * rows + rows - 1;

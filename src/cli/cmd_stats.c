@@ -576,6 +576,7 @@ int cmd_stats(int argc, char **argv)
         cli_run_release(&run);
         return rc;
     }
+    cli_sim_share_steps(&sim);
     jam_ring *x0 = NULL;
     struct cli_output out = { 0 };
     rc = CLI_FAILED;

@@ -48,11 +48,6 @@ int cli_sim_open(struct cli_sim *sim, const struct cli_run *run, const int64_t *
         sim->next = jam_ring_create(n);
         if (!sim->cur || !sim->next)
             goto oom;
-        /* A big ring is stepped by two threads (measured, bench: 1.8x at
-         * 2^20 sites, 1.95x at 2^24), unless a sink's thread needs the
-         * core (cli_stream). */
-        if (n >= (size_t)1 << 20 && run->threads != 1 && sysconf(_SC_NPROCESSORS_ONLN) >= 2)
-            sim->stepper = jam_stepper_create(&run->model, 2);
         /* --start: the configuration at step T0, computed at once. */
         if (run->start && jam_model_advance(&run->model, sim->cur, run->start) != JAM_OK)
             goto oom;
@@ -200,6 +195,14 @@ const struct jam_road_moves *cli_sim_road_moves(struct cli_sim *sim)
         sim->road_stepped = true;
     }
     return &sim->moves;
+}
+
+void cli_sim_share_steps(struct cli_sim *sim)
+{
+    /* Measured (bench): two threads 1.8x one at 2^20 sites, 1.95x at 2^24. */
+    if (!sim->line && !sim->road && !sim->stepper && sim->run->sites >= UINT64_C(1) << 20 &&
+        sim->run->threads != 1 && sysconf(_SC_NPROCESSORS_ONLN) >= 2)
+        sim->stepper = jam_stepper_create(&sim->run->model, 2);
 }
 
 int cli_sim_step(struct cli_sim *sim)

@@ -119,14 +119,12 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
         pipe->queue = cli_queue_start(PIPE_DEPTH, sizeof(struct slot) +
                                       ARRAYS * pipe->words * sizeof(uint64_t),
                                       take_frame, pipe);
-        /* The sink's thread takes the second core: two threads stepping
-         * besides it were slower (measured, 2^22 sites: 3.2 s against
-         * 2.3 s). */
-        if (pipe->queue && sim.stepper) {
-            jam_stepper_destroy(sim.stepper);
-            sim.stepper = NULL;
-        }
     }
+    /* The sink's thread, if there is one, takes the second core: two
+     * threads stepping besides it were slower (measured, 2^22 sites: 3.2 s
+     * against 1.3 s). */
+    if (!pipe->queue)
+        cli_sim_share_steps(&sim);
 
     for (uint64_t t = 0; st == JAM_OK; t++) {
         if (run.road) {

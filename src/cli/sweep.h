@@ -22,6 +22,9 @@ struct sweep {
     void *done_ctx;
 };
 
+/* A point's velocity, v_num / v_den (0 without one). */
+double sweep_velocity(const struct jam_sweep_result *r);
+
 /* The CSV header of a sweep (with its newline). */
 const char *sweep_csv_header(const struct sweep *sw);
 /* Point i's CSV row, without its newline. */

@@ -89,9 +89,9 @@ void sweep_free(struct sweep *sw)
     sw->results = NULL;
 }
 
-static double frac(uint64_t num, uint64_t den)
+double sweep_velocity(const struct jam_sweep_result *r)
 {
-    return den ? (double)num / (double)den : 0;
+    return r->v_den ? (double)r->v_num / (double)r->v_den : 0;
 }
 
 const char *sweep_csv_header(const struct sweep *sw)
@@ -104,7 +104,7 @@ const char *sweep_csv_header(const struct sweep *sw)
 void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
 {
     const struct jam_sweep_result *r = &sw->results[i];
-    double v = frac(r->v_num, r->v_den);
+    double v = sweep_velocity(r);
     int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,", sw->rhos[i / sw->seeds],
                      (unsigned long long)(1 + i % sw->seeds), v,
                      (double)r->m / (double)sw->n * v);
