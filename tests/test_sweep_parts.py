@@ -91,6 +91,16 @@ with tempfile.TemporaryDirectory() as d:
           f'the restart resumes the {done} finished rows and redoes the torn one ({r.stdout.strip()})')
     check(open('r.csv').read() == open('ref.csv').read() and not os.path.exists('r.csv.partial'),
           'the resumed sweep ends with the uninterrupted CSV, and no partial file')
+    # A shard resumes too, and its CSV still holds all its rows.
+    lines = open('p3-2.csv').read().splitlines()
+    sweep_line = lines[0].replace('# jamscope sweep shard 2/3: ', '# jamscope sweep partial: shard 2/3 ')
+    with open('again.csv.partial', 'w') as f:
+        f.write(sweep_line + '\n')
+        for r, row in enumerate(lines[2:6]):
+            f.write(f'{3 * r + 1}\t{row}\n')
+    p = run('sweep', *A, '--shard', '2/3', '-o', 'again.csv')
+    check('resumed 4 of' in p.stdout and open('again.csv').read() == open('p3-2.csv').read(),
+          f'a resumed shard writes the same CSV ({p.stdout.strip()})')
     # A partial file of another sweep is not taken for this one's.
     open('x.csv.partial', 'w').write('# jamscope sweep partial: model=slow N=1\n0\t1,2,3\n')
     p = run('sweep', *A, '-o', 'x.csv', code=2)

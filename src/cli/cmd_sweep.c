@@ -44,8 +44,6 @@ static const char help[] =
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
        OPT_SHARD, OPT_MERGE };
 
-static double frac(uint64_t num, uint64_t den) { return den ? (double)num / (double)den : 0; }
-
 #if JAM_HAS_CAIRO
 /* Mean, min and max of the velocity over the seeds, per density; the
  * residual against the theory at each point's own density m/N. */
@@ -66,7 +64,7 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
         hi[d] = -INFINITY;
         for (uint64_t s = 0; s < sw->seeds; s++) {
             const struct jam_sweep_result *r = &sw->results[d * sw->seeds + s];
-            double v = frac(r->v_num, r->v_den);
+            double v = sweep_velocity(r);
             mean[d] += v / (double)sw->seeds;
             lo[d] = v < lo[d] ? v : lo[d];
             hi[d] = v > hi[d] ? v : hi[d];
@@ -114,6 +112,12 @@ out:
     return rc;
 }
 #endif
+
+/* Whether point i is this run's: all of them, or shard I/N's. */
+static bool in_shard(size_t i, uint64_t shard, uint64_t shards)
+{
+    return !shard || i % shards == shard - 1;
+}
 
 /* What a sweep holds while it runs, released on every way out. */
 static int finish(int rc, struct sweep *sw, struct sweep_progress *progress, bool complete,
@@ -226,16 +230,15 @@ int cmd_sweep(int argc, char **argv)
     struct sweep_progress progress = { 0 };
     uint8_t *skip = NULL;
     size_t total = 0;
+    char identity[512] = "";
     if (merge) {
         if (shard || densities || sw.n)
             return cli_fail(CLI_USAGE, "--merge", "takes only the shard files and -o (their "
                             "sweep's options are in them)");
         if (optind == argc)
             return cli_fail(CLI_USAGE, "--merge", "give the shard CSVs to merge");
-        if ((rc = sweep_merge(argv + optind, (size_t)(argc - optind), &sw, &rows)) != CLI_OK) {
-            sweep_free(&sw);
-            return rc;
-        }
+        if ((rc = sweep_merge(argv + optind, (size_t)(argc - optind), &sw, &rows)) != CLI_OK)
+            return finish(rc, &sw, &progress, false, rows, total, skip);
         total = sw.rho_count * (size_t)sw.seeds;
     } else {
         if (!sw.n)
@@ -247,15 +250,12 @@ int cmd_sweep(int argc, char **argv)
         total = sw.rho_count * (size_t)sw.seeds;
         sw.results = calloc(total ? total : 1, sizeof *sw.results);
         skip = calloc(total ? total : 1, 1);
-        if (!sw.results || !skip) {
-            free(skip);
-            sweep_free(&sw);
-            return cli_fail(CLI_FAILED, "sweep", "out of memory");
-        }
+        if (!sw.results || !skip)
+            return finish(cli_fail(CLI_FAILED, "sweep", "out of memory"), &sw, &progress, false,
+                          rows, total, skip);
         /* A shard leaves out the other shards' points. */
-        for (size_t i = 0; shard && i < total; i++)
-            skip[i] = i % shards != shard - 1;
-        char identity[512];
+        for (size_t i = 0; i < total; i++)
+            skip[i] = !in_shard(i, shard, shards);
         sweep_identity(&sw, identity, sizeof identity);
         char id[600];
         if (shard)
@@ -265,19 +265,12 @@ int cmd_sweep(int argc, char **argv)
             snprintf(id, sizeof id, "%s", identity);
         /* Under mpirun: this rank's points; rank 0 gathers and writes. */
         struct sweep_mpi mpi;
-        if ((rc = sweep_mpi_begin(&mpi, &sw, skip)) != CLI_OK) {
-            free(skip);
-            sweep_free(&sw);
-            return rc;
-        }
+        if ((rc = sweep_mpi_begin(&mpi, &sw, skip)) != CLI_OK)
+            return finish(rc, &sw, &progress, false, rows, total, skip);
         bool resumable = strcmp(output, "-") != 0 && strncmp(output, "/dev/", 5) != 0 &&
                          mpi.size == 1;
-        if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK) {
-            sweep_progress_close(&progress, false);
-            free(skip);
-            sweep_free(&sw);
-            return rc;
-        }
+        if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK)
+            return finish(rc, &sw, &progress, false, rows, total, skip);
         if (progress.resumed)
             printf("sweep: resumed %zu of %zu points from %s\n", progress.resumed, total,
                    progress.path);
@@ -286,32 +279,23 @@ int cmd_sweep(int argc, char **argv)
             rc = sweep_mpi_gather(&mpi, &sw);
             bool writer = mpi.rank == 0;
             sweep_mpi_end(&mpi);
-            if (!writer || rc != CLI_OK) {
-                free(skip);
-                sweep_free(&sw);
-                return rc;
-            }
-            /* Rank 0 holds every point now (the shard's, if --shard). */
-            for (size_t i = 0; i < total; i++)
-                skip[i] = shard && i % shards != shard - 1;
+            if (!writer || rc != CLI_OK)
+                return finish(rc, &sw, &progress, false, rows, total, skip);
         } else {
             sweep_mpi_end(&mpi);
         }
-        if (rc != CLI_OK || progress.write_failed) {
-            if (rc == CLI_OK)
-                rc = cli_fail(CLI_FAILED, progress.path, "write failed");
-            sweep_progress_close(&progress, false);
-            free(skip);
-            sweep_free(&sw);
-            return rc;
-        }
+        if (rc == CLI_OK && progress.write_failed)
+            rc = cli_fail(CLI_FAILED, progress.path, "write failed");
+        if (rc != CLI_OK)
+            return finish(rc, &sw, &progress, false, rows, total, skip);
         rows = progress.rows;
         if (!rows) {
-            /* Not resumable (stdout): the rows from the results. */
+            /* Not resumable (stdout, MPI): the rows from the results (rank 0
+             * holds every point now). */
             rows = calloc(total ? total : 1, sizeof *rows);
             for (size_t i = 0; rows && i < total; i++) {
                 char row[256];
-                if (skip[i])
+                if (!in_shard(i, shard, shards))
                     continue;
                 sweep_format_row(&sw, i, row, sizeof row);
                 rows[i] = strdup(row);
@@ -319,33 +303,21 @@ int cmd_sweep(int argc, char **argv)
         } else {
             progress.rows = NULL; /* ours now */
         }
-        if (shard)
-            snprintf(id, sizeof id, "# jamscope sweep shard %llu/%llu: %s\n",
-                     (unsigned long long)shard, (unsigned long long)shards, identity);
         sw.skip = NULL;
-        if (shard) {
-            /* The shard's comment line goes first. */
-            struct cli_output o;
-            bool good = rows != NULL;
-            if ((rc = cli_output_open(&o, output)) == CLI_OK) {
-                fputs(id, o.fp);
-                fputs(sweep_csv_header(&sw), o.fp);
-                for (size_t i = 0; good && i < total; i++)
-                    if (!skip[i])
-                        fprintf(o.fp, "%s\n", rows[i]);
-                rc = cli_output_close(&o, good);
-            }
-            return finish(rc, &sw, &progress, rc == CLI_OK, rows, total, skip);
-        }
     }
     struct cli_output out;
     if ((rc = cli_output_open(&out, output)) != CLI_OK)
         return finish(rc, &sw, &progress, false, rows, total, skip);
     bool ok = rows != NULL;
     if (csv) {
+        /* A shard's CSV starts with the line --merge checks it by. */
+        if (shard)
+            fprintf(out.fp, "# jamscope sweep shard %llu/%llu: %s\n", (unsigned long long)shard,
+                    (unsigned long long)shards, identity);
         fputs(sweep_csv_header(&sw), out.fp);
         for (size_t i = 0; ok && i < total; i++)
-            fprintf(out.fp, "%s\n", rows[i] ? rows[i] : "");
+            if (in_shard(i, shard, shards))
+                fprintf(out.fp, "%s\n", rows[i] ? rows[i] : "");
     } else {
 #if JAM_HAS_CAIRO
         char title[96];
