@@ -125,6 +125,63 @@ static double rate_threads(const struct jam_model *model, jam_ring *a, jam_ring 
     return (double)steps / t;
 }
 
+/* Steps per second in passes of JAM_PASS_STEPS steps (temporal blocking). */
+static double rate_pass(const struct jam_model *model, jam_ring *a, jam_ring *b,
+                        unsigned threads)
+{
+    jam_stepper *st = jam_stepper_create(model, threads);
+    uint64_t steps = 0;
+    double t0 = now(), t;
+    do {
+        jam_stepper_advance(st, a, b, JAM_PASS_STEPS);
+        jam_ring *tmp = a;
+        a = b;
+        b = tmp;
+        steps += JAM_PASS_STEPS;
+    } while ((t = now() - t0) < budget);
+    jam_stepper_destroy(st);
+    sink += jam_ring_words(a)[0];
+    return (double)steps / t;
+}
+
+/* Many steps with nothing drawn between them (sweeps, transients, --start
+ * below the jump's threshold): a step a pass over the ring against
+ * JAM_PASS_STEPS steps a pass, and both against memcpy, the bound of the
+ * first past the caches. */
+static void passes(void)
+{
+    printf("\nslow model, many steps with nothing drawn: temporal blocking (%d steps a pass)\n"
+           "against one step a pass; site updates per second\n\n", JAM_PASS_STEPS);
+    printf("%-6s %7s %12s %12s %12s %12s %12s %11s %11s\n", "N", "threads", "step/pass",
+           "64/pass", "memcpy", "64/step", "step/copy", "64/copy", "64: 2 vs 1");
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.5,seed=1", &spec, NULL, 0);
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    for (int e = 16; e <= 28; e += e < 24 ? 4 : 2) {
+        size_t n = (size_t)1 << e;
+        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        if (!a || !b)
+            exit(1);
+        jam_init_fill(&spec, a);
+        size_t bytes = jam_ring_word_count(a) * sizeof(uint64_t);
+        double copy = rate_memcpy(jam_ring_words_mut(b), jam_ring_words(a), bytes) * (double)n;
+        double one_pass1 = 0;
+        for (unsigned th = 1; th <= 2; th++) {
+            double step = rate_threads(&slow, a, b, th) * (double)n;
+            double pass = rate_pass(&slow, a, b, th) * (double)n;
+            if (th == 1)
+                one_pass1 = pass;
+            printf("2^%-4d %7u %12.3g %12.3g %12.3g %11.2fx %11.2fx %10.2fx ", e, th, step,
+                   pass, copy, pass / step, step / copy, pass / copy);
+            if (th == 2)
+                printf("%10.2fx", pass / one_pass1);
+            printf("\n");
+        }
+        jam_ring_destroy(a);
+        jam_ring_destroy(b);
+    }
+}
+
 static void table_row(const char *kernel, const char *size, double figure, const char *unit,
                       const char *baseline, double base)
 {
@@ -279,6 +336,7 @@ int main(int argc, char **argv)
         free(y);
     }
 
+    passes();
     other_kernels();
 
     /* The unbounded line: a window of 10^4 sites over 10^5 steps, computed

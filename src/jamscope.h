@@ -103,6 +103,24 @@ enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule);
 void jam_model_step(const struct jam_model *model, const jam_ring *src,
                     jam_ring *dst);
 
+/* The vector instructions of the ring kernels (x86-64; elsewhere always
+ * the baseline): the best the processor has, chosen at the first step.
+ * jam_isa_limit caps it (for tests and benchmarks that compare the
+ * variants; call it while nothing is stepping) and returns the one in use. */
+enum jam_isa { JAM_ISA_BASELINE, JAM_ISA_AVX2, JAM_ISA_AVX512 };
+enum jam_isa jam_isa_best(void);
+enum jam_isa jam_isa_active(void);
+enum jam_isa jam_isa_limit(enum jam_isa max);
+const char *jam_isa_name(enum jam_isa isa);
+
+/* dst = T^steps src (src and dst distinct, of one size) for 1 <= steps <=
+ * JAM_PASS_STEPS, in one pass over the ring: the slow model by temporal
+ * blocking (cache-sized blocks stepped up to 64 times in the cache), the
+ * speedy one by a rotation.  What jam_model_advance does between jumps. */
+#define JAM_PASS_STEPS 64
+void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
+                            jam_ring *dst, unsigned steps);
+
 /* Steps `ring` forward `steps` times in place (one scratch ring is
  * allocated for it); JAM_ENOMEM if that fails. */
 enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
@@ -110,12 +128,17 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
 
 /* A ring stepped by several threads (stepper.c), each on its share of the
  * words; the threads live as long as the stepper and wait for the next
- * step spinning briefly, then asleep.  Worth it from about 2^20 sites.  NULL if out of memory; with fewer threads than asked if
- * they cannot be made. */
+ * step spinning briefly, then asleep.  Worth it from about 2^20 sites.
+ * NULL if out of memory; with fewer threads than asked if they cannot be
+ * made. */
 typedef struct jam_stepper jam_stepper;
 jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads);
 /* dst = T src (src and dst of one size, not the same ring). */
 void jam_stepper_step(jam_stepper *stepper, const jam_ring *src, jam_ring *dst);
+/* dst = T^steps src, 1 <= steps <= JAM_PASS_STEPS, as jam_model_advance_pass
+ * does it, each thread on its share. */
+void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *dst,
+                         unsigned steps);
 unsigned jam_stepper_threads(const jam_stepper *stepper);
 void jam_stepper_destroy(jam_stepper *stepper);
 

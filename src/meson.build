@@ -1,7 +1,9 @@
 # The core: plain C11, libc and libm only, no render dependency.
 core_sources = files(
+  'blocked.c',
   'cycle.c',
   'init_spec.c',
+  'isa.c',
   'jump.c',
   'parse.c',
   'line.c',

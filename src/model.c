@@ -42,8 +42,31 @@ void jam_model_step(const struct jam_model *model, const jam_ring *src,
     }
 }
 
+void jam_model_advance_words(const struct jam_model *model, const jam_ring *src,
+                             jam_ring *dst, unsigned steps, size_t first, size_t end)
+{
+    switch (model->rule) {
+    case JAM_RULE_SLOW:
+        jam_slow_advance_words(src, dst, model->dual, steps, first, end);
+        return;
+    case JAM_RULE_SPEEDY:
+        jam_speedy_advance_words(src, dst, steps, first, end);
+        return;
+    }
+}
+
+void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
+                            jam_ring *dst, unsigned steps)
+{
+    if (steps == 1)
+        jam_model_step(model, src, dst);
+    else
+        jam_model_advance_words(model, src, dst, steps, 0, src->words);
+}
+
 /* Measured: the jump costs about 60 ns a site, a step about 0.01 ns. */
 #define JUMP_FROM_STEPS 8192
+#define PASS_FROM_SITES ((size_t)1 << 22)
 
 enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
                                   uint64_t steps)
@@ -57,9 +80,15 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
     jam_ring *scratch = jam_ring_create(ring->sites);
     if (!scratch)
         return JAM_ENOMEM;
-    /* Swap the word arrays, not the rings, so `ring` keeps its identity. */
-    for (uint64_t t = 0; t < steps; t++) {
-        jam_model_step(model, ring, scratch);
+    /* Swap the word arrays, not the rings, so `ring` keeps its identity.
+     * Rings in the caches step faster one step a pass (measured: 0.93x at
+     * 2^20 sites for 64 steps a pass, 1.2x at 2^24, 2.4x at 2^28). */
+    unsigned most = model->rule == JAM_RULE_SLOW && ring->sites < PASS_FROM_SITES
+                        ? 1 : JAM_PASS_STEPS;
+    for (uint64_t t = 0; t < steps;) {
+        unsigned k = steps - t < most ? (unsigned)(steps - t) : most;
+        jam_model_advance_pass(model, ring, scratch, k);
+        t += k;
         uint64_t *w = ring->w;
         ring->w = scratch->w;
         scratch->w = w;

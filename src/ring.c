@@ -29,7 +29,11 @@ jam_ring *jam_ring_create(size_t n)
     jam_ring *r = malloc(sizeof *r);
     if (!r)
         return NULL;
-    r->w = calloc(1, bytes);
+    /* On a cache line: the step's vector stores then split none. */
+    size_t padded = (bytes + 63) & ~(size_t)63;
+    r->w = padded >= bytes ? aligned_alloc(64, padded) : NULL;
+    if (r->w)
+        memset(r->w, 0, padded);
     if (!r->w) {
         free(r);
         return NULL;

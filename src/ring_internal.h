@@ -43,6 +43,35 @@ static inline uint64_t ring_right_word(const struct jam_ring *r, size_t i)
     return (r->w[i] >> 1) | next;
 }
 
+/* 64 sites of the ring from site `start` (any integer, taken mod N). */
+static inline uint64_t ring_sites_word(const struct jam_ring *r, int64_t start)
+{
+    const int64_t n = (int64_t)r->sites;
+    int64_t s = start % n;
+    if (s < 0)
+        s += n;
+    /* Inside the full words (no site past N, no wrap): one or two loads. */
+    if (s + 64 <= (int64_t)(r->sites & ~(size_t)63)) {
+        size_t i = (size_t)s >> 6;
+        unsigned k = (unsigned)s & 63;
+        return k ? (r->w[i] >> k) | (r->w[i + 1] << (64 - k)) : r->w[i];
+    }
+    uint64_t w = 0;
+    for (unsigned b = 0; b < 64; b++) {
+        w |= (uint64_t)ring_bit(r, (size_t)s) << b;
+        if (++s == n)
+            s = 0;
+    }
+    return w;
+}
+
+/* Rule 184 on 64 sites at once: a particle arrives from the left into an
+ * empty site, or stays blocked by the one on its right. */
+static inline uint64_t rule184(uint64_t left, uint64_t self, uint64_t right)
+{
+    return (left & ~self) | (self & right);
+}
+
 /* The kernels behind jam_model_step and jam_model_displacements. */
 void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual);
 void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
@@ -53,6 +82,15 @@ void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool 
                          size_t first, size_t end);
 void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
                            size_t end);
+/* dst = T^steps src (or T*^steps) for the output words [first, end), in
+ * one pass over the ring; steps <= JAM_PASS_STEPS.  The slow model's by
+ * cache-sized blocks (blocked.c), the speedy one's a rotation. */
+void jam_slow_advance_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
+                            unsigned steps, size_t first, size_t end);
+void jam_speedy_advance_words(const struct jam_ring *src, struct jam_ring *dst,
+                              unsigned steps, size_t first, size_t end);
+void jam_model_advance_words(const struct jam_model *model, const struct jam_ring *src,
+                             struct jam_ring *dst, unsigned steps, size_t first, size_t end);
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count);
 

@@ -16,12 +16,8 @@
  * same kernel on complemented words (complementing commutes with the
  * shifts), so it costs nothing extra.
  */
+#include "isa.h"
 #include "ring_internal.h"
-
-static inline uint64_t rule184(uint64_t left, uint64_t self, uint64_t right)
-{
-    return (left & ~self) | (self & right);
-}
 
 /* Output word i through the wrap-aware neighbour helpers. */
 static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
@@ -32,6 +28,22 @@ static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
     uint64_t r = ring_right_word(src, i) ^ inv;
     return rule184(l, x, r) ^ inv;
 }
+
+/* The words with both neighbours inside the array, free of wrap logic so
+ * that it vectorises (a variant for each vector width: isa.h). */
+JAM_KERNEL_BODY interior_body(const uint64_t *restrict s, uint64_t *restrict d, uint64_t inv,
+                              size_t a, size_t b)
+{
+    for (size_t i = a; i < b; i++) {
+        uint64_t x = s[i] ^ inv;
+        uint64_t l = (x << 1) | ((s[i - 1] ^ inv) >> 63);
+        uint64_t r = (x >> 1) | ((s[i + 1] ^ inv) << 63);
+        d[i] = rule184(l, x, r) ^ inv;
+    }
+}
+JAM_ISA_VARIANTS(interior, (const uint64_t *restrict s, uint64_t *restrict d, uint64_t inv,
+                            size_t a, size_t b),
+                 (s, d, inv, a, b))
 
 void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
                          size_t first, size_t end)
@@ -46,13 +58,8 @@ void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool 
         d[a++] = edge_word(src, 0, inv);
     if (b == words && b > a)
         b--;
-    /* The interior, free of wrap logic so the compiler can vectorise it. */
-    for (size_t i = a; i < b; i++) {
-        uint64_t x = s[i] ^ inv;
-        uint64_t l = (x << 1) | ((s[i - 1] ^ inv) >> 63);
-        uint64_t r = (x >> 1) | ((s[i + 1] ^ inv) << 63);
-        d[i] = rule184(l, x, r) ^ inv;
-    }
+    if (b > a)
+        interior(s, d, inv, a, b);
     if (end == words) {
         if (words > 1 && b >= a && first < words)
             d[words - 1] = edge_word(src, words - 1, inv);

@@ -13,18 +13,49 @@
  * Rotation commutes with complementing, so T*Y = (T Y*)* = T Y: the dual is
  * the map itself (Theorem 1D-speedy-th), and empty places move forwards too.
  */
+#include "isa.h"
 #include "ring_internal.h"
 
 void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
                            size_t end)
 {
-    for (size_t i = first; i < end; i++)
-        dst->w[i] = ring_right_word(src, i);
+    jam_speedy_advance_words(src, dst, 1, first, end);
 }
 
 void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst)
 {
     jam_speedy_step_words(src, dst, 0, src->words);
+}
+
+/* d[i] = the 64 sites from bit k of s[i] on, 0 < k < 64. */
+JAM_KERNEL_BODY shift_body(const uint64_t *restrict s, uint64_t *restrict d, unsigned k,
+                           size_t first, size_t end)
+{
+    for (size_t i = first; i < end; i++)
+        d[i] = (s[i] >> k) | (s[i + 1] << (64 - k));
+}
+JAM_ISA_VARIANTS(shift, (const uint64_t *restrict s, uint64_t *restrict d, unsigned k,
+                         size_t first, size_t end),
+                 (s, d, k, first, end))
+
+void jam_speedy_advance_words(const struct jam_ring *src, struct jam_ring *dst,
+                              unsigned steps, size_t first, size_t end)
+{
+    /* T^k moves every site k places back: output word i holds the 64
+     * sites from 64 i + k on. */
+    const size_t full = src->sites >> 6;
+    const unsigned k = steps & 63;
+    const size_t skip = steps >> 6;
+    size_t i = first;
+    if (k && first + skip + 1 < full) {
+        size_t stop = full - skip - 1 < end ? full - skip - 1 : end;
+        shift(src->w + skip, dst->w, k, first, stop);
+        i = stop;
+    }
+    for (; i < end; i++)
+        dst->w[i] = ring_sites_word(src, 64 * (int64_t)i + steps);
+    if (end == src->words)
+        dst->w[src->words - 1] &= src->last_mask;
 }
 
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,

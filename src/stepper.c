@@ -24,6 +24,7 @@ struct jam_stepper {
     pthread_cond_t wake;
     const struct jam_ring *src;
     struct jam_ring *dst;
+    unsigned steps;  /* of the current pass: 1, or up to JAM_PASS_STEPS */
     atomic_bool stop;
 };
 
@@ -47,7 +48,9 @@ static void step_share(jam_stepper *s, unsigned k)
     size_t first = k * per + (k < rem ? k : rem), end = first + per + (k < rem ? 1 : 0);
     if (first == end)
         return;
-    if (s->model.rule == JAM_RULE_SPEEDY)
+    if (s->steps > 1)
+        jam_model_advance_words(&s->model, s->src, s->dst, s->steps, first, end);
+    else if (s->model.rule == JAM_RULE_SPEEDY)
         jam_speedy_step_words(s->src, s->dst, first, end);
     else
         jam_slow_step_words(s->src, s->dst, s->model.dual, first, end);
@@ -133,12 +136,21 @@ jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads)
 
 void jam_stepper_step(jam_stepper *s, const jam_ring *src, jam_ring *dst)
 {
+    jam_stepper_advance(s, src, dst, 1);
+}
+
+void jam_stepper_advance(jam_stepper *s, const jam_ring *src, jam_ring *dst, unsigned steps)
+{
     if (s->threads == 1) {
-        jam_model_step(&s->model, src, dst);
+        if (steps == 1)
+            jam_model_step(&s->model, src, dst);
+        else
+            jam_model_advance_pass(&s->model, src, dst, steps);
         return;
     }
     s->src = src;
     s->dst = dst;
+    s->steps = steps;
     atomic_store_explicit(&s->finished, 0, memory_order_relaxed);
     release_workers(s);
     step_share(s, 0);

@@ -9,7 +9,7 @@ add_test_setup('default', exclude_suites : ['long'], is_default : true,
 oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
 oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
-foreach t : ['kernels', 'cycle', 'init', 'line', 'road', 'jump', 'stepper']
+foreach t : ['kernels', 'cycle', 'init', 'line', 'road', 'jump', 'stepper', 'blocked']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
   test(t, exe, suite : 'core', timeout : 300)
 endforeach

@@ -2,7 +2,8 @@
  * The word-parallel step, particle moves and observables against the
  * per-site oracle, bit for bit, for every model variant on random rings of
  * every size 1..300 and of sizes around multiples of 64 up to 4160, for
- * many steps; plus a seeded sweep whose summed hashes are pinned.
+ * many steps; plus a seeded sweep whose summed hashes are pinned.  All of
+ * it once for each vector variant of the kernels the processor runs.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -125,21 +126,26 @@ int main(void)
         sweep(atoi(only));
         return 0;
     }
-    uint64_t seed = 1;
-    for (size_t n = 1; n <= 300; n++)
-        compare(n, (double)(n % 11) / 10.0, seed++, 40);
-    for (size_t k = 2; k <= 65; k++)
-        for (long d = -1; d <= 1; d++)
-            compare((size_t)((long)(64 * k) + d), 0.2 + 0.6 * (double)(k % 4) / 3.0,
-                    seed++, 25);
-    /* Densities near 1/2 over long runs, through the whole transient. */
-    compare(257, 0.5, 99, 400);
-    compare(1000, 0.55, 100, 600);
+    /* Every vector variant this processor has, the baseline last. */
+    for (int isa = (int)jam_isa_best(); isa >= 0; isa--) {
+        EXPECT(jam_isa_limit((enum jam_isa)isa) == (enum jam_isa)isa, "isa %d", isa);
+        printf("kernels: %s\n", jam_isa_name(jam_isa_active()));
+        uint64_t seed = 1;
+        for (size_t n = 1; n <= 300; n++)
+            compare(n, (double)(n % 11) / 10.0, seed++, 40);
+        for (size_t k = 2; k <= 65; k++)
+            for (long d = -1; d <= 1; d++)
+                compare((size_t)((long)(64 * k) + d), 0.2 + 0.6 * (double)(k % 4) / 3.0,
+                        seed++, 25);
+        /* Densities near 1/2 over long runs, through the whole transient. */
+        compare(257, 0.5, 99, 400);
+        compare(1000, 0.55, 100, 600);
 
-    uint64_t total = sweep(0);
-    const uint64_t expected = UINT64_C(0xc1e437b3a0178898);
-    EXPECT(total == expected, "sweep hash %016llx, expected %016llx",
-           (unsigned long long)total, (unsigned long long)expected);
+        uint64_t total = sweep(0);
+        const uint64_t expected = UINT64_C(0xc1e437b3a0178898);
+        EXPECT(total == expected, "sweep hash %016llx, expected %016llx",
+               (unsigned long long)total, (unsigned long long)expected);
+    }
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
