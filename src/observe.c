@@ -8,44 +8,52 @@
  * >= 2) and of free particles are popcounts of neighbour patterns, one word
  * at a time: a run of ones starts where X & ~L, it is a cluster where also
  * R, and a run of zeros is a hole cluster where ~X & L & ~R.  Only the
- * longest lengths need the runs themselves, walked with find-next-bit.
+ * longest lengths need the runs themselves, walked word by word.
  */
 #include "ring_internal.h"
 
-/* The next site at or after `pos` (an index on the unrolled ring, below
- * 2N) holding `want`, or `limit` if there is none before it. */
-static size_t next_circ(const jam_ring *r, size_t pos, bool want, size_t limit)
-{
-    size_t n = r->sites;
-    for (size_t base = pos >= n ? n : 0; base <= n && pos < limit; base += n) {
-        size_t x = want ? jam_ring_next_set(r, pos - base)
-                        : jam_ring_next_clear(r, pos - base);
-        if (x < n)
-            return base + x < limit ? base + x : limit;
-        pos = base + n;
-    }
-    return limit;
-}
-
+/* The longest runs of ones and of zeros on the ring (the caller has
+ * excluded m = 0 and m = N): one pass over the words, a run at a time
+ * inside a word (count-trailing-zeros), runs that cross words added up,
+ * and the last run joined to the first when the wrap makes them one. */
 static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
 {
-    /* Start at a run of ones that has an empty site behind it, so that no
-     * run is split by the wrap; the caller has excluded m = 0 and m = N. */
-    size_t n = r->sites;
-    size_t start = jam_ring_next_set(r, jam_ring_next_clear(r, 0));
-    if (start == n)
-        start = jam_ring_next_set(r, 0); /* the zeros are all at the end */
-    size_t limit = start + n;
-    *ones = *zeros = 0;
-    for (size_t pos = start; pos < limit;) {
-        size_t end1 = next_circ(r, pos, false, limit);
-        size_t end0 = next_circ(r, end1, true, limit);
-        if (end1 - pos > *ones)
-            *ones = end1 - pos;
-        if (end0 - end1 > *zeros)
-            *zeros = end0 - end1;
-        pos = end0;
+    uint64_t best[2] = { 0, 0 }, cur = 0, head = 0;
+    const unsigned first = ring_bit(r, 0);
+    unsigned val = first;
+    bool in_head = true;
+    for (size_t i = 0; i < r->words; i++) {
+        const unsigned nb = i + 1 < r->words ? 64 : (unsigned)(r->sites - 64 * i);
+        const uint64_t w = r->w[i];
+        for (unsigned pos = 0; pos < nb;) {
+            uint64_t rest = w >> pos;
+            unsigned b = (unsigned)(rest & 1);
+            uint64_t other = b ? ~rest : rest; /* its lowest one: the next other value */
+            unsigned len = other ? (unsigned)__builtin_ctzll(other) : 64 - pos;
+            if (len > nb - pos)
+                len = nb - pos;
+            if (b == val) {
+                cur += len;
+            } else {
+                if (in_head)
+                    head = cur;
+                else if (cur > best[val])
+                    best[val] = cur;
+                in_head = false;
+                val = b;
+                cur = len;
+            }
+            pos += len;
+        }
     }
+    if (val == first)
+        cur += head;
+    else if (head > best[first])
+        best[first] = head;
+    if (cur > best[val])
+        best[val] = cur;
+    *ones = best[1];
+    *zeros = best[0];
 }
 
 void jam_observe(const struct jam_model *model, const jam_ring *ring,
