@@ -2,9 +2,10 @@
  * Site updates per second of the ring kernels against baselines measured in
  * the same run: the per-site oracle (tests/oracle.c) and a memcpy of the
  * ring's bytes (what any kernel that streams its state once per step must
- * pay), and a plain scalar 64-bit word loop of rule 184; then the jump,
- * the cycle search and the tracer against theirs.  Prints figures; it
- * passes or fails nothing.
+ * pay), and a plain scalar 64-bit word loop of rule 184; temporal blocking
+ * against one step a pass; each vector variant; then the jump, the cycle
+ * search, the tracer, the speedy moves, the line and the road against
+ * theirs.  Prints figures; it passes or fails nothing.
  *
  *   bench_step [SECONDS]   time per measurement, default 0.3
  */
@@ -25,6 +26,13 @@ static double now(void)
 
 static double budget = 0.3;
 static volatile uint64_t sink;
+
+/* The targets, as measured on the way (printed last). */
+static struct {
+    double plain20, oracle20; /* one core, 2^20: over the plain word loop, the oracle */
+    double two24;             /* two threads over one at 2^24 */
+    double step28, pass28;    /* at 2^28 over memcpy: a step a pass, 64 a pass */
+} got;
 
 /* Steps per second of the word-parallel kernel. */
 static double rate_fast(const struct jam_model *model, jam_ring *a, jam_ring *b)
@@ -171,6 +179,10 @@ static void passes(void)
             double pass = rate_pass(&slow, a, b, th) * (double)n;
             if (th == 1)
                 one_pass1 = pass;
+            if (th == 1 && e == 28) {
+                got.step28 = step / copy;
+                got.pass28 = pass / copy;
+            }
             printf("2^%-4d %7u %12.3g %12.3g %12.3g %11.2fx %11.2fx %10.2fx ", e, th, step,
                    pass, copy, pass / step, step / copy, pass / copy);
             if (th == 2)
@@ -209,6 +221,8 @@ static void other_kernels(void)
         char sz[32];
         snprintf(sz, sizeof sz, "2^%d", e);
         table_row("slow step, 2 threads", sz, two, "site updates/s", "1 thread", one);
+        if (e == 24)
+            got.two24 = two / one;
         jam_ring_destroy(a);
         jam_ring_destroy(b);
     }
@@ -297,6 +311,88 @@ static void other_kernels(void)
     }
 }
 
+/* Each vector variant of the kernels this processor has, against the
+ * plain scalar word loop: one step at 2^20 sites (in the caches) and
+ * passes of 64 steps at 2^28 (past them). */
+static void variants(void)
+{
+    printf("\nvector variants of the slow step (chosen at run time; tests run each)\n\n");
+    printf("%-24s %14s %14s %12s %14s %14s %12s\n", "variant", "2^20 step", "plain word",
+           "ratio", "2^28 64/pass", "memcpy 2^28", "ratio");
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.5,seed=1", &spec, NULL, 0);
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    size_t small = (size_t)1 << 20, big = (size_t)1 << 28;
+    jam_ring *a = jam_ring_create(small), *b = jam_ring_create(small);
+    jam_ring *c = jam_ring_create(big), *d = jam_ring_create(big);
+    if (!a || !b || !c || !d)
+        exit(1);
+    jam_init_fill(&spec, a);
+    jam_init_fill(&spec, c);
+    double plain = rate_plain(a, b) * (double)small;
+    double copy = rate_memcpy(jam_ring_words_mut(d), jam_ring_words(c),
+                              jam_ring_word_count(c) * sizeof(uint64_t)) * (double)big;
+    for (int isa = (int)jam_isa_best(); isa >= 0; isa--) {
+        jam_isa_limit((enum jam_isa)isa);
+        double step = rate_fast(&slow, a, b) * (double)small;
+        double pass = rate_pass(&slow, c, d, 1) * (double)big;
+        printf("%-24s %14.3g %14.3g %11.2fx %14.3g %14.3g %11.2fx\n",
+               jam_isa_name(jam_isa_active()), step, plain, step / plain, pass, copy,
+               pass / copy);
+    }
+    jam_isa_limit(jam_isa_best());
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    jam_ring_destroy(c);
+    jam_ring_destroy(d);
+}
+
+/* The speedy step with every particle's move, as the diagram's world lines
+ * and tracers need them, against the oracle doing both site by site. */
+static void speedy_moves(void)
+{
+    size_t n = (size_t)1 << 20;
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.3,seed=5", &spec, NULL, 0);
+    const struct jam_model speedy = { JAM_RULE_SPEEDY, false };
+    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    uint8_t *x = malloc(n), *y = malloc(n);
+    uint64_t *disp = malloc(n * sizeof *disp);
+    if (!a || !b || !x || !y || !disp)
+        exit(1);
+    jam_init_fill(&spec, a);
+    oracle_from_ring(a, x);
+    size_t m = jam_ring_count(a);
+    uint64_t steps = 0;
+    double t0 = now(), t;
+    do {
+        jam_model_displacements(&speedy, a, disp, m);
+        jam_model_step(&speedy, a, b);
+        jam_ring *tmp = a;
+        a = b;
+        b = tmp;
+        steps++;
+    } while ((t = now() - t0) < budget);
+    double fast = (double)steps * (double)n / t;
+    sink += disp[0];
+    steps = 0;
+    t0 = now();
+    do {
+        oracle_step(&speedy, x, y, n, disp);
+        uint8_t *tmp = x;
+        x = y;
+        y = tmp;
+        steps++;
+    } while ((t = now() - t0) < budget);
+    table_row("speedy step + moves (0.3)", "2^20", fast, "site updates/s", "per-site oracle",
+              (double)steps * (double)n / t);
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    free(x);
+    free(y);
+    free(disp);
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1)
@@ -309,7 +405,7 @@ int main(int argc, char **argv)
     printf("ring step, site updates per second (one core); baselines in the same run\n\n");
     printf("%-12s %10s %12s %12s %12s %12s %10s %10s %10s\n", "kernel", "N", "fast",
            "plain word", "per-site", "memcpy", "fast/plain", "fast/site", "fast/copy");
-    for (int e = 10; e <= 26; e += e < 16 ? 6 : e < 24 ? 4 : 2) {
+    for (int e = 10; e <= 28; e += e < 16 ? 6 : e < 24 ? 4 : 2) {
         size_t n = (size_t)1 << e;
         jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
         uint8_t *x = malloc(n), *y = malloc(n);
@@ -326,6 +422,10 @@ int main(int argc, char **argv)
             double fast = rate_fast(&kernels[k].model, a, b) * (double)n;
             double site = rate_oracle(&kernels[k].model, x, y, n) * (double)n;
             double plain = rate_plain(a, b) * (double)n;
+            if (e == 20 && k == 0) {
+                got.plain20 = fast / plain;
+                got.oracle20 = fast / site;
+            }
             printf("%-12s %10zu %12.3g %12.3g %12.3g %12.3g %11.2fx %9.0fx %9.2fx\n",
                    kernels[k].name, n, fast, plain, site, copy, fast / plain, fast / site,
                    fast / copy);
@@ -337,7 +437,9 @@ int main(int argc, char **argv)
     }
 
     passes();
+    variants();
     other_kernels();
+    speedy_moves();
 
     /* The unbounded line: a window of 10^4 sites over 10^5 steps, computed
      * through its light cone (2 x 10^5 + 10^4 sites at the start). */
@@ -403,5 +505,12 @@ int main(int argc, char **argv)
         free(y);
         free(arr);
     }
+
+    printf("\nissue 10's targets for the step (what they ask; what this run measured)\n");
+    printf("  one core, 2^20, over the plain word kernel   >= 0.95x   %.2fx\n", got.plain20);
+    printf("  one core, 2^20, over the per-site oracle     >= 150x    %.0fx\n", got.oracle20);
+    printf("  two threads over one, 2^24                   >= 1.6x    %.2fx\n", got.two24);
+    printf("  2^28 over memcpy, one step a pass            >= 0.60x   %.2fx\n", got.step28);
+    printf("  2^28 over memcpy, 64 steps a pass (blocking) beyond 1x  %.2fx\n", got.pass28);
     return 0;
 }

@@ -43,6 +43,17 @@ static inline uint64_t ring_right_word(const struct jam_ring *r, size_t i)
     return (r->w[i] >> 1) | next;
 }
 
+/* `count` (1..64) sites from site s on, s + count <= N: no wrap. */
+static inline uint64_t ring_sites_straight(const struct jam_ring *r, size_t s, unsigned count)
+{
+    size_t i = s >> 6;
+    unsigned k = (unsigned)(s & 63);
+    uint64_t w = r->w[i] >> k;
+    if (k && i + 1 < r->words)
+        w |= r->w[i + 1] << (64 - k);
+    return count == 64 ? w : w & ((UINT64_C(1) << count) - 1);
+}
+
 /* 64 sites of the ring from site `start` (any integer, taken mod N). */
 static inline uint64_t ring_sites_word(const struct jam_ring *r, int64_t start)
 {
@@ -50,12 +61,13 @@ static inline uint64_t ring_sites_word(const struct jam_ring *r, int64_t start)
     int64_t s = start % n;
     if (s < 0)
         s += n;
-    /* Inside the full words (no site past N, no wrap): one or two loads. */
-    if (s + 64 <= (int64_t)(r->sites & ~(size_t)63)) {
-        size_t i = (size_t)s >> 6;
-        unsigned k = (unsigned)s & 63;
-        return k ? (r->w[i] >> k) | (r->w[i + 1] << (64 - k)) : r->w[i];
-    }
+    if (s + 64 <= n)
+        return ring_sites_straight(r, (size_t)s, 64);
+    /* Across the wrap: the sites up to N - 1, then those from 0 on. */
+    unsigned head = (unsigned)(n - s);
+    if (n >= 64)
+        return ring_sites_straight(r, (size_t)s, head) |
+               ring_sites_straight(r, 0, 64 - head) << head;
     uint64_t w = 0;
     for (unsigned b = 0; b < 64; b++) {
         w |= (uint64_t)ring_bit(r, (size_t)s) << b;

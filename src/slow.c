@@ -16,8 +16,12 @@
  * same kernel on complemented words (complementing commutes with the
  * shifts), so it costs nothing extra.
  */
+#include <stdint.h>
+
 #include "isa.h"
 #include "ring_internal.h"
+
+#define STREAM_FROM_WORDS ((size_t)1 << 20)
 
 /* Output word i through the wrap-aware neighbour helpers. */
 static inline uint64_t edge_word(const struct jam_ring *src, size_t i,
@@ -45,6 +49,33 @@ JAM_ISA_VARIANTS(interior, (const uint64_t *restrict s, uint64_t *restrict d, ui
                             size_t a, size_t b),
                  (s, d, inv, a, b))
 
+#if JAM_ISA_DISPATCH
+#include <immintrin.h>
+
+/* The interior for rings past the caches: the same rule with streaming
+ * stores, which write the output without first reading it in (memory
+ * then moves two bytes a byte stepped, not three). */
+JAM_TARGET_AVX512 static void interior_stream(const uint64_t *s, uint64_t *d, uint64_t inv,
+                                              size_t a, size_t b)
+{
+    size_t i = a;
+    for (; i < b && (i & 7); i++)
+        interior_body(s, d, inv, i, i + 1);
+    const __m512i vinv = _mm512_set1_epi64((long long)inv);
+    for (; i + 8 <= b; i += 8) {
+        __m512i x = _mm512_xor_si512(_mm512_loadu_si512(s + i), vinv);
+        __m512i xl = _mm512_xor_si512(_mm512_loadu_si512(s + i - 1), vinv);
+        __m512i xr = _mm512_xor_si512(_mm512_loadu_si512(s + i + 1), vinv);
+        __m512i l = _mm512_or_si512(_mm512_slli_epi64(x, 1), _mm512_srli_epi64(xl, 63));
+        __m512i r = _mm512_or_si512(_mm512_srli_epi64(x, 1), _mm512_slli_epi64(xr, 63));
+        __m512i y = _mm512_or_si512(_mm512_andnot_si512(x, l), _mm512_and_si512(x, r));
+        _mm512_stream_si512((void *)(d + i), _mm512_xor_si512(y, vinv));
+    }
+    interior_body(s, d, inv, i, b);
+    _mm_sfence();
+}
+#endif
+
 void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
                          size_t first, size_t end)
 {
@@ -58,8 +89,16 @@ void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool 
         d[a++] = edge_word(src, 0, inv);
     if (b == words && b > a)
         b--;
-    if (b > a)
-        interior(s, d, inv, a, b);
+    if (b > a) {
+#if JAM_ISA_DISPATCH
+        /* Stream from 2^26 sites (8 MiB a ring), past what caches hold. */
+        if (words >= STREAM_FROM_WORDS && jam_isa_active() == JAM_ISA_AVX512 &&
+            ((uintptr_t)d & 63) == 0)
+            interior_stream(s, d, inv, a, b);
+        else
+#endif
+            interior(s, d, inv, a, b);
+    }
     if (end == words) {
         if (words > 1 && b >= a && first < words)
             d[words - 1] = edge_word(src, words - 1, inv);

@@ -61,16 +61,24 @@ void jam_speedy_advance_words(const struct jam_ring *src, struct jam_ring *dst,
 void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count)
 {
+    /* Particle k's move is the gap to particle k + 1: one walk over the
+     * set bits, word by word. */
     if (count == 0)
         return;
-    size_t first = jam_ring_next_set(r, 0);
-    size_t prev = first;
-    size_t k = 0;
-    for (size_t p = jam_ring_next_set(r, first + 1); p < r->sites && k + 1 < count;
-         p = jam_ring_next_set(r, p + 1)) {
-        disp[k++] = p - prev - 1;
-        prev = p;
-    }
+    size_t k = 0, first = r->sites, prev = r->sites;
+    for (size_t i = 0; i < r->words; i++)
+        for (uint64_t w = r->w[i]; w; w &= w - 1) {
+            size_t p = 64 * i + (size_t)__builtin_ctzll(w);
+            if (first == r->sites) {
+                first = p;
+            } else {
+                if (k + 1 >= count)
+                    goto last;
+                disp[k++] = p - prev - 1;
+            }
+            prev = p;
+        }
+last:
     /* The last particle's gap wraps round to the first one. */
     disp[k] = first + r->sites - prev - 1;
 }

@@ -6,8 +6,9 @@
  * rings of 1..300 sites and rings of one to four blocks and a bit (word
  * counts on either side of the block size, N a multiple of 64 and not),
  * step counts that end inside a pass and on its boundary; jam_model_advance
- * on a ring big enough for it to take passes.  Once for each vector
- * variant the processor runs.
+ * on a ring big enough for it to take passes (and, with the best variant,
+ * for the step's streaming stores).  Once for each vector variant the
+ * processor runs.
  */
 #include <stdlib.h>
 
@@ -85,8 +86,10 @@ int main(void)
                 check(&m, x, 129);
                 jam_ring_destroy(x);
             }
-            /* jam_model_advance takes passes from 2^22 sites on. */
-            size_t n = ((size_t)1 << 22) + 13;
+            /* jam_model_advance takes passes from 2^22 sites on; the step
+             * streams its stores from 2^26 (slow.c). */
+            size_t n = mi == 2 || isa < (int)jam_isa_best() ? ((size_t)1 << 22) + 13
+                                                            : ((size_t)1 << 26) + 77;
             jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n), *z = jam_ring_create(n);
             struct jam_init_spec sp;
             jam_init_parse("random:rho=0.48,seed=6", &sp, NULL, 0);
