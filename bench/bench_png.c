@@ -2,7 +2,8 @@
  * PNG output of space-time diagrams: how fast and how small, per kind of
  * image, under each zlib level, filter and strategy, and end to end through
  * jamscope's PNG sink with its defaults, the time split into simulation
- * and encoding.  Prints figures; passes or fails nothing.
+ * and encoding; simulate-and-emit rates for several shapes.  Prints
+ * figures; passes or fails nothing.
  *
  *   bench_png [quick]
  */
@@ -185,6 +186,57 @@ static void end_to_end(const char *name, const struct run *r,
     fclose(fp);
 }
 
+/* Simulate and emit: every row handed to the PNG sink as a 1-bit row of
+ * words (the sink's input) and downsampled into a paper-style image,
+ * against the same steps with nothing emitted, in one thread. */
+static void simulate_and_emit(size_t n, size_t frames, unsigned side)
+{
+    struct jam_init_spec spec;
+    jam_init_parse("random:rho=0.45,seed=4", &spec, NULL, 0);
+    const struct jam_model model = { JAM_RULE_SLOW, false };
+    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_init_fill(&spec, a);
+    double t0 = now();
+    for (size_t t = 0; t + 1 < frames; t++) {
+        jam_model_step(&model, a, b);
+        jam_ring *tmp = a;
+        a = b;
+        b = tmp;
+    }
+    double alone = now() - t0;
+
+    struct jam_diagram_options o;
+    jam_diagram_options_defaults(&o);
+    o.width = o.height = side;
+    FILE *fp = tmpfile();
+    jam_sink *sink = jam_png_sink_create(fp, &o);
+    struct jam_sink_info info = { n, frames, 0, 1 };
+    jam_init_fill(&spec, a);
+    t0 = now();
+    jam_sink_begin(sink, &info);
+    for (size_t t = 0; t < frames; t++) {
+        struct jam_frame f = { t, &model, n, 1, jam_ring_word_count(a), jam_ring_words(a),
+                               NULL, NULL, 0, true, NULL, NULL, NULL };
+        jam_sink_frame(sink, &f);
+        if (t + 1 == frames)
+            break;
+        jam_model_step(&model, a, b);
+        jam_ring *tmp = a;
+        a = b;
+        b = tmp;
+    }
+    jam_sink_end(sink);
+    double both = now() - t0;
+    double cells = (double)n * (double)frames;
+    printf("  %8zu sites x %7zu rows -> %4u^2   %9.3g sites/s   steps alone %9.3g   %5.2fx   "
+           "%.2f us a row\n", n, frames, side, cells / both, cells / alone, alone / both,
+           1e6 * both / (double)frames);
+    jam_sink_destroy(sink);
+    fclose(fp);
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+}
+
 int main(int argc, char **argv)
 {
     bool quick = argc > 1 && strcmp(argv[1], "quick") == 0;
@@ -209,6 +261,14 @@ int main(int argc, char **argv)
     end_to_end("4096^2 paper (1-bit)", &r, &paper);
     end_to_end("4096^2 flow (2-bit indexed)", &r, &flow);
     end_to_end("4096^2 density (8-bit grey)", &r, &density);
+
+    printf("\nsimulate and emit (every row to the sink as a 1-bit row; target 3e10 "
+           "sites/s), one thread\n");
+    simulate_and_emit((size_t)1 << 20, (size_t)1 << 14, 1024);
+    simulate_and_emit(1000000, 100000, 2000);
+    simulate_and_emit((size_t)1 << 16, (size_t)1 << 16, 2048);
+    simulate_and_emit(1000, 1000000, 1000);
+    printf("\n");
 
     /* 10^5 x 10^5 cells into 2000 x 2000, simulated as it streams. */
     size_t n = 100000, frames = 100000;

@@ -1,10 +1,11 @@
 # Benchmarks print figures; they are built, not registered as tests.
-# Run them with: meson compile -C build bench
+# Run them all with: meson compile -C build bench (about ten minutes), or
+# one at a time with the bench-* targets below.
 bench_step = executable('bench_step', 'bench_step.c',
   include_directories : include_directories('../tests'),
   dependencies : oracle_dep)
 
-run_target('bench', command : [bench_step])
+run_target('bench-step', command : [bench_step])
 
 if png_dep.found()
   zlib_dep = dependency('zlib')
@@ -28,3 +29,13 @@ run_target('bench-memory', command : [find_program('bench_memory.sh'), jamscope_
 mpirun_bench = find_program('mpirun', required : false)
 run_target('bench-sweep-parts', command : [find_program('bench_sweep_parts.sh'), jamscope_exe]
            + (mpi_dep.found() and mpirun_bench.found() ? [mpirun_bench.full_path()] : []))
+
+# Everything above, in one run.
+bench_all_args = [jamscope_exe, meson.project_source_root() / 'gallery' / 'README.md', bench_step]
+if png_dep.found()
+  bench_all_args += [bench_png]
+  if osmesa_dep.found() and gif_dep.found()
+    bench_all_args += [bench_anim]
+  endif
+endif
+run_target('bench', command : [find_program('bench_all.sh')] + bench_all_args)
