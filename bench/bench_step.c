@@ -112,44 +112,38 @@ static double rate_plain(jam_ring *a, jam_ring *b)
     return (double)steps / t;
 }
 
-/* Steps per second with a stepper of `threads` threads. */
-static double rate_threads(const struct jam_model *model, jam_ring *a, jam_ring *b,
-                           unsigned threads)
+/* Steps per second with a stepper of `threads` threads, `pass` steps a
+ * pass over the ring (1, or JAM_PASS_STEPS for temporal blocking). */
+static double rate_stepper(const struct jam_model *model, jam_ring *a, jam_ring *b,
+                           unsigned threads, unsigned pass)
 {
     jam_stepper *st = jam_stepper_create(model, threads);
     uint64_t steps = 0;
     double t0 = now(), t;
     do {
         for (int i = 0; i < 8; i++) {
-            jam_stepper_step(st, a, b);
+            jam_stepper_advance(st, a, b, pass);
             jam_ring *tmp = a;
             a = b;
             b = tmp;
         }
-        steps += 8;
+        steps += 8 * pass;
     } while ((t = now() - t0) < budget);
     jam_stepper_destroy(st);
     sink += jam_ring_words(a)[0];
     return (double)steps / t;
 }
 
-/* Steps per second in passes of JAM_PASS_STEPS steps (temporal blocking). */
+static double rate_threads(const struct jam_model *model, jam_ring *a, jam_ring *b,
+                           unsigned threads)
+{
+    return rate_stepper(model, a, b, threads, 1);
+}
+
 static double rate_pass(const struct jam_model *model, jam_ring *a, jam_ring *b,
                         unsigned threads)
 {
-    jam_stepper *st = jam_stepper_create(model, threads);
-    uint64_t steps = 0;
-    double t0 = now(), t;
-    do {
-        jam_stepper_advance(st, a, b, JAM_PASS_STEPS);
-        jam_ring *tmp = a;
-        a = b;
-        b = tmp;
-        steps += JAM_PASS_STEPS;
-    } while ((t = now() - t0) < budget);
-    jam_stepper_destroy(st);
-    sink += jam_ring_words(a)[0];
-    return (double)steps / t;
+    return rate_stepper(model, a, b, threads, JAM_PASS_STEPS);
 }
 
 /* Many steps with nothing drawn between them (sweeps, transients, --start
