@@ -58,6 +58,13 @@ struct raster {
     uint64_t *h_mov, *h_blk;    /* this frame's horizontal sums per pixel */
     uint64_t *a_mov, *a_blk;    /* the open pixel row's accumulators */
     uint64_t *blocked;          /* scratch bit row */
+    /* Frames wholly inside the open pixel row, counted per cell in bit
+     * planes (see planes_add); planes == 0 where that does not pay. */
+    unsigned planes;
+    uint64_t *plane;            /* [moving or occupied, blocked][panel][plane][word] */
+    uint64_t counted;           /* frames in the planes */
+    bool planes_split;          /* some of them went to the blocked planes */
+    uint64_t *h_plane;          /* one plane's horizontal sums */
     size_t stride;
 };
 
@@ -199,6 +206,15 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         r->a_blk = calloc(w, sizeof *r->a_blk);
         r->blocked = calloc(r->stride, sizeof *r->blocked);
         ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
+        /* Counting in planes pays from two frames a pixel row, where the
+         * image has at least as many columns as the ring has words. */
+        uint64_t most = r->pixh_u / r->row_u + 1; /* frames wholly in one pixel row */
+        if (ok && most >= 3 && lay.panel_width >= r->stride) {
+            r->planes = 64 - (unsigned)__builtin_clzll(most);
+            r->plane = calloc(2 * lay.panels * r->planes * r->stride, sizeof *r->plane);
+            r->h_plane = calloc(w, sizeof *r->h_plane);
+            ok = r->plane && r->h_plane;
+        }
     }
     if (!ok) {
         raster_destroy(r);
@@ -240,6 +256,8 @@ void raster_destroy(struct raster *r)
     free(r->a_mov);
     free(r->a_blk);
     free(r->blocked);
+    free(r->plane);
+    free(r->h_plane);
     free(r);
 }
 
@@ -500,8 +518,58 @@ static uint8_t blend(uint8_t hole, uint8_t mov, uint8_t blk, uint64_t am,
     return (uint8_t)((2 * v + total) / (2 * total));
 }
 
+/*
+ * Many frames to one pixel row: instead of summing every frame over the
+ * pixel columns, the frames wholly inside the open pixel row are counted
+ * per cell, in bit planes (plane p holds bit p of every cell's count, as
+ * a bit row), and each plane goes through horizontal() once, weighted
+ * 2^p, when the row is emitted.  A frame then costs a few word operations
+ * a word instead of work per pixel column; the sums are the same integers.
+ */
+static uint64_t *plane_at(const struct raster *r, unsigned set, size_t panel, unsigned p)
+{
+    return r->plane + ((set * r->panels + panel) * r->planes + p) * r->stride;
+}
+
+/* Adds one to the count of every set bit of occ (& mov, & ~mov). */
+static void planes_add(struct raster *r, unsigned set, size_t panel, const uint64_t *occ,
+                       const uint64_t *mov, bool moving)
+{
+    uint64_t *base = plane_at(r, set, panel, 0);
+    for (size_t k = 0; k < r->stride; k++) {
+        uint64_t c = mov ? occ[k] & (moving ? mov[k] : ~mov[k]) : occ[k];
+        /* A binary counter's increment, 64 cells at once: the carry dies
+         * out after two planes on average. */
+        for (uint64_t *w = base + k; c; w += r->stride) {
+            uint64_t carry = *w & c;
+            *w ^= c;
+            c = carry;
+        }
+    }
+}
+
+static void planes_flush(struct raster *r)
+{
+    if (!r->counted)
+        return;
+    for (unsigned set = 0; set < (r->planes_split ? 2u : 1u); set++) {
+        uint64_t *acc = set ? r->a_blk : r->a_mov;
+        for (size_t pn = 0; pn < r->panels; pn++)
+            for (unsigned p = 0; p < r->planes; p++) {
+                horizontal(r, plane_at(r, set, pn, p), r->h_plane);
+                uint64_t weight = r->row_u << p, *a = acc + pn * r->pitch;
+                for (size_t i = 0; i < (size_t)r->panel_w; i++)
+                    a[i] += weight * r->h_plane[i];
+            }
+    }
+    memset(r->plane, 0, 2 * r->panels * r->planes * r->stride * sizeof *r->plane);
+    r->counted = 0;
+    r->planes_split = false;
+}
+
 static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
 {
+    planes_flush(r);
     const struct style_palette *p = r->lay.palette;
     const struct rgb *hole = &p->colours[p->entry[CELL_HOLE]];
     const struct rgb *mov = &p->colours[p->entry[CELL_MOVING]];
@@ -540,6 +608,19 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
     return emit(ctx, r->row);
 }
 
+/* The tracers' jumps of this step, on the open pixel row (and on every
+ * pixel row the step touches): cells y..y+jump map to columns
+ * floor(x W / N). */
+static void mark_tracers(struct raster *r, const struct jam_frame *f)
+{
+    for (size_t i = 0; i < f->tracer_count && i < r->lay.tracers; i++) {
+        const struct jam_frame_tracer *tr = &f->tracers[i];
+        int64_t w64 = (int64_t)r->lay.width, n64 = (int64_t)r->sites;
+        mark_span(r, floor_div(tr->y * w64, n64), floor_div((tr->y + tr->jump) * w64, n64),
+                  f->periodic, (uint8_t)(i + 1));
+    }
+}
+
 static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
                                   raster_emit emit, void *ctx)
 {
@@ -549,6 +630,21 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
     const struct style_palette *p = r->lay.palette;
     bool split = f->moving && p->entry[CELL_MOVING] != p->entry[CELL_BLOCKED] &&
                  r->opt->style != JAM_STYLE_DENSITY;
+    uint64_t start = r->seen * r->row_u, end = start + r->row_u;
+    if (r->planes && end <= (r->rows_out + 1) * r->pixh_u) {
+        /* Wholly inside the open pixel row: counted in the planes. */
+        for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
+            const uint64_t *occ = f->occupied + pn * f->stride;
+            const uint64_t *mov = split ? f->moving + pn * f->stride : NULL;
+            planes_add(r, 0, pn, occ, mov, true);
+            if (split)
+                planes_add(r, 1, pn, occ, mov, false);
+        }
+        r->counted++;
+        r->planes_split |= split;
+        mark_tracers(r, f);
+        return end == (r->rows_out + 1) * r->pixh_u ? area_emit(r, emit, ctx) : JAM_OK;
+    }
     for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
         const uint64_t *occ = f->occupied + pn * f->stride;
         const uint64_t *mov = split ? f->moving + pn * f->stride : NULL;
@@ -565,17 +661,8 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
         }
     }
 
-    uint64_t start = r->seen * r->row_u, end = start + r->row_u;
     while (start < end) {
-        /* The tracers' jumps of this step, on every image row it touches:
-         * cells y..y+jump map to columns floor(x W / N). */
-        for (size_t i = 0; i < f->tracer_count && i < r->lay.tracers; i++) {
-            const struct jam_frame_tracer *tr = &f->tracers[i];
-            int64_t w64 = (int64_t)r->lay.width, n64 = (int64_t)r->sites;
-            mark_span(r, floor_div(tr->y * w64, n64),
-                      floor_div((tr->y + tr->jump) * w64, n64), f->periodic,
-                      (uint8_t)(i + 1));
-        }
+        mark_tracers(r, f);
         uint64_t pix_end = (r->rows_out + 1) * r->pixh_u;
         uint64_t seg = (end < pix_end ? end : pix_end) - start;
         for (size_t i = 0; i < w; i++)

@@ -317,13 +317,13 @@ static void styles(void)
     orbit_free(&od);
 }
 
-/* The exact area average of the paper style for a W x H image, computed
- * independently: overlaps of [x, x+1) with [i N/W, (i+1) N/W), scaled by W
- * (and by H in time) to stay in integers. */
-static int expected_grey(const struct orbit *o, size_t w, size_t h, size_t i,
-                         size_t j)
+/* The exact area average of the paper style (or of flow's three colours)
+ * for a W x H image, computed independently: overlaps of [x, x+1) with
+ * [i N/W, (i+1) N/W), scaled by W (and by H in time) to stay in integers. */
+static struct rgb expected_area(const struct orbit *o, size_t w, size_t h, size_t i,
+                                size_t j, bool flow)
 {
-    uint64_t n = o->n, r = o->rows, sum = 0;
+    uint64_t n = o->n, r = o->rows, am = 0, ab = 0;
     for (uint64_t t = 0; t < r; t++) {
         int64_t oy = (int64_t)((t + 1) * h < (j + 1) * r ? (t + 1) * h : (j + 1) * r) -
                      (int64_t)(t * h > j * r ? t * h : j * r);
@@ -332,12 +332,30 @@ static int expected_grey(const struct orbit *o, size_t w, size_t h, size_t i,
         for (uint64_t x = 0; x < n; x++) {
             int64_t ox = (int64_t)((x + 1) * w < (i + 1) * n ? (x + 1) * w : (i + 1) * n) -
                          (int64_t)(x * w > i * n ? x * w : i * n);
-            if (ox > 0 && o->occ[t * n + x])
-                sum += (uint64_t)(ox * oy);
+            if (ox <= 0 || !o->occ[t * n + x])
+                continue;
+            if (!flow || o->mov[t * n + x])
+                am += (uint64_t)(ox * oy);
+            else
+                ab += (uint64_t)(ox * oy);
         }
     }
     uint64_t total = n * r; /* the pixel's area: (N/W * W) * (R/H * H) */
-    return (int)((2 * 255 * (total - sum) + total) / (2 * total));
+    const struct rgb hole = WHITE, mov = flow ? FREE : BLACK, blk = JAMMED;
+    const int hc[3] = { hole.r, hole.g, hole.b }, mc[3] = { mov.r, mov.g, mov.b },
+              bc[3] = { blk.r, blk.g, blk.b };
+    int out[3];
+    for (int c = 0; c < 3; c++) {
+        uint64_t v = (uint64_t)hc[c] * (total - am - ab) + (uint64_t)mc[c] * am +
+                     (uint64_t)bc[c] * ab;
+        out[c] = (int)((2 * v + total) / (2 * total));
+    }
+    return (struct rgb){ out[0], out[1], out[2] };
+}
+
+static int expected_grey(const struct orbit *o, size_t w, size_t h, size_t i, size_t j)
+{
+    return expected_area(o, w, h, i, j, false).r;
 }
 
 static void downsampling(void)
@@ -354,6 +372,10 @@ static void downsampling(void)
         { "jam:m=500", "1000", "999", "100", "100", -1 },
         { "jam:m=5,at=3", "13", "12", "5", "5", -1 },
         { "random:rho=0.7,seed=9", "301", "200", "37", "23", -1 },
+        /* Many frames a pixel row (counted in bit planes: raster.c), with
+         * and without frames across two pixel rows. */
+        { "random:rho=0.45,seed=5", "64", "4999", "64", "5", -1 },
+        { "random:rho=0.55,seed=6", "50", "2998", "25", "7", -1 },
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         char what[96];
@@ -382,6 +404,39 @@ static void downsampling(void)
                 if (!same(p, (struct rgb){ want, want, want }) && wrong++ < 3)
                     fprintf(stderr, "%s: pixel (%zu,%zu) %d, expected %d\n", what,
                             i, j, p.r, want);
+            }
+        EXPECT(wrong == 0, "%s: %zu pixels wrong", what, wrong);
+        orbit_free(&o);
+        free(img.rgb);
+    }
+
+    /* Flow's three colours, averaged exactly, over many frames a pixel row
+     * and over few. */
+    static const struct {
+        const char *n, *steps, *w, *h;
+    } flows[] = { { "120", "2999", "120", "6" }, { "90", "700", "45", "13" },
+                  { "70", "60", "35", "20" }, { "70", "30", "35", "62" } };
+    for (size_t c = 0; c < sizeof flows / sizeof flows[0]; c++) {
+        char what[96];
+        snprintf(what, sizeof what, "flow N=%s T=%s into %sx%s", flows[c].n, flows[c].steps,
+                 flows[c].w, flows[c].h);
+        EXPECT(run("diagram", "--init", "random:rho=0.5,seed=7", "-N", flows[c].n, "--steps",
+                   flows[c].steps, "--style", "flow", "--width", flows[c].w, "--height",
+                   flows[c].h, "-o", path("flowdown.png")) == 0, "%s: failed", what);
+        if (!decode(path("flowdown.png"), &img)) {
+            EXPECT(0, "%s: not decoded", what);
+            continue;
+        }
+        size_t w = (size_t)atoi(flows[c].w), h = (size_t)atoi(flows[c].h), wrong = 0;
+        struct orbit o = simulate(slow, "random:rho=0.5,seed=7", (uint64_t)atoi(flows[c].n),
+                                  (uint64_t)atoi(flows[c].steps));
+        EXPECT(img.width == w && img.height == h, "%s: %ux%u", what, img.width, img.height);
+        for (size_t j = 0; j < h && img.width == w && img.height == h; j++)
+            for (size_t i = 0; i < w; i++) {
+                struct rgb want = expected_area(&o, w, h, i, j, true), p = pixel(&img, i, j);
+                if (!same(p, want) && wrong++ < 3)
+                    fprintf(stderr, "%s: pixel (%zu,%zu) %d,%d,%d, expected %d,%d,%d\n", what,
+                            i, j, p.r, p.g, p.b, want.r, want.g, want.b);
             }
         EXPECT(wrong == 0, "%s: %zu pixels wrong", what, wrong);
         orbit_free(&o);
