@@ -13,7 +13,8 @@
  * pix_u * pixh_u.  Fully covered cells are counted with popcount over the
  * bit row, partly covered ones with their overlap, so nothing is dropped and
  * nothing aliases.  Only one accumulator row is open at a time, because
- * frames arrive in order: memory is O(W + N / 64), whatever T.
+ * frames arrive in order: memory is O(W + N / 64 log(T / H)), the log for
+ * the bit planes that count many frames a pixel row (planes_add).
  */
 #include <stdio.h>
 #include <stdlib.h>
