@@ -64,7 +64,8 @@ void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
         jam_model_advance_words(model, src, dst, steps, 0, src->words);
 }
 
-/* Measured: the jump costs about 60 ns a site, a step about 0.01 ns. */
+/* Measured: the jump costs 30 to 60 ns a site, a step 0.0025 to 0.01 ns
+ * (Zen 5 with AVX-512, Zen 1): the jump wins from a few thousand steps. */
 #define JUMP_FROM_STEPS 8192
 #define PASS_FROM_SITES ((size_t)1 << 22)
 
