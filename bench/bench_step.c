@@ -34,24 +34,6 @@ static struct {
     double step28, pass28;    /* at 2^28 over memcpy: a step a pass, 64 a pass */
 } got;
 
-/* Steps per second of the word-parallel kernel. */
-static double rate_fast(const struct jam_model *model, jam_ring *a, jam_ring *b)
-{
-    uint64_t steps = 0;
-    double t0 = now(), t;
-    do {
-        for (int i = 0; i < 8; i++) {
-            jam_model_step(model, a, b);
-            jam_ring *tmp = a;
-            a = b;
-            b = tmp;
-        }
-        steps += 8;
-    } while ((t = now() - t0) < budget);
-    sink += jam_ring_words(a)[0];
-    return (double)steps / t;
-}
-
 static double rate_oracle(const struct jam_model *model, uint8_t *x, uint8_t *y,
                           size_t n)
 {
@@ -138,6 +120,13 @@ static double rate_threads(const struct jam_model *model, jam_ring *a, jam_ring 
                            unsigned threads)
 {
     return rate_stepper(model, a, b, threads, 1);
+}
+
+/* Steps per second of the word-parallel kernel (a stepper of one thread
+ * steps with jam_model_step itself). */
+static double rate_fast(const struct jam_model *model, jam_ring *a, jam_ring *b)
+{
+    return rate_threads(model, a, b, 1);
 }
 
 static double rate_pass(const struct jam_model *model, jam_ring *a, jam_ring *b,

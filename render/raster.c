@@ -632,7 +632,8 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
     bool split = f->moving && p->entry[CELL_MOVING] != p->entry[CELL_BLOCKED] &&
                  r->opt->style != JAM_STYLE_DENSITY;
     uint64_t start = r->seen * r->row_u, end = start + r->row_u;
-    if (r->planes && end <= (r->rows_out + 1) * r->pixh_u) {
+    const uint64_t open_end = (r->rows_out + 1) * r->pixh_u; /* of the open pixel row */
+    if (r->planes && end <= open_end) {
         /* Wholly inside the open pixel row: counted in the planes. */
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
             const uint64_t *occ = f->occupied + pn * f->stride;
@@ -644,7 +645,7 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
         r->counted++;
         r->planes_split |= split;
         mark_tracers(r, f);
-        return end == (r->rows_out + 1) * r->pixh_u ? area_emit(r, emit, ctx) : JAM_OK;
+        return end == open_end ? area_emit(r, emit, ctx) : JAM_OK;
     }
     for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
         const uint64_t *occ = f->occupied + pn * f->stride;

@@ -142,10 +142,7 @@ void jam_stepper_step(jam_stepper *s, const jam_ring *src, jam_ring *dst)
 void jam_stepper_advance(jam_stepper *s, const jam_ring *src, jam_ring *dst, unsigned steps)
 {
     if (s->threads == 1) {
-        if (steps == 1)
-            jam_model_step(&s->model, src, dst);
-        else
-            jam_model_advance_pass(&s->model, src, dst, steps);
+        jam_model_advance_pass(&s->model, src, dst, steps);
         return;
     }
     s->src = src;
