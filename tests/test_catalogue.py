@@ -109,7 +109,7 @@ row('cairo-wide-ring', ['diagram', '--axes', '--init', 'random:rho=0.5', '-N', '
 # Outputs that cannot be written.
 row('output-missing-folder', ['stats', '--init', '0101', '-o', 'nope/x.csv'], 1,
     r'nope/x.csv: cannot create a file here')
-row('output-onto-folder', ['diagram', '--init', '0101', '-o', '.'], 1, r'is a folder')
+row('output-onto-folder', ['diagram', '--init', '0101', '-o', '.'], 2, r'is a folder')
 row('output-dev-full', ['stats', '--init', P, '-N', '5000', '--steps', '100', '-o',
                         '/dev/full'], 1, r'write failed: No space left on device')
 row('output-dev-full-png', ['diagram', '--init', P, '-N', '5000', '--steps', '100', '-o',

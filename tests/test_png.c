@@ -593,14 +593,15 @@ static void files(void)
         free(img.rgb);
     }
 
-    /* Failures: one line, exit 1, nothing half-written left behind. */
+    /* Failures: one line, exit 1 (2 for a folder, which is bad input), nothing
+     * half-written left behind. */
     clean_dir();
     EXPECT(run("diagram", "--init", "0101", "--steps", "3", "-o", "/dev/full") == 1,
            "/dev/full did not fail");
     EXPECT(run("diagram", "--init", "0101", "-o", path("missing/x.png")) == 1,
            "a missing folder did not fail");
     mkdir(path("folder.png"), 0755);
-    EXPECT(run("diagram", "--init", "0101", "-o", path("folder.png")) == 1,
+    EXPECT(run("diagram", "--init", "0101", "-o", path("folder.png")) == 2,
            "writing onto a folder did not fail");
     rmdir(path("folder.png"));
     EXPECT(stray_files(NULL) == 0, "failed runs left files");

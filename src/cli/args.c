@@ -115,6 +115,9 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     case 'o':
         run->output = arg;
         return CLI_OK;
+    case OPT_FORMAT_OUT:
+        run->format = arg;
+        return CLI_OK;
     case OPT_LATTICE:
         if (strcmp(arg, "ring") != 0 && strcmp(arg, "line") != 0)
             return cli_fail(CLI_USAGE, "--lattice",

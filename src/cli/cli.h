@@ -44,6 +44,7 @@ struct cli_run {
     uint64_t start;       /* --start: the first step shown (ring, 1D models) */
     unsigned threads;     /* --threads of diagram and animate; 0: automatic */
     const char *output;   /* -o, NULL for stdout */
+    const char *format;   /* --format, NULL when absent */
     uint64_t reach;       /* line: exact sites needed round the window */
     /* --tracer forward|backward[@X], up to CLI_TRACERS of them */
     size_t tracers;
@@ -54,7 +55,8 @@ struct cli_run {
 
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
-       OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START };
+       OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
+       OPT_FORMAT_OUT };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -69,7 +71,8 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "lanes", required_argument, NULL, OPT_ROWS_K },              \
     { "rows", required_argument, NULL, OPT_ROWS },                 \
     { "lane-change", required_argument, NULL, OPT_LANES },         \
-    { "output", required_argument, NULL, 'o' }
+    { "output", required_argument, NULL, 'o' },                    \
+    { "format", required_argument, NULL, OPT_FORMAT_OUT }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
     "  --model slow|speedy|road2d  the model (default slow)\n"              \
@@ -96,7 +99,10 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  -T, --steps T        steps to run (default 0)\n"                     \
     "  --start T0           begin at step T0 (computed exactly and at once,\n"\
     "                       whatever T0: a ring of the 1D models)\n"        \
-    "  -o, --output FILE    write to FILE (atomically) instead of stdout\n"
+    "  -o, --output FILE    write to FILE (atomically; through a symbolic\n"     \
+    "                       link; a device or pipe directly), - for stdout\n"    \
+    "  --format FMT         what to write when FILE's name says no format\n"    \
+    "                       (-o -, /dev/stdout); else the extension decides\n"
 
 void cli_run_defaults(struct cli_run *run);
 /* Handles one shared option; returns 1 if `opt` is not one of them, else
@@ -162,18 +168,39 @@ int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b);
 /* Reports an unknown option or a missing argument seen by getopt_long. */
 int cli_bad_option(const char *command, int opt, char **argv);
 
-/* An output stream: stdout, or a temporary file beside `path` renamed into
- * place by cli_output_close only when everything was written. */
+/* An output stream: stdout ("-" or NULL), a device, FIFO or open
+ * descriptor written directly, or a temporary file beside the regular file
+ * `path` names (through its links), renamed onto it by cli_output_close
+ * only when everything was written (output.c). */
 struct cli_output {
     FILE *fp;
-    const char *path;
+    const char *path;  /* as given, for messages; NULL: stdout */
+    char *target;      /* the regular file renamed onto */
     char *tmp;
 };
 
+/* CLI_OK, CLI_USAGE (a folder) or CLI_FAILED, printed. */
 int cli_output_open(struct cli_output *out, const char *path);
+/* Whether `path` names a regular file (or a new one) once its links are
+ * followed: a file written by rename, beside which others can be kept. */
+bool cli_output_is_file(const char *path);
 /* Flushes and checks; on success renames into place.  With `ok` false the
  * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);
+
+/* Output formats (format.c). */
+enum cli_format { CLI_FORMAT_TXT, CLI_FORMAT_CSV, CLI_FORMAT_JSON, CLI_FORMAT_PNG,
+                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMATS };
+#define CLI_FORMAT_BIT(f) (1u << CLI_FORMAT_##f)
+const char *cli_format_name(enum cli_format f);
+/* The render library's enum jam_figure_format for png, pdf or svg. */
+int cli_figure_format(enum cli_format f);
+/* The format `command` writes to `path` ("-" or NULL: stdout): --format's
+ * `given` (NULL if absent), else the name's extension, else `fallback`.
+ * CLI_OK, or CLI_USAGE (printed, naming the formats in `allowed`) for a
+ * format it cannot write or a name that says another format. */
+int cli_format_pick(const char *command, const char *path, const char *given, unsigned allowed,
+                    enum cli_format fallback, enum cli_format *out);
 
 /* Streams the run's frames into a sink (begin, frames, end); closes `out`
  * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */

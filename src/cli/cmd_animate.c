@@ -223,13 +223,17 @@ int cmd_animate(int argc, char **argv)
     if (optind < argc)
         return cli_fail(CLI_USAGE, "animate", "unexpected argument '%s'", argv[optind]);
     if (!run.output)
-        return cli_fail(CLI_USAGE, "animate", "give the output with -o OUT.gif or "
-                        "-o frames/%%05d.png");
-    const char *dot = strrchr(run.output, '.');
-    bool gif = dot && strcmp(dot, ".gif") == 0;
-    if (!gif && !(dot && strcmp(dot, ".png") == 0 && png_pattern(run.output)))
-        return cli_fail(CLI_USAGE, run.output, "expected OUT.gif or a PNG pattern with one "
-                        "%%d, such as frames/%%05d.png");
+        return cli_fail(CLI_USAGE, "animate", "give the output with -o OUT.gif (- for "
+                        "stdout) or -o frames/%%05d.png");
+    enum cli_format format;
+    if ((rc = cli_format_pick("animate", run.output, run.format,
+                              CLI_FORMAT_BIT(GIF) | CLI_FORMAT_BIT(PNG), CLI_FORMAT_GIF,
+                              &format)) != CLI_OK)
+        return rc;
+    bool gif = format == CLI_FORMAT_GIF;
+    if (!gif && (strcmp(run.output, "-") == 0 || !png_pattern(run.output)))
+        return cli_fail(CLI_USAGE, run.output, "PNG frames are files named by a pattern with "
+                        "one %%d, such as frames/%%05d.png");
     if ((rc = cli_run_finish(&run, 3)) != CLI_OK) {
         cli_run_release(&run);
         return rc;

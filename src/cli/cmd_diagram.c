@@ -48,16 +48,16 @@ static int draw(const struct cli_run *run, struct jam_diagram_options *opts);
 
 
 /* diagram --axes: the figure sink, for PDF, SVG or PNG. */
-static int figure(const struct cli_run *run, struct jam_diagram_options *dopt)
+static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
+                  enum cli_format file_format)
 {
 #if !JAM_HAS_CAIRO
     (void)dopt;
+    (void)file_format;
     return cli_fail(CLI_FAILED, run->output, "--axes needs cairo, and this jamscope was "
                     "built without it");
 #else
-    enum jam_figure_format format;
-    if (jam_figure_format_of(run->output, &format) != JAM_OK)
-        return cli_fail(CLI_USAGE, run->output, "a figure is a .pdf, .svg or .png file");
+    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
     if (run->road)
         return cli_fail(CLI_USAGE, "--axes", "figures of the road are not drawn yet; "
                         "use the PNG diagram");
@@ -181,7 +181,17 @@ int cmd_diagram(int argc, char **argv)
     if (optind < argc)
         return cli_fail(CLI_USAGE, "diagram", "unexpected argument '%s'", argv[optind]);
     if (!run.output)
-        return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png");
+        return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png (- for "
+                        "stdout)");
+    enum cli_format format;
+    if ((rc = cli_format_pick("diagram", run.output, run.format,
+                              CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) | CLI_FORMAT_BIT(SVG),
+                              CLI_FORMAT_PNG, &format)) != CLI_OK)
+        return rc;
+    if (format != CLI_FORMAT_PNG && !axes)
+        return cli_fail(CLI_USAGE, run.format ? "--format" : run.output,
+                        "a %s diagram is a figure: add --axes (without it, diagram writes .png)",
+                        cli_format_name(format));
     if (dopt.scale && (dopt.width || dopt.height))
         return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
     if (dopt.worldlines && !axes)
@@ -192,7 +202,7 @@ int cmd_diagram(int argc, char **argv)
     dopt.first_step = run.start;
     if (axes) {
         if (rc == CLI_OK)
-            rc = figure(&run, &dopt);
+            rc = figure(&run, &dopt, format);
         cli_run_release(&run);
         return rc;
     }

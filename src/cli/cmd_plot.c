@@ -29,10 +29,11 @@ static const char help[] =
     "  --seeds S          configurations per density (default 5)\n"
     "  --density R        variational: the density (default 0.4)\n"
     "  --threads J        worker threads (default: all cores)\n"
-    "  -o, --output FILE  .png, .pdf or .svg (required)\n"
+    "  -o, --output FILE  .png, .pdf or .svg (required; - for stdout)\n"
+    "  --format FMT       png, pdf or svg, for a FILE whose name says none\n"
     "  -h, --help         this text\n";
 
-enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P };
+enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P, OPT_FORMAT_P };
 
 #if JAM_HAS_CAIRO
 
@@ -257,13 +258,14 @@ int cmd_plot(int argc, char **argv)
         { "density", required_argument, NULL, OPT_DENSITY_P },
         { "threads", required_argument, NULL, OPT_THREADS_P },
         { "output", required_argument, NULL, 'o' },
+        { "format", required_argument, NULL, OPT_FORMAT_P },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     uint64_t n = 0, seeds = 5, v;
     double rho = 0.4;
     unsigned threads = 0;
-    const char *output = NULL;
+    const char *output = NULL, *format_name = NULL;
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":hN:o:", longopts, NULL)) != -1) {
@@ -300,6 +302,9 @@ int cmd_plot(int argc, char **argv)
         case 'o':
             output = optarg;
             break;
+        case OPT_FORMAT_P:
+            format_name = optarg;
+            break;
         default:
             return cli_bad_option("plot", opt, argv);
         }
@@ -315,15 +320,19 @@ int cmd_plot(int argc, char **argv)
     if (optind + 1 < argc)
         return cli_fail(CLI_USAGE, "plot", "unexpected argument '%s'", argv[optind + 1]);
     if (!output)
-        return cli_fail(CLI_USAGE, "plot", "give the output with -o FILE.png|.pdf|.svg");
+        return cli_fail(CLI_USAGE, "plot", "give the output with -o FILE.png|.pdf|.svg (- for "
+                        "stdout)");
+    enum cli_format file_format;
+    if ((rc = cli_format_pick("plot", output, format_name,
+                              CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) | CLI_FORMAT_BIT(SVG),
+                              CLI_FORMAT_PNG, &file_format)) != CLI_OK)
+        return rc;
 #if !JAM_HAS_CAIRO
     (void)rho;
     (void)threads;
     return cli_fail(CLI_FAILED, "plot", "this jamscope was built without cairo");
 #else
-    enum jam_figure_format format;
-    if (jam_figure_format_of(output, &format) != JAM_OK)
-        return cli_fail(CLI_USAGE, output, "expected a .png, .pdf or .svg file");
+    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
     struct jam_plot plot = { 0 };
     struct jam_plot_series series[16];
     struct arrays a = { { 0 } };

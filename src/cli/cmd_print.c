@@ -49,7 +49,12 @@ int cmd_print(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "print", "unexpected argument '%s'", argv[optind]);
-    int rc = cli_run_finish(&run, 2);
+    enum cli_format format;
+    int rc = cli_format_pick("print", run.output, run.format, CLI_FORMAT_BIT(TXT), CLI_FORMAT_TXT,
+                             &format);
+    if (rc != CLI_OK)
+        return rc;
+    rc = cli_run_finish(&run, 2);
     if (rc != CLI_OK) {
         cli_run_release(&run);
         return rc;

@@ -28,14 +28,14 @@ static const char help[] =
     "more), and in the summary each tracer's asymptotic speed (exact on a\n"
     "ring) and the paper's prediction for the slow model (Theorem tr-th).\n\n"
     CLI_RUN_HELP
-    "  --format csv|json    output format (default csv)\n"
+    "  --format csv|json    output format (default csv, or FILE's extension)\n"
     "  --cycle-limit S      give up the period search after S steps\n"
     "                       (default 16 N + 1024)\n"
     "  --no-cycle           skip the transient and period search\n"
     "  --tag X1,X2          follow two particles (line, slow model and dual)\n"
     "  -h, --help           this text\n";
 
-enum { OPT_FORMAT = 2000, OPT_CYCLE_LIMIT, OPT_NO_CYCLE, OPT_TAG };
+enum { OPT_CYCLE_LIMIT = 2000, OPT_NO_CYCLE, OPT_TAG };
 
 struct summary {
     bool line;           /* no cycle search; prediction from the density */
@@ -482,7 +482,6 @@ int cmd_stats(int argc, char **argv)
 {
     static const struct option longopts[] = {
         CLI_RUN_LONG_OPTIONS,
-        { "format", required_argument, NULL, OPT_FORMAT },
         { "cycle-limit", required_argument, NULL, OPT_CYCLE_LIMIT },
         { "no-cycle", no_argument, NULL, OPT_NO_CYCLE },
         { "tag", required_argument, NULL, OPT_TAG },
@@ -507,12 +506,6 @@ int cmd_stats(int argc, char **argv)
         case '?':
         case ':':
             return cli_bad_option("stats", opt, argv);
-        case OPT_FORMAT:
-            if (strcmp(optarg, "json") != 0 && strcmp(optarg, "csv") != 0)
-                return cli_fail(CLI_USAGE, "--format",
-                                "unknown format '%s' (expected csv or json)", optarg);
-            json = strcmp(optarg, "json") == 0;
-            break;
         case OPT_CYCLE_LIMIT:
             if ((rc = cli_parse_u64("--cycle-limit", optarg, UINT64_MAX, &limit)))
                 return rc;
@@ -542,6 +535,12 @@ int cmd_stats(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
+    enum cli_format format;
+    if ((rc = cli_format_pick("stats", run.output, run.format,
+                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(JSON), CLI_FORMAT_CSV,
+                              &format)) != CLI_OK)
+        return rc;
+    json = format == CLI_FORMAT_JSON;
     if (run.start)
         return cli_fail(CLI_USAGE, "--start", "stats runs from t = 0 (its summary is the "
                         "orbit's); --start is for print, diagram and animate");

@@ -38,11 +38,12 @@ static const char help[] =
     "  --merge              the arguments are shard CSVs: check that they are one\n"
     "                       sweep's, every shard once and complete, and merge\n"
     "                       them into FILE (the unsharded sweep's CSV, or its plot)\n"
-    "  -o, --output FILE    .csv, .png, .pdf or .svg (required)\n"
+    "  -o, --output FILE    .csv, .png, .pdf or .svg (required; - for stdout)\n"
+    "  --format FMT         csv, png, pdf or svg, for a FILE whose name says none\n"
     "  -h, --help           this text\n";
 
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
-       OPT_SHARD, OPT_MERGE };
+       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S };
 
 #if JAM_HAS_CAIRO
 /* Mean, min and max of the velocity over the seeds, per density; the
@@ -146,11 +147,12 @@ int cmd_sweep(int argc, char **argv)
         { "shard", required_argument, NULL, OPT_SHARD },
         { "merge", no_argument, NULL, OPT_MERGE },
         { "output", required_argument, NULL, 'o' },
+        { "format", required_argument, NULL, OPT_FORMAT_S },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1 };
-    const char *output = NULL, *densities = NULL;
+    const char *output = NULL, *densities = NULL, *format_name = NULL;
     uint64_t v, shard = 0, shards = 0;
     bool merge = false;
     int opt, rc;
@@ -206,6 +208,9 @@ int cmd_sweep(int argc, char **argv)
         case 'o':
             output = optarg;
             break;
+        case OPT_FORMAT_S:
+            format_name = optarg;
+            break;
         default:
             return cli_bad_option("sweep", opt, argv);
         }
@@ -213,13 +218,17 @@ int cmd_sweep(int argc, char **argv)
     if (optind < argc && !merge)
         return cli_fail(CLI_USAGE, "sweep", "unexpected argument '%s'", argv[optind]);
     if (!output)
-        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg");
-    const char *dot = strrchr(output, '.');
-    bool csv = dot && strcmp(dot, ".csv") == 0;
+        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg "
+                        "(- for stdout)");
+    enum cli_format file_format;
+    if ((rc = cli_format_pick("sweep", output, format_name,
+                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) |
+                                  CLI_FORMAT_BIT(SVG),
+                              CLI_FORMAT_CSV, &file_format)) != CLI_OK)
+        return rc;
+    bool csv = file_format == CLI_FORMAT_CSV;
 #if JAM_HAS_CAIRO
-    enum jam_figure_format format = JAM_FIGURE_PNG;
-    if (!csv && jam_figure_format_of(output, &format) != JAM_OK)
-        return cli_fail(CLI_USAGE, output, "expected a .csv, .png, .pdf or .svg file");
+    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
 #else
     if (!csv)
         return cli_fail(CLI_USAGE, output, "this jamscope was built without cairo: .csv only");
@@ -267,8 +276,7 @@ int cmd_sweep(int argc, char **argv)
         struct sweep_mpi mpi;
         if ((rc = sweep_mpi_begin(&mpi, &sw, skip)) != CLI_OK)
             return finish(rc, &sw, &progress, false, rows, total, skip);
-        bool resumable = strcmp(output, "-") != 0 && strncmp(output, "/dev/", 5) != 0 &&
-                         mpi.size == 1;
+        bool resumable = cli_output_is_file(output) && mpi.size == 1;
         if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK)
             return finish(rc, &sw, &progress, false, rows, total, skip);
         if (progress.resumed)

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "jam_config.h"
 
 static const struct {
     const char *name;
@@ -27,7 +28,33 @@ static void usage(FILE *fp)
           "the analysis of traffic flows\" (2000).\n\ncommands:\n", fp);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(fp, "  %-8s %s\n", commands[i].name, commands[i].summary);
-    fputs("\n  --version  print the version\n  --help     this text\n", fp);
+    fputs("\n  help CMD   CMD's options (the same as jamscope CMD --help)\n"
+          "  --version  the version and what this binary was built with\n"
+          "  --help     this text\n", fp);
+}
+
+static void version(void)
+{
+    printf("jamscope %s\n", jam_version());
+    static const struct {
+        const char *what;
+        bool has;
+    } parts[] = {
+        { "PNG diagrams (libpng)", JAM_HAS_PNG },
+        { "figures: PNG, PDF, SVG (cairo)", JAM_HAS_CAIRO },
+        { "animations (OpenGL through OSMesa)", JAM_HAS_OSMESA },
+        { "animations through EGL", JAM_HAS_EGL },
+        { "GIF (giflib)", JAM_HAS_GIF },
+        { "MPI sweeps", JAM_HAS_MPI },
+    };
+    for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+        printf("  %-36s %s\n", parts[i].what, parts[i].has ? "yes" : "no");
+    /* The kernels' vector variants: all are built (x86-64), the best the
+     * processor has runs. */
+    printf("  %-36s", "vector kernels");
+    for (int isa = JAM_ISA_BASELINE; isa <= JAM_ISA_AVX512; isa++)
+        printf("%s %s", isa == JAM_ISA_BASELINE ? "" : ",", jam_isa_name((enum jam_isa)isa));
+    printf(" (this processor: %s)\n", jam_isa_name(jam_isa_best()));
 }
 
 int main(int argc, char **argv)
@@ -40,15 +67,23 @@ int main(int argc, char **argv)
     /* A closed pipe is a failed write, reported like any other, not a
      * silent death by SIGPIPE. */
     signal(SIGPIPE, SIG_IGN);
+    /* Past a file-size limit (ulimit -f) a write fails with EFBIG, and the
+     * output is abandoned like any failed write, its temporary removed. */
+    signal(SIGXFSZ, SIG_IGN);
     const char *name = argv[1];
+    if (strcmp(name, "help") == 0 && argc == 3) {
+        char help_flag[] = "--help";
+        char *args[] = { argv[2], help_flag, NULL };
+        return cli_dispatch(2, args);
+    }
     if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
         strcmp(name, "help") == 0) {
         usage(stdout);
         return CLI_OK;
     }
     if (strcmp(name, "--version") == 0) {
-        printf("jamscope %s\n", jam_version());
-        return CLI_OK;
+        version();
+        return fflush(stdout) == 0 && !ferror(stdout) ? CLI_OK : CLI_FAILED;
     }
     return cli_dispatch(argc - 1, argv + 1);
 }

@@ -13,6 +13,7 @@ cli_sources = files(
   'cmd_sweep.c',
   'gallery_spec.c',
   'main.c',
+  'format.c',
   'output.c',
   'queue.c',
   'sim.c',

@@ -1,10 +1,26 @@
 /*
- * Output files written atomically: everything goes to a temporary file in
- * the target's folder, which is flushed, synced and renamed over the target
- * only when complete.  SIGINT and SIGTERM remove the temporary file and
- * leave any existing target as it was.
+ * Output files that never harm what is already on disk.
+ *
+ * The path is resolved first, one symbolic link at a time:
+ *  - a link is written through: what is renamed into place is its final
+ *    target, and the link stays as it was (a dangling link gets its target
+ *    made);
+ *  - a link of /proc/PID/fd (/dev/stdout, /dev/fd/N, /proc/self/fd/N) names
+ *    an open file, not a place on disk: our own descriptor is duplicated
+ *    and written like the shell's redirection (`>>` appends, `>` has
+ *    truncated), another process's is opened for appending;
+ *  - anything that is not a regular file (a device, a FIFO, a socket) is
+ *    opened and streamed into directly; a folder is refused.
+ * A regular file (or a new one) is written to a temporary file beside it,
+ * made with O_EXCL (so a link planted under its name is never followed),
+ * given the mode the target has or else 0666 & ~umask, flushed, synced and
+ * renamed over the target only when complete.  Concurrent writers each
+ * rename a whole file: the last rename wins, nothing is ever mixed.
+ * SIGINT and SIGTERM remove the temporary file and leave the target alone.
  */
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,32 +41,176 @@ static void on_signal(int sig)
     raise(sig);
 }
 
-int cli_output_open(struct cli_output *out, const char *path)
-{
-    *out = (struct cli_output){ .fp = stdout, .path = path };
-    if (!path || strcmp(path, "-") == 0) {
-        out->path = NULL;
-        return CLI_OK;
-    }
+/* What a path turned out to name once its links were followed. */
+enum target_kind { TARGET_FILE, TARGET_NEW, TARGET_STREAM, TARGET_OWN_FD, TARGET_OTHER_FD,
+                   TARGET_DIR };
+
+struct target {
+    enum target_kind kind;
+    char *path; /* the final target (malloc'ed) */
+    int fd;     /* TARGET_OWN_FD: our descriptor */
     struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
-        return cli_fail(CLI_FAILED, path, "is a folder, not a file");
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        /* A device or a pipe (/dev/stdout, /dev/full): write to it as it
-         * is; renaming over it would replace the device with a file. */
-        out->fp = fopen(path, "w");
-        if (!out->fp)
-            return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(errno));
-        return CLI_OK;
+};
+
+/* The folder part of `path` ("." for a bare name), malloc'ed. */
+static char *folder_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return strdup(".");
+    if (slash == path)
+        return strdup("/");
+    return strndup(path, (size_t)(slash - path));
+}
+
+/* `link` read relative to the folder `dir`, malloc'ed. */
+static char *join(const char *dir, const char *link)
+{
+    if (link[0] == '/')
+        return strdup(link);
+    size_t a = strlen(dir), b = strlen(link);
+    char *p = malloc(a + b + 2);
+    if (p) {
+        memcpy(p, dir, a);
+        p[a] = '/';
+        memcpy(p + a + 1, link, b + 1);
     }
-    size_t len = strlen(path);
+    return p;
+}
+
+/* Whether `dir` (a canonical path) is a process's table of descriptors:
+ * /proc/PID/fd or /proc/PID/task/TID/fd.  Sets *pid. */
+static bool is_fd_table(const char *dir, long *pid)
+{
+    if (strncmp(dir, "/proc/", 6) != 0)
+        return false;
+    char *end;
+    *pid = strtol(dir + 6, &end, 10);
+    if (end == dir + 6)
+        return false;
+    if (strcmp(end, "/fd") == 0)
+        return true;
+    if (strncmp(end, "/task/", 6) != 0)
+        return false;
+    const char *tid = end + 6;
+    strtol(tid, &end, 10);
+    return end != tid && strcmp(end, "/fd") == 0;
+}
+
+static char *read_link(const char *path)
+{
+    for (size_t cap = 256; cap <= 65536; cap *= 2) {
+        char *buf = malloc(cap);
+        if (!buf)
+            return NULL;
+        ssize_t n = readlink(path, buf, cap);
+        if (n < 0) {
+            free(buf);
+            return NULL;
+        }
+        if ((size_t)n < cap) {
+            buf[n] = '\0';
+            return buf;
+        }
+        free(buf);
+    }
+    errno = ENAMETOOLONG;
+    return NULL;
+}
+
+/* Follows `path`'s links; CLI_OK, or CLI_USAGE / CLI_FAILED (printed unless
+ * `quiet`). */
+static int resolve(const char *path, struct target *t, bool quiet)
+{
+    *t = (struct target){ .fd = -1 };
+    char *cur = strdup(path);
+    for (int hops = 0; cur; hops++) {
+        if (lstat(cur, &t->st) != 0) {
+            int e = errno;
+            if (e == ENOENT) {
+                t->kind = TARGET_NEW;
+                t->path = cur;
+                return CLI_OK;
+            }
+            free(cur);
+            return quiet ? CLI_FAILED
+                         : cli_fail(CLI_FAILED, path, "cannot write here: %s", strerror(e));
+        }
+        if (!S_ISLNK(t->st.st_mode))
+            break;
+        if (hops == 40) {
+            free(cur);
+            return quiet ? CLI_FAILED : cli_fail(CLI_FAILED, path, "too many symbolic links");
+        }
+        char *dir = folder_of(cur), *canon = dir ? realpath(dir, NULL) : NULL;
+        long pid;
+        if (canon && is_fd_table(canon, &pid)) {
+            const char *name = strrchr(cur, '/');
+            char *end;
+            long fd = strtol(name ? name + 1 : cur, &end, 10);
+            bool own = pid == (long)getpid() && *end == '\0' && fd >= 0 && fd <= INT_MAX;
+            t->kind = own ? TARGET_OWN_FD : TARGET_OTHER_FD;
+            t->fd = own ? (int)fd : -1;
+            t->path = cur;
+            free(canon);
+            free(dir);
+            return CLI_OK;
+        }
+        free(canon);
+        char *link = read_link(cur);
+        char *next = link && dir ? join(dir, link) : NULL;
+        free(link);
+        free(dir);
+        free(cur);
+        cur = next;
+    }
+    if (!cur)
+        return quiet ? CLI_FAILED
+                     : cli_fail(CLI_FAILED, path, "cannot follow the link: %s", strerror(errno));
+    t->path = cur;
+    if (S_ISDIR(t->st.st_mode)) {
+        free(cur);
+        t->path = NULL;
+        return quiet ? CLI_USAGE : cli_fail(CLI_USAGE, path, "is a folder, not a file");
+    }
+    t->kind = S_ISREG(t->st.st_mode) ? TARGET_FILE : TARGET_STREAM;
+    return CLI_OK;
+}
+
+/* Opens a stream written directly (no temporary file, no rename). */
+static int open_direct(struct cli_output *out, const char *path, struct target *t)
+{
+    int fd;
+    if (t->kind == TARGET_OWN_FD)
+        fd = fcntl(t->fd, F_DUPFD_CLOEXEC, 3);
+    else
+        fd = open(t->path, O_WRONLY | O_NOCTTY | O_CLOEXEC |
+                               (t->kind == TARGET_OTHER_FD ? O_APPEND : 0));
+    int e = errno;
+    free(t->path);
+    if (fd < 0)
+        return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(e));
+    out->fp = fdopen(fd, "w");
+    if (!out->fp) {
+        e = errno;
+        close(fd);
+        return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(e));
+    }
+    return CLI_OK;
+}
+
+/* The temporary file beside the target, with the signal handler in place
+ * before it exists; returns its descriptor or -1 (errno set). */
+static int make_temporary(struct cli_output *out)
+{
+    size_t len = strlen(out->target);
     out->tmp = malloc(len + sizeof ".tmp.XXXXXX");
-    if (!out->tmp)
-        return cli_fail(CLI_FAILED, path, "out of memory");
-    memcpy(out->tmp, path, len);
+    if (!out->tmp) {
+        errno = ENOMEM;
+        return -1;
+    }
+    memcpy(out->tmp, out->target, len);
     memcpy(out->tmp + len, ".tmp.XXXXXX", sizeof ".tmp.XXXXXX");
-    /* The handler is in place, and the signals held, before the temporary
-     * file exists: no moment where an interrupt would leave it behind. */
     struct sigaction sa = { .sa_handler = on_signal };
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
@@ -61,51 +221,98 @@ int cli_output_open(struct cli_output *out, const char *path)
     sigaddset(&block, SIGTERM);
     sigprocmask(SIG_BLOCK, &block, &old);
     int fd = mkstemp(out->tmp);
-    if (fd >= 0)
+    int e = errno;
+    if (fd >= 0) {
         pending_tmp = out->tmp;
+        fcntl(fd, F_SETFD, FD_CLOEXEC);
+    }
     sigprocmask(SIG_SETMASK, &old, NULL);
     if (fd < 0) {
-        int e = errno;
         free(out->tmp);
         out->tmp = NULL;
-        return cli_fail(CLI_FAILED, path, "cannot create a file here: %s",
-                        strerror(e));
+        errno = e;
     }
-    /* mkstemp makes 0600; an output should get the usual 0666 & ~umask. */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
+    return fd;
+}
+
+int cli_output_open(struct cli_output *out, const char *path)
+{
+    *out = (struct cli_output){ .fp = stdout, .path = path };
+    if (!path || strcmp(path, "-") == 0) {
+        out->path = NULL;
+        return CLI_OK;
+    }
+    struct target t;
+    int rc = resolve(path, &t, false);
+    if (rc != CLI_OK)
+        return rc;
+    if (t.kind != TARGET_FILE && t.kind != TARGET_NEW)
+        return open_direct(out, path, &t);
+    out->target = t.path;
+    int fd = make_temporary(out);
+    if (fd < 0) {
+        int e = errno;
+        rc = cli_fail(CLI_FAILED, path, "cannot create a file here: %s", strerror(e));
+        free(out->target);
+        out->target = NULL;
+        return rc;
+    }
+    /* mkstemp makes 0600: an existing file keeps its mode (and, for root,
+     * its owner); a new one gets what open() would give. */
+    if (t.kind == TARGET_FILE) {
+        if (geteuid() == 0 && fchown(fd, t.st.st_uid, t.st.st_gid) != 0)
+            t.st.st_mode &= 0777; /* no set-id bits for another owner */
+        fchmod(fd, t.st.st_mode & 07777);
+    } else {
+        mode_t mask = umask(0);
+        umask(mask);
+        fchmod(fd, 0666 & ~mask);
+    }
     out->fp = fdopen(fd, "w");
     if (!out->fp) {
+        int e = errno;
         close(fd);
-        unlink(out->tmp);
-        pending_tmp = NULL;
-        free(out->tmp);
-        out->tmp = NULL;
-        return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(errno));
+        cli_output_close(out, false);
+        return cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(e));
     }
     return CLI_OK;
+}
+
+bool cli_output_is_file(const char *path)
+{
+    if (!path || strcmp(path, "-") == 0)
+        return false;
+    struct target t;
+    if (resolve(path, &t, true) != CLI_OK)
+        return false;
+    free(t.path);
+    return t.kind == TARGET_FILE || t.kind == TARGET_NEW;
 }
 
 int cli_output_close(struct cli_output *out, bool ok)
 {
     const char *name = out->path ? out->path : "stdout";
     int err = 0;
-    if (fflush(out->fp) != 0 || ferror(out->fp))
+    errno = 0;
+    if (out->fp && (fflush(out->fp) != 0 || ferror(out->fp)))
         err = errno ? errno : EIO;
     if (!out->tmp) {
-        if (out->path && fclose(out->fp) != 0 && !err)
+        if (out->path && out->fp && fclose(out->fp) != 0 && !err)
             err = errno;
+        out->fp = NULL;
         if (ok && err)
             return cli_fail(CLI_FAILED, name, "write failed: %s", strerror(err));
         return ok ? CLI_OK : CLI_FAILED;
     }
-    if (!err && fsync(fileno(out->fp)) != 0 && errno != EINVAL)
-        err = errno;
-    if (fclose(out->fp) != 0 && !err)
-        err = errno;
+    if (out->fp) {
+        if (!err && fsync(fileno(out->fp)) != 0 && errno != EINVAL)
+            err = errno;
+        if (fclose(out->fp) != 0 && !err)
+            err = errno;
+        out->fp = NULL;
+    }
     int rc = ok ? CLI_OK : CLI_FAILED;
-    if (ok && !err && rename(out->tmp, out->path) != 0)
+    if (ok && !err && rename(out->tmp, out->target) != 0)
         err = errno;
     if (!ok || err) {
         unlink(out->tmp);
@@ -114,6 +321,8 @@ int cli_output_close(struct cli_output *out, bool ok)
     }
     pending_tmp = NULL;
     free(out->tmp);
+    free(out->target);
     out->tmp = NULL;
+    out->target = NULL;
     return rc;
 }
