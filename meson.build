@@ -47,8 +47,14 @@ cfg.set10('JAM_HAS_EGL', egl_dep.found() and osmesa_dep.found() and cairo_dep.fo
 config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 
 threads_dep = dependency('threads')
-jamscope_exe = executable('jamscope', cli_sources, version_h, config_h,
-  dependencies : [core_dep, render_dep, threads_dep, mpi_dep],
+# The front end as a library of its own, for the program and for the fuzz
+# target over whole command lines.
+cli_lib = static_library('jamscope_cli', cli_sources, version_h, config_h,
+  dependencies : [core_dep, render_dep, threads_dep, mpi_dep])
+cli_dep = declare_dependency(link_with : cli_lib,
+  include_directories : include_directories('src/cli'),
+  dependencies : [core_dep, render_dep, threads_dep, mpi_dep])
+jamscope_exe = executable('jamscope', 'src/cli/main.c', dependencies : cli_dep,
   install : true)
 
 subdir('tests')

@@ -225,6 +225,9 @@ int cmd_plot(int argc, char **argv);
 int cmd_animate(int argc, char **argv);
 int cmd_gallery(int argc, char **argv);
 
+/* The whole program: argv[0] is the program's name, argv[1] the command
+ * or a top-level option.  Returns the exit code. */
+int cli_main(int argc, char **argv);
 /* Runs the command argv[0] ("print", ...) with its options. */
 int cli_dispatch(int argc, char **argv);
 

@@ -123,6 +123,8 @@ static char *read_link(const char *path)
 static int resolve(const char *path, struct target *t, bool quiet)
 {
     *t = (struct target){ .fd = -1 };
+    if (!path[0])
+        return quiet ? CLI_USAGE : cli_fail(CLI_USAGE, "-o", "the file name is empty");
     char *cur = strdup(path);
     for (int hops = 0; cur; hops++) {
         if (lstat(cur, &t->st) != 0) {

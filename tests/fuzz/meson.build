@@ -24,5 +24,24 @@ foreach name, t : fuzz_targets
     exe = executable('fuzz_' + name + '_replay', t[0], files('replay.c'), dependencies : t[1],
                      include_directories : fuzz_inc)
     test('fuzz-' + name, exe, args : [corpus], suite : 'fuzz')
+    test('fuzz-' + name + '-mutate', exe, args : ['--mutate', '60', '--seed', '1', corpus],
+         suite : 'long', timeout : 300)
   endif
 endforeach
+
+# The whole command line (fuzz_cli.c): every command through cli_main, each
+# input in a child process.  The default suite replays the corpus; the long
+# suite mutates it for four minutes under the build's sanitizers.
+cli_corpus = meson.current_source_dir() / 'corpus' / 'cli'
+if libfuzzer
+  fuzz_cli = executable('fuzz_cli', files('fuzz_cli.c'), dependencies : cli_dep,
+                        include_directories : fuzz_inc,
+                        c_args : ['-fsanitize=fuzzer'], link_args : ['-fsanitize=fuzzer'])
+  test('fuzz-cli', fuzz_cli, args : ['-runs=0', cli_corpus], suite : 'fuzz', timeout : 600)
+else
+  fuzz_cli = executable('fuzz_cli_replay', files('fuzz_cli.c', 'replay.c'),
+                        dependencies : cli_dep, include_directories : fuzz_inc)
+  test('fuzz-cli', fuzz_cli, args : [cli_corpus], suite : 'fuzz', timeout : 600)
+  test('fuzz-cli-mutate', fuzz_cli, args : ['--mutate', '240', '--seed', '1', cli_corpus],
+       suite : 'long', timeout : 900)
+endif
