@@ -60,6 +60,8 @@ test('mpi', python, suite : 'cli', timeout : 300,
             + (mpirun.found() ? [mpirun.full_path()] : []))
 test('sweep-parts', python, args : [files('test_sweep_parts.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
+test('outputs', python, args : [files('test_outputs.py'), jamscope_exe], suite : 'cli',
+     timeout : 300)
 if cairo_dep.found()
   test('figures', python, args : [files('test_figures.py'), jamscope_exe], suite : 'cli',
        timeout : 300)
