@@ -530,6 +530,110 @@ void jam_init_fill_line(const struct jam_init_spec *spec, int64_t origin,
  * halves, whose two sides differ. */
 bool jam_init_line_density(const struct jam_init_spec *spec, double *rho);
 
+/* ---- simulations ------------------------------------------------------ */
+
+/* One simulation as an object (sim.c): a ring of the slow or speedy model
+ * (or its dual), a window of the unbounded line, or the multi-row road,
+ * with its tracers and tagged particles.  It steps, jumps ahead where the
+ * jump is exact, and hands out frames and observables. */
+typedef struct jam_sim jam_sim;
+
+#define JAM_SIM_TRACERS 8
+
+struct jam_sim_config {
+    const char *model;     /* "slow" (default), "speedy", "road2d" */
+    const char *lattice;   /* "ring" (default) or "line" */
+    uint64_t n;            /* sites; 0: from the literal init */
+    uint64_t k;            /* rows: 1 for the 1D models; road2d: 0 from the literal */
+    const char *init;      /* any init spec (copied) */
+    bool dual;             /* T*Y = (T Y*)* */
+    int64_t window_first, window_last; /* the line's window, sites */
+    uint64_t horizon;      /* the line: the steps that will be taken */
+    uint64_t start;        /* a ring: begin at this step, computed at once */
+    enum jam_rows rows;    /* road2d */
+    enum jam_lane_change lane_change;
+    size_t tracers;        /* passive tracers, at most JAM_SIM_TRACERS */
+    enum jam_direction tracer_dir[JAM_SIM_TRACERS];
+    int64_t tracer_start[JAM_SIM_TRACERS];
+    bool tagged;           /* the line, slow model: two particles followed */
+    int64_t tags[2];       /* their sites at t = 0, tags[0] < tags[1] */
+    unsigned threads;      /* 1: one thread; 0 or 2: two for rings of 2^20 sites and more */
+};
+
+/* Defaults: slow, ring, K = 1, closed rows, left first, no tracers. */
+void jam_sim_config_init(struct jam_sim_config *cfg);
+
+/* Why a simulation could not be made: the config field at fault ("init",
+ * "n", "k", "window", "tracers", "tags", "start", "model", "lattice";
+ * "" for none) and a one-line reason. */
+struct jam_sim_error {
+    const char *field;
+    char why[256];
+};
+
+/* Makes a simulation from `cfg` into *sim: JAM_OK, or JAM_EINVAL /
+ * JAM_ERANGE for a bad config, JAM_ENOMEM (then *sim is NULL). */
+enum jam_status jam_sim_create(const struct jam_sim_config *cfg, jam_sim **sim);
+/* The same, saying why in *err (which may be NULL). */
+enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **sim,
+                                   struct jam_sim_error *err);
+void jam_sim_destroy(jam_sim *sim);
+
+/* Steps `steps` times (a ring without tracers jumps there exactly, in
+ * O(N)).  JAM_ERANGE past the line's horizon, JAM_ELIMIT when a tracer or
+ * the speedy model needs sites the line does not hold (jam_sim_error says
+ * which), JAM_ENOMEM. */
+enum jam_status jam_sim_step(jam_sim *sim, uint64_t steps);
+/* 1: step in this thread; 0 or 2: two threads for rings of 2^20 sites and
+ * more (for callers with no other thread at work). */
+void jam_sim_set_threads(jam_sim *sim, unsigned threads);
+
+uint64_t jam_sim_time(const jam_sim *sim);      /* the current step */
+size_t jam_sim_sites(const jam_sim *sim);       /* N (the window's width on the line) */
+size_t jam_sim_rows(const jam_sim *sim);        /* K; 1 for the 1D models */
+/* Site x (0..N-1; on the line, window site first + x) of row y: 0 or 1,
+ * -1 outside. */
+int jam_sim_site(const jam_sim *sim, size_t x, size_t y);
+size_t jam_sim_particles(const jam_sim *sim);   /* m */
+const char *jam_sim_model_name(const jam_sim *sim); /* "slow", "speedy", "road2d" */
+bool jam_sim_is_road(const jam_sim *sim);
+bool jam_sim_is_line(const jam_sim *sim);
+const struct jam_model *jam_sim_model(const jam_sim *sim);
+const struct jam_road_rules *jam_sim_road_rules(const jam_sim *sim);
+/* The configuration shown (the 1D models: the ring, or the window), and
+ * the road; NULL for the other kind.  Valid until the next step. */
+const jam_ring *jam_sim_ring(const jam_sim *sim);
+const jam_road *jam_sim_road(const jam_sim *sim);
+/* The last step's, frame's or observation's failure: the config field it
+ * concerns ("tracers", "model", "horizon") and why, in one line. */
+const struct jam_sim_error *jam_sim_error(const jam_sim *sim);
+
+/* The particles that move in the next step (forward, for the road), in
+ * the layout of the ring or road; valid until the next step. */
+const uint64_t *jam_sim_moving(jam_sim *sim);
+/* The road's next step's moves (NULL for the 1D models). */
+const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim);
+
+/* The current step as a frame, valid until the next step.  Flags: the
+ * moving mask (JAM_FRAME_MOVING), and the last frame of a run, whose
+ * tracers jump nowhere (JAM_FRAME_LAST).  JAM_ELIMIT if a tracer's jump is
+ * not in the computed part of the line. */
+#define JAM_FRAME_MOVING 1u
+#define JAM_FRAME_LAST 2u
+enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *frame);
+
+/* The observables of the configuration shown (1D models), and of the road
+ * (with each row's particles and forward moves, K entries, may be NULL). */
+enum jam_status jam_sim_observe(jam_sim *sim, struct jam_observables *obs);
+enum jam_status jam_sim_observe_road(jam_sim *sim, struct jam_road_observables *obs,
+                                     uint64_t *row_particles, uint64_t *row_forward);
+/* The tagged particles' sites now and (if `between` is not NULL) the
+ * observables of the sites between them (Proposition var-pr-unb). */
+enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observables *between);
+size_t jam_sim_tracer_count(const jam_sim *sim);
+/* Tracer i: its position (ring sites, or line sites), S(t) and jumps. */
+const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i);
+
 #ifdef __cplusplus
 }
 #endif

@@ -14,6 +14,7 @@ core_sources = files(
   'road.c',
   'road_cycle.c',
   'road_init.c',
+  'sim.c',
   'slow.c',
   'speedy.c',
   'stepper.c',

@@ -175,7 +175,7 @@ static uint64_t physical_memory(void)
 static uint64_t physical_memory(void);
 
 /* The road: sizes from the spec (or -N, -K), checked against memory; the
- * road itself is built from the spec by cli_sim_open. */
+ * road itself is built from the spec by jam_sim. */
 static int road_finish(struct cli_run *run, unsigned roads_needed)
 {
     if (run->line)
@@ -240,7 +240,7 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                             "line; use random:rho=R");
         if (run->tracers) {
             /* A tracer may wander: give it room, and stop with a clear
-             * message if it still leaves (cli_sim_tracers). */
+             * message if it still leaves (jam_sim's frames). */
             uint64_t room = 4 * run->steps + 1024;
             for (size_t i = 0; i < run->tracers; i++) {
                 int64_t y = run->tracer_start[i];
@@ -296,18 +296,6 @@ void cli_run_release(struct cli_run *run)
     if (run->parsed)
         jam_init_finish(&run->init);
     run->parsed = false;
-}
-
-jam_ring *cli_run_initial(const struct cli_run *run)
-{
-    jam_ring *ring = jam_ring_create((size_t)run->sites);
-    if (!ring) {
-        cli_fail(CLI_FAILED, "--init", "cannot allocate a ring of %llu sites",
-                 (unsigned long long)run->sites);
-        return NULL;
-    }
-    jam_init_fill(&run->init, ring);
-    return ring;
 }
 
 static char *command_line;

@@ -112,55 +112,16 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg);
 int cli_run_finish(struct cli_run *run, unsigned rings_needed);
 /* Releases the parsed init spec. */
 void cli_run_release(struct cli_run *run);
-/* The ring filled from the init spec, or NULL after printing why. */
-jam_ring *cli_run_initial(const struct cli_run *run);
 
-/* A running simulation as the commands see it: the ring, or the window of
- * the line; `view` is the configuration shown at the current step. */
-struct cli_sim {
-    const struct cli_run *run;
-    jam_ring *cur, *next;  /* ring lattice */
-    jam_stepper *stepper;  /* two threads for a big ring, or NULL */
-    jam_road *road, *road_next; /* the road */
-    struct jam_road_moves moves; /* of the road's next step */
-    bool road_stepped;     /* road_next and moves hold the next step */
-    jam_line *line;        /* line lattice */
-    jam_ring *view;        /* the window, copied out of the line's buffer */
-    uint64_t *moving;      /* view-sized */
-    uint64_t *moving_line; /* buffer-sized */
-    uint64_t t;
-    /* Two tagged particles (line sites at the current step), if any. */
-    bool tagged;
-    int64_t tag[2];
-    /* The tracers, and the jumps of the current step once computed. */
-    struct jam_tracer tracer[CLI_TRACERS];
-    struct jam_frame_tracer frame_tracer[CLI_TRACERS];
-    bool jumps_known;
-};
-
-/* Sets up the simulation; CLI_OK or CLI_FAILED (printed).  `tags` may be
- * NULL; else the initial sites of two particles, tags[0] < tags[1]. */
-int cli_sim_open(struct cli_sim *sim, const struct cli_run *run,
-                 const int64_t *tags);
-const jam_ring *cli_sim_view(const struct cli_sim *sim);
-/* The particles of the view that move in the next step. */
-const uint64_t *cli_sim_moving(struct cli_sim *sim);
-/* The view's observables; CLI_OK or CLI_FAILED (printed). */
-int cli_sim_observe(const struct cli_sim *sim, struct jam_observables *obs);
-/* The observables between the tagged particles (Proposition var-pr-unb). */
-int cli_sim_observe_tags(const struct cli_sim *sim, struct jam_observables *obs);
-/* The tracers' positions and this step's jumps, in the view's sites;
- * CLI_OK or CLI_FAILED (printed: a tracer left the computed region). */
-int cli_sim_tracers(struct cli_sim *sim, const struct jam_frame_tracer **out);
-/* From now on a big ring is stepped by two threads: for callers with no
- * other thread at work (a sink's thread would want the second core). */
-void cli_sim_share_steps(struct cli_sim *sim);
-/* Steps the tracers (jump first) and the flow; CLI_OK or CLI_FAILED. */
-int cli_sim_step(struct cli_sim *sim);
-void cli_sim_close(struct cli_sim *sim);
-/* The road's next step, computed once (its moves feed observables and
- * the diagram); cli_sim_step then only swaps. */
-const struct jam_road_moves *cli_sim_road_moves(struct cli_sim *sim);
+/* The run's simulation (sim.c), or CLI_USAGE / CLI_FAILED, printed.
+ * `tags` may be NULL; else the initial sites of two particles on the line,
+ * tags[0] < tags[1]. */
+int cli_sim_open(const struct cli_run *run, const int64_t *tags, jam_sim **sim);
+/* Reports the failure jam_sim_error holds; returns CLI_FAILED. */
+int cli_sim_failed(const jam_sim *sim);
+/* From now on a big ring is stepped by two threads (unless --threads 1):
+ * for callers with no other thread at work. */
+void cli_sim_share_steps(jam_sim *sim, const struct cli_run *run);
 
 /* Parses "A:B" (signed integers, A <= B). */
 int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b);

@@ -61,12 +61,12 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     if (run->road)
         return cli_fail(CLI_USAGE, "--axes", "figures of the road are not drawn yet; "
                         "use the PNG diagram");
-    struct cli_sim sim;
-    int rc = cli_sim_open(&sim, run, NULL);
+    jam_sim *sim;
+    int rc = cli_sim_open(run, NULL, &sim);
     if (rc != CLI_OK)
         return rc;
-    size_t m = jam_ring_count(cli_sim_view(&sim));
-    cli_sim_close(&sim);
+    size_t m = jam_sim_particles(sim);
+    jam_sim_destroy(sim);
     char title[128];
     if (run->line)
         snprintf(title, sizeof title, "%s%s, sites %lld..%lld of the line",

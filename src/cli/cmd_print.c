@@ -60,12 +60,12 @@ int cmd_print(int argc, char **argv)
         return rc;
     }
 
-    struct cli_sim sim;
-    if ((rc = cli_sim_open(&sim, &run, NULL)) != CLI_OK) {
+    jam_sim *sim;
+    if ((rc = cli_sim_open(&run, NULL, &sim)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
     }
-    cli_sim_share_steps(&sim);
+    cli_sim_share_steps(sim, &run);
     /* A road prints its rows joined by '/', row 0 first. */
     size_t rows = run.road ? (size_t)run.rows : 1;
     size_t width = (size_t)run.sites * rows + rows - 1;
@@ -84,23 +84,24 @@ int cmd_print(int argc, char **argv)
             for (size_t y = 0; y < rows; y++) {
                 char *row = line + y * ((size_t)run.sites + 1);
                 for (size_t x = 0; x < run.sites; x++)
-                    row[x] = jam_road_get(sim.road, x, y) ? '1' : '0';
+                    row[x] = jam_road_get(jam_sim_road(sim), x, y) ? '1' : '0';
                 if (y + 1 < rows)
                     row[run.sites] = '/';
             }
         } else {
-            format_line(cli_sim_view(&sim), line);
+            format_line(jam_sim_ring(sim), line);
         }
         fwrite(line, 1, width, out.fp);
         fprintf(out.fp, "  t=%llu", (unsigned long long)(run.start + t));
         for (size_t i = 0; i < run.tracers; i++)
-            fprintf(out.fp, "  y=%lld  S=%lld", (long long)sim.tracer[i].y,
-                    (long long)sim.tracer[i].s);
+            fprintf(out.fp, "  y=%lld  S=%lld", (long long)jam_sim_tracer(sim, i)->y,
+                    (long long)jam_sim_tracer(sim, i)->s);
         /* A failed write leaves the stream's error flag set, which
          * cli_output_close reports; there is no point going on. */
         if (fputc('\n', out.fp) == EOF || t == run.steps)
             break;
-        if (cli_sim_step(&sim) != CLI_OK) {
+        if (jam_sim_step(sim, 1) != JAM_OK) {
+            cli_sim_failed(sim);
             ok = false;
             break;
         }
@@ -108,7 +109,7 @@ int cmd_print(int argc, char **argv)
     rc = cli_output_close(&out, ok);
 done:
     free(line);
-    cli_sim_close(&sim);
+    jam_sim_destroy(sim);
     cli_run_release(&run);
     return rc;
 }

@@ -84,10 +84,10 @@ static void tracer_key(char *buf, size_t len, size_t k, const char *what)
         snprintf(buf, len, "tracer%zu_%s", k + 1, what);
 }
 
-static void tracer_fields(FILE *fp, bool json, uint64_t t, const struct cli_sim *sim)
+static void tracer_fields(FILE *fp, bool json, uint64_t t, const jam_sim *sim)
 {
-    for (size_t k = 0; k < sim->run->tracers; k++) {
-        const struct jam_tracer *tr = &sim->tracer[k];
+    for (size_t k = 0; k < jam_sim_tracer_count(sim); k++) {
+        const struct jam_tracer *tr = jam_sim_tracer(sim, k);
         if (!json) {
             fprintf(fp, ",%lld,%lld,", (long long)tr->y, (long long)tr->s);
             if (t > 0)
@@ -109,7 +109,7 @@ static void tracer_fields(FILE *fp, bool json, uint64_t t, const struct cli_sim 
 
 static void record(FILE *fp, bool json, bool first, uint64_t t,
                    const struct jam_observables *o, const struct tags *tg,
-                   const struct cli_sim *sim)
+                   const jam_sim *sim)
 {
     double density = (double)o->particles / (double)o->sites;
     double v = jam_observables_velocity(o);
@@ -230,7 +230,7 @@ static void summary_pair(FILE *fp, bool json, bool *first, const char *key,
  * for the slow model): forward 1 if rho <= 1/2 (it depends on the
  * configuration above), backward -max(1, N/m - 1). */
 static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
-                          const jam_ring *x0, const struct cli_sim *sim, uint64_t limit)
+                          const jam_ring *x0, const jam_sim *sim, uint64_t limit)
 {
     bool first = true;
     if (json)
@@ -259,13 +259,13 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
                 snprintf(val, sizeof val, "%llu", (unsigned long long)lambda);
                 summary_pair(fp, json, &first, key, val, false);
             }
-        } else if (sim->t > 0) {
-            uint64_t a, b, mag = (uint64_t)(sim->tracer[k].s < 0 ? -sim->tracer[k].s
-                                                                  : sim->tracer[k].s);
+        } else if (jam_sim_tracer(sim, k)->t > 0) {
+            const struct jam_tracer *tr = jam_sim_tracer(sim, k);
+            uint64_t a, b, mag = (uint64_t)(tr->s < 0 ? -tr->s : tr->s);
             jam_observables_velocity_exact(&(struct jam_observables){
-                                               .particles = sim->t, .moves = mag },
+                                               .particles = tr->t, .moves = mag },
                                            &a, &b);
-            num = sim->tracer[k].s < 0 ? -(int64_t)a : (int64_t)a;
+            num = tr->s < 0 ? -(int64_t)a : (int64_t)a;
             den = b;
             have = true;
         }
@@ -343,8 +343,8 @@ static int summarise(const struct jam_model *model, const jam_ring *x0,
 static int road_stats(struct cli_run *run, bool json, const struct summary *sum_opts,
                       uint64_t limit)
 {
-    struct cli_sim sim;
-    int rc = cli_sim_open(&sim, run, NULL);
+    jam_sim *sim;
+    int rc = cli_sim_open(run, NULL, &sim);
     if (rc != CLI_OK)
         return rc;
     const size_t k = (size_t)run->rows;
@@ -357,7 +357,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
         cli_fail(CLI_FAILED, "stats", "out of memory");
         goto done;
     }
-    jam_road_copy(x0, sim.road);
+    jam_road_copy(x0, jam_sim_road(sim));
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
         goto done;
     FILE *fp = out.fp;
@@ -370,7 +370,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
                 : run->road_rules.lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first");
         json_string(fp, run->init_text);
         fprintf(fp, ", \"N\": %llu, \"K\": %zu, \"m\": %zu, \"steps\": %llu,\n  \"records\": [\n",
-                (unsigned long long)n, k, jam_road_count(sim.road),
+                (unsigned long long)n, k, jam_sim_particles(sim),
                 (unsigned long long)run->steps);
     } else {
         fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,longest_cluster,"
@@ -381,7 +381,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     }
     for (uint64_t t = 0;; t++) {
         struct jam_road_observables o;
-        jam_road_observe(&run->road_rules, sim.road, cli_sim_road_moves(&sim), &o, rp, rf);
+        jam_sim_observe_road(sim, &o, rp, rf);
         double density = (double)o.particles / (double)o.sites;
         double v = o.particles ? (double)o.forward / (double)o.particles : 0;
         if (!json) {
@@ -418,7 +418,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
         }
         if (t == run->steps || ferror(fp))
             break;
-        cli_sim_step(&sim);
+        jam_sim_step(sim, 1);
     }
     if (json)
         fputs("\n  ],\n", fp);
@@ -474,7 +474,7 @@ done:
     free(rp);
     free(rf);
     jam_road_destroy(x0);
-    cli_sim_close(&sim);
+    jam_sim_destroy(sim);
     return rc;
 }
 
@@ -570,12 +570,12 @@ int cmd_stats(int argc, char **argv)
     if (limit == 0)
         limit = run.sites * 16 + 1024;
 
-    struct cli_sim sim;
-    if ((rc = cli_sim_open(&sim, &run, tagged ? tags : NULL)) != CLI_OK) {
+    jam_sim *sim;
+    if ((rc = cli_sim_open(&run, tagged ? tags : NULL, &sim)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
     }
-    cli_sim_share_steps(&sim);
+    cli_sim_share_steps(sim, &run);
     jam_ring *x0 = NULL;
     struct cli_output out = { 0 };
     rc = CLI_FAILED;
@@ -585,7 +585,7 @@ int cmd_stats(int argc, char **argv)
             cli_fail(CLI_FAILED, "stats", "out of memory");
             goto done;
         }
-        jam_ring_copy(x0, cli_sim_view(&sim));
+        jam_ring_copy(x0, jam_sim_ring(sim));
     }
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
@@ -601,7 +601,7 @@ int cmd_stats(int argc, char **argv)
                     (long long)run.last);
         fprintf(fp, ", \"N\": %llu, \"m\": %llu, \"steps\": %llu,\n  \"records\": [\n",
                 (unsigned long long)run.sites,
-                (unsigned long long)jam_ring_count(cli_sim_view(&sim)),
+                (unsigned long long)jam_sim_particles(sim),
                 (unsigned long long)run.steps);
     } else {
         fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
@@ -620,21 +620,28 @@ int cmd_stats(int argc, char **argv)
     struct jam_observables o;
     for (uint64_t t = 0;; t++) {
         struct tags tg = { .on = tagged };
-        if ((rc = cli_sim_observe(&sim, &o)) != CLI_OK)
+        if (jam_sim_observe(sim, &o) != JAM_OK) {
+            rc = cli_sim_failed(sim);
             break;
+        }
         if (tagged) {
             struct jam_observables between;
-            if ((rc = cli_sim_observe_tags(&sim, &between)) != CLI_OK)
+            int64_t at[2];
+            if (jam_sim_tags(sim, at, &between) != JAM_OK) {
+                rc = cli_sim_failed(sim);
                 break;
-            tg.left = sim.tag[0];
-            tg.right = sim.tag[1];
+            }
+            tg.left = at[0];
+            tg.right = at[1];
             tg.velocity = jam_observables_velocity(&between);
         }
-        record(fp, json, t == 0, t, &o, &tg, &sim);
+        record(fp, json, t == 0, t, &o, &tg, sim);
         if (t == run.steps || ferror(fp))
             break;
-        if ((rc = cli_sim_step(&sim)) != CLI_OK)
+        if (jam_sim_step(sim, 1) != JAM_OK) {
+            rc = cli_sim_failed(sim);
             break;
+        }
     }
     if (json)
         fputs("\n  ],\n", fp);
@@ -653,13 +660,13 @@ int cmd_stats(int argc, char **argv)
     if (rc == CLI_OK)
         write_summary(fp, json, &sum);
     if (rc == CLI_OK && run.tracers)
-        rc = tracer_summary(fp, json, &run, x0, &sim, limit);
+        rc = tracer_summary(fp, json, &run, x0, sim, limit);
     if (json)
         fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
 done:
     jam_ring_destroy(x0);
-    cli_sim_close(&sim);
+    jam_sim_destroy(sim);
     cli_run_release(&run);
     return rc;
 }

@@ -92,9 +92,9 @@ unsigned cli_stream_threads(const struct cli_run *run)
 
 int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *out)
 {
-    struct cli_sim sim;
+    jam_sim *sim;
     int rc;
-    if ((rc = cli_sim_open(&sim, run_, NULL)) != CLI_OK) {
+    if ((rc = cli_sim_open(run_, NULL, &sim)) != CLI_OK) {
         if (out)
             cli_output_close(out, false);
         return rc;
@@ -102,20 +102,19 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     const struct cli_run run = *run_;
     uint64_t frames = run.steps + 1;
 
-    bool progress = isatty(STDERR_FILENO) && run.steps >= 100000;
-    struct jam_sink_info info = { .sites = (size_t)run.sites, .frames = frames,
-                                  .tracers = run.tracers,
-                                  .rows = run.road ? (size_t)run.rows : 1 };
+    bool progress = isatty(STDERR_FILENO) && run.steps >= 100000 && !run.road;
+    struct jam_sink_info info = { .sites = jam_sim_sites(sim), .frames = frames,
+                                  .tracers = run.tracers, .rows = jam_sim_rows(sim) };
     enum jam_status st = jam_sink_begin(sink, &info);
-    const bool moving = jam_sink_uses_moving(sink);
+    const unsigned flags = jam_sink_uses_moving(sink) ? JAM_FRAME_MOVING : 0;
 
     /* The second thread, for runs big enough to gain from it. */
     struct pipe pipe_ = { .sink = sink }, *pipe = &pipe_;
     uint64_t cells = frames * run.sites * (run.road ? run.rows : 1);
     if (st == JAM_OK && cli_stream_threads(&run) >= 2 && cells >= PIPE_MIN_CELLS &&
         frames > 1) {
-        pipe->words = run.road ? jam_road_stride(sim.road) * (size_t)run.rows
-                               : jam_ring_word_count(cli_sim_view(&sim));
+        pipe->words = run.road ? jam_road_stride(jam_sim_road(sim)) * (size_t)run.rows
+                               : jam_ring_word_count(jam_sim_ring(sim));
         pipe->queue = cli_queue_start(PIPE_DEPTH, sizeof(struct slot) +
                                       ARRAYS * pipe->words * sizeof(uint64_t),
                                       take_frame, pipe);
@@ -124,53 +123,26 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
      * threads stepping besides it were slower (measured, 2^22 sites: 3.2 s
      * against 1.3 s). */
     if (!pipe->queue)
-        cli_sim_share_steps(&sim);
+        cli_sim_share_steps(sim, &run);
 
+    bool stopped = false; /* the simulation failed, and said why */
     for (uint64_t t = 0; st == JAM_OK; t++) {
-        if (run.road) {
-            /* A road's frame: its K rows, the forward movers, and the
-             * particles changing rows (left or right) in this step. */
-            const struct jam_road_moves *mv = cli_sim_road_moves(&sim);
-            size_t stride = jam_road_stride(sim.road), words = stride * (size_t)run.rows;
-            for (size_t i = 0; i < words; i++)
-                sim.moving[i] = mv->left[i] | mv->right[i];
-            struct jam_frame frame = {
-                .t = t, .sites = (size_t)run.sites, .rows = (size_t)run.rows,
-                .stride = stride, .occupied = jam_road_words(sim.road),
-                .moving = mv->forward, .changing = sim.moving, .periodic = true,
-                .left = mv->left, .right = mv->right,
-            };
-            st = emit(pipe, sink, &frame);
-            if (t == run.steps)
-                break;
-            cli_sim_step(&sim);
-            continue;
-        }
-        const jam_ring *view = cli_sim_view(&sim);
-        const struct jam_frame_tracer *tracers = NULL;
-        struct jam_frame_tracer last[CLI_TRACERS];
-        if (run.tracers && cli_sim_tracers(&sim, &tracers) != CLI_OK)
+        struct jam_frame frame;
+        if (jam_sim_frame(sim, flags | (t == run.steps ? JAM_FRAME_LAST : 0), &frame) !=
+            JAM_OK) {
+            stopped = true;
             break;
-        if (run.tracers && t == run.steps) {
-            /* The last row: no jump leads anywhere from it. */
-            for (size_t i = 0; i < run.tracers; i++)
-                last[i] = (struct jam_frame_tracer){ tracers[i].y, 0 };
-            tracers = last;
         }
-        struct jam_frame frame = {
-            .t = run.start + t, .model = &run.model, .sites = (size_t)run.sites, .rows = 1,
-            .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
-            .moving = moving ? cli_sim_moving(&sim) : NULL, .tracers = tracers,
-            .tracer_count = run.tracers, .periodic = !run.line,
-        };
         st = emit(pipe, sink, &frame);
         if (progress && t % (run.steps / 100) == 0)
             fprintf(stderr, "\rjamscope: diagram: %3llu%%",
                     (unsigned long long)(100 * t / run.steps));
         if (t == run.steps)
             break;
-        if (cli_sim_step(&sim) != CLI_OK)
+        if (jam_sim_step(sim, 1) != JAM_OK) {
+            stopped = true;
             break;
+        }
     }
     if (pipe->queue) {
         enum jam_status sunk = cli_queue_finish(pipe->queue);
@@ -179,8 +151,8 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     }
     if (progress)
         fputs("\r                          \r", stderr);
-    if (st == JAM_OK && sim.t != run.steps) {
-        /* The simulation stopped early and said why. */
+    if (st == JAM_OK && stopped) {
+        cli_sim_failed(sim);
         if (out)
             cli_output_close(out, false);
         rc = CLI_FAILED;
@@ -198,6 +170,6 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
         rc = out ? cli_output_close(out, true) : CLI_OK;
     }
 done:
-    cli_sim_close(&sim);
+    jam_sim_destroy(sim);
     return rc;
 }

@@ -1,0 +1,633 @@
+/*
+ * jam_sim: one simulation, whatever its lattice, as the core's object.
+ *
+ *  - a ring of the slow or speedy model (or its dual): stepped in place
+ *    between two rings, by a two-thread stepper for big rings when asked;
+ *    --start jumps there exactly (jam_model_advance);
+ *  - a window of the unbounded line: the line's light-cone buffer
+ *    (line.c), the window copied out of it at every step; tagged particles
+ *    (Proposition var-pr-unb) followed by the rule itself: a slow particle
+ *    moves iff the site ahead is empty (the dual's iff the site behind is);
+ *  - the multi-row road: stepped between two roads, its next step (and the
+ *    moves it makes) computed once, for the observables and the frame.
+ * Tracers jump before the flow steps (section 6), on the ring or in the
+ * exact part of the line's buffer.  A frame is a borrowed view of the
+ * current step, valid until the next step.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jamscope.h"
+
+enum lattice { LATTICE_RING, LATTICE_LINE, LATTICE_ROAD };
+
+struct jam_sim {
+    enum lattice lattice;
+    struct jam_model model;
+    struct jam_road_rules rules;
+    char *init_text;              /* ours: the spec points into it */
+    struct jam_init_spec init;
+    bool parsed;
+    size_t n, k;                  /* sites shown, rows */
+    uint64_t start, t;            /* the first step, steps taken since */
+    uint64_t horizon;             /* line: steps its buffer allows */
+    int64_t first;                /* line: the window's first site */
+    jam_ring *cur, *next;         /* ring */
+    jam_stepper *stepper;
+    jam_road *road, *road_next;   /* road */
+    struct jam_road_moves moves;  /* of the road's next step */
+    bool road_stepped;
+    jam_line *line;               /* line */
+    jam_ring *view;               /* the window, copied out of the buffer */
+    uint64_t *moving;             /* view-sized; the road's changing mask */
+    uint64_t *moving_line;        /* buffer-sized */
+    bool tagged;
+    int64_t tag[2];
+    size_t tracers;
+    struct jam_tracer tracer[JAM_SIM_TRACERS];
+    struct jam_frame_tracer frame_tracer[JAM_SIM_TRACERS];
+    struct jam_frame_tracer last_tracer[JAM_SIM_TRACERS];
+    bool jumps_known;
+    struct jam_sim_error error;
+};
+
+void jam_sim_config_init(struct jam_sim_config *cfg)
+{
+    *cfg = (struct jam_sim_config){ .model = "slow", .lattice = "ring", .k = 1 };
+    cfg->rows = JAM_ROWS_CLOSED;
+    cfg->lane_change = JAM_LANE_LEFT_FIRST;
+}
+
+static enum jam_status fail(struct jam_sim_error *err, const char *field, enum jam_status st,
+                            const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+static enum jam_status fail(struct jam_sim_error *err, const char *field, enum jam_status st,
+                            const char *fmt, ...)
+{
+    if (err) {
+        err->field = field;
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err->why, sizeof err->why, fmt, ap);
+        va_end(ap);
+    }
+    return st;
+}
+
+static size_t window_offset(const jam_sim *sim)
+{
+    return (size_t)(sim->first - jam_line_origin(sim->line));
+}
+
+/* The exact sites a line needs beyond its window: one each side for the
+ * observables and the moving mask, the tagged particles' wanderings, and
+ * room for the tracers (which stop with an error if they still leave). */
+static uint64_t line_reach(const struct jam_sim_config *cfg)
+{
+    uint64_t reach = 1;
+    if (cfg->tagged) {
+        uint64_t r = cfg->horizon + 2 +
+                     (uint64_t)(cfg->tags[0] < cfg->window_first
+                                    ? cfg->window_first - cfg->tags[0] : 0) +
+                     (uint64_t)(cfg->tags[1] > cfg->window_last
+                                    ? cfg->tags[1] - cfg->window_last : 0);
+        if (r > reach)
+            reach = r;
+    }
+    if (cfg->tracers) {
+        uint64_t room = 4 * cfg->horizon + 1024;
+        for (size_t i = 0; i < cfg->tracers; i++) {
+            int64_t y = cfg->tracer_start[i];
+            uint64_t out = y < cfg->window_first ? (uint64_t)(cfg->window_first - y)
+                           : y > cfg->window_last ? (uint64_t)(y - cfg->window_last) : 0;
+            if (out + room > reach)
+                reach = out + room;
+        }
+    }
+    return reach;
+}
+
+static enum jam_status open_road(jam_sim *sim, const struct jam_sim_config *cfg,
+                                 struct jam_sim_error *err)
+{
+    if (cfg->tracers)
+        return fail(err, "tracers", JAM_EINVAL, "tracers follow the 1D models");
+    if (cfg->start)
+        return fail(err, "start", JAM_EINVAL, "the road runs from t = 0");
+    char why[256];
+    enum jam_status st;
+    sim->road = jam_road_from_spec(cfg->init, cfg->n, cfg->k, &st, why, sizeof why);
+    if (!sim->road)
+        return fail(err, "init", st, "%s", why);
+    sim->n = jam_road_sites(sim->road);
+    sim->k = jam_road_rows(sim->road);
+    size_t words = sim->k * jam_road_stride(sim->road);
+    sim->road_next = jam_road_create(sim->n, sim->k);
+    sim->moves.forward = calloc(words, sizeof(uint64_t));
+    sim->moves.left = calloc(words, sizeof(uint64_t));
+    sim->moves.right = calloc(words, sizeof(uint64_t));
+    sim->moving = calloc(words, sizeof(uint64_t));
+    if (!sim->road_next || !sim->moves.forward || !sim->moves.left || !sim->moves.right ||
+        !sim->moving)
+        return fail(err, "n", JAM_ENOMEM, "out of memory");
+    return JAM_OK;
+}
+
+static enum jam_status open_ring(jam_sim *sim, const struct jam_sim_config *cfg,
+                                 struct jam_sim_error *err)
+{
+    char why[256];
+    uint64_t n;
+    if (cfg->tagged)
+        return fail(err, "tags", JAM_EINVAL, "tagged particles need the line");
+    if (jam_init_sites(&sim->init, cfg->n, &n, why, sizeof why) != JAM_OK)
+        return fail(err, "init", JAM_EINVAL, "%s", why);
+    size_t bytes;
+    if (jam_ring_bytes(n, &bytes) != JAM_OK)
+        return fail(err, "n", JAM_ERANGE, "N=%llu is too large", (unsigned long long)n);
+    for (size_t i = 0; i < cfg->tracers; i++)
+        if (cfg->tracer_start[i] < 0 || (uint64_t)cfg->tracer_start[i] >= n)
+            return fail(err, "tracers", JAM_EINVAL, "site %lld is not on the ring of N=%llu",
+                        (long long)cfg->tracer_start[i], (unsigned long long)n);
+    sim->n = (size_t)n;
+    sim->cur = jam_ring_create(sim->n);
+    sim->next = jam_ring_create(sim->n);
+    sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
+    if (!sim->cur || !sim->next || !sim->moving)
+        return fail(err, "n", JAM_ENOMEM, "cannot allocate a ring of %zu sites", sim->n);
+    jam_init_fill(&sim->init, sim->cur);
+    if (cfg->start && jam_model_advance(&sim->model, sim->cur, cfg->start) != JAM_OK)
+        return fail(err, "start", JAM_ENOMEM, "out of memory");
+    size_t m = jam_ring_count(sim->cur);
+    if (cfg->tracers && m < 2)
+        return fail(err, "tracers", JAM_EINVAL,
+                    "a tracer needs at least two particles on the ring (m=%zu)", m);
+    return JAM_OK;
+}
+
+static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
+                                 struct jam_sim_error *err)
+{
+    if (cfg->start)
+        return fail(err, "start", JAM_EINVAL, "the line runs from t = 0");
+    if (cfg->n)
+        return fail(err, "n", JAM_EINVAL, "the line has no size; give the window");
+    if (cfg->window_first > cfg->window_last)
+        return fail(err, "window", JAM_EINVAL, "the window's first site is after its last");
+    if (!jam_init_on_line(&sim->init))
+        return fail(err, "init", JAM_EINVAL,
+                    "random:m=M is not defined on the line; use random:rho=R");
+    if (cfg->tagged && (sim->model.rule != JAM_RULE_SLOW || cfg->tags[0] >= cfg->tags[1]))
+        return fail(err, "tags", JAM_EINVAL, "two particles X1 < X2 of the slow model");
+    struct jam_line_options lo = { cfg->window_first, cfg->window_last, cfg->horizon,
+                                   line_reach(cfg) };
+    uint64_t buffer;
+    size_t bytes;
+    if (jam_line_sites(&sim->model, &lo, &buffer) != JAM_OK ||
+        jam_ring_bytes(buffer, &bytes) != JAM_OK)
+        return fail(err, "window", JAM_ERANGE, "the window and its light cone are too large");
+    sim->first = cfg->window_first;
+    sim->horizon = cfg->horizon;
+    sim->n = (size_t)(cfg->window_last - cfg->window_first) + 1;
+    sim->line = jam_line_create(&sim->model, &sim->init, &lo);
+    sim->view = jam_ring_create(sim->n);
+    sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
+    if (!sim->line || !sim->view || !sim->moving)
+        return fail(err, "window", JAM_ENOMEM, "out of memory");
+    sim->moving_line = calloc(jam_ring_word_count(jam_line_buffer(sim->line)),
+                              sizeof *sim->moving_line);
+    if (!sim->moving_line)
+        return fail(err, "window", JAM_ENOMEM, "out of memory");
+    jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
+    if (cfg->tagged) {
+        sim->tagged = true;
+        for (int i = 0; i < 2; i++) {
+            sim->tag[i] = cfg->tags[i];
+            if (!jam_init_site(&sim->init, cfg->tags[i]))
+                return fail(err, "tags", JAM_EINVAL, "site %lld holds no particle at t=0",
+                            (long long)cfg->tags[i]);
+        }
+    }
+    return JAM_OK;
+}
+
+enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **out,
+                                   struct jam_sim_error *err)
+{
+    *out = NULL;
+    if (err)
+        *err = (struct jam_sim_error){ .field = "" };
+    if (!cfg->init || !cfg->init[0])
+        return fail(err, "init", JAM_EINVAL, "an initial configuration is required");
+    if (cfg->tracers > JAM_SIM_TRACERS)
+        return fail(err, "tracers", JAM_ERANGE, "at most %d tracers", JAM_SIM_TRACERS);
+    const char *model = cfg->model ? cfg->model : "slow";
+    const char *lattice = cfg->lattice ? cfg->lattice : "ring";
+    bool road = strcmp(model, "road2d") == 0;
+    enum jam_rule rule = JAM_RULE_SLOW;
+    if (!road && jam_rule_from_name(model, &rule) != JAM_OK)
+        return fail(err, "model", JAM_EINVAL, "unknown model '%s' (expected slow, speedy or "
+                    "road2d)", model);
+    if (strcmp(lattice, "ring") != 0 && strcmp(lattice, "line") != 0)
+        return fail(err, "lattice", JAM_EINVAL, "unknown lattice '%s' (expected ring or line)",
+                    lattice);
+    bool line = strcmp(lattice, "line") == 0;
+    if (road && line)
+        return fail(err, "lattice", JAM_EINVAL, "road2d is a ring road");
+    if (!road && cfg->k > 1)
+        return fail(err, "k", JAM_EINVAL, "rows need the road2d model");
+
+    jam_sim *sim = calloc(1, sizeof *sim);
+    if (!sim)
+        return fail(err, "", JAM_ENOMEM, "out of memory");
+    sim->error.field = "";
+    sim->lattice = road ? LATTICE_ROAD : line ? LATTICE_LINE : LATTICE_RING;
+    sim->model = (struct jam_model){ rule, cfg->dual };
+    sim->rules = (struct jam_road_rules){ cfg->rows, cfg->lane_change, cfg->dual };
+    sim->start = cfg->start;
+    sim->k = 1;
+    sim->init_text = strdup(cfg->init);
+    enum jam_status st = JAM_ENOMEM;
+    if (!sim->init_text) {
+        fail(err, "", st, "out of memory");
+        goto fail;
+    }
+    if (!road) {
+        char why[256];
+        if ((st = jam_init_parse(sim->init_text, &sim->init, why, sizeof why)) != JAM_OK) {
+            fail(err, "init", st, "%s", why);
+            goto fail;
+        }
+        sim->parsed = true;
+    }
+    sim->tracers = cfg->tracers;
+    for (size_t i = 0; i < cfg->tracers; i++)
+        sim->tracer[i] = (struct jam_tracer){ cfg->tracer_dir[i], cfg->tracer_start[i], 0, 0 };
+    st = road ? open_road(sim, cfg, err) : line ? open_line(sim, cfg, err)
+                                                : open_ring(sim, cfg, err);
+    if (st != JAM_OK)
+        goto fail;
+    if (cfg->threads != 1)
+        jam_sim_set_threads(sim, cfg->threads);
+    *out = sim;
+    return JAM_OK;
+fail:
+    jam_sim_destroy(sim);
+    return st;
+}
+
+enum jam_status jam_sim_create(const struct jam_sim_config *cfg, jam_sim **out)
+{
+    return jam_sim_create_why(cfg, out, NULL);
+}
+
+void jam_sim_destroy(jam_sim *sim)
+{
+    if (!sim)
+        return;
+    jam_stepper_destroy(sim->stepper);
+    jam_road_destroy(sim->road);
+    jam_road_destroy(sim->road_next);
+    free(sim->moves.forward);
+    free(sim->moves.left);
+    free(sim->moves.right);
+    jam_ring_destroy(sim->cur);
+    jam_ring_destroy(sim->next);
+    jam_line_destroy(sim->line);
+    jam_ring_destroy(sim->view);
+    free(sim->moving);
+    free(sim->moving_line);
+    if (sim->parsed)
+        jam_init_finish(&sim->init);
+    free(sim->init_text);
+    free(sim);
+}
+
+void jam_sim_set_threads(jam_sim *sim, unsigned threads)
+{
+    /* Measured (bench): two threads 1.8x one at 2^20 sites, 1.95x at 2^24;
+     * below 2^20 the hand-over costs more than it saves. */
+    if (threads == 1) {
+        jam_stepper_destroy(sim->stepper);
+        sim->stepper = NULL;
+        return;
+    }
+    if (sim->lattice == LATTICE_RING && !sim->stepper && sim->n >= (size_t)1 << 20)
+        sim->stepper = jam_stepper_create(&sim->model, threads ? threads : 2);
+}
+
+uint64_t jam_sim_time(const jam_sim *sim)
+{
+    return sim->start + sim->t;
+}
+
+size_t jam_sim_sites(const jam_sim *sim)
+{
+    return sim->n;
+}
+
+size_t jam_sim_rows(const jam_sim *sim)
+{
+    return sim->k;
+}
+
+const char *jam_sim_model_name(const jam_sim *sim)
+{
+    return sim->lattice == LATTICE_ROAD ? "road2d" : jam_rule_name(sim->model.rule);
+}
+
+bool jam_sim_is_road(const jam_sim *sim)
+{
+    return sim->lattice == LATTICE_ROAD;
+}
+
+bool jam_sim_is_line(const jam_sim *sim)
+{
+    return sim->lattice == LATTICE_LINE;
+}
+
+const struct jam_model *jam_sim_model(const jam_sim *sim)
+{
+    return &sim->model;
+}
+
+const struct jam_road_rules *jam_sim_road_rules(const jam_sim *sim)
+{
+    return &sim->rules;
+}
+
+const jam_ring *jam_sim_ring(const jam_sim *sim)
+{
+    return sim->lattice == LATTICE_LINE ? sim->view : sim->cur;
+}
+
+const jam_road *jam_sim_road(const jam_sim *sim)
+{
+    return sim->road;
+}
+
+int jam_sim_site(const jam_sim *sim, size_t x, size_t y)
+{
+    if (x >= sim->n || y >= sim->k)
+        return -1;
+    return sim->road ? jam_road_get(sim->road, x, y) : jam_ring_get(jam_sim_ring(sim), x);
+}
+
+size_t jam_sim_particles(const jam_sim *sim)
+{
+    return sim->road ? jam_road_count(sim->road) : jam_ring_count(jam_sim_ring(sim));
+}
+
+const struct jam_sim_error *jam_sim_error(const jam_sim *sim)
+{
+    return &sim->error;
+}
+
+const uint64_t *jam_sim_moving(jam_sim *sim)
+{
+    if (sim->road)
+        return jam_sim_road_moves(sim)->forward;
+    if (!sim->line) {
+        jam_model_moving(&sim->model, sim->cur, sim->moving);
+        return sim->moving;
+    }
+    /* The moving mask needs the window's true neighbours: take it on the
+     * whole buffer and copy the window's part. */
+    const jam_ring *buf = jam_line_buffer(sim->line);
+    jam_model_moving(&sim->model, buf, sim->moving_line);
+    size_t first = window_offset(sim), shift = first & 63, base = first >> 6;
+    size_t words = jam_ring_word_count(sim->view), all = jam_ring_word_count(buf);
+    for (size_t i = 0; i < words; i++) {
+        uint64_t lo = sim->moving_line[base + i] >> shift;
+        uint64_t hi = shift && base + i + 1 < all ? sim->moving_line[base + i + 1] << (64 - shift)
+                                                  : 0;
+        sim->moving[i] = lo | hi;
+    }
+    if (sim->n % 64)
+        sim->moving[words - 1] &= ((uint64_t)1 << (sim->n % 64)) - 1;
+    return sim->moving;
+}
+
+const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim)
+{
+    if (!sim->road)
+        return NULL;
+    if (!sim->road_stepped) {
+        jam_road_step(&sim->rules, sim->road, sim->road_next, &sim->moves);
+        sim->road_stepped = true;
+    }
+    return &sim->moves;
+}
+
+static enum jam_status observe_line(jam_sim *sim, size_t first, size_t count,
+                                    struct jam_observables *obs)
+{
+    enum jam_status st = jam_observe_segment(&sim->model, jam_line_buffer(sim->line), first,
+                                             count, obs);
+    if (st == JAM_ELIMIT)
+        fail(&sim->error, "model", st,
+                 "no particle within %d sites ahead of the window at t=%llu; the speedy model "
+                 "needs one", JAM_LINE_LOOKAHEAD, (unsigned long long)sim->t);
+    else if (st != JAM_OK)
+        fail(&sim->error, "", st, "%s", jam_strerror(st));
+    return st;
+}
+
+enum jam_status jam_sim_observe(jam_sim *sim, struct jam_observables *obs)
+{
+    if (sim->road)
+        return JAM_EINVAL;
+    if (!sim->line) {
+        jam_observe(&sim->model, sim->cur, obs);
+        return JAM_OK;
+    }
+    return observe_line(sim, window_offset(sim), sim->n, obs);
+}
+
+enum jam_status jam_sim_observe_road(jam_sim *sim, struct jam_road_observables *obs,
+                                     uint64_t *row_particles, uint64_t *row_forward)
+{
+    if (!sim->road)
+        return JAM_EINVAL;
+    return jam_road_observe(&sim->rules, sim->road, jam_sim_road_moves(sim), obs,
+                            row_particles, row_forward);
+}
+
+enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observables *between)
+{
+    if (!sim->tagged)
+        return JAM_EINVAL;
+    tags[0] = sim->tag[0];
+    tags[1] = sim->tag[1];
+    if (!between)
+        return JAM_OK;
+    /* X between x' and x'' - 1: the paper's V(X_{x'}^{x''}). */
+    int64_t origin = jam_line_origin(sim->line);
+    return observe_line(sim, (size_t)(sim->tag[0] - origin), (size_t)(sim->tag[1] - sim->tag[0]),
+                        between);
+}
+
+size_t jam_sim_tracer_count(const jam_sim *sim)
+{
+    return sim->tracers;
+}
+
+const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i)
+{
+    return i < sim->tracers ? &sim->tracer[i] : NULL;
+}
+
+/* A tracer's jump on the line, found in the exact part of the buffer. */
+static enum jam_status line_jump(jam_sim *sim, const struct jam_tracer *tr, int64_t *jump)
+{
+    const jam_ring *buf = jam_line_buffer(sim->line);
+    int64_t origin = jam_line_origin(sim->line);
+    size_t lo, hi, y = (size_t)(tr->y - origin), p;
+    jam_line_exact(sim->line, &lo, &hi);
+    if (tr->y - origin < (int64_t)lo || tr->y - origin > (int64_t)hi)
+        p = SIZE_MAX;
+    else if (tr->dir == JAM_FORWARD)
+        p = y < hi ? jam_ring_next_set(buf, y + 1) : SIZE_MAX;
+    else
+        p = y > lo ? jam_ring_prev_set(buf, y - 1) : SIZE_MAX;
+    if (p == SIZE_MAX || p < lo || p > hi) {
+        fail(&sim->error, "tracers", JAM_ELIMIT,
+                 "at t=%llu the tracer at site %lld finds no particle in the computed part of "
+                 "the line; widen the window", (unsigned long long)sim->t, (long long)tr->y);
+        return JAM_ELIMIT;
+    }
+    *jump = (int64_t)p - (int64_t)y;
+    return JAM_OK;
+}
+
+/* The tracers' jumps of the current step, computed once. */
+static enum jam_status tracer_jumps(jam_sim *sim)
+{
+    if (sim->jumps_known)
+        return JAM_OK;
+    for (size_t i = 0; i < sim->tracers; i++) {
+        const struct jam_tracer *tr = &sim->tracer[i];
+        int64_t jump = 0;
+        enum jam_status st;
+        if (!sim->line)
+            jump = jam_tracer_jump_ring(sim->cur, (size_t)tr->y, tr->dir);
+        else if ((st = line_jump(sim, tr, &jump)) != JAM_OK)
+            return st;
+        sim->frame_tracer[i] = (struct jam_frame_tracer){
+            .y = tr->y - (sim->line ? sim->first : 0), .jump = jump };
+    }
+    sim->jumps_known = true;
+    return JAM_OK;
+}
+
+enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *frame)
+{
+    if (sim->road) {
+        /* A road's frame: its K rows, the forward movers, and the particles
+         * changing rows (left or right) in this step. */
+        const struct jam_road_moves *mv = jam_sim_road_moves(sim);
+        size_t stride = jam_road_stride(sim->road), words = stride * sim->k;
+        for (size_t i = 0; i < words; i++)
+            sim->moving[i] = mv->left[i] | mv->right[i];
+        *frame = (struct jam_frame){
+            .t = sim->t, .sites = sim->n, .rows = sim->k, .stride = stride,
+            .occupied = jam_road_words(sim->road), .moving = mv->forward,
+            .changing = sim->moving, .periodic = true, .left = mv->left, .right = mv->right,
+        };
+        return JAM_OK;
+    }
+    const jam_ring *view = jam_sim_ring(sim);
+    const struct jam_frame_tracer *tracers = NULL;
+    if (sim->tracers) {
+        enum jam_status st = tracer_jumps(sim);
+        if (st != JAM_OK)
+            return st;
+        tracers = sim->frame_tracer;
+        if (flags & JAM_FRAME_LAST) {
+            /* The last row: no jump leads anywhere from it. */
+            for (size_t i = 0; i < sim->tracers; i++)
+                sim->last_tracer[i] = (struct jam_frame_tracer){ tracers[i].y, 0 };
+            tracers = sim->last_tracer;
+        }
+    }
+    *frame = (struct jam_frame){
+        .t = sim->start + sim->t, .model = &sim->model, .sites = sim->n, .rows = 1,
+        .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
+        .moving = (flags & JAM_FRAME_MOVING) ? jam_sim_moving(sim) : NULL, .tracers = tracers,
+        .tracer_count = sim->tracers, .periodic = !sim->line,
+    };
+    return JAM_OK;
+}
+
+/* One step of everything: the tracers jump first, then the flow. */
+static enum jam_status step_once(jam_sim *sim)
+{
+    if (sim->road) {
+        jam_sim_road_moves(sim);
+        jam_road *tmp = sim->road;
+        sim->road = sim->road_next;
+        sim->road_next = tmp;
+        sim->road_stepped = false;
+        sim->t++;
+        return JAM_OK;
+    }
+    if (sim->line && sim->t >= sim->horizon) {
+        fail(&sim->error, "horizon", JAM_ERANGE, "the line was made for %llu steps",
+             (unsigned long long)sim->horizon);
+        return JAM_ERANGE;
+    }
+    enum jam_status st;
+    if (sim->tracers && (st = tracer_jumps(sim)) != JAM_OK)
+        return st;
+    for (size_t i = 0; i < sim->tracers; i++) {
+        struct jam_tracer *tr = &sim->tracer[i];
+        int64_t jump = sim->frame_tracer[i].jump;
+        tr->y += jump;
+        if (!sim->line)
+            tr->y = (tr->y % (int64_t)sim->n + (int64_t)sim->n) % (int64_t)sim->n;
+        tr->s += jump;
+        tr->t++;
+    }
+    sim->jumps_known = false;
+    sim->t++;
+    if (!sim->line) {
+        if (sim->stepper)
+            jam_stepper_step(sim->stepper, sim->cur, sim->next);
+        else
+            jam_model_step(&sim->model, sim->cur, sim->next);
+        jam_ring *tmp = sim->cur;
+        sim->cur = sim->next;
+        sim->next = tmp;
+        return JAM_OK;
+    }
+    if (sim->tagged) {
+        const jam_ring *buf = jam_line_buffer(sim->line);
+        int64_t origin = jam_line_origin(sim->line);
+        int dir = sim->model.dual ? -1 : 1;
+        for (int i = 0; i < 2; i++)
+            if (!jam_ring_get(buf, (size_t)(sim->tag[i] + dir - origin)))
+                sim->tag[i] += dir;
+    }
+    jam_line_step(sim->line);
+    jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
+    return JAM_OK;
+}
+
+enum jam_status jam_sim_step(jam_sim *sim, uint64_t steps)
+{
+    /* A ring without tracers jumps: exact, and O(N) whatever the steps. */
+    if (sim->lattice == LATTICE_RING && !sim->tracers && steps > 1) {
+        enum jam_status st = jam_model_advance(&sim->model, sim->cur, steps);
+        if (st == JAM_OK)
+            sim->t += steps;
+        return st;
+    }
+    for (uint64_t i = 0; i < steps; i++) {
+        enum jam_status st = step_once(sim);
+        if (st != JAM_OK)
+            return st;
+    }
+    return JAM_OK;
+}
