@@ -58,7 +58,7 @@ static struct run simulate(const char *spec_text, size_t n, size_t frames)
 
 /* Image rows from the rasteriser, all kept in memory. */
 struct rows {
-    const struct raster_layout *lay;
+    const struct jam_raster_layout *lay;
     struct raster *raster;
     uint8_t *data;
     size_t count;
@@ -75,14 +75,14 @@ static struct rows rasterise(const struct run *r, const struct jam_diagram_optio
 {
     struct rows rs = { 0 };
     enum jam_status st;
-    rs.raster = raster_create(o, r->n, 1, r->frames, 0, &st, NULL, 0);
-    rs.lay = raster_layout(rs.raster);
+    rs.raster = jam_raster_create(o, r->n, 1, r->frames, 0, &st, NULL, 0);
+    rs.lay = jam_raster_layout(rs.raster);
     rs.data = malloc(rs.lay->row_bytes * rs.lay->height);
     struct jam_model model = { JAM_RULE_SLOW, false };
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
                                r->mov + t * r->stride, NULL, 0, true, NULL, NULL, NULL };
-        raster_frame(rs.raster, &f, keep_row, &rs);
+        jam_raster_frame(rs.raster, &f, keep_row, &rs);
     }
     return rs;
 }
@@ -99,7 +99,7 @@ static void no_flush(png_structp png) { (void)png; }
 static double encode(const struct rows *rs, int level, int filter, int strategy,
                      size_t *bytes)
 {
-    const struct raster_layout *l = rs->lay;
+    const struct jam_raster_layout *l = rs->lay;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
     png_infop info = png_create_info_struct(png);
     *bytes = 0;

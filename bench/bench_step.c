@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include "jamscope_private.h"
 #include "oracle.h"
 
 static double now(void)

@@ -62,7 +62,7 @@ static uint32_t pack_rgb(struct rgb c)
 static enum jam_status keep_row(void *ctx, const uint8_t *row)
 {
     struct figure_sink *s = ctx;
-    const struct raster_layout *l = raster_layout(s->raster);
+    const struct jam_raster_layout *l = jam_raster_layout(s->raster);
     uint32_t *out = s->pixels + s->row++ * (size_t)s->image_stride;
     for (uint64_t x = 0; x < l->width; x++) {
         unsigned v;
@@ -74,7 +74,7 @@ static enum jam_status keep_row(void *ctx, const uint8_t *row)
         case RASTER_INDEXED: {
             unsigned per = 8 / l->bit_depth;
             v = (row[x / per] >> (8 - l->bit_depth * (x % per + 1))) & ((1u << l->bit_depth) - 1);
-            out[x] = pack_rgb(raster_entry_colour(l, v));
+            out[x] = pack_rgb(jam_raster_entry_colour(l, v));
             break;
         }
         case RASTER_GREY8:
@@ -104,11 +104,11 @@ static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *inf
     s->raster_opt.height = info->frames < IMAGE_MAX ? info->frames : IMAGE_MAX;
     char why[200];
     enum jam_status st;
-    s->raster = raster_create(&s->raster_opt, info->sites, 1, info->frames, 0, &st, why,
+    s->raster = jam_raster_create(&s->raster_opt, info->sites, 1, info->frames, 0, &st, why,
                               sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
-    const struct raster_layout *l = raster_layout(s->raster);
+    const struct jam_raster_layout *l = jam_raster_layout(s->raster);
     s->image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)l->width, (int)l->height);
     if (cairo_surface_status(s->image) != CAIRO_STATUS_SUCCESS)
         return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the figure's image");
@@ -151,7 +151,7 @@ static enum jam_status keep_moves(struct figure_sink *s, const struct jam_frame 
                     s->moves = grown;
                 }
                 s->moves[s->move_count++] =
-                    (struct particle_move){ (uint32_t)x, (int32_t)frame_move(f, x) };
+                    (struct particle_move){ (uint32_t)x, (int32_t)jam_frame_move(f, x) };
             }
         }
     }
@@ -165,7 +165,7 @@ static enum jam_status fig_frame(jam_sink *base, const struct jam_frame *f)
     struct jam_frame plain = *f;
     plain.tracers = NULL;
     plain.tracer_count = 0;
-    enum jam_status st = raster_frame(s->raster, &plain, keep_row, s);
+    enum jam_status st = jam_raster_frame(s->raster, &plain, keep_row, s);
     if (st != JAM_OK)
         return jam_sink_fail(base, st, "more frames than announced, or of another size");
     for (size_t i = 0; i < s->tracers && i < f->tracer_count; i++)
@@ -235,7 +235,7 @@ static void draw_worldlines(cairo_t *cr, const struct figure_sink *s, double x0,
 static enum jam_status fig_end(jam_sink *base)
 {
     struct figure_sink *s = (struct figure_sink *)base;
-    if (raster_finish(s->raster) != JAM_OK)
+    if (jam_raster_finish(s->raster) != JAM_OK)
         return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
     cairo_surface_mark_dirty(s->image);
 
@@ -244,9 +244,9 @@ static enum jam_status fig_end(jam_sink *base)
     double h = w * (double)s->frames / (double)s->sites;
     h = h < 60 ? 60 : h > 320 ? 320 : h;
     const double height = top + h + bottom;
-    cairo_surface_t *surface = figure_surface_create(s->format, s->fp, FIGURE_WIDTH_PT, height,
+    cairo_surface_t *surface = jam_figure_surface_create(s->format, s->fp, FIGURE_WIDTH_PT, height,
                                                      s->title);
-    cairo_t *cr = figure_context(surface, s->format);
+    cairo_t *cr = jam_figure_context(surface, s->format);
 
     cairo_save(cr);
     cairo_translate(cr, left, top);
@@ -269,7 +269,7 @@ static enum jam_status fig_end(jam_sink *base)
     }
 
     for (size_t i = 0; i < s->tracers; i++) {
-        struct rgb c = tracer_colours[i % TRACER_COLOURS];
+        struct rgb c = jam_tracer_colours[i % TRACER_COLOURS];
         cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
         cairo_set_line_width(cr, 0.8);
         cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -287,7 +287,7 @@ static enum jam_status fig_end(jam_sink *base)
     cairo_stroke(cr);
     char buf[32];
     double n = (double)s->sites, rows = (double)s->frames;
-    double xs = figure_tick_step(n), ts = figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
+    double xs = jam_figure_tick_step(n), ts = jam_figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
     xs = xs < 1 ? 1 : xs;
     ts = ts < 1 ? 1 : ts;
     /* Sites as they are; far from 0, counted from the first one, which the
@@ -300,8 +300,8 @@ static enum jam_status fig_end(jam_sink *base)
         cairo_move_to(cr, x, top + h);
         cairo_line_to(cr, x, top + h + 2.5);
         cairo_stroke(cr);
-        figure_format_tick(buf, sizeof buf, v + origin, xs);
-        figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
+        jam_figure_format_tick(buf, sizeof buf, v + origin, xs);
+        jam_figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
     }
     /* Steps likewise: a late start is counted from its first step. */
     const uint64_t t0 = s->opt->first_step;
@@ -312,29 +312,29 @@ static enum jam_status fig_end(jam_sink *base)
         cairo_move_to(cr, left, y);
         cairo_line_to(cr, left - 2.5, y);
         cairo_stroke(cr);
-        figure_format_tick(buf, sizeof buf, v + t_origin, ts);
-        figure_text(cr, left - 3.5, y, buf, 1, 0.5);
+        jam_figure_format_tick(buf, sizeof buf, v + t_origin, ts);
+        jam_figure_text(cr, left - 3.5, y, buf, 1, 0.5);
     }
     char xlabel[64] = "site x";
     if (offset)
         snprintf(xlabel, sizeof xlabel, "site x \xe2\x88\x92 %lld", (long long)first);
-    figure_text(cr, left + w / 2, top + h + 13, xlabel, 0.5, 0);
+    jam_figure_text(cr, left + w / 2, top + h + 13, xlabel, 0.5, 0);
     cairo_save(cr);
     cairo_translate(cr, 8, top + h / 2);
     cairo_rotate(cr, -M_PI / 2);
     char tlabel[64] = "time t";
     if (t_offset)
         snprintf(tlabel, sizeof tlabel, "time t \xe2\x88\x92 %llu", (unsigned long long)t0);
-    figure_text(cr, 0, 0, tlabel, 0.5, 0.5);
+    jam_figure_text(cr, 0, 0, tlabel, 0.5, 0.5);
     cairo_restore(cr);
     if (s->title) {
         cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
-        figure_text(cr, left + w / 2, 4, s->title, 0.5, 0);
+        jam_figure_text(cr, left + w / 2, 4, s->title, 0.5, 0);
         cairo_set_font_size(cr, FIGURE_FONT_PT);
     }
 
     /* The legend, one line under the axis label. */
-    const struct style_palette *p = palette_of(s->opt->style);
+    const struct style_palette *p = jam_palette_of(s->opt->style);
     struct legend_item items[12];
     size_t count = 0;
     if (s->opt->style == JAM_STYLE_FLOW) {
@@ -348,7 +348,7 @@ static enum jam_status fig_end(jam_sink *base)
     static const char *const tracer_names[] = { "tracer 1", "tracer 2", "tracer 3", "tracer 4",
                                                 "tracer 5", "tracer 6", "tracer 7", "tracer 8" };
     for (size_t i = 0; i < s->tracers && count < 12; i++)
-        items[count++] = (struct legend_item){ tracer_names[i % 8], tracer_colours[i % 8] };
+        items[count++] = (struct legend_item){ tracer_names[i % 8], jam_tracer_colours[i % 8] };
     double lx = left, ly = top + h + 27;
     for (size_t i = 0; i < count; i++) {
         cairo_set_source_rgb(cr, items[i].c.r / 255.0, items[i].c.g / 255.0,
@@ -360,14 +360,14 @@ static enum jam_status fig_end(jam_sink *base)
         cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        figure_text(cr, lx + 7, ly, items[i].label, 0, 0.5);
+        jam_figure_text(cr, lx + 7, ly, items[i].label, 0, 0.5);
         cairo_text_extents_t e;
         cairo_text_extents(cr, items[i].label, &e);
         lx += 7 + e.x_advance + 8;
     }
     cairo_destroy(cr);
     char why[200];
-    if (figure_surface_finish(surface, s->format, s->fp, why, sizeof why) != JAM_OK)
+    if (jam_figure_surface_finish(surface, s->format, s->fp, why, sizeof why) != JAM_OK)
         return jam_sink_fail(base, JAM_EIO, "%s", why);
     return JAM_OK;
 }
@@ -375,7 +375,7 @@ static enum jam_status fig_end(jam_sink *base)
 static void fig_destroy(jam_sink *base)
 {
     struct figure_sink *s = (struct figure_sink *)base;
-    raster_destroy(s->raster);
+    jam_raster_destroy(s->raster);
     if (s->image)
         cairo_surface_destroy(s->image);
     free(s->path);
@@ -398,7 +398,7 @@ jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     if (!s)
         return NULL;
     s->base.impl = &figure_impl;
-    const struct style_palette *p = palette_of(options->style);
+    const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED] &&
                            !options->worldlines;
     s->fp = fp;

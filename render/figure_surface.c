@@ -14,7 +14,7 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data, uns
     return fwrite(data, 1, len, fp) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
 }
 
-cairo_surface_t *figure_surface_create(enum jam_figure_format format, FILE *fp,
+cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format, FILE *fp,
                                        double width_pt, double height_pt, const char *title)
 {
     cairo_surface_t *surface;
@@ -35,7 +35,7 @@ cairo_surface_t *figure_surface_create(enum jam_figure_format format, FILE *fp,
     return surface;
 }
 
-cairo_t *figure_context(cairo_surface_t *surface, enum jam_figure_format format)
+cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format format)
 {
     cairo_t *cr = cairo_create(surface);
     if (format == JAM_FIGURE_PNG)
@@ -48,7 +48,7 @@ cairo_t *figure_context(cairo_surface_t *surface, enum jam_figure_format format)
     return cr;
 }
 
-enum jam_status figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
+enum jam_status jam_figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
                                       FILE *fp, char *why, size_t why_len)
 {
     cairo_status_t st;

@@ -18,19 +18,19 @@
 #define FIGURE_FONT_PT 7.5
 
 /* PDF (creation date pinned, for equal bytes), SVG or an RGB image. */
-cairo_surface_t *figure_surface_create(enum jam_figure_format format, FILE *fp,
+cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format, FILE *fp,
                                        double width_pt, double height_pt, const char *title);
 /* A context on it in points, white, with the figure font set. */
-cairo_t *figure_context(cairo_surface_t *surface, enum jam_figure_format format);
+cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format format);
 /* Finishes (PDF, SVG) or encodes (PNG) the surface, destroys it and
  * checks cairo's status and the stream: JAM_EIO with why[] on failure. */
-enum jam_status figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
+enum jam_status jam_figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
                                       FILE *fp, char *why, size_t why_len);
 
 /* Text at (x, y) aligned by (ax, ay): 0 left/top, 0.5 centre, 1 right/bottom. */
-void figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay);
+void jam_figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay);
 /* A tick step of 1, 2 or 5 times a power of ten, about five in the span. */
-double figure_tick_step(double span);
-void figure_format_tick(char *buf, size_t len, double v, double step);
+double jam_figure_tick_step(double span);
+void jam_figure_format_tick(char *buf, size_t len, double v, double step);
 
 #endif

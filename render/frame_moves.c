@@ -24,7 +24,7 @@ static size_t next_set_distance(const uint64_t *w, size_t n, size_t x)
     return n;
 }
 
-int64_t frame_move(const struct jam_frame *f, size_t x)
+int64_t jam_frame_move(const struct jam_frame *f, size_t x)
 {
     if (!frame_bit(f->moving, x))
         return 0;

@@ -21,6 +21,6 @@ static inline bool frame_bit(const uint64_t *w, size_t x)
  * is blocked; 1 (or -1 for the slow dual) when it moves; a speedy
  * particle moves up to the site behind the next particle ahead, found
  * over whole words. */
-int64_t frame_move(const struct jam_frame *f, size_t x);
+int64_t jam_frame_move(const struct jam_frame *f, size_t x);
 
 #endif

@@ -4,7 +4,7 @@
 
 #include "gl_api.h"
 
-bool gl_api_load(struct gl_api *api, gl_lookup lookup)
+bool jam_gl_api_load(struct gl_api *api, gl_lookup lookup)
 {
     bool ok = true;
 #define X(name)                                                    \

@@ -72,6 +72,6 @@ struct gl_api {
 
 /* Loads every entry point through `lookup`; false if one is missing. */
 typedef void (*(*gl_lookup)(const char *name))(void);
-bool gl_api_load(struct gl_api *api, gl_lookup lookup);
+bool jam_gl_api_load(struct gl_api *api, gl_lookup lookup);
 
 #endif

@@ -135,7 +135,7 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
             !eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s->egl))
             return jam_sink_fail(base, JAM_EINVAL, "EGL gave no OpenGL 3.3 core context "
                                  "(error 0x%x)", eglGetError());
-        loaded = gl_api_load(&GL, (gl_lookup)eglGetProcAddress);
+        loaded = jam_gl_api_load(&GL, (gl_lookup)eglGetProcAddress);
 #else
         return jam_sink_fail(base, JAM_EINVAL, "this jamscope was built without EGL");
 #endif
@@ -149,7 +149,7 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
             return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
         if (!OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE, (GLsizei)w, (GLsizei)h))
             return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
-        loaded = gl_api_load(&GL, (gl_lookup)OSMesaGetProcAddress);
+        loaded = jam_gl_api_load(&GL, (gl_lookup)OSMesaGetProcAddress);
     }
     if (!loaded)
         return jam_sink_fail(base, JAM_EINVAL, "the OpenGL context lacks 3.3 entry points");
@@ -358,7 +358,7 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
     const size_t n = s->sites;
     bool last = s->seen + 1 == s->frames;
     bool road = f->rows > 1 || f->left;
-    const struct style_palette *flow = palette_of(JAM_STYLE_FLOW);
+    const struct style_palette *flow = jam_palette_of(JAM_STYLE_FLOW);
     s->cars = 0;
     uint64_t m = 0, moving = 0;
     for (size_t y = 0; y < s->rows; y++) {
@@ -374,11 +374,11 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
             struct rgb c = flow->colours[flow->entry[CELL_BLOCKED]];
             if (frame_bit(lf, x) || frame_bit(rt, x)) {
                 ty += frame_bit(lf, x) ? 1 : -1;
-                c = lane_change_colour;
+                c = jam_lane_change_colour;
             } else if (frame_bit(mov, x)) {
                 moving++;
                 c = flow->colours[flow->entry[CELL_MOVING]];
-                tx += road ? 1.0f : (float)frame_move(f, x);
+                tx += road ? 1.0f : (float)jam_frame_move(f, x);
             }
             if (last)
                 tx = (float)x, ty = (float)y;
@@ -389,7 +389,7 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
     for (size_t i = 0; i < f->tracer_count; i++) {
         const struct jam_frame_tracer *tr = &f->tracers[i];
         float x = (float)tr->y, to = last ? x : x + (float)tr->jump;
-        if (!add_car(s, x, -0.0f, to, 0.0f, tracer_colours[i % TRACER_COLOURS]))
+        if (!add_car(s, x, -0.0f, to, 0.0f, jam_tracer_colours[i % TRACER_COLOURS]))
             return jam_sink_fail(base, JAM_ENOMEM, "out of memory");
     }
     double moves = road ? (double)moving : (double)moving;

@@ -5,7 +5,7 @@ png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
 
 render_sources = files('frame_moves.c', 'geometry.c', 'palette.c', 'raster.c', 'sink.c')
-render_deps = [core_dep]
+render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')
   render_deps += png_dep
@@ -38,11 +38,18 @@ if osmesa_dep.found() and cairo_dep.found()
   endif
 endif
 
-jam_render = static_library('jamrender', render_sources, version_h,
-  include_directories : include_directories('.'),
-  dependencies : render_deps)
+# libjamscope-render, shared (against the shared core) and static.
+jam_render_both = both_libraries('jamscope-render', render_sources, version_h,
+  include_directories : [include_directories('.'), core_inc],
+  dependencies : render_deps + [m_dep, core_threads],
+  link_with : jam_core_both,
+  version : meson.project_version(), soversion : lib_soversion,
+  link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
+  link_depends : core_map,
+  install : true)
+jam_render = jam_render_both.get_static_lib()
 
 render_dep = declare_dependency(
   link_with : jam_render,
   include_directories : include_directories('.'),
-  dependencies : render_deps)
+  dependencies : [core_dep] + render_deps)

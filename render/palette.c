@@ -29,15 +29,15 @@ static const struct {
                                          { 0, 1, 1, 1 }, true } },
 };
 
-const struct rgb lane_change_colour = { 255, 191, 0 };
+const struct rgb jam_lane_change_colour = { 255, 191, 0 };
 
 /* ColorBrewer Set1 without its red and blue, which the flow style uses. */
-const struct rgb tracer_colours[TRACER_COLOURS] = {
+const struct rgb jam_tracer_colours[TRACER_COLOURS] = {
     { 255, 127, 0 }, { 77, 175, 74 }, { 152, 78, 163 }, { 166, 86, 40 },
     { 247, 129, 191 }, { 230, 171, 2 }, { 0, 191, 196 }, { 102, 102, 0 },
 };
 
-const struct style_palette *palette_of(enum jam_style style)
+const struct style_palette *jam_palette_of(enum jam_style style)
 {
     return &styles[style].palette;
 }

@@ -25,13 +25,13 @@ struct style_palette {
     bool grey;                  /* every colour is a grey */
 };
 
-const struct style_palette *palette_of(enum jam_style style);
+const struct style_palette *jam_palette_of(enum jam_style style);
 
 /* The colour of particles changing rows, in the flow style of a road. */
-extern const struct rgb lane_change_colour;
+extern const struct rgb jam_lane_change_colour;
 
 /* The tracers' colours, in order. */
 #define TRACER_COLOURS 8
-extern const struct rgb tracer_colours[TRACER_COLOURS];
+extern const struct rgb jam_tracer_colours[TRACER_COLOURS];
 
 #endif

@@ -24,13 +24,13 @@ static const double series_rgb[][3] = {
 };
 
 /* A tick step of 1, 2 or 5 times a power of ten giving about 5 ticks. */
-double figure_tick_step(double span)
+double jam_figure_tick_step(double span)
 {
     double raw = span / 5, p = pow(10, floor(log10(raw))), f = raw / p;
     return p * (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10);
 }
 
-void figure_format_tick(char *buf, size_t len, double v, double step)
+void jam_figure_format_tick(char *buf, size_t len, double v, double step)
 {
     int decimals = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
     if (fabs(v) < step * 1e-9)
@@ -53,7 +53,7 @@ static double py(const struct frame *f, double y)
     return f->y0 + f->h - (y - f->ymin) / (f->ymax - f->ymin) * f->h;
 }
 
-void figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay)
+void jam_figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay)
 {
     cairo_text_extents_t e;
     cairo_text_extents(cr, s, &e);
@@ -137,22 +137,22 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     cairo_rectangle(cr, f->x0, f->y0, f->w, f->h);
     cairo_stroke(cr);
     char buf[32];
-    double xs = figure_tick_step(f->xmax - f->xmin), ys = figure_tick_step(f->ymax - f->ymin);
+    double xs = jam_figure_tick_step(f->xmax - f->xmin), ys = jam_figure_tick_step(f->ymax - f->ymin);
     for (double v = ceil(f->xmin / xs - 1e-9) * xs; v <= f->xmax + xs * 1e-9; v += xs) {
         cairo_move_to(cr, px(f, v), f->y0 + f->h);
         cairo_line_to(cr, px(f, v), f->y0 + f->h - 2.5);
         cairo_stroke(cr);
         if (x_labels) {
-            figure_format_tick(buf, sizeof buf, v, xs);
-            figure_text(cr, px(f, v), f->y0 + f->h + 2.5, buf, 0.5, 0);
+            jam_figure_format_tick(buf, sizeof buf, v, xs);
+            jam_figure_text(cr, px(f, v), f->y0 + f->h + 2.5, buf, 0.5, 0);
         }
     }
     for (double v = ceil(f->ymin / ys - 1e-9) * ys; v <= f->ymax + ys * 1e-9; v += ys) {
         cairo_move_to(cr, f->x0, py(f, v));
         cairo_line_to(cr, f->x0 + 2.5, py(f, v));
         cairo_stroke(cr);
-        figure_format_tick(buf, sizeof buf, v, ys);
-        figure_text(cr, f->x0 - 2.5, py(f, v), buf, 1, 0.5);
+        jam_figure_format_tick(buf, sizeof buf, v, ys);
+        jam_figure_text(cr, f->x0 - 2.5, py(f, v), buf, 1, 0.5);
     }
     if (p->zero_line && f->ymin < 0 && f->ymax > 0) {
         cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
@@ -168,7 +168,7 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         cairo_translate(cr, 8, f->y0 + f->h / 2);
         cairo_rotate(cr, -M_PI / 2);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        figure_text(cr, 0, 0, p->ylabel, 0.5, 0.5);
+        jam_figure_text(cr, 0, 0, p->ylabel, 0.5, 0.5);
         cairo_restore(cr);
     }
     if (!legend)
@@ -207,7 +207,7 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         cairo_stroke(cr);
         cairo_set_dash(cr, dash, 0, 0);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        figure_text(cr, lx - bw + 16, yy, s->label, 0, 0.5);
+        jam_figure_text(cr, lx - bw + 16, yy, s->label, 0, 0.5);
         row++;
     }
     (void)plot;
@@ -216,9 +216,9 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len)
 {
-    cairo_surface_t *surface = figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
+    cairo_surface_t *surface = jam_figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
                                                      plot->title);
-    cairo_t *cr = figure_context(surface, format);
+    cairo_t *cr = jam_figure_context(surface, format);
 
     const double left = 38, right = 8, top = plot->title ? 16 : 6, bottom = 26;
     double total = HEIGHT_PT - top - bottom, gap = plot->panel_count > 1 ? 6 : 0;
@@ -234,11 +234,11 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (plot->xlabel)
-        figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
+        jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
     if (plot->title) {
         cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
-        figure_text(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title, 0.5, 0);
+        jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title, 0.5, 0);
     }
     cairo_destroy(cr);
-    return figure_surface_finish(surface, format, fp, why, why_len);
+    return jam_figure_surface_finish(surface, format, fp, why, why_len);
 }

@@ -48,7 +48,7 @@ static void on_png_warning(png_structp png, png_const_charp msg)
  * (1.001x the smallest at ~130 Mpixel/s, where level 6 is twice the size).
  * The diagrams repeat along the diagonals, which filters do not see and
  * long matches do. */
-static void set_compression(png_structp png, const struct raster_layout *l, int level)
+static void set_compression(png_structp png, const struct jam_raster_layout *l, int level)
 {
     png_set_filter(png, 0, PNG_FILTER_NONE);
     png_set_compression_strategy(png, Z_FILTERED);
@@ -69,11 +69,11 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     struct png_sink *s = (struct png_sink *)base;
     char why[240];
     enum jam_status st;
-    s->raster = raster_create(s->opt, info->sites, info->rows, info->frames, info->tracers,
+    s->raster = jam_raster_create(s->opt, info->sites, info->rows, info->frames, info->tracers,
                               &st, why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
-    const struct raster_layout *l = raster_layout(s->raster);
+    const struct jam_raster_layout *l = jam_raster_layout(s->raster);
 
     s->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, s, on_png_error,
                                      on_png_warning);
@@ -95,7 +95,7 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     if (l->format == RASTER_INDEXED) {
         png_color colours[16];
         for (unsigned i = 0; i < l->entries; i++) {
-            struct rgb c = raster_entry_colour(l, i);
+            struct rgb c = jam_raster_entry_colour(l, i);
             colours[i] = (png_color){ c.r, c.g, c.b };
         }
         png_set_PLTE(s->png, s->info, colours, (int)l->entries);
@@ -125,7 +125,7 @@ static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
     struct png_sink *s = (struct png_sink *)base;
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "row");
-    enum jam_status st = raster_frame(s->raster, frame, write_row, s);
+    enum jam_status st = jam_raster_frame(s->raster, frame, write_row, s);
     if (st == JAM_EINVAL)
         return jam_sink_fail(base, st, "more frames than announced, or of another size");
     return st;
@@ -134,7 +134,7 @@ static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
 static enum jam_status png_end(jam_sink *base)
 {
     struct png_sink *s = (struct png_sink *)base;
-    if (raster_finish(s->raster) != JAM_OK)
+    if (jam_raster_finish(s->raster) != JAM_OK)
         return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "end");
@@ -150,7 +150,7 @@ static void png_destroy(jam_sink *base)
     struct png_sink *s = (struct png_sink *)base;
     if (s->png)
         png_destroy_write_struct(&s->png, s->info ? &s->info : NULL);
-    raster_destroy(s->raster);
+    jam_raster_destroy(s->raster);
     free(s);
 }
 
@@ -167,7 +167,7 @@ jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *option
     if (!s)
         return NULL;
     s->base.impl = &png_impl;
-    const struct style_palette *p = palette_of(options->style);
+    const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED];
     s->fp = fp;
     s->opt = options;

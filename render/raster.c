@@ -38,7 +38,7 @@ struct column {
 };
 
 struct raster {
-    struct raster_layout lay;
+    struct jam_raster_layout lay;
     const struct jam_diagram_options *opt;
     size_t sites;
     size_t panels;              /* rows drawn side by side */
@@ -90,11 +90,11 @@ static enum jam_status refuse(enum jam_status *status, enum jam_status st,
     return st;
 }
 
-struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
+struct raster *jam_raster_create(const struct jam_diagram_options *o, size_t sites,
                              size_t rows, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len)
 {
-    struct raster_layout lay = { .palette = palette_of(o->style), .tracers = tracers,
+    struct jam_raster_layout lay = { .palette = jam_palette_of(o->style), .tracers = tracers,
                                  .panels = rows ? rows : 1 };
     if (tracers > TRACER_COLOURS) {
         refuse(status, JAM_ERANGE, why, why_len, "at most 8 tracers can be drawn");
@@ -183,7 +183,7 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         r->pixh_u = frames / gh;
         uint64_t total;
         if (__builtin_mul_overflow(r->pix_u, r->pixh_u, &total) || total >> 54) {
-            raster_destroy(r);
+            jam_raster_destroy(r);
             refuse(status, JAM_ERANGE, why, why_len,
                    "the diagram's size and the image's have too few common "
                    "factors to average exactly; choose --width/--height that "
@@ -218,28 +218,28 @@ struct raster *raster_create(const struct jam_diagram_options *o, size_t sites,
         }
     }
     if (!ok) {
-        raster_destroy(r);
+        jam_raster_destroy(r);
         refuse(status, JAM_ENOMEM, why, why_len, "out of memory for one image row");
         return NULL;
     }
     return r;
 }
 
-struct rgb raster_entry_colour(const struct raster_layout *l, unsigned i)
+struct rgb jam_raster_entry_colour(const struct jam_raster_layout *l, unsigned i)
 {
     if (i < l->palette->count)
         return l->palette->colours[i];
     if (i < l->tracer_base)
-        return lane_change_colour;
-    return tracer_colours[i - l->tracer_base];
+        return jam_lane_change_colour;
+    return jam_tracer_colours[i - l->tracer_base];
 }
 
-const struct raster_layout *raster_layout(const struct raster *r)
+const struct jam_raster_layout *jam_raster_layout(const struct raster *r)
 {
     return &r->lay;
 }
 
-void raster_destroy(struct raster *r)
+void jam_raster_destroy(struct raster *r)
 {
     if (!r)
         return;
@@ -273,12 +273,12 @@ static bool bit(const uint64_t *w, size_t x)
  * `out` at the layout's depth, tracer marks (if any) drawn over it. */
 static void pack(const struct raster *r, uint8_t *out)
 {
-    const struct raster_layout *l = &r->lay;
+    const struct jam_raster_layout *l = &r->lay;
     size_t w = (size_t)l->width;
     const uint8_t *mark = r->mark;
     if (l->format == RASTER_RGB8) {
         for (size_t x = 0; x < w; x++) {
-            const struct rgb *c = mark && mark[x] ? &tracer_colours[mark[x] - 1] : NULL;
+            const struct rgb *c = mark && mark[x] ? &jam_tracer_colours[mark[x] - 1] : NULL;
             out[3 * x] = c ? c->r : r->px[x];
             out[3 * x + 1] = c ? c->g : r->px[x];
             out[3 * x + 2] = c ? c->b : r->px[x];
@@ -423,7 +423,7 @@ static bool cell_marks(struct raster *r, const struct jam_frame *f, unsigned k)
 static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
                                   raster_emit emit, void *ctx)
 {
-    const struct raster_layout *l = &r->lay;
+    const struct jam_raster_layout *l = &r->lay;
     const unsigned s = l->scale;
     if (s == 1 && l->format == RASTER_GREY1)
         pack_bits(r, f->occupied);
@@ -589,7 +589,7 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
                 r->row[3 * i + 2] = g->b;
             }
         } else if (r->mark && r->mark[i]) {
-            const struct rgb *c = &tracer_colours[r->mark[i] - 1];
+            const struct rgb *c = &jam_tracer_colours[r->mark[i] - 1];
             r->row[3 * i] = c->r;
             r->row[3 * i + 1] = c->g;
             r->row[3 * i + 2] = c->b;
@@ -682,7 +682,7 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
     return JAM_OK;
 }
 
-enum jam_status raster_frame(struct raster *r, const struct jam_frame *f,
+enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *f,
                              raster_emit emit, void *ctx)
 {
     if (r->seen >= r->frames || f->sites != r->sites ||
@@ -694,7 +694,7 @@ enum jam_status raster_frame(struct raster *r, const struct jam_frame *f,
     return st;
 }
 
-enum jam_status raster_finish(const struct raster *r)
+enum jam_status jam_raster_finish(const struct raster *r)
 {
     return r->seen == r->frames && r->rows_out == r->lay.height ? JAM_OK
                                                                  : JAM_EINVAL;

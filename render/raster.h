@@ -16,7 +16,7 @@ enum raster_format {
     RASTER_RGB8     /* 8-bit red, green, blue */
 };
 
-struct raster_layout {
+struct jam_raster_layout {
     uint64_t width, height;  /* pixels */
     unsigned scale;          /* pixels per cell; 0 when area-averaged */
     bool grid;               /* grid lines drawn */
@@ -33,7 +33,7 @@ struct raster_layout {
 
 /* The colour of palette entry i: the style's, the lane-change colour of a
  * road's flow style, then the tracers'. */
-struct rgb raster_entry_colour(const struct raster_layout *l, unsigned i);
+struct rgb jam_raster_entry_colour(const struct jam_raster_layout *l, unsigned i);
 
 struct raster;
 
@@ -42,14 +42,14 @@ typedef enum jam_status (*raster_emit)(void *ctx, const uint8_t *row);
 
 /* A rasteriser for `frames` frames of `sites` cells; NULL with *status and
  * why[] set when the image is impossible or memory is short. */
-struct raster *raster_create(const struct jam_diagram_options *options,
+struct raster *jam_raster_create(const struct jam_diagram_options *options,
                              size_t sites, size_t rows, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len);
-const struct raster_layout *raster_layout(const struct raster *r);
-enum jam_status raster_frame(struct raster *r, const struct jam_frame *frame,
+const struct jam_raster_layout *jam_raster_layout(const struct raster *r);
+enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *frame,
                              raster_emit emit, void *ctx);
 /* Checks that every announced frame came and every row went out. */
-enum jam_status raster_finish(const struct raster *r);
-void raster_destroy(struct raster *r);
+enum jam_status jam_raster_finish(const struct raster *r);
+void jam_raster_destroy(struct raster *r);
 
 #endif

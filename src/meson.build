@@ -24,15 +24,24 @@ core_sources = files(
   'tracer.c',
 )
 
-core_inc = include_directories('.', '..')
+# The public headers live in include/jamscope/ (installed there); the
+# private ones beside the sources.
+core_inc = include_directories('.', '..', '../include/jamscope', '../include')
 
 # POSIX threads for the stepper (part of libc in glibc 2.34 and later).
 core_threads = dependency('threads')
 
-jam_core = static_library('jamscope', core_sources, version_h,
+# The installed library, shared (only jam_ symbols exported, by the
+# version script) and static; jamscope itself links the static one.
+core_map = meson.current_source_dir() / 'libjamscope.map'
+jam_core_both = both_libraries('jamscope', core_sources, version_h,
   include_directories : core_inc,
   dependencies : [m_dep, core_threads],
-  install : false)
+  version : meson.project_version(), soversion : lib_soversion,
+  link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
+  link_depends : core_map,
+  install : true)
+jam_core = jam_core_both.get_static_lib()
 
 core_dep = declare_dependency(
   link_with : jam_core,

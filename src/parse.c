@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 static enum jam_status fail(enum jam_status st, char *why, size_t why_len, const char *fmt,
                             ...) __attribute__((format(printf, 4, 5)));

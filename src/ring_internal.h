@@ -8,6 +8,7 @@
 #define JAM_RING_INTERNAL_H
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 struct jam_ring {
     size_t sites;      /* N */

@@ -38,6 +38,8 @@ nm = find_program('nm', required : false)
 if nm.found()
   test('symbols', python, args : [files('check_symbols.py'), nm.full_path(), jam_core],
        suite : 'core')
+  test('symbols-render', python,
+       args : [files('check_symbols.py'), nm.full_path(), jam_render], suite : 'core')
 endif
 
 cli = files('cli.py')
@@ -60,6 +62,9 @@ test('mpi', python, suite : 'cli', timeout : 300,
             + (mpirun.found() ? [mpirun.full_path()] : []))
 test('sweep-parts', python, args : [files('test_sweep_parts.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
+test('install', python, args : [files('test_install.py'), meson.project_build_root(),
+                               meson.project_source_root(), get_option('b_sanitize')],
+     suite : 'core', timeout : 300, is_parallel : false)
 test('outputs', python, args : [files('test_outputs.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
 if cairo_dep.found()

@@ -14,6 +14,7 @@
 
 #include "expect.h"
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 static unsigned long tried;
 

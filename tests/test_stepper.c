@@ -6,6 +6,7 @@
  */
 #include "expect.h"
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 int main(void)
 {

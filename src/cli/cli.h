@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 /* Exit codes: bad usage or input, and a failure while working. */
 enum { CLI_OK = 0, CLI_FAILED = 1, CLI_USAGE = 2 };

@@ -9,6 +9,7 @@
 
 #include "fuzz.h"
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 /* 128 bits: the reference cannot overflow where the parser might. */
 __extension__ typedef unsigned __int128 u128;

@@ -113,14 +113,6 @@ enum jam_isa jam_isa_active(void);
 enum jam_isa jam_isa_limit(enum jam_isa max);
 const char *jam_isa_name(enum jam_isa isa);
 
-/* dst = T^steps src (src and dst distinct, of one size) for 1 <= steps <=
- * JAM_PASS_STEPS, in one pass over the ring: the slow model by temporal
- * blocking (cache-sized blocks stepped up to 64 times in the cache), the
- * speedy one by a rotation.  What jam_model_advance does between jumps. */
-#define JAM_PASS_STEPS 64
-void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
-                            jam_ring *dst, unsigned steps);
-
 /* Steps `ring` forward `steps` times in place (one scratch ring is
  * allocated for it); JAM_ENOMEM if that fails. */
 enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
@@ -135,10 +127,6 @@ typedef struct jam_stepper jam_stepper;
 jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads);
 /* dst = T src (src and dst of one size, not the same ring). */
 void jam_stepper_step(jam_stepper *stepper, const jam_ring *src, jam_ring *dst);
-/* dst = T^steps src, 1 <= steps <= JAM_PASS_STEPS, as jam_model_advance_pass
- * does it, each thread on its share. */
-void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *dst,
-                         unsigned steps);
 unsigned jam_stepper_threads(const jam_stepper *stepper);
 void jam_stepper_destroy(jam_stepper *stepper);
 
@@ -250,13 +238,6 @@ enum jam_status jam_parse_density(const char *s, size_t len, size_t offset, doub
 /* "A:B", sites A <= B, each within +-2^62. */
 enum jam_status jam_parse_site_range(const char *s, size_t len, int64_t *a, int64_t *b,
                                      char *why, size_t why_len);
-/* "WxH", both sides 1..max. */
-enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
-                               uint64_t *h, char *why, size_t why_len);
-/* "A:B:STEP": densities A, A + STEP, ... up to B, at most max_count of them. */
-enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
-                                        double *first, double *step, size_t *count, char *why,
-                                        size_t why_len);
 
 /* ---- observables ------------------------------------------------------ */
 

@@ -1,0 +1,41 @@
+/*
+ * The core's internals that other parts of jamscope use but the installed
+ * library does not promise: the one-pass advance and its stepper variant
+ * (for the benchmarks and tests that compare them), and the parsers only
+ * the command line needs.  Not installed.
+ */
+#ifndef JAMSCOPE_PRIVATE_H
+#define JAMSCOPE_PRIVATE_H
+
+#include "jamscope.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* dst = T^steps src (src and dst distinct, of one size) for 1 <= steps <=
+ * JAM_PASS_STEPS, in one pass over the ring: the slow model by temporal
+ * blocking (cache-sized blocks stepped up to 64 times in the cache), the
+ * speedy one by a rotation.  What jam_model_advance does between jumps. */
+#define JAM_PASS_STEPS 64
+void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
+                            jam_ring *dst, unsigned steps);
+
+/* dst = T^steps src, 1 <= steps <= JAM_PASS_STEPS, as jam_model_advance_pass
+ * does it, each thread on its share. */
+void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *dst,
+                         unsigned steps);
+
+/* "WxH", both sides 1..max. */
+enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
+                               uint64_t *h, char *why, size_t why_len);
+/* "A:B:STEP": densities A, A + STEP, ... up to B, at most max_count of them. */
+enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
+                                        double *first, double *step, size_t *count, char *why,
+                                        size_t why_len);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

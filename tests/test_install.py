@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""`meson install` as a packager runs it: into a scratch DESTDIR, the tree
+holds bin/jamscope, both libraries shared (with a versioned soname) and
+static (a real archive, not a thin one), the headers under
+include/jamscope/, jamscope.pc and jamscope-render.pc, the man page and
+bash's completion.  A C program built with `pkg-config --cflags --libs
+jamscope` only reproduces Fig. 1D-ex-fig (a) through the jam_sim calls,
+byte for byte against the golden file; a C++ one links the render library;
+the shared libraries export jam_ symbols only.
+test_install.py BUILD_DIR SOURCE_DIR"""
+import glob
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+build, source = sys.argv[1], sys.argv[2]
+# A sanitized build's libraries need the sanitizers' runtimes in the program.
+sanitize = [f"-fsanitize={sys.argv[3]}"] if len(sys.argv) > 3 and sys.argv[3] != "none" else []
+failures = []
+
+
+def expect(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+def run(cmd, env=None, **kw):
+    p = subprocess.run(cmd, capture_output=True, text=True, env=env, **kw)
+    expect(p.returncode == 0, f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
+    return p
+
+
+with tempfile.TemporaryDirectory() as dest:
+    run(["meson", "install", "-C", build, "--destdir", dest, "--no-rebuild", "--quiet"])
+    files = {os.path.relpath(p, dest) for p in glob.glob(dest + "/**", recursive=True)}
+    pcs = [f for f in files if f.endswith("/pkgconfig/jamscope.pc")]
+    expect(len(pcs) == 1, f"no jamscope.pc among {sorted(files)}")
+    if not pcs:
+        print("\n".join(failures))
+        sys.exit(1)
+    pcdir = os.path.dirname(os.path.join(dest, pcs[0]))
+    libdir = os.path.dirname(pcdir)
+    prefix = os.path.dirname(os.path.dirname(os.path.join(dest, [f for f in files if f.endswith("bin/jamscope")][0])))
+    for name in ("bin/jamscope", "include/jamscope/jamscope.h",
+                 "include/jamscope/jamscope_render.h", "share/man/man1/jamscope.1",
+                 "share/bash-completion/completions/jamscope"):
+        expect(os.path.isfile(os.path.join(prefix, name)), f"not installed: {name}")
+    for lib in ("libjamscope", "libjamscope-render"):
+        expect(os.path.isfile(f"{pcdir}/{lib.replace('lib', '', 1)}.pc"), f"no {lib} .pc file")
+        expect(os.path.islink(f"{libdir}/{lib}.so"), f"no {lib}.so link")
+        soname = run(["objdump", "-p", f"{libdir}/{lib}.so"]).stdout
+        expect(f"SONAME               {lib}.so.0" in soname, f"{lib}: no versioned soname")
+        with open(f"{libdir}/{lib}.a", "rb") as f:
+            expect(f.read(8) == b"!<arch>\n", f"{lib}.a is not a plain archive")
+        # A copied archive still works: ar lists its members.
+        copy = f"{dest}/copied.a"
+        shutil.copy(f"{libdir}/{lib}.a", copy)
+        members = run(["ar", "t", copy]).stdout.split()
+        expect(len(members) > 3, f"{lib}.a copied: no members")
+        syms = run(["nm", "-D", "--defined-only", f"{libdir}/{lib}.so"]).stdout.split("\n")
+        names = [s.split()[-1] for s in syms if s.strip()]
+        bad = [n for n in names if not n.startswith("jam_") and n != "JAMSCOPE_0"]
+        expect(names and not bad, f"{lib}.so exports {bad[:10]}")
+    man = run(["man", "-l", "-P", "cat", os.path.join(prefix, "share/man/man1/jamscope.1")],
+              env=dict(os.environ, MANWIDTH="100")) if shutil.which("man") else None
+    if man:
+        for cmd in ("print", "stats", "diagram", "animate", "sweep", "plot", "check", "gallery"):
+            expect(f"jamscope {cmd}" in man.stdout, f"the man page has no section for {cmd}")
+
+    env = dict(os.environ, PKG_CONFIG_PATH=pcdir, PKG_CONFIG_SYSROOT_DIR=dest)
+    env.pop("PKG_CONFIG_LIBDIR", None)
+    flags = run(["pkg-config", "--cflags", "--libs", "jamscope"], env=env).stdout.split()
+    exe = f"{dest}/fig1d"
+    run(["cc", "-std=c11", "-Wall", "-Werror", f"{source}/tests/install/fig1d.c", "-o", exe]
+        + sanitize + flags)
+    out = run([exe], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout
+    golden = open(f"{source}/tests/golden/fig-1d-ex-a.txt").read()
+    expect(out == golden, f"Fig. 1D-ex-fig (a) through jam_sim:\n{out}\nexpected\n{golden}")
+    expect("libjamscope.so.0" in run(["ldd", exe], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout,
+           "fig1d is not linked with the shared library")
+    if shutil.which("c++"):
+        flags = run(["pkg-config", "--cflags", "--libs", "jamscope-render"], env=env).stdout.split()
+        cxx = f"{dest}/render"
+        run(["c++", "-Wall", "-Werror", f"{source}/tests/install/render.cpp", "-o", cxx]
+            + sanitize + flags)
+        out = run([cxx], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout
+        expect(out.split() == [run([f"{prefix}/bin/jamscope", "--version"]).stdout.split()[1],
+                               "paper"], f"the C++ program printed {out!r}")
+
+for f in failures:
+    print("FAIL:", f)
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
