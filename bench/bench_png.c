@@ -81,7 +81,7 @@ static struct rows rasterise(const struct run *r, const struct jam_diagram_optio
     struct jam_model model = { JAM_RULE_SLOW, false };
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride, NULL, 0, true, NULL, NULL, NULL };
+                               r->mov + t * r->stride, NULL, 0, true, NULL, NULL, NULL, NULL, 0 };
         jam_raster_frame(rs.raster, &f, keep_row, &rs);
     }
     return rs;
@@ -170,7 +170,7 @@ static void end_to_end(const char *name, const struct run *r,
     jam_sink_begin(sink, &info);
     for (size_t t = 0; t < r->frames; t++) {
         struct jam_frame f = { t, &model, r->n, 1, r->stride, r->occ + t * r->stride,
-                               r->mov + t * r->stride, NULL, 0, true, NULL, NULL, NULL };
+                               r->mov + t * r->stride, NULL, 0, true, NULL, NULL, NULL, NULL, 0 };
         jam_sink_frame(sink, &f);
     }
     enum jam_status st = jam_sink_end(sink);
@@ -216,7 +216,7 @@ static void simulate_and_emit(size_t n, size_t frames, unsigned side)
     jam_sink_begin(sink, &info);
     for (size_t t = 0; t < frames; t++) {
         struct jam_frame f = { t, &model, n, 1, jam_ring_word_count(a), jam_ring_words(a),
-                               NULL, NULL, 0, true, NULL, NULL, NULL };
+                               NULL, NULL, 0, true, NULL, NULL, NULL, NULL, 0 };
         jam_sink_frame(sink, &f);
         if (t + 1 == frames)
             break;
@@ -292,7 +292,7 @@ int main(int argc, char **argv)
             double s0 = now();
             jam_model_moving(&model, a, mov);
             struct jam_frame f = { t, &model, n, 1, (n + 63) / 64, jam_ring_words(a), mov,
-                                   NULL, 0, true, NULL, NULL, NULL };
+                                   NULL, 0, true, NULL, NULL, NULL, NULL, 0 };
             double s1 = now();
             jam_sink_frame(sink, &f);
             double s2 = now();

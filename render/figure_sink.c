@@ -134,8 +134,9 @@ static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *inf
 static enum jam_status keep_moves(struct figure_sink *s, const struct jam_frame *f)
 {
     if (s->seen + 1 < s->frames) {
+        size_t rank = 0;
         for (size_t k = 0; k < (f->sites + 63) / 64; k++) {
-            for (uint64_t w = f->occupied[k]; w; w &= w - 1) {
+            for (uint64_t w = f->occupied[k]; w; w &= w - 1, rank++) {
                 size_t x = k * 64 + (size_t)__builtin_ctzll(w);
                 if (s->move_count == MOVES_MAX)
                     return jam_sink_fail(&s->base, JAM_EINVAL, "--worldlines draws at most "
@@ -151,7 +152,8 @@ static enum jam_status keep_moves(struct figure_sink *s, const struct jam_frame 
                     s->moves = grown;
                 }
                 s->moves[s->move_count++] =
-                    (struct particle_move){ (uint32_t)x, (int32_t)jam_frame_move(f, x) };
+                    (struct particle_move){ (uint32_t)x, (int32_t)jam_frame_particle_move(f, x,
+                                                                                          rank) };
             }
         }
     }
@@ -401,6 +403,7 @@ jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED] &&
                            !options->worldlines;
+    s->base.uses_moves = options->worldlines;
     s->fp = fp;
     s->format = format;
     s->opt = options;

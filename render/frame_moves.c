@@ -33,3 +33,29 @@ int64_t jam_frame_move(const struct jam_frame *f, size_t x)
         return (int64_t)next_set_distance(f->occupied, f->sites, x) - 1;
     return model && model->dual ? -1 : 1;
 }
+
+double jam_frame_velocity(const struct jam_frame *f)
+{
+    const bool road = f->rows > 1 || f->left;
+    uint64_t m = 0, distance = 0;
+    if (!road && f->moves) {
+        for (size_t i = 0; i < f->move_count; i++)
+            distance += (uint64_t)(f->moves[i] < 0 ? -f->moves[i] : f->moves[i]);
+        return f->move_count ? (double)distance / (double)f->move_count : 0;
+    }
+    for (size_t y = 0; y < f->rows; y++) {
+        const uint64_t *occ = f->occupied + y * f->stride;
+        for (size_t x = 0; x < f->sites; x++) {
+            if (!frame_bit(occ, x))
+                continue;
+            m++;
+            if (road) {
+                distance += frame_bit(f->moving ? f->moving + y * f->stride : NULL, x);
+            } else {
+                int64_t d = jam_frame_move(f, x);
+                distance += (uint64_t)(d < 0 ? -d : d);
+            }
+        }
+    }
+    return m ? (double)distance / (double)m : 0;
+}

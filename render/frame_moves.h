@@ -23,4 +23,16 @@ static inline bool frame_bit(const uint64_t *w, size_t x)
  * over whole words. */
 int64_t jam_frame_move(const struct jam_frame *f, size_t x);
 
+/* The same for the particle of rank `rank` (0 for the first particle of
+ * row 0): the frame's `moves` where it has them. */
+static inline int64_t jam_frame_particle_move(const struct jam_frame *f, size_t x, size_t rank)
+{
+    return f->moves && rank < f->move_count ? f->moves[rank] : jam_frame_move(f, x);
+}
+
+/* The paper's average velocity of the frame: the distance its particles
+ * move in the next step over m (the road: forward moves over m); 0 without
+ * particles.  Needs the moving mask. */
+double jam_frame_velocity(const struct jam_frame *f);
+
 #endif

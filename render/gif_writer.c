@@ -47,22 +47,38 @@ struct bin {
     uint64_t count, r, g, b;
 };
 
-static int channel;  /* the channel qsort orders bins by */
-
 static unsigned chan(unsigned k, int c)
 {
     return (k >> (10 - 5 * c)) & 31;
 }
 
-static int by_channel(const void *a, const void *b)
+/* Bins ordered by one channel, then by the whole key: one comparator a
+ * channel, so qsort needs no state outside its arguments. */
+static int by(const void *a, const void *b, int c)
 {
-    unsigned x = chan(((const struct bin *)a)->key, channel);
-    unsigned y = chan(((const struct bin *)b)->key, channel);
+    unsigned ka = ((const struct bin *)a)->key, kb = ((const struct bin *)b)->key;
+    unsigned x = chan(ka, c), y = chan(kb, c);
     if (x != y)
         return x < y ? -1 : 1;
-    unsigned ka = ((const struct bin *)a)->key, kb = ((const struct bin *)b)->key;
     return ka < kb ? -1 : ka > kb;
 }
+
+static int by_red(const void *a, const void *b)
+{
+    return by(a, b, 0);
+}
+
+static int by_green(const void *a, const void *b)
+{
+    return by(a, b, 1);
+}
+
+static int by_blue(const void *a, const void *b)
+{
+    return by(a, b, 2);
+}
+
+static int (*const by_channel[3])(const void *, const void *) = { by_red, by_green, by_blue };
 
 /* Median cut: boxes of bins split at the median of their widest channel,
  * the most populous first, until 256 boxes or none splits; an entry per
@@ -105,8 +121,8 @@ static int choose_palette(struct bin *bins, size_t n, GifColorType *out, int lim
         }
         if (best < 0)
             break;
-        channel = best_c;
-        qsort(bins + box[best].lo, box[best].hi - box[best].lo, sizeof *bins, by_channel);
+        qsort(bins + box[best].lo, box[best].hi - box[best].lo, sizeof *bins,
+              by_channel[best_c]);
         uint64_t total = 0, half = 0;
         for (size_t j = box[best].lo; j < box[best].hi; j++)
             total += bins[j].count;

@@ -56,23 +56,31 @@ struct gl_sink {
     float ring[3], ring_lane; /* ring view: centre, outer radius, row width */
     cairo_surface_t *caption;
     unsigned caption_h;
+    struct gl_api api;  /* the entry points of this sink's context */
+    /* Uniform locations, looked up once when the programs are linked. */
+    struct {
+        GLint cells, area_px, cell_px, ring_view, ring, lane_px;
+    } road_u;
+    struct {
+        GLint cells, area, car_size, ring_view, viewport, ring, lane_px, car_pixels;
+    } car_u;
+    struct {
+        GLint rect, text;
+    } cap_u;
 };
-
-/* The entry points of the current context; one sink renders at a time. */
-static struct gl_api GL;
 
 static const float quad[] = { -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f };
 
 static GLuint compile(struct gl_sink *s, GLenum type, const char *src, const char *name)
 {
-    GLuint sh = GL.CreateShader(type);
-    GL.ShaderSource(sh, 1, &src, NULL);
-    GL.CompileShader(sh);
+    GLuint sh = s->api.CreateShader(type);
+    s->api.ShaderSource(sh, 1, &src, NULL);
+    s->api.CompileShader(sh);
     GLint ok = 0;
-    GL.GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    s->api.GetShaderiv(sh, GL_COMPILE_STATUS, &ok);
     if (!ok) {
         char log[512] = "";
-        GL.GetShaderInfoLog(sh, sizeof log, NULL, log);
+        s->api.GetShaderInfoLog(sh, sizeof log, NULL, log);
         log[strcspn(log, "\n")] = '\0';
         jam_sink_fail(&s->base, JAM_EINVAL, "shader %s: %s", name, log);
         return 0;
@@ -85,22 +93,36 @@ static GLuint program(struct gl_sink *s, const char *vs, const char *fs, const c
     GLuint v = compile(s, GL_VERTEX_SHADER, vs, name), f = compile(s, GL_FRAGMENT_SHADER, fs, name);
     if (!v || !f)
         return 0;
-    GLuint p = GL.CreateProgram();
-    GL.AttachShader(p, v);
-    GL.AttachShader(p, f);
-    GL.LinkProgram(p);
-    GL.DeleteShader(v);
-    GL.DeleteShader(f);
+    GLuint p = s->api.CreateProgram();
+    s->api.AttachShader(p, v);
+    s->api.AttachShader(p, f);
+    s->api.LinkProgram(p);
+    s->api.DeleteShader(v);
+    s->api.DeleteShader(f);
     GLint ok = 0;
-    GL.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    s->api.GetProgramiv(p, GL_LINK_STATUS, &ok);
     if (!ok) {
         char log[512] = "";
-        GL.GetProgramInfoLog(p, sizeof log, NULL, log);
+        s->api.GetProgramInfoLog(p, sizeof log, NULL, log);
         log[strcspn(log, "\n")] = '\0';
         jam_sink_fail(&s->base, JAM_EINVAL, "shader program %s: %s", name, log);
         return 0;
     }
     return p;
+}
+
+static void find_uniforms(struct gl_sink *s)
+{
+#define ROAD(name) s->road_u.name = s->api.GetUniformLocation(s->road_prog, #name)
+#define CAR(name) s->car_u.name = s->api.GetUniformLocation(s->car_prog, #name)
+#define CAP(name) s->cap_u.name = s->api.GetUniformLocation(s->cap_prog, #name)
+    ROAD(cells), ROAD(area_px), ROAD(cell_px), ROAD(ring_view), ROAD(ring), ROAD(lane_px);
+    CAR(cells), CAR(area), CAR(car_size), CAR(ring_view), CAR(viewport), CAR(ring),
+        CAR(lane_px), CAR(car_pixels);
+    CAP(rect), CAP(text);
+#undef ROAD
+#undef CAR
+#undef CAP
 }
 
 static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info)
@@ -135,7 +157,7 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
             !eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s->egl))
             return jam_sink_fail(base, JAM_EINVAL, "EGL gave no OpenGL 3.3 core context "
                                  "(error 0x%x)", eglGetError());
-        loaded = jam_gl_api_load(&GL, (gl_lookup)eglGetProcAddress);
+        loaded = jam_gl_api_load(&s->api, (gl_lookup)eglGetProcAddress);
 #else
         return jam_sink_fail(base, JAM_EINVAL, "this jamscope was built without EGL");
 #endif
@@ -149,22 +171,24 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
             return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
         if (!OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE, (GLsizei)w, (GLsizei)h))
             return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
-        loaded = jam_gl_api_load(&GL, (gl_lookup)OSMesaGetProcAddress);
+        loaded = jam_gl_api_load(&s->api, (gl_lookup)OSMesaGetProcAddress);
     }
     if (!loaded)
         return jam_sink_fail(base, JAM_EINVAL, "the OpenGL context lacks 3.3 entry points");
     /* Both backends draw into the same kind of framebuffer object. */
-    GL.GenFramebuffers(1, &s->fbo);
-    GL.BindFramebuffer(GL_FRAMEBUFFER, s->fbo);
-    GL.GenRenderbuffers(1, &s->rbo);
-    GL.BindRenderbuffer(GL_RENDERBUFFER, s->rbo);
-    GL.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, (GLsizei)w, (GLsizei)h);
-    GL.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rbo);
-    if (GL.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    s->api.GenFramebuffers(1, &s->fbo);
+    s->api.BindFramebuffer(GL_FRAMEBUFFER, s->fbo);
+    s->api.GenRenderbuffers(1, &s->rbo);
+    s->api.BindRenderbuffer(GL_RENDERBUFFER, s->rbo);
+    s->api.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, (GLsizei)w, (GLsizei)h);
+    s->api.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, s->rbo);
+    if (s->api.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return jam_sink_fail(base, JAM_EINVAL, "OpenGL: the framebuffer is incomplete");
     s->car_prog = program(s, jam_shader_car_vert, jam_shader_car_frag, "car");
     s->road_prog = program(s, jam_shader_road_vert, jam_shader_road_frag, "road");
     s->cap_prog = program(s, jam_shader_caption_vert, jam_shader_caption_frag, "caption");
+    if (s->car_prog && s->road_prog && s->cap_prog)
+        find_uniforms(s);
     if (!s->car_prog || !s->road_prog || !s->cap_prog)
         return base->status;
 
@@ -191,15 +215,15 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     if (s->ring_lane > (arc > 6 ? arc : 6))
         s->ring_lane = arc > 6 ? arc : 6;
 
-    GL.GenVertexArrays(1, &s->vao);
-    GL.BindVertexArray(s->vao);
-    GL.GenBuffers(1, &s->quad_vbo);
-    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    GL.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
-    GL.GenBuffers(1, &s->inst_vbo);
-    GL.GenTextures(1, &s->cap_tex);
+    s->api.GenVertexArrays(1, &s->vao);
+    s->api.BindVertexArray(s->vao);
+    s->api.GenBuffers(1, &s->quad_vbo);
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    s->api.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    s->api.GenBuffers(1, &s->inst_vbo);
+    s->api.GenTextures(1, &s->cap_tex);
     s->caption = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, (int)w, (int)s->caption_h);
-    if (GL.GetError() != GL_NO_ERROR)
+    if (s->api.GetError() != GL_NO_ERROR)
         return jam_sink_fail(base, JAM_EINVAL, "OpenGL failed while setting up");
     return JAM_OK;
 }
@@ -223,13 +247,13 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     cairo_show_text(cr, text);
     cairo_destroy(cr);
     cairo_surface_flush(s->caption);
-    GL.BindTexture(GL_TEXTURE_2D, s->cap_tex);
-    GL.PixelStorei(GL_UNPACK_ROW_LENGTH, cairo_image_surface_get_stride(s->caption) / 4);
-    GL.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)s->opt.width, (GLsizei)s->caption_h, 0,
+    s->api.BindTexture(GL_TEXTURE_2D, s->cap_tex);
+    s->api.PixelStorei(GL_UNPACK_ROW_LENGTH, cairo_image_surface_get_stride(s->caption) / 4);
+    s->api.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, (GLsizei)s->opt.width, (GLsizei)s->caption_h, 0,
                  GL_RGBA, GL_UNSIGNED_BYTE, cairo_image_surface_get_data(s->caption));
-    GL.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    GL.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    GL.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    s->api.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    s->api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    s->api.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
 }
 
 static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, struct rgb c)
@@ -260,23 +284,23 @@ static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, str
 static enum jam_status render(struct gl_sink *s, float a)
 {
     const unsigned w = s->opt.width, h = s->opt.height;
-    GL.Viewport(0, 0, (GLsizei)w, (GLsizei)h);
-    GL.Disable(GL_BLEND);
-    GL.UseProgram(s->road_prog);
-    GL.Uniform2f(GL.GetUniformLocation(s->road_prog, "cells"), (float)s->sites, (float)s->rows);
-    GL.Uniform4fv(GL.GetUniformLocation(s->road_prog, "area_px"), 1, s->road_px);
-    GL.Uniform1f(GL.GetUniformLocation(s->road_prog, "cell_px"), s->cell_px);
-    GL.Uniform1i(GL.GetUniformLocation(s->road_prog, "ring_view"), s->opt.ring_view);
-    GL.Uniform3fv(GL.GetUniformLocation(s->road_prog, "ring"), 1, s->ring);
-    GL.Uniform1f(GL.GetUniformLocation(s->road_prog, "lane_px"), s->ring_lane);
-    GL.BindVertexArray(s->vao);
-    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    GL.EnableVertexAttribArray(0);
-    GL.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
-    GL.VertexAttribDivisor(0, 0);
-    GL.DisableVertexAttribArray(1);
-    GL.DisableVertexAttribArray(2);
-    GL.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    s->api.Viewport(0, 0, (GLsizei)w, (GLsizei)h);
+    s->api.Disable(GL_BLEND);
+    s->api.UseProgram(s->road_prog);
+    s->api.Uniform2f(s->road_u.cells, (float)s->sites, (float)s->rows);
+    s->api.Uniform4fv(s->road_u.area_px, 1, s->road_px);
+    s->api.Uniform1f(s->road_u.cell_px, s->cell_px);
+    s->api.Uniform1i(s->road_u.ring_view, s->opt.ring_view);
+    s->api.Uniform3fv(s->road_u.ring, 1, s->ring);
+    s->api.Uniform1f(s->road_u.lane_px, s->ring_lane);
+    s->api.BindVertexArray(s->vao);
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    s->api.EnableVertexAttribArray(0);
+    s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    s->api.VertexAttribDivisor(0, 0);
+    s->api.DisableVertexAttribArray(1);
+    s->api.DisableVertexAttribArray(2);
+    s->api.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
     /* Cars eased from site to target: smoothstep. */
     float e = a * a * (3 - 2 * a), n = (float)s->sites;
@@ -293,58 +317,58 @@ static enum jam_status render(struct gl_sink *s, float a)
         if (!s->opt.ring_view)
             s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
     }
-    GL.Enable(GL_BLEND);
+    s->api.Enable(GL_BLEND);
     /* Colour blends over the road; the frame stays opaque. */
-    GL.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    GL.UseProgram(s->car_prog);
+    s->api.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    s->api.UseProgram(s->car_prog);
     float ndc[4] = { s->road_px[0] / (float)w * 2 - 1, s->road_px[1] / (float)h * 2 - 1,
                      s->road_px[2] / (float)w * 2 - 1, s->road_px[3] / (float)h * 2 - 1 };
     float lane_px = (s->road_px[3] - s->road_px[1]) / (float)s->rows;
-    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "cells"), n, (float)s->rows);
-    GL.Uniform4fv(GL.GetUniformLocation(s->car_prog, "area"), 1, ndc);
-    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_size"), 0.82f, 0.62f);
-    GL.Uniform1i(GL.GetUniformLocation(s->car_prog, "ring_view"), s->opt.ring_view);
-    GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "viewport"), (float)w, (float)h);
-    GL.Uniform3fv(GL.GetUniformLocation(s->car_prog, "ring"), 1, s->ring);
-    GL.Uniform1f(GL.GetUniformLocation(s->car_prog, "lane_px"), s->ring_lane);
+    s->api.Uniform2f(s->car_u.cells, n, (float)s->rows);
+    s->api.Uniform4fv(s->car_u.area, 1, ndc);
+    s->api.Uniform2f(s->car_u.car_size, 0.82f, 0.62f);
+    s->api.Uniform1i(s->car_u.ring_view, s->opt.ring_view);
+    s->api.Uniform2f(s->car_u.viewport, (float)w, (float)h);
+    s->api.Uniform3fv(s->car_u.ring, 1, s->ring);
+    s->api.Uniform1f(s->car_u.lane_px, s->ring_lane);
     if (s->opt.ring_view) {
         /* Cars as long as their arc at the annulus' middle, as wide as a
          * row allows. */
         float mid = s->ring[2] - s->ring_lane * (float)s->rows / 2;
-        GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_pixels"),
+        s->api.Uniform2f(s->car_u.car_pixels,
                     6.2831853f * mid / n * 0.82f, s->ring_lane * 0.62f);
     } else {
-        GL.Uniform2f(GL.GetUniformLocation(s->car_prog, "car_pixels"), s->cell_px * 0.82f,
+        s->api.Uniform2f(s->car_u.car_pixels, s->cell_px * 0.82f,
                     lane_px * 0.62f);
     }
-    GL.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
-    GL.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+    s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
                  s->inst + s->cars, GL_STREAM_DRAW);
-    GL.EnableVertexAttribArray(1);
-    GL.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-    GL.VertexAttribDivisor(1, 1);
-    GL.EnableVertexAttribArray(2);
-    GL.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+    s->api.EnableVertexAttribArray(1);
+    s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+    s->api.VertexAttribDivisor(1, 1);
+    s->api.EnableVertexAttribArray(2);
+    s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
                           (void *)(2 * sizeof(float)));
-    GL.VertexAttribDivisor(2, 1);
-    GL.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    GL.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
-    GL.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
-    GL.DisableVertexAttribArray(1);
-    GL.DisableVertexAttribArray(2);
+    s->api.VertexAttribDivisor(2, 1);
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+    s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+    s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
+    s->api.DisableVertexAttribArray(1);
+    s->api.DisableVertexAttribArray(2);
 
     /* The caption band on top. */
-    GL.UseProgram(s->cap_prog);
+    s->api.UseProgram(s->cap_prog);
     float top = 1 - (float)s->caption_h / (float)h * 2;
-    GL.Uniform4f(GL.GetUniformLocation(s->cap_prog, "rect"), -1, top, 1, 1);
-    GL.Uniform1i(GL.GetUniformLocation(s->cap_prog, "text"), 0);
-    GL.ActiveTexture(GL_TEXTURE0);
-    GL.BindTexture(GL_TEXTURE_2D, s->cap_tex);
-    GL.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    s->api.Uniform4f(s->cap_u.rect, -1, top, 1, 1);
+    s->api.Uniform1i(s->cap_u.text, 0);
+    s->api.ActiveTexture(GL_TEXTURE0);
+    s->api.BindTexture(GL_TEXTURE_2D, s->cap_tex);
+    s->api.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
-    GL.Finish();
-    GL.ReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
-    if (GL.GetError() != GL_NO_ERROR)
+    s->api.Finish();
+    s->api.ReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
+    if (s->api.GetError() != GL_NO_ERROR)
         return jam_sink_fail(&s->base, JAM_EINVAL, "OpenGL failed while drawing");
     for (unsigned y = 0; y < h; y++) /* bottom-up to top-down */
         memcpy(s->flipped + (size_t)y * w * 4, s->buffer + (size_t)(h - 1 - y) * w * 4,
@@ -360,7 +384,8 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
     bool road = f->rows > 1 || f->left;
     const struct style_palette *flow = jam_palette_of(JAM_STYLE_FLOW);
     s->cars = 0;
-    uint64_t m = 0, moving = 0;
+    uint64_t m = 0;
+    size_t rank = 0; /* of the particle in row 0 */
     for (size_t y = 0; y < s->rows; y++) {
         const uint64_t *occ = f->occupied + y * f->stride;
         const uint64_t *mov = f->moving ? f->moving + y * f->stride : NULL;
@@ -370,15 +395,15 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
             if (!frame_bit(occ, x))
                 continue;
             m++;
+            size_t k = rank++;
             float tx = (float)x, ty = (float)y;
             struct rgb c = flow->colours[flow->entry[CELL_BLOCKED]];
             if (frame_bit(lf, x) || frame_bit(rt, x)) {
                 ty += frame_bit(lf, x) ? 1 : -1;
                 c = jam_lane_change_colour;
             } else if (frame_bit(mov, x)) {
-                moving++;
                 c = flow->colours[flow->entry[CELL_MOVING]];
-                tx += road ? 1.0f : (float)jam_frame_move(f, x);
+                tx += road ? 1.0f : (float)jam_frame_particle_move(f, x, k);
             }
             if (last)
                 tx = (float)x, ty = (float)y;
@@ -392,8 +417,7 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
         if (!add_car(s, x, -0.0f, to, 0.0f, jam_tracer_colours[i % TRACER_COLOURS]))
             return jam_sink_fail(base, JAM_ENOMEM, "out of memory");
     }
-    double moves = road ? (double)moving : (double)moving;
-    set_caption(s, f->t, (double)m / ((double)n * (double)s->rows), m ? moves / (double)m : 0);
+    set_caption(s, f->t, (double)m / ((double)n * (double)s->rows), jam_frame_velocity(f));
     unsigned images = last ? 1 : s->opt.substeps;
     for (unsigned k = 0; k < images; k++) {
         enum jam_status st = render(s, (float)k / (float)images);
@@ -447,6 +471,7 @@ jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_f
     if (!s)
         return NULL;
     s->base.impl = &gl_impl;
+    s->base.uses_moves = true;
     s->opt = *options;
     if (s->opt.substeps == 0)
         s->opt.substeps = 1;

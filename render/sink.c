@@ -47,6 +47,11 @@ bool jam_sink_uses_moving(const jam_sink *sink)
     return !sink->skips_moving;
 }
 
+bool jam_sink_uses_moves(const jam_sink *sink)
+{
+    return sink->uses_moves;
+}
+
 const char *jam_sink_error(const jam_sink *sink)
 {
     return sink->error;

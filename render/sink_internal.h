@@ -19,6 +19,7 @@ struct jam_sink {
     const struct jam_sink_impl *impl;
     enum jam_status status;  /* the first failure, JAM_OK until then */
     bool skips_moving;       /* draws no difference between moving and blocked */
+    bool uses_moves;         /* draws each particle's move */
     char error[256];
 };
 

@@ -127,6 +127,14 @@ void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
     jam_fraction_reduce(p, q, num, den);
 }
 
+double jam_model_predicted_velocity_at(const struct jam_model *model, double rho)
+{
+    if (!(rho > 0) || rho >= 1)
+        return 0;
+    double v = 1 / rho - 1;
+    return model->rule == JAM_RULE_SLOW && v > 1 ? 1 : v;
+}
+
 void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
                       uint64_t *out)
 {

@@ -50,6 +50,9 @@ struct jam_sim {
     struct jam_frame_tracer frame_tracer[JAM_SIM_TRACERS];
     struct jam_frame_tracer last_tracer[JAM_SIM_TRACERS];
     bool jumps_known;
+    uint64_t *disp;               /* the particles' displacements, of the ring or buffer */
+    int64_t *signed_moves;        /* the shown particles' signed moves */
+    size_t disp_cap;
     struct jam_sim_error error;
 };
 
@@ -299,6 +302,8 @@ void jam_sim_destroy(jam_sim *sim)
     jam_ring_destroy(sim->view);
     free(sim->moving);
     free(sim->moving_line);
+    free(sim->disp);
+    free(sim->signed_moves);
     if (sim->parsed)
         jam_init_finish(&sim->init);
     free(sim->init_text);
@@ -522,6 +527,54 @@ static enum jam_status tracer_jumps(jam_sim *sim)
     return JAM_OK;
 }
 
+/* Particles of `ring` on sites 0..end-1. */
+static size_t count_below(const jam_ring *ring, size_t end)
+{
+    const uint64_t *w = jam_ring_words(ring);
+    size_t count = 0;
+    for (size_t i = 0; i < end / 64; i++)
+        count += (size_t)__builtin_popcountll(w[i]);
+    if (end % 64)
+        count += (size_t)__builtin_popcountll(w[end / 64] & (((uint64_t)1 << (end % 64)) - 1));
+    return count;
+}
+
+/* Each shown particle's signed move in the next step: on the line, taken
+ * from the whole buffer, where a speedy particle finds the one ahead of it
+ * beyond the window. */
+static enum jam_status particle_moves(jam_sim *sim, size_t *count)
+{
+    const jam_ring *src = sim->line ? jam_line_buffer(sim->line) : sim->cur;
+    size_t all = jam_ring_count(src);
+    if (all > sim->disp_cap) {
+        uint64_t *d = realloc(sim->disp, all * sizeof *d);
+        if (d)
+            sim->disp = d;
+        int64_t *m = d ? realloc(sim->signed_moves, all * sizeof *m) : NULL;
+        if (!m)
+            return fail(&sim->error, "", JAM_ENOMEM, "out of memory");
+        sim->signed_moves = m;
+        sim->disp_cap = all;
+    }
+    jam_model_displacements(&sim->model, src, sim->disp, all);
+    size_t first = 0, m = all;
+    if (sim->line) {
+        size_t off = window_offset(sim);
+        first = count_below(src, off);
+        m = jam_ring_count(sim->view);
+        if (m && sim->model.rule == JAM_RULE_SPEEDY &&
+            jam_ring_next_set(src, off + sim->n) == jam_ring_sites(src))
+            return fail(&sim->error, "model", JAM_ELIMIT,
+                        "no particle within %d sites ahead of the window at t=%llu; the speedy "
+                        "model needs one", JAM_LINE_LOOKAHEAD, (unsigned long long)sim->t);
+    }
+    int64_t sign = sim->model.rule == JAM_RULE_SLOW && sim->model.dual ? -1 : 1;
+    for (size_t i = 0; i < m; i++)
+        sim->signed_moves[i] = sign * (int64_t)sim->disp[first + i];
+    *count = m;
+    return JAM_OK;
+}
+
 enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *frame)
 {
     if (sim->road) {
@@ -552,11 +605,18 @@ enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *fr
             tracers = sim->last_tracer;
         }
     }
+    size_t moves = 0;
+    if (flags & JAM_FRAME_MOVES) {
+        enum jam_status st = particle_moves(sim, &moves);
+        if (st != JAM_OK)
+            return st;
+    }
     *frame = (struct jam_frame){
         .t = sim->start + sim->t, .model = &sim->model, .sites = sim->n, .rows = 1,
         .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
         .moving = (flags & JAM_FRAME_MOVING) ? jam_sim_moving(sim) : NULL, .tracers = tracers,
         .tracer_count = sim->tracers, .periodic = !sim->line,
+        .moves = (flags & JAM_FRAME_MOVES) ? sim->signed_moves : NULL, .move_count = moves,
     };
     return JAM_OK;
 }

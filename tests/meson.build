@@ -14,6 +14,9 @@ foreach t : ['kernels', 'cycle', 'init', 'line', 'road', 'jump', 'stepper', 'blo
   test(t, exe, suite : 'core', timeout : 300)
 endforeach
 
+test('frames', executable('test_frames', 'test_frames.c', dependencies : [render_dep, m_dep]),
+     suite : 'core')
+
 if add_languages('cpp', required : false, native : false)
   test('header-cpp', executable('test_header_cpp', 'test_header.cpp',
                                 dependencies : core_dep), suite : 'core')

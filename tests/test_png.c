@@ -592,6 +592,14 @@ static void files(void)
                "text chunks: %s", img.text);
         free(img.rgb);
     }
+    /* The road's diagram says it is the road. */
+    EXPECT(run("diagram", "--model", "road2d", "-N", "12", "-K", "3", "--init", "blocked:k=1",
+               "--steps", "4", "-o", path("road.png")) == 0, "road diagram failed");
+    if (decode(path("road.png"), &img)) {
+        EXPECT(strstr(img.text, "Model=road2d\n") != NULL, "road text chunks: %s", img.text);
+        free(img.rgb);
+    }
+    remove(path("road.png"));
 
     /* Failures: one line, exit 1 (2 for a folder, which is bad input), nothing
      * half-written left behind. */

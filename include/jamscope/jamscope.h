@@ -207,6 +207,12 @@ struct jam_frame {
     bool periodic;                  /* a ring: world lines wrap at N */
     const uint64_t *changing;       /* road: particles changing rows next */
     const uint64_t *left, *right;   /* road: ... to y + 1 and to y - 1 */
+    /* 1D: each particle's signed displacement in the next step, particles
+     * in site order (move_count of them); NULL when not asked for.  The
+     * one source of a move that needs sites beyond the frame (the speedy
+     * model on a window of the line). */
+    const int64_t *moves;
+    size_t move_count;
 };
 
 struct jam_frame_tracer {
@@ -280,6 +286,9 @@ void jam_observables_velocity_exact(const struct jam_observables *obs,
  * without empty sites. */
 void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
                                   uint64_t m, uint64_t *num, uint64_t *den);
+/* The same law at a real density rho (the unbounded line): min(1, 1/rho -
+ * 1) for slow, 1/rho - 1 for speedy; 0 for rho <= 0 or rho >= 1. */
+double jam_model_predicted_velocity_at(const struct jam_model *model, double rho);
 
 /* ---- cycles ----------------------------------------------------------- */
 
@@ -596,11 +605,13 @@ const uint64_t *jam_sim_moving(jam_sim *sim);
 const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim);
 
 /* The current step as a frame, valid until the next step.  Flags: the
- * moving mask (JAM_FRAME_MOVING), and the last frame of a run, whose
- * tracers jump nowhere (JAM_FRAME_LAST).  JAM_ELIMIT if a tracer's jump is
+ * moving mask (JAM_FRAME_MOVING), each particle's move (JAM_FRAME_MOVES),
+ * and the last frame of a run, whose tracers jump nowhere
+ * (JAM_FRAME_LAST).  JAM_ELIMIT if a tracer's jump is
  * not in the computed part of the line. */
 #define JAM_FRAME_MOVING 1u
 #define JAM_FRAME_LAST 2u
+#define JAM_FRAME_MOVES 4u   /* each particle's displacement (1D models) */
 enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *frame);
 
 /* The observables of the configuration shown (1D models), and of the road

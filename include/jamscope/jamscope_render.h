@@ -33,6 +33,9 @@ enum jam_status jam_sink_end(jam_sink *sink);
 /* Whether the sink reads frames' moving masks: a caller may skip
  * computing them (and pass NULL) when it does not. */
 bool jam_sink_uses_moving(const jam_sink *sink);
+/* Whether the sink draws each particle's move (world lines, animated
+ * cars): a caller then passes frames with `moves` (JAM_FRAME_MOVES). */
+bool jam_sink_uses_moves(const jam_sink *sink);
 /* The first failure, in one line; "" while there is none. */
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);

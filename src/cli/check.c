@@ -843,10 +843,18 @@ static bool road_claims(struct claim *claims)
             size_t n = cells / k;
             jam_road *x = jam_road_create(n, k), *a = jam_road_create(n, k),
                      *b = jam_road_create(n, k), *c = jam_road_create(n, k);
-            size_t words = k * jam_road_stride(x);
+            size_t words = x ? k * jam_road_stride(x) : 1;
             uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
-            if (!x || !a || !b || !c || !f || !l || !r)
+            if (!x || !a || !b || !c || !f || !l || !r) {
+                jam_road_destroy(x);
+                jam_road_destroy(a);
+                jam_road_destroy(b);
+                jam_road_destroy(c);
+                free(f);
+                free(l);
+                free(r);
                 return false;
+            }
             struct jam_road_moves mv = { f, l, r };
             int mirror_id = k == 1 ? C_RD_MIRROR1 : k == 2 ? C_RD_MIRROR2 : C_RD_MIRROR3;
             for (uint64_t bits = 0; bits < (uint64_t)1 << cells; bits++) {
@@ -927,8 +935,14 @@ static bool road_claims(struct claim *claims)
                 jam_road *a = x ? jam_road_create(n, k) : NULL;
                 size_t words = k * (x ? jam_road_stride(x) : 1);
                 uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
-                if (!x || !a || !f || !l || !r)
+                if (!x || !a || !f || !l || !r) {
+                    jam_road_destroy(x);
+                    jam_road_destroy(a);
+                    free(f);
+                    free(l);
+                    free(r);
                     return false;
+                }
                 struct jam_road_moves mv = { f, l, r };
                 uint64_t mu = 0, lambda = 0;
                 jam_road_cycle_find(&paper, x, 4096, &mu, &lambda);

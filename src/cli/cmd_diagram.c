@@ -236,8 +236,8 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
     char n_text[24], t_text[24], model_text[32];
     snprintf(n_text, sizeof n_text, "%llu", (unsigned long long)run.sites);
     snprintf(t_text, sizeof t_text, "%llu", (unsigned long long)run.steps);
-    snprintf(model_text, sizeof model_text, "%s%s", jam_rule_name(run.model.rule),
-             run.model.dual ? " (dual)" : "");
+    snprintf(model_text, sizeof model_text, "%s%s",
+             run.road ? "road2d" : jam_rule_name(run.model.rule), run.model.dual ? " (dual)" : "");
     char software[48];
     snprintf(software, sizeof software, "jamscope %s", jam_version());
     const struct jam_png_text text[] = {

@@ -650,9 +650,7 @@ int cmd_stats(int argc, char **argv)
         sum.line = true;
         sum.line_prediction = -1;
         if (jam_init_line_density(&run.init, &rho) && rho > 0)
-            sum.line_prediction = run.model.rule == JAM_RULE_SPEEDY
-                                      ? 1 / rho - 1
-                                      : (1 / rho - 1 < 1 ? 1 / rho - 1 : 1);
+            sum.line_prediction = jam_model_predicted_velocity_at(&run.model, rho);
         jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
     } else if (rc == CLI_OK) {
         rc = summarise(&run.model, x0, limit, &sum);

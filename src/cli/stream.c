@@ -20,7 +20,8 @@
 
 enum { ARR_OCCUPIED, ARR_MOVING, ARR_CHANGING, ARR_LEFT, ARR_RIGHT, ARRAYS };
 
-/* A queued frame: the frame, its tracers, then ARRAYS arrays of `words`. */
+/* A queued frame: the frame, its tracers, then ARRAYS arrays of `words`,
+ * then (for sinks that draw them) up to `sites` particles' moves. */
 struct slot {
     struct jam_frame frame;
     struct jam_frame_tracer tracers[CLI_TRACERS];
@@ -38,6 +39,11 @@ static void copy_frame(struct slot *s, const struct jam_frame *f, size_t words)
 {
     const uint64_t *src[ARRAYS] = { f->occupied, f->moving, f->changing, f->left, f->right };
     s->frame = *f;
+    if (f->moves) {
+        int64_t *moves = (int64_t *)(s->words + (size_t)ARRAYS * words);
+        memcpy(moves, f->moves, f->move_count * sizeof *moves);
+        s->frame.moves = moves;
+    }
     const uint64_t **dst[ARRAYS] = { &s->frame.occupied, &s->frame.moving, &s->frame.changing,
                                      &s->frame.left, &s->frame.right };
     for (int a = 0; a < ARRAYS; a++) {
@@ -106,7 +112,8 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     struct jam_sink_info info = { .sites = jam_sim_sites(sim), .frames = frames,
                                   .tracers = run.tracers, .rows = jam_sim_rows(sim) };
     enum jam_status st = jam_sink_begin(sink, &info);
-    const unsigned flags = jam_sink_uses_moving(sink) ? JAM_FRAME_MOVING : 0;
+    const unsigned flags = (jam_sink_uses_moving(sink) ? JAM_FRAME_MOVING : 0) |
+                           (jam_sink_uses_moves(sink) && !run.road ? JAM_FRAME_MOVES : 0);
 
     /* The second thread, for runs big enough to gain from it. */
     struct pipe pipe_ = { .sink = sink }, *pipe = &pipe_;
@@ -115,8 +122,9 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
         frames > 1) {
         pipe->words = run.road ? jam_road_stride(jam_sim_road(sim)) * (size_t)run.rows
                                : jam_ring_word_count(jam_sim_ring(sim));
+        size_t moves = flags & JAM_FRAME_MOVES ? jam_sim_sites(sim) * sizeof(int64_t) : 0;
         pipe->queue = cli_queue_start(PIPE_DEPTH, sizeof(struct slot) +
-                                      ARRAYS * pipe->words * sizeof(uint64_t),
+                                      ARRAYS * pipe->words * sizeof(uint64_t) + moves,
                                       take_frame, pipe);
     }
     /* The sink's thread, if there is one, takes the second core: two
