@@ -29,9 +29,10 @@ int64_t jam_frame_move(const struct jam_frame *f, size_t x)
     if (!frame_bit(f->moving, x))
         return 0;
     const struct jam_model *model = f->model;
-    if (model && model->rule == JAM_RULE_SPEEDY)
+    const struct jam_rule_desc *d = model ? jam_rule_describe(model->rule) : NULL;
+    if (d && d->whole_gap)
         return (int64_t)next_set_distance(f->occupied, f->sites, x) - 1;
-    return model && model->dual ? -1 : 1;
+    return model && model->dual && !d->self_dual ? -1 : 1;
 }
 
 double jam_frame_velocity(const struct jam_frame *f)

@@ -27,7 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ring_internal.h"
+#include "rule.h"
 
 struct entry {
     uint64_t u;  /* position, counted from the first site of the pass */
@@ -95,25 +95,14 @@ static void slow_jump(jam_ring *ring, uint64_t t, uint64_t *out, struct deque q[
 
 enum jam_status jam_model_jump(const struct jam_model *model, jam_ring *ring, uint64_t t)
 {
+    if (t == 0 || ring->sites == 0)
+        return JAM_OK;
+    return jam_rule_ops_of(model->rule)->jump(ring, model->dual, t);
+}
+
+enum jam_status jam_slow_jump(jam_ring *ring, bool dual, uint64_t t)
+{
     const size_t n = ring->sites;
-    if (t == 0 || n == 0)
-        return JAM_OK;
-    if (model->rule == JAM_RULE_SPEEDY) {
-        /* One site back per step (particle i to p(i+1) - 1). */
-        jam_ring *copy = jam_ring_create(n);
-        if (!copy)
-            return JAM_ENOMEM;
-        jam_ring_copy(copy, ring);
-        size_t r = (size_t)(t % n);
-        memset(ring->w, 0, ring->words * sizeof *ring->w);
-        for (size_t x = 0; x < n; x++)
-            if (ring_bit(copy, x)) {
-                size_t y = x >= r ? x - r : x + n - r;
-                ring->w[y >> 6] |= UINT64_C(1) << (y & 63);
-            }
-        jam_ring_destroy(copy);
-        return JAM_OK;
-    }
     /* Every position of the pass, of one parity, fits: the deque's front
      * only moves forward. */
     uint64_t window = t >= n ? 2 * (uint64_t)n : 2 * t + 1;
@@ -127,12 +116,12 @@ enum jam_status jam_model_jump(const struct jam_model *model, jam_ring *ring, ui
         free(q[1].e);
         return JAM_ENOMEM;
     }
-    if (model->dual)
+    if (dual)
         for (size_t i = 0; i < ring->words; i++)
             ring->w[i] = ~ring->w[i] & (i + 1 == ring->words ? ring->last_mask : ~UINT64_C(0));
     slow_jump(ring, t, out, q);
     for (size_t i = 0; i < ring->words; i++)
-        ring->w[i] = model->dual ? ~out[i] & (i + 1 == ring->words ? ring->last_mask
+        ring->w[i] = dual ? ~out[i] & (i + 1 == ring->words ? ring->last_mask
                                                                    : ~UINT64_C(0))
                                  : out[i];
     free(out);

@@ -15,7 +15,7 @@
  */
 #include <stdlib.h>
 
-#include "ring_internal.h"
+#include "rule.h"
 
 struct jam_line {
     struct jam_model model;
@@ -30,10 +30,12 @@ enum jam_status jam_line_sites(const struct jam_model *model,
     if (o->last < o->first)
         return JAM_EINVAL;
     uint64_t width = (uint64_t)(o->last - o->first) + 1, total, extra;
-    bool speedy = model->rule == JAM_RULE_SPEEDY;
+    /* A rule of radius r: its cone grows r sites a step each side; a
+     * whole-gap rule (speedy) shifts left and needs the lookahead. */
+    bool shift = jam_rule_ops_of(model->rule)->desc.whole_gap;
     if (__builtin_add_overflow(o->steps, o->reach, &extra) ||
-        __builtin_mul_overflow(extra, speedy ? 1 : 2, &extra) ||
-        __builtin_add_overflow(extra, speedy ? o->reach + JAM_LINE_LOOKAHEAD : 0,
+        __builtin_mul_overflow(extra, shift ? 1 : 2, &extra) ||
+        __builtin_add_overflow(extra, shift ? o->reach + JAM_LINE_LOOKAHEAD : 0,
                                &extra) ||
         __builtin_add_overflow(width, extra, &total) || total > JAM_RING_MAX_SITES)
         return JAM_ERANGE;
@@ -59,7 +61,7 @@ jam_line *jam_line_create(const struct jam_model *model,
         jam_line_destroy(line);
         return NULL;
     }
-    uint64_t left = o->reach + (model->rule == JAM_RULE_SPEEDY ? 0 : o->steps);
+    uint64_t left = o->reach + (jam_rule_ops_of(model->rule)->desc.whole_gap ? 0 : o->steps);
     line->origin = o->first - (int64_t)left;
     jam_init_fill_line(spec, line->origin, line->cur);
     return line;
@@ -82,9 +84,10 @@ void jam_line_step(jam_line *line)
      * [t + 1, n - 2 - t], are worth computing (the rest is outside the cone
      * the remaining steps read), which halves the work over a run. */
     size_t n = line->cur->sites, t = (size_t)line->t;
-    if (line->model.rule == JAM_RULE_SLOW && n >= 2 * t + 3) {
+    const struct jam_rule_ops *ops = jam_rule_ops_of(line->model.rule);
+    if (!ops->desc.whole_gap && n >= 2 * t + 3) {
         size_t first = (t + 1) / 64, end = (n - 2 - t) / 64 + 1;
-        jam_slow_step_words(line->cur, line->next, line->model.dual, first, end);
+        ops->step_words(line->cur, line->next, line->model.dual, first, end);
     } else {
         jam_model_step(&line->model, line->cur, line->next);
     }
@@ -103,6 +106,6 @@ void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi)
     /* The wrap's error enters one site a step: from both ends for the slow
      * rule, from the right end only for the speedy shift. */
     size_t n = jam_ring_sites(line->cur), t = (size_t)line->t;
-    *lo = line->model.rule == JAM_RULE_SPEEDY ? 0 : t;
+    *lo = jam_rule_ops_of(line->model.rule)->desc.whole_gap ? 0 : t;
     *hi = n - 1 - t;
 }

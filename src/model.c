@@ -1,27 +1,37 @@
 /*
- * The model table: names, one step, per-particle moves and the paper's
- * predicted velocities, dispatched on the rule and on the dual flag.
+ * The rule table (rule.h), indexed once: names, steps, passes, jumps,
+ * per-particle moves, moving masks and the paper's predicted velocities,
+ * each read from the model's entry.
  */
 #include <string.h>
 
-#include "ring_internal.h"
+#include "rule.h"
 
-static const char *const rule_names[] = {
-    [JAM_RULE_SLOW] = "slow",
-    [JAM_RULE_SPEEDY] = "speedy",
+static const struct jam_rule_ops *const table[] = {
+    [JAM_RULE_SLOW] = &jam_rule_slow,
+    [JAM_RULE_SPEEDY] = &jam_rule_speedy,
 };
+#define RULES (sizeof table / sizeof table[0])
+
+const struct jam_rule_ops *jam_rule_ops_of(enum jam_rule rule)
+{
+    return (unsigned)rule < RULES ? table[rule] : table[JAM_RULE_SLOW];
+}
+
+const struct jam_rule_desc *jam_rule_describe(enum jam_rule rule)
+{
+    return (unsigned)rule < RULES ? &table[rule]->desc : NULL;
+}
 
 const char *jam_rule_name(enum jam_rule rule)
 {
-    if ((unsigned)rule >= sizeof rule_names / sizeof rule_names[0])
-        return NULL;
-    return rule_names[rule];
+    return (unsigned)rule < RULES ? table[rule]->desc.name : NULL;
 }
 
 enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule)
 {
-    for (unsigned i = 0; i < sizeof rule_names / sizeof rule_names[0]; i++) {
-        if (strcmp(name, rule_names[i]) == 0) {
+    for (unsigned i = 0; i < RULES; i++) {
+        if (strcmp(name, table[i]->desc.name) == 0) {
             *rule = (enum jam_rule)i;
             return JAM_OK;
         }
@@ -32,27 +42,13 @@ enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule)
 void jam_model_step(const struct jam_model *model, const jam_ring *src,
                     jam_ring *dst)
 {
-    switch (model->rule) {
-    case JAM_RULE_SLOW:
-        jam_slow_step(src, dst, model->dual);
-        return;
-    case JAM_RULE_SPEEDY:
-        jam_speedy_step(src, dst); /* self-dual */
-        return;
-    }
+    jam_rule_ops_of(model->rule)->step_words(src, dst, model->dual, 0, src->words);
 }
 
 void jam_model_advance_words(const struct jam_model *model, const jam_ring *src,
                              jam_ring *dst, unsigned steps, size_t first, size_t end)
 {
-    switch (model->rule) {
-    case JAM_RULE_SLOW:
-        jam_slow_advance_words(src, dst, model->dual, steps, first, end);
-        return;
-    case JAM_RULE_SPEEDY:
-        jam_speedy_advance_words(src, dst, steps, first, end);
-        return;
-    }
+    jam_rule_ops_of(model->rule)->advance_words(src, dst, model->dual, steps, first, end);
 }
 
 void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
@@ -84,7 +80,8 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
     /* Swap the word arrays, not the rings, so `ring` keeps its identity.
      * Rings in the caches step faster one step a pass (measured: 0.93x at
      * 2^20 sites for 64 steps a pass, 1.2x at 2^24, 2.4x at 2^28). */
-    unsigned most = model->rule == JAM_RULE_SLOW && ring->sites < PASS_FROM_SITES
+    unsigned most = !jam_rule_ops_of(model->rule)->passes_in_cache &&
+                            ring->sites < PASS_FROM_SITES
                         ? 1 : JAM_PASS_STEPS;
     for (uint64_t t = 0; t < steps;) {
         unsigned k = steps - t < most ? (unsigned)(steps - t) : most;
@@ -102,14 +99,7 @@ void jam_model_displacements(const struct jam_model *model,
                              const jam_ring *ring, uint64_t *disp,
                              size_t count)
 {
-    switch (model->rule) {
-    case JAM_RULE_SLOW:
-        jam_slow_displacements(ring, model->dual, disp, count);
-        return;
-    case JAM_RULE_SPEEDY:
-        jam_speedy_displacements(ring, disp, count);
-        return;
-    }
+    jam_rule_ops_of(model->rule)->displacements(ring, model->dual, disp, count);
 }
 
 void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
@@ -121,7 +111,7 @@ void jam_model_predicted_velocity(const struct jam_model *model, uint64_t n,
          * obeys the same law with m counting the dual's particles). */
         p = n - m;
         q = m;
-        if (model->rule == JAM_RULE_SLOW && p > q)
+        if (jam_rule_ops_of(model->rule)->desc.capped && p > q)
             p = q = 1;
     }
     jam_fraction_reduce(p, q, num, den);
@@ -132,7 +122,7 @@ double jam_model_predicted_velocity_at(const struct jam_model *model, double rho
     if (!(rho > 0) || rho >= 1)
         return 0;
     double v = 1 / rho - 1;
-    return model->rule == JAM_RULE_SLOW && v > 1 ? 1 : v;
+    return jam_rule_ops_of(model->rule)->desc.capped && v > 1 ? 1 : v;
 }
 
 void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
@@ -140,7 +130,7 @@ void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
 {
     /* Slow particles and speedy ones move iff the site ahead is empty; the
      * slow dual's iff the site behind is. */
-    bool back = model->rule == JAM_RULE_SLOW && model->dual;
+    bool back = jam_rule_moves_back(model);
     for (size_t i = 0; i < ring->words; i++) {
         uint64_t target = back ? ring_left_word(ring, i) : ring_right_word(ring, i);
         out[i] = ring->w[i] & ~target;

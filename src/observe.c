@@ -10,7 +10,7 @@
  * R, and a run of zeros is a hole cluster where ~X & L & ~R.  Only the
  * longest lengths need the runs themselves, walked word by word.
  */
-#include "ring_internal.h"
+#include "rule.h"
 
 /* The longest runs of ones and of zeros on the ring (the caller has
  * excluded m = 0 and m = N): one pass over the words, a run at a time
@@ -88,7 +88,7 @@ void jam_observe(const struct jam_model *model, const jam_ring *ring,
      * empty; a speedy particle moves iff the site ahead is empty, and all
      * of them together cross every empty site once. */
     out->free = runs;
-    out->moves = model->rule == JAM_RULE_SPEEDY ? n - m : runs;
+    out->moves = jam_rule_ops_of(model->rule)->desc.whole_gap ? n - m : runs;
     longest_runs(ring, &out->longest_cluster, &out->longest_hole_cluster);
     if (out->longest_cluster < 2)
         out->longest_cluster = 0;
@@ -104,7 +104,7 @@ enum jam_status jam_observe_segment(const struct jam_model *model,
     if (count == 0 || first == 0 || end >= ring->sites)
         return JAM_EINVAL;
     *out = (struct jam_observables){ .sites = count };
-    const bool back = model->rule == JAM_RULE_SLOW && model->dual;
+    const bool back = jam_rule_moves_back(model);
     const size_t w0 = first >> 6, w1 = (end - 1) >> 6;
     for (size_t i = w0; i <= w1; i++) {
         uint64_t mask = ~(uint64_t)0;
@@ -146,7 +146,7 @@ enum jam_status jam_observe_segment(const struct jam_model *model,
         out->longest_cluster = 0;
     if (out->longest_hole_cluster < 2)
         out->longest_hole_cluster = 0;
-    if (model->rule == JAM_RULE_SPEEDY && out->particles) {
+    if (jam_rule_ops_of(model->rule)->desc.whole_gap && out->particles) {
         /* Each particle crosses the empty sites up to the next one: in all,
          * from the first to the next particle after the last, less m. */
         size_t next = jam_ring_next_set(ring, last + 1);

@@ -108,6 +108,8 @@ void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
                           size_t count);
 
 /* p/q in lowest terms (0/1 for p = 0). */
+enum jam_status jam_slow_jump(struct jam_ring *ring, bool dual, uint64_t t);
+
 void jam_fraction_reduce(uint64_t p, uint64_t q, uint64_t *num, uint64_t *den);
 
 #endif

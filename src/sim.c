@@ -182,8 +182,9 @@ static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
     if (!jam_init_on_line(&sim->init))
         return fail(err, "init", JAM_EINVAL,
                     "random:m=M is not defined on the line; use random:rho=R");
-    if (cfg->tagged && (sim->model.rule != JAM_RULE_SLOW || cfg->tags[0] >= cfg->tags[1]))
-        return fail(err, "tags", JAM_EINVAL, "two particles X1 < X2 of the slow model");
+    if (cfg->tagged && (jam_rule_describe(sim->model.rule)->radius != 1 ||
+                        cfg->tags[0] >= cfg->tags[1]))
+        return fail(err, "tags", JAM_EINVAL, "two particles X1 < X2 of a model of radius 1");
     struct jam_line_options lo = { cfg->window_first, cfg->window_last, cfg->horizon,
                                    line_reach(cfg) };
     uint64_t buffer;
@@ -562,13 +563,14 @@ static enum jam_status particle_moves(jam_sim *sim, size_t *count)
         size_t off = window_offset(sim);
         first = count_below(src, off);
         m = jam_ring_count(sim->view);
-        if (m && sim->model.rule == JAM_RULE_SPEEDY &&
+        if (m && jam_rule_describe(sim->model.rule)->whole_gap &&
             jam_ring_next_set(src, off + sim->n) == jam_ring_sites(src))
             return fail(&sim->error, "model", JAM_ELIMIT,
                         "no particle within %d sites ahead of the window at t=%llu; the speedy "
                         "model needs one", JAM_LINE_LOOKAHEAD, (unsigned long long)sim->t);
     }
-    int64_t sign = sim->model.rule == JAM_RULE_SLOW && sim->model.dual ? -1 : 1;
+    const struct jam_rule_desc *d = jam_rule_describe(sim->model.rule);
+    int64_t sign = sim->model.dual && !d->self_dual ? -1 : 1;
     for (size_t i = 0; i < m; i++)
         sim->signed_moves[i] = sign * (int64_t)sim->disp[first + i];
     *count = m;
@@ -665,7 +667,7 @@ static enum jam_status step_once(jam_sim *sim)
     if (sim->tagged) {
         const jam_ring *buf = jam_line_buffer(sim->line);
         int64_t origin = jam_line_origin(sim->line);
-        int dir = sim->model.dual ? -1 : 1;
+        int dir = sim->model.dual && !jam_rule_describe(sim->model.rule)->self_dual ? -1 : 1;
         for (int i = 0; i < 2; i++)
             if (!jam_ring_get(buf, (size_t)(sim->tag[i] + dir - origin)))
                 sim->tag[i] += dir;

@@ -19,7 +19,7 @@
 #include <stdint.h>
 
 #include "isa.h"
-#include "ring_internal.h"
+#include "rule.h"
 
 #define STREAM_FROM_WORDS ((size_t)1 << 20)
 
@@ -127,3 +127,13 @@ void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
         }
     }
 }
+
+const struct jam_rule_ops jam_rule_slow = {
+    .desc = { .name = "slow", .radius = 1, .whole_gap = false, .self_dual = false,
+              .capped = true, .prediction = "min(1, 1/rho - 1)", .tracer_theorem = true },
+    .step_words = jam_slow_step_words,
+    .advance_words = jam_slow_advance_words,
+    .jump = jam_slow_jump,
+    .displacements = jam_slow_displacements,
+    .passes_in_cache = false,
+};

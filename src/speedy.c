@@ -13,8 +13,10 @@
  * Rotation commutes with complementing, so T*Y = (T Y*)* = T Y: the dual is
  * the map itself (Theorem 1D-speedy-th), and empty places move forwards too.
  */
+#include <string.h>
+
 #include "isa.h"
-#include "ring_internal.h"
+#include "rule.h"
 
 void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
                            size_t end)
@@ -82,3 +84,53 @@ last:
     /* The last particle's gap wraps round to the first one. */
     disp[k] = first + r->sites - prev - 1;
 }
+
+/* T^t: a rotation by t sites backwards (particle i to p(i+1) - 1 each step). */
+static enum jam_status speedy_jump(jam_ring *ring, bool dual, uint64_t t)
+{
+    (void)dual; /* self-dual */
+    const size_t n = ring->sites;
+    jam_ring *copy = jam_ring_create(n);
+    if (!copy)
+        return JAM_ENOMEM;
+    jam_ring_copy(copy, ring);
+    size_t r = (size_t)(t % n);
+    memset(ring->w, 0, ring->words * sizeof *ring->w);
+    for (size_t x = 0; x < n; x++)
+        if (ring_bit(copy, x)) {
+            size_t y = x >= r ? x - r : x + n - r;
+            ring->w[y >> 6] |= UINT64_C(1) << (y & 63);
+        }
+    jam_ring_destroy(copy);
+    return JAM_OK;
+}
+
+static void speedy_step_words(const jam_ring *src, jam_ring *dst, bool dual, size_t first,
+                              size_t end)
+{
+    (void)dual;
+    jam_speedy_step_words(src, dst, first, end);
+}
+
+static void speedy_advance_words(const jam_ring *src, jam_ring *dst, bool dual, unsigned steps,
+                                 size_t first, size_t end)
+{
+    (void)dual;
+    jam_speedy_advance_words(src, dst, steps, first, end);
+}
+
+static void speedy_displacements(const jam_ring *r, bool dual, uint64_t *disp, size_t count)
+{
+    (void)dual;
+    jam_speedy_displacements(r, disp, count);
+}
+
+const struct jam_rule_ops jam_rule_speedy = {
+    .desc = { .name = "speedy", .radius = 0, .whole_gap = true, .self_dual = true,
+              .capped = false, .prediction = "1/rho - 1", .tracer_theorem = false },
+    .step_words = speedy_step_words,
+    .advance_words = speedy_advance_words,
+    .jump = speedy_jump,
+    .displacements = speedy_displacements,
+    .passes_in_cache = true,
+};

@@ -8,7 +8,7 @@
 #include <stdatomic.h>
 #include <stdlib.h>
 
-#include "ring_internal.h"
+#include "rule.h"
 
 #define STEPPER_MAX 64
 
@@ -50,10 +50,8 @@ static void step_share(jam_stepper *s, unsigned k)
         return;
     if (s->steps > 1)
         jam_model_advance_words(&s->model, s->src, s->dst, s->steps, first, end);
-    else if (s->model.rule == JAM_RULE_SPEEDY)
-        jam_speedy_step_words(s->src, s->dst, first, end);
     else
-        jam_slow_step_words(s->src, s->dst, s->model.dual, first, end);
+        jam_rule_ops_of(s->model.rule)->step_words(s->src, s->dst, s->model.dual, first, end);
 }
 
 static void *worker(void *arg)

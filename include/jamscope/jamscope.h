@@ -92,6 +92,21 @@ struct jam_model {
     bool dual;       /* apply T*Y = (T Y*)* instead of T */
 };
 
+/* What the rest of jamscope (and a program) may know of a model: one entry
+ * of the rule table (model.c; each model's in its own file). */
+struct jam_rule_desc {
+    const char *name;        /* "slow", "speedy" */
+    unsigned radius;         /* sites a step reads each side; 0: unbounded */
+    bool whole_gap;          /* a moving particle crosses every empty site ahead */
+    bool self_dual;          /* T* = T: the dual is the map itself */
+    bool capped;             /* the predicted velocity is min(1, 1/rho - 1), else 1/rho - 1 */
+    const char *prediction;  /* that law as text */
+    bool tracer_theorem;     /* Theorem tr-th predicts its tracers' speeds (not the dual's) */
+};
+
+/* The entry of `rule`, or NULL if there is none. */
+const struct jam_rule_desc *jam_rule_describe(enum jam_rule rule);
+
 /* The model's name as the CLI spells it ("slow", "speedy"); NULL if the
  * rule is unknown. */
 const char *jam_rule_name(enum jam_rule rule);

@@ -278,7 +278,8 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
 
         /* The paper's prediction, for the slow model on a ring. */
         bool predicted = false;
-        if (!run->line && run->model.rule == JAM_RULE_SLOW && !run->model.dual) {
+        if (!run->line && jam_rule_describe(run->model.rule)->tracer_theorem &&
+            !run->model.dual) {
             uint64_t n = run->sites, m = jam_ring_count(x0);
             if (dir == JAM_FORWARD && 2 * m <= n) {
                 snprintf(val, sizeof val, "1");
@@ -554,7 +555,7 @@ int cmd_stats(int argc, char **argv)
     }
     if (tagged && !run.line)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles need --lattice line");
-    if (tagged && run.model.rule != JAM_RULE_SLOW)
+    if (tagged && jam_rule_describe(run.model.rule)->radius != 1)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the slow model "
                         "(and its dual)");
     /* The tagged particles move at most one site a step either way. */

@@ -82,7 +82,8 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
         cx[i] = x0 + (x1 - x0) * (double)i / (double)(curve_n - 1);
         cy[i] = sweep_theory(&sw->model, cx[i]);
     }
-    const char *theory = sw->model.rule == JAM_RULE_SLOW ? "min(1, 1/rho - 1)" : "1/rho - 1";
+    const struct jam_rule_desc *rule = jam_rule_describe(sw->model.rule);
+    const char *theory = rule->prediction;
     struct jam_plot_series main_series[] = {
         { "measured (min-max band)", JAM_SERIES_BAND, nr, sw->rhos, mean, lo, hi, 1, false },
         { theory, JAM_SERIES_LINE, curve_n, cx, cy, NULL, NULL, 0, true },
@@ -91,7 +92,7 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
         { NULL, nr > 1 ? JAM_SERIES_LINE : JAM_SERIES_POINTS, nr, sw->rhos, res, NULL, NULL,
           1, false },
     };
-    double top = sw->model.rule == JAM_RULE_SPEEDY ? 4 : 1.1;
+    double top = rule->capped ? 1.1 : 4;
     struct jam_plot plot = {
         .title = title, .xlabel = "density rho", .xmin = x0, .xmax = x1,
         .panels = { { "velocity v", 0, top, main_series, 2, false, true },

@@ -167,7 +167,6 @@ int sweep_parse_densities(struct sweep *sw, const char *text)
 double sweep_theory(const struct jam_model *model, double rho)
 {
     if (rho <= 0)
-        return model->rule == JAM_RULE_SPEEDY ? NAN : 1;
-    double v = 1 / rho - 1;
-    return model->rule == JAM_RULE_SLOW && v > 1 ? 1 : v;
+        return jam_rule_describe(model->rule)->capped ? 1 : NAN;
+    return jam_model_predicted_velocity_at(model, rho);
 }
