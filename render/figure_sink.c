@@ -5,7 +5,8 @@
  * style's colours, and tracer world lines as vector staircases, split at
  * the ring's edges rather than drawn across the figure; with `worldlines`,
  * every particle's path too (a speedy particle's jump is one slanted
- * segment).  A figure needs the whole picture before it can be drawn, so
+ * segment).  A road's figure is one panel per row, side by side as in its
+ * PNG, each with its own site axis.  A figure needs the whole picture before it can be drawn, so
  * this sink keeps the image (at most 2048 x 2048 pixels, area-averaged
  * above that), the tracers' path and the particles' moves.
  */
@@ -39,7 +40,7 @@ struct figure_sink {
     uint32_t *pixels;
     int image_stride;            /* in uint32 */
     uint64_t row;                /* image rows written */
-    size_t sites, tracers;
+    size_t sites, rows, tracers;
     uint64_t frames, seen;
     struct jam_frame_tracer *path; /* frames x tracers */
     bool periodic;
@@ -91,8 +92,9 @@ static enum jam_status keep_row(void *ctx, const uint8_t *row)
 static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *info)
 {
     struct figure_sink *s = (struct figure_sink *)base;
-    if (info->rows > 1)
-        return jam_sink_fail(base, JAM_EINVAL, "figures draw one-row lattices");
+    s->rows = info->rows ? info->rows : 1;
+    if (s->rows > 1 && (s->opt->worldlines || info->tracers))
+        return jam_sink_fail(base, JAM_EINVAL, "world lines and tracers follow the 1D models");
     s->sites = info->sites;
     s->frames = info->frames;
     s->tracers = info->tracers;
@@ -100,12 +102,13 @@ static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *inf
     s->raster_opt = *s->opt;
     s->raster_opt.scale = 0;
     s->raster_opt.grid = false;
-    s->raster_opt.width = info->sites < IMAGE_MAX ? info->sites : IMAGE_MAX;
+    uint64_t across = (uint64_t)info->sites * s->rows + (s->rows - 1) * JAM_PANEL_GAP;
+    s->raster_opt.width = across < IMAGE_MAX ? across : IMAGE_MAX;
     s->raster_opt.height = info->frames < IMAGE_MAX ? info->frames : IMAGE_MAX;
     char why[200];
     enum jam_status st;
-    s->raster = jam_raster_create(&s->raster_opt, info->sites, 1, info->frames, 0, &st, why,
-                              sizeof why);
+    s->raster = jam_raster_create(&s->raster_opt, info->sites, s->rows, info->frames, 0, &st,
+                                  why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
     const struct jam_raster_layout *l = jam_raster_layout(s->raster);
@@ -241,9 +244,10 @@ static enum jam_status fig_end(jam_sink *base)
         return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
     cairo_surface_mark_dirty(s->image);
 
-    const double left = 38, right = 8, top = s->title ? 16 : 6, bottom = 38;
+    const double left = 38, right = 8, bottom = 38;
+    const double top = (s->title ? 16 : 6) + (s->rows > 1 ? 9 : 0); /* row names */
     const double w = FIGURE_WIDTH_PT - left - right;
-    double h = w * (double)s->frames / (double)s->sites;
+    double h = w * (double)s->frames / ((double)s->sites * (double)s->rows);
     h = h < 60 ? 60 : h > 320 ? 320 : h;
     const double height = top + h + bottom;
     cairo_surface_t *surface = jam_figure_surface_create(s->format, s->fp, FIGURE_WIDTH_PT, height,
@@ -282,11 +286,10 @@ static enum jam_status fig_end(jam_sink *base)
         cairo_restore(cr);
     }
 
-    /* The frame, ticks in sites (x) and steps (t, downwards). */
+    /* The frame, ticks in sites (x) and steps (t, downwards): one panel
+     * for a ring or the line, a road's K rows side by side. */
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 0.6);
-    cairo_rectangle(cr, left, top, w, h);
-    cairo_stroke(cr);
     char buf[32];
     double n = (double)s->sites, rows = (double)s->frames;
     double xs = jam_figure_tick_step(n), ts = jam_figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
@@ -297,13 +300,33 @@ static enum jam_status fig_end(jam_sink *base)
     const int64_t first = s->opt->first_site;
     const bool offset = first > 99999 || first < -99999;
     const double origin = offset ? 0 : (double)first;
-    for (double v = ceil(origin / xs) * xs - origin; v < n + 1e-9; v += xs) {
-        double x = left + (v + 0.5 < n ? v + 0.5 : v) / n * w;
-        cairo_move_to(cr, x, top + h);
-        cairo_line_to(cr, x, top + h + 2.5);
+    const struct jam_raster_layout *lay = jam_raster_layout(s->raster);
+    const double pt_per_px = w / (double)lay->width;
+    for (size_t p = 0; p < s->rows; p++) {
+        double px = s->rows == 1 ? left
+                                 : left + (double)(p * (lay->panel_width + JAM_PANEL_GAP)) *
+                                              pt_per_px;
+        double pw = s->rows == 1 ? w : (double)lay->panel_width * pt_per_px;
+        cairo_rectangle(cr, px, top, pw, h);
         cairo_stroke(cr);
-        jam_figure_format_tick(buf, sizeof buf, v + origin, xs);
-        jam_figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
+        /* A narrow panel gets its first site's tick only. */
+        double step = s->rows > 1 && pw < 120 ? n : xs;
+        /* Side by side, a panel's right edge is the next one's left: its
+         * ticks end at site N - 1. */
+        double last = s->rows > 1 ? n - 1 : n;
+        for (double v = ceil(origin / step) * step - origin; v < last + 1e-9; v += step) {
+            double x = px + (v + 0.5 < n ? v + 0.5 : v) / n * pw;
+            cairo_move_to(cr, x, top + h);
+            cairo_line_to(cr, x, top + h + 2.5);
+            cairo_stroke(cr);
+            jam_figure_format_tick(buf, sizeof buf, v + origin, step);
+            jam_figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
+        }
+        if (s->rows > 1) {
+            char name[32];
+            snprintf(name, sizeof name, pw < 24 ? "%zu" : "row %zu", p);
+            jam_figure_text(cr, px + pw / 2, top - 1.5, name, 0.5, 1);
+        }
     }
     /* Steps likewise: a late start is counted from its first step. */
     const uint64_t t0 = s->opt->first_step;
@@ -318,6 +341,8 @@ static enum jam_status fig_end(jam_sink *base)
         jam_figure_text(cr, left - 3.5, y, buf, 1, 0.5);
     }
     char xlabel[64] = "site x";
+    if (s->rows > 1)
+        snprintf(xlabel, sizeof xlabel, "site x, in each row y = 0..%zu", s->rows - 1);
     if (offset)
         snprintf(xlabel, sizeof xlabel, "site x \xe2\x88\x92 %lld", (long long)first);
     jam_figure_text(cr, left + w / 2, top + h + 13, xlabel, 0.5, 0);
@@ -342,6 +367,8 @@ static enum jam_status fig_end(jam_sink *base)
     if (s->opt->style == JAM_STYLE_FLOW) {
         items[count++] = (struct legend_item){ "moving", p->colours[p->entry[CELL_MOVING]] };
         items[count++] = (struct legend_item){ "blocked", p->colours[p->entry[CELL_BLOCKED]] };
+        if (s->rows > 1)
+            items[count++] = (struct legend_item){ "changing rows", jam_lane_change_colour };
     } else if (s->opt->style == JAM_STYLE_HOLES) {
         items[count++] = (struct legend_item){ "empty place", p->colours[p->entry[CELL_HOLE]] };
     } else if (s->opt->style == JAM_STYLE_PAPER) {

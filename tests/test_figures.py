@@ -170,6 +170,29 @@ with tempfile.TemporaryDirectory() as d:
     expect(any(r > 200 and 60 < g < 200 and b < 100 for r, g, b in edge),
            "wrap: the tracer is not drawn at all")
 
+    # The road's figure: one panel per row, side by side, with the cells of
+    # the literal at t = 0 (row 0 first), each panel named in the PDF.
+    rows = ["0110", "1000", "0001"]
+    road = {e: os.path.join(d, f"road.{e}") for e in ("pdf", "png")}
+    for out in road.values():
+        run("diagram", "--axes", "--model", "road2d", "--init", "/".join(rows), "--steps", "2",
+            "-o", out)
+    if pdftotext:
+        text = subprocess.run([pdftotext, road["pdf"], "-"], capture_output=True, text=True).stdout
+        for word in ("road2d, N = 4, K = 3, m = 4", "row 0", "row 1", "row 2", "particle"):
+            expect(word in text, f"road figure: '{word}' not in the PDF's text")
+    w, h, px = png_pixels(road["png"])
+    # 16 image columns (3 panels of 4 and two gaps of 2) over 200 pt from
+    # 38 pt; 25 pt from the top (title and row names), 60 pt high.
+    for y, row in enumerate(rows):
+        for x, c in enumerate(row):
+            at = (int((38 + (y * 6 + x + 0.5) * 200 / 16) * scale),
+                  int((25 + 0.5 / 3 * 60) * scale))
+            want = (0, 0, 0) if c == "1" else (255, 255, 255)
+            expect(px(*at) == want, f"road figure: row {y} site {x} is {px(*at)}, not {want}")
+    run("diagram", "--axes", "--model", "road2d", "--init", "/".join(rows), "--worldlines",
+        "-o", road["png"], code=2)
+
     run("diagram", "--axes", "--init", "0101", "-o", os.path.join(d, "x.gif"), code=2)
     run("sweep", "-N", "50", "--densities", "0.9:0.1:0.1", "-o", csv1, code=2)
     run("sweep", "-N", "50", "--densities", "0.1:0.9:0", "-o", csv1, code=2)

@@ -58,9 +58,8 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
                     "built without it");
 #else
     enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
-    if (run->road)
-        return cli_fail(CLI_USAGE, "--axes", "figures of the road are not drawn yet; "
-                        "use the PNG diagram");
+    if (run->road && dopt->worldlines)
+        return cli_fail(CLI_USAGE, "--worldlines", "world lines follow the 1D models");
     jam_sim *sim;
     int rc = cli_sim_open(run, NULL, &sim);
     if (rc != CLI_OK)
@@ -68,7 +67,12 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     size_t m = jam_sim_particles(sim);
     jam_sim_destroy(sim);
     char title[128];
-    if (run->line)
+    if (run->road)
+        snprintf(title, sizeof title, "road2d%s, N = %llu, K = %llu, m = %zu, rho = %.3g",
+                 run->model.dual ? " (dual)" : "", (unsigned long long)run->sites,
+                 (unsigned long long)run->rows, m,
+                 (double)m / ((double)run->sites * (double)run->rows));
+    else if (run->line)
         snprintf(title, sizeof title, "%s%s, sites %lld..%lld of the line",
                  jam_rule_name(run->model.rule), run->model.dual ? " (dual)" : "",
                  (long long)run->first, (long long)run->last);
