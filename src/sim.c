@@ -475,6 +475,70 @@ enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observabl
                         between);
 }
 
+static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim_summary *out)
+{
+    enum jam_status st = jam_road_cycle_find(&sim->rules, sim->road, limit, &out->transient,
+                                             &out->period);
+    if (st != JAM_OK)
+        return st;
+    jam_road *a = jam_road_create(sim->n, sim->k), *b = jam_road_create(sim->n, sim->k);
+    size_t words = sim->k * jam_road_stride(sim->road);
+    struct jam_road_moves mv = { calloc(words, 8), calloc(words, 8), calloc(words, 8) };
+    st = JAM_ENOMEM;
+    if (a && b && mv.forward && mv.left && mv.right) {
+        jam_road_copy(a, sim->road);
+        for (uint64_t t = 0; t < out->transient; t++) {
+            jam_road_step(&sim->rules, a, b, NULL);
+            jam_road *tmp = a;
+            a = b;
+            b = tmp;
+        }
+        jam_road_step(&sim->rules, a, b, &mv);
+        struct jam_road_observables o;
+        if ((st = jam_road_observe(&sim->rules, a, &mv, &o, NULL, NULL)) == JAM_OK)
+            jam_observables_velocity_exact(&(struct jam_observables){ .particles = o.particles,
+                                                                       .moves = o.forward },
+                                           &out->velocity_num, &out->velocity_den);
+        /* Theorem 2D-th's bound, min(1, 1/rho - 1) = min(1, (NK - m)/m). */
+        struct jam_model slow = { JAM_RULE_SLOW, false };
+        jam_model_predicted_velocity(&slow, (uint64_t)sim->n * sim->k, o.particles,
+                                     &out->predicted_num, &out->predicted_den);
+    }
+    jam_road_destroy(a);
+    jam_road_destroy(b);
+    free(mv.forward);
+    free(mv.left);
+    free(mv.right);
+    return st;
+}
+
+enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim_summary *out)
+{
+    *out = (struct jam_sim_summary){ .velocity_den = 1, .predicted_den = 1 };
+    if (sim->line)
+        return JAM_EINVAL;
+    uint64_t limit = max_steps ? max_steps : 16 * (uint64_t)sim->n * sim->k + 1024;
+    if (sim->road)
+        return road_summary(sim, limit, out);
+    jam_model_predicted_velocity(&sim->model, sim->n, jam_ring_count(sim->cur),
+                                 &out->predicted_num, &out->predicted_den);
+    enum jam_status st = jam_cycle_find(&sim->model, sim->cur, limit, &out->transient,
+                                        &out->period);
+    if (st != JAM_OK)
+        return st;
+    jam_ring *a = jam_ring_create(sim->n);
+    if (!a)
+        return JAM_ENOMEM;
+    jam_ring_copy(a, sim->cur);
+    if ((st = jam_model_advance(&sim->model, a, out->transient)) == JAM_OK) {
+        struct jam_observables o;
+        jam_observe(&sim->model, a, &o);
+        jam_observables_velocity_exact(&o, &out->velocity_num, &out->velocity_den);
+    }
+    jam_ring_destroy(a);
+    return st;
+}
+
 size_t jam_sim_tracer_count(const jam_sim *sim)
 {
     return sim->tracers;

@@ -97,8 +97,74 @@ static void check_road(const char *init, uint64_t n, uint64_t k)
     jam_sim_destroy(sim);
 }
 
+/* The summary against a brute-force orbit: every state of a small ring
+ * or road kept as a number, the first repeat found by comparison. */
+static void check_summary(const char *model, const char *init, uint64_t n, uint64_t k)
+{
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = model;
+    cfg.init = init;
+    cfg.n = n;
+    cfg.k = k;
+    jam_sim *sim;
+    EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "summary sim %s", init);
+    if (!sim)
+        return;
+    struct jam_sim_summary sum;
+    EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_OK, "summary of %s", init);
+    enum { MAX = 4096 };
+    static uint64_t seen[MAX];
+    static uint64_t moved[MAX];
+    size_t len = 0, mu = 0, lambda = 0;
+    for (; len < MAX; len++) {
+        uint64_t state = 0;
+        for (size_t y = 0; y < k; y++)
+            for (size_t x = 0; x < n; x++)
+                state |= (uint64_t)jam_sim_site(sim, x, y) << (y * n + x);
+        size_t j = 0;
+        while (j < len && seen[j] != state)
+            j++;
+        if (j < len) {
+            mu = j;
+            lambda = len - j;
+            break;
+        }
+        seen[len] = state;
+        /* the velocity's numerator at this step, over m */
+        if (jam_sim_is_road(sim)) {
+            struct jam_road_observables o;
+            jam_sim_observe_road(sim, &o, NULL, NULL);
+            moved[len] = o.forward;
+        } else {
+            struct jam_observables o;
+            jam_sim_observe(sim, &o);
+            moved[len] = o.moves;
+        }
+        jam_sim_step(sim, 1);
+    }
+    uint64_t m = jam_sim_particles(sim);
+    EXPECT(sum.transient == mu && sum.period == lambda, "%s %s: transient %llu period %llu, "
+           "brute force %zu %zu", model, init, (unsigned long long)sum.transient,
+           (unsigned long long)sum.period, mu, lambda);
+    EXPECT(m == 0 || sum.velocity_num * m == moved[mu] * sum.velocity_den,
+           "%s %s: velocity %llu/%llu, brute force %llu/%llu", model, init,
+           (unsigned long long)sum.velocity_num, (unsigned long long)sum.velocity_den,
+           (unsigned long long)moved[mu], (unsigned long long)m);
+    jam_sim_destroy(sim);
+}
+
 int main(void)
 {
+    static const char *const small[] = { "0011011100010", "1011011100110", "1110000000000",
+                                         "0111111111101", "1010101010101", "0000000000000" };
+    for (size_t i = 0; i < sizeof small / sizeof small[0]; i++) {
+        check_summary("slow", small[i], 13, 1);
+        check_summary("speedy", small[i], 13, 1);
+    }
+    check_summary("road2d", "0110/1000/0001", 4, 3);
+    check_summary("road2d", "110100/011000", 6, 2);
+    check_summary("road2d", "blocked:k=1", 6, 3);
     static const char *const inits[] = { "random:rho=0.2,seed=3", "random:rho=0.45,seed=4",
                                          "random:rho=0.7,seed=5", "jam:m=40,at=7" };
     for (size_t i = 0; i < sizeof inits / sizeof inits[0]; i++) {

@@ -637,6 +637,19 @@ enum jam_status jam_sim_observe_road(jam_sim *sim, struct jam_road_observables *
 /* The tagged particles' sites now and (if `between` is not NULL) the
  * observables of the sites between them (Proposition var-pr-unb). */
 enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observables *between);
+/* The exact summary of the orbit from the current step (rings and the
+ * road): the transient (first t with T^t X periodic) and smallest period,
+ * the velocity at the start of the periodic regime, and the paper's
+ * prediction (Theorems 1D-th and 1D-speedy-th; for the road Theorem
+ * 2D-th's bound min(1, 1/rho - 1)), all exact fractions. */
+struct jam_sim_summary {
+    uint64_t transient, period;
+    uint64_t velocity_num, velocity_den;
+    uint64_t predicted_num, predicted_den;
+};
+/* JAM_OK; JAM_ELIMIT past `max_steps` steps of search (0: 16 N K + 1024);
+ * JAM_EINVAL on the line (no period); JAM_ENOMEM. */
+enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim_summary *out);
 size_t jam_sim_tracer_count(const jam_sim *sim);
 /* Tracer i: its position (ring sites, or line sites), S(t) and jumps. */
 const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i);
