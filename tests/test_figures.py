@@ -193,6 +193,45 @@ with tempfile.TemporaryDirectory() as d:
     run("diagram", "--axes", "--model", "road2d", "--init", "/".join(rows), "--worldlines",
         "-o", road["png"], code=2)
 
+    # The road's sweep.  K = 1 is the slow ring, row for row, whatever the
+    # lane-change rule; for K = 2 every point agrees with `stats` of the
+    # same road (its own summary code), and shards merge back into it.
+    slow = run("sweep", "-N", "30", "--densities", "0.1:0.9:0.2", "--seeds", "2",
+               "-o", "-").stdout.splitlines()
+    road1 = run("sweep", "--model", "road2d", "-K", "1", "--lane-change", "left-first,none",
+                "-N", "30", "--densities", "0.1:0.9:0.2", "--seeds", "2", "-o", "-").stdout
+    road1 = road1.splitlines()
+    expect(road1[0] == slow[0] + ",K,lane_change", f"road sweep header: {road1[0]}")
+    expect([r.rsplit(",", 2)[0] for r in road1[1:]] == slow[1:] * 2,
+           "road sweep, K = 1: not the slow ring's rows")
+    expect([r.rsplit(",", 2)[1:] for r in road1[1:]] ==
+           [["1", "left-first"]] * 10 + [["1", "none"]] * 10, "road sweep: K, lane_change")
+    road2 = os.path.join(d, "road2.csv")
+    run("sweep", "--model", "road2d", "-K", "2,3", "-N", "12", "--densities", "0.25:0.75:0.25",
+        "--seeds", "2", "-o", road2)
+    rows2 = open(road2).read().splitlines()[1:]
+    expect(len(rows2) == 12, f"road sweep: {len(rows2)} rows, not 2 K x 3 densities x 2 seeds")
+    for row in rows2:
+        f = row.split(",")
+        m_row = round(float(f[0]) * 12)
+        st = run("stats", "--model", "road2d", "-N", "12", "-K", f[8], "--init",
+                 f"random:m={m_row},seed={f[1]}").stdout
+        summary = dict(l[2:].split("=", 1) for l in st.splitlines() if l.startswith("# "))
+        expect((summary.get("transient"), summary.get("period"),
+                summary.get("final_velocity_exact")) == (f[4], f[5], f[7]),
+               f"road sweep row {row} disagrees with stats: {summary}")
+    for i in (1, 2):
+        run("sweep", "--model", "road2d", "-K", "2,3", "-N", "12", "--densities",
+            "0.25:0.75:0.25", "--seeds", "2", "--shard", f"{i}/2",
+            "-o", os.path.join(d, f"road-shard{i}.csv"))
+    merged = os.path.join(d, "road-merged.csv")
+    run("sweep", "--merge", os.path.join(d, "road-shard1.csv"), os.path.join(d, "road-shard2.csv"),
+        "-o", merged)
+    expect(open(merged).read() == open(road2).read(), "road sweep: the merged shards differ")
+    run("sweep", "--model", "road2d", "-K", "2,3", "-N", "12", "--densities", "0.25:0.75:0.25",
+        "-o", os.path.join(d, "x.png"), code=2)
+    run("sweep", "-K", "2", "-N", "12", "--densities", "0.25:0.75:0.25", "-o", road2, code=2)
+
     run("diagram", "--axes", "--init", "0101", "-o", os.path.join(d, "x.gif"), code=2)
     run("sweep", "-N", "50", "--densities", "0.9:0.1:0.1", "-o", csv1, code=2)
     run("sweep", "-N", "50", "--densities", "0.1:0.9:0", "-o", csv1, code=2)

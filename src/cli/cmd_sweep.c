@@ -25,7 +25,12 @@ static const char help[] =
     "theory).  Points run on all cores; the output does not depend on it.\n"
     "Finished rows go to FILE.partial as they come: run the same command\n"
     "again after an interruption and it resumes from them.\n\n"
-    "  --model slow|speedy  the model (default slow)\n"
+    "  --model slow|speedy|road2d  the model (default slow)\n"
+    "  -K, --lanes K[,K...] road2d: the rows (each row gets round(rho N)\n"
+    "                       particles); a list sweeps over them\n"
+    "  --lane-change R[,R...]  road2d: left-first (default), right-first,\n"
+    "                       none; a list sweeps over them\n"
+    "  --rows closed|periodic  road2d: beyond rows 0..K-1 (default closed)\n"
     "  --dual               the dual map\n"
     "  -N, --sites N        ring size (required)\n"
     "  --densities A:B:STEP the densities (required)\n"
@@ -43,7 +48,53 @@ static const char help[] =
     "  -h, --help           this text\n";
 
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
-       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S };
+       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S };
+
+/* "1,2,3": the road's row counts to sweep over. */
+static int parse_ks(struct sweep *sw, const char *text)
+{
+    sw->k_count = 0;
+    for (const char *p = text;;) {
+        size_t len = strcspn(p, ",");
+        uint64_t k;
+        char why[256];
+        if (sw->k_count == SWEEP_VARIANTS)
+            return cli_fail(CLI_USAGE, "-K", "at most %d row counts", SWEEP_VARIANTS);
+        if (jam_parse_u64(p, len, (size_t)(p - text), 1u << 20, &k, why, sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, "-K", "%s", why);
+        if (k == 0)
+            return cli_fail(CLI_USAGE, "-K", "a road has at least one row");
+        sw->ks[sw->k_count++] = (size_t)k;
+        if (!p[len])
+            return CLI_OK;
+        p += len + 1;
+    }
+}
+
+/* "left-first,none": the lane-change rules to sweep over. */
+static int parse_lanes(struct sweep *sw, const char *text)
+{
+    sw->lane_count = 0;
+    for (const char *p = text;;) {
+        size_t len = strcspn(p, ",");
+        enum jam_lane_change lanes;
+        if (len == 10 && strncmp(p, "left-first", len) == 0)
+            lanes = JAM_LANE_LEFT_FIRST;
+        else if (len == 11 && strncmp(p, "right-first", len) == 0)
+            lanes = JAM_LANE_RIGHT_FIRST;
+        else if (len == 4 && strncmp(p, "none", len) == 0)
+            lanes = JAM_LANE_NONE;
+        else
+            return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%.*s' (expected "
+                            "left-first, right-first or none)", (int)len, p);
+        if (sw->lane_count == SWEEP_VARIANTS)
+            return cli_fail(CLI_USAGE, "--lane-change", "at most %d rules", SWEEP_VARIANTS);
+        sw->lanes[sw->lane_count++] = lanes;
+        if (!p[len])
+            return CLI_OK;
+        p += len + 1;
+    }
+}
 
 #if JAM_HAS_CAIRO
 /* Mean, min and max of the velocity over the seeds, per density; the
@@ -69,7 +120,8 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
             mean[d] += v / (double)sw->seeds;
             lo[d] = v < lo[d] ? v : lo[d];
             hi[d] = v > hi[d] ? v : hi[d];
-            res[d] += (v - sweep_theory(&sw->model, (double)r->m / (double)sw->n)) /
+            res[d] += (v - sweep_theory(&sw->model,
+                                        (double)r->m / ((double)sw->n * (double)sw->ks[0]))) /
                       (double)sw->seeds;
         }
     }
@@ -149,24 +201,46 @@ int cmd_sweep(int argc, char **argv)
         { "merge", no_argument, NULL, OPT_MERGE },
         { "output", required_argument, NULL, 'o' },
         { "format", required_argument, NULL, OPT_FORMAT_S },
+        { "lanes", required_argument, NULL, 'K' },
+        { "lane-change", required_argument, NULL, OPT_LANES_S },
+        { "rows", required_argument, NULL, OPT_ROWS_S },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1 };
+    struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
+                        .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST }, .lane_count = 1 };
+    bool k_given = false, lanes_given = false;
     const char *output = NULL, *densities = NULL, *format_name = NULL;
     uint64_t v, shard = 0, shards = 0;
     bool merge = false;
     int opt, rc;
     opterr = 0;
-    while ((opt = getopt_long(argc, argv, ":hN:T:o:", longopts, NULL)) != -1) {
+    while ((opt = getopt_long(argc, argv, ":hN:K:T:o:", longopts, NULL)) != -1) {
         switch (opt) {
         case 'h':
             fputs(help, stdout);
             return CLI_OK;
         case OPT_MODEL_S:
-            if (jam_rule_from_name(optarg, &sw.model.rule) != JAM_OK)
-                return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow "
-                                "or speedy)", optarg);
+            sw.road = strcmp(optarg, "road2d") == 0;
+            if (!sw.road && jam_rule_from_name(optarg, &sw.model.rule) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow, "
+                                "speedy or road2d)", optarg);
+            break;
+        case 'K':
+            if ((rc = parse_ks(&sw, optarg)) != CLI_OK)
+                return rc;
+            k_given = true;
+            break;
+        case OPT_LANES_S:
+            if ((rc = parse_lanes(&sw, optarg)) != CLI_OK)
+                return rc;
+            lanes_given = true;
+            break;
+        case OPT_ROWS_S:
+            if (strcmp(optarg, "closed") != 0 && strcmp(optarg, "periodic") != 0)
+                return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed or "
+                                "periodic)", optarg);
+            sw.rows = strcmp(optarg, "periodic") == 0 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
             break;
         case OPT_DUAL_S:
             sw.model.dual = true;
@@ -234,6 +308,14 @@ int cmd_sweep(int argc, char **argv)
     if (!csv)
         return cli_fail(CLI_USAGE, output, "this jamscope was built without cairo: .csv only");
 #endif
+    if (!sw.road && (k_given || lanes_given))
+        return cli_fail(CLI_USAGE, k_given ? "-K" : "--lane-change", "rows and lane changes "
+                        "need --model road2d");
+    if (sw.road && sw.tracers)
+        return cli_fail(CLI_USAGE, "--tracer", "tracers follow the 1D models");
+    if (sw.road && !csv && sw.k_count * sw.lane_count > 1)
+        return cli_fail(CLI_USAGE, output, "a plot shows one K and one lane-change rule; "
+                        "the CSV holds several");
     if (shard && !csv)
         return cli_fail(CLI_USAGE, "--shard", "a shard is a .csv file, merged with --merge");
     char **rows = NULL;
@@ -249,7 +331,7 @@ int cmd_sweep(int argc, char **argv)
             return cli_fail(CLI_USAGE, "--merge", "give the shard CSVs to merge");
         if ((rc = sweep_merge(argv + optind, (size_t)(argc - optind), &sw, &rows)) != CLI_OK)
             return finish(rc, &sw, &progress, false, rows, total, skip);
-        total = sw.rho_count * (size_t)sw.seeds;
+        total = sweep_points(&sw);
     } else {
         if (!sw.n)
             return cli_fail(CLI_USAGE, "-N", "give the ring size");
@@ -257,7 +339,7 @@ int cmd_sweep(int argc, char **argv)
             return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
         if ((rc = sweep_parse_densities(&sw, densities)) != CLI_OK)
             return rc;
-        total = sw.rho_count * (size_t)sw.seeds;
+        total = sweep_points(&sw);
         sw.results = calloc(total ? total : 1, sizeof *sw.results);
         skip = calloc(total ? total : 1, 1);
         if (!sw.results || !skip)
@@ -330,9 +412,15 @@ int cmd_sweep(int argc, char **argv)
     } else {
 #if JAM_HAS_CAIRO
         char title[96];
-        snprintf(title, sizeof title, "%s%s, N = %zu, %llu seed%s", jam_rule_name(sw.model.rule),
-                 sw.model.dual ? " (dual)" : "", sw.n, (unsigned long long)sw.seeds,
-                 sw.seeds == 1 ? "" : "s");
+        if (sw.road)
+            snprintf(title, sizeof title, "road2d%s, N = %zu, K = %zu, %s, %llu seed%s",
+                     sw.model.dual ? " (dual)" : "", sw.n, sw.ks[0],
+                     sweep_lane_name(sw.lanes[0]), (unsigned long long)sw.seeds,
+                     sw.seeds == 1 ? "" : "s");
+        else
+            snprintf(title, sizeof title, "%s%s, N = %zu, %llu seed%s",
+                     jam_rule_name(sw.model.rule), sw.model.dual ? " (dual)" : "", sw.n,
+                     (unsigned long long)sw.seeds, sw.seeds == 1 ? "" : "s");
         ok = write_plot(out.fp, format, &sw, title) == CLI_OK;
 #endif
     }

@@ -5,8 +5,17 @@
 
 #include "jamscope.h"
 
+#define SWEEP_VARIANTS 16
+
 struct sweep {
     struct jam_model model;
+    /* road2d: every point for each (K, lane-change rule) variant, K-major;
+     * each row holds round(rho N) particles (random:m=M,seed=S + y). */
+    bool road;
+    enum jam_rows rows;
+    size_t ks[SWEEP_VARIANTS], k_count;
+    enum jam_lane_change lanes[SWEEP_VARIANTS];
+    size_t lane_count;
     size_t n;
     double *rhos;
     size_t rho_count;
@@ -21,6 +30,14 @@ struct sweep {
     void (*done)(void *ctx, size_t point);
     void *done_ctx;
 };
+
+/* The sweep's points: variants x densities x seeds, in that order. */
+size_t sweep_points(const struct sweep *sw);
+/* Point i's density, seed, and (road) rows and lane-change rule. */
+double sweep_rho(const struct sweep *sw, size_t i);
+size_t sweep_k(const struct sweep *sw, size_t i);
+enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i);
+const char *sweep_lane_name(enum jam_lane_change lanes);
 
 /* A point's velocity, v_num / v_den (0 without one). */
 double sweep_velocity(const struct jam_sweep_result *r);

@@ -17,7 +17,7 @@ int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip
         return cli_fail(CLI_FAILED, "sweep", "MPI_Init failed");
     MPI_Comm_rank(MPI_COMM_WORLD, &mpi->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &mpi->size);
-    size_t total = sw->rho_count * (size_t)sw->seeds;
+    size_t total = sweep_points(sw);
     for (size_t i = 0; mpi->size > 1 && i < total; i++)
         skip[i] = skip[i] || i % (size_t)mpi->size != (size_t)mpi->rank;
     return CLI_OK;
@@ -28,7 +28,7 @@ int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
     if (mpi->size == 1)
         return CLI_OK;
     /* Each rank's points, in order, as bytes (one binary on every rank). */
-    const size_t total = sw->rho_count * (size_t)sw->seeds, p = (size_t)mpi->size;
+    const size_t total = sweep_points(sw), p = (size_t)mpi->size;
     const size_t rsize = sizeof *sw->results;
     size_t mine = 0;
     for (size_t i = (size_t)mpi->rank; i < total; i += p)

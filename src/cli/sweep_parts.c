@@ -27,12 +27,28 @@
 
 void sweep_identity(const struct sweep *sw, char *buf, size_t len)
 {
-    snprintf(buf, len,
-             "model=%s dual=%d N=%zu densities=%.17g+%.17g*%zu seeds=%llu steps=%llu tracer=%d",
-             jam_rule_name(sw->model.rule), sw->model.dual ? 1 : 0, sw->n, sw->rhos[0],
-             sw->rho_count > 1 ? sw->rhos[1] - sw->rhos[0] : 0.0, sw->rho_count,
-             (unsigned long long)sw->seeds, (unsigned long long)sw->steps,
-             sw->tracers ? 1 : 0);
+    int n = snprintf(buf, len,
+                     "model=%s dual=%d N=%zu densities=%.17g+%.17g*%zu seeds=%llu steps=%llu "
+                     "tracer=%d",
+                     sw->road ? "road2d" : jam_rule_name(sw->model.rule), sw->model.dual ? 1 : 0,
+                     sw->n, sw->rhos[0], sw->rho_count > 1 ? sw->rhos[1] - sw->rhos[0] : 0.0,
+                     sw->rho_count, (unsigned long long)sw->seeds,
+                     (unsigned long long)sw->steps, sw->tracers ? 1 : 0);
+    size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+    if (!sw->road)
+        return;
+    /* The road's variants: " K=1,2 lanes=left-first,none rows=closed". */
+    at += (size_t)snprintf(buf + at, len - at, " K=");
+    for (size_t i = 0; i < sw->k_count && at < len; i++)
+        at += (size_t)snprintf(buf + at, len - at, "%s%zu", i ? "," : "", sw->ks[i]);
+    if (at < len)
+        at += (size_t)snprintf(buf + at, len - at, " lanes=");
+    for (size_t i = 0; i < sw->lane_count && at < len; i++)
+        at += (size_t)snprintf(buf + at, len - at, "%s%s", i ? "," : "",
+                               sweep_lane_name(sw->lanes[i]));
+    if (at < len)
+        snprintf(buf + at, len - at, " rows=%s",
+                 sw->rows == JAM_ROWS_PERIODIC ? "periodic" : "closed");
 }
 
 /* Reads a line (without its newline) into buf; false at the end or on a
@@ -68,7 +84,7 @@ static void write_partial(void *ctx, size_t i)
 int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *output,
                         const char *identity, uint8_t *skip)
 {
-    size_t total = sw->rho_count * (size_t)sw->seeds;
+    size_t total = sweep_points(sw);
     *p = (struct sweep_progress){ .sw = sw };
     p->rows = calloc(total ? total : 1, sizeof *p->rows);
     size_t len = strlen(output) + sizeof ".partial";
@@ -126,7 +142,7 @@ void sweep_progress_close(struct sweep_progress *p, bool complete)
         fclose(p->fp);
     if (complete && p->path)
         unlink(p->path);
-    size_t total = p->sw ? p->sw->rho_count * (size_t)p->sw->seeds : 0;
+    size_t total = p->sw ? sweep_points(p->sw) : 0;
     for (size_t i = 0; p->rows && i < total; i++)
         free(p->rows[i]);
     free(p->rows);
@@ -224,9 +240,41 @@ static int sweep_from_identity(const char *identity, struct sweep *sw)
     if (sscanf(identity, "model=%15s dual=%d N=%zu densities=%lg+%lg*%zu seeds=%llu "
                          "steps=%llu tracer=%d",
                model, &dual, &n, &first, &step, &count, &seeds, &steps, &tracer) != 9 ||
-        jam_rule_from_name(model, &sw->model.rule) != JAM_OK || !n || !count || !seeds ||
-        count > 1000000 || seeds > (1u << 20))
+        !n || !count || !seeds || count > 1000000 || seeds > (1u << 20))
         return CLI_USAGE;
+    sw->road = strcmp(model, "road2d") == 0;
+    if (!sw->road && jam_rule_from_name(model, &sw->model.rule) != JAM_OK)
+        return CLI_USAGE;
+    sw->k_count = sw->lane_count = 1;
+    sw->ks[0] = 1;
+    sw->lanes[0] = JAM_LANE_LEFT_FIRST;
+    if (sw->road) {
+        const char *k = strstr(identity, " K="), *l = strstr(identity, " lanes="),
+                   *r = strstr(identity, " rows=");
+        if (!k || !l || !r)
+            return CLI_USAGE;
+        sw->k_count = 0;
+        for (const char *p = k + 3; *p && *p != ' ' && sw->k_count < SWEEP_VARIANTS;) {
+            char *end;
+            unsigned long v = strtoul(p, &end, 10);
+            if (end == p || v == 0)
+                return CLI_USAGE;
+            sw->ks[sw->k_count++] = v;
+            p = *end == ',' ? end + 1 : end;
+        }
+        sw->lane_count = 0;
+        for (const char *p = l + 7; *p && *p != ' ' && sw->lane_count < SWEEP_VARIANTS;) {
+            size_t len = strcspn(p, ", ");
+            sw->lanes[sw->lane_count++] = strncmp(p, "none", len) == 0 ? JAM_LANE_NONE
+                                          : strncmp(p, "right-first", len) == 0
+                                              ? JAM_LANE_RIGHT_FIRST
+                                              : JAM_LANE_LEFT_FIRST;
+            p += len + (p[len] == ',');
+        }
+        sw->rows = strncmp(r + 6, "periodic", 8) == 0 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
+        if (!sw->k_count || !sw->lane_count)
+            return CLI_USAGE;
+    }
     sw->model.dual = dual;
     sw->n = n;
     sw->rho_count = count;
@@ -279,7 +327,7 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
             rc = cli_fail(CLI_USAGE, "--merge", "shard %llu/%llu is missing",
                           (unsigned long long)s, (unsigned long long)shards);
     }
-    size_t total = rc == CLI_OK ? sw->rho_count * (size_t)sw->seeds : 0;
+    size_t total = rc == CLI_OK ? sweep_points(sw) : 0;
     char **rows = NULL;
     if (rc == CLI_OK) {
         rows = calloc(total ? total : 1, sizeof *rows);

@@ -22,21 +22,98 @@ struct work {
     pthread_mutex_t lock; /* one done() at a time */
 };
 
+size_t sweep_points(const struct sweep *sw)
+{
+    size_t variants = sw->road ? sw->k_count * sw->lane_count : 1;
+    return variants * sw->rho_count * (size_t)sw->seeds;
+}
+
+double sweep_rho(const struct sweep *sw, size_t i)
+{
+    return sw->rhos[(i / sw->seeds) % sw->rho_count];
+}
+
+size_t sweep_k(const struct sweep *sw, size_t i)
+{
+    return sw->road ? sw->ks[i / (sw->rho_count * sw->seeds) / sw->lane_count] : 1;
+}
+
+enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i)
+{
+    return sw->road ? sw->lanes[i / (sw->rho_count * sw->seeds) % sw->lane_count]
+                    : JAM_LANE_LEFT_FIRST;
+}
+
+const char *sweep_lane_name(enum jam_lane_change lanes)
+{
+    return lanes == JAM_LANE_NONE ? "none"
+           : lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first";
+}
+
+/* A road's point, through jam_sim: K rows of N sites with round(rho N)
+ * particles each, its periodic regime (or T steps), the velocity there
+ * (forward moves / m). */
+static enum jam_status road_point(const struct sweep *sw, size_t i, struct jam_sweep_result *out)
+{
+    *out = (struct jam_sweep_result){ .v_den = 1, .fw_den = 1, .bw_den = 1 };
+    double want = floor(sweep_rho(sw, i) * (double)sw->n + 0.5);
+    uint64_t per_row = want < 0 ? 0 : want > (double)sw->n ? sw->n : (uint64_t)want;
+    char init[64];
+    snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)per_row,
+             (unsigned long long)(1 + i % sw->seeds));
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = "road2d";
+    cfg.n = sw->n;
+    cfg.k = sweep_k(sw, i);
+    cfg.init = init;
+    cfg.dual = sw->model.dual;
+    cfg.rows = sw->rows;
+    cfg.lane_change = sweep_lanes(sw, i);
+    cfg.threads = 1;
+    jam_sim *sim;
+    enum jam_status st = jam_sim_create(&cfg, &sim);
+    if (st != JAM_OK)
+        return st;
+    out->m = jam_sim_particles(sim);
+    if (sw->steps) {
+        jam_sim_step(sim, sw->steps);
+        struct jam_road_observables o;
+        if ((st = jam_sim_observe_road(sim, &o, NULL, NULL)) == JAM_OK)
+            jam_observables_velocity_exact(&(struct jam_observables){ .particles = o.particles,
+                                                                       .moves = o.forward },
+                                           &out->v_num, &out->v_den);
+    } else {
+        struct jam_sim_summary sum;
+        if ((st = jam_sim_summary(sim, 0, &sum)) == JAM_OK) {
+            out->periodic = true;
+            out->transient = sum.transient;
+            out->period = sum.period;
+            out->v_num = sum.velocity_num;
+            out->v_den = sum.velocity_den;
+        }
+    }
+    jam_sim_destroy(sim);
+    return st == JAM_ELIMIT ? JAM_OK : st;
+}
+
 static void *worker(void *arg)
 {
     struct work *w = arg;
     struct sweep *sw = w->sw;
-    size_t total = sw->rho_count * (size_t)sw->seeds;
+    size_t total = sweep_points(sw);
     for (;;) {
         size_t i = atomic_fetch_add(&w->next, 1);
         if (i >= total || atomic_load(&w->failed))
             break;
         if (sw->skip && sw->skip[i])
             continue;
-        double rho = sw->rhos[i / sw->seeds];
+        double rho = sweep_rho(sw, i);
         uint64_t seed = 1 + i % sw->seeds;
-        if (jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps, sw->tracers,
-                            &sw->results[i]) == JAM_ENOMEM) {
+        enum jam_status st = sw->road ? road_point(sw, i, &sw->results[i])
+                                      : jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps,
+                                                        sw->tracers, &sw->results[i]);
+        if (st == JAM_ENOMEM) {
             atomic_store(&w->failed, 1);
         } else if (sw->done) {
             pthread_mutex_lock(&w->lock);
@@ -49,7 +126,7 @@ static void *worker(void *arg)
 
 int sweep_run(struct sweep *sw)
 {
-    size_t total = sw->rho_count * (size_t)sw->seeds;
+    size_t total = sweep_points(sw);
     if (!sw->results)
         sw->results = calloc(total ? total : 1, sizeof *sw->results);
     if (!sw->results)
@@ -96,6 +173,8 @@ double sweep_velocity(const struct jam_sweep_result *r)
 
 const char *sweep_csv_header(const struct sweep *sw)
 {
+    if (sw->road)
+        return "rho,seed,velocity,flow,transient,period,m,velocity_exact,K,lane_change\n";
     return sw->tracers ? "rho,seed,velocity,flow,transient,period,tracer_forward,"
                          "tracer_backward,m,velocity_exact\n"
                        : "rho,seed,velocity,flow,transient,period,m,velocity_exact\n";
@@ -105,9 +184,9 @@ void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
 {
     const struct jam_sweep_result *r = &sw->results[i];
     double v = sweep_velocity(r);
-    int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,", sw->rhos[i / sw->seeds],
-                     (unsigned long long)(1 + i % sw->seeds), v,
-                     (double)r->m / (double)sw->n * v);
+    double cells = (double)sw->n * (double)sweep_k(sw, i);
+    int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,", sweep_rho(sw, i),
+                     (unsigned long long)(1 + i % sw->seeds), v, (double)r->m / cells * v);
     size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
     if (r->periodic)
         n = snprintf(buf + at, len - at, "%llu,%llu", (unsigned long long)r->transient,
@@ -123,13 +202,28 @@ void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
             n = snprintf(buf + at, len - at, ",,");
         at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
     }
-    snprintf(buf + at, len - at, ",%llu,%llu/%llu", (unsigned long long)r->m,
-             (unsigned long long)r->v_num, (unsigned long long)r->v_den);
+    n = snprintf(buf + at, len - at, ",%llu,%llu/%llu", (unsigned long long)r->m,
+                 (unsigned long long)r->v_num, (unsigned long long)r->v_den);
+    at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
+    if (sw->road)
+        snprintf(buf + at, len - at, ",%zu,%s", sweep_k(sw, i), sweep_lane_name(sweep_lanes(sw, i)));
 }
 
 bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r)
 {
-    /* The last two fields: m and velocity_exact (num/den). */
+    /* The last two fields: m and velocity_exact (num/den); a road's row
+     * has K and lane_change after them. */
+    char cut[512];
+    if (sw->road) {
+        snprintf(cut, sizeof cut, "%s", row);
+        for (int f = 0; f < 2; f++) {
+            char *c = strrchr(cut, ',');
+            if (!c)
+                return false;
+            *c = '\0';
+        }
+        row = cut;
+    }
     const char *last = strrchr(row, ',');
     if (!last || last == row)
         return false;
@@ -141,7 +235,7 @@ bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_r
     unsigned long long m, num, den;
     char tail;
     if (sscanf(prev + 1, "%llu,%llu/%llu%c", &m, &num, &den, &tail) != 3 || den == 0 ||
-        m > sw->n)
+        m > sw->n * (sw->road ? sw->ks[sw->k_count - 1] : 1))
         return false;
     *r = (struct jam_sweep_result){ .m = m, .v_num = num, .v_den = den };
     return true;
