@@ -11,6 +11,7 @@
 #include <time.h>
 
 #include "jamscope_render.h"
+#include "jamscope_private.h"
 
 static double now(void)
 {
@@ -49,13 +50,14 @@ static double run(struct consumer *c, unsigned w, unsigned h, size_t n, size_t k
     enum jam_status st;
     struct jam_road_rules rules;
     jam_road_rules_defaults(&rules);
-    jam_road *a = jam_road_from_spec("random:rho=0.3,seed=1", n, k, &st, NULL, 0);
-    jam_road *b = jam_road_create(n, k);
+    jam_road *a = jam_road_parse("random:rho=0.3,seed=1", n, k, &st, NULL, 0);
+    jam_road *b = jam_road_new(n, k);
     size_t words = k * jam_road_stride(a);
     uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
     struct jam_road_moves mv = { f, l, r };
     struct jam_anim_options o = { w, h, substeps, "road2d", false, backend };
-    jam_sink *sink = jam_gl_sink_create(&o, take, c);
+    jam_sink *sink;
+    jam_gl_sink_create(&o, take, c, &sink);
     struct jam_sink_info info = { n, (uint64_t)steps + 1, 0, k };
     double t0 = now();
     st = jam_sink_begin(sink, &info);
@@ -93,7 +95,8 @@ int main(void)
         double p = run(&png, 1280, 720, 400, 6, 60, 2, (enum jam_gl_backend)backend);
         fclose(png.fp);
         FILE *fp = tmpfile();
-        struct consumer gif = { .mode = 2, .fp = fp, .gif = jam_gif_create(fp, 1280, 720, 25) };
+        struct consumer gif = { .mode = 2, .fp = fp };
+        jam_gif_create(fp, 1280, 720, 25, &gif.gif);
         double g = run(&gif, 1280, 720, 400, 6, 60, 2, (enum jam_gl_backend)backend);
         jam_gif_finish(gif.gif, NULL, 0);
         fclose(fp);
@@ -101,7 +104,8 @@ int main(void)
                "(%.2fx)\n", backend ? "EGL" : "OSMesa", base, p, p / base, g, g / base);
     }
     FILE *fp = tmpfile();
-    struct consumer talk = { .mode = 2, .fp = fp, .gif = jam_gif_create(fp, 960, 540, 25) };
+    struct consumer talk = { .mode = 2, .fp = fp };
+    jam_gif_create(fp, 960, 540, 25, &talk.gif);
     double t0 = now();
     run(&talk, 960, 540, 100, 4, 62, 4, JAM_GL_OSMESA); /* 249 + 1 images: 10 s at 25 fps */
     jam_gif_finish(talk.gif, NULL, 0);

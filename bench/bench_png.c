@@ -15,6 +15,7 @@
 #include <zlib.h>
 
 #include "jamscope_render.h"
+#include "jamscope_private.h"
 #include "raster.h"
 
 static double now(void)
@@ -38,7 +39,7 @@ static struct run simulate(const char *spec_text, size_t n, size_t frames)
     r.mov = malloc(r.stride * frames * 8);
     struct jam_init_spec spec;
     jam_init_parse(spec_text, &spec, NULL, 0);
-    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
     jam_init_fill(&spec, a);
     struct jam_model model = { JAM_RULE_SLOW, false };
     double t0 = now();
@@ -163,7 +164,8 @@ static void end_to_end(const char *name, const struct run *r,
                        const struct jam_diagram_options *o)
 {
     FILE *fp = tmpfile();
-    jam_sink *sink = jam_png_sink_create(fp, o);
+    jam_sink *sink;
+    jam_png_sink_create(fp, o, &sink);
     struct jam_sink_info info = { r->n, r->frames, 0, 1 };
     struct jam_model model = { JAM_RULE_SLOW, false };
     double t0 = now();
@@ -194,7 +196,7 @@ static void simulate_and_emit(size_t n, size_t frames, unsigned side)
     struct jam_init_spec spec;
     jam_init_parse("random:rho=0.45,seed=4", &spec, NULL, 0);
     const struct jam_model model = { JAM_RULE_SLOW, false };
-    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
     jam_init_fill(&spec, a);
     double t0 = now();
     for (size_t t = 0; t + 1 < frames; t++) {
@@ -209,7 +211,8 @@ static void simulate_and_emit(size_t n, size_t frames, unsigned side)
     jam_diagram_options_defaults(&o);
     o.width = o.height = side;
     FILE *fp = tmpfile();
-    jam_sink *sink = jam_png_sink_create(fp, &o);
+    jam_sink *sink;
+    jam_png_sink_create(fp, &o, &sink);
     struct jam_sink_info info = { n, frames, 0, 1 };
     jam_init_fill(&spec, a);
     t0 = now();
@@ -274,7 +277,7 @@ int main(int argc, char **argv)
     size_t n = 100000, frames = 100000;
     struct jam_init_spec spec;
     jam_init_parse("random:rho=0.55,seed=2", &spec, NULL, 0);
-    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
     uint64_t *mov = malloc((n + 63) / 64 * 8);
     struct jam_model model = { JAM_RULE_SLOW, false };
     for (int pass = 0; pass < 2; pass++) {
@@ -285,7 +288,8 @@ int main(int argc, char **argv)
         jam_init_fill(&spec, a);
         double sim = 0, t0 = now();
         FILE *fp = tmpfile();
-        jam_sink *sink = jam_png_sink_create(fp, &down);
+        jam_sink *sink;
+        jam_png_sink_create(fp, &down, &sink);
         struct jam_sink_info info = { n, frames, 0, 1 };
         jam_sink_begin(sink, &info);
         for (size_t t = 0; t < frames; t++) {

@@ -100,7 +100,7 @@ static double rate_plain(jam_ring *a, jam_ring *b)
 static double rate_stepper(const struct jam_model *model, jam_ring *a, jam_ring *b,
                            unsigned threads, unsigned pass)
 {
-    jam_stepper *st = jam_stepper_create(model, threads);
+    jam_stepper *st = jam_stepper_new(model, threads);
     uint64_t steps = 0;
     double t0 = now(), t;
     do {
@@ -151,7 +151,7 @@ static void passes(void)
     const struct jam_model slow = { JAM_RULE_SLOW, false };
     for (int e = 16; e <= 28; e += e < 24 ? 4 : 2) {
         size_t n = (size_t)1 << e;
-        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
         if (!a || !b)
             exit(1);
         jam_init_fill(&spec, a);
@@ -198,7 +198,7 @@ static void other_kernels(void)
     /* Two threads on one ring against one. */
     for (int e = 20; e <= 26; e += 2) {
         size_t n = (size_t)1 << e;
-        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
         jam_init_fill(&spec, a);
         double one = rate_threads(&slow, a, b, 1) * (double)n;
         double two = rate_threads(&slow, a, b, 2) * (double)n;
@@ -213,7 +213,7 @@ static void other_kernels(void)
     /* The exact jump against stepping the same number of steps. */
     {
         size_t n = 1 << 20;
-        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
         jam_init_fill(&spec, a);
         double t0 = now();
         jam_model_jump(&slow, a, 1000000000);
@@ -232,7 +232,7 @@ static void other_kernels(void)
      * the orbit found. */
     {
         size_t n = 1 << 20;
-        jam_ring *a = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n);
         jam_init_fill(&spec, a);
         uint64_t mu, p;
         double t0 = now();
@@ -241,7 +241,7 @@ static void other_kernels(void)
         double brent_small;
         {
             size_t m = 4095;
-            jam_ring *c = jam_ring_create(m);
+            jam_ring *c = jam_ring_new(m);
             jam_init_fill(&spec, c);
             uint64_t mu2, p2;
             double t1 = now();
@@ -260,7 +260,7 @@ static void other_kernels(void)
     /* Tracer jumps: find-next-set-bit over words against a site walk. */
     {
         size_t n = 1 << 20;
-        jam_ring *a = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n);
         struct jam_init_spec sp;
         jam_init_parse("random:rho=0.05,seed=9", &sp, NULL, 0);
         jam_init_fill(&sp, a);
@@ -307,8 +307,8 @@ static void variants(void)
     jam_init_parse("random:rho=0.5,seed=1", &spec, NULL, 0);
     const struct jam_model slow = { JAM_RULE_SLOW, false };
     size_t small = (size_t)1 << 20, big = (size_t)1 << 28;
-    jam_ring *a = jam_ring_create(small), *b = jam_ring_create(small);
-    jam_ring *c = jam_ring_create(big), *d = jam_ring_create(big);
+    jam_ring *a = jam_ring_new(small), *b = jam_ring_new(small);
+    jam_ring *c = jam_ring_new(big), *d = jam_ring_new(big);
     if (!a || !b || !c || !d)
         exit(1);
     jam_init_fill(&spec, a);
@@ -339,7 +339,7 @@ static void speedy_moves(void)
     struct jam_init_spec spec;
     jam_init_parse("random:rho=0.3,seed=5", &spec, NULL, 0);
     const struct jam_model speedy = { JAM_RULE_SPEEDY, false };
-    jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
     uint8_t *x = malloc(n), *y = malloc(n);
     uint64_t *disp = malloc(n * sizeof *disp);
     if (!a || !b || !x || !y || !disp)
@@ -391,7 +391,7 @@ int main(int argc, char **argv)
            "plain word", "per-site", "memcpy", "fast/plain", "fast/site", "fast/copy");
     for (int e = 10; e <= 28; e += e < 16 ? 6 : e < 24 ? 4 : 2) {
         size_t n = (size_t)1 << e;
-        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
         uint8_t *x = malloc(n), *y = malloc(n);
         if (!a || !b || !x || !y)
             return 1;
@@ -433,7 +433,7 @@ int main(int argc, char **argv)
     struct jam_model slow = { JAM_RULE_SLOW, false };
     struct jam_line_options lo = { -5000, 4999, 100000, 0 };
     double t0 = now();
-    jam_line *line = jam_line_create(&slow, &spec, &lo);
+    jam_line *line = jam_line_new(&slow, &spec, &lo);
     double t1 = now();
     for (int t = 0; t < 100000; t++)
         jam_line_step(line);
@@ -452,8 +452,8 @@ int main(int argc, char **argv)
     {
         enum { RN = 1 << 16, RK = 8 };
         enum jam_status st;
-        jam_road *a = jam_road_from_spec("random:rho=0.4,seed=5", RN, RK, &st, NULL, 0);
-        jam_road *b = jam_road_create(RN, RK);
+        jam_road *a = jam_road_parse("random:rho=0.4,seed=5", RN, RK, &st, NULL, 0);
+        jam_road *b = jam_road_new(RN, RK);
         struct jam_road_rules rules;
         jam_road_rules_defaults(&rules);
         uint8_t *x = malloc((size_t)RN * RK), *y = malloc((size_t)RN * RK);

@@ -420,12 +420,14 @@ static const struct jam_sink_impl figure_impl = {
     .destroy = fig_destroy,
 };
 
-jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
-                                 const struct jam_diagram_options *options, const char *title)
+enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
+                                       const struct jam_diagram_options *options,
+                                       const char *title, jam_sink **sink)
 {
     struct figure_sink *s = calloc(1, sizeof *s);
+    *sink = s ? &s->base : NULL;
     if (!s)
-        return NULL;
+        return JAM_ENOMEM;
     s->base.impl = &figure_impl;
     const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED] &&
@@ -435,5 +437,5 @@ jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     s->format = format;
     s->opt = options;
     s->title = title;
-    return &s->base;
+    return JAM_OK;
 }

@@ -209,13 +209,15 @@ static bool start(jam_gif *gif, const uint8_t *rgba)
            EGifPutExtensionTrailer(gif->g) != GIF_ERROR;
 }
 
-jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps)
+enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps,
+                               jam_gif **out)
 {
+    *out = NULL;
     if (width == 0 || height == 0 || width > 65535 || height > 65535)
-        return NULL;
+        return JAM_ERANGE;
     jam_gif *gif = calloc(1, sizeof *gif);
     if (!gif)
-        return NULL;
+        return JAM_ENOMEM;
     gif->fp = fp;
     gif->w = width;
     gif->h = height;
@@ -230,9 +232,10 @@ jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps)
         free(gif->prev);
         free(gif->cur);
         free(gif);
-        return NULL;
+        return JAM_ENOMEM;
     }
-    return gif;
+    *out = gif;
+    return JAM_OK;
 }
 
 enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba)

@@ -465,11 +465,13 @@ static const struct jam_sink_impl gl_impl = {
     .destroy = gl_destroy,
 };
 
-jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn, void *ctx)
+enum jam_status jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn,
+                                   void *ctx, jam_sink **sink)
 {
     struct gl_sink *s = calloc(1, sizeof *s);
+    *sink = s ? &s->base : NULL;
     if (!s)
-        return NULL;
+        return JAM_ENOMEM;
     s->base.impl = &gl_impl;
     s->base.uses_moves = true;
     s->opt = *options;
@@ -477,5 +479,5 @@ jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_f
         s->opt.substeps = 1;
     s->fn = fn;
     s->ctx = ctx;
-    return &s->base;
+    return JAM_OK;
 }

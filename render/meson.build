@@ -38,11 +38,23 @@ if osmesa_dep.found() and cairo_dep.found()
   endif
 endif
 
+# Every public function exists in every build: the absent backends' say
+# JAM_ENOTSUP.
+gl_built = osmesa_dep.found() and cairo_dep.found()
+render_sources += files('absent.c')
+render_c_args = [
+  '-DJAM_RENDER_PNG=' + (png_dep.found() ? '1' : '0'),
+  '-DJAM_RENDER_CAIRO=' + (cairo_dep.found() ? '1' : '0'),
+  '-DJAM_RENDER_GL=' + (gl_built ? '1' : '0'),
+  '-DJAM_RENDER_GIF=' + (gif_dep.found() ? '1' : '0'),
+]
+
 # libjamscope-render, shared (against the shared core) and static.
 jam_render_both = both_libraries('jamscope-render', render_sources, version_h,
   include_directories : [include_directories('.'), core_inc],
   dependencies : render_deps + [m_dep, core_threads],
   link_with : jam_core_both,
+  c_args : render_c_args,
   version : meson.project_version(), soversion : lib_soversion,
   link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
   link_depends : core_map,

@@ -161,15 +161,17 @@ static const struct jam_sink_impl png_impl = {
     .destroy = png_destroy,
 };
 
-jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options)
+enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,
+                                    jam_sink **sink)
 {
     struct png_sink *s = calloc(1, sizeof *s);
+    *sink = s ? &s->base : NULL;
     if (!s)
-        return NULL;
+        return JAM_ENOMEM;
     s->base.impl = &png_impl;
     const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED];
     s->fp = fp;
     s->opt = options;
-    return &s->base;
+    return JAM_OK;
 }

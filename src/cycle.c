@@ -117,7 +117,7 @@ enum jam_status jam_cycle_find(const struct jam_model *model,
 {
     size_t n = x0->sites;
     if (n >= JUMP_CYCLE_SITES) {
-        jam_ring *y = jam_ring_create(n), *a = jam_ring_create(n), *b = jam_ring_create(n);
+        jam_ring *y = jam_ring_new(n), *a = jam_ring_new(n), *b = jam_ring_new(n);
         enum jam_status st = y && a && b ? cycle_by_jumps(model, x0, y, a, b, transient, period)
                                          : JAM_ENOMEM;
         jam_ring_destroy(y);
@@ -128,8 +128,8 @@ enum jam_status jam_cycle_find(const struct jam_model *model,
             return *transient + 2 * *period > max_steps ? JAM_ELIMIT : JAM_OK;
     }
     struct ring_orbit o = { model, x0,
-                            { jam_ring_create(n), jam_ring_create(n) },
-                            jam_ring_create(n) };
+                            { jam_ring_new(n), jam_ring_new(n) },
+                            jam_ring_new(n) };
     enum jam_status status = JAM_ENOMEM;
     if (o.slot[0] && o.slot[1] && o.scratch) {
         struct orbit_ops ops = { &o, ring_reset, ring_step, ring_save, ring_equal };

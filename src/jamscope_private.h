@@ -13,6 +13,18 @@
 extern "C" {
 #endif
 
+/* The constructors as the core's own code calls them: the object, or NULL
+ * (bad size, out of memory, impossible options); the public *_create
+ * functions wrap them with a status. */
+jam_ring *jam_ring_new(size_t n);
+jam_road *jam_road_new(size_t n, size_t k);
+jam_line *jam_line_new(const struct jam_model *model, const struct jam_init_spec *spec,
+                       const struct jam_line_options *options);
+jam_stepper *jam_stepper_new(const struct jam_model *model, unsigned threads);
+/* A road from a spec, or NULL with *status and why[]. */
+jam_road *jam_road_parse(const char *text, uint64_t n_given, uint64_t k_given,
+                         enum jam_status *status, char *why, size_t why_len);
+
 /* dst = T^steps src (src and dst distinct, of one size) for 1 <= steps <=
  * JAM_PASS_STEPS, in one pass over the ring: the slow model by temporal
  * blocking (cache-sized blocks stepped up to 64 times in the cache), the

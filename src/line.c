@@ -43,7 +43,7 @@ enum jam_status jam_line_sites(const struct jam_model *model,
     return JAM_OK;
 }
 
-jam_line *jam_line_create(const struct jam_model *model,
+jam_line *jam_line_new(const struct jam_model *model,
                           const struct jam_init_spec *spec,
                           const struct jam_line_options *o)
 {
@@ -55,8 +55,8 @@ jam_line *jam_line_create(const struct jam_model *model,
         return NULL;
     line->model = *model;
     line->steps = o->steps;
-    line->cur = jam_ring_create((size_t)sites);
-    line->next = jam_ring_create((size_t)sites);
+    line->cur = jam_ring_new((size_t)sites);
+    line->next = jam_ring_new((size_t)sites);
     if (!line->cur || !line->next) {
         jam_line_destroy(line);
         return NULL;
@@ -108,4 +108,17 @@ void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi)
     size_t n = jam_ring_sites(line->cur), t = (size_t)line->t;
     *lo = jam_rule_ops_of(line->model.rule)->desc.whole_gap ? 0 : t;
     *hi = n - 1 - t;
+}
+
+enum jam_status jam_line_create(const struct jam_model *model, const struct jam_init_spec *spec,
+                                const struct jam_line_options *options, jam_line **line)
+{
+    uint64_t sites;
+    *line = NULL;
+    if (!jam_init_on_line(spec) || options->last < options->first)
+        return JAM_EINVAL;
+    if (jam_line_sites(model, options, &sites) != JAM_OK)
+        return JAM_ERANGE;
+    *line = jam_line_new(model, spec, options);
+    return *line ? JAM_OK : JAM_ENOMEM;
 }

@@ -74,7 +74,7 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
      * stepping (O(N) each); without its scratch memory, step. */
     if (steps >= JUMP_FROM_STEPS && jam_model_jump(model, ring, steps) == JAM_OK)
         return JAM_OK;
-    jam_ring *scratch = jam_ring_create(ring->sites);
+    jam_ring *scratch = jam_ring_new(ring->sites);
     if (!scratch)
         return JAM_ENOMEM;
     /* Swap the word arrays, not the rings, so `ring` keeps its identity.

@@ -21,7 +21,7 @@ enum jam_status jam_ring_bytes(uint64_t n, size_t *bytes)
     return JAM_OK;
 }
 
-jam_ring *jam_ring_create(size_t n)
+jam_ring *jam_ring_new(size_t n)
 {
     size_t bytes;
     if (jam_ring_bytes(n, &bytes) != JAM_OK)
@@ -166,4 +166,12 @@ size_t jam_ring_prev_set(const jam_ring *ring, size_t x)
             return SIZE_MAX;
         word = ring->w[--i];
     }
+}
+
+enum jam_status jam_ring_create(size_t n, jam_ring **ring)
+{
+    size_t bytes;
+    enum jam_status st = jam_ring_bytes(n, &bytes);
+    *ring = st == JAM_OK ? jam_ring_new(n) : NULL;
+    return st != JAM_OK ? st : *ring ? JAM_OK : JAM_ENOMEM;
 }

@@ -57,7 +57,7 @@ enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes)
     return JAM_OK;
 }
 
-jam_road *jam_road_create(size_t n, size_t k)
+jam_road *jam_road_new(size_t n, size_t k)
 {
     size_t bytes;
     if (jam_road_bytes(n, k, &bytes) != JAM_OK)
@@ -290,4 +290,12 @@ enum jam_status jam_road_observe(const struct jam_road_rules *rules,
             row_forward[y] = fw;
     }
     return JAM_OK;
+}
+
+enum jam_status jam_road_create(size_t n, size_t k, jam_road **road)
+{
+    size_t bytes;
+    enum jam_status st = n && k ? jam_road_bytes(n, k, &bytes) : JAM_EINVAL;
+    *road = st == JAM_OK ? jam_road_new(n, k) : NULL;
+    return st != JAM_OK ? st : *road ? JAM_OK : JAM_ENOMEM;
 }

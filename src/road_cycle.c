@@ -1,5 +1,6 @@
 /* Transient and period of a road's orbit, with Brent's method (orbit.c). */
 #include "orbit.h"
+#include "jamscope_private.h"
 
 struct road_orbit {
     const struct jam_road_rules *rules;
@@ -39,8 +40,8 @@ enum jam_status jam_road_cycle_find(const struct jam_road_rules *rules,
                                     uint64_t *transient, uint64_t *period)
 {
     size_t n = jam_road_sites(x0), k = jam_road_rows(x0);
-    struct road_orbit o = { rules, x0, { jam_road_create(n, k), jam_road_create(n, k) },
-                            jam_road_create(n, k) };
+    struct road_orbit o = { rules, x0, { jam_road_new(n, k), jam_road_new(n, k) },
+                            jam_road_new(n, k) };
     enum jam_status status = JAM_ENOMEM;
     if (o.slot[0] && o.slot[1] && o.scratch) {
         struct orbit_ops ops = { &o, road_reset, road_step, road_save, road_equal };

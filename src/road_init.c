@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 static jam_road *fail(enum jam_status *status, enum jam_status st, char *why,
                       size_t len, const char *fmt, ...)
@@ -37,7 +38,7 @@ static jam_road *fill_rows(jam_road *road, size_t first, const char *text,
         jam_road_destroy(road);
         return fail(status, st, why, len, "%s", sub);
     }
-    jam_ring *row = jam_ring_create((size_t)n);
+    jam_ring *row = jam_ring_new((size_t)n);
     if (!row) {
         jam_init_finish(&spec);
         jam_road_destroy(road);
@@ -55,7 +56,7 @@ static jam_road *fill_rows(jam_road *road, size_t first, const char *text,
     return road;
 }
 
-jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
+jam_road *jam_road_parse(const char *text, uint64_t n_given, uint64_t k_given,
                              enum jam_status *status, char *why, size_t why_len)
 {
     *status = JAM_OK;
@@ -83,7 +84,7 @@ jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_give
                         "the literal is %zu x %zu but -N/-K say %llu x %llu", n, k,
                         (unsigned long long)(n_given ? n_given : n),
                         (unsigned long long)(k_given ? k_given : k));
-        jam_road *road = jam_road_create(n, k);
+        jam_road *road = jam_road_new(n, k);
         if (!road)
             return fail(status, JAM_ENOMEM, why, why_len, "out of memory");
         for (size_t y = 0; y < k; y++)
@@ -98,7 +99,7 @@ jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_give
     if (jam_road_bytes(n_given, k_given, &bytes) != JAM_OK)
         return fail(status, JAM_ERANGE, why, why_len, "a %llu x %llu road is too large",
                     (unsigned long long)n_given, (unsigned long long)k_given);
-    jam_road *road = jam_road_create((size_t)n_given, (size_t)k_given);
+    jam_road *road = jam_road_new((size_t)n_given, (size_t)k_given);
     if (!road)
         return fail(status, JAM_ENOMEM, why, why_len, "out of memory");
     if (strncmp(text, "blocked:k=", 10) != 0)
@@ -126,4 +127,12 @@ jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_give
         for (size_t x = 0; x < n_given; x++)
             jam_road_set(road, x, y, y < k0 || x % 2 == 1);
     return road;
+}
+
+enum jam_status jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
+                                   jam_road **road, char *why, size_t why_len)
+{
+    enum jam_status st = JAM_OK;
+    *road = jam_road_parse(text, n_given, k_given, &st, why, why_len);
+    return *road ? JAM_OK : st != JAM_OK ? st : JAM_ENOMEM;
 }

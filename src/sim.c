@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 enum lattice { LATTICE_RING, LATTICE_LINE, LATTICE_ROAD };
 
@@ -121,13 +122,13 @@ static enum jam_status open_road(jam_sim *sim, const struct jam_sim_config *cfg,
         return fail(err, "start", JAM_EINVAL, "the road runs from t = 0");
     char why[256];
     enum jam_status st;
-    sim->road = jam_road_from_spec(cfg->init, cfg->n, cfg->k, &st, why, sizeof why);
+    sim->road = jam_road_parse(cfg->init, cfg->n, cfg->k, &st, why, sizeof why);
     if (!sim->road)
         return fail(err, "init", st, "%s", why);
     sim->n = jam_road_sites(sim->road);
     sim->k = jam_road_rows(sim->road);
     size_t words = sim->k * jam_road_stride(sim->road);
-    sim->road_next = jam_road_create(sim->n, sim->k);
+    sim->road_next = jam_road_new(sim->n, sim->k);
     sim->moves.forward = calloc(words, sizeof(uint64_t));
     sim->moves.left = calloc(words, sizeof(uint64_t));
     sim->moves.right = calloc(words, sizeof(uint64_t));
@@ -155,8 +156,8 @@ static enum jam_status open_ring(jam_sim *sim, const struct jam_sim_config *cfg,
             return fail(err, "tracers", JAM_EINVAL, "site %lld is not on the ring of N=%llu",
                         (long long)cfg->tracer_start[i], (unsigned long long)n);
     sim->n = (size_t)n;
-    sim->cur = jam_ring_create(sim->n);
-    sim->next = jam_ring_create(sim->n);
+    sim->cur = jam_ring_new(sim->n);
+    sim->next = jam_ring_new(sim->n);
     sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
     if (!sim->cur || !sim->next || !sim->moving)
         return fail(err, "n", JAM_ENOMEM, "cannot allocate a ring of %zu sites", sim->n);
@@ -195,8 +196,8 @@ static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
     sim->first = cfg->window_first;
     sim->horizon = cfg->horizon;
     sim->n = (size_t)(cfg->window_last - cfg->window_first) + 1;
-    sim->line = jam_line_create(&sim->model, &sim->init, &lo);
-    sim->view = jam_ring_create(sim->n);
+    sim->line = jam_line_new(&sim->model, &sim->init, &lo);
+    sim->view = jam_ring_new(sim->n);
     sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
     if (!sim->line || !sim->view || !sim->moving)
         return fail(err, "window", JAM_ENOMEM, "out of memory");
@@ -321,7 +322,7 @@ void jam_sim_set_threads(jam_sim *sim, unsigned threads)
         return;
     }
     if (sim->lattice == LATTICE_RING && !sim->stepper && sim->n >= (size_t)1 << 20)
-        sim->stepper = jam_stepper_create(&sim->model, threads ? threads : 2);
+        sim->stepper = jam_stepper_new(&sim->model, threads ? threads : 2);
 }
 
 uint64_t jam_sim_time(const jam_sim *sim)
@@ -481,7 +482,7 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
                                              &out->period);
     if (st != JAM_OK)
         return st;
-    jam_road *a = jam_road_create(sim->n, sim->k), *b = jam_road_create(sim->n, sim->k);
+    jam_road *a = jam_road_new(sim->n, sim->k), *b = jam_road_new(sim->n, sim->k);
     size_t words = sim->k * jam_road_stride(sim->road);
     struct jam_road_moves mv = { calloc(words, 8), calloc(words, 8), calloc(words, 8) };
     st = JAM_ENOMEM;
@@ -526,7 +527,7 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
                                         &out->period);
     if (st != JAM_OK)
         return st;
-    jam_ring *a = jam_ring_create(sim->n);
+    jam_ring *a = jam_ring_new(sim->n);
     if (!a)
         return JAM_ENOMEM;
     jam_ring_copy(a, sim->cur);

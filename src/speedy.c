@@ -90,7 +90,7 @@ static enum jam_status speedy_jump(jam_ring *ring, bool dual, uint64_t t)
 {
     (void)dual; /* self-dual */
     const size_t n = ring->sites;
-    jam_ring *copy = jam_ring_create(n);
+    jam_ring *copy = jam_ring_new(n);
     if (!copy)
         return JAM_ENOMEM;
     jam_ring_copy(copy, ring);

@@ -11,6 +11,7 @@ const char *jam_strerror(enum jam_status status)
     case JAM_ENOMEM: return "out of memory";
     case JAM_ELIMIT: return "step limit reached";
     case JAM_EIO: return "input/output error";
+    case JAM_ENOTSUP: return "not built into this jamscope";
     }
     return "unknown status";
 }

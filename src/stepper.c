@@ -90,7 +90,7 @@ static void release_workers(jam_stepper *s)
     pthread_mutex_unlock(&s->lock);
 }
 
-jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads)
+jam_stepper *jam_stepper_new(const struct jam_model *model, unsigned threads)
 {
     if (threads < 1)
         threads = 1;
@@ -172,4 +172,11 @@ void jam_stepper_destroy(jam_stepper *s)
     pthread_mutex_destroy(&s->lock);
     pthread_cond_destroy(&s->wake);
     free(s);
+}
+
+enum jam_status jam_stepper_create(const struct jam_model *model, unsigned threads,
+                                   jam_stepper **stepper)
+{
+    *stepper = jam_stepper_new(model, threads);
+    return *stepper ? JAM_OK : JAM_ENOMEM;
 }

@@ -18,7 +18,7 @@ enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double 
     double want = floor(rho * (double)n + 0.5);
     uint64_t m = want < 0 ? 0 : want > (double)n ? n : (uint64_t)want;
     struct jam_init_spec spec = { .kind = JAM_INIT_RANDOM_M, .m = m, .seed = seed };
-    jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n);
+    jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n);
     enum jam_status st = JAM_ENOMEM;
     if (!x || !y)
         goto out;

@@ -91,8 +91,8 @@ enum jam_status jam_tracer_speed(const struct jam_model *model,
     if (jam_ring_count(x0) < 2 || y0 >= n)
         return JAM_EINVAL;
     struct joint_orbit o = { model, x0, { dir, (int64_t)y0, 0, 0 },
-                             { jam_ring_create(n), jam_ring_create(n) },
-                             jam_ring_create(n), { { 0 }, { 0 } } };
+                             { jam_ring_new(n), jam_ring_new(n) },
+                             jam_ring_new(n), { { 0 }, { 0 } } };
     enum jam_status status = JAM_ENOMEM;
     uint64_t mu, lambda;
     if (o.x[0] && o.x[1] && o.scratch) {

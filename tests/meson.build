@@ -19,7 +19,7 @@ test('frames', executable('test_frames', 'test_frames.c', dependencies : [render
 
 if add_languages('cpp', required : false, native : false)
   test('header-cpp', executable('test_header_cpp', 'test_header.cpp',
-                                dependencies : core_dep), suite : 'core')
+                                dependencies : render_dep), suite : 'core')
 endif
 
 if png_dep.found()

@@ -22,7 +22,7 @@ static unsigned long tried;
 static void check(const struct jam_model *m, const jam_ring *x, uint64_t t)
 {
     size_t n = jam_ring_sites(x);
-    jam_ring *y = jam_ring_create(n), *z = jam_ring_create(n), *tmp = jam_ring_create(n);
+    jam_ring *y = jam_ring_new(n), *z = jam_ring_new(n), *tmp = jam_ring_new(n);
     EXPECT(y && z && tmp, "out of memory");
     /* Passes of at most JAM_PASS_STEPS, the last one shorter. */
     for (uint64_t s = 0; s < t; s += JAM_PASS_STEPS) {
@@ -55,7 +55,7 @@ int main(void)
         for (size_t mi = 0; mi < 3; mi++) {
             const struct jam_model m = models[mi];
             for (size_t n = 1; n <= 10; n++) {
-                jam_ring *x = jam_ring_create(n);
+                jam_ring *x = jam_ring_new(n);
                 for (unsigned long c = 0; c < (1ul << n); c++) {
                     for (size_t s = 0; s < n; s++)
                         jam_ring_set(x, s, (c >> s) & 1);
@@ -65,7 +65,7 @@ int main(void)
                 jam_ring_destroy(x);
             }
             for (size_t n = 1; n <= 300; n += 1 + n / 16) {
-                jam_ring *x = jam_ring_create(n);
+                jam_ring *x = jam_ring_new(n);
                 struct jam_init_spec sp;
                 jam_init_parse("random:rho=0.5,seed=11", &sp, NULL, 0);
                 jam_init_fill(&sp, x);
@@ -79,7 +79,7 @@ int main(void)
             static const char *const fills[] = { "random:rho=0.5,seed=2", "random:rho=0.3,seed=3",
                                                  "random:rho=0.7,seed=4" };
             for (size_t i = 0; i < sizeof big / sizeof big[0]; i++) {
-                jam_ring *x = jam_ring_create(big[i]);
+                jam_ring *x = jam_ring_new(big[i]);
                 struct jam_init_spec sp;
                 jam_init_parse(fills[i % 3], &sp, NULL, 0);
                 jam_init_fill(&sp, x);
@@ -91,7 +91,7 @@ int main(void)
              * streams its stores from 2^26 (slow.c). */
             size_t n = mi == 2 || isa < (int)jam_isa_best() ? ((size_t)1 << 22) + 13
                                                             : ((size_t)1 << 26) + 77;
-            jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n), *z = jam_ring_create(n);
+            jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n), *z = jam_ring_new(n);
             struct jam_init_spec sp;
             jam_init_parse("random:rho=0.48,seed=6", &sp, NULL, 0);
             jam_init_fill(&sp, x);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 static int failures;
 
@@ -17,10 +18,10 @@ static void naive(const struct jam_model *model, const jam_ring *x0,
     size_t n = jam_ring_sites(x0);
     size_t cap = 4 * n + 8;
     jam_ring **orbit = calloc(cap, sizeof *orbit);
-    orbit[0] = jam_ring_create(n);
+    orbit[0] = jam_ring_new(n);
     jam_ring_copy(orbit[0], x0);
     for (size_t t = 1; t < cap; t++) {
-        orbit[t] = jam_ring_create(n);
+        orbit[t] = jam_ring_new(n);
         jam_model_step(model, orbit[t - 1], orbit[t]);
         for (size_t s = 0; s < t; s++) {
             if (jam_ring_equal(orbit[s], orbit[t])) {
@@ -45,7 +46,7 @@ int main(void)
     char text[64];
     for (uint64_t seed = 1; seed <= 300; seed++) {
         size_t n = 1 + (size_t)(seed % 70);
-        jam_ring *x = jam_ring_create(n);
+        jam_ring *x = jam_ring_new(n);
         struct jam_init_spec spec;
         snprintf(text, sizeof text, "random:rho=%.2f,seed=%llu",
                  (double)(seed % 21) / 20.0, (unsigned long long)seed);
@@ -68,7 +69,7 @@ int main(void)
     }
 
     /* A jam of 3 on 8 sites: transient 2, period 8; 5 steps are too few. */
-    jam_ring *jam = jam_ring_create(8);
+    jam_ring *jam = jam_ring_new(8);
     for (int i = 0; i < 3; i++)
         jam_ring_set(jam, (size_t)i, true);
     uint64_t mu = 0, lambda = 0;

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 #include "expect.h"
 
@@ -24,7 +25,7 @@ static jam_ring *build(const char *text, uint64_t n_given)
         EXPECT(0, "%s refused: %s", text, why);
         return NULL;
     }
-    jam_ring *r = jam_ring_create((size_t)n);
+    jam_ring *r = jam_ring_new((size_t)n);
     jam_init_fill(&spec, r);
     return r;
 }

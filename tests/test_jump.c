@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "expect.h"
+#include "jamscope_private.h"
 #include "jamscope.h"
 
 static const struct jam_model models[] = {
@@ -29,8 +30,8 @@ static void exhaustive(void)
     unsigned long tried = 0;
     for (size_t mi = 0; mi < 3; mi++)
         for (size_t n = 1; n <= 12; n++) {
-            jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n), *z = jam_ring_create(n),
-                     *tmp = jam_ring_create(n);
+            jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n), *z = jam_ring_new(n),
+                     *tmp = jam_ring_new(n);
             for (unsigned long c = 0; c < (1ul << n); c++) {
                 for (size_t s = 0; s < n; s++)
                     jam_ring_set(x, s, (c >> s) & 1);
@@ -55,7 +56,7 @@ static void exhaustive(void)
 
 static void huge_steps(size_t n, const struct jam_model *model)
 {
-    jam_ring *x = jam_ring_create(n), *a = jam_ring_create(n), *b = jam_ring_create(n);
+    jam_ring *x = jam_ring_new(n), *a = jam_ring_new(n), *b = jam_ring_new(n);
     unsigned percent = 5 + (unsigned)(next() % 90);
     for (size_t s = 0; s < n; s++)
         jam_ring_set(x, s, next() % 100 < percent);
@@ -68,7 +69,7 @@ static void huge_steps(size_t n, const struct jam_model *model)
         uint64_t reduced = t < n ? t : n + (t - n) % n;
         jam_ring_copy(a, x);
         EXPECT(jam_model_jump(model, a, t) == JAM_OK, "jump failed");
-        jam_ring *s = jam_ring_create(n), *tmp = jam_ring_create(n);
+        jam_ring *s = jam_ring_new(n), *tmp = jam_ring_new(n);
         jam_ring_copy(s, x);
         for (uint64_t i = 0; i < reduced; i++) {
             jam_model_step(model, s, tmp);
@@ -92,7 +93,7 @@ static void huge_steps(size_t n, const struct jam_model *model)
 /* T^t x, by stepping. */
 static jam_ring *stepped(const struct jam_model *model, const jam_ring *x, size_t n, uint64_t t)
 {
-    jam_ring *a = jam_ring_create(n), *tmp = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n), *tmp = jam_ring_new(n);
     jam_ring_copy(a, x);
     for (uint64_t i = 0; i < t; i++) {
         jam_model_step(model, a, tmp);
@@ -107,7 +108,7 @@ static jam_ring *stepped(const struct jam_model *model, const jam_ring *x, size_
  * proper divisor of p repeats. */
 static void cycles(size_t n, const struct jam_model *model, unsigned percent)
 {
-    jam_ring *x = jam_ring_create(n);
+    jam_ring *x = jam_ring_new(n);
     for (size_t s = 0; s < n; s++)
         jam_ring_set(x, s, next() % 100 < percent);
     uint64_t mu = 0, p = 0;
@@ -159,7 +160,7 @@ int main(void)
             for (unsigned percent = 10; percent < 100; percent += 25)
                 cycles(sizes[i], &models[mi], percent);
     /* A period below N: a pattern of period 12 on 4104 sites. */
-    jam_ring *x = jam_ring_create(4104);
+    jam_ring *x = jam_ring_new(4104);
     for (size_t s = 0; s < 4104; s++)
         jam_ring_set(x, s, (0xB37u >> (s % 12)) & 1);
     uint64_t mu, p;

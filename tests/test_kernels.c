@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "oracle.h"
+#include "jamscope_private.h"
 
 static const struct jam_model models[] = {
     { JAM_RULE_SLOW, false },
@@ -39,7 +40,7 @@ static bool same_obs(const struct jam_observables *a, const struct jam_observabl
 /* Runs `steps` steps of every model from one random ring of n sites. */
 static void compare(size_t n, double rho, uint64_t seed, unsigned steps)
 {
-    jam_ring *cur = jam_ring_create(n), *next = jam_ring_create(n);
+    jam_ring *cur = jam_ring_new(n), *next = jam_ring_new(n);
     uint8_t *x = malloc(n), *y = malloc(n), *got = malloc(n);
     uint64_t *disp = malloc(n * sizeof *disp), *want = malloc(n * sizeof *want);
     if (!cur || !next || !x || !y || !got || !disp || !want)
@@ -97,7 +98,7 @@ static void compare(size_t n, double rho, uint64_t seed, unsigned steps)
 static uint64_t sweep(int only_seed)
 {
     uint64_t total = 0;
-    jam_ring *a = jam_ring_create(1000), *b = jam_ring_create(1000);
+    jam_ring *a = jam_ring_new(1000), *b = jam_ring_new(1000);
     for (uint64_t seed = 1; seed <= 32; seed++) {
         for (size_t mi = 0; mi < sizeof models / sizeof models[0]; mi++) {
             fill_random(a, 0.1 + 0.025 * (double)seed, seed);

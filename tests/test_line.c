@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "oracle.h"
+#include "jamscope_private.h"
 
 #include "expect.h"
 
@@ -78,14 +79,14 @@ static void differential(void)
                 if (models[mi].rule == JAM_RULE_SPEEDY && si == 6)
                     continue; /* a lone jam has nobody ahead: undefined */
                 struct jam_line_options lo = { a, a + (int64_t)w - 1, t, 0 };
-                jam_line *line = jam_line_create(&models[mi], &spec, &lo);
+                jam_line *line = jam_line_new(&models[mi], &spec, &lo);
                 if (!line) {
                     EXPECT(0, "no line for %s", specs[si]);
                     continue;
                 }
                 for (unsigned s = 0; s < t; s++)
                     jam_line_step(line);
-                jam_ring *view = jam_ring_create(w);
+                jam_ring *view = jam_ring_new(w);
                 jam_ring_copy_range(view, jam_line_buffer(line),
                                     (size_t)(a - jam_line_origin(line)));
                 uint8_t *want = malloc(w), *got = malloc(w);
@@ -108,14 +109,14 @@ static void generators(void)
 {
     /* A window alone equals the same sites of a larger window. */
     struct jam_init_spec spec = spec_of("random:rho=0.4,seed=77");
-    jam_ring *small = jam_ring_create(500), *big = jam_ring_create(2000);
+    jam_ring *small = jam_ring_new(500), *big = jam_ring_new(2000);
     jam_init_fill_line(&spec, -123456789, small);
     jam_init_fill_line(&spec, -123456789 - 700, big);
     for (size_t i = 0; i < 500; i++)
         EXPECT(jam_ring_get(small, i) == jam_ring_get(big, i + 700),
                "random window site %zu depends on the window", i);
     /* On a ring, site x is the line's site x. */
-    jam_ring *ring = jam_ring_create(500);
+    jam_ring *ring = jam_ring_new(500);
     jam_init_fill(&spec, ring);
     jam_init_fill_line(&spec, 0, small);
     EXPECT(jam_ring_equal(ring, small), "ring and line disagree on sites 0..499");
@@ -163,7 +164,7 @@ static void generators(void)
 static void segments(void)
 {
     struct jam_init_spec spec = spec_of("random:rho=0.55,seed=3");
-    jam_ring *r = jam_ring_create(700);
+    jam_ring *r = jam_ring_new(700);
     jam_init_fill(&spec, r);
     uint8_t x[700];
     oracle_from_ring(r, x);

@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "jamscope.h"
+#include "jamscope_private.h"
 
 extern char **environ;
 
@@ -151,7 +152,7 @@ static struct orbit simulate(struct jam_model model, const char *spec_text,
     struct orbit o = { (size_t)n, (size_t)steps + 1, NULL, NULL };
     o.occ = malloc(o.n * o.rows);
     o.mov = malloc(o.n * o.rows);
-    jam_ring *a = jam_ring_create(o.n), *b = jam_ring_create(o.n);
+    jam_ring *a = jam_ring_new(o.n), *b = jam_ring_new(o.n);
     jam_init_fill(&spec, a);
     uint64_t *disp = malloc(o.n * sizeof *disp);
     for (size_t t = 0; t < o.rows; t++) {

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "oracle.h"
+#include "jamscope_private.h"
 
 #include "expect.h"
 
@@ -43,8 +44,8 @@ static void against_oracle(void)
                          0.15 + 0.1 * (double)(seed % 8), (unsigned long long)seed);
                 seed++;
                 enum jam_status st;
-                jam_road *a = jam_road_from_spec(spec, n, k, &st, NULL, 0);
-                jam_road *b = jam_road_create(n, k);
+                jam_road *a = jam_road_parse(spec, n, k, &st, NULL, 0);
+                jam_road *b = jam_road_new(n, k);
                 size_t words = k * jam_road_stride(a);
                 uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
                 uint8_t *x = malloc(cells), *y = malloc(cells), *got = malloc(cells);
@@ -91,9 +92,9 @@ static void one_row_is_slow(void)
     struct jam_road_rules rules;
     jam_road_rules_defaults(&rules);
     enum jam_status st;
-    jam_road *a = jam_road_from_spec("random:rho=0.6,seed=3", 777, 1, &st, NULL, 0);
-    jam_road *b = jam_road_create(777, 1);
-    jam_ring *ra = jam_ring_create(777), *rb = jam_ring_create(777);
+    jam_road *a = jam_road_parse("random:rho=0.6,seed=3", 777, 1, &st, NULL, 0);
+    jam_road *b = jam_road_new(777, 1);
+    jam_ring *ra = jam_ring_new(777), *rb = jam_ring_new(777);
     memcpy(jam_ring_words_mut(ra), jam_road_words(a), jam_ring_word_count(ra) * 8);
     struct jam_model slow = { JAM_RULE_SLOW, false };
     for (int t = 0; t < 500; t++) {
@@ -124,12 +125,12 @@ static void blocked_example(void)
             for (size_t n = 2; n <= 40; n += 6) {
                 snprintf(spec, sizeof spec, "blocked:k=%zu", k0);
                 enum jam_status st;
-                jam_road *a = jam_road_from_spec(spec, n, k, &st, NULL, 0);
+                jam_road *a = jam_road_parse(spec, n, k, &st, NULL, 0);
                 uint64_t mu, p;
                 EXPECT(jam_road_cycle_find(&rules, a, 10000, &mu, &p) == JAM_OK && mu == 0 &&
                            p == 2, "X_%zu N=%zu K=%zu: transient %llu period %llu", k0, n, k,
                        (unsigned long long)mu, (unsigned long long)p);
-                jam_road *b = jam_road_create(n, k);
+                jam_road *b = jam_road_new(n, k);
                 size_t words = k * jam_road_stride(a);
                 uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
                 struct jam_road_moves moves = { f, l, r };
@@ -171,9 +172,9 @@ static void hand_table(void)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         enum jam_status st;
         char why[200];
-        jam_road *a = jam_road_from_spec(cases[i].before, 0, 0, &st, why, sizeof why);
-        jam_road *want = jam_road_from_spec(cases[i].after, 0, 0, &st, why, sizeof why);
-        jam_road *b = jam_road_create(jam_road_sites(a), jam_road_rows(a));
+        jam_road *a = jam_road_parse(cases[i].before, 0, 0, &st, why, sizeof why);
+        jam_road *want = jam_road_parse(cases[i].after, 0, 0, &st, why, sizeof why);
+        jam_road *b = jam_road_new(jam_road_sites(a), jam_road_rows(a));
         jam_road_step(&rules, a, b, NULL);
         char got[64] = "";
         for (size_t y = 0; y < jam_road_rows(b); y++) {
@@ -190,13 +191,13 @@ static void hand_table(void)
     }
     enum jam_status st;
     char why[200];
-    EXPECT(!jam_road_from_spec("101/11", 0, 0, &st, why, sizeof why) && st == JAM_EINVAL &&
+    EXPECT(!jam_road_parse("101/11", 0, 0, &st, why, sizeof why) && st == JAM_EINVAL &&
                strstr(why, "one length"), "ragged rows accepted: %s", why);
-    EXPECT(!jam_road_from_spec("10x/110", 0, 0, &st, why, sizeof why) &&
+    EXPECT(!jam_road_parse("10x/110", 0, 0, &st, why, sizeof why) &&
                strstr(why, "invalid character 'x' at position 3"), "bad character: %s", why);
-    EXPECT(!jam_road_from_spec("blocked:k=3", 10, 3, &st, why, sizeof why) &&
+    EXPECT(!jam_road_parse("blocked:k=3", 10, 3, &st, why, sizeof why) &&
                strstr(why, "needs at least 4 rows"), "blocked k=K: %s", why);
-    EXPECT(!jam_road_from_spec("random:rho=0.5", 10, 0, &st, why, sizeof why) &&
+    EXPECT(!jam_road_parse("random:rho=0.5", 10, 0, &st, why, sizeof why) &&
                strstr(why, "-N and -K"), "no K: %s", why);
 }
 

@@ -19,12 +19,12 @@ int main(void)
                 for (size_t n = 1; n < 700; n += 7)
                     for (unsigned th = 1; th <= 5; th++) {
                         struct jam_model m = { rule ? JAM_RULE_SPEEDY : JAM_RULE_SLOW, dual };
-                        jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n),
-                                 *c = jam_ring_create(n);
+                        jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n),
+                                 *c = jam_ring_new(n);
                         struct jam_init_spec sp;
                         jam_init_parse("random:rho=0.5,seed=4", &sp, NULL, 0);
                         jam_init_fill(&sp, a);
-                        jam_stepper *s = jam_stepper_create(&m, th);
+                        jam_stepper *s = jam_stepper_new(&m, th);
                         EXPECT(s != NULL, "no stepper");
                         for (int t = 0; t < 5; t++) {
                             jam_stepper_step(s, a, b);
@@ -52,11 +52,11 @@ int main(void)
         for (size_t n = 3 * 65536 + 77; n < 5 * 65536; n += 65536 + 1000)
             for (unsigned th = 2; th <= 3; th++) {
                 struct jam_model m = { JAM_RULE_SLOW, th == 3 };
-                jam_ring *a = jam_ring_create(n), *b = jam_ring_create(n), *c = jam_ring_create(n);
+                jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n), *c = jam_ring_new(n);
                 struct jam_init_spec sp;
                 jam_init_parse("random:rho=0.45,seed=8", &sp, NULL, 0);
                 jam_init_fill(&sp, a);
-                jam_stepper *s = jam_stepper_create(&m, th);
+                jam_stepper *s = jam_stepper_new(&m, th);
                 jam_stepper_advance(s, a, b, JAM_PASS_STEPS);
                 jam_model_advance_pass(&m, a, c, JAM_PASS_STEPS);
                 EXPECT(jam_ring_equal(b, c), "N=%zu threads %u pass %d", n, th, JAM_PASS_STEPS);

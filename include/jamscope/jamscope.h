@@ -26,7 +26,8 @@ enum jam_status {
     JAM_ERANGE,  /* a number or size outside what is allowed */
     JAM_ENOMEM,  /* an allocation failed */
     JAM_ELIMIT,  /* a search gave up at its step limit */
-    JAM_EIO      /* reading or writing failed */
+    JAM_EIO,     /* reading or writing failed */
+    JAM_ENOTSUP  /* an optional part this jamscope was built without */
 };
 
 /* A static, human-readable description of a status. */
@@ -47,8 +48,10 @@ typedef struct jam_ring jam_ring;
  * JAM_RING_MAX_SITES. */
 enum jam_status jam_ring_bytes(uint64_t n, size_t *bytes);
 
-/* A ring of n >= 1 empty sites, or NULL (bad size or out of memory). */
-jam_ring *jam_ring_create(size_t n);
+jam_ring *jam_ring_new(size_t n);
+/* A ring of n >= 1 empty sites into *ring: JAM_OK, JAM_EINVAL for n = 0,
+ * JAM_ERANGE above JAM_RING_MAX_SITES, JAM_ENOMEM. */
+enum jam_status jam_ring_create(size_t n, jam_ring **ring);
 void jam_ring_destroy(jam_ring *ring);
 
 size_t jam_ring_sites(const jam_ring *ring);
@@ -136,10 +139,11 @@ enum jam_status jam_model_advance(const struct jam_model *model, jam_ring *ring,
 /* A ring stepped by several threads (stepper.c), each on its share of the
  * words; the threads live as long as the stepper and wait for the next
  * step spinning briefly, then asleep.  Worth it from about 2^20 sites.
- * NULL if out of memory; with fewer threads than asked if they cannot be
- * made. */
+ * JAM_ENOMEM if out of memory; with fewer threads than asked if they
+ * cannot be made. */
 typedef struct jam_stepper jam_stepper;
-jam_stepper *jam_stepper_create(const struct jam_model *model, unsigned threads);
+enum jam_status jam_stepper_create(const struct jam_model *model, unsigned threads,
+                                   jam_stepper **stepper);
 /* dst = T src (src and dst of one size, not the same ring). */
 void jam_stepper_step(jam_stepper *stepper, const jam_ring *src, jam_ring *dst);
 unsigned jam_stepper_threads(const jam_stepper *stepper);
@@ -341,11 +345,11 @@ enum jam_status jam_line_sites(const struct jam_model *model,
                                const struct jam_line_options *options,
                                uint64_t *sites);
 
-/* NULL if out of memory or the options are impossible; the spec must be
- * defined on the line (jam_init_on_line). */
-jam_line *jam_line_create(const struct jam_model *model,
-                          const struct jam_init_spec *spec,
-                          const struct jam_line_options *options);
+/* The line into *line: JAM_OK; JAM_EINVAL if the spec is not defined on
+ * the line (jam_init_on_line) or the window is empty; JAM_ERANGE if the
+ * buffer would be too large; JAM_ENOMEM. */
+enum jam_status jam_line_create(const struct jam_model *model, const struct jam_init_spec *spec,
+                                const struct jam_line_options *options, jam_line **line);
 void jam_line_destroy(jam_line *line);
 /* One step; at most options.steps of them. */
 void jam_line_step(jam_line *line);
@@ -387,8 +391,9 @@ void jam_road_rules_defaults(struct jam_road_rules *rules);
 
 /* Checks an N x K road's size; the bytes one road takes (with scratch). */
 enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes);
-/* An empty road, or NULL (bad size, out of memory). */
-jam_road *jam_road_create(size_t n, size_t k);
+/* An empty N x K road into *road: JAM_OK, JAM_EINVAL / JAM_ERANGE for a
+ * bad size, JAM_ENOMEM. */
+enum jam_status jam_road_create(size_t n, size_t k, jam_road **road);
 void jam_road_destroy(jam_road *road);
 size_t jam_road_sites(const jam_road *road);  /* N */
 size_t jam_road_rows(const jam_road *road);   /* K */
@@ -443,9 +448,10 @@ enum jam_status jam_road_cycle_find(const struct jam_road_rules *rules,
  * them), blocked:k=K0[+SPEC] (rows 0..K0-1 full, row K0 alternating
  * 0101..., the rows above from SPEC or empty: the X_k of Theorem 2D-th),
  * or any 1D spec applied to every row (row y with seed S + y).  n_given
- * and k_given are 0 when not given.  NULL with why[] on bad input. */
-jam_road *jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
-                             enum jam_status *status, char *why, size_t why_len);
+ * and k_given are 0 when not given.  JAM_OK with the road in *road, or
+ * why in why[] (if not NULL). */
+enum jam_status jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
+                                   jam_road **road, char *why, size_t why_len);
 
 /* ---- density sweeps -------------------------------------------------- */
 

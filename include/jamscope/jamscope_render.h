@@ -4,6 +4,11 @@
  * end, and is destroyed; its errors are sticky: after the first failure
  * every later call does nothing and returns the same status, and
  * jam_sink_error() says what went wrong in one line.
+ *
+ * Constructors return a status and the object through their last
+ * parameter.  Every function is in every build: one whose backend
+ * (libpng, cairo, OSMesa, giflib) this library was built without returns
+ * JAM_ENOTSUP (render/absent.c).
  */
 #ifndef JAMSCOPE_RENDER_H
 #define JAMSCOPE_RENDER_H
@@ -99,7 +104,8 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
  * opened and closes), streaming: one image row is held, not the image.
  * The options (and the text they point to) must outlive the sink.
  * Returns NULL when out of memory. */
-jam_sink *jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options);
+enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,
+                                    jam_sink **sink);
 
 /* ---- figures for papers (cairo) --------------------------------------- */
 
@@ -155,8 +161,9 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
  * in PDF, SVG or PNG.  It keeps the picture (at most 2048 x 2048 pixels,
  * area-averaged above) until the end, where it is drawn.  The options and
  * title must outlive the sink. */
-jam_sink *jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
-                                 const struct jam_diagram_options *options, const char *title);
+enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
+                                       const struct jam_diagram_options *options,
+                                       const char *title, jam_sink **sink);
 
 /* ---- road animations (OpenGL in an OSMesa context) -------------------- */
 
@@ -179,14 +186,15 @@ typedef enum jam_status (*jam_image_fn)(void *ctx, const uint8_t *rgba, unsigned
  * markers, and a caption (t, rho, v) set by cairo into a texture.  Between
  * model steps `substeps` images interpolate the moves.  The context is
  * made at begin; a shader that fails to compile fails it with its log. */
-jam_sink *jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn,
-                             void *ctx);
+enum jam_status jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn,
+                                   void *ctx, jam_sink **sink);
 
 /* GIF89a through giflib to fp: a looping animation with a global 256-colour
  * palette chosen for the first frame's colours (median cut), delays in
  * centiseconds (at least 2), each frame only the rectangle that changed. */
 typedef struct jam_gif jam_gif;
-jam_gif *jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps);
+enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps,
+                               jam_gif **gif);
 enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
 /* Writes the trailer; errors giflib reports only at close come back here.
  * Frees the writer either way; why[] says what failed. */

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "jamscope_private.h"
 #include "jamscope.h"
 
 enum {
@@ -314,10 +315,10 @@ static void size_claims(struct ctx *c, jam_ring *x)
 static bool ctx_open(struct ctx *c, struct claim *claims, size_t n)
 {
     *c = (struct ctx){ .claims = claims, .n = n };
-    c->a = jam_ring_create(n);
-    c->b = jam_ring_create(n);
-    c->c = jam_ring_create(n);
-    c->d = jam_ring_create(n);
+    c->a = jam_ring_new(n);
+    c->b = jam_ring_new(n);
+    c->c = jam_ring_new(n);
+    c->d = jam_ring_new(n);
     c->disp = malloc(n * sizeof *c->disp);
     c->max_mu = calloc(n + 1, sizeof *c->max_mu);
     return c->a && c->b && c->c && c->d && c->disp && c->max_mu;
@@ -337,7 +338,7 @@ static bool exhaustive(struct claim *claims, unsigned max_n)
 {
     for (size_t n = 1; n <= max_n; n++) {
         struct ctx c = { 0 };
-        jam_ring *x = jam_ring_create(n);
+        jam_ring *x = jam_ring_new(n);
         bool ok = x && ctx_open(&c, claims, n);
         for (uint64_t bits = 0; ok && bits < (uint64_t)1 << n; bits++) {
             jam_ring_words_mut(x)[0] = bits;
@@ -368,7 +369,7 @@ static bool random_rings(struct claim *claims, uint64_t seed)
         bool walk = s < sizeof walked / sizeof walked[0];
         size_t n = walk ? walked[s] : large[s - sizeof walked / sizeof walked[0]];
         struct ctx c = { 0 };
-        jam_ring *x = jam_ring_create(n), *y = jam_ring_create(n);
+        jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n);
         bool ok = x && y && ctx_open(&c, claims, n);
         c.random = true;
         for (size_t r = 0; ok && r < sizeof rhos / sizeof rhos[0]; r++) {
@@ -436,7 +437,7 @@ static bool sturmian_claims(struct claim *claims)
             struct jam_init_spec spec;
             jam_init_parse(text, &spec, NULL, 0);
             struct jam_line_options lo = { 0, W - 1, T, 0 };
-            jam_line *line = jam_line_create(&model, &spec, &lo);
+            jam_line *line = jam_line_new(&model, &spec, &lo);
             if (!line)
                 return false;
             /* The last step that broke the limit law, and the window's
@@ -509,7 +510,7 @@ static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t
 {
     const struct jam_model model = { JAM_RULE_SLOW, false };
     struct jam_line_options lo = { first, last, steps, steps + 2 };
-    jam_line *line = jam_line_create(&model, spec, &lo);
+    jam_line *line = jam_line_new(&model, spec, &lo);
     if (!line)
         return false;
     int64_t tag[2] = { x1, x2 };
@@ -681,7 +682,7 @@ static bool tracer_claims_on(struct ctx *c, const jam_ring *x, struct speed_rang
 static void tracer_examples(struct claim *claims)
 {
     struct ctx c = { .claims = claims, .n = 8 };
-    jam_ring *x = jam_ring_create(8), *y = jam_ring_create(8);
+    jam_ring *x = jam_ring_new(8), *y = jam_ring_new(8);
     static const char *const inits[] = { "01011111", "01111011" };
     int64_t num[2];
     uint64_t den[2], mu, lambda;
@@ -726,7 +727,7 @@ static bool tracer_claims(struct claim *claims, const struct check_options *opt)
     struct speed_range range = { 0 };
     for (size_t n = 2; n <= opt->tracer_max_n; n++) {
         struct ctx c = { 0 };
-        jam_ring *x = jam_ring_create(n);
+        jam_ring *x = jam_ring_new(n);
         bool ok = x && ctx_open(&c, claims, n);
         for (uint64_t bits = 0; ok && bits < (uint64_t)1 << n; bits++) {
             jam_ring_words_mut(x)[0] = bits;
@@ -744,7 +745,7 @@ static bool tracer_claims(struct claim *claims, const struct check_options *opt)
         char text[64];
         for (size_t s = 0; s < 2; s++) {
             struct ctx c = { 0 };
-            jam_ring *x = jam_ring_create(sizes[s]);
+            jam_ring *x = jam_ring_new(sizes[s]);
             bool ok = x && ctx_open(&c, claims, sizes[s]);
             c.random = true;
             for (size_t r = 0; ok && r < 5; r++) {
@@ -841,8 +842,8 @@ static bool road_claims(struct claim *claims)
             if (cells % k)
                 continue;
             size_t n = cells / k;
-            jam_road *x = jam_road_create(n, k), *a = jam_road_create(n, k),
-                     *b = jam_road_create(n, k), *c = jam_road_create(n, k);
+            jam_road *x = jam_road_new(n, k), *a = jam_road_new(n, k),
+                     *b = jam_road_new(n, k), *c = jam_road_new(n, k);
             size_t words = x ? k * jam_road_stride(x) : 1;
             uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
             if (!x || !a || !b || !c || !f || !l || !r) {
@@ -931,8 +932,8 @@ static bool road_claims(struct claim *claims)
             for (size_t n = 2; n <= 64; n += 2) {
                 snprintf(spec, sizeof spec, "blocked:k=%zu", k0);
                 enum jam_status st;
-                jam_road *x = jam_road_from_spec(spec, n, k, &st, NULL, 0);
-                jam_road *a = x ? jam_road_create(n, k) : NULL;
+                jam_road *x = jam_road_parse(spec, n, k, &st, NULL, 0);
+                jam_road *a = x ? jam_road_new(n, k) : NULL;
                 size_t words = k * (x ? jam_road_stride(x) : 1);
                 uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
                 if (!x || !a || !f || !l || !r) {

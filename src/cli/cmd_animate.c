@@ -256,8 +256,7 @@ int cmd_animate(int argc, char **argv)
             cli_run_release(&run);
             return rc;
         }
-        im.gif = jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps);
-        if (!im.gif) {
+        if (jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps, &im.gif) != JAM_OK) {
             cli_output_close(&out, false);
             cli_run_release(&run);
             return cli_fail(CLI_FAILED, "animate", "cannot start the GIF");
@@ -267,8 +266,10 @@ int cmd_animate(int argc, char **argv)
      * drawn (three images in flight). */
     if (gif && cli_stream_threads(&run) >= 2)
         im.encoder = cli_queue_start(3, (size_t)ao.width * ao.height * 4, encode_slot, &im);
-    jam_sink *sink = jam_gl_sink_create(&ao, take_image, &im);
-    rc = sink ? cli_stream(&run, sink, NULL) : cli_fail(CLI_FAILED, "animate", "out of memory");
+    jam_sink *sink;
+    rc = jam_gl_sink_create(&ao, take_image, &im, &sink) == JAM_OK
+             ? cli_stream(&run, sink, NULL)
+             : cli_fail(CLI_FAILED, "animate", "out of memory");
     jam_sink_destroy(sink);
     if (im.encoder && cli_queue_finish(im.encoder) != JAM_OK && rc == CLI_OK)
         rc = CLI_FAILED;

@@ -83,8 +83,8 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     struct cli_output out;
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
         return rc;
-    jam_sink *sink = jam_figure_sink_create(out.fp, format, dopt, title);
-    if (!sink) {
+    jam_sink *sink;
+    if (jam_figure_sink_create(out.fp, format, dopt, title, &sink) != JAM_OK) {
         cli_output_close(&out, false);
         return cli_fail(CLI_FAILED, "diagram", "out of memory");
     }
@@ -260,8 +260,8 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
     struct cli_output out = { 0 };
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         return rc;
-    jam_sink *sink = jam_png_sink_create(out.fp, &dopt);
-    if (!sink) {
+    jam_sink *sink;
+    if (jam_png_sink_create(out.fp, &dopt, &sink) != JAM_OK) {
         cli_output_close(&out, false);
         return cli_fail(CLI_FAILED, "diagram", "out of memory");
     }

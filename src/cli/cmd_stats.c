@@ -324,7 +324,7 @@ static int summarise(const struct jam_model *model, const jam_ring *x0,
     if (s->status != JAM_OK)
         return CLI_OK;
 
-    jam_ring *a = jam_ring_create(n);
+    jam_ring *a = jam_ring_new(n);
     if (!a)
         return cli_fail(CLI_FAILED, "stats", "out of memory");
     jam_ring_copy(a, x0);
@@ -351,7 +351,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     const size_t k = (size_t)run->rows;
     const uint64_t n = run->sites;
     uint64_t *rp = calloc(k, sizeof *rp), *rf = calloc(k, sizeof *rf);
-    jam_road *x0 = jam_road_create((size_t)n, k);
+    jam_road *x0 = jam_road_new((size_t)n, k);
     struct cli_output out = { 0 };
     rc = CLI_FAILED;
     if (!rp || !rf || !x0) {
@@ -440,7 +440,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
         sum.status = jam_road_cycle_find(&run->road_rules, x0, limit, &sum.transient,
                                          &sum.period);
         if (sum.status == JAM_OK) {
-            jam_road *a = jam_road_create((size_t)n, k), *b = jam_road_create((size_t)n, k);
+            jam_road *a = jam_road_new((size_t)n, k), *b = jam_road_new((size_t)n, k);
             size_t words = k * jam_road_stride(x0);
             uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
             if (a && b && f && l && r) {
@@ -581,7 +581,7 @@ int cmd_stats(int argc, char **argv)
     struct cli_output out = { 0 };
     rc = CLI_FAILED;
     if (!run.line) {
-        x0 = jam_ring_create((size_t)run.sites);
+        x0 = jam_ring_new((size_t)run.sites);
         if (!x0) {
             cli_fail(CLI_FAILED, "stats", "out of memory");
             goto done;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "fuzz.h"
+#include "jamscope_private.h"
 #include "jamscope.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -24,7 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (jam_init_parse(text, &spec, why, sizeof why) == JAM_OK) {
         uint64_t n, given = 1 + (size * 7919u) % 300;
         if (jam_init_sites(&spec, given, &n, why, sizeof why) == JAM_OK && n <= 1u << 16) {
-            jam_ring *ring = jam_ring_create((size_t)n);
+            jam_ring *ring = jam_ring_new((size_t)n);
             if (ring) {
                 jam_init_fill(&spec, ring);
                 if (jam_ring_count(ring) > n)
@@ -33,7 +34,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             }
         }
         if (jam_init_on_line(&spec)) {
-            jam_ring *window = jam_ring_create(64);
+            jam_ring *window = jam_ring_new(64);
             if (window) {
                 int64_t origin = 0;
                 memcpy(&origin, data, size < sizeof origin ? size : sizeof origin);
