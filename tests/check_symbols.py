@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Every symbol the core library defines for the outside starts with jam_."""
+"""Every symbol the library defines for the outside starts with jam_ (the
+symbols a sanitizer adds for it, __odr_asan.jam_..., are the sanitizer's)."""
 import subprocess
 import sys
 
 nm, lib = sys.argv[1], sys.argv[2]
+SANITIZER = ("__odr_asan", "__asan", "__ubsan", "__sancov")
 out = subprocess.run([nm, "-g", "--defined-only", lib], capture_output=True,
                      text=True, check=True).stdout
 bad = []
@@ -12,7 +14,7 @@ for line in out.splitlines():
     parts = line.split()
     if len(parts) == 3:
         count += 1
-        if not parts[2].startswith("jam_"):
+        if not parts[2].startswith("jam_") and not parts[2].startswith(SANITIZER):
             bad.append(parts[2])
 if count == 0:
     print("no symbols found in", lib)
