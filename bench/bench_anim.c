@@ -52,6 +52,8 @@ static double run(struct consumer *c, unsigned w, unsigned h, size_t n, size_t k
     jam_road_rules_defaults(&rules);
     jam_road *a = jam_road_parse("random:rho=0.3,seed=1", n, k, &st, NULL, 0);
     jam_road *b = jam_road_new(n, k);
+    jam_road_context *ctx;
+    jam_road_context_create(n, k, &ctx);
     size_t words = k * jam_road_stride(a);
     uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
     struct jam_road_moves mv = { f, l, r };
@@ -62,7 +64,7 @@ static double run(struct consumer *c, unsigned w, unsigned h, size_t n, size_t k
     double t0 = now();
     st = jam_sink_begin(sink, &info);
     for (unsigned t = 0; st == JAM_OK && t <= steps; t++) {
-        jam_road_step(&rules, a, b, &mv);
+        jam_road_context_step(ctx, &rules, a, b, &mv);
         struct jam_frame fr = { .t = t, .sites = n, .rows = k, .stride = jam_road_stride(a),
                                 .occupied = jam_road_words(a), .moving = f, .left = l,
                                 .right = r, .periodic = true };
@@ -77,6 +79,7 @@ static double run(struct consumer *c, unsigned w, unsigned h, size_t n, size_t k
     if (st != JAM_OK)
         fprintf(stderr, "bench_anim: %s\n", jam_sink_error(sink));
     jam_sink_destroy(sink);
+    jam_road_context_destroy(ctx);
     jam_road_destroy(a);
     jam_road_destroy(b);
     free(f);

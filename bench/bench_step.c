@@ -454,6 +454,8 @@ int main(int argc, char **argv)
         enum jam_status st;
         jam_road *a = jam_road_parse("random:rho=0.4,seed=5", RN, RK, &st, NULL, 0);
         jam_road *b = jam_road_new(RN, RK);
+        jam_road_context *ctx;
+        jam_road_context_create(RN, RK, &ctx);
         struct jam_road_rules rules;
         jam_road_rules_defaults(&rules);
         uint8_t *x = malloc((size_t)RN * RK), *y = malloc((size_t)RN * RK);
@@ -464,7 +466,7 @@ int main(int argc, char **argv)
         uint64_t steps = 0;
         double r0 = now(), t;
         do {
-            jam_road_step(&rules, a, b, NULL);
+            jam_road_context_step(ctx, &rules, a, b, NULL);
             jam_road *tmp = a;
             a = b;
             b = tmp;
@@ -483,6 +485,7 @@ int main(int argc, char **argv)
         double site = (double)steps * RN * RK / t;
         printf("\nroad2d, N = 2^16, K = 8: %.3g site updates/s, per-site oracle %.3g: %.0fx\n",
                fast, site, fast / site);
+        jam_road_context_destroy(ctx);
         jam_road_destroy(a);
         jam_road_destroy(b);
         free(x);

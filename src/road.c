@@ -33,8 +33,13 @@ struct jam_road {
     size_t n, k, stride;
     uint64_t last_mask;
     uint64_t *w;        /* k * stride */
-    uint64_t *x;        /* scratch: (k + 4) * stride, rows -2 .. k+1 */
-    uint64_t *f, *lm, *rm; /* scratch: k * stride each */
+};
+
+/* What a step needs besides the two roads: one per stepping loop. */
+struct jam_road_context {
+    size_t n, k, stride;
+    uint64_t *x;        /* (k + 4) * stride: rows -2 .. k+1 */
+    uint64_t *f, *lm, *rm; /* k * stride each: the moves */
 };
 
 void jam_road_rules_defaults(struct jam_road_rules *rules)
@@ -50,7 +55,8 @@ enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes)
     if (jam_ring_bytes(n, &row) != JAM_OK || k > (UINT64_C(1) << 32))
         return JAM_ERANGE;
     uint64_t total;
-    /* the road, rows -2..K+1 loaded, and the three move masks */
+    /* the road, and its share of a step context: rows -2..K+1 loaded, and
+     * the three move masks */
     if (__builtin_mul_overflow((uint64_t)row, 5 * k + 4, &total) || total > SIZE_MAX)
         return JAM_ERANGE;
     *bytes = (size_t)total;
@@ -63,7 +69,8 @@ jam_road *jam_road_new(size_t n, size_t k)
     if (jam_road_bytes(n, k, &bytes) != JAM_OK)
         return NULL;
     jam_road *r = calloc(1, sizeof *r);
-    uint64_t *all = calloc(1, bytes);
+    size_t stride = (n + 63) / 64;
+    uint64_t *all = calloc(k * stride, sizeof(uint64_t));
     if (!r || !all) {
         free(r);
         free(all);
@@ -71,14 +78,60 @@ jam_road *jam_road_new(size_t n, size_t k)
     }
     r->n = n;
     r->k = k;
-    r->stride = (n + 63) / 64;
+    r->stride = stride;
     r->last_mask = (n % 64) ? (((uint64_t)1 << (n % 64)) - 1) : ~(uint64_t)0;
     r->w = all;
-    r->x = all + k * r->stride;
-    r->f = r->x + (k + 4) * r->stride;
-    r->lm = r->f + k * r->stride;
-    r->rm = r->lm + k * r->stride;
     return r;
+}
+
+enum jam_status jam_road_context_create(size_t n, size_t k, jam_road_context **out)
+{
+    size_t bytes;
+    *out = NULL;
+    enum jam_status st = n && k ? jam_road_bytes(n, k, &bytes) : JAM_EINVAL;
+    if (st != JAM_OK)
+        return st;
+    jam_road_context *c = calloc(1, sizeof *c);
+    size_t stride = (n + 63) / 64;
+    uint64_t *all = calloc((4 * k + 4) * stride, sizeof(uint64_t));
+    if (!c || !all) {
+        free(c);
+        free(all);
+        return JAM_ENOMEM;
+    }
+    *c = (struct jam_road_context){ n, k, stride, all, all + (k + 4) * stride, NULL, NULL };
+    c->lm = c->f + k * stride;
+    c->rm = c->lm + k * stride;
+    *out = c;
+    return JAM_OK;
+}
+
+void jam_road_context_destroy(jam_road_context *ctx)
+{
+    if (!ctx)
+        return;
+    free(ctx->x);
+    free(ctx);
+}
+
+enum jam_status jam_road_moves_init(struct jam_road_moves *moves, size_t n, size_t k)
+{
+    size_t words = k * ((n + 63) / 64);
+    *moves = (struct jam_road_moves){ calloc(words, sizeof(uint64_t)),
+                                      calloc(words, sizeof(uint64_t)),
+                                      calloc(words, sizeof(uint64_t)) };
+    if (words && moves->forward && moves->left && moves->right)
+        return JAM_OK;
+    jam_road_moves_finish(moves);
+    return words ? JAM_ENOMEM : JAM_EINVAL;
+}
+
+void jam_road_moves_finish(struct jam_road_moves *moves)
+{
+    free(moves->forward);
+    free(moves->left);
+    free(moves->right);
+    *moves = (struct jam_road_moves){ NULL, NULL, NULL };
 }
 
 void jam_road_destroy(jam_road *road)
@@ -143,11 +196,12 @@ static struct jam_ring row_ring(const jam_road *r, uint64_t *words)
 
 /* Row y of the (complemented, for the dual) road, with the virtual or
  * periodic rows round it, into the scratch rows -2 .. K+1. */
-static void load_rows(const jam_road *src, jam_road *dst, enum jam_rows rows, uint64_t inv)
+static void load_rows(const jam_road *src, jam_road_context *c, enum jam_rows rows,
+                      uint64_t inv)
 {
     const size_t k = src->k, st = src->stride;
     for (long y = -2; y < (long)k + 2; y++) {
-        uint64_t *out = dst->x + (size_t)(y + 2) * st;
+        uint64_t *out = c->x + (size_t)(y + 2) * st;
         if (y >= 0 && y < (long)k) {
             const uint64_t *in = src->w + (size_t)y * st;
             for (size_t i = 0; i < st; i++)
@@ -168,24 +222,24 @@ static void load_rows(const jam_road *src, jam_road *dst, enum jam_rows rows, ui
  * particle of Y* from p to q is a move of a particle of Y from q to p: a
  * forward move becomes one back, left becomes right. */
 static void report_moves(const struct jam_road_rules *rules, const jam_road *src,
-                         const jam_road *dst, const struct jam_road_moves *moves)
+                         const jam_road_context *c, const struct jam_road_moves *moves)
 {
     const size_t k = src->k, st = src->stride, words = k * st;
     if (!rules->dual) {
         if (moves->forward)
-            memcpy(moves->forward, dst->f, words * sizeof(uint64_t));
+            memcpy(moves->forward, c->f, words * sizeof(uint64_t));
         if (moves->left)
-            memcpy(moves->left, dst->lm, words * sizeof(uint64_t));
+            memcpy(moves->left, c->lm, words * sizeof(uint64_t));
         if (moves->right)
-            memcpy(moves->right, dst->rm, words * sizeof(uint64_t));
+            memcpy(moves->right, c->rm, words * sizeof(uint64_t));
         return;
     }
     for (size_t y = 0; y < k; y++) {
-        struct jam_ring fr = row_ring(src, dst->f + y * st);
+        struct jam_ring fr = row_ring(src, c->f + y * st);
         bool from_above = y + 1 < k || rules->rows == JAM_ROWS_PERIODIC;
         bool from_below = y > 0 || rules->rows == JAM_ROWS_PERIODIC;
-        const uint64_t *rm_above = dst->rm + ((y + 1) % k) * st;
-        const uint64_t *lm_below = dst->lm + ((y + k - 1) % k) * st;
+        const uint64_t *rm_above = c->rm + ((y + 1) % k) * st;
+        const uint64_t *lm_below = c->lm + ((y + k - 1) % k) * st;
         for (size_t i = 0; i < st; i++) {
             if (moves->forward)
                 moves->forward[y * st + i] = ring_left_word(&fr, i);
@@ -197,22 +251,22 @@ static void report_moves(const struct jam_road_rules *rules, const jam_road *src
     }
 }
 
-void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
-                   jam_road *dst, const struct jam_road_moves *moves)
+void jam_road_context_step(jam_road_context *c, const struct jam_road_rules *rules,
+                           const jam_road *src, jam_road *dst, const struct jam_road_moves *moves)
 {
     const size_t k = src->k, st = src->stride;
     const uint64_t inv = rules->dual ? ~(uint64_t)0 : 0;
-    load_rows(src, dst, rules->rows, inv);
+    load_rows(src, c, rules->rows, inv);
     bool left_first = rules->lanes == JAM_LANE_LEFT_FIRST;
     bool lanes = rules->lanes != JAM_LANE_NONE;
 
     /* The moves of every row. */
     for (size_t y = 0; y < k; y++) {
-        struct jam_ring xr = row_ring(src, dst->x + (y + 2) * st);
-        struct jam_ring up = row_ring(src, dst->x + (y + 3) * st);
-        struct jam_ring dn = row_ring(src, dst->x + (y + 1) * st);
-        const uint64_t *up2 = dst->x + (y + 4) * st, *dn2 = dst->x + y * st;
-        uint64_t *f = dst->f + y * st, *lm = dst->lm + y * st, *rm = dst->rm + y * st;
+        struct jam_ring xr = row_ring(src, c->x + (y + 2) * st);
+        struct jam_ring up = row_ring(src, c->x + (y + 3) * st);
+        struct jam_ring dn = row_ring(src, c->x + (y + 1) * st);
+        const uint64_t *up2 = c->x + (y + 4) * st, *dn2 = c->x + y * st;
+        uint64_t *f = c->f + y * st, *lm = c->lm + y * st, *rm = c->rm + y * st;
         for (size_t i = 0; i < st; i++) {
             uint64_t x = xr.w[i], ahead = ring_right_word(&xr, i);
             uint64_t blocked = x & ahead;
@@ -236,13 +290,13 @@ void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
     }
     /* Where they arrive.  Closed rows: the virtual rows send nobody. */
     for (size_t y = 0; y < k; y++) {
-        struct jam_ring fr = row_ring(src, dst->f + y * st);
-        const uint64_t *x = dst->x + (y + 2) * st;
-        const uint64_t *lm = dst->lm + y * st, *rm = dst->rm + y * st;
+        struct jam_ring fr = row_ring(src, c->f + y * st);
+        const uint64_t *x = c->x + (y + 2) * st;
+        const uint64_t *lm = c->lm + y * st, *rm = c->rm + y * st;
         size_t below = (y + k - 1) % k, above = (y + 1) % k;
         bool from_below = y > 0 || rules->rows == JAM_ROWS_PERIODIC;
         bool from_above = y + 1 < k || rules->rows == JAM_ROWS_PERIODIC;
-        const uint64_t *lm_in = dst->lm + below * st, *rm_in = dst->rm + above * st;
+        const uint64_t *lm_in = c->lm + below * st, *rm_in = c->rm + above * st;
         uint64_t *out = dst->w + y * st;
         for (size_t i = 0; i < st; i++) {
             uint64_t stay = x[i] & ~fr.w[i] & ~lm[i] & ~rm[i];
@@ -253,7 +307,21 @@ void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
         out[st - 1] &= src->last_mask;
     }
     if (moves)
-        report_moves(rules, src, dst, moves);
+        report_moves(rules, src, c, moves);
+}
+
+void jam_road_step(const struct jam_road_rules *rules, const jam_road *src, jam_road *dst,
+                   const struct jam_road_moves *moves)
+{
+    jam_road_context *c;
+    if (jam_road_context_create(src->n, src->k, &c) != JAM_OK) {
+        /* Without memory for the scratch rows the step cannot be made;
+         * dst keeps src (and no one moves) rather than garbage. */
+        jam_road_copy(dst, src);
+        return;
+    }
+    jam_road_context_step(c, rules, src, dst, moves);
+    jam_road_context_destroy(c);
 }
 
 enum jam_status jam_road_observe(const struct jam_road_rules *rules,

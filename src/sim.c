@@ -39,6 +39,7 @@ struct jam_sim {
     jam_stepper *stepper;
     jam_road *road, *road_next;   /* road */
     struct jam_road_moves moves;  /* of the road's next step */
+    jam_road_context *road_ctx;
     bool road_stepped;
     jam_line *line;               /* line */
     jam_ring *view;               /* the window, copied out of the buffer */
@@ -129,12 +130,10 @@ static enum jam_status open_road(jam_sim *sim, const struct jam_sim_config *cfg,
     sim->k = jam_road_rows(sim->road);
     size_t words = sim->k * jam_road_stride(sim->road);
     sim->road_next = jam_road_new(sim->n, sim->k);
-    sim->moves.forward = calloc(words, sizeof(uint64_t));
-    sim->moves.left = calloc(words, sizeof(uint64_t));
-    sim->moves.right = calloc(words, sizeof(uint64_t));
     sim->moving = calloc(words, sizeof(uint64_t));
-    if (!sim->road_next || !sim->moves.forward || !sim->moves.left || !sim->moves.right ||
-        !sim->moving)
+    if (!sim->road_next || !sim->moving ||
+        jam_road_moves_init(&sim->moves, sim->n, sim->k) != JAM_OK ||
+        jam_road_context_create(sim->n, sim->k, &sim->road_ctx) != JAM_OK)
         return fail(err, "n", JAM_ENOMEM, "out of memory");
     return JAM_OK;
 }
@@ -295,9 +294,8 @@ void jam_sim_destroy(jam_sim *sim)
     jam_stepper_destroy(sim->stepper);
     jam_road_destroy(sim->road);
     jam_road_destroy(sim->road_next);
-    free(sim->moves.forward);
-    free(sim->moves.left);
-    free(sim->moves.right);
+    jam_road_moves_finish(&sim->moves);
+    jam_road_context_destroy(sim->road_ctx);
     jam_ring_destroy(sim->cur);
     jam_ring_destroy(sim->next);
     jam_line_destroy(sim->line);
@@ -422,7 +420,8 @@ const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim)
     if (!sim->road)
         return NULL;
     if (!sim->road_stepped) {
-        jam_road_step(&sim->rules, sim->road, sim->road_next, &sim->moves);
+        jam_road_context_step(sim->road_ctx, &sim->rules, sim->road, sim->road_next,
+                              &sim->moves);
         sim->road_stepped = true;
     }
     return &sim->moves;
@@ -483,18 +482,19 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
     if (st != JAM_OK)
         return st;
     jam_road *a = jam_road_new(sim->n, sim->k), *b = jam_road_new(sim->n, sim->k);
-    size_t words = sim->k * jam_road_stride(sim->road);
-    struct jam_road_moves mv = { calloc(words, 8), calloc(words, 8), calloc(words, 8) };
-    st = JAM_ENOMEM;
-    if (a && b && mv.forward && mv.left && mv.right) {
+    struct jam_road_moves mv;
+    st = jam_road_moves_init(&mv, sim->n, sim->k);
+    if (st == JAM_OK && !(a && b))
+        st = JAM_ENOMEM;
+    if (st == JAM_OK) {
         jam_road_copy(a, sim->road);
         for (uint64_t t = 0; t < out->transient; t++) {
-            jam_road_step(&sim->rules, a, b, NULL);
+            jam_road_context_step(sim->road_ctx, &sim->rules, a, b, NULL);
             jam_road *tmp = a;
             a = b;
             b = tmp;
         }
-        jam_road_step(&sim->rules, a, b, &mv);
+        jam_road_context_step(sim->road_ctx, &sim->rules, a, b, &mv);
         struct jam_road_observables o;
         if ((st = jam_road_observe(&sim->rules, a, &mv, &o, NULL, NULL)) == JAM_OK)
             jam_observables_velocity_exact(&(struct jam_observables){ .particles = o.particles,
@@ -507,9 +507,7 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
     }
     jam_road_destroy(a);
     jam_road_destroy(b);
-    free(mv.forward);
-    free(mv.left);
-    free(mv.right);
+    jam_road_moves_finish(&mv);
     return st;
 }
 

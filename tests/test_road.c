@@ -53,9 +53,16 @@ static void against_oracle(void)
                         *orr = malloc(cells), *mf = malloc(cells), *ml = malloc(cells),
                         *mr = malloc(cells);
                 to_bytes(a, x);
+                /* Every other step through one context kept for the run:
+                 * whatever it holds from the last step must not matter. */
+                jam_road_context *ctx;
+                EXPECT(jam_road_context_create(n, k, &ctx) == JAM_OK, "context");
                 for (int t = 0; t < 30; t++) {
                     struct jam_road_moves moves = { f, l, r };
-                    jam_road_step(&rules, a, b, &moves);
+                    if (t % 2)
+                        jam_road_context_step(ctx, &rules, a, b, &moves);
+                    else
+                        jam_road_step(&rules, a, b, &moves);
                     oracle_road_step(&rules, x, y, n, k, arr, of, ol, orr);
                     to_bytes(b, got);
                     mask_bytes(f, n, k, jam_road_stride(a), mf);
@@ -80,6 +87,7 @@ static void against_oracle(void)
                     b = tmp;
                     memcpy(x, y, cells);
                 }
+                jam_road_context_destroy(ctx);
                 jam_road_destroy(a);
                 jam_road_destroy(b);
                 free(f); free(l); free(r); free(x); free(y); free(got); free(arr);

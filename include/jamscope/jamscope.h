@@ -389,7 +389,8 @@ struct jam_road_rules {
 /* The paper's rules: closed rows, left first, not dual. */
 void jam_road_rules_defaults(struct jam_road_rules *rules);
 
-/* Checks an N x K road's size; the bytes one road takes (with scratch). */
+/* Checks an N x K road's size; the bytes one road and its share of a step
+ * context take. */
 enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes);
 /* An empty N x K road into *road: JAM_OK, JAM_EINVAL / JAM_ERANGE for a
  * bad size, JAM_ENOMEM. */
@@ -414,9 +415,24 @@ struct jam_road_moves {
     uint64_t *forward, *left, *right;
 };
 
+/* The move masks of an N x K road's steps, allocated (and released by
+ * jam_road_moves_finish); JAM_OK or JAM_ENOMEM. */
+enum jam_status jam_road_moves_init(struct jam_road_moves *moves, size_t n, size_t k);
+void jam_road_moves_finish(struct jam_road_moves *moves);
+
+/* What a step needs besides the two roads (the rows it reads, the moves
+ * it works out): one context for a loop of steps of N x K roads. */
+typedef struct jam_road_context jam_road_context;
+enum jam_status jam_road_context_create(size_t n, size_t k, jam_road_context **ctx);
+void jam_road_context_destroy(jam_road_context *ctx);
+
 /* One step dst = T src (or T* src) under the rules; src and dst distinct,
- * of one size.  `moves` may be NULL.  Word-parallel over each row, reading
- * the rows two below and two above. */
+ * of one size (the context's).  `moves` may be NULL.  Word-parallel over
+ * each row, reading the rows two below and two above. */
+void jam_road_context_step(jam_road_context *ctx, const struct jam_road_rules *rules,
+                           const jam_road *src, jam_road *dst,
+                           const struct jam_road_moves *moves);
+/* The same with a context of its own, made and released for the step. */
 void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
                    jam_road *dst, const struct jam_road_moves *moves);
 

@@ -844,19 +844,17 @@ static bool road_claims(struct claim *claims)
             size_t n = cells / k;
             jam_road *x = jam_road_new(n, k), *a = jam_road_new(n, k),
                      *b = jam_road_new(n, k), *c = jam_road_new(n, k);
-            size_t words = x ? k * jam_road_stride(x) : 1;
-            uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
-            if (!x || !a || !b || !c || !f || !l || !r) {
+            struct jam_road_moves mv;
+            bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
+            if (!x || !a || !b || !c || !have_moves) {
                 jam_road_destroy(x);
                 jam_road_destroy(a);
                 jam_road_destroy(b);
                 jam_road_destroy(c);
-                free(f);
-                free(l);
-                free(r);
+                if (have_moves)
+                    jam_road_moves_finish(&mv);
                 return false;
             }
-            struct jam_road_moves mv = { f, l, r };
             int mirror_id = k == 1 ? C_RD_MIRROR1 : k == 2 ? C_RD_MIRROR2 : C_RD_MIRROR3;
             for (uint64_t bits = 0; bits < (uint64_t)1 << cells; bits++) {
                 for (size_t y = 0; y < k; y++)
@@ -916,9 +914,7 @@ static bool road_claims(struct claim *claims)
                     jam_road_copy(a, b);
                 }
             }
-            free(f);
-            free(l);
-            free(r);
+            jam_road_moves_finish(&mv);
             jam_road_destroy(x);
             jam_road_destroy(a);
             jam_road_destroy(b);
@@ -934,17 +930,15 @@ static bool road_claims(struct claim *claims)
                 enum jam_status st;
                 jam_road *x = jam_road_parse(spec, n, k, &st, NULL, 0);
                 jam_road *a = x ? jam_road_new(n, k) : NULL;
-                size_t words = k * (x ? jam_road_stride(x) : 1);
-                uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
-                if (!x || !a || !f || !l || !r) {
+                struct jam_road_moves mv;
+                bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
+                if (!x || !a || !have_moves) {
                     jam_road_destroy(x);
                     jam_road_destroy(a);
-                    free(f);
-                    free(l);
-                    free(r);
+                    if (have_moves)
+                        jam_road_moves_finish(&mv);
                     return false;
                 }
-                struct jam_road_moves mv = { f, l, r };
                 uint64_t mu = 0, lambda = 0;
                 jam_road_cycle_find(&paper, x, 4096, &mu, &lambda);
                 bool ok = mu == 0 && lambda == 2;
@@ -958,9 +952,7 @@ static bool road_claims(struct claim *claims)
                 road_tried(claims, C_RD_XK, n, k);
                 if (!ok)
                     road_refute(claims, C_RD_XK, x, "not period 2 at 1/(2k+1)");
-                free(f);
-                free(l);
-                free(r);
+                jam_road_moves_finish(&mv);
                 jam_road_destroy(x);
                 jam_road_destroy(a);
             }

@@ -441,16 +441,16 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
                                          &sum.period);
         if (sum.status == JAM_OK) {
             jam_road *a = jam_road_new((size_t)n, k), *b = jam_road_new((size_t)n, k);
-            size_t words = k * jam_road_stride(x0);
-            uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
-            if (a && b && f && l && r) {
-                struct jam_road_moves mv = { f, l, r };
+            jam_road_context *step = NULL;
+            struct jam_road_moves mv;
+            bool ready = jam_road_moves_init(&mv, (size_t)n, k) == JAM_OK;
+            if (ready && a && b && jam_road_context_create((size_t)n, k, &step) == JAM_OK) {
                 jam_road_copy(a, x0);
                 for (uint64_t t = 0; t < sum.transient; t++) {
-                    jam_road_step(&run->road_rules, a, b, NULL);
+                    jam_road_context_step(step, &run->road_rules, a, b, NULL);
                     jam_road_copy(a, b);
                 }
-                jam_road_step(&run->road_rules, a, b, &mv);
+                jam_road_context_step(step, &run->road_rules, a, b, &mv);
                 struct jam_road_observables o;
                 jam_road_observe(&run->road_rules, a, &mv, &o, NULL, NULL);
                 jam_observables_velocity_exact(&(struct jam_observables){
@@ -458,9 +458,9 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
                                                    .moves = o.forward },
                                                &sum.final_num, &sum.final_den);
             }
-            free(f);
-            free(l);
-            free(r);
+            if (ready)
+                jam_road_moves_finish(&mv);
+            jam_road_context_destroy(step);
             jam_road_destroy(a);
             jam_road_destroy(b);
         }
