@@ -81,10 +81,11 @@ int cmd_print(int argc, char **argv)
     bool ok = true;
     for (uint64_t t = 0;; t++) {
         if (run.road) {
+            const jam_road *road = jam_sim_road(sim);
             for (size_t y = 0; y < rows; y++) {
                 char *row = line + y * ((size_t)run.sites + 1);
                 for (size_t x = 0; x < run.sites; x++)
-                    row[x] = jam_road_get(jam_sim_road(sim), x, y) ? '1' : '0';
+                    row[x] = jam_road_get(road, x, y) ? '1' : '0';
                 if (y + 1 < rows)
                     row[run.sites] = '/';
             }
