@@ -188,16 +188,32 @@ bad:
     return st;
 }
 
+/* A literal's or pattern's bits, checked and copied: the spec owns its
+ * text (jam_init_finish frees it), so the caller's string may go. */
+static enum jam_status own_bits(struct jam_init_spec *spec, const char *bits, size_t offset,
+                                char *why, size_t why_len)
+{
+    size_t len = strlen(bits);
+    enum jam_status st = parse_bits(bits, len, offset, why, why_len);
+    if (st != JAM_OK)
+        return st;
+    char *copy = malloc(len + 1);
+    if (!copy)
+        return fail(JAM_ENOMEM, why, why_len, "out of memory for the spec's %zu sites", len);
+    memcpy(copy, bits, len + 1);
+    spec->owned = copy;
+    spec->bits = copy;
+    spec->bits_len = len;
+    return JAM_OK;
+}
+
 enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
                                char *why, size_t why_len)
 {
     *spec = (struct jam_init_spec){ .kind = JAM_INIT_LITERAL, .seed = 1 };
     const char *colon = strchr(text, ':');
-    if (!colon) {
-        spec->bits = text;
-        spec->bits_len = strlen(text);
-        return parse_bits(text, spec->bits_len, 0, why, why_len);
-    }
+    if (!colon)
+        return own_bits(spec, text, 0, why, why_len);
 
     size_t glen = (size_t)(colon - text);
     const char *rest = colon + 1;
@@ -205,9 +221,7 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
     enum jam_status st;
     if (glen == 7 && strncmp(text, "pattern", 7) == 0) {
         spec->kind = JAM_INIT_PATTERN;
-        spec->bits = rest;
-        spec->bits_len = strlen(rest);
-        return parse_bits(rest, spec->bits_len, glen + 1, why, why_len);
+        return own_bits(spec, rest, glen + 1, why, why_len);
     }
     if (glen == 6 && strncmp(text, "random", 6) == 0) {
         static const char *const keys[] = { "rho", "m", "seed", NULL };
@@ -255,7 +269,10 @@ void jam_init_finish(struct jam_init_spec *spec)
         jam_init_finish(spec->right);
     free(spec->left);
     free(spec->right);
+    free(spec->owned);
     spec->left = spec->right = NULL;
+    spec->owned = NULL;
+    spec->bits = NULL;
 }
 
 enum jam_status jam_init_sites(const struct jam_init_spec *spec,

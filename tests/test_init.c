@@ -20,13 +20,18 @@ static jam_ring *build(const char *text, uint64_t n_given)
     struct jam_init_spec spec;
     char why[200];
     uint64_t n;
-    if (jam_init_parse(text, &spec, why, sizeof why) != JAM_OK ||
-        jam_init_sites(&spec, n_given, &n, why, sizeof why) != JAM_OK) {
+    if (jam_init_parse(text, &spec, why, sizeof why) != JAM_OK) {
         EXPECT(0, "%s refused: %s", text, why);
         return NULL;
     }
-    jam_ring *r = jam_ring_new((size_t)n);
-    jam_init_fill(&spec, r);
+    jam_ring *r = NULL;
+    if (jam_init_sites(&spec, n_given, &n, why, sizeof why) != JAM_OK) {
+        EXPECT(0, "%s refused: %s", text, why);
+    } else {
+        r = jam_ring_new((size_t)n);
+        jam_init_fill(&spec, r);
+    }
+    jam_init_finish(&spec);
     return r;
 }
 
@@ -51,8 +56,10 @@ static void expect_refused(const char *text, uint64_t n, enum jam_status status,
     char why[200] = "";
     uint64_t sites;
     enum jam_status st = jam_init_parse(text, &spec, why, sizeof why);
-    if (st == JAM_OK)
+    if (st == JAM_OK) {
         st = jam_init_sites(&spec, n, &sites, why, sizeof why);
+        jam_init_finish(&spec);
+    }
     EXPECT(st == status && strstr(why, reason),
            "%s: status %d, reason '%s'; expected %d with '%s'", text, st, why,
            status, reason);

@@ -154,6 +154,7 @@ static struct orbit simulate(struct jam_model model, const char *spec_text,
     o.mov = malloc(o.n * o.rows);
     jam_ring *a = jam_ring_new(o.n), *b = jam_ring_new(o.n);
     jam_init_fill(&spec, a);
+    jam_init_finish(&spec);
     uint64_t *disp = malloc(o.n * sizeof *disp);
     for (size_t t = 0; t < o.rows; t++) {
         size_t m = jam_ring_count(a);

@@ -507,8 +507,8 @@ enum jam_init_kind {
     JAM_INIT_HALVES      /* halves:left=SPEC,right=SPEC */
 };
 
-/* A parsed --init spec.  `bits` points into the parsed string, which must
- * outlive the spec; jam_init_finish releases what halves: allocates. */
+/* A parsed --init spec.  It owns what it holds (a literal's or pattern's
+ * bits, the halves of halves:), which jam_init_finish releases. */
 struct jam_init_spec {
     enum jam_init_kind kind;
     const char *bits;  /* literal and pattern */
@@ -519,6 +519,7 @@ struct jam_init_spec {
     uint64_t seed;     /* 1 unless given */
     int64_t at;        /* jam: first site of the cluster */
     struct jam_init_spec *left, *right; /* halves: x < 0 and x >= 0 */
+    char *owned;       /* the spec's own copy of its bits */
 };
 
 /* Parses an init spec.  On failure stores a one-line reason naming the

@@ -585,7 +585,9 @@ static bool tagged_claims(struct claim *claims)
         while (!jam_init_site(&spec, x2))
             x2++;
         struct half_ctx h = { 0 };
-        if (!follow_tags(&spec, x1, x2, x1, x2, 2000, half_visit, &h))
+        bool followed = follow_tags(&spec, x1, x2, x1, x2, 2000, half_visit, &h);
+        jam_init_finish(&spec);
+        if (!followed)
             return false;
         tried_line(claims, C_UNB_HALF, (size_t)(x2 - x1 + 1));
         if (h.last != 1.0)
@@ -614,6 +616,7 @@ static bool tagged_claims(struct claim *claims)
                                     "%s, tags at %u,%u: velocity %.3g -> %.3g at t=%llu",
                                     text, a, b, m.from, m.to, (unsigned long long)m.t);
                 }
+            jam_init_finish(&spec);
         }
     return true;
 }
