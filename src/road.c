@@ -29,10 +29,14 @@
 
 #include "ring_internal.h"
 
+/* K rows of N sites: the words of all rows, and each row as a ring over
+ * its share of them.  One lattice: a ring is a road with K = 1, and the
+ * road's per-row operations are the ring's. */
 struct jam_road {
     size_t n, k, stride;
     uint64_t last_mask;
-    uint64_t *w;        /* k * stride */
+    uint64_t *w;         /* k * stride */
+    struct jam_ring *row; /* k rings, row y's words at w + y * stride */
 };
 
 /* What a step needs besides the two roads: one per stepping loop. */
@@ -71,9 +75,11 @@ jam_road *jam_road_new(size_t n, size_t k)
     jam_road *r = calloc(1, sizeof *r);
     size_t stride = (n + 63) / 64;
     uint64_t *all = calloc(k * stride, sizeof(uint64_t));
-    if (!r || !all) {
+    struct jam_ring *rows = calloc(k, sizeof *rows);
+    if (!r || !all || !rows) {
         free(r);
         free(all);
+        free(rows);
         return NULL;
     }
     r->n = n;
@@ -81,6 +87,9 @@ jam_road *jam_road_new(size_t n, size_t k)
     r->stride = stride;
     r->last_mask = (n % 64) ? (((uint64_t)1 << (n % 64)) - 1) : ~(uint64_t)0;
     r->w = all;
+    r->row = rows;
+    for (size_t y = 0; y < k; y++)
+        rows[y] = (struct jam_ring){ n, stride, r->last_mask, all + y * stride };
     return r;
 }
 
@@ -139,7 +148,13 @@ void jam_road_destroy(jam_road *road)
     if (!road)
         return;
     free(road->w);
+    free(road->row);
     free(road);
+}
+
+const jam_ring *jam_road_row(const jam_road *road, size_t y)
+{
+    return y < road->k ? &road->row[y] : NULL;
 }
 
 size_t jam_road_sites(const jam_road *road) { return road->n; }
@@ -150,20 +165,19 @@ uint64_t *jam_road_words_mut(jam_road *road) { return road->w; }
 
 bool jam_road_get(const jam_road *road, size_t x, size_t y)
 {
-    return (road->w[y * road->stride + (x >> 6)] >> (x & 63)) & 1;
+    return ring_bit(&road->row[y], x);
 }
 
 void jam_road_set(jam_road *road, size_t x, size_t y, bool occupied)
 {
-    uint64_t *word = &road->w[y * road->stride + (x >> 6)], bit = (uint64_t)1 << (x & 63);
-    *word = occupied ? *word | bit : *word & ~bit;
+    jam_ring_set(&road->row[y], x, occupied);
 }
 
 size_t jam_road_count(const jam_road *road)
 {
     size_t c = 0;
-    for (size_t i = 0; i < road->k * road->stride; i++)
-        c += (size_t)__builtin_popcountll(road->w[i]);
+    for (size_t y = 0; y < road->k; y++)
+        c += jam_ring_count(&road->row[y]);
     return c;
 }
 
@@ -180,12 +194,8 @@ bool jam_road_equal(const jam_road *a, const jam_road *b)
 
 void jam_road_complement(jam_road *road)
 {
-    for (size_t y = 0; y < road->k; y++) {
-        uint64_t *row = road->w + y * road->stride;
-        for (size_t i = 0; i < road->stride; i++)
-            row[i] = ~row[i];
-        row[road->stride - 1] &= road->last_mask;
-    }
+    for (size_t y = 0; y < road->k; y++)
+        jam_ring_complement(&road->row[y]);
 }
 
 /* A bit row seen as a ring, for the neighbour-word helpers. */
@@ -335,9 +345,8 @@ enum jam_status jam_road_observe(const struct jam_road_rules *rules,
     const struct jam_model along = { JAM_RULE_SLOW, false };
     *out = (struct jam_road_observables){ .sites = (uint64_t)road->n * road->k };
     for (size_t y = 0; y < road->k; y++) {
-        struct jam_ring row = row_ring(road, road->w + y * st);
         struct jam_observables o;
-        jam_observe(&along, &row, &o);
+        jam_observe(&along, &road->row[y], &o);
         uint64_t fw = 0;
         for (size_t i = 0; i < st; i++) {
             fw += (uint64_t)__builtin_popcountll(moves->forward[y * st + i]);

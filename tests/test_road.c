@@ -211,6 +211,45 @@ static void hand_table(void)
 
 int main(void)
 {
+    /* One lattice: each row of a road is a ring over the road's words, and
+     * a road of one row steps as the slow ring does. */
+    {
+        enum jam_status st;
+        jam_road *a = jam_road_parse("random:rho=0.45,seed=9", 200, 3, &st, NULL, 0);
+        size_t total = 0;
+        for (size_t y = 0; y < 3; y++) {
+            const jam_ring *row = jam_road_row(a, y);
+            EXPECT(row && jam_ring_sites(row) == 200, "row %zu is no ring of 200 sites", y);
+            for (size_t x = 0; row && x < 200; x++)
+                EXPECT(jam_ring_get(row, x) == jam_road_get(a, x, y), "row %zu site %zu", y, x);
+            total += row ? jam_ring_count(row) : 0;
+        }
+        EXPECT(total == jam_road_count(a) && !jam_road_row(a, 3), "rows and the road's count");
+        jam_road_set(a, 5, 1, !jam_road_get(a, 5, 1));
+        EXPECT(jam_ring_get(jam_road_row(a, 1), 5) == jam_road_get(a, 5, 1),
+               "a row does not see the road's change");
+        jam_road_destroy(a);
+
+        jam_road *one = jam_road_parse("random:rho=0.6,seed=4", 300, 1, &st, NULL, 0);
+        jam_road *next = jam_road_new(300, 1);
+        jam_ring *ring = jam_ring_new(300), *ring_next = jam_ring_new(300);
+        jam_ring_copy(ring, jam_road_row(one, 0));
+        struct jam_road_rules rules;
+        jam_road_rules_defaults(&rules);
+        const struct jam_model slow = { JAM_RULE_SLOW, false };
+        for (int t = 0; t < 50; t++) {
+            jam_road_step(&rules, one, next, NULL);
+            jam_model_step(&slow, ring, ring_next);
+            jam_road_copy(one, next);
+            jam_ring_copy(ring, ring_next);
+            EXPECT(jam_ring_equal(ring, jam_road_row(one, 0)), "K = 1 differs from the ring at %d", t);
+        }
+        jam_road_destroy(one);
+        jam_road_destroy(next);
+        jam_ring_destroy(ring);
+        jam_ring_destroy(ring_next);
+    }
+
     against_oracle();
     one_row_is_slow();
     blocked_example();

@@ -366,7 +366,9 @@ void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi);
 
 /* An N x K strip: rows y = 0..K-1 of N sites each, periodic in x.  "Left"
  * is y + 1, "right" is y - 1.  Row y is a bit row of `stride` words at
- * word y * stride, laid out as a ring's. */
+ * word y * stride, laid out as a ring's: one lattice, a ring being a road
+ * of one row, and every ring function reads a road's rows
+ * (jam_road_row). */
 typedef struct jam_road jam_road;
 
 enum jam_rows {
@@ -401,6 +403,9 @@ size_t jam_road_rows(const jam_road *road);   /* K */
 size_t jam_road_stride(const jam_road *road); /* words per row */
 const uint64_t *jam_road_words(const jam_road *road);
 uint64_t *jam_road_words_mut(jam_road *road);
+/* Row y as a ring over the road's own words (valid while the road lives;
+ * it changes as the road does), NULL past K. */
+const jam_ring *jam_road_row(const jam_road *road, size_t y);
 bool jam_road_get(const jam_road *road, size_t x, size_t y);
 void jam_road_set(jam_road *road, size_t x, size_t y, bool occupied);
 size_t jam_road_count(const jam_road *road);
