@@ -63,6 +63,29 @@ with tempfile.TemporaryDirectory() as dest:
         names = [s.split()[-1] for s in syms if s.strip()]
         bad = [n for n in names if not n.startswith("jam_") and n != "JAMSCOPE_0"]
         expect(names and not bad, f"{lib}.so exports {bad[:10]}")
+    # Every function the installed headers declare is in the libraries
+    # (absent backends included: they answer JAM_ENOTSUP), so a program
+    # never meets a missing symbol.
+    import re
+    exported = set()
+    for lib in ("libjamscope", "libjamscope-render"):
+        out = run(["nm", "-D", "--defined-only", f"{libdir}/{lib}.so"]).stdout
+        exported |= {l.split()[-1].split("@")[0] for l in out.splitlines() if l.strip()}
+    for header in ("jamscope.h", "jamscope_render.h"):
+        text = open(os.path.join(prefix, "include/jamscope", header)).read()
+        text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+        declared = set(re.findall(r"(?<!enum )(?<!struct )\b(jam_[a-z0-9_]+)\s*\(", text))
+        missing = sorted(declared - exported)
+        expect(declared and not missing, f"{header} declares what no library defines: {missing}")
+    # bash completion: valid bash that completes jamscope's commands.
+    if shutil.which("bash"):
+        comp = os.path.join(prefix, "share/bash-completion/completions/jamscope")
+        p = run(["bash", "-c", f'source "{comp}" && COMP_WORDS=(jamscope di) COMP_CWORD=1 && '
+                 '_jamscope && echo "${COMPREPLY[@]}"'])
+        expect(p.stdout.split() == ["diagram"], f"completion of 'jamscope di': {p.stdout!r}")
+        p = run(["bash", "-c", f'source "{comp}" && COMP_WORDS=({prefix}/bin/jamscope diagram --wor) '
+                 'COMP_CWORD=2 && _jamscope && echo "${COMPREPLY[@]}"'])
+        expect(p.stdout.split() == ["--worldlines"], f"completion of diagram --wor: {p.stdout!r}")
     man = run(["man", "-l", "-P", "cat", os.path.join(prefix, "share/man/man1/jamscope.1")],
               env=dict(os.environ, MANWIDTH="100")) if shutil.which("man") else None
     if man:
