@@ -114,6 +114,16 @@ static uint64_t line_reach(const struct jam_sim_config *cfg)
     return reach;
 }
 
+enum jam_status jam_sim_line_sites(const struct jam_sim_config *cfg, uint64_t *sites)
+{
+    struct jam_model model = { JAM_RULE_SLOW, cfg->dual };
+    if (cfg->model && jam_rule_from_name(cfg->model, &model.rule) != JAM_OK)
+        return JAM_EINVAL;
+    struct jam_line_options lo = { cfg->window_first, cfg->window_last, cfg->horizon,
+                                   line_reach(cfg) };
+    return jam_line_sites(&model, &lo, sites);
+}
+
 static enum jam_status open_road(jam_sim *sim, const struct jam_sim_config *cfg,
                                  struct jam_sim_error *err)
 {

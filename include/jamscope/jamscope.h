@@ -596,6 +596,12 @@ struct jam_sim_config {
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers. */
 void jam_sim_config_init(struct jam_sim_config *cfg);
 
+/* The sites a window of the line will hold for `cfg` (the window, its
+ * light cone over the horizon, room for tracers and tagged particles):
+ * JAM_OK, JAM_EINVAL (a bad model), JAM_ERANGE (too large).  For checking
+ * memory before jam_sim_create. */
+enum jam_status jam_sim_line_sites(const struct jam_sim_config *cfg, uint64_t *sites);
+
 /* Why a simulation could not be made: the config field at fault ("init",
  * "n", "k", "window", "tracers", "tags", "start", "model", "lattice";
  * "" for none) and a one-line reason. */

@@ -238,27 +238,12 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (!jam_init_on_line(&run->init))
             return cli_fail(CLI_USAGE, "--init", "random:m=M is not defined on the "
                             "line; use random:rho=R");
-        if (run->tracers) {
-            /* A tracer may wander: give it room, and stop with a clear
-             * message if it still leaves (jam_sim's frames). */
-            uint64_t room = 4 * run->steps + 1024;
-            for (size_t i = 0; i < run->tracers; i++) {
-                int64_t y = run->tracer_start[i];
-                uint64_t out = y < run->first ? (uint64_t)(run->first - y)
-                               : y > run->last ? (uint64_t)(y - run->last) : 0;
-                if (out + room > run->reach)
-                    run->reach = out + room;
-            }
-        }
-        /* The observables and the moving mask of step t read one site
-         * beyond each side of the window at step t: it must be exact too,
-         * up to the last step. */
-        if (run->reach < 1)
-            run->reach = 1;
-        struct jam_line_options lo = { run->first, run->last, run->steps,
-                                       run->reach };
+        /* The buffer jam_sim will hold: the window's light cone, and room
+         * for tracers and tagged particles. */
+        struct jam_sim_config cfg;
+        cli_run_config(run, &cfg);
         uint64_t buffer;
-        if (jam_line_sites(&run->model, &lo, &buffer) != JAM_OK ||
+        if (jam_sim_line_sites(&cfg, &buffer) != JAM_OK ||
             jam_ring_bytes(buffer, &bytes) != JAM_OK)
             return cli_fail(CLI_USAGE, "--window", "the window and its light cone "
                             "are too large");

@@ -46,7 +46,8 @@ struct cli_run {
     unsigned threads;     /* --threads of diagram and animate; 0: automatic */
     const char *output;   /* -o, NULL for stdout */
     const char *format;   /* --format, NULL when absent */
-    uint64_t reach;       /* line: exact sites needed round the window */
+    bool tagged;          /* stats --tag X1,X2: two particles followed */
+    int64_t tags[2];
     /* --tracer forward|backward[@X], up to CLI_TRACERS of them */
     size_t tracers;
     enum jam_direction tracer_dir[8];
@@ -114,10 +115,10 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed);
 /* Releases the parsed init spec. */
 void cli_run_release(struct cli_run *run);
 
-/* The run's simulation (sim.c), or CLI_USAGE / CLI_FAILED, printed.
- * `tags` may be NULL; else the initial sites of two particles on the line,
- * tags[0] < tags[1]. */
-int cli_sim_open(const struct cli_run *run, const int64_t *tags, jam_sim **sim);
+/* The run's jam_sim configuration (sim.c); its strings are the run's. */
+void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg);
+/* The run's simulation (sim.c), or CLI_USAGE / CLI_FAILED, printed. */
+int cli_sim_open(const struct cli_run *run, jam_sim **sim);
 /* Reports the failure jam_sim_error holds; returns CLI_FAILED. */
 int cli_sim_failed(const jam_sim *sim);
 /* From now on a big ring is stepped by two threads (unless --threads 1):

@@ -61,7 +61,7 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     if (run->road && dopt->worldlines)
         return cli_fail(CLI_USAGE, "--worldlines", "world lines follow the 1D models");
     jam_sim *sim;
-    int rc = cli_sim_open(run, NULL, &sim);
+    int rc = cli_sim_open(run, &sim);
     if (rc != CLI_OK)
         return rc;
     size_t m = jam_sim_particles(sim);

@@ -61,7 +61,7 @@ int cmd_print(int argc, char **argv)
     }
 
     jam_sim *sim;
-    if ((rc = cli_sim_open(&run, NULL, &sim)) != CLI_OK) {
+    if ((rc = cli_sim_open(&run, &sim)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
     }

@@ -345,7 +345,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
                       uint64_t limit)
 {
     jam_sim *sim;
-    int rc = cli_sim_open(run, NULL, &sim);
+    int rc = cli_sim_open(run, &sim);
     if (rc != CLI_OK)
         return rc;
     const size_t k = (size_t)run->rows;
@@ -558,11 +558,11 @@ int cmd_stats(int argc, char **argv)
     if (tagged && jam_rule_describe(run.model.rule)->radius != 1)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the slow model "
                         "(and its dual)");
-    /* The tagged particles move at most one site a step either way. */
-    run.reach = tagged ? run.steps + 2 +
-                             (uint64_t)(tags[0] < run.first ? run.first - tags[0] : 0) +
-                             (uint64_t)(tags[1] > run.last ? tags[1] - run.last : 0)
-                       : 0;
+    run.tagged = tagged;
+    if (tagged) {
+        run.tags[0] = tags[0];
+        run.tags[1] = tags[1];
+    }
     /* Two rings to step, and the period search's five. */
     if ((rc = cli_run_finish(&run, 7)) != CLI_OK) {
         cli_run_release(&run);
@@ -572,7 +572,7 @@ int cmd_stats(int argc, char **argv)
         limit = run.sites * 16 + 1024;
 
     jam_sim *sim;
-    if ((rc = cli_sim_open(&run, tagged ? tags : NULL, &sim)) != CLI_OK) {
+    if ((rc = cli_sim_open(&run, &sim)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
     }

@@ -25,7 +25,7 @@ static const char *option_of(const char *field, const jam_sim *sim)
     return "simulation";
 }
 
-int cli_sim_open(const struct cli_run *run, const int64_t *tags, jam_sim **out)
+void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
 {
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
@@ -44,12 +44,17 @@ int cli_sim_open(const struct cli_run *run, const int64_t *tags, jam_sim **out)
     cfg.tracers = run->tracers;
     memcpy(cfg.tracer_dir, run->tracer_dir, sizeof cfg.tracer_dir);
     memcpy(cfg.tracer_start, run->tracer_start, sizeof cfg.tracer_start);
-    if (tags) {
-        cfg.tagged = true;
-        cfg.tags[0] = tags[0];
-        cfg.tags[1] = tags[1];
-    }
+    cfg.tagged = run->tagged;
+    cfg.tags[0] = run->tags[0];
+    cfg.tags[1] = run->tags[1];
     cfg.threads = 1; /* cli_sim_share_steps decides */
+    *cfg_out = cfg;
+}
+
+int cli_sim_open(const struct cli_run *run, jam_sim **out)
+{
+    struct jam_sim_config cfg;
+    cli_run_config(run, &cfg);
     struct jam_sim_error err;
     enum jam_status st = jam_sim_create_why(&cfg, out, &err);
     if (st == JAM_OK)

@@ -100,7 +100,7 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
 {
     jam_sim *sim;
     int rc;
-    if ((rc = cli_sim_open(run_, NULL, &sim)) != CLI_OK) {
+    if ((rc = cli_sim_open(run_, &sim)) != CLI_OK) {
         if (out)
             cli_output_close(out, false);
         return rc;
