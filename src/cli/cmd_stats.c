@@ -306,36 +306,25 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
     return CLI_OK;
 }
 
-/* The transient and period of the orbit of x0, and the velocity at the
- * start of its periodic regime. */
-static int summarise(const struct jam_model *model, const jam_ring *x0,
-                     uint64_t limit, struct summary *s)
+/* The transient and period of the orbit of the initial configuration
+ * (`x0`, a simulation that has not stepped), and the velocity at the start
+ * of its periodic regime: jam_sim_summary's. */
+static int summarise(jam_sim *x0, uint64_t limit, struct summary *s)
 {
-    size_t n = jam_ring_sites(x0);
-    uint64_t m = jam_ring_count(x0);
-    jam_model_predicted_velocity(model, n, m, &s->pred_num, &s->pred_den);
     s->final_num = 0;
     s->final_den = 1;
     if (!s->searched)
         return CLI_OK;
-    s->status = jam_cycle_find(model, x0, limit, &s->transient, &s->period);
+    struct jam_sim_summary sum;
+    s->status = jam_sim_summary(x0, limit, &sum);
     if (s->status == JAM_ENOMEM)
         return cli_fail(CLI_FAILED, "stats", "out of memory in the period search");
     if (s->status != JAM_OK)
         return CLI_OK;
-
-    jam_ring *a = jam_ring_new(n);
-    if (!a)
-        return cli_fail(CLI_FAILED, "stats", "out of memory");
-    jam_ring_copy(a, x0);
-    if (jam_model_advance(model, a, s->transient) != JAM_OK) {
-        jam_ring_destroy(a);
-        return cli_fail(CLI_FAILED, "stats", "out of memory");
-    }
-    struct jam_observables o;
-    jam_observe(model, a, &o);
-    jam_observables_velocity_exact(&o, &s->final_num, &s->final_den);
-    jam_ring_destroy(a);
+    s->transient = sum.transient;
+    s->period = sum.period;
+    s->final_num = sum.velocity_num;
+    s->final_den = sum.velocity_den;
     return CLI_OK;
 }
 
@@ -351,14 +340,15 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     const size_t k = (size_t)run->rows;
     const uint64_t n = run->sites;
     uint64_t *rp = calloc(k, sizeof *rp), *rf = calloc(k, sizeof *rf);
-    jam_road *x0 = jam_road_new((size_t)n, k);
+    jam_sim *x0 = NULL;
     struct cli_output out = { 0 };
     rc = CLI_FAILED;
-    if (!rp || !rf || !x0) {
+    if (!rp || !rf) {
         cli_fail(CLI_FAILED, "stats", "out of memory");
         goto done;
     }
-    jam_road_copy(x0, jam_sim_road(sim));
+    if ((rc = cli_sim_open(run, &x0)) != CLI_OK)
+        goto done;
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
         goto done;
     FILE *fp = out.fp;
@@ -427,54 +417,21 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     /* The summary: period and transient; the velocity at the start of the
      * periodic regime; Theorem 2D-th's upper bound min(1, 1/rho - 1). */
     struct summary sum = *sum_opts;
-    uint64_t m = jam_road_count(x0), cells = n * k;
-    uint64_t bound_num = m && m < cells ? cells - m : 0, bound_den = m ? m : 1;
-    if (bound_num > bound_den)
-        bound_num = bound_den = 1;
-    jam_observables_velocity_exact(&(struct jam_observables){ .particles = bound_den,
-                                                              .moves = bound_num },
-                                   &sum.pred_num, &sum.pred_den);
-    sum.final_num = 0;
-    sum.final_den = 1;
-    if (sum.searched) {
-        sum.status = jam_road_cycle_find(&run->road_rules, x0, limit, &sum.transient,
-                                         &sum.period);
-        if (sum.status == JAM_OK) {
-            jam_road *a = jam_road_new((size_t)n, k), *b = jam_road_new((size_t)n, k);
-            jam_road_context *step = NULL;
-            struct jam_road_moves mv;
-            bool ready = jam_road_moves_init(&mv, (size_t)n, k) == JAM_OK;
-            if (ready && a && b && jam_road_context_create((size_t)n, k, &step) == JAM_OK) {
-                jam_road_copy(a, x0);
-                for (uint64_t t = 0; t < sum.transient; t++) {
-                    jam_road_context_step(step, &run->road_rules, a, b, NULL);
-                    jam_road_copy(a, b);
-                }
-                jam_road_context_step(step, &run->road_rules, a, b, &mv);
-                struct jam_road_observables o;
-                jam_road_observe(&run->road_rules, a, &mv, &o, NULL, NULL);
-                jam_observables_velocity_exact(&(struct jam_observables){
-                                                   .particles = o.particles,
-                                                   .moves = o.forward },
-                                               &sum.final_num, &sum.final_den);
-            }
-            if (ready)
-                jam_road_moves_finish(&mv);
-            jam_road_context_destroy(step);
-            jam_road_destroy(a);
-            jam_road_destroy(b);
-        }
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    jam_model_predicted_velocity(&slow, n * k, jam_sim_particles(x0), &sum.pred_num,
+                                 &sum.pred_den);
+    if ((rc = summarise(x0, limit, &sum)) == CLI_OK) {
+        write_summary(fp, json, &sum);
+        if (json)
+            fputs(",\n  \"prediction\": \"upper bound (Theorem 2D-th)\"\n}\n", fp);
+        else
+            fputs("# prediction=upper bound (Theorem 2D-th)\n", fp);
     }
-    write_summary(fp, json, &sum);
-    if (json)
-        fputs(",\n  \"prediction\": \"upper bound (Theorem 2D-th)\"\n}\n", fp);
-    else
-        fputs("# prediction=upper bound (Theorem 2D-th)\n", fp);
-    rc = cli_output_close(&out, true);
+    rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
 done:
     free(rp);
     free(rf);
-    jam_road_destroy(x0);
+    jam_sim_destroy(x0);
     jam_sim_destroy(sim);
     return rc;
 }
@@ -563,8 +520,9 @@ int cmd_stats(int argc, char **argv)
         run.tags[0] = tags[0];
         run.tags[1] = tags[1];
     }
-    /* Two rings to step, and the period search's five. */
-    if ((rc = cli_run_finish(&run, 7)) != CLI_OK) {
+    /* Two rings to step, the unstepped copy for the summary (two more and
+     * its moving mask), and the period search's five. */
+    if ((rc = cli_run_finish(&run, 10)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
     }
@@ -577,17 +535,12 @@ int cmd_stats(int argc, char **argv)
         return rc;
     }
     cli_sim_share_steps(sim, &run);
-    jam_ring *x0 = NULL;
+    /* The summary is the orbit's from t = 0: a second simulation that
+     * stays there (a ring; the line has no orbit). */
+    jam_sim *x0 = NULL;
     struct cli_output out = { 0 };
-    rc = CLI_FAILED;
-    if (!run.line) {
-        x0 = jam_ring_new((size_t)run.sites);
-        if (!x0) {
-            cli_fail(CLI_FAILED, "stats", "out of memory");
-            goto done;
-        }
-        jam_ring_copy(x0, jam_sim_ring(sim));
-    }
+    if (!run.line && (rc = cli_sim_open(&run, &x0)) != CLI_OK)
+        goto done;
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
@@ -654,17 +607,19 @@ int cmd_stats(int argc, char **argv)
             sum.line_prediction = jam_model_predicted_velocity_at(&run.model, rho);
         jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
     } else if (rc == CLI_OK) {
-        rc = summarise(&run.model, x0, limit, &sum);
+        jam_model_predicted_velocity(&run.model, run.sites, jam_sim_particles(x0),
+                                     &sum.pred_num, &sum.pred_den);
+        rc = summarise(x0, limit, &sum);
     }
     if (rc == CLI_OK)
         write_summary(fp, json, &sum);
     if (rc == CLI_OK && run.tracers)
-        rc = tracer_summary(fp, json, &run, x0, sim, limit);
+        rc = tracer_summary(fp, json, &run, jam_sim_ring(x0), sim, limit);
     if (json)
         fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
 done:
-    jam_ring_destroy(x0);
+    jam_sim_destroy(x0);
     jam_sim_destroy(sim);
     cli_run_release(&run);
     return rc;
