@@ -13,7 +13,7 @@ best() { # best wall time of one run of "$@", in seconds
     s=$(date +%s.%N)
     "$@" >/dev/null 2>&1
     e=$(date +%s.%N)
-    echo "$e - $s" | bc
+    awk "BEGIN { print $e - $s }"
 }
 
 row() { # label, the output's extension, then the command's arguments
@@ -22,11 +22,11 @@ row() { # label, the output's extension, then the command's arguments
     bo=999 bn=999
     for _ in $(seq "$runs"); do
         t=$(best "$old" "$@" -o "$out/old.$ext")
-        bo=$(echo "if ($t < $bo) $t else $bo" | bc)
+        bo=$(awk "BEGIN { print ($t < $bo) ? $t : $bo }")
         t=$(best "$new" "$@" -o "$out/new.$ext")
-        bn=$(echo "if ($t < $bn) $t else $bn" | bc)
+        bn=$(awk "BEGIN { print ($t < $bn) ? $t : $bn }")
     done
-    printf '%-44s %8.3f s %8.3f s %6.2fx\n' "$label" "$bo" "$bn" "$(echo "$bn / $bo" | bc -l)"
+    printf '%-44s %8.3f s %8.3f s %6.2fx\n' "$label" "$bo" "$bn" "$(awk "BEGIN { print $bn / $bo }")"
 }
 
 printf '%-44s %10s %10s %7s\n' "command (best of $runs)" old new new/old
