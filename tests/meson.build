@@ -23,7 +23,7 @@ if add_languages('cpp', required : false, native : false)
 endif
 
 if png_dep.found()
-  test('png', executable('test_png', 'test_png.c', dependencies : [core_dep, png_dep]),
+  test('png', executable('test_png', 'test_png.c', dependencies : [oracle_dep, png_dep]),
        args : [jamscope_exe], suite : 'cli', timeout : 300)
 endif
 

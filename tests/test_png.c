@@ -30,6 +30,7 @@ extern char **environ;
 static const char *jamscope;
 static char dir[64];
 #include "expect.h"
+#include "oracle.h"
 
 struct rgb { int r, g, b; };
 static const struct rgb WHITE = { 255, 255, 255 }, BLACK = { 0, 0, 0 },
@@ -136,7 +137,8 @@ static bool same(struct rgb a, struct rgb b)
 }
 
 /* The orbit t = 0..steps of a spec, as byte grids of occupancy and of
- * "moves in the next step", computed through the core. */
+ * "moves in the next step": the per-site oracle's, independent of the
+ * library's kernels. */
 struct orbit {
     size_t n, rows;
     uint8_t *occ, *mov;
@@ -152,26 +154,27 @@ static struct orbit simulate(struct jam_model model, const char *spec_text,
     struct orbit o = { (size_t)n, (size_t)steps + 1, NULL, NULL };
     o.occ = malloc(o.n * o.rows);
     o.mov = malloc(o.n * o.rows);
-    jam_ring *a = jam_ring_new(o.n), *b = jam_ring_new(o.n);
+    /* The steps from the per-site oracle (tests/oracle.c), not from the
+     * library under test: only the initial configuration is the library's. */
+    jam_ring *a = jam_ring_new(o.n);
     jam_init_fill(&spec, a);
     jam_init_finish(&spec);
+    uint8_t *x = malloc(o.n), *y = malloc(o.n);
     uint64_t *disp = malloc(o.n * sizeof *disp);
+    oracle_from_ring(a, x);
     for (size_t t = 0; t < o.rows; t++) {
-        size_t m = jam_ring_count(a);
-        jam_model_displacements(&model, a, disp, m);
+        oracle_step(&model, x, y, o.n, disp);
         size_t k = 0;
-        for (size_t x = 0; x < o.n; x++) {
-            o.occ[t * o.n + x] = jam_ring_get(a, x);
-            o.mov[t * o.n + x] = jam_ring_get(a, x) && disp[k++] > 0;
+        for (size_t s = 0; s < o.n; s++) {
+            o.occ[t * o.n + s] = x[s];
+            o.mov[t * o.n + s] = x[s] && disp[k++] > 0;
         }
-        jam_model_step(&model, a, b);
-        jam_ring *tmp = a;
-        a = b;
-        b = tmp;
+        memcpy(x, y, o.n);
     }
     free(disp);
+    free(x);
+    free(y);
     jam_ring_destroy(a);
-    jam_ring_destroy(b);
     return o;
 }
 
