@@ -73,6 +73,8 @@ static int run_list(const char *const *args)
     return run_argv(argv, NULL, 0);
 }
 #define run(...) run_list((const char *const[]){ __VA_ARGS__, NULL })
+/* A run that must succeed: its exit status is part of every check. */
+#define run_ok(...) EXPECT(run(__VA_ARGS__) == 0, "a jamscope run failed (line %d)", __LINE__)
 
 struct image {
     png_uint_32 width, height;
@@ -81,7 +83,18 @@ struct image {
     char text[2048]; /* tEXt chunks as key=value lines */
 };
 
+static bool decode_png(const char *path, struct image *img);
+
+/* Every image a check decodes must be there and be a PNG: a sink that
+ * writes nothing fails the test rather than skipping its checks. */
 static bool decode(const char *path, struct image *img)
+{
+    bool ok = decode_png(path, img);
+    EXPECT(ok, "%s: no PNG to decode", path);
+    return ok;
+}
+
+static bool decode_png(const char *path, struct image *img)
 {
     memset(img, 0, sizeof *img);
     FILE *fp = fopen(path, "rb");
@@ -262,14 +275,14 @@ static void figure_cells(void)
             free(img.rgb);
         }
         snprintf(what, sizeof what, "%s %s scale 5", figs[i].model, figs[i].init);
-        run("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
+        run_ok("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
             "7", "--scale", "5", "-o", path("b.png"));
         if (decode(path("b.png"), &img)) {
             check_cells(what, &img, &o, PAPER, 5, false, 0);
             free(img.rgb);
         }
         snprintf(what, sizeof what, "%s %s scale 5 grid", figs[i].model, figs[i].init);
-        run("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
+        run_ok("diagram", "--model", figs[i].model, "--init", figs[i].init, "--steps",
             "7", "--scale", "5", "--grid", "-o", path("c.png"));
         if (decode(path("c.png"), &img)) {
             check_cells(what, &img, &o, PAPER, 5, true, 0);
@@ -290,27 +303,27 @@ static void styles(void)
     struct orbit o = simulate(slow, init, 150, 99);
     struct orbit od = simulate(dual, init, 150, 99);
 
-    run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "flow",
+    run_ok("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "flow",
         "--scale", "3", "-o", path("flow.png"));
     if (decode(path("flow.png"), &img)) {
         check_cells("flow", &img, &o, FLOW, 3, false, 0);
         EXPECT(img.colour_type == PNG_COLOR_TYPE_PALETTE, "flow is not indexed");
         free(img.rgb);
     }
-    run("diagram", "--dual", "--init", init, "-N", "150", "--steps", "99", "--style",
+    run_ok("diagram", "--dual", "--init", init, "-N", "150", "--steps", "99", "--style",
         "flow", "--scale", "4", "--grid", "-o", path("flowd.png"));
     if (decode(path("flowd.png"), &img)) {
         check_cells("flow --dual --grid", &img, &od, FLOW, 4, true, 0);
         free(img.rgb);
     }
-    run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "holes",
+    run_ok("diagram", "--init", init, "-N", "150", "--steps", "99", "--style", "holes",
         "--scale", "1", "-o", path("holes.png"));
     if (decode(path("holes.png"), &img)) {
         check_cells("holes", &img, &o, HOLES, 1, false, 0);
         EXPECT(img.bit_depth == 1, "holes is not 1-bit");
         free(img.rgb);
     }
-    run("diagram", "--init", init, "-N", "150", "--steps", "99", "--style",
+    run_ok("diagram", "--init", init, "-N", "150", "--steps", "99", "--style",
         "density", "--density-window", "3", "--scale", "2", "-o", path("density.png"));
     if (decode(path("density.png"), &img)) {
         check_cells("density", &img, &o, DENSITY, 2, false, 3);
@@ -450,7 +463,7 @@ static void downsampling(void)
 
     /* Flow colours blend: pattern 0100 on the slow model is all free, so
      * every pixel is 1/4 of the moving colour and 3/4 white. */
-    run("diagram", "--init", "pattern:0100", "-N", "400", "--steps", "399",
+    run_ok("diagram", "--init", "pattern:0100", "-N", "400", "--steps", "399",
         "--style", "flow", "--width", "100", "--height", "100", "-o",
         path("blend.png"));
     if (decode(path("blend.png"), &img)) {
