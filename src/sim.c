@@ -700,7 +700,10 @@ enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *fr
 static enum jam_status step_once(jam_sim *sim)
 {
     if (sim->road) {
-        jam_sim_road_moves(sim);
+        /* The next step, unless a frame or an observation made it already;
+         * no one asked for its moves then, so they are not reported. */
+        if (!sim->road_stepped)
+            jam_road_context_step(sim->road_ctx, &sim->rules, sim->road, sim->road_next, NULL);
         jam_road *tmp = sim->road;
         sim->road = sim->road_next;
         sim->road_next = tmp;

@@ -81,11 +81,11 @@ int cli_format_pick(const char *command, const char *path, const char *given, un
                     enum cli_format fallback, enum cli_format *out)
 {
     char can[96];
-    list(allowed, can, sizeof can);
     const char *ext = path && strcmp(path, "-") != 0 ? extension(path) : NULL;
     enum cli_format named = fallback;
     int known = ext ? lookup(ext, &named) : 0;
     if (given) {
+        list(allowed, can, sizeof can);
         if (lookup(given, out) != 1)
             return cli_fail(CLI_USAGE, "--format", "unknown format '%s' (%s writes %s)", given,
                             command, can);
@@ -97,8 +97,10 @@ int cli_format_pick(const char *command, const char *path, const char *given, un
         return CLI_OK;
     }
     *out = known == 1 ? named : fallback;
-    if (known < 0 || !((allowed >> *out) & 1))
+    if (known < 0 || !((allowed >> *out) & 1)) {
+        list(allowed, can, sizeof can);
         return cli_fail(CLI_USAGE, path, "%s cannot write .%s files (it writes %s)", command, ext,
                         can);
+    }
     return CLI_OK;
 }
