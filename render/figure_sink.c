@@ -84,6 +84,9 @@ static enum jam_status keep_row(void *ctx, const uint8_t *row)
         case RASTER_RGB8:
             out[x] = (uint32_t)row[3 * x] << 16 | (uint32_t)row[3 * x + 1] << 8 | row[3 * x + 2];
             break;
+        case RASTER_DENSITY: /* never made for a figure */
+            out[x] = 0;
+            break;
         }
     }
     return JAM_OK;

@@ -90,9 +90,42 @@ static enum jam_status refuse(enum jam_status *status, enum jam_status st,
     return st;
 }
 
+/* The area mode's exact size, for densities; NULL: the image's. */
+struct area_size {
+    uint64_t panel_width, height;
+};
+
+static struct raster *raster_new(const struct jam_diagram_options *o, size_t sites,
+                                 size_t rows, uint64_t frames, size_t tracers,
+                                 const struct area_size *area, enum jam_status *status,
+                                 char *why, size_t why_len);
+
 struct raster *jam_raster_create(const struct jam_diagram_options *o, size_t sites,
                              size_t rows, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len)
+{
+    return raster_new(o, sites, rows, frames, tracers, NULL, status, why, why_len);
+}
+
+struct raster *jam_raster_create_densities(size_t sites, size_t rows, uint64_t frames,
+                                           uint64_t panel_width, uint64_t height,
+                                           enum jam_status *status, char *why,
+                                           size_t why_len)
+{
+    static const struct jam_diagram_options paper = { .style = JAM_STYLE_PAPER, .window = 1 };
+    const struct area_size area = { panel_width, height };
+    if (!sites || !frames || !panel_width || !height) {
+        refuse(status, JAM_EINVAL, why, why_len, "the diagram and the array need sizes of "
+               "at least 1");
+        return NULL;
+    }
+    return raster_new(&paper, sites, rows, frames, 0, &area, status, why, why_len);
+}
+
+static struct raster *raster_new(const struct jam_diagram_options *o, size_t sites,
+                                 size_t rows, uint64_t frames, size_t tracers,
+                                 const struct area_size *area, enum jam_status *status,
+                                 char *why, size_t why_len)
 {
     struct jam_raster_layout lay = { .palette = jam_palette_of(o->style), .tracers = tracers,
                                  .panels = rows ? rows : 1 };
@@ -104,12 +137,28 @@ struct raster *jam_raster_create(const struct jam_diagram_options *o, size_t sit
     bool lane_colour = lay.panels > 1 && o->style == JAM_STYLE_FLOW;
     lay.tracer_base = lay.palette->count + (lane_colour ? 1u : 0u);
     lay.entries = lay.tracer_base + (unsigned)tracers;
-    *status = jam_diagram_geometry(o, sites, lay.panels, frames, &lay.width,
-                                   &lay.panel_width, &lay.height, &lay.scale, why, why_len);
-    if (*status != JAM_OK)
-        return NULL;
+    if (area) {
+        uint64_t gaps = (lay.panels - 1) * JAM_PANEL_GAP, total;
+        if (__builtin_mul_overflow(area->panel_width, (uint64_t)lay.panels, &total) ||
+            total > (UINT64_C(1) << 40) || area->height > (UINT64_C(1) << 40)) {
+            refuse(status, JAM_ERANGE, why, why_len, "the array would be too large");
+            return NULL;
+        }
+        lay.width = total + gaps;
+        lay.panel_width = area->panel_width;
+        lay.height = area->height;
+        lay.scale = 0;
+    } else {
+        *status = jam_diagram_geometry(o, sites, lay.panels, frames, &lay.width,
+                                       &lay.panel_width, &lay.height, &lay.scale, why,
+                                       why_len);
+        if (*status != JAM_OK)
+            return NULL;
+    }
     lay.grid = lay.scale >= 4 && o->grid;
-    if (lay.scale == 0) {
+    if (area) {
+        lay.format = RASTER_DENSITY;
+    } else if (lay.scale == 0) {
         lay.format = lay.palette->grey && !tracers ? RASTER_GREY8 : RASTER_RGB8;
     } else if (o->style == JAM_STYLE_DENSITY) {
         lay.format = tracers ? RASTER_RGB8 : RASTER_GREY8;
@@ -121,7 +170,7 @@ struct raster *jam_raster_create(const struct jam_diagram_options *o, size_t sit
     lay.bit_depth = lay.format == RASTER_GREY1 ? 1
                     : lay.format == RASTER_INDEXED ? (lay.entries <= 2 ? 1
                                                       : lay.entries <= 4 ? 2 : 4)
-                    : 8;
+                    : lay.format == RASTER_DENSITY ? 64 : 8;
     uint64_t bits = lay.width * lay.bit_depth * (lay.format == RASTER_RGB8 ? 3 : 1);
     lay.row_bytes = (size_t)((bits + 7) / 8);
     /* What the rows below take, before any of it is allocated: the row
@@ -577,7 +626,16 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
     const struct rgb *blk = &p->colours[p->entry[CELL_BLOCKED]];
     const uint64_t total = r->pix_u * r->pixh_u;
     const size_t w = (size_t)r->lay.width;
-    for (size_t i = 0; i < w; i++) {
+    if (r->lay.format == RASTER_DENSITY) {
+        /* Exact integers below 2^54 over the same: the quotient is the
+         * correctly rounded share. */
+        double *out = (double *)(void *)r->row;
+        size_t j = 0;
+        for (size_t i = 0; i < w; i++)
+            if (i % r->pitch < r->panel_w)
+                out[j++] = (double)(r->a_mov[i] + r->a_blk[i]) / (double)total;
+    }
+    for (size_t i = 0; i < w && r->lay.format != RASTER_DENSITY; i++) {
         uint64_t am = r->a_mov[i], ab = r->a_blk[i];
         if (r->panels > 1 && i % r->pitch >= r->panel_w) {
             const struct rgb *g = &p->colours[p->grid];

@@ -13,7 +13,9 @@ enum raster_format {
     RASTER_GREY1,   /* 1-bit grey: the two-colour styles */
     RASTER_INDEXED, /* palette entries, bit_depth bits each */
     RASTER_GREY8,   /* 8-bit grey levels */
-    RASTER_RGB8     /* 8-bit red, green, blue */
+    RASTER_RGB8,    /* 8-bit red, green, blue */
+    RASTER_DENSITY  /* a double per pixel: the occupied share of its area,
+                     * the panels' pixels side by side without their gaps */
 };
 
 struct jam_raster_layout {
@@ -45,6 +47,13 @@ typedef enum jam_status (*raster_emit)(void *ctx, const uint8_t *row);
 struct raster *jam_raster_create(const struct jam_diagram_options *options,
                              size_t sites, size_t rows, uint64_t frames, size_t tracers,
                              enum jam_status *status, char *why, size_t why_len);
+/* The same in area mode at exactly `panel_width` x `height` pixels a
+ * panel, whatever the diagram's size (larger images repeat cells), rows
+ * of RASTER_DENSITY. */
+struct raster *jam_raster_create_densities(size_t sites, size_t rows, uint64_t frames,
+                                           uint64_t panel_width, uint64_t height,
+                                           enum jam_status *status, char *why,
+                                           size_t why_len);
 const struct jam_raster_layout *jam_raster_layout(const struct raster *r);
 enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *frame,
                              raster_emit emit, void *ctx);

@@ -54,3 +54,50 @@ out:
     jam_ring_destroy(y);
     return st;
 }
+
+enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t n, size_t k,
+                                     double rho, uint64_t seed, uint64_t steps,
+                                     struct jam_sweep_result *out)
+{
+    *out = (struct jam_sweep_result){ .v_den = 1, .fw_den = 1, .bw_den = 1 };
+    double want = floor(rho * (double)n + 0.5);
+    uint64_t per_row = want < 0 ? 0 : want > (double)n ? n : (uint64_t)want;
+    char init[64];
+    snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)per_row,
+             (unsigned long long)seed);
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = "road2d";
+    cfg.n = n;
+    cfg.k = k;
+    cfg.init = init;
+    cfg.dual = rules->dual;
+    cfg.rows = rules->rows;
+    cfg.lane_change = rules->lanes;
+    cfg.threads = 1;
+    jam_sim *sim;
+    enum jam_status st = jam_sim_create(&cfg, &sim);
+    if (st != JAM_OK)
+        return st;
+    out->m = jam_sim_particles(sim);
+    if (steps) {
+        if ((st = jam_sim_step(sim, steps)) == JAM_OK) {
+            struct jam_road_observables o;
+            if ((st = jam_sim_observe_road(sim, &o, NULL, NULL)) == JAM_OK)
+                jam_observables_velocity_exact(
+                    &(struct jam_observables){ .particles = o.particles, .moves = o.forward },
+                    &out->v_num, &out->v_den);
+        }
+    } else {
+        struct jam_sim_summary sum;
+        if ((st = jam_sim_summary(sim, 0, &sum)) == JAM_OK) {
+            out->periodic = true;
+            out->transient = sum.transient;
+            out->period = sum.period;
+            out->v_num = sum.velocity_num;
+            out->v_den = sum.velocity_den;
+        }
+    }
+    jam_sim_destroy(sim);
+    return st == JAM_ELIMIT ? JAM_OK : st;
+}

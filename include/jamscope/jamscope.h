@@ -493,6 +493,14 @@ enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double 
                                 uint64_t seed, uint64_t steps, bool tracers,
                                 struct jam_sweep_result *out);
 
+/* One point of a road's sweep: K rows of N sites, each with round(rho N)
+ * particles (random:m=M,seed=S, row y seeded S + y), run to its periodic
+ * regime (or `steps` steps), the velocity there (forward moves / m).  A
+ * regime not found within 16 N K + 1024 steps leaves `periodic` false. */
+enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t n, size_t k,
+                                     double rho, uint64_t seed, uint64_t steps,
+                                     struct jam_sweep_result *out);
+
 /* ---- random numbers --------------------------------------------------- */
 
 /* SplitMix64 (Steele, Lea and Flood 2014): output k >= 1 of the generator

@@ -107,6 +107,19 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
 enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,
                                     jam_sink **sink);
 
+/* Receives one finished row of a density array: `count` doubles, the
+ * panels (a road's rows) side by side. */
+typedef enum jam_status (*jam_density_fn)(void *ctx, const double *row, size_t count);
+
+/* A sink that area-averages the diagram into `height` rows of `width`
+ * doubles a panel (the occupied share of each pixel's area of cells, exact
+ * but for the final division), handing each row to `fn` when it is
+ * complete: the diagram's PNG in area mode has the same numbers as grey
+ * levels.  Any size works: smaller than the diagram averages, larger
+ * repeats cells in proportion.  JAM_EINVAL for a zero size. */
+enum jam_status jam_density_sink_create(uint64_t width, uint64_t height, jam_density_fn fn,
+                                        void *ctx, jam_sink **sink);
+
 /* ---- figures for papers (cairo) --------------------------------------- */
 
 enum jam_figure_format { JAM_FIGURE_PNG, JAM_FIGURE_PDF, JAM_FIGURE_SVG };

@@ -50,53 +50,6 @@ const char *sweep_lane_name(enum jam_lane_change lanes)
            : lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first";
 }
 
-/* A road's point, through jam_sim: K rows of N sites with round(rho N)
- * particles each, its periodic regime (or T steps), the velocity there
- * (forward moves / m). */
-static enum jam_status road_point(const struct sweep *sw, size_t i, struct jam_sweep_result *out)
-{
-    *out = (struct jam_sweep_result){ .v_den = 1, .fw_den = 1, .bw_den = 1 };
-    double want = floor(sweep_rho(sw, i) * (double)sw->n + 0.5);
-    uint64_t per_row = want < 0 ? 0 : want > (double)sw->n ? sw->n : (uint64_t)want;
-    char init[64];
-    snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)per_row,
-             (unsigned long long)(1 + i % sw->seeds));
-    struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
-    cfg.model = "road2d";
-    cfg.n = sw->n;
-    cfg.k = sweep_k(sw, i);
-    cfg.init = init;
-    cfg.dual = sw->model.dual;
-    cfg.rows = sw->rows;
-    cfg.lane_change = sweep_lanes(sw, i);
-    cfg.threads = 1;
-    jam_sim *sim;
-    enum jam_status st = jam_sim_create(&cfg, &sim);
-    if (st != JAM_OK)
-        return st;
-    out->m = jam_sim_particles(sim);
-    if (sw->steps) {
-        jam_sim_step(sim, sw->steps);
-        struct jam_road_observables o;
-        if ((st = jam_sim_observe_road(sim, &o, NULL, NULL)) == JAM_OK)
-            jam_observables_velocity_exact(&(struct jam_observables){ .particles = o.particles,
-                                                                       .moves = o.forward },
-                                           &out->v_num, &out->v_den);
-    } else {
-        struct jam_sim_summary sum;
-        if ((st = jam_sim_summary(sim, 0, &sum)) == JAM_OK) {
-            out->periodic = true;
-            out->transient = sum.transient;
-            out->period = sum.period;
-            out->v_num = sum.velocity_num;
-            out->v_den = sum.velocity_den;
-        }
-    }
-    jam_sim_destroy(sim);
-    return st == JAM_ELIMIT ? JAM_OK : st;
-}
-
 static void *worker(void *arg)
 {
     struct work *w = arg;
@@ -110,7 +63,10 @@ static void *worker(void *arg)
             continue;
         double rho = sweep_rho(sw, i);
         uint64_t seed = 1 + i % sw->seeds;
-        enum jam_status st = sw->road ? road_point(sw, i, &sw->results[i])
+        const struct jam_road_rules rules = { .rows = sw->rows, .lanes = sweep_lanes(sw, i),
+                                              .dual = sw->model.dual };
+        enum jam_status st = sw->road ? jam_sweep_road_point(&rules, sw->n, sweep_k(sw, i), rho,
+                                                             seed, sw->steps, &sw->results[i])
                                       : jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps,
                                                         sw->tracers, &sw->results[i]);
         if (st == JAM_ENOMEM) {
