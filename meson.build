@@ -19,6 +19,8 @@ add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE',
   language : 'c')
 
 m_dep = cc.find_library('m', required : false)
+# `pip install .` (-Dwheel=true) installs the Python package alone.
+install_all = not get_option('wheel')
 # The libraries' ABI: bumped when an installed header's promise changes.
 lib_soversion = '0'
 
@@ -57,32 +59,39 @@ cli_dep = declare_dependency(link_with : cli_lib,
   include_directories : include_directories('src/cli'),
   dependencies : [core_dep, render_dep, threads_dep, mpi_dep])
 jamscope_exe = executable('jamscope', 'src/cli/main.c', dependencies : cli_dep,
-  install : true)
+  install : install_all)
+
+# The Python package, over the same static libraries.
+subdir('python')
 
 # What `meson install` puts in place besides bin/jamscope (the libraries
 # are installed by their own targets): the headers, the pkg-config files,
 # the man page and bash's completion.
-install_headers('include/jamscope/jamscope.h', 'include/jamscope/jamscope_render.h',
-                subdir : 'jamscope')
-pkg = import('pkgconfig')
-pkg.generate(jam_core_both,
-  name : 'jamscope', filebase : 'jamscope',
-  description : 'the traffic models of M. Blank (2000), simulated exactly: the jamscope core')
-pkg.generate(jam_render_both,
-  name : 'jamscope-render', filebase : 'jamscope-render',
-  requires : ['jamscope'],
-  description : 'jamscope sinks: PNG diagrams, cairo figures, OpenGL animations, GIFs')
-# The man page is made from the commands' own --help, so it is never out
-# of date.
-custom_target('manpage', output : 'jamscope.1',
-  command : [find_program('python3'), files('tools/make_manpage.py'), jamscope_exe,
-             '@OUTPUT@', meson.project_version()],
-  install : true, install_dir : get_option('mandir') / 'man1', build_by_default : true)
-install_data('doc/jamscope.bash-completion', rename : 'jamscope',
-             install_dir : get_option('datadir') / 'bash-completion' / 'completions')
+if install_all
+  install_headers('include/jamscope/jamscope.h', 'include/jamscope/jamscope_render.h',
+                  subdir : 'jamscope')
+  pkg = import('pkgconfig')
+  pkg.generate(jam_core_both,
+    name : 'jamscope', filebase : 'jamscope',
+    description : 'the traffic models of M. Blank (2000), simulated exactly: the jamscope core')
+  pkg.generate(jam_render_both,
+    name : 'jamscope-render', filebase : 'jamscope-render',
+    requires : ['jamscope'],
+    description : 'jamscope sinks: PNG diagrams, cairo figures, OpenGL animations, GIFs')
+  # The man page is made from the commands' own --help, so it is never out
+  # of date.
+  custom_target('manpage', output : 'jamscope.1',
+    command : [find_program('python3'), files('tools/make_manpage.py'), jamscope_exe,
+               '@OUTPUT@', meson.project_version()],
+    install : true, install_dir : get_option('mandir') / 'man1', build_by_default : true)
+  install_data('doc/jamscope.bash-completion', rename : 'jamscope',
+               install_dir : get_option('datadir') / 'bash-completion' / 'completions')
+endif
 
-subdir('tests')
-subdir('bench')
+if install_all
+  subdir('tests')
+  subdir('bench')
+endif
 
 summary({
   'PNG diagrams (libpng)' : png_dep.found(),

@@ -58,7 +58,7 @@ jam_render_both = both_libraries('jamscope-render', render_sources, version_h,
   version : meson.project_version(), soversion : lib_soversion,
   link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
   link_depends : core_map,
-  install : true)
+  install : install_all)
 jam_render = jam_render_both.get_static_lib()
 
 render_dep = declare_dependency(

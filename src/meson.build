@@ -40,7 +40,7 @@ jam_core_both = both_libraries('jamscope', core_sources, version_h,
   version : meson.project_version(), soversion : lib_soversion,
   link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
   link_depends : core_map,
-  install : true)
+  install : install_all)
 jam_core = jam_core_both.get_static_lib()
 
 core_dep = declare_dependency(

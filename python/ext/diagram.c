@@ -1,0 +1,370 @@
+/*
+ * Diagrams out of a Sim: the exact cells or area-averaged densities as
+ * numpy arrays, and files through the library's sinks (PNG, figures,
+ * GIF animations).  The frames stream: one step at a time, with the GIL
+ * released and Ctrl-C polled between steps.
+ */
+#include <errno.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ext.h"
+
+static void sim_why(const jam_sim *sim, char *why, size_t len)
+{
+    const struct jam_sim_error *e = jam_sim_error(sim);
+    snprintf(why, len, "%s: %s", e->field && e->field[0] ? e->field : "simulation", e->why);
+}
+
+/* Frames t..t+steps of the Sim into a sink (begin to end).  On failure
+ * why[] says what went wrong; an interrupt leaves g->interrupted. */
+static enum jam_status stream(SimObject *self, uint64_t steps, jam_sink *sink,
+                              struct ext_nogil *g, char *why, size_t why_len)
+{
+    jam_sim *sim = self->sim;
+    struct jam_sink_info info = { .sites = jam_sim_sites(sim), .frames = steps + 1,
+                                  .tracers = jam_sim_tracer_count(sim),
+                                  .rows = jam_sim_rows(sim) };
+    bool road = jam_sim_is_road(sim);
+    const unsigned flags = (jam_sink_uses_moving(sink) ? JAM_FRAME_MOVING : 0) |
+                           (jam_sink_uses_moves(sink) && !road ? JAM_FRAME_MOVES : 0);
+    enum jam_status st = jam_sink_begin(sink, &info);
+    for (uint64_t t = 0; st == JAM_OK; t++) {
+        if (ext_poll(g))
+            return JAM_EINVAL;
+        struct jam_frame frame;
+        if ((st = jam_sim_frame(sim, flags | (t == steps ? JAM_FRAME_LAST : 0), &frame)) !=
+            JAM_OK) {
+            sim_why(sim, why, why_len);
+            return st;
+        }
+        if ((st = jam_sink_frame(sink, &frame)) != JAM_OK)
+            break;
+        if (t == steps)
+            break;
+        if ((st = jam_sim_step(sim, 1)) != JAM_OK) {
+            sim_why(sim, why, why_len);
+            return st;
+        }
+    }
+    if (st == JAM_OK)
+        st = jam_sink_end(sink);
+    if (st != JAM_OK)
+        snprintf(why, why_len, "%s", jam_sink_error(sink));
+    return st;
+}
+
+/* The exact cells: each frame's bit rows unpacked into its array row. */
+static enum jam_status cells(SimObject *self, uint64_t steps, uint8_t *out,
+                             struct ext_nogil *g, char *why, size_t why_len)
+{
+    jam_sim *sim = self->sim;
+    size_t n = jam_sim_sites(sim), k = jam_sim_rows(sim);
+    for (uint64_t t = 0;; t++) {
+        if (ext_poll(g))
+            return JAM_EINVAL;
+        struct jam_frame f;
+        enum jam_status st = jam_sim_frame(sim, 0, &f);
+        if (st == JAM_OK)
+            for (size_t y = 0; y < k; y++)
+                ext_unpack(f.occupied + y * f.stride, n, out + (t * k + y) * n);
+        if (st == JAM_OK && t < steps)
+            st = jam_sim_step(sim, 1);
+        if (st != JAM_OK) {
+            sim_why(sim, why, why_len);
+            return st;
+        }
+        if (t == steps)
+            return JAM_OK;
+    }
+}
+
+struct density_rows {
+    double *out;
+    size_t row;
+};
+
+static enum jam_status take_row(void *ctx, const double *row, size_t count)
+{
+    struct density_rows *d = ctx;
+    memcpy(d->out + d->row++ * count, row, count * sizeof *row);
+    return JAM_OK;
+}
+
+static bool size_kw(PyObject *o, const char *name, uint64_t *out)
+{
+    *out = 0;
+    if (!o || o == Py_None)
+        return true;
+    unsigned long long v = PyLong_AsUnsignedLongLong(o);
+    if (PyErr_Occurred() || v == 0) {
+        PyErr_Clear();
+        PyErr_Format(PyExc_ValueError, "%s: expected a positive number of pixels", name);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+/* Ends a call that released the GIL: the exception for its outcome. */
+static PyObject *finish(SimObject *self, struct ext_nogil *g, enum jam_status st,
+                        const char *why, PyObject *result)
+{
+    ext_reacquire(g);
+    ext_sim_unclaim(self);
+    if (g->interrupted || st != JAM_OK) {
+        Py_XDECREF(result);
+        return g->interrupted ? NULL : ext_fail(st, why);
+    }
+    return result;
+}
+
+PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "steps", "width", "height", NULL };
+    unsigned long long steps;
+    PyObject *w_obj = NULL, *h_obj = NULL;
+    uint64_t width, height;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "K|OO", kwlist, &steps, &w_obj, &h_obj) ||
+        !size_kw(w_obj, "width", &width) || !size_kw(h_obj, "height", &height))
+        return NULL;
+    if (!self->sim)
+        return ext_fail(JAM_EINVAL, "this Sim was not made");
+    if (self->line && jam_sim_time(self->sim) + steps > self->horizon) {
+        PyErr_Format(PyExc_ValueError, "steps: the line was made for %llu steps (horizon=); "
+                     "it is at t = %llu", (unsigned long long)self->horizon,
+                     (unsigned long long)jam_sim_time(self->sim));
+        return NULL;
+    }
+    size_t n = jam_sim_sites(self->sim), k = jam_sim_rows(self->sim);
+    bool road = jam_sim_is_road(self->sim), exact = !width && !height;
+    if (!width)
+        width = n;
+    if (!height)
+        height = steps + 1;
+    uint64_t nrows = exact ? steps + 1 : height, ncols = exact ? n : width;
+    if ((double)nrows * (double)k * (double)ncols > 1e15)
+        return ext_fail(JAM_ERANGE, "the array would be too large; give a smaller width "
+                        "and height");
+    npy_intp dims[3] = { (npy_intp)nrows, (npy_intp)(road ? k : ncols), (npy_intp)ncols };
+    PyObject *a = PyArray_SimpleNew(road ? 3 : 2, dims, exact ? NPY_UINT8 : NPY_FLOAT64);
+    if (!a)
+        return NULL;
+    if (!ext_sim_claim(self)) {
+        Py_DECREF(a);
+        return NULL;
+    }
+    char why[400] = "";
+    enum jam_status st;
+    struct ext_nogil g;
+    jam_sink *sink = NULL;
+    struct density_rows rows = { .out = PyArray_DATA((PyArrayObject *)a) };
+    ext_release(&g);
+    if (exact) {
+        st = cells(self, steps, PyArray_DATA((PyArrayObject *)a), &g, why, sizeof why);
+    } else {
+        st = jam_density_sink_create(width, height, take_row, &rows, &sink);
+        if (st == JAM_OK)
+            st = stream(self, steps, sink, &g, why, sizeof why);
+        jam_sink_destroy(sink);
+    }
+    return finish(self, &g, st, why, a);
+}
+
+/* ---- files through the sinks ---- */
+
+/* The caller's descriptor (a temporary file it renames when we succeed)
+ * as a stream of our own. */
+static FILE *open_fd(int fd)
+{
+    int own = dup(fd);
+    FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
+    if (!fp && own >= 0)
+        close(own);
+    if (!fp)
+        PyErr_SetFromErrno(PyExc_OSError);
+    return fp;
+}
+
+/* Closes the stream, the write error (if any) in why[] as the CLI says it. */
+static enum jam_status close_fp(FILE *fp, enum jam_status st, char *why, size_t len)
+{
+    int bad = ferror(fp);
+    int e = errno;
+    if (fclose(fp) != 0 || bad) {
+        if (st == JAM_OK) {
+            snprintf(why, len, "write failed: %s", strerror(bad ? e : errno));
+            st = JAM_EIO;
+        }
+    }
+    return st;
+}
+
+PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "fd", "steps", "format", "axes", "style", "width", "height",
+                              "scale", "grid", "window", "worldlines", "title", "text", NULL };
+    int fd, axes = 0, grid = 0, worldlines = 0;
+    unsigned long long steps, width = 0, height = 0;
+    unsigned scale = 0, window = 4;
+    const char *format = "png", *style = "paper", *title = NULL;
+    PyObject *text = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$sps" "KKIpIpzO", kwlist, &fd, &steps,
+                                     &format, &axes, &style, &width, &height, &scale, &grid,
+                                     &window, &worldlines, &title, &text))
+        return NULL;
+    struct jam_diagram_options opt;
+    jam_diagram_options_defaults(&opt);
+    if (jam_style_from_name(style, &opt.style) != JAM_OK) {
+        PyErr_Format(PyExc_ValueError, "style: unknown style '%s' (expected paper, flow, holes "
+                     "or density)", style);
+        return NULL;
+    }
+    if (!self->sim)
+        return ext_fail(JAM_EINVAL, "this Sim was not made");
+    opt.width = width;
+    opt.height = height;
+    opt.scale = scale;
+    opt.grid = grid;
+    opt.window = window ? window : 1;
+    opt.worldlines = worldlines;
+    opt.first_step = jam_sim_time(self->sim);
+    opt.first_site = 0;
+    enum jam_figure_format ff = JAM_FIGURE_PNG;
+    if (strcmp(format, "pdf") == 0)
+        ff = JAM_FIGURE_PDF;
+    else if (strcmp(format, "svg") == 0)
+        ff = JAM_FIGURE_SVG;
+    else if (strcmp(format, "png") != 0)
+        return ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
+    if (ff != JAM_FIGURE_PNG && !axes)
+        axes = 1; /* PDF and SVG are figures */
+    if (self->line && jam_sim_time(self->sim) + steps > self->horizon) {
+        PyErr_Format(PyExc_ValueError, "steps: the line was made for %llu steps (horizon=)",
+                     (unsigned long long)self->horizon);
+        return NULL;
+    }
+    /* PNG text: (key, value) pairs, kept alive by the list until the end. */
+    struct jam_png_text pairs[16];
+    size_t count = 0;
+    if (text && text != Py_None) {
+        Py_ssize_t len = PySequence_Check(text) ? PySequence_Size(text) : -1;
+        for (Py_ssize_t i = 0; i < len && count < 16; i++) {
+            PyObject *item = PySequence_GetItem(text, i);
+            const char *key = NULL, *value = NULL;
+            if (item && PyTuple_Check(item) && PyTuple_Size(item) == 2) {
+                key = PyUnicode_AsUTF8(PyTuple_GET_ITEM(item, 0));
+                value = PyUnicode_AsUTF8(PyTuple_GET_ITEM(item, 1));
+            }
+            Py_XDECREF(item); /* the tuple lives in the list */
+            if (!key || !value) {
+                PyErr_Clear();
+                return ext_fail(JAM_EINVAL, "text: expected (key, value) string pairs");
+            }
+            pairs[count++] = (struct jam_png_text){ key, value };
+        }
+        opt.text = pairs;
+        opt.text_count = count;
+    }
+    FILE *fp = open_fd(fd);
+    if (!fp)
+        return NULL;
+    if (!ext_sim_claim(self)) {
+        fclose(fp);
+        return NULL;
+    }
+    char why[400] = "";
+    jam_sink *sink = NULL;
+    enum jam_status st = axes ? jam_figure_sink_create(fp, ff, &opt, title ? title : "", &sink)
+                              : jam_png_sink_create(fp, &opt, &sink);
+    struct ext_nogil g;
+    ext_release(&g);
+    if (st == JAM_OK)
+        st = stream(self, steps, sink, &g, why, sizeof why);
+    else
+        snprintf(why, sizeof why, "%s", jam_strerror(st));
+    jam_sink_destroy(sink);
+    st = close_fp(fp, st, why, sizeof why);
+    return finish(self, &g, st, why, Py_NewRef(Py_None));
+}
+
+/* ---- animations: GL images into a GIF ---- */
+
+struct gif_images {
+    jam_gif *gif;
+    char why[200];
+};
+
+static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned width,
+                                  unsigned height)
+{
+    (void)width;
+    (void)height;
+    struct gif_images *im = ctx;
+    enum jam_status st = jam_gif_add(im->gif, rgba);
+    if (st != JAM_OK)
+        snprintf(im->why, sizeof im->why, "write failed: %s", jam_gif_error(im->gif));
+    return st;
+}
+
+PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
+                              "gl", "title", NULL };
+    int fd;
+    unsigned long long steps;
+    unsigned width = 960, height = 540, substeps = 4, fps = 25;
+    const char *view = "strip", *gl = "osmesa", *title = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$IIIIssz", kwlist, &fd, &steps, &width,
+                                     &height, &substeps, &fps, &view, &gl, &title))
+        return NULL;
+    if (!self->sim)
+        return ext_fail(JAM_EINVAL, "this Sim was not made");
+    if (width < 16 || height < 16 || width > 8192 || height > 8192)
+        return ext_fail(JAM_EINVAL, "width, height: 16 to 8192 pixels");
+    if (substeps < 1 || substeps > 100)
+        return ext_fail(JAM_EINVAL, "substeps: 1 to 100 images a step");
+    if (fps < 1 || fps > 100)
+        return ext_fail(JAM_EINVAL, "fps: 1 to 100 frames per second");
+    if (strcmp(view, "strip") != 0 && strcmp(view, "ring") != 0)
+        return ext_fail(JAM_EINVAL, "view: expected strip or ring");
+    if (strcmp(gl, "osmesa") != 0 && strcmp(gl, "egl") != 0)
+        return ext_fail(JAM_EINVAL, "gl: expected osmesa or egl");
+    if (self->line && jam_sim_time(self->sim) + steps > self->horizon)
+        return ext_fail(JAM_EINVAL, "steps: past the line's horizon");
+    char caption[64];
+    snprintf(caption, sizeof caption, "%s", title ? title : jam_sim_model_name(self->sim));
+    struct jam_anim_options ao = { .width = width, .height = height, .substeps = substeps,
+                                   .title = caption, .ring_view = strcmp(view, "ring") == 0,
+                                   .backend = strcmp(gl, "egl") == 0 ? JAM_GL_EGL
+                                                                      : JAM_GL_OSMESA };
+    FILE *fp = open_fd(fd);
+    if (!fp)
+        return NULL;
+    if (!ext_sim_claim(self)) {
+        fclose(fp);
+        return NULL;
+    }
+    struct gif_images im = { 0 };
+    char why[400] = "";
+    jam_sink *sink = NULL;
+    struct ext_nogil g;
+    ext_release(&g);
+    enum jam_status st = jam_gif_create(fp, width, height, fps, &im.gif);
+    if (st == JAM_OK && (st = jam_gl_sink_create(&ao, take_image, &im, &sink)) == JAM_OK)
+        st = stream(self, steps, sink, &g, why, sizeof why);
+    else
+        snprintf(why, sizeof why, "%s", jam_strerror(st));
+    jam_sink_destroy(sink);
+    if (im.why[0])
+        snprintf(why, sizeof why, "%s", im.why);
+    if (im.gif) {
+        char gwhy[200];
+        if (jam_gif_finish(im.gif, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
+            st = JAM_EIO;
+            snprintf(why, sizeof why, "%s", gwhy);
+        }
+    }
+    st = close_fp(fp, st, why, sizeof why);
+    return finish(self, &g, st, why, Py_NewRef(Py_None));
+}

@@ -1,0 +1,74 @@
+/*
+ * The jamscope Python extension (_jamscope): a thin layer over the public
+ * C library.  Every model runs in the library; this layer turns keyword
+ * arguments into a jam_sim_config, bit rows into numpy arrays, statuses
+ * into exceptions, and runs long work with the GIL released.
+ */
+#ifndef JAMSCOPE_EXT_H
+#define JAMSCOPE_EXT_H
+
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+
+#define PY_ARRAY_UNIQUE_SYMBOL jamscope_ARRAY_API
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#ifndef EXT_IMPORTS_ARRAY
+#define NO_IMPORT_ARRAY
+#endif
+#include <numpy/arrayobject.h>
+
+#include <time.h>
+
+#include "jamscope.h"
+#include "jamscope_render.h"
+
+/* A Sim: the simulation, what it was made from, and whether a call is
+ * using it with the GIL released (then other threads are refused). */
+typedef struct {
+    PyObject_HEAD
+    jam_sim *sim;
+    char *init;            /* the spec, owned: jam_sim copies it, the config does not */
+    bool jumps;            /* a ring without tracers: jam_sim_step jumps in O(N) */
+    bool busy;
+    bool line;
+    uint64_t horizon;
+} SimObject;
+
+extern PyTypeObject ext_sim_type;
+
+/* Long work without the GIL: ext_release, then ext_poll between pieces
+ * (it takes the GIL back every 50 ms to run signal handlers, so Ctrl-C
+ * stops the work within that), then ext_reacquire. */
+struct ext_nogil {
+    PyThreadState *state;
+    struct timespec next;
+    bool interrupted;
+};
+void ext_release(struct ext_nogil *g);
+/* True when a signal handler raised (KeyboardInterrupt): stop. */
+bool ext_poll(struct ext_nogil *g);
+void ext_reacquire(struct ext_nogil *g);
+
+/* Sets the Python exception a status stands for (ValueError for bad
+ * input, MemoryError, OSError for I/O) with `why`, and returns NULL. */
+PyObject *ext_fail(enum jam_status st, const char *why);
+
+/* Claims the Sim for a call that releases the GIL; false (RuntimeError
+ * set) when another thread has it. */
+bool ext_sim_claim(SimObject *s);
+void ext_sim_unclaim(SimObject *s);
+
+/* The current configuration as a new uint8 array: (N,) or (K, N). */
+PyObject *ext_state_array(const jam_sim *sim);
+/* Unpacks `n` sites of bit row `bits` into bytes 0/1. */
+void ext_unpack(const uint64_t *bits, size_t n, uint8_t *out);
+
+/* Sim methods defined beside their helpers. */
+PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw);
+PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw);
+PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw);
+
+/* Module functions. */
+PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw);
+
+#endif

@@ -1,0 +1,105 @@
+/*
+ * The module: its functions and types, the mapping from statuses to
+ * exceptions, and the GIL's release around long work.
+ */
+#define EXT_IMPORTS_ARRAY
+#include "ext.h"
+
+PyObject *ext_fail(enum jam_status st, const char *why)
+{
+    const char *text = why && why[0] ? why : jam_strerror(st);
+    switch (st) {
+    case JAM_ENOMEM:
+        PyErr_SetString(PyExc_MemoryError, text);
+        break;
+    case JAM_EIO:
+        PyErr_SetString(PyExc_OSError, text);
+        break;
+    case JAM_ENOTSUP:
+        PyErr_SetString(PyExc_NotImplementedError, text);
+        break;
+    default: /* JAM_EINVAL, JAM_ERANGE, JAM_ELIMIT: the input asks too much */
+        PyErr_SetString(PyExc_ValueError, text);
+        break;
+    }
+    return NULL;
+}
+
+#define POLL_NS 50000000L
+
+static void later(struct timespec *t)
+{
+    clock_gettime(CLOCK_MONOTONIC, t);
+    t->tv_nsec += POLL_NS;
+    if (t->tv_nsec >= 1000000000L) {
+        t->tv_nsec -= 1000000000L;
+        t->tv_sec++;
+    }
+}
+
+void ext_release(struct ext_nogil *g)
+{
+    g->interrupted = false;
+    later(&g->next);
+    g->state = PyEval_SaveThread();
+}
+
+bool ext_poll(struct ext_nogil *g)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (now.tv_sec < g->next.tv_sec ||
+        (now.tv_sec == g->next.tv_sec && now.tv_nsec < g->next.tv_nsec))
+        return g->interrupted;
+    PyEval_RestoreThread(g->state);
+    g->interrupted = g->interrupted || PyErr_CheckSignals() != 0;
+    g->state = PyEval_SaveThread();
+    later(&g->next);
+    return g->interrupted;
+}
+
+void ext_reacquire(struct ext_nogil *g)
+{
+    PyEval_RestoreThread(g->state);
+}
+
+static PyObject *version(PyObject *mod, PyObject *unused)
+{
+    (void)mod;
+    (void)unused;
+    return PyUnicode_FromString(jam_version());
+}
+
+static PyMethodDef functions[] = {
+    { "sweep", (PyCFunction)(void (*)(void))ext_sweep, METH_VARARGS | METH_KEYWORDS,
+      "sweep(model='slow', N=..., densities=..., seeds=1, ...) -> dict of arrays\n\n"
+      "The C half of jamscope.sweep (see there)." },
+    { "version", version, METH_NOARGS, "version() -> the C library's version" },
+    { NULL, NULL, 0, NULL },
+};
+
+static struct PyModuleDef module = {
+    PyModuleDef_HEAD_INIT,
+    .m_name = "jamscope._jamscope",
+    .m_doc = "The C extension under jamscope: simulations run in libjamscope.",
+    .m_size = -1,
+    .m_methods = functions,
+};
+
+PyMODINIT_FUNC PyInit__jamscope(void);
+PyMODINIT_FUNC PyInit__jamscope(void)
+{
+    import_array();
+    if (PyType_Ready(&ext_sim_type) < 0)
+        return NULL;
+    PyObject *m = PyModule_Create(&module);
+    if (!m)
+        return NULL;
+    Py_INCREF(&ext_sim_type);
+    if (PyModule_AddObject(m, "Sim", (PyObject *)&ext_sim_type) < 0) {
+        Py_DECREF(&ext_sim_type);
+        Py_DECREF(m);
+        return NULL;
+    }
+    return m;
+}

@@ -1,0 +1,607 @@
+/*
+ * jamscope.Sim: one jam_sim, made from keyword arguments named as the
+ * CLI's options are (model, N, K, init, lattice, window, tracers, ...),
+ * with its configuration as numpy arrays and its observables as dicts.
+ */
+#include <string.h>
+
+#include "ext.h"
+
+#define LINE_HORIZON_DEFAULT 1000
+
+/* The Python name of a config field, for messages ("init: ..."). */
+static const char *param_of(const char *field)
+{
+    static const char *names[][2] = {
+        { "n", "N" }, { "k", "K" }, { "horizon", "horizon" },
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strcmp(field, names[i][0]) == 0)
+            return names[i][1];
+    return field[0] ? field : "Sim";
+}
+
+static PyObject *fail_field(enum jam_status st, const char *field, const char *why)
+{
+    char text[400];
+    snprintf(text, sizeof text, "%s: %s", param_of(field), why);
+    return ext_fail(st, text);
+}
+
+static PyObject *sim_failed(SimObject *s, enum jam_status st)
+{
+    const struct jam_sim_error *e = jam_sim_error(s->sim);
+    return fail_field(st, e->field ? e->field : "", e->why[0] ? e->why : jam_strerror(st));
+}
+
+bool ext_sim_claim(SimObject *s)
+{
+    if (s->busy) {
+        PyErr_SetString(PyExc_RuntimeError,
+                        "this Sim is busy in another thread; use one Sim per thread");
+        return false;
+    }
+    s->busy = true;
+    return true;
+}
+
+void ext_sim_unclaim(SimObject *s)
+{
+    s->busy = false;
+}
+
+/* A size: None, or an int >= 1 (the CLI's -N, -K). */
+static bool size_arg(PyObject *o, const char *name, const char *why_zero, uint64_t *out)
+{
+    *out = 0;
+    if (!o || o == Py_None)
+        return true;
+    unsigned long long v = PyLong_AsUnsignedLongLong(o);
+    if (PyErr_Occurred()) {
+        PyErr_Clear();
+        PyErr_Format(PyExc_ValueError, "%s: expected a positive integer", name);
+        return false;
+    }
+    if (v == 0) {
+        PyErr_Format(PyExc_ValueError, "%s: %s", name, why_zero);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+/* A pair of sites (a, b), as window=(-50, 50) or tags=(0, 9). */
+static bool pair_arg(PyObject *o, const char *name, int64_t out[2])
+{
+    if (!PySequence_Check(o) || PySequence_Size(o) != 2) {
+        PyErr_Format(PyExc_ValueError, "%s: expected two sites (a, b)", name);
+        return false;
+    }
+    for (Py_ssize_t i = 0; i < 2; i++) {
+        PyObject *v = PySequence_GetItem(o, i);
+        long long x = v ? PyLong_AsLongLong(v) : -1;
+        Py_XDECREF(v);
+        if (PyErr_Occurred()) {
+            PyErr_Clear();
+            PyErr_Format(PyExc_ValueError, "%s: expected two integer sites (a, b)", name);
+            return false;
+        }
+        out[i] = x;
+    }
+    return true;
+}
+
+/* tracers=["forward@5", "backward"]: the CLI's --tracer values. */
+static bool tracers_arg(PyObject *o, struct jam_sim_config *cfg)
+{
+    if (!o || o == Py_None)
+        return true;
+    if (PyUnicode_Check(o) || !PySequence_Check(o)) {
+        PyErr_SetString(PyExc_ValueError,
+                        "tracers: expected a list such as ['forward@5', 'backward']");
+        return false;
+    }
+    Py_ssize_t count = PySequence_Size(o);
+    if (count > JAM_SIM_TRACERS) {
+        PyErr_Format(PyExc_ValueError, "tracers: at most %d tracers", JAM_SIM_TRACERS);
+        return false;
+    }
+    for (Py_ssize_t i = 0; i < count; i++) {
+        PyObject *item = PySequence_GetItem(o, i);
+        const char *arg = item && PyUnicode_Check(item) ? PyUnicode_AsUTF8(item) : NULL;
+        if (!arg) {
+            Py_XDECREF(item);
+            PyErr_Clear();
+            PyErr_SetString(PyExc_ValueError, "tracers: expected strings such as 'forward@5'");
+            return false;
+        }
+        const char *at = strchr(arg, '@');
+        size_t len = at ? (size_t)(at - arg) : strlen(arg);
+        enum jam_direction dir;
+        if (len == 7 && strncmp(arg, "forward", 7) == 0) {
+            dir = JAM_FORWARD;
+        } else if (len == 8 && strncmp(arg, "backward", 8) == 0) {
+            dir = JAM_BACKWARD;
+        } else {
+            PyErr_Format(PyExc_ValueError, "tracers: expected forward or backward[@X], got '%s'",
+                         arg);
+            Py_DECREF(item);
+            return false;
+        }
+        int64_t start = 0;
+        char why[256];
+        if (at && jam_parse_i64(at + 1, strlen(at + 1), (size_t)(at + 1 - arg),
+                                -(INT64_C(1) << 62), INT64_C(1) << 62, &start, why,
+                                sizeof why) != JAM_OK) {
+            PyErr_Format(PyExc_ValueError, "tracers: %s", why);
+            Py_DECREF(item);
+            return false;
+        }
+        Py_DECREF(item);
+        cfg->tracer_dir[i] = dir;
+        cfg->tracer_start[i] = start;
+    }
+    cfg->tracers = (size_t)count;
+    return true;
+}
+
+static bool choice(const char *name, const char *value, const char *const *names, int count,
+                   int *out)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(value, names[i]) == 0) {
+            *out = i;
+            return true;
+        }
+    PyErr_Format(PyExc_ValueError, "%s: unknown value '%s' (expected %s, %s%s%s)", name, value,
+                 names[0], names[1], count > 2 ? " or " : "", count > 2 ? names[2] : "");
+    return false;
+}
+
+static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
+                              "dual", "start", "rows", "lane_change", "horizon", "tags",
+                              "threads", NULL };
+    const char *model = "slow", *init = NULL, *lattice = "ring", *rows = "closed",
+               *lanes = "left-first";
+    PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
+             *tags = NULL;
+    int dual = 0;
+    unsigned long long start = 0;
+    unsigned threads = 1;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOI", kwlist, &model, &n_obj,
+                                     &k_obj, &init, &lattice, &window, &tracers, &dual, &start,
+                                     &rows, &lanes, &horizon, &tags, &threads))
+        return -1;
+    if (self->sim) {
+        PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
+        return -1;
+    }
+    if (!init) {
+        PyErr_SetString(PyExc_ValueError, "init: an initial configuration is required "
+                                          "(e.g. init='0011011100010')");
+        return -1;
+    }
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = model;
+    cfg.lattice = lattice;
+    cfg.dual = dual;
+    cfg.start = start;
+    cfg.threads = threads;
+    static const char *const row_names[] = { "closed", "periodic" };
+    static const char *const lane_names[] = { "left-first", "right-first", "none" };
+    static const enum jam_lane_change lane_of[] = { JAM_LANE_LEFT_FIRST, JAM_LANE_RIGHT_FIRST,
+                                                    JAM_LANE_NONE };
+    int r, l;
+    if (!choice("rows", rows, row_names, 2, &r) || !choice("lane_change", lanes, lane_names, 3, &l))
+        return -1;
+    cfg.rows = r ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
+    cfg.lane_change = lane_of[l];
+    if (!size_arg(n_obj, "N", "the ring needs at least one site", &cfg.n) ||
+        !size_arg(k_obj, "K", "the road needs at least one row", &cfg.k))
+        return -1;
+    bool road = strcmp(model, "road2d") == 0;
+    if (cfg.k && !road) {
+        PyErr_SetString(PyExc_ValueError, "K: rows need model='road2d'");
+        return -1;
+    }
+    if (!road)
+        cfg.k = 1;
+    bool line = strcmp(lattice, "line") == 0;
+    if (line) {
+        if (!window || window == Py_None) {
+            PyErr_SetString(PyExc_ValueError, "lattice: the line needs window=(a, b)");
+            return -1;
+        }
+        if (cfg.n) {
+            PyErr_SetString(PyExc_ValueError, "N: the line has no size; give window=(a, b)");
+            return -1;
+        }
+    } else if (window && window != Py_None) {
+        PyErr_SetString(PyExc_ValueError, "window: a window needs lattice='line'");
+        return -1;
+    }
+    if (window && window != Py_None) {
+        int64_t w[2];
+        if (!pair_arg(window, "window", w))
+            return -1;
+        cfg.window_first = w[0];
+        cfg.window_last = w[1];
+    }
+    if (tags && tags != Py_None) {
+        if (!pair_arg(tags, "tags", cfg.tags))
+            return -1;
+        cfg.tagged = true;
+    }
+    uint64_t h = LINE_HORIZON_DEFAULT;
+    if (horizon && horizon != Py_None && !size_arg(horizon, "horizon", "at least 1 step", &h))
+        return -1;
+    cfg.horizon = h;
+    if (!tracers_arg(tracers, &cfg))
+        return -1;
+    self->init = strdup(init);
+    if (!self->init) {
+        PyErr_NoMemory();
+        return -1;
+    }
+    cfg.init = self->init;
+    struct jam_sim_error err = { 0 };
+    enum jam_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = jam_sim_create_why(&cfg, &self->sim, &err);
+    Py_END_ALLOW_THREADS
+    if (st != JAM_OK) {
+        fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
+        return -1;
+    }
+    self->jumps = !road && !line && cfg.tracers == 0;
+    self->line = line;
+    self->horizon = line ? h : 0;
+    return 0;
+}
+
+static void sim_dealloc(SimObject *self)
+{
+    jam_sim_destroy(self->sim);
+    free(self->init);
+    Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+static bool ready(SimObject *self)
+{
+    if (!self->sim) {
+        PyErr_SetString(PyExc_RuntimeError, "this Sim was not made (its __init__ failed)");
+        return false;
+    }
+    return ext_sim_claim(self);
+}
+
+/* Steps in pieces of about this many cells between polls for Ctrl-C. */
+#define CELLS_PER_POLL (UINT64_C(1) << 22)
+
+static PyObject *sim_step(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "steps", NULL };
+    unsigned long long steps = 1;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|K", kwlist, &steps) || !ready(self))
+        return NULL;
+    uint64_t cells = (uint64_t)jam_sim_sites(self->sim) * jam_sim_rows(self->sim);
+    uint64_t piece = self->jumps ? steps : CELLS_PER_POLL / (cells ? cells : 1) + 1;
+    enum jam_status st = JAM_OK;
+    struct ext_nogil g;
+    ext_release(&g);
+    for (uint64_t done = 0; done < steps && st == JAM_OK && !ext_poll(&g);) {
+        uint64_t now = steps - done < piece ? steps - done : piece;
+        st = jam_sim_step(self->sim, now);
+        done += now;
+    }
+    ext_reacquire(&g);
+    ext_sim_unclaim(self);
+    if (g.interrupted)
+        return NULL;
+    if (st != JAM_OK)
+        return sim_failed(self, st);
+    Py_RETURN_NONE;
+}
+
+static PyObject *fraction(uint64_t num, uint64_t den, bool negative)
+{
+    static PyObject *cls;
+    if (!cls) {
+        PyObject *m = PyImport_ImportModule("fractions");
+        cls = m ? PyObject_GetAttrString(m, "Fraction") : NULL;
+        Py_XDECREF(m);
+        if (!cls)
+            return NULL;
+    }
+    return PyObject_CallFunction(cls, "LK", negative ? -(long long)num : (long long)num,
+                                 (unsigned long long)den);
+}
+
+/* d[key] = value, stealing the value; false on failure. */
+static bool put(PyObject *d, const char *key, PyObject *value)
+{
+    if (!value)
+        return false;
+    int rc = PyDict_SetItemString(d, key, value);
+    Py_DECREF(value);
+    return rc == 0;
+}
+
+static bool put_u(PyObject *d, const char *key, uint64_t v)
+{
+    return put(d, key, PyLong_FromUnsignedLongLong(v));
+}
+
+static PyObject *observe_road(SimObject *self)
+{
+    size_t k = jam_sim_rows(self->sim), n = jam_sim_sites(self->sim);
+    npy_intp dims[1] = { (npy_intp)k };
+    PyObject *rd = PyArray_SimpleNew(1, dims, NPY_FLOAT64), *rv = PyArray_SimpleNew(1, dims,
+                                                                                  NPY_FLOAT64);
+    uint64_t *rp = calloc(k, sizeof *rp), *rf = calloc(k, sizeof *rf);
+    PyObject *d = NULL;
+    struct jam_road_observables o;
+    enum jam_status st = rd && rv && rp && rf ? jam_sim_observe_road(self->sim, &o, rp, rf)
+                                              : JAM_ENOMEM;
+    if (st != JAM_OK) {
+        if (!PyErr_Occurred())
+            sim_failed(self, st);
+        goto done;
+    }
+    double *pd = PyArray_DATA((PyArrayObject *)rd), *pv = PyArray_DATA((PyArrayObject *)rv);
+    for (size_t y = 0; y < k; y++) {
+        pd[y] = (double)rp[y] / (double)n;
+        pv[y] = rp[y] ? (double)rf[y] / (double)rp[y] : 0.0;
+    }
+    d = PyDict_New();
+    bool ok = d && put_u(d, "t", jam_sim_time(self->sim)) &&
+              put(d, "density", PyFloat_FromDouble((double)o.particles / (double)o.sites)) &&
+              put(d, "velocity", PyFloat_FromDouble(o.particles ? (double)o.forward /
+                                                                       (double)o.particles
+                                                                 : 0.0)) &&
+              put_u(d, "free", o.forward) && put_u(d, "clusters", o.clusters) &&
+              put_u(d, "hole_clusters", o.hole_clusters) && put_u(d, "m", o.particles) &&
+              put_u(d, "moves", o.forward) && put_u(d, "longest_cluster", o.longest_cluster) &&
+              put_u(d, "longest_hole_cluster", o.longest_hole_cluster) &&
+              put_u(d, "lane_left", o.left) && put_u(d, "lane_right", o.right) &&
+              PyDict_SetItemString(d, "row_density", rd) == 0 &&
+              PyDict_SetItemString(d, "row_velocity", rv) == 0;
+    if (!ok)
+        Py_CLEAR(d);
+done:
+    Py_XDECREF(rd);
+    Py_XDECREF(rv);
+    free(rp);
+    free(rf);
+    return d;
+}
+
+static void tracer_key(char *buf, size_t len, size_t k, const char *what)
+{
+    if (k == 0)
+        snprintf(buf, len, "tracer_%s", what);
+    else
+        snprintf(buf, len, "tracer%zu_%s", k + 1, what);
+}
+
+static PyObject *sim_observe(SimObject *self, PyObject *unused)
+{
+    (void)unused;
+    if (!ready(self))
+        return NULL;
+    PyObject *d = NULL;
+    if (jam_sim_is_road(self->sim)) {
+        d = observe_road(self);
+        ext_sim_unclaim(self);
+        return d;
+    }
+    struct jam_observables o;
+    enum jam_status st = jam_sim_observe(self->sim, &o);
+    if (st != JAM_OK)
+        goto failed;
+    uint64_t num, den, t = jam_sim_time(self->sim);
+    jam_observables_velocity_exact(&o, &num, &den);
+    d = PyDict_New();
+    bool ok = d && put_u(d, "t", t) &&
+              put(d, "density", PyFloat_FromDouble((double)o.particles / (double)o.sites)) &&
+              put(d, "velocity", PyFloat_FromDouble(jam_observables_velocity(&o))) &&
+              put_u(d, "free", o.free) && put_u(d, "clusters", o.clusters) &&
+              put_u(d, "hole_clusters", o.hole_clusters) && put_u(d, "m", o.particles) &&
+              put_u(d, "moves", o.moves) && put_u(d, "longest_cluster", o.longest_cluster) &&
+              put_u(d, "longest_hole_cluster", o.longest_hole_cluster) &&
+              put(d, "velocity_exact", fraction(num, den, false));
+    int64_t at[2];
+    struct jam_observables between;
+    if (ok && (st = jam_sim_tags(self->sim, at, &between)) == JAM_OK)
+        ok = put(d, "tag_left", PyLong_FromLongLong(at[0])) &&
+             put(d, "tag_right", PyLong_FromLongLong(at[1])) &&
+             put(d, "tag_velocity", PyFloat_FromDouble(jam_observables_velocity(&between)));
+    for (size_t k = 0; ok && k < jam_sim_tracer_count(self->sim); k++) {
+        const struct jam_tracer *tr = jam_sim_tracer(self->sim, k);
+        char kx[40], ks[40], kv[40];
+        tracer_key(kx, sizeof kx, k, "x");
+        tracer_key(ks, sizeof ks, k, "s");
+        tracer_key(kv, sizeof kv, k, "v");
+        ok = put(d, kx, PyLong_FromLongLong(tr->y)) && put(d, ks, PyLong_FromLongLong(tr->s));
+        if (ok && t > 0)
+            ok = put(d, kv, PyFloat_FromDouble((double)tr->s / (double)t));
+        else if (ok)
+            ok = PyDict_SetItemString(d, kv, Py_None) == 0;
+    }
+    ext_sim_unclaim(self);
+    if (!ok)
+        Py_CLEAR(d);
+    return d;
+failed:
+    ext_sim_unclaim(self);
+    return sim_failed(self, st);
+}
+
+static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwlist[] = { "max_steps", NULL };
+    unsigned long long max_steps = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|K", kwlist, &max_steps) || !ready(self))
+        return NULL;
+    if (self->line) {
+        ext_sim_unclaim(self);
+        PyErr_SetString(PyExc_ValueError,
+                        "summary: the line has no period; summaries are for rings and roads");
+        return NULL;
+    }
+    struct jam_sim_summary s;
+    enum jam_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = jam_sim_summary(self->sim, max_steps, &s);
+    Py_END_ALLOW_THREADS
+    ext_sim_unclaim(self);
+    if (st == JAM_ELIMIT) {
+        PyErr_Format(PyExc_ValueError, "summary: no period within %llu steps; raise max_steps",
+                     max_steps ? max_steps
+                               : 16ULL * jam_sim_sites(self->sim) * jam_sim_rows(self->sim) +
+                                     1024);
+        return NULL;
+    }
+    if (st != JAM_OK)
+        return ext_fail(st, "summary: failed");
+    PyObject *d = PyDict_New();
+    if (d && put_u(d, "transient", s.transient) && put_u(d, "period", s.period) &&
+        put(d, "velocity", fraction(s.velocity_num, s.velocity_den, false)) &&
+        put(d, "predicted_velocity", fraction(s.predicted_num, s.predicted_den, false)) &&
+        put(d, "prediction", PyUnicode_FromString(jam_sim_is_road(self->sim)
+                                                      ? "upper bound (Theorem 2D-th)"
+                                                      : "Theorems 1D-th and 1D-speedy-th")))
+        return d;
+    Py_XDECREF(d);
+    return NULL;
+}
+
+static PyObject *get_state(SimObject *self, void *closure)
+{
+    (void)closure;
+    if (!ready(self))
+        return NULL;
+    PyObject *a = ext_state_array(self->sim);
+    ext_sim_unclaim(self);
+    return a;
+}
+
+static PyObject *get_t(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyLong_FromUnsignedLongLong(jam_sim_time(self->sim)) : NULL;
+}
+
+static PyObject *get_n(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyLong_FromSize_t(jam_sim_sites(self->sim)) : NULL;
+}
+
+static PyObject *get_k(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyLong_FromSize_t(jam_sim_rows(self->sim)) : NULL;
+}
+
+static PyObject *get_m(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyLong_FromSize_t(jam_sim_particles(self->sim)) : NULL;
+}
+
+static PyObject *get_model(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyUnicode_FromString(jam_sim_model_name(self->sim)) : NULL;
+}
+
+static PyObject *get_lattice(SimObject *self, void *closure)
+{
+    (void)closure;
+    return self->sim ? PyUnicode_FromString(self->line ? "line" : "ring") : NULL;
+}
+
+static PyObject *get_horizon(SimObject *self, void *closure)
+{
+    (void)closure;
+    if (!self->line)
+        Py_RETURN_NONE;
+    return PyLong_FromUnsignedLongLong(self->horizon);
+}
+
+static PyObject *sim_repr(SimObject *self)
+{
+    if (!self->sim)
+        return PyUnicode_FromString("<jamscope.Sim (not made)>");
+    return PyUnicode_FromFormat("<jamscope.Sim model=%s init=%s N=%zu K=%zu t=%llu>",
+                                jam_sim_model_name(self->sim), self->init,
+                                jam_sim_sites(self->sim), jam_sim_rows(self->sim),
+                                (unsigned long long)jam_sim_time(self->sim));
+}
+
+static PyGetSetDef getset[] = {
+    { "t", (getter)get_t, NULL, "The current step: the steps taken (plus start).", NULL },
+    { "N", (getter)get_n, NULL, "Sites: the ring's, or the line's window's width.", NULL },
+    { "K", (getter)get_k, NULL, "Rows: 1 for the one-lane models.", NULL },
+    { "m", (getter)get_m, NULL, "Particles.", NULL },
+    { "model", (getter)get_model, NULL, "'slow', 'speedy' or 'road2d'.", NULL },
+    { "lattice", (getter)get_lattice, NULL, "'ring' or 'line'.", NULL },
+    { "horizon", (getter)get_horizon, NULL,
+      "The line: the steps it was made for (None on a ring).", NULL },
+    { "state", (getter)get_state, NULL,
+      "The configuration now, as a new numpy uint8 array of 0/1: shape (N,), or (K, N)\n"
+      "for the road (row y is lane y).  A copy: the simulation keeps bits.", NULL },
+    { NULL, NULL, NULL, NULL, NULL },
+};
+
+static PyMethodDef methods[] = {
+    { "step", (PyCFunction)(void (*)(void))sim_step, METH_VARARGS | METH_KEYWORDS,
+      "step(steps=1)\n\nAdvances `steps` steps.  A ring without tracers jumps there exactly\n"
+      "in O(N); other lattices step, releasing the GIL; Ctrl-C interrupts." },
+    { "observe", (PyCFunction)sim_observe, METH_NOARGS,
+      "observe() -> dict\n\nThe current step's record, keyed as `jamscope stats`' CSV\n"
+      "columns: t, density, velocity, free, clusters, hole_clusters, m, moves,\n"
+      "longest_cluster, longest_hole_cluster; velocity_exact (a Fraction); tracer_x,\n"
+      "tracer_s, tracer_v (tracer2_x, ... for more); tag_left, tag_right,\n"
+      "tag_velocity; the road: lane_left, lane_right and row_density, row_velocity\n"
+      "(arrays of K)." },
+    { "summary", (PyCFunction)(void (*)(void))sim_summary, METH_VARARGS | METH_KEYWORDS,
+      "summary(max_steps=0) -> dict\n\nThe exact summary of the orbit from the current step:\n"
+      "transient (the first t with T^t X periodic), period, velocity in the periodic\n"
+      "regime and the paper's predicted_velocity, as Fractions.  Rings and roads;\n"
+      "ValueError on the line, or when no period is found within max_steps\n"
+      "(0: 16 N K + 1024).  The Sim itself does not move." },
+    { "diagram", (PyCFunction)(void (*)(void))ext_sim_diagram, METH_VARARGS | METH_KEYWORDS,
+      "diagram(steps, width=None, height=None) -> numpy array\n\n"
+      "The space-time diagram of rows t, t+1, ..., t+steps, advancing the Sim by\n"
+      "`steps`.  Without a size: the exact cells, uint8 of shape (steps+1, N), or\n"
+      "(steps+1, K, N) for the road.  With width and/or height (a missing one is N,\n"
+      "or steps+1): float64 densities of shape (height, width) (road: (height, K,\n"
+      "width)), each the exact area-weighted share of occupied cells under the\n"
+      "pixel, computed streaming (memory: the array and one row).  Releases the\n"
+      "GIL; Ctrl-C interrupts." },
+    { "_save_diagram", (PyCFunction)(void (*)(void))ext_sim_save_diagram,
+      METH_VARARGS | METH_KEYWORDS,
+      "_save_diagram(fd, steps, format, ...): the C half of jamscope.Sim.save_diagram." },
+    { "_animate", (PyCFunction)(void (*)(void))ext_sim_animate, METH_VARARGS | METH_KEYWORDS,
+      "_animate(fd, steps, ...): the C half of jamscope.Sim.animate." },
+    { NULL, NULL, 0, NULL },
+};
+
+PyTypeObject ext_sim_type = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "jamscope._jamscope.Sim",
+    .tp_basicsize = sizeof(SimObject),
+    .tp_dealloc = (destructor)sim_dealloc,
+    .tp_repr = (reprfunc)sim_repr,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE,
+    .tp_doc = "The simulation under jamscope.Sim (see there).",
+    .tp_methods = methods,
+    .tp_getset = getset,
+    .tp_init = (initproc)sim_init,
+    .tp_new = PyType_GenericNew,
+};

@@ -1,0 +1,351 @@
+/*
+ * jamscope.sweep: the density sweep of `jamscope sweep`, point for point
+ * (jam_sweep_point and jam_sweep_road_point), on threads with the GIL
+ * released, into numpy arrays keyed as the CLI's CSV columns.
+ */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "ext.h"
+
+#define VARIANTS 16
+
+struct sweep {
+    struct jam_model model;
+    bool road;
+    struct jam_road_rules rules;
+    size_t ks[VARIANTS], k_count;
+    enum jam_lane_change lanes[VARIANTS];
+    size_t lane_count;
+    size_t n;
+    double *rhos;
+    size_t rho_count;
+    uint64_t seeds, steps;
+    bool tracers;
+    struct jam_sweep_result *results;
+    enum jam_status *status;
+    size_t total;
+    atomic_size_t next, done;
+    atomic_bool cancel;
+};
+
+/* Point i: variant-major (K, then lane rule), then density, then seed. */
+static size_t point_k(const struct sweep *sw, size_t i)
+{
+    return sw->road ? sw->ks[i / (sw->rho_count * sw->seeds) / sw->lane_count] : 1;
+}
+
+static enum jam_lane_change point_lanes(const struct sweep *sw, size_t i)
+{
+    return sw->road ? sw->lanes[i / (sw->rho_count * sw->seeds) % sw->lane_count]
+                    : JAM_LANE_LEFT_FIRST;
+}
+
+static double point_rho(const struct sweep *sw, size_t i)
+{
+    return sw->rhos[(i / sw->seeds) % sw->rho_count];
+}
+
+static void *worker(void *arg)
+{
+    struct sweep *sw = arg;
+    for (;;) {
+        size_t i = atomic_fetch_add(&sw->next, 1);
+        if (i >= sw->total || atomic_load(&sw->cancel))
+            break;
+        uint64_t seed = 1 + i % sw->seeds;
+        if (sw->road) {
+            struct jam_road_rules rules = sw->rules;
+            rules.lanes = point_lanes(sw, i);
+            sw->status[i] = jam_sweep_road_point(&rules, sw->n, point_k(sw, i), point_rho(sw, i),
+                                                 seed, sw->steps, &sw->results[i]);
+        } else {
+            sw->status[i] = jam_sweep_point(&sw->model, sw->n, point_rho(sw, i), seed, sw->steps,
+                                            sw->tracers, &sw->results[i]);
+        }
+        atomic_fetch_add(&sw->done, 1);
+    }
+    return NULL;
+}
+
+/* Runs every point on `threads` threads, this one polling for Ctrl-C. */
+static bool run(struct sweep *sw, unsigned threads)
+{
+    pthread_t ids[64];
+    unsigned started = 0;
+    struct ext_nogil g;
+    ext_release(&g);
+    for (; started < threads && started < 64; started++)
+        if (pthread_create(&ids[started], NULL, worker, sw) != 0)
+            break;
+    if (started == 0)
+        worker(sw);
+    while (atomic_load(&sw->done) < sw->total && started) {
+        if (ext_poll(&g)) {
+            atomic_store(&sw->cancel, true);
+            break;
+        }
+        usleep(10000);
+        /* Workers that found nothing left have ended; stop waiting. */
+        if (atomic_load(&sw->next) >= sw->total + started)
+            break;
+    }
+    for (unsigned i = 0; i < started; i++)
+        pthread_join(ids[i], NULL);
+    ext_reacquire(&g);
+    return !g.interrupted;
+}
+
+static bool list_arg(PyObject *o, const char *name, PyObject **seq)
+{
+    *seq = PySequence_Fast(o, name);
+    return *seq != NULL;
+}
+
+static PyObject *array(int type, size_t count, void **data)
+{
+    npy_intp dims[1] = { (npy_intp)count };
+    PyObject *a = PyArray_SimpleNew(1, dims, type);
+    *data = a ? PyArray_DATA((PyArrayObject *)a) : NULL;
+    return a;
+}
+
+static PyObject *results(const struct sweep *sw)
+{
+    static PyObject *fraction;
+    if (!fraction) {
+        PyObject *m = PyImport_ImportModule("fractions");
+        fraction = m ? PyObject_GetAttrString(m, "Fraction") : NULL;
+        Py_XDECREF(m);
+        if (!fraction)
+            return NULL;
+    }
+    size_t c = sw->total;
+    void *unused;
+    double *rho, *v, *flow, *fw = NULL, *bw = NULL;
+    int64_t *seed, *tr, *per, *m, *k = NULL;
+    PyObject *d = PyDict_New();
+    PyObject *a_rho = array(NPY_FLOAT64, c, (void **)&rho),
+             *a_seed = array(NPY_INT64, c, (void **)&seed),
+             *a_v = array(NPY_FLOAT64, c, (void **)&v),
+             *a_flow = array(NPY_FLOAT64, c, (void **)&flow),
+             *a_tr = array(NPY_INT64, c, (void **)&tr),
+             *a_per = array(NPY_INT64, c, (void **)&per),
+             *a_m = array(NPY_INT64, c, (void **)&m),
+             *a_exact = array(NPY_OBJECT, c, &unused);
+    PyObject *a_fw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
+    PyObject *a_bw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
+    PyObject *a_k = sw->road ? array(NPY_INT64, c, (void **)&k) : NULL;
+    PyObject *a_lane = sw->road ? PyList_New((Py_ssize_t)c) : NULL;
+    bool ok = d && a_rho && a_seed && a_v && a_flow && a_tr && a_per && a_m && a_exact &&
+              (!sw->tracers || (a_fw && a_bw)) && (!sw->road || (a_k && a_lane));
+    for (size_t i = 0; ok && i < c; i++) {
+        const struct jam_sweep_result *r = &sw->results[i];
+        rho[i] = point_rho(sw, i);
+        seed[i] = (int64_t)(1 + i % sw->seeds);
+        v[i] = r->v_den ? (double)r->v_num / (double)r->v_den : 0;
+        flow[i] = (double)r->m / ((double)sw->n * (double)point_k(sw, i)) * v[i];
+        tr[i] = r->periodic ? (int64_t)r->transient : -1;
+        per[i] = r->periodic ? (int64_t)r->period : -1;
+        m[i] = (int64_t)r->m;
+        PyObject *f = PyObject_CallFunction(fraction, "KK", (unsigned long long)r->v_num,
+                                            (unsigned long long)(r->v_den ? r->v_den : 1));
+        if (!f) {
+            ok = false;
+            break;
+        }
+        PyArray_SETITEM((PyArrayObject *)a_exact, PyArray_GETPTR1((PyArrayObject *)a_exact,
+                                                                  (npy_intp)i), f);
+        Py_DECREF(f);
+        if (sw->tracers) {
+            fw[i] = r->tracers ? (double)r->fw_num / (double)r->fw_den : NAN;
+            bw[i] = r->tracers ? (double)r->bw_num / (double)r->bw_den : NAN;
+        }
+        if (sw->road) {
+            k[i] = (int64_t)point_k(sw, i);
+            enum jam_lane_change l = point_lanes(sw, i);
+            PyList_SET_ITEM(a_lane, (Py_ssize_t)i,
+                            PyUnicode_FromString(l == JAM_LANE_NONE ? "none"
+                                                 : l == JAM_LANE_RIGHT_FIRST ? "right-first"
+                                                                             : "left-first"));
+        }
+    }
+    if (ok) {
+        struct {
+            const char *key;
+            PyObject *value;
+        } cols[] = { { "density", a_rho }, { "rho", a_rho }, { "seed", a_seed },
+                     { "velocity", a_v }, { "flow", a_flow }, { "transient", a_tr },
+                     { "period", a_per }, { "m", a_m }, { "velocity_exact", a_exact },
+                     { "tracer_forward", a_fw }, { "tracer_backward", a_bw }, { "K", a_k },
+                     { "lane_change", a_lane } };
+        for (size_t i = 0; ok && i < sizeof cols / sizeof cols[0]; i++)
+            if (cols[i].value)
+                ok = PyDict_SetItemString(d, cols[i].key, cols[i].value) == 0;
+    }
+    PyObject *all[] = { a_rho, a_seed, a_v, a_flow, a_tr, a_per, a_m, a_exact, a_fw, a_bw,
+                        a_k, a_lane };
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        Py_XDECREF(all[i]);
+    if (!ok)
+        Py_CLEAR(d);
+    return d;
+}
+
+/* K=3 or K=[1, 2, 4]; lane_change='none' or a list of rules. */
+static bool variants(PyObject *k_obj, PyObject *lane_obj, struct sweep *sw)
+{
+    sw->k_count = 0;
+    if (!k_obj || k_obj == Py_None) {
+        sw->ks[sw->k_count++] = 1;
+    } else {
+        PyObject *seq = PyLong_Check(k_obj) ? PyTuple_Pack(1, k_obj) : PySequence_Fast(k_obj, "K");
+        if (!seq)
+            return false;
+        Py_ssize_t c = PySequence_Fast_GET_SIZE(seq);
+        for (Py_ssize_t i = 0; i < c; i++) {
+            long long v = PyLong_AsLongLong(PySequence_Fast_GET_ITEM(seq, i));
+            if (PyErr_Occurred() || v < 1 || v > (1LL << 32) || sw->k_count == VARIANTS) {
+                Py_DECREF(seq);
+                PyErr_Clear();
+                PyErr_Format(PyExc_ValueError, "K: expected up to %d row counts of at least 1",
+                             VARIANTS);
+                return false;
+            }
+            sw->ks[sw->k_count++] = (size_t)v;
+        }
+        Py_DECREF(seq);
+    }
+    sw->lane_count = 0;
+    if (!lane_obj || lane_obj == Py_None) {
+        sw->lanes[sw->lane_count++] = JAM_LANE_LEFT_FIRST;
+        return true;
+    }
+    PyObject *seq = PyUnicode_Check(lane_obj) ? PyTuple_Pack(1, lane_obj)
+                                              : PySequence_Fast(lane_obj, "lane_change");
+    if (!seq)
+        return false;
+    Py_ssize_t c = PySequence_Fast_GET_SIZE(seq);
+    for (Py_ssize_t i = 0; i < c; i++) {
+        PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
+        const char *s = PyUnicode_Check(item) ? PyUnicode_AsUTF8(item) : NULL;
+        enum jam_lane_change l;
+        if (s && strcmp(s, "left-first") == 0)
+            l = JAM_LANE_LEFT_FIRST;
+        else if (s && strcmp(s, "right-first") == 0)
+            l = JAM_LANE_RIGHT_FIRST;
+        else if (s && strcmp(s, "none") == 0)
+            l = JAM_LANE_NONE;
+        else {
+            Py_DECREF(seq);
+            PyErr_Format(PyExc_ValueError, "lane_change: unknown rule '%s' (expected left-first, "
+                         "right-first or none)", s ? s : "?");
+            return false;
+        }
+        if (sw->lane_count == VARIANTS) {
+            Py_DECREF(seq);
+            PyErr_Format(PyExc_ValueError, "lane_change: at most %d rules", VARIANTS);
+            return false;
+        }
+        sw->lanes[sw->lane_count++] = l;
+    }
+    Py_DECREF(seq);
+    return true;
+}
+
+PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
+{
+    (void)mod;
+    static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
+                              "K", "lane_change", "rows", "threads", NULL };
+    const char *model = "slow", *rows = "closed";
+    unsigned long long n = 0, seeds = 1, steps = 0;
+    PyObject *densities = NULL, *k_obj = NULL, *lane_obj = NULL;
+    int tracers = 0, dual = 0;
+    unsigned threads = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsI", kwlist, &model, &n, &densities,
+                                     &seeds, &steps, &tracers, &dual, &k_obj, &lane_obj, &rows,
+                                     &threads))
+        return NULL;
+    struct sweep sw = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
+    sw.road = strcmp(model, "road2d") == 0;
+    if (!sw.road && jam_rule_from_name(model, &sw.model.rule) != JAM_OK) {
+        PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy or "
+                     "road2d)", model);
+        return NULL;
+    }
+    sw.model.dual = dual;
+    jam_road_rules_defaults(&sw.rules);
+    sw.rules.dual = dual;
+    if (strcmp(rows, "closed") == 0)
+        sw.rules.rows = JAM_ROWS_CLOSED;
+    else if (strcmp(rows, "periodic") == 0)
+        sw.rules.rows = JAM_ROWS_PERIODIC;
+    else
+        return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed or periodic)");
+    if (n == 0)
+        return ext_fail(JAM_EINVAL, "N: the ring needs at least one site");
+    if (seeds == 0)
+        return ext_fail(JAM_EINVAL, "seeds: at least 1");
+    if (!sw.road && ((k_obj && k_obj != Py_None) || (lane_obj && lane_obj != Py_None)))
+        return ext_fail(JAM_EINVAL, "K: rows need model='road2d'");
+    if (sw.road && tracers)
+        return ext_fail(JAM_EINVAL, "tracers: tracers follow the 1D models");
+    if (!densities)
+        return ext_fail(JAM_EINVAL, "densities: give the densities, e.g. "
+                        "numpy.linspace(0.05, 0.95, 19)");
+    if (!variants(k_obj, lane_obj, &sw))
+        return NULL;
+    PyObject *seq;
+    if (!list_arg(densities, "densities: expected a sequence of densities", &seq))
+        return NULL;
+    sw.rho_count = (size_t)PySequence_Fast_GET_SIZE(seq);
+    sw.rhos = calloc(sw.rho_count ? sw.rho_count : 1, sizeof *sw.rhos);
+    for (size_t i = 0; sw.rhos && i < sw.rho_count; i++) {
+        double r = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i));
+        if (PyErr_Occurred() || !(r >= 0 && r <= 1)) {
+            PyErr_Clear();
+            Py_DECREF(seq);
+            free(sw.rhos);
+            return ext_fail(JAM_EINVAL, "densities: each must be a number in [0, 1]");
+        }
+        sw.rhos[i] = r;
+    }
+    Py_DECREF(seq);
+    size_t variants_count = sw.road ? sw.k_count * sw.lane_count : 1;
+    sw.total = variants_count * sw.rho_count * (size_t)sw.seeds;
+    sw.results = calloc(sw.total ? sw.total : 1, sizeof *sw.results);
+    sw.status = calloc(sw.total ? sw.total : 1, sizeof *sw.status);
+    PyObject *out = NULL;
+    if (!sw.rhos || !sw.results || !sw.status) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    atomic_init(&sw.next, 0);
+    atomic_init(&sw.done, 0);
+    atomic_init(&sw.cancel, false);
+    if (!threads) {
+        long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = cores > 0 ? (unsigned)cores : 1;
+    }
+    if (threads > sw.total)
+        threads = sw.total ? (unsigned)sw.total : 1;
+    if (!run(&sw, threads))
+        goto done;
+    /* As in the CLI: a point whose regime was not found has no period;
+     * only memory fails the sweep. */
+    for (size_t i = 0; i < sw.total; i++)
+        if (sw.status[i] == JAM_ENOMEM) {
+            PyErr_NoMemory();
+            goto done;
+        }
+    out = results(&sw);
+done:
+    free(sw.rhos);
+    free(sw.results);
+    free(sw.status);
+    return out;
+}

@@ -1,0 +1,169 @@
+"""jamscope: the traffic models of M. Blank's *Variational principles in the
+analysis of traffic flows* (2000), simulated exactly in C.
+
+Every model runs in the C library (libjamscope); this package hands its
+configurations and diagrams to numpy, its exact velocities as Fractions,
+and writes the command line's files (PNG diagrams, figures, GIFs) through
+the same C code::
+
+    import jamscope
+    sim = jamscope.Sim(model="slow", init="0011011100010")
+    d = sim.diagram(steps=7)          # uint8 (8, 13), the paper's Fig. 1D-ex-fig
+    sim.summary()                     # {'transient': 4, 'period': 13, ...}
+
+Long calls release the GIL and stop on Ctrl-C (KeyboardInterrupt) within
+a twentieth of a second, leaving no partial file.  Bad input raises
+ValueError with the message the CLI prints; files raise OSError.
+"""
+
+import os as _os
+
+import numpy as _np
+
+from . import _jamscope
+from ._output import output_file as _output_file
+
+__all__ = ["Sim", "sweep", "animate", "save_diagram", "__version__"]
+__version__ = _jamscope.version()
+
+_DIAGRAM_FORMATS = ("png", "pdf", "svg")
+
+
+def _format_of(path, given, allowed, what):
+    """The format a file gets: its name's extension, which `given` (if
+    any) must agree with; a file is never written under another format's
+    name."""
+    ext = _os.path.splitext(_os.fspath(path))[1].lower().lstrip(".")
+    if given is not None and given not in allowed:
+        raise ValueError(f"format: {what} writes {', '.join(allowed)}, not '{given}'")
+    if ext in allowed:
+        if given is not None and given != ext:
+            raise ValueError(f"{path}: a .{ext} name for {given} output; name it .{given}")
+        return ext
+    if given is not None and ext == "":
+        return given
+    raise ValueError(f"{path}: {what} writes {', '.join('.' + a for a in allowed)} "
+                     f"files (the name says which)")
+
+
+class Sim(_jamscope.Sim):
+    """One simulation of the paper's models, run in C.
+
+    Sim(model="slow", N=None, K=None, init=..., lattice="ring", window=None,
+        tracers=None, dual=False, start=0, rows="closed",
+        lane_change="left-first", horizon=None, tags=None, threads=1)
+
+    The keywords are the CLI's options: ``model`` is "slow", "speedy" or
+    "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
+    "blocked:k=1" for the road, "sturmian:rho=0.4", ...); ``N`` the sites
+    (from a literal when not given); ``K`` the road's rows.  ``lattice="line"``
+    with ``window=(a, b)`` simulates sites a..b of the unbounded line exactly,
+    for ``horizon`` steps (default 1000).  ``tracers`` are passive tracers
+    such as ``["forward@5", "backward"]`` (their positions are in observe());
+    ``tags=(a, b)`` follows two particles of the line.  ``start`` begins a
+    ring at that step, computed at once.  ``threads=2`` steps rings of 2^20
+    sites and more on two threads.
+
+    Attributes: t (the step), N, K, m, model, lattice, horizon, and state
+    (the configuration as a uint8 array, a copy).
+    """
+
+    def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
+                     scale=None, grid=False, window=4, axes=False, worldlines=False,
+                     title=None, format=None):
+        """Writes the space-time diagram of steps t..t+steps to `path`,
+        advancing the Sim, as `jamscope diagram` does.
+
+        A .png is the streamed diagram (cells at an integer scale, or
+        area-averaged into width x height); ``axes=True`` (and every .pdf or
+        .svg) makes the figure with axes, title and legend (world lines with
+        ``worldlines=True``).  ``style``: paper, flow, holes or density.  The
+        file appears whole when complete (written beside its name and
+        renamed); a symbolic link is written through.
+        """
+        fmt = _format_of(path, format, _DIAGRAM_FORMATS, "save_diagram")
+        if worldlines and not (axes or fmt != "png"):
+            raise ValueError("worldlines: world lines are drawn in figures: add axes=True")
+        if scale is not None and (width is not None or height is not None):
+            raise ValueError("scale: give scale or width/height, not both")
+        text = [
+            ("Software", f"jamscope {__version__}"),
+            ("Title", "space-time diagram"),
+            ("Model", self.model),
+            ("N", str(self.N)),
+            ("T", str(steps)),
+            ("Style", style),
+        ]
+        if title is None:
+            title = self._default_title()
+        with _output_file(path) as fd:
+            self._save_diagram(fd, steps, format=fmt, axes=bool(axes) or fmt != "png",
+                               style=style, width=width or 0, height=height or 0,
+                               scale=scale or 0, grid=grid, window=window,
+                               worldlines=worldlines, title=title, text=text)
+
+    def _default_title(self):
+        m, n, k = self.m, self.N, self.K
+        if self.model == "road2d":
+            return f"road2d, N = {n}, K = {k}, m = {m}, rho = {m / (n * k):.3g}"
+        if self.lattice == "line":
+            return f"{self.model}, a window of the line"
+        return f"{self.model}, N = {n}, m = {m}, rho = {m / n:.3g}"
+
+    def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,
+                view="strip", gl="osmesa", title=None):
+        """Writes an animated GIF of steps t..t+steps to `path`, advancing
+        the Sim, drawn with OpenGL shaders off-screen as `jamscope animate`
+        does: ``substeps`` images a step eased between, ``fps`` frames a
+        second, ``view`` "strip" or "ring", ``gl`` "osmesa" or "egl"."""
+        _format_of(path, "gif", ("gif",), "animate")
+        with _output_file(path) as fd:
+            self._animate(fd, steps, width=width, height=height, substeps=substeps, fps=fps,
+                          view=view, gl=gl, title=title)
+
+
+def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
+          dual=False, K=None, lane_change=None, rows="closed", threads=0):
+    """The fundamental diagram's sweep, as `jamscope sweep`: for every
+    density and seed 1..seeds, a ring of N sites with round(rho N)
+    particles (random:m=M,seed=S) run to its periodic regime (or `steps`
+    steps), measured there.  ``model="road2d"`` sweeps roads of K rows (K
+    an int or a list; ``lane_change`` a rule or a list of them).
+
+    Returns a dict of numpy arrays, one entry per point (variants, then
+    densities, then seeds), keyed as the CLI's CSV columns: density (also
+    as rho), seed, velocity, flow, transient and period (-1 where no period
+    was found), m, velocity_exact (Fractions), tracer_forward and
+    tracer_backward (with tracers=True; nan where unmeasured), K and
+    lane_change (roads).  Runs on all cores (threads=0) with the GIL
+    released; Ctrl-C interrupts.
+    """
+    if N is None:
+        raise ValueError("N: give the ring's size")
+    if densities is None:
+        raise ValueError("densities: give the densities, e.g. numpy.linspace(0.05, 0.95, 19)")
+    rhos = [float(r) for r in _np.asarray(densities, dtype=float).ravel()]
+    return _jamscope.sweep(model=model, N=int(N), densities=rhos, seeds=int(seeds),
+                           steps=int(steps), tracers=bool(tracers), dual=bool(dual), K=K,
+                           lane_change=lane_change, rows=rows, threads=int(threads))
+
+
+_ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title")
+_DIAGRAM_KEYS = ("style", "width", "height", "scale", "grid", "window", "axes", "worldlines",
+                 "title", "format")
+
+
+def animate(path, *, steps, **kwargs):
+    """A GIF in one call: ``animate("road.gif", steps=40, model="road2d",
+    N=40, K=3, init="random:rho=0.35,seed=2", fps=12)``.  The Sim's keywords
+    and Sim.animate's are both accepted."""
+    anim = {k: kwargs.pop(k) for k in _ANIM_KEYS if k in kwargs}
+    Sim(**kwargs).animate(path, steps, **anim)
+
+
+def save_diagram(path, *, steps, **kwargs):
+    """A diagram or figure in one call: ``save_diagram("d.pdf", steps=7,
+    init="0011011100010")``.  The Sim's keywords and Sim.save_diagram's are
+    both accepted."""
+    opts = {k: kwargs.pop(k) for k in _DIAGRAM_KEYS if k in kwargs}
+    Sim(**kwargs).save_diagram(path, steps, **opts)

@@ -1,0 +1,18 @@
+# The extension and the package's Python files land together in
+# build/python/jamscope, so PYTHONPATH=build/python imports the built tree.
+ext_sources = files('../ext/arrays.c', '../ext/diagram.c', '../ext/module.c',
+                    '../ext/sim.c', '../ext/sweep.c')
+jamscope_ext = py.extension_module('_jamscope', ext_sources, version_h,
+  dependencies : [py_dep, render_dep, threads_dep],
+  # numpy's C API is a table of void pointers cast to functions, which ISO
+  # C forbids (and POSIX requires to work): -Wpedantic is off for it.
+  c_args : ['-I' + numpy_inc, '-Wno-pedantic'],
+  # The static libraries' symbols stay inside the extension.
+  link_args : cc.get_supported_link_arguments('-Wl,--exclude-libs,ALL'),
+  install : true, subdir : 'jamscope')
+py_sources = ['__init__.py', '_output.py']
+py.install_sources(py_sources, subdir : 'jamscope')
+foreach f : py_sources
+  configure_file(input : f, output : f, copy : true)
+endforeach
+python_tree = meson.current_build_dir() / '..'
