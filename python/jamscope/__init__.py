@@ -31,8 +31,8 @@ _DIAGRAM_FORMATS = ("png", "pdf", "svg")
 
 def _format_of(path, given, allowed, what):
     """The format a file gets: its name's extension, which `given` (if
-    any) must agree with; a file is never written under another format's
-    name."""
+    any) must agree with, or for a name without one (/dev/stdout) `given`
+    or the default; a file is never written under another format's name."""
     ext = _os.path.splitext(_os.fspath(path))[1].lower().lstrip(".")
     if given is not None and given not in allowed:
         raise ValueError(f"format: {what} writes {', '.join(allowed)}, not '{given}'")
@@ -40,8 +40,8 @@ def _format_of(path, given, allowed, what):
         if given is not None and given != ext:
             raise ValueError(f"{path}: a .{ext} name for {given} output; name it .{given}")
         return ext
-    if given is not None and ext == "":
-        return given
+    if ext == "":  # /dev/stdout, a pipe: the format asked for, or the first
+        return given if given is not None else allowed[0]
     raise ValueError(f"{path}: {what} writes {', '.join('.' + a for a in allowed)} "
                      f"files (the name says which)")
 

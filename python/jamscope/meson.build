@@ -3,7 +3,7 @@
 ext_sources = files('../ext/arrays.c', '../ext/diagram.c', '../ext/module.c',
                     '../ext/sim.c', '../ext/sweep.c')
 jamscope_ext = py.extension_module('_jamscope', ext_sources, version_h,
-  dependencies : [py_dep, render_dep, threads_dep],
+  dependencies : [py_dep, core_dep, render_dep, threads_dep],
   # numpy's C API is a table of void pointers cast to functions, which ISO
   # C forbids (and POSIX requires to work): -Wpedantic is off for it.
   c_args : ['-I' + numpy_inc, '-Wno-pedantic'],

@@ -1,0 +1,106 @@
+"""Files through the C sinks: the PNG's pixels are the CLI's, figures are
+PDF/SVG/PNG by their names, GIFs decode to their frames, and outputs never
+harm: links are written through, /dev/stdout is the redirection."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import jamscope
+
+
+def pixels(path):
+    with Image.open(path) as im:
+        return np.array(im.convert("RGB"))
+
+
+@pytest.mark.parametrize("kw,opts,cli_opts", [
+    (dict(init="0011011100010"), {}, []),
+    (dict(N=400, init="random:rho=0.4,seed=2"), dict(width=100, height=80),
+     ["--width", 100, "--height", 80]),
+    (dict(N=64, init="random:rho=0.55,seed=3"), dict(style="flow", scale=3, grid=True),
+     ["--style", "flow", "--scale", 3, "--grid"]),
+    (dict(model="road2d", N=40, K=3, init="random:rho=0.35,seed=2"), dict(style="flow"),
+     ["--style", "flow", "--model", "road2d", "-K", 3]),
+    (dict(N=80, init="random:rho=0.5,seed=4", tracers=["forward@3", "backward@40"]), {},
+     ["--tracer", "forward@3", "--tracer", "backward@40"]),
+], ids=["paper", "area", "flow-grid", "road", "tracers"])
+def test_png_pixels_equal_the_clis(cli, tmp_path, kw, opts, cli_opts):
+    steps = 60
+    ours = tmp_path / "py.png"
+    jamscope.Sim(**kw).save_diagram(ours, steps=steps, **opts)
+    theirs = tmp_path / "cli.png"
+    args = ["--init", kw["init"]] + (["-N", kw["N"]] if "N" in kw else [])
+    args += [a for a in cli_opts if a not in ("--model", "road2d")]
+    if kw.get("model") == "road2d":
+        args += ["--model", "road2d"]
+    cli("diagram", *args, "--steps", steps, "-o", theirs)
+    a, b = pixels(ours), pixels(theirs)
+    assert a.shape == b.shape and np.array_equal(a, b)
+    with Image.open(ours) as im:
+        assert im.text["Model"] == kw.get("model", "slow")
+        assert im.text["T"] == str(steps)
+
+
+def test_png_cells_are_the_diagram(tmp_path):
+    sim = jamscope.Sim(N=77, init="random:rho=0.4,seed=5")
+    cells = jamscope.Sim(N=77, init="random:rho=0.4,seed=5").diagram(50)
+    sim.save_diagram(tmp_path / "d.png", steps=50, scale=1)
+    grey = pixels(tmp_path / "d.png")[:, :, 0]
+    assert np.array_equal(grey == 0, cells == 1)  # black particles on white
+    assert sim.t == 50
+
+
+@pytest.mark.parametrize("name,magic", [("f.pdf", b"%PDF-"), ("f.svg", b"<?xml"),
+                                        ("f.png", b"\x89PNG")])
+def test_figures(tmp_path, name, magic):
+    sim = jamscope.Sim(N=60, init="random:m=38,seed=1", tracers=["forward@5", "backward"])
+    sim.save_diagram(tmp_path / name, steps=40, axes=True, worldlines=True)
+    data = (tmp_path / name).read_bytes()
+    assert data.startswith(magic) and len(data) > 2000
+    if name.endswith(".svg"):
+        assert b"<svg" in data[:400]
+
+
+def test_gif(tmp_path):
+    path = tmp_path / "road.gif"
+    jamscope.animate(path, steps=6, model="road2d", N=30, K=2, init="random:rho=0.4,seed=2",
+                     width=320, height=180, substeps=2, fps=10)
+    with Image.open(path) as im:
+        assert im.format == "GIF" and im.size == (320, 180)
+        assert im.n_frames == 6 * 2 + 1
+        assert im.info["duration"] == 100
+
+
+def test_a_link_is_written_through(tmp_path):
+    target = tmp_path / "real.png"
+    target.write_bytes(b"old")
+    link = tmp_path / "link.png"
+    link.symlink_to("real.png")
+    jamscope.save_diagram(link, steps=7, init="0011011100010")
+    assert link.is_symlink() and os.readlink(link) == "real.png"
+    assert target.read_bytes().startswith(b"\x89PNG")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.png", "real.png"]
+
+
+def test_dev_stdout_is_the_redirection(tmp_path):
+    out = tmp_path / "d.png"
+    code = ("import jamscope; jamscope.save_diagram('/dev/stdout', steps=7, "
+            "init='0011011100010')")
+    with open(out, "wb") as f:
+        p = subprocess.run([sys.executable, "-c", code], stdout=f, env=dict(os.environ))
+    assert p.returncode == 0
+    assert out.read_bytes().startswith(b"\x89PNG")
+    assert pixels(out).shape[:2] == (8 * 16, 13 * 16)  # 16 px a cell, as the CLI
+
+
+def test_an_existing_files_mode_is_kept(tmp_path):
+    path = tmp_path / "d.png"
+    path.write_bytes(b"")
+    path.chmod(0o640)
+    jamscope.save_diagram(path, steps=3, init="0101")
+    assert (path.stat().st_mode & 0o777) == 0o640

@@ -1,0 +1,97 @@
+"""Long calls release the GIL (another thread runs meanwhile) and stop on
+Ctrl-C within half a second, leaving no partial file."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import pytest
+
+import jamscope
+
+
+def test_other_threads_run_during_a_diagram():
+    counts = []
+    stop = threading.Event()
+
+    def count():
+        n = 0
+        while not stop.is_set():
+            n += 1
+        counts.append(n)
+
+    sim = jamscope.Sim(N=1 << 20, init="random:rho=0.4,seed=1")
+    worker = threading.Thread(target=count)
+    worker.start()
+    time.sleep(0.05)
+    t0 = time.perf_counter()
+    d = sim.diagram(30000, width=512, height=512)
+    took = time.perf_counter() - t0
+    stop.set()
+    worker.join()
+    assert d.shape == (512, 512)
+    # A Python loop runs millions of times a second; held GIL would give
+    # it a few switch intervals' worth at most.
+    rate = counts[0] / (took + 0.05)
+    assert took > 0.05 and rate > 200000, (took, counts)
+
+
+def test_a_busy_sim_refuses_a_second_thread():
+    sim = jamscope.Sim(N=1 << 20, init="random:rho=0.4,seed=1")
+    errors = []
+
+    def other():
+        time.sleep(0.05)
+        try:
+            sim.step()
+        except RuntimeError as e:
+            errors.append(str(e))
+
+    t = threading.Thread(target=other)
+    t.start()
+    sim.diagram(30000, width=256, height=256)
+    t.join()
+    assert errors and "busy in another thread" in errors[0]
+
+
+CHILD = textwrap.dedent("""
+    import sys, time, jamscope
+    what, out = sys.argv[1], sys.argv[2]
+    sim = jamscope.Sim(N=1 << 20, init="random:rho=0.4,seed=1")
+    print("ready", flush=True)
+    try:
+        if what == "diagram":
+            sim.diagram(10**7, width=256, height=256)
+        elif what == "save":
+            sim.save_diagram(out, steps=10**7, width=256, height=256)
+        elif what == "step":
+            s = jamscope.Sim(N=1 << 20, init="random:rho=0.4,seed=1", tracers=["forward"])
+            s.step(10**8)
+        elif what == "sweep":
+            jamscope.sweep(N=200000, densities=[0.5] * 400, seeds=1)
+    except KeyboardInterrupt:
+        print("interrupted %.6f" % time.monotonic(), flush=True)
+        sys.exit(3)
+    print("finished", flush=True)
+""")
+
+
+@pytest.mark.parametrize("what", ["diagram", "save", "step", "sweep"])
+def test_ctrl_c_stops_within_half_a_second(tmp_path, what):
+    out = tmp_path / "d.png"
+    env = dict(os.environ)
+    p = subprocess.Popen([sys.executable, "-c", CHILD, what, str(out)], stdout=subprocess.PIPE,
+                         text=True, env=env)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.8)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    line = p.stdout.readline().split()
+    assert p.wait(timeout=30) == 3, line
+    assert line[0] == "interrupted"
+    assert float(line[1]) - sent < 0.5, float(line[1]) - sent
+    assert list(tmp_path.iterdir()) == []  # no partial file, no temporary left
