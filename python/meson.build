@@ -9,3 +9,38 @@ if py.found() and py_dep.found()
                           check : true).stdout().strip()
   subdir('jamscope')
 endif
+
+# The pytest suite against the built tree, and (tests/test_pip.py) against
+# what `pip install .` installs into a fresh virtual environment.
+if py.found() and py_dep.found() and install_all
+  have_pytest = run_command(py, '-c', 'import pytest, PIL, matplotlib',
+                            check : false).returncode() == 0
+  py_env = ['PYTHONPATH=' + meson.current_build_dir(),
+            'JAMSCOPE_CLI=' + jamscope_exe.full_path(),
+            'PYTHONDONTWRITEBYTECODE=1']
+  if get_option('b_sanitize') != 'none'
+    # Python itself is not instrumented: the sanitizers' runtimes go first,
+    # and the interpreter's deliberate leaks at exit are not ours.
+    runtimes = []
+    foreach lib : ['asan', 'ubsan']
+      if get_option('b_sanitize').contains(lib.substring(0, 1) == 'a' ? 'address' : 'undefined')
+        runtimes += run_command(cc, '-print-file-name=lib' + lib + '.so',
+                                check : true).stdout().strip()
+      endif
+    endforeach
+    py_env += ['LD_PRELOAD=' + ' '.join(runtimes), 'ASAN_OPTIONS=detect_leaks=0']
+  endif
+  if have_pytest
+    test('python', py, args : ['-m', 'pytest', '-q', '-p', 'no:cacheprovider',
+                               meson.current_source_dir() / 'tests'],
+         env : py_env, depends : jamscope_ext, suite : 'python', timeout : 600)
+    if get_option('b_sanitize') == 'none'
+      test('python-pip', py, args : [files('../tests/test_pip.py'), meson.project_source_root(),
+                                     jamscope_exe.full_path()],
+           suite : 'python', timeout : 900, is_parallel : false)
+    endif
+  else
+    warning('pytest, PIL or matplotlib missing for ' + py.full_path() +
+            ': the Python tests are not run (tools/bootstrap installs them)')
+  endif
+endif
