@@ -41,7 +41,7 @@ endif
 run_target('bench', command : [find_program('bench_all.sh')] + bench_all_args)
 
 # Python's Sim.diagram against the CLI and numpy (bench_python.py).
-if get_variable('jamscope_ext', false) != false
+if have_python
   run_target('bench-python', command : [py, files('bench_python.py'), jamscope_exe],
              env : ['PYTHONPATH=' + meson.project_build_root() / 'python'])
 endif

@@ -4,7 +4,8 @@
 pymod = import('python')
 py = pymod.find_installation(required : get_option('python'), modules : ['numpy'])
 py_dep = py.found() ? py.dependency(required : get_option('python')) : disabler()
-if py.found() and py_dep.found()
+have_python = py.found() and py_dep.found()
+if have_python
   numpy_inc = run_command(py, '-c', 'import numpy; print(numpy.get_include())',
                           check : true).stdout().strip()
   subdir('jamscope')
@@ -12,7 +13,7 @@ endif
 
 # The pytest suite against the built tree, and (tests/test_pip.py) against
 # what `pip install .` installs into a fresh virtual environment.
-if py.found() and py_dep.found() and install_all
+if have_python and install_all
   have_pytest = run_command(py, '-c', 'import pytest, PIL, matplotlib',
                             check : false).returncode() == 0
   py_env = ['PYTHONPATH=' + meson.current_build_dir(),

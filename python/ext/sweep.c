@@ -30,7 +30,21 @@ struct sweep {
     size_t total;
     atomic_size_t next, done;
     atomic_bool cancel;
+    /* The caller and every worker hold a reference; the last frees it,
+     * so an interrupted caller returns at once while the points under
+     * way finish on their own. */
+    atomic_uint refs;
 };
+
+static void sweep_release(struct sweep *sw)
+{
+    if (atomic_fetch_sub(&sw->refs, 1) != 1)
+        return;
+    free(sw->rhos);
+    free(sw->results);
+    free(sw->status);
+    free(sw);
+}
 
 /* Point i: variant-major (K, then lane rule), then density, then seed. */
 static size_t point_k(const struct sweep *sw, size_t i)
@@ -49,9 +63,8 @@ static double point_rho(const struct sweep *sw, size_t i)
     return sw->rhos[(i / sw->seeds) % sw->rho_count];
 }
 
-static void *worker(void *arg)
+static void work(struct sweep *sw)
 {
-    struct sweep *sw = arg;
     for (;;) {
         size_t i = atomic_fetch_add(&sw->next, 1);
         if (i >= sw->total || atomic_load(&sw->cancel))
@@ -68,33 +81,39 @@ static void *worker(void *arg)
         }
         atomic_fetch_add(&sw->done, 1);
     }
+}
+
+static void *worker(void *arg)
+{
+    work(arg);
+    sweep_release(arg);
     return NULL;
 }
 
-/* Runs every point on `threads` threads, this one polling for Ctrl-C. */
+/* Runs every point on `threads` detached threads while this one polls for
+ * Ctrl-C; false when interrupted (the workers stop after their point). */
 static bool run(struct sweep *sw, unsigned threads)
 {
-    pthread_t ids[64];
-    unsigned started = 0;
     struct ext_nogil g;
     ext_release(&g);
-    for (; started < threads && started < 64; started++)
-        if (pthread_create(&ids[started], NULL, worker, sw) != 0)
+    unsigned started = 0;
+    atomic_fetch_add(&sw->refs, threads);
+    for (; started < threads; started++) {
+        pthread_t id;
+        if (pthread_create(&id, NULL, worker, sw) != 0)
             break;
+        pthread_detach(id);
+    }
+    atomic_fetch_sub(&sw->refs, threads - started);
     if (started == 0)
-        worker(sw);
-    while (atomic_load(&sw->done) < sw->total && started) {
+        work(sw);
+    while (atomic_load(&sw->done) < sw->total) {
         if (ext_poll(&g)) {
             atomic_store(&sw->cancel, true);
             break;
         }
-        usleep(10000);
-        /* Workers that found nothing left have ended; stop waiting. */
-        if (atomic_load(&sw->next) >= sw->total + started)
-            break;
+        usleep(5000);
     }
-    for (unsigned i = 0; i < started; i++)
-        pthread_join(ids[i], NULL);
     ext_reacquire(&g);
     return !g.interrupted;
 }
@@ -270,82 +289,87 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
                                      &seeds, &steps, &tracers, &dual, &k_obj, &lane_obj, &rows,
                                      &threads))
         return NULL;
-    struct sweep sw = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
-    sw.road = strcmp(model, "road2d") == 0;
-    if (!sw.road && jam_rule_from_name(model, &sw.model.rule) != JAM_OK) {
+    struct sweep spec = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
+    spec.road = strcmp(model, "road2d") == 0;
+    if (!spec.road && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
         PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy or "
                      "road2d)", model);
         return NULL;
     }
-    sw.model.dual = dual;
-    jam_road_rules_defaults(&sw.rules);
-    sw.rules.dual = dual;
+    spec.model.dual = dual;
+    jam_road_rules_defaults(&spec.rules);
+    spec.rules.dual = dual;
     if (strcmp(rows, "closed") == 0)
-        sw.rules.rows = JAM_ROWS_CLOSED;
+        spec.rules.rows = JAM_ROWS_CLOSED;
     else if (strcmp(rows, "periodic") == 0)
-        sw.rules.rows = JAM_ROWS_PERIODIC;
+        spec.rules.rows = JAM_ROWS_PERIODIC;
     else
         return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed or periodic)");
     if (n == 0)
         return ext_fail(JAM_EINVAL, "N: the ring needs at least one site");
     if (seeds == 0)
         return ext_fail(JAM_EINVAL, "seeds: at least 1");
-    if (!sw.road && ((k_obj && k_obj != Py_None) || (lane_obj && lane_obj != Py_None)))
+    if (!spec.road && ((k_obj && k_obj != Py_None) || (lane_obj && lane_obj != Py_None)))
         return ext_fail(JAM_EINVAL, "K: rows need model='road2d'");
-    if (sw.road && tracers)
+    if (spec.road && tracers)
         return ext_fail(JAM_EINVAL, "tracers: tracers follow the 1D models");
     if (!densities)
         return ext_fail(JAM_EINVAL, "densities: give the densities, e.g. "
                         "numpy.linspace(0.05, 0.95, 19)");
-    if (!variants(k_obj, lane_obj, &sw))
+    if (!variants(k_obj, lane_obj, &spec))
         return NULL;
     PyObject *seq;
     if (!list_arg(densities, "densities: expected a sequence of densities", &seq))
         return NULL;
-    sw.rho_count = (size_t)PySequence_Fast_GET_SIZE(seq);
-    sw.rhos = calloc(sw.rho_count ? sw.rho_count : 1, sizeof *sw.rhos);
-    for (size_t i = 0; sw.rhos && i < sw.rho_count; i++) {
+    spec.rho_count = (size_t)PySequence_Fast_GET_SIZE(seq);
+    size_t variant_count = spec.road ? spec.k_count * spec.lane_count : 1;
+    spec.total = variant_count * spec.rho_count * (size_t)spec.seeds;
+    struct sweep *sw = calloc(1, sizeof *sw);
+    if (sw) {
+        *sw = spec;
+        atomic_init(&sw->refs, 1);
+        atomic_init(&sw->next, 0);
+        atomic_init(&sw->done, 0);
+        atomic_init(&sw->cancel, false);
+        sw->rhos = calloc(spec.rho_count ? spec.rho_count : 1, sizeof *sw->rhos);
+        sw->results = calloc(spec.total ? spec.total : 1, sizeof *sw->results);
+        sw->status = calloc(spec.total ? spec.total : 1, sizeof *sw->status);
+    }
+    PyObject *out = NULL;
+    if (!sw || !sw->rhos || !sw->results || !sw->status) {
+        Py_DECREF(seq);
+        PyErr_NoMemory();
+        goto done;
+    }
+    for (size_t i = 0; i < sw->rho_count; i++) {
         double r = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i));
         if (PyErr_Occurred() || !(r >= 0 && r <= 1)) {
             PyErr_Clear();
             Py_DECREF(seq);
-            free(sw.rhos);
-            return ext_fail(JAM_EINVAL, "densities: each must be a number in [0, 1]");
+            ext_fail(JAM_EINVAL, "densities: each must be a number in [0, 1]");
+            goto done;
         }
-        sw.rhos[i] = r;
+        sw->rhos[i] = r;
     }
     Py_DECREF(seq);
-    size_t variants_count = sw.road ? sw.k_count * sw.lane_count : 1;
-    sw.total = variants_count * sw.rho_count * (size_t)sw.seeds;
-    sw.results = calloc(sw.total ? sw.total : 1, sizeof *sw.results);
-    sw.status = calloc(sw.total ? sw.total : 1, sizeof *sw.status);
-    PyObject *out = NULL;
-    if (!sw.rhos || !sw.results || !sw.status) {
-        PyErr_NoMemory();
-        goto done;
-    }
-    atomic_init(&sw.next, 0);
-    atomic_init(&sw.done, 0);
-    atomic_init(&sw.cancel, false);
     if (!threads) {
         long cores = sysconf(_SC_NPROCESSORS_ONLN);
         threads = cores > 0 ? (unsigned)cores : 1;
     }
-    if (threads > sw.total)
-        threads = sw.total ? (unsigned)sw.total : 1;
-    if (!run(&sw, threads))
+    if (threads > sw->total)
+        threads = sw->total ? (unsigned)sw->total : 1;
+    if (!run(sw, threads))
         goto done;
     /* As in the CLI: a point whose regime was not found has no period;
      * only memory fails the sweep. */
-    for (size_t i = 0; i < sw.total; i++)
-        if (sw.status[i] == JAM_ENOMEM) {
+    for (size_t i = 0; i < sw->total; i++)
+        if (sw->status[i] == JAM_ENOMEM) {
             PyErr_NoMemory();
             goto done;
         }
-    out = results(&sw);
+    out = results(sw);
 done:
-    free(sw.rhos);
-    free(sw.results);
-    free(sw.status);
+    if (sw)
+        sweep_release(sw);
     return out;
 }

@@ -15,29 +15,29 @@ import jamscope
 
 
 def test_other_threads_run_during_a_diagram():
-    counts = []
+    counter = [0]
     stop = threading.Event()
 
     def count():
-        n = 0
         while not stop.is_set():
-            n += 1
-        counts.append(n)
+            counter[0] += 1
 
     sim = jamscope.Sim(N=1 << 20, init="random:rho=0.4,seed=1")
     worker = threading.Thread(target=count)
     worker.start()
     time.sleep(0.05)
+    before = counter[0]
     t0 = time.perf_counter()
     d = sim.diagram(30000, width=512, height=512)
     took = time.perf_counter() - t0
+    during = counter[0] - before
     stop.set()
     worker.join()
     assert d.shape == (512, 512)
-    # A Python loop runs millions of times a second; held GIL would give
-    # it a few switch intervals' worth at most.
-    rate = counts[0] / (took + 0.05)
-    assert took > 0.05 and rate > 200000, (took, counts)
+    # A Python loop counts ten million a second or so; with the GIL held
+    # by the diagram it moves only while the call waits for the GIL
+    # (measured: 0.2 million a second of the call).
+    assert took > 0.05 and during / took > 1e6, (took, during)
 
 
 def test_a_busy_sim_refuses_a_second_thread():
@@ -90,8 +90,14 @@ def test_ctrl_c_stops_within_half_a_second(tmp_path, what):
     time.sleep(0.8)
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
-    line = p.stdout.readline().split()
-    assert p.wait(timeout=30) == 3, line
+    try:
+        out, _ = p.communicate(timeout=10)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.wait()
+        pytest.fail("Ctrl-C did not stop it within 10 s")
+    line = out.split()
+    assert p.returncode == 3, line
     assert line[0] == "interrupted"
     assert float(line[1]) - sent < 0.5, float(line[1]) - sent
     assert list(tmp_path.iterdir()) == []  # no partial file, no temporary left
