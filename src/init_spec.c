@@ -2,6 +2,8 @@
  * Initial configurations from a spec string (the CLI's --init):
  *
  *   0011011100010          a literal, site 0 first; N is its length
+ *   0011011100010@X        the literal from site X on (the line: sites
+ *                          X..X+len-1; a ring: rotated to start at X mod N)
  *   random:rho=R[,seed=S]  each site independently occupied with
  *                          probability R (R also as P/Q)
  *   random:m=M[,seed=S]    exactly M particles, every placement equally
@@ -212,8 +214,24 @@ enum jam_status jam_init_parse(const char *text, struct jam_init_spec *spec,
 {
     *spec = (struct jam_init_spec){ .kind = JAM_INIT_LITERAL, .seed = 1 };
     const char *colon = strchr(text, ':');
-    if (!colon)
-        return own_bits(spec, text, 0, why, why_len);
+    if (!colon) {
+        const char *at = strchr(text, '@');
+        if (!at)
+            return own_bits(spec, text, 0, why, why_len);
+        size_t len = (size_t)(at - text);
+        enum jam_status st = jam_parse_i64(at + 1, strlen(at + 1), len + 1, -(INT64_C(1) << 62),
+                                           INT64_C(1) << 62, &spec->at, why, why_len);
+        if (st != JAM_OK)
+            return st;
+        char *bits = malloc(len + 1);
+        if (!bits)
+            return fail(JAM_ENOMEM, why, why_len, "out of memory for the spec's %zu sites", len);
+        memcpy(bits, text, len);
+        bits[len] = '\0';
+        st = own_bits(spec, bits, 0, why, why_len);
+        free(bits);
+        return st;
+    }
 
     size_t glen = (size_t)(colon - text);
     const char *rest = colon + 1;
@@ -323,11 +341,17 @@ void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring)
     jam_ring_clear(ring);
     switch (spec->kind) {
     case JAM_INIT_LITERAL:
-    case JAM_INIT_PATTERN:
-        for (size_t x = 0; x < n; x++)
-            if (spec->bits[x % spec->bits_len] == '1')
+    case JAM_INIT_PATTERN: {
+        /* A literal from site `at`: bit i on site (at + i) mod N. */
+        int64_t shift = spec->kind == JAM_INIT_LITERAL ? spec->at % (int64_t)n : 0;
+        size_t first = (size_t)(shift < 0 ? shift + (int64_t)n : shift);
+        for (size_t i = 0; i < n; i++)
+            if (spec->bits[i % spec->bits_len] == '1') {
+                size_t x = (first + i) % n;
                 ring->w[x >> 6] |= (uint64_t)1 << (x & 63);
+            }
         return;
+    }
     case JAM_INIT_RANDOM_RHO:
         for (size_t x = 0; x < n; x++) {
             uint64_t v = jam_splitmix64(spec->seed, (uint64_t)x + 1);
@@ -368,6 +392,7 @@ bool jam_init_site(const struct jam_init_spec *spec, int64_t x)
 {
     switch (spec->kind) {
     case JAM_INIT_LITERAL:
+        x -= spec->at;
         return x >= 0 && (uint64_t)x < spec->bits_len && spec->bits[x] == '1';
     case JAM_INIT_PATTERN: {
         int64_t len = (int64_t)spec->bits_len, i = x % len;

@@ -6,6 +6,7 @@ core_sources = files(
   'isa.c',
   'jump.c',
   'parse.c',
+  'pattern_text.c',
   'line.c',
   'model.c',
   'observe.c',

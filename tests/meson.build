@@ -70,6 +70,12 @@ test('install', python, args : [files('test_install.py'), meson.project_build_ro
      suite : 'core', timeout : 300, is_parallel : false)
 test('outputs', python, args : [files('test_outputs.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
+# Pattern files in and out; bgolly (Debian's golly) runs what print writes.
+test('patterns', python, args : [files('test_patterns.py'), jamscope_exe], suite : 'cli',
+     timeout : 300)
+bgolly = find_program('bgolly', required : false)
+test('patterns-bgolly', python, suite : 'cli', timeout : 300,
+     args : [files('test_patterns.py'), jamscope_exe, bgolly.found() ? bgolly.full_path() : ''])
 if cairo_dep.found()
   test('figures', python, args : [files('test_figures.py'), jamscope_exe], suite : 'cli',
        timeout : 300)

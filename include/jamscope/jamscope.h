@@ -571,6 +571,35 @@ void jam_init_fill_line(const struct jam_init_spec *spec, int64_t origin,
  * halves, whose two sides differ. */
 bool jam_init_line_density(const struct jam_init_spec *spec, double *rho);
 
+/* ---- pattern files ---------------------------------------------------- */
+
+/* A file's text (read by the caller) as the literal spec it stands for, in
+ * *spec (malloc'ed, the caller frees it): rows joined by '/' for several.
+ * On failure why[] names the line and column of the first bad byte;
+ * JAM_EINVAL, JAM_ERANGE (a number or pattern too large), JAM_ENOMEM. */
+
+/* One 0/1 row a line (a road's rows one per line, of equal length);
+ * blanks anywhere and lines starting with '#' are ignored. */
+enum jam_status jam_pattern_rows(const char *text, size_t len, char **spec, char *why,
+                                 size_t why_len);
+
+/* The most cells a pattern file may describe. */
+#define JAM_PATTERN_MAX_CELLS ((uint64_t)1 << 31)
+
+struct jam_rle_info {
+    uint64_t width, height;  /* the header's x and y */
+    int64_t pos_x, pos_y;    /* #CXRLE Pos=X,Y; 0 without */
+    char rule[64];           /* the header's rule, "" without */
+};
+
+/* Golly's RLE: '#' comment lines (and "#CXRLE Pos=X,Y"), the header
+ * "x = W, y = H[, rule = R]", runs of b/. (empty) and o/A (particle) with
+ * counts, $ ends a row, ! the pattern.  The spec holds the first
+ * `rows_wanted` rows (0: all of them), each W sites wide. */
+enum jam_status jam_pattern_rle(const char *text, size_t len, size_t rows_wanted,
+                                struct jam_rle_info *info, char **spec, char *why,
+                                size_t why_len);
+
 /* ---- simulations ------------------------------------------------------ */
 
 /* One simulation as an object (sim.c): a ring of the slow or speedy model

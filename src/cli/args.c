@@ -214,6 +214,11 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
     if (!run->init_text)
         return cli_fail(CLI_USAGE, "--init", "an initial configuration is required "
                         "(e.g. --init 0011011100010)");
+    if (!run->init_owned) {
+        int rc = cli_init_resolve(run);
+        if (rc != CLI_OK)
+            return rc;
+    }
     if (run->start && run->road)
         return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
                         "rings of the slow and speedy models");
@@ -278,6 +283,8 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
 
 void cli_run_release(struct cli_run *run)
 {
+    free(run->init_owned);
+    run->init_owned = NULL;
     if (run->parsed)
         jam_init_finish(&run->init);
     run->parsed = false;

@@ -38,6 +38,7 @@ struct cli_run {
     int64_t first, last;  /* --window A:B */
     bool windowed;
     const char *init_text;
+    char *init_owned;     /* a file's pattern as a literal (init_file.c) */
     struct jam_init_spec init;
     uint64_t sites_given; /* -N, 0 when absent */
     uint64_t sites;       /* N (the window's width on the line) */
@@ -54,6 +55,10 @@ struct cli_run {
     int64_t tracer_start[8];
     bool parsed;          /* init holds a parsed spec */
 };
+
+/* --init @FILE and rle:FILE: the file read into the literal it holds
+ * (init_text then points at it until cli_run_release). */
+int cli_init_resolve(struct cli_run *run);
 
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
@@ -151,9 +156,21 @@ bool cli_output_is_file(const char *path);
  * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);
 
+/* Golly's RLE, written a row at a time (rle_out.c): the header, then
+ * rows of '0'/'1' cells, then the end. */
+struct cli_rle {
+    FILE *fp;
+    size_t column;        /* characters on the current line */
+    uint64_t ends;        /* row ends not yet written (merged as N$) */
+};
+void cli_rle_begin(struct cli_rle *r, FILE *fp, uint64_t width, uint64_t height,
+                   int64_t pos_x, const char *rule);
+void cli_rle_row(struct cli_rle *r, const char *cells, size_t count);
+void cli_rle_end(struct cli_rle *r);
+
 /* Output formats (format.c). */
 enum cli_format { CLI_FORMAT_TXT, CLI_FORMAT_CSV, CLI_FORMAT_JSON, CLI_FORMAT_PNG,
-                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMATS };
+                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMAT_RLE, CLI_FORMATS };
 #define CLI_FORMAT_BIT(f) (1u << CLI_FORMAT_##f)
 const char *cli_format_name(enum cli_format f);
 /* The render library's enum jam_figure_format for png, pdf or svg. */

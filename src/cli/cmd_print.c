@@ -12,6 +12,12 @@ static const char help[] =
     "then two spaces and t=<t>, as in the paper's figures; with tracers, each\n"
     "adds \"  y=<position>  S=<S(t)>\" (position at the start of step t, the\n"
     "signed sum of its first t jumps).\n\n"
+    "-o FILE.rle (or --format rle) writes the same rows as one pattern in\n"
+    "Golly's RLE, time going down (a road: its K rows a step, an empty row\n"
+    "between steps; tracers are not drawn), with rule W184 (W226 for --dual)\n"
+    "for the slow model, on a torus of N cells for a ring: Golly and bgolly\n"
+    "open and run it.  With the default --steps 0 it is the initial\n"
+    "configuration alone.\n\n"
     CLI_RUN_HELP
     "  -h, --help           this text\n";
 
@@ -50,8 +56,8 @@ int cmd_print(int argc, char **argv)
     if (optind < argc)
         return cli_fail(CLI_USAGE, "print", "unexpected argument '%s'", argv[optind]);
     enum cli_format format;
-    int rc = cli_format_pick("print", run.output, run.format, CLI_FORMAT_BIT(TXT), CLI_FORMAT_TXT,
-                             &format);
+    int rc = cli_format_pick("print", run.output, run.format,
+                             CLI_FORMAT_BIT(TXT) | CLI_FORMAT_BIT(RLE), CLI_FORMAT_TXT, &format);
     if (rc != CLI_OK)
         return rc;
     rc = cli_run_finish(&run, 2);
@@ -78,6 +84,24 @@ int cmd_print(int argc, char **argv)
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
+    /* RLE: the rows printed as one pattern, time going down (a road's K
+     * rows a step, an empty row between steps); Golly runs the slow
+     * model's as Wolfram's rule 184 (its dual as 226), on a torus for a
+     * ring. */
+    const bool rle = format == CLI_FORMAT_RLE;
+    struct cli_rle pattern;
+    if (rle) {
+        char rule[48] = "";
+        if (!run.road && run.model.rule == JAM_RULE_SLOW)
+            snprintf(rule, sizeof rule, "W%d", run.model.dual ? 226 : 184);
+        if (rule[0] && !run.line)
+            snprintf(rule + strlen(rule), sizeof rule - strlen(rule), ":T%llu,0",
+                     (unsigned long long)run.sites);
+        uint64_t height = (run.steps + 1) * rows + run.steps * (rows > 1 ? 1 : 0);
+        cli_rle_begin(&pattern, out.fp, run.sites, height, run.line ? run.first : 0,
+                      rule[0] ? rule : NULL);
+    }
+
     bool ok = true;
     for (uint64_t t = 0;; t++) {
         if (run.road) {
@@ -92,15 +116,28 @@ int cmd_print(int argc, char **argv)
         } else {
             format_line(jam_sim_ring(sim), line);
         }
-        fwrite(line, 1, width, out.fp);
-        fprintf(out.fp, "  t=%llu", (unsigned long long)(run.start + t));
-        for (size_t i = 0; i < run.tracers; i++)
-            fprintf(out.fp, "  y=%lld  S=%lld", (long long)jam_sim_tracer(sim, i)->y,
-                    (long long)jam_sim_tracer(sim, i)->s);
-        /* A failed write leaves the stream's error flag set, which
-         * cli_output_close reports; there is no point going on. */
-        if (fputc('\n', out.fp) == EOF || t == run.steps)
-            break;
+        if (rle) {
+            if (t > 0 && rows > 1)
+                cli_rle_row(&pattern, "", 0);
+            for (size_t y = 0; y < rows; y++)
+                cli_rle_row(&pattern, line + y * ((size_t)run.sites + 1), (size_t)run.sites);
+            if (t == run.steps) {
+                cli_rle_end(&pattern);
+                break;
+            }
+            if (ferror(out.fp))
+                break;
+        } else {
+            fwrite(line, 1, width, out.fp);
+            fprintf(out.fp, "  t=%llu", (unsigned long long)(run.start + t));
+            for (size_t i = 0; i < run.tracers; i++)
+                fprintf(out.fp, "  y=%lld  S=%lld", (long long)jam_sim_tracer(sim, i)->y,
+                        (long long)jam_sim_tracer(sim, i)->s);
+            /* A failed write leaves the stream's error flag set, which
+             * cli_output_close reports; there is no point going on. */
+            if (fputc('\n', out.fp) == EOF || t == run.steps)
+                break;
+        }
         if (jam_sim_step(sim, 1) != JAM_OK) {
             cli_sim_failed(sim);
             ok = false;

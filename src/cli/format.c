@@ -14,7 +14,7 @@
 static const char *const names[CLI_FORMATS] = {
     [CLI_FORMAT_TXT] = "txt", [CLI_FORMAT_CSV] = "csv", [CLI_FORMAT_JSON] = "json",
     [CLI_FORMAT_PNG] = "png", [CLI_FORMAT_PDF] = "pdf", [CLI_FORMAT_SVG] = "svg",
-    [CLI_FORMAT_GIF] = "gif",
+    [CLI_FORMAT_GIF] = "gif", [CLI_FORMAT_RLE] = "rle",
 };
 
 /* Formats (and containers) jamscope never writes: a name ending so is not
@@ -24,7 +24,7 @@ static const char *const foreign[] = {
     "apng", "ico", "ppm", "pgm", "pbm", "pnm", "xpm", "eps", "ps", "emf", "wmf", "mp4",
     "m4v", "webm", "mkv", "avi", "mov", "mpg", "mpeg", "ogv", "flv", "html", "htm", "xml",
     "yaml", "yml", "tsv", "xls", "xlsx", "ods", "parquet", "npy", "npz", "h5", "hdf5", "mat",
-    "gz", "xz", "bz2", "zst", "zip", "tar", "7z", "rle", "mc", "tex", "md", "doc", "docx",
+    "gz", "xz", "bz2", "zst", "zip", "tar", "7z", "mc", "tex", "md", "doc", "docx",
 };
 
 const char *cli_format_name(enum cli_format f)

@@ -8,6 +8,7 @@ fuzz_inc = include_directories('.', '../../src/cli')
 fuzz_targets = {
   'init_spec' : [files('fuzz_init_spec.c'), [core_dep]],
   'numbers' : [files('fuzz_numbers.c'), [core_dep]],
+  'patterns' : [files('fuzz_patterns.c'), [core_dep]],
   'gallery_spec' : [files('fuzz_gallery_spec.c', '../../src/cli/gallery_spec.c'), []],
 }
 libfuzzer = get_option('fuzz').enabled()
