@@ -84,6 +84,7 @@ if install_all
     command : [find_program('python3'), files('tools/make_manpage.py'), jamscope_exe,
                '@OUTPUT@', meson.project_version()],
     install : true, install_dir : get_option('mandir') / 'man1', build_by_default : true)
+  install_data('LICENSE', install_dir : get_option('datadir') / 'doc' / 'jamscope')
   install_data('doc/jamscope.bash-completion', rename : 'jamscope',
                install_dir : get_option('datadir') / 'bash-completion' / 'completions')
 endif

@@ -70,6 +70,8 @@ test('install', python, args : [files('test_install.py'), meson.project_build_ro
      suite : 'core', timeout : 300, is_parallel : false)
 test('outputs', python, args : [files('test_outputs.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
+test('readme', python, args : [files('test_readme.py'), meson.project_source_root(),
+                              jamscope_exe], suite : 'cli')
 # Pattern files in and out; bgolly (Debian's golly) runs what print writes.
 test('patterns', python, args : [files('test_patterns.py'), jamscope_exe], suite : 'cli',
      timeout : 300)

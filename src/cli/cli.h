@@ -92,6 +92,9 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "                         jam:m=M[,at=X]  one cluster from site X\n"    \
     "                         sturmian:rho=R[,phase=P]  regular, density R\n"\
     "                         halves:left=SPEC,right=SPEC  x < 0 and x >= 0\n"\
+    "                         0011011100010@X  the literal from site X on\n"\
+    "                         @FILE           a file of 0/1 rows (- stdin)\n"\
+    "                         rle:FILE        Golly's RLE, its first row\n"\
     "  -N, --sites N        ring size (taken from a literal's length)\n"    \
     "  --lattice ring|line  periodic ring of N sites (default), or the\n"   \
     "                       unbounded line, computed exactly\n"             \
