@@ -3,16 +3,14 @@
  * method (orbit.c): two configurations and a scratch ring held, whatever
  * the orbit's length.
  *
- * Big rings take a shortcut through the exact jump (jump.c), which costs
- * O(N) whatever the number of steps: by Theorem 1D-th (and Corollary
- * cor-dual; the speedy map is a rotation) the transient is at most N and
- * the period divides N.  So Y = T^N X is periodic, the period is the
- * smallest divisor p of N with T^p Y = Y (found by dividing N by its prime
- * factors while that holds), and the transient is the first t with
- * T^(t+p) X = T^t X, which holds for every later t (binary search).  That
- * is O(N log N) in all, where Brent steps 2 (transient + period) + period
- * times.  Both facts are checked on the way; a ring where either failed
- * would go to Brent's method.
+ * Big rings take the shortcut the theorems give (cycle_fast below): the
+ * periodic regime is where every particle or every hole moves, where T is
+ * a rotation, so the transient is a search over the exact jump (jump.c)
+ * for the first such configuration and the period its rotational period:
+ * O(N log N) word operations, where Brent steps 2 (transient + period) +
+ * period times.  A ring where the theorem's facts failed would go to
+ * Brent's method (never seen; the tests compare the two on every ring of
+ * up to 16 sites and on random rings).
  */
 #include "orbit.h"
 #include "ring_internal.h"
@@ -50,9 +48,12 @@ static bool ring_equal(void *ctx)
     return jam_ring_equal(o->slot[0], o->slot[1]);
 }
 
-/* Rings from this size on take the jump's shortcut (measured: below it
+/* Rings from this size on take the theorems' shortcut (measured: below it
  * Brent's stepping is as fast). */
-#define JUMP_CYCLE_SITES 4096
+#define FAST_CYCLE_SITES 4096
+/* Steps taken one at a time before the search goes over to jumps: a
+ * word-parallel step costs N/64 word operations, a jump about 3N. */
+#define FAST_CYCLE_STEPS 1024
 
 /* a = T^t x0 by the jump. */
 static enum jam_status at(const struct jam_model *model, const jam_ring *x0, uint64_t t,
@@ -62,21 +63,55 @@ static enum jam_status at(const struct jam_model *model, const jam_ring *x0, uin
     return jam_model_jump(model, a, t);
 }
 
-/* The shortcut; JAM_EINVAL if the theorem's facts did not hold (never seen:
- * then Brent decides). */
-static enum jam_status cycle_by_jumps(const struct jam_model *model, const jam_ring *x0,
-                                      jam_ring *y, jam_ring *a, jam_ring *b,
-                                      uint64_t *transient, uint64_t *period)
+/* Sites pos..pos+len-1 (len <= 64, pos + len <= N) as the low bits. */
+static uint64_t bits_at(const jam_ring *r, size_t pos, size_t len)
 {
-    const uint64_t n = x0->sites;
-    enum jam_status st;
-    if ((st = at(model, x0, n, y)) != JAM_OK)
-        return st;
-    jam_ring_copy(a, y);
-    if ((st = jam_model_jump(model, a, n)) != JAM_OK)
-        return st;
-    if (!jam_ring_equal(a, y))
-        return JAM_EINVAL; /* the period does not divide N */
+    size_t i = pos >> 6, s = pos & 63;
+    uint64_t v = r->w[i] >> s;
+    if (s && s + len > 64)
+        v |= r->w[i + 1] << (64 - s);
+    return len == 64 ? v : v & ((UINT64_C(1) << len) - 1);
+}
+
+/* The same from any site, round the ring's end. */
+static uint64_t bits_round(const jam_ring *r, size_t pos, size_t len)
+{
+    size_t to_end = r->sites - pos;
+    if (to_end >= len)
+        return bits_at(r, pos, len);
+    return bits_at(r, pos, to_end) | bits_at(r, 0, len - to_end) << to_end;
+}
+
+/* Whether y(x) = y(x + d mod N) for every x. */
+static bool rotation_fixes(const jam_ring *y, size_t d)
+{
+    const size_t n = y->sites;
+    for (size_t x = 0; x < n; x += 64) {
+        size_t len = n - x < 64 ? n - x : 64;
+        if (bits_at(y, x, len) != bits_round(y, (x + d) % n, len))
+            return false;
+    }
+    return true;
+}
+
+/* No two adjacent particles (holes = false) or holes (true), round the ring. */
+static bool free_flowing(const jam_ring *y, bool holes)
+{
+    const size_t n = y->sites;
+    for (size_t x = 0; x < n; x += 64) {
+        size_t len = n - x < 64 ? n - x : 64;
+        uint64_t mask = len == 64 ? ~UINT64_C(0) : (UINT64_C(1) << len) - 1;
+        uint64_t a = bits_at(y, x, len), b = bits_round(y, (x + 1) % n, len);
+        if ((holes ? ~a & ~b : a & b) & mask)
+            return false;
+    }
+    return true;
+}
+
+/* The smallest d > 0 dividing N with y rotated by d equal to y. */
+static uint64_t rotational_period(const jam_ring *y)
+{
+    const uint64_t n = y->sites;
     uint64_t p = n, rest = n;
     for (uint64_t q = 2; rest > 1; q++) {
         if (q * q > rest)
@@ -85,30 +120,89 @@ static enum jam_status cycle_by_jumps(const struct jam_model *model, const jam_r
             continue;
         while (rest % q == 0)
             rest /= q;
-        while (p % q == 0) {
-            jam_ring_copy(a, y);
-            if ((st = jam_model_jump(model, a, p / q)) != JAM_OK)
-                return st;
-            if (!jam_ring_equal(a, y))
-                break;
+        while (p % q == 0 && rotation_fixes(y, (size_t)(p / q)))
             p /= q;
+    }
+    return p;
+}
+
+/*
+ * The theorems' shortcut.  Slow model: by Theorem 1D-th the periodic
+ * regime has velocity min(1, N/m - 1), so a periodic configuration is one
+ * where every particle moves (2m <= N: no two adjacent particles) or every
+ * hole does (2m >= N: no two adjacent holes), and conversely such a
+ * configuration is only rotated by T, one site a step.  The transient is
+ * the first t where T^t X is so, which stays so: found by stepping, then
+ * by doubling and bisecting with the exact jump; the period is the
+ * rotational period of T^transient X.  The dual is the same on
+ * complements.  The speedy map is a rotation: transient 0.  O(N log N)
+ * word operations in all; `a` and `b` are scratch rings.
+ */
+static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring *x0,
+                                  jam_ring *a, jam_ring *b, uint64_t *transient,
+                                  uint64_t *period)
+{
+    const uint64_t n = x0->sites, m = jam_ring_count(x0);
+    if (model->rule == JAM_RULE_SPEEDY) {
+        *transient = 0;
+        *period = rotational_period(x0);
+        return JAM_OK;
+    }
+    if (model->rule != JAM_RULE_SLOW)
+        return JAM_EINVAL;
+    /* Which pairs the periodic regime has none of (the dual: the
+     * complement's, so particles and holes trade places; at 2m = N the
+     * two tests agree). */
+    const bool holes = model->dual ? 2 * m >= n : 2 * m > n;
+    enum jam_status st;
+    jam_ring_copy(a, x0);
+    uint64_t t = 0;
+    for (; t < FAST_CYCLE_STEPS && !free_flowing(a, holes); t++) {
+        jam_model_step(model, a, b);
+        jam_ring *swap = a;
+        a = b;
+        b = swap;
+    }
+    if (!free_flowing(a, holes)) {
+        /* Doubling, then bisecting (lo not free, hi free). */
+        uint64_t lo = t, hi = t;
+        for (;;) {
+            hi = hi * 2 > n ? n : hi * 2;
+            if ((st = at(model, x0, hi, a)) != JAM_OK)
+                return st;
+            if (free_flowing(a, holes))
+                break;
+            if (hi == n)
+                return JAM_EINVAL; /* the theorem's bound failed: never seen */
+            lo = hi;
         }
-    }
-    /* T^(t+p) X = T^t X holds from the transient on: the first t in [0, N]. */
-    uint64_t lo = 0, hi = n;
-    while (lo < hi) {
-        uint64_t mid = lo + (hi - lo) / 2;
-        if ((st = at(model, x0, mid, a)) != JAM_OK ||
-            (st = at(model, x0, mid + p, b)) != JAM_OK)
+        while (hi - lo > 1) {
+            uint64_t mid = lo + (hi - lo) / 2;
+            if ((st = at(model, x0, mid, b)) != JAM_OK)
+                return st;
+            if (free_flowing(b, holes))
+                hi = mid;
+            else
+                lo = mid;
+        }
+        t = hi;
+        if ((st = at(model, x0, t, a)) != JAM_OK)
             return st;
-        if (jam_ring_equal(a, b))
-            hi = mid;
-        else
-            lo = mid + 1;
     }
-    *transient = lo;
-    *period = p;
+    *transient = t;
+    *period = rotational_period(a);
     return JAM_OK;
+}
+
+enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,
+                               uint64_t *transient, uint64_t *period)
+{
+    size_t n = x0->sites;
+    jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
+    enum jam_status st = a && b ? cycle_fast(model, x0, a, b, transient, period) : JAM_ENOMEM;
+    jam_ring_destroy(a);
+    jam_ring_destroy(b);
+    return st;
 }
 
 enum jam_status jam_cycle_find(const struct jam_model *model,
@@ -116,16 +210,13 @@ enum jam_status jam_cycle_find(const struct jam_model *model,
                                uint64_t *transient, uint64_t *period)
 {
     size_t n = x0->sites;
-    if (n >= JUMP_CYCLE_SITES) {
-        jam_ring *y = jam_ring_new(n), *a = jam_ring_new(n), *b = jam_ring_new(n);
-        enum jam_status st = y && a && b ? cycle_by_jumps(model, x0, y, a, b, transient, period)
-                                         : JAM_ENOMEM;
-        jam_ring_destroy(y);
-        jam_ring_destroy(a);
-        jam_ring_destroy(b);
+    if (n >= FAST_CYCLE_SITES) {
+        enum jam_status st = jam_cycle_fast(model, x0, transient, period);
         /* The same limit as Brent's steps would meet. */
         if (st == JAM_OK)
             return *transient + 2 * *period > max_steps ? JAM_ELIMIT : JAM_OK;
+        if (st == JAM_ENOMEM)
+            return st;
     }
     struct ring_orbit o = { model, x0,
                             { jam_ring_new(n), jam_ring_new(n) },

@@ -32,6 +32,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isa.h"
 #include "ring_internal.h"
 
 static enum jam_status fail(enum jam_status status, char *why, size_t len,
@@ -324,6 +325,55 @@ enum jam_status jam_init_sites(const struct jam_init_spec *spec,
     return JAM_OK;
 }
 
+/* random:rho's sites eight words at a time: SplitMix64 written out (as
+ * splitmix.c has it) on vectors of eight lanes, lane j building word
+ * i + j, so each variant (isa.h) runs it in its own registers; the test
+ * (out >> 11) * 2^-53 < rho made the equal integer test
+ * out >> 11 < ceil(rho 2^53) (both sides exact).  Words first..last-1. */
+typedef uint64_t u64x8 __attribute__((vector_size(64)));
+
+static inline __attribute__((always_inline)) uint64_t rho_site(uint64_t seed, uint64_t k,
+                                                               uint64_t below)
+{
+    uint64_t z = seed + k * UINT64_C(0x9E3779B97F4A7C15);
+    z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+    z ^= z >> 31;
+    return (z >> 11) < below;
+}
+
+JAM_KERNEL_BODY fill_rho_body(uint64_t *w, size_t first, size_t last, uint64_t seed,
+                              uint64_t below)
+{
+    const u64x8 lane = { 0, 64, 128, 192, 256, 320, 384, 448 };
+    size_t i = first;
+    for (; i + 8 <= last; i += 8) {
+        u64x8 words = { 0 };
+        const u64x8 k0 = lane + ((uint64_t)i * 64 + 1);
+        for (unsigned b = 0; b < 64; b++) {
+            u64x8 z = seed + (k0 + b) * UINT64_C(0x9E3779B97F4A7C15);
+            z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+            z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+            z ^= z >> 31;
+            words |= ((u64x8)((z >> 11) < below) & 1) << b;
+        }
+        memcpy(w + i, &words, sizeof words);
+    }
+    for (; i < last; i++) {
+        uint64_t word = 0;
+        for (unsigned b = 0; b < 64; b++)
+            word |= rho_site(seed, (uint64_t)i * 64 + 1 + b, below) << b;
+        w[i] = word;
+    }
+}
+JAM_ISA_VARIANTS(fill_rho, (uint64_t *w, size_t first, size_t last, uint64_t seed,
+                            uint64_t below), (w, first, last, seed, below))
+
+static uint64_t rho_threshold(double rho)
+{
+    return (uint64_t)ceil(rho * 0x1p53);
+}
+
 /* A uniform integer below `bound` (> 0) from the stream, by rejection. */
 static uint64_t uniform_below(uint64_t seed, uint64_t *k, uint64_t bound)
 {
@@ -352,13 +402,14 @@ void jam_init_fill(const struct jam_init_spec *spec, jam_ring *ring)
             }
         return;
     }
-    case JAM_INIT_RANDOM_RHO:
-        for (size_t x = 0; x < n; x++) {
-            uint64_t v = jam_splitmix64(spec->seed, (uint64_t)x + 1);
-            if ((double)(v >> 11) * 0x1p-53 < spec->rho)
+    case JAM_INIT_RANDOM_RHO: {
+        const uint64_t below = rho_threshold(spec->rho);
+        fill_rho(ring->w, 0, n / 64, spec->seed, below);
+        for (size_t x = n / 64 * 64; x < n; x++)
+            if (rho_site(spec->seed, (uint64_t)x + 1, below))
                 ring->w[x >> 6] |= (uint64_t)1 << (x & 63);
-        }
         return;
+    }
     case JAM_INIT_RANDOM_M: {
         uint64_t need = spec->m, k = 0;
         for (size_t x = 0; x < n && need; x++) {

@@ -38,6 +38,12 @@ void jam_model_advance_pass(const struct jam_model *model, const jam_ring *src,
 void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *dst,
                          unsigned steps);
 
+/* The transient and period of a ring of the slow or speedy model by the
+ * theorems' structure (cycle.c), whatever its size; JAM_EINVAL where that
+ * structure failed to hold (then only Brent's method can say). */
+enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,
+                               uint64_t *transient, uint64_t *period);
+
 /* "WxH", both sides 1..max. */
 enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
                                uint64_t *h, char *why, size_t why_len);

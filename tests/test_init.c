@@ -115,6 +115,35 @@ int main(void)
                "rho=1/3 gave %zu of 30000", jam_ring_count(frac));
     jam_ring_destroy(frac);
 
+    /* random:rho, word-parallel in each kernel variant, against the
+     * documented per-site definition: site x occupied iff
+     * (SplitMix64 output x + 1 >> 11) * 2^-53 < rho; rhos at the edges of
+     * the 2^-53 grid too, sizes round the eight-word blocks. */
+    static const double rhos[] = { 0.3, 1.0 / 3, 0x1p-53, 1 - 0x1p-53, 0.5, 0.999 };
+    static const size_t sizes[] = { 1, 63, 64, 65, 511, 512, 513, 4097, 40000 };
+    for (int isa = JAM_ISA_BASELINE; isa <= (int)jam_isa_best(); isa++) {
+        jam_isa_limit((enum jam_isa)isa);
+        for (size_t r = 0; r < sizeof rhos / sizeof rhos[0]; r++)
+            for (size_t z = 0; z < sizeof sizes / sizeof sizes[0]; z++) {
+                struct jam_init_spec spec = { .kind = JAM_INIT_RANDOM_RHO, .rho = rhos[r],
+                                              .seed = 11 + r };
+                jam_ring *ring = jam_ring_new(sizes[z]);
+                if (!ring)
+                    continue;
+                jam_init_fill(&spec, ring);
+                size_t wrong = 0;
+                for (size_t x = 0; x < sizes[z]; x++) {
+                    uint64_t v = jam_splitmix64(spec.seed, (uint64_t)x + 1);
+                    wrong += jam_ring_get(ring, x) != ((double)(v >> 11) * 0x1p-53 < rhos[r]);
+                }
+                EXPECT(wrong == 0, "isa %d, rho %.17g, N %zu: %zu sites differ", isa, rhos[r],
+                       sizes[z], wrong);
+                EXPECT(jam_ring_count(ring) <= sizes[z], "bits past N set");
+                jam_ring_destroy(ring);
+            }
+    }
+    jam_isa_limit(JAM_ISA_AVX512);
+
     /* Pinned: the same seed gives the same ring on every machine. */
     EXPECT(jam_splitmix64(0, 1) == UINT64_C(0xe220a8397b1dcdaf),
            "SplitMix64(0) first output %016llx",
