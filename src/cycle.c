@@ -12,6 +12,8 @@
  * Brent's method (never seen; the tests compare the two on every ring of
  * up to 16 sites and on random rings).
  */
+#include <stdlib.h>
+
 #include "orbit.h"
 #include "ring_internal.h"
 
@@ -54,6 +56,8 @@ static bool ring_equal(void *ctx)
 /* Steps taken one at a time before the search goes over to jumps: a
  * word-parallel step costs N/64 word operations, a jump about 3N. */
 #define FAST_CYCLE_STEPS 1024
+/* Steps tried before the walk (transient_by_walk) is asked. */
+#define FIRST_STEPS 128
 
 /* a = T^t x0 by the jump. */
 static enum jam_status at(const struct jam_model *model, const jam_ring *x0, uint64_t t,
@@ -127,6 +131,77 @@ static uint64_t rotational_period(const jam_ring *y)
 }
 
 /*
+ * The slow model's transient straight from the configuration, for 2m <= N
+ * (others are first mirrored and complemented, which the rule commutes
+ * with).  With g(i) = 2 S_0(i) - i the walk of the exact solution (jump.c),
+ * T^t X has two adjacent particles iff some up-step of g at u reaches a
+ * level not seen within the t + 1 same-parity sites before it, so the
+ * transient is max over u of (u - last visit of g(u) before u) / 2, less 1:
+ * the longest excursion of the walk below a level it returns to.  One pass
+ * over three laps of the ring (the answer is at most N), u taken in the
+ * last: each up-step returns to the level of the latest down-step not yet
+ * returned from, a stack of positions whose levels are consecutive.  The
+ * stack keeps its newest `cap` entries; false if an older one was needed
+ * (a long transient: the caller searches with jumps instead).
+ */
+/* Sites pos..pos+len-1 read backwards: bit b is site pos + len - 1 - b. */
+static uint64_t bits_reversed(const jam_ring *r, size_t pos, size_t len)
+{
+    uint64_t v = bits_at(r, pos, len), out = 0;
+    for (size_t b = 0; b < len; b++)
+        out |= ((v >> (len - 1 - b)) & 1) << b;
+    return out;
+}
+
+static bool transient_by_walk(const jam_ring *x, bool mirror, bool complement,
+                              uint64_t *transient)
+{
+    const uint64_t n = x->sites;
+    const size_t cap = (size_t)1 << 20;
+    uint64_t *stack = malloc(cap * sizeof *stack);
+    if (!stack)
+        return false;
+    size_t top = 0, count = 0; /* a ring buffer: entries top-count..top-1 */
+    bool ok = true;
+    uint64_t longest = 2; /* in sites: every up-step returns after 2 at least */
+    uint64_t u = 0;
+    for (int lap = 0; lap < 3 && ok; lap++) {
+        for (size_t i = 0; i < x->words && ok; i++) {
+            /* 64 sites of the walk's steps, site order (mirrored: from N-1 down). */
+            size_t len = i + 1 < x->words ? 64 : (size_t)(n - 64 * i);
+            uint64_t word = mirror ? bits_reversed(x, n - 64 * i - len, len) : x->w[i];
+            if (complement)
+                word = ~word;
+            for (size_t b = 0; b < len; b++) {
+                u++;
+                if (!((word >> b) & 1)) {
+                    stack[top] = u - 1;
+                    top = (top + 1) & (cap - 1);
+                    if (count < cap)
+                        count++;
+                    continue;
+                }
+                if (count == 0) {
+                    /* A level not left within the stack's reach (or
+                     * never): its excursion is unknown, and needed in
+                     * the last lap. */
+                    if (u > 2 * n)
+                        ok = false;
+                    continue;
+                }
+                top = (top - 1) & (cap - 1);
+                count--;
+                if (u > 2 * n && u - stack[top] > longest)
+                    longest = u - stack[top];
+            }
+        }
+    }
+    free(stack);
+    *transient = longest / 2 - 1;
+    return ok;
+}
+
+/*
  * The theorems' shortcut.  Slow model: by Theorem 1D-th the periodic
  * regime has velocity min(1, N/m - 1), so a periodic configuration is one
  * where every particle moves (2m <= N: no two adjacent particles) or every
@@ -140,12 +215,14 @@ static uint64_t rotational_period(const jam_ring *y)
  */
 static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring *x0,
                                   jam_ring *a, jam_ring *b, uint64_t *transient,
-                                  uint64_t *period)
+                                  uint64_t *period, jam_ring *state)
 {
     const uint64_t n = x0->sites, m = jam_ring_count(x0);
     if (model->rule == JAM_RULE_SPEEDY) {
         *transient = 0;
         *period = rotational_period(x0);
+        if (state)
+            jam_ring_copy(state, x0);
         return JAM_OK;
     }
     if (model->rule != JAM_RULE_SLOW)
@@ -155,8 +232,37 @@ static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring 
      * two tests agree). */
     const bool holes = model->dual ? 2 * m >= n : 2 * m > n;
     enum jam_status st;
+    /* A short transient by stepping; a long one from the walk, checked:
+     * T^(t-1) X not yet periodic, T^t X so; else the search by jumps. */
     jam_ring_copy(a, x0);
     uint64_t t = 0;
+    for (; t < FIRST_STEPS && !free_flowing(a, holes); t++) {
+        jam_model_step(model, a, b);
+        jam_ring *swap = a;
+        a = b;
+        b = swap;
+    }
+    const bool mirror = model->dual ? 2 * m < n : 2 * m > n;
+    const bool complement = model->dual ? 2 * m >= n : 2 * m > n;
+    uint64_t guess;
+    if (!free_flowing(a, holes) && transient_by_walk(x0, mirror, complement, &guess) &&
+        guess > t && guess <= n) {
+        if ((st = at(model, x0, guess - 1, a)) != JAM_OK)
+            return st;
+        bool before = !free_flowing(a, holes);
+        jam_model_step(model, a, b);
+        jam_ring_copy(a, b);
+        if (before && free_flowing(a, holes)) {
+            *transient = guess;
+            *period = rotational_period(a);
+            if (state)
+                jam_ring_copy(state, a);
+            return JAM_OK;
+        }
+        jam_ring_copy(a, x0);
+        if ((st = jam_model_jump(model, a, t)) != JAM_OK)
+            return st;
+    }
     for (; t < FAST_CYCLE_STEPS && !free_flowing(a, holes); t++) {
         jam_model_step(model, a, b);
         jam_ring *swap = a;
@@ -191,15 +297,18 @@ static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring 
     }
     *transient = t;
     *period = rotational_period(a);
+    if (state)
+        jam_ring_copy(state, a);
     return JAM_OK;
 }
 
 enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,
-                               uint64_t *transient, uint64_t *period)
+                               uint64_t *transient, uint64_t *period, jam_ring *state)
 {
     size_t n = x0->sites;
     jam_ring *a = jam_ring_new(n), *b = jam_ring_new(n);
-    enum jam_status st = a && b ? cycle_fast(model, x0, a, b, transient, period) : JAM_ENOMEM;
+    enum jam_status st = a && b ? cycle_fast(model, x0, a, b, transient, period, state)
+                                : JAM_ENOMEM;
     jam_ring_destroy(a);
     jam_ring_destroy(b);
     return st;
@@ -211,7 +320,7 @@ enum jam_status jam_cycle_find(const struct jam_model *model,
 {
     size_t n = x0->sites;
     if (n >= FAST_CYCLE_SITES) {
-        enum jam_status st = jam_cycle_fast(model, x0, transient, period);
+        enum jam_status st = jam_cycle_fast(model, x0, transient, period, NULL);
         /* The same limit as Brent's steps would meet. */
         if (st == JAM_OK)
             return *transient + 2 * *period > max_steps ? JAM_ELIMIT : JAM_OK;

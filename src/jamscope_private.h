@@ -39,10 +39,11 @@ void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *ds
                          unsigned steps);
 
 /* The transient and period of a ring of the slow or speedy model by the
- * theorems' structure (cycle.c), whatever its size; JAM_EINVAL where that
- * structure failed to hold (then only Brent's method can say). */
+ * theorems' structure (cycle.c), whatever its size, and (if `state` is not
+ * NULL) T^transient x0 in `state`; JAM_EINVAL where that structure failed
+ * to hold (then only Brent's method can say). */
 enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,
-                               uint64_t *transient, uint64_t *period);
+                               uint64_t *transient, uint64_t *period, jam_ring *state);
 
 /* "WxH", both sides 1..max. */
 enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,

@@ -531,15 +531,25 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
         return road_summary(sim, limit, out);
     jam_model_predicted_velocity(&sim->model, sim->n, jam_ring_count(sim->cur),
                                  &out->predicted_num, &out->predicted_den);
-    enum jam_status st = jam_cycle_find(&sim->model, sim->cur, limit, &out->transient,
-                                        &out->period);
-    if (st != JAM_OK)
-        return st;
     jam_ring *a = jam_ring_new(sim->n);
     if (!a)
         return JAM_ENOMEM;
-    jam_ring_copy(a, sim->cur);
-    if ((st = jam_model_advance(&sim->model, a, out->transient)) == JAM_OK) {
+    /* Big rings: the shortcut hands back T^transient X as well. */
+    enum jam_status st = sim->n >= 4096 ? jam_cycle_fast(&sim->model, sim->cur, &out->transient,
+                                                         &out->period, a)
+                                        : JAM_EINVAL;
+    bool have_state = st == JAM_OK;
+    if (st == JAM_OK && out->transient + 2 * out->period > limit)
+        st = JAM_ELIMIT;
+    else if (st != JAM_OK && st != JAM_ENOMEM)
+        st = jam_cycle_find(&sim->model, sim->cur, limit, &out->transient, &out->period);
+    if (st != JAM_OK) {
+        jam_ring_destroy(a);
+        return st;
+    }
+    if (!have_state)
+        jam_ring_copy(a, sim->cur);
+    if (have_state || (st = jam_model_advance(&sim->model, a, out->transient)) == JAM_OK) {
         struct jam_observables o;
         jam_observe(&sim->model, a, &o);
         jam_observables_velocity_exact(&o, &out->velocity_num, &out->velocity_den);

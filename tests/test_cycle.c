@@ -83,7 +83,7 @@ static void fast_against(const struct jam_model *model, const jam_ring *x, uint6
                          uint64_t want_lambda, const char *what)
 {
     uint64_t mu = 0, lambda = 0;
-    enum jam_status st = jam_cycle_fast(model, x, &mu, &lambda);
+    enum jam_status st = jam_cycle_fast(model, x, &mu, &lambda, NULL);
     if (st != JAM_OK || mu != want_mu || lambda != want_lambda) {
         if (failures++ < 20)
             fprintf(stderr, "%s (rule %d, dual %d, N=%zu): fast %llu/%llu (%s), "
