@@ -171,6 +171,12 @@ void cli_rle_begin(struct cli_rle *r, FILE *fp, uint64_t width, uint64_t height,
 void cli_rle_row(struct cli_rle *r, const char *cells, size_t count);
 void cli_rle_end(struct cli_rle *r);
 
+/* A terminal line "jamscope: CMD: WHAT: N s" while a long call runs
+ * (ticker.c); NULL (and nothing shown) when stderr is not a terminal. */
+struct cli_ticker;
+struct cli_ticker *cli_ticker_start(const char *command, const char *what);
+void cli_ticker_stop(struct cli_ticker *ticker);
+
 /* Output formats (format.c). */
 enum cli_format { CLI_FORMAT_TXT, CLI_FORMAT_CSV, CLI_FORMAT_JSON, CLI_FORMAT_PNG,
                   CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMAT_RLE, CLI_FORMATS };

@@ -316,7 +316,9 @@ static int summarise(jam_sim *x0, uint64_t limit, struct summary *s)
     if (!s->searched)
         return CLI_OK;
     struct jam_sim_summary sum;
+    struct cli_ticker *ticker = cli_ticker_start("stats", "the exact transient and period");
     s->status = jam_sim_summary(x0, limit, &sum);
+    cli_ticker_stop(ticker);
     if (s->status == JAM_ENOMEM)
         return cli_fail(CLI_FAILED, "stats", "out of memory in the period search");
     if (s->status != JAM_OK)

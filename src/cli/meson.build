@@ -23,4 +23,5 @@ cli_sources = files(
   'sweep_mpi.c',
   'sweep_parts.c',
   'sweep_run.c',
+  'ticker.c',
 )
