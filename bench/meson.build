@@ -7,6 +7,9 @@ bench_step = executable('bench_step', 'bench_step.c',
 
 run_target('bench-step', command : [bench_step])
 
+bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
+run_target('bench-summary', command : [bench_summary])
+
 if png_dep.found()
   zlib_dep = dependency('zlib')
   bench_png = executable('bench_png', 'bench_png.c',
