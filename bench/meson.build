@@ -9,6 +9,7 @@ run_target('bench-step', command : [bench_step])
 
 bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
 run_target('bench-summary', command : [bench_summary])
+run_target('bench-line-start', command : [find_program('bench_line_start.sh'), jamscope_exe])
 
 if png_dep.found()
   zlib_dep = dependency('zlib')

@@ -45,6 +45,23 @@ void jam_stepper_advance(jam_stepper *stepper, const jam_ring *src, jam_ring *ds
 enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,
                                uint64_t *transient, uint64_t *period, jam_ring *state);
 
+/* Line sites origin..origin+N-1 at step t into `out` (N sites), exact,
+ * from the spec at t = 0 (line_start.c): the slow model and its dual by
+ * their exact solution over the light cone, the speedy one by its shift.
+ * A finite pattern (a literal, a jam) takes any t up to JAM_LINE_START_MAX;
+ * other specs a light cone of at most JAM_LINE_CONE_MAX sites (JAM_ERANGE
+ * with why[] beyond), JAM_ENOMEM. */
+#define JAM_LINE_START_MAX (UINT64_C(1) << 61)
+#define JAM_LINE_CONE_MAX (UINT64_C(1) << 26)
+enum jam_status jam_line_fill_at(const struct jam_model *model, const struct jam_init_spec *spec,
+                                 int64_t origin, uint64_t t, jam_ring *out, char *why,
+                                 size_t why_len);
+
+/* A new line's buffer made the configuration at step t0 (the line then
+ * runs from there); JAM_EINVAL once it has stepped. */
+enum jam_status jam_line_start_at(jam_line *line, const struct jam_init_spec *spec, uint64_t t0,
+                                  char *why, size_t why_len);
+
 /* "WxH", both sides 1..max. */
 enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
                                uint64_t *h, char *why, size_t why_len);

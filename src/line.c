@@ -15,6 +15,7 @@
  */
 #include <stdlib.h>
 
+#include "jamscope_private.h"
 #include "rule.h"
 
 struct jam_line {
@@ -121,4 +122,12 @@ enum jam_status jam_line_create(const struct jam_model *model, const struct jam_
         return JAM_ERANGE;
     *line = jam_line_new(model, spec, options);
     return *line ? JAM_OK : JAM_ENOMEM;
+}
+
+enum jam_status jam_line_start_at(jam_line *line, const struct jam_init_spec *spec, uint64_t t0,
+                                  char *why, size_t why_len)
+{
+    if (line->t)
+        return JAM_EINVAL;
+    return jam_line_fill_at(&line->model, spec, line->origin, t0, line->cur, why, why_len);
 }

@@ -8,6 +8,7 @@ core_sources = files(
   'parse.c',
   'pattern_text.c',
   'line.c',
+  'line_start.c',
   'model.c',
   'observe.c',
   'orbit.c',

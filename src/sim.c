@@ -183,8 +183,9 @@ static enum jam_status open_ring(jam_sim *sim, const struct jam_sim_config *cfg,
 static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
                                  struct jam_sim_error *err)
 {
-    if (cfg->start)
-        return fail(err, "start", JAM_EINVAL, "the line runs from t = 0");
+    if (cfg->start && (cfg->tracers || cfg->tagged))
+        return fail(err, "start", JAM_EINVAL, "tracers and tagged particles follow the line "
+                    "from t = 0");
     if (cfg->n)
         return fail(err, "n", JAM_EINVAL, "the line has no size; give the window");
     if (cfg->window_first > cfg->window_last)
@@ -214,6 +215,13 @@ static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
                               sizeof *sim->moving_line);
     if (!sim->moving_line)
         return fail(err, "window", JAM_ENOMEM, "out of memory");
+    if (cfg->start) {
+        char why[256];
+        enum jam_status st = jam_line_start_at(sim->line, &sim->init, cfg->start, why,
+                                               sizeof why);
+        if (st != JAM_OK)
+            return fail(err, "start", st, "%s", why);
+    }
     jam_ring_copy_range(sim->view, jam_line_buffer(sim->line), window_offset(sim));
     if (cfg->tagged) {
         sim->tagged = true;

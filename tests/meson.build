@@ -9,7 +9,8 @@ add_test_setup('default', exclude_suites : ['long'], is_default : true,
 oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
 oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
-foreach t : ['kernels', 'cycle', 'init', 'line', 'road', 'jump', 'stepper', 'blocked']
+foreach t : ['kernels', 'cycle', 'init', 'line', 'line_start', 'road', 'jump', 'stepper',
+             'blocked']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
   test(t, exe, suite : 'core', timeout : 300)
 endforeach
@@ -206,7 +207,8 @@ bad_cases = {
   'bad-road-k-zero' : ['-K: the road needs at least one row', ['print', '--model', 'road2d', '-K', '0', '--init', 'pattern:01', '-N', '4']],
   'bad-start-stats' : ['--start: stats runs from t = 0', ['stats', '--init', '0101', '--start', '3']],
   'bad-start-road' : ['--start: the road runs from t = 0', ['print', '--model', 'road2d', '--init', '11/00', '--start', '3']],
-  'bad-start-line' : ['--start: the line runs from t = 0', ['print', '--lattice', 'line', '--window', '0:3', '--init', 'pattern:01', '--start', '3']],
+  'bad-start-line' : ['--start: the window.s light cone at this step is more than 2.26 sites', ['print', '--lattice', 'line', '--window', '0:3', '--init', 'random:rho=0.5', '--start', '100000000']],
+  'bad-start-line-tracer' : ['--start: tracers and tagged particles follow the line from t = 0', ['print', '--lattice', 'line', '--window', '0:3', '--init', '0101', '--tracer', 'forward', '--start', '3']],
   'bad-extra-arg' : ['unexpected argument .stray.', ['print', '--init', '0101', 'stray']],
 }
 foreach name, c : bad_cases

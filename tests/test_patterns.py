@@ -113,6 +113,14 @@ def files():
           print_rows("--model", "road2d", "--init", lit + "/" + "1" * 13, "--steps", 3),
           "rle: rows of a road")
 
+    # --start on the line: the rows of the stepped run from T0 on.
+    for spec, t0 in (("1101101110101100111@-7", 300), ("random:rho=0.45,seed=4", 999),
+                     ("sturmian:rho=0.6", 123)):
+        for extra in ([], ["--dual"], ["--model", "speedy"]):
+            line = ["--lattice", "line", "--window", "-50:80", "--init", spec, *extra]
+            check(print_rows(*line, "--start", t0, "--steps", 4) ==
+                  print_rows(*line, "--steps", t0 + 4)[-5:], f"--start {t0} on the line {spec} {extra}")
+
     # print's RLE: the rows printed, read back by rle: and by an independent decoder.
     for args in (["--init", "random:rho=0.4,seed=3", "-N", 150],
                  ["--init", lit, "--dual"],

@@ -224,9 +224,6 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                         "rings of the slow and speedy models");
     if (run->road)
         return road_finish(run, rings_needed);
-    if (run->start && run->line)
-        return cli_fail(CLI_USAGE, "--start", "the line runs from t = 0; --start is for "
-                        "rings");
     if (run->rows_given)
         return cli_fail(CLI_USAGE, "-K", "rows need --model road2d");
     if (jam_init_parse(run->init_text, &run->init, why, sizeof why) != JAM_OK)

@@ -107,8 +107,9 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  --tracer forward|backward[@X]  a passive tracer starting at site X\n"\
     "                       (default 0); repeat for several\n"             \
     "  -T, --steps T        steps to run (default 0)\n"                     \
-    "  --start T0           begin at step T0 (computed exactly and at once,\n"\
-    "                       whatever T0: a ring of the 1D models)\n"        \
+    "  --start T0           begin at step T0 (computed exactly and at once:\n"\
+    "                       rings of the 1D models, any T0; the line from a\n"\
+    "                       finite pattern, any T0, else a cone of 2^26 sites)\n"\
     "  -o, --output FILE    write to FILE (atomically; through a symbolic\n"     \
     "                       link; a device or pipe directly), - for stdout\n"    \
     "  --format FMT         what to write when FILE's name says no format\n"    \
