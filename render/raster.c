@@ -30,6 +30,30 @@
 #define JAM_POPCNT_CLONES
 #endif
 
+/* The set bits of n whole words: with AVX-512's vector popcount (Zen 4
+ * and later, Ice Lake and later) eight words an instruction, where a pixel
+ * column spans many words (a million sites into a thousand columns). */
+#if defined(__x86_64__) && defined(__GNUC__)
+#define JAM_VPOPCNT 1
+__attribute__((target("avx512f,avx512vpopcntdq"))) static uint64_t
+words_popcount_vp(const uint64_t *w, size_t n)
+{
+    uint64_t c = 0;
+    for (size_t i = 0; i < n; i++)
+        c += (uint64_t)__builtin_popcountll(w[i]);
+    return c;
+}
+/* acc[i] += the set bits of w[i]: a frame's words counted in place. */
+__attribute__((target("avx512f,avx512vpopcntdq"))) static void
+words_count_vp(const uint64_t *w, uint32_t *acc, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        acc[i] += (uint32_t)__builtin_popcountll(w[i]);
+}
+#else
+#define JAM_VPOPCNT 0
+#endif
+
 /* The cells under one pixel column, in area mode: the partly covered cells
  * first and last with their overlaps, the fully covered ones between. */
 struct column {
@@ -67,6 +91,15 @@ struct raster {
     bool planes_split;          /* some of them went to the blocked planes */
     uint64_t *h_plane;          /* one plane's horizontal sums */
     size_t stride;
+    bool vp;                    /* AVX-512's vector popcount is there */
+    /* Columns of whole cells spanning many words: frames wholly inside
+     * the open pixel row are counted a word at a time (wcount, vectorised)
+     * and at the columns' partial edge words (ccount), and summed per
+     * column once a pixel row; 0 frames counted so far in `wcounted`. */
+    bool words;
+    uint32_t *wcount;           /* [panel][word] */
+    uint64_t *ccount;           /* [pixel column] */
+    uint64_t wcounted;
 };
 
 static uint64_t gcd(uint64_t a, uint64_t b)
@@ -204,6 +237,9 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
     r->pitch = lay.panel_width + JAM_PANEL_GAP;
     r->frames = frames;
     r->stride = (sites + 63) / 64;
+#if JAM_VPOPCNT
+    r->vp = __builtin_cpu_supports("avx512vpopcntdq");
+#endif
     r->row = calloc(lay.row_bytes + 8, 1);
     r->px = calloc(lay.width + 8, 1);
     r->mark = tracers ? calloc(lay.width + 8, 1) : NULL;
@@ -265,6 +301,14 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
             r->h_plane = calloc(w, sizeof *r->h_plane);
             ok = r->plane && r->h_plane;
         }
+        /* Word counts pay where a column spans four words or more. */
+        if (ok && !r->planes && r->vp && most >= 2 && most < (UINT64_C(1) << 25) &&
+            sites % lay.panel_width == 0 && r->pix_u >= 256 && r->cell_u == 1) {
+            r->words = true;
+            r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
+            r->ccount = calloc(w, sizeof *r->ccount);
+            ok = r->wcount && r->ccount;
+        }
     }
     if (!ok) {
         jam_raster_destroy(r);
@@ -308,6 +352,8 @@ void jam_raster_destroy(struct raster *r)
     free(r->blocked);
     free(r->plane);
     free(r->h_plane);
+    free(r->wcount);
+    free(r->ccount);
     free(r);
 }
 
@@ -524,9 +570,9 @@ static enum jam_status cell_frame(struct raster *r, const struct jam_frame *f,
 
 /* ---- area mode ---- */
 
-/* Set bits among sites [a, b). */
+/* Set bits among sites [a, b); `vp`: the vector popcount is there. */
 static inline __attribute__((always_inline)) uint64_t
-count_range(const uint64_t *w, uint64_t a, uint64_t b)
+count_range(const uint64_t *w, uint64_t a, uint64_t b, bool vp)
 {
     if (a >= b)
         return 0;
@@ -537,6 +583,12 @@ count_range(const uint64_t *w, uint64_t a, uint64_t b)
         return (uint64_t)__builtin_popcountll(w[wa] & lo & hi);
     uint64_t c = (uint64_t)__builtin_popcountll(w[wa] & lo) +
                  (uint64_t)__builtin_popcountll(w[wb] & hi);
+#if JAM_VPOPCNT
+    if (vp && wb - wa > 4)
+        return c + words_popcount_vp(w + wa + 1, (size_t)(wb - wa - 1));
+#else
+    (void)vp;
+#endif
     for (uint64_t i = wa + 1; i < wb; i++)
         c += (uint64_t)__builtin_popcountll(w[i]);
     return c;
@@ -554,7 +606,7 @@ static void horizontal(const struct raster *r, const uint64_t *w, uint64_t *h)
         const struct column *c = &r->cols[i];
         uint64_t v = bit(w, (size_t)c->first) * c->w_first;
         if (c->last != c->first)
-            v += count_range(w, c->first + 1, c->last) * cu +
+            v += count_range(w, c->first + 1, c->last, r->vp) * cu +
                  bit(w, (size_t)c->last) * c->w_last;
         h[i] = v;
     }
@@ -617,9 +669,58 @@ static void planes_flush(struct raster *r)
     r->planes_split = false;
 }
 
+/* Column i's whole words [*ka, *kb] and partial edge words. */
+static void column_words(const struct raster *r, size_t i, uint64_t *ka, uint64_t *kb)
+{
+    uint64_t first = i * r->pix_u, end = first + r->pix_u; /* sites [first, end) */
+    *ka = (first + 63) / 64;
+    *kb = end / 64; /* one past */
+}
+
+JAM_POPCNT_CLONES
+static void words_add(struct raster *r, size_t panel, const uint64_t *occ)
+{
+#if JAM_VPOPCNT
+    words_count_vp(occ, r->wcount + panel * r->stride, r->stride);
+#endif
+    uint64_t *cc = r->ccount + panel * r->pitch;
+    for (size_t i = 0; i < (size_t)r->panel_w; i++) {
+        uint64_t first = i * r->pix_u, end = first + r->pix_u, ka, kb;
+        column_words(r, i, &ka, &kb);
+        uint64_t c = 0;
+        if (first & 63)
+            c += (uint64_t)__builtin_popcountll(occ[first >> 6] & (~UINT64_C(0) << (first & 63)));
+        if (end & 63)
+            c += (uint64_t)__builtin_popcountll(occ[end >> 6] &
+                                                ~(~UINT64_C(0) << (end & 63)));
+        cc[i] += c;
+    }
+}
+
+static void words_flush(struct raster *r)
+{
+    if (!r->wcounted)
+        return;
+    for (size_t pn = 0; pn < r->panels; pn++) {
+        const uint32_t *wc = r->wcount + pn * r->stride;
+        uint64_t *cc = r->ccount + pn * r->pitch, *a = r->a_mov + pn * r->pitch;
+        for (size_t i = 0; i < (size_t)r->panel_w; i++) {
+            uint64_t ka, kb, total = cc[i];
+            column_words(r, i, &ka, &kb);
+            for (uint64_t k = ka; k < kb; k++)
+                total += wc[k];
+            a[i] += r->row_u * total;
+            cc[i] = 0;
+        }
+        memset(r->wcount + pn * r->stride, 0, r->stride * sizeof *r->wcount);
+    }
+    r->wcounted = 0;
+}
+
 static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
 {
     planes_flush(r);
+    words_flush(r);
     const struct style_palette *p = r->lay.palette;
     const struct rgb *hole = &p->colours[p->entry[CELL_HOLE]];
     const struct rgb *mov = &p->colours[p->entry[CELL_MOVING]];
@@ -691,6 +792,13 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
                  r->opt->style != JAM_STYLE_DENSITY;
     uint64_t start = r->seen * r->row_u, end = start + r->row_u;
     const uint64_t open_end = (r->rows_out + 1) * r->pixh_u; /* of the open pixel row */
+    if (r->words && !split && end <= open_end) {
+        for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++)
+            words_add(r, pn, f->occupied + pn * f->stride);
+        r->wcounted++;
+        mark_tracers(r, f);
+        return end == open_end ? area_emit(r, emit, ctx) : JAM_OK;
+    }
     if (r->planes && end <= open_end) {
         /* Wholly inside the open pixel row: counted in the planes. */
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {

@@ -101,3 +101,20 @@ def test_summary_fractions():
     assert s["velocity"] == Fraction(1) and s["predicted_velocity"] == Fraction(1)
     road = jamscope.Sim(model="road2d", N=12, K=3, init="blocked:k=1").summary()
     assert road["velocity"] == Fraction(1, 3) and road["period"] == 2
+
+
+@pytest.mark.parametrize("n,steps,w,h", [(2000, 99, 4, 5), (2048, 63, 8, 8), (4000, 39, 8, 4)])
+def test_wide_columns_are_exact_block_means(n, steps, w, h):
+    """Columns of hundreds of sites (counted a word at a time, with partial
+    edge words where a column starts inside one) against block means of the
+    rule-184 reference."""
+    sim = jamscope.Sim(model="slow", N=n, init="random:rho=0.43,seed=4")
+    x = sim.state
+    cells = np.empty((steps + 1, n), dtype=np.int64)
+    for t in range(steps + 1):
+        cells[t] = x
+        x = rule184(x)
+    got = sim.diagram(steps, width=w, height=h)
+    blocks = cells.reshape(h, (steps + 1) // h, w, n // w).sum(axis=(1, 3))
+    want = blocks / ((steps + 1) // h * (n // w))
+    assert np.array_equal(got, want)

@@ -118,8 +118,14 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     /* The second thread, for runs big enough to gain from it. */
     struct pipe pipe_ = { .sink = sink }, *pipe = &pipe_;
     uint64_t cells = frames * run.sites * (run.road ? run.rows : 1);
+    /* Only a sink that draws moves or the moving mask (flow colours, GL
+     * cars, world lines) costs more a frame than copying the frame over:
+     * measured, 2^20 sites x 2^15 steps into 1024^2, the paper style 0.29 s
+     * in one thread against 0.40 s with the copies, the flow style 2.20 s
+     * against 1.91 s. */
+    bool heavy = jam_sink_uses_moving(sink) || jam_sink_uses_moves(sink);
     if (st == JAM_OK && cli_stream_threads(&run) >= 2 && cells >= PIPE_MIN_CELLS &&
-        frames > 1) {
+        frames > 1 && heavy) {
         pipe->words = run.road ? jam_road_stride(jam_sim_road(sim)) * (size_t)run.rows
                                : jam_ring_word_count(jam_sim_ring(sim));
         size_t moves = flags & JAM_FRAME_MOVES ? jam_sim_sites(sim) * sizeof(int64_t) : 0;
@@ -129,8 +135,10 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
     }
     /* The sink's thread, if there is one, takes the second core: two
      * threads stepping besides it were slower (measured, 2^22 sites: 3.2 s
-     * against 1.3 s). */
-    if (!pipe->queue)
+     * against 1.3 s); so were two threads stepping for a light sink
+     * (2^20 to 2^24 sites into 1024^2: 0.73 s against 0.40, 0.57 against
+     * 0.42), which steps in this thread alone. */
+    if (!pipe->queue && heavy)
         cli_sim_share_steps(sim, &run);
 
     bool stopped = false; /* the simulation failed, and said why */
