@@ -229,7 +229,7 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     opt.window = window ? window : 1;
     opt.worldlines = worldlines;
     opt.first_step = jam_sim_time(self->sim);
-    opt.first_site = 0;
+    opt.first_site = self->first; /* the axes count the line's sites */
     enum jam_figure_format ff = JAM_FIGURE_PNG;
     if (strcmp(format, "pdf") == 0)
         ff = JAM_FIGURE_PDF;

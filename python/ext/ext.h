@@ -32,6 +32,7 @@ typedef struct {
     bool busy;
     bool line;
     uint64_t horizon;
+    int64_t first;         /* the line: the window's first site */
 } SimObject;
 
 extern PyTypeObject ext_sim_type;

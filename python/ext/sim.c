@@ -259,6 +259,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     self->jumps = !road && !line && cfg.tracers == 0;
     self->line = line;
     self->horizon = line ? h : 0;
+    self->first = line ? cfg.window_first : 0;
     return 0;
 }
 
@@ -533,6 +534,15 @@ static PyObject *get_horizon(SimObject *self, void *closure)
     return PyLong_FromUnsignedLongLong(self->horizon);
 }
 
+static PyObject *get_window(SimObject *self, void *closure)
+{
+    (void)closure;
+    if (!self->sim || !self->line)
+        Py_RETURN_NONE;
+    return Py_BuildValue("(LL)", (long long)self->first,
+                         (long long)(self->first + (int64_t)jam_sim_sites(self->sim) - 1));
+}
+
 static PyObject *sim_repr(SimObject *self)
 {
     if (!self->sim)
@@ -550,6 +560,8 @@ static PyGetSetDef getset[] = {
     { "m", (getter)get_m, NULL, "Particles.", NULL },
     { "model", (getter)get_model, NULL, "'slow', 'speedy' or 'road2d'.", NULL },
     { "lattice", (getter)get_lattice, NULL, "'ring' or 'line'.", NULL },
+    { "window", (getter)get_window, NULL,
+      "The line: its window's first and last sites (None on a ring).", NULL },
     { "horizon", (getter)get_horizon, NULL,
       "The line: the steps it was made for (None on a ring).", NULL },
     { "state", (getter)get_state, NULL,

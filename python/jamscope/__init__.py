@@ -64,8 +64,8 @@ class Sim(_jamscope.Sim):
     ring at that step, computed at once.  ``threads=2`` steps rings of 2^20
     sites and more on two threads.
 
-    Attributes: t (the step), N, K, m, model, lattice, horizon, and state
-    (the configuration as a uint8 array, a copy).
+    Attributes: t (the step), N, K, m, model, lattice, window and horizon
+    (the line's), and state (the configuration as a uint8 array, a copy).
     """
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
@@ -107,7 +107,8 @@ class Sim(_jamscope.Sim):
         if self.model == "road2d":
             return f"road2d, N = {n}, K = {k}, m = {m}, rho = {m / (n * k):.3g}"
         if self.lattice == "line":
-            return f"{self.model}, a window of the line"
+            a, b = self.window
+            return f"{self.model}, sites {a}..{b} of the line"
         return f"{self.model}, N = {n}, m = {m}, rho = {m / n:.3g}"
 
     def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,

@@ -104,3 +104,16 @@ def test_an_existing_files_mode_is_kept(tmp_path):
     path.chmod(0o640)
     jamscope.save_diagram(path, steps=3, init="0101")
     assert (path.stat().st_mode & 0o777) == 0o640
+
+
+def test_a_line_figure_counts_the_lines_sites(tmp_path):
+    sim = jamscope.Sim(model="slow", lattice="line", window=(-50, 49), init="sturmian:rho=0.4",
+                       horizon=100)
+    assert sim.window == (-50, 49)
+    sim.save_diagram(tmp_path / "line.pdf", steps=60)
+    p = subprocess.run(["pdftotext", str(tmp_path / "line.pdf"), "-"], capture_output=True,
+                       text=True)
+    assert p.returncode == 0
+    words = p.stdout.split()
+    assert "-40" in words and "40" in words  # sites of the window, not 0..99
+    assert "sites -50..49 of the line" in p.stdout
