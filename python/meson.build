@@ -34,7 +34,9 @@ if have_python and install_all
   if have_pytest
     test('python', py, args : ['-m', 'pytest', '-q', '-p', 'no:cacheprovider',
                                meson.current_source_dir() / 'tests'],
-         env : py_env, depends : jamscope_ext, suite : 'python', timeout : 600)
+         env : py_env, depends : jamscope_ext, suite : 'python', timeout : 600,
+         # The GIL and Ctrl-C tests time a second thread: alone on the cores.
+         is_parallel : false)
     if get_option('b_sanitize') == 'none'
       test('python-pip', py, args : [files('../tests/test_pip.py'), meson.project_source_root(),
                                      jamscope_exe.full_path()],

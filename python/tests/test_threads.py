@@ -37,7 +37,7 @@ def test_other_threads_run_during_a_diagram():
     # A Python loop counts ten million a second or so; with the GIL held
     # by the diagram it moves only while the call waits for the GIL
     # (measured: 0.2 million a second of the call).
-    assert took > 0.05 and during / took > 1e6, (took, during)
+    assert took > 0.05 and during / took > 5e5, (took, during)
 
 
 def test_a_busy_sim_refuses_a_second_thread():
