@@ -174,6 +174,8 @@ def files():
         "no header": ("rle:" + path("nohead.rle", "obo!\n"), "line 1, column 1"),
         "no name": ("@", "needs a file name"),
     }
+    if os.path.exists("/dev/zero"):
+        bad["device"] = ("@/dev/zero", "is a device")
     if os.path.exists("/proc/self/mem"):
         bad["unreadable"] = ("@/proc/self/mem", "cannot read")
     for name, (spec, words) in bad.items():

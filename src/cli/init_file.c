@@ -27,6 +27,13 @@ static int read_all(const char *path, char **text, size_t *len)
             fclose(fp);
         return cli_fail(CLI_USAGE, "--init", "%s: is a folder, not a file", path);
     }
+    /* A device (/dev/zero, /dev/urandom) would be read to the size limit;
+     * a pipe or a terminal comes through standard input (-). */
+    if (!in && fstat(fileno(fp), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
+        fclose(fp);
+        return cli_fail(CLI_USAGE, "--init", "%s: is a device, not a pattern file (- reads "
+                        "standard input)", path);
+    }
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
     int rc = buf ? CLI_OK : cli_fail(CLI_FAILED, "--init", "%s: out of memory", path);
