@@ -201,6 +201,29 @@ static bool transient_by_walk(const jam_ring *x, bool mirror, bool complement,
     return ok;
 }
 
+/* Steps *a (through *b) until it is free-flowing or *t reaches `limit`. */
+static void step_until_free(const struct jam_model *model, jam_ring **a, jam_ring **b,
+                            uint64_t *t, uint64_t limit, bool holes)
+{
+    for (; *t < limit && !free_flowing(*a, holes); ++*t) {
+        jam_model_step(model, *a, *b);
+        jam_ring *swap = *a;
+        *a = *b;
+        *b = swap;
+    }
+}
+
+/* The periodic regime found: from step t, at y = T^t X. */
+static enum jam_status found(uint64_t t, const jam_ring *y, uint64_t *transient,
+                             uint64_t *period, jam_ring *state)
+{
+    *transient = t;
+    *period = rotational_period(y);
+    if (state)
+        jam_ring_copy(state, y);
+    return JAM_OK;
+}
+
 /*
  * The theorems' shortcut.  Slow model: by Theorem 1D-th the periodic
  * regime has velocity min(1, N/m - 1), so a periodic configuration is one
@@ -218,57 +241,36 @@ static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring 
                                   uint64_t *period, jam_ring *state)
 {
     const uint64_t n = x0->sites, m = jam_ring_count(x0);
-    if (model->rule == JAM_RULE_SPEEDY) {
-        *transient = 0;
-        *period = rotational_period(x0);
-        if (state)
-            jam_ring_copy(state, x0);
-        return JAM_OK;
-    }
+    if (model->rule == JAM_RULE_SPEEDY)
+        return found(0, x0, transient, period, state);
     if (model->rule != JAM_RULE_SLOW)
         return JAM_EINVAL;
     /* Which pairs the periodic regime has none of (the dual: the
      * complement's, so particles and holes trade places; at 2m = N the
-     * two tests agree). */
+     * two tests agree).  The walk reads the configuration whose pairs
+     * those are as particles: complemented then, and mirrored where the
+     * particles (of the dual's complement) are the fewer. */
     const bool holes = model->dual ? 2 * m >= n : 2 * m > n;
+    const bool mirror = model->dual ? 2 * m < n : 2 * m > n;
     enum jam_status st;
     /* A short transient by stepping; a long one from the walk, checked:
      * T^(t-1) X not yet periodic, T^t X so; else the search by jumps. */
     jam_ring_copy(a, x0);
-    uint64_t t = 0;
-    for (; t < FIRST_STEPS && !free_flowing(a, holes); t++) {
-        jam_model_step(model, a, b);
-        jam_ring *swap = a;
-        a = b;
-        b = swap;
-    }
-    const bool mirror = model->dual ? 2 * m < n : 2 * m > n;
-    const bool complement = model->dual ? 2 * m >= n : 2 * m > n;
-    uint64_t guess;
-    if (!free_flowing(a, holes) && transient_by_walk(x0, mirror, complement, &guess) &&
+    uint64_t t = 0, guess;
+    step_until_free(model, &a, &b, &t, FIRST_STEPS, holes);
+    if (!free_flowing(a, holes) && transient_by_walk(x0, mirror, holes, &guess) &&
         guess > t && guess <= n) {
         if ((st = at(model, x0, guess - 1, a)) != JAM_OK)
             return st;
         bool before = !free_flowing(a, holes);
         jam_model_step(model, a, b);
-        jam_ring_copy(a, b);
-        if (before && free_flowing(a, holes)) {
-            *transient = guess;
-            *period = rotational_period(a);
-            if (state)
-                jam_ring_copy(state, a);
-            return JAM_OK;
-        }
+        if (before && free_flowing(b, holes))
+            return found(guess, b, transient, period, state);
         jam_ring_copy(a, x0);
         if ((st = jam_model_jump(model, a, t)) != JAM_OK)
             return st;
     }
-    for (; t < FAST_CYCLE_STEPS && !free_flowing(a, holes); t++) {
-        jam_model_step(model, a, b);
-        jam_ring *swap = a;
-        a = b;
-        b = swap;
-    }
+    step_until_free(model, &a, &b, &t, FAST_CYCLE_STEPS, holes);
     if (!free_flowing(a, holes)) {
         /* Doubling, then bisecting (lo not free, hi free). */
         uint64_t lo = t, hi = t;
@@ -295,11 +297,7 @@ static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring 
         if ((st = at(model, x0, t, a)) != JAM_OK)
             return st;
     }
-    *transient = t;
-    *period = rotational_period(a);
-    if (state)
-        jam_ring_copy(state, a);
-    return JAM_OK;
+    return found(t, a, transient, period, state);
 }
 
 enum jam_status jam_cycle_fast(const struct jam_model *model, const jam_ring *x0,

@@ -227,6 +227,17 @@ static enum jam_status cxrle(struct cursor *c, struct jam_rle_info *info, char *
     return JAM_OK;
 }
 
+/* '=' between blanks. */
+static enum jam_status equals(struct cursor *c, char *why, size_t len)
+{
+    skip_blanks(c);
+    if (peek(c) != '=')
+        return at(c, why, len, "expected '='");
+    advance(c);
+    skip_blanks(c);
+    return JAM_OK;
+}
+
 /* "x = W, y = H[, rule = R]" */
 static enum jam_status header(struct cursor *c, struct jam_rle_info *info, char *why, size_t len)
 {
@@ -243,13 +254,9 @@ static enum jam_status header(struct cursor *c, struct jam_rle_info *info, char 
         if (peek(c) != keys[k])
             return at(c, why, len, k ? "expected y = H" : "expected the header x = W, y = H");
         advance(c);
-        skip_blanks(c);
-        if (peek(c) != '=')
-            return at(c, why, len, "expected '='");
-        advance(c);
-        skip_blanks(c);
-        enum jam_status st = number(c, k ? UINT64_C(1) << 32 : JAM_RING_MAX_SITES, vals[k], why,
-                                    len);
+        enum jam_status st = equals(c, why, len);
+        if (st == JAM_OK)
+            st = number(c, k ? UINT64_C(1) << 32 : JAM_RING_MAX_SITES, vals[k], why, len);
         if (st != JAM_OK)
             return st;
     }
@@ -264,11 +271,9 @@ static enum jam_status header(struct cursor *c, struct jam_rle_info *info, char 
                 return at(c, why, len, "expected rule = R");
             advance(c);
         }
-        skip_blanks(c);
-        if (peek(c) != '=')
-            return at(c, why, len, "expected '='");
-        advance(c);
-        skip_blanks(c);
+        enum jam_status st = equals(c, why, len);
+        if (st != JAM_OK)
+            return st;
         size_t n = 0;
         while (peek(c) >= 0 && peek(c) != '\n' && !blank((char)peek(c))) {
             if (n + 1 < sizeof info->rule)

@@ -16,6 +16,18 @@ static void sim_why(const jam_sim *sim, char *why, size_t len)
     snprintf(why, len, "%s: %s", e->field && e->field[0] ? e->field : "simulation", e->why);
 }
 
+/* False (ValueError set) when `steps` more would take the line past the
+ * horizon it was made for. */
+static bool room_for(SimObject *self, uint64_t steps)
+{
+    if (!self->line || jam_sim_time(self->sim) + steps <= self->horizon)
+        return true;
+    PyErr_Format(PyExc_ValueError, "steps: the line was made for %llu steps (horizon=); it is "
+                 "at t = %llu", (unsigned long long)self->horizon,
+                 (unsigned long long)jam_sim_time(self->sim));
+    return false;
+}
+
 /* Frames t..t+steps of the Sim into a sink (begin to end).  On failure
  * why[] says what went wrong; an interrupt leaves g->interrupted. */
 static enum jam_status stream(SimObject *self, uint64_t steps, jam_sink *sink,
@@ -130,12 +142,8 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
         return NULL;
     if (!self->sim)
         return ext_fail(JAM_EINVAL, "this Sim was not made");
-    if (self->line && jam_sim_time(self->sim) + steps > self->horizon) {
-        PyErr_Format(PyExc_ValueError, "steps: the line was made for %llu steps (horizon=); "
-                     "it is at t = %llu", (unsigned long long)self->horizon,
-                     (unsigned long long)jam_sim_time(self->sim));
+    if (!room_for(self, steps))
         return NULL;
-    }
     size_t n = jam_sim_sites(self->sim), k = jam_sim_rows(self->sim);
     bool road = jam_sim_is_road(self->sim), exact = !width && !height;
     if (!width)
@@ -239,11 +247,8 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
     if (ff != JAM_FIGURE_PNG && !axes)
         axes = 1; /* PDF and SVG are figures */
-    if (self->line && jam_sim_time(self->sim) + steps > self->horizon) {
-        PyErr_Format(PyExc_ValueError, "steps: the line was made for %llu steps (horizon=)",
-                     (unsigned long long)self->horizon);
+    if (!room_for(self, steps))
         return NULL;
-    }
     /* PNG text: (key, value) pairs, kept alive by the list until the end. */
     struct jam_png_text pairs[16];
     size_t count = 0;
@@ -330,8 +335,8 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "view: expected strip or ring");
     if (strcmp(gl, "osmesa") != 0 && strcmp(gl, "egl") != 0)
         return ext_fail(JAM_EINVAL, "gl: expected osmesa or egl");
-    if (self->line && jam_sim_time(self->sim) + steps > self->horizon)
-        return ext_fail(JAM_EINVAL, "steps: past the line's horizon");
+    if (!room_for(self, steps))
+        return NULL;
     char caption[64];
     snprintf(caption, sizeof caption, "%s", title ? title : jam_sim_model_name(self->sim));
     struct jam_anim_options ao = { .width = width, .height = height, .substeps = substeps,

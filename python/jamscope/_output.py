@@ -49,6 +49,19 @@ def _resolve(path):
     return "file", os.path.join(parent, os.path.basename(p))
 
 
+def _direct(path, opener):
+    """Yields the descriptor `opener` gives, written in place (no rename),
+    closed afterwards."""
+    try:
+        fd = opener()
+    except OSError as e:
+        raise _fail(e.errno, path, "cannot open") from None
+    try:
+        yield fd
+    finally:
+        os.close(fd)
+
+
 @contextlib.contextmanager
 def output_file(path):
     """Yields a descriptor to write `path` through; on success the file is
@@ -58,24 +71,10 @@ def output_file(path):
         raise ValueError("path: the file name is empty")
     kind, where = _resolve(path)
     if kind == "fd":
-        try:
-            fd = os.dup(where)
-        except OSError as e:
-            raise _fail(e.errno, path, "cannot open") from None
-        try:
-            yield fd
-        finally:
-            os.close(fd)
+        yield from _direct(path, lambda: os.dup(where))
         return
     if kind == "append":
-        try:
-            fd = os.open(where, os.O_WRONLY | os.O_APPEND)
-        except OSError as e:
-            raise _fail(e.errno, path, "cannot open") from None
-        try:
-            yield fd
-        finally:
-            os.close(fd)
+        yield from _direct(path, lambda: os.open(where, os.O_WRONLY | os.O_APPEND))
         return
     try:
         st = os.stat(where)
@@ -87,14 +86,7 @@ def output_file(path):
         raise IsADirectoryError(errno.EISDIR, f"{path}: is a folder, not a file", path)
     if st is not None and not stat.S_ISREG(st.st_mode):
         # A device or a pipe: written as it is, never replaced.
-        try:
-            fd = os.open(where, os.O_WRONLY)
-        except OSError as e:
-            raise _fail(e.errno, path, "cannot open") from None
-        try:
-            yield fd
-        finally:
-            os.close(fd)
+        yield from _direct(path, lambda: os.open(where, os.O_WRONLY))
         return
     folder, name = os.path.split(where)
     try:

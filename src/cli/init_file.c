@@ -22,17 +22,19 @@ static int read_all(const char *path, char **text, size_t *len)
     if (!fp)
         return cli_fail(CLI_USAGE, "--init", "%s: cannot open: %s", path, strerror(errno));
     struct stat st;
-    if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+    const char *refused = NULL;
+    if (fstat(fileno(fp), &st) == 0) {
+        /* A device (/dev/zero, /dev/urandom) would be read to the size
+         * limit; a pipe or a terminal comes through standard input (-). */
+        if (S_ISDIR(st.st_mode))
+            refused = "is a folder, not a file";
+        else if (!in && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)))
+            refused = "is a device, not a pattern file (- reads standard input)";
+    }
+    if (refused) {
         if (!in)
             fclose(fp);
-        return cli_fail(CLI_USAGE, "--init", "%s: is a folder, not a file", path);
-    }
-    /* A device (/dev/zero, /dev/urandom) would be read to the size limit;
-     * a pipe or a terminal comes through standard input (-). */
-    if (!in && fstat(fileno(fp), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode))) {
-        fclose(fp);
-        return cli_fail(CLI_USAGE, "--init", "%s: is a device, not a pattern file (- reads "
-                        "standard input)", path);
+        return cli_fail(CLI_USAGE, "--init", "%s: %s", path, refused);
     }
     size_t cap = 1 << 16, n = 0;
     char *buf = malloc(cap);
