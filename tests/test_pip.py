@@ -28,6 +28,20 @@ with tempfile.TemporaryDirectory() as tmp:
     for stray in ("bin/jamscope", "include/", "libjamscope"):
         if stray in listing:
             sys.exit(f"the wheel installed {stray}:\n{listing}")
+    # --target, as a user without a venv would (numpy from Debian, not pip).
+    target = os.path.join(tmp, "target")
+    p = subprocess.run([sys.executable, "-m", "pip", "install", "--no-build-isolation",
+                        "--no-index", "--quiet", "--target", target, src], env=env,
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"pip install --target failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
+    check = subprocess.run([sys.executable, "-c", "import jamscope; "
+                            "print(jamscope.__file__, jamscope.Sim(init='0101').diagram(1).sum())"],
+                           env={**env, "PYTHONPATH": target}, cwd=tmp, capture_output=True,
+                           text=True)
+    if check.returncode != 0 or not check.stdout.startswith(target) or \
+            not check.stdout.strip().endswith(" 4"):
+        sys.exit(f"the --target install does not import: {check.stdout} {check.stderr}")
     env["JAMSCOPE_CLI"] = cli
     env["PYTHONDONTWRITEBYTECODE"] = "1"
     p = subprocess.run([py, "-m", "pytest", "-q", "-p", "no:cacheprovider",
