@@ -9,12 +9,7 @@
  * rows bottom-up: they are flipped so the first row handed on is the top.
  */
 #include "gl_api.h" /* first: it asks for the GL prototypes */
-#include "jam_config.h"
-#if JAM_HAS_EGL
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#endif
-#include <GL/osmesa.h>
+#include "gl_loader.h"
 #include <stdbool.h>
 
 #include <cairo.h>
@@ -37,8 +32,10 @@ struct gl_sink {
     struct jam_anim_options opt;
     jam_image_fn fn;
     void *ctx;
+    const struct osmesa_fns *osmesa;
     OSMesaContext gl;
 #if JAM_HAS_EGL
+    const struct egl_fns *eglf;
     EGLDisplay dpy;
     EGLContext egl;
 #endif
@@ -139,25 +136,29 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     bool loaded;
     if (s->opt.backend == JAM_GL_EGL) {
 #if JAM_HAS_EGL
+        char why[300];
+        const struct egl_fns *egl = s->eglf = jam_egl_load(why, sizeof why);
+        if (!egl)
+            return jam_sink_fail(base, JAM_EINVAL, "EGL: %s", why);
         /* Mesa's surfaceless platform: no display, no window, an FBO. */
         PFNEGLGETPLATFORMDISPLAYEXTPROC get_display =
-            (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
+            (PFNEGLGETPLATFORMDISPLAYEXTPROC)egl->GetProcAddress("eglGetPlatformDisplayEXT");
         s->dpy = get_display ? get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
                                            NULL)
                              : EGL_NO_DISPLAY;
-        if (s->dpy == EGL_NO_DISPLAY || !eglInitialize(s->dpy, NULL, NULL))
+        if (s->dpy == EGL_NO_DISPLAY || !egl->Initialize(s->dpy, NULL, NULL))
             return jam_sink_fail(base, JAM_EINVAL, "EGL: no surfaceless display");
         static const EGLint cattrs[] = { EGL_CONTEXT_MAJOR_VERSION, 3,
                                          EGL_CONTEXT_MINOR_VERSION, 3,
                                          EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                          EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
-        eglBindAPI(EGL_OPENGL_API);
-        s->egl = eglCreateContext(s->dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, cattrs);
+        egl->BindAPI(EGL_OPENGL_API);
+        s->egl = egl->CreateContext(s->dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, cattrs);
         if (s->egl == EGL_NO_CONTEXT ||
-            !eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s->egl))
+            !egl->MakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, s->egl))
             return jam_sink_fail(base, JAM_EINVAL, "EGL gave no OpenGL 3.3 core context "
-                                 "(error 0x%x)", eglGetError());
-        loaded = jam_gl_api_load(&s->api, (gl_lookup)eglGetProcAddress);
+                                 "(error 0x%x)", egl->GetError());
+        loaded = jam_gl_api_load(&s->api, (gl_lookup)egl->GetProcAddress);
 #else
         return jam_sink_fail(base, JAM_EINVAL, "this jamscope was built without EGL");
 #endif
@@ -166,12 +167,16 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
                                      OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                                      OSMESA_CONTEXT_MAJOR_VERSION, 3,
                                      OSMESA_CONTEXT_MINOR_VERSION, 3, 0 };
-        s->gl = OSMesaCreateContextAttribs(attrs, NULL);
+        char why[300];
+        const struct osmesa_fns *osm = s->osmesa = jam_osmesa_load(why, sizeof why);
+        if (!osm)
+            return jam_sink_fail(base, JAM_EINVAL, "OSMesa: %s", why);
+        s->gl = osm->CreateContextAttribs(attrs, NULL);
         if (!s->gl)
             return jam_sink_fail(base, JAM_EINVAL, "OSMesa gave no OpenGL 3.3 core context");
-        if (!OSMesaMakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE, (GLsizei)w, (GLsizei)h))
+        if (!osm->MakeCurrent(s->gl, s->buffer, GL_UNSIGNED_BYTE, (GLsizei)w, (GLsizei)h))
             return jam_sink_fail(base, JAM_ENOMEM, "cannot make the OSMesa context current");
-        loaded = jam_gl_api_load(&s->api, (gl_lookup)OSMesaGetProcAddress);
+        loaded = jam_gl_api_load(&s->api, (gl_lookup)osm->GetProcAddress);
     }
     if (!loaded)
         return jam_sink_fail(base, JAM_EINVAL, "the OpenGL context lacks 3.3 entry points");
@@ -439,14 +444,14 @@ static void gl_destroy(jam_sink *base)
 {
     struct gl_sink *s = (struct gl_sink *)base;
     if (s->gl)
-        OSMesaDestroyContext(s->gl);
+        s->osmesa->DestroyContext(s->gl);
 #if JAM_HAS_EGL
     if (s->egl) {
-        eglMakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        eglDestroyContext(s->dpy, s->egl);
+        s->eglf->MakeCurrent(s->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        s->eglf->DestroyContext(s->dpy, s->egl);
     }
     if (s->dpy)
-        eglTerminate(s->dpy);
+        s->eglf->Terminate(s->dpy);
 #endif
     if (s->caption)
         cairo_surface_destroy(s->caption);

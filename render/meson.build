@@ -31,10 +31,12 @@ if osmesa_dep.found() and cairo_dep.found()
     output : ['shaders.c', 'shaders.h'],
     command : [find_program('python3'), files('../shaders/embed.py'), '@OUTPUT0@',
                '@OUTPUT1@', '@INPUT@'])
-  render_sources += [files('gl_api.c', 'gl_sink.c'), shaders_c]
-  render_deps += osmesa_dep
+  # Headers only: gl_loader.c opens the libraries when an animation asks.
+  render_sources += [files('gl_api.c', 'gl_loader.c', 'gl_sink.c'), shaders_c]
+  render_deps += [osmesa_dep.partial_dependency(compile_args : true, includes : true),
+                  dependency('dl')]
   if egl_dep.found()
-    render_deps += egl_dep
+    render_deps += egl_dep.partial_dependency(compile_args : true, includes : true)
   endif
 endif
 
