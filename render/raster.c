@@ -20,6 +20,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #include "raster.h"
 
@@ -49,6 +52,19 @@ words_count_vp(const uint64_t *w, uint32_t *acc, size_t n)
 {
     for (size_t i = 0; i < n; i++)
         acc[i] += (uint32_t)__builtin_popcountll(w[i]);
+}
+/* acc[j] += the set bits of w[word[j]] & mask[j], for n a multiple of 8:
+ * the words the pixel columns' edges cut, fetched eight at a time. */
+__attribute__((target("avx512f,avx512vpopcntdq"))) static void
+edges_count_vp(const uint64_t *w, const int64_t *word, const uint64_t *mask, uint64_t *acc,
+               size_t n)
+{
+    for (size_t j = 0; j < n; j += 8) {
+        __m512i v = _mm512_i64gather_epi64(_mm512_loadu_si512(word + j), (const void *)w, 8);
+        v = _mm512_and_si512(v, _mm512_loadu_si512(mask + j));
+        _mm512_storeu_si512(acc + j, _mm512_add_epi64(_mm512_loadu_si512(acc + j),
+                                                      _mm512_popcnt_epi64(v)));
+    }
 }
 #else
 #define JAM_VPOPCNT 0
@@ -93,12 +109,18 @@ struct raster {
     size_t stride;
     bool vp;                    /* AVX-512's vector popcount is there */
     /* Columns of whole cells spanning many words: frames wholly inside
-     * the open pixel row are counted a word at a time (wcount, vectorised)
-     * and at the columns' partial edge words (ccount), and summed per
-     * column once a pixel row; 0 frames counted so far in `wcounted`. */
+     * the open pixel row are counted a word at a time (wcount, vectorised),
+     * and where a column's edge j cuts a word, that word's bits below the
+     * edge (ecount), so the column left of it gets those and the column
+     * right of it the rest; summed per column once a pixel row; frames
+     * counted so far in `wcounted`. */
     bool words;
     uint32_t *wcount;           /* [panel][word] */
-    uint64_t *ccount;           /* [pixel column] */
+    size_t edges;               /* panel_w + 1 edges, padded to a multiple of 8 */
+    bool cut;                   /* some edge cuts a word */
+    int64_t *eword;             /* [edge]: the word it lies in (0 past the end) */
+    uint64_t *emask;            /* [edge]: that word's bits below it */
+    uint64_t *ecount;           /* [panel][edge] */
     uint64_t wcounted;
 };
 
@@ -306,8 +328,19 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
             sites % lay.panel_width == 0 && r->pix_u >= 256 && r->cell_u == 1) {
             r->words = true;
             r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
-            r->ccount = calloc(w, sizeof *r->ccount);
-            ok = r->wcount && r->ccount;
+            r->edges = ((size_t)lay.panel_width + 1 + 7) / 8 * 8;
+            r->eword = calloc(r->edges, sizeof *r->eword);
+            r->emask = calloc(r->edges, sizeof *r->emask);
+            r->ecount = calloc(lay.panels * r->edges, sizeof *r->ecount);
+            ok = r->wcount && r->eword && r->emask && r->ecount;
+            for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
+                uint64_t site = j * r->pix_u;
+                if (site & 63) {
+                    r->eword[j] = (int64_t)(site >> 6);
+                    r->emask[j] = ~(~UINT64_C(0) << (site & 63));
+                    r->cut = true;
+                }
+            }
         }
     }
     if (!ok) {
@@ -353,7 +386,9 @@ void jam_raster_destroy(struct raster *r)
     free(r->plane);
     free(r->h_plane);
     free(r->wcount);
-    free(r->ccount);
+    free(r->eword);
+    free(r->emask);
+    free(r->ecount);
     free(r);
 }
 
@@ -669,32 +704,15 @@ static void planes_flush(struct raster *r)
     r->planes_split = false;
 }
 
-/* Column i's whole words [*ka, *kb] and partial edge words. */
-static void column_words(const struct raster *r, size_t i, uint64_t *ka, uint64_t *kb)
-{
-    uint64_t first = i * r->pix_u, end = first + r->pix_u; /* sites [first, end) */
-    *ka = (first + 63) / 64;
-    *kb = end / 64; /* one past */
-}
-
-JAM_POPCNT_CLONES
 static void words_add(struct raster *r, size_t panel, const uint64_t *occ)
 {
 #if JAM_VPOPCNT
     words_count_vp(occ, r->wcount + panel * r->stride, r->stride);
+    if (r->cut)
+        edges_count_vp(occ, r->eword, r->emask, r->ecount + panel * r->edges, r->edges);
+#else
+    (void)r, (void)panel, (void)occ;
 #endif
-    uint64_t *cc = r->ccount + panel * r->pitch;
-    for (size_t i = 0; i < (size_t)r->panel_w; i++) {
-        uint64_t first = i * r->pix_u, end = first + r->pix_u, ka, kb;
-        column_words(r, i, &ka, &kb);
-        uint64_t c = 0;
-        if (first & 63)
-            c += (uint64_t)__builtin_popcountll(occ[first >> 6] & (~UINT64_C(0) << (first & 63)));
-        if (end & 63)
-            c += (uint64_t)__builtin_popcountll(occ[end >> 6] &
-                                                ~(~UINT64_C(0) << (end & 63)));
-        cc[i] += c;
-    }
 }
 
 static void words_flush(struct raster *r)
@@ -703,15 +721,19 @@ static void words_flush(struct raster *r)
         return;
     for (size_t pn = 0; pn < r->panels; pn++) {
         const uint32_t *wc = r->wcount + pn * r->stride;
-        uint64_t *cc = r->ccount + pn * r->pitch, *a = r->a_mov + pn * r->pitch;
+        uint64_t *ec = r->ecount + pn * r->edges, *a = r->a_mov + pn * r->pitch;
         for (size_t i = 0; i < (size_t)r->panel_w; i++) {
-            uint64_t ka, kb, total = cc[i];
-            column_words(r, i, &ka, &kb);
+            uint64_t first = i * r->pix_u, end = first + r->pix_u;
+            uint64_t ka = (first + 63) / 64, kb = end / 64, total = 0;
             for (uint64_t k = ka; k < kb; k++)
                 total += wc[k];
+            if (first & 63) /* the cut word's bits from the edge up */
+                total += wc[first >> 6] - ec[i];
+            if (end & 63)
+                total += ec[i + 1];
             a[i] += r->row_u * total;
-            cc[i] = 0;
         }
+        memset(ec, 0, r->edges * sizeof *ec);
         memset(r->wcount + pn * r->stride, 0, r->stride * sizeof *r->wcount);
     }
     r->wcounted = 0;

@@ -394,6 +394,11 @@ static void downsampling(void)
          * and without frames across two pixel rows. */
         { "random:rho=0.45,seed=5", "64", "4999", "64", "5", -1 },
         { "random:rho=0.55,seed=6", "50", "2998", "25", "7", -1 },
+        /* Columns of 256 sites and more, counted a word at a time (raster.c):
+         * edges inside words (300 sites a column) and on word boundaries
+         * (320), frames across two pixel rows (701 into 9). */
+        { "random:rho=0.4,seed=3", "6000", "599", "20", "12", -1 },
+        { "random:rho=0.6,seed=4", "7680", "700", "24", "9", -1 },
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         char what[96];
