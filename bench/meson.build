@@ -9,6 +9,10 @@ run_target('bench-step', command : [bench_step])
 
 bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
 run_target('bench-summary', command : [bench_summary])
+if png_dep.found()
+  bench_stream = executable('bench_stream', 'bench_stream.c', dependencies : core_dep)
+  run_target('bench-stream', command : [bench_stream, jamscope_exe])
+endif
 run_target('bench-line-start', command : [find_program('bench_line_start.sh'), jamscope_exe])
 
 if png_dep.found()

@@ -120,15 +120,38 @@ static enum jam_status write_row(void *ctx, const uint8_t *row)
     return JAM_OK;
 }
 
-static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
+/* A frame whole, or the join of one taken in parts. */
+static enum jam_status put_frame(jam_sink *base, const struct jam_frame *frame, bool join)
 {
     struct png_sink *s = (struct png_sink *)base;
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "row");
-    enum jam_status st = jam_raster_frame(s->raster, frame, write_row, s);
+    enum jam_status st = join ? jam_raster_frame_join(s->raster, frame, write_row, s)
+                              : jam_raster_frame(s->raster, frame, write_row, s);
     if (st == JAM_EINVAL)
         return jam_sink_fail(base, st, "more frames than announced, or of another size");
     return st;
+}
+
+static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
+{
+    return put_frame(base, frame, false);
+}
+
+static bool png_splits(const jam_sink *base)
+{
+    return jam_raster_splits(((const struct png_sink *)base)->raster);
+}
+
+static void png_frame_part(jam_sink *base, const struct jam_frame *frame, unsigned k,
+                           unsigned parts)
+{
+    jam_raster_frame_part(((struct png_sink *)base)->raster, frame, k, parts);
+}
+
+static enum jam_status png_frame_join(jam_sink *base, const struct jam_frame *frame)
+{
+    return put_frame(base, frame, true);
 }
 
 static enum jam_status png_end(jam_sink *base)
@@ -159,6 +182,9 @@ static const struct jam_sink_impl png_impl = {
     .frame = png_frame,
     .end = png_end,
     .destroy = png_destroy,
+    .splits = png_splits,
+    .frame_part = png_frame_part,
+    .frame_join = png_frame_join,
 };
 
 enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,

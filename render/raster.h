@@ -57,6 +57,16 @@ struct raster *jam_raster_create_densities(size_t sites, size_t rows, uint64_t f
 const struct jam_raster_layout *jam_raster_layout(const struct raster *r);
 enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *frame,
                              raster_emit emit, void *ctx);
+/* A frame taken by several threads at once (jam_sink_frame_part): each
+ * calls jam_raster_frame_part with its k < parts, concurrently, then one
+ * calls jam_raster_frame_join, which takes the frame whole instead where
+ * it could not be taken in parts.  jam_raster_splits: whether this image
+ * is ever taken in parts (averaged columns of many words). */
+bool jam_raster_splits(const struct raster *r);
+void jam_raster_frame_part(struct raster *r, const struct jam_frame *frame, unsigned k,
+                           unsigned parts);
+enum jam_status jam_raster_frame_join(struct raster *r, const struct jam_frame *frame,
+                                      raster_emit emit, void *ctx);
 /* Checks that every announced frame came and every row went out. */
 enum jam_status jam_raster_finish(const struct raster *r);
 void jam_raster_destroy(struct raster *r);

@@ -34,6 +34,28 @@ enum jam_status jam_sink_frame(jam_sink *sink, const struct jam_frame *frame)
     return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
 }
 
+bool jam_sink_splits(const jam_sink *sink)
+{
+    return sink->status == JAM_OK && sink->impl->splits && sink->impl->splits(sink);
+}
+
+void jam_sink_frame_part(jam_sink *sink, const struct jam_frame *frame, unsigned k,
+                         unsigned parts)
+{
+    /* The status is read, never written, here: threads share this call. */
+    if (sink->status == JAM_OK && sink->impl->frame_part)
+        sink->impl->frame_part(sink, frame, k, parts);
+}
+
+enum jam_status jam_sink_frame_join(jam_sink *sink, const struct jam_frame *frame)
+{
+    if (sink->status != JAM_OK)
+        return sink->status;
+    enum jam_status st = sink->impl->frame_join ? sink->impl->frame_join(sink, frame)
+                                                : sink->impl->frame(sink, frame);
+    return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
+}
+
 enum jam_status jam_sink_end(jam_sink *sink)
 {
     if (sink->status != JAM_OK)

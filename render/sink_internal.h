@@ -13,6 +13,11 @@ struct jam_sink_impl {
     enum jam_status (*frame)(jam_sink *sink, const struct jam_frame *frame);
     enum jam_status (*end)(jam_sink *sink);
     void (*destroy)(jam_sink *sink);
+    /* Optional: frames in parts (jam_sink_frame_part); all three or none. */
+    bool (*splits)(const jam_sink *sink);
+    void (*frame_part)(jam_sink *sink, const struct jam_frame *frame, unsigned k,
+                       unsigned parts);
+    enum jam_status (*frame_join)(jam_sink *sink, const struct jam_frame *frame);
 };
 
 struct jam_sink {

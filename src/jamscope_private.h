@@ -62,6 +62,19 @@ enum jam_status jam_line_fill_at(const struct jam_model *model, const struct jam
 enum jam_status jam_line_start_at(jam_line *line, const struct jam_init_spec *spec, uint64_t t0,
                                   char *why, size_t why_len);
 
+/* One step of a ring without tracers made by several threads together
+ * (the streamed diagram: cli/split_stream.c): each steps a share of the
+ * words [first, end) of the next configuration, concurrently; then one of
+ * them, once all are done, makes it the current one with
+ * jam_sim_step_join.  jam_sim_splits says whether the simulation allows
+ * it (a ring, no tracers, stepped in the caller's threads). */
+bool jam_sim_splits(const jam_sim *sim);
+/* Words [first, end) of dst = T src: any share of a step. */
+void jam_model_step_words(const struct jam_model *model, const jam_ring *src, jam_ring *dst,
+                          size_t first, size_t end);
+void jam_sim_step_words(jam_sim *sim, size_t first, size_t end);
+void jam_sim_step_join(jam_sim *sim);
+
 /* "WxH", both sides 1..max. */
 enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
                                uint64_t *h, char *why, size_t why_len);

@@ -41,6 +41,19 @@ bool jam_sink_uses_moving(const jam_sink *sink);
 /* Whether the sink draws each particle's move (world lines, animated
  * cars): a caller then passes frames with `moves` (JAM_FRAME_MOVES). */
 bool jam_sink_uses_moves(const jam_sink *sink);
+/* One frame taken by `parts` threads at once, where the sink can (the
+ * averaged diagram counts a share of the words in each): after
+ * jam_sink_begin, if jam_sink_splits says so, every thread calls
+ * jam_sink_frame_part(sink, frame, k, parts) with its own k < parts,
+ * concurrently, and when all have returned one of them calls
+ * jam_sink_frame_join(sink, frame) in place of jam_sink_frame (which takes
+ * the frame whole where it could not be taken in parts).  The frame must
+ * not change until the join returns.  Any sink takes jam_sink_frame_join
+ * alone. */
+bool jam_sink_splits(const jam_sink *sink);
+void jam_sink_frame_part(jam_sink *sink, const struct jam_frame *frame, unsigned k,
+                         unsigned parts);
+enum jam_status jam_sink_frame_join(jam_sink *sink, const struct jam_frame *frame);
 /* The first failure, in one line; "" while there is none. */
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);

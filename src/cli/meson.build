@@ -19,6 +19,7 @@ cli_sources = files(
   'queue.c',
   'rle_out.c',
   'sim.c',
+  'split_stream.c',
   'stream.c',
   'sweep_mpi.c',
   'sweep_parts.c',

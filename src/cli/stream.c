@@ -5,6 +5,10 @@
  * of frame copies: memory stays O(N) (PIPE_DEPTH frames), and the sink
  * sees the same frames in the same order, so the output is the same bytes
  * either way.
+ *
+ * A sink that counts occupied cells only (the averaged diagram) costs about
+ * a step a frame, no more than a frame's copy: a ring's run into one is
+ * split across the two threads instead (split_stream.c).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -142,7 +146,15 @@ int cli_stream(const struct cli_run *run_, jam_sink *sink, struct cli_output *ou
         cli_sim_share_steps(sim, &run);
 
     bool stopped = false; /* the simulation failed, and said why */
-    for (uint64_t t = 0; st == JAM_OK; t++) {
+    enum split_outcome split = SPLIT_NOT_STARTED;
+    if (st == JAM_OK && !pipe->queue && !heavy && cli_stream_threads(&run) >= 2 &&
+        cells >= PIPE_MIN_CELLS && cli_split_possible(sim, sink)) {
+        split = cli_split_stream(sim, sink, run.steps, progress);
+        stopped = split == SPLIT_SIM_FAILED;
+        if (split == SPLIT_SINK_FAILED)
+            st = JAM_EIO; /* the sink says why */
+    }
+    for (uint64_t t = 0; st == JAM_OK && split == SPLIT_NOT_STARTED; t++) {
         struct jam_frame frame;
         if (jam_sim_frame(sim, flags | (t == run.steps ? JAM_FRAME_LAST : 0), &frame) !=
             JAM_OK) {
