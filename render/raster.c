@@ -46,31 +46,35 @@ words_popcount_vp(const uint64_t *w, size_t n)
         c += (uint64_t)__builtin_popcountll(w[i]);
     return c;
 }
-/* acc[i] += the set bits of w[i]: a frame's words counted in place. */
-__attribute__((target("avx512f,avx512vpopcntdq"))) static void
-words_count_vp(const uint64_t *w, uint32_t *acc, size_t n)
+/* acc[i] += (the set bits of w[i]) << 16 | (those below bit cut[i]): a
+ * frame's words counted in place, with the bits of each word a pixel
+ * column's edge cuts (at most one a word) that lie left of the edge.
+ * Both in one pass: gathering the cut words apart cost as much again. */
+__attribute__((target("avx512f,avx512bw,avx512vpopcntdq"))) static void
+words_count_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc, size_t n)
 {
-    for (size_t i = 0; i < n; i++)
-        acc[i] += (uint32_t)__builtin_popcountll(w[i]);
-}
-/* acc[j] += the set bits of w[word[j]] & mask[j], for n a multiple of 8:
- * the words the pixel columns' edges cut, fetched eight at a time (a
- * scalar loop was slower: 10^6 sites into 2000 columns, 0.93 s against
- * 0.68 s for 2 x 10^5 frames). */
-__attribute__((target("avx512f,avx512vpopcntdq"))) static void
-edges_count_vp(const uint64_t *w, const int64_t *word, const uint64_t *mask, uint64_t *acc,
-               size_t n)
-{
-    for (size_t j = 0; j < n; j += 8) {
-        __m512i v = _mm512_i64gather_epi64(_mm512_loadu_si512(word + j), (const void *)w, 8);
-        v = _mm512_and_si512(v, _mm512_loadu_si512(mask + j));
-        _mm512_storeu_si512(acc + j, _mm512_add_epi64(_mm512_loadu_si512(acc + j),
-                                                      _mm512_popcnt_epi64(v)));
+    const __m512i ones = _mm512_set1_epi64(-1);
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m512i x = _mm512_loadu_si512(w + i);
+        __m512i pos = _mm512_cvtepu8_epi64(_mm_loadl_epi64((const __m128i *)(cut + i)));
+        __m512i low = _mm512_andnot_si512(_mm512_sllv_epi64(ones, pos), x);
+        __m512i c = _mm512_add_epi64(_mm512_slli_epi64(_mm512_popcnt_epi64(x), 16),
+                                     _mm512_popcnt_epi64(low));
+        __m256i a = _mm256_loadu_si256((const __m256i *)(acc + i));
+        _mm256_storeu_si256((__m256i *)(acc + i),
+                            _mm256_add_epi32(a, _mm512_cvtepi64_epi32(c)));
     }
+    for (; i < n; i++)
+        acc[i] += ((uint32_t)__builtin_popcountll(w[i]) << 16) +
+                  (uint32_t)__builtin_popcountll(w[i] & ~(~UINT64_C(0) << cut[i]));
 }
 #else
 #define JAM_VPOPCNT 0
 #endif
+
+/* 64 bits a word and frame in 16 bits: 1023 frames. */
+#define WORDS_MAX_FRAMES 1023
 
 /* The cells under one pixel column, in area mode: the partly covered cells
  * first and last with their overlaps, the fully covered ones between. */
@@ -111,18 +115,15 @@ struct raster {
     size_t stride;
     bool vp;                    /* AVX-512's vector popcount is there */
     /* Columns of whole cells spanning many words: frames wholly inside
-     * the open pixel row are counted a word at a time (wcount, vectorised),
-     * and where a column's edge j cuts a word, that word's bits below the
-     * edge (ecount), so the column left of it gets those and the column
-     * right of it the rest; summed per column once a pixel row; frames
-     * counted so far in `wcounted`. */
+     * the open pixel row are counted a word at a time (wcount, vectorised:
+     * words_count_vp), and where a column's edge cuts a word (at bit
+     * cut[word], 0: none), that word's bits left of the edge, so the
+     * column left of it gets those and the column right of it the rest;
+     * summed per column once a pixel row, or every WORDS_MAX_FRAMES
+     * frames, before the 16-bit halves of wcount can overflow. */
     bool words;
-    uint32_t *wcount;           /* [panel][word] */
-    size_t edges;               /* panel_w + 1 edges, padded to a multiple of 8 */
-    bool cut;                   /* some edge cuts a word */
-    int64_t *eword;             /* [edge]: the word it lies in (0 past the end) */
-    uint64_t *emask;            /* [edge]: that word's bits below it */
-    uint64_t *ecount;           /* [panel][edge] */
+    uint32_t *wcount;           /* [panel][word]: set bits << 16 | left of the cut */
+    uint8_t *cut;               /* [word] */
     uint64_t wcounted;
 };
 
@@ -330,18 +331,12 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
             sites % lay.panel_width == 0 && r->pix_u >= 256 && r->cell_u == 1) {
             r->words = true;
             r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
-            r->edges = ((size_t)lay.panel_width + 1 + 7) / 8 * 8;
-            r->eword = calloc(r->edges, sizeof *r->eword);
-            r->emask = calloc(r->edges, sizeof *r->emask);
-            r->ecount = calloc(lay.panels * r->edges, sizeof *r->ecount);
-            ok = r->wcount && r->eword && r->emask && r->ecount;
+            r->cut = calloc(r->stride, 1);
+            ok = r->wcount && r->cut;
             for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
                 uint64_t site = j * r->pix_u;
-                if (site & 63) {
-                    r->eword[j] = (int64_t)(site >> 6);
-                    r->emask[j] = ~(~UINT64_C(0) << (site & 63));
-                    r->cut = true;
-                }
+                if (site & 63)
+                    r->cut[site >> 6] = (uint8_t)(site & 63);
             }
         }
     }
@@ -388,9 +383,7 @@ void jam_raster_destroy(struct raster *r)
     free(r->plane);
     free(r->h_plane);
     free(r->wcount);
-    free(r->eword);
-    free(r->emask);
-    free(r->ecount);
+    free(r->cut);
     free(r);
 }
 
@@ -709,9 +702,7 @@ static void planes_flush(struct raster *r)
 static void words_add(struct raster *r, size_t panel, const uint64_t *occ)
 {
 #if JAM_VPOPCNT
-    words_count_vp(occ, r->wcount + panel * r->stride, r->stride);
-    if (r->cut)
-        edges_count_vp(occ, r->eword, r->emask, r->ecount + panel * r->edges, r->edges);
+    words_count_vp(occ, r->cut, r->wcount + panel * r->stride, r->stride);
 #else
     (void)r, (void)panel, (void)occ;
 #endif
@@ -723,22 +714,28 @@ static void words_flush(struct raster *r)
         return;
     for (size_t pn = 0; pn < r->panels; pn++) {
         const uint32_t *wc = r->wcount + pn * r->stride;
-        uint64_t *ec = r->ecount + pn * r->edges, *a = r->a_mov + pn * r->pitch;
+        uint64_t *a = r->a_mov + pn * r->pitch;
         for (size_t i = 0; i < (size_t)r->panel_w; i++) {
             uint64_t first = i * r->pix_u, end = first + r->pix_u;
             uint64_t ka = (first + 63) / 64, kb = end / 64, total = 0;
             for (uint64_t k = ka; k < kb; k++)
-                total += wc[k];
+                total += wc[k] >> 16;
             if (first & 63) /* the cut word's bits from the edge up */
-                total += wc[first >> 6] - ec[i];
+                total += (wc[first >> 6] >> 16) - (wc[first >> 6] & 0xffff);
             if (end & 63)
-                total += ec[i + 1];
+                total += wc[end >> 6] & 0xffff;
             a[i] += r->row_u * total;
         }
-        memset(ec, 0, r->edges * sizeof *ec);
         memset(r->wcount + pn * r->stride, 0, r->stride * sizeof *r->wcount);
     }
     r->wcounted = 0;
+}
+
+/* One more frame counted a word at a time; flushed before overflow. */
+static void words_counted(struct raster *r)
+{
+    if (++r->wcounted == WORDS_MAX_FRAMES)
+        words_flush(r);
 }
 
 static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
@@ -827,7 +824,7 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
     if (words_fit(r, split)) {
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++)
             words_add(r, pn, f->occupied + pn * f->stride);
-        r->wcounted++;
+        words_counted(r);
         mark_tracers(r, f);
         return end == open_end ? area_emit(r, emit, ctx) : JAM_OK;
     }
@@ -915,16 +912,9 @@ void jam_raster_frame_part(struct raster *r, const struct jam_frame *f, unsigned
     size_t lo = (size_t)((uint64_t)r->stride * k / parts) & ~(size_t)15;
     size_t hi = k + 1 == parts ? r->stride
                                : (size_t)((uint64_t)r->stride * (k + 1) / parts) & ~(size_t)15;
-    size_t blocks = r->edges / 8, elo = 8 * (blocks * k / parts),
-           ehi = 8 * (blocks * (k + 1) / parts);
-    for (size_t pn = 0; pn < r->panels; pn++) {
-        const uint64_t *occ = f->occupied + pn * f->stride;
-        if (hi > lo)
-            words_count_vp(occ + lo, r->wcount + pn * r->stride + lo, hi - lo);
-        if (r->cut && ehi > elo)
-            edges_count_vp(occ, r->eword + elo, r->emask + elo, r->ecount + pn * r->edges + elo,
-                           ehi - elo);
-    }
+    for (size_t pn = 0; pn < r->panels && hi > lo; pn++)
+        words_count_vp(f->occupied + pn * f->stride + lo, r->cut + lo,
+                       r->wcount + pn * r->stride + lo, hi - lo);
 #else
     (void)r, (void)f, (void)k, (void)parts;
 #endif
@@ -935,7 +925,7 @@ enum jam_status jam_raster_frame_join(struct raster *r, const struct jam_frame *
 {
     if (!takes_parts(r, f))
         return jam_raster_frame(r, f, emit, ctx);
-    r->wcounted++;
+    words_counted(r);
     r->seen++;
     return r->seen * r->row_u == (r->rows_out + 1) * r->pixh_u ? area_emit(r, emit, ctx)
                                                                 : JAM_OK;
