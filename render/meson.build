@@ -8,7 +8,7 @@ render_sources = files('density_sink.c', 'frame_moves.c', 'geometry.c', 'palette
 render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')
-  render_deps += png_dep
+  render_deps += [png_dep, dependency('zlib')]
 endif
 if cairo_dep.found()
   render_sources += files('figure_sink.c', 'figure_surface.c', 'plot.c')

@@ -26,6 +26,9 @@ struct png_sink {
     png_structp png;
     png_infop info;
     char png_error[160];  /* libpng's own message, kept for the sink's */
+    /* 8-bit images: the first rows, kept until the settings are chosen. */
+    uint8_t *trial;
+    size_t trial_rows, row_bytes;
 };
 
 static void on_png_error(png_structp png, png_const_charp msg)
@@ -53,6 +56,65 @@ static void set_compression(png_structp png, const struct jam_raster_layout *l, 
     png_set_filter(png, 0, PNG_FILTER_NONE);
     png_set_compression_strategy(png, Z_FILTERED);
     png_set_compression_level(png, level >= 0 ? level : l->bit_depth < 8 ? 6 : 8);
+}
+
+/*
+ * Averaged 8-bit diagrams come in two kinds that want opposite settings:
+ * the ones above (level 8, no filter: 40 KB for 10^6 x 10^6 into 2000^2,
+ * where the Up filter and Huffman coding alone give 1.8 MB), and fine
+ * noise, each pixel a mean over a thousand sites of a random ring, which
+ * LZ77 matches poorly and slowly and the Up filter with Huffman coding
+ * alone compresses best and fastest (2^20 x 2^15 into 1024^2: 224 KB in
+ * 9 ms against 487 KB in 77 ms).  The first TRIAL_ROWS rows, compressed
+ * both ways, chose the better for the whole image on every diagram tried
+ * (by margins of 1.6x to 7x).
+ */
+#define TRIAL_ROWS 16
+
+/* The size of rows[0..n) as IDAT data with one filter and zlib setting
+ * (SIZE_MAX if out of memory: that setting is not chosen). */
+static size_t deflated_size(const uint8_t *rows, size_t n, size_t row_bytes, bool up,
+                            int level, int strategy)
+{
+    size_t len = n * (1 + row_bytes);
+    uint8_t *in = malloc(len), *out = malloc(compressBound((uLong)len));
+    z_stream z = { 0 };
+    size_t size = SIZE_MAX;
+    if (in && out && deflateInit2(&z, level, Z_DEFLATED, 15, 8, strategy) == Z_OK) {
+        uint8_t *p = in;
+        for (size_t i = 0; i < n; i++) {
+            *p++ = up ? 2 : 0; /* the row's filter byte */
+            for (size_t k = 0; k < row_bytes; k++)
+                *p++ = (uint8_t)(rows[i * row_bytes + k] -
+                                 (up && i ? rows[(i - 1) * row_bytes + k] : 0));
+        }
+        z.next_in = in;
+        z.avail_in = (uInt)len;
+        z.next_out = out;
+        z.avail_out = (uInt)compressBound((uLong)len);
+        if (deflate(&z, Z_FINISH) == Z_STREAM_END)
+            size = z.total_out;
+        deflateEnd(&z);
+    }
+    free(in);
+    free(out);
+    return size;
+}
+
+/* The settings for the rest of the image, then the rows kept so far. */
+static void settle(struct png_sink *s)
+{
+    size_t lz = deflated_size(s->trial, s->trial_rows, s->row_bytes, false, 8, Z_FILTERED);
+    size_t huff = deflated_size(s->trial, s->trial_rows, s->row_bytes, true, 6, Z_HUFFMAN_ONLY);
+    if (huff < lz) {
+        png_set_filter(s->png, 0, PNG_FILTER_UP);
+        png_set_compression_strategy(s->png, Z_HUFFMAN_ONLY);
+    }
+    uint8_t *rows = s->trial;
+    s->trial = NULL; /* written through from here */
+    for (size_t i = 0; i < s->trial_rows; i++)
+        png_write_row(s->png, rows + i * s->row_bytes);
+    free(rows);
 }
 
 static enum jam_status fail_png(struct png_sink *s, const char *when)
@@ -110,12 +172,24 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
         png_set_text(s->png, s->info, text, (int)count);
     set_compression(s->png, l, s->opt->zlib_level);
     png_write_info(s->png, s->info);
+    if (l->bit_depth == 8 && s->opt->zlib_level < 0 && l->height > 1) {
+        s->row_bytes = png_get_rowbytes(s->png, s->info);
+        s->trial = malloc(TRIAL_ROWS * s->row_bytes);
+        if (!s->trial)
+            return jam_sink_fail(base, JAM_ENOMEM, "out of memory for the first rows");
+    }
     return JAM_OK;
 }
 
 static enum jam_status write_row(void *ctx, const uint8_t *row)
 {
     struct png_sink *s = ctx;
+    if (s->trial) {
+        memcpy(s->trial + s->trial_rows++ * s->row_bytes, row, s->row_bytes);
+        if (s->trial_rows == TRIAL_ROWS)
+            settle(s);
+        return JAM_OK;
+    }
     png_write_row(s->png, row); /* errors longjmp to the caller's target */
     return JAM_OK;
 }
@@ -161,6 +235,8 @@ static enum jam_status png_end(jam_sink *base)
         return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "end");
+    if (s->trial)
+        settle(s);
     png_write_end(s->png, NULL);
     if (fflush(s->fp) != 0 || ferror(s->fp))
         return jam_sink_fail(base, JAM_EIO, "write failed: %s",
@@ -174,6 +250,7 @@ static void png_destroy(jam_sink *base)
     if (s->png)
         png_destroy_write_struct(&s->png, s->info ? &s->info : NULL);
     jam_raster_destroy(s->raster);
+    free(s->trial);
     free(s);
 }
 
