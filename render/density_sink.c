@@ -36,36 +36,29 @@ static enum jam_status emit_row(void *ctx, const uint8_t *row)
                  (size_t)(l->panel_width * l->panels));
 }
 
-/* A frame whole, or the join of one taken in parts. */
-static enum jam_status put_frame(jam_sink *base, const struct jam_frame *frame, bool join)
+static enum jam_status density_frame(jam_sink *base, const struct jam_frame *frame)
 {
     struct density_sink *s = (struct density_sink *)base;
-    enum jam_status st = join ? jam_raster_frame_join(s->raster, frame, emit_row, s)
-                              : jam_raster_frame(s->raster, frame, emit_row, s);
+    enum jam_status st = jam_raster_frame(s->raster, frame, emit_row, s);
     if (st == JAM_EINVAL)
         return jam_sink_fail(base, st, "more frames than announced, or of another size");
     return st;
 }
 
-static enum jam_status density_frame(jam_sink *base, const struct jam_frame *frame)
+static uint64_t density_parts_ahead(const jam_sink *base)
 {
-    return put_frame(base, frame, false);
+    return jam_raster_parts_ahead(((const struct density_sink *)base)->raster);
 }
 
-static bool density_splits(const jam_sink *base)
+static void density_frame_part(jam_sink *base, const uint64_t *words, size_t first, size_t end)
 {
-    return jam_raster_splits(((const struct density_sink *)base)->raster);
+    jam_raster_frame_part(((struct density_sink *)base)->raster, words, first, end);
 }
 
-static void density_frame_part(jam_sink *base, const struct jam_frame *frame, unsigned k,
-                               unsigned parts)
+static enum jam_status density_parts_join(jam_sink *base, uint64_t frames)
 {
-    jam_raster_frame_part(((struct density_sink *)base)->raster, frame, k, parts);
-}
-
-static enum jam_status density_frame_join(jam_sink *base, const struct jam_frame *frame)
-{
-    return put_frame(base, frame, true);
+    struct density_sink *s = (struct density_sink *)base;
+    return jam_raster_parts_join(s->raster, frames, emit_row, s);
 }
 
 static enum jam_status density_end(jam_sink *base)
@@ -88,9 +81,9 @@ static const struct jam_sink_impl density_impl = {
     .frame = density_frame,
     .end = density_end,
     .destroy = density_destroy,
-    .splits = density_splits,
+    .parts_ahead = density_parts_ahead,
     .frame_part = density_frame_part,
-    .frame_join = density_frame_join,
+    .parts_join = density_parts_join,
 };
 
 enum jam_status jam_density_sink_create(uint64_t width, uint64_t height, jam_density_fn fn,

@@ -194,38 +194,33 @@ static enum jam_status write_row(void *ctx, const uint8_t *row)
     return JAM_OK;
 }
 
-/* A frame whole, or the join of one taken in parts. */
-static enum jam_status put_frame(jam_sink *base, const struct jam_frame *frame, bool join)
+static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
 {
     struct png_sink *s = (struct png_sink *)base;
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "row");
-    enum jam_status st = join ? jam_raster_frame_join(s->raster, frame, write_row, s)
-                              : jam_raster_frame(s->raster, frame, write_row, s);
+    enum jam_status st = jam_raster_frame(s->raster, frame, write_row, s);
     if (st == JAM_EINVAL)
         return jam_sink_fail(base, st, "more frames than announced, or of another size");
     return st;
 }
 
-static enum jam_status png_frame(jam_sink *base, const struct jam_frame *frame)
+static uint64_t png_parts_ahead(const jam_sink *base)
 {
-    return put_frame(base, frame, false);
+    return jam_raster_parts_ahead(((const struct png_sink *)base)->raster);
 }
 
-static bool png_splits(const jam_sink *base)
+static void png_frame_part(jam_sink *base, const uint64_t *words, size_t first, size_t end)
 {
-    return jam_raster_splits(((const struct png_sink *)base)->raster);
+    jam_raster_frame_part(((struct png_sink *)base)->raster, words, first, end);
 }
 
-static void png_frame_part(jam_sink *base, const struct jam_frame *frame, unsigned k,
-                           unsigned parts)
+static enum jam_status png_parts_join(jam_sink *base, uint64_t frames)
 {
-    jam_raster_frame_part(((struct png_sink *)base)->raster, frame, k, parts);
-}
-
-static enum jam_status png_frame_join(jam_sink *base, const struct jam_frame *frame)
-{
-    return put_frame(base, frame, true);
+    struct png_sink *s = (struct png_sink *)base;
+    if (setjmp(png_jmpbuf(s->png)))
+        return fail_png(s, "row");
+    return jam_raster_parts_join(s->raster, frames, write_row, s);
 }
 
 static enum jam_status png_end(jam_sink *base)
@@ -259,9 +254,9 @@ static const struct jam_sink_impl png_impl = {
     .frame = png_frame,
     .end = png_end,
     .destroy = png_destroy,
-    .splits = png_splits,
+    .parts_ahead = png_parts_ahead,
     .frame_part = png_frame_part,
-    .frame_join = png_frame_join,
+    .parts_join = png_parts_join,
 };
 
 enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,

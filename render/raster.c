@@ -889,46 +889,40 @@ enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *f,
     return st;
 }
 
-/* A frame in parts: its words counted by `parts` threads at once, each on
- * its own counters (word shares on 16-word lines, edge shares in blocks of
- * eight), the rest (closing a pixel row) in jam_raster_frame_join. */
-static bool takes_parts(const struct raster *r, const struct jam_frame *f)
+/* Frames in parts: runs of frames wholly inside the open pixel row, whose
+ * words threads count at once into their own counters (jam_sink_parts). */
+uint64_t jam_raster_parts_ahead(const struct raster *r)
 {
-    return r->seen < r->frames && f->sites == r->sites && (f->rows ? f->rows : 1) == r->panels &&
-           !f->tracer_count && !r->lay.scale && words_fit(r, false);
+    if (r->panels != 1 || r->seen >= r->frames || !words_fit(r, false))
+        return 0;
+    uint64_t n = (r->rows_out + 1) * r->pixh_u / r->row_u - r->seen;
+    if (n > r->frames - r->seen)
+        n = r->frames - r->seen;
+    return n < WORDS_MAX_FRAMES - r->wcounted ? n : WORDS_MAX_FRAMES - r->wcounted;
 }
 
-bool jam_raster_splits(const struct raster *r)
-{
-    return r->words;
-}
-
-void jam_raster_frame_part(struct raster *r, const struct jam_frame *f, unsigned k,
-                           unsigned parts)
+void jam_raster_frame_part(struct raster *r, const uint64_t *words, size_t first, size_t end)
 {
 #if JAM_VPOPCNT
-    if (!takes_parts(r, f))
-        return;
-    size_t lo = (size_t)((uint64_t)r->stride * k / parts) & ~(size_t)15;
-    size_t hi = k + 1 == parts ? r->stride
-                               : (size_t)((uint64_t)r->stride * (k + 1) / parts) & ~(size_t)15;
-    for (size_t pn = 0; pn < r->panels && hi > lo; pn++)
-        words_count_vp(f->occupied + pn * f->stride + lo, r->cut + lo,
-                       r->wcount + pn * r->stride + lo, hi - lo);
+    if (first < end && end <= r->stride)
+        words_count_vp(words, r->cut + first, r->wcount + first, end - first);
 #else
-    (void)r, (void)f, (void)k, (void)parts;
+    (void)r, (void)words, (void)first, (void)end;
 #endif
 }
 
-enum jam_status jam_raster_frame_join(struct raster *r, const struct jam_frame *f,
-                                      raster_emit emit, void *ctx)
+enum jam_status jam_raster_parts_join(struct raster *r, uint64_t frames, raster_emit emit,
+                                      void *ctx)
 {
-    if (!takes_parts(r, f))
-        return jam_raster_frame(r, f, emit, ctx);
-    words_counted(r);
-    r->seen++;
-    return r->seen * r->row_u == (r->rows_out + 1) * r->pixh_u ? area_emit(r, emit, ctx)
-                                                                : JAM_OK;
+    if (frames == 0 || frames > jam_raster_parts_ahead(r))
+        return JAM_EINVAL;
+    r->seen += frames;
+    r->wcounted += frames;
+    if (r->seen * r->row_u == (r->rows_out + 1) * r->pixh_u)
+        return area_emit(r, emit, ctx);
+    if (r->wcounted == WORDS_MAX_FRAMES)
+        words_flush(r);
+    return JAM_OK;
 }
 
 enum jam_status jam_raster_finish(const struct raster *r)

@@ -57,16 +57,13 @@ struct raster *jam_raster_create_densities(size_t sites, size_t rows, uint64_t f
 const struct jam_raster_layout *jam_raster_layout(const struct raster *r);
 enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *frame,
                              raster_emit emit, void *ctx);
-/* A frame taken by several threads at once (jam_sink_frame_part): each
- * calls jam_raster_frame_part with its k < parts, concurrently, then one
- * calls jam_raster_frame_join, which takes the frame whole instead where
- * it could not be taken in parts.  jam_raster_splits: whether this image
- * is ever taken in parts (averaged columns of many words). */
-bool jam_raster_splits(const struct raster *r);
-void jam_raster_frame_part(struct raster *r, const struct jam_frame *frame, unsigned k,
-                           unsigned parts);
-enum jam_status jam_raster_frame_join(struct raster *r, const struct jam_frame *frame,
-                                      raster_emit emit, void *ctx);
+/* Frames taken in parts (jam_sink_parts_ahead and the rest): how many of
+ * the next frames can be; a share of their words counted (any thread, at
+ * once with others on other words); that many frames done. */
+uint64_t jam_raster_parts_ahead(const struct raster *r);
+void jam_raster_frame_part(struct raster *r, const uint64_t *words, size_t first, size_t end);
+enum jam_status jam_raster_parts_join(struct raster *r, uint64_t frames, raster_emit emit,
+                                      void *ctx);
 /* Checks that every announced frame came and every row went out. */
 enum jam_status jam_raster_finish(const struct raster *r);
 void jam_raster_destroy(struct raster *r);

@@ -34,25 +34,25 @@ enum jam_status jam_sink_frame(jam_sink *sink, const struct jam_frame *frame)
     return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
 }
 
-bool jam_sink_splits(const jam_sink *sink)
+uint64_t jam_sink_parts_ahead(const jam_sink *sink)
 {
-    return sink->status == JAM_OK && sink->impl->splits && sink->impl->splits(sink);
+    return sink->status == JAM_OK && sink->impl->parts_ahead ? sink->impl->parts_ahead(sink)
+                                                             : 0;
 }
 
-void jam_sink_frame_part(jam_sink *sink, const struct jam_frame *frame, unsigned k,
-                         unsigned parts)
+void jam_sink_frame_part(jam_sink *sink, const uint64_t *words, size_t first, size_t end)
 {
     /* The status is read, never written, here: threads share this call. */
     if (sink->status == JAM_OK && sink->impl->frame_part)
-        sink->impl->frame_part(sink, frame, k, parts);
+        sink->impl->frame_part(sink, words, first, end);
 }
 
-enum jam_status jam_sink_frame_join(jam_sink *sink, const struct jam_frame *frame)
+enum jam_status jam_sink_parts_join(jam_sink *sink, uint64_t frames)
 {
     if (sink->status != JAM_OK)
         return sink->status;
-    enum jam_status st = sink->impl->frame_join ? sink->impl->frame_join(sink, frame)
-                                                : sink->impl->frame(sink, frame);
+    enum jam_status st = sink->impl->parts_join ? sink->impl->parts_join(sink, frames)
+                                                : JAM_EINVAL;
     return st == JAM_OK ? JAM_OK : jam_sink_fail(sink, st, "%s", jam_strerror(st));
 }
 

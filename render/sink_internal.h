@@ -13,11 +13,10 @@ struct jam_sink_impl {
     enum jam_status (*frame)(jam_sink *sink, const struct jam_frame *frame);
     enum jam_status (*end)(jam_sink *sink);
     void (*destroy)(jam_sink *sink);
-    /* Optional: frames in parts (jam_sink_frame_part); all three or none. */
-    bool (*splits)(const jam_sink *sink);
-    void (*frame_part)(jam_sink *sink, const struct jam_frame *frame, unsigned k,
-                       unsigned parts);
-    enum jam_status (*frame_join)(jam_sink *sink, const struct jam_frame *frame);
+    /* Optional: frames in parts (jam_sink_parts_ahead); all three or none. */
+    uint64_t (*parts_ahead)(const jam_sink *sink);
+    void (*frame_part)(jam_sink *sink, const uint64_t *words, size_t first, size_t end);
+    enum jam_status (*parts_join)(jam_sink *sink, uint64_t frames);
 };
 
 struct jam_sink {

@@ -16,6 +16,7 @@ core_sources = files(
   'road.c',
   'road_cycle.c',
   'road_init.c',
+  'share.c',
   'sim.c',
   'slow.c',
   'speedy.c',

@@ -39,12 +39,6 @@ enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule)
     return JAM_EINVAL;
 }
 
-void jam_model_step_words(const struct jam_model *model, const jam_ring *src, jam_ring *dst,
-                          size_t first, size_t end)
-{
-    jam_rule_ops_of(model->rule)->step_words(src, dst, model->dual, first, end);
-}
-
 void jam_model_step(const struct jam_model *model, const jam_ring *src,
                     jam_ring *dst)
 {

@@ -773,21 +773,8 @@ static enum jam_status step_once(jam_sim *sim)
 
 bool jam_sim_splits(const jam_sim *sim)
 {
-    return sim->lattice == LATTICE_RING && !sim->tracers && !sim->stepper;
-}
-
-void jam_sim_step_words(jam_sim *sim, size_t first, size_t end)
-{
-    jam_model_step_words(&sim->model, sim->cur, sim->next, first, end);
-}
-
-void jam_sim_step_join(jam_sim *sim)
-{
-    jam_ring *tmp = sim->cur;
-    sim->cur = sim->next;
-    sim->next = tmp;
-    sim->t++;
-    sim->jumps_known = false;
+    return sim->lattice == LATTICE_RING && !sim->tracers && sim->n % 64 == 0 &&
+           jam_rule_describe(sim->model.rule)->radius > 0;
 }
 
 enum jam_status jam_sim_step(jam_sim *sim, uint64_t steps)

@@ -433,6 +433,42 @@ static void downsampling(void)
         free(img.rgb);
     }
 
+    /* Two threads, each stepping and counting its share of the ring in runs
+     * of up to 64 frames (split_stream.c): runs that end with a pixel row,
+     * frames across two pixel rows taken whole (3000 frames into 7 rows),
+     * a halo of one word between shares of 48 and 52 words. */
+    static const struct {
+        const char *init, *n, *steps, *w, *h;
+    } splits[] = { { "random:rho=0.35,seed=11", "6400", "2999", "25", "7" },
+                   { "random:rho=0.6,seed=12", "16384", "127", "64", "8" } };
+    for (size_t c = 0; c < sizeof splits / sizeof splits[0]; c++) {
+        char what[96];
+        snprintf(what, sizeof what, "two threads: %s N=%s T=%s into %sx%s", splits[c].init,
+                 splits[c].n, splits[c].steps, splits[c].w, splits[c].h);
+        EXPECT(run("diagram", "--threads", "2", "--init", splits[c].init, "-N", splits[c].n,
+                   "--steps", splits[c].steps, "--width", splits[c].w, "--height",
+                   splits[c].h, "-o", path("split.png")) == 0, "%s: failed", what);
+        if (!decode(path("split.png"), &img)) {
+            EXPECT(0, "%s: not decoded", what);
+            continue;
+        }
+        size_t w = (size_t)atoi(splits[c].w), h = (size_t)atoi(splits[c].h), wrong = 0;
+        EXPECT(img.width == w && img.height == h, "%s: %ux%u", what, img.width, img.height);
+        struct orbit o = simulate(slow, splits[c].init, (uint64_t)atoi(splits[c].n),
+                                  (uint64_t)atoi(splits[c].steps));
+        for (size_t j = 0; j < h && img.width == w && img.height == h; j++)
+            for (size_t i = 0; i < w; i++) {
+                int want = expected_grey(&o, w, h, i, j);
+                struct rgb p = pixel(&img, i, j);
+                if (!same(p, (struct rgb){ want, want, want }) && wrong++ < 3)
+                    fprintf(stderr, "%s: pixel (%zu,%zu) %d, expected %d\n", what, i, j, p.r,
+                            want);
+            }
+        EXPECT(wrong == 0, "%s: %zu pixels wrong", what, wrong);
+        orbit_free(&o);
+        free(img.rgb);
+    }
+
     /* Flow's three colours, averaged exactly, over many frames a pixel row
      * and over few. */
     static const struct {

@@ -41,19 +41,19 @@ bool jam_sink_uses_moving(const jam_sink *sink);
 /* Whether the sink draws each particle's move (world lines, animated
  * cars): a caller then passes frames with `moves` (JAM_FRAME_MOVES). */
 bool jam_sink_uses_moves(const jam_sink *sink);
-/* One frame taken by `parts` threads at once, where the sink can (the
- * averaged diagram counts a share of the words in each): after
- * jam_sink_begin, if jam_sink_splits says so, every thread calls
- * jam_sink_frame_part(sink, frame, k, parts) with its own k < parts,
- * concurrently, and when all have returned one of them calls
- * jam_sink_frame_join(sink, frame) in place of jam_sink_frame (which takes
- * the frame whole where it could not be taken in parts).  The frame must
- * not change until the join returns.  Any sink takes jam_sink_frame_join
- * alone. */
-bool jam_sink_splits(const jam_sink *sink);
-void jam_sink_frame_part(jam_sink *sink, const struct jam_frame *frame, unsigned k,
-                         unsigned parts);
-enum jam_status jam_sink_frame_join(jam_sink *sink, const struct jam_frame *frame);
+/* Frames taken in parts by several threads at once, where the sink can
+ * (the averaged diagram of one row: it only counts occupied sites): after
+ * jam_sink_begin, jam_sink_parts_ahead says how many of the next frames
+ * it can take so (0: the next one comes whole, through jam_sink_frame).
+ * For each of those frames, every word of the row goes to
+ * jam_sink_frame_part exactly once, in shares of words [first, end) from
+ * any threads, concurrently as long as no two calls at once share a word
+ * (threads may be at different frames of the run); when all are in, one
+ * thread calls jam_sink_parts_join(sink, frames), and the frames count as
+ * taken in order. */
+uint64_t jam_sink_parts_ahead(const jam_sink *sink);
+void jam_sink_frame_part(jam_sink *sink, const uint64_t *words, size_t first, size_t end);
+enum jam_status jam_sink_parts_join(jam_sink *sink, uint64_t frames);
 /* The first failure, in one line; "" while there is none. */
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);

@@ -1,37 +1,54 @@
 /*
  * The averaged diagram of a ring on two cores without handing frames from
- * one to the other: each thread steps its share of the ring's words and
- * counts its share of every frame for the sink (jam_sink_frame_part), so a
- * word stays in the cache of the core that made it and only the shares'
- * edges cross between cores.  Handing whole frames over cost more than it
- * saved (measured, 10^6 sites: a frame copy or a borrowed frame moved 125
- * KB between the cores' caches a step and ran 3.5x slower than one thread).
+ * one to the other: each thread steps its share of the ring (a jam_share:
+ * its words and a halo, in a ring of its own) and counts its words of
+ * every frame for the sink (jam_sink_frame_part), so a word stays in the
+ * cache of the core that made it.  The threads meet once a run: up to
+ * JAM_SHARE_STEPS frames, as many as the sink can take in parts (they end
+ * where a pixel row does); the last to arrive does what one thread must
+ * (the sink's join, which may close a pixel row, and the next run's plan)
+ * before it lets the other go, and then each takes its halos from the
+ * other's edges.  A frame the sink must take whole is gathered into one
+ * ring first.
  *
- * Each step ends at a barrier; the last thread to reach it does what one
- * thread must (the sink's join, which may close a pixel row, and the
- * simulation's join and next frame) before it lets the others go.
+ * Measured on this project's 2-core machine: a meeting costs ~1.6 us,
+ * as much as stepping 10^6 sites, and handing whole frames over cost more
+ * than it saved (a frame copy, or a borrowed frame, moved 125 KB between
+ * the cores' caches a step).
  */
 #include <pthread.h>
 #include <sched.h>
 #include <stdatomic.h>
 #include <stdio.h>
-#include <unistd.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
 #include "jamscope_private.h"
 #include "jamscope_render.h"
 
-#define SPLIT_PARTS 2
+#define PARTS 2
 #define SPINS 4096
 
+/* What every thread does until the next meeting. */
+struct plan {
+    uint64_t t;      /* the first frame of the run */
+    uint64_t frames; /* in the run */
+    bool whole;      /* one frame, gathered into `full` for the sink */
+    bool done;
+};
+
 struct split {
-    jam_sim *sim;
     jam_sink *sink;
     uint64_t steps;
-    size_t words;
     bool progress;
-    struct jam_frame frame; /* frame t, made by the serial part of step t - 1 */
-    bool stop;
+    size_t words, halo;
+    jam_share *share[PARTS];
+    size_t first[PARTS], end[PARTS];
+    uint64_t *edges;      /* [parity][part][first halo words, last halo words] */
+    jam_ring *full;       /* a frame gathered whole */
+    struct jam_frame frame; /* frame 0's description */
+    struct plan plan;
     enum split_outcome outcome;
     _Alignas(64) atomic_uint arrived;
     _Alignas(64) atomic_uint_fast64_t round;
@@ -44,34 +61,48 @@ static inline void relax(void)
 #endif
 }
 
-/* Frame t's end, in one thread: every share is counted and stepped. */
-static void serial(struct split *sp, uint64_t t)
+static struct plan plan_from(struct split *sp, uint64_t t)
 {
-    if (jam_sink_frame_join(sp->sink, &sp->frame) != JAM_OK) {
-        sp->outcome = SPLIT_SINK_FAILED;
-        sp->stop = true;
-        return;
-    }
-    if (t == sp->steps) {
-        sp->stop = true;
-        return;
-    }
-    jam_sim_step_join(sp->sim);
-    if (jam_sim_frame(sp->sim, t + 1 == sp->steps ? JAM_FRAME_LAST : 0, &sp->frame) != JAM_OK) {
-        sp->outcome = SPLIT_SIM_FAILED;
-        sp->stop = true;
-    }
-    if (sp->progress && (t + 1) % (sp->steps / 100) == 0)
-        fprintf(stderr, "\rjamscope: diagram: %3llu%%",
-                (unsigned long long)(100 * (t + 1) / sp->steps));
+    if (t > sp->steps)
+        return (struct plan){ .t = t, .done = true };
+    uint64_t n = jam_sink_parts_ahead(sp->sink), left = sp->steps + 1 - t;
+    if (n == 0)
+        return (struct plan){ .t = t, .frames = 1, .whole = true };
+    n = n < JAM_SHARE_STEPS ? n : JAM_SHARE_STEPS;
+    return (struct plan){ .t = t, .frames = n < left ? n : left };
 }
 
-/* The barrier at the end of step t: the last to come runs serial(). */
-static void arrive(struct split *sp, uint64_t t)
+/* The run's end, in one thread: every share has counted and stepped it. */
+static void serial(struct split *sp)
+{
+    const struct plan p = sp->plan;
+    enum jam_status st;
+    if (p.whole) {
+        struct jam_frame f = sp->frame;
+        f.t += p.t;
+        f.occupied = jam_ring_words(sp->full);
+        st = jam_sink_frame(sp->sink, &f);
+    } else {
+        st = jam_sink_parts_join(sp->sink, p.frames);
+    }
+    if (st != JAM_OK) {
+        sp->outcome = SPLIT_SINK_FAILED;
+        sp->plan = (struct plan){ .done = true };
+        return;
+    }
+    uint64_t t = p.t + p.frames, pct = sp->steps / 100;
+    if (sp->progress && pct && t / pct != p.t / pct && t <= sp->steps)
+        fprintf(stderr, "\rjamscope: diagram: %3llu%%",
+                (unsigned long long)(100 * t / sp->steps));
+    sp->plan = plan_from(sp, t);
+}
+
+/* The meeting: the last to come runs serial(). */
+static void arrive(struct split *sp)
 {
     uint_fast64_t round = atomic_load_explicit(&sp->round, memory_order_acquire);
-    if (atomic_fetch_add_explicit(&sp->arrived, 1, memory_order_acq_rel) + 1 == SPLIT_PARTS) {
-        serial(sp, t);
+    if (atomic_fetch_add_explicit(&sp->arrived, 1, memory_order_acq_rel) + 1 == PARTS) {
+        serial(sp);
         atomic_store_explicit(&sp->arrived, 0, memory_order_relaxed);
         atomic_store_explicit(&sp->round, round + 1, memory_order_release);
         return;
@@ -87,59 +118,83 @@ static void arrive(struct split *sp, uint64_t t)
     }
 }
 
-/* Words [first, end) of the ring's share k, on 16-word lines as the
- * sink's counters are (no two threads write one cache line). */
-static void share(const struct split *sp, unsigned k, size_t *first, size_t *end)
+static uint64_t *edge(struct split *sp, unsigned parity, unsigned k, bool last)
 {
-    *first = (sp->words * k / SPLIT_PARTS) & ~(size_t)15;
-    *end = k + 1 == SPLIT_PARTS ? sp->words : (sp->words * (k + 1) / SPLIT_PARTS) & ~(size_t)15;
+    return sp->edges + ((parity * PARTS + k) * 2 + last) * sp->halo;
 }
 
 static void run_share(struct split *sp, unsigned k)
 {
-    size_t first, end;
-    share(sp, k, &first, &end);
-    for (uint64_t t = 0; !sp->stop; t++) {
-        jam_sink_frame_part(sp->sink, &sp->frame, k, SPLIT_PARTS);
-        if (t < sp->steps && end > first)
-            jam_sim_step_words(sp->sim, first, end);
-        arrive(sp, t);
+    jam_share *me = sp->share[k];
+    const size_t first = sp->first[k], end = sp->end[k], h = sp->halo;
+    const unsigned left = (k + PARTS - 1) % PARTS, right = (k + 1) % PARTS;
+    for (unsigned parity = 0;; parity ^= 1) {
+        const struct plan p = sp->plan;
+        if (p.done)
+            break;
+        for (uint64_t i = 0; i < p.frames; i++) {
+            if (p.whole)
+                jam_share_store(me, sp->full);
+            else
+                jam_sink_frame_part(sp->sink, jam_share_words(me), first, end);
+            if (p.t + i < sp->steps)
+                jam_share_step(me);
+        }
+        const uint64_t *w = jam_share_words(me);
+        memcpy(edge(sp, parity, k, false), w, h * sizeof *w);
+        memcpy(edge(sp, parity, k, true), w + (end - first) - h, h * sizeof *w);
+        arrive(sp);
+        jam_share_set_halo(me, edge(sp, parity, left, true), edge(sp, parity, right, false));
     }
 }
 
-struct worker {
-    struct split *sp;
-    unsigned k;
-};
-
 static void *worker(void *arg)
 {
-    struct worker *w = arg;
-    run_share(w->sp, w->k);
+    struct split *sp = arg;
+    run_share(sp, 1);
     return NULL;
 }
 
 bool cli_split_possible(jam_sim *sim, jam_sink *sink)
 {
-    return jam_sim_splits(sim) && jam_sink_splits(sink) && !jam_sink_uses_moving(sink) &&
-           !jam_sink_uses_moves(sink);
+    return jam_sim_splits(sim) && jam_sink_parts_ahead(sink) > 0 &&
+           !jam_sink_uses_moving(sink) && !jam_sink_uses_moves(sink);
 }
 
 enum split_outcome cli_split_stream(jam_sim *sim, jam_sink *sink, uint64_t steps, bool progress)
 {
-    struct split sp = { .sim = sim, .sink = sink, .steps = steps, .progress = progress,
-                        .words = jam_ring_word_count(jam_sim_ring(sim)),
-                        .outcome = SPLIT_DONE };
+    const jam_ring *ring = jam_sim_ring(sim);
+    struct split sp = { .sink = sink, .steps = steps, .progress = progress,
+                        .words = jam_ring_word_count(ring), .outcome = SPLIT_DONE };
     atomic_init(&sp.arrived, 0);
     atomic_init(&sp.round, 0);
+    enum split_outcome out = SPLIT_NOT_STARTED;
     if (jam_sim_frame(sim, steps == 0 ? JAM_FRAME_LAST : 0, &sp.frame) != JAM_OK)
         return SPLIT_SIM_FAILED;
-    /* This thread takes share 0, one more thread share 1. */
-    struct worker other = { &sp, 1 };
+    bool ok = jam_ring_create(jam_ring_sites(ring), &sp.full) == JAM_OK;
+    for (unsigned k = 0; k < PARTS && ok; k++) {
+        /* Shares on 16-word lines, as the sink's counters are: no two
+         * threads write one cache line. */
+        sp.first[k] = (sp.words * k / PARTS) & ~(size_t)15;
+        sp.end[k] = k + 1 == PARTS ? sp.words : (sp.words * (k + 1) / PARTS) & ~(size_t)15;
+        sp.share[k] = jam_share_new(jam_sim_model(sim), ring, sp.first[k], sp.end[k]);
+        ok = sp.share[k] != NULL;
+    }
+    if (ok) {
+        sp.halo = jam_share_halo(sp.share[0]);
+        sp.edges = calloc(2 * PARTS * 2 * sp.halo, sizeof *sp.edges);
+        ok = sp.edges != NULL;
+    }
     pthread_t id;
-    if (pthread_create(&id, NULL, worker, &other) != 0)
-        return SPLIT_NOT_STARTED; /* nothing counted or stepped yet */
-    run_share(&sp, 0);
-    pthread_join(id, NULL);
-    return sp.outcome;
+    sp.plan = plan_from(&sp, 0);
+    if (ok && pthread_create(&id, NULL, worker, &sp) == 0) {
+        run_share(&sp, 0);
+        pthread_join(id, NULL);
+        out = sp.outcome;
+    }
+    for (unsigned k = 0; k < PARTS; k++)
+        jam_share_destroy(sp.share[k]);
+    jam_ring_destroy(sp.full);
+    free(sp.edges);
+    return out;
 }
