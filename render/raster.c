@@ -51,7 +51,7 @@ words_popcount_vp(const uint64_t *w, size_t n)
  * column's edge cuts (at most one a word) that lie left of the edge.
  * Both in one pass: gathering the cut words apart cost as much again. */
 __attribute__((target("avx512f,avx512bw,avx512vpopcntdq"))) static void
-words_count_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc, size_t n)
+words_count_cut_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc, size_t n)
 {
     const __m512i ones = _mm512_set1_epi64(-1);
     size_t i = 0;
@@ -68,6 +68,20 @@ words_count_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc, size_t n)
     for (; i < n; i++)
         acc[i] += ((uint32_t)__builtin_popcountll(w[i]) << 16) +
                   (uint32_t)__builtin_popcountll(w[i] & ~(~UINT64_C(0) << cut[i]));
+}
+/* The same where no edge cuts a word (columns of whole words). */
+__attribute__((target("avx512f,avx512vpopcntdq"))) static void
+words_count_whole_vp(const uint64_t *w, uint32_t *acc, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        acc[i] += (uint32_t)__builtin_popcountll(w[i]) << 16;
+}
+static void words_count_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc, size_t n)
+{
+    if (cut)
+        words_count_cut_vp(w, cut, acc, n);
+    else
+        words_count_whole_vp(w, acc, n);
 }
 #else
 #define JAM_VPOPCNT 0
@@ -124,6 +138,7 @@ struct raster {
     bool words;
     uint32_t *wcount;           /* [panel][word]: set bits << 16 | left of the cut */
     uint8_t *cut;               /* [word] */
+    bool cuts;                  /* some edge cuts a word */
     uint64_t wcounted;
 };
 
@@ -335,8 +350,10 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
             ok = r->wcount && r->cut;
             for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
                 uint64_t site = j * r->pix_u;
-                if (site & 63)
+                if (site & 63) {
                     r->cut[site >> 6] = (uint8_t)(site & 63);
+                    r->cuts = true;
+                }
             }
         }
     }
@@ -702,7 +719,7 @@ static void planes_flush(struct raster *r)
 static void words_add(struct raster *r, size_t panel, const uint64_t *occ)
 {
 #if JAM_VPOPCNT
-    words_count_vp(occ, r->cut, r->wcount + panel * r->stride, r->stride);
+    words_count_vp(occ, r->cuts ? r->cut : NULL, r->wcount + panel * r->stride, r->stride);
 #else
     (void)r, (void)panel, (void)occ;
 #endif
@@ -905,7 +922,7 @@ void jam_raster_frame_part(struct raster *r, const uint64_t *words, size_t first
 {
 #if JAM_VPOPCNT
     if (first < end && end <= r->stride)
-        words_count_vp(words, r->cut + first, r->wcount + first, end - first);
+        words_count_vp(words, r->cuts ? r->cut + first : NULL, r->wcount + first, end - first);
 #else
     (void)r, (void)words, (void)first, (void)end;
 #endif
