@@ -1,25 +1,33 @@
 #!/bin/sh
 # Every benchmark, one after the other, each printing its figures with the
-# baselines measured in the same run and the ratios (the whole table of
-# issue 10: about ten minutes).  Passes or fails nothing.
-#   bench_all.sh JAMSCOPE GALLERY_README BENCH_STEP [BENCH_PNG [BENCH_ANIM]]
+# baselines measured in the same run and the ratios: the README's
+# performance section is this run's output (about ten minutes).  Passes or
+# fails nothing.  The benchmark programs come in the environment (empty:
+# not built here): BENCH_STEP BENCH_SUMMARY BENCH_STREAM BENCH_PNG BENCH_ANIM.
+#   bench_all.sh JAMSCOPE GALLERY_README
 set -eu
 jamscope=$1
 gallery=$2
 here=$(dirname "$0")
-shift 2
 section() { printf '\n==== %s ====\n\n' "$1"; }
+run() { # NAME PROGRAM ARGS...: the program if it was built
+    name=$1
+    shift
+    if [ -n "$1" ]; then
+        section "$name"
+        "$@"
+    fi
+}
 
-section "ring kernels (bench_step)"
-"$1"
-if [ $# -ge 2 ]; then
-    section "PNG encoding and simulate-and-emit (bench_png)"
-    "$2" quick
-fi
-if [ $# -ge 3 ]; then
-    section "GL frames and GIF frames (bench_anim)"
-    "$3"
-fi
+printf 'machine: %s, %s cores\n' \
+    "$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" "$(nproc)"
+run "ring kernels (bench_step)" "${BENCH_STEP:-}"
+run "exact summary and random rings (bench_summary)" "${BENCH_SUMMARY:-}"
+run "streamed diagram against bare stepping (bench_stream)" "${BENCH_STREAM:-}" "$jamscope"
+run "PNG encoding and simulate-and-emit (bench_png)" "${BENCH_PNG:-}" quick
+run "GL frames and GIF frames (bench_anim)" "${BENCH_ANIM:-}"
+section "the line's --start against HashLife (bench_line_start.sh)"
+sh "$here/bench_line_start.sh" "$jamscope"
 section "cairo figures and sweeps (bench_figures.sh)"
 sh "$here/bench_figures.sh" "$jamscope"
 section "memory against T, cost against T, the big diagram, the gallery (bench_memory.sh)"

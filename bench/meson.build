@@ -39,14 +39,23 @@ run_target('bench-sweep-parts', command : [find_program('bench_sweep_parts.sh'),
            + (mpi_dep.found() and mpirun_bench.found() ? [mpirun_bench.full_path()] : []))
 
 # Everything above, in one run.
-bench_all_args = [jamscope_exe, meson.project_source_root() / 'gallery' / 'README.md', bench_step]
+bench_env = {'BENCH_STEP' : bench_step.full_path(), 'BENCH_SUMMARY' : bench_summary.full_path()}
 if png_dep.found()
-  bench_all_args += [bench_png]
+  bench_env += {'BENCH_STREAM' : bench_stream.full_path(), 'BENCH_PNG' : bench_png.full_path()}
   if osmesa_dep.found() and gif_dep.found()
-    bench_all_args += [bench_anim]
+    bench_env += {'BENCH_ANIM' : bench_anim.full_path()}
   endif
 endif
-run_target('bench', command : [find_program('bench_all.sh')] + bench_all_args)
+bench_all_deps = [bench_step, bench_summary]
+if png_dep.found()
+  bench_all_deps += [bench_stream, bench_png]
+  if osmesa_dep.found() and gif_dep.found()
+    bench_all_deps += bench_anim
+  endif
+endif
+run_target('bench', command : [find_program('bench_all.sh'), jamscope_exe,
+                               meson.project_source_root() / 'gallery' / 'README.md'],
+           env : bench_env, depends : bench_all_deps)
 
 # Python's Sim.diagram against the CLI and numpy (bench_python.py).
 if have_python
