@@ -680,12 +680,44 @@ static uint64_t *plane_at(const struct raster *r, unsigned set, size_t panel, un
     return r->plane + ((set * r->panels + panel) * r->planes + p) * r->stride;
 }
 
+#if JAM_VPOPCNT
+/* planes_add's counter eight words at a time: a carry chain for each
+ * word stopped where it dies was one mispredicted branch a word (81% of a
+ * 10^5-site diagram into 2000 columns); here a chain stops when all
+ * eight lanes' carries have died. */
+__attribute__((target("avx512f"))) static size_t
+planes_add_vp(uint64_t *base, size_t stride, unsigned planes, const uint64_t *occ,
+              const uint64_t *mov, bool moving)
+{
+    size_t k = 0;
+    for (; k + 8 <= stride; k += 8) {
+        __m512i c = _mm512_loadu_si512(occ + k);
+        if (mov) {
+            __m512i m = _mm512_loadu_si512(mov + k);
+            c = moving ? _mm512_and_si512(c, m) : _mm512_andnot_si512(m, c);
+        }
+        uint64_t *w = base + k;
+        for (unsigned p = 0; p < planes && _mm512_test_epi64_mask(c, c); p++, w += stride) {
+            __m512i x = _mm512_loadu_si512(w);
+            _mm512_storeu_si512(w, _mm512_xor_si512(x, c));
+            c = _mm512_and_si512(x, c);
+        }
+    }
+    return k;
+}
+#endif
+
 /* Adds one to the count of every set bit of occ (& mov, & ~mov). */
 static void planes_add(struct raster *r, unsigned set, size_t panel, const uint64_t *occ,
                        const uint64_t *mov, bool moving)
 {
     uint64_t *base = plane_at(r, set, panel, 0);
-    for (size_t k = 0; k < r->stride; k++) {
+    size_t k = 0;
+#if JAM_VPOPCNT
+    if (r->vp)
+        k = planes_add_vp(base, r->stride, r->planes, occ, mov, moving);
+#endif
+    for (; k < r->stride; k++) {
         uint64_t c = mov ? occ[k] & (moving ? mov[k] : ~mov[k]) : occ[k];
         /* A binary counter's increment, 64 cells at once: the carry dies
          * out after two planes on average. */
