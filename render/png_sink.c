@@ -59,15 +59,19 @@ static void set_compression(png_structp png, const struct jam_raster_layout *l, 
 }
 
 /*
- * Averaged 8-bit diagrams come in two kinds that want opposite settings:
- * the ones above (level 8, no filter: 40 KB for 10^6 x 10^6 into 2000^2,
- * where the Up filter and Huffman coding alone give 1.8 MB), and fine
- * noise, each pixel a mean over a thousand sites of a random ring, which
- * LZ77 matches poorly and slowly and the Up filter with Huffman coding
- * alone compresses best and fastest (2^20 x 2^15 into 1024^2: 224 KB in
- * 9 ms against 487 KB in 77 ms).  The first TRIAL_ROWS rows, compressed
- * both ways, chose the better for the whole image on every diagram tried
- * (by margins of 1.6x to 7x).
+ * Averaged 8-bit diagrams come in kinds that want different settings: the
+ * ones above (level 8, no filter: 40 KB for 10^6 x 10^6 into 2000^2,
+ * where the Up filter and Huffman coding alone give 1.8 MB); fine noise,
+ * each pixel a mean over a thousand sites of a random ring, which LZ77
+ * matches poorly and slowly and the Up filter with Huffman coding alone
+ * compresses best and fastest (2^20 x 2^15 into 1024^2: 224 KB in 9 ms
+ * against 487 KB in 77 ms).  The first TRIAL_ROWS rows, compressed both
+ * ways, chose the better for the whole image on every diagram tried (by
+ * margins of 1.6x to 7x).  Left alone: coarser noise in colour, where level
+ * 8's lazy matching gains 6% over level 3 in 9 times the time (128000
+ * sites into 2000^2 in the flow style: 3.9 MB in 1.9 s against 4.2 MB in
+ * 0.21 s), since the first rows cannot tell that from the repeating
+ * diagrams where level 3 loses 2x (they repeat over more rows).
  */
 #define TRIAL_ROWS 16
 
@@ -104,12 +108,25 @@ static size_t deflated_size(const uint8_t *rows, size_t n, size_t row_bytes, boo
 /* The settings for the rest of the image, then the rows kept so far. */
 static void settle(struct png_sink *s)
 {
-    size_t lz = deflated_size(s->trial, s->trial_rows, s->row_bytes, false, 8, Z_FILTERED);
-    size_t huff = deflated_size(s->trial, s->trial_rows, s->row_bytes, true, 6, Z_HUFFMAN_ONLY);
-    if (huff < lz) {
-        png_set_filter(s->png, 0, PNG_FILTER_UP);
-        png_set_compression_strategy(s->png, Z_HUFFMAN_ONLY);
+    /* Fastest first; the last is set_compression's. */
+    static const struct {
+        bool up;
+        int level, strategy;
+    } ways[] = { { true, 6, Z_HUFFMAN_ONLY }, { false, 8, Z_FILTERED } };
+    enum { WAYS = sizeof ways / sizeof *ways };
+    size_t size[WAYS], smallest = SIZE_MAX;
+    for (size_t i = 0; i < WAYS; i++) {
+        size[i] = deflated_size(s->trial, s->trial_rows, s->row_bytes, ways[i].up,
+                                ways[i].level, ways[i].strategy);
+        smallest = size[i] < smallest ? size[i] : smallest;
     }
+    size_t pick = WAYS - 1;
+    for (size_t i = WAYS; i-- > 0;) /* the fastest of the smallest */
+        if (size[i] == smallest && size[i] != SIZE_MAX)
+            pick = i;
+    png_set_filter(s->png, 0, ways[pick].up ? PNG_FILTER_UP : PNG_FILTER_NONE);
+    png_set_compression_strategy(s->png, ways[pick].strategy);
+    png_set_compression_level(s->png, ways[pick].level);
     uint8_t *rows = s->trial;
     s->trial = NULL; /* written through from here */
     for (size_t i = 0; i < s->trial_rows; i++)

@@ -332,18 +332,26 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
         r->a_blk = calloc(w, sizeof *r->a_blk);
         r->blocked = calloc(r->stride, sizeof *r->blocked);
         ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
-        /* Counting in planes pays from two frames a pixel row, where the
-         * image has at least as many columns as the ring has words. */
+        /* Columns of a word or more, in styles that draw moving and
+         * blocked particles alike, are counted a word at a time (measured,
+         * 2 x 10^5 frames into 2000 columns: 256000 sites 0.36 s against
+         * 1.7 s summing each frame over the columns, 128000 sites 0.13 s
+         * against 0.51 s in planes); other columns from two frames a pixel
+         * row in bit planes, where the image has at least as many columns
+         * as the ring has words. */
         uint64_t most = r->pixh_u / r->row_u + 1; /* frames wholly in one pixel row */
-        if (ok && most >= 3 && lay.panel_width >= r->stride) {
+        const struct style_palette *pal = lay.palette;
+        bool alike = pal->entry[CELL_MOVING] == pal->entry[CELL_BLOCKED] ||
+                     o->style == JAM_STYLE_DENSITY;
+        bool words = r->vp && alike && most >= 2 && sites % lay.panel_width == 0 &&
+                     r->pix_u >= 64 && r->cell_u == 1;
+        if (ok && !words && most >= 3 && lay.panel_width >= r->stride) {
             r->planes = 64 - (unsigned)__builtin_clzll(most);
             r->plane = calloc(2 * lay.panels * r->planes * r->stride, sizeof *r->plane);
             r->h_plane = calloc(w, sizeof *r->h_plane);
             ok = r->plane && r->h_plane;
         }
-        /* Word counts pay where a column spans four words or more. */
-        if (ok && !r->planes && r->vp && most >= 2 && most < (UINT64_C(1) << 25) &&
-            sites % lay.panel_width == 0 && r->pix_u >= 256 && r->cell_u == 1) {
+        if (ok && words) {
             r->words = true;
             r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
             r->cut = calloc(r->stride, 1);

@@ -399,6 +399,9 @@ static void downsampling(void)
          * (320), frames across two pixel rows (701 into 9). */
         { "random:rho=0.4,seed=3", "6000", "599", "20", "12", -1 },
         { "random:rho=0.6,seed=4", "7680", "700", "24", "9", -1 },
+        /* Fine noise: the PNG sink writes it with the Up filter and
+         * Huffman coding alone (png_sink.c), the others without a filter. */
+        { "random:rho=0.5,seed=13", "16384", "1023", "64", "32", -1 },
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         char what[96];
