@@ -19,8 +19,10 @@ run() { # NAME PROGRAM ARGS...: the program if it was built
     fi
 }
 
-printf 'machine: %s, %s cores\n' \
-    "$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" "$(nproc)"
+printf "machine: %s (family %s, model %s), %s cores\n" \
+    "$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" \
+    "$(sed -n 's/^cpu family[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" \
+    "$(sed -n 's/^model[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" "$(nproc)"
 run "ring kernels (bench_step)" "${BENCH_STEP:-}"
 run "exact summary and random rings (bench_summary)" "${BENCH_SUMMARY:-}"
 run "streamed diagram against bare stepping (bench_stream)" "${BENCH_STREAM:-}" "$jamscope"
