@@ -244,6 +244,10 @@ test('check', python, suite : 'check', timeout : 600,
              '--stdout-re', '^road2d: T\\* = T mirrored in x and y, K = 2 .* confirmed$',
              '--stdout-re', '^road2d: T\\* = T mirrored in x and y, K >= 3 .* contradicted',
              '--', 'check'])
+test('check-verdicts', python, suite : 'check', timeout : 600,
+     args : [files('test_check.py'), jamscope_exe, files('check-verdicts.txt')])
+test('mutation', python, suite : 'long', timeout : 7200, is_parallel : false,
+     args : [files('mutate.py'), meson.project_source_root()])
 test('check-n20', python, suite : 'check', timeout : 600,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',
              'check', '--max-n', '20', '--seed', '7', '--no-random'])

@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""Plants small bugs, one at a time, in a scratch copy of the tree, rebuilds,
+runs the default test suite, and reports which tests caught each one.  A
+mutation no test catches is a hole in the suite: the run then exits 1.
+
+    tests/mutate.py [--only NAME ...] [--list] [--keep] [SOURCE_ROOT]
+
+Run by hand (about four minutes a mutation on two cores) or by the long
+suite (`meson test --suite long mutation`).  Each mutation names a file,
+text that must occur in it exactly once, and its replacement; one that no
+longer matches is reported as stale and counts as a failure, so the list
+keeps up with the code.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# (name, file, original text, mutated text, what the bug is)
+MUTATIONS = [
+    ("slow-interior-carry", "src/slow.c",
+     "uint64_t l = (x << 1) | ((s[i - 1] ^ inv) >> 63);",
+     "uint64_t l = (x << 1);",
+     "the slow rule loses the carry from the word behind, away from the ring's "
+     "ends only (N > 128)"),
+    ("area-drops-a-cell", "render/raster.c",
+     "v += count_range(w, c->first + 1, c->last, r->vp) * cu +",
+     "v += count_range(w, c->first + 2, c->last, r->vp) * cu +",
+     "area averaging drops one fully covered cell per pixel column"),
+    ("tracer-not-strictly-beyond", "src/tracer.c",
+     "size_t p = y + 1 < n ? jam_ring_next_set(x, y + 1) : n;",
+     "size_t p = y + 1 < n ? jam_ring_next_set(x, y) : n;",
+     "a forward tracer jumps to the nearest particle at or beyond its site"),
+    ("road-no-diagonal", "src/road.c",
+     "uint64_t left_free = ~up.w[i] & ~ring_left_word(&up, i);",
+     "uint64_t left_free = ~up.w[i];",
+     "the road's left move without its (x-1, y+1) condition"),
+    ("words-cut-dropped", "render/raster.c",
+     "                total += wc[end >> 6] & 0xffff;",
+     "                total += 0;",
+     "word-counted columns lose the bits left of their cutting edge"),
+    ("planes-short", "render/raster.c",
+     "for (unsigned p = 0; p < planes && _mm512_test_epi64_mask(c, c); p++, w += stride) {",
+     "for (unsigned p = 0; p + 1 < planes && _mm512_test_epi64_mask(c, c); p++, w += stride) {",
+     "the vector bit-plane counter stops one plane short"),
+    ("split-no-halo", "src/cli/split_stream.c",
+     "        jam_share_set_halo(me, edge(sp, parity, left, true), edge(sp, parity, right, false));",
+     "",
+     "the two-thread streamed diagram never refreshes its shares' halos"),
+    ("speedy-wrap", "src/speedy.c",
+     "jam_speedy_step_words(src, dst, 0, src->words);",
+     "jam_speedy_step_words(src, dst, 0, src->words > 1 ? src->words - 1 : 1);",
+     "the speedy step forgets the ring's last word"),
+]
+
+
+def run(cmd, cwd, log):
+    with open(log, "a") as f:
+        f.write("$ " + " ".join(cmd) + "\n")
+        f.flush()
+        return subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT).returncode
+
+
+def failed_tests(build):
+    """The tests that did not pass, from meson's JSON log."""
+    bad = []
+    path = os.path.join(build, "meson-logs", "testlog.json")
+    with open(path) as f:
+        for line in f:
+            r = json.loads(line)
+            if r.get("result") not in ("OK", "SKIP", "EXPECTEDFAIL"):
+                bad.append(r["name"])
+    return sorted(bad)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("root", nargs="?", default=os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__))))
+    ap.add_argument("--only", action="append", default=[])
+    ap.add_argument("--list", action="store_true")
+    ap.add_argument("--keep", action="store_true", help="keep the scratch tree")
+    args = ap.parse_args()
+    chosen = [m for m in MUTATIONS if not args.only or m[0] in args.only]
+    if args.list:
+        for m in MUTATIONS:
+            print(f"{m[0]:28} {m[1]:24} {m[4]}")
+        return 0
+
+    scratch = tempfile.mkdtemp(prefix="jamscope-mutate-")
+    log = os.path.join(scratch, "mutate.log")
+    tree = os.path.join(scratch, "src")
+    files = subprocess.run(["git", "ls-files", "-z"], cwd=args.root, check=True,
+                           capture_output=True).stdout.decode().split("\0")
+    for rel in filter(None, files):
+        dst = os.path.join(tree, rel)
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        shutil.copy2(os.path.join(args.root, rel), dst)
+    build = os.path.join(tree, "build")
+    print(f"scratch tree {tree}; log {log}", flush=True)
+    if run(["meson", "setup", build, "-Dbuildtype=debugoptimized"], tree, log) or \
+            run(["ninja", "-C", build], tree, log):
+        print("the unmutated tree does not build; see the log")
+        return 1
+    test = ["meson", "test", "-C", build, "--no-rebuild", "--num-processes", "2"]
+    run(test, tree, log)
+    baseline = failed_tests(build)
+    if baseline:
+        print("the unmutated tree fails:", ", ".join(baseline))
+        return 1
+
+    holes = 0
+    for name, rel, old, new, what in chosen:
+        path = os.path.join(tree, rel)
+        with open(path) as f:
+            text = f.read()
+        if text.count(old) != 1:
+            print(f"{name:28} STALE: the text to mutate occurs {text.count(old)} times in {rel}")
+            holes += 1
+            continue
+        with open(path, "w") as f:
+            f.write(text.replace(old, new))
+        if run(["ninja", "-C", build], tree, log):
+            print(f"{name:28} does not build (a mutation must compile)")
+            holes += 1
+        else:
+            run(test, tree, log)
+            caught = failed_tests(build)
+            print(f"{name:28} {'caught by ' + ', '.join(caught) if caught else 'NOT CAUGHT'}"
+                  f"  ({what})", flush=True)
+            holes += not caught
+        with open(path, "w") as f:
+            f.write(text)
+    run(["ninja", "-C", build], tree, log)
+    if not args.keep:
+        shutil.rmtree(tree)
+    print(f"{len(chosen) - holes} of {len(chosen)} mutations caught")
+    return 1 if holes else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
