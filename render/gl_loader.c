@@ -1,4 +1,7 @@
-/* Opening OSMesa and EGL on first use (gl_loader.h). */
+/* Opening OSMesa and EGL on first use (gl_loader.h); in sanitizer builds
+ * (JAM_GL_LINKED) they are linked instead: GCC 12's LeakSanitizer crashes
+ * at exit ("Tracer caught signal 11") on the threads of a libLLVM opened
+ * after start. */
 #include <dlfcn.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -6,6 +9,7 @@
 
 #include "gl_loader.h"
 
+#if !JAM_GL_LINKED
 /* The library under its runtime name (the -dev package's unversioned link
  * may be missing).  Never closed: Mesa's drivers do not survive being
  * unloaded. */
@@ -30,6 +34,7 @@ static bool entry(void *lib, const char *name, void *fn, const char *lib_name, c
         memcpy(fn, &sym, sizeof sym);
     return sym != NULL;
 }
+#endif
 
 /* Loaded at most once per process, whichever thread asks first. */
 struct once {
@@ -43,6 +48,12 @@ static struct once osmesa_once = { PTHREAD_ONCE_INIT, false, "" };
 
 static void load_osmesa(void)
 {
+#if JAM_GL_LINKED
+#define X(name) osmesa.name = OSMesa##name;
+    JAM_OSMESA_FUNCS(X)
+#undef X
+    osmesa_once.ok = true;
+#else
     static const char *const names[] = { "libOSMesa.so.8", "libOSMesa.so", NULL };
     struct once *o = &osmesa_once;
     void *lib = open_library(names, o->why, sizeof o->why);
@@ -51,6 +62,7 @@ static void load_osmesa(void)
                                        sizeof o->why);
     JAM_OSMESA_FUNCS(X)
 #undef X
+#endif
 }
 
 const struct osmesa_fns *jam_osmesa_load(char *why, size_t why_len)
@@ -67,6 +79,12 @@ static struct once egl_once = { PTHREAD_ONCE_INIT, false, "" };
 
 static void load_egl(void)
 {
+#if JAM_GL_LINKED
+#define X(name) egl.name = egl##name;
+    JAM_EGL_FUNCS(X)
+#undef X
+    egl_once.ok = true;
+#else
     static const char *const names[] = { "libEGL.so.1", "libEGL.so", NULL };
     struct once *o = &egl_once;
     void *lib = open_library(names, o->why, sizeof o->why);
@@ -75,6 +93,7 @@ static void load_egl(void)
                                        sizeof o->why);
     JAM_EGL_FUNCS(X)
 #undef X
+#endif
 }
 
 const struct egl_fns *jam_egl_load(char *why, size_t why_len)

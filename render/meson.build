@@ -16,6 +16,7 @@ if cairo_dep.found()
 endif
 
 osmesa_dep = dependency('osmesa', required : get_option('osmesa'))
+gl_linked = get_option('b_sanitize') != 'none'
 egl_dep = dependency('egl', required : get_option('egl'))
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : get_option('gif'))
 if gif_dep.found()
@@ -31,13 +32,14 @@ if osmesa_dep.found() and cairo_dep.found()
     output : ['shaders.c', 'shaders.h'],
     command : [find_program('python3'), files('../shaders/embed.py'), '@OUTPUT0@',
                '@OUTPUT1@', '@INPUT@'])
-  # Headers only: gl_loader.c opens the libraries when an animation asks.
+  # Headers only: gl_loader.c opens the libraries when an animation asks;
+  # sanitizer builds link them (gl_loader.c says why).
   render_sources += [files('gl_api.c', 'gl_loader.c', 'gl_sink.c'), shaders_c]
-  render_deps += [osmesa_dep.partial_dependency(compile_args : true, includes : true),
-                  dependency('dl')]
-  if egl_dep.found()
-    render_deps += egl_dep.partial_dependency(compile_args : true, includes : true)
-  endif
+  gl_deps = [osmesa_dep] + (egl_dep.found() ? [egl_dep] : [])
+  foreach d : gl_deps
+    render_deps += gl_linked ? d : d.partial_dependency(compile_args : true, includes : true)
+  endforeach
+  render_deps += dependency('dl')
 endif
 
 # Every public function exists in every build: the absent backends' say
@@ -49,6 +51,7 @@ render_c_args = [
   '-DJAM_RENDER_CAIRO=' + (cairo_dep.found() ? '1' : '0'),
   '-DJAM_RENDER_GL=' + (gl_built ? '1' : '0'),
   '-DJAM_RENDER_GIF=' + (gif_dep.found() ? '1' : '0'),
+  '-DJAM_GL_LINKED=' + (gl_built and gl_linked ? '1' : '0'),
 ]
 
 # libjamscope-render, shared (against the shared core) and static.
