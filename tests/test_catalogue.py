@@ -16,6 +16,8 @@ import subprocess
 import sys
 import tempfile
 import time
+import xml.etree.ElementTree as ET
+import zlib
 
 P = 'pattern:01'
 ROWS = {}
@@ -30,6 +32,126 @@ def png_size(path):
     with open(path, 'rb') as f:
         head = f.read(24)
     return struct.unpack('>II', head[16:24])
+
+
+def png_pixels(path):
+    """(width, height, rows of (r, g, b)): a PNG decoded here, by the
+    specification (IHDR, PLTE, IDAT, the five filters), not by the code
+    that wrote it."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    if data[:8] != b'\x89PNG\r\n\x1a\n':
+        raise ValueError('not a PNG')
+    pos, idat, plte = 8, b'', None
+    while pos < len(data):
+        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b'IHDR':
+            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
+        elif kind == b'PLTE':
+            plte = [tuple(body[i:i + 3]) for i in range(0, n, 3)]
+        elif kind == b'IDAT':
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    chans = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[ctype]
+    bpp = max(1, chans * depth // 8)
+    stride = (w * chans * depth + 7) // 8
+    prev, rows, at = bytearray(stride), [], 0
+    for _ in range(h):
+        ftype, line = raw[at], bytearray(raw[at + 1:at + 1 + stride])
+        at += 1 + stride
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if ftype == 1:
+                line[i] = (line[i] + a) & 255
+            elif ftype == 2:
+                line[i] = (line[i] + b) & 255
+            elif ftype == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif ftype == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        prev = line
+        row = []
+        for x in range(w):
+            if depth == 8:
+                v = line[x * chans:(x + 1) * chans]
+            else:
+                bit = x * depth
+                v = [(line[bit // 8] >> (8 - depth - bit % 8)) & ((1 << depth) - 1)]
+            if ctype == 3:
+                row.append(plte[v[0]])
+            elif ctype in (0, 4):
+                g = v[0] * 255 // ((1 << depth) - 1)
+                row.append((g, g, g))
+            else:
+                row.append(tuple(v[:3]))
+        rows.append(row)
+    return w, h, rows
+
+
+def gif_frames(path):
+    """(width, height, frames): the logical screen and the image
+    descriptors, walked block by block."""
+    with open(path, 'rb') as f:
+        d = f.read()
+    if d[:6] not in (b'GIF87a', b'GIF89a'):
+        raise ValueError('not a GIF')
+    w, h, flags = struct.unpack('<HHB', d[6:11])
+    pos = 13 + (3 << ((flags & 7) + 1) if flags & 0x80 else 0)
+    frames = 0
+    while d[pos] != 0x3B:
+        if d[pos] == 0x21:  # an extension: label, then sub-blocks
+            pos += 2
+        else:  # an image: descriptor, local table, LZW minimum size, sub-blocks
+            frames += 1
+            lflags = d[pos + 9]
+            pos += 10 + (3 << ((lflags & 7) + 1) if lflags & 0x80 else 0) + 1
+        while d[pos]:
+            pos += d[pos] + 1
+        pos += 1
+    return w, h, frames
+
+
+def csv_rows(path):
+    """The data rows of a CSV as dicts, and its '# key=value' lines."""
+    rows, notes = [], {}
+    with open(path) as f:
+        lines = [l.rstrip('\n') for l in f]
+    head = lines[0].split(',')
+    for l in lines[1:]:
+        if l.startswith('# '):
+            k, _, v = l[2:].partition('=')
+            notes[k] = v
+        else:
+            rows.append(dict(zip(head, l.split(','))))
+    return rows, notes
+
+
+def same_every_step(init, steps, path):
+    """A ring with no hole or no particle never changes: every step's
+    print line, stats row and pixel row is the first one."""
+    n, m, t = len(init), init.count('1'), range(steps + 1)
+    if path.endswith('.txt'):
+        return open(path).read() == ''.join(f'{init}  t={i}\n' for i in t)
+    if path.endswith('.csv'):
+        rows, notes = csv_rows(path)
+        return ([r['t'] for r in rows] == [str(i) for i in t] and
+                all(r['m'] == str(m) and r['moves'] == '0' and float(r['velocity']) == 0 and
+                    float(r['density']) == m / n for r in rows) and
+                notes.get('transient') == '0' and notes.get('period') == '1')
+    if path.endswith('.png'):
+        w, h, px = png_pixels(path)
+        colour = (0, 0, 0) if m else (255, 255, 255)
+        return w % n == 0 and h % (steps + 1) == 0 and all(p == colour for r in px for p in r)
+    if path.endswith('.svg'):
+        return ET.parse(path).getroot().tag.endswith('svg')
+    if path.endswith('.gif'):
+        w, h, frames = gif_frames(path)
+        return (w, h) == (64, 48) and frames >= steps + 1
+    return False
 
 
 # Specs and numbers: the bad part named, with its position.
@@ -104,7 +226,9 @@ row('gif-under-side', ['animate', '--init', '0101', '--size', '8192x48', '-o', '
 # Cairo's image surfaces stop at 32767 pixels: a figure's raster is
 # averaged into at most 2048 a side, so a huge ring still draws.
 row('cairo-wide-ring', ['diagram', '--axes', '--init', 'random:rho=0.5', '-N', '100000',
-                        '--steps', '10', '-o', 'f.png'], 0, leaves=['f.png'])
+                        '--steps', '10', '-o', 'f.png'], 0, leaves=['f.png'],
+    check=lambda: (lambda w, h, px: w >= 100 and len({p for r in px for p in r}) > 2)(
+        *png_pixels('f.png')))
 
 # Outputs that cannot be written.
 row('output-missing-folder', ['stats', '--init', '0101', '-o', 'nope/x.csv'], 1,
@@ -130,36 +254,54 @@ row('output-closed-pipe-png', ['diagram', '--init', P, '-N', '1000', '--steps', 
 
 # Degenerate rings: a defined result or a clear error, for every command.
 for label, init in (('empty', '0000'), ('full', '1111'), ('n1-empty', '0'), ('n1-full', '1')):
+    def same(path, steps=3, init=init):
+        return lambda: same_every_step(init, steps, path)
     row(f'{label}-print', ['print', '--init', init, '--steps', '3', '-o', 'p.txt'],
-        leaves=['p.txt'])
+        leaves=['p.txt'], check=same('p.txt'))
     row(f'{label}-stats', ['stats', '--init', init, '--steps', '3', '-o', 's.csv'],
-        leaves=['s.csv'])
+        leaves=['s.csv'], check=same('s.csv'))
     row(f'{label}-speedy', ['stats', '--model', 'speedy', '--init', init, '--steps', '3', '-o',
-                            's.csv'], leaves=['s.csv'])
+                            's.csv'], leaves=['s.csv'], check=same('s.csv'))
     row(f'{label}-diagram', ['diagram', '--init', init, '--steps', '3', '-o', 'd.png'],
-        leaves=['d.png'])
+        leaves=['d.png'], check=same('d.png'))
     row(f'{label}-figure', ['diagram', '--axes', '--worldlines', '--init', init, '--steps', '3',
-                            '-o', 'f.svg'], leaves=['f.svg'])
+                            '-o', 'f.svg'], leaves=['f.svg'], check=same('f.svg'))
     row(f'{label}-animate', ['animate', '--init', init, '--steps', '2', '--size', '64x48', '-o',
-                             'a.gif'], leaves=['a.gif'])
+                             'a.gif'], leaves=['a.gif'], check=same('a.gif', 2))
     if init.count('1') < 2:
         row(f'{label}-tracer', ['print', '--init', init, '--tracer', 'forward'], 2,
             r'--tracer: a tracer needs at least two particles')
     else:
+        # Every site full: the tracer never finds a hole to pass, nothing moves.
         row(f'{label}-tracer', ['stats', '--init', init, '--tracer', 'forward', '-o', 't.csv'],
-            leaves=['t.csv'])
+            leaves=['t.csv'], check=lambda: all(
+                r['moves'] == '0' and r['m'] == '4' for r in csv_rows('t.csv')[0]) and
+            len(csv_rows('t.csv')[0]) >= 1)
 row('empty-road', ['stats', '--model', 'road2d', '--init', '000/000', '--steps', '2', '-o',
-                   's.csv'], leaves=['s.csv'])
+                   's.csv'], leaves=['s.csv'],
+    check=lambda: [(r['t'], r['m'], r['moves'], r['lane_left'], r['lane_right'])
+                   for r in csv_rows('s.csv')[0]] == [(str(t), '0', '0', '0', '0')
+                                                      for t in range(3)])
+# Every site of both rows full: nothing moves, every cell of both panels
+# black, the separating column in another colour.
 row('full-road', ['diagram', '--model', 'road2d', '--init', '111/111', '--steps', '2', '-o',
-                  'd.png'], leaves=['d.png'])
+                  'd.png'], leaves=['d.png'],
+    check=lambda: (lambda w, h, px: sum(p == (0, 0, 0) for r in px for p in r) >= 2 * 3 * 3 and
+                   all(p != (255, 255, 255) for r in px for p in r))(*png_pixels('d.png')))
+# Density 0 and 1 on one site: no flow either way.
 row('sweep-extremes', ['sweep', '-N', '1', '--densities', '0:1:1', '-o', 's.csv'],
-    leaves=['s.csv'])
+    leaves=['s.csv'], check=lambda: [(float(r['rho']), float(r['velocity']), float(r['flow']))
+                                     for r in csv_rows('s.csv')[0]] == [(0, 0, 0), (1, 0, 0)])
 row('steps-zero-diagram', ['diagram', '--init', '0110', '--steps', '0', '-o', 'd.png'],
     leaves=['d.png'], check=lambda: png_size('d.png')[1] > 0)
+# 0101... on the line: five particles in ten sites, every one free.
 row('steps-zero-line', ['stats', '--lattice', 'line', '--window', '0:9', '--init', P,
-                        '--steps', '0', '-o', 's.csv'], leaves=['s.csv'])
+                        '--steps', '0', '-o', 's.csv'], leaves=['s.csv'],
+    check=lambda: [(r['t'], r['m'], r['free'], float(r['density']))
+                   for r in csv_rows('s.csv')[0]] == [('0', '5', '5', 0.5)])
 row('steps-zero-animate', ['animate', '--init', '0110', '--steps', '0', '--size', '64x48',
-                           '-o', 'a.gif'], leaves=['a.gif'])
+                           '-o', 'a.gif'], leaves=['a.gif'],
+    check=lambda: gif_frames('a.gif')[:2] == (64, 48) and gif_frames('a.gif')[2] >= 1)
 
 # Interrupted: the existing target keeps its bytes, no temporary file.
 for sig, code in (('INT', 130), ('TERM', 143)):
@@ -225,8 +367,14 @@ def run_row(jamscope, name):
             mode = os.stat(f).st_mode & 0o777
             if mode != 0o644:
                 problems.append(f'{f} has mode {mode:o}, not 644 (umask 022)')
-        if not problems and r['check'] and not r['check']():
-            problems.append('the output is not what the row expects')
+        if not problems and r['check']:
+            try:
+                ok, why = r['check'](), ''
+            except (OSError, ValueError, IndexError, KeyError, struct.error, zlib.error,
+                    ET.ParseError) as e:
+                ok, why = False, f': {e!r}'
+            if not ok:
+                problems.append('the output is not what the row expects' + why)
         os.chdir('/')
     print('$', ' '.join(args))
     print(err, end='')
