@@ -106,11 +106,6 @@ void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool 
     }
 }
 
-void jam_slow_step(const struct jam_ring *src, struct jam_ring *dst, bool dual)
-{
-    jam_slow_step_words(src, dst, dual, 0, src->words);
-}
-
 void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
                         size_t count)
 {

@@ -24,11 +24,6 @@ void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, siz
     jam_speedy_advance_words(src, dst, 1, first, end);
 }
 
-void jam_speedy_step(const struct jam_ring *src, struct jam_ring *dst)
-{
-    jam_speedy_step_words(src, dst, 0, src->words);
-}
-
 /* d[i] = the 64 sites from bit k of s[i] on, 0 < k < 64. */
 JAM_KERNEL_BODY shift_body(const uint64_t *restrict s, uint64_t *restrict d, unsigned k,
                            size_t first, size_t end)

@@ -51,9 +51,9 @@ MUTATIONS = [
      "",
      "the two-thread streamed diagram never refreshes its shares' halos"),
     ("speedy-wrap", "src/speedy.c",
-     "jam_speedy_step_words(src, dst, 0, src->words);",
-     "jam_speedy_step_words(src, dst, 0, src->words > 1 ? src->words - 1 : 1);",
-     "the speedy step forgets the ring's last word"),
+     "dst->w[i] = ring_sites_word(src, 64 * (int64_t)i + steps);",
+     "dst->w[i] = ring_sites_word(src, 64 * (int64_t)i + steps + (i + 1 == src->words));",
+     "the speedy step reads the ring's last word one site too far round the wrap"),
 ]
 
 
