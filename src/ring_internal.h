@@ -85,10 +85,10 @@ static inline uint64_t rule184(uint64_t left, uint64_t self, uint64_t right)
     return (left & ~self) | (self & right);
 }
 
-/* The kernels behind jam_model_step and jam_model_displacements. */
+/* The kernels behind jam_model_displacements and jam_model_step (the
+ * output words [first, end) only: threads split a step). */
 void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
                         size_t count);
-/* The same, for the output words [first, end) only (threads split a step). */
 void jam_slow_step_words(const struct jam_ring *src, struct jam_ring *dst, bool dual,
                          size_t first, size_t end);
 void jam_speedy_step_words(const struct jam_ring *src, struct jam_ring *dst, size_t first,
