@@ -87,6 +87,12 @@ void jam_share_destroy(jam_share *share);
  * sites without tracers, of a rule with a bounded radius. */
 bool jam_sim_splits(const jam_sim *sim);
 
+/* jam_nasch_create with the car kernel chosen even at V = 1 (`cars`), so
+ * that the tests can hold the two kernels against each other. */
+enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
+                                        const jam_ring *init, int64_t origin, bool cars,
+                                        jam_nasch **out);
+
 /* "WxH", both sides 1..max. */
 enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
                                uint64_t *h, char *why, size_t why_len);

@@ -10,6 +10,7 @@ core_sources = files(
   'line.c',
   'line_start.c',
   'model.c',
+  'nasch.c',
   'observe.c',
   'orbit.c',
   'ring.c',

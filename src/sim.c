@@ -42,6 +42,8 @@ struct jam_sim {
     jam_road_context *road_ctx;
     bool road_stepped;
     jam_line *line;               /* line */
+    jam_nasch *nasch;             /* the random model: its ring, or the line's buffer */
+    int64_t nasch_origin;         /* line: the buffer's first site */
     jam_ring *view;               /* the window, copied out of the buffer */
     uint64_t *moving;             /* view-sized; the road's changing mask */
     uint64_t *moving_line;        /* buffer-sized */
@@ -61,6 +63,7 @@ struct jam_sim {
 void jam_sim_config_init(struct jam_sim_config *cfg)
 {
     *cfg = (struct jam_sim_config){ .model = "slow", .lattice = "ring", .k = 1 };
+    jam_nasch_params_init(&cfg->nasch);
     cfg->rows = JAM_ROWS_CLOSED;
     cfg->lane_change = JAM_LANE_LEFT_FIRST;
 }
@@ -81,9 +84,37 @@ static enum jam_status fail(struct jam_sim_error *err, const char *field, enum j
     return st;
 }
 
+/* The line's buffer, its first site, and the sites of it still exact. */
+static const jam_ring *line_buffer(const jam_sim *sim)
+{
+    return sim->nasch ? jam_nasch_ring(sim->nasch) : jam_line_buffer(sim->line);
+}
+
+static int64_t line_origin(const jam_sim *sim)
+{
+    return sim->nasch ? sim->nasch_origin : jam_line_origin(sim->line);
+}
+
+static void line_exact(const jam_sim *sim, size_t *lo, size_t *hi)
+{
+    if (!sim->nasch) {
+        jam_line_exact(sim->line, lo, hi);
+        return;
+    }
+    /* A car's step reads V sites ahead and is reached from V behind. */
+    size_t cone = (size_t)jam_nasch_params(sim->nasch)->vmax * (size_t)sim->t;
+    *lo = cone;
+    *hi = jam_ring_sites(jam_nasch_ring(sim->nasch)) - 1 - cone;
+}
+
 static size_t window_offset(const jam_sim *sim)
 {
-    return (size_t)(sim->first - jam_line_origin(sim->line));
+    return (size_t)(sim->first - line_origin(sim));
+}
+
+static uint64_t step_of(const jam_sim *sim)
+{
+    return sim->start + sim->t;
 }
 
 /* The exact sites a line needs beyond its window: one each side for the
@@ -114,8 +145,36 @@ static uint64_t line_reach(const struct jam_sim_config *cfg)
     return reach;
 }
 
+static bool is_random(const struct jam_sim_config *cfg)
+{
+    return cfg->model && strcmp(cfg->model, "nasch") == 0;
+}
+
+/* The random model's line: a ring buffer round the window reaching V
+ * sites a step further each side, its first site `lo` a multiple of 64
+ * (the generator's words line up with the buffer's). */
+static enum jam_status random_line_span(const struct jam_sim_config *cfg, int64_t *lo,
+                                        uint64_t *sites)
+{
+    uint64_t cone;
+    int64_t a, b;
+    if (__builtin_mul_overflow((uint64_t)cfg->nasch.vmax, cfg->horizon, &cone) ||
+        __builtin_add_overflow(cone, line_reach(cfg), &cone) || cone > JAM_RING_MAX_SITES ||
+        __builtin_sub_overflow(cfg->window_first, (int64_t)cone + 63, &a) ||
+        __builtin_add_overflow(cfg->window_last, (int64_t)cone, &b))
+        return JAM_ERANGE;
+    a += 63;
+    a -= ((a % 64) + 64) % 64;
+    *lo = a;
+    *sites = (uint64_t)(b - a) + 1;
+    return *sites > JAM_RING_MAX_SITES ? JAM_ERANGE : JAM_OK;
+}
+
 enum jam_status jam_sim_line_sites(const struct jam_sim_config *cfg, uint64_t *sites)
 {
+    int64_t first;
+    if (is_random(cfg))
+        return random_line_span(cfg, &first, sites);
     struct jam_model model = { JAM_RULE_SLOW, cfg->dual };
     if (cfg->model && jam_rule_from_name(cfg->model, &model.rule) != JAM_OK)
         return JAM_EINVAL;
@@ -171,12 +230,53 @@ static enum jam_status open_ring(jam_sim *sim, const struct jam_sim_config *cfg,
     if (!sim->cur || !sim->next || !sim->moving)
         return fail(err, "n", JAM_ENOMEM, "cannot allocate a ring of %zu sites", sim->n);
     jam_init_fill(&sim->init, sim->cur);
-    if (cfg->start && jam_model_advance(&sim->model, sim->cur, cfg->start) != JAM_OK)
+    if (is_random(cfg)) {
+        /* A random run has no shortcut: --start steps there. */
+        if (jam_nasch_create(&cfg->nasch, sim->cur, 0, &sim->nasch) != JAM_OK)
+            return fail(err, "n", JAM_ENOMEM, "out of memory");
+        for (uint64_t t = 0; t < cfg->start; t++)
+            jam_nasch_step(sim->nasch, t);
+    } else if (cfg->start && jam_model_advance(&sim->model, sim->cur, cfg->start) != JAM_OK) {
         return fail(err, "start", JAM_ENOMEM, "out of memory");
-    size_t m = jam_ring_count(sim->cur);
+    }
+    size_t m = jam_sim_particles(sim);
     if (cfg->tracers && m < 2)
         return fail(err, "tracers", JAM_EINVAL,
                     "a tracer needs at least two particles on the ring (m=%zu)", m);
+    return JAM_OK;
+}
+
+/* The random model's line: its buffer stepped as a ring; the wrap's error
+ * comes in V sites a step from each end and never reaches the window. */
+static enum jam_status open_nasch_line(jam_sim *sim, const struct jam_sim_config *cfg,
+                                       struct jam_sim_error *err)
+{
+    if (cfg->start)
+        return fail(err, "start", JAM_EINVAL, "the random model's line runs from t = 0");
+    if (cfg->tagged)
+        return fail(err, "tags", JAM_EINVAL, "tagged particles follow the slow model");
+    uint64_t sites;
+    int64_t lo;
+    size_t bytes;
+    if (random_line_span(cfg, &lo, &sites) != JAM_OK || jam_ring_bytes(sites, &bytes) != JAM_OK)
+        return fail(err, "window", JAM_ERANGE, "the window and its light cone are too large");
+    sim->first = cfg->window_first;
+    sim->horizon = cfg->horizon;
+    sim->n = (size_t)(cfg->window_last - cfg->window_first) + 1;
+    sim->nasch_origin = lo;
+    jam_ring *buf = jam_ring_new((size_t)sites);
+    sim->view = jam_ring_new(sim->n);
+    sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
+    sim->moving_line = buf ? calloc(jam_ring_word_count(buf), sizeof *sim->moving_line) : NULL;
+    enum jam_status st = JAM_ENOMEM;
+    if (buf && sim->view && sim->moving && sim->moving_line) {
+        jam_init_fill_line(&sim->init, lo, buf);
+        st = jam_nasch_create(&cfg->nasch, buf, lo, &sim->nasch);
+    }
+    jam_ring_destroy(buf);
+    if (st != JAM_OK)
+        return fail(err, "window", st, "out of memory");
+    jam_ring_copy_range(sim->view, line_buffer(sim), window_offset(sim));
     return JAM_OK;
 }
 
@@ -193,6 +293,8 @@ static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
     if (!jam_init_on_line(&sim->init))
         return fail(err, "init", JAM_EINVAL,
                     "random:m=M is not defined on the line; use random:rho=R");
+    if (is_random(cfg))
+        return open_nasch_line(sim, cfg, err);
     if (cfg->tagged && (jam_rule_describe(sim->model.rule)->radius != 1 ||
                         cfg->tags[0] >= cfg->tags[1]))
         return fail(err, "tags", JAM_EINVAL, "two particles X1 < X2 of a model of radius 1");
@@ -209,7 +311,7 @@ static enum jam_status open_line(jam_sim *sim, const struct jam_sim_config *cfg,
     sim->line = jam_line_new(&sim->model, &sim->init, &lo);
     sim->view = jam_ring_new(sim->n);
     sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
-    if (!sim->line || !sim->view || !sim->moving)
+    if (sim->lattice != LATTICE_LINE || !sim->view || !sim->moving)
         return fail(err, "window", JAM_ENOMEM, "out of memory");
     sim->moving_line = calloc(jam_ring_word_count(jam_line_buffer(sim->line)),
                               sizeof *sim->moving_line);
@@ -247,11 +349,19 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
         return fail(err, "tracers", JAM_ERANGE, "at most %d tracers", JAM_SIM_TRACERS);
     const char *model = cfg->model ? cfg->model : "slow";
     const char *lattice = cfg->lattice ? cfg->lattice : "ring";
-    bool road = strcmp(model, "road2d") == 0;
+    bool road = strcmp(model, "road2d") == 0, random = is_random(cfg);
     enum jam_rule rule = JAM_RULE_SLOW;
-    if (!road && jam_rule_from_name(model, &rule) != JAM_OK)
-        return fail(err, "model", JAM_EINVAL, "unknown model '%s' (expected slow, speedy or "
-                    "road2d)", model);
+    if (!road && !random && jam_rule_from_name(model, &rule) != JAM_OK)
+        return fail(err, "model", JAM_EINVAL, "unknown model '%s' (expected slow, speedy, "
+                    "road2d or nasch)", model);
+    if (random) {
+        char why[200];
+        enum jam_status bad = jam_nasch_check(&cfg->nasch, why, sizeof why);
+        if (bad != JAM_OK)
+            return fail(err, "nasch", bad, "%s", why);
+        if (cfg->dual)
+            return fail(err, "dual", JAM_EINVAL, "the random model has no dual");
+    }
     if (strcmp(lattice, "ring") != 0 && strcmp(lattice, "line") != 0)
         return fail(err, "lattice", JAM_EINVAL, "unknown lattice '%s' (expected ring or line)",
                     lattice);
@@ -317,6 +427,7 @@ void jam_sim_destroy(jam_sim *sim)
     jam_ring_destroy(sim->cur);
     jam_ring_destroy(sim->next);
     jam_line_destroy(sim->line);
+    jam_nasch_destroy(sim->nasch);
     jam_ring_destroy(sim->view);
     free(sim->moving);
     free(sim->moving_line);
@@ -337,7 +448,8 @@ void jam_sim_set_threads(jam_sim *sim, unsigned threads)
         sim->stepper = NULL;
         return;
     }
-    if (sim->lattice == LATTICE_RING && !sim->stepper && sim->n >= (size_t)1 << 20)
+    if (sim->lattice == LATTICE_RING && !sim->nasch && !sim->stepper &&
+        sim->n >= (size_t)1 << 20)
         sim->stepper = jam_stepper_new(&sim->model, threads ? threads : 2);
 }
 
@@ -358,7 +470,9 @@ size_t jam_sim_rows(const jam_sim *sim)
 
 const char *jam_sim_model_name(const jam_sim *sim)
 {
-    return sim->lattice == LATTICE_ROAD ? "road2d" : jam_rule_name(sim->model.rule);
+    return sim->lattice == LATTICE_ROAD ? "road2d"
+           : sim->nasch                 ? "nasch"
+                                        : jam_rule_name(sim->model.rule);
 }
 
 bool jam_sim_is_road(const jam_sim *sim)
@@ -383,7 +497,32 @@ const struct jam_road_rules *jam_sim_road_rules(const jam_sim *sim)
 
 const jam_ring *jam_sim_ring(const jam_sim *sim)
 {
-    return sim->lattice == LATTICE_LINE ? sim->view : sim->cur;
+    if (sim->lattice == LATTICE_LINE)
+        return sim->view;
+    return sim->nasch ? jam_nasch_ring(sim->nasch) : sim->cur;
+}
+
+const struct jam_nasch_params *jam_sim_nasch(const jam_sim *sim)
+{
+    return sim->nasch ? jam_nasch_params(sim->nasch) : NULL;
+}
+
+enum jam_status jam_sim_speeds(jam_sim *sim, uint8_t *speed)
+{
+    if (!sim->nasch)
+        return JAM_EINVAL;
+    if (sim->lattice == LATTICE_RING) {
+        jam_nasch_speeds(sim->nasch, speed);
+        return JAM_OK;
+    }
+    size_t all = jam_ring_sites(line_buffer(sim));
+    uint8_t *buf = malloc(all);
+    if (!buf)
+        return fail(&sim->error, "", JAM_ENOMEM, "out of memory");
+    jam_nasch_speeds(sim->nasch, buf);
+    memcpy(speed, buf + window_offset(sim), sim->n);
+    free(buf);
+    return JAM_OK;
 }
 
 const jam_road *jam_sim_road(const jam_sim *sim)
@@ -412,14 +551,20 @@ const uint64_t *jam_sim_moving(jam_sim *sim)
 {
     if (sim->road)
         return jam_sim_road_moves(sim)->forward;
-    if (!sim->line) {
+    if (sim->lattice == LATTICE_RING) {
+        if (sim->nasch)
+            return jam_nasch_movers(sim->nasch, step_of(sim));
         jam_model_moving(&sim->model, sim->cur, sim->moving);
         return sim->moving;
     }
     /* The moving mask needs the window's true neighbours: take it on the
      * whole buffer and copy the window's part. */
-    const jam_ring *buf = jam_line_buffer(sim->line);
-    jam_model_moving(&sim->model, buf, sim->moving_line);
+    const jam_ring *buf = line_buffer(sim);
+    if (sim->nasch)
+        memcpy(sim->moving_line, jam_nasch_movers(sim->nasch, step_of(sim)),
+               jam_ring_word_count(buf) * sizeof *sim->moving_line);
+    else
+        jam_model_moving(&sim->model, buf, sim->moving_line);
     size_t first = window_offset(sim), shift = first & 63, base = first >> 6;
     size_t words = jam_ring_word_count(sim->view), all = jam_ring_word_count(buf);
     for (size_t i = 0; i < words; i++) {
@@ -448,7 +593,7 @@ const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim)
 static enum jam_status observe_line(jam_sim *sim, size_t first, size_t count,
                                     struct jam_observables *obs)
 {
-    enum jam_status st = jam_observe_segment(&sim->model, jam_line_buffer(sim->line), first,
+    enum jam_status st = jam_observe_segment(&sim->model, line_buffer(sim), first,
                                              count, obs);
     if (st == JAM_ELIMIT)
         fail(&sim->error, "model", st,
@@ -459,12 +604,36 @@ static enum jam_status observe_line(jam_sim *sim, size_t first, size_t count,
     return st;
 }
 
+static enum jam_status particle_moves(jam_sim *sim, size_t *count);
+
+/* The runs are the occupancy's (as for any 1D model); the moves the next
+ * random step's. */
+static enum jam_status observe_random(jam_sim *sim, struct jam_observables *obs)
+{
+    enum jam_status st = JAM_OK;
+    if (sim->lattice == LATTICE_RING)
+        jam_observe(&sim->model, jam_sim_ring(sim), obs);
+    else if ((st = observe_line(sim, window_offset(sim), sim->n, obs)) != JAM_OK)
+        return st;
+    size_t count;
+    if ((st = particle_moves(sim, &count)) != JAM_OK)
+        return st;
+    obs->free = obs->moves = 0;
+    for (size_t i = 0; i < count; i++) {
+        obs->free += sim->signed_moves[i] != 0;
+        obs->moves += (uint64_t)sim->signed_moves[i];
+    }
+    return JAM_OK;
+}
+
 enum jam_status jam_sim_observe(jam_sim *sim, struct jam_observables *obs)
 {
     if (sim->road)
         return JAM_EINVAL;
-    if (!sim->line) {
-        jam_observe(&sim->model, sim->cur, obs);
+    if (sim->nasch)
+        return observe_random(sim, obs);
+    if (sim->lattice != LATTICE_LINE) {
+        jam_observe(&sim->model, jam_sim_ring(sim), obs);
         return JAM_OK;
     }
     return observe_line(sim, window_offset(sim), sim->n, obs);
@@ -529,34 +698,46 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
     return st;
 }
 
+/* Whether the random model, as parametrised, is rule 184. */
+static bool rule184(const struct jam_nasch_params *p)
+{
+    return p->vmax == 1 && jam_probability_q16(p->p) == 0 &&
+           (!p->slow_to_start || jam_probability_q16(p->p0) == 0);
+}
+
 enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim_summary *out)
 {
     *out = (struct jam_sim_summary){ .velocity_den = 1, .predicted_den = 1 };
-    if (sim->line)
+    if (sim->lattice == LATTICE_LINE)
         return JAM_EINVAL;
     uint64_t limit = max_steps ? max_steps : 16 * (uint64_t)sim->n * sim->k + 1024;
     if (sim->road)
         return road_summary(sim, limit, out);
-    jam_model_predicted_velocity(&sim->model, sim->n, jam_ring_count(sim->cur),
+    if (sim->nasch && !rule184(jam_nasch_params(sim->nasch)))
+        return fail(&sim->error, "model", JAM_EINVAL,
+                    "a random model has no period; its averages come from a run");
+    /* V = 1 and p = 0: the random model is rule 184, the slow model's. */
+    const jam_ring *x0 = jam_sim_ring(sim);
+    jam_model_predicted_velocity(&sim->model, sim->n, jam_ring_count(x0),
                                  &out->predicted_num, &out->predicted_den);
     jam_ring *a = jam_ring_new(sim->n);
     if (!a)
         return JAM_ENOMEM;
     /* Big rings: the shortcut hands back T^transient X as well. */
-    enum jam_status st = sim->n >= 4096 ? jam_cycle_fast(&sim->model, sim->cur, &out->transient,
+    enum jam_status st = sim->n >= 4096 ? jam_cycle_fast(&sim->model, x0, &out->transient,
                                                          &out->period, a)
                                         : JAM_EINVAL;
     bool have_state = st == JAM_OK;
     if (st == JAM_OK && out->transient + 2 * out->period > limit)
         st = JAM_ELIMIT;
     else if (st != JAM_OK && st != JAM_ENOMEM)
-        st = jam_cycle_find(&sim->model, sim->cur, limit, &out->transient, &out->period);
+        st = jam_cycle_find(&sim->model, x0, limit, &out->transient, &out->period);
     if (st != JAM_OK) {
         jam_ring_destroy(a);
         return st;
     }
     if (!have_state)
-        jam_ring_copy(a, sim->cur);
+        jam_ring_copy(a, x0);
     if (have_state || (st = jam_model_advance(&sim->model, a, out->transient)) == JAM_OK) {
         struct jam_observables o;
         jam_observe(&sim->model, a, &o);
@@ -579,10 +760,10 @@ const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i)
 /* A tracer's jump on the line, found in the exact part of the buffer. */
 static enum jam_status line_jump(jam_sim *sim, const struct jam_tracer *tr, int64_t *jump)
 {
-    const jam_ring *buf = jam_line_buffer(sim->line);
-    int64_t origin = jam_line_origin(sim->line);
+    const jam_ring *buf = line_buffer(sim);
+    int64_t origin = line_origin(sim);
     size_t lo, hi, y = (size_t)(tr->y - origin), p;
-    jam_line_exact(sim->line, &lo, &hi);
+    line_exact(sim, &lo, &hi);
     if (tr->y - origin < (int64_t)lo || tr->y - origin > (int64_t)hi)
         p = SIZE_MAX;
     else if (tr->dir == JAM_FORWARD)
@@ -608,12 +789,12 @@ static enum jam_status tracer_jumps(jam_sim *sim)
         const struct jam_tracer *tr = &sim->tracer[i];
         int64_t jump = 0;
         enum jam_status st;
-        if (!sim->line)
-            jump = jam_tracer_jump_ring(sim->cur, (size_t)tr->y, tr->dir);
+        if (sim->lattice != LATTICE_LINE)
+            jump = jam_tracer_jump_ring(jam_sim_ring(sim), (size_t)tr->y, tr->dir);
         else if ((st = line_jump(sim, tr, &jump)) != JAM_OK)
             return st;
         sim->frame_tracer[i] = (struct jam_frame_tracer){
-            .y = tr->y - (sim->line ? sim->first : 0), .jump = jump };
+            .y = tr->y - (sim->lattice == LATTICE_LINE ? sim->first : 0), .jump = jump };
     }
     sim->jumps_known = true;
     return JAM_OK;
@@ -636,7 +817,7 @@ static size_t count_below(const jam_ring *ring, size_t end)
  * beyond the window. */
 static enum jam_status particle_moves(jam_sim *sim, size_t *count)
 {
-    const jam_ring *src = sim->line ? jam_line_buffer(sim->line) : sim->cur;
+    const jam_ring *src = sim->lattice == LATTICE_LINE ? line_buffer(sim) : jam_sim_ring(sim);
     size_t all = jam_ring_count(src);
     if (all > sim->disp_cap) {
         uint64_t *d = realloc(sim->disp, all * sizeof *d);
@@ -648,9 +829,12 @@ static enum jam_status particle_moves(jam_sim *sim, size_t *count)
         sim->signed_moves = m;
         sim->disp_cap = all;
     }
-    jam_model_displacements(&sim->model, src, sim->disp, all);
+    if (sim->nasch)
+        jam_nasch_displacements(sim->nasch, step_of(sim), sim->disp, all);
+    else
+        jam_model_displacements(&sim->model, src, sim->disp, all);
     size_t first = 0, m = all;
-    if (sim->line) {
+    if (sim->lattice == LATTICE_LINE) {
         size_t off = window_offset(sim);
         first = count_below(src, off);
         m = jam_ring_count(sim->view);
@@ -708,7 +892,7 @@ enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *fr
         .t = sim->start + sim->t, .model = &sim->model, .sites = sim->n, .rows = 1,
         .stride = jam_ring_word_count(view), .occupied = jam_ring_words(view),
         .moving = (flags & JAM_FRAME_MOVING) ? jam_sim_moving(sim) : NULL, .tracers = tracers,
-        .tracer_count = sim->tracers, .periodic = !sim->line,
+        .tracer_count = sim->tracers, .periodic = sim->lattice != LATTICE_LINE,
         .moves = (flags & JAM_FRAME_MOVES) ? sim->signed_moves : NULL, .move_count = moves,
     };
     return JAM_OK;
@@ -729,7 +913,7 @@ static enum jam_status step_once(jam_sim *sim)
         sim->t++;
         return JAM_OK;
     }
-    if (sim->line && sim->t >= sim->horizon) {
+    if (sim->lattice == LATTICE_LINE && sim->t >= sim->horizon) {
         fail(&sim->error, "horizon", JAM_ERANGE, "the line was made for %llu steps",
              (unsigned long long)sim->horizon);
         return JAM_ERANGE;
@@ -741,14 +925,21 @@ static enum jam_status step_once(jam_sim *sim)
         struct jam_tracer *tr = &sim->tracer[i];
         int64_t jump = sim->frame_tracer[i].jump;
         tr->y += jump;
-        if (!sim->line)
+        if (sim->lattice != LATTICE_LINE)
             tr->y = (tr->y % (int64_t)sim->n + (int64_t)sim->n) % (int64_t)sim->n;
         tr->s += jump;
         tr->t++;
     }
     sim->jumps_known = false;
+    if (sim->nasch) {
+        jam_nasch_step(sim->nasch, step_of(sim));
+        sim->t++;
+        if (sim->lattice == LATTICE_LINE)
+            jam_ring_copy_range(sim->view, line_buffer(sim), window_offset(sim));
+        return JAM_OK;
+    }
     sim->t++;
-    if (!sim->line) {
+    if (sim->lattice != LATTICE_LINE) {
         if (sim->stepper)
             jam_stepper_step(sim->stepper, sim->cur, sim->next);
         else
@@ -773,14 +964,14 @@ static enum jam_status step_once(jam_sim *sim)
 
 bool jam_sim_splits(const jam_sim *sim)
 {
-    return sim->lattice == LATTICE_RING && !sim->tracers && sim->n % 64 == 0 &&
+    return sim->lattice == LATTICE_RING && !sim->nasch && !sim->tracers && sim->n % 64 == 0 &&
            jam_rule_describe(sim->model.rule)->radius > 0;
 }
 
 enum jam_status jam_sim_step(jam_sim *sim, uint64_t steps)
 {
     /* A ring without tracers jumps: exact, and O(N) whatever the steps. */
-    if (sim->lattice == LATTICE_RING && !sim->tracers && steps > 1) {
+    if (sim->lattice == LATTICE_RING && !sim->nasch && !sim->tracers && steps > 1) {
         enum jam_status st = jam_model_advance(&sim->model, sim->cur, steps);
         if (st == JAM_OK)
             sim->t += steps;

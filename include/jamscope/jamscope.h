@@ -600,6 +600,59 @@ enum jam_status jam_pattern_rle(const char *text, size_t len, size_t rows_wanted
                                 struct jam_rle_info *info, char **spec, char *why,
                                 size_t why_len);
 
+/* ---- random traffic: Nagel-Schreckenberg (nasch.c) -------------------- */
+
+/* Parallel update, every car at once: v = min(v + 1, V); v = min(v, gap
+ * to the car ahead); with probability p (p0 for a car whose speed is 0
+ * when the step begins, if slow_to_start) v = max(v - 1, 0); x = x + v.
+ * Cars start with speed 0.  V = 1, p = 0 is rule 184, the slow model. */
+#define JAM_NASCH_VMAX 20
+
+struct jam_nasch_params {
+    unsigned vmax;       /* V, 1..JAM_NASCH_VMAX */
+    double p;            /* braking probability */
+    bool slow_to_start;  /* a car standing still brakes with p0 instead */
+    double p0;
+    uint64_t seed;       /* the dynamics' seed, apart from the init's */
+};
+
+/* The textbook's V = 5, p = 0.25; no slow-to-start; seed 1. */
+void jam_nasch_params_init(struct jam_nasch_params *params);
+/* JAM_OK, or JAM_ERANGE (V) / JAM_EINVAL (a probability), why in why[]. */
+enum jam_status jam_nasch_check(const struct jam_nasch_params *params, char *why,
+                                size_t why_len);
+
+/* The dynamics' generator, counter-based: the number a car at site x
+ * draws in the step from t to t + 1 is
+ *     u = bits 16 (x mod 4) .. 16 (x mod 4) + 15 of
+ *         jam_splitmix64(jam_splitmix64(seed, t + 1), floor(x / 4) + 1),
+ * a pure function of (seed, t, x), uniform on 0..65535.  A car brakes iff
+ * u < round(65536 p): p is used to the nearest multiple of 2^-16. */
+uint32_t jam_random_u16(uint64_t seed, uint64_t t, int64_t x);
+/* round(65536 p), 0 for p <= 0 and 65536 for p >= 1. */
+uint32_t jam_probability_q16(double p);
+
+/* The model on a ring of L sites whose site 0 is site `origin` of the line
+ * (0 for a ring; a multiple of 64) for the generator.  Stepped from step t
+ * to t + 1 by jam_nasch_step(s, t); what the next step does can be asked
+ * before it is taken (it is computed once). */
+typedef struct jam_nasch jam_nasch;
+enum jam_status jam_nasch_create(const struct jam_nasch_params *params, const jam_ring *init,
+                                 int64_t origin, jam_nasch **out);
+void jam_nasch_destroy(jam_nasch *s);
+const struct jam_nasch_params *jam_nasch_params(const jam_nasch *s);
+void jam_nasch_step(jam_nasch *s, uint64_t t);
+/* The configuration now (valid until the next step) and its cars. */
+const jam_ring *jam_nasch_ring(jam_nasch *s);
+size_t jam_nasch_cars(const jam_nasch *s);
+/* The step from t: its total displacement, its movers (a mask of the
+ * current configuration), each car's move in site order. */
+uint64_t jam_nasch_next_moves(jam_nasch *s, uint64_t t);
+const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t);
+void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count);
+/* Each site's car's speed now (L bytes; 0 where there is no car). */
+void jam_nasch_speeds(jam_nasch *s, uint8_t *speed);
+
 /* ---- simulations ------------------------------------------------------ */
 
 /* One simulation as an object (sim.c): a ring of the slow or speedy model
@@ -611,7 +664,7 @@ typedef struct jam_sim jam_sim;
 #define JAM_SIM_TRACERS 8
 
 struct jam_sim_config {
-    const char *model;     /* "slow" (default), "speedy", "road2d" */
+    const char *model;     /* "slow" (default), "speedy", "road2d", "nasch" */
     const char *lattice;   /* "ring" (default) or "line" */
     uint64_t n;            /* sites; 0: from the literal init */
     uint64_t k;            /* rows: 1 for the 1D models; road2d: 0 from the literal */
@@ -628,9 +681,11 @@ struct jam_sim_config {
     bool tagged;           /* the line, slow model: two particles followed */
     int64_t tags[2];       /* their sites at t = 0, tags[0] < tags[1] */
     unsigned threads;      /* 1: one thread; 0 or 2: two for rings of 2^20 sites and more */
+    struct jam_nasch_params nasch; /* model "nasch": V, p, p0 and the dynamics' seed */
 };
 
-/* Defaults: slow, ring, K = 1, closed rows, left first, no tracers. */
+/* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
+ * nasch's jam_nasch_params_init. */
 void jam_sim_config_init(struct jam_sim_config *cfg);
 
 /* The sites a window of the line will hold for `cfg` (the window, its
@@ -680,6 +735,11 @@ const struct jam_road_rules *jam_sim_road_rules(const jam_sim *sim);
  * the road; NULL for the other kind.  Valid until the next step. */
 const jam_ring *jam_sim_ring(const jam_sim *sim);
 const jam_road *jam_sim_road(const jam_sim *sim);
+/* The random model's parameters (NULL for the deterministic ones), and
+ * each shown site's car's speed (N bytes, 0 where there is no car;
+ * JAM_EINVAL for the deterministic models). */
+const struct jam_nasch_params *jam_sim_nasch(const jam_sim *sim);
+enum jam_status jam_sim_speeds(jam_sim *sim, uint8_t *speed);
 /* The last step's, frame's or observation's failure: the config field it
  * concerns ("tracers", "model", "horizon") and why, in one line. */
 const struct jam_sim_error *jam_sim_error(const jam_sim *sim);

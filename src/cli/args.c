@@ -54,6 +54,7 @@ int cli_bad_option(const char *command, int opt, char **argv)
 void cli_run_defaults(struct cli_run *run)
 {
     *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
+    jam_nasch_params_init(&run->nasch_params);
     jam_road_rules_defaults(&run->road_rules);
 }
 
@@ -62,10 +63,42 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     switch (opt) {
     case OPT_MODEL:
         run->road = strcmp(arg, "road2d") == 0;
-        if (!run->road && jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
+        run->nasch = strcmp(arg, "nasch") == 0;
+        run->model.rule = JAM_RULE_SLOW;
+        if (!run->road && !run->nasch && jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
             return cli_fail(CLI_USAGE, "--model",
-                            "unknown model '%s' (expected slow, speedy or road2d)", arg);
+                            "unknown model '%s' (expected slow, speedy, road2d or nasch)", arg);
         return CLI_OK;
+    case OPT_VMAX: {
+        uint64_t v;
+        if (cli_parse_u64("--vmax", arg, UINT64_MAX, &v) != CLI_OK)
+            return CLI_USAGE;
+        if (v < 1 || v > JAM_NASCH_VMAX)
+            return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d, got %llu", JAM_NASCH_VMAX,
+                            (unsigned long long)v);
+        run->nasch_params.vmax = (unsigned)v;
+        run->random_given = true;
+        return CLI_OK;
+    }
+    case OPT_BRAKE:
+    case OPT_BRAKE0: {
+        char why[256];
+        double p;
+        const char *what = opt == OPT_BRAKE ? "--p" : "--p0";
+        if (jam_parse_density(arg, strlen(arg), 0, &p, why, sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, what, "%s", why);
+        if (opt == OPT_BRAKE) {
+            run->nasch_params.p = p;
+        } else {
+            run->nasch_params.p0 = p;
+            run->nasch_params.slow_to_start = true;
+        }
+        run->random_given = true;
+        return CLI_OK;
+    }
+    case OPT_DYN_SEED:
+        run->random_given = true;
+        return cli_parse_u64("--seed", arg, UINT64_MAX, &run->nasch_params.seed);
     case OPT_DUAL:
         run->model.dual = true;
         run->road_rules.dual = true;
@@ -219,6 +252,11 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (rc != CLI_OK)
             return rc;
     }
+    if (run->random_given && !run->nasch)
+        return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --seed are the random "
+                        "model's (--model nasch)");
+    if (run->nasch && run->model.dual)
+        return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
     if (run->start && run->road)
         return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
                         "rings of the slow and speedy models");

@@ -31,6 +31,9 @@ int cli_parse_u64(const char *what, const char *text, uint64_t max,
 struct cli_run {
     struct jam_model model;
     bool road;            /* --model road2d */
+    bool nasch;           /* --model nasch */
+    struct jam_nasch_params nasch_params; /* --vmax, --p, --p0, --seed */
+    bool random_given;    /* one of those was given */
     uint64_t rows;        /* -K: the road's rows (after cli_run_finish) */
     uint64_t rows_given;
     struct jam_road_rules road_rules;
@@ -63,7 +66,7 @@ int cli_init_resolve(struct cli_run *run);
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
        OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
-       OPT_FORMAT_OUT };
+       OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -79,10 +82,21 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "rows", required_argument, NULL, OPT_ROWS },                 \
     { "lane-change", required_argument, NULL, OPT_LANES },         \
     { "output", required_argument, NULL, 'o' },                    \
-    { "format", required_argument, NULL, OPT_FORMAT_OUT }
+    { "format", required_argument, NULL, OPT_FORMAT_OUT },         \
+    { "vmax", required_argument, NULL, OPT_VMAX },                 \
+    { "p", required_argument, NULL, OPT_BRAKE },                   \
+    { "p0", required_argument, NULL, OPT_BRAKE0 },                 \
+    { "seed", required_argument, NULL, OPT_DYN_SEED }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
-    "  --model slow|speedy|road2d  the model (default slow)\n"              \
+    "  --model slow|speedy|road2d|nasch  the model (default slow); nasch:\n"\
+    "                       Nagel-Schreckenberg, random (ring and line)\n"  \
+    "  --vmax V             nasch: the speed limit, 1..20 (default 5)\n"    \
+    "  --p P                nasch: braking probability (default 0.25)\n"   \
+    "  --p0 P0              nasch: a car standing still brakes with P0\n"  \
+    "                       (slow-to-start; default: as any car, P)\n"     \
+    "  --seed S             nasch: the dynamics' seed (default 1), apart\n"\
+    "                       from the init's\n"                             \
     "  --dual               run the dual map T*Y = (T Y*)* on the init\n"   \
     "  --init SPEC          initial configuration (required):\n"            \
     "                         0011011100010   a literal, site 0 first\n"    \

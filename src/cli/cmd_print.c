@@ -11,7 +11,8 @@ static const char help[] =
     "Prints T+1 lines; line t is the configuration at time t, site 0 first,\n"
     "then two spaces and t=<t>, as in the paper's figures; with tracers, each\n"
     "adds \"  y=<position>  S=<S(t)>\" (position at the start of step t, the\n"
-    "signed sum of its first t jumps).\n\n"
+    "signed sum of its first t jumps).  The random model with V > 1 prints each\n"
+    "car's speed (0..9, then a.. for 10..) and '.' for an empty site.\n\n"
     "-o FILE.rle (or --format rle) writes the same rows as one pattern in\n"
     "Golly's RLE, time going down (a road: its K rows a step, an empty row\n"
     "between steps; tracers are not drawn), with rule W184 (W226 for --dual)\n"
@@ -20,6 +21,12 @@ static const char help[] =
     "configuration alone.\n\n"
     CLI_RUN_HELP
     "  -h, --help           this text\n";
+
+/* A car's speed as one character: 0..9, then a, b, ... */
+static char speed_char(unsigned v)
+{
+    return (char)(v < 10 ? '0' + v : 'a' + (v - 10));
+}
 
 /* The N sites of a configuration as '0'/'1', site 0 first. */
 static void format_line(const jam_ring *ring, char *line)
@@ -76,8 +83,11 @@ int cmd_print(int argc, char **argv)
     size_t rows = run.road ? (size_t)run.rows : 1;
     size_t width = (size_t)run.sites * rows + rows - 1;
     char *line = malloc(width + 1);
+    /* The random model's V > 1: the cars' speeds, not just where they are. */
+    const struct jam_nasch_params *np = jam_sim_nasch(sim);
+    uint8_t *speeds = np && np->vmax > 1 && !(format == CLI_FORMAT_RLE) ? malloc(run.sites) : NULL;
     struct cli_output out = { 0 };
-    if (!line) {
+    if (!line || (np && np->vmax > 1 && format != CLI_FORMAT_RLE && !speeds)) {
         rc = cli_fail(CLI_FAILED, "print", "out of memory");
         goto done;
     }
@@ -113,6 +123,15 @@ int cmd_print(int argc, char **argv)
                 if (y + 1 < rows)
                     row[run.sites] = '/';
             }
+        } else if (speeds) {
+            if (jam_sim_speeds(sim, speeds) != JAM_OK) {
+                cli_sim_failed(sim);
+                ok = false;
+                break;
+            }
+            const jam_ring *ring = jam_sim_ring(sim);
+            for (size_t x = 0; x < run.sites; x++)
+                line[x] = jam_ring_get(ring, x) ? speed_char(speeds[x]) : '.';
         } else {
             format_line(jam_sim_ring(sim), line);
         }
@@ -147,6 +166,7 @@ int cmd_print(int argc, char **argv)
     rc = cli_output_close(&out, ok);
 done:
     free(line);
+    free(speeds);
     jam_sim_destroy(sim);
     cli_run_release(&run);
     return rc;

@@ -16,6 +16,7 @@ static const char *option_of(const char *field, const jam_sim *sim)
         { "init", "--init" },       { "n", "-N" },          { "k", "-K" },
         { "window", "--window" },   { "tracers", "--tracer" }, { "tags", "--tag" },
         { "start", "--start" },     { "lattice", "--lattice" }, { "horizon", "--steps" },
+        { "nasch", "--model" },     { "dual", "--dual" },
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (strcmp(field, names[i].field) == 0)
@@ -29,7 +30,8 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
 {
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
-    cfg.model = run->road ? "road2d" : jam_rule_name(run->model.rule);
+    cfg.model = run->road ? "road2d" : run->nasch ? "nasch" : jam_rule_name(run->model.rule);
+    cfg.nasch = run->nasch_params;
     cfg.lattice = run->line ? "line" : "ring";
     cfg.n = run->line ? 0 : run->sites;
     cfg.k = run->road ? run->rows : 1;

@@ -1,0 +1,405 @@
+/*
+ * The Nagel-Schreckenberg model (Nagel and Schreckenberg 1992) with
+ * parallel update, and its slow-to-start variant (Barlovic, Santen,
+ * Schadschneider and Schreckenberg 1998).  Every car, all at once:
+ *
+ *   1. v = min(v + 1, V)                       accelerate
+ *   2. v = min(v, gap)                         do not hit the car ahead
+ *   3. v = max(v - 1, 0) with probability p    (p0 if the car stood still)
+ *   4. x = x + v                               move
+ *
+ * The randomness of step 3 is counter-based (jam_random_u16): the number
+ * a car at site x draws at step t is a function of (seed, t, x) alone, so
+ * the same run gives the same cars whatever the lattice's extent, the
+ * threads or the order in which cars are visited.
+ *
+ * Two kernels, one model:
+ *  - V = 1 on bit words (64 sites a word): a car moves iff the site ahead
+ *    is empty and it does not brake, T X = stay | arrive, the brakes of 64
+ *    sites compared at once (AVX-512: 32 16-bit lanes a compare);
+ *  - any V on the cars themselves: positions and speeds in car order, the
+ *    gap to the next car a subtraction.
+ * Each is checked against the other at V = 1 (tests/test_nasch.c).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "isa.h"
+#include "jamscope_private.h"
+#include "ring_internal.h"
+
+struct jam_nasch {
+    struct jam_nasch_params params;
+    uint32_t q, q0;          /* p and p0 in units of 2^-16 */
+    size_t n;                /* L, the ring's sites */
+    int64_t origin;          /* the line site of ring site 0 */
+    bool cars;               /* the car kernel (any V), else the words (V = 1) */
+    /* The words: occupancy, cars that moved in the last step (speed 1),
+     * and the next step's movers (valid when `peeked`). */
+    jam_ring *cur, *next;
+    uint64_t *moved, *moved_next, *movers;
+    /* The cars: positions (ring sites) and speeds in car order; car `head`
+     * has the smallest position; disp is each car's next move. */
+    size_t m, head;
+    uint64_t *pos, *pos_next;
+    uint8_t *v, *v_next;
+    bool ring_valid;         /* `cur` shows the cars */
+    bool peeked;             /* the next step is computed, for step `peek_t` */
+    uint64_t peek_t;
+    uint64_t peek_moves;     /* its total displacement */
+};
+
+void jam_nasch_params_init(struct jam_nasch_params *params)
+{
+    *params = (struct jam_nasch_params){ .vmax = 5, .p = 0.25, .p0 = 0, .seed = 1 };
+}
+
+uint32_t jam_probability_q16(double p)
+{
+    if (!(p > 0))
+        return 0;
+    if (p >= 1)
+        return 65536;
+    return (uint32_t)(p * 65536.0 + 0.5);
+}
+
+static inline uint64_t step_key(uint64_t seed, uint64_t t)
+{
+    return jam_splitmix64(seed, t + 1);
+}
+
+/* Four sites share one 64-bit output: site x reads its 16 bits at x % 4. */
+static inline uint32_t u16_at(uint64_t key, int64_t x)
+{
+    uint64_t block = (uint64_t)(x >> 2);
+    return (uint32_t)(jam_splitmix64(key, block + 1) >> (16 * (unsigned)(x & 3))) & 0xFFFFu;
+}
+
+uint32_t jam_random_u16(uint64_t seed, uint64_t t, int64_t x)
+{
+    return u16_at(step_key(seed, t), x);
+}
+
+enum jam_status jam_nasch_check(const struct jam_nasch_params *params, char *why, size_t why_len)
+{
+    const char *bad = NULL;
+    if (params->vmax < 1 || params->vmax > JAM_NASCH_VMAX)
+        bad = "vmax";
+    else if (!(params->p >= 0 && params->p <= 1))
+        bad = "p";
+    else if (params->slow_to_start && !(params->p0 >= 0 && params->p0 <= 1))
+        bad = "p0";
+    if (!bad)
+        return JAM_OK;
+    if (why)
+        snprintf(why, why_len, strcmp(bad, "vmax") == 0 ? "V must be 1..%d" :
+                 "a probability must lie in [0, 1]", JAM_NASCH_VMAX);
+    return strcmp(bad, "vmax") == 0 ? JAM_ERANGE : JAM_EINVAL;
+}
+
+/* ---- the words (V = 1) ------------------------------------------------ */
+
+/* Bit j of the result: whether site x0 + j brakes under threshold q (x0 a
+ * multiple of 4; the 16 outputs of blocks x0/4 .. x0/4 + 15). */
+static inline uint64_t brakes_plain(uint64_t key, int64_t x0, uint32_t q)
+{
+    uint64_t block = (uint64_t)(x0 >> 2), bits = 0;
+    for (unsigned j = 0; j < 16; j++) {
+        uint64_t h = jam_splitmix64(key, block + j + 1);
+        for (unsigned l = 0; l < 4; l++)
+            bits |= (uint64_t)(((h >> (16 * l)) & 0xFFFFu) < q) << (4 * j + l);
+    }
+    return bits;
+}
+
+#if JAM_ISA_DISPATCH
+#include <immintrin.h>
+
+JAM_TARGET_AVX512 static inline __m512i mix512(__m512i z)
+{
+    z = _mm512_mullo_epi64(_mm512_xor_si512(z, _mm512_srli_epi64(z, 30)),
+                           _mm512_set1_epi64((long long)0xBF58476D1CE4E5B9ull));
+    z = _mm512_mullo_epi64(_mm512_xor_si512(z, _mm512_srli_epi64(z, 27)),
+                           _mm512_set1_epi64((long long)0x94D049BB133111EBull));
+    return _mm512_xor_si512(z, _mm512_srli_epi64(z, 31));
+}
+
+/* The same 64 brakes: eight SplitMix64 outputs a vector, 32 16-bit lanes
+ * compared at once. */
+JAM_TARGET_AVX512 static uint64_t brakes_avx512(uint64_t key, int64_t x0, uint32_t q)
+{
+    const uint64_t gamma = UINT64_C(0x9E3779B97F4A7C15);
+    uint64_t block = (uint64_t)(x0 >> 2);
+    __m512i k = _mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0);
+    __m512i base = _mm512_set1_epi64((long long)(key + (block + 1) * gamma));
+    __m512i step = _mm512_mullo_epi64(k, _mm512_set1_epi64((long long)gamma));
+    __m512i z0 = mix512(_mm512_add_epi64(base, step));
+    __m512i z1 = mix512(_mm512_add_epi64(_mm512_add_epi64(base, step),
+                                         _mm512_set1_epi64((long long)(8 * gamma))));
+    __m512i vq = _mm512_set1_epi16((short)(uint16_t)q);
+    uint64_t lo = _mm512_cmplt_epu16_mask(z0, vq), hi = _mm512_cmplt_epu16_mask(z1, vq);
+    return lo | hi << 32;
+}
+#endif
+
+static inline uint64_t brakes(uint64_t key, int64_t x0, uint32_t q)
+{
+    if (q == 0)
+        return 0;
+    if (q >= 65536)
+        return ~(uint64_t)0;
+#if JAM_ISA_DISPATCH
+    if (jam_isa_active() == JAM_ISA_AVX512)
+        return brakes_avx512(key, x0, q);
+#endif
+    return brakes_plain(key, x0, q);
+}
+
+/* The next step on the words: movers, then the new occupancy and who moved. */
+static uint64_t words_step(jam_nasch *s, uint64_t t)
+{
+    const jam_ring *x = s->cur;
+    const size_t words = x->words;
+    const uint64_t key = step_key(s->params.seed, t);
+    const bool sts = s->params.slow_to_start;
+    uint64_t moves = 0;
+    for (size_t i = 0; i < words; i++) {
+        uint64_t ahead = i + 1 < words && i > 0 ? (x->w[i] >> 1) | (x->w[i + 1] << 63)
+                                                : ring_right_word(x, i);
+        uint64_t c = x->w[i] & ~ahead, mv = c;
+        if (c) {
+            int64_t x0 = s->origin + (int64_t)(64 * i);
+            uint64_t b = brakes(key, x0, s->q);
+            if (sts)
+                b = (s->moved[i] & b) | (~s->moved[i] & brakes(key, x0, s->q0));
+            mv = c & ~b;
+        }
+        s->movers[i] = mv;
+        moves += (uint64_t)__builtin_popcountll(mv);
+    }
+    /* A mover at site x arrives at x + 1; the one at L - 1 at site 0. */
+    uint64_t *nw = s->next->w;
+    for (size_t i = 0; i < words; i++) {
+        uint64_t carry = i ? s->movers[i - 1] >> 63
+                           : (s->movers[(x->sites - 1) >> 6] >> ((x->sites - 1) & 63)) & 1;
+        uint64_t arrive = (s->movers[i] << 1) | carry;
+        if (i == words - 1)
+            arrive &= x->last_mask;
+        nw[i] = (x->w[i] & ~s->movers[i]) | arrive;
+        s->moved_next[i] = arrive;
+    }
+    return moves;
+}
+
+/* ---- the cars (any V) ------------------------------------------------- */
+
+static uint64_t cars_step(jam_nasch *s, uint64_t t)
+{
+    const size_t m = s->m;
+    const uint64_t n = s->n, key = step_key(s->params.seed, t);
+    const unsigned vmax = s->params.vmax;
+    const uint32_t q = s->q, q0 = s->params.slow_to_start ? s->q0 : s->q;
+    const uint64_t *pos = s->pos;
+    const uint8_t *v = s->v;
+    uint64_t moves = 0;
+    for (size_t i = 0; i < m; i++) {
+        uint64_t ahead = i + 1 < m ? pos[i + 1] : pos[0];
+        uint64_t gap = ahead > pos[i] ? ahead - pos[i] - 1 : ahead + n - pos[i] - 1;
+        unsigned w = v[i] < vmax ? v[i] + 1u : vmax;
+        if (w > gap)
+            w = (unsigned)gap;
+        if (w) {
+            uint32_t qq = v[i] ? q : q0;
+            if (qq && u16_at(key, s->origin + (int64_t)pos[i]) < qq)
+                w--;
+        }
+        uint64_t np = pos[i] + w;
+        s->pos_next[i] = np >= n ? np - n : np;
+        s->v_next[i] = (uint8_t)w;
+        moves += w;
+    }
+    return moves;
+}
+
+static void cars_to_ring(const jam_nasch *s, const uint64_t *pos, jam_ring *ring)
+{
+    memset(ring->w, 0, ring->words * sizeof *ring->w);
+    for (size_t i = 0; i < s->m; i++)
+        ring->w[pos[i] >> 6] |= UINT64_C(1) << (pos[i] & 63);
+}
+
+/* ---- the model -------------------------------------------------------- */
+
+enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
+                                        const jam_ring *init, int64_t origin, bool cars,
+                                        jam_nasch **out)
+{
+    *out = NULL;
+    if (jam_nasch_check(params, NULL, 0) != JAM_OK || origin % 64 != 0)
+        return JAM_EINVAL;
+    jam_nasch *s = calloc(1, sizeof *s);
+    if (!s)
+        return JAM_ENOMEM;
+    s->params = *params;
+    s->q = jam_probability_q16(params->p);
+    s->q0 = params->slow_to_start ? jam_probability_q16(params->p0) : s->q;
+    s->n = jam_ring_sites(init);
+    s->origin = origin;
+    s->cars = cars || params->vmax > 1;
+    size_t words = jam_ring_word_count(init);
+    s->cur = jam_ring_new(s->n);
+    s->next = jam_ring_new(s->n);
+    s->movers = calloc(words, sizeof *s->movers);
+    if (!s->cur || !s->next || !s->movers)
+        goto nomem;
+    jam_ring_copy(s->cur, init);
+    s->ring_valid = true;
+    if (!s->cars) {
+        s->moved = calloc(words, sizeof *s->moved);
+        s->moved_next = calloc(words, sizeof *s->moved_next);
+        if (!s->moved || !s->moved_next)
+            goto nomem;
+    } else {
+        s->m = jam_ring_count(init);
+        size_t cap = s->m ? s->m : 1;
+        s->pos = malloc(cap * sizeof *s->pos);
+        s->pos_next = malloc(cap * sizeof *s->pos_next);
+        s->v = calloc(cap, 1);
+        s->v_next = calloc(cap, 1);
+        if (!s->pos || !s->pos_next || !s->v || !s->v_next)
+            goto nomem;
+        size_t k = 0;
+        for (size_t x = jam_ring_next_set(init, 0); x < s->n; x = jam_ring_next_set(init, x + 1))
+            s->pos[k++] = x;
+    }
+    *out = s;
+    return JAM_OK;
+nomem:
+    jam_nasch_destroy(s);
+    return JAM_ENOMEM;
+}
+
+enum jam_status jam_nasch_create(const struct jam_nasch_params *params, const jam_ring *init,
+                                 int64_t origin, jam_nasch **out)
+{
+    return jam_nasch_create_kernel(params, init, origin, false, out);
+}
+
+void jam_nasch_destroy(jam_nasch *s)
+{
+    if (!s)
+        return;
+    jam_ring_destroy(s->cur);
+    jam_ring_destroy(s->next);
+    free(s->moved);
+    free(s->moved_next);
+    free(s->movers);
+    free(s->pos);
+    free(s->pos_next);
+    free(s->v);
+    free(s->v_next);
+    free(s);
+}
+
+const struct jam_nasch_params *jam_nasch_params(const jam_nasch *s)
+{
+    return &s->params;
+}
+
+/* The next step (from step t), computed once however often it is asked. */
+static void peek(jam_nasch *s, uint64_t t)
+{
+    if (s->peeked && s->peek_t == t)
+        return;
+    s->peek_moves = s->cars ? cars_step(s, t) : words_step(s, t);
+    s->peeked = true;
+    s->peek_t = t;
+}
+
+void jam_nasch_step(jam_nasch *s, uint64_t t)
+{
+    peek(s, t);
+    s->peeked = false;
+    if (!s->cars) {
+        jam_ring *r = s->cur;
+        s->cur = s->next;
+        s->next = r;
+        uint64_t *w = s->moved;
+        s->moved = s->moved_next;
+        s->moved_next = w;
+        return;
+    }
+    uint64_t *p = s->pos;
+    s->pos = s->pos_next;
+    s->pos_next = p;
+    uint8_t *v = s->v;
+    s->v = s->v_next;
+    s->v_next = v;
+    /* Cars that crossed site L - 1 are now the first ones: the head moves
+     * back over them (with two or more cars the head itself never wraps). */
+    if (s->m > 1)
+        while (s->pos[(s->head + s->m - 1) % s->m] < s->pos[s->head])
+            s->head = (s->head + s->m - 1) % s->m;
+    s->ring_valid = false;
+}
+
+const jam_ring *jam_nasch_ring(jam_nasch *s)
+{
+    if (!s->ring_valid) {
+        cars_to_ring(s, s->pos, s->cur);
+        s->ring_valid = true;
+    }
+    return s->cur;
+}
+
+size_t jam_nasch_cars(const jam_nasch *s)
+{
+    return s->cars ? s->m : jam_ring_count(s->cur);
+}
+
+uint64_t jam_nasch_next_moves(jam_nasch *s, uint64_t t)
+{
+    peek(s, t);
+    return s->peek_moves;
+}
+
+/* The next step's movers as a mask of the current configuration. */
+const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t)
+{
+    peek(s, t);
+    if (s->cars) {
+        memset(s->movers, 0, s->cur->words * sizeof *s->movers);
+        for (size_t i = 0; i < s->m; i++)
+            if (s->v_next[i])
+                s->movers[s->pos[i] >> 6] |= UINT64_C(1) << (s->pos[i] & 63);
+    }
+    return s->movers;
+}
+
+void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count)
+{
+    peek(s, t);
+    if (s->cars) {
+        for (size_t k = 0; k < count && k < s->m; k++)
+            disp[k] = s->v_next[(s->head + k) % s->m];
+        return;
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < s->cur->words && k < count; i++)
+        for (uint64_t w = s->cur->w[i]; w && k < count; w &= w - 1)
+            disp[k++] = (s->movers[i] >> __builtin_ctzll(w)) & 1;
+}
+
+void jam_nasch_speeds(jam_nasch *s, uint8_t *speed)
+{
+    memset(speed, 0, s->n);
+    if (s->cars) {
+        for (size_t i = 0; i < s->m; i++)
+            speed[s->pos[i]] = s->v[i];
+        return;
+    }
+    for (size_t i = 0; i < s->cur->words; i++)
+        for (uint64_t w = s->moved[i]; w; w &= w - 1)
+            speed[64 * i + (size_t)__builtin_ctzll(w)] = 1;
+}
