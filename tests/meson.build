@@ -10,7 +10,7 @@ oracle_lib = static_library('oracle', 'oracle.c', dependencies : core_dep)
 oracle_dep = declare_dependency(link_with : oracle_lib, dependencies : core_dep)
 
 foreach t : ['kernels', 'cycle', 'init', 'line', 'line_start', 'road', 'jump', 'stepper',
-             'blocked', 'tracer']
+             'blocked', 'tracer', 'nasch']
   exe = executable('test_' + t, 'test_' + t + '.c', dependencies : oracle_dep)
   test(t, exe, suite : 'core', timeout : 300)
 endforeach

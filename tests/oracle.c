@@ -190,3 +190,51 @@ void oracle_road_step(const struct jam_road_rules *r, const uint8_t *x, uint8_t 
     for (size_t i = 0; i < n * k; i++)
         y[i] = (uint8_t)((arr[i] > 0) ^ inv);
 }
+
+/* SplitMix64's output k for seed s (Steele, Lea and Flood 2014). */
+static uint64_t splitmix(uint64_t s, uint64_t k)
+{
+    uint64_t z = s + k * 0x9E3779B97F4A7C15u;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+    return z ^ (z >> 31);
+}
+
+uint32_t oracle_random_u16(uint64_t seed, uint64_t t, int64_t x)
+{
+    int64_t block = x >= 0 ? x / 4 : -((-x + 3) / 4);     /* floor(x / 4) */
+    int64_t lane = x - 4 * block;                          /* x mod 4 */
+    uint64_t h = splitmix(splitmix(seed, t + 1), (uint64_t)block + 1);
+    return (uint32_t)((h >> (16 * lane)) & 0xFFFF);
+}
+
+static uint32_t q16(double p)
+{
+    return p <= 0 ? 0 : p >= 1 ? 65536 : (uint32_t)(p * 65536.0 + 0.5);
+}
+
+void oracle_nasch_step(const struct jam_nasch_params *params, uint64_t t, int64_t origin,
+                       const int8_t *v, int8_t *next, size_t n, uint64_t *disp)
+{
+    size_t k = 0;
+    for (size_t x = 0; x < n; x++)
+        next[x] = -1;
+    for (size_t x = 0; x < n; x++) {
+        if (v[x] < 0)
+            continue;
+        int speed = v[x] + 1;                        /* 1. accelerate */
+        if (speed > (int)params->vmax)
+            speed = (int)params->vmax;
+        int gap = 0;                                 /* 2. the empty sites ahead */
+        while (gap < speed && gap + 1 < (int)n && v[(x + (size_t)gap + 1) % n] < 0)
+            gap++;
+        if (speed > gap)
+            speed = gap;
+        double p = params->slow_to_start && v[x] == 0 ? params->p0 : params->p;
+        if (speed > 0 && oracle_random_u16(params->seed, t, origin + (int64_t)x) < q16(p))
+            speed--;                                 /* 3. brake */
+        next[(x + (size_t)speed) % n] = (int8_t)speed; /* 4. move */
+        if (disp)
+            disp[k++] = (uint64_t)speed;
+    }
+}

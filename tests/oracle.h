@@ -35,4 +35,12 @@ void oracle_to_ring(const uint8_t *x, jam_ring *ring);
 void oracle_road_step(const struct jam_road_rules *rules, const uint8_t *x,
                       uint8_t *y, size_t n, size_t k, uint8_t *arrivals,
                       uint8_t *forward, uint8_t *left, uint8_t *right);
+
+/* The Nagel-Schreckenberg model site by site, from its four rules (see
+ * jamscope.h), with the dynamics' generator written out again from its
+ * documentation: v[x] is the speed of the car at site x, -1 where there
+ * is none; site i of the array is site origin + i for the generator. */
+uint32_t oracle_random_u16(uint64_t seed, uint64_t t, int64_t x);
+void oracle_nasch_step(const struct jam_nasch_params *params, uint64_t t, int64_t origin,
+                       const int8_t *v, int8_t *next, size_t n, uint64_t *disp);
 #endif

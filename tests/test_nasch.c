@@ -1,0 +1,317 @@
+/*
+ * The random model (nasch.c, and jam_sim over it) against the per-site
+ * oracle written from its four rules (oracle.c), which draws its random
+ * numbers from the generator's documentation, not the library's code:
+ *  - the generator itself, at sites either side of 0 and across words;
+ *  - rings of 1 to 300 sites, V = 1..20, p from 0 to 1, with and without
+ *    slow-to-start, every step's cars, speeds, moves and movers, through
+ *    both kernels at V = 1 (the words and the cars);
+ *  - windows of the line against the oracle on a ring wide enough that its
+ *    wrap never reaches them, at origins that are not multiples of 64;
+ *  - jam_sim's frames and observables against the same oracle.
+ * The statistics against the literature are tests/test_nasch_stats.c.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "expect.h"
+#include "jamscope.h"
+#include "jamscope_private.h"
+#include "oracle.h"
+
+static uint64_t rng = 0x9E3779B97F4A7C15u;
+static uint64_t next(void)
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return rng;
+}
+
+static void test_generator(void)
+{
+    const int64_t xs[] = { 0, 1, 2, 3, 4, 63, 64, 65, -1, -2, -3, -4, -5, -64, -65,
+                           1000003, -1000003, INT64_C(1) << 40 };
+    for (uint64_t seed = 0; seed < 4; seed++)
+        for (uint64_t t = 0; t < 5; t++)
+            for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++)
+                EXPECT(jam_random_u16(seed, t, xs[i]) == oracle_random_u16(seed, t, xs[i]),
+                       "u16(seed=%llu, t=%llu, x=%lld)", (unsigned long long)seed,
+                       (unsigned long long)t, (long long)xs[i]);
+    /* Uniform enough to brake at the rate asked: 2^20 draws at p = 0.3. */
+    uint64_t below = 0, draws = 1 << 20;
+    uint32_t q = jam_probability_q16(0.3);
+    for (uint64_t x = 0; x < draws; x++)
+        below += jam_random_u16(7, x >> 10, (int64_t)(x & 1023)) < q;
+    double rate = (double)below / (double)draws;
+    EXPECT(rate > 0.3 - 0.003 && rate < 0.3 + 0.003, "braking rate %.4f at p = 0.3", rate);
+    EXPECT(jam_probability_q16(0) == 0 && jam_probability_q16(1) == 65536 &&
+               jam_probability_q16(0.5) == 32768 && jam_probability_q16(-1) == 0,
+           "q16");
+}
+
+static void to_ring(const int8_t *v, size_t n, jam_ring *ring)
+{
+    jam_ring_clear(ring);
+    for (size_t x = 0; x < n; x++)
+        if (v[x] >= 0)
+            jam_ring_set(ring, x, true);
+}
+
+/* One model instance against the oracle over `steps` steps. */
+static void compare_run(const struct jam_nasch_params *params, size_t n, double rho,
+                        uint64_t steps, bool cars, int64_t origin)
+{
+    int8_t *v = malloc(n), *w = malloc(n);
+    uint8_t *speed = malloc(n);
+    uint64_t *disp = malloc(n * sizeof *disp), *got = malloc(n * sizeof *got);
+    jam_ring *ring = jam_ring_new(n);
+    uint32_t q = (uint32_t)(rho * 4294967295.0);
+    for (size_t x = 0; x < n; x++)
+        v[x] = (uint32_t)next() < q ? 0 : -1;
+    to_ring(v, n, ring);
+    jam_nasch *s;
+    EXPECT(jam_nasch_create_kernel(params, ring, origin, cars, &s) == JAM_OK, "create");
+    for (uint64_t t = 0; t < steps && failures == 0; t++) {
+        oracle_nasch_step(params, t, origin, v, w, n, disp);
+        size_t m = jam_nasch_cars(s), moved = 0;
+        uint64_t total = 0;
+        for (size_t i = 0; i < m; i++)
+            total += disp[i];
+        EXPECT(jam_nasch_next_moves(s, t) == total, "N=%zu V=%u t=%llu: moves", n,
+               params->vmax, (unsigned long long)t);
+        jam_nasch_displacements(s, t, got, m);
+        EXPECT(memcmp(got, disp, m * sizeof *got) == 0, "N=%zu V=%u p=%g t=%llu: displacements",
+               n, params->vmax, params->p, (unsigned long long)t);
+        const uint64_t *mv = jam_nasch_movers(s, t);
+        for (size_t x = 0, i = 0; x < n; x++) {
+            if (v[x] < 0)
+                continue;
+            bool moves = (mv[x >> 6] >> (x & 63)) & 1;
+            EXPECT(moves == (disp[i] > 0), "N=%zu t=%llu: mover at %zu", n,
+                   (unsigned long long)t, x);
+            moved += moves;
+            i++;
+        }
+        (void)moved;
+        jam_nasch_step(s, t);
+        memcpy(v, w, n);
+        const jam_ring *r = jam_nasch_ring(s);
+        jam_nasch_speeds(s, speed);
+        for (size_t x = 0; x < n; x++) {
+            EXPECT(jam_ring_get(r, x) == (v[x] >= 0), "N=%zu V=%u p=%g t=%llu: site %zu", n,
+                   params->vmax, params->p, (unsigned long long)t + 1, x);
+            EXPECT(v[x] < 0 || speed[x] == v[x], "N=%zu V=%u t=%llu: speed at %zu: %u, not %d",
+                   n, params->vmax, (unsigned long long)t + 1, x, speed[x], v[x]);
+        }
+    }
+    jam_nasch_destroy(s);
+    jam_ring_destroy(ring);
+    free(v);
+    free(w);
+    free(speed);
+    free(disp);
+    free(got);
+}
+
+static void test_rings(void)
+{
+    const unsigned vs[] = { 1, 2, 3, 5, 9, 20 };
+    const double ps[] = { 0, 0.1, 0.25, 0.5, 0.9, 1 };
+    for (int round = 0; round < 300; round++) {
+        size_t n = 1 + (size_t)(next() % 300);
+        struct jam_nasch_params p;
+        jam_nasch_params_init(&p);
+        p.vmax = vs[next() % 6];
+        p.p = ps[next() % 6];
+        p.slow_to_start = next() % 2;
+        p.p0 = ps[next() % 6];
+        p.seed = next();
+        double rho = (double)(next() % 1001) / 1000.0;
+        uint64_t steps = 2 * n + 10;
+        int64_t origin = 64 * ((int64_t)(next() % 2001) - 1000);
+        compare_run(&p, n, rho, steps, false, origin);
+        if (p.vmax == 1)
+            compare_run(&p, n, rho, steps, true, origin);
+    }
+    /* Many words, each kernel. */
+    struct jam_nasch_params p;
+    jam_nasch_params_init(&p);
+    p.vmax = 1;
+    p.p = 0.3;
+    p.slow_to_start = true;
+    p.p0 = 0.6;
+    compare_run(&p, 5000, 0.4, 300, false, 0);
+    compare_run(&p, 5000, 0.4, 300, true, 0);
+    p.vmax = 5;
+    p.p = 0.25;
+    p.slow_to_start = false;
+    compare_run(&p, 5003, 0.15, 300, false, -128);
+    /* Each vector width: the brakes are compared 32 at a time on AVX-512. */
+    enum jam_isa best = jam_isa_best();
+    for (int isa = JAM_ISA_BASELINE; isa <= (int)best; isa++) {
+        jam_isa_limit((enum jam_isa)isa);
+        p.vmax = 1;
+        p.p = 0.45;
+        compare_run(&p, 1000, 0.5, 100, false, 64);
+    }
+    jam_isa_limit(best);
+    /* A model that is not one. */
+    p.vmax = 0;
+    jam_nasch *s;
+    jam_ring *r = jam_ring_new(10);
+    EXPECT(jam_nasch_create(&p, r, 0, &s) != JAM_OK && !s, "V = 0 refused");
+    p.vmax = 5;
+    EXPECT(jam_nasch_create(&p, r, 3, &s) != JAM_OK && !s, "origin 3 refused");
+    jam_ring_destroy(r);
+}
+
+/* A window of the line through jam_sim, against the oracle on a ring of
+ * line sites lo .. lo + L - 1 round it, wide enough to stay exact. */
+static void test_line(void)
+{
+    const char *inits[] = { "random:rho=0.2,seed=5", "random:rho=0.6,seed=9",
+                            "halves:left=random:rho=0.7,right=random:rho=0.1" };
+    for (int c = 0; c < 6; c++) {
+        struct jam_sim_config cfg;
+        jam_sim_config_init(&cfg);
+        cfg.model = "nasch";
+        cfg.lattice = "line";
+        cfg.init = inits[c % 3];
+        cfg.window_first = -37 - 50 * c;
+        cfg.window_last = 150 + 13 * c;
+        cfg.horizon = 60;
+        cfg.nasch.vmax = c < 3 ? 5 : 1;
+        cfg.nasch.p = 0.2 + 0.1 * c;
+        cfg.nasch.seed = 11 + (uint64_t)c;
+        cfg.tracers = 1;
+        cfg.tracer_dir[0] = JAM_BACKWARD;
+        cfg.tracer_start[0] = 10;
+        jam_sim *sim;
+        EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "line %d", c);
+        if (!sim)
+            continue;
+        int64_t lo = cfg.window_first - (int64_t)(cfg.nasch.vmax * cfg.horizon) - 1001;
+        size_t n = (size_t)(cfg.window_last - lo) + (size_t)cfg.nasch.vmax * cfg.horizon + 1001;
+        struct jam_init_spec spec;
+        EXPECT(jam_init_parse(cfg.init, &spec, NULL, 0) == JAM_OK, "spec");
+        int8_t *v = malloc(n), *w = malloc(n);
+        uint64_t *disp = malloc(n * sizeof *disp);
+        for (size_t x = 0; x < n; x++)
+            v[x] = jam_init_site(&spec, lo + (int64_t)x) ? 0 : -1;
+        size_t width = jam_sim_sites(sim), off = (size_t)(cfg.window_first - lo);
+        uint8_t *speed = malloc(width);
+        int64_t y = cfg.tracer_start[0];
+        for (uint64_t t = 0; t <= cfg.horizon && failures == 0; t++) {
+            const jam_ring *view = jam_sim_ring(sim);
+            EXPECT(jam_sim_speeds(sim, speed) == JAM_OK, "speeds");
+            struct jam_observables o;
+            EXPECT(jam_sim_observe(sim, &o) == JAM_OK, "observe");
+            oracle_nasch_step(&cfg.nasch, t, lo, v, w, n, disp);
+            uint64_t m = 0, moves = 0, free_cars = 0;
+            for (size_t x = 0, i = 0; x < n; x++) {
+                if (v[x] < 0)
+                    continue;
+                if (x >= off && x < off + width) {
+                    m++;
+                    moves += disp[i];
+                    free_cars += disp[i] > 0;
+                }
+                i++;
+            }
+            EXPECT(o.particles == m && o.moves == moves && o.free == free_cars,
+                   "line %d t=%llu: observables m %llu/%llu moves %llu/%llu", c,
+                   (unsigned long long)t, (unsigned long long)o.particles,
+                   (unsigned long long)m, (unsigned long long)o.moves,
+                   (unsigned long long)moves);
+            for (size_t x = 0; x < width; x++) {
+                EXPECT(jam_ring_get(view, x) == (v[off + x] >= 0), "line %d t=%llu: site %lld",
+                       c, (unsigned long long)t, (long long)(cfg.window_first + (int64_t)x));
+                EXPECT(v[off + x] < 0 || speed[x] == v[off + x], "line %d: speed", c);
+            }
+            const struct jam_tracer *tr = jam_sim_tracer(sim, 0);
+            EXPECT(tr->y == y, "line %d t=%llu: tracer at %lld, not %lld", c,
+                   (unsigned long long)t, (long long)tr->y, (long long)y);
+            if (t == cfg.horizon)
+                break;
+            /* The tracer jumps to the nearest car strictly behind it. */
+            do
+                y--;
+            while (v[(size_t)(y - lo)] < 0);
+            EXPECT(jam_sim_step(sim, 1) == JAM_OK, "step");
+            memcpy(v, w, n);
+        }
+        EXPECT(jam_sim_step(sim, 1) == JAM_ERANGE, "past the horizon");
+        jam_init_finish(&spec);
+        jam_sim_destroy(sim);
+        free(v);
+        free(w);
+        free(disp);
+        free(speed);
+    }
+}
+
+/* jam_sim's ring: V = 1, p = 0 is rule 184 step for step, and --start
+ * steps as the oracle does. */
+static void test_sim_ring(void)
+{
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = "nasch";
+    cfg.init = "random:rho=0.45,seed=3";
+    cfg.n = 777;
+    cfg.nasch.vmax = 1;
+    cfg.nasch.p = 0;
+    jam_sim *sim;
+    EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "create");
+    jam_ring *x = jam_ring_new(777), *y = jam_ring_new(777);
+    jam_ring_copy(x, jam_sim_ring(sim));
+    struct jam_model slow = { JAM_RULE_SLOW, false };
+    for (int t = 0; t < 500; t++) {
+        jam_model_step(&slow, x, y);
+        jam_ring_copy(x, y);
+        EXPECT(jam_sim_step(sim, 1) == JAM_OK, "step");
+        EXPECT(jam_ring_equal(x, jam_sim_ring(sim)), "V=1 p=0 is rule 184 at t=%d", t + 1);
+    }
+    struct jam_sim_summary sum;
+    EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_OK, "rule 184's summary");
+    jam_sim_destroy(sim);
+
+    cfg.nasch.vmax = 4;
+    cfg.nasch.p = 0.3;
+    cfg.start = 40;
+    EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "create");
+    EXPECT(jam_sim_time(sim) == 40, "start");
+    EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_EINVAL, "no period for a random model");
+    jam_sim_config_init(&cfg);
+    cfg.model = "nasch";
+    cfg.init = "random:rho=0.45,seed=3";
+    cfg.n = 777;
+    cfg.nasch.vmax = 4;
+    cfg.nasch.p = 0.3;
+    jam_sim *from0;
+    EXPECT(jam_sim_create(&cfg, &from0) == JAM_OK, "create");
+    EXPECT(jam_sim_step(from0, 40) == JAM_OK, "step");
+    EXPECT(jam_ring_equal(jam_sim_ring(sim), jam_sim_ring(from0)), "--start 40 = 40 steps");
+    cfg.dual = true;
+    jam_sim *bad;
+    EXPECT(jam_sim_create(&cfg, &bad) == JAM_EINVAL, "no dual");
+    cfg.dual = false;
+    cfg.nasch.p = 1.5;
+    EXPECT(jam_sim_create(&cfg, &bad) == JAM_EINVAL, "p > 1");
+    jam_sim_destroy(sim);
+    jam_sim_destroy(from0);
+    jam_ring_destroy(x);
+    jam_ring_destroy(y);
+}
+
+int main(void)
+{
+    test_generator();
+    test_rings();
+    test_line();
+    test_sim_ring();
+    if (failures)
+        fprintf(stderr, "%d failures\n", failures);
+    return failures ? 1 : 0;
+}
