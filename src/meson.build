@@ -1,5 +1,6 @@
 # The core: plain C11, libc and libm only, no render dependency.
 core_sources = files(
+  'batch.c',
   'blocked.c',
   'cycle.c',
   'init_spec.c',

@@ -21,6 +21,7 @@
  *    gap to the next car a subtraction.
  * Each is checked against the other at V = 1 (tests/test_nasch.c).
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -96,6 +97,35 @@ enum jam_status jam_nasch_check(const struct jam_nasch_params *params, char *why
         snprintf(why, why_len, strcmp(bad, "vmax") == 0 ? "V must be 1..%d" :
                  "a probability must lie in [0, 1]", JAM_NASCH_VMAX);
     return strcmp(bad, "vmax") == 0 ? JAM_ERANGE : JAM_EINVAL;
+}
+
+bool jam_nasch_is_rule184(const struct jam_nasch_params *p)
+{
+    return p->vmax == 1 && jam_probability_q16(p->p) == 0 &&
+           (!p->slow_to_start || jam_probability_q16(p->p0) == 0);
+}
+
+bool jam_nasch_predicted_velocity(const struct jam_nasch_params *params, double rho,
+                                  double *v)
+{
+    uint32_t q = jam_probability_q16(params->p);
+    if (params->slow_to_start && jam_probability_q16(params->p0) != q)
+        return false;
+    if (!(rho > 0) || rho >= 1) {
+        *v = 0;
+        return rho > 0 ? true : false;
+    }
+    if (q == 0) {
+        double free_flow = 1 / rho - 1;
+        *v = free_flow < params->vmax ? free_flow : params->vmax;
+        return true;
+    }
+    if (params->vmax != 1)
+        return false;
+    double p = q / 65536.0;
+    double j = (1 - sqrt(1 - 4 * (1 - p) * rho * (1 - rho))) / 2;
+    *v = j / rho;
+    return true;
 }
 
 /* ---- the words (V = 1) ------------------------------------------------ */

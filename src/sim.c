@@ -698,13 +698,6 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
     return st;
 }
 
-/* Whether the random model, as parametrised, is rule 184. */
-static bool rule184(const struct jam_nasch_params *p)
-{
-    return p->vmax == 1 && jam_probability_q16(p->p) == 0 &&
-           (!p->slow_to_start || jam_probability_q16(p->p0) == 0);
-}
-
 enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim_summary *out)
 {
     *out = (struct jam_sim_summary){ .velocity_den = 1, .predicted_den = 1 };
@@ -713,7 +706,7 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
     uint64_t limit = max_steps ? max_steps : 16 * (uint64_t)sim->n * sim->k + 1024;
     if (sim->road)
         return road_summary(sim, limit, out);
-    if (sim->nasch && !rule184(jam_nasch_params(sim->nasch)))
+    if (sim->nasch && !jam_nasch_is_rule184(jam_nasch_params(sim->nasch)))
         return fail(&sim->error, "model", JAM_EINVAL,
                     "a random model has no period; its averages come from a run");
     /* V = 1 and p = 0: the random model is rule 184, the slow model's. */

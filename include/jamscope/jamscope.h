@@ -632,6 +632,18 @@ uint32_t jam_random_u16(uint64_t seed, uint64_t t, int64_t x);
 /* round(65536 p), 0 for p <= 0 and 65536 for p >= 1. */
 uint32_t jam_probability_q16(double p);
 
+/* The literature's stationary average velocity at density rho, where it
+ * is known exactly: V = 1 (Schreckenberg, Schadschneider, Nagel and Ito
+ * 1995: flow J = (1 - sqrt(1 - 4 (1 - p) rho (1 - rho))) / 2, v = J / rho)
+ * and p = 0 (v = min(V, 1/rho - 1)); false otherwise (and for
+ * slow-to-start with p0 != p). */
+bool jam_nasch_predicted_velocity(const struct jam_nasch_params *params, double rho,
+                                  double *v);
+
+/* Whether the parameters make the model rule 184 (V = 1, p = 0 and p0,
+ * if given, 0): deterministic, with the slow model's exact results. */
+bool jam_nasch_is_rule184(const struct jam_nasch_params *params);
+
 /* The model on a ring of L sites whose site 0 is site `origin` of the line
  * (0 for a ring; a multiple of 64) for the generator.  Stepped from step t
  * to t + 1 by jam_nasch_step(s, t); what the next step does can be asked
@@ -652,6 +664,31 @@ const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t);
 void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count);
 /* Each site's car's speed now (L bytes; 0 where there is no car). */
 void jam_nasch_speeds(jam_nasch *s, uint8_t *speed);
+
+/* ---- time averages ---------------------------------------------------- */
+
+/* The mean of n samples of a correlated series and its standard error by
+ * batch means: the samples cut into `batches` consecutive batches of
+ * floor(n / batches) each (the first n mod batches dropped), the error the
+ * batch means' standard deviation over sqrt(batches).  With fewer samples
+ * than batches, one a batch; the error is NaN below two batches. */
+struct jam_mean {
+    double mean, se;
+    uint64_t batches, batch_size;
+};
+#define JAM_BATCHES 20
+void jam_batch_means(const double *x, size_t n, unsigned batches, struct jam_mean *out);
+
+/* The same, sample by sample, for a run whose length n is known at the
+ * start (no samples kept). */
+struct jam_batches {
+    uint64_t n, skip, size, seen;
+    uint64_t batches, done;
+    double current, sum, squares;
+};
+void jam_batches_init(struct jam_batches *b, uint64_t n, unsigned batches);
+void jam_batches_add(struct jam_batches *b, double x);
+void jam_batches_result(const struct jam_batches *b, struct jam_mean *out);
 
 /* ---- simulations ------------------------------------------------------ */
 

@@ -257,6 +257,7 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                         "model's (--model nasch)");
     if (run->nasch && run->model.dual)
         return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
+    run->random = run->nasch && !jam_nasch_is_rule184(&run->nasch_params);
     if (run->start && run->road)
         return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
                         "rings of the slow and speedy models");

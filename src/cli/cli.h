@@ -34,6 +34,7 @@ struct cli_run {
     bool nasch;           /* --model nasch */
     struct jam_nasch_params nasch_params; /* --vmax, --p, --p0, --seed */
     bool random_given;    /* one of those was given */
+    bool random;          /* nasch, and not rule 184 (V = 1, p = 0): no exact orbit */
     uint64_t rows;        /* -K: the road's rows (after cli_run_finish) */
     uint64_t rows_given;
     struct jam_road_rules road_rules;

@@ -27,18 +27,36 @@ static const char help[] =
     "With --tracer: the columns tracer_x,tracer_s,tracer_v (tracer2_x, ... for\n"
     "more), and in the summary each tracer's asymptotic speed (exact on a\n"
     "ring) and the paper's prediction for the slow model (Theorem tr-th).\n\n"
+    "The random model (--model nasch) has no period: its summary has the\n"
+    "velocity at t = T, the time averages, and as predicted_velocity the\n"
+    "literature's exact stationary value where there is one (V = 1, or\n"
+    "p = 0); its tracers' speeds are S(T)/T.\n\n"
     CLI_RUN_HELP
     "  --format csv|json    output format (default csv, or FILE's extension)\n"
     "  --cycle-limit S      give up the period search after S steps\n"
     "                       (default 16 N + 1024)\n"
     "  --no-cycle           skip the transient and period search\n"
     "  --tag X1,X2          follow two particles (line, slow model and dual)\n"
+    "  --warmup T0          time averages over t = T0..T in the summary:\n"
+    "                       mean_velocity, mean_flow (moves/N) and each\n"
+    "                       tracer's mean speed, with standard errors by\n"
+    "                       batch means (20 batches of floor(n/20) steps of\n"
+    "                       the n = T - T0 + 1, the first n mod 20 dropped);\n"
+    "                       always there for the random model (T0 = 0)\n"
     "  -h, --help           this text\n";
 
-enum { OPT_CYCLE_LIMIT = 2000, OPT_NO_CYCLE, OPT_TAG };
+enum { OPT_CYCLE_LIMIT = 2000, OPT_NO_CYCLE, OPT_TAG, OPT_WARMUP };
+
+/* --warmup's time averages: velocity, flow, each tracer's jumps. */
+struct averages {
+    bool on;
+    uint64_t warmup;
+    struct jam_batches velocity, flow, tracer[CLI_TRACERS];
+};
 
 struct summary {
     bool line;           /* no cycle search; prediction from the density */
+    bool random;         /* no cycle search; the literature's prediction, if any */
     double line_prediction; /* < 0: none */
     bool searched;
     enum jam_status status;
@@ -146,7 +164,22 @@ static void record(FILE *fp, bool json, bool first, uint64_t t,
     fputc('}', fp);
 }
 
-static void write_summary(FILE *fp, bool json, const struct summary *s)
+static void write_averages(FILE *fp, bool json, const struct averages *a, size_t tracers);
+
+/* The summary (JSON: its object, closed after the averages, if any). */
+static void write_summary_body(FILE *fp, bool json, const struct summary *s);
+
+static void write_summary(FILE *fp, bool json, const struct summary *s,
+                          const struct averages *avg, size_t tracers)
+{
+    write_summary_body(fp, json, s);
+    if (avg && avg->on)
+        write_averages(fp, json, avg, tracers);
+    if (json)
+        fputc('}', fp);
+}
+
+static void write_summary_body(FILE *fp, bool json, const struct summary *s)
 {
     char fin[48], pred[48];
     snprintf(fin, sizeof fin, "%llu/%llu", (unsigned long long)s->final_num,
@@ -154,9 +187,10 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
     snprintf(pred, sizeof pred, "%llu/%llu", (unsigned long long)s->pred_num,
              (unsigned long long)s->pred_den);
     bool found = s->searched && s->status == JAM_OK;
-    const char *why_not = s->line ? "not on the unbounded line"
+    const char *why_not = s->random ? "a random model has no period"
+                          : s->line ? "not on the unbounded line"
                           : s->searched ? "step limit reached" : "skipped";
-    if (s->line) {
+    if (s->line || s->random) {
         if (!json) {
             fprintf(fp, "# transient=\n# period=\n# final_velocity=%.12g\n"
                         "# final_velocity_exact=%s\n# cycle_search=%s\n",
@@ -176,7 +210,7 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
             fprintf(fp, "%.12g", s->line_prediction);
         else
             fputs("null", fp);
-        fputs(", \"predicted_velocity_exact\": null}", fp);
+        fputs(", \"predicted_velocity_exact\": null", fp);
         return;
     }
     if (!json) {
@@ -203,8 +237,50 @@ static void write_summary(FILE *fp, bool json, const struct summary *s)
         fprintf(fp, "\"transient\": null, \"period\": null, "
                     "\"final_velocity\": null, \"final_velocity_exact\": null, "
                     "\"cycle_search\": \"%s\", ", why_not);
-    fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"}",
+    fprintf(fp, "\"predicted_velocity\": %.12g, \"predicted_velocity_exact\": \"%s\"",
             ratio(s->pred_num, s->pred_den), pred);
+}
+
+static void average_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
+{
+    char mean[40] = "", se[40] = "";
+    if (m->batches)
+        snprintf(mean, sizeof mean, "%.12g", m->mean);
+    if (m->batches >= 2)
+        snprintf(se, sizeof se, "%.12g", m->se);
+    if (!json)
+        fprintf(fp, "# %s=%s\n# %s_se=%s\n", key, mean, key, se);
+    else
+        fprintf(fp, ", \"%s\": %s, \"%s_se\": %s", key, mean[0] ? mean : "null", key,
+                se[0] ? se : "null");
+}
+
+/* The time averages of --warmup, after the summary (JSON: in it). */
+static void write_averages(FILE *fp, bool json, const struct averages *a, size_t tracers)
+{
+    struct jam_mean v, f;
+    jam_batches_result(&a->velocity, &v);
+    jam_batches_result(&a->flow, &f);
+    if (!json)
+        fprintf(fp, "# warmup=%llu\n# batches=%llu\n# batch_size=%llu\n",
+                (unsigned long long)a->warmup, (unsigned long long)v.batches,
+                (unsigned long long)v.batch_size);
+    else
+        fprintf(fp, ", \"warmup\": %llu, \"batches\": %llu, \"batch_size\": %llu",
+                (unsigned long long)a->warmup, (unsigned long long)v.batches,
+                (unsigned long long)v.batch_size);
+    average_pair(fp, json, "mean_velocity", &v);
+    average_pair(fp, json, "mean_flow", &f);
+    for (size_t k = 0; k < tracers; k++) {
+        char key[48];
+        struct jam_mean m;
+        if (k)
+            snprintf(key, sizeof key, "tracer%zu_mean_speed", k + 1);
+        else
+            snprintf(key, sizeof key, "tracer_mean_speed");
+        jam_batches_result(&a->tracer[k], &m);
+        average_pair(fp, json, key, &m);
+    }
 }
 
 /* Writes one key/value pair of the tracer summary (value NULL: empty). */
@@ -243,7 +319,7 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
         bool have = false;
         int64_t num = 0;
         uint64_t den = 1;
-        if (!run->line) {
+        if (!run->line && !run->random) {
             uint64_t mu, lambda;
             enum jam_status st = jam_tracer_speed(&run->model, x0,
                                                   (size_t)run->tracer_start[k], dir,
@@ -278,7 +354,7 @@ static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
 
         /* The paper's prediction, for the slow model on a ring. */
         bool predicted = false;
-        if (!run->line && jam_rule_describe(run->model.rule)->tracer_theorem &&
+        if (!run->line && !run->random && jam_rule_describe(run->model.rule)->tracer_theorem &&
             !run->model.dual) {
             uint64_t n = run->sites, m = jam_ring_count(x0);
             if (dir == JAM_FORWARD && 2 * m <= n) {
@@ -423,7 +499,7 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     jam_model_predicted_velocity(&slow, n * k, jam_sim_particles(x0), &sum.pred_num,
                                  &sum.pred_den);
     if ((rc = summarise(x0, limit, &sum)) == CLI_OK) {
-        write_summary(fp, json, &sum);
+        write_summary(fp, json, &sum, NULL, 0);
         if (json)
             fputs(",\n  \"prediction\": \"upper bound (Theorem 2D-th)\"\n}\n", fp);
         else
@@ -445,6 +521,7 @@ int cmd_stats(int argc, char **argv)
         { "cycle-limit", required_argument, NULL, OPT_CYCLE_LIMIT },
         { "no-cycle", no_argument, NULL, OPT_NO_CYCLE },
         { "tag", required_argument, NULL, OPT_TAG },
+        { "warmup", required_argument, NULL, OPT_WARMUP },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -455,6 +532,7 @@ int cmd_stats(int argc, char **argv)
     uint64_t limit = 0;
     int64_t tags[2];
     bool tagged = false;
+    struct averages avg = { 0 };
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
@@ -472,6 +550,11 @@ int cmd_stats(int argc, char **argv)
             break;
         case OPT_NO_CYCLE:
             sum.searched = false;
+            break;
+        case OPT_WARMUP:
+            if ((rc = cli_parse_u64("--warmup", optarg, UINT64_MAX, &avg.warmup)))
+                return rc;
+            avg.on = true;
             break;
         case OPT_TAG: {
             char *comma = strchr(optarg, ',');
@@ -504,7 +587,12 @@ int cmd_stats(int argc, char **argv)
     if (run.start)
         return cli_fail(CLI_USAGE, "--start", "stats runs from t = 0 (its summary is the "
                         "orbit's); --start is for print, diagram and animate");
+    if (avg.on && avg.warmup > run.steps)
+        return cli_fail(CLI_USAGE, "--warmup", "T0=%llu is past the last step T=%llu",
+                        (unsigned long long)avg.warmup, (unsigned long long)run.steps);
     if (run.road) {
+        if (avg.on)
+            return cli_fail(CLI_USAGE, "--warmup", "time averages are for the 1D models");
         if (tagged)
             return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the 1D models");
         if ((rc = cli_run_finish(&run, 9)) != CLI_OK)
@@ -541,16 +629,34 @@ int cmd_stats(int argc, char **argv)
      * stays there (a ring; the line has no orbit). */
     jam_sim *x0 = NULL;
     struct cli_output out = { 0 };
-    if (!run.line && (rc = cli_sim_open(&run, &x0)) != CLI_OK)
+    if (!run.line && !run.random && (rc = cli_sim_open(&run, &x0)) != CLI_OK)
         goto done;
+    if (run.random)
+        avg.on = true;
+    uint64_t samples = run.steps - avg.warmup + 1;
+    jam_batches_init(&avg.velocity, samples, JAM_BATCHES);
+    jam_batches_init(&avg.flow, samples, JAM_BATCHES);
+    /* A tracer's jumps are made between records: T - T0 of them. */
+    for (size_t k = 0; k < run.tracers; k++)
+        jam_batches_init(&avg.tracer[k], samples - 1, JAM_BATCHES);
     if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
     FILE *fp = out.fp;
     if (json) {
-        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", \"init\": ",
-                jam_rule_name(run.model.rule), run.model.dual ? "true" : "false",
+        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", ",
+                jam_sim_model_name(sim), run.model.dual ? "true" : "false",
                 run.line ? "line" : "ring");
+        if (run.nasch) {
+            const struct jam_nasch_params *np = &run.nasch_params;
+            fprintf(fp, "\"vmax\": %u, \"p\": %.12g, \"p0\": ", np->vmax, np->p);
+            if (np->slow_to_start)
+                fprintf(fp, "%.12g", np->p0);
+            else
+                fputs("null", fp);
+            fprintf(fp, ", \"seed\": %llu, ", (unsigned long long)np->seed);
+        }
+        fputs("\"init\": ", fp);
         json_string(fp, run.init_text);
         if (run.line)
             fprintf(fp, ", \"window\": [%lld, %lld]", (long long)run.first,
@@ -574,6 +680,7 @@ int cmd_stats(int argc, char **argv)
         fputc('\n', fp);
     }
     struct jam_observables o;
+    int64_t tracer_s0[CLI_TRACERS] = { 0 };
     for (uint64_t t = 0;; t++) {
         struct tags tg = { .on = tagged };
         if (jam_sim_observe(sim, &o) != JAM_OK) {
@@ -592,16 +699,37 @@ int cmd_stats(int argc, char **argv)
             tg.velocity = jam_observables_velocity(&between);
         }
         record(fp, json, t == 0, t, &o, &tg, sim);
+        if (avg.on && t >= avg.warmup) {
+            jam_batches_add(&avg.velocity, jam_observables_velocity(&o));
+            jam_batches_add(&avg.flow, (double)o.moves / (double)o.sites);
+        }
         if (t == run.steps || ferror(fp))
             break;
+        if (avg.on && t >= avg.warmup)
+            for (size_t k = 0; k < run.tracers; k++)
+                tracer_s0[k] = jam_sim_tracer(sim, k)->s;
         if (jam_sim_step(sim, 1) != JAM_OK) {
             rc = cli_sim_failed(sim);
             break;
         }
+        if (avg.on && t >= avg.warmup)
+            for (size_t k = 0; k < run.tracers; k++)
+                jam_batches_add(&avg.tracer[k],
+                                (double)(jam_sim_tracer(sim, k)->s - tracer_s0[k]));
     }
     if (json)
         fputs("\n  ],\n", fp);
-    if (rc == CLI_OK && run.line) {
+    if (rc == CLI_OK && run.random) {
+        /* The random model: v(T), and the literature's value at rho. */
+        double rho = (double)o.particles / (double)o.sites, v;
+        sum.random = true;
+        sum.line_prediction = -1;
+        if (run.line && !jam_init_line_density(&run.init, &rho))
+            rho = -1;
+        if (jam_nasch_predicted_velocity(&run.nasch_params, rho, &v))
+            sum.line_prediction = v;
+        jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
+    } else if (rc == CLI_OK && run.line) {
         double rho;
         sum.line = true;
         sum.line_prediction = -1;
@@ -614,9 +742,9 @@ int cmd_stats(int argc, char **argv)
         rc = summarise(x0, limit, &sum);
     }
     if (rc == CLI_OK)
-        write_summary(fp, json, &sum);
+        write_summary(fp, json, &sum, &avg, run.tracers);
     if (rc == CLI_OK && run.tracers)
-        rc = tracer_summary(fp, json, &run, jam_sim_ring(x0), sim, limit);
+        rc = tracer_summary(fp, json, &run, x0 ? jam_sim_ring(x0) : NULL, sim, limit);
     if (json)
         fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
