@@ -139,6 +139,10 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed);
 /* Releases the parsed init spec. */
 void cli_run_release(struct cli_run *run);
 
+/* The model as titles and metadata name it: "slow (dual)", "road2d",
+ * "nasch V=5 p=0.25[ p0=P0]" and, unless `brief`, " seed=S" (sim.c). */
+void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t len);
+
 /* The run's jam_sim configuration (sim.c); its strings are the run's. */
 void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg);
 /* The run's simulation (sim.c), or CLI_USAGE / CLI_FAILED, printed. */

@@ -243,9 +243,8 @@ int cmd_animate(int argc, char **argv)
     (void)gif;
     return cli_fail(CLI_FAILED, "animate", "this jamscope was built without OSMesa or giflib");
 #else
-    char title[64];
-    snprintf(title, sizeof title, "%s%s", run.road ? "road2d" : jam_rule_name(run.model.rule),
-             run.model.dual ? " (dual)" : "");
+    char title[96];
+    cli_model_label(&run, true, title, sizeof title);
     ao.title = title;
     struct images im = { .pattern = gif ? NULL : run.output, .path = run.output, .rc = CLI_OK,
                          .total = (unsigned long)(run.steps * ao.substeps + 1),

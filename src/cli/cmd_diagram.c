@@ -66,19 +66,18 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
         return rc;
     size_t m = jam_sim_particles(sim);
     jam_sim_destroy(sim);
-    char title[128];
+    char title[160], model[96];
+    cli_model_label(run, true, model, sizeof model);
     if (run->road)
         snprintf(title, sizeof title, "road2d%s, N = %llu, K = %llu, m = %zu, rho = %.3g",
                  run->model.dual ? " (dual)" : "", (unsigned long long)run->sites,
                  (unsigned long long)run->rows, m,
                  (double)m / ((double)run->sites * (double)run->rows));
     else if (run->line)
-        snprintf(title, sizeof title, "%s%s, sites %lld..%lld of the line",
-                 jam_rule_name(run->model.rule), run->model.dual ? " (dual)" : "",
+        snprintf(title, sizeof title, "%s, sites %lld..%lld of the line", model,
                  (long long)run->first, (long long)run->last);
     else
-        snprintf(title, sizeof title, "%s%s, N = %llu, m = %zu, rho = %.3g",
-                 jam_rule_name(run->model.rule), run->model.dual ? " (dual)" : "",
+        snprintf(title, sizeof title, "%s, N = %llu, m = %zu, rho = %.3g", model,
                  (unsigned long long)run->sites, m, (double)m / (double)run->sites);
     struct cli_output out;
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
@@ -237,11 +236,10 @@ static int draw(const struct cli_run *run_, struct jam_diagram_options *opts)
         return cli_fail(CLI_USAGE, run.output, "%s", why);
 
     /* What made the figure, so it can be traced back and redrawn. */
-    char n_text[24], t_text[24], model_text[32];
+    char n_text[24], t_text[24], model_text[96];
     snprintf(n_text, sizeof n_text, "%llu", (unsigned long long)run.sites);
     snprintf(t_text, sizeof t_text, "%llu", (unsigned long long)run.steps);
-    snprintf(model_text, sizeof model_text, "%s%s",
-             run.road ? "road2d" : jam_rule_name(run.model.rule), run.model.dual ? " (dual)" : "");
+    cli_model_label(&run, false, model_text, sizeof model_text);
     char software[48];
     snprintf(software, sizeof software, "jamscope %s", jam_version());
     const struct jam_png_text text[] = {

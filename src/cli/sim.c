@@ -26,6 +26,21 @@ static const char *option_of(const char *field, const jam_sim *sim)
     return "simulation";
 }
 
+void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t len)
+{
+    const struct jam_nasch_params *np = &run->nasch_params;
+    if (run->nasch) {
+        int k = snprintf(buf, len, "nasch V=%u p=%g", np->vmax, np->p);
+        if (np->slow_to_start && k > 0 && (size_t)k < len)
+            k += snprintf(buf + k, len - (size_t)k, " p0=%g", np->p0);
+        if (!brief && k > 0 && (size_t)k < len)
+            snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
+        return;
+    }
+    snprintf(buf, len, "%s%s", run->road ? "road2d" : jam_rule_name(run->model.rule),
+             run->model.dual ? " (dual)" : "");
+}
+
 void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
 {
     struct jam_sim_config cfg;
