@@ -105,7 +105,23 @@ static void draw_series(cairo_t *cr, const struct frame *f, const struct jam_plo
         cairo_fill(cr);
     }
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-    if (s->kind == JAM_SERIES_POINTS) {
+    if (s->kind == JAM_SERIES_ERRORBARS && s->lo && s->hi) {
+        /* The bars, then the discs over them; a cap a little wider. */
+        cairo_set_line_width(cr, 0.6);
+        for (size_t k = 0; k < s->count; k++) {
+            if (!isfinite(s->lo[k]) || !isfinite(s->hi[k]))
+                continue;
+            double x = px(f, s->x[k]), a = py(f, s->lo[k]), b = py(f, s->hi[k]);
+            cairo_move_to(cr, x, a);
+            cairo_line_to(cr, x, b);
+            cairo_move_to(cr, x - 1.2, a);
+            cairo_line_to(cr, x + 1.2, a);
+            cairo_move_to(cr, x - 1.2, b);
+            cairo_line_to(cr, x + 1.2, b);
+        }
+        cairo_stroke(cr);
+    }
+    if (s->kind == JAM_SERIES_POINTS || s->kind == JAM_SERIES_ERRORBARS) {
         for (size_t k = 0; k < s->count; k++) {
             cairo_new_sub_path(cr);
             cairo_arc(cr, px(f, s->x[k]), py(f, s->y[k]), 1.1, 0, 2 * M_PI);

@@ -639,6 +639,25 @@ enum jam_status jam_sim_observe(jam_sim *sim, struct jam_observables *obs)
     return observe_line(sim, window_offset(sim), sim->n, obs);
 }
 
+enum jam_status jam_sim_next_moves(jam_sim *sim, uint64_t *moves)
+{
+    if (sim->nasch && sim->lattice == LATTICE_RING) {
+        *moves = jam_nasch_next_moves(sim->nasch, step_of(sim));
+        return JAM_OK;
+    }
+    enum jam_status st;
+    if (sim->road) {
+        struct jam_road_observables o;
+        st = jam_sim_observe_road(sim, &o, NULL, NULL);
+        *moves = o.forward;
+        return st;
+    }
+    struct jam_observables o;
+    st = jam_sim_observe(sim, &o);
+    *moves = o.moves;
+    return st;
+}
+
 enum jam_status jam_sim_observe_road(jam_sim *sim, struct jam_road_observables *obs,
                                      uint64_t *row_particles, uint64_t *row_forward)
 {

@@ -101,3 +101,78 @@ enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t 
     jam_sim_destroy(sim);
     return st == JAM_ELIMIT ? JAM_OK : st;
 }
+
+enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, size_t n,
+                                       double rho, uint64_t seed, uint64_t warmup,
+                                       uint64_t steps, bool tracers,
+                                       struct jam_sweep_random *out)
+{
+    *out = (struct jam_sweep_random){ 0 };
+    if (warmup > steps || n == 0)
+        return JAM_EINVAL;
+    double want = floor(rho * (double)n + 0.5);
+    uint64_t m = want < 0 ? 0 : want > (double)n ? n : (uint64_t)want;
+    char init[64];
+    snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)m,
+             (unsigned long long)seed);
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = "nasch";
+    cfg.n = n;
+    cfg.init = init;
+    cfg.nasch = *params;
+    cfg.nasch.seed = seed;
+    cfg.threads = 1;
+    tracers = tracers && m >= 2;
+    if (tracers) {
+        cfg.tracers = 2;
+        cfg.tracer_dir[0] = JAM_FORWARD;
+        cfg.tracer_dir[1] = JAM_BACKWARD;
+    }
+    jam_sim *sim;
+    enum jam_status st = jam_sim_create(&cfg, &sim);
+    if (st != JAM_OK)
+        return st;
+    out->m = m;
+    struct jam_batches v, f;
+    jam_batches_init(&v, steps - warmup + 1, JAM_BATCHES);
+    jam_batches_init(&f, steps - warmup + 1, JAM_BATCHES);
+    int64_t s0[2] = { 0, 0 };
+    /* The warmup without looking; then each step's moves (the next step
+     * is computed once, for the look and the step). */
+    if (!tracers)
+        st = jam_sim_step(sim, warmup);
+    else
+        for (uint64_t t = 0; t < warmup && st == JAM_OK; t++)
+            st = jam_sim_step(sim, 1);
+    for (uint64_t t = warmup; st == JAM_OK; t++) {
+        if (t == warmup && tracers)
+            for (int i = 0; i < 2; i++)
+                s0[i] = jam_sim_tracer(sim, (size_t)i)->s;
+        uint64_t moves = 0;
+        if (m && (st = jam_sim_next_moves(sim, &moves)) != JAM_OK)
+            break;
+        jam_batches_add(&v, m ? (double)moves / (double)m : 0);
+        jam_batches_add(&f, (double)moves / (double)n);
+        if (t == steps)
+            break;
+        st = jam_sim_step(sim, 1);
+    }
+    if (st == JAM_OK) {
+        struct jam_mean mv, mf;
+        jam_batches_result(&v, &mv);
+        jam_batches_result(&f, &mf);
+        out->velocity = mv.mean;
+        out->velocity_se = mv.se;
+        out->flow = mf.mean;
+        out->flow_se = mf.se;
+        if (tracers && steps > warmup) {
+            out->tracers = true;
+            double span = (double)(steps - warmup);
+            out->tracer_forward = (double)(jam_sim_tracer(sim, 0)->s - s0[0]) / span;
+            out->tracer_backward = (double)(jam_sim_tracer(sim, 1)->s - s0[1]) / span;
+        }
+    }
+    jam_sim_destroy(sim);
+    return st;
+}

@@ -690,6 +690,24 @@ void jam_batches_init(struct jam_batches *b, uint64_t n, unsigned batches);
 void jam_batches_add(struct jam_batches *b, double x);
 void jam_batches_result(const struct jam_batches *b, struct jam_mean *out);
 
+/* One point of a random model's sweep: a ring of N sites with round(rho N)
+ * cars placed by random:m=M,seed=S, the dynamics seeded with S too, run
+ * `steps` steps; its velocity and flow averaged over t = warmup..steps
+ * (each t's next step), with the run's batch-means error, and (if asked)
+ * the mean jump a step after the warmup of a tracer from site 0 each way. */
+struct jam_sweep_random {
+    uint64_t m;
+    double velocity, flow;
+    double velocity_se, flow_se;  /* within the run (batch means) */
+    bool tracers;
+    double tracer_forward, tracer_backward;
+};
+
+enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, size_t n,
+                                       double rho, uint64_t seed, uint64_t warmup,
+                                       uint64_t steps, bool tracers,
+                                       struct jam_sweep_random *out);
+
 /* ---- simulations ------------------------------------------------------ */
 
 /* One simulation as an object (sim.c): a ring of the slow or speedy model
@@ -802,6 +820,10 @@ enum jam_status jam_sim_frame(jam_sim *sim, unsigned flags, struct jam_frame *fr
 enum jam_status jam_sim_observe(jam_sim *sim, struct jam_observables *obs);
 enum jam_status jam_sim_observe_road(jam_sim *sim, struct jam_road_observables *obs,
                                      uint64_t *row_particles, uint64_t *row_forward);
+/* The total displacement of the next step (of the window, on the line;
+ * forward moves on the road): the observables' `moves`, cheaply for the
+ * random model's ring (no runs counted). */
+enum jam_status jam_sim_next_moves(jam_sim *sim, uint64_t *moves);
 /* The tagged particles' sites now and (if `between` is not NULL) the
  * observables of the sites between them (Proposition var-pr-unb). */
 enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observables *between);

@@ -143,7 +143,8 @@ enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *f
 enum jam_series_kind {
     JAM_SERIES_LINE,    /* a polyline through the points */
     JAM_SERIES_POINTS,  /* a small disc at each point */
-    JAM_SERIES_BAND     /* the area between lo and hi, with y as a line */
+    JAM_SERIES_BAND,    /* the area between lo and hi, with y as a line */
+    JAM_SERIES_ERRORBARS /* a disc at each point, a capped bar from lo to hi */
 };
 
 struct jam_plot_series {
@@ -151,7 +152,7 @@ struct jam_plot_series {
     enum jam_series_kind kind;
     size_t count;
     const double *x, *y;
-    const double *lo, *hi;    /* JAM_SERIES_BAND */
+    const double *lo, *hi;    /* JAM_SERIES_BAND and _ERRORBARS */
     unsigned colour;          /* 0: black (theory), 1.. the series colours */
     bool dashed;
 };

@@ -25,7 +25,20 @@ static const char help[] =
     "theory).  Points run on all cores; the output does not depend on it.\n"
     "Finished rows go to FILE.partial as they come: run the same command\n"
     "again after an interruption and it resumes from them.\n\n"
-    "  --model slow|speedy|road2d  the model (default slow)\n"
+    "The random model (--model nasch, --steps T required): seed S places the\n"
+    "cars (random:m=M,seed=S) and drives the dynamics; each point's velocity\n"
+    "and flow are averaged over t = T0..T, and FILE.csv gets one row a\n"
+    "density, rho,seeds,velocity,flow,m,velocity_se,flow_se (the mean over\n"
+    "the seeds and its standard error; with one seed the run's batch-means\n"
+    "error), with --tracer also tracer_forward,tracer_forward_se,\n"
+    "tracer_backward,tracer_backward_se (mean jump a step after T0, from\n"
+    "site 0); the plot draws the means with error bars, and the literature's\n"
+    "exact curve where there is one (V = 1, or p = 0).  Random sweeps are\n"
+    "neither sharded nor resumed.\n\n"
+    "  --model slow|speedy|road2d|nasch  the model (default slow)\n"
+    "  --vmax V, --p P, --p0 P0  nasch's speed limit and braking (default\n"
+    "                       5 and 0.25; see jamscope print --help)\n"
+    "  --warmup T0          nasch: average over t = T0..T (default T/2)\n"
     "  -K, --lanes K[,K...] road2d: the rows (each row gets round(rho N)\n"
     "                       particles); a list sweeps over them\n"
     "  --lane-change R[,R...]  road2d: left-first (default), right-first,\n"
@@ -48,7 +61,8 @@ static const char help[] =
     "  -h, --help           this text\n";
 
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
-       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S };
+       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S, OPT_VMAX_S, OPT_P_S,
+       OPT_P0_S, OPT_WARMUP_S };
 
 /* "1,2,3": the road's row counts to sweep over. */
 static int parse_ks(struct sweep *sw, const char *text)
@@ -167,6 +181,125 @@ out:
 }
 #endif
 
+#if JAM_HAS_CAIRO
+/* The random model's plot: means with error bars, the exact curve where
+ * the literature has one, and the residual against it. */
+static int write_random_plot(FILE *fp, enum jam_figure_format format, const struct sweep *sw,
+                             const char *title)
+{
+    size_t nr = sw->rho_count, curve_n = 400;
+    double *y = calloc(4 * nr + 2 * curve_n, sizeof *y);
+    if (!y)
+        return cli_fail(CLI_FAILED, "sweep", "out of memory");
+    double *lo = y + nr, *hi = lo + nr, *res = hi + nr, *cx = res + nr, *cy = cx + curve_n;
+    double x0 = sw->rhos[0], x1 = sw->rhos[nr - 1], v;
+    if (x1 - x0 < 1e-9) {
+        x0 -= 0.05;
+        x1 += 0.05;
+    }
+    bool exact = jam_nasch_predicted_velocity(&sw->nasch, 0.5, &v);
+    for (size_t d = 0; d < nr; d++) {
+        struct sweep_mean mn;
+        sweep_random_mean(sw, d, &mn);
+        y[d] = mn.velocity;
+        lo[d] = mn.velocity - mn.velocity_se;
+        hi[d] = mn.velocity + mn.velocity_se;
+        double rho = (double)sw->random_results[d * sw->seeds].m / (double)sw->n;
+        res[d] = exact && jam_nasch_predicted_velocity(&sw->nasch, rho, &v) ? y[d] - v : NAN;
+    }
+    for (size_t i = 0; i < curve_n; i++) {
+        cx[i] = x0 + (x1 - x0) * (double)i / (double)(curve_n - 1);
+        cy[i] = exact && jam_nasch_predicted_velocity(&sw->nasch, cx[i], &v) ? v : NAN;
+    }
+    const char *theory = jam_probability_q16(sw->nasch.p) == 0 ? "min(V, 1/rho - 1) (p = 0)"
+                                                               : "exact, V = 1 (SSNI 1995)";
+    struct jam_plot_series main_series[] = {
+        { "mean over seeds, +- 1 s.e.", JAM_SERIES_ERRORBARS, nr, sw->rhos, y, lo, hi, 1,
+          false },
+        { theory, JAM_SERIES_LINE, curve_n, cx, cy, NULL, NULL, 0, true },
+    };
+    struct jam_plot_series res_series[] = {
+        { NULL, nr > 1 ? JAM_SERIES_LINE : JAM_SERIES_POINTS, nr, sw->rhos, res, NULL, NULL, 1,
+          false },
+    };
+    struct jam_plot plot = {
+        .title = title, .xlabel = "density rho", .xmin = x0, .xmax = x1,
+        .panels = { { "velocity v", 0, (double)sw->nasch.vmax * 1.1, main_series,
+                      exact ? 2 : 1, false, false },
+                    { "residual", 0, 0, res_series, 1, true, false } },
+        .panel_count = exact ? 2 : 1,
+    };
+    char why[200];
+    int rc = CLI_OK;
+    if (jam_plot_write(&plot, format, fp, why, sizeof why) != JAM_OK)
+        rc = cli_fail(CLI_FAILED, "sweep", "%s", why);
+    free(y);
+    return rc;
+}
+#endif
+
+/* The random model's sweep: every point on threads, then a row (or a
+ * plotted point) a density. */
+static int random_sweep(struct sweep *sw, const char *output, const char *densities,
+                        enum cli_format file_format, bool warmup_given, uint64_t shard,
+                        bool merge)
+{
+    if (shard || merge)
+        return cli_fail(CLI_USAGE, shard ? "--shard" : "--merge", "random sweeps run whole "
+                        "(on threads); --shard and --merge are the deterministic sweeps'");
+    if (sw->road)
+        return cli_fail(CLI_USAGE, "--model", "one model at a time");
+    if (sw->model.dual)
+        return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
+    if (!sw->n)
+        return cli_fail(CLI_USAGE, "-N", "give the ring size");
+    if (!densities)
+        return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
+    if (!sw->steps)
+        return cli_fail(CLI_USAGE, "--steps", "the random model has no periodic regime: give "
+                        "the steps to run (-T T)");
+    if (!warmup_given)
+        sw->warmup = sw->steps / 2;
+    if (sw->warmup > sw->steps)
+        return cli_fail(CLI_USAGE, "--warmup", "T0=%llu is past T=%llu",
+                        (unsigned long long)sw->warmup, (unsigned long long)sw->steps);
+    int rc = sweep_parse_densities(sw, densities);
+    if (rc == CLI_OK)
+        rc = sweep_run(sw);
+    if (rc != CLI_OK) {
+        sweep_free(sw);
+        return rc;
+    }
+    struct cli_output out;
+    if ((rc = cli_output_open(&out, output)) != CLI_OK) {
+        sweep_free(sw);
+        return rc;
+    }
+    bool ok = true;
+    if (file_format == CLI_FORMAT_CSV) {
+        fputs(sweep_random_csv_header(sw), out.fp);
+        for (size_t d = 0; d < sw->rho_count; d++) {
+            char row[512];
+            sweep_random_row(sw, d, row, sizeof row);
+            fprintf(out.fp, "%s\n", row);
+        }
+    } else {
+#if JAM_HAS_CAIRO
+        char title[128], p0[32] = "";
+        if (sw->nasch.slow_to_start)
+            snprintf(p0, sizeof p0, " p0=%g", sw->nasch.p0);
+        snprintf(title, sizeof title, "nasch V=%u p=%g%s, N = %zu, %llu seed%s", sw->nasch.vmax,
+                 sw->nasch.p, p0, sw->n, (unsigned long long)sw->seeds,
+                 sw->seeds == 1 ? "" : "s");
+        ok = write_random_plot(out.fp, (enum jam_figure_format)cli_figure_format(file_format),
+                               sw, title) == CLI_OK;
+#endif
+    }
+    rc = cli_output_close(&out, ok);
+    sweep_free(sw);
+    return ok ? rc : CLI_FAILED;
+}
+
 /* Whether point i is this run's: all of them, or shard I/N's. */
 static bool in_shard(size_t i, uint64_t shard, uint64_t shards)
 {
@@ -204,12 +337,18 @@ int cmd_sweep(int argc, char **argv)
         { "lanes", required_argument, NULL, 'K' },
         { "lane-change", required_argument, NULL, OPT_LANES_S },
         { "rows", required_argument, NULL, OPT_ROWS_S },
+        { "vmax", required_argument, NULL, OPT_VMAX_S },
+        { "p", required_argument, NULL, OPT_P_S },
+        { "p0", required_argument, NULL, OPT_P0_S },
+        { "warmup", required_argument, NULL, OPT_WARMUP_S },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
                         .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST }, .lane_count = 1 };
-    bool k_given = false, lanes_given = false;
+    bool k_given = false, lanes_given = false, nasch = false, random_given = false;
+    bool warmup_given = false;
+    jam_nasch_params_init(&sw.nasch);
     const char *output = NULL, *densities = NULL, *format_name = NULL;
     uint64_t v, shard = 0, shards = 0;
     bool merge = false;
@@ -222,9 +361,40 @@ int cmd_sweep(int argc, char **argv)
             return CLI_OK;
         case OPT_MODEL_S:
             sw.road = strcmp(optarg, "road2d") == 0;
-            if (!sw.road && jam_rule_from_name(optarg, &sw.model.rule) != JAM_OK)
+            nasch = strcmp(optarg, "nasch") == 0;
+            sw.model.rule = JAM_RULE_SLOW;
+            if (!sw.road && !nasch && jam_rule_from_name(optarg, &sw.model.rule) != JAM_OK)
                 return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow, "
-                                "speedy or road2d)", optarg);
+                                "speedy, road2d or nasch)", optarg);
+            break;
+        case OPT_VMAX_S:
+            if ((rc = cli_parse_u64("--vmax", optarg, JAM_NASCH_VMAX, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d", JAM_NASCH_VMAX);
+            sw.nasch.vmax = (unsigned)v;
+            random_given = true;
+            break;
+        case OPT_P_S:
+        case OPT_P0_S: {
+            char why[256];
+            double p;
+            const char *what = opt == OPT_P_S ? "--p" : "--p0";
+            if (jam_parse_density(optarg, strlen(optarg), 0, &p, why, sizeof why) != JAM_OK)
+                return cli_fail(CLI_USAGE, what, "%s", why);
+            if (opt == OPT_P_S) {
+                sw.nasch.p = p;
+            } else {
+                sw.nasch.p0 = p;
+                sw.nasch.slow_to_start = true;
+            }
+            random_given = true;
+            break;
+        }
+        case OPT_WARMUP_S:
+            if ((rc = cli_parse_u64("--warmup", optarg, UINT64_C(1) << 40, &sw.warmup)))
+                return rc;
+            warmup_given = true;
             break;
         case 'K':
             if ((rc = parse_ks(&sw, optarg)) != CLI_OK)
@@ -308,6 +478,16 @@ int cmd_sweep(int argc, char **argv)
     if (!csv)
         return cli_fail(CLI_USAGE, output, "this jamscope was built without cairo: .csv only");
 #endif
+    if (random_given && !nasch)
+        return cli_fail(CLI_USAGE, "--model", "--vmax, --p and --p0 are the random model's "
+                        "(--model nasch)");
+    /* V = 1, p = 0 is rule 184: the slow model's exact sweep. */
+    sw.random = nasch && !jam_nasch_is_rule184(&sw.nasch);
+    if (warmup_given && !sw.random)
+        return cli_fail(CLI_USAGE, "--warmup", "time averages are the random model's; the "
+                        "others are measured in their periodic regime");
+    if (sw.random)
+        return random_sweep(&sw, output, densities, file_format, warmup_given, shard, merge);
     if (!sw.road && (k_given || lanes_given))
         return cli_fail(CLI_USAGE, k_given ? "-K" : "--lane-change", "rows and lane changes "
                         "need --model road2d");

@@ -24,6 +24,12 @@ struct sweep {
     bool tracers;
     unsigned threads;      /* 0: all cores */
     struct jam_sweep_result *results; /* rho_count * seeds, rho-major */
+    /* The random model: time averages over t = warmup..steps at each
+     * point (seed S: the init's and the dynamics'), in random_results. */
+    bool random;
+    struct jam_nasch_params nasch;
+    uint64_t warmup;
+    struct jam_sweep_random *random_results;
     /* Points not to compute (another shard's, or resumed), or NULL. */
     const uint8_t *skip;
     /* Called for every point computed, one call at a time, in a worker. */
@@ -55,6 +61,19 @@ bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_r
  * be NULL (allocated here) or hold rho_count * seeds entries. */
 int sweep_run(struct sweep *sw);
 void sweep_free(struct sweep *sw);
+
+/* The random model's per-density line: the mean over the seeds of each
+ * point's time average and its standard error (over the seeds; with one
+ * seed, the run's batch-means error). */
+struct sweep_mean {
+    double velocity, velocity_se, flow, flow_se;
+    bool tracers;
+    double forward, forward_se, backward, backward_se;
+};
+void sweep_random_mean(const struct sweep *sw, size_t density, struct sweep_mean *out);
+/* The random sweep's CSV header, and density d's row (without newline). */
+const char *sweep_random_csv_header(const struct sweep *sw);
+void sweep_random_row(const struct sweep *sw, size_t d, char *buf, size_t len);
 
 /* Parses A:B:STEP into sw->rhos (A, A + STEP, ... up to B). */
 int sweep_parse_densities(struct sweep *sw, const char *text);

@@ -65,7 +65,12 @@ static void *worker(void *arg)
         uint64_t seed = 1 + i % sw->seeds;
         const struct jam_road_rules rules = { .rows = sw->rows, .lanes = sweep_lanes(sw, i),
                                               .dual = sw->model.dual };
-        enum jam_status st = sw->road ? jam_sweep_road_point(&rules, sw->n, sweep_k(sw, i), rho,
+        enum jam_status st;
+        if (sw->random)
+            st = jam_sweep_random_point(&sw->nasch, sw->n, rho, seed, sw->warmup, sw->steps,
+                                        sw->tracers, &sw->random_results[i]);
+        else
+            st = sw->road ? jam_sweep_road_point(&rules, sw->n, sweep_k(sw, i), rho,
                                                              seed, sw->steps, &sw->results[i])
                                       : jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps,
                                                         sw->tracers, &sw->results[i]);
@@ -85,7 +90,9 @@ int sweep_run(struct sweep *sw)
     size_t total = sweep_points(sw);
     if (!sw->results)
         sw->results = calloc(total ? total : 1, sizeof *sw->results);
-    if (!sw->results)
+    if (sw->random && !sw->random_results)
+        sw->random_results = calloc(total ? total : 1, sizeof *sw->random_results);
+    if (!sw->results || (sw->random && !sw->random_results))
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
     unsigned threads = sw->threads;
     if (!threads) {
@@ -118,8 +125,83 @@ void sweep_free(struct sweep *sw)
 {
     free(sw->rhos);
     free(sw->results);
+    free(sw->random_results);
     sw->rhos = NULL;
     sw->results = NULL;
+    sw->random_results = NULL;
+}
+
+/* Mean and standard error of k values. */
+static void mean_se(const double *x, size_t k, double *mean, double *se)
+{
+    double s = 0, q = 0;
+    for (size_t i = 0; i < k; i++)
+        s += x[i];
+    *mean = s / (double)k;
+    for (size_t i = 0; i < k; i++)
+        q += (x[i] - *mean) * (x[i] - *mean);
+    *se = k > 1 ? sqrt(q / (double)(k - 1) / (double)k) : NAN;
+}
+
+void sweep_random_mean(const struct sweep *sw, size_t d, struct sweep_mean *out)
+{
+    size_t k = (size_t)sw->seeds;
+    const struct jam_sweep_random *r = &sw->random_results[d * k];
+    double *x = malloc(4 * k * sizeof *x);
+    *out = (struct sweep_mean){ .velocity = NAN, .velocity_se = NAN, .flow = NAN,
+                                .flow_se = NAN, .forward = NAN, .forward_se = NAN,
+                                .backward = NAN, .backward_se = NAN };
+    if (!x)
+        return;
+    out->tracers = true;
+    for (size_t i = 0; i < k; i++) {
+        x[i] = r[i].velocity;
+        x[k + i] = r[i].flow;
+        x[2 * k + i] = r[i].tracer_forward;
+        x[3 * k + i] = r[i].tracer_backward;
+        out->tracers = out->tracers && r[i].tracers;
+    }
+    mean_se(x, k, &out->velocity, &out->velocity_se);
+    mean_se(x + k, k, &out->flow, &out->flow_se);
+    if (k == 1) {
+        out->velocity_se = r[0].velocity_se;
+        out->flow_se = r[0].flow_se;
+    }
+    if (out->tracers) {
+        mean_se(x + 2 * k, k, &out->forward, &out->forward_se);
+        mean_se(x + 3 * k, k, &out->backward, &out->backward_se);
+    }
+    free(x);
+}
+
+const char *sweep_random_csv_header(const struct sweep *sw)
+{
+    return sw->tracers ? "rho,seeds,velocity,flow,m,velocity_se,flow_se,tracer_forward,"
+                         "tracer_forward_se,tracer_backward,tracer_backward_se\n"
+                       : "rho,seeds,velocity,flow,m,velocity_se,flow_se\n";
+}
+
+/* A number, or nothing for NaN (a standard error of one value). */
+static int field(char *buf, size_t len, double x)
+{
+    return isfinite(x) ? snprintf(buf, len, ",%.12g", x) : snprintf(buf, len, ",");
+}
+
+void sweep_random_row(const struct sweep *sw, size_t d, char *buf, size_t len)
+{
+    struct sweep_mean mn;
+    sweep_random_mean(sw, d, &mn);
+    const struct jam_sweep_random *r = &sw->random_results[d * sw->seeds];
+    int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,%llu", sw->rhos[d],
+                     (unsigned long long)sw->seeds, mn.velocity, mn.flow,
+                     (unsigned long long)r->m);
+    size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+    double more[6] = { mn.velocity_se, mn.flow_se, mn.forward, mn.forward_se, mn.backward,
+                       mn.backward_se };
+    for (int i = 0; i < (sw->tracers ? 6 : 2); i++) {
+        n = field(buf + at, len - at, more[i]);
+        at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
+    }
 }
 
 double sweep_velocity(const struct jam_sweep_result *r)
