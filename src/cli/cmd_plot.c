@@ -29,11 +29,23 @@ static const char help[] =
     "  --seeds S          configurations per density (default 5)\n"
     "  --density R        variational: the density (default 0.4)\n"
     "  --threads J        worker threads (default: all cores)\n"
+    "  --model nasch      fundamental and tracer for Nagel-Schreckenberg:\n"
+    "                     means over the seeds with error bars (1 s.e.), and\n"
+    "                     the literature's exact curve where there is one\n"
+    "  --vmax V           nasch: the speed limit (default 5)\n"
+    "  --p P[,P...]       nasch: braking probabilities, a series each\n"
+    "                     (default 0.25)\n"
+    "  --p0 P0            nasch: slow-to-start\n"
+    "  -T, --steps T      nasch: steps a run (default 4 N), averaged over\n"
+    "                     the second half\n"
     "  -o, --output FILE  .png, .pdf or .svg (required; - for stdout)\n"
     "  --format FMT       png, pdf or svg, for a FILE whose name says none\n"
     "  -h, --help         this text\n";
 
-enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P, OPT_FORMAT_P };
+enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P, OPT_FORMAT_P, OPT_MODEL_P, OPT_VMAX_P,
+       OPT_P_P, OPT_P0_P };
+
+#define PLOT_PS 6
 
 #if JAM_HAS_CAIRO
 
@@ -130,6 +142,123 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
                                                    false };
         plot->panel_count = 1;
     }
+    plot->xlabel = "density rho";
+    plot->xmin = 0;
+    plot->xmax = 1;
+    return CLI_OK;
+}
+
+/* The random model's fundamental diagram (a velocity and a flow series
+ * for each p) or its tracers (with and against the flow, for the first p),
+ * each point the mean over the seeds with its standard error. */
+static int random_plot(const char *name, size_t n, uint64_t seeds, unsigned threads,
+                       const struct jam_nasch_params *base, const double *ps, size_t pc,
+                       uint64_t steps, struct jam_plot *plot, struct jam_plot_series *series,
+                       double **store, struct sweep *sws)
+{
+    bool tracer = strcmp(name, "tracer") == 0;
+    if (tracer)
+        pc = 1;
+    size_t cn = 300;
+    int rc = CLI_OK;
+    static char labels[PLOT_PS][2][48], title[96];
+    size_t k = 0, nr = 0;
+    /* Every array the series point at, in one block. */
+    for (size_t j = 0; j < pc && rc == CLI_OK; j++) {
+        struct sweep *sw = &sws[j];
+        *sw = (struct sweep){ .model = { JAM_RULE_SLOW, false }, .n = n, .seeds = seeds,
+                              .tracers = tracer, .threads = threads, .random = true,
+                              .nasch = *base, .steps = steps, .warmup = steps / 2 };
+        sw->nasch.p = ps[j];
+        rc = sweep_parse_densities(sw, tracer ? "0.05:0.95:0.05" : "0.02:0.98:0.04");
+        if (rc == CLI_OK)
+            rc = sweep_run(sw);
+        nr = sw->rho_count;
+    }
+    if (rc != CLI_OK)
+        return rc;
+    memset(series, 0, 4 * pc * sizeof *series);
+    double *all = calloc(pc * (6 * nr + 2 * cn) + cn, sizeof *all);
+    if (!all)
+        return cli_fail(CLI_FAILED, "plot", "out of memory");
+    *store = all;
+    double *cx = all;
+    all += cn;
+    for (size_t i = 0; i < cn; i++)
+        cx[i] = 0.01 + 0.98 * (double)i / (double)(cn - 1);
+    size_t vseries = 0;
+    for (size_t j = 0; j < pc; j++) {
+        const struct sweep *sw = &sws[j];
+        double *y1 = all, *lo1 = y1 + nr, *hi1 = lo1 + nr, *y2 = hi1 + nr, *lo2 = y2 + nr,
+               *hi2 = lo2 + nr, *c1 = hi2 + nr, *c2 = c1 + cn;
+        all = c2 + cn;
+        for (size_t d = 0; d < nr; d++) {
+            struct sweep_mean mn;
+            sweep_random_mean(sw, d, &mn);
+            double a = tracer ? mn.forward : mn.velocity, ae = tracer ? mn.forward_se
+                                                                      : mn.velocity_se;
+            double b = tracer ? -mn.backward : mn.flow, be = tracer ? mn.backward_se
+                                                                   : mn.flow_se;
+            y1[d] = a;
+            lo1[d] = a - ae;
+            hi1[d] = a + ae;
+            y2[d] = b;
+            lo2[d] = b - be;
+            hi2[d] = b + be;
+        }
+        if (tracer) {
+            series[k++] = (struct jam_plot_series){ "with the flow", JAM_SERIES_ERRORBARS, nr,
+                                                    sw->rhos, y1, lo1, hi1, 1, false };
+            series[k++] = (struct jam_plot_series){ "against the flow", JAM_SERIES_ERRORBARS,
+                                                    nr, sw->rhos, y2, lo2, hi2, 4, false };
+            continue;
+        }
+        snprintf(labels[j][0], sizeof labels[j][0], "p = %g", ps[j]);
+        series[k++] = (struct jam_plot_series){ labels[j][0], JAM_SERIES_ERRORBARS, nr,
+                                                sw->rhos, y1, lo1, hi1, (unsigned)j + 1, false };
+        double v;
+        if (jam_nasch_predicted_velocity(&sw->nasch, 0.5, &v)) {
+            for (size_t i = 0; i < cn; i++) {
+                c1[i] = jam_nasch_predicted_velocity(&sw->nasch, cx[i], &v) ? v : NAN;
+                c2[i] = c1[i] * cx[i];
+            }
+            series[k++] = (struct jam_plot_series){ j ? NULL : "exact (V = 1, or p = 0)",
+                                                    JAM_SERIES_LINE, cn, cx, c1, NULL, NULL,
+                                                    0, true };
+            series[pc * 2 + 2 * j + 1] = (struct jam_plot_series){ NULL, JAM_SERIES_LINE, cn, cx,
+                                                                   c2, NULL, NULL, 0, true };
+        }
+        series[pc * 2 + 2 * j] = (struct jam_plot_series){ NULL, JAM_SERIES_ERRORBARS, nr,
+                                                           sw->rhos, y2, lo2, hi2,
+                                                           (unsigned)j + 1, false };
+    }
+    vseries = k;
+    char p0[32] = "";
+    if (base->slow_to_start)
+        snprintf(p0, sizeof p0, ", p0 = %g", base->p0);
+    if (tracer) {
+        snprintf(title, sizeof title, "Against the flow: NaSch V = %u, p = %g%s", base->vmax,
+                 ps[0], p0);
+        plot->panels[0] = (struct jam_plot_panel){ "tracer speed |v|", 0, 0, series, k, false,
+                                                   false };
+        plot->panel_count = 1;
+    } else {
+        snprintf(title, sizeof title, "Nagel-Schreckenberg, V = %u%s, N = %zu", base->vmax, p0,
+                 n);
+        /* The flow panel: its series sit after the velocity ones; drop the
+         * empty slots of p without an exact curve. */
+        size_t f = 0;
+        struct jam_plot_series *flow = series + pc * 2;
+        for (size_t i = 0; i < pc * 2; i++)
+            if (flow[i].x)
+                flow[f++] = flow[i];
+        plot->panels[0] = (struct jam_plot_panel){ "velocity v", 0, (double)base->vmax * 1.05,
+                                                   series, vseries, false, false };
+        plot->panels[1] = (struct jam_plot_panel){ "flow q = rho v", 0, 0, flow, f, false,
+                                                   false };
+        plot->panel_count = 2;
+    }
+    plot->title = title;
     plot->xlabel = "density rho";
     plot->xmin = 0;
     plot->xmax = 1;
@@ -259,17 +388,72 @@ int cmd_plot(int argc, char **argv)
         { "threads", required_argument, NULL, OPT_THREADS_P },
         { "output", required_argument, NULL, 'o' },
         { "format", required_argument, NULL, OPT_FORMAT_P },
+        { "model", required_argument, NULL, OPT_MODEL_P },
+        { "vmax", required_argument, NULL, OPT_VMAX_P },
+        { "p", required_argument, NULL, OPT_P_P },
+        { "p0", required_argument, NULL, OPT_P0_P },
+        { "steps", required_argument, NULL, 'T' },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    uint64_t n = 0, seeds = 5, v;
-    double rho = 0.4;
+    uint64_t n = 0, seeds = 5, v, steps = 0;
+    double rho = 0.4, ps[PLOT_PS] = { 0.25 };
+    size_t pc = 1;
+    bool nasch = false, random_given = false;
+    struct jam_nasch_params np;
+    jam_nasch_params_init(&np);
     unsigned threads = 0;
     const char *output = NULL, *format_name = NULL;
     int opt, rc;
     opterr = 0;
-    while ((opt = getopt_long(argc, argv, ":hN:o:", longopts, NULL)) != -1) {
+    while ((opt = getopt_long(argc, argv, ":hN:o:T:", longopts, NULL)) != -1) {
         switch (opt) {
+        case OPT_MODEL_P:
+            if (strcmp(optarg, "nasch") != 0 && strcmp(optarg, "slow") != 0)
+                return cli_fail(CLI_USAGE, "--model", "the plots are of the slow model "
+                                "(default) or nasch, not '%s'", optarg);
+            nasch = strcmp(optarg, "nasch") == 0;
+            break;
+        case OPT_VMAX_P:
+            if ((rc = cli_parse_u64("--vmax", optarg, JAM_NASCH_VMAX, &v)))
+                return rc;
+            if (!v)
+                return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d", JAM_NASCH_VMAX);
+            np.vmax = (unsigned)v;
+            random_given = true;
+            break;
+        case OPT_P_P:
+        case OPT_P0_P: {
+            char why[256];
+            const char *what = opt == OPT_P_P ? "--p" : "--p0";
+            size_t count = 0;
+            for (const char *q = optarg;; count++) {
+                size_t len = strcspn(q, ",");
+                if (count == (opt == OPT_P_P ? PLOT_PS : 1))
+                    return cli_fail(CLI_USAGE, what, "at most %d values",
+                                    opt == OPT_P_P ? PLOT_PS : 1);
+                double *to = opt == OPT_P_P ? &ps[count] : &np.p0;
+                if (jam_parse_density(q, len, (size_t)(q - optarg), to, why, sizeof why) !=
+                    JAM_OK)
+                    return cli_fail(CLI_USAGE, what, "%s", why);
+                if (!q[len])
+                    break;
+                q += len + 1;
+            }
+            if (opt == OPT_P_P)
+                pc = count + 1;
+            else
+                np.slow_to_start = true;
+            random_given = true;
+            break;
+        }
+        case 'T':
+            if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &steps)))
+                return rc;
+            if (!steps)
+                return cli_fail(CLI_USAGE, "--steps", "at least one step");
+            random_given = true;
+            break;
         case 'h':
             fputs(help, stdout);
             return CLI_OK;
@@ -319,6 +503,12 @@ int cmd_plot(int argc, char **argv)
                         "variational or transient)", name);
     if (optind + 1 < argc)
         return cli_fail(CLI_USAGE, "plot", "unexpected argument '%s'", argv[optind + 1]);
+    if (random_given && !nasch)
+        return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --steps are the random "
+                        "model's (--model nasch)");
+    if (nasch && strcmp(name, "fundamental") && strcmp(name, "tracer"))
+        return cli_fail(CLI_USAGE, "--model", "the random model has the fundamental and "
+                        "tracer plots; %s is the paper's slow model's", name);
     if (!output)
         return cli_fail(CLI_USAGE, "plot", "give the output with -o FILE.png|.pdf|.svg (- for "
                         "stdout)");
@@ -334,11 +524,15 @@ int cmd_plot(int argc, char **argv)
 #else
     enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
     struct jam_plot plot = { 0 };
-    struct jam_plot_series series[16];
+    struct jam_plot_series series[4 * PLOT_PS];
     struct arrays a = { { 0 } };
-    struct sweep sw = { 0 };
+    struct sweep sw = { 0 }, sws[PLOT_PS];
+    memset(sws, 0, sizeof sws);
     double *store = NULL;
-    if (strcmp(name, "variational") == 0)
+    if (nasch)
+        rc = random_plot(name, n ? n : 1000, seeds, threads, &np, ps, pc,
+                         steps ? steps : 4 * (n ? n : 1000), &plot, series, &store, sws);
+    else if (strcmp(name, "variational") == 0)
         rc = variational_plot(n ? n : 400, seeds < 12 ? seeds + 7 : seeds, rho, &plot, series,
                               16, &a, &store);
     else if (strcmp(name, "transient") == 0)
@@ -358,6 +552,8 @@ int cmd_plot(int argc, char **argv)
     free(store);
     drop(&a);
     sweep_free(&sw);
+    for (size_t j = 0; j < PLOT_PS; j++)
+        sweep_free(&sws[j]);
     return rc;
 #endif
 }
