@@ -70,6 +70,11 @@ static inline uint64_t step_key(uint64_t seed, uint64_t t)
     return jam_splitmix64(seed, t + 1);
 }
 
+uint64_t jam_random_step_key(uint64_t seed, uint64_t t)
+{
+    return step_key(seed, t);
+}
+
 /* Four sites share one 64-bit output: site x reads its 16 bits at x % 4. */
 static inline uint32_t u16_at(uint64_t key, int64_t x)
 {
@@ -184,6 +189,11 @@ static inline uint64_t brakes(uint64_t key, int64_t x0, uint32_t q)
         return brakes_avx512(key, x0, q);
 #endif
     return brakes_plain(key, x0, q);
+}
+
+uint64_t jam_random_brake_word(uint64_t key, int64_t x0, uint32_t q)
+{
+    return brakes(key, x0, q);
 }
 
 /* The next step on the words: movers, then the new occupancy and who moved. */

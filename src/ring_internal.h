@@ -108,6 +108,12 @@ void jam_speedy_displacements(const struct jam_ring *r, uint64_t *disp,
 /* p/q in lowest terms (0/1 for p = 0). */
 enum jam_status jam_slow_jump(struct jam_ring *ring, bool dual, uint64_t t);
 
+/* The dynamics' generator by words (nasch.c): the key of step t, and bit
+ * j of the brake word: whether site x0 + j (x0 a multiple of 64) draws a
+ * number below q. */
+uint64_t jam_random_step_key(uint64_t seed, uint64_t t);
+uint64_t jam_random_brake_word(uint64_t key, int64_t x0, uint32_t q);
+
 void jam_fraction_reduce(uint64_t p, uint64_t q, uint64_t *num, uint64_t *den);
 
 #endif

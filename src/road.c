@@ -261,8 +261,11 @@ static void report_moves(const struct jam_road_rules *rules, const jam_road *src
     }
 }
 
-void jam_road_context_step(jam_road_context *c, const struct jam_road_rules *rules,
-                           const jam_road *src, jam_road *dst, const struct jam_road_moves *moves)
+/* The step, with braking: a particle that could move forward stays when
+ * its number is below q (0: never). */
+static void road_step(jam_road_context *c, const struct jam_road_rules *rules, uint32_t q,
+                      uint64_t seed, uint64_t t, const jam_road *src, jam_road *dst,
+                      const struct jam_road_moves *moves)
 {
     const size_t k = src->k, st = src->stride;
     const uint64_t inv = rules->dual ? ~(uint64_t)0 : 0;
@@ -277,10 +280,13 @@ void jam_road_context_step(jam_road_context *c, const struct jam_road_rules *rul
         struct jam_ring dn = row_ring(src, c->x + (y + 1) * st);
         const uint64_t *up2 = c->x + (y + 4) * st, *dn2 = c->x + y * st;
         uint64_t *f = c->f + y * st, *lm = c->lm + y * st, *rm = c->rm + y * st;
+        uint64_t key = q ? jam_random_step_key(jam_splitmix64(seed, y + 1), t) : 0;
         for (size_t i = 0; i < st; i++) {
             uint64_t x = xr.w[i], ahead = ring_right_word(&xr, i);
             uint64_t blocked = x & ahead;
             f[i] = x & ~ahead;
+            if (q && f[i])
+                f[i] &= ~jam_random_brake_word(key, (int64_t)(64 * i), q);
             uint64_t left_free = ~up.w[i] & ~ring_left_word(&up, i);
             uint64_t right_free = ~dn.w[i] & ~ring_left_word(&dn, i);
             if (!lanes) {
@@ -318,6 +324,19 @@ void jam_road_context_step(jam_road_context *c, const struct jam_road_rules *rul
     }
     if (moves)
         report_moves(rules, src, c, moves);
+}
+
+void jam_road_context_step(jam_road_context *c, const struct jam_road_rules *rules,
+                           const jam_road *src, jam_road *dst, const struct jam_road_moves *moves)
+{
+    road_step(c, rules, 0, 0, 0, src, dst, moves);
+}
+
+void jam_road_context_step_random(jam_road_context *c, const struct jam_road_rules *rules,
+                                  double p, uint64_t seed, uint64_t t, const jam_road *src,
+                                  jam_road *dst, const struct jam_road_moves *moves)
+{
+    road_step(c, rules, rules->dual ? 0 : jam_probability_q16(p), seed, t, src, dst, moves);
 }
 
 void jam_road_step(const struct jam_road_rules *rules, const jam_road *src, jam_road *dst,

@@ -40,6 +40,8 @@ struct jam_sim {
     jam_road *road, *road_next;   /* road */
     struct jam_road_moves moves;  /* of the road's next step */
     jam_road_context *road_ctx;
+    double road_p;                /* road: braking probability; 0: deterministic */
+    uint64_t road_seed;
     bool road_stepped;
     jam_line *line;               /* line */
     jam_nasch *nasch;             /* the random model: its ring, or the line's buffer */
@@ -370,6 +372,9 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
         return fail(err, "lattice", JAM_EINVAL, "road2d is a ring road");
     if (!road && cfg->k > 1)
         return fail(err, "k", JAM_EINVAL, "rows need the road2d model");
+    if (cfg->road_p != 0 && (!road || cfg->dual || !(cfg->road_p > 0 && cfg->road_p <= 1)))
+        return fail(err, "road_p", JAM_EINVAL, "braking on the road: road2d, not dual, "
+                    "p in [0, 1]");
 
     jam_sim *sim = calloc(1, sizeof *sim);
     if (!sim)
@@ -378,6 +383,8 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
     sim->lattice = road ? LATTICE_ROAD : line ? LATTICE_LINE : LATTICE_RING;
     sim->model = (struct jam_model){ rule, cfg->dual };
     sim->rules = (struct jam_road_rules){ cfg->rows, cfg->lane_change, cfg->dual };
+    sim->road_p = road ? cfg->road_p : 0;
+    sim->road_seed = cfg->nasch.seed;
     sim->start = cfg->start;
     sim->k = 1;
     sim->init_text = strdup(cfg->init);
@@ -578,13 +585,22 @@ const uint64_t *jam_sim_moving(jam_sim *sim)
     return sim->moving;
 }
 
+/* The road's next step into road_next (braking, if the road is random). */
+static void road_next(jam_sim *sim, const struct jam_road_moves *moves)
+{
+    if (sim->road_p > 0)
+        jam_road_context_step_random(sim->road_ctx, &sim->rules, sim->road_p, sim->road_seed,
+                                     step_of(sim), sim->road, sim->road_next, moves);
+    else
+        jam_road_context_step(sim->road_ctx, &sim->rules, sim->road, sim->road_next, moves);
+}
+
 const struct jam_road_moves *jam_sim_road_moves(jam_sim *sim)
 {
     if (!sim->road)
         return NULL;
     if (!sim->road_stepped) {
-        jam_road_context_step(sim->road_ctx, &sim->rules, sim->road, sim->road_next,
-                              &sim->moves);
+        road_next(sim, &sim->moves);
         sim->road_stepped = true;
     }
     return &sim->moves;
@@ -683,6 +699,9 @@ enum jam_status jam_sim_tags(jam_sim *sim, int64_t tags[2], struct jam_observabl
 
 static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim_summary *out)
 {
+    if (sim->road_p > 0)
+        return fail(&sim->error, "model", JAM_EINVAL,
+                    "a random road has no period; its averages come from a run");
     enum jam_status st = jam_road_cycle_find(&sim->rules, sim->road, limit, &out->transient,
                                              &out->period);
     if (st != JAM_OK)
@@ -917,7 +936,7 @@ static enum jam_status step_once(jam_sim *sim)
         /* The next step, unless a frame or an observation made it already;
          * no one asked for its moves then, so they are not reported. */
         if (!sim->road_stepped)
-            jam_road_context_step(sim->road_ctx, &sim->rules, sim->road, sim->road_next, NULL);
+            road_next(sim, NULL);
         jam_road *tmp = sim->road;
         sim->road = sim->road_next;
         sim->road_next = tmp;

@@ -123,9 +123,10 @@ static int road_at(const struct jam_road_rules *r, const uint8_t *x, size_t n, s
     return x[(size_t)py * n + (size_t)px] ^ inv;
 }
 
-void oracle_road_step(const struct jam_road_rules *r, const uint8_t *x, uint8_t *y,
-                      size_t n, size_t k, uint8_t *arrivals, uint8_t *forward,
-                      uint8_t *left, uint8_t *right)
+void oracle_road_step_braking(const struct jam_road_rules *r, const uint8_t *brakes,
+                              const uint8_t *x, uint8_t *y, size_t n, size_t k,
+                              uint8_t *arrivals, uint8_t *forward, uint8_t *left,
+                              uint8_t *right)
 {
     int inv = r->dual ? 1 : 0;
     uint8_t count[4096];
@@ -149,8 +150,11 @@ void oracle_road_step(const struct jam_road_rules *r, const uint8_t *x, uint8_t 
             bool right_ok = r->lanes != JAM_LANE_NONE && !road_at(r, x, n, k, X, Y - 1, inv) &&
                             !road_at(r, x, n, k, X - 1, Y - 1, inv);
             if (!road_at(r, x, n, k, X + 1, Y, inv)) {
-                tx = X + 1;
-                kind = 1;
+                /* Free ahead: forward, unless it brakes (then it stays). */
+                if (!brakes || !brakes[py * n + px]) {
+                    tx = X + 1;
+                    kind = 1;
+                }
             } else if (r->lanes == JAM_LANE_LEFT_FIRST) {
                 if (left_ok) {
                     ty = Y + 1;
@@ -237,4 +241,11 @@ void oracle_nasch_step(const struct jam_nasch_params *params, uint64_t t, int64_
         if (disp)
             disp[k++] = (uint64_t)speed;
     }
+}
+
+void oracle_road_step(const struct jam_road_rules *r, const uint8_t *x, uint8_t *y,
+                      size_t n, size_t k, uint8_t *arrivals, uint8_t *forward,
+                      uint8_t *left, uint8_t *right)
+{
+    oracle_road_step_braking(r, NULL, x, y, n, k, arrivals, forward, left, right);
 }

@@ -43,4 +43,10 @@ void oracle_road_step(const struct jam_road_rules *rules, const uint8_t *x,
 uint32_t oracle_random_u16(uint64_t seed, uint64_t t, int64_t x);
 void oracle_nasch_step(const struct jam_nasch_params *params, uint64_t t, int64_t origin,
                        const int8_t *v, int8_t *next, size_t n, uint64_t *disp);
+/* The same where a particle with brakes[y * n + x] set, free ahead, stays
+ * (the road with braking; brakes NULL: none). */
+void oracle_road_step_braking(const struct jam_road_rules *rules, const uint8_t *brakes,
+                              const uint8_t *x, uint8_t *y, size_t n, size_t k,
+                              uint8_t *arrivals, uint8_t *forward, uint8_t *left,
+                              uint8_t *right);
 #endif

@@ -305,12 +305,73 @@ static void test_sim_ring(void)
     jam_ring_destroy(y);
 }
 
+/* The road with braking through jam_sim, against the per-site road
+ * oracle with each particle's brake drawn from the generator's formula. */
+static void test_road(void)
+{
+    const struct { size_t n, k; double p; enum jam_rows rows; enum jam_lane_change lanes; }
+        cases[] = { { 37, 3, 0.3, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST },
+                    { 130, 4, 0.5, JAM_ROWS_PERIODIC, JAM_LANE_RIGHT_FIRST },
+                    { 64, 2, 1.0, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST },
+                    { 200, 5, 0.1, JAM_ROWS_CLOSED, JAM_LANE_NONE } };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        size_t n = cases[c].n, k = cases[c].k, cells = n * k;
+        struct jam_sim_config cfg;
+        jam_sim_config_init(&cfg);
+        cfg.model = "road2d";
+        cfg.init = "random:rho=0.45,seed=4";
+        cfg.n = n;
+        cfg.k = k;
+        cfg.rows = cases[c].rows;
+        cfg.lane_change = cases[c].lanes;
+        cfg.road_p = cases[c].p;
+        cfg.nasch.seed = 99 + c;
+        jam_sim *sim;
+        EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "road %zu", c);
+        if (!sim)
+            continue;
+        uint8_t *x = malloc(cells), *y = malloc(cells), *b = malloc(cells), *fw = malloc(cells);
+        struct jam_road_rules rules = { cfg.rows, cfg.lane_change, false };
+        for (size_t i = 0; i < cells; i++)
+            x[i] = (uint8_t)jam_sim_site(sim, i % n, i / n);
+        uint32_t q = jam_probability_q16(cfg.road_p);
+        for (uint64_t t = 0; t < 120 && failures == 0; t++) {
+            for (size_t i = 0; i < cells; i++) {
+                uint64_t seed_y = jam_splitmix64(cfg.nasch.seed, i / n + 1);
+                b[i] = oracle_random_u16(seed_y, t, (int64_t)(i % n)) < q;
+            }
+            oracle_road_step_braking(&rules, b, x, y, n, k, NULL, fw, NULL, NULL);
+            const struct jam_road_moves *mv = jam_sim_road_moves(sim);
+            size_t stride = jam_road_stride(jam_sim_road(sim));
+            for (size_t i = 0; i < cells; i++) {
+                size_t px = i % n, py = i / n;
+                bool f = (mv->forward[py * stride + px / 64] >> (px % 64)) & 1;
+                EXPECT(f == fw[i], "road %zu t=%llu: forward at (%zu, %zu)", c,
+                       (unsigned long long)t, px, py);
+            }
+            EXPECT(jam_sim_step(sim, 1) == JAM_OK, "step");
+            memcpy(x, y, cells);
+            for (size_t i = 0; i < cells; i++)
+                EXPECT(jam_sim_site(sim, i % n, i / n) == x[i], "road %zu t=%llu: (%zu, %zu)",
+                       c, (unsigned long long)t + 1, i % n, i / n);
+        }
+        struct jam_sim_summary sum;
+        EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_EINVAL, "a random road has no period");
+        jam_sim_destroy(sim);
+        free(x);
+        free(y);
+        free(b);
+        free(fw);
+    }
+}
+
 int main(void)
 {
     test_generator();
     test_rings();
     test_line();
     test_sim_ring();
+    test_road();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;

@@ -437,6 +437,14 @@ void jam_road_context_destroy(jam_road_context *ctx);
 void jam_road_context_step(jam_road_context *ctx, const struct jam_road_rules *rules,
                            const jam_road *src, jam_road *dst,
                            const struct jam_road_moves *moves);
+/* The step from t with random braking: a particle whose site ahead is
+ * empty stays with probability p (it draws jam_random_u16(seed_y, t, x),
+ * seed_y = jam_splitmix64(seed, y + 1), and stays if that is below
+ * jam_probability_q16(p)); blocked particles change lanes as before.  The
+ * dual does not brake. */
+void jam_road_context_step_random(jam_road_context *ctx, const struct jam_road_rules *rules,
+                                  double p, uint64_t seed, uint64_t t, const jam_road *src,
+                                  jam_road *dst, const struct jam_road_moves *moves);
 /* The same with a context of its own, made and released for the step. */
 void jam_road_step(const struct jam_road_rules *rules, const jam_road *src,
                    jam_road *dst, const struct jam_road_moves *moves);
@@ -737,6 +745,7 @@ struct jam_sim_config {
     int64_t tags[2];       /* their sites at t = 0, tags[0] < tags[1] */
     unsigned threads;      /* 1: one thread; 0 or 2: two for rings of 2^20 sites and more */
     struct jam_nasch_params nasch; /* model "nasch": V, p, p0 and the dynamics' seed */
+    double road_p;         /* road2d: braking probability, seeded by nasch.seed (0: none) */
 };
 
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;

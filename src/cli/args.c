@@ -77,7 +77,7 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d, got %llu", JAM_NASCH_VMAX,
                             (unsigned long long)v);
         run->nasch_params.vmax = (unsigned)v;
-        run->random_given = true;
+        run->random_given |= RANDOM_VMAX;
         return CLI_OK;
     }
     case OPT_BRAKE:
@@ -89,15 +89,16 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, what, "%s", why);
         if (opt == OPT_BRAKE) {
             run->nasch_params.p = p;
+            run->road_p = p;
         } else {
             run->nasch_params.p0 = p;
             run->nasch_params.slow_to_start = true;
         }
-        run->random_given = true;
+        run->random_given |= opt == OPT_BRAKE ? RANDOM_P : RANDOM_P0;
         return CLI_OK;
     }
     case OPT_DYN_SEED:
-        run->random_given = true;
+        run->random_given |= RANDOM_SEED;
         return cli_parse_u64("--seed", arg, UINT64_MAX, &run->nasch_params.seed);
     case OPT_DUAL:
         run->model.dual = true;
@@ -252,12 +253,18 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (rc != CLI_OK)
             return rc;
     }
-    if (run->random_given && !run->nasch)
+    if (run->road && (run->random_given & (RANDOM_VMAX | RANDOM_P0)))
+        return cli_fail(CLI_USAGE, (run->random_given & RANDOM_VMAX) ? "--vmax" : "--p0",
+                        "the road brakes with --p alone");
+    if (run->road && run->road_p > 0 && run->model.dual)
+        return cli_fail(CLI_USAGE, "--p", "the dual road does not brake");
+    if (run->random_given && !run->nasch && !run->road)
         return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --seed are the random "
-                        "model's (--model nasch)");
+                        "models' (--model nasch, or road2d with --p)");
     if (run->nasch && run->model.dual)
         return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
-    run->random = run->nasch && !jam_nasch_is_rule184(&run->nasch_params);
+    run->random = (run->nasch && !jam_nasch_is_rule184(&run->nasch_params)) ||
+                  (run->road && run->road_p > 0);
     if (run->start && run->road)
         return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
                         "rings of the slow and speedy models");

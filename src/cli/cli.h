@@ -33,7 +33,8 @@ struct cli_run {
     bool road;            /* --model road2d */
     bool nasch;           /* --model nasch */
     struct jam_nasch_params nasch_params; /* --vmax, --p, --p0, --seed */
-    bool random_given;    /* one of those was given */
+    unsigned random_given; /* which of those were given: RANDOM_VMAX | ... */
+    double road_p;        /* road2d --p: braking (0: none) */
     bool random;          /* nasch, and not rule 184 (V = 1, p = 0): no exact orbit */
     uint64_t rows;        /* -K: the road's rows (after cli_run_finish) */
     uint64_t rows_given;
@@ -59,6 +60,8 @@ struct cli_run {
     int64_t tracer_start[8];
     bool parsed;          /* init holds a parsed spec */
 };
+
+enum { RANDOM_VMAX = 1, RANDOM_P = 2, RANDOM_P0 = 4, RANDOM_SEED = 8 };
 
 /* --init @FILE and rle:FILE: the file read into the literal it holds
  * (init_text then points at it until cli_run_release). */

@@ -448,8 +448,8 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
             fprintf(fp, ",row%zu_density,row%zu_velocity", y, y);
         fputc('\n', fp);
     }
+    struct jam_road_observables o;
     for (uint64_t t = 0;; t++) {
-        struct jam_road_observables o;
         jam_sim_observe_road(sim, &o, rp, rf);
         double density = (double)o.particles / (double)o.sites;
         double v = o.particles ? (double)o.forward / (double)o.particles : 0;
@@ -498,11 +498,24 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     const struct jam_model slow = { JAM_RULE_SLOW, false };
     jam_model_predicted_velocity(&slow, n * k, jam_sim_particles(x0), &sum.pred_num,
                                  &sum.pred_den);
-    if ((rc = summarise(x0, limit, &sum)) == CLI_OK) {
+    if (run->random) {
+        /* A braking road has no period: its velocity at t = T. */
+        sum.random = true;
+        sum.line_prediction = -1;
+        jam_observables_velocity_exact(&(struct jam_observables){ .particles = o.particles,
+                                                                   .moves = o.forward },
+                                       &sum.final_num, &sum.final_den);
+        rc = CLI_OK;
+    } else {
+        rc = summarise(x0, limit, &sum);
+    }
+    if (rc == CLI_OK) {
         write_summary(fp, json, &sum, NULL, 0);
-        if (json)
+        if (run->random && json)
+            fputs("\n}\n", fp);
+        else if (json)
             fputs(",\n  \"prediction\": \"upper bound (Theorem 2D-th)\"\n}\n", fp);
-        else
+        else if (!run->random)
             fputs("# prediction=upper bound (Theorem 2D-th)\n", fp);
     }
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;

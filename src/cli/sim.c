@@ -16,7 +16,7 @@ static const char *option_of(const char *field, const jam_sim *sim)
         { "init", "--init" },       { "n", "-N" },          { "k", "-K" },
         { "window", "--window" },   { "tracers", "--tracer" }, { "tags", "--tag" },
         { "start", "--start" },     { "lattice", "--lattice" }, { "horizon", "--steps" },
-        { "nasch", "--model" },     { "dual", "--dual" },
+        { "nasch", "--model" },     { "dual", "--dual" },         { "road_p", "--p" },
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (strcmp(field, names[i].field) == 0)
@@ -37,6 +37,12 @@ void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t le
             snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
         return;
     }
+    if (run->road && run->road_p > 0) {
+        int k = snprintf(buf, len, "road2d p=%g", run->road_p);
+        if (!brief && k > 0 && (size_t)k < len)
+            snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
+        return;
+    }
     snprintf(buf, len, "%s%s", run->road ? "road2d" : jam_rule_name(run->model.rule),
              run->model.dual ? " (dual)" : "");
 }
@@ -47,6 +53,7 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
     jam_sim_config_init(&cfg);
     cfg.model = run->road ? "road2d" : run->nasch ? "nasch" : jam_rule_name(run->model.rule);
     cfg.nasch = run->nasch_params;
+    cfg.road_p = run->road ? run->road_p : 0;
     cfg.lattice = run->line ? "line" : "ring";
     cfg.n = run->line ? 0 : run->sites;
     cfg.k = run->road ? run->rows : 1;
