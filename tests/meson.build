@@ -60,6 +60,11 @@ foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
 endforeach
 
 test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+# The random models: rule 184 at V = 1, p = 0; the literature's exact results.
+if cairo_dep.found()
+  test('random', python, args : [files('test_random.py'), jamscope_exe], suite : 'cli',
+       timeout : 300)
+endif
 mpirun = find_program('mpirun', required : false)
 test('mpi', python, suite : 'cli', timeout : 300,
      args : [files('test_mpi.py'), jamscope_exe, mpi_dep.found() and mpirun.found() ? 'yes' : 'no']

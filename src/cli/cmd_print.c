@@ -16,7 +16,8 @@ static const char help[] =
     "-o FILE.rle (or --format rle) writes the same rows as one pattern in\n"
     "Golly's RLE, time going down (a road: its K rows a step, an empty row\n"
     "between steps; tracers are not drawn), with rule W184 (W226 for --dual)\n"
-    "for the slow model, on a torus of N cells for a ring: Golly and bgolly\n"
+    "for the slow model (and nasch at V = 1, p = 0: rule 184), none for the\n"
+    "random models, on a torus of N cells for a ring: Golly and bgolly\n"
     "open and run it.  With the default --steps 0 it is the initial\n"
     "configuration alone.\n\n"
     CLI_RUN_HELP
@@ -102,7 +103,7 @@ int cmd_print(int argc, char **argv)
     struct cli_rle pattern;
     if (rle) {
         char rule[48] = "";
-        if (!run.road && run.model.rule == JAM_RULE_SLOW)
+        if (!run.road && !run.random && run.model.rule == JAM_RULE_SLOW)
             snprintf(rule, sizeof rule, "W%d", run.model.dual ? 226 : 184);
         if (rule[0] && !run.line)
             snprintf(rule + strlen(rule), sizeof rule - strlen(rule), ":T%llu,0",
