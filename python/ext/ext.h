@@ -69,6 +69,12 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw);
 PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw);
 PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw);
 
+/* The random models' keywords (random.c): vmax, p, p0, seed (NULL or
+ * None: not given) into the params (nasch) or road_p (road2d); false with
+ * ValueError set when they do not fit the model. */
+bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p0,
+                     PyObject *seed, struct jam_nasch_params *params, double *road_p);
+
 /* Module functions. */
 PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw);
 

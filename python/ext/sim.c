@@ -162,7 +162,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
-                              "threads", NULL };
+                              "threads", "vmax", "p", "p0", "seed", NULL };
     const char *model = "slow", *init = NULL, *lattice = "ring", *rows = "closed",
                *lanes = "left-first";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
@@ -170,9 +170,11 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     int dual = 0;
     unsigned long long start = 0;
     unsigned threads = 1;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOI", kwlist, &model, &n_obj,
+    PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOO", kwlist, &model, &n_obj,
                                      &k_obj, &init, &lattice, &window, &tracers, &dual, &start,
-                                     &rows, &lanes, &horizon, &tags, &threads))
+                                     &rows, &lanes, &horizon, &tags, &threads, &vmax, &p, &p0,
+                                     &seed))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -203,6 +205,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         !size_arg(k_obj, "K", "the road needs at least one row", &cfg.k))
         return -1;
     bool road = strcmp(model, "road2d") == 0;
+    if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
+        return -1;
     if (cfg.k && !road) {
         PyErr_SetString(PyExc_ValueError, "K: rows need model='road2d'");
         return -1;
@@ -256,7 +260,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
         return -1;
     }
-    self->jumps = !road && !line && cfg.tracers == 0;
+    self->jumps = !road && !line && cfg.tracers == 0 && strcmp(model, "nasch") != 0;
     self->line = line;
     self->horizon = line ? h : 0;
     self->first = line ? cfg.window_first : 0;
@@ -467,7 +471,7 @@ static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
         return NULL;
     }
     if (st != JAM_OK)
-        return ext_fail(st, "summary: failed");
+        return sim_failed(self, st);
     PyObject *d = PyDict_New();
     if (d && put_u(d, "transient", s.transient) && put_u(d, "period", s.period) &&
         put(d, "velocity", fraction(s.velocity_num, s.velocity_den, false)) &&
@@ -487,6 +491,27 @@ static PyObject *get_state(SimObject *self, void *closure)
         return NULL;
     PyObject *a = ext_state_array(self->sim);
     ext_sim_unclaim(self);
+    return a;
+}
+
+static PyObject *get_speeds(SimObject *self, void *closure)
+{
+    (void)closure;
+    if (!ready(self))
+        return NULL;
+    if (!jam_sim_nasch(self->sim)) {
+        ext_sim_unclaim(self);
+        Py_RETURN_NONE;
+    }
+    npy_intp dims[1] = { (npy_intp)jam_sim_sites(self->sim) };
+    PyObject *a = PyArray_SimpleNew(1, dims, NPY_UINT8);
+    enum jam_status st = a ? jam_sim_speeds(self->sim, PyArray_DATA((PyArrayObject *)a))
+                           : JAM_ENOMEM;
+    ext_sim_unclaim(self);
+    if (st != JAM_OK) {
+        Py_XDECREF(a);
+        return a ? sim_failed(self, st) : NULL;
+    }
     return a;
 }
 
@@ -558,7 +583,10 @@ static PyGetSetDef getset[] = {
     { "N", (getter)get_n, NULL, "Sites: the ring's, or the line's window's width.", NULL },
     { "K", (getter)get_k, NULL, "Rows: 1 for the one-lane models.", NULL },
     { "m", (getter)get_m, NULL, "Particles.", NULL },
-    { "model", (getter)get_model, NULL, "'slow', 'speedy' or 'road2d'.", NULL },
+    { "model", (getter)get_model, NULL, "'slow', 'speedy', 'road2d' or 'nasch'.", NULL },
+    { "speeds", (getter)get_speeds, NULL,
+      "The random model: each site's car's speed now, a new numpy uint8 array of\n"
+      "shape (N,), 0 where there is no car (use state to tell); None otherwise.", NULL },
     { "lattice", (getter)get_lattice, NULL, "'ring' or 'line'.", NULL },
     { "window", (getter)get_window, NULL,
       "The line: its window's first and last sites (None on a ring).", NULL },

@@ -25,6 +25,11 @@ struct sweep {
     size_t rho_count;
     uint64_t seeds, steps;
     bool tracers;
+    /* The random model: time averages from `warmup` on, in random. */
+    bool is_random;
+    struct jam_nasch_params nasch;
+    uint64_t warmup;
+    struct jam_sweep_random *random;
     struct jam_sweep_result *results;
     enum jam_status *status;
     size_t total;
@@ -42,6 +47,7 @@ static void sweep_release(struct sweep *sw)
         return;
     free(sw->rhos);
     free(sw->results);
+    free(sw->random);
     free(sw->status);
     free(sw);
 }
@@ -70,7 +76,11 @@ static void work(struct sweep *sw)
         if (i >= sw->total || atomic_load(&sw->cancel))
             break;
         uint64_t seed = 1 + i % sw->seeds;
-        if (sw->road) {
+        if (sw->is_random) {
+            sw->status[i] = jam_sweep_random_point(&sw->nasch, sw->n, point_rho(sw, i), seed,
+                                                   sw->warmup, sw->steps, sw->tracers,
+                                                   &sw->random[i]);
+        } else if (sw->road) {
             struct jam_road_rules rules = sw->rules;
             rules.lanes = point_lanes(sw, i);
             sw->status[i] = jam_sweep_road_point(&rules, sw->n, point_k(sw, i), point_rho(sw, i),
@@ -130,6 +140,58 @@ static PyObject *array(int type, size_t count, void **data)
     PyObject *a = PyArray_SimpleNew(1, dims, type);
     *data = a ? PyArray_DATA((PyArrayObject *)a) : NULL;
     return a;
+}
+
+/* The random model's points: density, rho, seed, velocity, flow (time
+ * averages), velocity_se, flow_se (within the run), m, and the tracers'
+ * mean jumps. */
+static PyObject *random_results(const struct sweep *sw)
+{
+    size_t c = sw->total;
+    double *rho, *v, *flow, *vse, *fse, *fw = NULL, *bw = NULL;
+    int64_t *seed, *m;
+    PyObject *d = PyDict_New();
+    PyObject *a_rho = array(NPY_FLOAT64, c, (void **)&rho),
+             *a_seed = array(NPY_INT64, c, (void **)&seed),
+             *a_v = array(NPY_FLOAT64, c, (void **)&v),
+             *a_flow = array(NPY_FLOAT64, c, (void **)&flow),
+             *a_vse = array(NPY_FLOAT64, c, (void **)&vse),
+             *a_fse = array(NPY_FLOAT64, c, (void **)&fse),
+             *a_m = array(NPY_INT64, c, (void **)&m);
+    PyObject *a_fw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
+    PyObject *a_bw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
+    bool ok = d && a_rho && a_seed && a_v && a_flow && a_vse && a_fse && a_m &&
+              (!sw->tracers || (a_fw && a_bw));
+    for (size_t i = 0; ok && i < c; i++) {
+        const struct jam_sweep_random *r = &sw->random[i];
+        rho[i] = point_rho(sw, i);
+        seed[i] = (int64_t)(1 + i % sw->seeds);
+        v[i] = r->velocity;
+        flow[i] = r->flow;
+        vse[i] = r->velocity_se;
+        fse[i] = r->flow_se;
+        m[i] = (int64_t)r->m;
+        if (sw->tracers) {
+            fw[i] = r->tracers ? r->tracer_forward : NAN;
+            bw[i] = r->tracers ? r->tracer_backward : NAN;
+        }
+    }
+    struct {
+        const char *key;
+        PyObject *value;
+    } cols[] = { { "density", a_rho }, { "rho", a_rho }, { "seed", a_seed },
+                 { "velocity", a_v }, { "flow", a_flow }, { "velocity_se", a_vse },
+                 { "flow_se", a_fse }, { "m", a_m }, { "tracer_forward", a_fw },
+                 { "tracer_backward", a_bw } };
+    for (size_t i = 0; ok && i < sizeof cols / sizeof cols[0]; i++)
+        if (cols[i].value)
+            ok = PyDict_SetItemString(d, cols[i].key, cols[i].value) == 0;
+    for (size_t i = 0; i < sizeof cols / sizeof cols[0]; i++)
+        if (i != 1)
+            Py_XDECREF(cols[i].value);
+    if (!ok)
+        Py_CLEAR(d);
+    return d;
 }
 
 static PyObject *results(const struct sweep *sw)
@@ -279,22 +341,50 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
 {
     (void)mod;
     static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
-                              "K", "lane_change", "rows", "threads", NULL };
+                              "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
+                              "warmup", NULL };
     const char *model = "slow", *rows = "closed";
     unsigned long long n = 0, seeds = 1, steps = 0;
     PyObject *densities = NULL, *k_obj = NULL, *lane_obj = NULL;
     int tracers = 0, dual = 0;
     unsigned threads = 0;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsI", kwlist, &model, &n, &densities,
-                                     &seeds, &steps, &tracers, &dual, &k_obj, &lane_obj, &rows,
-                                     &threads))
+    PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *warmup = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsIOOOO", kwlist, &model, &n,
+                                     &densities, &seeds, &steps, &tracers, &dual, &k_obj,
+                                     &lane_obj, &rows, &threads, &vmax, &p, &p0, &warmup))
         return NULL;
     struct sweep spec = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
     spec.road = strcmp(model, "road2d") == 0;
-    if (!spec.road && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
-        PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy or "
-                     "road2d)", model);
+    bool nasch = strcmp(model, "nasch") == 0;
+    if (!spec.road && !nasch && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
+        PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy, "
+                     "road2d or nasch)", model);
         return NULL;
+    }
+    double road_p;
+    if (spec.road && p && p != Py_None)
+        return ext_fail(JAM_EINVAL, "p: the braking road's sweep is not there yet; use Sim");
+    if (!ext_random_args(model, vmax, p, p0, NULL, &spec.nasch, &road_p))
+        return NULL;
+    /* V = 1, p = 0 is rule 184: the slow model's exact sweep. */
+    spec.is_random = nasch && !jam_nasch_is_rule184(&spec.nasch);
+    if (spec.is_random) {
+        if (steps == 0)
+            return ext_fail(JAM_EINVAL, "steps: the random model has no periodic regime; "
+                            "give the steps to run");
+        spec.warmup = steps / 2;
+        if (warmup && warmup != Py_None) {
+            unsigned long long w = PyLong_AsUnsignedLongLong(warmup);
+            if (PyErr_Occurred() || w > steps) {
+                PyErr_Clear();
+                return ext_fail(JAM_EINVAL, "warmup: expected 0..steps");
+            }
+            spec.warmup = w;
+        }
+        if (dual)
+            return ext_fail(JAM_EINVAL, "dual: the random model has no dual");
+    } else if (warmup && warmup != Py_None) {
+        return ext_fail(JAM_EINVAL, "warmup: time averages are the random model's");
     }
     spec.model.dual = dual;
     jam_road_rules_defaults(&spec.rules);
@@ -334,9 +424,11 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
         sw->rhos = calloc(spec.rho_count ? spec.rho_count : 1, sizeof *sw->rhos);
         sw->results = calloc(spec.total ? spec.total : 1, sizeof *sw->results);
         sw->status = calloc(spec.total ? spec.total : 1, sizeof *sw->status);
+        if (spec.is_random)
+            sw->random = calloc(spec.total ? spec.total : 1, sizeof *sw->random);
     }
     PyObject *out = NULL;
-    if (!sw || !sw->rhos || !sw->results || !sw->status) {
+    if (!sw || !sw->rhos || !sw->results || !sw->status || (spec.is_random && !sw->random)) {
         Py_DECREF(seq);
         PyErr_NoMemory();
         goto done;
@@ -367,7 +459,7 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
             PyErr_NoMemory();
             goto done;
         }
-    out = results(sw);
+    out = sw->is_random ? random_results(sw) : results(sw);
 done:
     if (sw)
         sweep_release(sw);

@@ -124,7 +124,8 @@ class Sim(_jamscope.Sim):
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
-          dual=False, K=None, lane_change=None, rows="closed", threads=0):
+          dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None, p=None,
+          p0=None, warmup=None):
     """The fundamental diagram's sweep, as `jamscope sweep`: for every
     density and seed 1..seeds, a ring of N sites with round(rho N)
     particles (random:m=M,seed=S) run to its periodic regime (or `steps`
@@ -138,6 +139,13 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     tracer_backward (with tracers=True; nan where unmeasured), K and
     lane_change (roads).  Runs on all cores (threads=0) with the GIL
     released; Ctrl-C interrupts.
+
+    ``model="nasch"`` (with vmax, p, p0 as the CLI's) is random: each
+    point (seed S places the cars and drives the dynamics) runs `steps`
+    steps and is averaged over t = warmup..steps (default steps // 2):
+    velocity, flow, their within-run errors velocity_se and flow_se (batch
+    means), m, and with tracers the mean jumps a step tracer_forward and
+    tracer_backward.  Average over the seeds for the CLI's rows.
     """
     if N is None:
         raise ValueError("N: give the ring's size")
@@ -146,7 +154,8 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     rhos = [float(r) for r in _np.asarray(densities, dtype=float).ravel()]
     return _jamscope.sweep(model=model, N=int(N), densities=rhos, seeds=int(seeds),
                            steps=int(steps), tracers=bool(tracers), dual=bool(dual), K=K,
-                           lane_change=lane_change, rows=rows, threads=int(threads))
+                           lane_change=lane_change, rows=rows, threads=int(threads), vmax=vmax,
+                           p=p, p0=p0, warmup=warmup)
 
 
 _ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title")

@@ -1,0 +1,65 @@
+/*
+ * The random models' keywords, shared by Sim and sweep: vmax, p, p0 and
+ * seed as the CLI's --vmax, --p, --p0 and --seed (None: not given).
+ */
+#include <string.h>
+
+#include "ext.h"
+
+static bool probability(PyObject *o, const char *name, double *out)
+{
+    double v = PyFloat_AsDouble(o);
+    if (PyErr_Occurred() || !(v >= 0 && v <= 1)) {
+        PyErr_Clear();
+        PyErr_Format(PyExc_ValueError, "%s: expected a probability in [0, 1]", name);
+        return false;
+    }
+    *out = v;
+    return true;
+}
+
+bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p0,
+                     PyObject *seed, struct jam_nasch_params *params, double *road_p)
+{
+    bool nasch = strcmp(model, "nasch") == 0, road = strcmp(model, "road2d") == 0;
+    bool given[4] = { vmax && vmax != Py_None, p && p != Py_None, p0 && p0 != Py_None,
+                      seed && seed != Py_None };
+    jam_nasch_params_init(params);
+    *road_p = 0;
+    if (!nasch && !road && (given[0] || given[1] || given[2] || given[3])) {
+        PyErr_SetString(PyExc_ValueError, "model: vmax, p, p0 and seed are the random models' "
+                                          "(model='nasch', or 'road2d' with p)");
+        return false;
+    }
+    if (road && (given[0] || given[2])) {
+        PyErr_SetString(PyExc_ValueError, given[0] ? "vmax: the road brakes with p alone"
+                                                   : "p0: the road brakes with p alone");
+        return false;
+    }
+    if (given[0]) {
+        long v = PyLong_AsLong(vmax);
+        if (PyErr_Occurred() || v < 1 || v > JAM_NASCH_VMAX) {
+            PyErr_Clear();
+            PyErr_Format(PyExc_ValueError, "vmax: V must be 1..%d", JAM_NASCH_VMAX);
+            return false;
+        }
+        params->vmax = (unsigned)v;
+    }
+    if (given[1] && !probability(p, "p", road ? road_p : &params->p))
+        return false;
+    if (given[2]) {
+        if (!probability(p0, "p0", &params->p0))
+            return false;
+        params->slow_to_start = true;
+    }
+    if (given[3]) {
+        unsigned long long s = PyLong_AsUnsignedLongLong(seed);
+        if (PyErr_Occurred()) {
+            PyErr_Clear();
+            PyErr_SetString(PyExc_ValueError, "seed: expected a non-negative integer");
+            return false;
+        }
+        params->seed = s;
+    }
+    return true;
+}
