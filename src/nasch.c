@@ -300,6 +300,9 @@ enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
         s->moved_next = calloc(words, sizeof *s->moved_next);
         if (!s->moved || !s->moved_next)
             goto nomem;
+        if (params->start_moving)
+            for (size_t i = 0; i < words; i++)
+                s->moved[i] = init->w[i] & ~ring_right_word(init, i);
     } else {
         s->m = jam_ring_count(init);
         size_t cap = s->m ? s->m : 1;
@@ -312,6 +315,12 @@ enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
         size_t k = 0;
         for (size_t x = jam_ring_next_set(init, 0); x < s->n; x = jam_ring_next_set(init, x + 1))
             s->pos[k++] = x;
+        for (size_t i = 0; params->start_moving && i < s->m; i++) {
+            uint64_t ahead = s->pos[(i + 1) % s->m];
+            uint64_t gap = ahead > s->pos[i] ? ahead - s->pos[i] - 1
+                                             : ahead + s->n - s->pos[i] - 1;
+            s->v[i] = (uint8_t)(gap < params->vmax ? gap : params->vmax);
+        }
     }
     *out = s;
     return JAM_OK;

@@ -103,8 +103,8 @@ enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t 
 }
 
 enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, size_t n,
-                                       double rho, uint64_t seed, uint64_t warmup,
-                                       uint64_t steps, bool tracers,
+                                       double rho, enum jam_start start, uint64_t seed,
+                                       uint64_t warmup, uint64_t steps, bool tracers,
                                        struct jam_sweep_random *out)
 {
     *out = (struct jam_sweep_random){ 0 };
@@ -112,9 +112,15 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
         return JAM_EINVAL;
     double want = floor(rho * (double)n + 0.5);
     uint64_t m = want < 0 ? 0 : want > (double)n ? n : (uint64_t)want;
-    char init[64];
-    snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)m,
-             (unsigned long long)seed);
+    char init[96];
+    if (start == JAM_START_REGULAR)
+        snprintf(init, sizeof init, "sturmian:rho=%llu/%llu", (unsigned long long)m,
+                 (unsigned long long)n);
+    else if (start == JAM_START_JAM)
+        snprintf(init, sizeof init, "jam:m=%llu", (unsigned long long)m);
+    else
+        snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)m,
+                 (unsigned long long)seed);
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
     cfg.model = "nasch";

@@ -69,6 +69,15 @@ static void compare_run(const struct jam_nasch_params *params, size_t n, double 
     uint32_t q = (uint32_t)(rho * 4294967295.0);
     for (size_t x = 0; x < n; x++)
         v[x] = (uint32_t)next() < q ? 0 : -1;
+    /* In free flow: each car at min(V, the empty sites ahead). */
+    for (size_t x = 0; x < n && params->start_moving; x++) {
+        if (v[x] < 0)
+            continue;
+        int gap = 0;
+        while (gap < (int)params->vmax && gap + 1 < (int)n && v[(x + (size_t)gap + 1) % n] < 0)
+            gap++;
+        v[x] = (int8_t)gap;
+    }
     to_ring(v, n, ring);
     jam_nasch *s;
     EXPECT(jam_nasch_create_kernel(params, ring, origin, cars, &s) == JAM_OK, "create");
@@ -127,6 +136,7 @@ static void test_rings(void)
         p.slow_to_start = next() % 2;
         p.p0 = ps[next() % 6];
         p.seed = next();
+        p.start_moving = next() % 2;
         double rho = (double)(next() % 1001) / 1000.0;
         uint64_t steps = 2 * n + 10;
         int64_t origin = 64 * ((int64_t)(next() % 2001) - 1000);

@@ -613,7 +613,8 @@ enum jam_status jam_pattern_rle(const char *text, size_t len, size_t rows_wanted
 /* Parallel update, every car at once: v = min(v + 1, V); v = min(v, gap
  * to the car ahead); with probability p (p0 for a car whose speed is 0
  * when the step begins, if slow_to_start) v = max(v - 1, 0); x = x + v.
- * Cars start with speed 0.  V = 1, p = 0 is rule 184, the slow model. */
+ * Cars start with speed 0 (or min(V, gap), start_moving).  V = 1, p = 0
+ * is rule 184, the slow model. */
 #define JAM_NASCH_VMAX 20
 
 struct jam_nasch_params {
@@ -622,6 +623,7 @@ struct jam_nasch_params {
     bool slow_to_start;  /* a car standing still brakes with p0 instead */
     double p0;
     uint64_t seed;       /* the dynamics' seed, apart from the init's */
+    bool start_moving;   /* cars start at min(V, gap) instead of 0: in free flow */
 };
 
 /* The textbook's V = 5, p = 0.25; no slow-to-start; seed 1. */
@@ -698,8 +700,13 @@ void jam_batches_init(struct jam_batches *b, uint64_t n, unsigned batches);
 void jam_batches_add(struct jam_batches *b, double x);
 void jam_batches_result(const struct jam_batches *b, struct jam_mean *out);
 
+/* How a random sweep's ring starts: round(rho N) cars at random
+ * (random:m=M,seed=S), as evenly spaced as they can be (sturmian at M/N:
+ * the homogeneous state), or in one jam from site 0 (jam:m=M). */
+enum jam_start { JAM_START_RANDOM, JAM_START_REGULAR, JAM_START_JAM };
+
 /* One point of a random model's sweep: a ring of N sites with round(rho N)
- * cars placed by random:m=M,seed=S, the dynamics seeded with S too, run
+ * cars placed as `start` says, the dynamics seeded with S, run
  * `steps` steps; its velocity and flow averaged over t = warmup..steps
  * (each t's next step), with the run's batch-means error, and (if asked)
  * the mean jump a step after the warmup of a tracer from site 0 each way. */
@@ -712,8 +719,8 @@ struct jam_sweep_random {
 };
 
 enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, size_t n,
-                                       double rho, uint64_t seed, uint64_t warmup,
-                                       uint64_t steps, bool tracers,
+                                       double rho, enum jam_start start, uint64_t seed,
+                                       uint64_t warmup, uint64_t steps, bool tracers,
                                        struct jam_sweep_random *out);
 
 /* ---- simulations ------------------------------------------------------ */

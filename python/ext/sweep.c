@@ -77,7 +77,7 @@ static void work(struct sweep *sw)
             break;
         uint64_t seed = 1 + i % sw->seeds;
         if (sw->is_random) {
-            sw->status[i] = jam_sweep_random_point(&sw->nasch, sw->n, point_rho(sw, i), seed,
+            sw->status[i] = jam_sweep_random_point(&sw->nasch, sw->n, point_rho(sw, i), JAM_START_RANDOM, seed,
                                                    sw->warmup, sw->steps, sw->tracers,
                                                    &sw->random[i]);
         } else if (sw->road) {

@@ -97,6 +97,12 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         run->random_given |= opt == OPT_BRAKE ? RANDOM_P : RANDOM_P0;
         return CLI_OK;
     }
+    case OPT_INIT_SPEED:
+        if (strcmp(arg, "0") != 0 && strcmp(arg, "max") != 0)
+            return cli_fail(CLI_USAGE, "--init-speed", "expected 0 or max, got '%s'", arg);
+        run->nasch_params.start_moving = strcmp(arg, "max") == 0;
+        run->random_given |= RANDOM_SPEED;
+        return CLI_OK;
     case OPT_DYN_SEED:
         run->random_given |= RANDOM_SEED;
         return cli_parse_u64("--seed", arg, UINT64_MAX, &run->nasch_params.seed);
@@ -253,8 +259,9 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
         if (rc != CLI_OK)
             return rc;
     }
-    if (run->road && (run->random_given & (RANDOM_VMAX | RANDOM_P0)))
-        return cli_fail(CLI_USAGE, (run->random_given & RANDOM_VMAX) ? "--vmax" : "--p0",
+    if (run->road && (run->random_given & (RANDOM_VMAX | RANDOM_P0 | RANDOM_SPEED)))
+        return cli_fail(CLI_USAGE, (run->random_given & RANDOM_VMAX) ? "--vmax"
+                                   : (run->random_given & RANDOM_P0) ? "--p0" : "--init-speed",
                         "the road brakes with --p alone");
     if (run->road && run->road_p > 0 && run->model.dual)
         return cli_fail(CLI_USAGE, "--p", "the dual road does not brake");

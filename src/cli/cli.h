@@ -61,7 +61,7 @@ struct cli_run {
     bool parsed;          /* init holds a parsed spec */
 };
 
-enum { RANDOM_VMAX = 1, RANDOM_P = 2, RANDOM_P0 = 4, RANDOM_SEED = 8 };
+enum { RANDOM_VMAX = 1, RANDOM_P = 2, RANDOM_P0 = 4, RANDOM_SEED = 8, RANDOM_SPEED = 16 };
 
 /* --init @FILE and rle:FILE: the file read into the literal it holds
  * (init_text then points at it until cli_run_release). */
@@ -70,7 +70,7 @@ int cli_init_resolve(struct cli_run *run);
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
        OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
-       OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED };
+       OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED, OPT_INIT_SPEED };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -90,7 +90,8 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "vmax", required_argument, NULL, OPT_VMAX },                 \
     { "p", required_argument, NULL, OPT_BRAKE },                   \
     { "p0", required_argument, NULL, OPT_BRAKE0 },                 \
-    { "seed", required_argument, NULL, OPT_DYN_SEED }
+    { "seed", required_argument, NULL, OPT_DYN_SEED },             \
+    { "init-speed", required_argument, NULL, OPT_INIT_SPEED }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
     "  --model slow|speedy|road2d|nasch  the model (default slow); nasch:\n"\
@@ -101,6 +102,8 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "                       (slow-to-start; default: as any car, P)\n"     \
     "  --seed S             nasch: the dynamics' seed (default 1), apart\n"\
     "                       from the init's\n"                             \
+    "  --init-speed 0|max   nasch: cars start standing (default) or at\n"  \
+    "                       min(V, gap), in free flow\n"                   \
     "  --dual               run the dual map T*Y = (T Y*)* on the init\n"   \
     "  --init SPEC          initial configuration (required):\n"            \
     "                         0011011100010   a literal, site 0 first\n"    \

@@ -20,11 +20,15 @@
 #include "sweep.h"
 
 static const char help[] =
-    "usage: jamscope plot fundamental|tracer|variational|transient [OPTIONS] -o FILE\n\n"
+    "usage: jamscope plot fundamental|tracer|variational|transient|hysteresis [OPTIONS]\n"
+    "                     -o FILE\n\n"
     "  fundamental  velocity and flow against density, with the paper's curves\n"
     "  tracer       forward and backward tracer speed against density\n"
     "  variational  v(t) of many configurations of one density\n"
-    "  transient    the transient against the number of particles m\n\n"
+    "  transient    the transient against the number of particles m\n"
+    "  hysteresis   nasch: the flow from a homogeneous start and from a jam\n"
+    "               (slow-to-start; default V = 5, p = 1/64, p0 = 0.75, the\n"
+    "               values of Barlovic et al. 1998)\n\n"
     "  -N, --sites N      ring size (default 1000; variational 400, transient 60)\n"
     "  --seeds S          configurations per density (default 5)\n"
     "  --density R        variational: the density (default 0.4)\n"
@@ -148,6 +152,64 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
     return CLI_OK;
 }
 
+/* Slow-to-start's two branches: the flow against density from the
+ * homogeneous state (cars evenly spaced) and from one jam. */
+static int hysteresis_plot(size_t n, uint64_t seeds, unsigned threads,
+                           const struct jam_nasch_params *base, double p, uint64_t steps,
+                           struct jam_plot *plot, struct jam_plot_series *series,
+                           double **store, struct sweep *sws)
+{
+    static const enum jam_start starts[2] = { JAM_START_REGULAR, JAM_START_JAM };
+    static const char *const labels[2] = { "from the homogeneous state", "from a jam" };
+    static char title[96];
+    int rc = CLI_OK;
+    for (int j = 0; j < 2 && rc == CLI_OK; j++) {
+        struct sweep *sw = &sws[j];
+        *sw = (struct sweep){ .model = { JAM_RULE_SLOW, false }, .n = n, .seeds = seeds,
+                              .threads = threads, .random = true, .nasch = *base,
+                              .steps = steps, .warmup = steps / 2, .start = starts[j] };
+        sw->nasch.p = p;
+        /* The homogeneous state: evenly spaced cars in free flow. */
+        sw->nasch.start_moving = starts[j] == JAM_START_REGULAR;
+        rc = sweep_parse_densities(sw, "0.02:0.4:0.02");
+        if (rc == CLI_OK)
+            rc = sweep_run(sw);
+    }
+    if (rc != CLI_OK)
+        return rc;
+    size_t nr = sws[0].rho_count;
+    double *all = calloc(6 * nr, sizeof *all);
+    if (!all)
+        return cli_fail(CLI_FAILED, "plot", "out of memory");
+    *store = all;
+    for (int j = 0; j < 2; j++) {
+        double *y = all + 3 * nr * (size_t)j, *lo = y + nr, *hi = lo + nr;
+        for (size_t d = 0; d < nr; d++) {
+            struct sweep_mean mn;
+            sweep_random_mean(&sws[j], d, &mn);
+            y[d] = mn.flow;
+            lo[d] = mn.flow - mn.flow_se;
+            hi[d] = mn.flow + mn.flow_se;
+        }
+        series[j] = (struct jam_plot_series){ labels[j], JAM_SERIES_ERRORBARS, nr, sws[j].rhos,
+                                              y, lo, hi, j ? 4u : 1u, false };
+    }
+    snprintf(title, sizeof title, "Slow-to-start: V = %u, p = %.3g, p0 = %.3g", base->vmax, p,
+             base->p0);
+    plot->title = title;
+    plot->xlabel = "density rho";
+    plot->xmin = 0;
+    plot->xmax = 0.42;
+    /* Room above the free-flow branch for the legend. */
+    double top = 0;
+    for (size_t i = 0; i < 6 * nr; i++)
+        top = all[i] > top ? all[i] : top;
+    plot->panels[0] = (struct jam_plot_panel){ "flow q = rho v", 0, top * 1.3, series, 2, false,
+                                               false };
+    plot->panel_count = 1;
+    return CLI_OK;
+}
+
 /* The random model's fundamental diagram (a velocity and a flow series
  * for each p) or its tracers (with and against the flow, for the first p),
  * each point the mean over the seeds with its standard error. */
@@ -156,9 +218,11 @@ static int random_plot(const char *name, size_t n, uint64_t seeds, unsigned thre
                        uint64_t steps, struct jam_plot *plot, struct jam_plot_series *series,
                        double **store, struct sweep *sws)
 {
-    bool tracer = strcmp(name, "tracer") == 0;
+    bool tracer = strcmp(name, "tracer") == 0, hysteresis = strcmp(name, "hysteresis") == 0;
     if (tracer)
         pc = 1;
+    if (hysteresis)
+        return hysteresis_plot(n, seeds, threads, base, ps[0], steps, plot, series, store, sws);
     size_t cn = 300;
     int rc = CLI_OK;
     static char labels[PLOT_PS][2][48], title[96];
@@ -399,7 +463,8 @@ int cmd_plot(int argc, char **argv)
     uint64_t n = 0, seeds = 5, v, steps = 0;
     double rho = 0.4, ps[PLOT_PS] = { 0.25 };
     size_t pc = 1;
-    bool nasch = false, random_given = false;
+    bool nasch = false;
+    unsigned random_given = 0;
     struct jam_nasch_params np;
     jam_nasch_params_init(&np);
     unsigned threads = 0;
@@ -420,7 +485,7 @@ int cmd_plot(int argc, char **argv)
             if (!v)
                 return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d", JAM_NASCH_VMAX);
             np.vmax = (unsigned)v;
-            random_given = true;
+            random_given |= 1;
             break;
         case OPT_P_P:
         case OPT_P0_P: {
@@ -444,7 +509,7 @@ int cmd_plot(int argc, char **argv)
                 pc = count + 1;
             else
                 np.slow_to_start = true;
-            random_given = true;
+            random_given |= opt == OPT_P_P ? 2 : 4;
             break;
         }
         case 'T':
@@ -452,7 +517,7 @@ int cmd_plot(int argc, char **argv)
                 return rc;
             if (!steps)
                 return cli_fail(CLI_USAGE, "--steps", "at least one step");
-            random_given = true;
+            random_given |= 8;
             break;
         case 'h':
             fputs(help, stdout);
@@ -494,21 +559,32 @@ int cmd_plot(int argc, char **argv)
         }
     }
     if (optind >= argc)
-        return cli_fail(CLI_USAGE, "plot", "name the plot: fundamental, tracer, variational "
-                        "or transient");
+        return cli_fail(CLI_USAGE, "plot", "name the plot: fundamental, tracer, variational, "
+                        "transient or hysteresis");
     const char *name = argv[optind];
     if (strcmp(name, "fundamental") && strcmp(name, "tracer") && strcmp(name, "variational") &&
-        strcmp(name, "transient"))
+        strcmp(name, "transient") && strcmp(name, "hysteresis"))
         return cli_fail(CLI_USAGE, "plot", "unknown plot '%s' (expected fundamental, tracer, "
-                        "variational or transient)", name);
+                        "variational, transient or hysteresis)", name);
     if (optind + 1 < argc)
         return cli_fail(CLI_USAGE, "plot", "unexpected argument '%s'", argv[optind + 1]);
+    if (strcmp(name, "hysteresis") == 0) {
+        nasch = true; /* slow-to-start's, whatever --model says */
+        /* Barlovic, Santen, Schadschneider and Schreckenberg (1998). */
+        if (!(random_given & 2))
+            ps[0] = 1.0 / 64;
+        if (!np.slow_to_start) {
+            np.slow_to_start = true;
+            np.p0 = 0.75;
+        }
+    }
     if (random_given && !nasch)
         return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --steps are the random "
                         "model's (--model nasch)");
-    if (nasch && strcmp(name, "fundamental") && strcmp(name, "tracer"))
-        return cli_fail(CLI_USAGE, "--model", "the random model has the fundamental and "
-                        "tracer plots; %s is the paper's slow model's", name);
+    if (nasch && strcmp(name, "fundamental") && strcmp(name, "tracer") &&
+        strcmp(name, "hysteresis"))
+        return cli_fail(CLI_USAGE, "--model", "the random model has the fundamental, tracer "
+                        "and hysteresis plots; %s is the paper's slow model's", name);
     if (!output)
         return cli_fail(CLI_USAGE, "plot", "give the output with -o FILE.png|.pdf|.svg (- for "
                         "stdout)");

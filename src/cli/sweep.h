@@ -29,6 +29,7 @@ struct sweep {
     bool random;
     struct jam_nasch_params nasch;
     uint64_t warmup;
+    enum jam_start start;
     struct jam_sweep_random *random_results;
     /* Points not to compute (another shard's, or resumed), or NULL. */
     const uint8_t *skip;

@@ -67,7 +67,7 @@ static void *worker(void *arg)
                                               .dual = sw->model.dual };
         enum jam_status st;
         if (sw->random)
-            st = jam_sweep_random_point(&sw->nasch, sw->n, rho, seed, sw->warmup, sw->steps,
+            st = jam_sweep_random_point(&sw->nasch, sw->n, rho, sw->start, seed, sw->warmup, sw->steps,
                                         sw->tracers, &sw->random_results[i]);
         else
             st = sw->road ? jam_sweep_road_point(&rules, sw->n, sweep_k(sw, i), rho,
