@@ -195,10 +195,29 @@ try:
     check(jumps[-3:] in ([2, 2, 1], [2, 1, 2], [1, 2, 2]) and sum(jumps[-3:]) == 5,
           f'01111011: periodic jumps 2, 2, 1 ({jumps})')
 
+    # Random traffic: V = 1 on the exact curve within 4 standard errors (and
+    # a few thousandths for the finite rings and runs); spontaneous jams
+    # stop cars (free < m); the backward tracer wins at rho = 0.08, the
+    # forward one at 0.2.
+    import math
+    for r in records(path('nasch-v1-exact.csv')):
+        rho, v, se = float(r['rho']), float(r['velocity']), float(r['velocity_se'])
+        exact = (1 - math.sqrt(1 - 4 * (1 - 32768 / 65536) * rho * (1 - rho))) / 2 / rho
+        check(abs(v - exact) <= 4 * se + 0.003, f'nasch V=1 at rho={rho}: {v} +- {se}, exact {exact}')
+    rows = records(path('nasch-jams.csv'))
+    check(len(rows) == 601 and any(int(r['free']) < int(r['m']) - 10 for r in rows[300:]),
+          'nasch-jams: cars stand in jams')
+    speeds = {round(float(r['rho']), 2): (float(r['tracer_forward']), -float(r['tracer_backward']))
+              for r in records(path('nasch-tracer.csv'))}
+    check(speeds[0.08][1] > speeds[0.08][0] and speeds[0.2][0] > speeds[0.2][1],
+          f'nasch tracers: against the flow wins at 0.08, with it at 0.2 ({speeds[0.08]}, '
+          f'{speeds[0.2]})')
+
     # The talk GIFs: every image of the animation, looping, in colour.
     for name, frames, size in (('talk-jam-dissolving.gif', 30 * 2 + 1, (400, 400)),
                                ('talk-road.gif', 40 * 2 + 1, (640, 180)),
-                               ('talk-against-the-flow.gif', 40 * 2 + 1, (640, 120))):
+                               ('talk-against-the-flow.gif', 40 * 2 + 1, (640, 120)),
+                               ('talk-nasch.gif', 60 * 2 + 1, (400, 400))):
         w, h, fr = pixels(path(name))
         colours = {fr[len(fr) // 2][i:i + 3] for i in range(0, len(fr[0]), 4 * 7)}
         check((w, h) == size and len(fr) == frames and len(colours) > 4,
