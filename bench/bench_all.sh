@@ -3,7 +3,8 @@
 # baselines measured in the same run and the ratios: the README's
 # performance section is this run's output (about ten minutes).  Passes or
 # fails nothing.  The benchmark programs come in the environment (empty:
-# not built here): BENCH_STEP BENCH_SUMMARY BENCH_STREAM BENCH_PNG BENCH_ANIM.
+# not built here): BENCH_STEP BENCH_SUMMARY BENCH_NASCH BENCH_STREAM BENCH_PNG
+# BENCH_ANIM.
 #   bench_all.sh JAMSCOPE GALLERY_README
 set -eu
 jamscope=$1
@@ -25,6 +26,9 @@ printf "machine: %s (family %s, model %s), %s cores\n" \
     "$(sed -n 's/^model[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" "$(nproc)"
 run "ring kernels (bench_step)" "${BENCH_STEP:-}"
 run "exact summary and random rings (bench_summary)" "${BENCH_SUMMARY:-}"
+run "the random model's kernels (bench_nasch)" "${BENCH_NASCH:-}"
+section "a random sweep on one thread and on two (bench_nasch_sweep.sh)"
+sh "$here/bench_nasch_sweep.sh" "$jamscope"
 run "streamed diagram against bare stepping (bench_stream)" "${BENCH_STREAM:-}" "$jamscope"
 run "PNG encoding and simulate-and-emit (bench_png)" "${BENCH_PNG:-}" quick
 run "GL frames and GIF frames (bench_anim)" "${BENCH_ANIM:-}"

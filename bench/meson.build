@@ -7,6 +7,12 @@ bench_step = executable('bench_step', 'bench_step.c',
 
 run_target('bench-step', command : [bench_step])
 
+bench_nasch = executable('bench_nasch', 'bench_nasch.c',
+  include_directories : include_directories('../tests'),
+  dependencies : oracle_dep)
+run_target('bench-nasch', command : [bench_nasch])
+run_target('bench-nasch-sweep', command : [find_program('bench_nasch_sweep.sh'), jamscope_exe])
+
 bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
 run_target('bench-summary', command : [bench_summary])
 if png_dep.found()
@@ -39,14 +45,15 @@ run_target('bench-sweep-parts', command : [find_program('bench_sweep_parts.sh'),
            + (mpi_dep.found() and mpirun_bench.found() ? [mpirun_bench.full_path()] : []))
 
 # Everything above, in one run.
-bench_env = {'BENCH_STEP' : bench_step.full_path(), 'BENCH_SUMMARY' : bench_summary.full_path()}
+bench_env = {'BENCH_STEP' : bench_step.full_path(), 'BENCH_SUMMARY' : bench_summary.full_path(),
+             'BENCH_NASCH' : bench_nasch.full_path()}
 if png_dep.found()
   bench_env += {'BENCH_STREAM' : bench_stream.full_path(), 'BENCH_PNG' : bench_png.full_path()}
   if osmesa_dep.found() and gif_dep.found()
     bench_env += {'BENCH_ANIM' : bench_anim.full_path()}
   endif
 endif
-bench_all_deps = [bench_step, bench_summary]
+bench_all_deps = [bench_step, bench_summary, bench_nasch]
 if png_dep.found()
   bench_all_deps += [bench_stream, bench_png]
   if osmesa_dep.found() and gif_dep.found()

@@ -75,11 +75,22 @@ uint64_t jam_random_step_key(uint64_t seed, uint64_t t)
     return step_key(seed, t);
 }
 
+#define GAMMA UINT64_C(0x9E3779B97F4A7C15)
+
+/* jam_splitmix64, here to be inlined into the kernels. */
+static inline uint64_t mix(uint64_t seed, uint64_t k)
+{
+    uint64_t z = seed + k * GAMMA;
+    z = (z ^ (z >> 30)) * UINT64_C(0xBF58476D1CE4E5B9);
+    z = (z ^ (z >> 27)) * UINT64_C(0x94D049BB133111EB);
+    return z ^ (z >> 31);
+}
+
 /* Four sites share one 64-bit output: site x reads its 16 bits at x % 4. */
 static inline uint32_t u16_at(uint64_t key, int64_t x)
 {
     uint64_t block = (uint64_t)(x >> 2);
-    return (uint32_t)(jam_splitmix64(key, block + 1) >> (16 * (unsigned)(x & 3))) & 0xFFFFu;
+    return (uint32_t)(mix(key, block + 1) >> (16 * (unsigned)(x & 3))) & 0xFFFFu;
 }
 
 uint32_t jam_random_u16(uint64_t seed, uint64_t t, int64_t x)
@@ -139,11 +150,18 @@ bool jam_nasch_predicted_velocity(const struct jam_nasch_params *params, double 
  * multiple of 4; the 16 outputs of blocks x0/4 .. x0/4 + 15). */
 static inline uint64_t brakes_plain(uint64_t key, int64_t x0, uint32_t q)
 {
+    /* Four compares a word at once: lanes 0 and 2 (then 1 and 3) spread
+     * into 32-bit fields, where u + 65536 - q carries into bit 16 iff
+     * u >= q (q is 1..65535 here). */
+    const uint64_t spread = UINT64_C(0x0000FFFF0000FFFF), c = (65536u - q) * UINT64_C(0x100000001);
+    const uint64_t ones = UINT64_C(0x100000001);
     uint64_t block = (uint64_t)(x0 >> 2), bits = 0;
     for (unsigned j = 0; j < 16; j++) {
-        uint64_t h = jam_splitmix64(key, block + j + 1);
-        for (unsigned l = 0; l < 4; l++)
-            bits |= (uint64_t)(((h >> (16 * l)) & 0xFFFFu) < q) << (4 * j + l);
+        uint64_t h = mix(key, block + j + 1);
+        uint64_t even = ~(((h & spread) + c) >> 16) & ones;
+        uint64_t odd = ~((((h >> 16) & spread) + c) >> 16) & ones;
+        uint64_t nibble = (even & 1) | (odd & 1) << 1 | (even >> 32) << 2 | (odd >> 32) << 3;
+        bits |= nibble << (4 * j);
     }
     return bits;
 }
@@ -234,31 +252,96 @@ static uint64_t words_step(jam_nasch *s, uint64_t t)
 
 /* ---- the cars (any V) ------------------------------------------------- */
 
+/* What a car step needs besides the cars. */
+struct car_step {
+    uint64_t n, key;
+    int64_t origin;
+    uint64_t vmax;
+    uint32_t q, q0;          /* q0: a standing car's (q without slow-to-start) */
+};
+
+/* Car i of `count` whose next car is at `ahead` (no branches on the
+ * random numbers: they are unpredictable). */
+static inline uint64_t car_step_one(const struct car_step *c, uint64_t x, uint64_t ahead,
+                                    uint8_t v, uint64_t *x_next, uint8_t *v_next)
+{
+    uint64_t gap = ahead - x - 1 + (ahead <= x ? c->n : 0);
+    uint64_t w = v + 1u < c->vmax ? v + 1u : c->vmax;
+    w = w < gap ? w : gap;
+    uint32_t qq = v ? c->q : c->q0;
+    w -= (uint64_t)(w > 0 && u16_at(c->key, c->origin + (int64_t)x) < qq);
+    uint64_t np = x + w;
+    *x_next = np >= c->n ? np - c->n : np;
+    *v_next = (uint8_t)w;
+    return w;
+}
+
+#if JAM_ISA_DISPATCH
+/* Eight cars at once, those whose next car is in the array (i + 1 < m):
+ * the gaps, the speeds and the same generator in 64-bit lanes. */
+JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint64_t *pos,
+                                            const uint8_t *v, uint64_t *pos_next,
+                                            uint8_t *v_next, size_t count, uint64_t *moves)
+{
+    const __m512i one = _mm512_set1_epi64(1), n = _mm512_set1_epi64((long long)c->n);
+    const __m512i vmax = _mm512_set1_epi64((long long)c->vmax);
+    const __m512i gamma = _mm512_set1_epi64((long long)GAMMA);
+    const __m512i key = _mm512_set1_epi64((long long)c->key);
+    const __m512i origin = _mm512_set1_epi64(c->origin);
+    const __m512i q = _mm512_set1_epi64(c->q), q0 = _mm512_set1_epi64(c->q0);
+    const __m512i low16 = _mm512_set1_epi64(0xFFFF), three = _mm512_set1_epi64(3);
+    __m512i sum = _mm512_setzero_si512();
+    size_t i = 0;
+    for (; i + 8 <= count; i += 8) {
+        __m512i x = _mm512_loadu_si512(pos + i), a = _mm512_loadu_si512(pos + i + 1);
+        __m512i gap = _mm512_sub_epi64(_mm512_sub_epi64(a, x), one);
+        gap = _mm512_mask_add_epi64(gap, _mm512_cmple_epu64_mask(a, x), gap, n);
+        __m512i vv = _mm512_cvtepu8_epi64(_mm_loadl_epi64((const __m128i *)(v + i)));
+        __m512i w = _mm512_min_epu64(_mm512_min_epu64(_mm512_add_epi64(vv, one), vmax), gap);
+        __m512i site = _mm512_add_epi64(x, origin);
+        __m512i block = _mm512_add_epi64(_mm512_srai_epi64(site, 2), one);
+        __m512i z = _mm512_add_epi64(key, _mm512_mullo_epi64(block, gamma));
+        z = mix512(z);
+        __m512i lane = _mm512_slli_epi64(_mm512_and_si512(site, three), 4);
+        __m512i u = _mm512_and_si512(_mm512_srlv_epi64(z, lane), low16);
+        __m512i qq = _mm512_mask_blend_epi64(_mm512_cmpeq_epi64_mask(vv, _mm512_setzero_si512()),
+                                             q, q0);
+        __mmask8 brake = _mm512_cmplt_epu64_mask(u, qq) &
+                         _mm512_cmpgt_epu64_mask(w, _mm512_setzero_si512());
+        w = _mm512_mask_sub_epi64(w, brake, w, one);
+        __m512i np = _mm512_add_epi64(x, w);
+        np = _mm512_mask_sub_epi64(np, _mm512_cmpge_epu64_mask(np, n), np, n);
+        _mm512_storeu_si512(pos_next + i, np);
+        _mm_storel_epi64((__m128i *)(v_next + i), _mm512_cvtepi64_epi8(w));
+        sum = _mm512_add_epi64(sum, w);
+    }
+    *moves += (uint64_t)_mm512_reduce_add_epi64(sum);
+    return i;
+}
+#endif
+
 static uint64_t cars_step(jam_nasch *s, uint64_t t)
 {
     const size_t m = s->m;
-    const uint64_t n = s->n, key = step_key(s->params.seed, t);
-    const unsigned vmax = s->params.vmax;
-    const uint32_t q = s->q, q0 = s->params.slow_to_start ? s->q0 : s->q;
+    const struct car_step c = {
+        .n = s->n, .key = step_key(s->params.seed, t), .origin = s->origin,
+        .vmax = s->params.vmax, .q = s->q, .q0 = s->params.slow_to_start ? s->q0 : s->q,
+    };
     const uint64_t *pos = s->pos;
     const uint8_t *v = s->v;
     uint64_t moves = 0;
-    for (size_t i = 0; i < m; i++) {
-        uint64_t ahead = i + 1 < m ? pos[i + 1] : pos[0];
-        uint64_t gap = ahead > pos[i] ? ahead - pos[i] - 1 : ahead + n - pos[i] - 1;
-        unsigned w = v[i] < vmax ? v[i] + 1u : vmax;
-        if (w > gap)
-            w = (unsigned)gap;
-        if (w) {
-            uint32_t qq = v[i] ? q : q0;
-            if (qq && u16_at(key, s->origin + (int64_t)pos[i]) < qq)
-                w--;
-        }
-        uint64_t np = pos[i] + w;
-        s->pos_next[i] = np >= n ? np - n : np;
-        s->v_next[i] = (uint8_t)w;
-        moves += w;
-    }
+    size_t i = 0;
+    if (m == 0)
+        return 0;
+#if JAM_ISA_DISPATCH
+    if (jam_isa_active() == JAM_ISA_AVX512)
+        i = cars_avx512(&c, pos, v, s->pos_next, s->v_next, m - 1, &moves);
+#endif
+    for (; i + 1 < m; i++)
+        moves += car_step_one(&c, pos[i], pos[i + 1], v[i], &s->pos_next[i], &s->v_next[i]);
+    /* The last car's next is the first, round the ring. */
+    moves += car_step_one(&c, pos[m - 1], pos[0], v[m - 1], &s->pos_next[m - 1],
+                          &s->v_next[m - 1]);
     return moves;
 }
 

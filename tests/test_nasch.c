@@ -4,8 +4,9 @@
  * numbers from the generator's documentation, not the library's code:
  *  - the generator itself, at sites either side of 0 and across words;
  *  - rings of 1 to 300 sites, V = 1..20, p from 0 to 1, with and without
- *    slow-to-start, every step's cars, speeds, moves and movers, through
- *    both kernels at V = 1 (the words and the cars);
+ *    slow-to-start, standing or moving at the start, every step's cars,
+ *    speeds, moves and movers, through both kernels at V = 1 (the words
+ *    and the cars), and each vector width of each;
  *  - windows of the line against the oracle on a ring wide enough that its
  *    wrap never reaches them, at origins that are not multiples of 64;
  *  - jam_sim's frames and observables against the same oracle.
@@ -164,6 +165,11 @@ static void test_rings(void)
         p.vmax = 1;
         p.p = 0.45;
         compare_run(&p, 1000, 0.5, 100, false, 64);
+        p.vmax = 5;
+        p.slow_to_start = true;
+        p.p0 = 0.7;
+        compare_run(&p, 1003, 0.3, 100, false, -64);
+        p.slow_to_start = false;
     }
     jam_isa_limit(best);
     /* A model that is not one. */
