@@ -513,8 +513,12 @@ void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t co
 {
     peek(s, t);
     if (s->cars) {
-        for (size_t k = 0; k < count && k < s->m; k++)
-            disp[k] = s->v_next[(s->head + k) % s->m];
+        /* Site order: the cars from the head on, then those before it. */
+        size_t k = 0;
+        for (size_t i = s->head; i < s->m && k < count; i++)
+            disp[k++] = s->v_next[i];
+        for (size_t i = 0; i < s->head && k < count; i++)
+            disp[k++] = s->v_next[i];
         return;
     }
     size_t k = 0;

@@ -152,6 +152,8 @@ row('wrap-64-road', ['print', '--model', 'road2d', '-N', '4294967296', '-K', '42
                      '--init', P], 2, r"-K: a 4294967296 x 4294967296 road needs .* memory")
 row('memory-ring', ['print', '--init', P, '-N', '1000000000000'], 2,
     r"more than this machine's .* of memory")
+row('memory-nasch', ['print', '--model', 'nasch', '--init', 'random:rho=0.5', '-N',
+                     '400000000000'], 2, r"more than this machine's .* of memory")
 row('png-over-side', ['diagram', '--init', P, '-N', '100', '--width', '2147483648', '-o',
                       'd.png'], 2, r"--width: '2147483648' is too large \(at most 2147483647\)")
 row('png-over-height', ['diagram', '--init', P, '-N', '10', '--steps', '1000000',
@@ -221,6 +223,19 @@ for label, init in (('empty', '0000'), ('full', '1111'), ('n1-empty', '0'), ('n1
             leaves=['t.csv'], check=lambda: all(
                 r['moves'] == '0' and r['m'] == '4' for r in csv_rows('t.csv')[0]) and
             len(csv_rows('t.csv')[0]) >= 1)
+# The random model on the same rings: nothing can move, whatever it draws.
+for label, init in (('empty', '0000'), ('full', '1111'), ('n1-empty', '0'), ('n1-full', '1')):
+    speeds = init.replace('0', '.').replace('1', '0')
+    row(f'{label}-nasch-print', ['print', '--model', 'nasch', '--vmax', '3', '--p', '0.5',
+                                 '--init', init, '--steps', '3', '-o', 'p.txt'],
+        leaves=['p.txt'], check=lambda speeds=speeds: open('p.txt').read() == ''.join(
+            f'{speeds}  t={i}\n' for i in range(4)))
+    row(f'{label}-nasch-stats', ['stats', '--model', 'nasch', '--init', init, '--steps', '3',
+                                 '-o', 's.csv'], leaves=['s.csv'],
+        check=lambda: (lambda rows, notes: len(rows) == 4 and
+                       all(r['moves'] == '0' for r in rows) and
+                       float(notes['mean_velocity']) == 0 and notes['period'] == '')(
+                           *csv_rows('s.csv')))
 row('empty-road', ['stats', '--model', 'road2d', '--init', '000/000', '--steps', '2', '-o',
                    's.csv'], leaves=['s.csv'],
     check=lambda: [(r['t'], r['m'], r['moves'], r['lane_left'], r['lane_right'])

@@ -319,9 +319,24 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                                 "N=%llu", (long long)run->tracer_start[i],
                                 (unsigned long long)run->sites);
     }
-    uint64_t need = (uint64_t)bytes * rings_needed;
+    /* The random model: its movers and, at V = 1, who moved (three words
+     * a word); at V > 1 the cars themselves, 18 bytes each (a position and
+     * a speed, now and next), as many as the spec says or one a site. */
+    uint64_t cars = 0;
+    if (run->nasch) {
+        rings_needed += 3;
+        double rho = 1;
+        uint64_t held = bytes * 8;
+        if (run->init.kind == JAM_INIT_RANDOM_M)
+            rho = (double)run->init.m / (double)run->sites;
+        else if (!jam_init_line_density(&run->init, &rho))
+            rho = 1;
+        if (run->nasch_params.vmax > 1)
+            cars = (uint64_t)((double)held * (rho < 1 ? rho : 1) * 1.05) + 64;
+    }
+    uint64_t need = (uint64_t)bytes * rings_needed + 18 * cars;
     uint64_t have = physical_memory();
-    if (have && (need / rings_needed != bytes || need > have))
+    if (have && (need / rings_needed < bytes || need > have))
         return cli_fail(CLI_USAGE, run->line ? "--window" : "-N",
                         "N=%llu needs %llu MiB of state, more than this "
                         "machine's %llu MiB of memory",
