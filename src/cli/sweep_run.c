@@ -147,7 +147,7 @@ void sweep_random_mean(const struct sweep *sw, size_t d, struct sweep_mean *out)
 {
     size_t k = (size_t)sw->seeds;
     const struct jam_sweep_random *r = &sw->random_results[d * k];
-    double *x = malloc(4 * k * sizeof *x);
+    double *x = calloc(4 * k + 4, sizeof *x);
     *out = (struct sweep_mean){ .velocity = NAN, .velocity_se = NAN, .flow = NAN,
                                 .flow_se = NAN, .forward = NAN, .forward_se = NAN,
                                 .backward = NAN, .backward_se = NAN };
