@@ -357,11 +357,8 @@ static enum jam_status fig_end(jam_sink *base)
         snprintf(tlabel, sizeof tlabel, "time t \xe2\x88\x92 %llu", (unsigned long long)t0);
     jam_figure_text(cr, 0, 0, tlabel, 0.5, 0.5);
     cairo_restore(cr);
-    if (s->title) {
-        cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
-        jam_figure_text(cr, left + w / 2, 4, s->title, 0.5, 0);
-        cairo_set_font_size(cr, FIGURE_FONT_PT);
-    }
+    if (s->title)
+        jam_figure_title(cr, left + w / 2, 4, s->title);
 
     /* The legend, one line under the axis label. */
     const struct style_palette *p = jam_palette_of(s->opt->style);

@@ -89,3 +89,23 @@ enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *f
     return JAM_OK;
 }
 
+
+void jam_figure_title(cairo_t *cr, double x, double y, const char *s)
+{
+    const double margin = 4, room = FIGURE_WIDTH_PT - 2 * margin;
+    double size = FIGURE_FONT_PT + 1;
+    cairo_set_font_size(cr, size);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s, &e);
+    if (e.width > room) {
+        size *= room / e.width;
+        cairo_set_font_size(cr, size);
+        cairo_text_extents(cr, s, &e);
+    }
+    if (x - e.width / 2 < margin)
+        x = margin + e.width / 2;
+    if (x + e.width / 2 > FIGURE_WIDTH_PT - margin)
+        x = FIGURE_WIDTH_PT - margin - e.width / 2;
+    jam_figure_text(cr, x, y, s, 0.5, 0);
+    cairo_set_font_size(cr, FIGURE_FONT_PT);
+}

@@ -29,6 +29,9 @@ enum jam_status jam_figure_surface_finish(cairo_surface_t *surface, enum jam_fig
 
 /* Text at (x, y) aligned by (ax, ay): 0 left/top, 0.5 centre, 1 right/bottom. */
 void jam_figure_text(cairo_t *cr, double x, double y, const char *s, double ax, double ay);
+/* A title centred at x, its top at y, in FIGURE_FONT_PT + 1; one wider
+ * than the page (less a margin) is set smaller, and kept on the page. */
+void jam_figure_title(cairo_t *cr, double x, double y, const char *s);
 /* A tick step of 1, 2 or 5 times a power of ten, about five in the span. */
 double jam_figure_tick_step(double span);
 void jam_figure_format_tick(char *buf, size_t len, double v, double step);

@@ -251,10 +251,8 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
     cairo_set_source_rgb(cr, 0, 0, 0);
     if (plot->xlabel)
         jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
-    if (plot->title) {
-        cairo_set_font_size(cr, FIGURE_FONT_PT + 1);
-        jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title, 0.5, 0);
-    }
+    if (plot->title)
+        jam_figure_title(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title);
     cairo_destroy(cr);
     return jam_figure_surface_finish(surface, format, fp, why, why_len);
 }

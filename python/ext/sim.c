@@ -515,6 +515,18 @@ static PyObject *get_speeds(SimObject *self, void *closure)
     return a;
 }
 
+static PyObject *get_params(SimObject *self, void *closure)
+{
+    (void)closure;
+    const struct jam_nasch_params *np = self->sim ? jam_sim_nasch(self->sim) : NULL;
+    if (!np)
+        Py_RETURN_NONE;
+    PyObject *p0 = np->slow_to_start ? PyFloat_FromDouble(np->p0) : Py_NewRef(Py_None);
+    return Py_BuildValue("{s:I,s:d,s:N,s:K,s:O}", "vmax", np->vmax, "p", np->p, "p0", p0,
+                         "seed", (unsigned long long)np->seed, "init_speed_max",
+                         np->start_moving ? Py_True : Py_False);
+}
+
 static PyObject *get_t(SimObject *self, void *closure)
 {
     (void)closure;
@@ -584,6 +596,9 @@ static PyGetSetDef getset[] = {
     { "K", (getter)get_k, NULL, "Rows: 1 for the one-lane models.", NULL },
     { "m", (getter)get_m, NULL, "Particles.", NULL },
     { "model", (getter)get_model, NULL, "'slow', 'speedy', 'road2d' or 'nasch'.", NULL },
+    { "random", (getter)get_params, NULL,
+      "The random model's parameters as a dict (vmax, p, p0, seed, init_speed_max),\n"
+      "None for the deterministic models.", NULL },
     { "speeds", (getter)get_speeds, NULL,
       "The random model: each site's car's speed now, a new numpy uint8 array of\n"
       "shape (N,), 0 where there is no car (use state to tell); None otherwise.", NULL },

@@ -104,6 +104,15 @@ class Sim(_jamscope.Sim):
 
     def _default_title(self):
         m, n, k = self.m, self.N, self.K
+        if self.random:  # as the CLI's titles name the random model
+            r = self.random
+            name = f"nasch V={r['vmax']} p={r['p']:g}"
+            if r["p0"] is not None:
+                name += f" p0={r['p0']:g}"
+            if self.lattice == "line":
+                a, b = self.window
+                return f"{name}, sites {a}..{b} of the line"
+            return f"{name}, N = {n}, m = {m}, rho = {m / n:.3g}"
         if self.model == "road2d":
             return f"road2d, N = {n}, K = {k}, m = {m}, rho = {m / (n * k):.3g}"
         if self.lattice == "line":

@@ -92,3 +92,20 @@ def test_bad_parameters(kw, match):
 def test_sweep_needs_steps():
     with pytest.raises(ValueError, match="steps"):
         jamscope.sweep(model="nasch", N=100, densities=[0.2])
+
+
+def test_params_and_title(cli, tmp_path):
+    sim = jamscope.Sim(model="nasch", N=300, init="random:m=60,seed=1", vmax=5, p=0.25, p0=0.5)
+    assert sim.random == dict(vmax=5, p=0.25, p0=0.5, seed=1, init_speed_max=False)
+    assert jamscope.Sim(model="slow", init="0101").random is None
+    # The CLI's figure title, read back from its PDF.
+    pdf = tmp_path / "d.pdf"
+    cli("diagram", "--axes", "--model", "nasch", "--vmax", 5, "--p", 0.25, "--p0", 0.5,
+        "--init", "random:m=60,seed=1", "-N", 300, "--steps", 5, "-o", pdf)
+    import shutil
+    import subprocess
+    if shutil.which("pdftotext"):
+        text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True,
+                              text=True).stdout
+        assert sim._default_title() in text
+    assert sim._default_title() == "nasch V=5 p=0.25 p0=0.5, N = 300, m = 60, rho = 0.2"
