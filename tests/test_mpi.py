@@ -20,18 +20,23 @@ flags = ['--oversubscribe'] + (['--allow-run-as-root'] if os.geteuid() == 0 else
 bad = 0
 with tempfile.TemporaryDirectory() as d:
     os.chdir(d)
-    subprocess.run([J] + A + ['-o', 'plain.csv'], check=True)
-    subprocess.run([J] + A + ['-o', 'plain.svg'], check=True)
-    for n in (1, 2, 3):
-        for ext in ('csv', 'svg') if n == 3 else ('csv',):
-            out = f'mpi{n}.{ext}'
-            p = subprocess.run([MPIRUN] + flags + ['-n', str(n), J] + A + ['-o', out],
-                               capture_output=True, text=True)
-            same = p.returncode == 0 and open(out, 'rb').read() == open('plain.' + ext, 'rb').read()
-            print(('ok  ' if same else 'FAIL') + f' mpirun -n {n}: {out} is the plain run\'s')
-            if not same:
-                print(p.stdout, p.stderr)
-                bad += 1
+    # The random model too: its numbers do not depend on the ranks.
+    R = ['sweep', '--model', 'nasch', '-N', '2000', '--densities', '0.05:0.65:0.1', '--seeds',
+         '3', '-T', '400', '--tracer']
+    for name, args in (('det', A), ('rand', R)):
+        subprocess.run([J] + args + ['-o', f'plain-{name}.csv'], check=True)
+        subprocess.run([J] + args + ['-o', f'plain-{name}.svg'], check=True)
+        for n in (1, 2, 3):
+            for ext in ('csv', 'svg') if n == 3 else ('csv',):
+                out = f'mpi{n}-{name}.{ext}'
+                p = subprocess.run([MPIRUN] + flags + ['-n', str(n), J] + args + ['-o', out],
+                                   capture_output=True, text=True)
+                same = p.returncode == 0 and \
+                    open(out, 'rb').read() == open(f'plain-{name}.{ext}', 'rb').read()
+                print(('ok  ' if same else 'FAIL') + f' mpirun -n {n}: {out} is the plain run\'s')
+                if not same:
+                    print(p.stdout, p.stderr)
+                    bad += 1
     left = sorted(f for f in os.listdir('.') if 'partial' in f or '.tmp.' in f)
     if left:
         print('FAIL files left:', left)

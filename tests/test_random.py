@@ -187,7 +187,7 @@ def test_bad_input():
          "pattern:01", "--start", "3"],
         ["sweep", "--model", "nasch", "-N", "100", "--densities", "0.1:0.2:0.1", "-o", "-"],
         ["sweep", "--model", "nasch", "-N", "100", "--densities", "0.1:0.2:0.1", "-T", "9",
-         "--shard", "1/2", "-o", "-"],
+         "--warmup", "10", "-o", "-"],
         ["sweep", "--p", "0.3", "-N", "100", "--densities", "0.1:0.2:0.1", "-o", "-"],
         ["sweep", "-N", "100", "--densities", "0.1:0.2:0.1", "--warmup", "3", "-o", "-"],
         ["plot", "variational", "--model", "nasch", "-o", "-"],

@@ -107,4 +107,33 @@ with tempfile.TemporaryDirectory() as d:
     check(p.returncode == 2 and 'x.csv.partial: left by a different sweep' in p.stderr,
           'a partial file of another sweep is refused')
 
+    # The random model: its points sharded, merged and resumed are one run's
+    # (the generator is a function of the seed, step and site alone).
+    R = ['--model', 'nasch', '--vmax', '4', '--p', '0.3', '-N', '400', '--densities',
+         '0.05:0.65:0.1', '--seeds', '3', '-T', '300', '--tracer']
+    run('sweep', *R, '-o', 'rand.csv')
+    whole = open('rand.csv').read()
+    for n in (2, 5):
+        for i in range(1, n + 1):
+            run('sweep', *R, '--shard', f'{i}/{n}', '-o', f'r{n}-{i}.csv')
+        run('sweep', '--merge', *[f'r{n}-{i}.csv' for i in range(n, 0, -1)], '-o', f'rm{n}.csv')
+        check(open(f'rm{n}.csv').read() == whole,
+              f'random: {n} shards merged are the unsharded CSV')
+    run('sweep', '--merge', *[f'r2-{i}.csv' for i in (1, 2)], '-o', 'rm2.svg')
+    run('sweep', *R, '-o', 'rand.svg')
+    check(open('rm2.svg').read() == open('rand.svg').read(), 'random: the merged plot is the plot')
+    run('sweep', *R[:5], '0.4', *R[6:], '--shard', '2/2', '-o', 'rother.csv')
+    refused(['r2-1.csv', 'rother.csv'], r'rother.csv: a shard of another sweep',
+            'random: a shard with another p')
+    lines = open('r5-3.csv').read().splitlines()
+    with open('rres.csv.partial', 'w') as f:
+        f.write(lines[0].replace('# jamscope sweep shard 3/5: ',
+                                 '# jamscope sweep partial: shard 3/5 ') + '\n')
+        for r, row in enumerate(lines[2:4]):
+            f.write(f'{5 * r + 2}\t{row}\n')
+        f.write('12\t0.25,1,2.0')  # torn
+    p = run('sweep', *R, '--shard', '3/5', '-o', 'rres.csv')
+    check('resumed 2 of' in p.stdout and open('rres.csv').read() == open('r5-3.csv').read(),
+          f'random: a resumed shard writes the same CSV ({p.stdout.strip()})')
+
 sys.exit(1 if fails else 0)

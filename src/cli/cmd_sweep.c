@@ -33,8 +33,9 @@ static const char help[] =
     "error), with --tracer also tracer_forward,tracer_forward_se,\n"
     "tracer_backward,tracer_backward_se (mean jump a step after T0, from\n"
     "site 0); the plot draws the means with error bars, and the literature's\n"
-    "exact curve where there is one (V = 1, or p = 0).  Random sweeps are\n"
-    "neither sharded nor resumed.\n\n"
+    "exact curve where there is one (V = 1, or p = 0).  Shards (and their\n"
+    "merge), resumed runs and MPI ranks hold a random sweep's points, one\n"
+    "a row (rho,seed,velocity,...), and give the same numbers as one run.\n\n"
     "  --model slow|speedy|road2d|nasch  the model (default slow)\n"
     "  --vmax V, --p P, --p0 P0  nasch's speed limit and braking (default\n"
     "                       5 and 0.25; see jamscope print --help)\n"
@@ -238,23 +239,13 @@ static int write_random_plot(FILE *fp, enum jam_figure_format format, const stru
 }
 #endif
 
-/* The random model's sweep: every point on threads, then a row (or a
- * plotted point) a density. */
-static int random_sweep(struct sweep *sw, const char *output, const char *densities,
-                        enum cli_format file_format, bool warmup_given, uint64_t shard,
-                        bool merge)
+/* What a random sweep needs besides the others' options. */
+static int random_checks(struct sweep *sw, bool warmup_given)
 {
-    if (shard || merge)
-        return cli_fail(CLI_USAGE, shard ? "--shard" : "--merge", "random sweeps run whole "
-                        "(on threads); --shard and --merge are the deterministic sweeps'");
     if (sw->road)
         return cli_fail(CLI_USAGE, "--model", "one model at a time");
     if (sw->model.dual)
         return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
-    if (!sw->n)
-        return cli_fail(CLI_USAGE, "-N", "give the ring size");
-    if (!densities)
-        return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
     if (!sw->steps)
         return cli_fail(CLI_USAGE, "--steps", "the random model has no periodic regime: give "
                         "the steps to run (-T T)");
@@ -263,41 +254,18 @@ static int random_sweep(struct sweep *sw, const char *output, const char *densit
     if (sw->warmup > sw->steps)
         return cli_fail(CLI_USAGE, "--warmup", "T0=%llu is past T=%llu",
                         (unsigned long long)sw->warmup, (unsigned long long)sw->steps);
-    int rc = sweep_parse_densities(sw, densities);
-    if (rc == CLI_OK)
-        rc = sweep_run(sw);
-    if (rc != CLI_OK) {
-        sweep_free(sw);
-        return rc;
+    return CLI_OK;
+}
+
+/* A random sweep's CSV: a row a density, the means over the seeds. */
+static void write_random_csv(FILE *fp, const struct sweep *sw)
+{
+    fputs(sweep_random_csv_header(sw), fp);
+    for (size_t d = 0; d < sw->rho_count; d++) {
+        char row[512];
+        sweep_random_row(sw, d, row, sizeof row);
+        fprintf(fp, "%s\n", row);
     }
-    struct cli_output out;
-    if ((rc = cli_output_open(&out, output)) != CLI_OK) {
-        sweep_free(sw);
-        return rc;
-    }
-    bool ok = true;
-    if (file_format == CLI_FORMAT_CSV) {
-        fputs(sweep_random_csv_header(sw), out.fp);
-        for (size_t d = 0; d < sw->rho_count; d++) {
-            char row[512];
-            sweep_random_row(sw, d, row, sizeof row);
-            fprintf(out.fp, "%s\n", row);
-        }
-    } else {
-#if JAM_HAS_CAIRO
-        char title[128], p0[32] = "";
-        if (sw->nasch.slow_to_start)
-            snprintf(p0, sizeof p0, " p0=%g", sw->nasch.p0);
-        snprintf(title, sizeof title, "nasch V=%u p=%g%s, N = %zu, %llu seed%s", sw->nasch.vmax,
-                 sw->nasch.p, p0, sw->n, (unsigned long long)sw->seeds,
-                 sw->seeds == 1 ? "" : "s");
-        ok = write_random_plot(out.fp, (enum jam_figure_format)cli_figure_format(file_format),
-                               sw, title) == CLI_OK;
-#endif
-    }
-    rc = cli_output_close(&out, ok);
-    sweep_free(sw);
-    return ok ? rc : CLI_FAILED;
 }
 
 /* Whether point i is this run's: all of them, or shard I/N's. */
@@ -486,8 +454,8 @@ int cmd_sweep(int argc, char **argv)
     if (warmup_given && !sw.random)
         return cli_fail(CLI_USAGE, "--warmup", "time averages are the random model's; the "
                         "others are measured in their periodic regime");
-    if (sw.random)
-        return random_sweep(&sw, output, densities, file_format, warmup_given, shard, merge);
+    if (sw.random && !merge && (rc = random_checks(&sw, warmup_given)) != CLI_OK)
+        return rc;
     if (!sw.road && (k_given || lanes_given))
         return cli_fail(CLI_USAGE, k_given ? "-K" : "--lane-change", "rows and lane changes "
                         "need --model road2d");
@@ -521,8 +489,10 @@ int cmd_sweep(int argc, char **argv)
             return rc;
         total = sweep_points(&sw);
         sw.results = calloc(total ? total : 1, sizeof *sw.results);
+        if (sw.random)
+            sw.random_results = calloc(total ? total : 1, sizeof *sw.random_results);
         skip = calloc(total ? total : 1, 1);
-        if (!sw.results || !skip)
+        if (!sw.results || !skip || (sw.random && !sw.random_results))
             return finish(cli_fail(CLI_FAILED, "sweep", "out of memory"), &sw, &progress, false,
                           rows, total, skip);
         /* A shard leaves out the other shards' points. */
@@ -565,7 +535,7 @@ int cmd_sweep(int argc, char **argv)
              * holds every point now). */
             rows = calloc(total ? total : 1, sizeof *rows);
             for (size_t i = 0; rows && i < total; i++) {
-                char row[256];
+                char row[512];
                 if (!in_shard(i, shard, shards))
                     continue;
                 sweep_format_row(&sw, i, row, sizeof row);
@@ -580,7 +550,10 @@ int cmd_sweep(int argc, char **argv)
     if ((rc = cli_output_open(&out, output)) != CLI_OK)
         return finish(rc, &sw, &progress, false, rows, total, skip);
     bool ok = rows != NULL;
-    if (csv) {
+    if (csv && sw.random && !shard) {
+        if (ok)
+            write_random_csv(out.fp, &sw);
+    } else if (csv) {
         /* A shard's CSV starts with the line --merge checks it by. */
         if (shard)
             fprintf(out.fp, "# jamscope sweep shard %llu/%llu: %s\n", (unsigned long long)shard,
@@ -591,8 +564,15 @@ int cmd_sweep(int argc, char **argv)
                 fprintf(out.fp, "%s\n", rows[i] ? rows[i] : "");
     } else {
 #if JAM_HAS_CAIRO
-        char title[96];
-        if (sw.road)
+        char title[128];
+        if (sw.random) {
+            char p0[32] = "";
+            if (sw.nasch.slow_to_start)
+                snprintf(p0, sizeof p0, " p0=%g", sw.nasch.p0);
+            snprintf(title, sizeof title, "nasch V=%u p=%g%s, N = %zu, %llu seed%s",
+                     sw.nasch.vmax, sw.nasch.p, p0, sw.n, (unsigned long long)sw.seeds,
+                     sw.seeds == 1 ? "" : "s");
+        } else if (sw.road)
             snprintf(title, sizeof title, "road2d%s, N = %zu, K = %zu, %s, %llu seed%s",
                      sw.model.dual ? " (dual)" : "", sw.n, sw.ks[0],
                      sweep_lane_name(sw.lanes[0]), (unsigned long long)sw.seeds,
@@ -601,7 +581,8 @@ int cmd_sweep(int argc, char **argv)
             snprintf(title, sizeof title, "%s%s, N = %zu, %llu seed%s",
                      jam_rule_name(sw.model.rule), sw.model.dual ? " (dual)" : "", sw.n,
                      (unsigned long long)sw.seeds, sw.seeds == 1 ? "" : "s");
-        ok = write_plot(out.fp, format, &sw, title) == CLI_OK;
+        ok = (sw.random ? write_random_plot(out.fp, format, &sw, title)
+                        : write_plot(out.fp, format, &sw, title)) == CLI_OK;
 #endif
     }
     rc = cli_output_close(&out, ok);

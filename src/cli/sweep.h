@@ -56,6 +56,9 @@ void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len);
 /* Reads back the velocity and m of a row (for plots of merged or resumed
  * sweeps); false if the row is not one of this sweep's. */
 bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r);
+/* Point i's result from its row: sweep_parse_row's, or a random point's
+ * whole result (its numbers written to be read back exactly). */
+bool sweep_read_row(struct sweep *sw, size_t i, const char *row);
 
 /* Runs every point but the skipped ones; CLI_OK or CLI_FAILED (printed).
  * The results do not depend on the number of threads.  sw->results must

@@ -23,13 +23,12 @@ int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip
     return CLI_OK;
 }
 
-int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
+/* Rank 0 gets every rank's points of an array of `total` results of
+ * `rsize` bytes each (point i on rank i mod size). */
+static int gather(const struct sweep_mpi *mpi, void *base, size_t rsize, size_t total)
 {
-    if (mpi->size == 1)
-        return CLI_OK;
-    /* Each rank's points, in order, as bytes (one binary on every rank). */
-    const size_t total = sweep_points(sw), p = (size_t)mpi->size;
-    const size_t rsize = sizeof *sw->results;
+    unsigned char *results = base;
+    const size_t p = (size_t)mpi->size;
     size_t mine = 0;
     for (size_t i = (size_t)mpi->rank; i < total; i += p)
         mine++;
@@ -47,7 +46,7 @@ int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
     }
     size_t k = 0;
     for (size_t i = (size_t)mpi->rank; i < total; i += p)
-        memcpy(send + rsize * k++, &sw->results[i], rsize);
+        memcpy(send + rsize * k++, results + i * rsize, rsize);
     size_t at = 0;
     for (size_t r = 0; r < p; r++) {
         size_t n = r < total ? (total - r + p - 1) / p : 0;
@@ -61,13 +60,25 @@ int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
         for (size_t r = 0; r < p; r++) {
             size_t n = (size_t)counts[r] / rsize;
             for (size_t j = 0; j < n; j++)
-                memcpy(&sw->results[j * p + r], recv + displs[r] + j * rsize, rsize);
+                memcpy(results + (j * p + r) * rsize, recv + displs[r] + j * rsize, rsize);
         }
     free(send);
     free(counts);
     free(displs);
     free(recv);
     return rc == MPI_SUCCESS ? CLI_OK : cli_fail(CLI_FAILED, "sweep", "MPI_Gatherv failed");
+}
+
+int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
+{
+    if (mpi->size == 1)
+        return CLI_OK;
+    /* Each rank's points, in order, as bytes (one binary on every rank). */
+    const size_t total = sweep_points(sw);
+    int rc = gather(mpi, sw->results, sizeof *sw->results, total);
+    if (rc == CLI_OK && sw->random)
+        rc = gather(mpi, sw->random_results, sizeof *sw->random_results, total);
+    return rc;
 }
 
 void sweep_mpi_end(struct sweep_mpi *mpi)

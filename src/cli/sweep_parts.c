@@ -23,18 +23,28 @@
 #include "cli.h"
 #include "sweep_parts.h"
 
-#define ROW_MAX 256
+#define ROW_MAX 512
 
 void sweep_identity(const struct sweep *sw, char *buf, size_t len)
 {
     int n = snprintf(buf, len,
                      "model=%s dual=%d N=%zu densities=%.17g+%.17g*%zu seeds=%llu steps=%llu "
                      "tracer=%d",
-                     sw->road ? "road2d" : jam_rule_name(sw->model.rule), sw->model.dual ? 1 : 0,
+                     sw->road ? "road2d" : sw->random ? "nasch" : jam_rule_name(sw->model.rule),
+                     sw->model.dual ? 1 : 0,
                      sw->n, sw->rhos[0], sw->rho_count > 1 ? sw->rhos[1] - sw->rhos[0] : 0.0,
                      sw->rho_count, (unsigned long long)sw->seeds,
                      (unsigned long long)sw->steps, sw->tracers ? 1 : 0);
     size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+    if (sw->random) {
+        /* The random model's parameters, p to the last bit. */
+        at += (size_t)snprintf(buf + at, len - at, " vmax=%u p=%.17g p0=%.17g sts=%d start=%d "
+                               "warmup=%llu", sw->nasch.vmax, sw->nasch.p, sw->nasch.p0,
+                               sw->nasch.slow_to_start ? 1 : 0,
+                               sw->nasch.start_moving ? 1 : 0,
+                               (unsigned long long)sw->warmup);
+        return;
+    }
     if (!sw->road)
         return;
     /* The road's variants: " K=1,2 lanes=left-first,none rows=closed". */
@@ -110,7 +120,7 @@ int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *
             errno = 0;
             unsigned long long i = strtoull(line, &end, 10);
             if (!tab || end != tab || errno || i >= total || p->rows[i] ||
-                !sweep_parse_row(sw, tab + 1, &sw->results[i]) || skip[i])
+                !sweep_read_row(sw, i, tab + 1) || skip[i])
                 continue; /* not a row of this sweep: computed again */
             if (!(p->rows[i] = strdup(tab + 1))) {
                 fclose(old);
@@ -243,8 +253,23 @@ static int sweep_from_identity(const char *identity, struct sweep *sw)
         !n || !count || !seeds || count > 1000000 || seeds > (1u << 20))
         return CLI_USAGE;
     sw->road = strcmp(model, "road2d") == 0;
-    if (!sw->road && jam_rule_from_name(model, &sw->model.rule) != JAM_OK)
+    sw->random = strcmp(model, "nasch") == 0;
+    if (sw->random) {
+        const char *r = strstr(identity, " vmax=");
+        int sts, start;
+        unsigned long long warmup;
+        jam_nasch_params_init(&sw->nasch);
+        if (!r || sscanf(r, " vmax=%u p=%lg p0=%lg sts=%d start=%d warmup=%llu",
+                         &sw->nasch.vmax, &sw->nasch.p, &sw->nasch.p0, &sts, &start,
+                         &warmup) != 6 ||
+            jam_nasch_check(&sw->nasch, NULL, 0) != JAM_OK)
+            return CLI_USAGE;
+        sw->nasch.slow_to_start = sts;
+        sw->nasch.start_moving = start;
+        sw->warmup = warmup;
+    } else if (!sw->road && jam_rule_from_name(model, &sw->model.rule) != JAM_OK) {
         return CLI_USAGE;
+    }
     sw->k_count = sw->lane_count = 1;
     sw->ks[0] = 1;
     sw->lanes[0] = JAM_LANE_LEFT_FIRST;
@@ -332,7 +357,9 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
     if (rc == CLI_OK) {
         rows = calloc(total ? total : 1, sizeof *rows);
         sw->results = calloc(total ? total : 1, sizeof *sw->results);
-        if (!rows || !sw->results)
+        if (sw->random)
+            sw->random_results = calloc(total ? total : 1, sizeof *sw->random_results);
+        if (!rows || !sw->results || (sw->random && !sw->random_results))
             rc = cli_fail(CLI_FAILED, "sweep", "out of memory");
     }
     for (size_t k = 0; rc == CLI_OK && k < count; k++) {
@@ -346,7 +373,7 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
         }
         for (size_t r = 0; r < p->row_count; r++) {
             size_t i = r * shards + (p->index - 1);
-            if (!sweep_parse_row(sw, p->rows[r], &sw->results[i])) {
+            if (!sweep_read_row(sw, i, p->rows[r])) {
                 rc = cli_fail(CLI_USAGE, p->path, "row %zu is not a row of this sweep", r + 1);
                 break;
             }

@@ -211,6 +211,12 @@ double sweep_velocity(const struct jam_sweep_result *r)
 
 const char *sweep_csv_header(const struct sweep *sw)
 {
+    /* A random sweep's points (shards, partial files); its CSV has a row
+     * a density (sweep_random_csv_header). */
+    if (sw->random)
+        return sw->tracers ? "rho,seed,velocity,flow,m,velocity_se,flow_se,tracer_forward,"
+                             "tracer_backward\n"
+                           : "rho,seed,velocity,flow,m,velocity_se,flow_se\n";
     if (sw->road)
         return "rho,seed,velocity,flow,transient,period,m,velocity_exact,K,lane_change\n";
     return sw->tracers ? "rho,seed,velocity,flow,transient,period,tracer_forward,"
@@ -220,6 +226,17 @@ const char *sweep_csv_header(const struct sweep *sw)
 
 void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
 {
+    if (sw->random) {
+        const struct jam_sweep_random *r = &sw->random_results[i];
+        int n = snprintf(buf, len, "%.17g,%llu,%.17g,%.17g,%llu,%.17g,%.17g", sweep_rho(sw, i),
+                         (unsigned long long)(1 + i % sw->seeds), r->velocity, r->flow,
+                         (unsigned long long)r->m, r->velocity_se, r->flow_se);
+        size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+        if (sw->tracers)
+            snprintf(buf + at, len - at, ",%.17g,%.17g", r->tracers ? r->tracer_forward : NAN,
+                     r->tracers ? r->tracer_backward : NAN);
+        return;
+    }
     const struct jam_sweep_result *r = &sw->results[i];
     double v = sweep_velocity(r);
     double cells = (double)sw->n * (double)sweep_k(sw, i);
@@ -276,6 +293,33 @@ bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_r
         m > sw->n * (sw->road ? sw->ks[sw->k_count - 1] : 1))
         return false;
     *r = (struct jam_sweep_result){ .m = m, .v_num = num, .v_den = den };
+    return true;
+}
+
+bool sweep_read_row(struct sweep *sw, size_t i, const char *row)
+{
+    if (!sw->random)
+        return sweep_parse_row(sw, row, &sw->results[i]);
+    struct jam_sweep_random r = { 0 };
+    double rho;
+    unsigned long long seed, m;
+    int at = 0;
+    if (sscanf(row, "%lg,%llu,%lg,%lg,%llu,%lg,%lg%n", &rho, &seed, &r.velocity, &r.flow, &m,
+               &r.velocity_se, &r.flow_se, &at) != 7 || fabs(rho - sweep_rho(sw, i)) > 1e-9 ||
+        seed != 1 + i % sw->seeds || m > sw->n)
+        return false;
+    r.m = m;
+    row += at;
+    if (sw->tracers) {
+        int more = 0;
+        if (sscanf(row, ",%lg,%lg%n", &r.tracer_forward, &r.tracer_backward, &more) != 2)
+            return false;
+        r.tracers = !isnan(r.tracer_forward);
+        row += more;
+    }
+    if (*row)
+        return false;
+    sw->random_results[i] = r;
     return true;
 }
 
