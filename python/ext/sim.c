@@ -162,7 +162,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
-                              "threads", "vmax", "p", "p0", "seed", NULL };
+                              "threads", "vmax", "p", "p0", "seed", "init_speed", NULL };
     const char *model = "slow", *init = NULL, *lattice = "ring", *rows = "closed",
                *lanes = "left-first";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
@@ -171,10 +171,11 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     unsigned long long start = 0;
     unsigned threads = 1;
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOO", kwlist, &model, &n_obj,
+    const char *init_speed = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOOz", kwlist, &model, &n_obj,
                                      &k_obj, &init, &lattice, &window, &tracers, &dual, &start,
                                      &rows, &lanes, &horizon, &tags, &threads, &vmax, &p, &p0,
-                                     &seed))
+                                     &seed, &init_speed))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -207,6 +208,15 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     bool road = strcmp(model, "road2d") == 0;
     if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
         return -1;
+    if (init_speed) {
+        /* The CLI's --init-speed 0|max: cars standing, or in free flow. */
+        if (strcmp(model, "nasch") != 0 ||
+            (strcmp(init_speed, "0") != 0 && strcmp(init_speed, "max") != 0)) {
+            PyErr_SetString(PyExc_ValueError, "init_speed: '0' or 'max', for model='nasch'");
+            return -1;
+        }
+        cfg.nasch.start_moving = strcmp(init_speed, "max") == 0;
+    }
     if (cfg.k && !road) {
         PyErr_SetString(PyExc_ValueError, "K: rows need model='road2d'");
         return -1;

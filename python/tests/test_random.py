@@ -109,3 +109,13 @@ def test_params_and_title(cli, tmp_path):
                               text=True).stdout
         assert sim._default_title() in text
     assert sim._default_title() == "nasch V=5 p=0.25 p0=0.5, N = 300, m = 60, rho = 0.2"
+
+
+def test_init_speed(cli):
+    kw = dict(N=100, init="random:rho=0.1,seed=3", vmax=5, p=0.2)
+    sim = jamscope.Sim(model="nasch", init_speed="max", **kw)
+    want = cli("print", "--model", "nasch", "--init-speed", "max", "--init", kw["init"], "-N", 100,
+               "--vmax", 5, "--p", 0.2).stdout.split()[0]
+    assert speed_row(sim.state, sim.speeds) == want and "5" in want
+    with pytest.raises(ValueError, match="init_speed"):
+        jamscope.Sim(model="nasch", init_speed="fast", **kw)
