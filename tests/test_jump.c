@@ -4,13 +4,17 @@
  * the slow model, its dual and the speedy model; random rings up to 300
  * sites and around 64k at huge t (10^12, 2^64 - 1, ...), checked through
  * the slow model's orbit (transient at most N, period dividing N:
- * Theorem 1D-th), so T^t = T^t' with t' = N + (t - N) mod N.
+ * Theorem 1D-th), so T^t = T^t' with t' = N + (t - N) mod N.  The
+ * stepping is the per-site oracle's (tests/oracle.c) up to 512 sites, the
+ * library's kernel (held against the oracle by test_kernels) on the big
+ * rings.
  */
 #include <stdlib.h>
 
 #include "expect.h"
 #include "jamscope_private.h"
 #include "jamscope.h"
+#include "oracle.h"
 
 static const struct jam_model models[] = {
     { JAM_RULE_SLOW, false }, { JAM_RULE_SLOW, true }, { JAM_RULE_SPEEDY, false },
@@ -25,6 +29,20 @@ static uint64_t next(void)
     return rng;
 }
 
+/* dst = T src by the oracle, site by site (the kernel past 512 sites). */
+static void ref_step(const struct jam_model *model, const jam_ring *src, jam_ring *dst)
+{
+    size_t n = jam_ring_sites(src);
+    if (n > 512) {
+        jam_model_step(model, src, dst);
+        return;
+    }
+    uint8_t x[512], y[512];
+    oracle_from_ring(src, x);
+    oracle_step(model, x, y, n, NULL);
+    oracle_to_ring(y, dst);
+}
+
 static void exhaustive(void)
 {
     unsigned long tried = 0;
@@ -37,7 +55,7 @@ static void exhaustive(void)
                     jam_ring_set(x, s, (c >> s) & 1);
                 jam_ring_copy(y, x);
                 for (uint64_t t = 1; t <= 2 * n + 2; t++) {
-                    jam_model_step(&models[mi], y, tmp);
+                    ref_step(&models[mi], y, tmp);
                     jam_ring_copy(y, tmp);
                     jam_ring_copy(z, x);
                     EXPECT(jam_model_jump(&models[mi], z, t) == JAM_OK, "jump failed");
@@ -72,7 +90,7 @@ static void huge_steps(size_t n, const struct jam_model *model)
         jam_ring *s = jam_ring_new(n), *tmp = jam_ring_new(n);
         jam_ring_copy(s, x);
         for (uint64_t i = 0; i < reduced; i++) {
-            jam_model_step(model, s, tmp);
+            ref_step(model, s, tmp);
             jam_ring_copy(s, tmp);
         }
         EXPECT(jam_ring_equal(a, s), "N=%zu t=%llu (reduced %llu) differs", n,
@@ -96,7 +114,7 @@ static jam_ring *stepped(const struct jam_model *model, const jam_ring *x, size_
     jam_ring *a = jam_ring_new(n), *tmp = jam_ring_new(n);
     jam_ring_copy(a, x);
     for (uint64_t i = 0; i < t; i++) {
-        jam_model_step(model, a, tmp);
+        ref_step(model, a, tmp);
         jam_ring_copy(a, tmp);
     }
     jam_ring_destroy(tmp);
