@@ -60,6 +60,8 @@ foreach fig : [['slow', '0011011100010', 'fig-1d-ex-a'],
 endforeach
 
 test('stats', python, args : [files('test_stats.py'), jamscope_exe], suite : 'cli')
+# The paper's rules on many words, from an independent script (tests/golden/).
+test('goldens', python, args : [files('test_goldens.py'), jamscope_exe, golden], suite : 'cli')
 # The random models: rule 184 at V = 1, p = 0; the literature's exact results.
 if cairo_dep.found()
   test('random', python, args : [files('test_random.py'), jamscope_exe], suite : 'cli',

@@ -54,6 +54,21 @@ MUTATIONS = [
      "dst->w[i] = ring_sites_word(src, 64 * (int64_t)i + steps);",
      "dst->w[i] = ring_sites_word(src, 64 * (int64_t)i + steps + (i + 1 == src->words));",
      "the speedy step reads the ring's last word one site too far round the wrap"),
+    ("nasch-brake-before-gap", "src/nasch.c",
+     "    w = w < gap ? w : gap;\n    uint32_t qq = v ? c->q : c->q0;\n"
+     "    w -= (uint64_t)(w > 0 && u16_at(c->key, c->origin + (int64_t)x) < qq);",
+     "    uint32_t qq = v ? c->q : c->q0;\n"
+     "    w -= (uint64_t)(w > 0 && u16_at(c->key, c->origin + (int64_t)x) < qq);\n"
+     "    w = w < gap ? w : gap;",
+     "the random model brakes before it slows to the gap (the scalar car kernel)"),
+    ("nasch-words-sts-swapped", "src/nasch.c",
+     "b = (s->moved[i] & b) | (~s->moved[i] & brakes(key, x0, s->q0));",
+     "b = (~s->moved[i] & b) | (s->moved[i] & brakes(key, x0, s->q0));",
+     "slow-to-start on the words gives p0 to the moving cars, p to the standing ones"),
+    ("nasch-lane-of-16", "src/nasch.c",
+     "return (uint32_t)(mix(key, block + 1) >> (16 * (unsigned)(x & 3))) & 0xFFFFu;",
+     "return (uint32_t)(mix(key, block + 1) >> (16 * (unsigned)(x & 1))) & 0xFFFFu;",
+     "a car reads the random number of the wrong site in its block of four"),
 ]
 
 
