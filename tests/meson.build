@@ -29,7 +29,7 @@ if png_dep.found()
 endif
 
 if osmesa_dep.found() and gif_dep.found() and png_dep.found()
-  test_anim = executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep])
+  test_anim = executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep, oracle_dep])
   test('animate', test_anim, args : [jamscope_exe], suite : 'cli', timeout : 300)
   # EGL's driver is dlopen'ed and unloaded: LeakSanitizer cannot name what
   # it keeps, so leak checking is off for this one test.

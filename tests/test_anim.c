@@ -3,9 +3,12 @@
  * and between them in a decoded PNG frame, the top row of the file the top
  * of the scene (the caption band), and a GIF round trip through giflib's
  * decoder: frame count, delays, the loop block, a power-of-two palette,
- * and every decoded frame equal to its PNG frame up to palette error.
+ * and every decoded frame equal to its PNG frame up to palette error;
+ * and every cell of seven frames of a ring against the per-site oracle
+ * (tests/oracle.c): empty, a moving car (blue) or a blocked one (red), for
+ * OSMesa and (test_anim JAMSCOPE egl) for EGL.
  *
- *   test_anim JAMSCOPE
+ *   test_anim JAMSCOPE [egl]
  */
 #include <gif_lib.h>
 #include <png.h>
@@ -19,6 +22,7 @@
 #include <unistd.h>
 
 #include "expect.h"
+#include "oracle.h"
 
 extern char **environ;
 
@@ -50,6 +54,49 @@ static uint8_t *read_png(const char *path, unsigned *w, unsigned *h)
 
 /* test_anim JAMSCOPE egl: the EGL backend draws what OSMesa draws (77,
  * skipped, where EGL was not built). */
+/* Frames t = 0..6 of a ring of ten sites drawn by `gl`, each cell's
+ * centre against the oracle's configuration at t: asphalt where it is
+ * empty, blue where the car moves next, red where it is blocked.  The
+ * layout is gl_sink.c's (see main).  77 when `gl` is not there. */
+static int cells_match_oracle(const char *jamscope, const char *dir, const char *gl)
+{
+    const char *init = "1101001110";
+    char pattern[160];
+    snprintf(pattern, sizeof pattern, "%s/%s%%03d.png", dir, gl);
+    char *argv[] = { (char *)jamscope, "animate", "--gl", (char *)gl, "--init", (char *)init,
+                     "--steps", "6", "--substeps", "1", "--size", "400x100", "-o", pattern,
+                     NULL };
+    int rc = run(argv);
+    if (rc == 2 && strcmp(gl, "egl") == 0)
+        return 77;
+    EXPECT(rc == 0, "%s: animate failed (%d)", gl, rc);
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    uint8_t x[10], y[10];
+    for (int i = 0; i < 10; i++)
+        x[i] = (uint8_t)(init[i] - '0');
+    for (int t = 0; t <= 6; t++) {
+        char path[200];
+        snprintf(path, sizeof path, "%s/%s%03d.png", dir, gl, t);
+        unsigned w, h;
+        uint8_t *px = read_png(path, &w, &h);
+        EXPECT(px && w == 400 && h == 100, "%s frame %d missing", gl, t);
+        for (int c = 0; px && w == 400 && h == 100 && c < 10; c++) {
+            const uint8_t *p = px + (59 * w + (unsigned)(8 + 38.4 * (c + 0.5))) * 3;
+            bool car = x[c], blocked = car && x[(c + 1) % 10];
+            bool red = p[0] > 150 && p[1] < 70 && p[2] < 70, blue = p[2] > 120 && p[0] < 90;
+            bool asphalt = p[0] > 60 && p[0] < 110 && abs(p[0] - p[2]) < 20;
+            EXPECT(blocked ? red : car ? blue : asphalt,
+                   "%s t=%d site %d: %s expected, pixel %d,%d,%d", gl, t, c,
+                   blocked ? "a blocked car" : car ? "a moving car" : "asphalt", p[0], p[1],
+                   p[2]);
+        }
+        free(px);
+        oracle_step(&slow, x, y, 10, NULL);
+        memcpy(x, y, sizeof x);
+    }
+    return failures ? 1 : 0;
+}
+
 static int egl_matches(const char *jamscope, const char *dir)
 {
     char a[160], b[160];
@@ -94,12 +141,15 @@ int main(int argc, char **argv)
         return 1;
     if (argc > 2 && strcmp(argv[2], "egl") == 0) {
         int rc = egl_matches(argv[1], dir);
+        if (rc == 0)
+            rc = cells_match_oracle(argv[1], dir, "egl");
         snprintf(path, sizeof path, "rm -rf %s", dir);
         if (system(path) != 0)
             return 1;
         return rc;
     }
     snprintf(pattern, sizeof pattern, "%s/f%%03d.png", dir);
+    cells_match_oracle(argv[1], dir, "osmesa");
 
     /* One frame of a ring of 10: a blocked car at 0, a moving one at 1. */
     char *one[] = { argv[1], "animate", "--init", "1100000000", "--size", "400x100",
