@@ -19,7 +19,8 @@
  *    sites compared at once (AVX-512: 32 16-bit lanes a compare);
  *  - any V on the cars themselves: positions and speeds in car order, the
  *    gap to the next car a subtraction.
- * Each is checked against the other at V = 1 (tests/test_nasch.c).
+ * Both are checked against a per-site oracle and each other at V = 1
+ * (tests/test_nasch.c).
  */
 #include <math.h>
 #include <stdio.h>
@@ -40,8 +41,9 @@ struct jam_nasch {
      * and the next step's movers (valid when `peeked`). */
     jam_ring *cur, *next;
     uint64_t *moved, *moved_next, *movers;
-    /* The cars: positions (ring sites) and speeds in car order; car `head`
-     * has the smallest position; disp is each car's next move. */
+    /* The cars: positions (ring sites) and speeds in car order, car `head`
+     * the one at the smallest position; the _next arrays hold the next
+     * step's (valid when `peeked`), so v_next is each car's next move. */
     size_t m, head;
     uint64_t *pos, *pos_next;
     uint8_t *v, *v_next;
