@@ -147,7 +147,7 @@ int main(int argc, char **argv)
     for (int isa = JAM_ISA_BASELINE; isa <= (int)best; isa++) {
         jam_isa_limit((enum jam_isa)isa);
         double r = rate_kernel(&p, ring) * (double)n1;
-        printf("  words, %-8s                  %10.3g   %6.1fx the per-site loop\n",
+        printf("  words, %-24s  %10.3g   %6.1fx the per-site loop\n",
                jam_isa_name((enum jam_isa)isa), r, r / oracle);
         words = r;
     }
@@ -155,12 +155,12 @@ int main(int argc, char **argv)
     for (double pp = 0; pp <= 0.76; pp += 0.25) {
         p.p = pp;
         double r = rate_kernel(&p, ring) * (double)n1;
-        printf("  words, %s, p = %.2f           %10.3g\n", jam_isa_name(best), pp, r);
+        printf("  words, %-7s p = %.2f          %10.3g\n", jam_isa_name(best), pp, r);
     }
     p.p = 0.25;
     p.slow_to_start = true;
     p.p0 = 0.5;
-    printf("  words, %s, p0 = 0.5 (slow-to-start) %6.3g\n", jam_isa_name(best),
+    printf("  words, %-7s p0 = 0.5, slow-to-start %.3g\n", jam_isa_name(best),
            rate_kernel(&p, ring) * (double)n1);
     p.slow_to_start = false;
     jam_ring_destroy(ring);
