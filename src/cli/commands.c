@@ -18,7 +18,7 @@ static const struct {
     { "diagram", cmd_diagram, "the space-time diagram: PNG, or a figure with --axes" },
     { "animate", cmd_animate, "the road as an animation (OpenGL): GIF or PNG frames" },
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
-    { "plot", cmd_plot, "the paper's plots: fundamental, tracer, variational, transient" },
+    { "plot", cmd_plot, "fundamental, tracer, variational, transient, hysteresis" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
     { "gallery", cmd_gallery, "render a gallery (gallery/README.md: the paper's figures)" },
 };
@@ -27,7 +27,8 @@ static void usage(FILE *fp)
 {
     fputs("usage: jamscope COMMAND [OPTIONS]   (jamscope COMMAND --help)\n\n"
           "Simulates the traffic models of M. Blank, \"Variational principles in\n"
-          "the analysis of traffic flows\" (2000).\n\ncommands:\n", fp);
+          "the analysis of traffic flows\" (2000), and their random versions\n"
+          "(--model nasch: Nagel-Schreckenberg).\n\ncommands:\n", fp);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(fp, "  %-8s %s\n", commands[i].name, commands[i].summary);
     fputs("\n  help CMD   CMD's options (the same as jamscope CMD --help)\n"
