@@ -87,6 +87,15 @@ void jam_share_destroy(jam_share *share);
  * sites without tracers, of a rule with a bounded radius. */
 bool jam_sim_splits(const jam_sim *sim);
 
+/* Whether the random model's parameters leave nothing to chance (p = 0,
+ * and p0 = 0 with slow-to-start), and then the orbit of x0's state (cars
+ * and speeds) by Brent's method: transient, period and the total move of
+ * the first periodic step.  JAM_EINVAL for a random one, JAM_ELIMIT past
+ * max_steps, JAM_ENOMEM. */
+bool jam_nasch_deterministic(const struct jam_nasch_params *params);
+enum jam_status jam_nasch_cycle_find(jam_nasch *x0, uint64_t max_steps, uint64_t *transient,
+                                     uint64_t *period, uint64_t *moves);
+
 /* jam_nasch_create with the car kernel chosen even at V = 1 (`cars`), so
  * that the tests can hold the two kernels against each other. */
 enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,

@@ -541,3 +541,98 @@ void jam_nasch_speeds(jam_nasch *s, uint8_t *speed)
         for (uint64_t w = s->moved[i]; w; w &= w - 1)
             speed[64 * i + (size_t)__builtin_ctzll(w)] = 1;
 }
+
+/* ---- the deterministic model's orbit (p = 0) ---------------------------- */
+
+bool jam_nasch_deterministic(const struct jam_nasch_params *p)
+{
+    return jam_probability_q16(p->p) == 0 &&
+           (!p->slow_to_start || jam_probability_q16(p->p0) == 0);
+}
+
+/* dst takes src's state (two models of one ring and one kernel). */
+static void copy_state(jam_nasch *dst, jam_nasch *src)
+{
+    jam_ring_copy(dst->cur, jam_nasch_ring(src));
+    dst->ring_valid = true;
+    dst->peeked = false;
+    if (!src->cars) {
+        memcpy(dst->moved, src->moved, src->cur->words * sizeof *src->moved);
+        return;
+    }
+    memcpy(dst->pos, src->pos, src->m * sizeof *src->pos);
+    memcpy(dst->v, src->v, src->m);
+    dst->head = src->head;
+}
+
+/* The same configuration and speeds (cars compared from their heads). */
+static bool same_state(jam_nasch *a, jam_nasch *b)
+{
+    if (!jam_ring_equal(jam_nasch_ring(a), jam_nasch_ring(b)))
+        return false;
+    if (!a->cars)
+        return memcmp(a->moved, b->moved, a->cur->words * sizeof *a->moved) == 0;
+    for (size_t k = 0; k < a->m; k++) {
+        size_t i = (a->head + k) % a->m, j = (b->head + k) % b->m;
+        if (a->v[i] != b->v[j])
+            return false;
+    }
+    return true;
+}
+
+static jam_nasch *clone(jam_nasch *s)
+{
+    jam_nasch *c;
+    if (jam_nasch_create_kernel(&s->params, jam_nasch_ring(s), s->origin, s->cars, &c) != JAM_OK)
+        return NULL;
+    copy_state(c, s);
+    return c;
+}
+
+enum jam_status jam_nasch_cycle_find(jam_nasch *x0, uint64_t max_steps, uint64_t *transient,
+                                     uint64_t *period, uint64_t *moves)
+{
+    if (!jam_nasch_deterministic(&x0->params))
+        return JAM_EINVAL;
+    /* Brent (1980): the period by powers of two, then the transient with
+     * the hare `period` steps ahead; the state is (cars, speeds). */
+    jam_nasch *tort = clone(x0), *hare = clone(x0);
+    enum jam_status st = tort && hare ? JAM_OK : JAM_ENOMEM;
+    uint64_t power = 1, lam = 1, steps = 1, mu = 0;
+    if (st == JAM_OK)
+        jam_nasch_step(hare, 0);
+    while (st == JAM_OK && !same_state(tort, hare)) {
+        if (power == lam) {
+            copy_state(tort, hare);
+            power *= 2;
+            lam = 0;
+        }
+        jam_nasch_step(hare, steps);
+        lam++;
+        if (++steps > max_steps)
+            st = JAM_ELIMIT;
+    }
+    if (st == JAM_OK) {
+        copy_state(tort, x0);
+        copy_state(hare, x0);
+        for (uint64_t i = 0; i < lam; i++)
+            jam_nasch_step(hare, i);
+        while (!same_state(tort, hare)) {
+            jam_nasch_step(tort, mu);
+            jam_nasch_step(hare, mu);
+            mu++;
+            if (++steps > max_steps + lam) {
+                st = JAM_ELIMIT;
+                break;
+            }
+        }
+    }
+    if (st == JAM_OK) {
+        *transient = mu;
+        *period = lam;
+        *moves = jam_nasch_next_moves(tort, mu);
+    }
+    jam_nasch_destroy(tort);
+    jam_nasch_destroy(hare);
+    return st;
+}

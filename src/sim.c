@@ -736,6 +736,35 @@ static enum jam_status road_summary(jam_sim *sim, uint64_t limit, struct jam_sim
     return st;
 }
 
+/* The random model with p = 0 is deterministic: the orbit of its cars
+ * and speeds, and the law min(V, N/m - 1) it reaches. */
+static enum jam_status nasch_summary(jam_sim *sim, uint64_t limit, struct jam_sim_summary *out)
+{
+    const struct jam_nasch_params *p = jam_nasch_params(sim->nasch);
+    if (!jam_nasch_deterministic(p))
+        return fail(&sim->error, "model", JAM_EINVAL,
+                    "a random model has no period; its averages come from a run");
+    uint64_t moves, m = jam_nasch_cars(sim->nasch), n = sim->n;
+    enum jam_status st = jam_nasch_cycle_find(sim->nasch, limit, &out->transient, &out->period,
+                                              &moves);
+    if (st != JAM_OK)
+        return st;
+    jam_observables_velocity_exact(&(struct jam_observables){ .particles = m, .moves = moves },
+                                   &out->velocity_num, &out->velocity_den);
+    uint64_t pn = 0, pd = 0;
+    if (m > 0 && m < n) {
+        pn = n - m;
+        pd = m;
+        if (pn > (uint64_t)p->vmax * pd) {
+            pn = p->vmax;
+            pd = 1;
+        }
+    }
+    jam_observables_velocity_exact(&(struct jam_observables){ .particles = pd, .moves = pn },
+                                   &out->predicted_num, &out->predicted_den);
+    return JAM_OK;
+}
+
 enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim_summary *out)
 {
     *out = (struct jam_sim_summary){ .velocity_den = 1, .predicted_den = 1 };
@@ -745,8 +774,7 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
     if (sim->road)
         return road_summary(sim, limit, out);
     if (sim->nasch && !jam_nasch_is_rule184(jam_nasch_params(sim->nasch)))
-        return fail(&sim->error, "model", JAM_EINVAL,
-                    "a random model has no period; its averages come from a run");
+        return nasch_summary(sim, limit, out);
     /* V = 1 and p = 0: the random model is rule 184, the slow model's. */
     const jam_ring *x0 = jam_sim_ring(sim);
     jam_model_predicted_velocity(&sim->model, sim->n, jam_ring_count(x0),

@@ -381,6 +381,95 @@ static void test_road(void)
     }
 }
 
+/* p = 0 leaves nothing to chance: jam_sim_summary's transient, period and
+ * velocity against the orbit of the oracle's states (positions and
+ * speeds) searched by brute force, on rings of up to 14 sites. */
+static void test_deterministic_orbit(void)
+{
+    for (int round = 0; round < 400; round++) {
+        size_t n = 2 + (size_t)(next() % 13);
+        struct jam_nasch_params p;
+        jam_nasch_params_init(&p);
+        p.vmax = 2 + (unsigned)(next() % 5);
+        p.p = 0;
+        p.slow_to_start = next() % 2;
+        p.p0 = 0;
+        p.start_moving = next() % 2;
+        char init[32];
+        size_t m = 0;
+        for (size_t x = 0; x < n; x++) {
+            init[x] = next() % 2 ? '1' : '0';
+            m += init[x] == '1';
+        }
+        init[n] = '\0';
+        struct jam_sim_config cfg;
+        jam_sim_config_init(&cfg);
+        cfg.model = "nasch";
+        cfg.init = init;
+        cfg.nasch = p;
+        jam_sim *sim;
+        EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "create");
+        struct jam_sim_summary sum;
+        EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_OK, "summary of %s", init);
+        /* The oracle's orbit: every state kept until one comes back. */
+        int8_t states[600][16];
+        uint64_t moves[600];
+        int8_t v[16], w[16];
+        uint64_t disp[16];
+        for (size_t x = 0; x < n; x++)
+            v[x] = init[x] == '1' ? 0 : -1;
+        for (size_t x = 0; x < n && p.start_moving; x++) {
+            if (v[x] < 0)
+                continue;
+            int gap = 0;
+            while (gap < (int)p.vmax && gap + 1 < (int)n && v[(x + (size_t)gap + 1) % n] < 0)
+                gap++;
+            v[x] = (int8_t)gap;
+        }
+        size_t t = 0, first = 0;
+        bool found = false;
+        for (; t < 600 && !found; t++) {
+            for (size_t k = 0; k < t && !found; k++)
+                if (memcmp(states[k], v, n) == 0) {
+                    first = k;
+                    found = true;
+                }
+            if (found)
+                break;
+            memcpy(states[t], v, n);
+            oracle_nasch_step(&p, t, 0, v, w, n, disp);
+            moves[t] = 0;
+            for (size_t i = 0; i < m; i++)
+                moves[t] += disp[i];
+            memcpy(v, w, n);
+        }
+        EXPECT(found, "%s: no orbit within 600 steps", init);
+        uint64_t num, den;
+        jam_observables_velocity_exact(&(struct jam_observables){ .particles = m,
+                                                                   .moves = moves[first] },
+                                       &num, &den);
+        EXPECT(sum.transient == first && sum.period == t - first && sum.velocity_num == num &&
+                   sum.velocity_den == den,
+               "V=%u %s%s: transient %llu period %llu v %llu/%llu, the oracle's %zu %zu "
+               "%llu/%llu", p.vmax, init, p.start_moving ? " moving" : "",
+               (unsigned long long)sum.transient, (unsigned long long)sum.period,
+               (unsigned long long)sum.velocity_num, (unsigned long long)sum.velocity_den,
+               first, t - first, (unsigned long long)num, (unsigned long long)den);
+        jam_sim_destroy(sim);
+    }
+    /* With braking there is no period to find. */
+    struct jam_sim_config cfg;
+    jam_sim_config_init(&cfg);
+    cfg.model = "nasch";
+    cfg.init = "0110100111";
+    cfg.nasch.p = 0.1;
+    jam_sim *sim;
+    struct jam_sim_summary sum;
+    EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK && jam_sim_summary(sim, 0, &sum) == JAM_EINVAL,
+           "p > 0 has no summary");
+    jam_sim_destroy(sim);
+}
+
 int main(void)
 {
     test_generator();
@@ -388,6 +477,7 @@ int main(void)
     test_line();
     test_sim_ring();
     test_road();
+    test_deterministic_orbit();
     if (failures)
         fprintf(stderr, "%d failures\n", failures);
     return failures ? 1 : 0;
