@@ -486,9 +486,11 @@ static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
     if (d && put_u(d, "transient", s.transient) && put_u(d, "period", s.period) &&
         put(d, "velocity", fraction(s.velocity_num, s.velocity_den, false)) &&
         put(d, "predicted_velocity", fraction(s.predicted_num, s.predicted_den, false)) &&
-        put(d, "prediction", PyUnicode_FromString(jam_sim_is_road(self->sim)
-                                                      ? "upper bound (Theorem 2D-th)"
-                                                      : "Theorems 1D-th and 1D-speedy-th")))
+        put(d, "prediction", PyUnicode_FromString(
+                                 jam_sim_is_road(self->sim) ? "upper bound (Theorem 2D-th)"
+                                 : jam_sim_nasch(self->sim) && jam_sim_nasch(self->sim)->vmax > 1
+                                     ? "min(V, N/m - 1), the deterministic NaSch (p = 0)"
+                                     : "Theorems 1D-th and 1D-speedy-th")))
         return d;
     Py_XDECREF(d);
     return NULL;
