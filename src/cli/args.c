@@ -69,24 +69,14 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "--model",
                             "unknown model '%s' (expected slow, speedy, road2d or nasch)", arg);
         return CLI_OK;
-    case OPT_VMAX: {
-        uint64_t v;
-        if (cli_parse_u64("--vmax", arg, UINT64_MAX, &v) != CLI_OK)
-            return CLI_USAGE;
-        if (v < 1 || v > JAM_NASCH_VMAX)
-            return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d, got %llu", JAM_NASCH_VMAX,
-                            (unsigned long long)v);
-        run->nasch_params.vmax = (unsigned)v;
+    case OPT_VMAX:
         run->random_given |= RANDOM_VMAX;
-        return CLI_OK;
-    }
+        return cli_parse_vmax(arg, &run->nasch_params.vmax);
     case OPT_BRAKE:
     case OPT_BRAKE0: {
-        char why[256];
         double p;
-        const char *what = opt == OPT_BRAKE ? "--p" : "--p0";
-        if (jam_parse_density(arg, strlen(arg), 0, &p, why, sizeof why) != JAM_OK)
-            return cli_fail(CLI_USAGE, what, "%s", why);
+        if (cli_parse_probability(opt == OPT_BRAKE ? "--p" : "--p0", arg, &p) != CLI_OK)
+            return CLI_USAGE;
         if (opt == OPT_BRAKE) {
             run->nasch_params.p = p;
             run->road_p = p;
@@ -192,6 +182,26 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         return cli_parse_range("--window", arg, &run->first, &run->last);
     }
     return 1;
+}
+
+int cli_parse_vmax(const char *arg, unsigned *vmax)
+{
+    uint64_t v;
+    if (cli_parse_u64("--vmax", arg, UINT64_MAX, &v) != CLI_OK)
+        return CLI_USAGE;
+    if (v < 1 || v > JAM_NASCH_VMAX)
+        return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d, got %llu", JAM_NASCH_VMAX,
+                        (unsigned long long)v);
+    *vmax = (unsigned)v;
+    return CLI_OK;
+}
+
+int cli_parse_probability(const char *what, const char *arg, double *p)
+{
+    char why[256];
+    if (jam_parse_density(arg, strlen(arg), 0, p, why, sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, what, "%s", why);
+    return CLI_OK;
 }
 
 int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b)

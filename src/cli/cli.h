@@ -149,6 +149,12 @@ void cli_run_release(struct cli_run *run);
  * "nasch V=5 p=0.25[ p0=P0]" and, unless `brief`, " seed=S" (sim.c). */
 void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t len);
 
+/* The random model's --vmax (1..JAM_NASCH_VMAX) and a probability in
+ * [0, 1] (--p, --p0, named by `what`), for every command that takes them;
+ * CLI_OK or CLI_USAGE, printed. */
+int cli_parse_vmax(const char *arg, unsigned *vmax);
+int cli_parse_probability(const char *what, const char *arg, double *p);
+
 /* The run's jam_sim configuration (sim.c); its strings are the run's. */
 void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg);
 /* The run's simulation (sim.c), or CLI_USAGE / CLI_FAILED, printed. */

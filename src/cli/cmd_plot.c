@@ -480,11 +480,8 @@ int cmd_plot(int argc, char **argv)
             nasch = strcmp(optarg, "nasch") == 0;
             break;
         case OPT_VMAX_P:
-            if ((rc = cli_parse_u64("--vmax", optarg, JAM_NASCH_VMAX, &v)))
+            if ((rc = cli_parse_vmax(optarg, &np.vmax)))
                 return rc;
-            if (!v)
-                return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d", JAM_NASCH_VMAX);
-            np.vmax = (unsigned)v;
             random_given |= 1;
             break;
         case OPT_P_P:

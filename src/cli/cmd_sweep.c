@@ -336,20 +336,15 @@ int cmd_sweep(int argc, char **argv)
                                 "speedy, road2d or nasch)", optarg);
             break;
         case OPT_VMAX_S:
-            if ((rc = cli_parse_u64("--vmax", optarg, JAM_NASCH_VMAX, &v)))
+            if ((rc = cli_parse_vmax(optarg, &sw.nasch.vmax)))
                 return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--vmax", "V must be 1..%d", JAM_NASCH_VMAX);
-            sw.nasch.vmax = (unsigned)v;
             random_given = true;
             break;
         case OPT_P_S:
         case OPT_P0_S: {
-            char why[256];
             double p;
-            const char *what = opt == OPT_P_S ? "--p" : "--p0";
-            if (jam_parse_density(optarg, strlen(optarg), 0, &p, why, sizeof why) != JAM_OK)
-                return cli_fail(CLI_USAGE, what, "%s", why);
+            if ((rc = cli_parse_probability(opt == OPT_P_S ? "--p" : "--p0", optarg, &p)))
+                return rc;
             if (opt == OPT_P_S) {
                 sw.nasch.p = p;
             } else {

@@ -131,16 +131,14 @@ void sweep_free(struct sweep *sw)
     sw->random_results = NULL;
 }
 
-/* Mean and standard error of k values. */
+/* Mean and standard error of k independent values: batch means with one
+ * value a batch. */
 static void mean_se(const double *x, size_t k, double *mean, double *se)
 {
-    double s = 0, q = 0;
-    for (size_t i = 0; i < k; i++)
-        s += x[i];
-    *mean = s / (double)k;
-    for (size_t i = 0; i < k; i++)
-        q += (x[i] - *mean) * (x[i] - *mean);
-    *se = k > 1 ? sqrt(q / (double)(k - 1) / (double)k) : NAN;
+    struct jam_mean m;
+    jam_batch_means(x, k, (unsigned)k, &m);
+    *mean = m.mean;
+    *se = m.se;
 }
 
 void sweep_random_mean(const struct sweep *sw, size_t d, struct sweep_mean *out)
