@@ -10,7 +10,11 @@
  *   else it stays.
  *
  * Closed rows: rows outside 0..K-1 are virtual, full, and never move.
- * Periodic rows: row y +- 1 and y +- 2 are taken mod K.  Right first swaps
+ * Walls: the same, but a virtual row passes the (x, y-2) test (its
+ * particles never compete).  Periodic rows: row y +- 1 and y +- 2 are
+ * taken mod K.  The far test itself may also be read as "the particle at
+ * (x, y-2) does not move left" (JAM_COMPETE_MOVING), under which the
+ * mirror duality of section 5 holds for every K.  Right first swaps
  * the two lane changes (the left move then needs (x, y+2) free); none
  * keeps every particle in its row.  All sites update at once from the old
  * configuration.  The extra conditions ((x-1, y+-1) empty, (x, y-+2) free)
@@ -48,7 +52,54 @@ struct jam_road_context {
 
 void jam_road_rules_defaults(struct jam_road_rules *rules)
 {
-    *rules = (struct jam_road_rules){ JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false };
+    *rules = (struct jam_road_rules){ JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false,
+                                      JAM_COMPETE_OCCUPIED };
+}
+
+static const char *const rows_names[] = { "closed", "periodic", "walls" };
+static const char *const lanes_names[] = { "left-first", "right-first", "none" };
+static const char *const compete_names[] = { "occupied", "moving" };
+
+#define NAME_OF(names, v) ((unsigned)(v) < sizeof names / sizeof names[0] ? names[v] : NULL)
+
+const char *jam_rows_name(enum jam_rows rows) { return NAME_OF(rows_names, rows); }
+const char *jam_lane_change_name(enum jam_lane_change l) { return NAME_OF(lanes_names, l); }
+const char *jam_compete_name(enum jam_compete c) { return NAME_OF(compete_names, c); }
+
+/* The index of `name` in names[0..count), or -1. */
+static int name_index(const char *name, const char *const *names, int count)
+{
+    for (int i = 0; name && i < count; i++)
+        if (strcmp(name, names[i]) == 0)
+            return i;
+    return -1;
+}
+
+enum jam_status jam_rows_parse(const char *name, enum jam_rows *rows)
+{
+    int i = name_index(name, rows_names, 3);
+    if (i < 0)
+        return JAM_EINVAL;
+    *rows = (enum jam_rows)i;
+    return JAM_OK;
+}
+
+enum jam_status jam_lane_change_parse(const char *name, enum jam_lane_change *lanes)
+{
+    int i = name_index(name, lanes_names, 3);
+    if (i < 0)
+        return JAM_EINVAL;
+    *lanes = (enum jam_lane_change)i;
+    return JAM_OK;
+}
+
+enum jam_status jam_compete_parse(const char *name, enum jam_compete *compete)
+{
+    int i = name_index(name, compete_names, 2);
+    if (i < 0)
+        return JAM_EINVAL;
+    *compete = (enum jam_compete)i;
+    return JAM_OK;
 }
 
 enum jam_status jam_road_bytes(uint64_t n, uint64_t k, size_t *bytes)
@@ -261,6 +312,22 @@ static void report_moves(const struct jam_road_rules *rules, const jam_road *src
     }
 }
 
+/* Word i of the particles two rows away that could aim at the site a lane
+ * change targets (the rules' far test); `real`: the row is one of the
+ * road's (or wraps to one), not a virtual row. */
+static uint64_t far_competitors(const struct jam_road_rules *rules, const struct jam_ring *row,
+                                bool real, size_t i)
+{
+    if (!real)
+        return rules->rows == JAM_ROWS_CLOSED && rules->compete == JAM_COMPETE_OCCUPIED
+                   ? ~(uint64_t)0 : 0;
+    if (rules->compete == JAM_COMPETE_OCCUPIED)
+        return row->w[i];
+    /* It moves across only when blocked ahead; the sites it needs are the
+     * ones the lane change itself needs empty. */
+    return row->w[i] & ring_right_word(row, i);
+}
+
 /* The step, with braking: a particle that could move forward stays when
  * its number is below q (0: never). */
 static void road_step(jam_road_context *c, const struct jam_road_rules *rules, uint32_t q,
@@ -278,7 +345,10 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
         struct jam_ring xr = row_ring(src, c->x + (y + 2) * st);
         struct jam_ring up = row_ring(src, c->x + (y + 3) * st);
         struct jam_ring dn = row_ring(src, c->x + (y + 1) * st);
-        const uint64_t *up2 = c->x + (y + 4) * st, *dn2 = c->x + y * st;
+        struct jam_ring up2 = row_ring(src, c->x + (y + 4) * st);
+        struct jam_ring dn2 = row_ring(src, c->x + y * st);
+        bool up2_real = y + 2 < k || rules->rows == JAM_ROWS_PERIODIC;
+        bool dn2_real = y >= 2 || rules->rows == JAM_ROWS_PERIODIC;
         uint64_t *f = c->f + y * st, *lm = c->lm + y * st, *rm = c->rm + y * st;
         uint64_t key = q ? jam_random_step_key(jam_splitmix64(seed, y + 1), t) : 0;
         for (size_t i = 0; i < st; i++) {
@@ -293,10 +363,12 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
                 lm[i] = rm[i] = 0;
             } else if (left_first) {
                 lm[i] = blocked & left_free;
-                rm[i] = blocked & ~lm[i] & right_free & ~dn2[i];
+                rm[i] = blocked & ~lm[i] & right_free &
+                        ~far_competitors(rules, &dn2, dn2_real, i);
             } else {
                 rm[i] = blocked & right_free;
-                lm[i] = blocked & ~rm[i] & left_free & ~up2[i];
+                lm[i] = blocked & ~rm[i] & left_free &
+                        ~far_competitors(rules, &up2, up2_real, i);
             }
             if (i == st - 1) {
                 lm[i] &= src->last_mask;

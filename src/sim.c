@@ -382,7 +382,7 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
     sim->error.field = "";
     sim->lattice = road ? LATTICE_ROAD : line ? LATTICE_LINE : LATTICE_RING;
     sim->model = (struct jam_model){ rule, cfg->dual };
-    sim->rules = (struct jam_road_rules){ cfg->rows, cfg->lane_change, cfg->dual };
+    sim->rules = (struct jam_road_rules){ cfg->rows, cfg->lane_change, cfg->dual, cfg->compete };
     sim->road_p = road ? cfg->road_p : 0;
     sim->road_seed = cfg->nasch.seed;
     sim->start = cfg->start;

@@ -116,11 +116,26 @@ static int road_at(const struct jam_road_rules *r, const uint8_t *x, size_t n, s
 {
     px = ((px % (long)n) + (long)n) % (long)n;
     if (py < 0 || py >= (long)k) {
-        if (r->rows == JAM_ROWS_CLOSED)
+        if (r->rows != JAM_ROWS_PERIODIC)
             return 1;
         py = ((py % (long)k) + (long)k) % (long)k;
     }
     return x[(size_t)py * n + (size_t)px] ^ inv;
+}
+
+/* Whether the particle two rows away, at (px, py), competes for the site
+ * between: it is there (occupied reading) or it really moves across
+ * (moving reading: it is blocked ahead, the sites between being empty).
+ * Virtual rows compete only when closed, read as occupied. */
+static int road_far(const struct jam_road_rules *r, const uint8_t *x, size_t n, size_t k,
+                    long px, long py, int inv)
+{
+    bool is_virtual = (py < 0 || py >= (long)k) && r->rows != JAM_ROWS_PERIODIC;
+    if (is_virtual)
+        return r->rows == JAM_ROWS_CLOSED && r->compete == JAM_COMPETE_OCCUPIED;
+    if (r->compete == JAM_COMPETE_OCCUPIED)
+        return road_at(r, x, n, k, px, py, inv);
+    return road_at(r, x, n, k, px, py, inv) && road_at(r, x, n, k, px + 1, py, inv);
 }
 
 void oracle_road_step_braking(const struct jam_road_rules *r, const uint8_t *brakes,
@@ -159,7 +174,7 @@ void oracle_road_step_braking(const struct jam_road_rules *r, const uint8_t *bra
                 if (left_ok) {
                     ty = Y + 1;
                     kind = 2;
-                } else if (right_ok && !road_at(r, x, n, k, X, Y - 2, inv)) {
+                } else if (right_ok && !road_far(r, x, n, k, X, Y - 2, inv)) {
                     ty = Y - 1;
                     kind = 3;
                 }
@@ -167,7 +182,7 @@ void oracle_road_step_braking(const struct jam_road_rules *r, const uint8_t *bra
                 if (right_ok) {
                     ty = Y - 1;
                     kind = 3;
-                } else if (left_ok && !road_at(r, x, n, k, X, Y + 2, inv)) {
+                } else if (left_ok && !road_far(r, x, n, k, X, Y + 2, inv)) {
                     ty = Y + 1;
                     kind = 2;
                 }

@@ -34,10 +34,13 @@ static void against_oracle(void)
     uint64_t seed = 1;
     for (size_t ni = 0; ni < sizeof ns / sizeof ns[0]; ni++)
         for (size_t k = 1; k <= 9; k++)
-            for (int v = 0; v < 12; v++) {
-                struct jam_road_rules rules = { v % 2 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED,
-                                                (enum jam_lane_change)((v / 2) % 3),
-                                                v >= 6 };
+            for (int v = 0; v < 36; v++) {
+                /* closed, periodic, walls x three lane rules x dual x the
+                 * two far tests */
+                struct jam_road_rules rules = { (enum jam_rows)(v % 3),
+                                                (enum jam_lane_change)((v / 3) % 3),
+                                                (v / 9) % 2 == 1,
+                                                (enum jam_compete)(v / 18) };
                 size_t n = ns[ni], cells = n * k;
                 char spec[64];
                 snprintf(spec, sizeof spec, "random:rho=%.2f,seed=%llu",
@@ -163,21 +166,31 @@ static void blocked_example(void)
 /* Each case of the rule by hand: rows joined by '/', row 0 first. */
 static void hand_table(void)
 {
-    static const struct { const char *before, *after, *what; } cases[] = {
-        { "10/00", "01/00", "forward into an empty site" },
-        { "110/000", "001/100", "blocked: left when (x,y+1) and (x-1,y+1) are empty" },
-        { "110/001", "101/100", "no left when (x-1,y+1) is occupied" },
-        { "000/000/110", "000/100/001", "top row: no left (virtual row), so right" },
-        { "100/000/110", "010/000/101", "no right when (x,y-2) holds a particle" },
-        { "000/110", "000/101", "row 1 never moves right: row -1 is virtual and full" },
-        { "11/00", "00/11", "N=2: each blocks the other round the ring; both go left" },
-        { "111/000", "000/111", "a full row under an empty one: all go left at once" },
-        { "1101/0000/0000", "0010/1001/0000", "the free one goes forward, the blocked ones left" },
-        { "111/010", "011/101", "under a car: only (0,0) has (x,y+1) and (x-1,y+1) free" },
+    enum { P, W, M }; /* the paper's reading; walls; the moving far test */
+    static const struct { const char *before, *after, *what; int reading; } cases[] = {
+        { "10/00", "01/00", "forward into an empty site", P },
+        { "110/000", "001/100", "blocked: left when (x,y+1) and (x-1,y+1) are empty", P },
+        { "110/001", "101/100", "no left when (x-1,y+1) is occupied", P },
+        { "000/000/110", "000/100/001", "top row: no left (virtual row), so right", P },
+        { "100/000/110", "010/000/101", "no right when (x,y-2) holds a particle", P },
+        { "000/110", "000/101", "row 1 never moves right: row -1 is virtual and full", P },
+        { "11/00", "00/11", "N=2: each blocks the other round the ring; both go left", P },
+        { "111/000", "000/111", "a full row under an empty one: all go left at once", P },
+        { "1101/0000/0000", "0010/1001/0000", "the free one goes forward, the blocked ones left", P },
+        { "111/010", "011/101", "under a car: only (0,0) has (x,y+1) and (x-1,y+1) free", P },
+        { "000/110", "100/001", "walls: row -1 never competes, so row 1 moves right", W },
+        { "000/000/110", "000/100/001", "walls: the top row still cannot go left", W },
+        { "100/000/110", "010/100/001", "moving: (x,y-2) moves forward, so no conflict", M },
+        { "110/000/110", "001/100/101", "moving: (x,y-2) is blocked and goes left; (x,y) waits", M },
+        { "000/110", "100/001", "moving: the virtual row -1 never moves", M },
     };
-    struct jam_road_rules rules;
-    jam_road_rules_defaults(&rules);
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        struct jam_road_rules rules;
+        jam_road_rules_defaults(&rules);
+        if (cases[i].reading == W)
+            rules.rows = JAM_ROWS_WALLS;
+        if (cases[i].reading == M)
+            rules.compete = JAM_COMPETE_MOVING;
         enum jam_status st;
         char why[200];
         jam_road *a = jam_road_parse(cases[i].before, 0, 0, &st, why, sizeof why);

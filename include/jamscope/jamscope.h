@@ -372,8 +372,22 @@ void jam_line_exact(const jam_line *line, size_t *lo, size_t *hi);
 typedef struct jam_road jam_road;
 
 enum jam_rows {
-    JAM_ROWS_CLOSED,   /* rows outside 0..K-1 are virtual: full, never move */
-    JAM_ROWS_PERIODIC  /* row K-1's left neighbour is row 0 */
+    JAM_ROWS_CLOSED,   /* rows outside 0..K-1 are virtual: full, never move;
+                          they count as particles in the (x, y-+2) test */
+    JAM_ROWS_PERIODIC, /* row K-1's left neighbour is row 0 */
+    JAM_ROWS_WALLS     /* virtual rows full, but no particle of theirs ever
+                          competes for a site: the (x, y-+2) test passes */
+};
+
+/* The far test of a lane change: a particle at (x, y) moving right to
+ * (x, y-1) must not meet one from (x, y-2).  The paper asks for (x, y-2)
+ * to hold no particle; "moving" asks only that the particle there does not
+ * really move left into (x, y-1) (it does when it is blocked ahead: the
+ * other conditions are the same sites).  Both keep targets unique.  Mirror
+ * for right first. */
+enum jam_compete {
+    JAM_COMPETE_OCCUPIED, /* the paper's: (x, y-2) holds no particle */
+    JAM_COMPETE_MOVING    /* the particle at (x, y-2) does not move left */
 };
 
 enum jam_lane_change {
@@ -386,10 +400,20 @@ struct jam_road_rules {
     enum jam_rows rows;
     enum jam_lane_change lanes;
     bool dual;         /* T*Y = (T Y*)* */
+    enum jam_compete compete;
 };
 
-/* The paper's rules: closed rows, left first, not dual. */
+/* The paper's rules: closed rows, left first, not dual, occupied. */
 void jam_road_rules_defaults(struct jam_road_rules *rules);
+/* The names the CLI and Python use: "closed", "periodic", "walls";
+ * "left-first", "right-first", "none"; "occupied", "moving" (NULL for a
+ * value out of range); the parsers return JAM_OK or JAM_EINVAL. */
+const char *jam_rows_name(enum jam_rows rows);
+const char *jam_lane_change_name(enum jam_lane_change lanes);
+const char *jam_compete_name(enum jam_compete compete);
+enum jam_status jam_rows_parse(const char *name, enum jam_rows *rows);
+enum jam_status jam_lane_change_parse(const char *name, enum jam_lane_change *lanes);
+enum jam_status jam_compete_parse(const char *name, enum jam_compete *compete);
 
 /* Checks an N x K road's size; the bytes one road and its share of a step
  * context take. */
@@ -753,6 +777,7 @@ struct jam_sim_config {
     unsigned threads;      /* 1: one thread; 0 or 2: two for rings of 2^20 sites and more */
     struct jam_nasch_params nasch; /* model "nasch": V, p, p0 and the dynamics' seed */
     double road_p;         /* road2d: braking probability, seeded by nasch.seed (0: none) */
+    enum jam_compete compete; /* road2d: the lane change's far test */
 };
 
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;

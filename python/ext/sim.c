@@ -145,16 +145,13 @@ static bool tracers_arg(PyObject *o, struct jam_sim_config *cfg)
     return true;
 }
 
-static bool choice(const char *name, const char *value, const char *const *names, int count,
-                   int *out)
+/* One of the road's rule names, or ValueError naming the choices. */
+static bool road_choice(const char *name, const char *value, enum jam_status st,
+                        const char *expected)
 {
-    for (int i = 0; i < count; i++)
-        if (strcmp(value, names[i]) == 0) {
-            *out = i;
-            return true;
-        }
-    PyErr_Format(PyExc_ValueError, "%s: unknown value '%s' (expected %s, %s%s%s)", name, value,
-                 names[0], names[1], count > 2 ? " or " : "", count > 2 ? names[2] : "");
+    if (st == JAM_OK)
+        return true;
+    PyErr_Format(PyExc_ValueError, "%s: unknown value '%s' (expected %s)", name, value, expected);
     return false;
 }
 
@@ -162,9 +159,10 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
-                              "threads", "vmax", "p", "p0", "seed", "init_speed", NULL };
+                              "threads", "vmax", "p", "p0", "seed", "init_speed", "compete",
+                              NULL };
     const char *model = "slow", *init = NULL, *lattice = "ring", *rows = "closed",
-               *lanes = "left-first";
+               *lanes = "left-first", *compete = "occupied";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
              *tags = NULL;
     int dual = 0;
@@ -172,10 +170,10 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     unsigned threads = 1;
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
     const char *init_speed = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOOz", kwlist, &model, &n_obj,
-                                     &k_obj, &init, &lattice, &window, &tracers, &dual, &start,
-                                     &rows, &lanes, &horizon, &tags, &threads, &vmax, &p, &p0,
-                                     &seed, &init_speed))
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOOzs", kwlist, &model,
+                                     &n_obj, &k_obj, &init, &lattice, &window, &tracers, &dual,
+                                     &start, &rows, &lanes, &horizon, &tags, &threads, &vmax, &p,
+                                     &p0, &seed, &init_speed, &compete))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -193,15 +191,13 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     cfg.dual = dual;
     cfg.start = start;
     cfg.threads = threads;
-    static const char *const row_names[] = { "closed", "periodic" };
-    static const char *const lane_names[] = { "left-first", "right-first", "none" };
-    static const enum jam_lane_change lane_of[] = { JAM_LANE_LEFT_FIRST, JAM_LANE_RIGHT_FIRST,
-                                                    JAM_LANE_NONE };
-    int r, l;
-    if (!choice("rows", rows, row_names, 2, &r) || !choice("lane_change", lanes, lane_names, 3, &l))
+    if (!road_choice("rows", rows, jam_rows_parse(rows, &cfg.rows),
+                     "closed, walls or periodic") ||
+        !road_choice("lane_change", lanes, jam_lane_change_parse(lanes, &cfg.lane_change),
+                     "left-first, right-first or none") ||
+        !road_choice("compete", compete, jam_compete_parse(compete, &cfg.compete),
+                     "occupied or moving"))
         return -1;
-    cfg.rows = r ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
-    cfg.lane_change = lane_of[l];
     if (!size_arg(n_obj, "N", "the ring needs at least one site", &cfg.n) ||
         !size_arg(k_obj, "K", "the road needs at least one row", &cfg.k))
         return -1;

@@ -247,11 +247,8 @@ static PyObject *results(const struct sweep *sw)
         }
         if (sw->road) {
             k[i] = (int64_t)point_k(sw, i);
-            enum jam_lane_change l = point_lanes(sw, i);
             PyList_SET_ITEM(a_lane, (Py_ssize_t)i,
-                            PyUnicode_FromString(l == JAM_LANE_NONE ? "none"
-                                                 : l == JAM_LANE_RIGHT_FIRST ? "right-first"
-                                                                             : "left-first"));
+                            PyUnicode_FromString(jam_lane_change_name(point_lanes(sw, i))));
         }
     }
     if (ok) {
@@ -314,13 +311,7 @@ static bool variants(PyObject *k_obj, PyObject *lane_obj, struct sweep *sw)
         PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
         const char *s = PyUnicode_Check(item) ? PyUnicode_AsUTF8(item) : NULL;
         enum jam_lane_change l;
-        if (s && strcmp(s, "left-first") == 0)
-            l = JAM_LANE_LEFT_FIRST;
-        else if (s && strcmp(s, "right-first") == 0)
-            l = JAM_LANE_RIGHT_FIRST;
-        else if (s && strcmp(s, "none") == 0)
-            l = JAM_LANE_NONE;
-        else {
+        if (!s || jam_lane_change_parse(s, &l) != JAM_OK) {
             Py_DECREF(seq);
             PyErr_Format(PyExc_ValueError, "lane_change: unknown rule '%s' (expected left-first, "
                          "right-first or none)", s ? s : "?");
@@ -342,16 +333,17 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     (void)mod;
     static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
                               "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
-                              "warmup", NULL };
-    const char *model = "slow", *rows = "closed";
+                              "warmup", "compete", NULL };
+    const char *model = "slow", *rows = "closed", *compete = "occupied";
     unsigned long long n = 0, seeds = 1, steps = 0;
     PyObject *densities = NULL, *k_obj = NULL, *lane_obj = NULL;
     int tracers = 0, dual = 0;
     unsigned threads = 0;
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *warmup = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsIOOOO", kwlist, &model, &n,
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsIOOOOs", kwlist, &model, &n,
                                      &densities, &seeds, &steps, &tracers, &dual, &k_obj,
-                                     &lane_obj, &rows, &threads, &vmax, &p, &p0, &warmup))
+                                     &lane_obj, &rows, &threads, &vmax, &p, &p0, &warmup,
+                                     &compete))
         return NULL;
     struct sweep spec = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
     spec.road = strcmp(model, "road2d") == 0;
@@ -389,12 +381,10 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     spec.model.dual = dual;
     jam_road_rules_defaults(&spec.rules);
     spec.rules.dual = dual;
-    if (strcmp(rows, "closed") == 0)
-        spec.rules.rows = JAM_ROWS_CLOSED;
-    else if (strcmp(rows, "periodic") == 0)
-        spec.rules.rows = JAM_ROWS_PERIODIC;
-    else
-        return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed or periodic)");
+    if (jam_rows_parse(rows, &spec.rules.rows) != JAM_OK)
+        return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed, walls or periodic)");
+    if (jam_compete_parse(compete, &spec.rules.compete) != JAM_OK)
+        return ext_fail(JAM_EINVAL, "compete: unknown reading (expected occupied or moving)");
     if (n == 0)
         return ext_fail(JAM_EINVAL, "N: the ring needs at least one site");
     if (seeds == 0)

@@ -51,7 +51,8 @@ class Sim(_jamscope.Sim):
 
     Sim(model="slow", N=None, K=None, init=..., lattice="ring", window=None,
         tracers=None, dual=False, start=0, rows="closed",
-        lane_change="left-first", horizon=None, tags=None, threads=1)
+        lane_change="left-first", horizon=None, tags=None, threads=1,
+        compete="occupied")
 
     The keywords are the CLI's options: ``model`` is "slow", "speedy" or
     "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
@@ -62,7 +63,9 @@ class Sim(_jamscope.Sim):
     such as ``["forward@5", "backward"]`` (their positions are in observe());
     ``tags=(a, b)`` follows two particles of the line.  ``start`` begins a
     ring at that step, computed at once.  ``threads=2`` steps rings of 2^20
-    sites and more on two threads.
+    sites and more on two threads.  The road's readings: ``rows`` "closed"
+    (the paper's), "walls" or "periodic"; ``compete`` "occupied" (the
+    paper's (x, y-2) test) or "moving" (see jamscope print --help).
 
     Attributes: t (the step), N, K, m, model, lattice, window and horizon
     (the line's), and state (the configuration as a uint8 array, a copy).
@@ -134,7 +137,7 @@ class Sim(_jamscope.Sim):
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
           dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None, p=None,
-          p0=None, warmup=None):
+          p0=None, warmup=None, compete="occupied"):
     """The fundamental diagram's sweep, as `jamscope sweep`: for every
     density and seed 1..seeds, a ring of N sites with round(rho N)
     particles (random:m=M,seed=S) run to its periodic regime (or `steps`
@@ -164,7 +167,7 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     return _jamscope.sweep(model=model, N=int(N), densities=rhos, seeds=int(seeds),
                            steps=int(steps), tracers=bool(tracers), dual=bool(dual), K=K,
                            lane_change=lane_change, rows=rows, threads=int(threads), vmax=vmax,
-                           p=p, p0=p0, warmup=warmup)
+                           p=p, p0=p0, warmup=warmup, compete=compete)
 
 
 _ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title")

@@ -108,24 +108,19 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "-K", "the road needs at least one row");
         return CLI_OK;
     case OPT_ROWS:
-        if (strcmp(arg, "closed") == 0)
-            run->road_rules.rows = JAM_ROWS_CLOSED;
-        else if (strcmp(arg, "periodic") == 0)
-            run->road_rules.rows = JAM_ROWS_PERIODIC;
-        else
-            return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed or "
+        if (jam_rows_parse(arg, &run->road_rules.rows) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls or "
                             "periodic)", arg);
         return CLI_OK;
     case OPT_LANES:
-        if (strcmp(arg, "left-first") == 0)
-            run->road_rules.lanes = JAM_LANE_LEFT_FIRST;
-        else if (strcmp(arg, "right-first") == 0)
-            run->road_rules.lanes = JAM_LANE_RIGHT_FIRST;
-        else if (strcmp(arg, "none") == 0)
-            run->road_rules.lanes = JAM_LANE_NONE;
-        else
+        if (jam_lane_change_parse(arg, &run->road_rules.lanes) != JAM_OK)
             return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%s' (expected "
                             "left-first, right-first or none)", arg);
+        return CLI_OK;
+    case OPT_COMPETE:
+        if (jam_compete_parse(arg, &run->road_rules.compete) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected occupied "
+                            "or moving)", arg);
         return CLI_OK;
     case OPT_INIT:
         run->init_text = arg;

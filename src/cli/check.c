@@ -27,42 +27,80 @@ enum {
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
     C_LONGEST, C_SINGLE, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
-    C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_RANGE,
-    C_RD_CONSERVE, C_RD_XK, C_RD_BOUND, C_RD_MIRROR1, C_RD_MIRROR2, C_RD_MIRROR3, C_RD_MIRROR3N,
-    C_COUNT
+    C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_DEPENDS, C_TR_RANGE,
+    C_RD_CONSERVE, C_RD_XK,
+    /* The road's claims under each reading (enum reading), R_CLAIMS apiece:
+     * the bound, then the mirror for K = 1, K = 2, K >= 3, K >= 3 and N >= 3. */
+    C_RD_FIRST,
+    C_COUNT = C_RD_FIRST + 4 * 5
 };
 
+/* The road's readings, checked side by side: which of the road's claims
+ * fail because of the boundary and which because of the rule. */
+enum reading { R_PAPER, R_WALLS, R_PERIODIC, R_MOVING, R_COUNT };
+enum { R_BOUND, R_MIRROR1, R_MIRROR2, R_MIRROR3, R_MIRROR3N, R_CLAIMS };
+
+static const struct jam_road_rules reading_rules[R_COUNT] = {
+    [R_PAPER] = { JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false, JAM_COMPETE_OCCUPIED },
+    [R_WALLS] = { JAM_ROWS_WALLS, JAM_LANE_LEFT_FIRST, false, JAM_COMPETE_OCCUPIED },
+    [R_PERIODIC] = { JAM_ROWS_PERIODIC, JAM_LANE_LEFT_FIRST, false, JAM_COMPETE_OCCUPIED },
+    [R_MOVING] = { JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false, JAM_COMPETE_MOVING },
+};
+
+static int road_id(enum reading r, int claim) { return C_RD_FIRST + (int)r * R_CLAIMS + claim; }
+
+#define TRANSIENT_READING "transient: the first t at which T^t X is periodic"
+#define LINE_READING "settled: from the first t after which every step's window has no " \
+    "clusters (rho < 1/2) or no hole clusters and v within 2/m of the limit"
+#define TRACER_READING "the tracer jumps to the nearest particle strictly beyond it, " \
+    "then the flow steps; speed: S/t over one period of (X, y)"
+#define MIRROR "M(x, y) = (N-1-x, K-1-y); T* Y = (T Y*)*"
+#define ROAD_ROWS(label, bound_src, rd)                                                   \
+    { .text = "road2d" label ": v <= min(1, 1/rho - 1) when periodic", .source = bound_src,  \
+      .kind = CLAIM_PAPER, .on_road = true, .reading = rd },                            \
+    { .text = "road2d" label ": T* = T mirrored in x and y, K = 1",                           \
+      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .reading = rd "; " MIRROR },                                                       \
+    { .text = "road2d" label ": T* = T mirrored in x and y, K = 2",                           \
+      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .reading = rd "; " MIRROR },                                                       \
+    { .text = "road2d" label ": T* = T mirrored in x and y, K >= 3",                          \
+      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .reading = rd "; " MIRROR },                                                       \
+    { .text = "road2d" label ": the same, K >= 3 and N >= 3", .source = "Lemma of section 5",\
+      .kind = CLAIM_PAPER, .on_road = true, .reading = rd "; " MIRROR }
+
 static const struct claim templates[C_COUNT] = {
-    [C_TRANSIENT] = { .text = "slow: transient <= min(m, N-m)", .source = "Theorem 1D-th", .kind = CLAIM_MATH },
+    [C_TRANSIENT] = { .text = "slow: transient <= min(m, N-m)", .source = "Theorem 1D-th", .kind = CLAIM_MATH, .reading = TRANSIENT_READING },
     [C_PERIOD] = { .text = "slow: the period divides N", .source = "Theorem 1D-th", .kind = CLAIM_MATH },
-    [C_VELOCITY] = { .text = "slow: periodic velocity = min(1, N/m - 1)", .source = "Theorem 1D-th", .kind = CLAIM_MATH },
+    [C_VELOCITY] = { .text = "slow: periodic velocity = min(1, N/m - 1)", .source = "Theorem 1D-th", .kind = CLAIM_MATH, .reading = "velocity: free particles / m, at any step of the periodic regime" },
     [C_FREE] = { .text = "slow: free particles never decrease", .source = "Lemma cluster-length", .kind = CLAIM_MATH },
-    [C_CLUSTER] = { .text = "slow: no cluster grows", .source = "Lemma cluster-length", .kind = CLAIM_MATH },
+    [C_CLUSTER] = { .text = "slow: no cluster grows", .source = "Lemma cluster-length", .kind = CLAIM_MATH, .reading = "a cluster of TX is not longer than the cluster of X it comes from" },
     [C_MOVES] = { .text = "slow, speedy: particle moves give TX", .source = "sections 2, 4", .kind = CLAIM_MATH },
     [C_DUAL_REL] = { .text = "slow: TX = (T*X*)*", .source = "Lemma dual-def", .kind = CLAIM_MATH },
-    [C_DUAL_THEOREM] = { .text = "slow: T* obeys Theorem 1D-th", .source = "Corollary cor-dual", .kind = CLAIM_MATH },
-    [C_SPEEDY_V] = { .text = "speedy: velocity = N/m - 1 at every step", .source = "Theorem 1D-speedy-th", .kind = CLAIM_MATH },
+    [C_DUAL_THEOREM] = { .text = "slow: T* obeys Theorem 1D-th", .source = "Corollary cor-dual", .kind = CLAIM_MATH, .reading = "T* Y = (T Y*)*, holes moving back; " TRANSIENT_READING },
+    [C_SPEEDY_V] = { .text = "speedy: velocity = N/m - 1 at every step", .source = "Theorem 1D-speedy-th", .kind = CLAIM_MATH, .reading = "velocity: the sites moved / m (0 < m < N)" },
     [C_SPEEDY_DUAL] = { .text = "speedy: T*X* = TX*", .source = "Theorem 1D-speedy-th", .kind = CLAIM_MATH },
     [C_PERIOD2] = { .text = "slow: N = 2m has a period-2 configuration", .source = "Remark after 1D-th", .kind = CLAIM_MATH },
-    [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = CLAIM_MEASURED },
-    [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = CLAIM_PAPER },
-    [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = CLAIM_PAPER },
-    [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = CLAIM_MATH, .on_line = true },
-    [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = CLAIM_PAPER, .on_line = true },
+    [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = CLAIM_MEASURED, .reading = TRANSIENT_READING },
+    [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = CLAIM_PAPER, .reading = "one cluster: m >= 2 particles in a row, the rest empty; " TRANSIENT_READING },
+    [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
+    [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = CLAIM_MATH, .on_line = true, .reading = LINE_READING },
+    [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
     [C_UNB_HALF] = { .text = "line: rho = 1/2, tagged velocity -> 1", .source = "Theorem 1D-unb-half-th", .kind = CLAIM_MATH, .on_line = true },
-    [C_UNB_REGULAR] = { .text = "line: Sturmian stays regular, phi(N) = 1/N", .source = "Lemma ref-inv", .kind = CLAIM_PAPER, .on_line = true },
-    [C_TR_FORWARD] = { .text = "tracer: forward speed 1 for rho <= 1/2", .source = "Theorem tr-th", .kind = CLAIM_MATH },
-    [C_TR_BACKWARD] = { .text = "tracer: backward speed -max(1, 1/rho - 1)", .source = "Theorem tr-th", .kind = CLAIM_MATH },
-    [C_TR_EXAMPLES] = { .text = "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", .source = "proof of tr-th", .kind = CLAIM_PAPER },
-    [C_TR_RANGE] = { .text = "tracer: forward, rho > 1/2, depends on X", .source = "proof of tr-th", .kind = CLAIM_MEASURED },
-    [C_RD_CONSERVE] = { .text = "road2d: particles conserved, one per site", .source = "section 5 (all rules)", .kind = CLAIM_MATH },
-    [C_RD_XK] = { .text = "road2d: X_k period 2, v = 1/(2k+1)", .source = "proof of 2D-th", .kind = CLAIM_MATH },
-    [C_RD_BOUND] = { .text = "road2d: v <= min(1, 1/rho - 1) when periodic", .source = "Theorem 2D-th", .kind = CLAIM_PAPER },
-    [C_RD_MIRROR1] = { .text = "road2d: T* = T mirrored in x and y, K = 1", .source = "Lemma of section 5", .kind = CLAIM_PAPER },
-    [C_RD_MIRROR2] = { .text = "road2d: T* = T mirrored in x and y, K = 2", .source = "Lemma of section 5", .kind = CLAIM_PAPER },
-    [C_RD_MIRROR3] = { .text = "road2d: T* = T mirrored in x and y, K >= 3", .source = "Lemma of section 5", .kind = CLAIM_PAPER },
-    [C_RD_MIRROR3N] = { .text = "road2d: the same, K >= 3 and N >= 3", .source = "Lemma of section 5", .kind = CLAIM_PAPER },
-    [C_UNB_MONOTONE] = { .text = "line: tagged velocity never decreases", .source = "Prop. var-pr-unb", .kind = CLAIM_PAPER, .on_line = true },
+    [C_UNB_REGULAR] = { .text = "line: Sturmian stays regular, phi(N) = 1/N", .source = "Lemma ref-inv", .kind = CLAIM_PAPER, .on_line = true, .reading = "regular: every interval of up to 80 sites holds rho L particles, give or take 1" },
+    [C_UNB_MONOTONE] = { .text = "line: tagged velocity never decreases", .source = "Prop. var-pr-unb", .kind = CLAIM_PAPER, .on_line = true, .reading = "V of the subconfiguration between tags at a < b: the free particles of sites a..b-1 over its particles; the tags follow their particles" },
+    [C_TR_FORWARD] = { .text = "tracer: forward speed 1 for rho <= 1/2", .source = "Theorem tr-th", .kind = CLAIM_MATH, .reading = TRACER_READING },
+    [C_TR_BACKWARD] = { .text = "tracer: backward speed -max(1, 1/rho - 1)", .source = "Theorem tr-th", .kind = CLAIM_MATH, .reading = TRACER_READING },
+    [C_TR_EXAMPLES] = { .text = "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", .source = "proof of tr-th", .kind = CLAIM_PAPER, .reading = "the tracer starts at site 0" },
+    [C_TR_DEPENDS] = { .text = "tracer: forward, rho > 1/2, depends on X", .source = "proof of tr-th", .kind = CLAIM_PAPER, .reading = "it depends on X at (N, m) where two configurations of N sites and m particles (any starting sites) give different speeds" },
+    [C_TR_RANGE] = { .text = "tracer: forward, rho > 1/2, speed in [1, 2]", .source = "measured here", .kind = CLAIM_MEASURED, .reading = TRACER_READING },
+    [C_RD_CONSERVE] = { .text = "road2d: particles conserved, one per site", .source = "section 5 (all rules)", .kind = CLAIM_MATH, .on_road = true, .reading = "every rule the road offers: rows closed, walls or periodic, three lane changes, both far tests, T and T*" },
+    [C_RD_XK] = { .text = "road2d: X_k period 2, v = 1/(2k+1)", .source = "proof of 2D-th", .kind = CLAIM_MATH, .on_road = true },
+    ROAD_ROWS("", "Theorem 2D-th", "the paper's: virtual rows full, never moving, and counted in the (x,y-2) test"),
+    ROAD_ROWS(" walls", "Theorem 2D-th", "walls: virtual rows full and never moving; they pass the (x,y-2) test"),
+    ROAD_ROWS(" periodic", "Theorem 2D-th", "periodic rows: row K-1 next to row 0"),
+    ROAD_ROWS(" moving", "Theorem 2D-th", "virtual rows full; the right move waits only if the particle at (x,y-2) moves left into (x,y-1)"),
 };
 
 unsigned check_claim_count(void) { return C_COUNT; }
@@ -99,28 +137,74 @@ static void tried(struct ctx *c, int id)
         cl->n_max = c->n;
 }
 
-/* Records a counterexample; only the first (smallest) one is kept. */
-static void refute(struct ctx *c, int id, const jam_ring *x, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-static void refute(struct ctx *c, int id, const jam_ring *x, const char *fmt, ...)
+/* Records a counterexample in the claim's smallest slot (the first one
+ * met) and, when `clear`, in its clear slot (the first clear one). */
+static void record(struct claim *cl, bool clear, const char *fmt, va_list ap)
 {
-    struct claim *cl = &c->claims[id];
-    if (cl->failed)
+    char *slot = !cl->failed ? cl->example : clear && !cl->clear_found ? cl->clear : NULL;
+    if (!slot)
         return;
+    va_list again;
+    va_copy(again, ap);
+    vsnprintf(slot, sizeof cl->example, fmt, again);
+    va_end(again);
+    if (slot == cl->example && clear)
+        strcpy(cl->clear, cl->example);
+    cl->clear_found |= clear;
     cl->failed = true;
-    char bits[48];
+}
+
+static void refute_line(struct claim *claims, int id, bool clear, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+static void refute_line(struct claim *claims, int id, bool clear, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    record(&claims[id], clear, fmt, ap);
+    va_end(ap);
+}
+
+/* The ring's sites as 0/1, site 0 first, cut short past 40 sites. */
+static void ring_bits(const jam_ring *x, char *bits, size_t len)
+{
     size_t n = jam_ring_sites(x), shown = n < 40 ? n : 36;
+    if (len < 40)
+        shown = 0;
     for (size_t i = 0; i < shown; i++)
         bits[i] = jam_ring_get(x, i) ? '1' : '0';
     strcpy(bits + shown, n > shown ? "..." : "");
-    int len = snprintf(cl->example, sizeof cl->example, "N=%zu m=%zu %s: ", n,
-                       jam_ring_count(x), bits);
+}
+
+/* A ring that is not degenerate: three sites at least, a particle and a
+ * hole. */
+static bool ring_clear(const jam_ring *x)
+{
+    size_t n = jam_ring_sites(x), m = jam_ring_count(x);
+    return n >= 3 && m >= 1 && m < n;
+}
+
+/* A ring's counterexample, "N=.. m=.. bits: what"; `clear` adds to
+ * ring_clear what the claim asks of a clear one. */
+static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, const char *fmt,
+                        ...) __attribute__((format(printf, 5, 6)));
+static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, const char *fmt,
+                        ...)
+{
+    struct claim *cl = &c->claims[id];
+    clear = clear && ring_clear(x);
+    if (cl->failed && (!clear || cl->clear_found))
+        return;
+    char bits[48], what[160];
+    size_t n = jam_ring_sites(x);
+    ring_bits(x, bits, sizeof bits);
     va_list ap;
     va_start(ap, fmt);
-    if (len > 0 && (size_t)len < sizeof cl->example)
-        vsnprintf(cl->example + len, sizeof cl->example - (size_t)len, fmt, ap);
+    vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
+    refute_line(c->claims, id, clear, "N=%zu m=%zu %s: %s", n, jam_ring_count(x), bits, what);
 }
+
+#define refute(c, id, x, ...) refute_ring(c, id, x, true, __VA_ARGS__)
 
 /* Site x + off of the ring, off in -2..1; unsigned wrap-around keeps
  * x + 2n + off right for negative off. */
@@ -208,9 +292,15 @@ static void step_claims(struct ctx *c, const jam_ring *x)
     jam_model_step(&slow_dual, x, c->b);
     paper_dual(x, c->c, n);
     tried(c, C_DUAL_FORMULA);
-    if (!jam_ring_equal(c->b, c->c))
-        refute(c, C_DUAL_FORMULA, x, "it gives %zu particle%s, T* keeps %zu",
-               jam_ring_count(c->c), jam_ring_count(c->c) == 1 ? "" : "s", m);
+    if (!jam_ring_equal(c->b, c->c)) {
+        /* Clear: the formula does not even keep the particles. */
+        char got[48], want[48];
+        ring_bits(c->c, got, sizeof got);
+        ring_bits(c->b, want, sizeof want);
+        size_t mc = jam_ring_count(c->c);
+        refute_ring(c, C_DUAL_FORMULA, x, mc != m, "the formula gives %s (%zu particle%s), "
+                    "T* gives %s", got, mc, mc == 1 ? "" : "s", want);
+    }
 
     /* Speedy: total move N - m, and T X* = (T X)*. */
     jam_model_step(&speedy, x, c->a);
@@ -408,20 +498,6 @@ static void tried_line(struct claim *claims, int id, size_t size)
     tried(&c, id);
 }
 
-static void refute_line(struct claim *claims, int id, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void refute_line(struct claim *claims, int id, const char *fmt, ...)
-{
-    struct claim *cl = &claims[id];
-    if (cl->failed)
-        return;
-    cl->failed = true;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(cl->example, sizeof cl->example, fmt, ap);
-    va_end(ap);
-}
-
 /* Theorem 1D-unb-th and Lemma ref-inv on Sturmian configurations of many
  * densities and phases: a window of W sites watched for T steps. */
 static bool sturmian_claims(struct claim *claims)
@@ -470,7 +546,7 @@ static bool sturmian_claims(struct claim *claims)
                             double d = prefix[s0 + len] - prefix[s0] - rho * len;
                             if (d > 1 + 1e-9 || d < -1 - 1e-9) {
                                 regular = false;
-                                refute_line(claims, C_UNB_REGULAR,
+                                refute_line(claims, C_UNB_REGULAR, true,
                                             "%s: %d particles in the %d sites from %d "
                                             "at t=%llu", text, prefix[s0 + len] - prefix[s0],
                                             len, s0, (unsigned long long)t);
@@ -484,13 +560,13 @@ static bool sturmian_claims(struct claim *claims)
             uint64_t settled = ever_bad ? last_bad + 1 : 0;
             tried_line(claims, C_UNB_VELOCITY, W);
             if (settled >= T)
-                refute_line(claims, C_UNB_VELOCITY, "%s: not settled in %d steps", text, T);
+                refute_line(claims, C_UNB_VELOCITY, true, "%s: not settled in %d steps", text, T);
             tried_line(claims, C_UNB_REGULAR, W);
             if (rho != 0.5) {
                 double bound = 1 / (2 * fabs(0.5 - rho));
                 tried_line(claims, C_UNB_TRANSIENT, W);
                 if ((double)settled > bound)
-                    refute_line(claims, C_UNB_TRANSIENT,
+                    refute_line(claims, C_UNB_TRANSIENT, true,
                                 "%s: settles at t=%llu, the estimate is %.1f", text,
                                 (unsigned long long)settled, bound);
             }
@@ -502,7 +578,7 @@ static bool sturmian_claims(struct claim *claims)
 /* The velocity of the subconfiguration between tagged particles at x1 < x2
  * (line sites), for the slow model, over `steps` steps; calls back with
  * each step's value.  Returns false if out of memory. */
-typedef bool (*tag_visit)(void *ctx, uint64_t t, double v, int64_t a, int64_t b);
+typedef bool (*tag_visit)(void *ctx, uint64_t t, const struct jam_observables *o);
 
 static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t last,
                         int64_t x1, int64_t x2, uint64_t steps, tag_visit visit,
@@ -520,7 +596,7 @@ static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t
         struct jam_observables o;
         jam_observe_segment(&model, buf, (size_t)(tag[0] - origin),
                             (size_t)(tag[1] - tag[0]), &o);
-        if (!visit(ctx, t, jam_observables_velocity(&o), tag[0], tag[1]))
+        if (!visit(ctx, t, &o))
             break;
         for (int i = 0; i < 2; i++)
             if (!jam_ring_get(buf, (size_t)(tag[i] + 1 - origin)))
@@ -533,36 +609,77 @@ static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t
 
 struct half_ctx { double last; };
 
-static bool half_visit(void *ctx, uint64_t t, double v, int64_t a, int64_t b)
+static bool half_visit(void *ctx, uint64_t t, const struct jam_observables *o)
 {
     (void)t;
-    (void)a;
-    (void)b;
-    ((struct half_ctx *)ctx)->last = v;
+    ((struct half_ctx *)ctx)->last = jam_observables_velocity(o);
     return true;
 }
 
+/* The velocities of one run, as fractions free / particles. */
+enum { MONO_STEPS = 24 };
 struct mono_ctx {
-    double prev;
-    bool failed;
-    uint64_t t;
-    double from, to;
+    uint64_t free[MONO_STEPS + 1], particles[MONO_STEPS + 1];
+    uint64_t steps;
 };
 
-static bool mono_visit(void *ctx, uint64_t t, double v, int64_t a, int64_t b)
+static bool mono_visit(void *ctx, uint64_t t, const struct jam_observables *o)
 {
-    (void)a;
-    (void)b;
     struct mono_ctx *m = ctx;
-    if (t > 0 && v < m->prev - 1e-12) {
-        m->failed = true;
-        m->t = t - 1;
-        m->from = m->prev;
-        m->to = v;
-        return false;
+    m->free[t] = o->free;
+    m->particles[t] = o->particles;
+    m->steps = t + 1;
+    return t < MONO_STEPS;
+}
+
+/* free/particles < free'/particles' exactly. */
+static bool frac_below(uint64_t f, uint64_t p, uint64_t g, uint64_t q)
+{
+    return f * q < g * p;
+}
+/* Prop. var-pr-unb on one run: the first fall is the smallest
+ * counterexample; a clear one falls before the velocity first takes its
+ * largest value of the run ("up to the moment when it takes its maximal
+ * value" excuses a fall after it). */
+static void monotone_verdict(struct claim *claims, const char *text, unsigned a, unsigned b,
+                             const struct mono_ctx *m)
+{
+    uint64_t first_max = 0, fall = 0;
+    bool fell = false;
+    for (uint64_t t = 1; t < m->steps; t++) {
+        if (frac_below(m->free[first_max], m->particles[first_max], m->free[t],
+                       m->particles[t]))
+            first_max = t;
+        if (!fell && frac_below(m->free[t], m->particles[t], m->free[t - 1],
+                                m->particles[t - 1])) {
+            fell = true;
+            fall = t - 1;
+        }
     }
-    m->prev = v;
-    return true;
+    if (!fell)
+        return;
+    bool clear = fall < first_max;
+    struct claim *cl = &claims[C_UNB_MONOTONE];
+    if (cl->failed && (!clear || cl->clear_found))
+        return;
+    /* The velocities up to the maximum (or the fall), as fractions. */
+    char seq[120] = "";
+    size_t at = 0;
+    uint64_t last = clear ? first_max : fall + 1;
+    for (uint64_t t = 0; t <= last && at < sizeof seq; t++) {
+        uint64_t f = m->free[t], p = m->particles[t];
+        for (uint64_t g = f; g > 1; g--)
+            if (f % g == 0 && p % g == 0) {
+                f /= g;
+                p /= g;
+            }
+        at += (size_t)snprintf(seq + at, sizeof seq - at, "%s%llu%s%.0llu", t ? " -> " : "",
+                               (unsigned long long)f, p == 1 || f == 0 ? "" : "/",
+                               p == 1 || f == 0 ? 0ULL : (unsigned long long)p);
+    }
+    refute_line(claims, C_UNB_MONOTONE, clear, "%s, tags at %u,%u: velocity %s at t=0..%llu%s",
+                text, a, b, seq, (unsigned long long)last,
+                clear ? ", falling before its maximum" : "");
 }
 
 /* Theorem 1D-unb-half-th on regular configurations of density 1/2, and
@@ -591,7 +708,7 @@ static bool tagged_claims(struct claim *claims)
             return false;
         tried_line(claims, C_UNB_HALF, (size_t)(x2 - x1 + 1));
         if (h.last != 1.0)
-            refute_line(claims, C_UNB_HALF, "%s, tags %lld,%lld: velocity %.6f at t=2000",
+            refute_line(claims, C_UNB_HALF, true, "%s, tags %lld,%lld: velocity %.6f at t=2000",
                         halves[i], (long long)x1, (long long)x2, h.last);
     }
 
@@ -611,10 +728,7 @@ static bool tagged_claims(struct claim *claims)
                     if (!follow_tags(&spec, 0, len - 1, a, b, 2 * len, mono_visit, &m))
                         return false;
                     tried_line(claims, C_UNB_MONOTONE, len);
-                    if (m.failed)
-                        refute_line(claims, C_UNB_MONOTONE,
-                                    "%s, tags at %u,%u: velocity %.3g -> %.3g at t=%llu",
-                                    text, a, b, m.from, m.to, (unsigned long long)m.t);
+                    monotone_verdict(claims, text, a, b, &m);
                 }
             jam_init_finish(&spec);
         }
@@ -631,6 +745,21 @@ struct speed_range {
     uint64_t lo_den, hi_den;
     bool any;
 };
+
+/* Widens r to hold num/den. */
+static bool below(int64_t a, uint64_t b, int64_t c, uint64_t d);
+static void range_add(struct speed_range *r, int64_t num, uint64_t den)
+{
+    if (!r->any || below(num, den, r->lo_num, r->lo_den)) {
+        r->lo_num = num;
+        r->lo_den = den;
+    }
+    if (!r->any || below(r->hi_num, r->hi_den, num, den)) {
+        r->hi_num = num;
+        r->hi_den = den;
+    }
+    r->any = true;
+}
 
 static bool below(int64_t a, uint64_t b, int64_t c, uint64_t d)
 {
@@ -654,17 +783,17 @@ static bool tracer_claims_on(struct ctx *c, const jam_ring *x, struct speed_rang
             if (st == JAM_ENOMEM)
                 return false;
             if (dir == JAM_FORWARD && 2 * m > n) {
-                /* The paper makes no claim here: record what is found. */
-                if (st == JAM_OK && (!range->any || below(num, den, range->lo_num, range->lo_den))) {
-                    range->lo_num = num;
-                    range->lo_den = den;
-                }
-                if (st == JAM_OK && (!range->any || below(range->hi_num, range->hi_den, num, den))) {
-                    range->hi_num = num;
-                    range->hi_den = den;
-                }
-                range->any |= st == JAM_OK;
+                /* The paper claims only that it depends on X: the speeds of
+                 * each m (range[m]) are compared once the size is done. */
                 tried(c, C_TR_RANGE);
+                if (st != JAM_OK) {
+                    refute(c, C_TR_RANGE, x, "tracer at %zu: %s", y, jam_strerror(st));
+                    continue;
+                }
+                range_add(&range[m], num, den);
+                if (below(num, den, 1, 1) || below(2, 1, num, den))
+                    refute(c, C_TR_RANGE, x, "tracer at %zu: speed %lld/%llu", y, (long long)num,
+                           (unsigned long long)den);
                 continue;
             }
             tried(c, id);
@@ -712,7 +841,7 @@ static void tracer_examples(struct claim *claims)
     bool jumps_ok = (jumps[0] + jumps[1] + jumps[2] == 5) &&
                     ((jumps[0] == 1) + (jumps[1] == 1) + (jumps[2] == 1) == 1);
     if (num[0] != 1 || den[0] != 1 || num[1] != 5 || den[1] != 3 || !jumps_ok)
-        refute_line(claims, C_TR_EXAMPLES,
+        refute_line(claims, C_TR_EXAMPLES, true,
                     "speeds %lld/%llu and %lld/%llu, periodic jumps %lld %lld %lld",
                     (long long)num[0], (unsigned long long)den[0], (long long)num[1],
                     (unsigned long long)den[1], (long long)jumps[0], (long long)jumps[1],
@@ -725,19 +854,47 @@ static void tracer_examples(struct claim *claims)
     jam_ring_destroy(y);
 }
 
+/* Claim tr-th's "depends on X", per (N, m): where the speeds of one N and
+ * m differ.  Appends "N,m" to the list it belongs to. */
+static void depends_at(struct claim *claims, size_t n, size_t m, const struct speed_range *r,
+                       char *yes, char *no, size_t len, unsigned *count)
+{
+    struct ctx c = { .claims = claims, .n = n };
+    tried(&c, C_TR_DEPENDS);
+    bool differ = r->lo_num * (wide)r->hi_den != r->hi_num * (wide)r->lo_den;
+    char *list = differ ? yes : no;
+    size_t at = strlen(list);
+    if (at + 8 < len)
+        snprintf(list + at, len - at, "%s%zu,%zu", at ? " " : "", n, m);
+    count[differ]++;
+}
+
 static bool tracer_claims(struct claim *claims, const struct check_options *opt)
 {
-    struct speed_range range = { 0 };
+    char yes[160] = "", no[160] = "";
+    unsigned count[2] = { 0, 0 };
+    struct speed_range all = { 0 };
     for (size_t n = 2; n <= opt->tracer_max_n; n++) {
         struct ctx c = { 0 };
         jam_ring *x = jam_ring_new(n);
-        bool ok = x && ctx_open(&c, claims, n);
+        struct speed_range *range = calloc(n + 1, sizeof *range);
+        bool ok = x && range && ctx_open(&c, claims, n);
         for (uint64_t bits = 0; ok && bits < (uint64_t)1 << n; bits++) {
             jam_ring_words_mut(x)[0] = bits;
-            ok = tracer_claims_on(&c, x, &range);
+            ok = tracer_claims_on(&c, x, range);
         }
+        /* m = N: one configuration, nothing to compare. */
+        for (size_t m = n / 2 + 1; ok && m < n; m++)
+            if (range[m].any)
+                depends_at(claims, n, m, &range[m], yes, no, sizeof yes, count);
+        for (size_t m = n / 2 + 1; ok && m <= n; m++)
+            if (range[m].any) {
+                range_add(&all, range[m].lo_num, range[m].lo_den);
+                range_add(&all, range[m].hi_num, range[m].hi_den);
+            }
         ctx_close(&c);
         jam_ring_destroy(x);
+        free(range);
         if (!ok)
             return false;
     }
@@ -788,11 +945,17 @@ static bool tracer_claims(struct claim *claims, const struct check_options *opt)
                 return false;
         }
     }
-    if (range.any)
+    if (all.any)
         snprintf(claims[C_TR_RANGE].note, sizeof claims[C_TR_RANGE].note,
-                 "speeds from %lld/%llu to %lld/%llu", (long long)range.lo_num,
-                 (unsigned long long)range.lo_den, (long long)range.hi_num,
-                 (unsigned long long)range.hi_den);
+                 "speeds from %lld/%llu to %lld/%llu", (long long)all.lo_num,
+                 (unsigned long long)all.lo_den, (long long)all.hi_num,
+                 (unsigned long long)all.hi_den);
+    struct claim *dep = &claims[C_TR_DEPENDS];
+    if (!count[1] && dep->configs)
+        refute_line(claims, C_TR_DEPENDS, true, "the speed is one number at every (N, m)");
+    else if (dep->configs)
+        snprintf(dep->note, sizeof dep->note, "at %u of %u (N,m): %s; not at %s", count[1],
+                 count[0] + count[1], yes, no[0] ? no : "none");
     tracer_examples(claims);
     return true;
 }
@@ -811,20 +974,29 @@ static void road_text(const jam_road *r, char *buf, size_t len)
     buf[p] = '\0';
 }
 
-static void road_refute(struct claim *claims, int id, const jam_road *r, const char *what)
+/* A road's counterexample; clear ones have N >= 3, a particle and a hole,
+ * and what the caller adds. */
+static void road_refute(struct claim *claims, int id, const jam_road *r, bool clear,
+                        const char *what)
 {
-    if (claims[id].failed)
+    size_t n = jam_road_sites(r), k = jam_road_rows(r), m = jam_road_count(r);
+    clear = clear && n >= 3 && m >= 1 && m < n * k;
+    if (claims[id].failed && (!clear || claims[id].clear_found))
         return;
     char text[80];
     road_text(r, text, sizeof text);
-    refute_line(claims, id, "N=%zu K=%zu %s: %s", jam_road_sites(r), jam_road_rows(r), text,
-                what);
+    refute_line(claims, id, clear, "N=%zu K=%zu %s: %s", n, k, text, what);
 }
 
 static void road_tried(struct claim *claims, int id, size_t n, size_t k)
 {
-    struct ctx c = { .claims = claims, .n = n * k };
+    struct claim *cl = &claims[id];
+    struct ctx c = { .claims = claims, .n = n };
     tried(&c, id);
+    if (!cl->k_min || k < cl->k_min)
+        cl->k_min = k;
+    if (k > cl->k_max)
+        cl->k_max = k;
 }
 
 /* (x, y) -> (N-1-x, K-1-y). */
@@ -836,6 +1008,141 @@ static void road_mirror(const jam_road *src, jam_road *dst)
             jam_road_set(dst, n - 1 - x, k - 1 - y, jam_road_get(src, x, y));
 }
 
+/* Scratch roads of one size. */
+struct road_scratch {
+    jam_road *a, *b, *c;
+    struct jam_road_moves mv;
+    bool have_moves;
+    jam_road_context *step;
+};
+
+static bool scratch_open(struct road_scratch *s, size_t n, size_t k)
+{
+    s->a = jam_road_new(n, k);
+    s->b = jam_road_new(n, k);
+    s->c = jam_road_new(n, k);
+    s->have_moves = jam_road_moves_init(&s->mv, n, k) == JAM_OK;
+    return s->a && s->b && s->c && s->have_moves &&
+           jam_road_context_create(n, k, &s->step) == JAM_OK;
+}
+
+static void scratch_close(struct road_scratch *s)
+{
+    jam_road_destroy(s->a);
+    jam_road_destroy(s->b);
+    jam_road_destroy(s->c);
+    if (s->have_moves)
+        jam_road_moves_finish(&s->mv);
+    jam_road_context_destroy(s->step);
+}
+
+/* Whether the mirror duality fails on x under the rules: (T X*)* against
+ * M T M X. */
+static bool mirror_fails(const struct jam_road_rules *rules, const jam_road *x,
+                         struct road_scratch *s)
+{
+    struct jam_road_rules dual = *rules;
+    dual.dual = true;
+    jam_road_context_step(s->step, &dual, x, s->a, NULL);
+    road_mirror(x, s->b);
+    jam_road_context_step(s->step, rules, s->b, s->c, NULL);
+    road_mirror(s->c, s->b);
+    return !jam_road_equal(s->a, s->b);
+}
+
+static void road_from_bits(jam_road *r, uint64_t bits)
+{
+    size_t n = jam_road_sites(r), k = jam_road_rows(r);
+    for (size_t y = 0; y < k; y++)
+        for (size_t i = 0; i < n; i++)
+            jam_road_set(r, i, y, (bits >> (y * n + i)) & 1);
+}
+
+static uint64_t road_bits(const jam_road *r)
+{
+    size_t n = jam_road_sites(r), k = jam_road_rows(r);
+    uint64_t bits = 0;
+    for (size_t y = 0; y < k; y++)
+        for (size_t i = 0; i < n; i++)
+            bits |= (uint64_t)jam_road_get(r, i, y) << (y * n + i);
+    return bits;
+}
+
+/* Theorem 2D-th's bound on every periodic orbit of the N x K roads under
+ * the rules.  Each road is stepped once: its walk ends at a road an earlier
+ * walk saw, or closes a new cycle, which is checked then (the first road in
+ * bits order that leads to a cycle is the walk that finds it). */
+static bool bound_claims(struct claim *claims, int id, const struct jam_road_rules *rules,
+                         size_t n, size_t k, struct road_scratch *s)
+{
+    const uint64_t total = (uint64_t)1 << (n * k);
+    uint32_t *seen = calloc(total, sizeof *seen); /* the walk (start + 1) that saw it */
+    uint64_t *path = malloc(total * sizeof *path);
+    if (!seen || !path) {
+        free(seen);
+        free(path);
+        return false;
+    }
+    for (uint64_t start = 1; start < total; start++) {
+        if (seen[start])
+            continue;
+        uint64_t y = start;
+        size_t len = 0;
+        while (!seen[y]) {
+            seen[y] = (uint32_t)(start + 1);
+            path[len++] = y;
+            road_from_bits(s->a, y);
+            jam_road_context_step(s->step, rules, s->a, s->b, NULL);
+            y = road_bits(s->b);
+        }
+        for (size_t i = 0; i < len; i++)
+            road_tried(claims, id, n, k);
+        if (seen[y] != start + 1)
+            continue;
+        /* A new cycle through y: every step of it within the bound. */
+        road_from_bits(s->a, y);
+        size_t m = jam_road_count(s->a);
+        uint64_t bound_num = n * k - m < m ? n * k - m : m; /* v <= this / m */
+        do {
+            jam_road_context_step(s->step, rules, s->a, s->b, &s->mv);
+            struct jam_road_observables o;
+            jam_road_observe(rules, s->a, &s->mv, &o, NULL, NULL);
+            if (o.forward > bound_num) {
+                char what[96];
+                snprintf(what, sizeof what, "v = %llu/%zu in the periodic regime, above the "
+                         "bound", (unsigned long long)o.forward, m);
+                road_from_bits(s->c, start);
+                road_refute(claims, id, s->c, true, what);
+                break;
+            }
+            jam_road_copy(s->a, s->b);
+        } while (road_bits(s->a) != y);
+    }
+    free(seen);
+    free(path);
+    return true;
+}
+
+/* Whether the road of these bits (site (i, y) at bit y N + i) comes first
+ * among its turns round the ring: no rule and no claim sees where x = 0 is
+ * (a turn commutes with T, and M turns the other way), so one road of each
+ * class is enough. */
+static bool first_of_turns(uint64_t bits, size_t n, size_t k)
+{
+    uint64_t row_mask = (n >= 64 ? ~(uint64_t)0 : ((uint64_t)1 << n) - 1);
+    for (size_t r = 1; r < n; r++) {
+        uint64_t turned = 0;
+        for (size_t y = 0; y < k; y++) {
+            uint64_t row = (bits >> (y * n)) & row_mask;
+            row = ((row >> r) | (row << (n - r))) & row_mask;
+            turned |= row << (y * n);
+        }
+        if (turned < bits)
+            return false;
+    }
+    return true;
+}
+
 static bool road_claims(struct claim *claims)
 {
     struct jam_road_rules paper;
@@ -845,83 +1152,65 @@ static bool road_claims(struct claim *claims)
             if (cells % k)
                 continue;
             size_t n = cells / k;
-            jam_road *x = jam_road_new(n, k), *a = jam_road_new(n, k),
-                     *b = jam_road_new(n, k), *c = jam_road_new(n, k);
-            struct jam_road_moves mv;
-            bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
-            if (!x || !a || !b || !c || !have_moves) {
+            jam_road *x = jam_road_new(n, k);
+            struct road_scratch s = { 0 };
+            if (!x || !scratch_open(&s, n, k)) {
                 jam_road_destroy(x);
-                jam_road_destroy(a);
-                jam_road_destroy(b);
-                jam_road_destroy(c);
-                if (have_moves)
-                    jam_road_moves_finish(&mv);
+                scratch_close(&s);
                 return false;
             }
-            int mirror_id = k == 1 ? C_RD_MIRROR1 : k == 2 ? C_RD_MIRROR2 : C_RD_MIRROR3;
+            int mirror = k == 1 ? R_MIRROR1 : k == 2 ? R_MIRROR2 : R_MIRROR3;
             for (uint64_t bits = 0; bits < (uint64_t)1 << cells; bits++) {
+                /* The first of its turns is also the first counterexample
+                 * of its class, so the smallest one is still found. */
+                if (!first_of_turns(bits, n, k))
+                    continue;
                 for (size_t y = 0; y < k; y++)
                     for (size_t i = 0; i < n; i++)
                         jam_road_set(x, i, y, (bits >> (y * n + i)) & 1);
                 size_t m = jam_road_count(x);
                 /* Conservation, for every rule the road offers. */
-                for (int v = 0; v < 12; v++) {
+                for (int v = 0; v < 36; v++) {
                     struct jam_road_rules rules = {
-                        v % 2 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED,
-                        (enum jam_lane_change)((v / 2) % 3), v >= 6 };
-                    jam_road_step(&rules, x, a, NULL);
+                        (enum jam_rows)(v % 3), (enum jam_lane_change)((v / 3) % 3),
+                        (v / 9) % 2 == 1, (enum jam_compete)(v / 18) };
+                    jam_road_context_step(s.step, &rules, x, s.a, NULL);
                     road_tried(claims, C_RD_CONSERVE, n, k);
-                    if (jam_road_count(a) != m)
-                        road_refute(claims, C_RD_CONSERVE, x, "a particle lost or doubled");
+                    if (jam_road_count(s.a) != m)
+                        road_refute(claims, C_RD_CONSERVE, x, true,
+                                    "a particle lost or doubled");
                 }
-                /* The mirror duality: (T X*)* against M T M X. */
-                struct jam_road_rules dual = paper;
-                dual.dual = true;
-                jam_road_step(&dual, x, a, NULL);
-                road_mirror(x, b);
-                jam_road_step(&paper, b, c, NULL);
-                road_mirror(c, b);
-                road_tried(claims, mirror_id, n, k);
-                if (!jam_road_equal(a, b))
-                    road_refute(claims, mirror_id, x, "T* and mirrored T differ");
-                if (k >= 3 && n >= 3) {
-                    /* Without the one- and two-site rings, where x-1 and
-                     * x+1 coincide. */
-                    road_tried(claims, C_RD_MIRROR3N, n, k);
-                    if (!jam_road_equal(a, b))
-                        road_refute(claims, C_RD_MIRROR3N, x, "T* and mirrored T differ");
-                }
-
-                /* Theorem 2D-th's bound over the periodic regime. */
-                uint64_t mu, lambda;
-                if (m == 0 || jam_road_cycle_find(&paper, x, 1 << 20, &mu, &lambda) != JAM_OK)
-                    continue;
-                jam_road_copy(a, x);
-                for (uint64_t t = 0; t < mu; t++) {
-                    jam_road_step(&paper, a, b, NULL);
-                    jam_road_copy(a, b);
-                }
-                uint64_t bound_num = cells - m < m ? cells - m : m; /* v <= this / m */
-                road_tried(claims, C_RD_BOUND, n, k);
-                for (uint64_t t = 0; t < lambda; t++) {
-                    jam_road_step(&paper, a, b, &mv);
-                    struct jam_road_observables o;
-                    jam_road_observe(&paper, a, &mv, &o, NULL, NULL);
-                    if (o.forward > bound_num) {
-                        char what[96];
-                        snprintf(what, sizeof what, "v = %llu/%zu in the periodic regime, "
-                                 "above the bound", (unsigned long long)o.forward, m);
-                        road_refute(claims, C_RD_BOUND, x, what);
-                        break;
+                /* The mirror under each reading.  A clear counterexample of
+                 * the far test read as "occupied" fails under all three
+                 * boundaries: the rule's fault, not the boundary's. */
+                bool fails[R_COUNT];
+                for (int r = 0; r < R_COUNT; r++)
+                    fails[r] = mirror_fails(&reading_rules[r], x, &s);
+                bool everywhere = fails[R_PAPER] && fails[R_WALLS] && fails[R_PERIODIC];
+                for (int r = 0; r < R_COUNT; r++) {
+                    bool clear = r == R_MOVING || everywhere;
+                    const char *what = everywhere && r != R_MOVING
+                                           ? "T* and mirrored T differ, under every boundary"
+                                           : "T* and mirrored T differ";
+                    road_tried(claims, road_id(r, mirror), n, k);
+                    if (fails[r])
+                        road_refute(claims, road_id(r, mirror), x, clear, what);
+                    if (k >= 3 && n >= 3) {
+                        /* Without the one- and two-site rings, where x-1
+                         * and x+1 coincide. */
+                        road_tried(claims, road_id(r, R_MIRROR3N), n, k);
+                        if (fails[r])
+                            road_refute(claims, road_id(r, R_MIRROR3N), x, clear, what);
                     }
-                    jam_road_copy(a, b);
                 }
             }
-            jam_road_moves_finish(&mv);
+            bool ok = true;
+            for (int r = 0; r < R_COUNT && ok; r++)
+                ok = bound_claims(claims, road_id(r, R_BOUND), &reading_rules[r], n, k, &s);
+            scratch_close(&s);
             jam_road_destroy(x);
-            jam_road_destroy(a);
-            jam_road_destroy(b);
-            jam_road_destroy(c);
+            if (!ok)
+                return false;
         }
 
     /* X_k: k full rows under an alternating one, the rest empty. */
@@ -954,7 +1243,7 @@ static bool road_claims(struct claim *claims)
                 }
                 road_tried(claims, C_RD_XK, n, k);
                 if (!ok)
-                    road_refute(claims, C_RD_XK, x, "not period 2 at 1/(2k+1)");
+                    road_refute(claims, C_RD_XK, x, true, "not period 2 at 1/(2k+1)");
                 jam_road_moves_finish(&mv);
                 jam_road_destroy(x);
                 jam_road_destroy(a);

@@ -17,13 +17,21 @@ struct claim {
     const char *text;
     const char *source;
     enum claim_kind kind;
+    const char *reading;  /* how the claim is read where the paper allows more
+                             than one reading; NULL: where it does not */
     bool on_line;         /* sizes are window widths on the line */
+    bool on_road;         /* sizes are N x K roads */
     uint64_t configs;     /* configurations (or steps) tried */
-    uint64_t n_min, n_max; /* ring sizes enumerated; n_min = 0: none */
+    uint64_t n_min, n_max; /* ring sizes (road: N) enumerated; n_min = 0: none */
+    uint64_t k_min, k_max; /* the road's rows */
     uint64_t random_max;   /* largest random ring tried; 0: none */
     bool failed;
     char example[200];    /* the smallest counterexample */
-    char note[200];       /* what was measured, shown when it holds */
+    bool clear_found;
+    char clear[200];      /* the first clear one: N >= 3, a particle and a
+                             hole, and what the claim itself asks (a
+                             monotone quantity falling before its maximum) */
+    char note[400];       /* what was measured, shown when it holds */
 };
 
 struct check_options {

@@ -70,7 +70,8 @@ int cli_init_resolve(struct cli_run *run);
 /* getopt_long codes and table entries of the shared options. */
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
        OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
-       OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED, OPT_INIT_SPEED };
+       OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED, OPT_INIT_SPEED,
+       OPT_COMPETE };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -85,6 +86,7 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "lanes", required_argument, NULL, OPT_ROWS_K },              \
     { "rows", required_argument, NULL, OPT_ROWS },                 \
     { "lane-change", required_argument, NULL, OPT_LANES },         \
+    { "compete", required_argument, NULL, OPT_COMPETE },           \
     { "output", required_argument, NULL, 'o' },                    \
     { "format", required_argument, NULL, OPT_FORMAT_OUT },         \
     { "vmax", required_argument, NULL, OPT_VMAX },                 \
@@ -121,10 +123,15 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "                       unbounded line, computed exactly\n"             \
     "  --window A:B         the sites A..B of the line that are shown\n"    \
     "  -K, --lanes K        road2d: the number of rows\n"                  \
-    "  --rows closed|periodic  road2d: virtual full rows beyond 0..K-1\n"   \
-    "                       (default) or row K-1 next to row 0\n"          \
+    "  --rows closed|walls|periodic  road2d: beyond rows 0..K-1 virtual\n"\
+    "                       full rows that count in the (x,y-2) test (the\n"\
+    "                       paper's, default), walls that do not, or row\n"\
+    "                       K-1 next to row 0\n"                           \
     "  --lane-change left-first|right-first|none  road2d (default\n"       \
     "                       left-first, the paper's)\n"                    \
+    "  --compete occupied|moving  road2d: a right move waits when (x,y-2)\n"\
+    "                       holds a particle (the paper's, default) or only\n"\
+    "                       when that particle moves left into (x,y-1)\n" \
     "  --tracer forward|backward[@X]  a passive tracer starting at site X\n"\
     "                       (default 0); repeat for several\n"             \
     "  -T, --steps T        steps to run (default 0)\n"                     \

@@ -2,6 +2,7 @@
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "cli.h"
@@ -35,6 +36,18 @@ static const char *verdict(const struct claim *c)
     case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
     }
     return "?";
+}
+
+/* "N=1..16", "N=1..16 r<=4097", "W=600..600", "N=1..16 K=1..16". */
+static void claim_sizes(const struct claim *c, char *buf, size_t len)
+{
+    int at = snprintf(buf, len, "%s=%llu..%llu", c->on_line ? "W" : "N",
+                      (unsigned long long)c->n_min, (unsigned long long)c->n_max);
+    if (c->on_road && at > 0 && (size_t)at < len)
+        at += snprintf(buf + at, len - (size_t)at, " K=%llu..%llu",
+                       (unsigned long long)c->k_min, (unsigned long long)c->k_max);
+    if (c->random_max && at > 0 && (size_t)at < len)
+        snprintf(buf + at, len - (size_t)at, " r<=%llu", (unsigned long long)c->random_max);
 }
 
 int cmd_check(int argc, char **argv)
@@ -85,30 +98,33 @@ int cmd_check(int argc, char **argv)
         return cli_fail(CLI_FAILED, "check", "out of memory");
     }
 
-    printf("%-46s %-22s %-20s %10s  %s\n", "claim", "source", "sizes", "tried",
-           "verdict");
+    printf("%-53s %-22s %-20s %10s  %s\n", "claim", "source", "sizes", "tried", "verdict");
     bool bug = false;
     for (unsigned i = 0; i < count; i++) {
         const struct claim *c = &claims[i];
-        char sizes[64], extra[32] = "";
-        if (c->random_max)
-            snprintf(extra, sizeof extra, " r<=%llu",
-                     (unsigned long long)c->random_max);
-        snprintf(sizes, sizeof sizes, "%s=%llu..%llu%s", c->on_line ? "W" : "N",
-                 (unsigned long long)c->n_min, (unsigned long long)c->n_max, extra);
-        printf("%-46s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
+        char sizes[64];
+        claim_sizes(c, sizes, sizeof sizes);
+        printf("%-53s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
                (unsigned long long)c->configs, verdict(c));
         if (c->failed)
             printf(" (%s)", c->example);
         else if (c->note[0])
             printf(" (%s)", c->note);
+        if (c->failed && c->clear_found && strcmp(c->clear, c->example) != 0)
+            printf(" (clear: %s)", c->clear);
         putchar('\n');
         bug |= c->kind == CLAIM_MATH && (c->failed || !c->configs);
     }
-    printf("\nsizes: every configuration of each ring size N; r<=: also random\n"
-           "rings up to that size (seed %llu); W: windows of the unbounded line.\n"
-           "tried: configurations, steps or (line) runs.\n",
+    printf("\nsizes: every configuration of each ring size N (road2d: of each N x K\n"
+           "road); r<=: also random rings up to that size (seed %llu); W: windows of\n"
+           "the unbounded line.  tried: configurations, steps or (line) runs.\n"
+           "A contradicted claim shows the smallest counterexample and, where that\n"
+           "one is degenerate, the first clear one (N >= 3, a particle and a hole;\n"
+           "for a monotone quantity, a fall before its maximum).\n\nreadings:\n",
            (unsigned long long)opt.seed);
+    for (unsigned i = 0; i < count; i++)
+        if (claims[i].reading)
+            printf("  %s: %s\n", claims[i].text, claims[i].reading);
     free(claims);
     if (fflush(stdout) != 0 || ferror(stdout))
         return cli_fail(CLI_FAILED, "stdout", "write failed");

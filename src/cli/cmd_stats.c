@@ -432,11 +432,10 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     FILE *fp = out.fp;
     if (json) {
         fprintf(fp, "{\n  \"model\": \"road2d\", \"dual\": %s, \"rows\": \"%s\", "
-                    "\"lane_change\": \"%s\", \"init\": ",
-                run->road_rules.dual ? "true" : "false",
-                run->road_rules.rows == JAM_ROWS_PERIODIC ? "periodic" : "closed",
-                run->road_rules.lanes == JAM_LANE_NONE ? "none"
-                : run->road_rules.lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first");
+                    "\"lane_change\": \"%s\", \"compete\": \"%s\", \"init\": ",
+                run->road_rules.dual ? "true" : "false", jam_rows_name(run->road_rules.rows),
+                jam_lane_change_name(run->road_rules.lanes),
+                jam_compete_name(run->road_rules.compete));
         json_string(fp, run->init_text);
         fprintf(fp, ", \"N\": %llu, \"K\": %zu, \"m\": %zu, \"steps\": %llu,\n  \"records\": [\n",
                 (unsigned long long)n, k, jam_sim_particles(sim),

@@ -44,7 +44,9 @@ static const char help[] =
     "                       particles); a list sweeps over them\n"
     "  --lane-change R[,R...]  road2d: left-first (default), right-first,\n"
     "                       none; a list sweeps over them\n"
-    "  --rows closed|periodic  road2d: beyond rows 0..K-1 (default closed)\n"
+    "  --rows closed|walls|periodic  road2d: beyond rows 0..K-1 (default\n"
+    "                       closed; see jamscope print --help)\n"
+    "  --compete occupied|moving  road2d: the lane change's (x,y-2) test\n"
     "  --dual               the dual map\n"
     "  -N, --sites N        ring size (required)\n"
     "  --densities A:B:STEP the densities (required)\n"
@@ -62,7 +64,7 @@ static const char help[] =
     "  -h, --help           this text\n";
 
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
-       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S, OPT_VMAX_S, OPT_P_S,
+       OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S, OPT_COMPETE_S, OPT_VMAX_S, OPT_P_S,
        OPT_P0_S, OPT_WARMUP_S };
 
 /* "1,2,3": the road's row counts to sweep over. */
@@ -93,13 +95,9 @@ static int parse_lanes(struct sweep *sw, const char *text)
     for (const char *p = text;;) {
         size_t len = strcspn(p, ",");
         enum jam_lane_change lanes;
-        if (len == 10 && strncmp(p, "left-first", len) == 0)
-            lanes = JAM_LANE_LEFT_FIRST;
-        else if (len == 11 && strncmp(p, "right-first", len) == 0)
-            lanes = JAM_LANE_RIGHT_FIRST;
-        else if (len == 4 && strncmp(p, "none", len) == 0)
-            lanes = JAM_LANE_NONE;
-        else
+        char word[16];
+        snprintf(word, sizeof word, "%.*s", (int)(len < 15 ? len : 15), p);
+        if (len > 15 || jam_lane_change_parse(word, &lanes) != JAM_OK)
             return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%.*s' (expected "
                             "left-first, right-first or none)", (int)len, p);
         if (sw->lane_count == SWEEP_VARIANTS)
@@ -305,6 +303,7 @@ int cmd_sweep(int argc, char **argv)
         { "lanes", required_argument, NULL, 'K' },
         { "lane-change", required_argument, NULL, OPT_LANES_S },
         { "rows", required_argument, NULL, OPT_ROWS_S },
+        { "compete", required_argument, NULL, OPT_COMPETE_S },
         { "vmax", required_argument, NULL, OPT_VMAX_S },
         { "p", required_argument, NULL, OPT_P_S },
         { "p0", required_argument, NULL, OPT_P0_S },
@@ -370,10 +369,14 @@ int cmd_sweep(int argc, char **argv)
             lanes_given = true;
             break;
         case OPT_ROWS_S:
-            if (strcmp(optarg, "closed") != 0 && strcmp(optarg, "periodic") != 0)
-                return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed or "
-                                "periodic)", optarg);
-            sw.rows = strcmp(optarg, "periodic") == 0 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
+            if (jam_rows_parse(optarg, &sw.rows) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls "
+                                "or periodic)", optarg);
+            break;
+        case OPT_COMPETE_S:
+            if (jam_compete_parse(optarg, &sw.compete) != JAM_OK)
+                return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected "
+                                "occupied or moving)", optarg);
             break;
         case OPT_DUAL_S:
             sw.model.dual = true;
@@ -570,7 +573,7 @@ int cmd_sweep(int argc, char **argv)
         } else if (sw.road)
             snprintf(title, sizeof title, "road2d%s, N = %zu, K = %zu, %s, %llu seed%s",
                      sw.model.dual ? " (dual)" : "", sw.n, sw.ks[0],
-                     sweep_lane_name(sw.lanes[0]), (unsigned long long)sw.seeds,
+                     jam_lane_change_name(sw.lanes[0]), (unsigned long long)sw.seeds,
                      sw.seeds == 1 ? "" : "s");
         else
             snprintf(title, sizeof title, "%s%s, N = %zu, %llu seed%s",

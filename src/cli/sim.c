@@ -65,6 +65,7 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
     cfg.start = run->start;
     cfg.rows = run->road_rules.rows;
     cfg.lane_change = run->road_rules.lanes;
+    cfg.compete = run->road_rules.compete;
     cfg.tracers = run->tracers;
     memcpy(cfg.tracer_dir, run->tracer_dir, sizeof cfg.tracer_dir);
     memcpy(cfg.tracer_start, run->tracer_start, sizeof cfg.tracer_start);

@@ -13,6 +13,7 @@ struct sweep {
      * each row holds round(rho N) particles (random:m=M,seed=S + y). */
     bool road;
     enum jam_rows rows;
+    enum jam_compete compete;
     size_t ks[SWEEP_VARIANTS], k_count;
     enum jam_lane_change lanes[SWEEP_VARIANTS];
     size_t lane_count;
@@ -44,7 +45,6 @@ size_t sweep_points(const struct sweep *sw);
 double sweep_rho(const struct sweep *sw, size_t i);
 size_t sweep_k(const struct sweep *sw, size_t i);
 enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i);
-const char *sweep_lane_name(enum jam_lane_change lanes);
 
 /* A point's velocity, v_num / v_den (0 without one). */
 double sweep_velocity(const struct jam_sweep_result *r);

@@ -55,10 +55,12 @@ void sweep_identity(const struct sweep *sw, char *buf, size_t len)
         at += (size_t)snprintf(buf + at, len - at, " lanes=");
     for (size_t i = 0; i < sw->lane_count && at < len; i++)
         at += (size_t)snprintf(buf + at, len - at, "%s%s", i ? "," : "",
-                               sweep_lane_name(sw->lanes[i]));
+                               jam_lane_change_name(sw->lanes[i]));
     if (at < len)
-        snprintf(buf + at, len - at, " rows=%s",
-                 sw->rows == JAM_ROWS_PERIODIC ? "periodic" : "closed");
+        at += (size_t)snprintf(buf + at, len - at, " rows=%s", jam_rows_name(sw->rows));
+    /* Named only when not the paper's, so older parts still match. */
+    if (at < len && sw->compete != JAM_COMPETE_OCCUPIED)
+        snprintf(buf + at, len - at, " compete=%s", jam_compete_name(sw->compete));
 }
 
 /* Reads a line (without its newline) into buf; false at the end or on a
@@ -288,15 +290,24 @@ static int sweep_from_identity(const char *identity, struct sweep *sw)
             p = *end == ',' ? end + 1 : end;
         }
         sw->lane_count = 0;
+        char word[16];
         for (const char *p = l + 7; *p && *p != ' ' && sw->lane_count < SWEEP_VARIANTS;) {
             size_t len = strcspn(p, ", ");
-            sw->lanes[sw->lane_count++] = strncmp(p, "none", len) == 0 ? JAM_LANE_NONE
-                                          : strncmp(p, "right-first", len) == 0
-                                              ? JAM_LANE_RIGHT_FIRST
-                                              : JAM_LANE_LEFT_FIRST;
+            snprintf(word, sizeof word, "%.*s", (int)len, p);
+            if (jam_lane_change_parse(word, &sw->lanes[sw->lane_count++]) != JAM_OK)
+                return CLI_USAGE;
             p += len + (p[len] == ',');
         }
-        sw->rows = strncmp(r + 6, "periodic", 8) == 0 ? JAM_ROWS_PERIODIC : JAM_ROWS_CLOSED;
+        snprintf(word, sizeof word, "%.*s", (int)strcspn(r + 6, " "), r + 6);
+        if (jam_rows_parse(word, &sw->rows) != JAM_OK)
+            return CLI_USAGE;
+        const char *c = strstr(identity, " compete=");
+        sw->compete = JAM_COMPETE_OCCUPIED;
+        if (c) {
+            snprintf(word, sizeof word, "%.*s", (int)strcspn(c + 9, " "), c + 9);
+            if (jam_compete_parse(word, &sw->compete) != JAM_OK)
+                return CLI_USAGE;
+        }
         if (!sw->k_count || !sw->lane_count)
             return CLI_USAGE;
     }

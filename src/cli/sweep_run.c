@@ -44,11 +44,6 @@ enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i)
                     : JAM_LANE_LEFT_FIRST;
 }
 
-const char *sweep_lane_name(enum jam_lane_change lanes)
-{
-    return lanes == JAM_LANE_NONE ? "none"
-           : lanes == JAM_LANE_RIGHT_FIRST ? "right-first" : "left-first";
-}
 
 static void *worker(void *arg)
 {
@@ -64,7 +59,8 @@ static void *worker(void *arg)
         double rho = sweep_rho(sw, i);
         uint64_t seed = 1 + i % sw->seeds;
         const struct jam_road_rules rules = { .rows = sw->rows, .lanes = sweep_lanes(sw, i),
-                                              .dual = sw->model.dual };
+                                              .dual = sw->model.dual,
+                                              .compete = sw->compete };
         enum jam_status st;
         if (sw->random)
             st = jam_sweep_random_point(&sw->nasch, sw->n, rho, sw->start, seed, sw->warmup, sw->steps,
@@ -259,7 +255,7 @@ void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
                  (unsigned long long)r->v_num, (unsigned long long)r->v_den);
     at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
     if (sw->road)
-        snprintf(buf + at, len - at, ",%zu,%s", sweep_k(sw, i), sweep_lane_name(sweep_lanes(sw, i)));
+        snprintf(buf + at, len - at, ",%zu,%s", sweep_k(sw, i), jam_lane_change_name(sweep_lanes(sw, i)));
 }
 
 bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r)
