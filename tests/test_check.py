@@ -2,13 +2,22 @@
 """`jamscope check`: every row's sizes and verdict pinned (check-verdicts.txt):
 a row that flips between holds and contradicted, a counterexample or a
 range of sizes that changes, a row that appears or disappears, each fails
-here.
+here.  And every counterexample it prints, the smallest and the clear one,
+is recomputed from the printed configuration by check_reference.py (the
+paper's rules site by site): it must be one, say what the reference says,
+and a clear one must be clear.  A contradicted row whose counterexample
+this script cannot read fails too.
 
     test_check.py JAMSCOPE VERDICTS
 """
+import os
 import re
 import subprocess
 import sys
+from fractions import Fraction
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import check_reference as ref  # noqa: E402
 
 
 def rows(text):
@@ -23,6 +32,109 @@ def rows(text):
         sizes = re.split(r"\s{2,}", line[cols[1]:cols[3]].strip())[0]  # tried is right-aligned
         out[claim] = (sizes, line[cols[3]:].rstrip())
     return out
+
+
+def bits(text):
+    return tuple(int(c) for c in text)
+
+
+def road_rows(text):
+    return tuple(tuple(int(c) for c in row) for row in text.split("/"))
+
+
+def show(x):
+    return "".join(map(str, x))
+
+
+def fraction_text(v):
+    return str(v.numerator) if v.denominator == 1 else f"{v.numerator}/{v.denominator}"
+
+
+def ring_clear(x):
+    return len(x) >= 3 and 0 < sum(x) < len(x)
+
+
+def check_single(example, clear):
+    m = re.fullmatch(r"N=(\d+) m=(\d+) ([01]+): transient (\d+) = m - 1, the paper says (\d+)",
+                     example)
+    x = bits(m[3])
+    mu = ref.transient(x)
+    count = sum(x)
+    assert len(x) == int(m[1]) and count == int(m[2]), "N, m"
+    assert ref.clusters(x) == 1 and sum(1 for i in range(len(x)) if x[i] and not x[(i + 1) % len(x)]) == 1, \
+        "not one cluster"
+    assert 2 <= count < len(x) - count, "not m < N - m"
+    assert mu == int(m[4]) and mu != count and int(m[5]) == count, f"transient {mu}"
+    assert not clear or ring_clear(x)
+
+
+def check_dual_formula(example, clear):
+    m = re.fullmatch(r"N=(\d+) m=(\d+) ([01]+): the formula gives ([01]+) \((\d+) particles?\), "
+                     r"T\* gives ([01]+)", example)
+    x = bits(m[3])
+    printed, real = ref.dual_as_printed(x), ref.dual(x)
+    assert show(printed) == m[4] and show(real) == m[6], f"{show(printed)}, {show(real)}"
+    assert printed != real and sum(printed) == int(m[5])
+    if clear:
+        assert ring_clear(x) and sum(printed) != sum(x), "not clear"
+
+
+def check_monotone(example, clear):
+    m = re.fullmatch(r"([01]+), tags at (\d+),(\d+): velocity (.*) at t=0\.\.(\d+)"
+                     r"(, falling before its maximum)?", example)
+    pattern, a, b = m[1], int(m[2]), int(m[3])
+    v = ref.tagged_velocities(pattern, a, b, 2 * len(pattern))
+    shown = [fraction_text(f) for f in v[:int(m[5]) + 1]]
+    assert " -> ".join(shown) == m[4], f"velocities {shown}"
+    falls = [t for t in range(len(v) - 1) if v[t + 1] < v[t]]
+    assert falls and falls[0] < int(m[5]), "no fall"
+    if clear:
+        first_max = v.index(max(v))
+        assert m[6] and falls[0] < first_max and first_max == int(m[5]), "not before the maximum"
+        assert len(pattern) >= 3
+
+
+READINGS = {"": ("closed", "occupied"), " walls": ("walls", "occupied"),
+            " periodic": ("periodic", "occupied"), " moving": ("closed", "moving")}
+
+
+def check_mirror(label, example, clear):
+    m = re.fullmatch(r"N=(\d+) K=(\d+) ([01/]+): T\* and mirrored T differ(, under every boundary)?",
+                     example)
+    rows = road_rows(m[3])
+    assert len(rows[0]) == int(m[1]) and len(rows) == int(m[2])
+    boundary, compete = READINGS[label]
+    assert ref.mirror_fails(rows, boundary, compete), "the mirror holds there"
+    if m[4]:
+        assert all(ref.mirror_fails(rows, b, "occupied") for b in ("closed", "walls", "periodic"))
+    if clear:
+        n, k, count = len(rows[0]), len(rows), sum(map(sum, rows))
+        assert n >= 3 and 0 < count < n * k, "not clear"
+
+
+def check_examples(claim, verdict):
+    """Recomputes the row's counterexamples; returns a problem or None."""
+    found = re.fullmatch(r"contradicted \((.*?)\)(?: \(clear: (.*)\))?", verdict)
+    if not found:
+        return None if not verdict.startswith("contradicted") else "unreadable verdict"
+    examples = [(found[1], found[2] is None), (found[2], True)] if found[2] else [(found[1], True)]
+    mirror = re.fullmatch(r"road2d( walls| periodic| moving)?: (T\* = T mirrored in x and y, "
+                          r"K >= 3|the same, K >= 3 and N >= 3)", claim)
+    for example, clear in examples:
+        try:
+            if claim.startswith("slow: one cluster"):
+                check_single(example, clear)
+            elif claim.startswith("slow: eq. 1D-map-dual"):
+                check_dual_formula(example, clear)
+            elif claim.startswith("line: tagged velocity never decreases"):
+                check_monotone(example, clear)
+            elif mirror:
+                check_mirror(mirror[1] or "", example, clear)
+            else:
+                return f"no reference check for its counterexample {example!r}"
+        except (AssertionError, TypeError) as e:
+            return f"counterexample {example!r} does not stand: {e or 'unreadable'}"
+    return None
 
 
 def main():
@@ -50,7 +162,14 @@ def main():
         if claim not in want:
             print(f"row not pinned in {verdicts}: {claim}: {got[claim]}")
             problems += 1
-    print(f"{len(got)} rows, {problems} problems")
+    recomputed = 0
+    for claim, (_, verdict) in got.items():
+        problem = check_examples(claim, verdict)
+        recomputed += verdict.startswith("contradicted") and not problem
+        if problem:
+            print(f"{claim}: {problem}")
+            problems += 1
+    print(f"{len(got)} rows, {recomputed} counterexamples recomputed, {problems} problems")
     return 1 if problems or not got else 0
 
 
