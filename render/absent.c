@@ -47,6 +47,48 @@ enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     *sink = NULL;
     return JAM_ENOTSUP;
 }
+
+enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **report)
+{
+    (void)fp;
+    (void)title;
+    *report = NULL;
+    return JAM_ENOTSUP;
+}
+
+/* Never called: there is no report to call them on. */
+void jam_report_heading(jam_report *r, int level, const char *text)
+{
+    (void)r, (void)level, (void)text;
+}
+void jam_report_text(jam_report *r, const char *text, bool mono) { (void)r, (void)text, (void)mono; }
+void jam_report_verdict(jam_report *r, const char *text, int kind)
+{
+    (void)r, (void)text, (void)kind;
+}
+void jam_report_table(jam_report *r, size_t rows, size_t cols, const double *widths,
+                      const char *const *cells, const int *row_kind)
+{
+    (void)r, (void)rows, (void)cols, (void)widths, (void)cells, (void)row_kind;
+}
+void jam_report_grids(jam_report *r, const struct jam_report_grid *grids, size_t count,
+                      const char *caption)
+{
+    (void)r, (void)grids, (void)count, (void)caption;
+}
+void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *caption)
+{
+    (void)r, (void)plot, (void)caption;
+}
+void jam_report_new_page(jam_report *r) { (void)r; }
+unsigned jam_report_pages(const jam_report *r) { return (void)r, 0; }
+enum jam_status jam_report_finish(jam_report *r, char *why, size_t why_len)
+{
+    (void)r;
+    if (why && why_len)
+        why[0] = '\0';
+    return JAM_ENOTSUP;
+}
 #endif
 
 #if !JAM_RENDER_GL

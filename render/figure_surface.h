@@ -36,4 +36,9 @@ void jam_figure_title(cairo_t *cr, double x, double y, const char *s);
 double jam_figure_tick_step(double span);
 void jam_figure_format_tick(char *buf, size_t len, double v, double step);
 
+/* The plot in a FIGURE_WIDTH_PT x FIGURE_HEIGHT_PT box at the context's
+ * origin (jam_plot_write's page; the report's figures). */
+#define FIGURE_HEIGHT_PT 187.0
+void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot);
+
 #endif

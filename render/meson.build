@@ -11,7 +11,7 @@ if png_dep.found()
   render_deps += [png_dep, dependency('zlib')]
 endif
 if cairo_dep.found()
-  render_sources += files('figure_sink.c', 'figure_surface.c', 'plot.c')
+  render_sources += files('figure_sink.c', 'figure_surface.c', 'plot.c', 'report.c')
   render_deps += [cairo_dep, m_dep]
 endif
 

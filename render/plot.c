@@ -15,7 +15,7 @@
 #include "figure_surface.h"
 
 #define WIDTH_PT FIGURE_WIDTH_PT
-#define HEIGHT_PT 187.0  /* 2.6 in */
+#define HEIGHT_PT FIGURE_HEIGHT_PT  /* 2.6 in */
 
 static const double series_rgb[][3] = {
     { 0, 0, 0 },                            /* theory */
@@ -229,13 +229,8 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     (void)plot;
 }
 
-enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
-                               FILE *fp, char *why, size_t why_len)
+void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot)
 {
-    cairo_surface_t *surface = jam_figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
-                                                     plot->title);
-    cairo_t *cr = jam_figure_context(surface, format);
-
     const double left = 38, right = 8, top = plot->title ? 16 : 6, bottom = 26;
     double total = HEIGHT_PT - top - bottom, gap = plot->panel_count > 1 ? 6 : 0;
     double main_h = plot->panel_count > 1 ? (total - gap) * 2 / 3 : total;
@@ -253,6 +248,15 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
         jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
     if (plot->title)
         jam_figure_title(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title);
+}
+
+enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
+                               FILE *fp, char *why, size_t why_len)
+{
+    cairo_surface_t *surface = jam_figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
+                                                     plot->title);
+    cairo_t *cr = jam_figure_context(surface, format);
+    jam_plot_draw(cr, plot);
     cairo_destroy(cr);
     return jam_figure_surface_finish(surface, format, fp, why, why_len);
 }

@@ -79,6 +79,17 @@ def run(cmd, cwd, log):
         return subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT).returncode
 
 
+def copy_tree(root, tree):
+    """The files git knows of, copied into a scratch tree."""
+    files = subprocess.run(["git", "ls-files", "-z"], cwd=root, check=True,
+                           capture_output=True).stdout.decode().split("\0")
+    for rel in filter(None, files):
+        dst = os.path.join(tree, rel)
+        os.makedirs(os.path.dirname(dst), exist_ok=True)
+        shutil.copy2(os.path.join(root, rel), dst)
+    return tree
+
+
 def failed_tests(build):
     """The tests that did not pass, from meson's JSON log."""
     bad = []
@@ -107,13 +118,7 @@ def main():
 
     scratch = tempfile.mkdtemp(prefix="jamscope-mutate-")
     log = os.path.join(scratch, "mutate.log")
-    tree = os.path.join(scratch, "src")
-    files = subprocess.run(["git", "ls-files", "-z"], cwd=args.root, check=True,
-                           capture_output=True).stdout.decode().split("\0")
-    for rel in filter(None, files):
-        dst = os.path.join(tree, rel)
-        os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copy2(os.path.join(args.root, rel), dst)
+    tree = copy_tree(args.root, os.path.join(scratch, "src"))
     build = os.path.join(tree, "build")
     print(f"scratch tree {tree}; log {log}", flush=True)
     if run(["meson", "setup", build, "-Dbuildtype=debugoptimized"], tree, log) or \

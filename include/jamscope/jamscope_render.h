@@ -192,6 +192,47 @@ enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
                                        const struct jam_diagram_options *options,
                                        const char *title, jam_sink **sink);
 
+/* ---- a report: a multi-page A4 PDF (cairo) ----------------------------- */
+
+/* Text flows down the page and onto new pages as it fills them; a figure
+ * or a grid that does not fit on what is left of a page starts the next
+ * one.  Text is UTF-8, set in DejaVu Sans (DejaVu Sans Mono for `code`). */
+typedef struct jam_report jam_report;
+
+/* A report writing to fp (opened and closed by the caller); JAM_ENOMEM. */
+enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **report);
+/* A heading of level 1 (a part, on a new page) or 2 (a claim). */
+void jam_report_heading(jam_report *report, int level, const char *text);
+/* A paragraph, wrapped to the page; mono sets it in the fixed font. */
+void jam_report_text(jam_report *report, const char *text, bool mono);
+/* A verdict line: text in the colour of its kind (0 holds/confirmed,
+ * green; 1 contradicted, red; 2 neither, grey), bold. */
+void jam_report_verdict(jam_report *report, const char *text, int kind);
+/* A table of rows x cols cells (row 0 the header), columns `widths`
+ * fractions of the text width; cells wrap within their column. */
+void jam_report_table(jam_report *report, size_t rows, size_t cols, const double *widths,
+                      const char *const *cells, const int *row_kind);
+
+/* Small space-time figures: each grid a label above, `rows` rows of
+ * equal length ('0' empty, '1' particle, '2' a marked particle, '3' a
+ * marked empty site), an optional label left of each row; grids side by
+ * side, wrapped, then the caption. */
+struct jam_report_grid {
+    const char *label;
+    size_t rows;
+    const char *const *cells;
+    const char *const *row_labels; /* NULL: none */
+};
+void jam_report_grids(jam_report *report, const struct jam_report_grid *grids, size_t count,
+                      const char *caption);
+/* A plot (jam_plot_write's figure, one column wide) and its caption. */
+void jam_report_plot(jam_report *report, const struct jam_plot *plot, const char *caption);
+void jam_report_new_page(jam_report *report);
+/* The pages so far (the one being filled included). */
+unsigned jam_report_pages(const jam_report *report);
+/* Finishes the PDF and frees the report: JAM_EIO with why[] on failure. */
+enum jam_status jam_report_finish(jam_report *report, char *why, size_t why_len);
+
 /* ---- road animations (OpenGL in an OSMesa context) -------------------- */
 
 struct jam_anim_options {

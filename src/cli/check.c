@@ -103,6 +103,66 @@ static const struct claim templates[C_COUNT] = {
     ROAD_ROWS(" moving", "Theorem 2D-th", "virtual rows full; the right move waits only if the particle at (x,y-2) moves left into (x,y-1)"),
 };
 
+/* Where each claim sits in the paper, what the paper says, and the
+ * gallery image that shows it (the report's text). */
+static const struct { unsigned section; const char *statement, *gallery; } about[C_COUNT] = {
+    [C_TRANSIENT] = { 2, "Theorem 1D-th: for any N and any initial configuration with m <= N particles, after at most min(m, N-m) iterations the configuration becomes periodic in time with the period N and the average velocity v = min(1, N/m - 1).", "fig-av-speed-den.png" },
+    [C_PERIOD] = { 2, "Theorem 1D-th: the periodic regime has the period N (its smallest period divides N).", "fig-1d-ex-a.png" },
+    [C_VELOCITY] = { 2, "Theorem 1D-th: in the periodic regime the average velocity is min(1, N/m - 1).", "fig-av-speed-den.png" },
+    [C_PERIOD2] = { 2, "Remark after Theorem 1D-th: for N = 2m the smallest period is 2: there is an X with T^2 X = X.", NULL },
+    [C_SINGLE] = { 2, "After Theorem 1D-th: the estimate min(m, N-m) of the transient is exact, attained by a configuration of one cluster of m < N-m particles.", "fig-1d-ex-a.png" },
+    [C_LONGEST] = { 2, "Measured here (the paper's exactness claim, read over all configurations): the longest transient over the configurations of N sites and m particles.", NULL },
+    [C_FREE] = { 2, "Lemma cluster-length and Proposition var-pr: the number of free particles, and so the average velocity, never decreases (up to the moment it takes its maximal value).", "fig-1d-ex-b.png" },
+    [C_CLUSTER] = { 2, "Lemma cluster-length: the length of a cluster of particles cannot grow (traffic jams cannot appear from nothing).", "fig-1d-ex-b.png" },
+    [C_MOVES] = { 2, "The maps are particle systems: TX is X with each particle moved as the rule says (sections 2 and 4).", NULL },
+    [C_DUAL_REL] = { 2, "Lemma dual-def: TX = (T* X*)*, X* the complement of X.", "dual-dual.png" },
+    [C_DUAL_THEOREM] = { 2, "Corollary cor-dual: all results for the map T hold true also for the dual map and vice versa.", "dual-dual.png" },
+    [C_DUAL_FORMULA] = { 2, "Eq. 1D-map-dual: the dual map written out, (T*X)_i = 0 if x_i = 1 and x_{i+1} = 0, or x_i = 0 and x_{i-1} = 1; 1 otherwise.", "dual-dual.png" },
+    [C_UNB_VELOCITY] = { 3, "Theorem 1D-unb-th: if X satisfies the regularity assumption with rho != 1/2, after finitely many iterations the average velocity becomes min(1, 1/rho - 1).", "line-sturmian-0.4.png" },
+    [C_UNB_TRANSIENT] = { 3, "Proof of Theorem 1D-unb-th: the number of iterations needed is estimated by 1/(2|1/2 - rho|).", "line-sturmian-0.6.png" },
+    [C_UNB_MONOTONE] = { 3, "Proposition var-pr-unb: for any two particles at x'(t) < x''(t), the average velocity of the subconfiguration between them increases monotonically with t up to the moment (maybe infinite) when it takes its maximal value.", NULL },
+    [C_UNB_REGULAR] = { 3, "Lemma ref-inv: if X satisfies the regularity assumption, so does T^t X for every t > 0 (checked with phi(N) = 1/N on Sturmian configurations).", "line-sturmian-0.4.png" },
+    [C_UNB_HALF] = { 3, "Theorem 1D-unb-half-th: for a regular configuration of density 1/2, the average velocity between two tagged particles tends to 1.", "line-sturmian-0.5.png" },
+    [C_SPEEDY_V] = { 4, "Theorem 1D-speedy-th: for speedy particles the average velocity is N/m - 1 at every step (on a ring of N sites with 0 < m < N particles).", "fig-1d-ex-speedy-a.png" },
+    [C_SPEEDY_DUAL] = { 4, "Theorem 1D-speedy-th: the dual map is T X* = (T X)*, i.e. T* X* = T X*.", "fig-1d-ex-speedy-b.png" },
+    [C_RD_CONSERVE] = { 5, "Section 5: the road's rule moves particles forward or across rows, one particle a site (our reading of its words keeps every target unique).", "road-random.png" },
+    [C_RD_XK] = { 5, "Proof of Theorem 2D-th: the configuration X_k (k full rows under one alternating row, the rest empty) is periodic with period 2 and velocity 1/(2k+1).", "road-xk-1.png" },
+    [C_TR_FORWARD] = { 6, "Theorem tr-th: for density rho <= 1/2 the forward tracer's speed tends to 1.", "fig-tracer-speed.png" },
+    [C_TR_BACKWARD] = { 6, "Theorem tr-th: the backward tracer's speed tends to -max(1, 1/rho - 1).", "fig-tracer-speed.png" },
+    [C_TR_EXAMPLES] = { 6, "Proof of Theorem tr-th, N = 8, m = 6: from 01011111 the forward tracer's speed tends to 1; from 01111011 its motion is periodic with jumps 2, 2, 1 and speed 5/3.", "tracer-n8-b.png" },
+    [C_TR_DEPENDS] = { 6, "Proof of Theorem tr-th: for rho > 1/2 the forward tracer's speed depends on the configuration X (the two N = 8 examples).", "tracer-high.png" },
+    [C_TR_RANGE] = { 6, "Measured here: for rho > 1/2 the forward tracer's speed lies between 1 and 2.", "fig-tracer-speed.png" },
+};
+
+/* The road's reading rows share their statements. */
+static const char *const road_statement[R_CLAIMS] = {
+    [R_BOUND] = "Theorem 2D-th: for any initial configuration X, the average velocity in the periodic regime is at most min(1, 1/rho - 1).",
+    [R_MIRROR1] = "Lemma of section 5: the dual map T* satisfies the general rule: it is T mirrored in x and y (here K = 1, a ring).",
+    [R_MIRROR2] = "Lemma of section 5: T* is T mirrored in x and y (here K = 2).",
+    [R_MIRROR3] = "Lemma of section 5: T* is T mirrored in x and y (here K >= 3).",
+    [R_MIRROR3N] = "Lemma of section 5: T* is T mirrored in x and y (here K >= 3 and N >= 3, so that x-1 and x+1 are different sites).",
+};
+
+enum check_topic check_claim_topic(unsigned id)
+{
+    if (id == C_SINGLE)
+        return TOPIC_RING;
+    if (id == C_DUAL_FORMULA)
+        return TOPIC_DUAL_FORMULA;
+    if (id == C_UNB_MONOTONE)
+        return TOPIC_LINE_TAGS;
+    if (id >= C_RD_FIRST && id < C_COUNT && (id - C_RD_FIRST) % R_CLAIMS != R_BOUND)
+        return TOPIC_ROAD_MIRROR;
+    return TOPIC_OTHER;
+}
+
+void check_claim_road_rules(unsigned id, struct jam_road_rules *rules)
+{
+    jam_road_rules_defaults(rules);
+    if (id >= C_RD_FIRST && id < C_COUNT)
+        *rules = reading_rules[(id - C_RD_FIRST) / R_CLAIMS];
+}
+
 unsigned check_claim_count(void) { return C_COUNT; }
 
 static const struct jam_model slow = { JAM_RULE_SLOW, false };
@@ -139,19 +199,39 @@ static void tried(struct ctx *c, int id)
 
 /* Records a counterexample in the claim's smallest slot (the first one
  * met) and, when `clear`, in its clear slot (the first clear one). */
-static void record(struct claim *cl, bool clear, const char *fmt, va_list ap)
+static void record(struct claim *cl, bool clear, const struct claim_config *cfg,
+                   const char *fmt, va_list ap)
 {
+    static const struct claim_config none = { CONFIG_NONE, "", 0, 0 };
     char *slot = !cl->failed ? cl->example : clear && !cl->clear_found ? cl->clear : NULL;
     if (!slot)
         return;
+    if (!cfg)
+        cfg = &none;
     va_list again;
     va_copy(again, ap);
     vsnprintf(slot, sizeof cl->example, fmt, again);
     va_end(again);
+    if (slot == cl->example)
+        cl->smallest = *cfg;
     if (slot == cl->example && clear)
         strcpy(cl->clear, cl->example);
+    if (clear)
+        cl->clearest = *cfg;
     cl->clear_found |= clear;
     cl->failed = true;
+}
+
+static void refute_config(struct claim *claims, int id, bool clear,
+                          const struct claim_config *cfg, const char *fmt, ...)
+    __attribute__((format(printf, 5, 6)));
+static void refute_config(struct claim *claims, int id, bool clear,
+                          const struct claim_config *cfg, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    record(&claims[id], clear, cfg, fmt, ap);
+    va_end(ap);
 }
 
 static void refute_line(struct claim *claims, int id, bool clear, const char *fmt, ...)
@@ -160,7 +240,7 @@ static void refute_line(struct claim *claims, int id, bool clear, const char *fm
 {
     va_list ap;
     va_start(ap, fmt);
-    record(&claims[id], clear, fmt, ap);
+    record(&claims[id], clear, NULL, fmt, ap);
     va_end(ap);
 }
 
@@ -201,7 +281,10 @@ static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, co
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    refute_line(c->claims, id, clear, "N=%zu m=%zu %s: %s", n, jam_ring_count(x), bits, what);
+    struct claim_config cfg = { CONFIG_RING, "", 0, 0 };
+    ring_bits(x, cfg.bits, sizeof cfg.bits);
+    refute_config(c->claims, id, clear, &cfg, "N=%zu m=%zu %s: %s", n, jam_ring_count(x), bits,
+                  what);
 }
 
 #define refute(c, id, x, ...) refute_ring(c, id, x, true, __VA_ARGS__)
@@ -230,9 +313,9 @@ static bool cluster_grew(const jam_ring *x, const jam_ring *tx, size_t n)
     return false;
 }
 
-/* Eq. 1D-map-dual exactly as the paper prints it. */
-static void paper_dual(const jam_ring *x, jam_ring *out, size_t n)
+void check_paper_dual(const jam_ring *x, jam_ring *out)
 {
+    size_t n = jam_ring_sites(x);
     for (size_t i = 0; i < n; i++) {
         bool here = site(x, n, i, 0);
         bool zero = (here && !site(x, n, i, 1)) || (!here && site(x, n, i, -1));
@@ -290,7 +373,7 @@ static void step_claims(struct ctx *c, const jam_ring *x)
 
     /* The paper's explicit formula against T*X. */
     jam_model_step(&slow_dual, x, c->b);
-    paper_dual(x, c->c, n);
+    check_paper_dual(x, c->c);
     tried(c, C_DUAL_FORMULA);
     if (!jam_ring_equal(c->b, c->c)) {
         /* Clear: the formula does not even keep the particles. */
@@ -677,7 +760,10 @@ static void monotone_verdict(struct claim *claims, const char *text, unsigned a,
                                (unsigned long long)f, p == 1 || f == 0 ? "" : "/",
                                p == 1 || f == 0 ? 0ULL : (unsigned long long)p);
     }
-    refute_line(claims, C_UNB_MONOTONE, clear, "%s, tags at %u,%u: velocity %s at t=0..%llu%s",
+    struct claim_config cfg = { CONFIG_LINE, "", a, b };
+    snprintf(cfg.bits, sizeof cfg.bits, "%s", text);
+    refute_config(claims, C_UNB_MONOTONE, clear, &cfg,
+                  "%s, tags at %u,%u: velocity %s at t=0..%llu%s",
                 text, a, b, seq, (unsigned long long)last,
                 clear ? ", falling before its maximum" : "");
 }
@@ -983,9 +1069,9 @@ static void road_refute(struct claim *claims, int id, const jam_road *r, bool cl
     clear = clear && n >= 3 && m >= 1 && m < n * k;
     if (claims[id].failed && (!clear || claims[id].clear_found))
         return;
-    char text[80];
-    road_text(r, text, sizeof text);
-    refute_line(claims, id, clear, "N=%zu K=%zu %s: %s", n, k, text, what);
+    struct claim_config cfg = { CONFIG_ROAD, "", 0, 0 };
+    road_text(r, cfg.bits, sizeof cfg.bits);
+    refute_config(claims, id, clear, &cfg, "N=%zu K=%zu %s: %s", n, k, cfg.bits, what);
 }
 
 static void road_tried(struct claim *claims, int id, size_t n, size_t k)
@@ -1254,6 +1340,13 @@ static bool road_claims(struct claim *claims)
 bool check_run(const struct check_options *opt, struct claim *claims)
 {
     memcpy(claims, templates, sizeof templates);
+    for (int i = 0; i < C_COUNT; i++) {
+        bool road = i >= C_RD_FIRST;
+        claims[i].section = road ? 5 : about[i].section;
+        claims[i].statement = road ? road_statement[(i - C_RD_FIRST) % R_CLAIMS]
+                                   : about[i].statement;
+        claims[i].gallery = road ? "road-xk-2.png" : about[i].gallery;
+    }
     if (!exhaustive(claims, opt->max_n))
         return false;
     if (opt->random && !random_rings(claims, opt->seed))

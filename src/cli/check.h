@@ -11,7 +11,19 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "jamscope.h"
+
 enum claim_kind { CLAIM_MATH, CLAIM_PAPER, CLAIM_MEASURED };
+
+/* A counterexample's configuration, for drawing it: ring bits or road
+ * rows ('/'-joined, row 0 first), or a pattern on the empty line with
+ * tagged particles at a < b. */
+enum claim_config_kind { CONFIG_NONE, CONFIG_RING, CONFIG_ROAD, CONFIG_LINE };
+struct claim_config {
+    enum claim_config_kind kind;
+    char bits[80];
+    unsigned a, b;
+};
 
 struct claim {
     const char *text;
@@ -19,6 +31,9 @@ struct claim {
     enum claim_kind kind;
     const char *reading;  /* how the claim is read where the paper allows more
                              than one reading; NULL: where it does not */
+    unsigned section;     /* of the paper: 2..6 */
+    const char *statement; /* what the paper says (or, measured here, what we do) */
+    const char *gallery;  /* the gallery image that illustrates it, or NULL */
     bool on_line;         /* sizes are window widths on the line */
     bool on_road;         /* sizes are N x K roads */
     uint64_t configs;     /* configurations (or steps) tried */
@@ -27,6 +42,7 @@ struct claim {
     uint64_t random_max;   /* largest random ring tried; 0: none */
     bool failed;
     char example[200];    /* the smallest counterexample */
+    struct claim_config smallest, clearest; /* the two as configurations */
     bool clear_found;
     char clear[200];      /* the first clear one: N >= 3, a particle and a
                              hole, and what the claim itself asks (a
@@ -45,5 +61,14 @@ struct check_options {
  * false only when memory ran out. */
 bool check_run(const struct check_options *opt, struct claim *claims);
 unsigned check_claim_count(void);
+/* Which claim (an index of check_run's table) and what it is about: the
+ * identifiers the report draws by. */
+enum check_topic { TOPIC_RING, TOPIC_DUAL_FORMULA, TOPIC_LINE_TAGS, TOPIC_ROAD_MIRROR,
+                   TOPIC_OTHER };
+enum check_topic check_claim_topic(unsigned id);
+/* The road rules of a road claim's reading (the mirror claims). */
+void check_claim_road_rules(unsigned id, struct jam_road_rules *rules);
+/* Eq. 1D-map-dual exactly as the paper prints it. */
+void check_paper_dual(const jam_ring *x, jam_ring *out);
 
 #endif

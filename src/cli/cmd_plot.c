@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
+#include "figures.h"
 #include "sweep.h"
 
 static const char help[] =
@@ -53,8 +54,9 @@ enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P, OPT_FORMAT_P, OPT_MODEL
 
 #if JAM_HAS_CAIRO
 
+/* The figure's arrays, freed with it. */
 struct arrays {
-    double *p[8];
+    double **p;
 };
 
 static double *take(struct arrays *a, size_t count)
@@ -63,12 +65,6 @@ static double *take(struct arrays *a, size_t count)
         if (!a->p[i])
             return a->p[i] = calloc(count ? count : 1, sizeof(double));
     return NULL;
-}
-
-static void drop(struct arrays *a)
-{
-    for (int i = 0; i < 8; i++)
-        free(a->p[i]);
 }
 
 /* Mean over the seeds of f(result) for each density. */
@@ -441,6 +437,30 @@ static int transient_plot(size_t n, uint64_t seeds, unsigned threads, struct jam
     plot->panel_count = 1;
     return CLI_OK;
 }
+int cli_figure_build(const char *name, size_t n, uint64_t seeds, double rho, unsigned threads,
+                     struct cli_figure *fig)
+{
+    memset(fig, 0, sizeof *fig);
+    struct arrays a = { fig->arrays };
+    if (strcmp(name, "variational") == 0)
+        return variational_plot(n ? n : 400, seeds < 12 ? seeds + 7 : seeds, rho, &fig->plot,
+                                fig->series, 16, &a, &fig->store);
+    if (strcmp(name, "transient") == 0)
+        return transient_plot(n ? n : 60, seeds * 4, threads, &fig->plot, fig->series, &a,
+                              &fig->sw);
+    return sweep_plot(name, n ? n : 1000, seeds, threads, &fig->plot, fig->series, &a,
+                      &fig->sw);
+}
+
+void cli_figure_release(struct cli_figure *fig)
+{
+    free(fig->store);
+    for (int i = 0; i < 8; i++)
+        free(fig->arrays[i]);
+    sweep_free(&fig->sw);
+    memset(fig, 0, sizeof *fig);
+}
+
 #endif
 
 int cmd_plot(int argc, char **argv)
@@ -596,35 +616,27 @@ int cmd_plot(int argc, char **argv)
     return cli_fail(CLI_FAILED, "plot", "this jamscope was built without cairo");
 #else
     enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
-    struct jam_plot plot = { 0 };
-    struct jam_plot_series series[4 * PLOT_PS];
-    struct arrays a = { { 0 } };
-    struct sweep sw = { 0 }, sws[PLOT_PS];
+    struct cli_figure fig;
+    memset(&fig, 0, sizeof fig);
+    struct sweep sws[PLOT_PS];
     memset(sws, 0, sizeof sws);
-    double *store = NULL;
     if (nasch)
         rc = random_plot(name, n ? n : 1000, seeds, threads, &np, ps, pc,
-                         steps ? steps : 4 * (n ? n : 1000), &plot, series, &store, sws);
-    else if (strcmp(name, "variational") == 0)
-        rc = variational_plot(n ? n : 400, seeds < 12 ? seeds + 7 : seeds, rho, &plot, series,
-                              16, &a, &store);
-    else if (strcmp(name, "transient") == 0)
-        rc = transient_plot(n ? n : 60, seeds * 4, threads, &plot, series, &a, &sw);
+                         steps ? steps : 4 * (n ? n : 1000), &fig.plot, fig.series, &fig.store,
+                         sws);
     else
-        rc = sweep_plot(name, n ? n : 1000, seeds, threads, &plot, series, &a, &sw);
+        rc = cli_figure_build(name, n, seeds, rho, threads, &fig);
     struct cli_output out;
     if (rc == CLI_OK && (rc = cli_output_open(&out, output)) == CLI_OK) {
         char why[200];
-        bool ok = jam_plot_write(&plot, format, out.fp, why, sizeof why) == JAM_OK;
+        bool ok = jam_plot_write(&fig.plot, format, out.fp, why, sizeof why) == JAM_OK;
         if (!ok)
             cli_fail(CLI_FAILED, output, "%s", why);
         rc = cli_output_close(&out, ok);
         if (!ok)
             rc = CLI_FAILED;
     }
-    free(store);
-    drop(&a);
-    sweep_free(&sw);
+    cli_figure_release(&fig);
     for (size_t j = 0; j < PLOT_PS; j++)
         sweep_free(&sws[j]);
     return rc;

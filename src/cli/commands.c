@@ -20,6 +20,7 @@ static const struct {
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
     { "plot", cmd_plot, "fundamental, tracer, variational, transient, hysteresis" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
+    { "report", cmd_report, "the paper, verified: check's claims and figures as a PDF" },
     { "gallery", cmd_gallery, "render a gallery (gallery/README.md: the paper's figures)" },
 };
 

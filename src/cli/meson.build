@@ -10,6 +10,7 @@ cli_sources = files(
   'cmd_gallery.c',
   'cmd_plot.c',
   'cmd_print.c',
+  'cmd_report.c',
   'cmd_stats.c',
   'cmd_sweep.c',
   'gallery_spec.c',

@@ -1,0 +1,596 @@
+/*
+ * jamscope report: the paper, verified, as a PDF.  It runs what `check`
+ * runs, then sets each of the paper's sections in order: the paper's
+ * figures reproduced (computed here), and for each claim its statement,
+ * how it is read, the verdict with the sizes tried, the counterexamples
+ * drawn as small space-time figures, and the figure (here, and in the
+ * gallery) that shows it.  A summary table comes first.
+ */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "cli.h"
+#include "figures.h"
+#include "jam_config.h"
+#include "jamscope_render.h"
+
+static const char help[] =
+    "usage: jamscope report -o FILE.pdf [--max-n N] [--seed S] [--no-random]\n\n"
+    "The paper, verified: runs the claims of `jamscope check` (the same options)\n"
+    "and writes a PDF: a summary table, then section by section the paper's\n"
+    "figures reproduced and each claim's statement, reading, verdict with the\n"
+    "sizes tried, its counterexamples drawn as small space-time figures (the\n"
+    "smallest, and a clear one: N >= 3, a particle and a hole), and the figure\n"
+    "that illustrates it.  Exits 1 as check does if a claim that holds\n"
+    "mathematically fails.\n\n"
+    "  -o, --output FILE  the PDF (required; - for stdout)\n"
+    "  --max-n N          largest ring enumerated exhaustively (default 16)\n"
+    "  --seed S           seed of the random rings (default 1)\n"
+    "  --no-random        only the exhaustive enumeration\n"
+    "  -h, --help         this text\n";
+
+#if JAM_HAS_CAIRO
+
+enum { OPT_MAX_N_R = 7000, OPT_SEED_R, OPT_NO_RANDOM_R };
+
+static const char *const section_title[7] = {
+    NULL, NULL,
+    "Section 2: slow particles on a ring",
+    "Section 3: the unbounded lattice",
+    "Section 4: speedy particles",
+    "Section 5: the multi-row road",
+    "Section 6: the passive tracer",
+};
+
+/* 0 holds or confirmed, 1 contradicted (or fails), 2 not tried. */
+static int verdict_kind(const struct claim *c)
+{
+    return !c->configs ? 2 : c->failed ? 1 : 0;
+}
+
+static const char *verdict_word(const struct claim *c)
+{
+    if (!c->configs)
+        return "not tried";
+    switch (c->kind) {
+    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
+    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
+    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
+    }
+    return "?";
+}
+
+static void sizes_text(const struct claim *c, char *buf, size_t len)
+{
+    int at = snprintf(buf, len, "%s = %llu..%llu", c->on_line ? "W" : "N",
+                      (unsigned long long)c->n_min, (unsigned long long)c->n_max);
+    if (c->on_road && at > 0 && (size_t)at < len)
+        at += snprintf(buf + at, len - (size_t)at, ", K = %llu..%llu",
+                       (unsigned long long)c->k_min, (unsigned long long)c->k_max);
+    if (c->random_max && at > 0 && (size_t)at < len)
+        snprintf(buf + at, len - (size_t)at, ", random rings up to %llu",
+                 (unsigned long long)c->random_max);
+}
+
+/* Grid rows the report draws: strings it owns until it is done. */
+struct rows {
+    char *row[48];
+    char *label[48];
+    size_t count;
+};
+
+static char *row_add(struct rows *r, const char *cells, const char *label)
+{
+    if (r->count == 48)
+        return NULL;
+    r->row[r->count] = strdup(cells);
+    r->label[r->count] = strdup(label);
+    return r->row[r->count++];
+}
+
+static void rows_free(struct rows *r)
+{
+    for (size_t i = 0; i < r->count; i++) {
+        free(r->row[i]);
+        free(r->label[i]);
+    }
+    r->count = 0;
+}
+
+static void ring_cells(const jam_ring *x, char *out)
+{
+    size_t n = jam_ring_sites(x);
+    for (size_t i = 0; i < n; i++)
+        out[i] = jam_ring_get(x, i) ? '1' : '0';
+    out[n] = '\0';
+}
+
+static jam_ring *ring_of(const char *bits)
+{
+    size_t n = strlen(bits);
+    jam_ring *x = jam_ring_new(n);
+    for (size_t i = 0; x && i < n; i++)
+        jam_ring_set(x, i, bits[i] == '1');
+    return x;
+}
+
+/* A ring's evolution under the slow rule: t = 0..steps. */
+static void ring_evolution(jam_report *rep, const char *bits, unsigned steps, const char *label,
+                           const char *caption)
+{
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    jam_ring *x = ring_of(bits), *y = x ? jam_ring_new(jam_ring_sites(x)) : NULL;
+    struct rows r = { 0 };
+    char cells[96], name[16];
+    for (unsigned t = 0; x && y && t <= steps; t++) {
+        ring_cells(x, cells);
+        snprintf(name, sizeof name, "t=%u", t);
+        row_add(&r, cells, name);
+        jam_model_step(&slow, x, y);
+        jam_ring_copy(x, y);
+    }
+    struct jam_report_grid g = { label, r.count, (const char *const *)r.row,
+                                 (const char *const *)r.label };
+    jam_report_grids(rep, &g, 1, caption);
+    rows_free(&r);
+    jam_ring_destroy(x);
+    jam_ring_destroy(y);
+}
+
+/* X, the printed formula's image and T*X. */
+static void dual_formula(jam_report *rep, const char *bits, const char *caption)
+{
+    const struct jam_model dual = { JAM_RULE_SLOW, true };
+    jam_ring *x = ring_of(bits), *f = x ? jam_ring_new(jam_ring_sites(x)) : NULL,
+             *d = f ? jam_ring_new(jam_ring_sites(x)) : NULL;
+    if (!d)
+        goto done;
+    check_paper_dual(x, f);
+    jam_model_step(&dual, x, d);
+    char cx[96], cf[96], cd[96];
+    ring_cells(x, cx);
+    ring_cells(f, cf);
+    ring_cells(d, cd);
+    const char *rows[3] = { cx, cf, cd };
+    const char *labels[3] = { "X", "eq. 1D-map-dual", "T*X = (T X*)*" };
+    struct jam_report_grid g = { NULL, 3, rows, labels };
+    jam_report_grids(rep, &g, 1, caption);
+done:
+    jam_ring_destroy(x);
+    jam_ring_destroy(f);
+    jam_ring_destroy(d);
+}
+
+/* The pattern on the empty line with its two tagged particles ('2'),
+ * steps t = 0..steps (the window wide enough for the particles to stay
+ * in it: they move at most one site a step). */
+static void line_tags(jam_report *rep, const struct claim_config *cfg, unsigned steps,
+                      const char *caption)
+{
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    size_t len = strlen(cfg->bits), w = len + steps + 2;
+    jam_ring *x = jam_ring_new(w), *y = jam_ring_new(w);
+    struct rows r = { 0 };
+    size_t tag[2] = { cfg->a, cfg->b };
+    char cells[128], name[16];
+    for (size_t i = 0; x && i < len; i++)
+        jam_ring_set(x, i, cfg->bits[i] == '1');
+    for (unsigned t = 0; x && y && w < sizeof cells && t <= steps; t++) {
+        ring_cells(x, cells);
+        cells[tag[0]] = cells[tag[1]] = '2';
+        snprintf(name, sizeof name, "t=%u", t);
+        row_add(&r, cells, name);
+        for (int i = 0; i < 2; i++)
+            tag[i] += !jam_ring_get(x, tag[i] + 1);
+        jam_model_step(&slow, x, y);
+        jam_ring_copy(x, y);
+    }
+    struct jam_report_grid g = { NULL, r.count, (const char *const *)r.row,
+                                 (const char *const *)r.label };
+    char legend[640];
+    snprintf(legend, sizeof legend, "%s.  Orange: the two tagged particles.", caption);
+    jam_report_grids(rep, &g, 1, legend);
+    rows_free(&r);
+    jam_ring_destroy(x);
+    jam_ring_destroy(y);
+}
+
+static jam_road *road_of(const char *text)
+{
+    enum jam_status st;
+    char why[80];
+    return jam_road_parse(text, 0, 0, &st, why, sizeof why);
+}
+
+static void road_rows(const jam_road *r, struct rows *out, const jam_road *other)
+{
+    size_t n = jam_road_sites(r), k = jam_road_rows(r);
+    char cells[40], name[24];
+    for (size_t y = 0; y < k && n < sizeof cells; y++) {
+        for (size_t x = 0; x < n; x++) {
+            bool here = jam_road_get(r, x, y);
+            bool differs = other && here != jam_road_get(other, x, y);
+            cells[x] = differs ? (here ? '2' : '3') : here ? '1' : '0';
+        }
+        cells[n] = '\0';
+        snprintf(name, sizeof name, "y=%zu", y);
+        row_add(out, cells, name);
+    }
+}
+
+/* X, T*X = (T X*)* and M T M X under the claim's reading; the sites where
+ * the last two differ marked. */
+static void road_mirror(jam_report *rep, unsigned id, const char *text, const char *caption)
+{
+    struct jam_road_rules rules, dual;
+    check_claim_road_rules(id, &rules);
+    dual = rules;
+    dual.dual = true;
+    jam_road *x = road_of(text);
+    if (!x)
+        return;
+    size_t n = jam_road_sites(x), k = jam_road_rows(x);
+    jam_road *a = jam_road_new(n, k), *b = jam_road_new(n, k), *m = jam_road_new(n, k);
+    if (a && b && m) {
+        jam_road_step(&dual, x, a, NULL);
+        for (size_t y = 0; y < k; y++)
+            for (size_t i = 0; i < n; i++)
+                jam_road_set(m, n - 1 - i, k - 1 - y, jam_road_get(x, i, y));
+        jam_road_step(&rules, m, b, NULL);
+        for (size_t y = 0; y < k; y++)
+            for (size_t i = 0; i < n; i++)
+                jam_road_set(m, n - 1 - i, k - 1 - y, jam_road_get(b, i, y));
+        struct rows rx = { 0 }, ra = { 0 }, rm = { 0 };
+        road_rows(x, &rx, NULL);
+        road_rows(a, &ra, NULL);
+        road_rows(m, &rm, a);
+        struct jam_report_grid g[3] = {
+            { "X", rx.count, (const char *const *)rx.row, (const char *const *)rx.label },
+            { "T*X = (T X*)*", ra.count, (const char *const *)ra.row,
+              (const char *const *)ra.label },
+            { "M T M X", rm.count, (const char *const *)rm.row, (const char *const *)rm.label },
+        };
+        char legend[640];
+        snprintf(legend, sizeof legend, "%s.  Orange: a particle of M T M X where T*X has "
+                 "none; blue: an empty site of M T M X where T*X has a particle.", caption);
+        jam_report_grids(rep, g, 3, legend);
+        rows_free(&rx);
+        rows_free(&ra);
+        rows_free(&rm);
+    }
+    jam_road_destroy(x);
+    jam_road_destroy(a);
+    jam_road_destroy(b);
+    jam_road_destroy(m);
+}
+
+/* The steps worth showing of a ring: to the periodic regime and once
+ * round a short period. */
+static unsigned ring_steps(const char *bits)
+{
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    jam_ring *x = ring_of(bits);
+    uint64_t mu = 0, lambda = 0;
+    if (x)
+        jam_cycle_find(&slow, x, 4096, &mu, &lambda);
+    jam_ring_destroy(x);
+    uint64_t t = mu + (lambda < 4 ? lambda : 4);
+    return (unsigned)(t < 3 ? 3 : t > 12 ? 12 : t);
+}
+
+static void draw_example(jam_report *rep, unsigned id, const struct claim_config *cfg,
+                         const char *which, const char *text)
+{
+    char caption[320];
+    snprintf(caption, sizeof caption, "%s: %s", which, text);
+    switch (check_claim_topic(id)) {
+    case TOPIC_RING:
+        if (cfg->kind == CONFIG_RING)
+            ring_evolution(rep, cfg->bits, ring_steps(cfg->bits), NULL, caption);
+        return;
+    case TOPIC_DUAL_FORMULA:
+        if (cfg->kind == CONFIG_RING)
+            dual_formula(rep, cfg->bits, caption);
+        return;
+    case TOPIC_LINE_TAGS:
+        if (cfg->kind == CONFIG_LINE)
+            line_tags(rep, cfg, (unsigned)(2 * strlen(cfg->bits) < 8 ? 2 * strlen(cfg->bits)
+                                                                      : 8),
+                      caption);
+        return;
+    case TOPIC_ROAD_MIRROR:
+        if (cfg->kind == CONFIG_ROAD)
+            road_mirror(rep, id, cfg->bits, caption);
+        return;
+    case TOPIC_OTHER:
+        break;
+    }
+    jam_report_text(rep, caption, false);
+}
+
+/* The paper's Fig. 1D-ex-fig (slow) or 1D-ex-fig-speedy: N = 13, two
+ * initial configurations, t = 0..7. */
+static void paper_figure(jam_report *rep, enum jam_rule rule, const char *caption)
+{
+    static const char *const inits[2] = { "0011011100010", "1011011100110" };
+    const struct jam_model model = { rule, false };
+    struct rows r[2];
+    memset(r, 0, sizeof r);
+    char cells[16], name[8];
+    for (int k = 0; k < 2; k++) {
+        jam_ring *x = ring_of(inits[k]), *y = jam_ring_new(13);
+        for (unsigned t = 0; x && y && t < 8; t++) {
+            ring_cells(x, cells);
+            snprintf(name, sizeof name, "t=%u", t);
+            row_add(&r[k], cells, name);
+            jam_model_step(&model, x, y);
+            jam_ring_copy(x, y);
+        }
+        jam_ring_destroy(x);
+        jam_ring_destroy(y);
+    }
+    struct jam_report_grid g[2] = {
+        { "(a) m = 6, N = 13", r[0].count, (const char *const *)r[0].row,
+          (const char *const *)r[0].label },
+        { "(b) m = 8, N = 13", r[1].count, (const char *const *)r[1].row,
+          (const char *const *)r[1].label },
+    };
+    jam_report_grids(rep, g, 2, caption);
+    rows_free(&r[0]);
+    rows_free(&r[1]);
+}
+
+/* A figure of `plot`'s, drawn in place; false if it could not be made. */
+static bool inline_plot(jam_report *rep, const char *name, const char *caption)
+{
+    struct cli_figure fig;
+    int rc = cli_figure_build(name, 0, 5, 0.4, 0, &fig);
+    if (rc == CLI_OK)
+        jam_report_plot(rep, &fig.plot, caption);
+    cli_figure_release(&fig);
+    return rc == CLI_OK;
+}
+
+static bool section_figures(jam_report *rep, unsigned section)
+{
+    if (section == 2) {
+        jam_report_text(rep, "The paper's Fig. 1D-ex-fig, recomputed (time runs down; a dark "
+                        "cell is a particle):", false);
+        paper_figure(rep, JAM_RULE_SLOW, "Fig. 1D-ex-fig: two examples of the dynamics of the "
+                     "model with slow particles: (a) m = 6, N = 13, rho = 6/13 < 1/2; (b) m = 8, "
+                     "N = 13, rho = 8/13 > 1/2.  Equal site by site to the paper's figure "
+                     "(tests/golden).");
+        return inline_plot(rep, "fundamental", "Fig. av-speed-den: the average velocity and "
+                           "the flow against the density, measured on rings of 1000 sites "
+                           "(5 configurations a density), against min(1, 1/rho - 1).  Gallery: "
+                           "images/fig-av-speed-den.png.");
+    }
+    if (section == 4)
+        paper_figure(rep, JAM_RULE_SPEEDY, "Fig. 1D-ex-fig-speedy: two examples of the "
+                     "dynamics of the model with speedy particles: (a) m = 6, N = 13; (b) "
+                     "m = 8, N = 13.  Equal site by site to the paper's figure.");
+    return true;
+}
+
+/* The figure that goes with a claim, drawn once in the report. */
+static bool claim_figure(jam_report *rep, const struct claim *c, bool drawn[4])
+{
+    static const struct { const char *text, *plot, *caption; } figs[4] = {
+        { "slow: longest transient", "transient", "The transient against the number of "
+          "particles m on rings of 60 sites: the longest one is min(m, N-m) - 1, under the "
+          "theorem's bound min(m, N-m)." },
+        { "slow: free particles never decrease", "variational", "The variational principle: "
+          "the average velocity v(t) of many configurations of density 0.4 (400 sites) "
+          "never decreases and reaches min(1, 1/rho - 1)." },
+        { "tracer: backward speed", "tracer", "Tracer speeds against the density (rings of "
+          "1000 sites), with the flow and against it, against Theorem tr-th.  Gallery: "
+          "images/fig-tracer-speed.png." },
+        { NULL, NULL, NULL },
+    };
+    for (int i = 0; figs[i].text; i++)
+        if (!drawn[i] && strncmp(c->text, figs[i].text, strlen(figs[i].text)) == 0) {
+            drawn[i] = true;
+            return inline_plot(rep, figs[i].plot, figs[i].caption);
+        }
+    return true;
+}
+
+static void summary(jam_report *rep, const struct claim *claims, unsigned count)
+{
+    size_t rows = count + 1;
+    const char **cells = calloc(rows * 4, sizeof *cells);
+    int *kinds = calloc(rows, sizeof *kinds);
+    char (*sizes)[96] = calloc(rows, sizeof *sizes);
+    if (!cells || !kinds || !sizes)
+        goto done;
+    cells[0] = "claim";
+    cells[1] = "source";
+    cells[2] = "sizes tried";
+    cells[3] = "verdict";
+    size_t i = 1;
+    for (unsigned section = 2; section <= 6; section++)
+        for (unsigned k = 0; k < count; k++) {
+            const struct claim *c = &claims[k];
+            if (c->section != section)
+                continue;
+            sizes_text(c, sizes[i], sizeof sizes[i]);
+            cells[4 * i] = c->text;
+            cells[4 * i + 1] = c->source;
+            cells[4 * i + 2] = sizes[i];
+            cells[4 * i + 3] = verdict_word(c);
+            kinds[i] = verdict_kind(c);
+            i++;
+        }
+    static const double widths[4] = { 0.46, 0.2, 0.2, 0.14 };
+    jam_report_table(rep, i, 4, widths, cells, kinds);
+done:
+    free(cells);
+    free(kinds);
+    free(sizes);
+}
+
+static bool write_report(jam_report *rep, const struct check_options *opt,
+                         const struct claim *claims, unsigned count)
+{
+    char buf[640];
+    jam_report_heading(rep, 2, "M. Blank, Variational principles in the analysis of traffic "
+                       "flows (2000): the paper, verified");
+    snprintf(buf, sizeof buf, "Written by jamscope %s (jamscope report).  Every claim below "
+             "was checked on every configuration of every ring of 1..%u sites (the tracer's "
+             "up to %u, every starting site), %son windows of the unbounded line, and on "
+             "every road of up to 16 sites; the same run as `jamscope check --max-n %u%s`.",
+             jam_version(), opt->max_n, opt->tracer_max_n,
+             opt->random ? "on random rings of up to 100003 sites, " : "", opt->max_n,
+             opt->random ? "" : " --no-random");
+    jam_report_text(rep, buf, false);
+    jam_report_text(rep, "A claim that holds mathematically reads holds; a statement of the "
+                    "paper reads confirmed or contradicted (measurement against the paper); "
+                    "a measurement of ours stated as a formula reads holds or differs.  A "
+                    "contradicted claim shows its smallest counterexample and, where that one "
+                    "is degenerate, the first clear one (N >= 3, a particle and a hole; a "
+                    "monotone quantity falling before its maximum).  Where the paper can be "
+                    "read more than one way, each claim states the reading used; the road's "
+                    "claims are checked under four readings side by side.", false);
+    summary(rep, claims, count);
+
+    bool drawn[4] = { false, false, false, false };
+    for (unsigned section = 2; section <= 6; section++) {
+        jam_report_heading(rep, 1, section_title[section]);
+        if (!section_figures(rep, section))
+            return false;
+        for (unsigned k = 0; k < count; k++) {
+            const struct claim *c = &claims[k];
+            if (c->section != section)
+                continue;
+            jam_report_heading(rep, 2, c->text);
+            jam_report_text(rep, c->statement ? c->statement : c->source, false);
+            if (c->reading) {
+                snprintf(buf, sizeof buf, "Read as: %s.", c->reading);
+                jam_report_text(rep, buf, false);
+            }
+            char sizes[96];
+            sizes_text(c, sizes, sizeof sizes);
+            snprintf(buf, sizeof buf, "%s: %s; %llu %s tried.", verdict_word(c), sizes,
+                     (unsigned long long)c->configs,
+                     c->on_line ? "runs" : "configurations or steps");
+            jam_report_verdict(rep, buf, verdict_kind(c));
+            if (c->failed) {
+                bool same = !c->clear_found || strcmp(c->clear, c->example) == 0;
+                draw_example(rep, k, &c->smallest, same && c->clear_found
+                             ? "The smallest counterexample, also a clear one"
+                             : "The smallest counterexample", c->example);
+                if (!same)
+                    draw_example(rep, k, &c->clearest, "A clear counterexample", c->clear);
+            } else if (c->note[0]) {
+                snprintf(buf, sizeof buf, "Measured: %s.", c->note);
+                jam_report_text(rep, buf, false);
+            }
+            if (!claim_figure(rep, c, drawn))
+                return false;
+            if (c->gallery) {
+                snprintf(buf, sizeof buf, "Illustrated in the gallery: images/%s.", c->gallery);
+                jam_report_text(rep, buf, false);
+            }
+        }
+    }
+    return true;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        { "output", required_argument, NULL, 'o' },
+        { "max-n", required_argument, NULL, OPT_MAX_N_R },
+        { "seed", required_argument, NULL, OPT_SEED_R },
+        { "no-random", no_argument, NULL, OPT_NO_RANDOM_R },
+        { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    struct check_options opt = { .max_n = 16, .tracer_max_n = 14, .seed = 1, .random = true };
+    const char *output = NULL;
+    uint64_t v;
+    int o, rc;
+    opterr = 0;
+    while ((o = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
+        switch (o) {
+        case 'h':
+            fputs(help, stdout);
+            return CLI_OK;
+        case 'o':
+            output = optarg;
+            break;
+        case OPT_MAX_N_R:
+            if ((rc = cli_parse_u64("--max-n", optarg, 26, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--max-n", "at least 1");
+            opt.max_n = (unsigned)v;
+            opt.tracer_max_n = opt.max_n < 14 ? opt.max_n : 14;
+            break;
+        case OPT_SEED_R:
+            if ((rc = cli_parse_u64("--seed", optarg, UINT64_MAX, &opt.seed)))
+                return rc;
+            break;
+        case OPT_NO_RANDOM_R:
+            opt.random = false;
+            break;
+        default:
+            return cli_bad_option("report", o, argv);
+        }
+    }
+    if (optind < argc)
+        return cli_fail(CLI_USAGE, "report", "unexpected argument '%s'", argv[optind]);
+    if (!output)
+        return cli_fail(CLI_USAGE, "report", "give the output with -o FILE.pdf (- for stdout)");
+    enum cli_format format;
+    if ((rc = cli_format_pick("report", output, NULL, CLI_FORMAT_BIT(PDF), CLI_FORMAT_PDF,
+                              &format)) != CLI_OK)
+        return rc;
+
+    unsigned count = check_claim_count();
+    struct claim *claims = calloc(count, sizeof *claims);
+    if (!claims || !check_run(&opt, claims)) {
+        free(claims);
+        return cli_fail(CLI_FAILED, "report", "out of memory");
+    }
+    bool bug = false;
+    for (unsigned i = 0; i < count; i++)
+        bug |= claims[i].kind == CLAIM_MATH && (claims[i].failed || !claims[i].configs);
+
+    struct cli_output out;
+    if ((rc = cli_output_open(&out, output)) != CLI_OK) {
+        free(claims);
+        return rc;
+    }
+    jam_report *rep;
+    bool ok = jam_report_create(out.fp, "jamscope: the paper, verified", &rep) == JAM_OK;
+    char why[200] = "out of memory";
+    if (ok) {
+        ok = write_report(rep, &opt, claims, count);
+        ok = jam_report_finish(rep, why, sizeof why) == JAM_OK && ok;
+    }
+    if (!ok)
+        cli_fail(CLI_FAILED, output, "%s", why);
+    rc = cli_output_close(&out, ok);
+    free(claims);
+    if (rc == CLI_OK && !ok)
+        rc = CLI_FAILED;
+    return rc != CLI_OK ? rc : bug ? CLI_FAILED : CLI_OK;
+}
+
+#else
+
+int cmd_report(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+            fputs(help, stdout);
+            return CLI_OK;
+        }
+    return cli_fail(CLI_FAILED, "report", "this jamscope was built without cairo");
+}
+
+#endif
