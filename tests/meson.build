@@ -98,6 +98,7 @@ ok_cases = {
   'print-help' : [['--stdout-re=--init SPEC'], ['print', '--help']],
   'stats-help' : [['--stdout-re', 'hole_clusters'], ['stats', '--help']],
   'check-help' : [['--stdout-re=--max-n'], ['check', '--help']],
+  'report-help' : [['--stdout-re=--no-random'], ['report', '--help']],
   'print-pattern' : [['--stdout-re', '^011011011  t=0$', '--stdout-re', '^110110110  t=1$'],
                      ['print', '--init', 'pattern:011', '-N', '9', '--steps', '1']],
   'print-jam-wrap' : [['--stdout-re', '^1000011  t=0$'],
@@ -254,8 +255,15 @@ test('check', python, suite : 'check', timeout : 600,
              '--', 'check'])
 test('check-verdicts', python, suite : 'check', timeout : 600,
      args : [files('test_check.py'), jamscope_exe, files('check-verdicts.txt')])
+if cairo_dep.found()
+  test('report', python, suite : 'check', timeout : 600,
+       args : [files('test_report.py'), jamscope_exe, files('check-verdicts.txt')])
+endif
 test('mutation', python, suite : 'long', timeout : 7200, is_parallel : false,
      args : [files('mutate.py'), meson.project_source_root()])
+# Each row of check that holds turned by a deliberately broken rule.
+test('check-refutes', python, suite : 'long', timeout : 3600, is_parallel : false,
+     args : [files('check_refutes.py'), meson.project_source_root()])
 test('check-n20', python, suite : 'check', timeout : 600,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',
              'check', '--max-n', '20', '--seed', '7', '--no-random'])
