@@ -8,8 +8,8 @@ is turned by none of them, or if a broken rule turns nothing.
 
     tests/check_refutes.py [--only NAME ...] [--list] [SOURCE_ROOT]
 
-Run by hand (about a minute a rule on two cores) or by the long suite
-(`meson test --suite long check-refutes`).  Each rule names a file, text
+Run by the default suite (`meson test check-refutes`, about two minutes on
+two cores) or by hand.  Each rule names a file, text
 that must occur in it exactly once, and its replacement (stale text is a
 failure, as in mutate.py).
 """
@@ -113,6 +113,9 @@ def main():
             print(f"{b[0]:28} {b[1]:16} {b[4]}")
         return 0
 
+    if subprocess.run(["git", "-C", args.root, "rev-parse"], capture_output=True).returncode:
+        print("not a git checkout: nothing to copy the tree from (skipped)")
+        return 77
     scratch = tempfile.mkdtemp(prefix="jamscope-refute-")
     log = os.path.join(scratch, "refute.log")
     tree = copy_tree(args.root, os.path.join(scratch, "src"))

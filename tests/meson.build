@@ -261,8 +261,9 @@ if cairo_dep.found()
 endif
 test('mutation', python, suite : 'long', timeout : 7200, is_parallel : false,
      args : [files('mutate.py'), meson.project_source_root()])
-# Each row of check that holds turned by a deliberately broken rule.
-test('check-refutes', python, suite : 'long', timeout : 3600, is_parallel : false,
+# Each row of check that holds turned by a deliberately broken rule (a
+# scratch build of its own; about two minutes).
+test('check-refutes', python, suite : 'check', timeout : 3600,
      args : [files('check_refutes.py'), meson.project_source_root()])
 test('check-n20', python, suite : 'check', timeout : 600,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',
