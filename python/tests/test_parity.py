@@ -31,6 +31,9 @@ def cli_args(kw):
     if "tracers" in kw:
         for t in kw["tracers"]:
             args += ["--tracer", t]
+    for key in ("rows", "compete"):
+        if key in kw:
+            args += ["--" + key, kw[key]]
     return args
 
 
@@ -48,9 +51,14 @@ def print_lines(diagram, t0):
 @pytest.mark.parametrize("kw", RUNS + [
     dict(model="road2d", N=12, K=3, init="blocked:k=1"),
     dict(model="road2d", N=30, K=4, init="random:rho=0.4,seed=2"),
+    dict(model="road2d", N=30, K=4, init="random:rho=0.5,seed=3", rows="walls"),
+    dict(model="road2d", N=30, K=4, init="random:rho=0.5,seed=3", compete="moving"),
+    dict(model="road2d", N=30, K=4, init="random:rho=0.5,seed=3", rows="periodic",
+         compete="moving"),
     dict(model="slow", init="sturmian:rho=0.4", window=(-30, 30)),
     dict(model="speedy", init="random:rho=0.3,seed=4", window=(-20, 40)),
-], ids=lambda kw: kw["model"] + ":" + kw["init"])
+], ids=lambda kw: kw["model"] + ":" + kw["init"] + "".join(
+    ":" + kw[k] for k in ("rows", "compete") if k in kw))
 def test_print(cli, kw):
     steps = 25
     extra = {"horizon": steps} if "window" in kw else {}
@@ -173,3 +181,20 @@ def test_sweep_threads_agree():
     many = jamscope.sweep(N=300, densities=rhos, seeds=2, threads=4)
     for key in one:
         assert list(one[key]) == list(many[key]), key
+
+
+def test_road_readings_differ():
+    """The readings are different rules: row 1 moves right into row 0 only
+    through walls (the paper's virtual row -1 counts in the far test), and a
+    particle two rows away that moves forward blocks only the paper's."""
+    def step(init, **kw):
+        sim = jamscope.Sim(model="road2d", init=init, **kw)
+        return "/".join("".join(map(str, r)) for r in sim.diagram(1)[-1])
+    assert step("000/110") == "000/101"
+    assert step("000/110", rows="walls") == "100/001"
+    assert step("100/000/110") == "010/000/101"
+    assert step("100/000/110", compete="moving") == "010/100/001"
+    with pytest.raises(ValueError, match="compete"):
+        jamscope.Sim(model="road2d", init="000/110", compete="never")
+    with pytest.raises(ValueError, match="rows"):
+        jamscope.Sim(model="road2d", init="000/110", rows="open")
