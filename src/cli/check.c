@@ -22,6 +22,11 @@
 #include "jamscope_private.h"
 #include "jamscope.h"
 
+/* The road's readings, checked side by side: which of the road's claims
+ * fail because of the boundary and which because of the rule. */
+enum reading { R_PAPER, R_WALLS, R_PERIODIC, R_MOVING, R_COUNT };
+enum { R_BOUND, R_MIRROR1, R_MIRROR2, R_MIRROR3, R_MIRROR3N, R_CLAIMS };
+
 enum {
     C_TRANSIENT, C_PERIOD, C_VELOCITY, C_FREE, C_CLUSTER, C_MOVES,
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
@@ -32,13 +37,9 @@ enum {
     /* The road's claims under each reading (enum reading), R_CLAIMS apiece:
      * the bound, then the mirror for K = 1, K = 2, K >= 3, K >= 3 and N >= 3. */
     C_RD_FIRST,
-    C_COUNT = C_RD_FIRST + 4 * 5
+    C_COUNT = C_RD_FIRST + R_COUNT * R_CLAIMS
 };
 
-/* The road's readings, checked side by side: which of the road's claims
- * fail because of the boundary and which because of the rule. */
-enum reading { R_PAPER, R_WALLS, R_PERIODIC, R_MOVING, R_COUNT };
-enum { R_BOUND, R_MIRROR1, R_MIRROR2, R_MIRROR3, R_MIRROR3N, R_CLAIMS };
 
 static const struct jam_road_rules reading_rules[R_COUNT] = {
     [R_PAPER] = { JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, false, JAM_COMPETE_OCCUPIED },

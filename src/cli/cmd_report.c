@@ -343,6 +343,44 @@ static void paper_figure(jam_report *rep, enum jam_rule rule, const char *captio
     rows_free(&r[1]);
 }
 
+/* The paper's two N = 8 tracer examples: the forward tracer marked at the
+ * start of each step (orange on a particle, blue on an empty site), then
+ * it jumps and the flow steps. */
+static void tracer_examples(jam_report *rep)
+{
+    static const char *const inits[2] = { "01011111", "01111011" };
+    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    struct rows r[2];
+    memset(r, 0, sizeof r);
+    char cells[16], name[8];
+    for (int k = 0; k < 2; k++) {
+        jam_ring *x = ring_of(inits[k]), *y = jam_ring_new(8);
+        struct jam_tracer tr = { JAM_FORWARD, 0, 0, 0 };
+        for (unsigned t = 0; x && y && t < 10; t++) {
+            ring_cells(x, cells);
+            cells[tr.y] = cells[tr.y] == '1' ? '2' : '3';
+            snprintf(name, sizeof name, "t=%u", t);
+            row_add(&r[k], cells, name);
+            jam_tracer_step_ring(&tr, x);
+            jam_model_step(&slow, x, y);
+            jam_ring_copy(x, y);
+        }
+        jam_ring_destroy(x);
+        jam_ring_destroy(y);
+    }
+    struct jam_report_grid g[2] = {
+        { "from 01011111", r[0].count, (const char *const *)r[0].row,
+          (const char *const *)r[0].label },
+        { "from 01111011", r[1].count, (const char *const *)r[1].row,
+          (const char *const *)r[1].label },
+    };
+    jam_report_grids(rep, g, 2, "The forward tracer from site 0 (orange on a particle, blue on "
+                     "an empty site), t = 0..9: from 01011111 it settles to one site a step; "
+                     "from 01111011 its jumps repeat 2, 2, 1 (speed 5/3).");
+    rows_free(&r[0]);
+    rows_free(&r[1]);
+}
+
 /* A figure of `plot`'s, drawn in place; false if it could not be made. */
 static bool inline_plot(jam_report *rep, const char *name, const char *caption)
 {
@@ -365,8 +403,7 @@ static bool section_figures(jam_report *rep, unsigned section)
                      "(tests/golden).");
         return inline_plot(rep, "fundamental", "Fig. av-speed-den: the average velocity and "
                            "the flow against the density, measured on rings of 1000 sites "
-                           "(5 configurations a density), against min(1, 1/rho - 1).  Gallery: "
-                           "images/fig-av-speed-den.png.");
+                           "(5 configurations a density), against min(1, 1/rho - 1).");
     }
     if (section == 4)
         paper_figure(rep, JAM_RULE_SPEEDY, "Fig. 1D-ex-fig-speedy: two examples of the "
@@ -386,8 +423,7 @@ static bool claim_figure(jam_report *rep, const struct claim *c, bool drawn[4])
           "the average velocity v(t) of many configurations of density 0.4 (400 sites) "
           "never decreases and reaches min(1, 1/rho - 1)." },
         { "tracer: backward speed", "tracer", "Tracer speeds against the density (rings of "
-          "1000 sites), with the flow and against it, against Theorem tr-th.  Gallery: "
-          "images/fig-tracer-speed.png." },
+          "1000 sites), with the flow and against it, against Theorem tr-th." },
         { NULL, NULL, NULL },
     };
     for (int i = 0; figs[i].text; i++)
@@ -490,6 +526,8 @@ static bool write_report(jam_report *rep, const struct check_options *opt,
             }
             if (!claim_figure(rep, c, drawn))
                 return false;
+            if (strncmp(c->text, "tracer: N=8", 11) == 0)
+                tracer_examples(rep);
             if (c->gallery) {
                 snprintf(buf, sizeof buf, "Illustrated in the gallery: images/%s.", c->gallery);
                 jam_report_text(rep, buf, false);
