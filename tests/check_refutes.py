@@ -13,7 +13,6 @@ two cores) or by hand.  Each rule names a file, text
 that must occur in it exactly once, and its replacement (stale text is a
 failure, as in mutate.py).
 """
-import argparse
 import os
 import shutil
 import subprocess
@@ -21,7 +20,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mutate import copy_tree, run  # noqa: E402
+from mutate import arguments, copy_tree, planted, run  # noqa: E402
 from test_check import rows  # noqa: E402
 
 CHECK = ["check", "--max-n", "12", "--no-random"]
@@ -96,23 +95,15 @@ BROKEN = [
      "row 0 of the road never changes lanes"),
 ]
 
+
 def verdict_word(v):
     return v.split(" (")[0] if v else None
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("root", nargs="?", default=os.path.dirname(os.path.dirname(
-        os.path.abspath(__file__))))
-    ap.add_argument("--only", action="append", default=[])
-    ap.add_argument("--list", action="store_true")
-    args = ap.parse_args()
-    chosen = [b for b in BROKEN if not args.only or b[0] in args.only]
-    if args.list:
-        for b in BROKEN:
-            print(f"{b[0]:28} {b[1]:16} {b[4]}")
+    args, chosen = arguments(BROKEN)
+    if args is None:
         return 0
-
     if subprocess.run(["git", "-C", args.root, "rev-parse"], capture_output=True).returncode:
         print("not a git checkout: nothing to copy the tree from (skipped)")
         return 77
@@ -135,35 +126,26 @@ def main():
     turned_by = {c: [] for c in holding}
 
     problems = 0
-    for name, rel, old, new, what in chosen:
-        path = os.path.join(tree, rel)
-        with open(path) as f:
-            text = f.read()
-        if text.count(old) != 1:
-            print(f"{name:28} STALE: the text to break occurs {text.count(old)} times in {rel}")
+    for name, what, state in planted(tree, build, log, chosen, target=["jamscope"]):
+        if state != "built":
+            print(f"{name:28} " + ("STALE: the text to break does not occur exactly once"
+                                   if state == "stale" else
+                                   "does not build (a broken rule must compile)"))
             problems += 1
             continue
-        with open(path, "w") as f:
-            f.write(text.replace(old, new))
-        if run(["ninja", "-C", build, "jamscope"], tree, log):
-            print(f"{name:28} does not build (a broken rule must compile)")
-            problems += 1
-        else:
-            try:
-                r = subprocess.run([jam] + CHECK, capture_output=True, text=True, timeout=900)
-                got = rows(r.stdout) if "claim " in r.stdout else {}
-            except subprocess.TimeoutExpired:
-                got = {}
-            turned = [c for c in holding
-                      if verdict_word(got.get(c, (None, None))[1]) not in ("holds", "confirmed")]
-            for c in turned:
-                turned_by[c].append(name)
-            print(f"{name:28} turns {len(turned)} row(s)  ({what})", flush=True)
-            for c in turned:
-                print(f"    {c}: {got.get(c, (None, 'gone'))[1]}")
-            problems += not turned
-        with open(path, "w") as f:
-            f.write(text)
+        try:
+            r = subprocess.run([jam] + CHECK, capture_output=True, text=True, timeout=900)
+            got = rows(r.stdout) if "claim " in r.stdout else {}
+        except subprocess.TimeoutExpired:
+            got = {}
+        turned = [c for c in holding
+                  if verdict_word(got.get(c, (None, None))[1]) not in ("holds", "confirmed")]
+        for c in turned:
+            turned_by[c].append(name)
+        print(f"{name:28} turns {len(turned)} row(s)  ({what})", flush=True)
+        for c in turned:
+            print(f"    {c}: {got.get(c, (None, 'gone'))[1]}")
+        problems += not turned
 
     if not args.only:
         print("\nrows that hold, and the broken rules that turn them:")

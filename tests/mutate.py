@@ -90,6 +90,28 @@ def copy_tree(root, tree):
     return tree
 
 
+def planted(tree, build, log, chosen, target=()):
+    """Plants each (name, file, old text, new text, what) of `chosen` in turn,
+    rebuilds (`target`: ninja's targets, all by default) and yields (name,
+    what, state): "stale" when the old text does not occur exactly once,
+    "no-build", or "built"; the file is restored after each."""
+    for name, rel, old, new, what in chosen:
+        path = os.path.join(tree, rel)
+        with open(path) as f:
+            text = f.read()
+        if text.count(old) != 1:
+            yield name, what, "stale"
+            continue
+        with open(path, "w") as f:
+            f.write(text.replace(old, new))
+        try:
+            built = run(["ninja", "-C", build, *target], tree, log) == 0
+            yield name, what, "built" if built else "no-build"
+        finally:
+            with open(path, "w") as f:
+                f.write(text)
+
+
 def failed_tests(build):
     """The tests that did not pass, from meson's JSON log."""
     bad = []
@@ -102,18 +124,28 @@ def failed_tests(build):
     return sorted(bad)
 
 
-def main():
+def arguments(table, keep=False):
+    """The command line of a script over a table of (name, file, old, new,
+    what): SOURCE_ROOT, --only NAME..., --list (printed here: None is
+    returned), --keep; and the rows chosen."""
     ap = argparse.ArgumentParser()
     ap.add_argument("root", nargs="?", default=os.path.dirname(os.path.dirname(
         os.path.abspath(__file__))))
     ap.add_argument("--only", action="append", default=[])
     ap.add_argument("--list", action="store_true")
-    ap.add_argument("--keep", action="store_true", help="keep the scratch tree")
+    if keep:
+        ap.add_argument("--keep", action="store_true", help="keep the scratch tree")
     args = ap.parse_args()
-    chosen = [m for m in MUTATIONS if not args.only or m[0] in args.only]
     if args.list:
-        for m in MUTATIONS:
+        for m in table:
             print(f"{m[0]:28} {m[1]:24} {m[4]}")
+        return None, None
+    return args, [m for m in table if not args.only or m[0] in args.only]
+
+
+def main():
+    args, chosen = arguments(MUTATIONS, keep=True)
+    if args is None:
         return 0
 
     scratch = tempfile.mkdtemp(prefix="jamscope-mutate-")
@@ -133,27 +165,19 @@ def main():
         return 1
 
     holes = 0
-    for name, rel, old, new, what in chosen:
-        path = os.path.join(tree, rel)
-        with open(path) as f:
-            text = f.read()
-        if text.count(old) != 1:
-            print(f"{name:28} STALE: the text to mutate occurs {text.count(old)} times in {rel}")
-            holes += 1
-            continue
-        with open(path, "w") as f:
-            f.write(text.replace(old, new))
-        if run(["ninja", "-C", build], tree, log):
+    for name, what, state in planted(tree, build, log, chosen):
+        if state == "stale":
+            print(f"{name:28} STALE: the text to mutate does not occur exactly once")
+        elif state == "no-build":
             print(f"{name:28} does not build (a mutation must compile)")
-            holes += 1
         else:
             run(test, tree, log)
             caught = failed_tests(build)
             print(f"{name:28} {'caught by ' + ', '.join(caught) if caught else 'NOT CAUGHT'}"
                   f"  ({what})", flush=True)
             holes += not caught
-        with open(path, "w") as f:
-            f.write(text)
+            continue
+        holes += 1
     run(["ninja", "-C", build], tree, log)
     if not args.keep:
         shutil.rmtree(tree)

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "cli.h"
 #include "jamscope_private.h"
 #include "jamscope.h"
 
@@ -1336,6 +1337,58 @@ static bool road_claims(struct claim *claims)
                 jam_road_destroy(a);
             }
     return true;
+}
+
+void check_options_defaults(struct check_options *opt)
+{
+    *opt = (struct check_options){ .max_n = 16, .tracer_max_n = 14, .seed = 1, .random = true };
+}
+
+int check_option(int o, const char *arg, struct check_options *opt)
+{
+    uint64_t v;
+    int rc;
+    switch (o) {
+    case CHECK_OPT_MAX_N:
+        if ((rc = cli_parse_u64("--max-n", arg, 26, &v)))
+            return rc;
+        if (v == 0)
+            return cli_fail(CLI_USAGE, "--max-n", "at least 1");
+        opt->max_n = (unsigned)v;
+        opt->tracer_max_n = opt->max_n < 14 ? opt->max_n : 14;
+        return CLI_OK;
+    case CHECK_OPT_SEED:
+        return cli_parse_u64("--seed", arg, UINT64_MAX, &opt->seed);
+    case CHECK_OPT_NO_RANDOM:
+        opt->random = false;
+        return CLI_OK;
+    }
+    return -1;
+}
+
+const char *check_verdict(const struct claim *c)
+{
+    if (!c->configs)
+        return "not tried";
+    switch (c->kind) {
+    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
+    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
+    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
+    }
+    return "?";
+}
+
+void check_sizes(const struct claim *c, bool terse, char *buf, size_t len)
+{
+    int at = snprintf(buf, len, terse ? "%s=%llu..%llu" : "%s = %llu..%llu",
+                      c->on_line ? "W" : "N", (unsigned long long)c->n_min,
+                      (unsigned long long)c->n_max);
+    if (c->on_road && at > 0 && (size_t)at < len)
+        at += snprintf(buf + at, len - (size_t)at, terse ? " K=%llu..%llu" : ", K = %llu..%llu",
+                       (unsigned long long)c->k_min, (unsigned long long)c->k_max);
+    if (c->random_max && at > 0 && (size_t)at < len)
+        snprintf(buf + at, len - (size_t)at, terse ? " r<=%llu" : ", random rings up to %llu",
+                 (unsigned long long)c->random_max);
 }
 
 bool check_run(const struct check_options *opt, struct claim *claims)

@@ -57,6 +57,24 @@ struct check_options {
     bool random;       /* also check random large rings */
 };
 
+/* check's and report's options, for getopt_long. */
+enum { CHECK_OPT_MAX_N = 3000, CHECK_OPT_SEED, CHECK_OPT_NO_RANDOM };
+#define CHECK_LONG_OPTIONS                                          \
+    { "max-n", required_argument, NULL, CHECK_OPT_MAX_N },          \
+    { "seed", required_argument, NULL, CHECK_OPT_SEED },            \
+    { "no-random", no_argument, NULL, CHECK_OPT_NO_RANDOM }
+/* The defaults: rings up to 16, the tracer's up to 14, seed 1, random. */
+void check_options_defaults(struct check_options *opt);
+/* Takes getopt's option o: CLI_OK, a usage error (said), or -1 when o is
+ * not one of check's. */
+int check_option(int o, const char *arg, struct check_options *opt);
+
+/* "holds", "FAILS", "confirmed", "contradicted", "differs" or "not tried". */
+const char *check_verdict(const struct claim *c);
+/* The sizes tried: terse "N=1..16 K=1..16 r<=4097" (the table) or spoken
+ * "N = 1..16, K = 1..16, random rings up to 4097" (the report). */
+void check_sizes(const struct claim *c, bool terse, char *buf, size_t len);
+
 /* Runs every claim; fills `claims` (check_claim_count() entries).  Returns
  * false only when memory ran out. */
 bool check_run(const struct check_options *opt, struct claim *claims);

@@ -28,44 +28,15 @@ static const char help[] =
     "  --no-random  only the exhaustive enumeration\n"
     "  -h, --help   this text\n";
 
-enum { OPT_MAX_N = 3000, OPT_SEED, OPT_NO_RANDOM };
-
-static const char *verdict(const struct claim *c)
-{
-    if (!c->configs)
-        return "not tried";
-    switch (c->kind) {
-    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
-    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
-    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
-    }
-    return "?";
-}
-
-/* "N=1..16", "N=1..16 r<=4097", "W=600..600", "N=1..16 K=1..16". */
-static void claim_sizes(const struct claim *c, char *buf, size_t len)
-{
-    int at = snprintf(buf, len, "%s=%llu..%llu", c->on_line ? "W" : "N",
-                      (unsigned long long)c->n_min, (unsigned long long)c->n_max);
-    if (c->on_road && at > 0 && (size_t)at < len)
-        at += snprintf(buf + at, len - (size_t)at, " K=%llu..%llu",
-                       (unsigned long long)c->k_min, (unsigned long long)c->k_max);
-    if (c->random_max && at > 0 && (size_t)at < len)
-        snprintf(buf + at, len - (size_t)at, " r<=%llu", (unsigned long long)c->random_max);
-}
-
 int cmd_check(int argc, char **argv)
 {
     static const struct option longopts[] = {
-        { "max-n", required_argument, NULL, OPT_MAX_N },
-        { "seed", required_argument, NULL, OPT_SEED },
-        { "no-random", no_argument, NULL, OPT_NO_RANDOM },
+        CHECK_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct check_options opt = { .max_n = 16, .tracer_max_n = 14, .seed = 1,
-                                 .random = true };
-    uint64_t v;
+    struct check_options opt;
+    check_options_defaults(&opt);
     int o, rc;
     opterr = 0;
     while ((o = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
@@ -73,22 +44,12 @@ int cmd_check(int argc, char **argv)
         case 'h':
             fputs(help, stdout);
             return CLI_OK;
-        case OPT_MAX_N:
-            if ((rc = cli_parse_u64("--max-n", optarg, 26, &v)))
-                return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--max-n", "at least 1");
-            opt.max_n = (unsigned)v;
-            opt.tracer_max_n = opt.max_n < 14 ? opt.max_n : 14;
-            break;
-        case OPT_SEED:
-            if ((rc = cli_parse_u64("--seed", optarg, UINT64_MAX, &opt.seed)))
-                return rc;
-            break;
-        case OPT_NO_RANDOM:
-            opt.random = false;
-            break;
         default:
+            if ((rc = check_option(o, optarg, &opt)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                break;
+            }
             return cli_bad_option("check", o, argv);
         }
     }
@@ -107,9 +68,9 @@ int cmd_check(int argc, char **argv)
     for (unsigned i = 0; i < count; i++) {
         const struct claim *c = &claims[i];
         char sizes[64];
-        claim_sizes(c, sizes, sizeof sizes);
+        check_sizes(c, true, sizes, sizeof sizes);
         printf("%-53s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
-               (unsigned long long)c->configs, verdict(c));
+               (unsigned long long)c->configs, check_verdict(c));
         if (c->failed)
             printf(" (%s)", c->example);
         else if (c->note[0])

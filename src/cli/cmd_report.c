@@ -34,7 +34,6 @@ static const char help[] =
 
 #if JAM_HAS_CAIRO
 
-enum { OPT_MAX_N_R = 7000, OPT_SEED_R, OPT_NO_RANDOM_R };
 
 static const char *const section_title[7] = {
     NULL, NULL,
@@ -49,30 +48,6 @@ static const char *const section_title[7] = {
 static int verdict_kind(const struct claim *c)
 {
     return !c->configs ? 2 : c->failed ? 1 : 0;
-}
-
-static const char *verdict_word(const struct claim *c)
-{
-    if (!c->configs)
-        return "not tried";
-    switch (c->kind) {
-    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
-    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
-    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
-    }
-    return "?";
-}
-
-static void sizes_text(const struct claim *c, char *buf, size_t len)
-{
-    int at = snprintf(buf, len, "%s = %llu..%llu", c->on_line ? "W" : "N",
-                      (unsigned long long)c->n_min, (unsigned long long)c->n_max);
-    if (c->on_road && at > 0 && (size_t)at < len)
-        at += snprintf(buf + at, len - (size_t)at, ", K = %llu..%llu",
-                       (unsigned long long)c->k_min, (unsigned long long)c->k_max);
-    if (c->random_max && at > 0 && (size_t)at < len)
-        snprintf(buf + at, len - (size_t)at, ", random rings up to %llu",
-                 (unsigned long long)c->random_max);
 }
 
 /* Grid rows the report draws: strings it owns until it is done. */
@@ -118,26 +93,58 @@ static jam_ring *ring_of(const char *bits)
 }
 
 /* A ring's evolution under the slow rule: t = 0..steps. */
-static void ring_evolution(jam_report *rep, const char *bits, unsigned steps, const char *label,
-                           const char *caption)
+/* The rows t = 0..steps of a ring under the rule, labelled t=..; with
+ * `tracer`, the forward tracer from site 0 marked at the start of each
+ * step (orange on a particle, blue on an empty site). */
+static void evolve_rows(struct rows *r, const char *bits, enum jam_rule rule, unsigned steps,
+                        bool tracer)
 {
-    const struct jam_model slow = { JAM_RULE_SLOW, false };
+    const struct jam_model model = { rule, false };
     jam_ring *x = ring_of(bits), *y = x ? jam_ring_new(jam_ring_sites(x)) : NULL;
-    struct rows r = { 0 };
+    struct jam_tracer tr = { JAM_FORWARD, 0, 0, 0 };
     char cells[96], name[16];
-    for (unsigned t = 0; x && y && t <= steps; t++) {
+    for (unsigned t = 0; x && y && jam_ring_sites(x) < sizeof cells && t <= steps; t++) {
         ring_cells(x, cells);
+        if (tracer)
+            cells[tr.y] = cells[tr.y] == '1' ? '2' : '3';
         snprintf(name, sizeof name, "t=%u", t);
-        row_add(&r, cells, name);
-        jam_model_step(&slow, x, y);
+        row_add(r, cells, name);
+        if (tracer)
+            jam_tracer_step_ring(&tr, x);
+        jam_model_step(&model, x, y);
         jam_ring_copy(x, y);
     }
-    struct jam_report_grid g = { label, r.count, (const char *const *)r.row,
+    jam_ring_destroy(x);
+    jam_ring_destroy(y);
+}
+
+/* Two rings' evolutions side by side. */
+static void evolution_pair(jam_report *rep, const char *const bits[2],
+                           const char *const labels[2], enum jam_rule rule, unsigned steps,
+                           bool tracer, const char *caption)
+{
+    struct rows r[2];
+    memset(r, 0, sizeof r);
+    struct jam_report_grid g[2];
+    for (int k = 0; k < 2; k++) {
+        evolve_rows(&r[k], bits[k], rule, steps, tracer);
+        g[k] = (struct jam_report_grid){ labels[k], r[k].count, (const char *const *)r[k].row,
+                                         (const char *const *)r[k].label };
+    }
+    jam_report_grids(rep, g, 2, caption);
+    rows_free(&r[0]);
+    rows_free(&r[1]);
+}
+
+static void ring_evolution(jam_report *rep, const char *bits, unsigned steps,
+                           const char *caption)
+{
+    struct rows r = { 0 };
+    evolve_rows(&r, bits, JAM_RULE_SLOW, steps, false);
+    struct jam_report_grid g = { NULL, r.count, (const char *const *)r.row,
                                  (const char *const *)r.label };
     jam_report_grids(rep, &g, 1, caption);
     rows_free(&r);
-    jam_ring_destroy(x);
-    jam_ring_destroy(y);
 }
 
 /* X, the printed formula's image and T*X. */
@@ -289,7 +296,7 @@ static void draw_example(jam_report *rep, unsigned id, const struct claim_config
     switch (check_claim_topic(id)) {
     case TOPIC_RING:
         if (cfg->kind == CONFIG_RING)
-            ring_evolution(rep, cfg->bits, ring_steps(cfg->bits), NULL, caption);
+            ring_evolution(rep, cfg->bits, ring_steps(cfg->bits), caption);
         return;
     case TOPIC_DUAL_FORMULA:
         if (cfg->kind == CONFIG_RING)
@@ -316,31 +323,8 @@ static void draw_example(jam_report *rep, unsigned id, const struct claim_config
 static void paper_figure(jam_report *rep, enum jam_rule rule, const char *caption)
 {
     static const char *const inits[2] = { "0011011100010", "1011011100110" };
-    const struct jam_model model = { rule, false };
-    struct rows r[2];
-    memset(r, 0, sizeof r);
-    char cells[16], name[8];
-    for (int k = 0; k < 2; k++) {
-        jam_ring *x = ring_of(inits[k]), *y = jam_ring_new(13);
-        for (unsigned t = 0; x && y && t < 8; t++) {
-            ring_cells(x, cells);
-            snprintf(name, sizeof name, "t=%u", t);
-            row_add(&r[k], cells, name);
-            jam_model_step(&model, x, y);
-            jam_ring_copy(x, y);
-        }
-        jam_ring_destroy(x);
-        jam_ring_destroy(y);
-    }
-    struct jam_report_grid g[2] = {
-        { "(a) m = 6, N = 13", r[0].count, (const char *const *)r[0].row,
-          (const char *const *)r[0].label },
-        { "(b) m = 8, N = 13", r[1].count, (const char *const *)r[1].row,
-          (const char *const *)r[1].label },
-    };
-    jam_report_grids(rep, g, 2, caption);
-    rows_free(&r[0]);
-    rows_free(&r[1]);
+    static const char *const labels[2] = { "(a) m = 6, N = 13", "(b) m = 8, N = 13" };
+    evolution_pair(rep, inits, labels, rule, 7, false, caption);
 }
 
 /* The paper's two N = 8 tracer examples: the forward tracer marked at the
@@ -349,36 +333,11 @@ static void paper_figure(jam_report *rep, enum jam_rule rule, const char *captio
 static void tracer_examples(jam_report *rep)
 {
     static const char *const inits[2] = { "01011111", "01111011" };
-    const struct jam_model slow = { JAM_RULE_SLOW, false };
-    struct rows r[2];
-    memset(r, 0, sizeof r);
-    char cells[16], name[8];
-    for (int k = 0; k < 2; k++) {
-        jam_ring *x = ring_of(inits[k]), *y = jam_ring_new(8);
-        struct jam_tracer tr = { JAM_FORWARD, 0, 0, 0 };
-        for (unsigned t = 0; x && y && t < 10; t++) {
-            ring_cells(x, cells);
-            cells[tr.y] = cells[tr.y] == '1' ? '2' : '3';
-            snprintf(name, sizeof name, "t=%u", t);
-            row_add(&r[k], cells, name);
-            jam_tracer_step_ring(&tr, x);
-            jam_model_step(&slow, x, y);
-            jam_ring_copy(x, y);
-        }
-        jam_ring_destroy(x);
-        jam_ring_destroy(y);
-    }
-    struct jam_report_grid g[2] = {
-        { "from 01011111", r[0].count, (const char *const *)r[0].row,
-          (const char *const *)r[0].label },
-        { "from 01111011", r[1].count, (const char *const *)r[1].row,
-          (const char *const *)r[1].label },
-    };
-    jam_report_grids(rep, g, 2, "The forward tracer from site 0 (orange on a particle, blue on "
-                     "an empty site), t = 0..9: from 01011111 it settles to one site a step; "
-                     "from 01111011 its jumps repeat 2, 2, 1 (speed 5/3).");
-    rows_free(&r[0]);
-    rows_free(&r[1]);
+    static const char *const labels[2] = { "from 01011111", "from 01111011" };
+    evolution_pair(rep, inits, labels, JAM_RULE_SLOW, 9, true,
+                   "The forward tracer from site 0 (orange on a particle, blue on an empty "
+                   "site), t = 0..9: from 01011111 it settles to one site a step; from "
+                   "01111011 its jumps repeat 2, 2, 1 (speed 5/3).");
 }
 
 /* A figure of `plot`'s, drawn in place; false if it could not be made. */
@@ -452,11 +411,11 @@ static void summary(jam_report *rep, const struct claim *claims, unsigned count)
             const struct claim *c = &claims[k];
             if (c->section != section)
                 continue;
-            sizes_text(c, sizes[i], sizeof sizes[i]);
+            check_sizes(c, false, sizes[i], sizeof sizes[i]);
             cells[4 * i] = c->text;
             cells[4 * i + 1] = c->source;
             cells[4 * i + 2] = sizes[i];
-            cells[4 * i + 3] = verdict_word(c);
+            cells[4 * i + 3] = check_verdict(c);
             kinds[i] = verdict_kind(c);
             i++;
         }
@@ -508,8 +467,8 @@ static bool write_report(jam_report *rep, const struct check_options *opt,
                 jam_report_text(rep, buf, false);
             }
             char sizes[96];
-            sizes_text(c, sizes, sizeof sizes);
-            snprintf(buf, sizeof buf, "%s: %s; %llu %s tried.", verdict_word(c), sizes,
+            check_sizes(c, false, sizes, sizeof sizes);
+            snprintf(buf, sizeof buf, "%s: %s; %llu %s tried.", check_verdict(c), sizes,
                      (unsigned long long)c->configs,
                      c->on_line ? "runs" : "configurations or steps");
             jam_report_verdict(rep, buf, verdict_kind(c));
@@ -541,15 +500,13 @@ int cmd_report(int argc, char **argv)
 {
     static const struct option longopts[] = {
         { "output", required_argument, NULL, 'o' },
-        { "max-n", required_argument, NULL, OPT_MAX_N_R },
-        { "seed", required_argument, NULL, OPT_SEED_R },
-        { "no-random", no_argument, NULL, OPT_NO_RANDOM_R },
+        CHECK_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct check_options opt = { .max_n = 16, .tracer_max_n = 14, .seed = 1, .random = true };
+    struct check_options opt;
+    check_options_defaults(&opt);
     const char *output = NULL;
-    uint64_t v;
     int o, rc;
     opterr = 0;
     while ((o = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
@@ -560,22 +517,12 @@ int cmd_report(int argc, char **argv)
         case 'o':
             output = optarg;
             break;
-        case OPT_MAX_N_R:
-            if ((rc = cli_parse_u64("--max-n", optarg, 26, &v)))
-                return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--max-n", "at least 1");
-            opt.max_n = (unsigned)v;
-            opt.tracer_max_n = opt.max_n < 14 ? opt.max_n : 14;
-            break;
-        case OPT_SEED_R:
-            if ((rc = cli_parse_u64("--seed", optarg, UINT64_MAX, &opt.seed)))
-                return rc;
-            break;
-        case OPT_NO_RANDOM_R:
-            opt.random = false;
-            break;
         default:
+            if ((rc = check_option(o, optarg, &opt)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                break;
+            }
             return cli_bad_option("report", o, argv);
         }
     }
