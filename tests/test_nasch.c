@@ -325,11 +325,17 @@ static void test_sim_ring(void)
  * oracle with each particle's brake drawn from the generator's formula. */
 static void test_road(void)
 {
-    const struct { size_t n, k; double p; enum jam_rows rows; enum jam_lane_change lanes; }
-        cases[] = { { 37, 3, 0.3, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST },
-                    { 130, 4, 0.5, JAM_ROWS_PERIODIC, JAM_LANE_RIGHT_FIRST },
-                    { 64, 2, 1.0, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST },
-                    { 200, 5, 0.1, JAM_ROWS_CLOSED, JAM_LANE_NONE } };
+    const struct {
+        size_t n, k;
+        double p;
+        enum jam_rows rows;
+        enum jam_lane_change lanes;
+        enum jam_compete compete;
+    } cases[] = { { 37, 3, 0.3, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, JAM_COMPETE_OCCUPIED },
+                  { 130, 4, 0.5, JAM_ROWS_PERIODIC, JAM_LANE_RIGHT_FIRST, JAM_COMPETE_OCCUPIED },
+                  { 64, 2, 1.0, JAM_ROWS_CLOSED, JAM_LANE_LEFT_FIRST, JAM_COMPETE_OCCUPIED },
+                  { 200, 5, 0.1, JAM_ROWS_CLOSED, JAM_LANE_NONE, JAM_COMPETE_OCCUPIED },
+                  { 90, 4, 0.4, JAM_ROWS_WALLS, JAM_LANE_LEFT_FIRST, JAM_COMPETE_MOVING } };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         size_t n = cases[c].n, k = cases[c].k, cells = n * k;
         struct jam_sim_config cfg;
@@ -340,6 +346,7 @@ static void test_road(void)
         cfg.k = k;
         cfg.rows = cases[c].rows;
         cfg.lane_change = cases[c].lanes;
+        cfg.compete = cases[c].compete;
         cfg.road_p = cases[c].p;
         cfg.nasch.seed = 99 + c;
         jam_sim *sim;
@@ -347,7 +354,7 @@ static void test_road(void)
         if (!sim)
             continue;
         uint8_t *x = malloc(cells), *y = malloc(cells), *b = malloc(cells), *fw = malloc(cells);
-        struct jam_road_rules rules = { cfg.rows, cfg.lane_change, false };
+        struct jam_road_rules rules = { cfg.rows, cfg.lane_change, false, cfg.compete };
         for (size_t i = 0; i < cells; i++)
             x[i] = (uint8_t)jam_sim_site(sim, i % n, i / n);
         uint32_t q = jam_probability_q16(cfg.road_p);
