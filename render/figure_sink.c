@@ -52,7 +52,110 @@ struct figure_sink {
 struct legend_item {
     const char *label;
     struct rgb c;
+    bool line;     /* a tracer: drawn as its world line is */
 };
+
+/* The legend's entries: the style's cell colours, then the tracers by
+ * their direction (the sign of their jumps), numbered only when two go
+ * the same way.  names[] holds the tracers' labels. */
+static size_t legend_items(const struct figure_sink *s, struct legend_item items[12],
+                           char names[8][24])
+{
+    const struct style_palette *p = jam_palette_of(s->opt->style);
+    size_t count = 0;
+    if (s->opt->style == JAM_STYLE_FLOW) {
+        items[count++] = (struct legend_item){ "moving", p->colours[p->entry[CELL_MOVING]], 0 };
+        items[count++] = (struct legend_item){ "blocked", p->colours[p->entry[CELL_BLOCKED]],
+                                               0 };
+        if (s->rows > 1)
+            items[count++] = (struct legend_item){ "changing rows", jam_lane_change_colour, 0 };
+    } else if (s->opt->style == JAM_STYLE_HOLES) {
+        items[count++] = (struct legend_item){ "empty place", p->colours[p->entry[CELL_HOLE]],
+                                               0 };
+    } else if (s->opt->style == JAM_STYLE_PAPER) {
+        items[count++] = (struct legend_item){ "particle", p->colours[p->entry[CELL_MOVING]],
+                                               0 };
+    }
+    int dir[8] = { 0 };
+    size_t same[2] = { 0, 0 }, seen[2] = { 0, 0 };
+    for (size_t i = 0; i < s->tracers && i < 8; i++) {
+        for (uint64_t t = 0; t < s->frames && !dir[i]; t++) {
+            int64_t j = s->path[t * s->tracers + i].jump;
+            dir[i] = j > 0 ? 1 : j < 0 ? -1 : 0;
+        }
+        same[dir[i] < 0]++;
+    }
+    for (size_t i = 0; i < s->tracers && i < 8 && count < 12; i++) {
+        size_t d = dir[i] < 0, nth = ++seen[d];
+        const char *name = dir[i] ? (d ? "backward tracer" : "forward tracer") : "tracer";
+        if (same[d] > 1)
+            snprintf(names[i], sizeof names[i], "%s %zu", name, nth);
+        else
+            snprintf(names[i], sizeof names[i], "%s", name);
+        items[count++] = (struct legend_item){ names[i], jam_tracer_colours[i % 8], true };
+    }
+    return count;
+}
+
+/* The rows the legend takes on a page `width` wide from x = left. */
+static unsigned legend_rows(cairo_t *cr, const struct legend_item *items, size_t count,
+                            double left, double width)
+{
+    unsigned rows = count ? 1 : 0;
+    double lx = left;
+    for (size_t i = 0; i < count; i++) {
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, items[i].label, &e);
+        double need = (items[i].line ? 12 : 7) + e.x_advance;
+        if (lx > left && lx + need > width - 2) {
+            rows++;
+            lx = left;
+        }
+        lx += need + 8;
+    }
+    return rows;
+}
+
+/* The legend from (left, y), wrapping onto rows `lead` apart. */
+static void draw_legend(cairo_t *cr, const struct legend_item *items, size_t count, double left,
+                        double y, double width, double lead)
+{
+    double lx = left, ly = y;
+    for (size_t i = 0; i < count; i++) {
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, items[i].label, &e);
+        double sample = items[i].line ? 12 : 7;
+        if (lx > left && lx + sample + e.x_advance > width - 2) {
+            lx = left;
+            ly += lead;
+        }
+        const struct rgb c = items[i].c;
+        if (items[i].line) {
+            /* As the world line: the colour on a white halo. */
+            cairo_set_line_width(cr, 2.2);
+            cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+            cairo_move_to(cr, lx, ly);
+            cairo_line_to(cr, lx + 9, ly);
+            cairo_stroke(cr);
+            cairo_set_line_width(cr, 1.0);
+            cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+            cairo_move_to(cr, lx, ly);
+            cairo_line_to(cr, lx + 9, ly);
+            cairo_stroke(cr);
+        } else {
+            cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+            cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
+            cairo_fill(cr);
+            cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+            cairo_set_line_width(cr, 0.3);
+            cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
+            cairo_stroke(cr);
+        }
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        jam_figure_text(cr, lx + sample, ly, items[i].label, 0, 0.5);
+        lx += sample + e.x_advance + 8;
+    }
+}
 
 static uint32_t pack_rgb(struct rgb c)
 {
@@ -247,15 +350,42 @@ static enum jam_status fig_end(jam_sink *base)
         return jam_sink_fail(base, JAM_EINVAL, "fewer frames than announced");
     cairo_surface_mark_dirty(s->image);
 
-    const double left = 38, right = 8, bottom = 38;
-    const double top = (s->title ? 16 : 6) + (s->rows > 1 ? 9 : 0); /* row names */
-    const double w = FIGURE_WIDTH_PT - left - right;
+    const struct jam_figure_style *style = s->opt->figure;
+    const char *title = jam_figure_style_title(style, s->title);
+    /* The margins in the text's size; the panel as tall as its cells'
+     * proportions ask (within 60..320 pt at one column), or what is left
+     * of a page whose height is given. */
+    const double k = (style && style->font_pt > 0 ? style->font_pt : FIGURE_FONT_PT) /
+                     FIGURE_FONT_PT;
+    const double page_w = style && style->width_pt > 0 ? style->width_pt : FIGURE_WIDTH_PT;
+    const double left = 38 * k, right = 8 * k;
+    double bottom = 38 * k;
+    const double top = (title ? 16 : 6) * k + (s->rows > 1 ? 9 * k : 0); /* row names */
+    const double w = page_w - left - right;
     double h = w * (double)s->frames / ((double)s->sites * (double)s->rows);
-    h = h < 60 ? 60 : h > 320 ? 320 : h;
-    const double height = top + h + bottom;
-    cairo_surface_t *surface = jam_figure_surface_create(s->format, s->fp, FIGURE_WIDTH_PT, height,
-                                                     s->title);
-    cairo_t *cr = jam_figure_context(surface, s->format);
+    double hmax = 320 * page_w / FIGURE_WIDTH_PT;
+    h = h < 60 ? 60 : h > hmax ? hmax : h;
+    /* The legend wraps: each row after the first adds to the bottom. */
+    struct legend_item items[12];
+    char tracer_names[8][24];
+    size_t count = legend_items(s, items, tracer_names);
+    cairo_surface_t *probe = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+    cairo_t *pc = cairo_create(probe);
+    cairo_select_font_face(pc, FIGURE_FONT, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(pc, FIGURE_FONT_PT * k);
+    unsigned lrows = legend_rows(pc, items, count, left, page_w);
+    cairo_destroy(pc);
+    cairo_surface_destroy(probe);
+    bottom += (lrows > 1 ? lrows - 1 : 0) * 11 * k;
+    if (style && style->height_pt > 0)
+        h = style->height_pt - top - bottom > 20 ? style->height_pt - top - bottom : 20;
+    struct figure_page page;
+    struct jam_figure_style fixed = style ? *style : (struct jam_figure_style){ 0 };
+    fixed.width_pt = page_w;
+    fixed.height_pt = top + h + bottom;
+    jam_figure_page(&fixed, fixed.height_pt, &page);
+    cairo_surface_t *surface = jam_figure_surface_create(s->format, s->fp, &page, title);
+    cairo_t *cr = jam_figure_context(surface, s->format, &page);
 
     cairo_save(cr);
     cairo_translate(cr, left, top);
@@ -278,13 +408,17 @@ static enum jam_status fig_end(jam_sink *base)
     }
 
     for (size_t i = 0; i < s->tracers; i++) {
+        /* On a white halo, so it stands out on every cell colour. */
         struct rgb c = jam_tracer_colours[i % TRACER_COLOURS];
-        cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
-        cairo_set_line_width(cr, 0.8);
-        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
         cairo_save(cr);
         cairo_rectangle(cr, left, top, w, h);
         cairo_clip(cr);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+        cairo_set_source_rgb(cr, 1, 1, 1);
+        cairo_set_line_width(cr, 2.2);
+        draw_path(cr, s, i, left, top, w, h);
+        cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+        cairo_set_line_width(cr, 1.0);
         draw_path(cr, s, i, left, top, w, h);
         cairo_restore(cr);
     }
@@ -317,13 +451,21 @@ static enum jam_status fig_end(jam_sink *base)
         /* Side by side, a panel's right edge is the next one's left: its
          * ticks end at site N - 1. */
         double last = s->rows > 1 ? n - 1 : n;
+        double prev_right = -1e9;
         for (double v = ceil(origin / step) * step - origin; v < last + 1e-9; v += step) {
             double x = px + (v + 0.5 < n ? v + 0.5 : v) / n * pw;
             cairo_move_to(cr, x, top + h);
             cairo_line_to(cr, x, top + h + 2.5);
             cairo_stroke(cr);
             jam_figure_format_tick(buf, sizeof buf, v + origin, step);
-            jam_figure_text(cr, x, top + h + 3.5, buf, 0.5, 0);
+            /* Kept on the page: the last label moves in rather than out. */
+            cairo_text_extents_t e;
+            cairo_text_extents(cr, buf, &e);
+            double lx = x + e.x_advance / 2 > page.width - 1 ? page.width - 1 - e.x_advance / 2 : x;
+            if (lx - e.x_advance / 2 < prev_right + 2)
+                continue; /* it would touch the one before */
+            jam_figure_text(cr, lx, top + h + 3.5, buf, 0.5, 0);
+            prev_right = lx + e.x_advance / 2;
         }
         if (s->rows > 1) {
             char name[32];
@@ -348,55 +490,23 @@ static enum jam_status fig_end(jam_sink *base)
         snprintf(xlabel, sizeof xlabel, "site x, in each row y = 0..%zu", s->rows - 1);
     if (offset)
         snprintf(xlabel, sizeof xlabel, "site x \xe2\x88\x92 %lld", (long long)first);
-    jam_figure_text(cr, left + w / 2, top + h + 13, xlabel, 0.5, 0);
+    jam_figure_text(cr, left + w / 2, top + h + 13 * k,
+                    style && style->xlabel ? style->xlabel : xlabel, 0.5, 0);
     cairo_save(cr);
-    cairo_translate(cr, 8, top + h / 2);
+    cairo_translate(cr, 8 * k, top + h / 2);
     cairo_rotate(cr, -M_PI / 2);
     char tlabel[64] = "time t";
     if (t_offset)
         snprintf(tlabel, sizeof tlabel, "time t \xe2\x88\x92 %llu", (unsigned long long)t0);
-    jam_figure_text(cr, 0, 0, tlabel, 0.5, 0.5);
+    jam_figure_text(cr, 0, 0, style && style->ylabel ? style->ylabel : tlabel, 0.5, 0.5);
     cairo_restore(cr);
-    if (s->title)
-        jam_figure_title(cr, left + w / 2, 4, s->title);
+    if (title)
+        jam_figure_title(cr, &page, left + w / 2, 4, title);
 
-    /* The legend, one line under the axis label. */
-    const struct style_palette *p = jam_palette_of(s->opt->style);
-    struct legend_item items[12];
-    size_t count = 0;
-    if (s->opt->style == JAM_STYLE_FLOW) {
-        items[count++] = (struct legend_item){ "moving", p->colours[p->entry[CELL_MOVING]] };
-        items[count++] = (struct legend_item){ "blocked", p->colours[p->entry[CELL_BLOCKED]] };
-        if (s->rows > 1)
-            items[count++] = (struct legend_item){ "changing rows", jam_lane_change_colour };
-    } else if (s->opt->style == JAM_STYLE_HOLES) {
-        items[count++] = (struct legend_item){ "empty place", p->colours[p->entry[CELL_HOLE]] };
-    } else if (s->opt->style == JAM_STYLE_PAPER) {
-        items[count++] = (struct legend_item){ "particle", p->colours[p->entry[CELL_MOVING]] };
-    }
-    static const char *const tracer_names[] = { "tracer 1", "tracer 2", "tracer 3", "tracer 4",
-                                                "tracer 5", "tracer 6", "tracer 7", "tracer 8" };
-    for (size_t i = 0; i < s->tracers && count < 12; i++)
-        items[count++] = (struct legend_item){ tracer_names[i % 8], jam_tracer_colours[i % 8] };
-    double lx = left, ly = top + h + 27;
-    for (size_t i = 0; i < count; i++) {
-        cairo_set_source_rgb(cr, items[i].c.r / 255.0, items[i].c.g / 255.0,
-                             items[i].c.b / 255.0);
-        cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
-        cairo_fill(cr);
-        cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
-        cairo_set_line_width(cr, 0.3);
-        cairo_rectangle(cr, lx, ly - 2.5, 5, 5);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        jam_figure_text(cr, lx + 7, ly, items[i].label, 0, 0.5);
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, items[i].label, &e);
-        lx += 7 + e.x_advance + 8;
-    }
+    draw_legend(cr, items, count, left, top + h + 27 * k, page.width, 11 * k);
     cairo_destroy(cr);
     char why[200];
-    if (jam_figure_surface_finish(surface, s->format, s->fp, why, sizeof why) != JAM_OK)
+    if (jam_figure_surface_finish(surface, s->format, s->fp, &page, why, sizeof why) != JAM_OK)
         return jam_sink_fail(base, JAM_EIO, "%s", why);
     return JAM_OK;
 }

@@ -13,6 +13,9 @@ endif
 if cairo_dep.found()
   render_sources += files('figure_sink.c', 'figure_surface.c', 'plot.c', 'report.c')
   render_deps += [cairo_dep, m_dep]
+  if png_dep.found()
+    render_sources += files('figure_png.c')
+  endif
 endif
 
 osmesa_dep = dependency('osmesa', required : get_option('osmesa'))

@@ -14,14 +14,7 @@
 
 #include "figure_surface.h"
 
-#define WIDTH_PT FIGURE_WIDTH_PT
 #define HEIGHT_PT FIGURE_HEIGHT_PT  /* 2.6 in */
-
-static const double series_rgb[][3] = {
-    { 0, 0, 0 },                            /* theory */
-    { 0.122, 0.467, 0.706 }, { 1.0, 0.498, 0.055 }, { 0.173, 0.627, 0.173 },
-    { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 },
-};
 
 /* A tick step of 1, 2 or 5 times a power of ten giving about 5 ticks. */
 double jam_figure_tick_step(double span)
@@ -32,16 +25,46 @@ double jam_figure_tick_step(double span)
 
 void jam_figure_format_tick(char *buf, size_t len, double v, double step)
 {
-    int decimals = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
     if (fabs(v) < step * 1e-9)
         v = 0;
+    /* From ten thousand on, in SI multiples (20k, 1.5M, 2G): six-digit
+     * labels would run into each other. */
+    static const struct { double unit; const char *suffix; } si[] = {
+        { 1e9, "G" }, { 1e6, "M" }, { 1e3, "k" },
+    };
+    if (fabs(v) >= 1e4 && step >= 100)
+        for (size_t i = 0; i < sizeof si / sizeof si[0]; i++)
+            if (fabs(v) >= si[i].unit) {
+                double u = step / si[i].unit;
+                int d = u >= 1 ? 0 : (int)ceil(-log10(u) - 1e-9);
+                snprintf(buf, len, "%.*f%s", d, v / si[i].unit, si[i].suffix);
+                /* 1.50M reads as 1.5M. */
+                char *dot = strchr(buf, '.');
+                if (dot) {
+                    char *end = buf + strlen(buf) - strlen(si[i].suffix);
+                    while (end > dot + 1 && end[-1] == '0')
+                        memmove(end - 1, end, strlen(end) + 1), end--;
+                    if (end == dot + 1)
+                        memmove(dot, end, strlen(end) + 1);
+                }
+                return;
+            }
+    int decimals = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
     snprintf(buf, len, "%.*f", decimals, v);
 }
 
 struct frame {
     double x0, y0, w, h;       /* the panel's plotting area, points */
     double xmin, xmax, ymin, ymax;
+    double page_w;             /* the page's width: no text beyond it */
+    enum jam_palette palette;
+    double font;
 };
+
+static void series_colour(const struct frame *f, const struct jam_plot_series *s, double rgb[3])
+{
+    jam_figure_series_rgb(f->palette, s->colour, rgb);
+}
 
 static double px(const struct frame *f, double x)
 {
@@ -91,18 +114,30 @@ static void data_range(const struct jam_plot_panel *p, double *lo, double *hi)
 
 static void draw_series(cairo_t *cr, const struct frame *f, const struct jam_plot_series *s)
 {
-    const double *c = series_rgb[s->colour % (sizeof series_rgb / sizeof series_rgb[0])];
+    double c[3];
+    series_colour(f, s, c);
     cairo_save(cr);
     cairo_rectangle(cr, f->x0, f->y0, f->w, f->h);
     cairo_clip(cr);
-    if (s->kind == JAM_SERIES_BAND && s->lo && s->hi && s->count) {
+    if (s->kind == JAM_SERIES_BAND && s->lo && s->hi) {
+        /* Each run of points with both bounds, a polygon of its own. */
         cairo_set_source_rgba(cr, c[0], c[1], c[2], 0.25);
-        for (size_t k = 0; k < s->count; k++)
-            (k ? cairo_line_to : cairo_move_to)(cr, px(f, s->x[k]), py(f, s->hi[k]));
-        for (size_t k = s->count; k-- > 0;)
-            cairo_line_to(cr, px(f, s->x[k]), py(f, s->lo[k]));
-        cairo_close_path(cr);
-        cairo_fill(cr);
+        for (size_t a = 0; a < s->count;) {
+            if (!isfinite(s->lo[a]) || !isfinite(s->hi[a])) {
+                a++;
+                continue;
+            }
+            size_t b = a;
+            while (b < s->count && isfinite(s->lo[b]) && isfinite(s->hi[b]))
+                b++;
+            for (size_t k = a; k < b; k++)
+                (k > a ? cairo_line_to : cairo_move_to)(cr, px(f, s->x[k]), py(f, s->hi[k]));
+            for (size_t k = b; k-- > a;)
+                cairo_line_to(cr, px(f, s->x[k]), py(f, s->lo[k]));
+            cairo_close_path(cr);
+            cairo_fill(cr);
+            a = b;
+        }
     }
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
     if (s->kind == JAM_SERIES_ERRORBARS && s->lo && s->hi) {
@@ -145,6 +180,57 @@ static void draw_series(cairo_t *cr, const struct frame *f, const struct jam_plo
     cairo_restore(cr);
 }
 
+/* The centre x of a label centred at x, moved in so that it ends a point
+ * inside a page `page_w` wide. */
+static double inside(cairo_t *cr, const char *text, double x, double page_w)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text, &e);
+    double half = e.x_advance / 2;
+    if (x + half > page_w - 1)
+        x = page_w - 1 - half;
+    if (x - half < 1)
+        x = 1 + half;
+    return x;
+}
+
+/* The legend's sample of a series, drawn the way its data are: a line
+ * (dashed or not), a disc, a disc on a bar, a band under its line. */
+static void legend_sample(cairo_t *cr, const struct jam_plot_series *s, const double c[3],
+                          double x, double y)
+{
+    double dash[] = { 2.5, 1.5 };
+    if (s->kind == JAM_SERIES_BAND) {
+        cairo_set_source_rgba(cr, c[0], c[1], c[2], 0.25);
+        cairo_rectangle(cr, x, y - 2.5, 10, 5);
+        cairo_fill(cr);
+        bool line = false;
+        for (size_t k = 0; k < s->count && !line; k++)
+            line = isfinite(s->y[k]);
+        if (!line)
+            return;
+    }
+    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+    if (s->kind == JAM_SERIES_POINTS || s->kind == JAM_SERIES_ERRORBARS) {
+        if (s->kind == JAM_SERIES_ERRORBARS) {
+            cairo_set_line_width(cr, 0.6);
+            cairo_move_to(cr, x + 5, y - 2.5);
+            cairo_line_to(cr, x + 5, y + 2.5);
+            cairo_stroke(cr);
+        }
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, x + 5, y, 1.4, 0, 2 * M_PI);
+        cairo_fill(cr);
+        return;
+    }
+    cairo_set_dash(cr, dash, s->dashed ? 2 : 0, 0);
+    cairo_set_line_width(cr, 0.9);
+    cairo_move_to(cr, x, y);
+    cairo_line_to(cr, x + 10, y);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, dash, 0, 0);
+}
+
 static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct jam_plot_panel *p,
                        const struct frame *f, bool x_labels, bool legend)
 {
@@ -160,7 +246,8 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         cairo_stroke(cr);
         if (x_labels) {
             jam_figure_format_tick(buf, sizeof buf, v, xs);
-            jam_figure_text(cr, px(f, v), f->y0 + f->h + 2.5, buf, 0.5, 0);
+            jam_figure_text(cr, inside(cr, buf, px(f, v), f->page_w), f->y0 + f->h + 2.5, buf,
+                            0.5, 0);
         }
     }
     for (double v = ceil(f->ymin / ys - 1e-9) * ys; v <= f->ymax + ys * 1e-9; v += ys) {
@@ -179,18 +266,20 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     }
     for (size_t i = 0; i < p->count; i++)
         draw_series(cr, f, &p->series[i]);
-    if (p->ylabel) {
+    const char *ylabel = legend && plot->style && plot->style->ylabel ? plot->style->ylabel
+                                                                      : p->ylabel;
+    if (ylabel) {
         cairo_save(cr);
-        cairo_translate(cr, 8, f->y0 + f->h / 2);
+        cairo_translate(cr, f->font * 1.07, f->y0 + f->h / 2);
         cairo_rotate(cr, -M_PI / 2);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        jam_figure_text(cr, 0, 0, p->ylabel, 0.5, 0.5);
+        jam_figure_text(cr, 0, 0, ylabel, 0.5, 0.5);
         cairo_restore(cr);
     }
     if (!legend)
         return;
     /* The legend, top right inside the panel, on white. */
-    double lh = FIGURE_FONT_PT + 2, wmax = 0;
+    double lh = f->font + 2, wmax = 0;
     size_t entries = 0;
     for (size_t i = 0; i < p->count; i++) {
         if (!p->series[i].label)
@@ -213,15 +302,10 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
         const struct jam_plot_series *s = &p->series[i];
         if (!s->label)
             continue;
-        const double *c = series_rgb[s->colour % (sizeof series_rgb / sizeof series_rgb[0])];
+        double c[3];
+        series_colour(f, s, c);
         double yy = ly + 2 + lh * ((double)row + 0.5);
-        cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-        double dash[] = { 2.5, 1.5 };
-        cairo_set_dash(cr, dash, s->dashed ? 2 : 0, 0);
-        cairo_move_to(cr, lx - bw + 3, yy);
-        cairo_line_to(cr, lx - bw + 13, yy);
-        cairo_stroke(cr);
-        cairo_set_dash(cr, dash, 0, 0);
+        legend_sample(cr, s, c, lx - bw + 3, yy);
         cairo_set_source_rgb(cr, 0, 0, 0);
         jam_figure_text(cr, lx - bw + 16, yy, s->label, 0, 0.5);
         row++;
@@ -229,34 +313,45 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     (void)plot;
 }
 
-void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot)
+void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot, const struct figure_page *page)
 {
-    const double left = 38, right = 8, top = plot->title ? 16 : 6, bottom = 26;
-    double total = HEIGHT_PT - top - bottom, gap = plot->panel_count > 1 ? 6 : 0;
+    /* Margins in the text's size, so a larger font keeps its room. */
+    const double k = page->font / FIGURE_FONT_PT;
+    const char *title = jam_figure_style_title(plot->style, plot->title);
+    const char *xlabel = plot->style && plot->style->xlabel ? plot->style->xlabel : plot->xlabel;
+    const double left = 38 * k, right = 8 * k, top = title ? 16 * k : 6 * k, bottom = 26 * k;
+    double total = page->height - top - bottom, gap = plot->panel_count > 1 ? 6 : 0;
     double main_h = plot->panel_count > 1 ? (total - gap) * 2 / 3 : total;
+    cairo_set_font_size(cr, page->font);
     for (size_t i = 0; i < plot->panel_count; i++) {
         const struct jam_plot_panel *p = &plot->panels[i];
-        struct frame f = { left, top + (i ? main_h + gap : 0), WIDTH_PT - left - right,
+        struct frame f = { left, top + (i ? main_h + gap : 0), page->width - left - right,
                            i ? total - gap - main_h : main_h, plot->xmin, plot->xmax,
-                           p->ymin, p->ymax };
+                           p->ymin, p->ymax, page->width,
+                           plot->style ? plot->style->palette : JAM_PALETTE_OKABE_ITO,
+                           page->font };
         if (p->ymin == p->ymax)
             data_range(p, &f.ymin, &f.ymax);
         draw_panel(cr, plot, p, &f, i + 1 == plot->panel_count, i == 0);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
-    if (plot->xlabel)
-        jam_figure_text(cr, left + (WIDTH_PT - left - right) / 2, HEIGHT_PT - 3, plot->xlabel, 0.5, 1);
-    if (plot->title)
-        jam_figure_title(cr, left + (WIDTH_PT - left - right) / 2, 4, plot->title);
+    if (xlabel)
+        jam_figure_text(cr, left + (page->width - left - right) / 2, page->height - 3, xlabel,
+                        0.5, 1);
+    if (title)
+        jam_figure_title(cr, page, left + (page->width - left - right) / 2, 4, title);
 }
 
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len)
 {
-    cairo_surface_t *surface = jam_figure_surface_create(format, fp, WIDTH_PT, HEIGHT_PT,
-                                                     plot->title);
-    cairo_t *cr = jam_figure_context(surface, format);
-    jam_plot_draw(cr, plot);
+    struct figure_page page;
+    jam_figure_page(plot->style, HEIGHT_PT, &page);
+    cairo_surface_t *surface = jam_figure_surface_create(format, fp, &page,
+                                                         jam_figure_style_title(plot->style,
+                                                                                plot->title));
+    cairo_t *cr = jam_figure_context(surface, format, &page);
+    jam_plot_draw(cr, plot, &page);
     cairo_destroy(cr);
-    return jam_figure_surface_finish(surface, format, fp, why, why_len);
+    return jam_figure_surface_finish(surface, format, fp, &page, why, why_len);
 }

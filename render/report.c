@@ -26,6 +26,7 @@ struct jam_report {
     double y;        /* the top of the next line */
     unsigned pages;
     const char *title;
+    struct figure_page page;
 };
 
 static void page_footer(jam_report *r)
@@ -67,7 +68,8 @@ enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **repo
         return JAM_ENOMEM;
     r->fp = fp;
     r->title = title;
-    r->surface = jam_figure_surface_create(JAM_FIGURE_PDF, fp, PAGE_W, PAGE_H, title);
+    r->page = (struct figure_page){ PAGE_W, PAGE_H, BODY_PT, 72 };
+    r->surface = jam_figure_surface_create(JAM_FIGURE_PDF, fp, &r->page, title);
     r->cr = cairo_create(r->surface);
     if (cairo_status(r->cr) != CAIRO_STATUS_SUCCESS) {
         cairo_destroy(r->cr);
@@ -352,7 +354,9 @@ void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *cap
     cairo_scale(r->cr, scale, scale);
     font(r, false, false, FIGURE_FONT_PT);
     cairo_set_source_rgb(r->cr, 0, 0, 0);
-    jam_plot_draw(r->cr, plot);
+    struct figure_page page;
+    jam_figure_page(NULL, FIGURE_HEIGHT_PT, &page);
+    jam_plot_draw(r->cr, plot, &page);
     cairo_restore(r->cr);
     r->y += FIGURE_HEIGHT_PT * scale + 4;
     if (caption) {
@@ -364,8 +368,8 @@ void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *cap
 enum jam_status jam_report_finish(jam_report *r, char *why, size_t why_len)
 {
     cairo_destroy(r->cr);
-    enum jam_status st = jam_figure_surface_finish(r->surface, JAM_FIGURE_PDF, r->fp, why,
-                                                   why_len);
+    enum jam_status st = jam_figure_surface_finish(r->surface, JAM_FIGURE_PDF, r->fp, &r->page,
+                                                   why, why_len);
     free(r);
     return st;
 }

@@ -256,6 +256,8 @@ test('check', python, suite : 'check', timeout : 600,
 test('check-verdicts', python, suite : 'check', timeout : 600,
      args : [files('test_check.py'), jamscope_exe, files('check-verdicts.txt')])
 if cairo_dep.found()
+  test('figure-options', python, suite : 'cli', timeout : 300,
+       args : [files('test_figure_options.py'), jamscope_exe])
   test('report', python, suite : 'check', timeout : 600,
        args : [files('test_report.py'), jamscope_exe, files('check-verdicts.txt')])
 endif

@@ -63,7 +63,7 @@ with tempfile.TemporaryDirectory() as d:
 
     # Every named plot, every format.
     pdftotext, pdfinfo = shutil.which("pdftotext"), shutil.which("pdfinfo")
-    texts = {"fundamental": ["fundamental diagram", "density rho", "velocity v", "flow"],
+    texts = {"fundamental": ["fundamental diagram", "density \u03c1", "velocity v", "flow"],
              "tracer": ["against the flow", "tracer speed"],
              "variational": ["variational principle", "time t"],
              "transient": ["Transients", "particles m"]}
@@ -104,7 +104,7 @@ with tempfile.TemporaryDirectory() as d:
             "-o", out)
     if pdftotext:
         text = subprocess.run([pdftotext, fig["pdf"], "-"], capture_output=True, text=True).stdout
-        for word in ("slow, N = 13, m = 6, rho = 0.462", "site x", "time t", "moving", "blocked"):
+        for word in ("slow, N = 13, m = 6, \u03c1 = 0.462", "site x", "time t", "moving", "blocked"):
             expect(word in text, f"figure: '{word}' not in the PDF's text")
     ET.parse(fig["svg"])
     w, h, px = png_pixels(fig["png"])

@@ -58,6 +58,28 @@ enum jam_status jam_sink_parts_join(jam_sink *sink, uint64_t frames);
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);
 
+/* ---- how a figure is set ----------------------------------------------- */
+
+/* Series colours.  Okabe and Ito's eight colours for colour-blind readers
+ * (the default); matplotlib's tab10 (jamscope's colours before); greys. */
+enum jam_palette { JAM_PALETTE_OKABE_ITO, JAM_PALETTE_TAB10, JAM_PALETTE_GREY };
+const char *jam_palette_name(enum jam_palette palette);
+enum jam_status jam_palette_from_name(const char *name, enum jam_palette *palette);
+
+/* A figure's page, text and colours; zeroed (or NULL where one is asked
+ * for): the defaults, one column of a paper (3.4 in wide, the figure's own
+ * height), its own title and labels, 7.5 pt text, Okabe-Ito, PNG at 300
+ * dpi.  Text is UTF-8, set by cairo in DejaVu Sans. */
+struct jam_figure_style {
+    double width_pt, height_pt;   /* 0: the defaults */
+    const char *title;            /* NULL: the figure's own */
+    bool no_title;
+    const char *xlabel, *ylabel;  /* NULL: the figure's own */
+    double font_pt;               /* 0: 7.5 */
+    enum jam_palette palette;
+    double dpi;                   /* PNG pixels an inch, written as pHYs; 0: 300 */
+};
+
 /* ---- space-time diagrams --------------------------------------------- */
 
 enum jam_style {
@@ -90,6 +112,7 @@ struct jam_diagram_options {
     bool worldlines;    /* every particle's world line (one-row lattices) */
     int64_t first_site; /* the site of column 0 (a window of the line) */
     uint64_t first_step; /* the step of row 0 (diagram --start) */
+    const struct jam_figure_style *figure; /* NULL: the defaults */
 };
 
 void jam_diagram_options_defaults(struct jam_diagram_options *options);
@@ -175,6 +198,7 @@ struct jam_plot {
     double xmin, xmax;
     struct jam_plot_panel panels[2];
     size_t panel_count;
+    const struct jam_figure_style *style; /* NULL: the defaults */
 };
 
 /* Draws the plot to fp (opened and closed by the caller) in the format;

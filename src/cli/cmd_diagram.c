@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "figure_args.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
 
@@ -33,6 +34,8 @@ static const char help[] =
     "                       tracers' world lines as vector paths\n"
     "  --worldlines         with --axes: every particle's world line too (a\n"
     "                       speedy particle's jump is one slanted segment)\n"
+    "  with --axes:\n"
+    CLI_FIGURE_HELP
     "  --threads 1|2        2 (the default on two or more cores): simulate the\n"
     "                       next steps while the previous frames are drawn\n"
     "  -h, --help           this text\n";
@@ -69,7 +72,7 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     char title[160], model[96];
     cli_model_label(run, true, model, sizeof model);
     if (run->road)
-        snprintf(title, sizeof title, "road2d%s, N = %llu, K = %llu, m = %zu, rho = %.3g",
+        snprintf(title, sizeof title, "road2d%s, N = %llu, K = %llu, m = %zu, \xcf\x81 = %.3g",
                  run->model.dual ? " (dual)" : "", (unsigned long long)run->sites,
                  (unsigned long long)run->rows, m,
                  (double)m / ((double)run->sites * (double)run->rows));
@@ -77,7 +80,7 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
         snprintf(title, sizeof title, "%s, sites %lld..%lld of the line", model,
                  (long long)run->first, (long long)run->last);
     else
-        snprintf(title, sizeof title, "%s, N = %llu, m = %zu, rho = %.3g", model,
+        snprintf(title, sizeof title, "%s, N = %llu, m = %zu, \xcf\x81 = %.3g", model,
                  (unsigned long long)run->sites, m, (double)m / (double)run->sites);
     struct cli_output out;
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
@@ -107,12 +110,14 @@ int cmd_diagram(int argc, char **argv)
         { "axes", no_argument, NULL, OPT_AXES },
         { "worldlines", no_argument, NULL, OPT_WORLDLINES },
         { "threads", required_argument, NULL, OPT_THREADS_D },
+        CLI_FIGURE_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct cli_run run;
     struct jam_diagram_options dopt;
-    bool axes = false;
+    struct jam_figure_style style = { 0 };
+    bool axes = false, styled = false;
     cli_run_defaults(&run);
     jam_diagram_options_defaults(&dopt);
     uint64_t v;
@@ -176,6 +181,12 @@ int cmd_diagram(int argc, char **argv)
                 return rc;
             break;
         default:
+            if ((rc = cli_figure_option(opt, optarg, &style)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                styled = true;
+                break;
+            }
             rc = cli_run_option(&run, opt, optarg);
             if (rc != CLI_OK)
                 return rc == 1 ? cli_bad_option("diagram", '?', argv) : rc;
@@ -195,6 +206,10 @@ int cmd_diagram(int argc, char **argv)
         return cli_fail(CLI_USAGE, run.format ? "--format" : run.output,
                         "a %s diagram is a figure: add --axes (without it, diagram writes .png)",
                         cli_format_name(format));
+    if (styled && !axes)
+        return cli_fail(CLI_USAGE, "diagram", "--size, --title, --xlabel, --ylabel, --font-size, "
+                        "--palette and --dpi set a figure: add --axes");
+    dopt.figure = &style;
     if (dopt.scale && (dopt.width || dopt.height))
         return cli_fail(CLI_USAGE, "--scale", "give --scale or --width/--height, not both");
     if (dopt.worldlines && !axes)

@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
+#include "figure_args.h"
 #include "figures.h"
 #include "sweep.h"
 
@@ -43,6 +44,7 @@ static const char help[] =
     "  --p0 P0            nasch: slow-to-start\n"
     "  -T, --steps T      nasch: steps a run (default 4 N), averaged over\n"
     "                     the second half\n"
+    CLI_FIGURE_HELP
     "  -o, --output FILE  .png, .pdf or .svg (required; - for stdout)\n"
     "  --format FMT       png, pdf or svg, for a FILE whose name says none\n"
     "  -h, --help         this text\n";
@@ -111,38 +113,66 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
         }
         series[0] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, sw->rhos, m1,
                                               NULL, NULL, 1, false };
-        series[1] = (struct jam_plot_series){ "min(1, 1/rho - 1)", JAM_SERIES_LINE, cn, cx, c1,
+        series[1] = (struct jam_plot_series){ "min(1, 1/" SYM_RHO " " SYM_MINUS " 1)", JAM_SERIES_LINE, cn, cx, c1,
                                               NULL, NULL, 0, true };
         series[2] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, sw->rhos, m2,
                                               NULL, NULL, 2, false };
-        series[3] = (struct jam_plot_series){ "min(rho, 1 - rho)", JAM_SERIES_LINE, cn, cx, c2,
+        series[3] = (struct jam_plot_series){ "min(" SYM_RHO ", 1 " SYM_MINUS " " SYM_RHO ")", JAM_SERIES_LINE, cn, cx, c2,
                                               NULL, NULL, 0, true };
         plot->title = "The fundamental diagram (slow particles)";
         plot->panels[0] = (struct jam_plot_panel){ "velocity v", 0, 1.1, series, 2, false, true };
-        plot->panels[1] = (struct jam_plot_panel){ "flow q = rho v", 0, 0.55, series + 2, 2,
+        plot->panels[1] = (struct jam_plot_panel){ LABEL_FLOW, 0, 0.55, series + 2, 2,
                                                    false, false };
         plot->panel_count = 2;
     } else {
+        /* As Theorem tr-th says: the forward line on (0, 1/2] only, in the
+         * forward colour; the backward one in its own; above 1/2 the
+         * forward speed depends on X and lies in [1, 2] (a band), with the
+         * paper's two N = 8 examples marked. */
         means(sw, m1, 1);
         means(sw, m2, 2);
+        double *band_lo = take(a, cn), *band_hi = take(a, cn), *band_y = take(a, cn);
+        if (!band_lo || !band_hi || !band_y)
+            return cli_fail(CLI_FAILED, "plot", "out of memory");
         for (size_t i = 0; i < cn; i++) {
-            c1[i] = cx[i] <= 0.5 ? 1 : NAN; /* the paper says nothing above 1/2 */
+            c1[i] = cx[i] <= 0.5 ? 1 : NAN;
             c2[i] = 1 / cx[i] - 1 > 1 ? 1 / cx[i] - 1 : 1;
+            band_lo[i] = cx[i] > 0.5 ? 1 : NAN;
+            band_hi[i] = cx[i] > 0.5 ? 2 : NAN;
+            band_y[i] = NAN;
         }
-        series[0] = (struct jam_plot_series){ "with the flow", JAM_SERIES_POINTS, nr, sw->rhos,
-                                              m1, NULL, NULL, 1, false };
-        series[1] = (struct jam_plot_series){ "against the flow", JAM_SERIES_POINTS, nr,
-                                              sw->rhos, m2, NULL, NULL, 4, false };
-        series[2] = (struct jam_plot_series){ "theory: 1 and max(1, 1/rho - 1)", JAM_SERIES_LINE,
-                                              cn, cx, c1, NULL, NULL, 0, true };
-        series[3] = (struct jam_plot_series){ NULL, JAM_SERIES_LINE, cn, cx, c2, NULL, NULL, 0,
-                                              true };
+        /* The band's x from 1/2 exactly. */
+        for (size_t i = 0; i < cn; i++)
+            if (cx[i] > 0.5) {
+                cx[i - (i > 0)] = 0.5;
+                band_lo[i - (i > 0)] = 1;
+                band_hi[i - (i > 0)] = 2;
+                c1[i - (i > 0)] = 1;
+                c2[i - (i > 0)] = 1;
+                break;
+            }
+        static const double ex_x[2] = { 0.75, 0.75 }, ex_y[2] = { 1, 5.0 / 3 };
+        series[0] = (struct jam_plot_series){ "forward, theory: 1 (" SYM_RHO " " SYM_LE " 1/2)",
+                                              JAM_SERIES_LINE, cn, cx, c1, NULL, NULL, 1, true };
+        series[1] = (struct jam_plot_series){ "backward, theory: max(1, 1/" SYM_RHO " " SYM_MINUS " 1)",
+                                              JAM_SERIES_LINE, cn, cx, c2, NULL, NULL, 2, true };
+        series[2] = (struct jam_plot_series){ "forward, " SYM_RHO " > 1/2: depends on X",
+                                              JAM_SERIES_BAND, cn, cx, band_y, band_lo, band_hi, 0,
+                                              false };
+        series[3] = (struct jam_plot_series){ "forward tracer", JAM_SERIES_POINTS,
+                                              nr, sw->rhos, m1, NULL, NULL, 1, false };
+        series[4] = (struct jam_plot_series){ "backward tracer",
+                                              JAM_SERIES_POINTS, nr, sw->rhos, m2, NULL, NULL, 2,
+                                              false };
+        series[5] = (struct jam_plot_series){ "the paper's N = 8 examples",
+                                              JAM_SERIES_POINTS, 2, ex_x, ex_y, NULL, NULL, 3,
+                                              false };
         plot->title = "Why it is worth to go against the flow";
-        plot->panels[0] = (struct jam_plot_panel){ "tracer speed |v|", 0, 5, series, 4, false,
-                                                   false };
+        plot->panels[0] = (struct jam_plot_panel){ "tracer speed |v|", 0, 6.5, series, 6,
+                                                   false, false };
         plot->panel_count = 1;
     }
-    plot->xlabel = "density rho";
+    plot->xlabel = LABEL_DENSITY;
     plot->xmin = 0;
     plot->xmax = 1;
     return CLI_OK;
@@ -193,14 +223,14 @@ static int hysteresis_plot(size_t n, uint64_t seeds, unsigned threads,
     snprintf(title, sizeof title, "Slow-to-start: V = %u, p = %.3g, p0 = %.3g", base->vmax, p,
              base->p0);
     plot->title = title;
-    plot->xlabel = "density rho";
+    plot->xlabel = LABEL_DENSITY;
     plot->xmin = 0;
     plot->xmax = 0.42;
     /* Room above the free-flow branch for the legend. */
     double top = 0;
     for (size_t i = 0; i < 6 * nr; i++)
         top = all[i] > top ? all[i] : top;
-    plot->panels[0] = (struct jam_plot_panel){ "flow q = rho v", 0, top * 1.3, series, 2, false,
+    plot->panels[0] = (struct jam_plot_panel){ LABEL_FLOW, 0, top * 1.3, series, 2, false,
                                                false };
     plot->panel_count = 1;
     return CLI_OK;
@@ -314,12 +344,12 @@ static int random_plot(const char *name, size_t n, uint64_t seeds, unsigned thre
                 flow[f++] = flow[i];
         plot->panels[0] = (struct jam_plot_panel){ "velocity v", 0, (double)base->vmax * 1.05,
                                                    series, vseries, false, false };
-        plot->panels[1] = (struct jam_plot_panel){ "flow q = rho v", 0, 0, flow, f, false,
+        plot->panels[1] = (struct jam_plot_panel){ LABEL_FLOW, 0, 0, flow, f, false,
                                                    false };
         plot->panel_count = 2;
     }
     plot->title = title;
-    plot->xlabel = "density rho";
+    plot->xlabel = LABEL_DENSITY;
     plot->xmin = 0;
     plot->xmax = 1;
     return CLI_OK;
@@ -477,9 +507,11 @@ int cmd_plot(int argc, char **argv)
         { "p", required_argument, NULL, OPT_P_P },
         { "p0", required_argument, NULL, OPT_P0_P },
         { "steps", required_argument, NULL, 'T' },
+        CLI_FIGURE_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
+    struct jam_figure_style style = { 0 };
     uint64_t n = 0, seeds = 5, v, steps = 0;
     double rho = 0.4, ps[PLOT_PS] = { 0.25 };
     size_t pc = 1;
@@ -572,6 +604,11 @@ int cmd_plot(int argc, char **argv)
             format_name = optarg;
             break;
         default:
+            if ((rc = cli_figure_option(opt, optarg, &style)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                break;
+            }
             return cli_bad_option("plot", opt, argv);
         }
     }
@@ -629,6 +666,7 @@ int cmd_plot(int argc, char **argv)
     struct cli_output out;
     if (rc == CLI_OK && (rc = cli_output_open(&out, output)) == CLI_OK) {
         char why[200];
+        fig.plot.style = &style;
         bool ok = jam_plot_write(&fig.plot, format, out.fp, why, sizeof why) == JAM_OK;
         if (!ok)
             cli_fail(CLI_FAILED, output, "%s", why);

@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
+#include "figures.h"
 #include "sweep.h"
 #include "sweep_mpi.h"
 #include "sweep_parts.h"
@@ -159,7 +160,7 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
     };
     double top = rule->capped ? 1.1 : 4;
     struct jam_plot plot = {
-        .title = title, .xlabel = "density rho", .xmin = x0, .xmax = x1,
+        .title = title, .xlabel = LABEL_DENSITY, .xmin = x0, .xmax = x1,
         .panels = { { "velocity v", 0, top, main_series, 2, false, true },
                     { "residual", 0, 0, res_series, 1, true, false } },
         .panel_count = 2,
@@ -210,10 +211,10 @@ static int write_random_plot(FILE *fp, enum jam_figure_format format, const stru
         cx[i] = x0 + (x1 - x0) * (double)i / (double)(curve_n - 1);
         cy[i] = exact && jam_nasch_predicted_velocity(&sw->nasch, cx[i], &v) ? v : NAN;
     }
-    const char *theory = jam_probability_q16(sw->nasch.p) == 0 ? "min(V, 1/rho - 1) (p = 0)"
+    const char *theory = jam_probability_q16(sw->nasch.p) == 0 ? "min(V, 1/" SYM_RHO " " SYM_MINUS " 1) (p = 0)"
                                                                : "exact, V = 1 (SSNI 1995)";
     struct jam_plot_series main_series[] = {
-        { "mean over seeds, +- 1 s.e.", JAM_SERIES_ERRORBARS, nr, sw->rhos, y, lo, hi, 1,
+        { "mean over seeds, " SYM_PM " 1 s.e.", JAM_SERIES_ERRORBARS, nr, sw->rhos, y, lo, hi, 1,
           false },
         { theory, JAM_SERIES_LINE, curve_n, cx, cy, NULL, NULL, 0, true },
     };
@@ -222,7 +223,7 @@ static int write_random_plot(FILE *fp, enum jam_figure_format format, const stru
           false },
     };
     struct jam_plot plot = {
-        .title = title, .xlabel = "density rho", .xmin = x0, .xmax = x1,
+        .title = title, .xlabel = LABEL_DENSITY, .xmin = x0, .xmax = x1,
         .panels = { { "velocity v", 0, (double)sw->nasch.vmax * 1.1, main_series,
                       exact ? 2 : 1, false, false },
                     { "residual", 0, 0, res_series, 1, true, false } },

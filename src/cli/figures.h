@@ -10,6 +10,14 @@
 
 #define FIGURE_SERIES 24
 
+/* The figures' symbols in UTF-8 (cairo sets them in DejaVu Sans). */
+#define SYM_RHO "\xcf\x81"
+#define SYM_MINUS "\xe2\x88\x92"
+#define SYM_LE "\xe2\x89\xa4"
+#define SYM_PM "\xc2\xb1"
+#define LABEL_DENSITY "density " SYM_RHO
+#define LABEL_FLOW "flow q = " SYM_RHO "v"
+
 /* A plot and what its series point into. */
 struct cli_figure {
     struct jam_plot plot;

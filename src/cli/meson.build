@@ -14,6 +14,7 @@ cli_sources = files(
   'cmd_stats.c',
   'cmd_sweep.c',
   'gallery_spec.c',
+  'figure_args.c',
   'format.c',
   'init_file.c',
   'output.c',

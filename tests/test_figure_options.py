@@ -1,0 +1,159 @@
+#!/usr/bin/env python3
+"""Figures authors can adapt, decoded: --size gives the PDF's page size and
+the PNG's pixels at --dpi, whose pHYs chunk says the same; --title,
+--no-title, --xlabel, --ylabel, --font-size reach the PDF's text; every
+word of every figure (plots and diagram --axes, up to a million sites)
+lies inside its page (pdftotext -bbox); large site numbers read in SI
+multiples with the right values; the tracer plot and a figure's tracers
+are named forward and backward; bad values exit 2.
+
+    test_figure_options.py JAMSCOPE
+"""
+import os
+import re
+import struct
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+JAM = sys.argv[1]
+problems = []
+
+
+def expect(ok, what):
+    if not ok:
+        problems.append(what)
+
+
+def run(*args, code=0):
+    r = subprocess.run([JAM, *map(str, args)], capture_output=True, text=True)
+    expect(r.returncode == code, f"{' '.join(map(str, args))}: exit {r.returncode} "
+           f"(expected {code}): {r.stderr.strip()}")
+    return r
+
+
+def page_size(pdf):
+    info = subprocess.run(["pdfinfo", pdf], capture_output=True, text=True).stdout
+    m = re.search(r"Page size:\s+([\d.]+) x ([\d.]+) pts", info)
+    return (float(m[1]), float(m[2])) if m else None
+
+
+def words(pdf):
+    """(text, xMin, yMin, xMax, yMax) of every word, and the page size."""
+    xml = subprocess.run(["pdftotext", "-bbox", pdf, "-"], capture_output=True,
+                         text=True).stdout
+    root = ET.fromstring(re.sub(r'xmlns="[^"]+"', "", xml, count=1))
+    page = next(root.iter("page"))
+    out = [(w.text, *(float(w.get(k)) for k in ("xMin", "yMin", "xMax", "yMax")))
+           for w in page.iter("word")]
+    return out, float(page.get("width")), float(page.get("height"))
+
+
+def all_inside(pdf, what):
+    ws, pw, ph = words(pdf)
+    bad = [w for w in ws if w[1] < 0 or w[2] < 0 or w[3] > pw or w[4] > ph]
+    expect(ws and not bad, f"{what}: words outside the {pw} x {ph} page: {bad[:3]}")
+    return ws
+
+
+def png_info(path):
+    """(width, height, pHYs (x, y, unit) or None)."""
+    data = open(path, "rb").read()
+    pos, w, h, phys = 8, None, None, None
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h = struct.unpack(">II", body[:8])
+        elif kind == b"pHYs":
+            phys = struct.unpack(">IIB", body)
+        pos += 12 + n
+    return w, h, phys
+
+
+with tempfile.TemporaryDirectory() as d:
+    p = lambda name: os.path.join(d, name)  # noqa: E731
+
+    # The default: one column, 300 dpi written into the PNG.
+    run("plot", "fundamental", "-N", "100", "--seeds", "1", "-o", p("f.png"))
+    w, h, phys = png_info(p("f.png"))
+    expect((w, h) == (1025, 780), f"default PNG {w}x{h}")
+    expect(phys == (11811, 11811, 1), f"default pHYs {phys} (300 dpi = 11811 px/m)")
+
+    # --size in inches, centimetres and points; --dpi.
+    for size, want in (("7x3in", (504, 216)), ("8.6x6cm", (243.8, 170.1)),
+                       ("300x200pt", (300, 200)), ("5in", (360, 273.7))):
+        run("plot", "fundamental", "-N", "100", "--seeds", "1", "--size", size, "-o", p("s.pdf"))
+        got = page_size(p("s.pdf"))
+        expect(got and abs(got[0] - want[0]) < 0.5 and abs(got[1] - want[1]) < 0.5,
+               f"--size {size}: page {got}, expected {want}")
+        all_inside(p("s.pdf"), f"plot --size {size}")
+    run("plot", "tracer", "-N", "100", "--seeds", "1", "--size", "4x3in", "--dpi", "150",
+        "-o", p("t.png"))
+    w, h, phys = png_info(p("t.png"))
+    expect((w, h) == (600, 450) and phys == (5906, 5906, 1), f"4x3in at 150 dpi: {w}x{h} {phys}")
+
+    # The text: title, no title, labels, font size.
+    run("plot", "fundamental", "-N", "100", "--seeds", "1", "--title", "Verkehr: ρ → v",
+        "--xlabel", "Dichte ρ", "--ylabel", "Geschwindigkeit", "-o", p("t.pdf"))
+    text = subprocess.run(["pdftotext", p("t.pdf"), "-"], capture_output=True, text=True).stdout
+    for want in ("Verkehr: ρ → v", "Dichte ρ", "Geschwindigkeit"):
+        expect(want in text, f"--title/--xlabel/--ylabel: {want!r} not in the PDF")
+    expect("fundamental diagram" not in text, "--title did not replace the title")
+    run("plot", "fundamental", "-N", "100", "--seeds", "1", "--no-title", "-o", p("n.pdf"))
+    text = subprocess.run(["pdftotext", p("n.pdf"), "-"], capture_output=True, text=True).stdout
+    expect("fundamental diagram" not in text and "density ρ" in text, "--no-title")
+    heights = {}
+    for pt in (7.5, 12):
+        run("plot", "fundamental", "-N", "100", "--seeds", "1", "--font-size", pt,
+            "--size", "6x4in", "-o", p(f"font{pt}.pdf"))
+        ws = all_inside(p(f"font{pt}.pdf"), f"--font-size {pt}")
+        dens = [w for w in ws if w[0] == "density"]
+        heights[pt] = dens[0][4] - dens[0][2] if dens else 0
+    expect(heights[12] > heights[7.5] * 1.4, f"--font-size: label heights {heights}")
+
+    # The tracer plot names its lines and its band as the theorem says.
+    run("plot", "tracer", "-N", "100", "--seeds", "1", "-o", p("tr.pdf"))
+    text = subprocess.run(["pdftotext", p("tr.pdf"), "-"], capture_output=True, text=True).stdout
+    for want in ("forward tracer", "backward tracer", "depends on X", "N = 8 examples",
+                 "ρ ≤ 1/2", "max(1, 1/ρ − 1)"):
+        expect(want in text, f"tracer plot: {want!r} not in its legend")
+    all_inside(p("tr.pdf"), "plot tracer")
+
+    # diagram --axes: every label inside, and large sites in SI multiples
+    # with the right values.
+    for n, last in ((10000, "10k"), (1000000, "1M")):
+        run("diagram", "--axes", "--init", "random:rho=0.4,seed=1", "-N", n, "--steps", 100,
+            "-o", p(f"d{n}.pdf"))
+        ws = all_inside(p(f"d{n}.pdf"), f"diagram --axes -N {n}")
+        ticks = [w[0] for w in ws if re.fullmatch(r"[\d.]+[kM]?", w[0]) and w[2] > 60]
+        expect(ticks and ticks[-1] == last, f"-N {n}: the last site label is "
+               f"{ticks[-1] if ticks else None}, expected {last}")
+    run("diagram", "--axes", "--init", "random:rho=0.3,seed=2", "-N", 60, "--steps", 40,
+        "--tracer", "forward@3", "--tracer", "backward@10", "--size", "12x10cm",
+        "--title", "two tracers", "-o", p("dt.pdf"))
+    text = subprocess.run(["pdftotext", p("dt.pdf"), "-"], capture_output=True, text=True).stdout
+    for want in ("forward tracer", "backward tracer", "two tracers"):
+        expect(want in text, f"diagram legend: {want!r} missing")
+    got = page_size(p("dt.pdf"))
+    expect(got and abs(got[0] - 340.2) < 0.5 and abs(got[1] - 283.5) < 0.5,
+           f"diagram --size 12x10cm: {got}")
+    all_inside(p("dt.pdf"), "diagram with tracers")
+
+    # Bad values: exit 2, one line, nothing written.
+    for args in (["plot", "fundamental", "--size", "0x0", "-o", p("x.png")],
+                 ["plot", "fundamental", "--size", "3furlong", "-o", p("x.png")],
+                 ["plot", "fundamental", "--palette", "rainbow", "-o", p("x.png")],
+                 ["plot", "fundamental", "--dpi", "10", "-o", p("x.png")],
+                 ["plot", "fundamental", "--font-size", "99", "-o", p("x.png")],
+                 ["diagram", "--init", "0101", "--title", "t", "-o", p("x.png")]):
+        r = run(*args, code=2)
+        expect(r.stderr.startswith("jamscope: ") and r.stderr.count("\n") == 1,
+               f"{args}: {r.stderr!r}")
+    expect(not os.path.exists(p("x.png")), "a refused figure was written")
+
+for pr in problems:
+    print(pr)
+print(f"{len(problems)} problems")
+sys.exit(1 if problems else 0)
