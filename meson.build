@@ -47,6 +47,7 @@ cfg.set10('JAM_HAS_PNG', png_dep.found())
 cfg.set10('JAM_HAS_CAIRO', cairo_dep.found())
 cfg.set10('JAM_HAS_OSMESA', osmesa_dep.found() and cairo_dep.found())
 cfg.set10('JAM_HAS_GIF', gif_dep.found())
+cfg.set10('JAM_HAS_VIDEO', video_found)
 cfg.set10('JAM_HAS_EGL', egl_dep.found() and osmesa_dep.found() and cairo_dep.found())
 config_h = configure_file(output : 'jam_config.h', configuration : cfg)
 

@@ -135,4 +135,41 @@ const char *jam_gif_error(const jam_gif *gif)
     (void)gif;
     return "not built into this jamscope";
 }
+
+unsigned jam_gif_delay(const jam_gif *gif) { return (void)gif, 0; }
+
+enum jam_status jam_gif_hold(jam_gif *gif, unsigned centiseconds)
+{
+    (void)gif, (void)centiseconds;
+    return JAM_ENOTSUP;
+}
+#endif
+
+#if !JAM_RENDER_VIDEO
+enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned width,
+                                 unsigned height, unsigned fps, jam_video **video, char *why,
+                                 size_t why_len)
+{
+    (void)fp, (void)kind, (void)width, (void)height, (void)fps;
+    *video = NULL;
+    if (why && why_len)
+        snprintf(why, why_len, "built without FFmpeg's libraries");
+    return JAM_ENOTSUP;
+}
+
+/* Never called: there is no video to call them on. */
+enum jam_status jam_video_add(jam_video *video, const uint8_t *rgba)
+{
+    (void)video, (void)rgba;
+    return JAM_ENOTSUP;
+}
+uint64_t jam_video_frames(const jam_video *video) { return (void)video, 0; }
+const char *jam_video_error(const jam_video *video) { return (void)video, "not built"; }
+enum jam_status jam_video_finish(jam_video *video, char *why, size_t why_len)
+{
+    (void)video;
+    if (why && why_len)
+        why[0] = '\0';
+    return JAM_ENOTSUP;
+}
 #endif

@@ -288,6 +288,27 @@ enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba)
     return JAM_OK;
 }
 
+unsigned jam_gif_delay(const jam_gif *gif) { return gif->delay; }
+
+enum jam_status jam_gif_hold(jam_gif *gif, unsigned centiseconds)
+{
+    if (gif->failed || gif->first)
+        return gif->failed ? JAM_EIO : JAM_OK;
+    /* One pixel rewritten as it was: a frame that only waits. */
+    GraphicsControlBlock gcb = { .DisposalMode = DISPOSE_DO_NOT,
+                                 .DelayTime = (int)(centiseconds < 65535 ? centiseconds : 65535),
+                                 .TransparentColor = NO_TRANSPARENT_COLOR };
+    GifByteType ext[4];
+    EGifGCBToExtension(&gcb, ext);
+    if (EGifPutExtension(gif->g, GRAPHICS_EXT_FUNC_CODE, 4, ext) == GIF_ERROR ||
+        EGifPutImageDesc(gif->g, 0, 0, 1, 1, false, NULL) == GIF_ERROR ||
+        EGifPutLine(gif->g, gif->prev, 1) == GIF_ERROR) {
+        gif->failed = true;
+        return JAM_EIO;
+    }
+    return JAM_OK;
+}
+
 const char *jam_gif_error(const jam_gif *gif)
 {
     return gif->write_errno ? strerror(gif->write_errno) : "the GIF encoder failed";

@@ -22,6 +22,18 @@ osmesa_dep = dependency('osmesa', required : get_option('osmesa'))
 gl_linked = get_option('b_sanitize') != 'none'
 egl_dep = dependency('egl', required : get_option('egl'))
 gif_dep = cc.find_library('gif', has_headers : ['gif_lib.h'], required : get_option('gif'))
+video_deps = []
+foreach lib : ['libavcodec', 'libavformat', 'libavutil', 'libswscale']
+  video_deps += dependency(lib, required : get_option('video'))
+endforeach
+video_found = true
+foreach d : video_deps
+  video_found = video_found and d.found()
+endforeach
+if video_found
+  render_sources += files('video_writer.c')
+  render_deps += video_deps
+endif
 if gif_dep.found()
   render_sources += files('gif_writer.c')
   render_deps += gif_dep
@@ -54,6 +66,7 @@ render_c_args = [
   '-DJAM_RENDER_CAIRO=' + (cairo_dep.found() ? '1' : '0'),
   '-DJAM_RENDER_GL=' + (gl_built ? '1' : '0'),
   '-DJAM_RENDER_GIF=' + (gif_dep.found() ? '1' : '0'),
+  '-DJAM_RENDER_VIDEO=' + (video_found ? '1' : '0'),
   '-DJAM_GL_LINKED=' + (gl_built and gl_linked ? '1' : '0'),
 ]
 

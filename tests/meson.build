@@ -38,6 +38,12 @@ if osmesa_dep.found() and gif_dep.found() and png_dep.found()
 endif
 
 python = find_program('python3')
+if osmesa_dep.found() and gif_dep.found() and png_dep.found() and video_found
+  # MP4 and WebM decoded by FFmpeg's libraries, apart from the writer.
+  video_check = executable('video_check', 'video_check.c', dependencies : video_deps + [png_dep])
+  test('video', python, args : [files('test_video.py'), jamscope_exe, video_check],
+       suite : 'cli', timeout : 300)
+endif
 nm = find_program('nm', required : false)
 if nm.found()
   test('symbols', python, args : [files('check_symbols.py'), nm.full_path(), jam_core],

@@ -293,6 +293,30 @@ enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
 enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len);
 /* Why jam_gif_add failed: the failed write's strerror, or the encoder's. */
 const char *jam_gif_error(const jam_gif *gif);
+/* The delay each frame gets, centiseconds (GIF's unit: a rate that is not
+ * 100 / n frames a second cannot be met exactly). */
+unsigned jam_gif_delay(const jam_gif *gif);
+/* Shows the last frame `centiseconds` longer (a pause before the loop
+ * starts again), as one more, unchanged frame. */
+enum jam_status jam_gif_hold(jam_gif *gif, unsigned centiseconds);
+
+/* ---- videos (FFmpeg's libavcodec and libavformat) ---------------------- */
+
+/* H.264 in MP4 (libx264) or VP9 in WebM (libvpx), YUV 4:2:0 (an odd last
+ * column or row is left out), each frame 1/fps seconds exactly, written to
+ * fp (opened and closed by the caller; a pipe gets a fragmented MP4). */
+enum jam_video_kind { JAM_VIDEO_MP4, JAM_VIDEO_WEBM };
+typedef struct jam_video jam_video;
+enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned width,
+                                 unsigned height, unsigned fps, jam_video **video, char *why,
+                                 size_t why_len);
+/* One frame, width x height RGBA bytes, top row first. */
+enum jam_status jam_video_add(jam_video *video, const uint8_t *rgba);
+uint64_t jam_video_frames(const jam_video *video);
+const char *jam_video_error(const jam_video *video);
+/* Flushes the encoder, writes the container's index and frees the writer
+ * either way; why[] says what failed. */
+enum jam_status jam_video_finish(jam_video *video, char *why, size_t why_len);
 
 #ifdef __cplusplus
 }

@@ -30,6 +30,16 @@ int cli_fail(int code, const char *what, const char *fmt, ...)
     return code;
 }
 
+void cli_warn(const char *what, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "jamscope: %s: ", what);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
 int cli_parse_u64(const char *what, const char *text, uint64_t max,
                   uint64_t *out)
 {

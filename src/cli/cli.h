@@ -18,6 +18,9 @@ enum { CLI_OK = 0, CLI_FAILED = 1, CLI_USAGE = 2 };
 int cli_fail(int code, const char *what, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Prints "jamscope: WHAT: NOTE", a warning that does not fail the run. */
+void cli_warn(const char *what, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
 /* Whether cli_fail has printed: a failure is reported once, by whoever
  * knows most about it. */
 bool cli_reported(void);
@@ -218,7 +221,8 @@ void cli_ticker_stop(struct cli_ticker *ticker);
 
 /* Output formats (format.c). */
 enum cli_format { CLI_FORMAT_TXT, CLI_FORMAT_CSV, CLI_FORMAT_JSON, CLI_FORMAT_PNG,
-                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMAT_RLE, CLI_FORMATS };
+                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMAT_RLE, CLI_FORMAT_MP4,
+                  CLI_FORMAT_WEBM, CLI_FORMATS };
 #define CLI_FORMAT_BIT(f) (1u << CLI_FORMAT_##f)
 const char *cli_format_name(enum cli_format f);
 /* The render library's enum jam_figure_format for png, pdf or svg. */

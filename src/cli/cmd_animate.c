@@ -16,16 +16,20 @@
 #endif
 
 static const char help[] =
-    "usage: jamscope animate --init SPEC [OPTIONS] -o OUT.gif|frames/%05d.png\n\n"
+    "usage: jamscope animate --init SPEC [OPTIONS] -o OUT.gif|OUT.mp4|OUT.webm|frames/%05d.png\n\n"
     "Draws every step with OpenGL 3.3 shaders in an OSMesa context (no display\n"
     "needed): the road as a strip of its rows, cars as shaded rounded\n"
     "rectangles (moving blue, blocked red, changing rows amber), tracers as\n"
     "orange markers, and a caption with t, rho and v.  --substeps images per\n"
-    "step glide the cars between sites.  OUT.gif loops; a name with %d (or\n"
-    "%05d) gets one PNG per image.\n\n"
+    "step glide the cars between sites.  OUT.gif loops; OUT.mp4 is H.264\n"
+    "(libx264), OUT.webm VP9 (libvpx), at any whole frame rate exactly; a\n"
+    "name with %d (or %05d) gets one PNG per image.\n\n"
     CLI_RUN_HELP
     "  --size WxH           frame size in pixels (default 960x540)\n"
-    "  --fps F              frames per second (default 25)\n"
+    "  --fps F              frames per second (default 25; a GIF's delays are\n"
+    "                       whole 1/100 s, so it says which rate it can keep)\n"
+    "  --hold S             show the last frame S seconds longer (GIF, MP4,\n"
+    "                       WebM): a pause before the loop starts again\n"
     "  --substeps S         images per model step (default 4)\n"
     "  --view strip|ring    the road as a straight band (default) or bent into\n"
     "                       an annulus, one ring per row (row 0 outermost)\n"
@@ -39,15 +43,18 @@ static const char help[] =
  * below GIF's 65535. */
 #define FRAME_SIDE_MAX 8192u
 
-enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A };
+enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD };
 
 #if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Where the images go. */
 struct images {
     const char *pattern;  /* a PNG sequence, or NULL */
-    const char *path;     /* the GIF, for messages */
-    struct cli_queue *encoder; /* the GIF encoder's thread, if there is one */
+    const char *path;     /* the GIF or video, for messages */
+    struct cli_queue *encoder; /* the encoder's thread, if there is one */
     jam_gif *gif;
+    jam_video *video;
+    uint8_t *last;        /* the last image, for --hold (NULL: not kept) */
+    size_t bytes;
     unsigned long index;
     int rc;
     unsigned long done, total; /* for the progress line */
@@ -77,9 +84,12 @@ static void progress(struct images *im)
 
 static enum jam_status encode(struct images *im, const uint8_t *rgba)
 {
-    enum jam_status st = jam_gif_add(im->gif, rgba);
+    if (im->last)
+        memcpy(im->last, rgba, im->bytes);
+    enum jam_status st = im->video ? jam_video_add(im->video, rgba) : jam_gif_add(im->gif, rgba);
     if (st != JAM_OK)
-        im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s", jam_gif_error(im->gif));
+        im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s",
+                          im->video ? jam_video_error(im->video) : jam_gif_error(im->gif));
     return st;
 }
 
@@ -103,7 +113,7 @@ static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, un
         cli_queue_push(im->encoder);
         return JAM_OK;
     }
-    if (im->gif)
+    if (im->gif || im->video)
         return encode(im, rgba);
 #if JAM_HAS_PNG
     char path[4096];
@@ -149,6 +159,7 @@ int cmd_animate(int argc, char **argv)
         { "view", required_argument, NULL, OPT_VIEW },
         { "gl", required_argument, NULL, OPT_GL },
         { "threads", required_argument, NULL, OPT_THREADS_A },
+        { "hold", required_argument, NULL, OPT_HOLD },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -156,6 +167,7 @@ int cmd_animate(int argc, char **argv)
     cli_run_defaults(&run);
     struct jam_anim_options ao = { .width = 960, .height = 540, .substeps = 4 };
     uint64_t fps = 25, v;
+    double hold = 0;
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts, NULL)) != -1) {
@@ -214,6 +226,14 @@ int cmd_animate(int argc, char **argv)
             if ((rc = cli_parse_stream_threads(optarg, &run.threads)))
                 return rc;
             break;
+        case OPT_HOLD: {
+            char *stop;
+            hold = strtod(optarg, &stop);
+            if (stop == optarg || *stop || !(hold >= 0 && hold <= 600))
+                return cli_fail(CLI_USAGE, "--hold", "expected seconds from 0 to 600, not '%s'",
+                                optarg);
+            break;
+        }
         default:
             rc = cli_run_option(&run, opt, optarg);
             if (rc != CLI_OK)
@@ -227,13 +247,23 @@ int cmd_animate(int argc, char **argv)
                         "stdout) or -o frames/%%05d.png");
     enum cli_format format;
     if ((rc = cli_format_pick("animate", run.output, run.format,
-                              CLI_FORMAT_BIT(GIF) | CLI_FORMAT_BIT(PNG), CLI_FORMAT_GIF,
-                              &format)) != CLI_OK)
+                              CLI_FORMAT_BIT(GIF) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(MP4) |
+                                  CLI_FORMAT_BIT(WEBM),
+                              CLI_FORMAT_GIF, &format)) != CLI_OK)
         return rc;
     bool gif = format == CLI_FORMAT_GIF;
-    if (!gif && (strcmp(run.output, "-") == 0 || !png_pattern(run.output)))
+    bool video = format == CLI_FORMAT_MP4 || format == CLI_FORMAT_WEBM;
+    if (!gif && !video && (strcmp(run.output, "-") == 0 || !png_pattern(run.output)))
         return cli_fail(CLI_USAGE, run.output, "PNG frames are files named by a pattern with "
                         "one %%d, such as frames/%%05d.png");
+    if (hold > 0 && !gif && !video)
+        return cli_fail(CLI_USAGE, "--hold", "a pause is a GIF's, an MP4's or a WebM's; PNG "
+                        "frames are one file an image");
+#if !JAM_HAS_VIDEO
+    if (video)
+        return cli_fail(CLI_USAGE, run.output, "this jamscope was built without FFmpeg's "
+                        "libraries (libavcodec-dev, libavformat-dev, libswscale-dev)");
+#endif
     if ((rc = cli_run_finish(&run, 3)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
@@ -250,21 +280,40 @@ int cmd_animate(int argc, char **argv)
                          .total = (unsigned long)(run.steps * ao.substeps + 1),
                          .progress = isatty(STDERR_FILENO), .start = seconds() };
     struct cli_output out = { 0 };
-    if (gif) {
+    if (gif || video) {
         if ((rc = cli_output_open(&out, run.output)) != CLI_OK) {
             cli_run_release(&run);
             return rc;
         }
-        if (jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps, &im.gif) != JAM_OK) {
+        char why[200] = "";
+        enum jam_status st = gif ? jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps,
+                                                  &im.gif)
+                                 : jam_video_create(out.fp, format == CLI_FORMAT_MP4
+                                                                ? JAM_VIDEO_MP4 : JAM_VIDEO_WEBM,
+                                                    ao.width, ao.height, (unsigned)fps,
+                                                    &im.video, why, sizeof why);
+        if (st != JAM_OK) {
             cli_output_close(&out, false);
             cli_run_release(&run);
-            return cli_fail(CLI_FAILED, "animate", "cannot start the GIF");
+            return cli_fail(CLI_FAILED, "animate", "cannot start the %s%s%s",
+                            gif ? "GIF" : "video", why[0] ? ": " : "", why);
         }
+        unsigned delay = gif ? jam_gif_delay(im.gif) : 0;
+        if (gif && delay * fps != 100)
+            cli_warn("animate", "a GIF's frame delays are whole 1/100 s: --fps %llu is written "
+                     "as %g frames a second (%u/100 s each; MP4 and WebM keep any rate)",
+                     (unsigned long long)fps, 100.0 / delay, delay);
     }
-    /* With two threads, the GIF is encoded while the next images are
-     * drawn (three images in flight). */
-    if (gif && cli_stream_threads(&run) >= 2)
-        im.encoder = cli_queue_start(3, (size_t)ao.width * ao.height * 4, encode_slot, &im);
+    im.bytes = (size_t)ao.width * ao.height * 4;
+    if (hold > 0 && !(im.last = malloc(im.bytes))) {
+        cli_output_close(&out, false);
+        cli_run_release(&run);
+        return cli_fail(CLI_FAILED, "animate", "out of memory");
+    }
+    /* With two threads, the GIF or the video is encoded while the next
+     * images are drawn (three images in flight). */
+    if ((gif || video) && cli_stream_threads(&run) >= 2)
+        im.encoder = cli_queue_start(3, im.bytes, encode_slot, &im);
     jam_sink *sink;
     rc = jam_gl_sink_create(&ao, take_image, &im, &sink) == JAM_OK
              ? cli_stream(&run, sink, NULL)
@@ -272,15 +321,26 @@ int cmd_animate(int argc, char **argv)
     jam_sink_destroy(sink);
     if (im.encoder && cli_queue_finish(im.encoder) != JAM_OK && rc == CLI_OK)
         rc = CLI_FAILED;
-    if (gif) {
+    /* The pause on the last image. */
+    if (rc == CLI_OK && hold > 0) {
+        if (gif && jam_gif_hold(im.gif, (unsigned)(hold * 100 + 0.5)) != JAM_OK)
+            rc = cli_fail(CLI_FAILED, run.output, "write failed: %s", jam_gif_error(im.gif));
+        for (uint64_t k = (uint64_t)(hold * (double)fps + 0.5); video && rc == CLI_OK && k; k--)
+            if (jam_video_add(im.video, im.last) != JAM_OK)
+                rc = cli_fail(CLI_FAILED, run.output, "write failed: %s",
+                              jam_video_error(im.video));
+    }
+    if (gif || video) {
         char why[200];
-        bool ok = jam_gif_finish(im.gif, why, sizeof why) == JAM_OK;
+        bool ok = (gif ? jam_gif_finish(im.gif, why, sizeof why)
+                       : jam_video_finish(im.video, why, sizeof why)) == JAM_OK;
         if (!ok && rc == CLI_OK && !cli_reported())
             rc = cli_fail(CLI_FAILED, run.output, "%s", why);
         int closed = cli_output_close(&out, ok && rc == CLI_OK);
         if (rc == CLI_OK)
             rc = closed;
     }
+    free(im.last);
     cli_run_release(&run);
     return rc;
 #endif

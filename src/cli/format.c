@@ -14,15 +14,16 @@
 static const char *const names[CLI_FORMATS] = {
     [CLI_FORMAT_TXT] = "txt", [CLI_FORMAT_CSV] = "csv", [CLI_FORMAT_JSON] = "json",
     [CLI_FORMAT_PNG] = "png", [CLI_FORMAT_PDF] = "pdf", [CLI_FORMAT_SVG] = "svg",
-    [CLI_FORMAT_GIF] = "gif", [CLI_FORMAT_RLE] = "rle",
+    [CLI_FORMAT_GIF] = "gif", [CLI_FORMAT_RLE] = "rle", [CLI_FORMAT_MP4] = "mp4",
+    [CLI_FORMAT_WEBM] = "webm",
 };
 
 /* Formats (and containers) jamscope never writes: a name ending so is not
  * given another format's bytes. */
 static const char *const foreign[] = {
     "jpg", "jpeg", "jpe", "jfif", "tif", "tiff", "bmp", "webp", "avif", "heic", "jxl",
-    "apng", "ico", "ppm", "pgm", "pbm", "pnm", "xpm", "eps", "ps", "emf", "wmf", "mp4",
-    "m4v", "webm", "mkv", "avi", "mov", "mpg", "mpeg", "ogv", "flv", "html", "htm", "xml",
+    "apng", "ico", "ppm", "pgm", "pbm", "pnm", "xpm", "eps", "ps", "emf", "wmf",
+    "m4v", "mkv", "avi", "mov", "mpg", "mpeg", "ogv", "flv", "html", "htm", "xml",
     "yaml", "yml", "tsv", "xls", "xlsx", "ods", "parquet", "npy", "npz", "h5", "hdf5", "mat",
     "gz", "xz", "bz2", "zst", "zip", "tar", "7z", "mc", "tex", "md", "doc", "docx",
 };

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Animations for talks, decoded: MP4 (H.264) and WebM (VP9) streams read
+back with libavformat by video_check (frame count, exact frame rate, the
+first and last frames against the PNG frames the same command draws),
+--hold adding the pause, the same bytes twice, a pipe; GIF frame delays
+parsed from the file: the rate kept, the warning when it cannot be, and
+the hold as a last frame's delay.
+
+    test_video.py JAMSCOPE VIDEO_CHECK
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+JAM, CHECK = sys.argv[1], sys.argv[2]
+problems = []
+ROAD = ["--model", "road2d", "--init", "random:rho=0.3,seed=2", "-N", "60", "-K", "3",
+        "--steps", "10", "--substeps", "2", "--size", "641x181"]
+
+
+def expect(ok, what):
+    if not ok:
+        problems.append(what)
+
+
+def run(*args, code=0):
+    r = subprocess.run([JAM, *map(str, args)], capture_output=True)
+    expect(r.returncode == code, f"{args}: exit {r.returncode}: {r.stderr.decode()!r}")
+    return r
+
+
+def gif_delays(path):
+    """The delay (1/100 s) of each image of a GIF, by its block structure."""
+    d = open(path, "rb").read()
+    assert d[:6] in (b"GIF87a", b"GIF89a")
+    flags = d[10]
+    pos = 13 + (3 * 2 ** ((flags & 7) + 1) if flags & 0x80 else 0)
+    delays, pending = [], 0
+    while pos < len(d):
+        b = d[pos]
+        if b == 0x3B:
+            break
+        if b == 0x21:
+            label = d[pos + 1]
+            pos += 2
+            if label == 0xF9:
+                pending = d[pos + 2] | d[pos + 3] << 8
+            while d[pos]:
+                pos += 1 + d[pos]
+            pos += 1
+        elif b == 0x2C:
+            f = d[pos + 9]
+            pos += 10 + (3 * 2 ** ((f & 7) + 1) if f & 0x80 else 0)
+            pos += 1  # LZW minimum code size
+            while d[pos]:
+                pos += 1 + d[pos]
+            pos += 1
+            delays.append(pending)
+        else:
+            raise ValueError(f"block {b:#x} at {pos}")
+    return delays
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    p = lambda name: os.path.join(tmp, name)  # noqa: E731
+    os.mkdir(p("frames"))
+    run("animate", *ROAD, "-o", p("frames/%03d.png"))
+    pngs = sorted(os.listdir(p("frames")))
+    expect(len(pngs) == 21, f"{len(pngs)} PNG frames (10 steps x 2 + 1)")
+    first, last = p("frames/" + pngs[0]), p("frames/" + pngs[-1])
+    for ext, codec, fps, hold in (("mp4", "h264", 60, 0.5), ("webm", "vp9", 30, 0),
+                                  ("mp4", "h264", 24, 2)):
+        out = p(f"v{fps}.{ext}")
+        args = ["animate", *ROAD, "--fps", fps, "-o", out]
+        if hold:
+            args += ["--hold", hold]
+        r = run(*args)
+        expect(not r.stderr, f"{ext}: the libraries printed {r.stderr[:200]!r}")
+        frames = 21 + round(hold * fps)
+        c = subprocess.run([CHECK, out, codec, str(fps), str(frames), first, last],
+                           capture_output=True, text=True)
+        expect(c.returncode == 0, f"{ext} {fps} fps hold {hold}: {c.stdout}{c.stderr}")
+        again = p(f"again.{ext}")
+        run(*args[:-2 - (2 if hold else 0)], "-o", again, *(["--hold", hold] if hold else []))
+        expect(open(out, "rb").read() == open(again, "rb").read(), f"{ext}: two runs differ")
+    # Through a pipe: a fragmented MP4 that still decodes.
+    r = subprocess.run([JAM, "animate", *ROAD, "-o", "-", "--format", "mp4"], capture_output=True)
+    expect(r.returncode == 0 and r.stdout[4:8] == b"ftyp", "MP4 to a pipe")
+    with open(p("piped.mp4"), "wb") as f:
+        f.write(r.stdout)
+    c = subprocess.run([CHECK, p("piped.mp4"), "h264", "25", "21", first, last],
+                       capture_output=True, text=True)
+    expect(c.returncode == 0, f"piped MP4: {c.stdout}")
+
+    # GIF: 25 fps is 4/100 s exactly, no warning; 60 cannot be and says so.
+    r = run("animate", *ROAD, "--fps", 25, "--hold", 1.5, "-o", p("a.gif"))
+    delays = gif_delays(p("a.gif"))
+    expect(not r.stderr and delays[:21] == [4] * 21 and delays[21:] == [150],
+           f"GIF 25 fps with a 1.5 s hold: delays {delays}, stderr {r.stderr!r}")
+    r = run("animate", *ROAD, "--fps", 60, "-o", p("b.gif"))
+    err = r.stderr.decode()
+    expect(err.startswith("jamscope: animate: ") and "50 frames a second" in err and
+           err.count("\n") == 1, f"GIF at 60 fps: {err!r}")
+    expect(gif_delays(p("b.gif")) == [2] * 21, "GIF at 60 fps: 2/100 s each")
+
+    # Refused: a hold on PNG frames, a name of another format.
+    r = run("animate", *ROAD, "--hold", 1, "-o", p("frames/%03d.png"), code=2)
+    r = run("animate", *ROAD, "--hold", -1, "-o", p("c.mp4"), code=2)
+    r = run("animate", *ROAD, "-o", p("c.mkv"), code=2)
+    expect(not os.path.exists(p("c.mp4")) and not os.path.exists(p("c.mkv")),
+           "a refused video was written")
+
+for pr in problems:
+    print(pr)
+print(f"{len(problems)} problems")
+sys.exit(1 if problems else 0)
