@@ -5,7 +5,8 @@ the PNG's pixels at --dpi, whose pHYs chunk says the same; --title,
 word of every figure (plots and diagram --axes, up to a million sites)
 lies inside its page (pdftotext -bbox); large site numbers read in SI
 multiples with the right values; the tracer plot and a figure's tracers
-are named forward and backward; bad values exit 2.
+are named forward and backward; plot --from a sweep's CSV (merged shards
+too) is the figure of the same sweep byte for byte; bad values exit 2.
 
     test_figure_options.py JAMSCOPE
 """
@@ -141,13 +142,42 @@ with tempfile.TemporaryDirectory() as d:
            f"diagram --size 12x10cm: {got}")
     all_inside(p("dt.pdf"), "diagram with tracers")
 
+    # plot --from: a sweep's CSV (and merged shards) plotted again is the
+    # figure the plot draws from its own sweep of the same points, byte for
+    # byte.
+    run("sweep", "-N", 1000, "--densities", "0.02:0.98:0.02", "--seeds", 5, "-o", p("fd.csv"))
+    run("plot", "fundamental", "--from", p("fd.csv"), "-o", p("from.png"))
+    run("plot", "fundamental", "-o", p("own.png"))
+    expect(open(p("from.png"), "rb").read() == open(p("own.png"), "rb").read(),
+           "plot fundamental --from its sweep's CSV differs from plot fundamental")
+    for i in (1, 2):
+        run("sweep", "-N", 1000, "--densities", "0.05:0.95:0.025", "--seeds", 5, "--tracer",
+            "--shard", f"{i}/2", "-o", p(f"part{i}.csv"))
+    run("sweep", "--merge", p("part1.csv"), p("part2.csv"), "-o", p("merged.csv"))
+    run("plot", "tracer", "--from", p("merged.csv"), "--title", "merged", "-o", p("tm.png"))
+    run("plot", "tracer", "--title", "merged", "-o", p("to.png"))
+    expect(open(p("tm.png"), "rb").read() == open(p("to.png"), "rb").read(),
+           "plot tracer --from merged shards differs from plot tracer")
+    run("plot", "fundamental", "--from", p("fd.csv"), "--size", "9x6cm", "-o", p("fs.pdf"))
+    all_inside(p("fs.pdf"), "plot --from --size")
+    run("sweep", "--model", "nasch", "-N", 200, "--densities", "0.1:0.5:0.2", "--seeds", 2,
+        "--steps", 200, "-o", p("ns.csv"))
+    run("plot", "fundamental", "--from", p("ns.csv"), "-o", p("ns.pdf"))
+    text = subprocess.run(["pdftotext", p("ns.pdf"), "-"], capture_output=True, text=True).stdout
+    expect("random model" in text and "min(1" not in text,
+           "a random sweep's CSV: plotted without the paper's curve")
+
     # Bad values: exit 2, one line, nothing written.
     for args in (["plot", "fundamental", "--size", "0x0", "-o", p("x.png")],
                  ["plot", "fundamental", "--size", "3furlong", "-o", p("x.png")],
                  ["plot", "fundamental", "--palette", "rainbow", "-o", p("x.png")],
                  ["plot", "fundamental", "--dpi", "10", "-o", p("x.png")],
                  ["plot", "fundamental", "--font-size", "99", "-o", p("x.png")],
-                 ["diagram", "--init", "0101", "--title", "t", "-o", p("x.png")]):
+                 ["diagram", "--init", "0101", "--title", "t", "-o", p("x.png")],
+                 ["plot", "variational", "--from", p("fd.csv"), "-o", p("x.png")],
+                 ["plot", "tracer", "--from", p("fd.csv"), "-o", p("x.png")],
+                 ["plot", "fundamental", "--from", p("missing.csv"), "-o", p("x.png")],
+                 ["plot", "fundamental", "--from", p("own.png"), "-o", p("x.png")]):
         r = run(*args, code=2)
         expect(r.stderr.startswith("jamscope: ") and r.stderr.count("\n") == 1,
                f"{args}: {r.stderr!r}")

@@ -9,6 +9,7 @@
  *                decreasing, reaching min(1, 1/rho - 1) by t = min(m, N-m)
  *   transient    the transient against m, with the bound min(m, N-m)
  */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdlib.h>
@@ -45,12 +46,14 @@ static const char help[] =
     "  -T, --steps T      nasch: steps a run (default 4 N), averaged over\n"
     "                     the second half\n"
     CLI_FIGURE_HELP
+    "  --from FILE.csv    fundamental, tracer: plot a sweep's CSV again (merged\n"
+    "                     shards too; one road variant), instead of sweeping\n"
     "  -o, --output FILE  .png, .pdf or .svg (required; - for stdout)\n"
     "  --format FMT       png, pdf or svg, for a FILE whose name says none\n"
     "  -h, --help         this text\n";
 
 enum { OPT_SEEDS_P = 6000, OPT_DENSITY_P, OPT_THREADS_P, OPT_FORMAT_P, OPT_MODEL_P, OPT_VMAX_P,
-       OPT_P_P, OPT_P0_P };
+       OPT_P_P, OPT_P0_P, OPT_FROM_P };
 
 #define PLOT_PS 6
 
@@ -63,7 +66,7 @@ struct arrays {
 
 static double *take(struct arrays *a, size_t count)
 {
-    for (int i = 0; i < 8; i++)
+    for (int i = 0; i < 12; i++)
         if (!a->p[i])
             return a->p[i] = calloc(count ? count : 1, sizeof(double));
     return NULL;
@@ -84,6 +87,14 @@ static void means(const struct sweep *sw, double *out, int what)
     }
 }
 
+/* The fundamental or tracer figure of nr densities: m1 the velocity (or
+ * the forward tracer's |speed|), m2 the flow (or the backward one's). */
+static int sweep_figure(bool tracer, const struct jam_model *model, const double *rhos,
+                        size_t nr, struct jam_plot *plot, struct jam_plot_series *series,
+                        struct arrays *a, double *m1, double *m2);
+/* Drops a figure's theory (the paper's curves) for a random model's data. */
+static void without_theory(struct jam_plot *plot);
+
 static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threads,
                       struct jam_plot *plot, struct jam_plot_series *series, struct arrays *a,
                       struct sweep *sw)
@@ -96,26 +107,39 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
         rc = sweep_run(sw);
     if (rc != CLI_OK)
         return rc;
-    size_t nr = sw->rho_count, cn = 300;
-    double *cx = take(a, cn), *m1 = take(a, nr), *m2 = take(a, nr), *c1 = take(a, cn),
-           *c2 = take(a, cn);
-    if (!cx || !m1 || !m2 || !c1 || !c2)
+    size_t nr = sw->rho_count;
+    double *m1 = take(a, nr), *m2 = take(a, nr);
+    if (!m1 || !m2)
+        return cli_fail(CLI_FAILED, "plot", "out of memory");
+    means(sw, m1, tracer ? 1 : 0);
+    if (tracer)
+        means(sw, m2, 2);
+    else
+        for (size_t d = 0; d < nr; d++)
+            m2[d] = m1[d] * sw->rhos[d];
+    return sweep_figure(tracer, &sw->model, sw->rhos, nr, plot, series, a, m1, m2);
+}
+
+static int sweep_figure(bool tracer, const struct jam_model *model, const double *rhos,
+                        size_t nr, struct jam_plot *plot, struct jam_plot_series *series,
+                        struct arrays *a, double *m1, double *m2)
+{
+    const size_t cn = 300;
+    double *cx = take(a, cn), *c1 = take(a, cn), *c2 = take(a, cn);
+    if (!cx || !c1 || !c2)
         return cli_fail(CLI_FAILED, "plot", "out of memory");
     for (size_t i = 0; i < cn; i++)
         cx[i] = 0.02 + 0.96 * (double)i / (double)(cn - 1);
     if (!tracer) {
-        means(sw, m1, 0);
-        for (size_t d = 0; d < nr; d++)
-            m2[d] = m1[d] * sw->rhos[d];
         for (size_t i = 0; i < cn; i++) {
-            c1[i] = sweep_theory(&sw->model, cx[i]);
+            c1[i] = sweep_theory(model, cx[i]);
             c2[i] = cx[i] < 0.5 ? cx[i] : 1 - cx[i];
         }
-        series[0] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, sw->rhos, m1,
+        series[0] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, rhos, m1,
                                               NULL, NULL, 1, false };
         series[1] = (struct jam_plot_series){ "min(1, 1/" SYM_RHO " " SYM_MINUS " 1)", JAM_SERIES_LINE, cn, cx, c1,
                                               NULL, NULL, 0, true };
-        series[2] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, sw->rhos, m2,
+        series[2] = (struct jam_plot_series){ "measured", JAM_SERIES_POINTS, nr, rhos, m2,
                                               NULL, NULL, 2, false };
         series[3] = (struct jam_plot_series){ "min(" SYM_RHO ", 1 " SYM_MINUS " " SYM_RHO ")", JAM_SERIES_LINE, cn, cx, c2,
                                               NULL, NULL, 0, true };
@@ -129,8 +153,6 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
          * forward colour; the backward one in its own; above 1/2 the
          * forward speed depends on X and lies in [1, 2] (a band), with the
          * paper's two N = 8 examples marked. */
-        means(sw, m1, 1);
-        means(sw, m2, 2);
         double *band_lo = take(a, cn), *band_hi = take(a, cn), *band_y = take(a, cn);
         if (!band_lo || !band_hi || !band_y)
             return cli_fail(CLI_FAILED, "plot", "out of memory");
@@ -160,9 +182,9 @@ static int sweep_plot(const char *name, size_t n, uint64_t seeds, unsigned threa
                                               JAM_SERIES_BAND, cn, cx, band_y, band_lo, band_hi, 0,
                                               false };
         series[3] = (struct jam_plot_series){ "forward tracer", JAM_SERIES_POINTS,
-                                              nr, sw->rhos, m1, NULL, NULL, 1, false };
+                                              nr, rhos, m1, NULL, NULL, 1, false };
         series[4] = (struct jam_plot_series){ "backward tracer",
-                                              JAM_SERIES_POINTS, nr, sw->rhos, m2, NULL, NULL, 2,
+                                              JAM_SERIES_POINTS, nr, rhos, m2, NULL, NULL, 2,
                                               false };
         series[5] = (struct jam_plot_series){ "the paper's N = 8 examples",
                                               JAM_SERIES_POINTS, 2, ex_x, ex_y, NULL, NULL, 3,
@@ -467,6 +489,171 @@ static int transient_plot(size_t n, uint64_t seeds, unsigned threads, struct jam
     plot->panel_count = 1;
     return CLI_OK;
 }
+/* Column `name` of a CSV header split at commas, or -1. */
+static int column(char *const *cols, int count, const char *name)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(cols[i], name) == 0)
+            return i;
+    return -1;
+}
+
+static int split(char *line, char **cols, int max)
+{
+    int n = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line; n < max;) {
+        cols[n++] = p;
+        p = strchr(p, ',');
+        if (!p)
+            break;
+        *p++ = '\0';
+    }
+    return n;
+}
+
+/* A sweep's CSV (a row a point, or a density for the random model; merged
+ * shards too) as the figure's data: per density, the mean velocity and
+ * flow, or the mean |speed| of the two tracers. */
+static int figure_from_csv(const char *path, bool tracer, const struct jam_model *model,
+                           struct cli_figure *fig)
+{
+    struct arrays a = { fig->arrays };
+    FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+    if (!fp)
+        return cli_fail(CLI_USAGE, path, "cannot read it: %s", strerror(errno));
+    char *line = NULL, *cols[64], first_variant[64] = "";
+    size_t cap = 0, rows = 0, room = 0;
+    int rc = CLI_OK, ci[6] = { -1, -1, -1, -1, -1, -1 }; /* rho, v, fw, bw, K, lanes */
+    double *rho = NULL, *v = NULL, *fw = NULL, *bw = NULL;
+    size_t *count = NULL;
+    if (getline(&line, &cap, fp) < 0) {
+        rc = cli_fail(CLI_USAGE, path, "empty: not a sweep's CSV");
+        goto done;
+    }
+    int nc = split(line, cols, 64);
+    static const char *const names[6] = { "rho", "velocity", "tracer_forward",
+                                          "tracer_backward", "K", "lane_change" };
+    for (int i = 0; i < 6; i++)
+        ci[i] = column(cols, nc, names[i]);
+    if (ci[0] < 0 && (ci[0] = column(cols, nc, "density")) < 0)
+        ci[0] = -1;
+    if (ci[0] < 0 || ci[1] < 0) {
+        rc = cli_fail(CLI_USAGE, path, "not a sweep's CSV: no rho and velocity columns");
+        goto done;
+    }
+    const bool random = column(cols, nc, "seeds") >= 0;
+    if (tracer && (ci[2] < 0 || ci[3] < 0)) {
+        rc = cli_fail(CLI_USAGE, path, "no tracer columns: sweep with --tracer for this plot");
+        goto done;
+    }
+    for (unsigned long lineno = 2; getline(&line, &cap, fp) >= 0; lineno++) {
+        if (!line[0] || line[0] == '\n' || line[0] == '#')
+            continue;
+        int n = split(line, cols, 64);
+        int need = ci[0] > ci[1] ? ci[0] : ci[1];
+        for (int i = 2; i < 6; i++)
+            need = ci[i] > need ? ci[i] : need;
+        char *end;
+        double r = n > need ? strtod(cols[ci[0]], &end) : NAN;
+        if (n <= need || end == cols[ci[0]] || !(r >= 0 && r <= 1)) {
+            rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of this sweep", lineno);
+            goto done;
+        }
+        /* One road variant a plot: the first K and lane-change rule. */
+        if (ci[4] >= 0) {
+            char variant[64];
+            snprintf(variant, sizeof variant, "%s,%s", cols[ci[4]],
+                     ci[5] >= 0 ? cols[ci[5]] : "");
+            if (!first_variant[0])
+                snprintf(first_variant, sizeof first_variant, "%s", variant);
+            else if (strcmp(variant, first_variant) != 0) {
+                rc = cli_fail(CLI_USAGE, path, "a plot shows one K and lane-change rule; this "
+                              "CSV holds several (sweep one variant)");
+                goto done;
+            }
+        }
+        if (!rows || rho[rows - 1] != r) {
+            if (rows == room) {
+                room = room ? 2 * room : 64;
+                double *g[4] = { realloc(rho, room * sizeof *rho), NULL, NULL, NULL };
+                if (g[0])
+                    rho = g[0];
+                g[1] = realloc(v, room * sizeof *v);
+                if (g[1])
+                    v = g[1];
+                g[2] = realloc(fw, room * sizeof *fw);
+                if (g[2])
+                    fw = g[2];
+                g[3] = realloc(bw, room * sizeof *bw);
+                if (g[3])
+                    bw = g[3];
+                size_t *c = realloc(count, room * sizeof *count);
+                if (c)
+                    count = c;
+                if (!g[0] || !g[1] || !g[2] || !g[3] || !c) {
+                    rc = cli_fail(CLI_FAILED, "plot", "out of memory");
+                    goto done;
+                }
+            }
+            rho[rows] = r;
+            v[rows] = fw[rows] = bw[rows] = 0;
+            count[rows++] = 0;
+        }
+        size_t k = rows - 1;
+        v[k] += strtod(cols[ci[1]], NULL);
+        if (tracer) {
+            fw[k] += fabs(strtod(cols[ci[2]], NULL));
+            bw[k] += fabs(strtod(cols[ci[3]], NULL));
+        }
+        count[k]++;
+    }
+    if (!rows) {
+        rc = cli_fail(CLI_USAGE, path, "no rows");
+        goto done;
+    }
+    double *rhos = take(&a, rows), *m1 = take(&a, rows), *m2 = take(&a, rows);
+    if (!rhos || !m1 || !m2) {
+        rc = cli_fail(CLI_FAILED, "plot", "out of memory");
+        goto done;
+    }
+    for (size_t k = 0; k < rows; k++) {
+        rhos[k] = rho[k];
+        m1[k] = (tracer ? fw[k] : v[k]) / (double)count[k];
+        m2[k] = tracer ? bw[k] / (double)count[k] : v[k] / (double)count[k] * rho[k];
+    }
+    rc = sweep_figure(tracer, model, rhos, rows, &fig->plot, fig->series, &a, m1, m2);
+    if (rc == CLI_OK && random) {
+        /* The random model's means over seeds: no paper curve to draw. */
+        without_theory(&fig->plot);
+        fig->plot.title = tracer ? "Tracer speeds (random model, from a sweep's CSV)"
+                                 : "The fundamental diagram (random model, from a sweep's CSV)";
+    }
+done:
+    if (fp != stdin)
+        fclose(fp);
+    free(line);
+    free(rho);
+    free(v);
+    free(fw);
+    free(bw);
+    free(count);
+    return rc;
+}
+
+static void without_theory(struct jam_plot *plot)
+{
+    for (size_t p = 0; p < plot->panel_count; p++) {
+        struct jam_plot_panel *panel = &plot->panels[p];
+        struct jam_plot_series *kept = (struct jam_plot_series *)panel->series;
+        size_t k = 0;
+        for (size_t i = 0; i < panel->count; i++)
+            if (panel->series[i].kind == JAM_SERIES_POINTS)
+                kept[k++] = panel->series[i];
+        panel->count = k;
+    }
+}
+
 int cli_figure_build(const char *name, size_t n, uint64_t seeds, double rho, unsigned threads,
                      struct cli_figure *fig)
 {
@@ -485,7 +672,7 @@ int cli_figure_build(const char *name, size_t n, uint64_t seeds, double rho, uns
 void cli_figure_release(struct cli_figure *fig)
 {
     free(fig->store);
-    for (int i = 0; i < 8; i++)
+    for (int i = 0; i < 12; i++)
         free(fig->arrays[i]);
     sweep_free(&fig->sw);
     memset(fig, 0, sizeof *fig);
@@ -507,11 +694,13 @@ int cmd_plot(int argc, char **argv)
         { "p", required_argument, NULL, OPT_P_P },
         { "p0", required_argument, NULL, OPT_P0_P },
         { "steps", required_argument, NULL, 'T' },
+        { "from", required_argument, NULL, OPT_FROM_P },
         CLI_FIGURE_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     struct jam_figure_style style = { 0 };
+    const char *from = NULL;
     uint64_t n = 0, seeds = 5, v, steps = 0;
     double rho = 0.4, ps[PLOT_PS] = { 0.25 };
     size_t pc = 1;
@@ -525,6 +714,9 @@ int cmd_plot(int argc, char **argv)
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":hN:o:T:", longopts, NULL)) != -1) {
         switch (opt) {
+        case OPT_FROM_P:
+            from = optarg;
+            break;
         case OPT_MODEL_P:
             if (strcmp(optarg, "nasch") != 0 && strcmp(optarg, "slow") != 0)
                 return cli_fail(CLI_USAGE, "--model", "the plots are of the slow model "
@@ -657,7 +849,13 @@ int cmd_plot(int argc, char **argv)
     memset(&fig, 0, sizeof fig);
     struct sweep sws[PLOT_PS];
     memset(sws, 0, sizeof sws);
-    if (nasch)
+    if (from && strcmp(name, "fundamental") && strcmp(name, "tracer"))
+        rc = cli_fail(CLI_USAGE, "--from", "a sweep's CSV makes the fundamental or the tracer "
+                      "plot, not %s", name);
+    else if (from) {
+        const struct jam_model slow = { JAM_RULE_SLOW, false };
+        rc = figure_from_csv(from, strcmp(name, "tracer") == 0, &slow, &fig);
+    } else if (nasch)
         rc = random_plot(name, n ? n : 1000, seeds, threads, &np, ps, pc,
                          steps ? steps : 4 * (n ? n : 1000), &fig.plot, fig.series, &fig.store,
                          sws);

@@ -22,7 +22,7 @@
 struct cli_figure {
     struct jam_plot plot;
     struct jam_plot_series series[FIGURE_SERIES];
-    double *arrays[8];
+    double *arrays[12];
     struct sweep sw;
     double *store;
 };
