@@ -30,6 +30,7 @@ if png_dep.found()
 endif
 
 run_target('bench-figures', command : [find_program('bench_figures.sh'), jamscope_exe])
+run_target('bench-video', command : [find_program('bench_video.sh'), jamscope_exe])
 
 if osmesa_dep.found() and gif_dep.found() and png_dep.found()
   bench_anim = executable('bench_anim', 'bench_anim.c',

@@ -174,7 +174,7 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
     if (mp4) {
         /* Flat colours and sharp edges: a quality that keeps them, at a
          * speed that keeps up with the drawing. */
-        av_dict_set(&opts, "preset", "superfast", 0);
+        av_dict_set(&opts, "preset", "veryfast", 0);
         av_dict_set(&opts, "crf", "20", 0);
         av_dict_set(&opts, "tune", "animation", 0);
     } else {
