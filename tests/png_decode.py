@@ -59,3 +59,35 @@ def png_pixels(path):
                 row.append(tuple(v[:3]))
         rows.append(row)
     return w, h, rows
+
+
+def gif_delays(path):
+    """The delay (1/100 s) of each image of a GIF, by its block structure."""
+    d = open(path, "rb").read()
+    assert d[:6] in (b"GIF87a", b"GIF89a")
+    flags = d[10]
+    pos = 13 + (3 * 2 ** ((flags & 7) + 1) if flags & 0x80 else 0)
+    delays, pending = [], 0
+    while pos < len(d):
+        b = d[pos]
+        if b == 0x3B:
+            break
+        if b == 0x21:
+            label = d[pos + 1]
+            pos += 2
+            if label == 0xF9:
+                pending = d[pos + 2] | d[pos + 3] << 8
+            while d[pos]:
+                pos += 1 + d[pos]
+            pos += 1
+        elif b == 0x2C:
+            f = d[pos + 9]
+            pos += 10 + (3 * 2 ** ((f & 7) + 1) if f & 0x80 else 0)
+            pos += 1  # LZW minimum code size
+            while d[pos]:
+                pos += 1 + d[pos]
+            pos += 1
+            delays.append(pending)
+        else:
+            raise ValueError(f"block {b:#x} at {pos}")
+    return delays

@@ -15,6 +15,9 @@ import sys
 import tempfile
 from fractions import Fraction
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_decode import gif_delays  # noqa: E402
+
 JAMSCOPE, PIXELS, README, GOLDEN = sys.argv[1:5]
 IMAGES = os.path.join(os.path.dirname(README), 'images')
 failures = []
@@ -213,15 +216,19 @@ try:
           f'nasch tracers: against the flow wins at 0.08, with it at 0.2 ({speeds[0.08]}, '
           f'{speeds[0.2]})')
 
-    # The talk GIFs: every image of the animation, looping, in colour.
+    # The talk GIFs: every image of the animation, looping, in colour, and
+    # a second's pause on the last (one more, unchanged image).
     for name, frames, size in (('talk-jam-dissolving.gif', 30 * 2 + 1, (400, 400)),
                                ('talk-road.gif', 40 * 2 + 1, (640, 180)),
                                ('talk-against-the-flow.gif', 40 * 2 + 1, (640, 120)),
                                ('talk-nasch.gif', 60 * 2 + 1, (400, 400))):
         w, h, fr = pixels(path(name))
         colours = {fr[len(fr) // 2][i:i + 3] for i in range(0, len(fr[0]), 4 * 7)}
-        check((w, h) == size and len(fr) == frames and len(colours) > 4,
-              f'{name}: {frames} images of {size[0]}x{size[1]} ({len(fr)}, {w}x{h})')
+        delays = gif_delays(path(name))
+        check((w, h) == size and len(delays) == frames + 1 and len(colours) > 4 and
+              delays[-1] == 100 and set(delays[:-1]) == {4},
+              f'{name}: {frames} images of {size[0]}x{size[1]}, 4/100 s each, then 1 s '
+              f'({len(delays)} images, {w}x{h}, delays {sorted(set(delays))})')
         check(b'NETSCAPE2.0' in open(path(name), 'rb').read(), f'{name} loops')
 
     # The committed images are what the code renders now.
@@ -231,6 +238,10 @@ try:
         committed = os.path.join(IMAGES, name)
         if not os.path.exists(committed):
             check(False, f'images/{name} is committed')
+            continue
+        if name.endswith('.mp4'):  # a video: equal bytes (the writer is deterministic)
+            check(open(committed, 'rb').read() == open(path(name), 'rb').read(),
+                  f'images/{name} is current (run: meson compile -C build gallery)')
             continue
         check(pixels(committed) == pixels(path(name)),
               f'images/{name} is current (run: meson compile -C build gallery)')

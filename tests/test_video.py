@@ -13,6 +13,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_decode import gif_delays  # noqa: E402
+
 JAM, CHECK = sys.argv[1], sys.argv[2]
 problems = []
 ROAD = ["--model", "road2d", "--init", "random:rho=0.3,seed=2", "-N", "60", "-K", "3",
@@ -28,38 +31,6 @@ def run(*args, code=0):
     r = subprocess.run([JAM, *map(str, args)], capture_output=True)
     expect(r.returncode == code, f"{args}: exit {r.returncode}: {r.stderr.decode()!r}")
     return r
-
-
-def gif_delays(path):
-    """The delay (1/100 s) of each image of a GIF, by its block structure."""
-    d = open(path, "rb").read()
-    assert d[:6] in (b"GIF87a", b"GIF89a")
-    flags = d[10]
-    pos = 13 + (3 * 2 ** ((flags & 7) + 1) if flags & 0x80 else 0)
-    delays, pending = [], 0
-    while pos < len(d):
-        b = d[pos]
-        if b == 0x3B:
-            break
-        if b == 0x21:
-            label = d[pos + 1]
-            pos += 2
-            if label == 0xF9:
-                pending = d[pos + 2] | d[pos + 3] << 8
-            while d[pos]:
-                pos += 1 + d[pos]
-            pos += 1
-        elif b == 0x2C:
-            f = d[pos + 9]
-            pos += 10 + (3 * 2 ** ((f & 7) + 1) if f & 0x80 else 0)
-            pos += 1  # LZW minimum code size
-            while d[pos]:
-                pos += 1 + d[pos]
-            pos += 1
-            delays.append(pending)
-        else:
-            raise ValueError(f"block {b:#x} at {pos}")
-    return delays
 
 
 with tempfile.TemporaryDirectory() as tmp:

@@ -197,8 +197,10 @@ static int image_links(struct parser *p, unsigned line, const char *s, size_t le
         if (b == len || !valid_name(s + a, b - a))
             return fail(p, line, a + 1, "an image link is images/NAME with a plain file name");
         if (!((b - a > 4 && memcmp(s + b - 4, ".png", 4) == 0) ||
-              (b - a > 4 && memcmp(s + b - 4, ".gif", 4) == 0)))
-            return fail(p, line, a + 1, "images/ holds the PNG and GIF files the README shows");
+              (b - a > 4 && memcmp(s + b - 4, ".gif", 4) == 0) ||
+              (b - a > 4 && memcmp(s + b - 4, ".mp4", 4) == 0)))
+            return fail(p, line, a + 1, "images/ holds the PNG, GIF and MP4 files the README "
+                        "shows");
         struct gallery_spec *spec = p->spec;
         if (!(spec->image_count & (spec->image_count + 1))) {
             struct gallery_image *grown =
