@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
+#include "figure_args.h"
 #include "figures.h"
 #include "sweep.h"
 #include "sweep_mpi.h"
@@ -55,6 +56,8 @@ static const char help[] =
     "  -T, --steps T        measure after T steps instead of the periodic regime\n"
     "  --tracer             also the tracers' exact speeds from site 0\n"
     "  --threads J          worker threads (default: all cores)\n"
+    "  a plot (-o .png|.pdf|.svg) also takes:\n"
+    CLI_FIGURE_HELP
     "  --shard I/N          only the I-th of N shards (points i with i mod N =\n"
     "                       I - 1): a CSV for --merge, for job arrays\n"
     "  --merge              the arguments are shard CSVs: check that they are one\n"
@@ -149,7 +152,8 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
         cy[i] = sweep_theory(&sw->model, cx[i]);
     }
     const struct jam_rule_desc *rule = jam_rule_describe(sw->model.rule);
-    const char *theory = rule->prediction;
+    char theory[64];
+    cli_figure_symbols(rule->prediction, theory, sizeof theory);
     struct jam_plot_series main_series[] = {
         { "measured (min-max band)", JAM_SERIES_BAND, nr, sw->rhos, mean, lo, hi, 1, false },
         { theory, JAM_SERIES_LINE, curve_n, cx, cy, NULL, NULL, 0, true },
@@ -164,6 +168,7 @@ static int write_plot(FILE *fp, enum jam_figure_format format, const struct swee
         .panels = { { "velocity v", 0, top, main_series, 2, false, true },
                     { "residual", 0, 0, res_series, 1, true, false } },
         .panel_count = 2,
+        .style = sw->figure,
     };
     char why[200];
     if (jam_plot_write(&plot, format, fp, why, sizeof why) != JAM_OK)
@@ -228,6 +233,7 @@ static int write_random_plot(FILE *fp, enum jam_figure_format format, const stru
                       exact ? 2 : 1, false, false },
                     { "residual", 0, 0, res_series, 1, true, false } },
         .panel_count = exact ? 2 : 1,
+        .style = sw->figure,
     };
     char why[200];
     int rc = CLI_OK;
@@ -305,6 +311,7 @@ int cmd_sweep(int argc, char **argv)
         { "lane-change", required_argument, NULL, OPT_LANES_S },
         { "rows", required_argument, NULL, OPT_ROWS_S },
         { "compete", required_argument, NULL, OPT_COMPETE_S },
+        CLI_FIGURE_LONG_OPTIONS,
         { "vmax", required_argument, NULL, OPT_VMAX_S },
         { "p", required_argument, NULL, OPT_P_S },
         { "p0", required_argument, NULL, OPT_P0_S },
@@ -312,6 +319,7 @@ int cmd_sweep(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
+    static struct jam_figure_style figure_style; /* the plot's, if one is written */
     struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
                         .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST }, .lane_count = 1 };
     bool k_given = false, lanes_given = false, nasch = false, random_given = false;
@@ -424,6 +432,11 @@ int cmd_sweep(int argc, char **argv)
             format_name = optarg;
             break;
         default:
+            if ((rc = cli_figure_option(opt, optarg, &figure_style)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                break;
+            }
             return cli_bad_option("sweep", opt, argv);
         }
     }
@@ -545,6 +558,7 @@ int cmd_sweep(int argc, char **argv)
         }
         sw.skip = NULL;
     }
+    sw.figure = &figure_style;
     struct cli_output out;
     if ((rc = cli_output_open(&out, output)) != CLI_OK)
         return finish(rc, &sw, &progress, false, rows, total, skip);

@@ -94,3 +94,22 @@ int cli_figure_option(int o, const char *arg, struct jam_figure_style *st)
     }
     return -1;
 }
+
+void cli_figure_symbols(const char *ascii, char *out, size_t len)
+{
+    size_t at = 0;
+    for (const char *p = ascii; *p && at + 4 < len;) {
+        if (strncmp(p, "rho", 3) == 0) {
+            memcpy(out + at, "\xcf\x81", 2);
+            at += 2;
+            p += 3;
+        } else if (strncmp(p, " - ", 3) == 0) {
+            memcpy(out + at, " \xe2\x88\x92 ", 5);
+            at += 5;
+            p += 3;
+        } else {
+            out[at++] = *p++;
+        }
+    }
+    out[at < len ? at : len - 1] = '\0';
+}

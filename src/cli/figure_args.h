@@ -31,4 +31,7 @@ enum { OPT_FIG_SIZE = 8000, OPT_FIG_TITLE, OPT_FIG_NO_TITLE, OPT_FIG_XLABEL, OPT
  * argv. */
 int cli_figure_option(int o, const char *arg, struct jam_figure_style *style);
 
+/* `ascii` with the figures' symbols: rho as ρ, " - " as " − ". */
+void cli_figure_symbols(const char *ascii, char *out, size_t len);
+
 #endif

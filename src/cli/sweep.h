@@ -14,6 +14,7 @@ struct sweep {
     bool road;
     enum jam_rows rows;
     enum jam_compete compete;
+    const struct jam_figure_style *figure; /* a plot's: size, text, colours */
     size_t ks[SWEEP_VARIANTS], k_count;
     enum jam_lane_change lanes[SWEEP_VARIANTS];
     size_t lane_count;
