@@ -58,12 +58,21 @@ struct legend_item {
 /* The legend's entries: the style's cell colours, then the tracers by
  * their direction (the sign of their jumps), numbered only when two go
  * the same way.  names[] holds the tracers' labels. */
+/* Whether the figure's cells are area-averaged into grey levels (the
+ * paper, holes and density styles): the colour bar says what a grey is. */
+static bool grey_averages(const struct figure_sink *s)
+{
+    return jam_raster_layout(s->raster)->scale == 0 && s->opt->style != JAM_STYLE_FLOW;
+}
+
 static size_t legend_items(const struct figure_sink *s, struct legend_item items[12],
                            char names[8][24])
 {
     const struct style_palette *p = jam_palette_of(s->opt->style);
     size_t count = 0;
-    if (s->opt->style == JAM_STYLE_FLOW) {
+    if (grey_averages(s)) {
+        /* the colour bar instead */
+    } else if (s->opt->style == JAM_STYLE_FLOW) {
         items[count++] = (struct legend_item){ "moving", p->colours[p->entry[CELL_MOVING]], 0 };
         items[count++] = (struct legend_item){ "blocked", p->colours[p->entry[CELL_BLOCKED]],
                                                0 };
@@ -155,6 +164,55 @@ static void draw_legend(cairo_t *cr, const struct legend_item *items, size_t cou
         jam_figure_text(cr, lx + sample, ly, items[i].label, 0, 0.5);
         lx += sample + e.x_advance + 8;
     }
+}
+
+/* The colour bar of an averaged diagram, right of the panel: the grey of
+ * each share of occupied (or, for holes, empty) cells, with the contrast's
+ * range at its ends. */
+static void colour_bar(cairo_t *cr, const struct figure_sink *s, double x, double y, double bw,
+                       double bh)
+{
+    const struct style_palette *p = jam_palette_of(s->opt->style);
+    const struct rgb lo_c = p->colours[p->entry[CELL_HOLE]],
+                     hi_c = p->colours[p->entry[CELL_MOVING]];
+    double lo = 0, hi = 1;
+    if (s->opt->contrast_hi > s->opt->contrast_lo) {
+        lo = s->opt->contrast_lo;
+        hi = s->opt->contrast_hi;
+    }
+    /* Holes draw the empty places dark: the bar goes the same way. */
+    bool holes = s->opt->style == JAM_STYLE_HOLES;
+    cairo_pattern_t *g = cairo_pattern_create_linear(0, y + bh, 0, y);
+    cairo_pattern_add_color_stop_rgb(g, 0, lo_c.r / 255.0, lo_c.g / 255.0, lo_c.b / 255.0);
+    cairo_pattern_add_color_stop_rgb(g, 1, hi_c.r / 255.0, hi_c.g / 255.0, hi_c.b / 255.0);
+    cairo_set_source(cr, g);
+    cairo_rectangle(cr, x, y, bw, bh);
+    cairo_fill(cr);
+    cairo_pattern_destroy(g);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.5);
+    cairo_rectangle(cr, x, y, bw, bh);
+    cairo_stroke(cr);
+    char buf[32];
+    double step = jam_figure_tick_step(hi - lo), widest = 0;
+    for (double v = ceil(lo / step - 1e-9) * step; v <= hi + step * 1e-9; v += step) {
+        double yy = y + bh - (v - lo) / (hi - lo) * bh;
+        cairo_move_to(cr, x + bw, yy);
+        cairo_line_to(cr, x + bw + 2, yy);
+        cairo_stroke(cr);
+        jam_figure_format_tick(buf, sizeof buf, holes ? 1 - v : v, step);
+        jam_figure_text(cr, x + bw + 3, yy, buf, 0, 0.5);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, buf, &e);
+        widest = e.x_advance > widest ? e.x_advance : widest;
+    }
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    cairo_save(cr);
+    cairo_translate(cr, x + bw + 3 + widest + 2 + fe.height / 2, y + bh / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    jam_figure_text(cr, 0, 0, holes ? "empty share" : "occupied share", 0.5, 0.5);
+    cairo_restore(cr);
 }
 
 static uint32_t pack_rgb(struct rgb c)
@@ -358,7 +416,8 @@ static enum jam_status fig_end(jam_sink *base)
     const double k = (style && style->font_pt > 0 ? style->font_pt : FIGURE_FONT_PT) /
                      FIGURE_FONT_PT;
     const double page_w = style && style->width_pt > 0 ? style->width_pt : FIGURE_WIDTH_PT;
-    const double left = 38 * k, right = 8 * k;
+    const bool bar = grey_averages(s);
+    const double left = 38 * k, right = (bar ? 52 : 8) * k;
     double bottom = 38 * k;
     const double top = (title ? 16 : 6) * k + (s->rows > 1 ? 9 * k : 0); /* row names */
     const double w = page_w - left - right;
@@ -377,6 +436,8 @@ static enum jam_status fig_end(jam_sink *base)
     cairo_destroy(pc);
     cairo_surface_destroy(probe);
     bottom += (lrows > 1 ? lrows - 1 : 0) * 11 * k;
+    if (!count)
+        bottom -= 11 * k; /* no legend: no legend's row */
     if (style && style->height_pt > 0)
         h = style->height_pt - top - bottom > 20 ? style->height_pt - top - bottom : 20;
     struct figure_page page;
@@ -504,6 +565,8 @@ static enum jam_status fig_end(jam_sink *base)
         jam_figure_title(cr, &page, left + w / 2, 4, title);
 
     draw_legend(cr, items, count, left, top + h + 27 * k, page.width, 11 * k);
+    if (bar)
+        colour_bar(cr, s, left + w + 8 * k, top, 7 * k, h);
     cairo_destroy(cr);
     char why[200];
     if (jam_figure_surface_finish(surface, s->format, s->fp, &page, why, sizeof why) != JAM_OK)

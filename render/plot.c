@@ -239,7 +239,10 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
     cairo_rectangle(cr, f->x0, f->y0, f->w, f->h);
     cairo_stroke(cr);
     char buf[32];
-    double xs = jam_figure_tick_step(f->xmax - f->xmin), ys = jam_figure_tick_step(f->ymax - f->ymin);
+    /* About five ticks; on a short panel (a residual) half as many, so the
+     * labels keep apart. */
+    double xs = jam_figure_tick_step(f->xmax - f->xmin),
+           ys = jam_figure_tick_step((f->ymax - f->ymin) * (f->h < 6 * f->font ? 2 : 1));
     for (double v = ceil(f->xmin / xs - 1e-9) * xs; v <= f->xmax + xs * 1e-9; v += xs) {
         cairo_move_to(cr, px(f, v), f->y0 + f->h);
         cairo_line_to(cr, px(f, v), f->y0 + f->h - 2.5);

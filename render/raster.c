@@ -667,6 +667,25 @@ static void horizontal(const struct raster *r, const uint64_t *w, uint64_t *h)
     }
 }
 
+/* --contrast: the occupied share s of a pixel as (s - lo) / (hi - lo),
+ * clamped, keeping the moving and blocked parts in proportion. */
+static void stretch(const struct jam_diagram_options *o, uint64_t *am, uint64_t *ab,
+                    uint64_t total)
+{
+    uint64_t occ = *am + *ab;
+    double s = (double)occ / (double)total, lo = o->contrast_lo, hi = o->contrast_hi;
+    double t = (s - lo) / (hi - lo);
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    uint64_t want = (uint64_t)(t * (double)total + 0.5);
+    if (occ == 0) {
+        *am = want; /* an empty pixel stretched up: drawn as moving */
+        return;
+    }
+    uint64_t m = (uint64_t)((double)want * (double)*am / (double)occ + 0.5);
+    *am = m < want ? m : want;
+    *ab = want - *am;
+}
+
 static uint8_t blend(uint8_t hole, uint8_t mov, uint8_t blk, uint64_t am,
                      uint64_t ab, uint64_t total)
 {
@@ -814,8 +833,11 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
             if (i % r->pitch < r->panel_w)
                 out[j++] = (double)(r->a_mov[i] + r->a_blk[i]) / (double)total;
     }
+    const bool contrast = r->opt->contrast_hi > r->opt->contrast_lo;
     for (size_t i = 0; i < w && r->lay.format != RASTER_DENSITY; i++) {
         uint64_t am = r->a_mov[i], ab = r->a_blk[i];
+        if (contrast && total)
+            stretch(r->opt, &am, &ab, total);
         if (r->panels > 1 && i % r->pitch >= r->panel_w) {
             const struct rgb *g = &p->colours[p->grid];
             if (r->lay.format == RASTER_GREY8) {

@@ -128,7 +128,7 @@ with tempfile.TemporaryDirectory() as d:
         run("diagram", "--axes", "--init", "random:rho=0.4,seed=1", "-N", n, "--steps", 100,
             "-o", p(f"d{n}.pdf"))
         ws = all_inside(p(f"d{n}.pdf"), f"diagram --axes -N {n}")
-        ticks = [w[0] for w in ws if re.fullmatch(r"[\d.]+[kM]?", w[0]) and w[2] > 60]
+        ticks = [w[0] for w in ws if re.fullmatch(r"\d+[kM]?", w[0]) and w[2] > 60]
         expect(ticks and ticks[-1] == last, f"-N {n}: the last site label is "
                f"{ticks[-1] if ticks else None}, expected {last}")
     run("diagram", "--axes", "--init", "random:rho=0.3,seed=2", "-N", 60, "--steps", 40,
@@ -167,6 +167,37 @@ with tempfile.TemporaryDirectory() as d:
     expect("random model" in text and "min(1" not in text,
            "a random sweep's CSV: plotted without the paper's curve")
 
+    # --contrast on an area-averaged diagram: LO:HI is the plain image's
+    # shares stretched (a reference computed here from its decoded greys);
+    # auto spans nearly the whole range; the figure gets a colour bar.
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from png_decode import png_pixels
+    base = ["diagram", "--init", "random:rho=0.4,seed=1", "-N", 20000, "--steps", 4000,
+            "--width", 200, "--height", 200]
+    run(*base, "-o", p("plain.png"))
+    run(*base, "--contrast", "0.3:0.5", "-o", p("lohi.png"))
+    run(*base, "--contrast", "auto", "-o", p("auto.png"))
+    _, _, plain = png_pixels(p("plain.png"))
+    _, _, lohi = png_pixels(p("lohi.png"))
+    _, _, auto = png_pixels(p("auto.png"))
+    worst = 0
+    for y in range(0, 200, 7):
+        for x in range(0, 200, 7):
+            share = 1 - plain[y][x][0] / 255
+            t = min(1, max(0, (share - 0.3) / 0.2))
+            worst = max(worst, abs(lohi[y][x][0] - 255 * (1 - t)))
+    expect(worst <= 3, f"--contrast 0.3:0.5: a grey {worst} off the stretched plain one")
+    greys = [px[0] for row in auto for px in row]
+    plain_greys = [px[0] for row in plain for px in row]
+    expect(max(plain_greys) - min(plain_greys) < 120 and min(greys) < 20 and max(greys) > 235,
+           f"--contrast auto: plain {min(plain_greys)}..{max(plain_greys)}, "
+           f"stretched {min(greys)}..{max(greys)}")
+    run(*base[:-4], "--axes", "--contrast", "auto", "-o", p("bar.pdf"))
+    text = subprocess.run(["pdftotext", p("bar.pdf"), "-"], capture_output=True, text=True).stdout
+    expect("occupied share" in text and "particle" not in text,
+           "an averaged figure has a colour bar (and no 'particle' swatch)")
+    all_inside(p("bar.pdf"), "the figure with a colour bar")
+
     # Bad values: exit 2, one line, nothing written.
     for args in (["plot", "fundamental", "--size", "0x0", "-o", p("x.png")],
                  ["plot", "fundamental", "--size", "3furlong", "-o", p("x.png")],
@@ -177,7 +208,9 @@ with tempfile.TemporaryDirectory() as d:
                  ["plot", "variational", "--from", p("fd.csv"), "-o", p("x.png")],
                  ["plot", "tracer", "--from", p("fd.csv"), "-o", p("x.png")],
                  ["plot", "fundamental", "--from", p("missing.csv"), "-o", p("x.png")],
-                 ["plot", "fundamental", "--from", p("own.png"), "-o", p("x.png")]):
+                 ["plot", "fundamental", "--from", p("own.png"), "-o", p("x.png")],
+                 ["diagram", "--init", "0101", "--contrast", "0.5:0.2", "-o", p("x.png")],
+                 ["diagram", "--init", "0101", "--contrast", "bright", "-o", p("x.png")]):
         r = run(*args, code=2)
         expect(r.stderr.startswith("jamscope: ") and r.stderr.count("\n") == 1,
                f"{args}: {r.stderr!r}")

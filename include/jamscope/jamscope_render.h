@@ -113,6 +113,10 @@ struct jam_diagram_options {
     int64_t first_site; /* the site of column 0 (a window of the line) */
     uint64_t first_step; /* the step of row 0 (diagram --start) */
     const struct jam_figure_style *figure; /* NULL: the defaults */
+    /* Area-averaged pixels only: the occupied shares contrast_lo..hi drawn
+     * over the whole range from empty to full (shares outside clamped);
+     * lo = hi = 0: as they are. */
+    double contrast_lo, contrast_hi;
 };
 
 void jam_diagram_options_defaults(struct jam_diagram_options *options);

@@ -28,20 +28,24 @@ static const char help[] =
     "                       density: grey level = local density\n"
     "  --grid               lines between cells (at 4 or more pixels a cell)\n"
     "  --density-window R   density style: sites averaged each side (default 4)\n"
+    "  --contrast none|auto|LO:HI  an area-averaged diagram's grey levels: as\n"
+    "                       they are (default), stretched over the shares\n"
+    "                       between the 1st and 99th percentile (auto: the\n"
+    "                       run is simulated twice), or over LO..HI\n"
     "  --zlib-level L       PNG compression 0..9 (default: chosen per image kind)\n"
     "  --axes               a figure for papers (cairo): FILE.pdf, .svg or .png with\n"
     "                       axes in sites and steps, a title, a legend and the\n"
     "                       tracers' world lines as vector paths\n"
     "  --worldlines         with --axes: every particle's world line too (a\n"
     "                       speedy particle's jump is one slanted segment)\n"
-    "  with --axes:\n"
-    CLI_FIGURE_HELP
     "  --threads 1|2        2 (the default on two or more cores): simulate the\n"
     "                       next steps while the previous frames are drawn\n"
+    "  with --axes:\n"
+    CLI_FIGURE_HELP
     "  -h, --help           this text\n";
 
 enum { OPT_SCALE = 4000, OPT_WIDTH, OPT_HEIGHT, OPT_STYLE, OPT_GRID,
-       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES, OPT_WORLDLINES, OPT_THREADS_D };
+       OPT_DENSITY_WINDOW, OPT_ZLIB, OPT_AXES, OPT_WORLDLINES, OPT_THREADS_D, OPT_CONTRAST };
 
 #define SIDE_MAX UINT64_C(0x7fffffff)
 
@@ -51,6 +55,73 @@ static int draw(const struct cli_run *run, struct jam_diagram_options *opts);
 
 
 /* diagram --axes: the figure sink, for PDF, SVG or PNG. */
+/* The shares of the diagram's pixels, counted in 1000 bins. */
+struct shares {
+    uint64_t bins[1001];
+    uint64_t total;
+};
+
+static enum jam_status count_shares(void *ctx, const double *row, size_t count)
+{
+    struct shares *s = ctx;
+    for (size_t i = 0; i < count; i++) {
+        double v = row[i] < 0 ? 0 : row[i] > 1 ? 1 : row[i];
+        s->bins[(size_t)(v * 1000 + 0.5)]++;
+        s->total++;
+    }
+    return JAM_OK;
+}
+
+/* --contrast auto: a first run into the density sink at the size the
+ * diagram is averaged into, then LO..HI = its 1st..99th percentile share.
+ * Diagrams that draw every cell have nothing to stretch. */
+static int auto_contrast(const struct cli_run *run, struct jam_diagram_options *dopt, bool axes)
+{
+    uint64_t frames = run->steps + 1, w, pw, h;
+    unsigned scale = 0;
+    char why[256];
+    size_t rows = run->road ? (size_t)run->rows : 1;
+    if (axes) {
+        /* The figure's own image: at most 2048 a side. */
+        uint64_t across = run->sites * rows + (rows - 1) * JAM_PANEL_GAP;
+        pw = (across < 2048 ? across : 2048) / rows;
+        h = frames < 2048 ? frames : 2048;
+        scale = across <= 2048 && frames <= 2048;
+    } else if (jam_diagram_geometry(dopt, (size_t)run->sites, rows, frames, &w, &pw, &h, &scale,
+                                    why, sizeof why) != JAM_OK) {
+        return cli_fail(CLI_USAGE, run->output, "%s", why);
+    }
+    if (scale)
+        return CLI_OK; /* every cell drawn: black or white, nothing to stretch */
+    struct shares *sh = calloc(1, sizeof *sh);
+    jam_sink *sink = NULL;
+    if (!sh || jam_density_sink_create(pw, h, count_shares, sh, &sink) != JAM_OK) {
+        free(sh);
+        return cli_fail(CLI_FAILED, "diagram", "out of memory");
+    }
+    int rc = cli_stream(run, sink, NULL);
+    jam_sink_destroy(sink);
+    if (rc == CLI_OK && sh->total) {
+        uint64_t lo_at = sh->total / 100, hi_at = sh->total - 1 - sh->total / 100, seen = 0;
+        double lo = -1, hi = 0;
+        for (size_t b = 0; b <= 1000; b++) {
+            seen += sh->bins[b];
+            if (lo < 0 && seen > lo_at)
+                lo = (double)b / 1000;
+            if (seen > hi_at) {
+                hi = (double)b / 1000;
+                break;
+            }
+        }
+        if (hi > lo) {
+            dopt->contrast_lo = lo;
+            dopt->contrast_hi = hi;
+        }
+    }
+    free(sh);
+    return rc;
+}
+
 static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
                   enum cli_format file_format)
 {
@@ -110,6 +181,7 @@ int cmd_diagram(int argc, char **argv)
         { "axes", no_argument, NULL, OPT_AXES },
         { "worldlines", no_argument, NULL, OPT_WORLDLINES },
         { "threads", required_argument, NULL, OPT_THREADS_D },
+        { "contrast", required_argument, NULL, OPT_CONTRAST },
         CLI_FIGURE_LONG_OPTIONS,
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
@@ -117,7 +189,7 @@ int cmd_diagram(int argc, char **argv)
     struct cli_run run;
     struct jam_diagram_options dopt;
     struct jam_figure_style style = { 0 };
-    bool axes = false, styled = false;
+    bool axes = false, styled = false, contrast_auto = false;
     cli_run_defaults(&run);
     jam_diagram_options_defaults(&dopt);
     uint64_t v;
@@ -180,6 +252,23 @@ int cmd_diagram(int argc, char **argv)
             if ((rc = cli_parse_stream_threads(optarg, &run.threads)))
                 return rc;
             break;
+        case OPT_CONTRAST:
+            if (strcmp(optarg, "none") == 0) {
+                contrast_auto = false;
+                dopt.contrast_lo = dopt.contrast_hi = 0;
+            } else if (strcmp(optarg, "auto") == 0) {
+                contrast_auto = true;
+            } else {
+                char *mid, *end;
+                double lo = strtod(optarg, &mid), hi = *mid == ':' ? strtod(mid + 1, &end) : -1;
+                if (*mid != ':' || *end || !(lo >= 0 && lo < hi && hi <= 1))
+                    return cli_fail(CLI_USAGE, "--contrast", "expected none, auto or LO:HI with "
+                                    "0 <= LO < HI <= 1, not '%s'", optarg);
+                contrast_auto = false;
+                dopt.contrast_lo = lo;
+                dopt.contrast_hi = hi;
+            }
+            break;
         default:
             if ((rc = cli_figure_option(opt, optarg, &style)) >= 0) {
                 if (rc != CLI_OK)
@@ -218,6 +307,8 @@ int cmd_diagram(int argc, char **argv)
     if (run.line)
         dopt.first_site = run.first;
     dopt.first_step = run.start;
+    if (rc == CLI_OK && contrast_auto)
+        rc = auto_contrast(&run, &dopt, axes);
     if (axes) {
         if (rc == CLI_OK)
             rc = figure(&run, &dopt, format);
