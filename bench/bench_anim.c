@@ -57,7 +57,8 @@ static double run(struct consumer *c, unsigned w, unsigned h, size_t n, size_t k
     size_t words = k * jam_road_stride(a);
     uint64_t *f = calloc(words, 8), *l = calloc(words, 8), *r = calloc(words, 8);
     struct jam_road_moves mv = { f, l, r };
-    struct jam_anim_options o = { w, h, substeps, "road2d", false, backend };
+    struct jam_anim_options o = { .width = w, .height = h, .substeps = substeps,
+                                  .title = "road2d", .backend = backend };
     jam_sink *sink;
     jam_gl_sink_create(&o, take, c, &sink);
     struct jam_sink_info info = { n, (uint64_t)steps + 1, 0, k };

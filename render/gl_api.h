@@ -42,6 +42,7 @@
     X(LinkProgram) \
     X(PixelStorei) \
     X(ReadPixels) \
+    X(Scissor) \
     X(ShaderSource) \
     X(TexImage2D) \
     X(TexParameteri) \

@@ -48,8 +48,15 @@ struct gl_sink {
     float *from, *to;
     struct instance *inst; /* the cars' colours, then this image's instances */
     size_t cars, cap;
-    float road_px[4];  /* x0, y0, x1, y1 in pixels (GL: y up) */
+    float road_px[4];  /* x0, y0, x1, y1 in pixels (GL: y up): the first line */
     float cell_px;
+    /* The strip's view: `lines` bands of `per_line` sites, band l at
+     * road_px moved down by l * band_step pixels; the sites from `start`. */
+    unsigned lines;
+    size_t span, per_line;
+    float band_step;
+    double start;
+    bool started;
     float ring[3], ring_lane; /* ring view: centre, outer radius, row width */
     cairo_surface_t *caption;
     unsigned caption_h;
@@ -197,14 +204,26 @@ static enum jam_status gl_begin(jam_sink *base, const struct jam_sink_info *info
     if (!s->car_prog || !s->road_prog || !s->cap_prog)
         return base->status;
 
-    /* Layout: the caption band on top, the road centred below it. */
+    /* Layout: the caption band on top, the road centred below it: `lines`
+     * bands of the span's sites, a third of a band apart.  Rows about a
+     * car and a half wide, so cars keep a car's proportions. */
     s->caption_h = h / 10 < 18 ? 18 : h / 10;
+    s->span = s->opt.span && s->opt.span < s->sites ? (size_t)s->opt.span : s->sites;
+    s->lines = s->opt.ring_view || !s->opt.lines ? 1 : s->opt.lines;
+    if (s->lines > s->span)
+        s->lines = (unsigned)s->span;
+    s->per_line = (s->span + s->lines - 1) / s->lines;
     float margin = 8, avail_h = (float)(h - s->caption_h) - 2 * margin;
-    s->cell_px = ((float)w - 2 * margin) / (float)s->sites;
-    float lane = s->cell_px * 3.0f < 8 ? 8 : s->cell_px * 3.0f;
-    if (lane * (float)s->rows > avail_h)
-        lane = avail_h / (float)s->rows;
-    float road_h = lane * (float)s->rows, y0 = ((float)(h - s->caption_h) - road_h) / 2;
+    s->cell_px = ((float)w - 2 * margin) / (float)s->per_line;
+    float lane = s->cell_px * 0.9f < 8 ? 8 : s->cell_px * 0.9f;
+    float bands = (float)s->lines * (float)s->rows + (float)(s->lines - 1) * 0.6f;
+    if (lane * bands > avail_h)
+        lane = avail_h / bands;
+    float road_h = lane * (float)s->rows;
+    s->band_step = road_h + 0.6f * lane;
+    float total = road_h + s->band_step * (float)(s->lines - 1);
+    /* GL's y grows upwards: the first line is the top one. */
+    float y0 = ((float)(h - s->caption_h) + total) / 2 - road_h;
     s->road_px[0] = margin;
     s->road_px[1] = y0;
     s->road_px[2] = (float)w - margin;
@@ -241,9 +260,14 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, s->caption_h * 0.55);
-    char text[160];
-    snprintf(text, sizeof text, "%s    t = %llu    rho = %.3f    v = %.3f",
-             s->opt.title ? s->opt.title : "", (unsigned long long)t, rho, v);
+    char text[200], view[64] = "";
+    if (s->span < s->sites) {
+        long long a = (long long)floor(s->start);
+        snprintf(view, sizeof view, "    sites %lld..%lld of %zu", a,
+                 (long long)((a + (long long)s->span - 1) % (long long)s->sites), s->sites);
+    }
+    snprintf(text, sizeof text, "%s    t = %llu    \xcf\x81 = %.3f    v = %.3f%s",
+             s->opt.title ? s->opt.title : "", (unsigned long long)t, rho, v, view);
     cairo_text_extents_t e;
     cairo_text_extents(cr, text, &e);
     if (e.x_advance > s->opt.width - 20.0) /* narrow frames: smaller text */
@@ -286,14 +310,23 @@ static bool add_car(struct gl_sink *s, float x, float y, float tx, float ty, str
     return true;
 }
 
+/* The pixel rectangle of line l (GL's y up: line 0 on top). */
+static void line_rect(const struct gl_sink *s, unsigned l, float band[4])
+{
+    band[0] = s->road_px[0];
+    band[1] = s->road_px[1] - s->band_step * (float)l;
+    band[2] = s->road_px[2];
+    band[3] = s->road_px[3] - s->band_step * (float)l;
+}
+
 static enum jam_status render(struct gl_sink *s, float a)
 {
     const unsigned w = s->opt.width, h = s->opt.height;
     s->api.Viewport(0, 0, (GLsizei)w, (GLsizei)h);
     s->api.Disable(GL_BLEND);
     s->api.UseProgram(s->road_prog);
-    s->api.Uniform2f(s->road_u.cells, (float)s->sites, (float)s->rows);
-    s->api.Uniform4fv(s->road_u.area_px, 1, s->road_px);
+    s->api.Uniform2f(s->road_u.cells, (float)(s->opt.ring_view ? s->sites : s->per_line),
+                     (float)s->rows);
     s->api.Uniform1f(s->road_u.cell_px, s->cell_px);
     s->api.Uniform1i(s->road_u.ring_view, s->opt.ring_view);
     s->api.Uniform3fv(s->road_u.ring, 1, s->ring);
@@ -305,33 +338,32 @@ static enum jam_status render(struct gl_sink *s, float a)
     s->api.VertexAttribDivisor(0, 0);
     s->api.DisableVertexAttribArray(1);
     s->api.DisableVertexAttribArray(2);
-    s->api.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-
-    /* Cars eased from site to target: smoothstep. */
-    float e = a * a * (3 - 2 * a), n = (float)s->sites;
-    size_t count = 0;
-    for (size_t i = 0; i < s->cars; i++) {
-        float x = s->from[2 * i] + (s->to[2 * i] - s->from[2 * i]) * e;
-        float y = s->from[2 * i + 1] + (s->to[2 * i + 1] - s->from[2 * i + 1]) * e;
-        x = fmodf(fmodf(x, n) + n, n);
-        struct instance c = s->inst[i];
-        c.x = x;
-        c.y = y;
-        s->inst[s->cars + count++] = c; /* the car ... */
-        c.x = x - n;
-        if (!s->opt.ring_view)
-            s->inst[s->cars + count++] = c; /* ... and its copy across the edge */
+    /* One road a line: the paper's colour fills the rest. */
+    for (unsigned l = 0; l < s->lines; l++) {
+        float band[4];
+        line_rect(s, l, band);
+        s->api.Uniform4fv(s->road_u.area_px, 1, band);
+        if (l > 0) {
+            s->api.Enable(GL_SCISSOR_TEST);
+            s->api.Scissor(0, (GLint)(band[1] - 3), (GLsizei)w,
+                           (GLsizei)(band[3] - band[1] + 6));
+        }
+        s->api.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        s->api.Disable(GL_SCISSOR_TEST);
     }
+
     s->api.Enable(GL_BLEND);
     /* Colour blends over the road; the frame stays opaque. */
     s->api.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     s->api.UseProgram(s->car_prog);
-    float ndc[4] = { s->road_px[0] / (float)w * 2 - 1, s->road_px[1] / (float)h * 2 - 1,
-                     s->road_px[2] / (float)w * 2 - 1, s->road_px[3] / (float)h * 2 - 1 };
+    const float n = (float)s->sites;
     float lane_px = (s->road_px[3] - s->road_px[1]) / (float)s->rows;
-    s->api.Uniform2f(s->car_u.cells, n, (float)s->rows);
-    s->api.Uniform4fv(s->car_u.area, 1, ndc);
-    s->api.Uniform2f(s->car_u.car_size, 0.82f, 0.62f);
+    /* A car 0.82 of a cell long and at most 0.45 of that wide (a car's
+     * proportions), in a row a little narrower than a cell is long. */
+    float wide = 0.82f * 0.45f * s->cell_px / lane_px;
+    wide = wide < 0.62f ? wide : 0.62f;
+    s->api.Uniform2f(s->car_u.cells, s->opt.ring_view ? n : (float)s->per_line, (float)s->rows);
+    s->api.Uniform2f(s->car_u.car_size, 0.82f, s->opt.ring_view ? 0.62f : wide);
     s->api.Uniform1i(s->car_u.ring_view, s->opt.ring_view);
     s->api.Uniform2f(s->car_u.viewport, (float)w, (float)h);
     s->api.Uniform3fv(s->car_u.ring, 1, s->ring);
@@ -343,24 +375,61 @@ static enum jam_status render(struct gl_sink *s, float a)
         s->api.Uniform2f(s->car_u.car_pixels,
                     6.2831853f * mid / n * 0.82f, s->ring_lane * 0.62f);
     } else {
-        s->api.Uniform2f(s->car_u.car_pixels, s->cell_px * 0.82f,
-                    lane_px * 0.62f);
+        s->api.Uniform2f(s->car_u.car_pixels, s->cell_px * 0.82f, lane_px * wide);
     }
-    s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
-    s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
-                 s->inst + s->cars, GL_STREAM_DRAW);
-    s->api.EnableVertexAttribArray(1);
-    s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-    s->api.VertexAttribDivisor(1, 1);
-    s->api.EnableVertexAttribArray(2);
-    s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
-                          (void *)(2 * sizeof(float)));
-    s->api.VertexAttribDivisor(2, 1);
-    s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
-    s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
-    s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
-    s->api.DisableVertexAttribArray(1);
-    s->api.DisableVertexAttribArray(2);
+    /* Cars eased from site to target (smoothstep), each line the cars of
+     * its stretch of the view: a car across a line's end is drawn at both
+     * ends, clipped to each. */
+    float e = a * a * (3 - 2 * a);
+    for (unsigned l = 0; l < s->lines; l++) {
+        size_t count = 0;
+        const float first = (float)l * (float)s->per_line;
+        for (size_t i = 0; i < s->cars; i++) {
+            float x = s->from[2 * i] + (s->to[2 * i] - s->from[2 * i]) * e;
+            float y = s->from[2 * i + 1] + (s->to[2 * i + 1] - s->from[2 * i + 1]) * e;
+            float rel = fmodf(fmodf(x - (float)s->start, n) + n, n);
+            struct instance c = s->inst[i];
+            c.y = y;
+            if (s->opt.ring_view) {
+                c.x = rel;
+                s->inst[s->cars + count++] = c;
+                continue;
+            }
+            /* The car, and its copy a ring's length back (the wrap). */
+            for (int copy = 0; copy < 2; copy++) {
+                float xl = rel - (copy ? n : 0) - first;
+                if (xl > -1 && xl < (float)s->per_line &&
+                    (l + 1 < s->lines || rel - (copy ? n : 0) < (float)s->span))
+                    c.x = xl, s->inst[s->cars + count++] = c;
+            }
+        }
+        float band[4];
+        line_rect(s, l, band);
+        float ndc[4] = { band[0] / (float)w * 2 - 1, band[1] / (float)h * 2 - 1,
+                         band[2] / (float)w * 2 - 1, band[3] / (float)h * 2 - 1 };
+        s->api.Uniform4fv(s->car_u.area, 1, ndc);
+        if (s->lines > 1 || s->span < s->sites) {
+            s->api.Enable(GL_SCISSOR_TEST);
+            s->api.Scissor((GLint)band[0], (GLint)band[1] - 2, (GLsizei)(band[2] - band[0]),
+                           (GLsizei)(band[3] - band[1]) + 4);
+        }
+        s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+        s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
+                          s->inst + s->cars, GL_STREAM_DRAW);
+        s->api.EnableVertexAttribArray(1);
+        s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+        s->api.VertexAttribDivisor(1, 1);
+        s->api.EnableVertexAttribArray(2);
+        s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+                                   (void *)(2 * sizeof(float)));
+        s->api.VertexAttribDivisor(2, 1);
+        s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+        s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+        s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);
+        s->api.DisableVertexAttribArray(1);
+        s->api.DisableVertexAttribArray(2);
+        s->api.Disable(GL_SCISSOR_TEST);
+    }
 
     /* The caption band on top. */
     s->api.UseProgram(s->cap_prog);
@@ -379,6 +448,55 @@ static enum jam_status render(struct gl_sink *s, float a)
         memcpy(s->flipped + (size_t)y * w * 4, s->buffer + (size_t)(h - 1 - y) * w * 4,
                (size_t)w * 4);
     return s->fn(s->ctx, s->flipped, w, h);
+}
+
+/* The middle of the longest run of occupied sites of row 0 (round the
+ * ring), or -1 on an empty or full row. */
+static double longest_jam(const struct jam_frame *f, size_t n)
+{
+    size_t best = 0, best_end = 0, run = 0, first_run = 0;
+    bool all = true;
+    for (size_t x = 0; x < n; x++) {
+        if (frame_bit(f->occupied, x)) {
+            run++;
+        } else {
+            all = false;
+            if (run == x)
+                first_run = run; /* the run that starts at site 0 */
+            run = 0;
+        }
+        if (run > best) {
+            best = run;
+            best_end = x;
+        }
+    }
+    if (all || best == 0)
+        return -1;
+    if (run && run + first_run > best) /* the last run goes on round the wrap */
+        return fmod((double)(n - run) + (double)(run + first_run) / 2, (double)n);
+    return (double)best_end - (double)(best - 1) / 2;
+}
+
+/* Where the view starts: fixed at site 0, or round what it follows,
+ * eased a quarter of the way each step so the picture does not jump. */
+static void follow(struct gl_sink *s, const struct jam_frame *f)
+{
+    const double n = (double)s->sites, half = (double)s->span / 2;
+    double centre = -1;
+    if (s->opt.follow == JAM_FOLLOW_TRACER && f->tracer_count)
+        centre = (double)f->tracers[0].y + 0.5;
+    else if (s->opt.follow == JAM_FOLLOW_JAM)
+        centre = longest_jam(f, s->sites) + 0.5;
+    if (centre < 0)
+        return;
+    double target = fmod(centre - half + n, n);
+    if (!s->started) {
+        s->start = target;
+        s->started = true;
+        return;
+    }
+    double d = fmod(target - s->start + 1.5 * n, n) - n / 2; /* the short way round */
+    s->start = fmod(s->start + (s->opt.follow == JAM_FOLLOW_TRACER ? d : d / 4) + n, n);
 }
 
 static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
@@ -422,6 +540,7 @@ static enum jam_status gl_frame(jam_sink *base, const struct jam_frame *f)
         if (!add_car(s, x, -0.0f, to, 0.0f, jam_tracer_colours[i % TRACER_COLOURS]))
             return jam_sink_fail(base, JAM_ENOMEM, "out of memory");
     }
+    follow(s, f);
     set_caption(s, f->t, (double)m / ((double)n * (double)s->rows), jam_frame_velocity(f));
     unsigned images = last ? 1 : s->opt.substeps;
     for (unsigned k = 0; k < images; k++) {

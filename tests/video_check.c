@@ -145,11 +145,36 @@ int main(int argc, char **argv)
            "the last frame's time is (frames - 1) / fps");
     if (first_png && last_png && count) {
         double d0 = difference(first_png, pw, first, w, h), d1 = difference(last_png, lw, rgba, w, h);
-        /* And a wrong frame is far off: the first against the last. */
-        double cross = difference(first_png, pw, rgba, w, h);
-        printf("mean |difference|: first %.2f, last %.2f (first PNG against last frame %.2f)\n",
-               d0, d1, cross);
-        expect(d0 < 4 && d1 < 4 && cross > 2 * d1, "the first and last frames are the GL frames");
+        /* Where the two PNGs differ (the cars that moved), the last frame
+         * must be the last PNG and not the first: a lossy codec blurs
+         * edges, it does not move cars. */
+        double right = 0, wrong = 0;
+        size_t moved = 0;
+        for (unsigned y = 0; y < h; y++)
+            for (unsigned x = 0; x < w; x++) {
+                const uint8_t *a = first_png + ((size_t)y * pw + x) * 4,
+                              *b = last_png + ((size_t)y * lw + x) * 4,
+                              *v = rgba + ((size_t)y * w + x) * 4;
+                int gap = 0;
+                for (int c = 0; c < 3; c++)
+                    gap = abs(a[c] - b[c]) > gap ? abs(a[c] - b[c]) : gap;
+                if (gap < 60)
+                    continue;
+                moved++;
+                for (int c = 0; c < 3; c++) {
+                    right += abs(v[c] - b[c]);
+                    wrong += abs(v[c] - a[c]);
+                }
+            }
+        if (moved) {
+            right /= 3.0 * (double)moved;
+            wrong /= 3.0 * (double)moved;
+        }
+        printf("mean |difference|: first %.2f, last %.2f; on the %zu pixels that changed, the "
+               "last frame is %.1f from the last PNG, %.1f from the first\n", d0, d1, moved,
+               right, wrong);
+        expect(d0 < 4 && d1 < 4, "the first and last frames are the GL frames");
+        expect(moved > 50 && right < wrong / 2, "the last frame is the last image, not the first");
     }
     free(rgba);
     free(first);

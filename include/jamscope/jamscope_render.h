@@ -269,6 +269,13 @@ struct jam_anim_options {
     const char *title;       /* the caption's first words: the model */
     bool ring_view;          /* an annulus per row instead of the strip */
     enum jam_gl_backend { JAM_GL_OSMESA, JAM_GL_EGL } backend;
+    /* The strip's views of a long ring: `lines` strips one under the other,
+     * each the next stretch of sites (0 or 1: one); `span` sites shown (0:
+     * all of them), from the first or round what `follow` follows (tracer
+     * 0, or the longest jam of row 0). */
+    unsigned lines;
+    uint64_t span;
+    enum jam_follow { JAM_FOLLOW_NONE, JAM_FOLLOW_TRACER, JAM_FOLLOW_JAM } follow;
 };
 
 /* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */

@@ -33,6 +33,12 @@ static const char help[] =
     "  --substeps S         images per model step (default 4)\n"
     "  --view strip|ring    the road as a straight band (default) or bent into\n"
     "                       an annulus, one ring per row (row 0 outermost)\n"
+    "  --lines L            strip: a long ring as L strips one under the other,\n"
+    "                       each the next N/L sites\n"
+    "  --span S             strip: show S sites (with --follow, round what it\n"
+    "                       follows; else sites 0..S-1)\n"
+    "  --follow jam|tracer  strip: the shown sites follow the longest jam of\n"
+    "                       row 0, or the first tracer\n"
     "  --gl osmesa|egl      the OpenGL backend: OSMesa (default) or EGL's\n"
     "                       surfaceless platform (Mesa 25.1 dropped OSMesa)\n"
     "  --threads 1|2        2 (the default on two or more cores): simulate the\n"
@@ -43,7 +49,8 @@ static const char help[] =
  * below GIF's 65535. */
 #define FRAME_SIDE_MAX 8192u
 
-enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD };
+enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD,
+       OPT_LINES, OPT_SPAN, OPT_FOLLOW };
 
 #if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Where the images go. */
@@ -160,6 +167,9 @@ int cmd_animate(int argc, char **argv)
         { "gl", required_argument, NULL, OPT_GL },
         { "threads", required_argument, NULL, OPT_THREADS_A },
         { "hold", required_argument, NULL, OPT_HOLD },
+        { "lines", required_argument, NULL, OPT_LINES },
+        { "span", required_argument, NULL, OPT_SPAN },
+        { "follow", required_argument, NULL, OPT_FOLLOW },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -226,6 +236,28 @@ int cmd_animate(int argc, char **argv)
             if ((rc = cli_parse_stream_threads(optarg, &run.threads)))
                 return rc;
             break;
+        case OPT_LINES:
+            if ((rc = cli_parse_u64("--lines", optarg, 64, &v)))
+                return rc;
+            if (v == 0)
+                return cli_fail(CLI_USAGE, "--lines", "at least 1");
+            ao.lines = (unsigned)v;
+            break;
+        case OPT_SPAN:
+            if ((rc = cli_parse_u64("--span", optarg, UINT64_MAX, &ao.span)))
+                return rc;
+            if (ao.span == 0)
+                return cli_fail(CLI_USAGE, "--span", "at least 1 site");
+            break;
+        case OPT_FOLLOW:
+            if (strcmp(optarg, "jam") == 0)
+                ao.follow = JAM_FOLLOW_JAM;
+            else if (strcmp(optarg, "tracer") == 0)
+                ao.follow = JAM_FOLLOW_TRACER;
+            else
+                return cli_fail(CLI_USAGE, "--follow", "unknown '%s' (expected jam or tracer)",
+                                optarg);
+            break;
         case OPT_HOLD: {
             char *stop;
             hold = strtod(optarg, &stop);
@@ -264,9 +296,17 @@ int cmd_animate(int argc, char **argv)
         return cli_fail(CLI_USAGE, run.output, "this jamscope was built without FFmpeg's "
                         "libraries (libavcodec-dev, libavformat-dev, libswscale-dev)");
 #endif
+    if (ao.ring_view && (ao.lines > 1 || ao.span || ao.follow))
+        return cli_fail(CLI_USAGE, "--view", "--lines, --span and --follow are the strip's");
+    if (ao.follow && !ao.span)
+        return cli_fail(CLI_USAGE, "--follow", "give the sites to show with --span S");
     if ((rc = cli_run_finish(&run, 3)) != CLI_OK) {
         cli_run_release(&run);
         return rc;
+    }
+    if (ao.follow == JAM_FOLLOW_TRACER && !run.tracers) {
+        cli_run_release(&run);
+        return cli_fail(CLI_USAGE, "--follow", "there is no tracer to follow: add --tracer");
     }
 #if !JAM_HAS_OSMESA || !JAM_HAS_GIF
     cli_run_release(&run);
