@@ -31,8 +31,8 @@ endif
 if osmesa_dep.found() and gif_dep.found() and png_dep.found()
   test_anim = executable('test_anim', 'test_anim.c', dependencies : [png_dep, gif_dep, oracle_dep])
   test('animate', test_anim, args : [jamscope_exe], suite : 'cli', timeout : 300)
-  test('animate-views', python, args : [files('test_anim_views.py'), jamscope_exe],
-       suite : 'cli', timeout : 300)
+  test('animate-views', find_program('python3'),
+       args : [files('test_anim_views.py'), jamscope_exe], suite : 'cli', timeout : 300)
   # EGL's driver is dlopen'ed and unloaded: LeakSanitizer cannot name what
   # it keeps, so leak checking is off for this one test.
   test('animate-egl', test_anim, args : [jamscope_exe, 'egl'], suite : 'cli', timeout : 300,
