@@ -31,8 +31,13 @@ foreach d : video_deps
   video_found = video_found and d.found()
 endforeach
 if video_found
-  render_sources += files('video_writer.c')
-  render_deps += video_deps
+  # Headers only, opened on first use (video_loader.h says why); sanitizer
+  # builds link them.
+  render_sources += files('video_loader.c', 'video_writer.c')
+  foreach d : video_deps
+    render_deps += get_option('b_sanitize') != 'none' ? d : d.partial_dependency(compile_args : true, includes : true)
+  endforeach
+  render_deps += dependency('dl')
 endif
 if gif_dep.found()
   render_sources += files('gif_writer.c')
@@ -67,6 +72,7 @@ render_c_args = [
   '-DJAM_RENDER_GL=' + (gl_built ? '1' : '0'),
   '-DJAM_RENDER_GIF=' + (gif_dep.found() ? '1' : '0'),
   '-DJAM_RENDER_VIDEO=' + (video_found ? '1' : '0'),
+  '-DJAM_VIDEO_LINKED=' + (video_found and get_option('b_sanitize') != 'none' ? '1' : '0'),
   '-DJAM_GL_LINKED=' + (gl_built and gl_linked ? '1' : '0'),
 ]
 

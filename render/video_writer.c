@@ -10,15 +10,15 @@
  * row is left out.
  */
 #include <errno.h>
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "jamscope_render.h"
+#include "video_loader.h"
+
+/* The libraries' entry points, loaded by the first jam_video_create. */
+static const struct av_fns *av;
 
 #define IO_BUFFER 65536
 
@@ -61,7 +61,7 @@ static enum jam_status fail(struct jam_video *v, const char *what, int err)
 {
     char msg[96] = "";
     if (err)
-        av_strerror(err, msg, sizeof msg);
+        av->av_strerror(err, msg, sizeof msg);
     snprintf(v->error, sizeof v->error, "%s%s%s", what, msg[0] ? ": " : "", msg);
     v->failed = true;
     return JAM_EIO;
@@ -75,14 +75,14 @@ const char *jam_video_error(const jam_video *v)
 static void video_free(struct jam_video *v)
 {
     if (v->fmt && v->fmt->pb) {
-        av_freep(&v->fmt->pb->buffer);
-        avio_context_free(&v->fmt->pb);
+        av->av_freep(&v->fmt->pb->buffer);
+        av->avio_context_free(&v->fmt->pb);
     }
-    avformat_free_context(v->fmt);
-    avcodec_free_context(&v->enc);
-    av_frame_free(&v->frame);
-    av_packet_free(&v->pkt);
-    sws_freeContext(v->sws);
+    av->avformat_free_context(v->fmt);
+    av->avcodec_free_context(&v->enc);
+    av->av_frame_free(&v->frame);
+    av->av_packet_free(&v->pkt);
+    av->sws_freeContext(v->sws);
     free(v);
 }
 
@@ -90,14 +90,14 @@ static void video_free(struct jam_video *v)
 static enum jam_status drain(struct jam_video *v)
 {
     for (;;) {
-        int r = avcodec_receive_packet(v->enc, v->pkt);
+        int r = av->avcodec_receive_packet(v->enc, v->pkt);
         if (r == AVERROR(EAGAIN) || r == AVERROR_EOF)
             return JAM_OK;
         if (r < 0)
             return fail(v, "encoding failed", r);
-        av_packet_rescale_ts(v->pkt, v->enc->time_base, v->stream->time_base);
+        av->av_packet_rescale_ts(v->pkt, v->enc->time_base, v->stream->time_base);
         v->pkt->stream_index = v->stream->index;
-        r = av_interleaved_write_frame(v->fmt, v->pkt);
+        r = av->av_interleaved_write_frame(v->fmt, v->pkt);
         if (r < 0)
             return fail(v, "writing the video failed", r);
     }
@@ -112,9 +112,15 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
         snprintf(why, why_len, "a video needs at least 2 x 2 pixels and 1 frame a second");
         return JAM_ERANGE;
     }
+    char loaded[256];
+    if (!av && !(av = jam_av_load(loaded, sizeof loaded))) {
+        if (why)
+            snprintf(why, why_len, "%s", loaded);
+        return JAM_ENOTSUP;
+    }
     /* The libraries' own log lines would break the one-line errors: what
      * fails comes back through why[]. */
-    av_log_set_level(AV_LOG_QUIET);
+    av->av_log_set_level(AV_LOG_QUIET);
     struct jam_video *v = calloc(1, sizeof *v);
     if (!v)
         return JAM_ENOMEM;
@@ -123,8 +129,8 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
     v->height = height;
     const bool mp4 = kind == JAM_VIDEO_MP4;
     const char *codec_name = mp4 ? "libx264" : "libvpx-vp9";
-    const AVCodec *codec = avcodec_find_encoder_by_name(codec_name);
-    int r = avformat_alloc_output_context2(&v->fmt, NULL, mp4 ? "mp4" : "webm", NULL);
+    const AVCodec *codec = av->avcodec_find_encoder_by_name(codec_name);
+    int r = av->avformat_alloc_output_context2(&v->fmt, NULL, mp4 ? "mp4" : "webm", NULL);
     enum jam_status st = JAM_EIO;
     if (!codec) {
         snprintf(v->error, sizeof v->error, "this libavcodec has no %s encoder", codec_name);
@@ -136,22 +142,22 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
     }
     /* The container writes through the caller's FILE. */
     bool seekable = fseeko(fp, 0, SEEK_CUR) == 0;
-    uint8_t *buffer = av_malloc(IO_BUFFER);
-    v->fmt->pb = buffer ? avio_alloc_context(buffer, IO_BUFFER, 1, v, NULL, write_packet,
+    uint8_t *buffer = av->av_malloc(IO_BUFFER);
+    v->fmt->pb = buffer ? av->avio_alloc_context(buffer, IO_BUFFER, 1, v, NULL, write_packet,
                                              seekable ? seek_packet : NULL)
                         : NULL;
     if (!v->fmt->pb) {
-        av_free(buffer);
+        av->av_free(buffer);
         st = JAM_ENOMEM;
         goto failed;
     }
     v->fmt->pb->seekable = seekable ? AVIO_SEEKABLE_NORMAL : 0;
     v->fmt->flags |= AVFMT_FLAG_BITEXACT; /* no library versions in the file */
 
-    v->enc = avcodec_alloc_context3(codec);
-    v->stream = avformat_new_stream(v->fmt, NULL);
-    v->frame = av_frame_alloc();
-    v->pkt = av_packet_alloc();
+    v->enc = av->avcodec_alloc_context3(codec);
+    v->stream = av->avformat_new_stream(v->fmt, NULL);
+    v->frame = av->av_frame_alloc();
+    v->pkt = av->av_packet_alloc();
     if (!v->enc || !v->stream || !v->frame || !v->pkt) {
         st = JAM_ENOMEM;
         goto failed;
@@ -174,32 +180,32 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
     if (mp4) {
         /* Flat colours and sharp edges: a quality that keeps them, at a
          * speed that keeps up with the drawing. */
-        av_dict_set(&opts, "preset", "veryfast", 0);
-        av_dict_set(&opts, "crf", "20", 0);
-        av_dict_set(&opts, "tune", "animation", 0);
+        av->av_dict_set(&opts, "preset", "veryfast", 0);
+        av->av_dict_set(&opts, "crf", "20", 0);
+        av->av_dict_set(&opts, "tune", "animation", 0);
     } else {
-        av_dict_set(&opts, "deadline", "realtime", 0);
-        av_dict_set(&opts, "cpu-used", "8", 0);
-        av_dict_set(&opts, "crf", "30", 0);
-        av_dict_set(&opts, "b", "0", 0);
-        av_dict_set(&opts, "row-mt", "1", 0);
+        av->av_dict_set(&opts, "deadline", "realtime", 0);
+        av->av_dict_set(&opts, "cpu-used", "8", 0);
+        av->av_dict_set(&opts, "crf", "30", 0);
+        av->av_dict_set(&opts, "b", "0", 0);
+        av->av_dict_set(&opts, "row-mt", "1", 0);
     }
-    r = avcodec_open2(v->enc, codec, &opts);
-    av_dict_free(&opts);
+    r = av->avcodec_open2(v->enc, codec, &opts);
+    av->av_dict_free(&opts);
     if (r < 0) {
         fail(v, "cannot open the encoder", r);
         goto failed;
     }
-    r = avcodec_parameters_from_context(v->stream->codecpar, v->enc);
+    r = av->avcodec_parameters_from_context(v->stream->codecpar, v->enc);
     v->stream->time_base = v->enc->time_base;
     v->stream->avg_frame_rate = v->enc->framerate;
     v->stream->r_frame_rate = v->enc->framerate;
     AVDictionary *mux = NULL;
     if (mp4 && !seekable)
-        av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov", 0);
+        av->av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov", 0);
     if (r >= 0)
-        r = avformat_write_header(v->fmt, &mux);
-    av_dict_free(&mux);
+        r = av->avformat_write_header(v->fmt, &mux);
+    av->av_dict_free(&mux);
     if (r < 0) {
         fail(v, "cannot start the video", r);
         goto failed;
@@ -208,19 +214,19 @@ enum jam_status jam_video_create(FILE *fp, enum jam_video_kind kind, unsigned wi
     v->frame->format = v->enc->pix_fmt;
     v->frame->width = v->enc->width;
     v->frame->height = v->enc->height;
-    if (av_frame_get_buffer(v->frame, 0) < 0) {
+    if (av->av_frame_get_buffer(v->frame, 0) < 0) {
         st = JAM_ENOMEM;
         goto failed;
     }
-    v->sws = sws_getContext(v->enc->width, v->enc->height, AV_PIX_FMT_RGBA, v->enc->width,
+    v->sws = av->sws_getContext(v->enc->width, v->enc->height, AV_PIX_FMT_RGBA, v->enc->width,
                             v->enc->height, AV_PIX_FMT_YUV420P,
                             SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, NULL, NULL, NULL);
     if (!v->sws) {
         st = JAM_ENOMEM;
         goto failed;
     }
-    sws_setColorspaceDetails(v->sws, sws_getCoefficients(SWS_CS_DEFAULT), 1,
-                             sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
+    av->sws_setColorspaceDetails(v->sws, av->sws_getCoefficients(SWS_CS_DEFAULT), 1,
+                             av->sws_getCoefficients(SWS_CS_ITU709), 0, 0, 1 << 16, 1 << 16);
     *out = v;
     return JAM_OK;
 failed:
@@ -234,14 +240,14 @@ enum jam_status jam_video_add(jam_video *v, const uint8_t *rgba)
 {
     if (v->failed)
         return JAM_EIO;
-    int r = av_frame_make_writable(v->frame);
+    int r = av->av_frame_make_writable(v->frame);
     if (r < 0)
         return fail(v, "no frame to write", r);
     const uint8_t *src[1] = { rgba };
     const int stride[1] = { (int)v->width * 4 };
-    sws_scale(v->sws, src, stride, 0, v->enc->height, v->frame->data, v->frame->linesize);
+    av->sws_scale(v->sws, src, stride, 0, v->enc->height, v->frame->data, v->frame->linesize);
     v->frame->pts = v->next_pts++;
-    r = avcodec_send_frame(v->enc, v->frame);
+    r = av->avcodec_send_frame(v->enc, v->frame);
     if (r < 0)
         return fail(v, "encoding failed", r);
     return drain(v);
@@ -253,16 +259,16 @@ enum jam_status jam_video_finish(jam_video *v, char *why, size_t why_len)
 {
     enum jam_status st = v->failed ? JAM_EIO : JAM_OK;
     if (st == JAM_OK) {
-        int r = avcodec_send_frame(v->enc, NULL);
+        int r = av->avcodec_send_frame(v->enc, NULL);
         st = r < 0 ? fail(v, "encoding failed", r) : drain(v);
     }
     if (st == JAM_OK && v->header) {
-        int r = av_write_trailer(v->fmt);
+        int r = av->av_write_trailer(v->fmt);
         if (r < 0)
             st = fail(v, "finishing the video failed", r);
     }
     if (st == JAM_OK) {
-        avio_flush(v->fmt->pb);
+        av->avio_flush(v->fmt->pb);
         if (v->write_errno || fflush(v->fp) != 0 || ferror(v->fp))
             st = fail(v, "write failed", 0);
     }

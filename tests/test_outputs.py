@@ -283,7 +283,8 @@ def formats(d):
     run("sweep", "-N", "20", "--densities", "0.2:0.8:0.3", "-o", f"{d}/s.json", code=2)
     run("plot", "fundamental", "-N", "20", "-o", f"{d}/p.gif", code=2)
     run("animate", "--init", LIT, "-o", f"{d}/a.png", code=2)  # PNG frames need a pattern
-    run("animate", "--init", LIT, "-o", f"{d}/a.mp4", code=2)
+    run("animate", "--init", LIT, "-o", f"{d}/a.mkv", code=2)
+    run("diagram", "--init", LIT, "-o", f"{d}/d.mp4", code=2)  # a video is an animation's
     unchanged_but(d, before, set(), "refused formats")
 
     # The extension decides, --format for names that say none.

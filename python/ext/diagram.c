@@ -293,10 +293,13 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }
 
-/* ---- animations: GL images into a GIF ---- */
+/* ---- animations: GL images into a GIF or a video ---- */
 
 struct gif_images {
     jam_gif *gif;
+    jam_video *video;
+    uint8_t *last;  /* the last image, for the hold */
+    size_t bytes;
     char why[200];
 };
 
@@ -306,23 +309,33 @@ static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned width
     (void)width;
     (void)height;
     struct gif_images *im = ctx;
-    enum jam_status st = jam_gif_add(im->gif, rgba);
+    if (im->last)
+        memcpy(im->last, rgba, im->bytes);
+    enum jam_status st = im->video ? jam_video_add(im->video, rgba) : jam_gif_add(im->gif, rgba);
     if (st != JAM_OK)
-        snprintf(im->why, sizeof im->why, "write failed: %s", jam_gif_error(im->gif));
+        snprintf(im->why, sizeof im->why, "write failed: %s",
+                 im->video ? jam_video_error(im->video) : jam_gif_error(im->gif));
     return st;
 }
 
 PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
-                              "gl", "title", NULL };
+                              "gl", "title", "format", "hold", NULL };
     int fd;
     unsigned long long steps;
     unsigned width = 960, height = 540, substeps = 4, fps = 25;
-    const char *view = "strip", *gl = "osmesa", *title = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$IIIIssz", kwlist, &fd, &steps, &width,
-                                     &height, &substeps, &fps, &view, &gl, &title))
+    const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif";
+    double hold = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$IIIIsszsd", kwlist, &fd, &steps, &width,
+                                     &height, &substeps, &fps, &view, &gl, &title, &format,
+                                     &hold))
         return NULL;
+    bool mp4 = strcmp(format, "mp4") == 0, webm = strcmp(format, "webm") == 0;
+    if (!mp4 && !webm && strcmp(format, "gif") != 0)
+        return ext_fail(JAM_EINVAL, "format: gif, mp4 or webm");
+    if (!(hold >= 0 && hold <= 600))
+        return ext_fail(JAM_EINVAL, "hold: 0 to 600 seconds");
     if (!self->sim)
         return ext_fail(JAM_EINVAL, "this Sim was not made");
     if (width < 16 || height < 16 || width > 8192 || height > 8192)
@@ -350,26 +363,40 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         fclose(fp);
         return NULL;
     }
-    struct gif_images im = { 0 };
+    struct gif_images im = { .bytes = (size_t)width * height * 4 };
     char why[400] = "";
     jam_sink *sink = NULL;
     struct ext_nogil g;
     ext_release(&g);
-    enum jam_status st = jam_gif_create(fp, width, height, fps, &im.gif);
+    enum jam_status st = JAM_OK;
+    if (hold > 0 && !(im.last = malloc(im.bytes)))
+        st = JAM_ENOMEM;
+    if (st == JAM_OK)
+        st = mp4 || webm ? jam_video_create(fp, mp4 ? JAM_VIDEO_MP4 : JAM_VIDEO_WEBM, width,
+                                            height, fps, &im.video, im.why, sizeof im.why)
+                         : jam_gif_create(fp, width, height, fps, &im.gif);
     if (st == JAM_OK && (st = jam_gl_sink_create(&ao, take_image, &im, &sink)) == JAM_OK)
         st = stream(self, steps, sink, &g, why, sizeof why);
     else
         snprintf(why, sizeof why, "%s", jam_strerror(st));
     jam_sink_destroy(sink);
+    /* The pause on the last image, as the CLI's --hold. */
+    if (st == JAM_OK && hold > 0 && im.gif)
+        st = jam_gif_hold(im.gif, (unsigned)(hold * 100 + 0.5));
+    for (uint64_t k = (uint64_t)(hold * fps + 0.5); st == JAM_OK && im.video && k; k--)
+        st = jam_video_add(im.video, im.last);
     if (im.why[0])
         snprintf(why, sizeof why, "%s", im.why);
-    if (im.gif) {
-        char gwhy[200];
-        if (jam_gif_finish(im.gif, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
-            st = JAM_EIO;
-            snprintf(why, sizeof why, "%s", gwhy);
-        }
+    char gwhy[200];
+    if (im.gif && jam_gif_finish(im.gif, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
+        st = JAM_EIO;
+        snprintf(why, sizeof why, "%s", gwhy);
     }
+    if (im.video && jam_video_finish(im.video, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
+        st = JAM_EIO;
+        snprintf(why, sizeof why, "%s", gwhy);
+    }
+    free(im.last);
     st = close_fp(fp, st, why, sizeof why);
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }

@@ -115,24 +115,26 @@ class Sim(_jamscope.Sim):
             if self.lattice == "line":
                 a, b = self.window
                 return f"{name}, sites {a}..{b} of the line"
-            return f"{name}, N = {n}, m = {m}, rho = {m / n:.3g}"
+            return f"{name}, N = {n}, m = {m}, ρ = {m / n:.3g}"
         if self.model == "road2d":
-            return f"road2d, N = {n}, K = {k}, m = {m}, rho = {m / (n * k):.3g}"
+            return f"road2d, N = {n}, K = {k}, m = {m}, ρ = {m / (n * k):.3g}"
         if self.lattice == "line":
             a, b = self.window
             return f"{self.model}, sites {a}..{b} of the line"
-        return f"{self.model}, N = {n}, m = {m}, rho = {m / n:.3g}"
+        return f"{self.model}, N = {n}, m = {m}, ρ = {m / n:.3g}"
 
     def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,
-                view="strip", gl="osmesa", title=None):
-        """Writes an animated GIF of steps t..t+steps to `path`, advancing
-        the Sim, drawn with OpenGL shaders off-screen as `jamscope animate`
-        does: ``substeps`` images a step eased between, ``fps`` frames a
-        second, ``view`` "strip" or "ring", ``gl`` "osmesa" or "egl"."""
-        _format_of(path, "gif", ("gif",), "animate")
+                view="strip", gl="osmesa", title=None, hold=0.0, format=None):
+        """Writes an animation of steps t..t+steps to `path`, advancing the
+        Sim, drawn with OpenGL shaders off-screen as `jamscope animate`
+        does: a looping GIF, an MP4 (H.264) or a WebM (VP9), by the name
+        (or ``format``); ``substeps`` images a step eased between, ``fps``
+        frames a second, ``hold`` seconds more of the last image, ``view``
+        "strip" or "ring", ``gl`` "osmesa" or "egl"."""
+        fmt = _format_of(path, format, ("gif", "mp4", "webm"), "animate")
         with _output_file(path) as fd:
             self._animate(fd, steps, width=width, height=height, substeps=substeps, fps=fps,
-                          view=view, gl=gl, title=title)
+                          view=view, gl=gl, title=title, format=fmt, hold=float(hold))
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
@@ -170,7 +172,7 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
                            p=p, p0=p0, warmup=warmup, compete=compete)
 
 
-_ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title")
+_ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format")
 _DIAGRAM_KEYS = ("style", "width", "height", "scale", "grid", "window", "axes", "worldlines",
                  "title", "format")
 

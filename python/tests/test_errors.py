@@ -83,6 +83,6 @@ def test_formats_by_name(tmp_path):
         sim.save_diagram(tmp_path / "d.png", steps=2, format="pdf")
     with pytest.raises(ValueError, match="writes .png, .pdf, .svg files"):
         sim.save_diagram(tmp_path / "d.gif", steps=2)
-    with pytest.raises(ValueError, match="animate writes .gif"):
+    with pytest.raises(ValueError, match="animate writes .gif, .mp4, .webm"):
         sim.animate(tmp_path / "a.png", steps=2)
     assert list(tmp_path.iterdir()) == []

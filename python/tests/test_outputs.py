@@ -76,6 +76,27 @@ def test_gif(tmp_path):
         assert im.info["duration"] == 100
 
 
+def test_gif_hold(tmp_path):
+    path = tmp_path / "held.gif"
+    jamscope.animate(path, steps=3, init="jam:m=5", N=20, width=200, height=80, substeps=1,
+                     fps=25, hold=1.5)
+    with Image.open(path) as im:
+        assert im.n_frames == 4 + 1  # the hold: one more, unchanged image
+        im.seek(im.n_frames - 1)
+        assert im.info["duration"] == 1500
+
+
+@pytest.mark.parametrize("name,magic", [("talk.mp4", b"ftyp"), ("talk.webm", b"\x1a\x45\xdf\xa3")])
+def test_video(tmp_path, name, magic):
+    """MP4 and WebM through the same library calls as the CLI: the
+    container's magic; the frames themselves are decoded in the C suite."""
+    path = tmp_path / name
+    jamscope.animate(path, steps=4, init="random:rho=0.4,seed=1", N=40, width=320, height=90,
+                     substeps=2, fps=30, hold=0.5)
+    data = path.read_bytes()
+    assert (data[4:8] if magic == b"ftyp" else data[:4]) == magic and len(data) > 1000
+
+
 def test_a_link_is_written_through(tmp_path):
     target = tmp_path / "real.png"
     target.write_bytes(b"old")

@@ -108,7 +108,7 @@ def test_params_and_title(cli, tmp_path):
         text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True,
                               text=True).stdout
         assert sim._default_title() in text
-    assert sim._default_title() == "nasch V=5 p=0.25 p0=0.5, N = 300, m = 60, rho = 0.2"
+    assert sim._default_title() == "nasch V=5 p=0.25 p0=0.5, N = 300, m = 60, ρ = 0.2"
 
 
 def test_init_speed(cli):
