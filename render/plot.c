@@ -37,16 +37,17 @@ void jam_figure_format_tick(char *buf, size_t len, double v, double step)
             if (fabs(v) >= si[i].unit) {
                 double u = step / si[i].unit;
                 int d = u >= 1 ? 0 : (int)ceil(-log10(u) - 1e-9);
-                snprintf(buf, len, "%.*f%s", d, v / si[i].unit, si[i].suffix);
-                /* 1.50M reads as 1.5M. */
-                char *dot = strchr(buf, '.');
-                if (dot) {
-                    char *end = buf + strlen(buf) - strlen(si[i].suffix);
-                    while (end > dot + 1 && end[-1] == '0')
-                        memmove(end - 1, end, strlen(end) + 1), end--;
-                    if (end == dot + 1)
-                        memmove(dot, end, strlen(end) + 1);
+                /* 1.50M reads as 1.5M, 2.0M as 2M. */
+                char num[40];
+                snprintf(num, sizeof num, "%.*f", d, v / si[i].unit);
+                size_t n = strlen(num);
+                if (strchr(num, '.')) {
+                    while (n > 0 && num[n - 1] == '0')
+                        num[--n] = '\0';
+                    if (n > 0 && num[n - 1] == '.')
+                        num[--n] = '\0';
                 }
+                snprintf(buf, len, "%s%s", num, si[i].suffix);
                 return;
             }
     int decimals = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
