@@ -17,10 +17,9 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mutate import arguments, copy_tree, planted, run  # noqa: E402
+from mutate import arguments, planted, scratch_build  # noqa: E402
 from test_check import rows  # noqa: E402
 
 CHECK = ["check", "--max-n", "12", "--no-random"]
@@ -107,16 +106,11 @@ def main():
     if subprocess.run(["git", "-C", args.root, "rev-parse"], capture_output=True).returncode:
         print("not a git checkout: nothing to copy the tree from (skipped)")
         return 77
-    scratch = tempfile.mkdtemp(prefix="jamscope-refute-")
-    log = os.path.join(scratch, "refute.log")
-    tree = copy_tree(args.root, os.path.join(scratch, "src"))
-    build = os.path.join(tree, "build")
-    print(f"scratch tree {tree}; log {log}", flush=True)
-    jam = os.path.join(build, "jamscope")
-    if run(["meson", "setup", build, "-Dbuildtype=debugoptimized"], tree, log) or \
-            run(["ninja", "-C", build, "jamscope"], tree, log):
-        print("the unbroken tree does not build; see the log")
+    made = scratch_build(args.root, "refute", target=["jamscope"])
+    if not made:
         return 1
+    scratch, tree, build, log = made
+    jam = os.path.join(build, "jamscope")
     base_run = subprocess.run([jam] + CHECK, capture_output=True, text=True)
     if base_run.returncode != 0:
         print("the unbroken tree's check fails")

@@ -90,6 +90,22 @@ def copy_tree(root, tree):
     return tree
 
 
+def scratch_build(root, name, target=()):
+    """A scratch copy of the tree at `root`, configured and built (`target`:
+    ninja's targets, all by default): (scratch folder, tree, build, log), or
+    None (said) when the unchanged tree does not build."""
+    scratch = tempfile.mkdtemp(prefix=f"jamscope-{name}-")
+    log = os.path.join(scratch, f"{name}.log")
+    tree = copy_tree(root, os.path.join(scratch, "src"))
+    build = os.path.join(tree, "build")
+    print(f"scratch tree {tree}; log {log}", flush=True)
+    if run(["meson", "setup", build, "-Dbuildtype=debugoptimized"], tree, log) or \
+            run(["ninja", "-C", build, *target], tree, log):
+        print("the unchanged tree does not build; see the log")
+        return None
+    return scratch, tree, build, log
+
+
 def planted(tree, build, log, chosen, target=()):
     """Plants each (name, file, old text, new text, what) of `chosen` in turn,
     rebuilds (`target`: ninja's targets, all by default) and yields (name,
@@ -148,15 +164,10 @@ def main():
     if args is None:
         return 0
 
-    scratch = tempfile.mkdtemp(prefix="jamscope-mutate-")
-    log = os.path.join(scratch, "mutate.log")
-    tree = copy_tree(args.root, os.path.join(scratch, "src"))
-    build = os.path.join(tree, "build")
-    print(f"scratch tree {tree}; log {log}", flush=True)
-    if run(["meson", "setup", build, "-Dbuildtype=debugoptimized"], tree, log) or \
-            run(["ninja", "-C", build], tree, log):
-        print("the unmutated tree does not build; see the log")
+    made = scratch_build(args.root, "mutate")
+    if not made:
         return 1
+    _, tree, build, log = made
     test = ["meson", "test", "-C", build, "--no-rebuild", "--num-processes", "2"]
     run(test, tree, log)
     baseline = failed_tests(build)
