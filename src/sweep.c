@@ -10,11 +10,10 @@
 
 #include "ring_internal.h"
 
-/* round(rho N), within 0..N: a point's particles (a road's, a row's). */
-static uint64_t particles_at(double rho, size_t n)
+uint64_t jam_sweep_particles(double rho, size_t n)
 {
     double want = floor(rho * (double)n + 0.5);
-    return want < 0 ? 0 : want > (double)n ? n : (uint64_t)want;
+    return !(want >= 0) ? 0 : want > (double)n ? n : (uint64_t)want;
 }
 
 enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double rho,
@@ -22,7 +21,7 @@ enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double 
                                 struct jam_sweep_result *out)
 {
     *out = (struct jam_sweep_result){ .v_den = 1, .fw_den = 1, .bw_den = 1 };
-    uint64_t m = particles_at(rho, n);
+    uint64_t m = jam_sweep_particles(rho, n);
     struct jam_init_spec spec = { .kind = JAM_INIT_RANDOM_M, .m = m, .seed = seed };
     jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n);
     enum jam_status st = JAM_ENOMEM;
@@ -66,7 +65,7 @@ enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t 
                                      struct jam_sweep_result *out)
 {
     *out = (struct jam_sweep_result){ .v_den = 1, .fw_den = 1, .bw_den = 1 };
-    uint64_t per_row = particles_at(rho, n);
+    uint64_t per_row = jam_sweep_particles(rho, n);
     char init[64];
     snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)per_row,
              (unsigned long long)seed);
@@ -115,7 +114,7 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
     *out = (struct jam_sweep_random){ 0 };
     if (warmup > steps || n == 0)
         return JAM_EINVAL;
-    uint64_t m = particles_at(rho, n);
+    uint64_t m = jam_sweep_particles(rho, n);
     char init[96];
     if (start == JAM_START_REGULAR)
         snprintf(init, sizeof init, "sturmian:rho=%llu/%llu", (unsigned long long)m,

@@ -521,6 +521,10 @@ struct jam_sweep_result {
     uint64_t fw_den, bw_den;
 };
 
+/* A point's particles on a ring (a road's row) of N sites: round(rho N),
+ * within 0..N (NaN: none). */
+uint64_t jam_sweep_particles(double rho, size_t n);
+
 enum jam_status jam_sweep_point(const struct jam_model *model, size_t n, double rho,
                                 uint64_t seed, uint64_t steps, bool tracers,
                                 struct jam_sweep_result *out);

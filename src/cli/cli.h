@@ -29,6 +29,9 @@ bool cli_reported(void);
  * prints why (naming `what`) and returns CLI_USAGE. */
 int cli_parse_u64(const char *what, const char *text, uint64_t max,
                   uint64_t *out);
+/* Whether `text` is a number as %llu prints it (digits, no sign, no
+ * leading zero) that fits; sets *out. */
+bool cli_canonical_u64(const char *text, uint64_t *out);
 
 /* The options every simulating command takes. */
 struct cli_run {
@@ -189,7 +192,8 @@ struct cli_output {
     FILE *fp;
     const char *path;  /* as given, for messages; NULL: stdout */
     char *target;      /* the regular file renamed onto */
-    char *tmp;
+    char *tmp;         /* the temporary's name, once it has one */
+    bool nameless;     /* the temporary is an O_TMPFILE, named at close */
 };
 
 /* CLI_OK, CLI_USAGE (a folder) or CLI_FAILED, printed. */
@@ -197,6 +201,10 @@ int cli_output_open(struct cli_output *out, const char *path);
 /* Whether `path` names a regular file (or a new one) once its links are
  * followed: a file written by rename, beside which others can be kept. */
 bool cli_output_is_file(const char *path);
+/* `path` with `suffix` added to its file name, shortened (with a hash of
+ * the whole name, the same every time) where that would pass the file
+ * system's NAME_MAX; malloc'ed. */
+char *cli_sibling_name(const char *path, const char *suffix);
 /* Flushes and checks; on success renames into place.  With `ok` false the
  * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);

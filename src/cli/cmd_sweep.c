@@ -537,8 +537,9 @@ int cmd_sweep(int argc, char **argv)
         } else {
             sweep_mpi_end(&mpi);
         }
-        if (rc == CLI_OK && progress.write_failed)
-            rc = cli_fail(CLI_FAILED, progress.path, "write failed");
+        if (rc == CLI_OK && progress.write_errno)
+            rc = cli_fail(CLI_FAILED, progress.path, "write failed: %s",
+                          strerror(progress.write_errno));
         if (rc != CLI_OK)
             return finish(rc, &sw, &progress, false, rows, total, skip);
         rows = progress.rows;

@@ -25,6 +25,7 @@ cli_sources = files(
   'stream.c',
   'sweep_mpi.c',
   'sweep_parts.c',
+  'sweep_rows.c',
   'sweep_run.c',
   'ticker.c',
 )

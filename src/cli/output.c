@@ -11,13 +11,20 @@
  *    truncated), another process's is opened for appending;
  *  - anything that is not a regular file (a device, a FIFO, a socket) is
  *    opened and streamed into directly; a folder is refused.
- * A regular file (or a new one) is written to a temporary file beside it,
- * made with O_EXCL (so a link planted under its name is never followed),
- * given the mode the target has or else 0666 & ~umask, flushed, synced and
- * renamed over the target only when complete.  Concurrent writers each
- * rename a whole file: the last rename wins, nothing is ever mixed.
- * SIGINT and SIGTERM remove the temporary file and leave the target alone.
+ * A regular file (or a new one) is written to a file with no name in the
+ * target's folder (Linux's O_TMPFILE), so no signal, not even SIGKILL, can
+ * leave a temporary behind; only once it is complete, flushed and synced
+ * is it given a name beside the target (linkat, with every signal held
+ * off) and renamed over it.  Where the file system has no O_TMPFILE, the
+ * temporary is a named file made with O_EXCL (a link planted under its
+ * name is never followed), removed by every terminating signal.  Either
+ * way it has the mode the target has or else 0666 & ~umask, and a name
+ * within the file system's limit however long the target's is.
+ * Concurrent writers each rename a whole file: the last rename wins,
+ * nothing is ever mixed.
  */
+/* O_TMPFILE is Linux's, declared by glibc for _GNU_SOURCE. */
+#define _GNU_SOURCE
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -25,12 +32,20 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
 
-/* The one temporary file a run may have open, for the signal handler. */
+/* The one named temporary file a run may have, for the signal handler. */
 static char *volatile pending_tmp;
+
+/* The signals whose default action ends the process (but for SIGKILL and
+ * SIGSTOP, which no handler sees, and the core-dumping faults). */
+static const int terminating[] = { SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2,
+                                   SIGALRM, SIGPIPE, SIGVTALRM, SIGPROF, SIGXCPU, SIGXFSZ,
+                                   SIGPOLL };
+#define TERMINATING (sizeof terminating / sizeof terminating[0])
 
 static void on_signal(int sig)
 {
@@ -39,6 +54,53 @@ static void on_signal(int sig)
         unlink(tmp);
     signal(sig, SIG_DFL);
     raise(sig);
+}
+
+/* Our handler on every terminating signal left at its default (one the
+ * caller ignores, as nohup does SIGHUP, stays ignored). */
+static void handle_signals(void)
+{
+    static bool done;
+    if (done)
+        return;
+    done = true;
+    for (size_t i = 0; i < TERMINATING; i++) {
+        struct sigaction old, sa = { .sa_handler = on_signal };
+        sigemptyset(&sa.sa_mask);
+        if (sigaction(terminating[i], NULL, &old) == 0 && old.sa_handler == SIG_DFL)
+            sigaction(terminating[i], &sa, NULL);
+    }
+}
+
+static void hold_signals(sigset_t *old)
+{
+    sigset_t block;
+    sigemptyset(&block);
+    for (size_t i = 0; i < TERMINATING; i++)
+        sigaddset(&block, terminating[i]);
+    sigprocmask(SIG_BLOCK, &block, old);
+}
+
+char *cli_sibling_name(const char *path, const char *suffix)
+{
+    const char *slash = strrchr(path, '/'), *base = slash ? slash + 1 : path;
+    size_t dir = (size_t)(base - path), len = strlen(base), more = strlen(suffix);
+    char *name = malloc(dir + NAME_MAX + 1);
+    if (!name)
+        return NULL;
+    if (len + more <= NAME_MAX) {
+        snprintf(name, dir + NAME_MAX + 1, "%s%s", path, suffix);
+        return name;
+    }
+    /* Too long with the suffix: a shortened name with a hash of the
+     * whole one, the same on every run (a partial file is found again). */
+    uint64_t h = UINT64_C(14695981039346656037);
+    for (const char *c = base; *c; c++)
+        h = (h ^ (unsigned char)*c) * UINT64_C(1099511628211);
+    size_t keep = NAME_MAX - more - 17;
+    snprintf(name, dir + NAME_MAX + 1, "%.*s%.*s~%016llx%s", (int)dir, path, (int)keep, base,
+             (unsigned long long)h, suffix);
+    return name;
 }
 
 /* What a path turned out to name once its links were followed. */
@@ -201,27 +263,17 @@ static int open_direct(struct cli_output *out, const char *path, struct target *
     return CLI_OK;
 }
 
-/* The temporary file beside the target, with the signal handler in place
- * before it exists; returns its descriptor or -1 (errno set). */
-static int make_temporary(struct cli_output *out)
+/* A named temporary file beside the target, made with O_EXCL, the signal
+ * handlers in place before it exists; its descriptor or -1 (errno). */
+static int make_named(struct cli_output *out)
 {
-    size_t len = strlen(out->target);
-    out->tmp = malloc(len + sizeof ".tmp.XXXXXX");
-    if (!out->tmp) {
+    if (!(out->tmp = cli_sibling_name(out->target, ".tmp.XXXXXX"))) {
         errno = ENOMEM;
         return -1;
     }
-    memcpy(out->tmp, out->target, len);
-    memcpy(out->tmp + len, ".tmp.XXXXXX", sizeof ".tmp.XXXXXX");
-    struct sigaction sa = { .sa_handler = on_signal };
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigset_t block, old;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
-    sigprocmask(SIG_BLOCK, &block, &old);
+    handle_signals();
+    sigset_t old;
+    hold_signals(&old);
     int fd = mkstemp(out->tmp);
     int e = errno;
     if (fd >= 0) {
@@ -235,6 +287,59 @@ static int make_temporary(struct cli_output *out)
         errno = e;
     }
     return fd;
+}
+
+/* The temporary file: nameless in the target's folder where the file
+ * system allows, else named; its descriptor or -1 (errno set). */
+static int make_temporary(struct cli_output *out)
+{
+#ifdef O_TMPFILE
+    char *dir = folder_of(out->target);
+    if (!dir) {
+        errno = ENOMEM;
+        return -1;
+    }
+    int fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
+    int e = errno;
+    free(dir);
+    if (fd >= 0) {
+        out->nameless = true;
+        return fd;
+    }
+    /* No O_TMPFILE here (the kernel, or the file system): a named one. */
+    if (e != EOPNOTSUPP && e != EISDIR && e != EINVAL && e != ENOTSUP) {
+        errno = e;
+        return -1;
+    }
+#endif
+    return make_named(out);
+}
+
+/* Gives the nameless file a name beside the target, to be renamed over
+ * it: 0 or an errno.  Signals are held by the caller. */
+static int name_it(struct cli_output *out, int fd)
+{
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+    for (unsigned tries = 0; tries < 100; tries++) {
+        free(out->tmp);
+        if (!(out->tmp = cli_sibling_name(out->target, ".tmp.XXXXXX")))
+            return ENOMEM;
+        static const char letters[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+        struct timespec now;
+        clock_gettime(CLOCK_REALTIME, &now);
+        uint64_t r = ((uint64_t)getpid() << 32) ^ (uint64_t)now.tv_nsec ^ ((uint64_t)tries << 20);
+        char *x = out->tmp + strlen(out->tmp) - 6;
+        for (int i = 0; i < 6; i++, r = r * 6364136223846793005u + 1442695040888963407u)
+            x[i] = letters[(r >> 33) % (sizeof letters - 1)];
+        if (linkat(AT_FDCWD, proc, AT_FDCWD, out->tmp, AT_SYMLINK_FOLLOW) == 0) {
+            pending_tmp = out->tmp;
+            return 0;
+        }
+        if (errno != EEXIST)
+            return errno;
+    }
+    return EEXIST;
 }
 
 int cli_output_open(struct cli_output *out, const char *path)
@@ -298,7 +403,7 @@ int cli_output_close(struct cli_output *out, bool ok)
     errno = 0;
     if (out->fp && (fflush(out->fp) != 0 || ferror(out->fp)))
         err = errno ? errno : EIO;
-    if (!out->tmp) {
+    if (!out->tmp && !out->nameless) {
         if (out->path && out->fp && fclose(out->fp) != 0 && !err)
             err = errno;
         out->fp = NULL;
@@ -306,25 +411,31 @@ int cli_output_close(struct cli_output *out, bool ok)
             return cli_fail(CLI_FAILED, name, "write failed: %s", strerror(err));
         return ok ? CLI_OK : CLI_FAILED;
     }
+    if (out->fp && ok && !err && fsync(fileno(out->fp)) != 0 && errno != EINVAL)
+        err = errno;
+    int rc = ok ? CLI_OK : CLI_FAILED;
+    sigset_t old;
+    hold_signals(&old);
+    /* The nameless file gets its name only now, complete. */
+    if (out->nameless && ok && !err && out->fp)
+        err = name_it(out, fileno(out->fp));
     if (out->fp) {
-        if (!err && fsync(fileno(out->fp)) != 0 && errno != EINVAL)
-            err = errno;
-        if (fclose(out->fp) != 0 && !err)
+        if (fclose(out->fp) != 0 && !err && ok)
             err = errno;
         out->fp = NULL;
     }
-    int rc = ok ? CLI_OK : CLI_FAILED;
-    if (ok && !err && rename(out->tmp, out->target) != 0)
+    if (ok && !err && out->tmp && rename(out->tmp, out->target) != 0)
         err = errno;
-    if (!ok || err) {
+    if ((!ok || err) && out->tmp)
         unlink(out->tmp);
-        if (ok)
-            rc = cli_fail(CLI_FAILED, name, "write failed: %s", strerror(err));
-    }
     pending_tmp = NULL;
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    if (ok && err)
+        rc = cli_fail(CLI_FAILED, name, "write failed: %s", strerror(err));
     free(out->tmp);
     free(out->target);
     out->tmp = NULL;
     out->target = NULL;
+    out->nameless = false;
     return rc;
 }

@@ -54,12 +54,17 @@ double sweep_velocity(const struct jam_sweep_result *r);
 const char *sweep_csv_header(const struct sweep *sw);
 /* Point i's CSV row, without its newline. */
 void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len);
-/* Reads back the velocity and m of a row (for plots of merged or resumed
- * sweeps); false if the row is not one of this sweep's. */
-bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r);
-/* Point i's result from its row: sweep_parse_row's, or a random point's
- * whole result (its numbers written to be read back exactly). */
-bool sweep_read_row(struct sweep *sw, size_t i, const char *row);
+/* The same row for a result held elsewhere. */
+void sweep_format_exact(const struct sweep *sw, size_t i, const struct jam_sweep_result *r,
+                        char *buf, size_t len);
+void sweep_format_random(const struct sweep *sw, size_t i, const struct jam_sweep_random *r,
+                         char *buf, size_t len);
+/* Reads back point i's row (sweep_rows.c): every field is checked against
+ * the sweep's grid or recomputed from the row's exact numbers, so a row
+ * read is byte for byte the row the sweep writes for that result.  Fills
+ * sw->results[i] (or sw->random_results[i]) where that array is
+ * allocated; false with the field and the reason in why[] otherwise. */
+bool sweep_read_row(struct sweep *sw, size_t i, const char *row, char *why, size_t why_len);
 
 /* Runs every point but the skipped ones; CLI_OK or CLI_FAILED (printed).
  * The results do not depend on the number of threads.  sw->results must

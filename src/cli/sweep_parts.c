@@ -14,10 +14,20 @@
  * and output, the sweep reads the rows there, skips those points, and
  * redoes a row torn by the interruption (one without its newline).  The
  * partial file goes when the output is complete.
+ *
+ * Shards and partial files come from other jobs and other people: every
+ * number in them is checked against what it can be before it is used or
+ * anything is allocated for it, and every row is the sweep's own row for
+ * its point, field by field (sweep_rows.c).  The partial file is never
+ * opened through a link, and one process at a time holds it (a lock).
  */
 #include <errno.h>
+#include <fcntl.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -63,20 +73,40 @@ void sweep_identity(const struct sweep *sw, char *buf, size_t len)
         snprintf(buf + at, len - at, " compete=%s", jam_compete_name(sw->compete));
 }
 
-/* Reads a line (without its newline) into buf; false at the end or on a
- * line with no newline (torn); *torn tells which. */
-static bool read_line(FILE *fp, char *buf, size_t len, bool *torn)
+/* How reading a line ended. */
+enum line_read { LINE_OK, LINE_END, LINE_TORN, LINE_BAD };
+
+/* Reads a line (without its newline) into buf: LINE_TORN for a last line
+ * with no newline (an interrupted write), LINE_BAD for one longer than
+ * buf or holding a NUL byte. */
+static enum line_read read_line(FILE *fp, char *buf, size_t len)
 {
-    *torn = false;
     if (!fgets(buf, (int)len, fp))
-        return false;
+        return LINE_END;
     size_t n = strlen(buf);
-    if (n == 0 || buf[n - 1] != '\n') {
-        *torn = true;
-        return false;
+    if (n && buf[n - 1] == '\n') {
+        buf[n - 1] = '\0';
+        return LINE_OK;
     }
-    buf[n - 1] = '\0';
-    return true;
+    if (n + 1 < len && feof(fp))
+        return LINE_TORN;
+    return LINE_BAD;
+}
+
+/* Splits "a,b,c" in place; the count, or 0 for an empty item or more
+ * than max. */
+static size_t split_list(char *s, char *items[], size_t max)
+{
+    size_t n = 0;
+    for (;;) {
+        if (n == max || !*s || *s == ',')
+            return 0;
+        items[n++] = s;
+        s = strchr(s, ',');
+        if (!s)
+            return n;
+        *s++ = '\0';
+    }
 }
 
 /* ---- resuming ---------------------------------------------------------- */
@@ -86,11 +116,92 @@ static void write_partial(void *ctx, size_t i)
     struct sweep_progress *p = ctx;
     char row[ROW_MAX];
     sweep_format_row(p->sw, i, row, sizeof row);
-    if (fprintf(p->fp, "%zu\t%s\n", i, row) < 0 || fflush(p->fp) != 0)
-        p->write_failed = true;
+    if (!p->write_errno && (fprintf(p->fp, "%zu\t%s\n", i, row) < 0 || fflush(p->fp) != 0))
+        p->write_errno = errno ? errno : EIO;
     p->rows[i] = strdup(row);
-    if (!p->rows[i])
-        p->write_failed = true;
+    if (!p->rows[i] && !p->write_errno)
+        p->write_errno = ENOMEM;
+}
+
+/* Opens OUT.partial for reading and writing, never through a link, and
+ * takes its lock: one process at a time runs a sweep into an output.
+ * The descriptor, or -1 (printed). */
+static int open_partial(const char *path, int *rc)
+{
+    for (int tries = 0; tries < 8; tries++) {
+        int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC, 0666);
+        if (fd < 0) {
+            *rc = errno == ELOOP
+                      ? cli_fail(CLI_USAGE, path, "is a symbolic link; a partial file is not "
+                                 "followed through one (remove it)")
+                      : cli_fail(CLI_FAILED, path, "cannot open: %s", strerror(errno));
+            return -1;
+        }
+        struct stat st, now;
+        if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+            close(fd);
+            *rc = cli_fail(CLI_USAGE, path, "is not a regular file; remove it");
+            return -1;
+        }
+        if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            int e = errno;
+            close(fd);
+            *rc = e == EWOULDBLOCK
+                      ? cli_fail(CLI_USAGE, path, "another jamscope is running this sweep into "
+                                 "the same output now; wait for it, or give another -o")
+                      : cli_fail(CLI_FAILED, path, "cannot lock: %s", strerror(e));
+            return -1;
+        }
+        /* The lock is on the file we opened: if the run that held it
+         * finished and removed it meanwhile, open the name again. */
+        if (stat(path, &now) == 0 && now.st_ino == st.st_ino && now.st_dev == st.st_dev)
+            return fd;
+        close(fd);
+    }
+    *rc = cli_fail(CLI_FAILED, path, "keeps being replaced by another process");
+    return -1;
+}
+
+/* Reads back the rows an earlier, interrupted run of this sweep left. */
+static int read_partial(struct sweep_progress *p, int fd, const char *head, uint8_t *skip)
+{
+    size_t total = sweep_points(p->sw);
+    int copy = dup(fd);
+    FILE *old = copy >= 0 ? fdopen(copy, "r") : NULL;
+    if (!old) {
+        if (copy >= 0)
+            close(copy);
+        return cli_fail(CLI_FAILED, p->path, "cannot read: %s", strerror(errno));
+    }
+    char line[ROW_MAX + 32];
+    enum line_read got = read_line(old, line, sizeof line);
+    if (got == LINE_END) {
+        fclose(old);
+        return CLI_OK; /* new, or emptied */
+    }
+    if (got != LINE_OK || strcmp(line, head) != 0) {
+        fclose(old);
+        return cli_fail(CLI_USAGE, p->path, "left by a different sweep; remove it, or run "
+                        "the sweep it was for again to resume it");
+    }
+    while (read_line(old, line, sizeof line) == LINE_OK) {
+        char *tab = strchr(line, '\t');
+        uint64_t i;
+        if (!tab)
+            continue;
+        *tab = '\0';
+        if (!cli_canonical_u64(line, &i) || i >= total || p->rows[i] || skip[i] ||
+            !sweep_read_row(p->sw, i, tab + 1, NULL, 0))
+            continue; /* not a row of this sweep: computed again */
+        if (!(p->rows[i] = strdup(tab + 1))) {
+            fclose(old);
+            return cli_fail(CLI_FAILED, "sweep", "out of memory");
+        }
+        skip[i] = 1;
+        p->resumed++;
+    }
+    fclose(old);
+    return CLI_OK;
 }
 
 int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *output,
@@ -99,44 +210,24 @@ int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *
     size_t total = sweep_points(sw);
     *p = (struct sweep_progress){ .sw = sw };
     p->rows = calloc(total ? total : 1, sizeof *p->rows);
-    size_t len = strlen(output) + sizeof ".partial";
-    p->path = malloc(len);
+    p->path = cli_sibling_name(output, ".partial");
     if (!p->rows || !p->path)
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
-    snprintf(p->path, len, "%s.partial", output);
     char head[512];
     snprintf(head, sizeof head, "# jamscope sweep partial: %s", identity);
-
-    /* The rows of an earlier, interrupted run of this sweep. */
-    FILE *old = fopen(p->path, "r");
-    if (old) {
-        char line[ROW_MAX + 32];
-        bool torn;
-        if (!read_line(old, line, sizeof line, &torn) || strcmp(line, head) != 0) {
-            fclose(old);
-            return cli_fail(CLI_USAGE, p->path, "left by a different sweep; remove it, or run "
-                            "the sweep it was for again to resume it");
-        }
-        while (read_line(old, line, sizeof line, &torn)) {
-            char *tab = strchr(line, '\t'), *end;
-            errno = 0;
-            unsigned long long i = strtoull(line, &end, 10);
-            if (!tab || end != tab || errno || i >= total || p->rows[i] ||
-                !sweep_read_row(sw, i, tab + 1) || skip[i])
-                continue; /* not a row of this sweep: computed again */
-            if (!(p->rows[i] = strdup(tab + 1))) {
-                fclose(old);
-                return cli_fail(CLI_FAILED, "sweep", "out of memory");
-            }
-            skip[i] = 1;
-            p->resumed++;
-        }
-        fclose(old);
+    int rc = CLI_OK, fd = open_partial(p->path, &rc);
+    if (fd < 0)
+        return rc;
+    if ((rc = read_partial(p, fd, head, skip)) != CLI_OK) {
+        close(fd);
+        return rc;
     }
     /* The partial file again, with the good rows only (a torn one goes). */
-    p->fp = fopen(p->path, "w");
-    if (!p->fp)
-        return cli_fail(CLI_FAILED, p->path, "cannot write: %s", strerror(errno));
+    if (ftruncate(fd, 0) != 0 || lseek(fd, 0, SEEK_SET) != 0 || !(p->fp = fdopen(fd, "w"))) {
+        rc = cli_fail(CLI_FAILED, p->path, "cannot write: %s", strerror(errno));
+        close(fd);
+        return rc;
+    }
     fprintf(p->fp, "%s\n", head);
     for (size_t i = 0; i < total; i++)
         if (p->rows[i])
@@ -150,16 +241,174 @@ int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *
 
 void sweep_progress_close(struct sweep_progress *p, bool complete)
 {
-    if (p->fp)
-        fclose(p->fp);
+    /* Removed while still locked, so no other run takes a finished
+     * sweep's file for an interrupted one. */
     if (complete && p->path)
         unlink(p->path);
+    if (p->fp)
+        fclose(p->fp);
     size_t total = p->sw ? sweep_points(p->sw) : 0;
     for (size_t i = 0; p->rows && i < total; i++)
         free(p->rows[i]);
     free(p->rows);
     free(p->path);
     *p = (struct sweep_progress){ 0 };
+}
+
+/* ---- a sweep's identity read back -------------------------------------- */
+
+/* The value of word `key=VALUE` at *s (words are separated by one space),
+ * copied into buf; advances *s past it.  False if the next word is not
+ * that key's. */
+static bool word(const char **s, const char *key, char *buf, size_t len)
+{
+    size_t k = strlen(key), n;
+    if (**s == ' ')
+        (*s)++;
+    if (strncmp(*s, key, k) != 0 || (*s)[k] != '=')
+        return false;
+    *s += k + 1;
+    n = strcspn(*s, " ");
+    if (n == 0 || n >= len)
+        return false;
+    memcpy(buf, *s, n);
+    buf[n] = '\0';
+    *s += n;
+    return true;
+}
+
+static bool word_u64(const char **s, const char *key, uint64_t lo, uint64_t hi, uint64_t *v)
+{
+    char buf[32];
+    return word(s, key, buf, sizeof buf) && cli_canonical_u64(buf, v) && *v >= lo && *v <= hi;
+}
+
+static bool word_double(const char **s, const char *key, double *v)
+{
+    char buf[40], *end;
+    if (!word(s, key, buf, sizeof buf))
+        return false;
+    *v = strtod(buf, &end);
+    return !*end && isfinite(*v);
+}
+
+#define IDENTITY_BAD(what) (snprintf(why, why_len, "%s", what), CLI_USAGE)
+
+/* The densities "A+STEP*COUNT": every one in [0, 1]. */
+static int read_densities(const char **s, struct sweep *sw, char *why, size_t why_len)
+{
+    char buf[96], *plus, *star, *end;
+    if (!word(s, "densities", buf, sizeof buf) || !(plus = strchr(buf + 1, '+')) ||
+        !(star = strchr(plus, '*')))
+        return IDENTITY_BAD("densities=A+STEP*COUNT expected");
+    *plus = *star = '\0';
+    double first = strtod(buf, &end), step;
+    bool ok = !*end && isfinite(first);
+    step = strtod(plus + 1, &end);
+    ok = ok && !*end && isfinite(step) && step >= 0;
+    uint64_t count;
+    if (!ok || !cli_canonical_u64(star + 1, &count) || count == 0 || count > 1000000 ||
+        (count > 1 && step == 0))
+        return IDENTITY_BAD("densities: A+STEP*COUNT with finite A, STEP > 0 and COUNT in "
+                            "1..1000000");
+    sw->rhos = malloc(count * sizeof *sw->rhos);
+    if (!sw->rhos)
+        return IDENTITY_BAD("out of memory");
+    sw->rho_count = count;
+    for (size_t k = 0; k < count; k++) {
+        sw->rhos[k] = first + (double)k * step;
+        if (!(sw->rhos[k] >= 0 && sw->rhos[k] <= 1))
+            return IDENTITY_BAD("densities: a density outside [0, 1]");
+    }
+    return CLI_OK;
+}
+
+/* The random model's " vmax=V p=P p0=P0 sts=0|1 start=0|1 warmup=W". */
+static int read_nasch(const char **s, struct sweep *sw, char *why, size_t why_len)
+{
+    uint64_t vmax, sts, start, warmup;
+    jam_nasch_params_init(&sw->nasch);
+    if (!word_u64(s, "vmax", 1, JAM_NASCH_VMAX, &vmax) || !word_double(s, "p", &sw->nasch.p) ||
+        !word_double(s, "p0", &sw->nasch.p0) || !word_u64(s, "sts", 0, 1, &sts) ||
+        !word_u64(s, "start", 0, 1, &start) || !word_u64(s, "warmup", 0, sw->steps, &warmup))
+        return IDENTITY_BAD("the random model's vmax=, p=, p0=, sts=, start=, warmup= expected");
+    sw->nasch.vmax = (unsigned)vmax;
+    sw->nasch.slow_to_start = sts;
+    sw->nasch.start_moving = start;
+    sw->warmup = warmup;
+    if (jam_nasch_check(&sw->nasch, why, why_len) != JAM_OK || !(sw->nasch.p0 >= 0 &&
+                                                                 sw->nasch.p0 <= 1))
+        return IDENTITY_BAD("the random model's parameters are out of range");
+    return CLI_OK;
+}
+
+/* The road's " K=1,2 lanes=left-first,none rows=closed[ compete=moving]". */
+static int read_road(const char **s, struct sweep *sw, char *why, size_t why_len)
+{
+    char buf[400], *list[SWEEP_VARIANTS + 1];
+    if (!word(s, "K", buf, sizeof buf) ||
+        (sw->k_count = split_list(buf, list, SWEEP_VARIANTS)) == 0)
+        return IDENTITY_BAD("K=K1,K2,... expected (at most 16)");
+    for (size_t k = 0; k < sw->k_count; k++) {
+        uint64_t v;
+        if (!cli_canonical_u64(list[k], &v) || v == 0 || v > (1u << 20))
+            return IDENTITY_BAD("K: row counts are 1..1048576");
+        sw->ks[k] = (size_t)v;
+    }
+    if (!word(s, "lanes", buf, sizeof buf) ||
+        (sw->lane_count = split_list(buf, list, SWEEP_VARIANTS)) == 0)
+        return IDENTITY_BAD("lanes=RULE,... expected (at most 16)");
+    for (size_t k = 0; k < sw->lane_count; k++)
+        if (jam_lane_change_parse(list[k], &sw->lanes[k]) != JAM_OK)
+            return IDENTITY_BAD("lanes: unknown lane-change rule");
+    if (!word(s, "rows", buf, sizeof buf) || jam_rows_parse(buf, &sw->rows) != JAM_OK)
+        return IDENTITY_BAD("rows=closed|walls|periodic expected");
+    sw->compete = JAM_COMPETE_OCCUPIED;
+    if (**s && (!word(s, "compete", buf, sizeof buf) ||
+                jam_compete_parse(buf, &sw->compete) != JAM_OK ||
+                sw->compete == JAM_COMPETE_OCCUPIED))
+        return IDENTITY_BAD("compete=moving expected");
+    return CLI_OK;
+}
+
+/* The sweep an identity names (sweep_identity's line read back), every
+ * field checked: what a merge plots and how many points it expects. */
+static int sweep_from_identity(const char *identity, struct sweep *sw, char *why,
+                               size_t why_len)
+{
+    const char *s = identity;
+    char model[16];
+    uint64_t dual, n, seeds, steps, tracer;
+    if (!word(&s, "model", model, sizeof model) || !word_u64(&s, "dual", 0, 1, &dual) ||
+        !word_u64(&s, "N", 1, JAM_RING_MAX_SITES, &n))
+        return IDENTITY_BAD("model=, dual=0|1, N=1.. expected");
+    int rc = read_densities(&s, sw, why, why_len);
+    if (rc != CLI_OK)
+        return rc;
+    if (!word_u64(&s, "seeds", 1, 1u << 20, &seeds) || !word_u64(&s, "steps", 0, UINT64_MAX,
+                                                                  &steps) ||
+        !word_u64(&s, "tracer", 0, 1, &tracer))
+        return IDENTITY_BAD("seeds=1..1048576, steps=, tracer=0|1 expected");
+    sw->road = strcmp(model, "road2d") == 0;
+    sw->random = strcmp(model, "nasch") == 0;
+    sw->model.dual = dual;
+    sw->n = (size_t)n;
+    sw->seeds = seeds;
+    sw->steps = steps;
+    sw->tracers = tracer;
+    sw->k_count = sw->lane_count = 1;
+    sw->ks[0] = 1;
+    sw->lanes[0] = JAM_LANE_LEFT_FIRST;
+    if (sw->random)
+        rc = read_nasch(&s, sw, why, why_len);
+    else if (sw->road)
+        rc = sw->tracers ? IDENTITY_BAD("tracers follow the 1D models") : read_road(&s, sw, why,
+                                                                                  why_len);
+    else if (jam_rule_from_name(model, &sw->model.rule) != JAM_OK)
+        rc = IDENTITY_BAD("unknown model");
+    if (rc == CLI_OK && *s)
+        rc = IDENTITY_BAD("more words than a sweep's line has");
+    return rc;
 }
 
 /* ---- shards and merging ------------------------------------------------ */
@@ -181,6 +430,8 @@ int sweep_parse_shard(const char *text, uint64_t *index, uint64_t *count)
 
 struct part {
     const char *path;
+    FILE *fp;
+    unsigned line;        /* the last line read */
     uint64_t index, count;
     char **rows;
     size_t row_count;
@@ -188,156 +439,136 @@ struct part {
 
 static void free_part(struct part *p)
 {
+    if (p->fp)
+        fclose(p->fp);
     for (size_t i = 0; i < p->row_count; i++)
         free(p->rows[i]);
     free(p->rows);
 }
 
-/* Reads a shard's CSV: its comment line, the header, the rows. */
-static int read_part(struct part *p, char *identity, size_t identity_len, char *header,
-                     size_t header_len)
+/* "FILE:LINE", for messages. */
+static const char *where(const struct part *p, char *buf, size_t len)
 {
-    FILE *fp = fopen(p->path, "r");
-    if (!fp)
-        return cli_fail(CLI_USAGE, p->path, "cannot open: %s", strerror(errno));
-    char line[1024];
-    bool torn;
-    int rc = CLI_OK;
-    unsigned long long i, n;
-    int at = 0;
-    if (!read_line(fp, line, sizeof line, &torn) ||
-        sscanf(line, "# jamscope sweep shard %llu/%llu: %n", &i, &n, &at) != 2 || !at) {
-        rc = cli_fail(CLI_USAGE, p->path, "not a shard of a sweep (made with --shard I/N)");
-        goto out;
-    }
-    p->index = i;
-    p->count = n;
-    snprintf(identity, identity_len, "%s", line + at);
-    if (!read_line(fp, header, header_len, &torn)) {
-        rc = cli_fail(CLI_USAGE, p->path, "no CSV header");
-        goto out;
-    }
-    size_t cap = 0;
-    while (read_line(fp, line, sizeof line, &torn)) {
-        if (p->row_count == cap) {
-            cap = cap ? 2 * cap : 64;
-            char **grown = realloc(p->rows, cap * sizeof *grown);
-            if (!grown) {
-                rc = cli_fail(CLI_FAILED, "sweep", "out of memory");
-                goto out;
-            }
-            p->rows = grown;
-        }
-        if (!(p->rows[p->row_count] = strdup(line))) {
-            rc = cli_fail(CLI_FAILED, "sweep", "out of memory");
-            goto out;
-        }
-        p->row_count++;
-    }
-    if (torn)
-        rc = cli_fail(CLI_USAGE, p->path, "its last row is cut short: the shard did not finish");
-out:
-    fclose(fp);
-    return rc;
+    snprintf(buf, len, "%s:%u", p->path, p->line);
+    return buf;
 }
 
-/* The sweep an identity names (for plots of a merge). */
-static int sweep_from_identity(const char *identity, struct sweep *sw)
+/* A shard's first two lines: "# jamscope sweep shard I/N: IDENTITY" and
+ * the CSV header. */
+static int read_head(struct part *p, char *identity, size_t identity_len, char *header,
+                     size_t header_len)
 {
-    char model[16];
-    int dual, tracer;
-    size_t n, count;
-    double first, step;
-    unsigned long long seeds, steps;
-    if (sscanf(identity, "model=%15s dual=%d N=%zu densities=%lg+%lg*%zu seeds=%llu "
-                         "steps=%llu tracer=%d",
-               model, &dual, &n, &first, &step, &count, &seeds, &steps, &tracer) != 9 ||
-        !n || !count || !seeds || count > 1000000 || seeds > (1u << 20))
-        return CLI_USAGE;
-    sw->road = strcmp(model, "road2d") == 0;
-    sw->random = strcmp(model, "nasch") == 0;
-    if (sw->random) {
-        const char *r = strstr(identity, " vmax=");
-        int sts, start;
-        unsigned long long warmup;
-        jam_nasch_params_init(&sw->nasch);
-        if (!r || sscanf(r, " vmax=%u p=%lg p0=%lg sts=%d start=%d warmup=%llu",
-                         &sw->nasch.vmax, &sw->nasch.p, &sw->nasch.p0, &sts, &start,
-                         &warmup) != 6 ||
-            jam_nasch_check(&sw->nasch, NULL, 0) != JAM_OK)
-            return CLI_USAGE;
-        sw->nasch.slow_to_start = sts;
-        sw->nasch.start_moving = start;
-        sw->warmup = warmup;
-    } else if (!sw->road && jam_rule_from_name(model, &sw->model.rule) != JAM_OK) {
-        return CLI_USAGE;
-    }
-    sw->k_count = sw->lane_count = 1;
-    sw->ks[0] = 1;
-    sw->lanes[0] = JAM_LANE_LEFT_FIRST;
-    if (sw->road) {
-        const char *k = strstr(identity, " K="), *l = strstr(identity, " lanes="),
-                   *r = strstr(identity, " rows=");
-        if (!k || !l || !r)
-            return CLI_USAGE;
-        sw->k_count = 0;
-        for (const char *p = k + 3; *p && *p != ' ' && sw->k_count < SWEEP_VARIANTS;) {
-            char *end;
-            unsigned long v = strtoul(p, &end, 10);
-            if (end == p || v == 0)
-                return CLI_USAGE;
-            sw->ks[sw->k_count++] = v;
-            p = *end == ',' ? end + 1 : end;
-        }
-        sw->lane_count = 0;
-        char word[16];
-        for (const char *p = l + 7; *p && *p != ' ' && sw->lane_count < SWEEP_VARIANTS;) {
-            size_t len = strcspn(p, ", ");
-            snprintf(word, sizeof word, "%.*s", (int)len, p);
-            if (jam_lane_change_parse(word, &sw->lanes[sw->lane_count++]) != JAM_OK)
-                return CLI_USAGE;
-            p += len + (p[len] == ',');
-        }
-        snprintf(word, sizeof word, "%.*s", (int)strcspn(r + 6, " "), r + 6);
-        if (jam_rows_parse(word, &sw->rows) != JAM_OK)
-            return CLI_USAGE;
-        const char *c = strstr(identity, " compete=");
-        sw->compete = JAM_COMPETE_OCCUPIED;
-        if (c) {
-            snprintf(word, sizeof word, "%.*s", (int)strcspn(c + 9, " "), c + 9);
-            if (jam_compete_parse(word, &sw->compete) != JAM_OK)
-                return CLI_USAGE;
-        }
-        if (!sw->k_count || !sw->lane_count)
-            return CLI_USAGE;
-    }
-    sw->model.dual = dual;
-    sw->n = n;
-    sw->rho_count = count;
-    sw->seeds = seeds;
-    sw->steps = steps;
-    sw->tracers = tracer;
-    sw->rhos = malloc(count * sizeof *sw->rhos);
-    if (!sw->rhos)
-        return CLI_FAILED;
-    for (size_t k = 0; k < count; k++)
-        sw->rhos[k] = first + (double)k * step;
+    char line[1024], at[600];
+    static const char prefix[] = "# jamscope sweep shard ";
+    if (!(p->fp = fopen(p->path, "r")))
+        return cli_fail(CLI_USAGE, p->path, "cannot open: %s", strerror(errno));
+    p->line = 1;
+    char *slash, *colon;
+    bool ok = read_line(p->fp, line, sizeof line) == LINE_OK &&
+              strncmp(line, prefix, sizeof prefix - 1) == 0 &&
+              (slash = strchr(line + sizeof prefix - 1, '/')) &&
+              (colon = strstr(slash, ": "));
+    if (!ok)
+        return cli_fail(CLI_USAGE, p->path, "not a shard of a sweep (made with --shard I/N)");
+    *slash = *colon = '\0';
+    if (!cli_canonical_u64(line + sizeof prefix - 1, &p->index) ||
+        !cli_canonical_u64(slash + 1, &p->count) || p->count == 0 || p->count > UINT32_MAX ||
+        p->index == 0 || p->index > p->count)
+        return cli_fail(CLI_USAGE, where(p, at, sizeof at), "shard '%s/%s' is not I/N with "
+                        "1 <= I <= N <= %u", line + sizeof prefix - 1, slash + 1, UINT32_MAX);
+    snprintf(identity, identity_len, "%s", colon + 2);
+    p->line = 2;
+    if (read_line(p->fp, header, header_len) != LINE_OK)
+        return cli_fail(CLI_USAGE, p->path, "no CSV header");
     return CLI_OK;
+}
+
+/* The shard's rows, each checked against its point of the sweep; no more
+ * are read than the shard can have. */
+static int read_rows(struct part *p, struct sweep *sw, uint64_t shards, size_t total)
+{
+    size_t expect = total / shards + (p->index - 1 < total % shards ? 1 : 0);
+    char line[ROW_MAX + 2], at[600], why[400];
+    enum line_read got;
+    while ((got = read_line(p->fp, line, sizeof line)) == LINE_OK) {
+        p->line++;
+        if (p->row_count == expect)
+            return cli_fail(CLI_USAGE, where(p, at, sizeof at), "holds more than %zu rows, "
+                            "shard %llu/%llu has %zu", expect, (unsigned long long)p->index,
+                            (unsigned long long)shards, expect);
+        size_t i = p->row_count * shards + (p->index - 1);
+        if (!sweep_read_row(sw, i, line, why, sizeof why))
+            return cli_fail(CLI_USAGE, where(p, at, sizeof at), "%s", why);
+        if (p->row_count % 64 == 0) {
+            char **grown = realloc(p->rows, (p->row_count + 64) * sizeof *grown);
+            if (!grown)
+                return cli_fail(CLI_FAILED, "sweep", "out of memory");
+            p->rows = grown;
+        }
+        if (!(p->rows[p->row_count] = strdup(line)))
+            return cli_fail(CLI_FAILED, "sweep", "out of memory");
+        p->row_count++;
+    }
+    p->line++;
+    if (got == LINE_TORN)
+        return cli_fail(CLI_USAGE, p->path, "its last row is cut short: the shard did not finish");
+    if (got == LINE_BAD)
+        return cli_fail(CLI_USAGE, where(p, at, sizeof at), "longer than any row of a sweep, "
+                        "or not text");
+    if (ferror(p->fp))
+        return cli_fail(CLI_USAGE, p->path, "cannot read: %s", strerror(errno ? errno : EIO));
+    if (p->row_count != expect)
+        return cli_fail(CLI_USAGE, p->path, "holds %zu rows, shard %llu/%llu has %zu",
+                        p->row_count, (unsigned long long)p->index, (unsigned long long)shards,
+                        expect);
+    return CLI_OK;
+}
+
+static int by_index(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The first shard of 1..shards that none of the parts is. */
+static uint64_t first_missing(const struct part *parts, size_t count)
+{
+    uint64_t *have = malloc(count * sizeof *have), want = 1;
+    if (!have)
+        return 0;
+    for (size_t k = 0; k < count; k++)
+        have[k] = parts[k].index;
+    qsort(have, count, sizeof *have, by_index);
+    for (size_t k = 0; k < count && have[k] == want; k++)
+        want++;
+    free(have);
+    return want;
 }
 
 int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
 {
     struct part *parts = calloc(count, sizeof *parts);
-    char identity[512] = "", header[512] = "";
+    char identity[1024] = "", header[512] = "";
+    size_t total = 0;
     int rc = parts ? CLI_OK : cli_fail(CLI_FAILED, "sweep", "out of memory");
     for (size_t k = 0; rc == CLI_OK && k < count; k++) {
-        char id[512], head[512];
+        char id[1024], head[512], why[300];
         parts[k].path = paths[k];
-        if ((rc = read_part(&parts[k], id, sizeof id, head, sizeof head)) != CLI_OK)
+        if ((rc = read_head(&parts[k], id, sizeof id, head, sizeof head)) != CLI_OK)
             break;
         if (k == 0) {
             snprintf(identity, sizeof identity, "%s", id);
             snprintf(header, sizeof header, "%s", head);
+            if (sweep_from_identity(identity, sw, why, sizeof why) != CLI_OK) {
+                rc = cli_fail(CLI_USAGE, paths[0], "its sweep line cannot be read: %s", why);
+                break;
+            }
+            const char *want = sweep_csv_header(sw);
+            if (strlen(header) + 1 != strlen(want) || strncmp(header, want, strlen(header))) {
+                rc = cli_fail(CLI_USAGE, paths[0], "line 2 is not the CSV header of its sweep");
+                break;
+            }
+            total = sweep_points(sw);
         } else if (parts[k].count != parts[0].count) {
             rc = cli_fail(CLI_USAGE, paths[k], "one of %llu shards, and %s one of %llu",
                           (unsigned long long)parts[k].count, paths[0],
@@ -351,19 +582,16 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
                 rc = cli_fail(CLI_USAGE, paths[k], "shard %llu/%llu is given twice (also %s)",
                               (unsigned long long)parts[k].index,
                               (unsigned long long)parts[k].count, paths[j]);
+        if (rc == CLI_OK)
+            rc = read_rows(&parts[k], sw, parts[0].count, total);
     }
-    if (rc == CLI_OK && (rc = sweep_from_identity(identity, sw)) != CLI_OK)
-        rc = cli_fail(rc, paths[0], "its sweep line cannot be read: %s", identity);
     uint64_t shards = rc == CLI_OK ? parts[0].count : 0;
-    for (uint64_t s = 1; rc == CLI_OK && s <= shards; s++) {
-        bool found = false;
-        for (size_t k = 0; k < count && !found; k++)
-            found = parts[k].index == s;
-        if (!found)
-            rc = cli_fail(CLI_USAGE, "--merge", "shard %llu/%llu is missing",
-                          (unsigned long long)s, (unsigned long long)shards);
-    }
-    size_t total = rc == CLI_OK ? sweep_points(sw) : 0;
+    if (rc == CLI_OK && count < shards)
+        rc = cli_fail(CLI_USAGE, "--merge", "shard %llu/%llu is missing",
+                      (unsigned long long)first_missing(parts, count),
+                      (unsigned long long)shards);
+    /* Every point's row is in hand now: what is allocated is what was
+     * read, whatever the header claims. */
     char **rows = NULL;
     if (rc == CLI_OK) {
         rows = calloc(total ? total : 1, sizeof *rows);
@@ -375,19 +603,9 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
     }
     for (size_t k = 0; rc == CLI_OK && k < count; k++) {
         struct part *p = &parts[k];
-        size_t expect = total / shards + (p->index - 1 < total % shards ? 1 : 0);
-        if (p->row_count != expect) {
-            rc = cli_fail(CLI_USAGE, p->path, "holds %zu rows, shard %llu/%llu has %zu",
-                          p->row_count, (unsigned long long)p->index,
-                          (unsigned long long)shards, expect);
-            break;
-        }
         for (size_t r = 0; r < p->row_count; r++) {
             size_t i = r * shards + (p->index - 1);
-            if (!sweep_read_row(sw, i, p->rows[r])) {
-                rc = cli_fail(CLI_USAGE, p->path, "row %zu is not a row of this sweep", r + 1);
-                break;
-            }
+            sweep_read_row(sw, i, p->rows[r], NULL, 0);
             rows[i] = p->rows[r];
             p->rows[r] = NULL;
         }

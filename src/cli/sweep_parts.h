@@ -16,7 +16,7 @@ struct sweep_progress {
     FILE *fp;
     char **rows;          /* every point's row once known */
     size_t resumed;       /* rows read back from an earlier run */
-    bool write_failed;
+    int write_errno;      /* the first failed write's reason, or 0 */
 };
 
 /* Reads back OUT.partial (marking its points in `skip`), starts it again

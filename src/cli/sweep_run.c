@@ -220,18 +220,27 @@ const char *sweep_csv_header(const struct sweep *sw)
 
 void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
 {
-    if (sw->random) {
-        const struct jam_sweep_random *r = &sw->random_results[i];
-        int n = snprintf(buf, len, "%.17g,%llu,%.17g,%.17g,%llu,%.17g,%.17g", sweep_rho(sw, i),
-                         (unsigned long long)(1 + i % sw->seeds), r->velocity, r->flow,
-                         (unsigned long long)r->m, r->velocity_se, r->flow_se);
-        size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
-        if (sw->tracers)
-            snprintf(buf + at, len - at, ",%.17g,%.17g", r->tracers ? r->tracer_forward : NAN,
-                     r->tracers ? r->tracer_backward : NAN);
-        return;
-    }
-    const struct jam_sweep_result *r = &sw->results[i];
+    if (sw->random)
+        sweep_format_random(sw, i, &sw->random_results[i], buf, len);
+    else
+        sweep_format_exact(sw, i, &sw->results[i], buf, len);
+}
+
+void sweep_format_random(const struct sweep *sw, size_t i, const struct jam_sweep_random *r,
+                         char *buf, size_t len)
+{
+    int n = snprintf(buf, len, "%.17g,%llu,%.17g,%.17g,%llu,%.17g,%.17g", sweep_rho(sw, i),
+                     (unsigned long long)(1 + i % sw->seeds), r->velocity, r->flow,
+                     (unsigned long long)r->m, r->velocity_se, r->flow_se);
+    size_t at = n > 0 && (size_t)n < len ? (size_t)n : len - 1;
+    if (sw->tracers)
+        snprintf(buf + at, len - at, ",%.17g,%.17g", r->tracers ? r->tracer_forward : NAN,
+                 r->tracers ? r->tracer_backward : NAN);
+}
+
+void sweep_format_exact(const struct sweep *sw, size_t i, const struct jam_sweep_result *r,
+                        char *buf, size_t len)
+{
     double v = sweep_velocity(r);
     double cells = (double)sw->n * (double)sweep_k(sw, i);
     int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,", sweep_rho(sw, i),
@@ -256,65 +265,6 @@ void sweep_format_row(const struct sweep *sw, size_t i, char *buf, size_t len)
     at += n > 0 && (size_t)n < len - at ? (size_t)n : 0;
     if (sw->road)
         snprintf(buf + at, len - at, ",%zu,%s", sweep_k(sw, i), jam_lane_change_name(sweep_lanes(sw, i)));
-}
-
-bool sweep_parse_row(const struct sweep *sw, const char *row, struct jam_sweep_result *r)
-{
-    /* The last two fields: m and velocity_exact (num/den); a road's row
-     * has K and lane_change after them. */
-    char cut[512];
-    if (sw->road) {
-        snprintf(cut, sizeof cut, "%s", row);
-        for (int f = 0; f < 2; f++) {
-            char *c = strrchr(cut, ',');
-            if (!c)
-                return false;
-            *c = '\0';
-        }
-        row = cut;
-    }
-    const char *last = strrchr(row, ',');
-    if (!last || last == row)
-        return false;
-    const char *prev = last - 1;
-    while (prev > row && *prev != ',')
-        prev--;
-    if (*prev != ',')
-        return false;
-    unsigned long long m, num, den;
-    char tail;
-    if (sscanf(prev + 1, "%llu,%llu/%llu%c", &m, &num, &den, &tail) != 3 || den == 0 ||
-        m > sw->n * (sw->road ? sw->ks[sw->k_count - 1] : 1))
-        return false;
-    *r = (struct jam_sweep_result){ .m = m, .v_num = num, .v_den = den };
-    return true;
-}
-
-bool sweep_read_row(struct sweep *sw, size_t i, const char *row)
-{
-    if (!sw->random)
-        return sweep_parse_row(sw, row, &sw->results[i]);
-    struct jam_sweep_random r = { 0 };
-    double rho;
-    unsigned long long seed, m;
-    int at = 0;
-    if (sscanf(row, "%lg,%llu,%lg,%lg,%llu,%lg,%lg%n", &rho, &seed, &r.velocity, &r.flow, &m,
-               &r.velocity_se, &r.flow_se, &at) != 7 || fabs(rho - sweep_rho(sw, i)) > 1e-9 ||
-        seed != 1 + i % sw->seeds || m > sw->n)
-        return false;
-    r.m = m;
-    row += at;
-    if (sw->tracers) {
-        int more = 0;
-        if (sscanf(row, ",%lg,%lg%n", &r.tracer_forward, &r.tracer_backward, &more) != 2)
-            return false;
-        r.tracers = !isnan(r.tracer_forward);
-        row += more;
-    }
-    if (*row)
-        return false;
-    sw->random_results[i] = r;
-    return true;
 }
 
 int sweep_parse_densities(struct sweep *sw, const char *text)
