@@ -442,9 +442,12 @@ bool jam_init_on_line(const struct jam_init_spec *spec)
 bool jam_init_site(const struct jam_init_spec *spec, int64_t x)
 {
     switch (spec->kind) {
-    case JAM_INIT_LITERAL:
-        x -= spec->at;
-        return x >= 0 && (uint64_t)x < spec->bits_len && spec->bits[x] == '1';
+    case JAM_INIT_LITERAL: {
+        /* x - at in unsigned arithmetic: exact whenever x >= at, for any
+         * at the spec may hold (INT64_MIN too). */
+        uint64_t i = (uint64_t)x - (uint64_t)spec->at;
+        return x >= spec->at && i < spec->bits_len && spec->bits[i] == '1';
+    }
     case JAM_INIT_PATTERN: {
         int64_t len = (int64_t)spec->bits_len, i = x % len;
         return spec->bits[i < 0 ? i + len : i] == '1';
@@ -456,7 +459,7 @@ bool jam_init_site(const struct jam_init_spec *spec, int64_t x)
         return (double)(v >> 11) * 0x1p-53 < spec->rho;
     }
     case JAM_INIT_JAM:
-        return x >= spec->at && (uint64_t)(x - spec->at) < spec->m;
+        return x >= spec->at && (uint64_t)x - (uint64_t)spec->at < spec->m;
     case JAM_INIT_STURMIAN: {
         double xd = (double)x;
         return floor((xd + 1) * spec->rho + spec->phase) -

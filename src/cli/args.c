@@ -19,26 +19,50 @@ bool cli_reported(void)
     return reported;
 }
 
+/* "jamscope: WHAT: WHY" on stderr, one line: control bytes from the user's
+ * arguments or files (an escape sequence, a newline) are shown as \xNN,
+ * never sent to the terminal. */
+static void report(const char *what, const char *fmt, va_list ap)
+{
+    char small[1024], *msg = small;
+    va_list again;
+    va_copy(again, ap);
+    int n = vsnprintf(small, sizeof small, fmt, ap);
+    if (n >= (int)sizeof small && (msg = malloc((size_t)n + 1)))
+        vsnprintf(msg, (size_t)n + 1, fmt, again);
+    va_end(again);
+    if (!msg || n < 0)
+        msg = small;
+    fputs("jamscope: ", stderr);
+    for (int part = 0; part < 2; part++) {
+        for (const unsigned char *c = (const unsigned char *)(part ? msg : what); *c; c++) {
+            if (*c < 0x20 || *c == 0x7f)
+                fprintf(stderr, "\\x%02x", *c);
+            else
+                fputc(*c, stderr);
+        }
+        fputs(part ? "\n" : ": ", stderr);
+    }
+    if (msg != small)
+        free(msg);
+}
+
 int cli_fail(int code, const char *what, const char *fmt, ...)
 {
     va_list ap;
     reported = true;
-    fprintf(stderr, "jamscope: %s: ", what);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    report(what, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
     return code;
 }
 
 void cli_warn(const char *what, const char *fmt, ...)
 {
     va_list ap;
-    fprintf(stderr, "jamscope: %s: ", what);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    report(what, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
 }
 
 bool cli_canonical_u64(const char *s, uint64_t *out)

@@ -201,6 +201,10 @@ int cli_output_open(struct cli_output *out, const char *path);
 /* Whether `path` names a regular file (or a new one) once its links are
  * followed: a file written by rename, beside which others can be kept. */
 bool cli_output_is_file(const char *path);
+/* From now on this process writes only `name` in the working folder (or,
+ * for a frame pattern with '%', plain names there), never through a link:
+ * anything else cli_output_open refuses (CLI_USAGE).  For gallery lines. */
+void cli_output_confine(const char *name);
 /* `path` with `suffix` added to its file name, shortened (with a hash of
  * the whole name, the same every time) where that would pass the file
  * system's NAME_MAX; malloc'ed. */

@@ -2,7 +2,8 @@
  * --init @FILE and --init rle:FILE: the file (- for standard input) read
  * here, the one place the CLI reads a pattern, and turned by the core's
  * parsers (pattern_text.c) into the literal it stands for, which every
- * command then runs as if it had been typed.
+ * command then runs as if it had been typed.  The file is read as a
+ * stream and checked byte by byte as it comes (scan_byte).
  */
 #include <errno.h>
 #include <stdio.h>
@@ -12,10 +13,79 @@
 
 #include "cli.h"
 
-/* More than any pattern of JAM_PATTERN_MAX_CELLS needs, as rows or RLE. */
-#define FILE_MAX_BYTES ((size_t)1 << 32)
+/* Bytes that are neither sites nor runs (blanks, comments, the RLE
+ * header) a file may hold besides 8 a site: what no honest file needs. */
+#define FILE_SLACK_BYTES ((uint64_t)16 << 20)
 
-static int read_all(const char *path, char **text, size_t *len)
+/* The file is checked as it is read, so a stream that cannot be a pattern
+ * (/dev/urandom through a FIFO, a sparse file of zeros) stops at its
+ * first bad byte, and an endless one at the size a pattern can have. */
+struct scan {
+    bool rle, comment, at_start, header_done, done;
+    uint64_t line, col, cells, slack, run;
+};
+
+/* Takes one byte; NULL, or why the file stops being a pattern here. */
+static const char *scan_byte(struct scan *s, unsigned char c, char *why, size_t len)
+{
+    s->col++;
+    if (c == '\n') {
+        if (s->rle && !s->at_start && !s->comment)
+            s->header_done = true;
+        s->line++;
+        s->col = 0;
+        s->comment = false;
+        s->at_start = true;
+        s->slack++;
+        return NULL;
+    }
+    bool text = c >= 0x20 && c != 0x7f, blank = c == ' ' || c == '\t' || c == '\r';
+    if (!text && !blank && !(s->comment && c >= 0x80)) {
+        snprintf(why, len, "line %llu, column %llu: byte 0x%02x cannot be in a pattern file",
+                 (unsigned long long)s->line, (unsigned long long)s->col, c);
+        return why;
+    }
+    if (c >= 0x80 && !s->comment) {
+        snprintf(why, len, "line %llu, column %llu: byte 0x%02x outside a comment",
+                 (unsigned long long)s->line, (unsigned long long)s->col, c);
+        return why;
+    }
+    if (s->comment || blank || (c == '#' && s->at_start)) {
+        s->comment = s->comment || c == '#';
+        s->slack++;
+        return s->slack > FILE_SLACK_BYTES + 8 * s->cells
+                   ? "more blanks and comments than any pattern needs" : NULL;
+    }
+    s->at_start = false;
+    if (!s->rle) {
+        if (c != '0' && c != '1') {
+            snprintf(why, len, "line %llu, column %llu: '%c' is not a site (expected 0 or 1)",
+                     (unsigned long long)s->line, (unsigned long long)s->col, c);
+            return why;
+        }
+        s->cells++;
+    } else if (!s->header_done) {
+        s->slack++;
+    } else if (c >= '0' && c <= '9') {
+        s->run = s->run > JAM_PATTERN_MAX_CELLS ? s->run : s->run * 10 + (c - '0');
+    } else {
+        if (c == 'b' || c == '.' || c == 'o' || c == 'A')
+            s->cells += s->run ? s->run : 1;
+        else
+            s->slack++;
+        s->run = 0;
+        /* Past the largest pattern: the parser says where, from what
+         * was read. */
+        s->done = c == '!' || s->cells > JAM_PATTERN_MAX_CELLS;
+    }
+    if (s->cells > JAM_PATTERN_MAX_CELLS && !s->rle)
+        return "more sites than a pattern file may give (2^31)";
+    if (s->slack > FILE_SLACK_BYTES + 8 * s->cells)
+        return "more blanks and comments than any pattern needs";
+    return NULL;
+}
+
+static int read_all(const char *path, bool rle, char **text, size_t *len)
 {
     bool in = strcmp(path, "-") == 0;
     FILE *fp = in ? stdin : fopen(path, "rb");
@@ -36,29 +106,33 @@ static int read_all(const char *path, char **text, size_t *len)
             fclose(fp);
         return cli_fail(CLI_USAGE, "--init", "%s: %s", path, refused);
     }
+    struct scan scan = { .rle = rle, .at_start = true, .line = 1 };
     size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap);
+    char *buf = malloc(cap), why[160];
     int rc = buf ? CLI_OK : cli_fail(CLI_FAILED, "--init", "%s: out of memory", path);
-    while (rc == CLI_OK) {
+    while (rc == CLI_OK && !scan.done) {
         if (n == cap) {
-            char *bigger = cap < FILE_MAX_BYTES ? realloc(buf, cap * 2) : NULL;
+            char *bigger = realloc(buf, cap * 2);
             if (!bigger) {
-                rc = cap < FILE_MAX_BYTES
-                         ? cli_fail(CLI_FAILED, "--init", "%s: out of memory", path)
-                         : cli_fail(CLI_USAGE, "--init", "%s: larger than %zu GiB; a pattern "
-                                    "file holds at most 2^31 sites", path, FILE_MAX_BYTES >> 30);
+                rc = cli_fail(CLI_FAILED, "--init", "%s: out of memory", path);
                 break;
             }
             buf = bigger;
             cap *= 2;
         }
-        size_t got = fread(buf + n, 1, cap - n, fp);
-        n += got;
+        size_t got = fread(buf + n, 1, cap - n < 65536 ? cap - n : 65536, fp);
         if (got == 0) {
             if (ferror(fp))
                 rc = cli_fail(CLI_USAGE, "--init", "%s: cannot read: %s", path,
                               strerror(errno ? errno : EIO));
             break;
+        }
+        for (size_t i = 0; i < got && !scan.done; i++, n++) {
+            const char *bad = scan_byte(&scan, (unsigned char)buf[n], why, sizeof why);
+            if (bad) {
+                rc = cli_fail(CLI_USAGE, "--init", "%s: %s", path, bad);
+                break;
+            }
         }
     }
     if (!in)
@@ -98,7 +172,7 @@ int cli_init_resolve(struct cli_run *run)
                         rows ? "@FILE" : "rle:FILE");
     char *text = NULL, *spec = NULL, why[256];
     size_t len = 0;
-    int rc = read_all(path, &text, &len);
+    int rc = read_all(path, rle, &text, &len);
     if (rc != CLI_OK)
         return rc;
     struct jam_rle_info info;

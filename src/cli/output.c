@@ -180,6 +180,28 @@ static char *read_link(const char *path)
     return NULL;
 }
 
+/* A gallery's command may write only its own output (cli_output_confine). */
+static const char *confined_to;
+
+void cli_output_confine(const char *name)
+{
+    confined_to = name;
+}
+
+/* Whether a confined command may write `path`: the name its gallery line
+ * gives (or, for a frame pattern with '%', a plain name beside it), in the
+ * working folder, not a link.  Checked where the file is opened, so every
+ * spelling of -o the option parser takes is seen. */
+static bool allowed(const char *path)
+{
+    if (!confined_to)
+        return true;
+    struct stat st;
+    bool plain = path[0] && path[0] != '.' && !strchr(path, '/') &&
+                 !(lstat(path, &st) == 0 && S_ISLNK(st.st_mode));
+    return plain && (strcmp(path, confined_to) == 0 || strchr(confined_to, '%'));
+}
+
 /* Follows `path`'s links; CLI_OK, or CLI_USAGE / CLI_FAILED (printed unless
  * `quiet`). */
 static int resolve(const char *path, struct target *t, bool quiet)
@@ -187,6 +209,10 @@ static int resolve(const char *path, struct target *t, bool quiet)
     *t = (struct target){ .fd = -1 };
     if (!path[0])
         return quiet ? CLI_USAGE : cli_fail(CLI_USAGE, "-o", "the file name is empty");
+    if (!allowed(path))
+        return quiet ? CLI_USAGE
+                     : cli_fail(CLI_USAGE, path, "a gallery command writes only its own file "
+                                "(%s) in the gallery's folder", confined_to);
     char *cur = strdup(path);
     for (int hops = 0; cur; hops++) {
         if (lstat(cur, &t->st) != 0) {
