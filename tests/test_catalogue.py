@@ -288,9 +288,27 @@ def run_row(jamscope, name):
             with open(target, 'wb') as f:
                 f.write(b'the previous version\n')
             p = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            # Busy once it holds its temporary: a file with no name yet
+            # (O_TMPFILE: "#N (deleted)" among its descriptors) or, where
+            # the file system has none, a named one.
+            def holds_temporary():
+                if any('.tmp.' in n for n in os.listdir('.')):
+                    return True
+                try:
+                    fds = os.listdir(f'/proc/{p.pid}/fd')
+                except OSError:
+                    return False
+                for fd in fds:
+                    try:
+                        link = os.readlink(f'/proc/{p.pid}/fd/{fd}')
+                    except OSError:
+                        continue
+                    if link.startswith(os.getcwd() + '/#') and link.endswith('(deleted)'):
+                        return True
+                return False
             for _ in range(200):
                 time.sleep(0.05)
-                if any('.tmp.' in n for n in os.listdir('.')):
+                if holds_temporary():
                     break
             time.sleep(0.3)
             p.send_signal(r['signal'])

@@ -108,13 +108,14 @@ static bool size_kw(PyObject *o, const char *name, uint64_t *out)
     *out = 0;
     if (!o || o == Py_None)
         return true;
-    unsigned long long v = PyLong_AsUnsignedLongLong(o);
-    if (PyErr_Occurred() || v == 0) {
-        PyErr_Clear();
+    struct ext_u64 a = { name, 0, EXT_SIDE_MAX, 0, false };
+    if (!ext_to_u64(o, &a))
+        return false;
+    if (a.v == 0) {
         PyErr_Format(PyExc_ValueError, "%s: expected a positive number of pixels", name);
         return false;
     }
-    *out = v;
+    *out = a.v;
     return true;
 }
 
@@ -134,16 +135,24 @@ static PyObject *finish(SimObject *self, struct ext_nogil *g, enum jam_status st
 PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "steps", "width", "height", NULL };
-    unsigned long long steps;
+    struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false };
     PyObject *w_obj = NULL, *h_obj = NULL;
     uint64_t width, height;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "K|OO", kwlist, &steps, &w_obj, &h_obj) ||
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O&|OO", kwlist, ext_to_u64, &steps_arg, &w_obj,
+                                     &h_obj) ||
         !size_kw(w_obj, "width", &width) || !size_kw(h_obj, "height", &height))
         return NULL;
+    uint64_t steps = steps_arg.v;
     if (!self->sim)
         return ext_fail(JAM_EINVAL, "this Sim was not made");
-    if (!room_for(self, steps))
+    /* Claimed before anything of it is read, so no other thread steps it
+     * between the sizes and the frames. */
+    if (!ext_sim_claim(self))
         return NULL;
+    if (!room_for(self, steps)) {
+        ext_sim_unclaim(self);
+        return NULL;
+    }
     size_t n = jam_sim_sites(self->sim), k = jam_sim_rows(self->sim);
     bool road = jam_sim_is_road(self->sim), exact = !width && !height;
     if (!width)
@@ -151,15 +160,15 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
     if (!height)
         height = steps + 1;
     uint64_t nrows = exact ? steps + 1 : height, ncols = exact ? n : width;
-    if ((double)nrows * (double)k * (double)ncols > 1e15)
+    if ((double)nrows * (double)k * (double)ncols > 1e15) {
+        ext_sim_unclaim(self);
         return ext_fail(JAM_ERANGE, "the array would be too large; give a smaller width "
                         "and height");
+    }
     npy_intp dims[3] = { (npy_intp)nrows, (npy_intp)(road ? k : ncols), (npy_intp)ncols };
     PyObject *a = PyArray_SimpleNew(road ? 3 : 2, dims, exact ? NPY_UINT8 : NPY_FLOAT64);
-    if (!a)
-        return NULL;
-    if (!ext_sim_claim(self)) {
-        Py_DECREF(a);
+    if (!a) {
+        ext_sim_unclaim(self);
         return NULL;
     }
     char why[400] = "";
@@ -213,14 +222,20 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "fd", "steps", "format", "axes", "style", "width", "height",
                               "scale", "grid", "window", "worldlines", "title", "text", NULL };
     int fd, axes = 0, grid = 0, worldlines = 0;
-    unsigned long long steps, width = 0, height = 0;
-    unsigned scale = 0, window = 4;
+    struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
+                   width_arg = { "width", 0, EXT_SIDE_MAX, 0, false },
+                   height_arg = { "height", 0, EXT_SIDE_MAX, 0, false },
+                   scale_arg = { "scale", 0, 4096, 0, false },
+                   window_arg = { "window", 0, 1u << 20, 4, false };
     const char *format = "png", *style = "paper", *title = NULL;
     PyObject *text = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$sps" "KKIpIpzO", kwlist, &fd, &steps,
-                                     &format, &axes, &style, &width, &height, &scale, &grid,
-                                     &window, &worldlines, &title, &text))
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$sps" "O&O&O&pO&pzO", kwlist, &fd,
+                                     ext_to_u64, &steps_arg, &format, &axes, &style, ext_to_u64,
+                                     &width_arg, ext_to_u64, &height_arg, ext_to_u64, &scale_arg,
+                                     &grid, ext_to_u64, &window_arg, &worldlines, &title, &text))
         return NULL;
+    uint64_t steps = steps_arg.v, width = width_arg.v, height = height_arg.v;
+    unsigned scale = (unsigned)scale_arg.v, window = (unsigned)window_arg.v;
     struct jam_diagram_options opt;
     jam_diagram_options_defaults(&opt);
     if (jam_style_from_name(style, &opt.style) != JAM_OK) {
@@ -236,7 +251,6 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     opt.grid = grid;
     opt.window = window ? window : 1;
     opt.worldlines = worldlines;
-    opt.first_step = jam_sim_time(self->sim);
     opt.first_site = self->first; /* the axes count the line's sites */
     enum jam_figure_format ff = JAM_FIGURE_PNG;
     if (strcmp(format, "pdf") == 0)
@@ -247,8 +261,6 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
     if (ff != JAM_FIGURE_PNG && !axes)
         axes = 1; /* PDF and SVG are figures */
-    if (!room_for(self, steps))
-        return NULL;
     /* PNG text: (key, value) pairs, kept alive by the list until the end. */
     struct jam_png_text pairs[16];
     size_t count = 0;
@@ -271,13 +283,14 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
         opt.text = pairs;
         opt.text_count = count;
     }
-    FILE *fp = open_fd(fd);
-    if (!fp)
+    if (!ext_sim_claim(self))
         return NULL;
-    if (!ext_sim_claim(self)) {
-        fclose(fp);
+    FILE *fp = room_for(self, steps) ? open_fd(fd) : NULL;
+    if (!fp) {
+        ext_sim_unclaim(self);
         return NULL;
     }
+    opt.first_step = jam_sim_time(self->sim);
     char why[400] = "";
     jam_sink *sink = NULL;
     enum jam_status st = axes ? jam_figure_sink_create(fp, ff, &opt, title ? title : "", &sink)
@@ -323,14 +336,22 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
                               "gl", "title", "format", "hold", NULL };
     int fd;
-    unsigned long long steps;
-    unsigned width = 960, height = 540, substeps = 4, fps = 25;
+    struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
+                   width_arg = { "width", 16, 8192, 960, false },
+                   height_arg = { "height", 16, 8192, 540, false },
+                   substeps_arg = { "substeps", 1, 100, 4, false },
+                   fps_arg = { "fps", 1, 100, 25, false };
+    struct ext_real hold_arg = { "hold", 0, 600, 0, false };
     const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif";
-    double hold = 0;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iK|$IIIIsszsd", kwlist, &fd, &steps, &width,
-                                     &height, &substeps, &fps, &view, &gl, &title, &format,
-                                     &hold))
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&", kwlist, &fd, ext_to_u64,
+                                     &steps_arg, ext_to_u64, &width_arg, ext_to_u64, &height_arg,
+                                     ext_to_u64, &substeps_arg, ext_to_u64, &fps_arg, &view, &gl,
+                                     &title, &format, ext_to_real, &hold_arg))
         return NULL;
+    uint64_t steps = steps_arg.v;
+    unsigned width = (unsigned)width_arg.v, height = (unsigned)height_arg.v,
+             substeps = (unsigned)substeps_arg.v, fps = (unsigned)fps_arg.v;
+    double hold = hold_arg.v;
     bool mp4 = strcmp(format, "mp4") == 0, webm = strcmp(format, "webm") == 0;
     if (!mp4 && !webm && strcmp(format, "gif") != 0)
         return ext_fail(JAM_EINVAL, "format: gif, mp4 or webm");
@@ -348,19 +369,17 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "view: expected strip or ring");
     if (strcmp(gl, "osmesa") != 0 && strcmp(gl, "egl") != 0)
         return ext_fail(JAM_EINVAL, "gl: expected osmesa or egl");
-    if (!room_for(self, steps))
-        return NULL;
     char caption[64];
     snprintf(caption, sizeof caption, "%s", title ? title : jam_sim_model_name(self->sim));
     struct jam_anim_options ao = { .width = width, .height = height, .substeps = substeps,
                                    .title = caption, .ring_view = strcmp(view, "ring") == 0,
                                    .backend = strcmp(gl, "egl") == 0 ? JAM_GL_EGL
                                                                       : JAM_GL_OSMESA };
-    FILE *fp = open_fd(fd);
-    if (!fp)
+    if (!ext_sim_claim(self))
         return NULL;
-    if (!ext_sim_claim(self)) {
-        fclose(fp);
+    FILE *fp = room_for(self, steps) ? open_fd(fd) : NULL;
+    if (!fp) {
+        ext_sim_unclaim(self);
         return NULL;
     }
     struct gif_images im = { .bytes = (size_t)width * height * 4 };

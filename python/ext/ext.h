@@ -50,6 +50,28 @@ void ext_release(struct ext_nogil *g);
 bool ext_poll(struct ext_nogil *g);
 void ext_reacquire(struct ext_nogil *g);
 
+/* Numbers checked as the CLI checks them (args.c), for PyArg's "O&":
+ * an integer min..max (not a float, not negative, no wrap-around), or a
+ * real number lo..hi (not complex, not NaN).  Set name and the bounds,
+ * and the default in v; `given` tells whether the keyword came. */
+struct ext_u64 {
+    const char *name;
+    uint64_t min, max, v;
+    bool given;
+};
+int ext_to_u64(PyObject *o, void *arg);
+struct ext_real {
+    const char *name;
+    double lo, hi, v;
+    bool given;
+};
+int ext_to_real(PyObject *o, void *arg);
+bool ext_real(PyObject *o, const char *name, double lo, double hi, double *out);
+
+/* The CLI's --steps and --width/--height bounds. */
+#define EXT_STEPS_MAX (UINT64_C(1) << 60)
+#define EXT_SIDE_MAX UINT64_C(0x7fffffff)
+
 /* Sets the Python exception a status stands for (ValueError for bad
  * input, MemoryError, OSError for I/O) with `why`, and returns NULL. */
 PyObject *ext_fail(enum jam_status st, const char *why);

@@ -8,14 +8,7 @@
 
 static bool probability(PyObject *o, const char *name, double *out)
 {
-    double v = PyFloat_AsDouble(o);
-    if (PyErr_Occurred() || !(v >= 0 && v <= 1)) {
-        PyErr_Clear();
-        PyErr_Format(PyExc_ValueError, "%s: expected a probability in [0, 1]", name);
-        return false;
-    }
-    *out = v;
-    return true;
+    return ext_real(o, name, 0, 1, out);
 }
 
 bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p0,
@@ -37,13 +30,10 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
         return false;
     }
     if (given[0]) {
-        long v = PyLong_AsLong(vmax);
-        if (PyErr_Occurred() || v < 1 || v > JAM_NASCH_VMAX) {
-            PyErr_Clear();
-            PyErr_Format(PyExc_ValueError, "vmax: V must be 1..%d", JAM_NASCH_VMAX);
+        struct ext_u64 v = { "vmax", 1, JAM_NASCH_VMAX, 0, false };
+        if (!ext_to_u64(vmax, &v))
             return false;
-        }
-        params->vmax = (unsigned)v;
+        params->vmax = (unsigned)v.v;
     }
     if (given[1] && !probability(p, "p", road ? road_p : &params->p))
         return false;
@@ -53,13 +43,10 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
         params->slow_to_start = true;
     }
     if (given[3]) {
-        unsigned long long s = PyLong_AsUnsignedLongLong(seed);
-        if (PyErr_Occurred()) {
-            PyErr_Clear();
-            PyErr_SetString(PyExc_ValueError, "seed: expected a non-negative integer");
+        struct ext_u64 s = { "seed", 0, UINT64_MAX, 0, false };
+        if (!ext_to_u64(seed, &s))
             return false;
-        }
-        params->seed = s;
+        params->seed = s.v;
     }
     return true;
 }

@@ -50,23 +50,21 @@ void ext_sim_unclaim(SimObject *s)
     s->busy = false;
 }
 
-/* A size: None, or an int >= 1 (the CLI's -N, -K). */
-static bool size_arg(PyObject *o, const char *name, const char *why_zero, uint64_t *out)
+/* A size: None, or an int 1..max (the CLI's -N, -K). */
+static bool size_arg(PyObject *o, const char *name, const char *why_zero, uint64_t max,
+                     uint64_t *out)
 {
     *out = 0;
     if (!o || o == Py_None)
         return true;
-    unsigned long long v = PyLong_AsUnsignedLongLong(o);
-    if (PyErr_Occurred()) {
-        PyErr_Clear();
-        PyErr_Format(PyExc_ValueError, "%s: expected a positive integer", name);
+    struct ext_u64 a = { name, 0, max, 0, false };
+    if (!ext_to_u64(o, &a))
         return false;
-    }
-    if (v == 0) {
+    if (a.v == 0) {
         PyErr_Format(PyExc_ValueError, "%s: %s", name, why_zero);
         return false;
     }
-    *out = v;
+    *out = a.v;
     return true;
 }
 
@@ -79,9 +77,10 @@ static bool pair_arg(PyObject *o, const char *name, int64_t out[2])
     }
     for (Py_ssize_t i = 0; i < 2; i++) {
         PyObject *v = PySequence_GetItem(o, i);
-        long long x = v ? PyLong_AsLongLong(v) : -1;
+        bool integer = v && !PyFloat_Check(v) && !PyComplex_Check(v) && PyIndex_Check(v);
+        long long x = integer ? PyLong_AsLongLong(v) : -1;
         Py_XDECREF(v);
-        if (PyErr_Occurred()) {
+        if (!integer || PyErr_Occurred()) {
             PyErr_Clear();
             PyErr_Format(PyExc_ValueError, "%s: expected two integer sites (a, b)", name);
             return false;
@@ -166,14 +165,15 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
              *tags = NULL;
     int dual = 0;
-    unsigned long long start = 0;
-    unsigned threads = 1;
+    struct ext_u64 start = { "start", 0, UINT64_MAX - EXT_STEPS_MAX, 0, false },
+                   threads = { "threads", 0, 1024, 1, false };
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
     const char *init_speed = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpKssOOIOOOOzs", kwlist, &model,
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpO&ssOOO&OOOOzs", kwlist, &model,
                                      &n_obj, &k_obj, &init, &lattice, &window, &tracers, &dual,
-                                     &start, &rows, &lanes, &horizon, &tags, &threads, &vmax, &p,
-                                     &p0, &seed, &init_speed, &compete))
+                                     ext_to_u64, &start, &rows, &lanes, &horizon, &tags,
+                                     ext_to_u64, &threads, &vmax, &p, &p0, &seed, &init_speed,
+                                     &compete))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -189,8 +189,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     cfg.model = model;
     cfg.lattice = lattice;
     cfg.dual = dual;
-    cfg.start = start;
-    cfg.threads = threads;
+    cfg.start = start.v;
+    cfg.threads = (unsigned)threads.v;
     if (!road_choice("rows", rows, jam_rows_parse(rows, &cfg.rows),
                      "closed, walls or periodic") ||
         !road_choice("lane_change", lanes, jam_lane_change_parse(lanes, &cfg.lane_change),
@@ -198,8 +198,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         !road_choice("compete", compete, jam_compete_parse(compete, &cfg.compete),
                      "occupied or moving"))
         return -1;
-    if (!size_arg(n_obj, "N", "the ring needs at least one site", &cfg.n) ||
-        !size_arg(k_obj, "K", "the road needs at least one row", &cfg.k))
+    if (!size_arg(n_obj, "N", "the ring needs at least one site", JAM_RING_MAX_SITES, &cfg.n) ||
+        !size_arg(k_obj, "K", "the road needs at least one row", UINT64_C(1) << 32, &cfg.k))
         return -1;
     bool road = strcmp(model, "road2d") == 0;
     if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
@@ -246,7 +246,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         cfg.tagged = true;
     }
     uint64_t h = LINE_HORIZON_DEFAULT;
-    if (horizon && horizon != Py_None && !size_arg(horizon, "horizon", "at least 1 step", &h))
+    if (horizon && horizon != Py_None &&
+        !size_arg(horizon, "horizon", "at least 1 step", EXT_STEPS_MAX, &h))
         return -1;
     cfg.horizon = h;
     if (!tracers_arg(tracers, &cfg))
@@ -283,7 +284,7 @@ static void sim_dealloc(SimObject *self)
 static bool ready(SimObject *self)
 {
     if (!self->sim) {
-        PyErr_SetString(PyExc_RuntimeError, "this Sim was not made (its __init__ failed)");
+        PyErr_SetString(PyExc_RuntimeError, "this Sim was not made (its __init__ failed or was not called)");
         return false;
     }
     return ext_sim_claim(self);
@@ -295,9 +296,10 @@ static bool ready(SimObject *self)
 static PyObject *sim_step(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "steps", NULL };
-    unsigned long long steps = 1;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|K", kwlist, &steps) || !ready(self))
+    struct ext_u64 arg = { "steps", 0, EXT_STEPS_MAX, 1, false };
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|O&", kwlist, ext_to_u64, &arg) || !ready(self))
         return NULL;
+    uint64_t steps = arg.v;
     uint64_t cells = (uint64_t)jam_sim_sites(self->sim) * jam_sim_rows(self->sim);
     uint64_t piece = self->jumps ? steps : CELLS_PER_POLL / (cells ? cells : 1) + 1;
     enum jam_status st = JAM_OK;
@@ -454,9 +456,10 @@ failed:
 static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "max_steps", NULL };
-    unsigned long long max_steps = 0;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|K", kwlist, &max_steps) || !ready(self))
+    struct ext_u64 arg = { "max_steps", 0, EXT_STEPS_MAX, 0, false };
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|O&", kwlist, ext_to_u64, &arg) || !ready(self))
         return NULL;
+    unsigned long long max_steps = arg.v;
     if (self->line) {
         ext_sim_unclaim(self);
         PyErr_SetString(PyExc_ValueError,
@@ -523,10 +526,9 @@ static PyObject *get_speeds(SimObject *self, void *closure)
     return a;
 }
 
-static PyObject *get_params(SimObject *self, void *closure)
+static PyObject *params_dict(SimObject *self)
 {
-    (void)closure;
-    const struct jam_nasch_params *np = self->sim ? jam_sim_nasch(self->sim) : NULL;
+    const struct jam_nasch_params *np = jam_sim_nasch(self->sim);
     if (!np)
         Py_RETURN_NONE;
     PyObject *p0 = np->slow_to_start ? PyFloat_FromDouble(np->p0) : Py_NewRef(Py_None);
@@ -535,63 +537,45 @@ static PyObject *get_params(SimObject *self, void *closure)
                          np->start_moving ? Py_True : Py_False);
 }
 
-static PyObject *get_t(SimObject *self, void *closure)
+static PyObject *window_pair(SimObject *self)
 {
-    (void)closure;
-    return self->sim ? PyLong_FromUnsignedLongLong(jam_sim_time(self->sim)) : NULL;
-}
-
-static PyObject *get_n(SimObject *self, void *closure)
-{
-    (void)closure;
-    return self->sim ? PyLong_FromSize_t(jam_sim_sites(self->sim)) : NULL;
-}
-
-static PyObject *get_k(SimObject *self, void *closure)
-{
-    (void)closure;
-    return self->sim ? PyLong_FromSize_t(jam_sim_rows(self->sim)) : NULL;
-}
-
-static PyObject *get_m(SimObject *self, void *closure)
-{
-    (void)closure;
-    return self->sim ? PyLong_FromSize_t(jam_sim_particles(self->sim)) : NULL;
-}
-
-static PyObject *get_model(SimObject *self, void *closure)
-{
-    (void)closure;
-    return self->sim ? PyUnicode_FromString(jam_sim_model_name(self->sim)) : NULL;
-}
-
-static PyObject *get_lattice(SimObject *self, void *closure)
-{
-    (void)closure;
-    return self->sim ? PyUnicode_FromString(self->line ? "line" : "ring") : NULL;
-}
-
-static PyObject *get_horizon(SimObject *self, void *closure)
-{
-    (void)closure;
     if (!self->line)
-        Py_RETURN_NONE;
-    return PyLong_FromUnsignedLongLong(self->horizon);
-}
-
-static PyObject *get_window(SimObject *self, void *closure)
-{
-    (void)closure;
-    if (!self->sim || !self->line)
         Py_RETURN_NONE;
     return Py_BuildValue("(LL)", (long long)self->first,
                          (long long)(self->first + (int64_t)jam_sim_sites(self->sim) - 1));
 }
 
+/* Every attribute is read with the Sim claimed, as the methods do: never
+ * while another thread steps it (RuntimeError then), and a Sim whose
+ * __init__ failed or never ran says so. */
+#define GETTER(name, value)                                    \
+    static PyObject *name(SimObject *self, void *closure)      \
+    {                                                          \
+        (void)closure;                                         \
+        if (!ready(self))                                      \
+            return NULL;                                       \
+        PyObject *v = (value);                                 \
+        ext_sim_unclaim(self);                                 \
+        return v;                                              \
+    }
+
+GETTER(get_params, params_dict(self))
+GETTER(get_t, PyLong_FromUnsignedLongLong(jam_sim_time(self->sim)))
+GETTER(get_n, PyLong_FromSize_t(jam_sim_sites(self->sim)))
+GETTER(get_k, PyLong_FromSize_t(jam_sim_rows(self->sim)))
+GETTER(get_m, PyLong_FromSize_t(jam_sim_particles(self->sim)))
+GETTER(get_model, PyUnicode_FromString(jam_sim_model_name(self->sim)))
+GETTER(get_lattice, PyUnicode_FromString(self->line ? "line" : "ring"))
+GETTER(get_horizon, self->line ? PyLong_FromUnsignedLongLong(self->horizon)
+                               : Py_NewRef(Py_None))
+GETTER(get_window, window_pair(self))
+
 static PyObject *sim_repr(SimObject *self)
 {
     if (!self->sim)
         return PyUnicode_FromString("<jamscope.Sim (not made)>");
+    if (self->busy)
+        return PyUnicode_FromString("<jamscope.Sim (busy in another thread)>");
     return PyUnicode_FromFormat("<jamscope.Sim model=%s init=%s N=%zu K=%zu t=%llu>",
                                 jam_sim_model_name(self->sim), self->init,
                                 jam_sim_sites(self->sim), jam_sim_rows(self->sim),

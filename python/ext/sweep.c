@@ -285,15 +285,17 @@ static bool variants(PyObject *k_obj, PyObject *lane_obj, struct sweep *sw)
             return false;
         Py_ssize_t c = PySequence_Fast_GET_SIZE(seq);
         for (Py_ssize_t i = 0; i < c; i++) {
-            long long v = PyLong_AsLongLong(PySequence_Fast_GET_ITEM(seq, i));
-            if (PyErr_Occurred() || v < 1 || v > (1LL << 32) || sw->k_count == VARIANTS) {
+            struct ext_u64 v = { "K", 1, 1u << 20, 0, false };
+            if (sw->k_count == VARIANTS) {
                 Py_DECREF(seq);
-                PyErr_Clear();
-                PyErr_Format(PyExc_ValueError, "K: expected up to %d row counts of at least 1",
-                             VARIANTS);
+                PyErr_Format(PyExc_ValueError, "K: at most %d row counts", VARIANTS);
                 return false;
             }
-            sw->ks[sw->k_count++] = (size_t)v;
+            if (!ext_to_u64(PySequence_Fast_GET_ITEM(seq, i), &v)) {
+                Py_DECREF(seq);
+                return false;
+            }
+            sw->ks[sw->k_count++] = (size_t)v.v;
         }
         Py_DECREF(seq);
     }
@@ -335,16 +337,21 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
                               "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
                               "warmup", "compete", NULL };
     const char *model = "slow", *rows = "closed", *compete = "occupied";
-    unsigned long long n = 0, seeds = 1, steps = 0;
+    struct ext_u64 n_arg = { "N", 0, JAM_RING_MAX_SITES, 0, false },
+                   seeds_arg = { "seeds", 1, 1u << 20, 1, false },
+                   steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
+                   threads_arg = { "threads", 0, 1024, 0, false };
     PyObject *densities = NULL, *k_obj = NULL, *lane_obj = NULL;
     int tracers = 0, dual = 0;
-    unsigned threads = 0;
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *warmup = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sKOKKppOOsIOOOOs", kwlist, &model, &n,
-                                     &densities, &seeds, &steps, &tracers, &dual, &k_obj,
-                                     &lane_obj, &rows, &threads, &vmax, &p, &p0, &warmup,
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sO&OO&O&ppOOsO&OOOOs", kwlist, &model,
+                                     ext_to_u64, &n_arg, &densities, ext_to_u64, &seeds_arg,
+                                     ext_to_u64, &steps_arg, &tracers, &dual, &k_obj, &lane_obj,
+                                     &rows, ext_to_u64, &threads_arg, &vmax, &p, &p0, &warmup,
                                      &compete))
         return NULL;
+    uint64_t n = n_arg.v, seeds = seeds_arg.v, steps = steps_arg.v;
+    unsigned threads = (unsigned)threads_arg.v;
     struct sweep spec = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
     spec.road = strcmp(model, "road2d") == 0;
     bool nasch = strcmp(model, "nasch") == 0;
@@ -366,12 +373,10 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
                             "give the steps to run");
         spec.warmup = steps / 2;
         if (warmup && warmup != Py_None) {
-            unsigned long long w = PyLong_AsUnsignedLongLong(warmup);
-            if (PyErr_Occurred() || w > steps) {
-                PyErr_Clear();
-                return ext_fail(JAM_EINVAL, "warmup: expected 0..steps");
-            }
-            spec.warmup = w;
+            struct ext_u64 w = { "warmup", 0, steps, 0, false };
+            if (!ext_to_u64(warmup, &w))
+                return NULL;
+            spec.warmup = w.v;
         }
         if (dual)
             return ext_fail(JAM_EINVAL, "dual: the random model has no dual");
@@ -402,6 +407,10 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     if (!list_arg(densities, "densities: expected a sequence of densities", &seq))
         return NULL;
     spec.rho_count = (size_t)PySequence_Fast_GET_SIZE(seq);
+    if (spec.rho_count > 1000000) {
+        Py_DECREF(seq);
+        return ext_fail(JAM_ERANGE, "densities: more than 1000000 densities (the CLI's bound)");
+    }
     size_t variant_count = spec.road ? spec.k_count * spec.lane_count : 1;
     spec.total = variant_count * spec.rho_count * (size_t)spec.seeds;
     struct sweep *sw = calloc(1, sizeof *sw);
@@ -420,15 +429,14 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     PyObject *out = NULL;
     if (!sw || !sw->rhos || !sw->results || !sw->status || (spec.is_random && !sw->random)) {
         Py_DECREF(seq);
-        PyErr_NoMemory();
+        PyErr_Format(PyExc_MemoryError, "sweep: %zu points need more memory than there is",
+                     spec.total);
         goto done;
     }
     for (size_t i = 0; i < sw->rho_count; i++) {
-        double r = PyFloat_AsDouble(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i));
-        if (PyErr_Occurred() || !(r >= 0 && r <= 1)) {
-            PyErr_Clear();
+        double r;
+        if (!ext_real(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i), "densities", 0, 1, &r)) {
             Py_DECREF(seq);
-            ext_fail(JAM_EINVAL, "densities: each must be a number in [0, 1]");
             goto done;
         }
         sw->rhos[i] = r;

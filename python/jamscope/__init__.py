@@ -134,7 +134,7 @@ class Sim(_jamscope.Sim):
         fmt = _format_of(path, format, ("gif", "mp4", "webm"), "animate")
         with _output_file(path) as fd:
             self._animate(fd, steps, width=width, height=height, substeps=substeps, fps=fps,
-                          view=view, gl=gl, title=title, format=fmt, hold=float(hold))
+                          view=view, gl=gl, title=title, format=fmt, hold=hold)
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
@@ -165,10 +165,16 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
         raise ValueError("N: give the ring's size")
     if densities is None:
         raise ValueError("densities: give the densities, e.g. numpy.linspace(0.05, 0.95, 19)")
-    rhos = [float(r) for r in _np.asarray(densities, dtype=float).ravel()]
-    return _jamscope.sweep(model=model, N=int(N), densities=rhos, seeds=int(seeds),
-                           steps=int(steps), tracers=bool(tracers), dual=bool(dual), K=K,
-                           lane_change=lane_change, rows=rows, threads=int(threads), vmax=vmax,
+    rhos = _np.asarray(densities)
+    if rhos.dtype.kind not in "biuf":
+        raise TypeError(f"densities: expected real numbers, got an array of {rhos.dtype}")
+    if rhos.size > 1_000_000:
+        raise ValueError("densities: more than 1000000 densities (the CLI's bound)")
+    # Each number goes to C as it is, which checks it (no int() or float()
+    # rounding a 2.5 or dropping an imaginary part on the way).
+    return _jamscope.sweep(model=model, N=N, densities=rhos.ravel().tolist(), seeds=seeds,
+                           steps=steps, tracers=bool(tracers), dual=bool(dual), K=K,
+                           lane_change=lane_change, rows=rows, threads=threads, vmax=vmax,
                            p=p, p0=p0, warmup=warmup, compete=compete)
 
 
