@@ -512,6 +512,22 @@ static int split(char *line, char **cols, int max)
     return n;
 }
 
+/* A CSV field as a number: all of it, finite; an empty one is a value the
+ * sweep did not measure (0 in the means, as the sweep's own plot has it). */
+static bool csv_number(const char *text, double *out)
+{
+    char *end;
+    if (!text[0]) {
+        *out = 0;
+        return true;
+    }
+    *out = strtod(text, &end);
+    return !*end && isfinite(*out);
+}
+
+/* Longer than any row a sweep writes: not a sweep's CSV. */
+#define CSV_LINE_MAX 4096
+
 /* A sweep's CSV (a row a point, or a density for the random model; merged
  * shards too) as the figure's data: per density, the mean velocity and
  * flow, or the mean |speed| of the two tracers. */
@@ -527,8 +543,13 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
     int rc = CLI_OK, ci[6] = { -1, -1, -1, -1, -1, -1 }; /* rho, v, fw, bw, K, lanes */
     double *rho = NULL, *v = NULL, *fw = NULL, *bw = NULL;
     size_t *count = NULL;
-    if (getline(&line, &cap, fp) < 0) {
+    ssize_t got = getline(&line, &cap, fp);
+    if (got < 0) {
         rc = cli_fail(CLI_USAGE, path, "empty: not a sweep's CSV");
+        goto done;
+    }
+    if (got > CSV_LINE_MAX || strlen(line) != (size_t)got) {
+        rc = cli_fail(CLI_USAGE, path, "line 1: not a sweep's CSV header");
         goto done;
     }
     int nc = split(line, cols, 64);
@@ -547,16 +568,20 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
         rc = cli_fail(CLI_USAGE, path, "no tracer columns: sweep with --tracer for this plot");
         goto done;
     }
-    for (unsigned long lineno = 2; getline(&line, &cap, fp) >= 0; lineno++) {
+    for (unsigned long lineno = 2; (got = getline(&line, &cap, fp)) >= 0; lineno++) {
+        if (got > CSV_LINE_MAX || strlen(line) != (size_t)got) {
+            rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
+                          "or not text)", lineno);
+            goto done;
+        }
         if (!line[0] || line[0] == '\n' || line[0] == '#')
             continue;
         int n = split(line, cols, 64);
         int need = ci[0] > ci[1] ? ci[0] : ci[1];
         for (int i = 2; i < 6; i++)
             need = ci[i] > need ? ci[i] : need;
-        char *end;
-        double r = n > need ? strtod(cols[ci[0]], &end) : NAN;
-        if (n <= need || end == cols[ci[0]] || !(r >= 0 && r <= 1)) {
+        double r = NAN;
+        if (n <= need || !cols[ci[0]][0] || !csv_number(cols[ci[0]], &r) || !(r >= 0 && r <= 1)) {
             rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of this sweep", lineno);
             goto done;
         }
@@ -601,10 +626,17 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
             count[rows++] = 0;
         }
         size_t k = rows - 1;
-        v[k] += strtod(cols[ci[1]], NULL);
+        double vel, f = 0, b = 0;
+        if (!csv_number(cols[ci[1]], &vel) || vel < 0 ||
+            (tracer && (!csv_number(cols[ci[2]], &f) || !csv_number(cols[ci[3]], &b)))) {
+            rc = cli_fail(CLI_USAGE, path, "line %lu: a velocity or tracer speed that is not a "
+                          "finite number", lineno);
+            goto done;
+        }
+        v[k] += vel;
         if (tracer) {
-            fw[k] += fabs(strtod(cols[ci[2]], NULL));
-            bw[k] += fabs(strtod(cols[ci[3]], NULL));
+            fw[k] += fabs(f);
+            bw[k] += fabs(b);
         }
         count[k]++;
     }

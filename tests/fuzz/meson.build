@@ -10,6 +10,7 @@ fuzz_targets = {
   'numbers' : [files('fuzz_numbers.c'), [core_dep]],
   'patterns' : [files('fuzz_patterns.c'), [core_dep]],
   'gallery_spec' : [files('fuzz_gallery_spec.c', '../../src/cli/gallery_spec.c'), []],
+  'sweep_files' : [files('fuzz_sweep_files.c'), [cli_dep]],
 }
 libfuzzer = get_option('fuzz').enabled()
 if libfuzzer and meson.get_compiler('c').get_id() != 'clang'
@@ -27,6 +28,12 @@ foreach name, t : fuzz_targets
     test('fuzz-' + name, exe, args : [corpus], suite : 'fuzz')
     test('fuzz-' + name + '-mutate', exe, args : ['--mutate', '60', '--seed', '1', corpus],
          suite : 'long', timeout : 300)
+    if name == 'sweep_files'
+      # Files from other machines: mutated for a bounded time in every run
+      # (CI's too), not only in the long suite.
+      test('fuzz-' + name + '-mutate-short', exe,
+           args : ['--mutate', '20', '--seed', '7', corpus], suite : 'fuzz', timeout : 120)
+    endif
   endif
 endforeach
 
