@@ -84,6 +84,9 @@ test('sweep-parts', python, args : [files('test_sweep_parts.py'), jamscope_exe],
 test('install', python, args : [files('test_install.py'), meson.project_build_root(),
                                meson.project_source_root(), get_option('b_sanitize')],
      suite : 'core', timeout : 300, is_parallel : false)
+if cairo_dep.found()
+  test('labels', python, args : [files('test_labels.py'), jamscope_exe], suite : 'cli')
+endif
 test('hostile', python, args : [files('test_hostile.py'), jamscope_exe], suite : 'cli',
      timeout : 300)
 test('outputs', python, args : [files('test_outputs.py'), jamscope_exe], suite : 'cli',

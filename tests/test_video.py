@@ -75,6 +75,21 @@ with tempfile.TemporaryDirectory() as tmp:
            err.count("\n") == 1, f"GIF at 60 fps: {err!r}")
     expect(gif_delays(p("b.gif")) == [2] * 21, "GIF at 60 fps: 2/100 s each")
 
+    # Rates whose delay is not a whole 1/100 s: the nearest one (halves up),
+    # not the truncated one, and the rate it makes named; a hold rounded
+    # to the nearest 1/100 s.  Expected from 100 / fps by hand.
+    for fps, cs, hold, hold_cs in ((15, 7, 0.337, 34), (13, 8, 0.0149, 1), (40, 3, 1.006, 101),
+                                   (30, 3, 0.5, 50), (7, 14, 2.004, 200), (11, 9, 0.125, 13)):
+        out = p(f"r{fps}.gif")
+        r = run("animate", *ROAD, "--fps", fps, "--hold", hold, "-o", out)
+        delays = gif_delays(out)
+        err = r.stderr.decode()
+        expect(delays[:21] == [cs] * 21 and delays[21:] == [hold_cs],
+               f"GIF at {fps} fps, hold {hold}: delays {delays[:3]}..{delays[-2:]}, expected "
+               f"{cs}/100 s a frame and {hold_cs}/100 s more")
+        expect(f"--fps {fps} is written as {100 / cs:g} frames a second ({cs}/100 s each"
+               in err, f"GIF at {fps} fps names the rate it writes: {err!r}")
+
     # Refused: a hold on PNG frames, a name of another format.
     r = run("animate", *ROAD, "--hold", 1, "-o", p("frames/%03d.png"), code=2)
     r = run("animate", *ROAD, "--hold", -1, "-o", p("c.mp4"), code=2)
