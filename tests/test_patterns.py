@@ -152,6 +152,29 @@ def files():
                                      "random:rho=0.4,seed=1", "--steps", 2)
             for r in line.split("/") + ["0" * 30]][:-1]
     check(rows == want, "a road's RLE: K rows a step, an empty row between")
+    # A road's RLE read back by jamscope: runs of empty rows come out of
+    # print as N$ and must come back as N rows (roads of 1..12 rows, with
+    # empty lanes at the top, the bottom and in between; seeded).
+    import random
+    rng = random.Random(33)
+    for case in range(40):
+        k, n = rng.randint(1, 12), rng.randint(1, 25)
+        lanes = ["".join(rng.choice("0001") for _ in range(n)) if rng.random() < 0.5 else "0" * n
+                 for _ in range(k)]
+        spec = "/".join(lanes)
+        roadrle = path("rr.rle", "")
+        run("print", "--model", "road2d", "--init", spec, "--steps", 0, "-o", roadrle)
+        text = open(roadrle).read()
+        back = print_rows("--model", "road2d", "--init", "rle:" + roadrle, "-N", n, "-K", k,
+                          "--steps", 0)
+        check(decode_rle(text)[0] == lanes and back == [spec],
+              f"a road's RLE read back: {spec} ({text.splitlines()[-1]!r} read as {back})")
+    # Rings too, with runs of empty sites at either end.
+    for spec in ("1", "0001", "1000", "0" * 40 + "1" + "0" * 40, "1" * 75 + "0" * 3):
+        ringrle = path("ring.rle", "")
+        run("print", "--init", spec, "--steps", 0, "-o", ringrle)
+        check(print_rows("--init", "rle:" + ringrle, "-N", len(spec), "--steps", 3) ==
+              print_rows("--init", spec, "--steps", 3), f"a ring's RLE read back: {spec}")
 
     # Bad files: exit 2, one line naming the place, nothing written.
     bad = {
