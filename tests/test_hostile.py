@@ -191,11 +191,13 @@ with tempfile.TemporaryDirectory() as top:
           f'a crafted row in a partial file is computed again ({p.out.strip()})')
 
     # Two runs of the same sweep into one output: the second is told so.
-    B = ['-N', '20000', '--densities', '0.02:0.98:0.02', '--seeds', '1', '--threads', '1']
+    # (the random model: its points take steps, not a jump to the regime)
+    B = ['--model', 'nasch', '--vmax', '5', '--p', '0.3', '-N', '5000', '--densities',
+         '0.05:0.95:0.05', '-T', '60000', '--threads', '1']
     first = subprocess.Popen([J, 'sweep'] + B + ['-o', 'two.csv'], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE)
-    for _ in range(400):
-        if os.path.exists('two.csv.partial') and os.path.getsize('two.csv.partial') > 0:
+    for _ in range(6000):  # under way: its partial file holds a row
+        if os.path.exists('two.csv.partial') and open('two.csv.partial').read().count('\n') > 1:
             break
         time.sleep(0.01)
     p = run('sweep', *B, '-o', 'two.csv')
@@ -239,7 +241,7 @@ with tempfile.TemporaryDirectory() as top:
     with open('/dev/urandom', 'rb') as rnd:
         t = time.time()
         p = run('print', '--init', '@-', '-T', '1', stdin=rnd, timeout=30)
-    refused(p, r'--init: -: line 1', f'@- from /dev/urandom ({time.time() - t:.2f} s)')
+    refused(p, r'--init: -: line \d+, column \d+', f'@- from /dev/urandom ({time.time() - t:.2f} s)')
     os.mkfifo('fifo')
     feeder = threading.Thread(target=lambda: subprocess.run(
         ['sh', '-c', 'cat /dev/urandom > fifo'], stderr=subprocess.DEVNULL))
