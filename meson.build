@@ -33,6 +33,7 @@ if get_option('fuzz').enabled()
   add_project_arguments('-fsanitize=fuzzer-no-link', language : 'c')
 endif
 
+subdir('include/jamscope')
 subdir('src')
 subdir('render')
 subdir('src/cli')
@@ -69,7 +70,8 @@ subdir('python')
 # are installed by their own targets): the headers, the pkg-config files,
 # the man page and bash's completion.
 if install_all
-  install_headers('include/jamscope/jamscope.h', 'include/jamscope/jamscope_render.h',
+  install_headers('include/jamscope/jamscope.h', 'include/jamscope/jamscope_claims.h',
+                  'include/jamscope/jamscope_render.h', public_version_h,
                   subdir : 'jamscope')
   pkg = import('pkgconfig')
   pkg.generate(jam_core_both,

@@ -76,15 +76,19 @@ render_c_args = [
   '-DJAM_GL_LINKED=' + (gl_built and gl_linked ? '1' : '0'),
 ]
 
-# libjamscope-render, shared (against the shared core) and static.
+# libjamscope-render, shared (against the shared core) and static; the
+# shared one exports what jamscope_render.h declares.
+render_map = custom_target('libjamscope-render.map', output : 'libjamscope-render.map',
+  input : files('../include/jamscope/jamscope_render.h'),
+  command : [find_program('python3'), export_map, '@OUTPUT@', '@INPUT@'])
 jam_render_both = both_libraries('jamscope-render', render_sources, version_h,
   include_directories : [include_directories('.'), core_inc],
   dependencies : render_deps + [m_dep, core_threads],
   link_with : jam_core_both,
   c_args : render_c_args,
   version : meson.project_version(), soversion : lib_soversion,
-  link_args : cc.get_supported_link_arguments('-Wl,--version-script=' + core_map),
-  link_depends : core_map,
+  link_args : version_script ? ['-Wl,--version-script=' + render_map.full_path()] : [],
+  link_depends : render_map,
   install : install_all)
 jam_render = jam_render_both.get_static_lib()
 

@@ -44,6 +44,7 @@ with tempfile.TemporaryDirectory() as dest:
     libdir = os.path.dirname(pcdir)
     prefix = os.path.dirname(os.path.dirname(os.path.join(dest, [f for f in files if f.endswith("bin/jamscope")][0])))
     for name in ("bin/jamscope", "include/jamscope/jamscope.h",
+                 "include/jamscope/jamscope_claims.h", "include/jamscope/jamscope_version.h",
                  "include/jamscope/jamscope_render.h", "share/man/man1/jamscope.1",
                  "share/bash-completion/completions/jamscope"):
         expect(os.path.isfile(os.path.join(prefix, name)), f"not installed: {name}")
@@ -71,12 +72,17 @@ with tempfile.TemporaryDirectory() as dest:
     for lib in ("libjamscope", "libjamscope-render"):
         out = run(["nm", "-D", "--defined-only", f"{libdir}/{lib}.so"]).stdout
         exported |= {l.split()[-1].split("@")[0] for l in out.splitlines() if l.strip()}
-    for header in ("jamscope.h", "jamscope_render.h"):
+    all_declared = set()
+    for header in ("jamscope.h", "jamscope_claims.h", "jamscope_render.h"):
         text = open(os.path.join(prefix, "include/jamscope", header)).read()
         text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
         declared = set(re.findall(r"(?<!enum )(?<!struct )\b(jam_[a-z0-9_]+)\s*\(", text))
+        all_declared |= declared
         missing = sorted(declared - exported)
         expect(declared and not missing, f"{header} declares what no library defines: {missing}")
+    # ... and the libraries export nothing else (no private jam_share_*).
+    undeclared = sorted(exported - all_declared - {"JAMSCOPE_0"})
+    expect(not undeclared, f"exported but declared in no installed header: {undeclared}")
     # bash completion: valid bash that completes jamscope's commands.
     if shutil.which("bash"):
         comp = os.path.join(prefix, "share/bash-completion/completions/jamscope")
@@ -103,6 +109,22 @@ with tempfile.TemporaryDirectory() as dest:
     expect(out == golden, f"Fig. 1D-ex-fig (a) through jam_sim:\n{out}\nexpected\n{golden}")
     expect("libjamscope.so.0" in run(["ldd", exe], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout,
            "fig1d is not linked with the shared library")
+    # The claims and a sweep's points, and the version macros.
+    exe = f"{dest}/claims"
+    run(["cc", "-std=c11", "-Wall", "-Werror", f"{source}/tests/install/claims.c", "-o", exe]
+        + sanitize + flags)
+    out = run([exe], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout.splitlines()
+    table = run([f"{build}/jamscope", "check", "--max-n", "6", "--no-random"]).stdout
+    rows = table.split("\n\n")[0].splitlines()[1:]
+    want = [f"{r[:53].rstrip()}: {r[110:].split(' (')[0]}" for r in rows]
+    expect(out[:len(want)] == want, f"the claims through the library: {out[:3]}... against "
+           f"check's {want[:3]}...")
+    from fractions import Fraction
+    for line, d in zip(out[len(want):], range(1, 10)):
+        rho = Fraction(d, 10)
+        v = min(Fraction(1), 1 / rho - 1)
+        expect(line == f"rho={d / 10:.1f} m={10 * d} velocity={v.numerator}/{v.denominator}",
+               f"a sweep's point through the library: {line}, Theorem 1D-th says {v}")
     if shutil.which("c++"):
         flags = run(["pkg-config", "--cflags", "--libs", "jamscope-render"], env=env).stdout.split()
         cxx = f"{dest}/render"

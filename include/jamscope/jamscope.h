@@ -16,6 +16,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "jamscope_version.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -33,7 +35,9 @@ enum jam_status {
 /* A static, human-readable description of a status. */
 const char *jam_strerror(enum jam_status status);
 
-/* The library's version, "MAJOR.MINOR.PATCH". */
+/* The library's version, "MAJOR.MINOR.PATCH": at build time the macros
+ * JAM_VERSION_MAJOR, _MINOR, _PATCH and JAM_VERSION_STRING say the
+ * headers' (jamscope_version.h). */
 const char *jam_version(void);
 
 /* ---- rings ------------------------------------------------------------ */

@@ -71,6 +71,11 @@ static PyObject *version(PyObject *mod, PyObject *unused)
 }
 
 static PyMethodDef functions[] = {
+    { "check", (PyCFunction)(void (*)(void))ext_check, METH_VARARGS | METH_KEYWORDS,
+      "check(*, max_n=16, seed=1, random=True) -> list of dicts\n\n"
+      "The paper's claims, run by the library as `jamscope check` runs them: one\n"
+      "dict a row (claim, source, sizes, tried, verdict, kind, section, statement,\n"
+      "reading, example, clear, note, gallery, smallest, clearest)." },
     { "sweep", (PyCFunction)(void (*)(void))ext_sweep, METH_VARARGS | METH_KEYWORDS,
       "sweep(model='slow', N=..., densities=..., seeds=1, ...) -> dict of arrays\n\n"
       "The C half of jamscope.sweep (see there)." },

@@ -23,7 +23,7 @@ import numpy as _np
 from . import _jamscope
 from ._output import output_file as _output_file
 
-__all__ = ["Sim", "sweep", "animate", "save_diagram", "__version__"]
+__all__ = ["Sim", "sweep", "check", "animate", "save_diagram", "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
@@ -176,6 +176,22 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
                            steps=steps, tracers=bool(tracers), dual=bool(dual), K=K,
                            lane_change=lane_change, rows=rows, threads=threads, vmax=vmax,
                            p=p, p0=p0, warmup=warmup, compete=compete)
+
+
+def check(*, max_n=16, seed=1, random=True):
+    """The paper's claims checked as `jamscope check` checks them (every
+    configuration of every ring up to max_n sites, roads, windows of the
+    line, and with random=True random large rings from `seed`), by the
+    same library code.  Returns one dict a row of the CLI's table, in its
+    order: claim, source, sizes ("N=1..16 r<=4097"), tried, verdict
+    ("holds", "FAILS", "confirmed", "contradicted", "differs", "not
+    tried"), kind ("math", "paper", "measured"), section, statement,
+    reading, example and clear (the smallest and the first clear
+    counterexample, as the CLI prints them, where contradicted), note
+    (what was measured, where it holds), gallery, and smallest and
+    clearest as configurations ({"kind": "ring" | "road" | "line",
+    "bits": ..., and the line's tagged "a", "b"}).  Releases the GIL."""
+    return _jamscope.check(max_n=max_n, seed=seed, random=random)
 
 
 _ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format")

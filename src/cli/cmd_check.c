@@ -35,8 +35,8 @@ int cmd_check(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct check_options opt;
-    check_options_defaults(&opt);
+    struct jam_claims_options opt;
+    jam_claims_options_defaults(&opt);
     int o, rc;
     opterr = 0;
     while ((o = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
@@ -56,21 +56,23 @@ int cmd_check(int argc, char **argv)
     if (optind < argc)
         return cli_fail(CLI_USAGE, "check", "unexpected argument '%s'", argv[optind]);
 
-    unsigned count = check_claim_count();
-    struct claim *claims = calloc(count, sizeof *claims);
-    if (!claims || !check_run(&opt, claims)) {
-        free(claims);
+    unsigned count = jam_claim_count();
+    struct jam_claim *claims = calloc(count, sizeof *claims);
+    if (!claims)
         return cli_fail(CLI_FAILED, "check", "out of memory");
+    if (check_run(&opt, claims) != CLI_OK) {
+        free(claims);
+        return CLI_FAILED;
     }
 
     printf("%-53s %-22s %-20s %10s  %s\n", "claim", "source", "sizes", "tried", "verdict");
     bool bug = false;
     for (unsigned i = 0; i < count; i++) {
-        const struct claim *c = &claims[i];
+        const struct jam_claim *c = &claims[i];
         char sizes[64];
-        check_sizes(c, true, sizes, sizeof sizes);
+        jam_claim_sizes(c, true, sizes, sizeof sizes);
         printf("%-53s %-22s %-20s %10llu  %s", c->text, c->source, sizes,
-               (unsigned long long)c->configs, check_verdict(c));
+               (unsigned long long)c->configs, jam_claim_verdict(c));
         if (c->failed)
             printf(" (%s)", c->example);
         else if (c->note[0])
@@ -78,7 +80,7 @@ int cmd_check(int argc, char **argv)
         if (c->failed && c->clear_found && strcmp(c->clear, c->example) != 0)
             printf(" (clear: %s)", c->clear);
         putchar('\n');
-        bug |= c->kind == CLAIM_MATH && (c->failed || !c->configs);
+        bug |= c->kind == JAM_CLAIM_MATH && (c->failed || !c->configs);
     }
     printf("\nsizes: every configuration of each ring size N (road2d: of each N x K\n"
            "road); r<=: also random rings up to that size (seed %llu); W: windows of\n"

@@ -45,7 +45,7 @@ static const char *const section_title[7] = {
 };
 
 /* 0 holds or confirmed, 1 contradicted (or fails), 2 not tried. */
-static int verdict_kind(const struct claim *c)
+static int verdict_kind(const struct jam_claim *c)
 {
     return !c->configs ? 2 : c->failed ? 1 : 0;
 }
@@ -155,7 +155,7 @@ static void dual_formula(jam_report *rep, const char *bits, const char *caption)
              *d = f ? jam_ring_new(jam_ring_sites(x)) : NULL;
     if (!d)
         goto done;
-    check_paper_dual(x, f);
+    jam_claim_paper_dual(x, f);
     jam_model_step(&dual, x, d);
     char cx[96], cf[96], cd[96];
     ring_cells(x, cx);
@@ -174,7 +174,7 @@ done:
 /* The pattern on the empty line with its two tagged particles ('2'),
  * steps t = 0..steps (the window wide enough for the particles to stay
  * in it: they move at most one site a step). */
-static void line_tags(jam_report *rep, const struct claim_config *cfg, unsigned steps,
+static void line_tags(jam_report *rep, const struct jam_claim_config *cfg, unsigned steps,
                       const char *caption)
 {
     const struct jam_model slow = { JAM_RULE_SLOW, false };
@@ -233,7 +233,7 @@ static void road_rows(const jam_road *r, struct rows *out, const jam_road *other
 static void road_mirror(jam_report *rep, unsigned id, const char *text, const char *caption)
 {
     struct jam_road_rules rules, dual;
-    check_claim_road_rules(id, &rules);
+    jam_claim_road_rules(id, &rules);
     dual = rules;
     dual.dual = true;
     jam_road *x = road_of(text);
@@ -288,31 +288,31 @@ static unsigned ring_steps(const char *bits)
     return (unsigned)(t < 3 ? 3 : t > 12 ? 12 : t);
 }
 
-static void draw_example(jam_report *rep, unsigned id, const struct claim_config *cfg,
+static void draw_example(jam_report *rep, unsigned id, const struct jam_claim_config *cfg,
                          const char *which, const char *text)
 {
     char caption[320];
     snprintf(caption, sizeof caption, "%s: %s", which, text);
-    switch (check_claim_topic(id)) {
-    case TOPIC_RING:
-        if (cfg->kind == CONFIG_RING)
+    switch (jam_claim_topic(id)) {
+    case JAM_TOPIC_RING:
+        if (cfg->kind == JAM_CONFIG_RING)
             ring_evolution(rep, cfg->bits, ring_steps(cfg->bits), caption);
         return;
-    case TOPIC_DUAL_FORMULA:
-        if (cfg->kind == CONFIG_RING)
+    case JAM_TOPIC_DUAL_FORMULA:
+        if (cfg->kind == JAM_CONFIG_RING)
             dual_formula(rep, cfg->bits, caption);
         return;
-    case TOPIC_LINE_TAGS:
-        if (cfg->kind == CONFIG_LINE)
+    case JAM_TOPIC_LINE_TAGS:
+        if (cfg->kind == JAM_CONFIG_LINE)
             line_tags(rep, cfg, (unsigned)(2 * strlen(cfg->bits) < 8 ? 2 * strlen(cfg->bits)
                                                                       : 8),
                       caption);
         return;
-    case TOPIC_ROAD_MIRROR:
-        if (cfg->kind == CONFIG_ROAD)
+    case JAM_TOPIC_ROAD_MIRROR:
+        if (cfg->kind == JAM_CONFIG_ROAD)
             road_mirror(rep, id, cfg->bits, caption);
         return;
-    case TOPIC_OTHER:
+    case JAM_TOPIC_OTHER:
         break;
     }
     jam_report_text(rep, caption, false);
@@ -372,7 +372,7 @@ static bool section_figures(jam_report *rep, unsigned section)
 }
 
 /* The figure that goes with a claim, drawn once in the report. */
-static bool claim_figure(jam_report *rep, const struct claim *c, bool drawn[4])
+static bool claim_figure(jam_report *rep, const struct jam_claim *c, bool drawn[4])
 {
     static const struct { const char *text, *plot, *caption; } figs[4] = {
         { "slow: longest transient", "transient", "The transient against the number of "
@@ -393,7 +393,7 @@ static bool claim_figure(jam_report *rep, const struct claim *c, bool drawn[4])
     return true;
 }
 
-static void summary(jam_report *rep, const struct claim *claims, unsigned count)
+static void summary(jam_report *rep, const struct jam_claim *claims, unsigned count)
 {
     size_t rows = count + 1;
     const char **cells = calloc(rows * 4, sizeof *cells);
@@ -408,14 +408,14 @@ static void summary(jam_report *rep, const struct claim *claims, unsigned count)
     size_t i = 1;
     for (unsigned section = 2; section <= 6; section++)
         for (unsigned k = 0; k < count; k++) {
-            const struct claim *c = &claims[k];
+            const struct jam_claim *c = &claims[k];
             if (c->section != section)
                 continue;
-            check_sizes(c, false, sizes[i], sizeof sizes[i]);
+            jam_claim_sizes(c, false, sizes[i], sizeof sizes[i]);
             cells[4 * i] = c->text;
             cells[4 * i + 1] = c->source;
             cells[4 * i + 2] = sizes[i];
-            cells[4 * i + 3] = check_verdict(c);
+            cells[4 * i + 3] = jam_claim_verdict(c);
             kinds[i] = verdict_kind(c);
             i++;
         }
@@ -427,8 +427,8 @@ done:
     free(sizes);
 }
 
-static bool write_report(jam_report *rep, const struct check_options *opt,
-                         const struct claim *claims, unsigned count)
+static bool write_report(jam_report *rep, const struct jam_claims_options *opt,
+                         const struct jam_claim *claims, unsigned count)
 {
     char buf[640];
     jam_report_heading(rep, 2, "M. Blank, Variational principles in the analysis of traffic "
@@ -457,7 +457,7 @@ static bool write_report(jam_report *rep, const struct check_options *opt,
         if (!section_figures(rep, section))
             return false;
         for (unsigned k = 0; k < count; k++) {
-            const struct claim *c = &claims[k];
+            const struct jam_claim *c = &claims[k];
             if (c->section != section)
                 continue;
             jam_report_heading(rep, 2, c->text);
@@ -467,8 +467,8 @@ static bool write_report(jam_report *rep, const struct check_options *opt,
                 jam_report_text(rep, buf, false);
             }
             char sizes[96];
-            check_sizes(c, false, sizes, sizeof sizes);
-            snprintf(buf, sizeof buf, "%s: %s; %llu %s tried.", check_verdict(c), sizes,
+            jam_claim_sizes(c, false, sizes, sizeof sizes);
+            snprintf(buf, sizeof buf, "%s: %s; %llu %s tried.", jam_claim_verdict(c), sizes,
                      (unsigned long long)c->configs,
                      c->on_line ? "runs" : "configurations or steps");
             jam_report_verdict(rep, buf, verdict_kind(c));
@@ -504,8 +504,8 @@ int cmd_report(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct check_options opt;
-    check_options_defaults(&opt);
+    struct jam_claims_options opt;
+    jam_claims_options_defaults(&opt);
     const char *output = NULL;
     int o, rc;
     opterr = 0;
@@ -535,15 +535,18 @@ int cmd_report(int argc, char **argv)
                               &format)) != CLI_OK)
         return rc;
 
-    unsigned count = check_claim_count();
-    struct claim *claims = calloc(count, sizeof *claims);
-    if (!claims || !check_run(&opt, claims)) {
-        free(claims);
+    unsigned count = jam_claim_count();
+    struct jam_claim *claims = calloc(count, sizeof *claims);
+    if (!claims)
         return cli_fail(CLI_FAILED, "report", "out of memory");
+    enum jam_status st = jam_claims_run(&opt, claims);
+    if (st != JAM_OK) {
+        free(claims);
+        return cli_fail(CLI_FAILED, "report", "%s", jam_strerror(st));
     }
     bool bug = false;
     for (unsigned i = 0; i < count; i++)
-        bug |= claims[i].kind == CLAIM_MATH && (claims[i].failed || !claims[i].configs);
+        bug |= claims[i].kind == JAM_CLAIM_MATH && (claims[i].failed || !claims[i].configs);
 
     struct cli_output out;
     if ((rc = cli_output_open(&out, output)) != CLI_OK) {

@@ -3,7 +3,7 @@
 cli_sources = files(
   'args.c',
   'cmd_animate.c',
-  'check.c',
+  'check_options.c',
   'commands.c',
   'cmd_check.c',
   'cmd_diagram.c',

@@ -1,8 +1,13 @@
 /*
- * The claims of section 2 (Theorem 1D-th, Lemma cluster-length, Lemma
- * dual-def and its Corollary, the Remark on N = 2m) and of section 4
- * (Theorem 1D-speedy-th), checked on every configuration of every ring up
- * to max_n sites and on random large rings.
+ * The paper's claims, sections 2 to 6 (jamscope_claims.h): section 2
+ * (Theorem 1D-th, Lemma cluster-length, Lemma dual-def and its Corollary,
+ * the Remark on N = 2m) and section 4 (Theorem 1D-speedy-th) on every
+ * configuration of every ring up to max_n sites and on random large
+ * rings; section 3 (the unbounded line: Theorems 1D-unb-th and
+ * 1D-unb-half-th, Lemma ref-inv, Proposition var-pr-unb) on windows of
+ * the line; section 5 (the road: conservation, the bound, the mirror under
+ * four readings) on every N x K road; section 6 (the tracers) on every
+ * ring up to tracer_max_n sites.
  *
  * Claims about one step (free particles never decrease, no cluster grows,
  * the dual relations, the speedy velocity) are checked on the step X -> TX
@@ -18,10 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check.h"
-#include "cli.h"
+#include "jamscope_claims.h"
 #include "jamscope_private.h"
-#include "jamscope.h"
 
 /* The road's readings, checked side by side: which of the road's claims
  * fail because of the boundary and which because of the rule. */
@@ -59,46 +62,46 @@ static int road_id(enum reading r, int claim) { return C_RD_FIRST + (int)r * R_C
 #define MIRROR "M(x, y) = (N-1-x, K-1-y); T* Y = (T Y*)*"
 #define ROAD_ROWS(label, bound_src, rd)                                                   \
     { .text = "road2d" label ": v <= min(1, 1/rho - 1) when periodic", .source = bound_src,  \
-      .kind = CLAIM_PAPER, .on_road = true, .reading = rd },                            \
+      .kind = JAM_CLAIM_PAPER, .on_road = true, .reading = rd },                            \
     { .text = "road2d" label ": T* = T mirrored in x and y, K = 1",                           \
-      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .source = "Lemma of section 5", .kind = JAM_CLAIM_PAPER, .on_road = true,                  \
       .reading = rd "; " MIRROR },                                                       \
     { .text = "road2d" label ": T* = T mirrored in x and y, K = 2",                           \
-      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .source = "Lemma of section 5", .kind = JAM_CLAIM_PAPER, .on_road = true,                  \
       .reading = rd "; " MIRROR },                                                       \
     { .text = "road2d" label ": T* = T mirrored in x and y, K >= 3",                          \
-      .source = "Lemma of section 5", .kind = CLAIM_PAPER, .on_road = true,                  \
+      .source = "Lemma of section 5", .kind = JAM_CLAIM_PAPER, .on_road = true,                  \
       .reading = rd "; " MIRROR },                                                       \
     { .text = "road2d" label ": the same, K >= 3 and N >= 3", .source = "Lemma of section 5",\
-      .kind = CLAIM_PAPER, .on_road = true, .reading = rd "; " MIRROR }
+      .kind = JAM_CLAIM_PAPER, .on_road = true, .reading = rd "; " MIRROR }
 
-static const struct claim templates[C_COUNT] = {
-    [C_TRANSIENT] = { .text = "slow: transient <= min(m, N-m)", .source = "Theorem 1D-th", .kind = CLAIM_MATH, .reading = TRANSIENT_READING },
-    [C_PERIOD] = { .text = "slow: the period divides N", .source = "Theorem 1D-th", .kind = CLAIM_MATH },
-    [C_VELOCITY] = { .text = "slow: periodic velocity = min(1, N/m - 1)", .source = "Theorem 1D-th", .kind = CLAIM_MATH, .reading = "velocity: free particles / m, at any step of the periodic regime" },
-    [C_FREE] = { .text = "slow: free particles never decrease", .source = "Lemma cluster-length", .kind = CLAIM_MATH },
-    [C_CLUSTER] = { .text = "slow: no cluster grows", .source = "Lemma cluster-length", .kind = CLAIM_MATH, .reading = "a cluster of TX is not longer than the cluster of X it comes from" },
-    [C_MOVES] = { .text = "slow, speedy: particle moves give TX", .source = "sections 2, 4", .kind = CLAIM_MATH },
-    [C_DUAL_REL] = { .text = "slow: TX = (T*X*)*", .source = "Lemma dual-def", .kind = CLAIM_MATH },
-    [C_DUAL_THEOREM] = { .text = "slow: T* obeys Theorem 1D-th", .source = "Corollary cor-dual", .kind = CLAIM_MATH, .reading = "T* Y = (T Y*)*, holes moving back; " TRANSIENT_READING },
-    [C_SPEEDY_V] = { .text = "speedy: velocity = N/m - 1 at every step", .source = "Theorem 1D-speedy-th", .kind = CLAIM_MATH, .reading = "velocity: the sites moved / m (0 < m < N)" },
-    [C_SPEEDY_DUAL] = { .text = "speedy: T*X* = TX*", .source = "Theorem 1D-speedy-th", .kind = CLAIM_MATH },
-    [C_PERIOD2] = { .text = "slow: N = 2m has a period-2 configuration", .source = "Remark after 1D-th", .kind = CLAIM_MATH },
-    [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = CLAIM_MEASURED, .reading = TRANSIENT_READING },
-    [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = CLAIM_PAPER, .reading = "one cluster: m >= 2 particles in a row, the rest empty; " TRANSIENT_READING },
-    [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
-    [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = CLAIM_MATH, .on_line = true, .reading = LINE_READING },
-    [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
-    [C_UNB_HALF] = { .text = "line: rho = 1/2, tagged velocity -> 1", .source = "Theorem 1D-unb-half-th", .kind = CLAIM_MATH, .on_line = true },
-    [C_UNB_REGULAR] = { .text = "line: Sturmian stays regular, phi(N) = 1/N", .source = "Lemma ref-inv", .kind = CLAIM_PAPER, .on_line = true, .reading = "regular: every interval of up to 80 sites holds rho L particles, give or take 1" },
-    [C_UNB_MONOTONE] = { .text = "line: tagged velocity never decreases", .source = "Prop. var-pr-unb", .kind = CLAIM_PAPER, .on_line = true, .reading = "V of the subconfiguration between tags at a < b: the free particles of sites a..b-1 over its particles; the tags follow their particles" },
-    [C_TR_FORWARD] = { .text = "tracer: forward speed 1 for rho <= 1/2", .source = "Theorem tr-th", .kind = CLAIM_MATH, .reading = TRACER_READING },
-    [C_TR_BACKWARD] = { .text = "tracer: backward speed -max(1, 1/rho - 1)", .source = "Theorem tr-th", .kind = CLAIM_MATH, .reading = TRACER_READING },
-    [C_TR_EXAMPLES] = { .text = "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", .source = "proof of tr-th", .kind = CLAIM_PAPER, .reading = "the tracer starts at site 0" },
-    [C_TR_DEPENDS] = { .text = "tracer: forward, rho > 1/2, depends on X", .source = "proof of tr-th", .kind = CLAIM_PAPER, .reading = "it depends on X at (N, m) where two configurations of N sites and m particles (any starting sites) give different speeds" },
-    [C_TR_RANGE] = { .text = "tracer: forward, rho > 1/2, speed in [1, 2]", .source = "measured here", .kind = CLAIM_MEASURED, .reading = TRACER_READING },
-    [C_RD_CONSERVE] = { .text = "road2d: particles conserved, one per site", .source = "section 5 (all rules)", .kind = CLAIM_MATH, .on_road = true, .reading = "every rule the road offers: rows closed, walls or periodic, three lane changes, both far tests, T and T*" },
-    [C_RD_XK] = { .text = "road2d: X_k period 2, v = 1/(2k+1)", .source = "proof of 2D-th", .kind = CLAIM_MATH, .on_road = true },
+static const struct jam_claim templates[C_COUNT] = {
+    [C_TRANSIENT] = { .text = "slow: transient <= min(m, N-m)", .source = "Theorem 1D-th", .kind = JAM_CLAIM_MATH, .reading = TRANSIENT_READING },
+    [C_PERIOD] = { .text = "slow: the period divides N", .source = "Theorem 1D-th", .kind = JAM_CLAIM_MATH },
+    [C_VELOCITY] = { .text = "slow: periodic velocity = min(1, N/m - 1)", .source = "Theorem 1D-th", .kind = JAM_CLAIM_MATH, .reading = "velocity: free particles / m, at any step of the periodic regime" },
+    [C_FREE] = { .text = "slow: free particles never decrease", .source = "Lemma cluster-length", .kind = JAM_CLAIM_MATH },
+    [C_CLUSTER] = { .text = "slow: no cluster grows", .source = "Lemma cluster-length", .kind = JAM_CLAIM_MATH, .reading = "a cluster of TX is not longer than the cluster of X it comes from" },
+    [C_MOVES] = { .text = "slow, speedy: particle moves give TX", .source = "sections 2, 4", .kind = JAM_CLAIM_MATH },
+    [C_DUAL_REL] = { .text = "slow: TX = (T*X*)*", .source = "Lemma dual-def", .kind = JAM_CLAIM_MATH },
+    [C_DUAL_THEOREM] = { .text = "slow: T* obeys Theorem 1D-th", .source = "Corollary cor-dual", .kind = JAM_CLAIM_MATH, .reading = "T* Y = (T Y*)*, holes moving back; " TRANSIENT_READING },
+    [C_SPEEDY_V] = { .text = "speedy: velocity = N/m - 1 at every step", .source = "Theorem 1D-speedy-th", .kind = JAM_CLAIM_MATH, .reading = "velocity: the sites moved / m (0 < m < N)" },
+    [C_SPEEDY_DUAL] = { .text = "speedy: T*X* = TX*", .source = "Theorem 1D-speedy-th", .kind = JAM_CLAIM_MATH },
+    [C_PERIOD2] = { .text = "slow: N = 2m has a period-2 configuration", .source = "Remark after 1D-th", .kind = JAM_CLAIM_MATH },
+    [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = JAM_CLAIM_MEASURED, .reading = TRANSIENT_READING },
+    [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "one cluster: m >= 2 particles in a row, the rest empty; " TRANSIENT_READING },
+    [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = JAM_CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
+    [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = JAM_CLAIM_MATH, .on_line = true, .reading = LINE_READING },
+    [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
+    [C_UNB_HALF] = { .text = "line: rho = 1/2, tagged velocity -> 1", .source = "Theorem 1D-unb-half-th", .kind = JAM_CLAIM_MATH, .on_line = true },
+    [C_UNB_REGULAR] = { .text = "line: Sturmian stays regular, phi(N) = 1/N", .source = "Lemma ref-inv", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = "regular: every interval of up to 80 sites holds rho L particles, give or take 1" },
+    [C_UNB_MONOTONE] = { .text = "line: tagged velocity never decreases", .source = "Prop. var-pr-unb", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = "V of the subconfiguration between tags at a < b: the free particles of sites a..b-1 over its particles; the tags follow their particles" },
+    [C_TR_FORWARD] = { .text = "tracer: forward speed 1 for rho <= 1/2", .source = "Theorem tr-th", .kind = JAM_CLAIM_MATH, .reading = TRACER_READING },
+    [C_TR_BACKWARD] = { .text = "tracer: backward speed -max(1, 1/rho - 1)", .source = "Theorem tr-th", .kind = JAM_CLAIM_MATH, .reading = TRACER_READING },
+    [C_TR_EXAMPLES] = { .text = "tracer: N=8: 01011111 -> 1, 01111011 -> 5/3", .source = "proof of tr-th", .kind = JAM_CLAIM_PAPER, .reading = "the tracer starts at site 0" },
+    [C_TR_DEPENDS] = { .text = "tracer: forward, rho > 1/2, depends on X", .source = "proof of tr-th", .kind = JAM_CLAIM_PAPER, .reading = "it depends on X at (N, m) where two configurations of N sites and m particles (any starting sites) give different speeds" },
+    [C_TR_RANGE] = { .text = "tracer: forward, rho > 1/2, speed in [1, 2]", .source = "measured here", .kind = JAM_CLAIM_MEASURED, .reading = TRACER_READING },
+    [C_RD_CONSERVE] = { .text = "road2d: particles conserved, one per site", .source = "section 5 (all rules)", .kind = JAM_CLAIM_MATH, .on_road = true, .reading = "every rule the road offers: rows closed, walls or periodic, three lane changes, both far tests, T and T*" },
+    [C_RD_XK] = { .text = "road2d: X_k period 2, v = 1/(2k+1)", .source = "proof of 2D-th", .kind = JAM_CLAIM_MATH, .on_road = true },
     ROAD_ROWS("", "Theorem 2D-th", "the paper's: virtual rows full, never moving, and counted in the (x,y-2) test"),
     ROAD_ROWS(" walls", "Theorem 2D-th", "walls: virtual rows full and never moving; they pass the (x,y-2) test"),
     ROAD_ROWS(" periodic", "Theorem 2D-th", "periodic rows: row K-1 next to row 0"),
@@ -145,34 +148,34 @@ static const char *const road_statement[R_CLAIMS] = {
     [R_MIRROR3N] = "Lemma of section 5: T* is T mirrored in x and y (here K >= 3 and N >= 3, so that x-1 and x+1 are different sites).",
 };
 
-enum check_topic check_claim_topic(unsigned id)
+enum jam_claim_topic jam_claim_topic(unsigned id)
 {
     if (id == C_SINGLE)
-        return TOPIC_RING;
+        return JAM_TOPIC_RING;
     if (id == C_DUAL_FORMULA)
-        return TOPIC_DUAL_FORMULA;
+        return JAM_TOPIC_DUAL_FORMULA;
     if (id == C_UNB_MONOTONE)
-        return TOPIC_LINE_TAGS;
+        return JAM_TOPIC_LINE_TAGS;
     if (id >= C_RD_FIRST && id < C_COUNT && (id - C_RD_FIRST) % R_CLAIMS != R_BOUND)
-        return TOPIC_ROAD_MIRROR;
-    return TOPIC_OTHER;
+        return JAM_TOPIC_ROAD_MIRROR;
+    return JAM_TOPIC_OTHER;
 }
 
-void check_claim_road_rules(unsigned id, struct jam_road_rules *rules)
+void jam_claim_road_rules(unsigned id, struct jam_road_rules *rules)
 {
     jam_road_rules_defaults(rules);
     if (id >= C_RD_FIRST && id < C_COUNT)
         *rules = reading_rules[(id - C_RD_FIRST) / R_CLAIMS];
 }
 
-unsigned check_claim_count(void) { return C_COUNT; }
+unsigned jam_claim_count(void) { return C_COUNT; }
 
 static const struct jam_model slow = { JAM_RULE_SLOW, false };
 static const struct jam_model slow_dual = { JAM_RULE_SLOW, true };
 static const struct jam_model speedy = { JAM_RULE_SPEEDY, false };
 
 struct ctx {
-    struct claim *claims;
+    struct jam_claim *claims;
     size_t n;
     jam_ring *a, *b, *c, *d; /* scratch rings of n sites */
     uint64_t *disp;          /* n entries */
@@ -186,7 +189,7 @@ static uint64_t min_u64(uint64_t a, uint64_t b) { return a < b ? a : b; }
 /* Counts one trial of a claim on a ring of n sites. */
 static void tried(struct ctx *c, int id)
 {
-    struct claim *cl = &c->claims[id];
+    struct jam_claim *cl = &c->claims[id];
     cl->configs++;
     if (c->random) {
         if (c->n > cl->random_max)
@@ -201,10 +204,10 @@ static void tried(struct ctx *c, int id)
 
 /* Records a counterexample in the claim's smallest slot (the first one
  * met) and, when `clear`, in its clear slot (the first clear one). */
-static void record(struct claim *cl, bool clear, const struct claim_config *cfg,
+static void record(struct jam_claim *cl, bool clear, const struct jam_claim_config *cfg,
                    const char *fmt, va_list ap)
 {
-    static const struct claim_config none = { CONFIG_NONE, "", 0, 0 };
+    static const struct jam_claim_config none = { JAM_CONFIG_NONE, "", 0, 0 };
     char *slot = !cl->failed ? cl->example : clear && !cl->clear_found ? cl->clear : NULL;
     if (!slot)
         return;
@@ -224,11 +227,11 @@ static void record(struct claim *cl, bool clear, const struct claim_config *cfg,
     cl->failed = true;
 }
 
-static void refute_config(struct claim *claims, int id, bool clear,
-                          const struct claim_config *cfg, const char *fmt, ...)
+static void refute_config(struct jam_claim *claims, int id, bool clear,
+                          const struct jam_claim_config *cfg, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
-static void refute_config(struct claim *claims, int id, bool clear,
-                          const struct claim_config *cfg, const char *fmt, ...)
+static void refute_config(struct jam_claim *claims, int id, bool clear,
+                          const struct jam_claim_config *cfg, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -236,9 +239,9 @@ static void refute_config(struct claim *claims, int id, bool clear,
     va_end(ap);
 }
 
-static void refute_line(struct claim *claims, int id, bool clear, const char *fmt, ...)
+static void refute_line(struct jam_claim *claims, int id, bool clear, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
-static void refute_line(struct claim *claims, int id, bool clear, const char *fmt, ...)
+static void refute_line(struct jam_claim *claims, int id, bool clear, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -272,7 +275,7 @@ static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, co
 static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, const char *fmt,
                         ...)
 {
-    struct claim *cl = &c->claims[id];
+    struct jam_claim *cl = &c->claims[id];
     clear = clear && ring_clear(x);
     if (cl->failed && (!clear || cl->clear_found))
         return;
@@ -283,7 +286,7 @@ static void refute_ring(struct ctx *c, int id, const jam_ring *x, bool clear, co
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    struct claim_config cfg = { CONFIG_RING, "", 0, 0 };
+    struct jam_claim_config cfg = { JAM_CONFIG_RING, "", 0, 0 };
     ring_bits(x, cfg.bits, sizeof cfg.bits);
     refute_config(c->claims, id, clear, &cfg, "N=%zu m=%zu %s: %s", n, jam_ring_count(x), bits,
                   what);
@@ -315,7 +318,7 @@ static bool cluster_grew(const jam_ring *x, const jam_ring *tx, size_t n)
     return false;
 }
 
-void check_paper_dual(const jam_ring *x, jam_ring *out)
+void jam_claim_paper_dual(const jam_ring *x, jam_ring *out)
 {
     size_t n = jam_ring_sites(x);
     for (size_t i = 0; i < n; i++) {
@@ -375,7 +378,7 @@ static void step_claims(struct ctx *c, const jam_ring *x)
 
     /* The paper's explicit formula against T*X. */
     jam_model_step(&slow_dual, x, c->b);
-    check_paper_dual(x, c->c);
+    jam_claim_paper_dual(x, c->c);
     tried(c, C_DUAL_FORMULA);
     if (!jam_ring_equal(c->b, c->c)) {
         /* Clear: the formula does not even keep the particles. */
@@ -487,7 +490,7 @@ static void size_claims(struct ctx *c, jam_ring *x)
     }
 }
 
-static bool ctx_open(struct ctx *c, struct claim *claims, size_t n)
+static bool ctx_open(struct ctx *c, struct jam_claim *claims, size_t n)
 {
     *c = (struct ctx){ .claims = claims, .n = n };
     c->a = jam_ring_new(n);
@@ -509,7 +512,7 @@ static void ctx_close(struct ctx *c)
     free(c->max_mu);
 }
 
-static bool exhaustive(struct claim *claims, unsigned max_n)
+static bool exhaustive(struct jam_claim *claims, unsigned max_n)
 {
     for (size_t n = 1; n <= max_n; n++) {
         struct ctx c = { 0 };
@@ -534,7 +537,7 @@ static bool exhaustive(struct claim *claims, unsigned max_n)
 /* Random rings: sizes around word boundaries and some large ones, all
  * densities; the step claims along the whole orbit where it is short
  * enough to walk site by site. */
-static bool random_rings(struct claim *claims, uint64_t seed)
+static bool random_rings(struct jam_claim *claims, uint64_t seed)
 {
     static const size_t walked[] = { 65, 1000, 4097 };
     static const size_t large[] = { 100003 };
@@ -577,7 +580,7 @@ static bool random_rings(struct claim *claims, uint64_t seed)
 /* ---- section 3: the unbounded line ---- */
 
 /* Counts a trial on the line: `size` is the window's width. */
-static void tried_line(struct claim *claims, int id, size_t size)
+static void tried_line(struct jam_claim *claims, int id, size_t size)
 {
     struct ctx c = { .claims = claims, .n = size };
     tried(&c, id);
@@ -585,7 +588,7 @@ static void tried_line(struct claim *claims, int id, size_t size)
 
 /* Theorem 1D-unb-th and Lemma ref-inv on Sturmian configurations of many
  * densities and phases: a window of W sites watched for T steps. */
-static bool sturmian_claims(struct claim *claims)
+static bool sturmian_claims(struct jam_claim *claims)
 {
     enum { W = 600, T = 1500, LEN = 80 };
     static const double phases[] = { 0.0, 0.31, 0.77 };
@@ -726,7 +729,7 @@ static bool frac_below(uint64_t f, uint64_t p, uint64_t g, uint64_t q)
  * counterexample; a clear one falls before the velocity first takes its
  * largest value of the run ("up to the moment when it takes its maximal
  * value" excuses a fall after it). */
-static void monotone_verdict(struct claim *claims, const char *text, unsigned a, unsigned b,
+static void monotone_verdict(struct jam_claim *claims, const char *text, unsigned a, unsigned b,
                              const struct mono_ctx *m)
 {
     uint64_t first_max = 0, fall = 0;
@@ -744,7 +747,7 @@ static void monotone_verdict(struct claim *claims, const char *text, unsigned a,
     if (!fell)
         return;
     bool clear = fall < first_max;
-    struct claim *cl = &claims[C_UNB_MONOTONE];
+    struct jam_claim *cl = &claims[C_UNB_MONOTONE];
     if (cl->failed && (!clear || cl->clear_found))
         return;
     /* The velocities up to the maximum (or the fall), as fractions. */
@@ -762,7 +765,7 @@ static void monotone_verdict(struct claim *claims, const char *text, unsigned a,
                                (unsigned long long)f, p == 1 || f == 0 ? "" : "/",
                                p == 1 || f == 0 ? 0ULL : (unsigned long long)p);
     }
-    struct claim_config cfg = { CONFIG_LINE, "", a, b };
+    struct jam_claim_config cfg = { JAM_CONFIG_LINE, "", a, b };
     snprintf(cfg.bits, sizeof cfg.bits, "%s", text);
     refute_config(claims, C_UNB_MONOTONE, clear, &cfg,
                   "%s, tags at %u,%u: velocity %s at t=0..%llu%s",
@@ -773,7 +776,7 @@ static void monotone_verdict(struct claim *claims, const char *text, unsigned a,
 /* Theorem 1D-unb-half-th on regular configurations of density 1/2, and
  * Proposition var-pr-unb on every small configuration of an empty line and
  * every pair of its particles. */
-static bool tagged_claims(struct claim *claims)
+static bool tagged_claims(struct jam_claim *claims)
 {
     static const char *halves[] = {
         "pattern:10", "pattern:1100", "pattern:111000", "pattern:11110000",
@@ -899,7 +902,7 @@ static bool tracer_claims_on(struct ctx *c, const jam_ring *x, struct speed_rang
 }
 
 /* The paper's two N = 8 examples, through the tracer itself. */
-static void tracer_examples(struct claim *claims)
+static void tracer_examples(struct jam_claim *claims)
 {
     struct ctx c = { .claims = claims, .n = 8 };
     jam_ring *x = jam_ring_new(8), *y = jam_ring_new(8);
@@ -944,7 +947,7 @@ static void tracer_examples(struct claim *claims)
 
 /* Claim tr-th's "depends on X", per (N, m): where the speeds of one N and
  * m differ.  Appends "N,m" to the list it belongs to. */
-static void depends_at(struct claim *claims, size_t n, size_t m, const struct speed_range *r,
+static void depends_at(struct jam_claim *claims, size_t n, size_t m, const struct speed_range *r,
                        char *yes, char *no, size_t len, unsigned *count)
 {
     struct ctx c = { .claims = claims, .n = n };
@@ -957,7 +960,7 @@ static void depends_at(struct claim *claims, size_t n, size_t m, const struct sp
     count[differ]++;
 }
 
-static bool tracer_claims(struct claim *claims, const struct check_options *opt)
+static bool tracer_claims(struct jam_claim *claims, const struct jam_claims_options *opt)
 {
     char yes[160] = "", no[160] = "";
     unsigned count[2] = { 0, 0 };
@@ -1038,7 +1041,7 @@ static bool tracer_claims(struct claim *claims, const struct check_options *opt)
                  "speeds from %lld/%llu to %lld/%llu", (long long)all.lo_num,
                  (unsigned long long)all.lo_den, (long long)all.hi_num,
                  (unsigned long long)all.hi_den);
-    struct claim *dep = &claims[C_TR_DEPENDS];
+    struct jam_claim *dep = &claims[C_TR_DEPENDS];
     if (!count[1] && dep->configs)
         refute_line(claims, C_TR_DEPENDS, true, "the speed is one number at every (N, m)");
     else if (dep->configs)
@@ -1064,21 +1067,21 @@ static void road_text(const jam_road *r, char *buf, size_t len)
 
 /* A road's counterexample; clear ones have N >= 3, a particle and a hole,
  * and what the caller adds. */
-static void road_refute(struct claim *claims, int id, const jam_road *r, bool clear,
+static void road_refute(struct jam_claim *claims, int id, const jam_road *r, bool clear,
                         const char *what)
 {
     size_t n = jam_road_sites(r), k = jam_road_rows(r), m = jam_road_count(r);
     clear = clear && n >= 3 && m >= 1 && m < n * k;
     if (claims[id].failed && (!clear || claims[id].clear_found))
         return;
-    struct claim_config cfg = { CONFIG_ROAD, "", 0, 0 };
+    struct jam_claim_config cfg = { JAM_CONFIG_ROAD, "", 0, 0 };
     road_text(r, cfg.bits, sizeof cfg.bits);
     refute_config(claims, id, clear, &cfg, "N=%zu K=%zu %s: %s", n, k, cfg.bits, what);
 }
 
-static void road_tried(struct claim *claims, int id, size_t n, size_t k)
+static void road_tried(struct jam_claim *claims, int id, size_t n, size_t k)
 {
-    struct claim *cl = &claims[id];
+    struct jam_claim *cl = &claims[id];
     struct ctx c = { .claims = claims, .n = n };
     tried(&c, id);
     if (!cl->k_min || k < cl->k_min)
@@ -1160,7 +1163,7 @@ static uint64_t road_bits(const jam_road *r)
  * the rules.  Each road is stepped once: its walk ends at a road an earlier
  * walk saw, or closes a new cycle, which is checked then (the first road in
  * bits order that leads to a cycle is the walk that finds it). */
-static bool bound_claims(struct claim *claims, int id, const struct jam_road_rules *rules,
+static bool bound_claims(struct jam_claim *claims, int id, const struct jam_road_rules *rules,
                          size_t n, size_t k, struct road_scratch *s)
 {
     const uint64_t total = (uint64_t)1 << (n * k);
@@ -1231,7 +1234,7 @@ static bool first_of_turns(uint64_t bits, size_t n, size_t k)
     return true;
 }
 
-static bool road_claims(struct claim *claims)
+static bool road_claims(struct jam_claim *claims)
 {
     struct jam_road_rules paper;
     jam_road_rules_defaults(&paper);
@@ -1339,46 +1342,25 @@ static bool road_claims(struct claim *claims)
     return true;
 }
 
-void check_options_defaults(struct check_options *opt)
+void jam_claims_options_defaults(struct jam_claims_options *opt)
 {
-    *opt = (struct check_options){ .max_n = 16, .tracer_max_n = 14, .seed = 1, .random = true };
+    *opt = (struct jam_claims_options){ .max_n = 16, .tracer_max_n = 14, .seed = 1,
+                                        .random = true };
 }
 
-int check_option(int o, const char *arg, struct check_options *opt)
-{
-    uint64_t v;
-    int rc;
-    switch (o) {
-    case CHECK_OPT_MAX_N:
-        if ((rc = cli_parse_u64("--max-n", arg, 26, &v)))
-            return rc;
-        if (v == 0)
-            return cli_fail(CLI_USAGE, "--max-n", "at least 1");
-        opt->max_n = (unsigned)v;
-        opt->tracer_max_n = opt->max_n < 14 ? opt->max_n : 14;
-        return CLI_OK;
-    case CHECK_OPT_SEED:
-        return cli_parse_u64("--seed", arg, UINT64_MAX, &opt->seed);
-    case CHECK_OPT_NO_RANDOM:
-        opt->random = false;
-        return CLI_OK;
-    }
-    return -1;
-}
-
-const char *check_verdict(const struct claim *c)
+const char *jam_claim_verdict(const struct jam_claim *c)
 {
     if (!c->configs)
         return "not tried";
     switch (c->kind) {
-    case CLAIM_MATH: return c->failed ? "FAILS" : "holds";
-    case CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
-    case CLAIM_MEASURED: return c->failed ? "differs" : "holds";
+    case JAM_CLAIM_MATH: return c->failed ? "FAILS" : "holds";
+    case JAM_CLAIM_PAPER: return c->failed ? "contradicted" : "confirmed";
+    case JAM_CLAIM_MEASURED: return c->failed ? "differs" : "holds";
     }
     return "?";
 }
 
-void check_sizes(const struct claim *c, bool terse, char *buf, size_t len)
+void jam_claim_sizes(const struct jam_claim *c, bool terse, char *buf, size_t len)
 {
     int at = snprintf(buf, len, terse ? "%s=%llu..%llu" : "%s = %llu..%llu",
                       c->on_line ? "W" : "N", (unsigned long long)c->n_min,
@@ -1391,8 +1373,10 @@ void check_sizes(const struct claim *c, bool terse, char *buf, size_t len)
                  (unsigned long long)c->random_max);
 }
 
-bool check_run(const struct check_options *opt, struct claim *claims)
+enum jam_status jam_claims_run(const struct jam_claims_options *opt, struct jam_claim *claims)
 {
+    if (opt->max_n < 1 || opt->max_n > JAM_CLAIMS_MAX_N || opt->tracer_max_n > opt->max_n)
+        return JAM_ERANGE;
     memcpy(claims, templates, sizeof templates);
     for (int i = 0; i < C_COUNT; i++) {
         bool road = i >= C_RD_FIRST;
@@ -1402,9 +1386,11 @@ bool check_run(const struct check_options *opt, struct claim *claims)
         claims[i].gallery = road ? "road-xk-2.png" : about[i].gallery;
     }
     if (!exhaustive(claims, opt->max_n))
-        return false;
+        return JAM_ENOMEM;
     if (opt->random && !random_rings(claims, opt->seed))
-        return false;
-    return sturmian_claims(claims) && tagged_claims(claims) &&
-           tracer_claims(claims, opt) && road_claims(claims);
+        return JAM_ENOMEM;
+    return sturmian_claims(claims) && tagged_claims(claims) && tracer_claims(claims, opt) &&
+                   road_claims(claims)
+               ? JAM_OK
+               : JAM_ENOMEM;
 }
