@@ -27,6 +27,7 @@ core_sources = files(
   'splitmix.c',
   'status.c',
   'sweep.c',
+  'sweep_grid.c',
   'tracer.c',
 )
 

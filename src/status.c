@@ -12,6 +12,7 @@ const char *jam_strerror(enum jam_status status)
     case JAM_ELIMIT: return "step limit reached";
     case JAM_EIO: return "input/output error";
     case JAM_ENOTSUP: return "not built into this jamscope";
+    case JAM_ECANCELED: return "stopped";
     }
     return "unknown status";
 }

@@ -29,7 +29,8 @@ enum jam_status {
     JAM_ENOMEM,  /* an allocation failed */
     JAM_ELIMIT,  /* a search gave up at its step limit */
     JAM_EIO,     /* reading or writing failed */
-    JAM_ENOTSUP  /* an optional part this jamscope was built without */
+    JAM_ENOTSUP, /* an optional part this jamscope was built without */
+    JAM_ECANCELED /* the caller's progress callback asked to stop */
 };
 
 /* A static, human-readable description of a status. */
@@ -754,6 +755,72 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
                                        double rho, enum jam_start start, uint64_t seed,
                                        uint64_t warmup, uint64_t steps, bool tracers,
                                        struct jam_sweep_random *out);
+
+/* ---- a sweep's grid, run on threads ---------------------------------- */
+
+/* A density sweep as `jamscope sweep` runs it: for each variant (a road's
+ * K and lane-change rule, K-major; one for the other models), each
+ * density and each seed 1..seeds, one point (jam_sweep_point,
+ * jam_sweep_road_point or jam_sweep_random_point).  Point i is numbered
+ * variant-major, then density, then seed; its results do not depend on
+ * the number of threads. */
+#define JAM_SWEEP_VARIANTS 16
+enum jam_sweep_kind { JAM_SWEEP_RING, JAM_SWEEP_ROAD, JAM_SWEEP_RANDOM };
+struct jam_sweep_config {
+    enum jam_sweep_kind kind;
+    struct jam_model model;          /* a ring's rule and dual */
+    struct jam_road_rules rules;     /* a road's rows, dual and compete */
+    size_t ks[JAM_SWEEP_VARIANTS], k_count;
+    enum jam_lane_change lanes[JAM_SWEEP_VARIANTS];
+    size_t lane_count;
+    struct jam_nasch_params nasch;   /* the random model's, and: */
+    uint64_t warmup;                 /* averages over t = warmup..steps */
+    enum jam_start start;
+    size_t n;                        /* sites a ring (a road's row) */
+    const double *rhos;              /* the densities, copied by create */
+    size_t rho_count;
+    uint64_t seeds;                  /* seeds 1..seeds */
+    uint64_t steps;                  /* 0: to the periodic regime (not random) */
+    bool tracers;
+};
+/* The slow model, K = 1 and left-first, one seed, nothing else set. */
+void jam_sweep_config_defaults(struct jam_sweep_config *cfg);
+
+/* How a long run is driven.  `progress`, if set, is called on the calling
+ * thread about every 20 ms and once at the end with the points done so
+ * far; returning true stops the run (JAM_ECANCELED: the points under way
+ * finish on their own threads, and jam_sweep_destroy may be called at
+ * once).  threads 0: every core. */
+struct jam_run_options {
+    unsigned threads;
+    bool (*progress)(void *ctx, uint64_t done, uint64_t total);
+    void *ctx;
+};
+void jam_run_options_defaults(struct jam_run_options *opt);
+
+typedef struct jam_sweep jam_sweep;
+/* JAM_OK; JAM_EINVAL / JAM_ERANGE for a grid that cannot be (no density,
+ * one outside [0, 1], N or seeds 0, a random sweep without steps or with
+ * warmup > steps, more than JAM_SWEEP_VARIANTS K or rules); JAM_ENOMEM. */
+enum jam_status jam_sweep_create(const struct jam_sweep_config *cfg, jam_sweep **out);
+void jam_sweep_destroy(jam_sweep *sw);
+/* The points, and point i's density, seed, K and lane-change rule. */
+size_t jam_sweep_points(const jam_sweep *sw);
+double jam_sweep_rho(const jam_sweep *sw, size_t i);
+uint64_t jam_sweep_seed(const jam_sweep *sw, size_t i);
+size_t jam_sweep_k(const jam_sweep *sw, size_t i);
+enum jam_lane_change jam_sweep_lanes(const jam_sweep *sw, size_t i);
+/* Leaves point i out of the run (another shard's, or one resumed). */
+void jam_sweep_skip(jam_sweep *sw, size_t i);
+/* Calls done(ctx, i) for each point as it is computed, on a worker thread,
+ * one call at a time (for writing it down at once). */
+void jam_sweep_on_point(jam_sweep *sw, void (*done)(void *ctx, size_t point), void *ctx);
+/* Runs every point not skipped: JAM_OK, JAM_ENOMEM, JAM_ECANCELED.  A
+ * point whose regime was not found is not a failure (periodic false). */
+enum jam_status jam_sweep_run(jam_sweep *sw, const struct jam_run_options *opt);
+/* Point i's result once computed (NULL before, or of the other kind). */
+const struct jam_sweep_result *jam_sweep_result(const jam_sweep *sw, size_t i);
+const struct jam_sweep_random *jam_sweep_random_result(const jam_sweep *sw, size_t i);
 
 /* ---- simulations ------------------------------------------------------ */
 

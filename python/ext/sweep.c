@@ -1,131 +1,22 @@
 /*
- * jamscope.sweep: the density sweep of `jamscope sweep`, point for point
- * (jam_sweep_point and jam_sweep_road_point), on threads with the GIL
- * released, into numpy arrays keyed as the CLI's CSV columns.
+ * jamscope.sweep: the density sweep of `jamscope sweep`, run by the
+ * library's engine (jam_sweep_*) with the GIL released, into numpy arrays
+ * keyed as the CLI's CSV columns.
  */
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "ext.h"
 
-#define VARIANTS 16
+#define VARIANTS JAM_SWEEP_VARIANTS
 
-struct sweep {
-    struct jam_model model;
-    bool road;
-    struct jam_road_rules rules;
-    size_t ks[VARIANTS], k_count;
-    enum jam_lane_change lanes[VARIANTS];
-    size_t lane_count;
-    size_t n;
-    double *rhos;
-    size_t rho_count;
-    uint64_t seeds, steps;
-    bool tracers;
-    /* The random model: time averages from `warmup` on, in random. */
-    bool is_random;
-    struct jam_nasch_params nasch;
-    uint64_t warmup;
-    struct jam_sweep_random *random;
-    struct jam_sweep_result *results;
-    enum jam_status *status;
-    size_t total;
-    atomic_size_t next, done;
-    atomic_bool cancel;
-    /* The caller and every worker hold a reference; the last frees it,
-     * so an interrupted caller returns at once while the points under
-     * way finish on their own. */
-    atomic_uint refs;
-};
-
-static void sweep_release(struct sweep *sw)
+/* Ctrl-C between the engine's looks at the caller: stop (the points under
+ * way finish in the background, and free the sweep when they end). */
+static bool poll_interrupt(void *ctx, uint64_t done, uint64_t total)
 {
-    if (atomic_fetch_sub(&sw->refs, 1) != 1)
-        return;
-    free(sw->rhos);
-    free(sw->results);
-    free(sw->random);
-    free(sw->status);
-    free(sw);
-}
-
-/* Point i: variant-major (K, then lane rule), then density, then seed. */
-static size_t point_k(const struct sweep *sw, size_t i)
-{
-    return sw->road ? sw->ks[i / (sw->rho_count * sw->seeds) / sw->lane_count] : 1;
-}
-
-static enum jam_lane_change point_lanes(const struct sweep *sw, size_t i)
-{
-    return sw->road ? sw->lanes[i / (sw->rho_count * sw->seeds) % sw->lane_count]
-                    : JAM_LANE_LEFT_FIRST;
-}
-
-static double point_rho(const struct sweep *sw, size_t i)
-{
-    return sw->rhos[(i / sw->seeds) % sw->rho_count];
-}
-
-static void work(struct sweep *sw)
-{
-    for (;;) {
-        size_t i = atomic_fetch_add(&sw->next, 1);
-        if (i >= sw->total || atomic_load(&sw->cancel))
-            break;
-        uint64_t seed = 1 + i % sw->seeds;
-        if (sw->is_random) {
-            sw->status[i] = jam_sweep_random_point(&sw->nasch, sw->n, point_rho(sw, i), JAM_START_RANDOM, seed,
-                                                   sw->warmup, sw->steps, sw->tracers,
-                                                   &sw->random[i]);
-        } else if (sw->road) {
-            struct jam_road_rules rules = sw->rules;
-            rules.lanes = point_lanes(sw, i);
-            sw->status[i] = jam_sweep_road_point(&rules, sw->n, point_k(sw, i), point_rho(sw, i),
-                                                 seed, sw->steps, &sw->results[i]);
-        } else {
-            sw->status[i] = jam_sweep_point(&sw->model, sw->n, point_rho(sw, i), seed, sw->steps,
-                                            sw->tracers, &sw->results[i]);
-        }
-        atomic_fetch_add(&sw->done, 1);
-    }
-}
-
-static void *worker(void *arg)
-{
-    work(arg);
-    sweep_release(arg);
-    return NULL;
-}
-
-/* Runs every point on `threads` detached threads while this one polls for
- * Ctrl-C; false when interrupted (the workers stop after their point). */
-static bool run(struct sweep *sw, unsigned threads)
-{
-    struct ext_nogil g;
-    ext_release(&g);
-    unsigned started = 0;
-    atomic_fetch_add(&sw->refs, threads);
-    for (; started < threads; started++) {
-        pthread_t id;
-        if (pthread_create(&id, NULL, worker, sw) != 0)
-            break;
-        pthread_detach(id);
-    }
-    atomic_fetch_sub(&sw->refs, threads - started);
-    if (started == 0)
-        work(sw);
-    while (atomic_load(&sw->done) < sw->total) {
-        if (ext_poll(&g)) {
-            atomic_store(&sw->cancel, true);
-            break;
-        }
-        usleep(5000);
-    }
-    ext_reacquire(&g);
-    return !g.interrupted;
+    (void)done;
+    (void)total;
+    return ext_poll(ctx);
 }
 
 static bool list_arg(PyObject *o, const char *name, PyObject **seq)
@@ -145,9 +36,9 @@ static PyObject *array(int type, size_t count, void **data)
 /* The random model's points: density, rho, seed, velocity, flow (time
  * averages), velocity_se, flow_se (within the run), m, and the tracers'
  * mean jumps. */
-static PyObject *random_results(const struct sweep *sw)
+static PyObject *random_results(const jam_sweep *sw, bool tracers)
 {
-    size_t c = sw->total;
+    size_t c = jam_sweep_points(sw);
     double *rho, *v, *flow, *vse, *fse, *fw = NULL, *bw = NULL;
     int64_t *seed, *m;
     PyObject *d = PyDict_New();
@@ -158,20 +49,20 @@ static PyObject *random_results(const struct sweep *sw)
              *a_vse = array(NPY_FLOAT64, c, (void **)&vse),
              *a_fse = array(NPY_FLOAT64, c, (void **)&fse),
              *a_m = array(NPY_INT64, c, (void **)&m);
-    PyObject *a_fw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
-    PyObject *a_bw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
+    PyObject *a_fw = tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
+    PyObject *a_bw = tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
     bool ok = d && a_rho && a_seed && a_v && a_flow && a_vse && a_fse && a_m &&
-              (!sw->tracers || (a_fw && a_bw));
+              (!tracers || (a_fw && a_bw));
     for (size_t i = 0; ok && i < c; i++) {
-        const struct jam_sweep_random *r = &sw->random[i];
-        rho[i] = point_rho(sw, i);
-        seed[i] = (int64_t)(1 + i % sw->seeds);
+        const struct jam_sweep_random *r = jam_sweep_random_result(sw, i);
+        rho[i] = jam_sweep_rho(sw, i);
+        seed[i] = (int64_t)jam_sweep_seed(sw, i);
         v[i] = r->velocity;
         flow[i] = r->flow;
         vse[i] = r->velocity_se;
         fse[i] = r->flow_se;
         m[i] = (int64_t)r->m;
-        if (sw->tracers) {
+        if (tracers) {
             fw[i] = r->tracers ? r->tracer_forward : NAN;
             bw[i] = r->tracers ? r->tracer_backward : NAN;
         }
@@ -194,7 +85,7 @@ static PyObject *random_results(const struct sweep *sw)
     return d;
 }
 
-static PyObject *results(const struct sweep *sw)
+static PyObject *results(const jam_sweep *sw, size_t n, bool tracers, bool road)
 {
     static PyObject *fraction;
     if (!fraction) {
@@ -204,7 +95,7 @@ static PyObject *results(const struct sweep *sw)
         if (!fraction)
             return NULL;
     }
-    size_t c = sw->total;
+    size_t c = jam_sweep_points(sw);
     void *unused;
     double *rho, *v, *flow, *fw = NULL, *bw = NULL;
     int64_t *seed, *tr, *per, *m, *k = NULL;
@@ -217,18 +108,18 @@ static PyObject *results(const struct sweep *sw)
              *a_per = array(NPY_INT64, c, (void **)&per),
              *a_m = array(NPY_INT64, c, (void **)&m),
              *a_exact = array(NPY_OBJECT, c, &unused);
-    PyObject *a_fw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
-    PyObject *a_bw = sw->tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
-    PyObject *a_k = sw->road ? array(NPY_INT64, c, (void **)&k) : NULL;
-    PyObject *a_lane = sw->road ? PyList_New((Py_ssize_t)c) : NULL;
+    PyObject *a_fw = tracers ? array(NPY_FLOAT64, c, (void **)&fw) : NULL;
+    PyObject *a_bw = tracers ? array(NPY_FLOAT64, c, (void **)&bw) : NULL;
+    PyObject *a_k = road ? array(NPY_INT64, c, (void **)&k) : NULL;
+    PyObject *a_lane = road ? PyList_New((Py_ssize_t)c) : NULL;
     bool ok = d && a_rho && a_seed && a_v && a_flow && a_tr && a_per && a_m && a_exact &&
-              (!sw->tracers || (a_fw && a_bw)) && (!sw->road || (a_k && a_lane));
+              (!tracers || (a_fw && a_bw)) && (!road || (a_k && a_lane));
     for (size_t i = 0; ok && i < c; i++) {
-        const struct jam_sweep_result *r = &sw->results[i];
-        rho[i] = point_rho(sw, i);
-        seed[i] = (int64_t)(1 + i % sw->seeds);
+        const struct jam_sweep_result *r = jam_sweep_result(sw, i);
+        rho[i] = jam_sweep_rho(sw, i);
+        seed[i] = (int64_t)jam_sweep_seed(sw, i);
         v[i] = r->v_den ? (double)r->v_num / (double)r->v_den : 0;
-        flow[i] = (double)r->m / ((double)sw->n * (double)point_k(sw, i)) * v[i];
+        flow[i] = (double)r->m / ((double)n * (double)jam_sweep_k(sw, i)) * v[i];
         tr[i] = r->periodic ? (int64_t)r->transient : -1;
         per[i] = r->periodic ? (int64_t)r->period : -1;
         m[i] = (int64_t)r->m;
@@ -241,14 +132,14 @@ static PyObject *results(const struct sweep *sw)
         PyArray_SETITEM((PyArrayObject *)a_exact, PyArray_GETPTR1((PyArrayObject *)a_exact,
                                                                   (npy_intp)i), f);
         Py_DECREF(f);
-        if (sw->tracers) {
+        if (tracers) {
             fw[i] = r->tracers ? (double)r->fw_num / (double)r->fw_den : NAN;
             bw[i] = r->tracers ? (double)r->bw_num / (double)r->bw_den : NAN;
         }
-        if (sw->road) {
-            k[i] = (int64_t)point_k(sw, i);
+        if (road) {
+            k[i] = (int64_t)jam_sweep_k(sw, i);
             PyList_SET_ITEM(a_lane, (Py_ssize_t)i,
-                            PyUnicode_FromString(jam_lane_change_name(point_lanes(sw, i))));
+                            PyUnicode_FromString(jam_lane_change_name(jam_sweep_lanes(sw, i))));
         }
     }
     if (ok) {
@@ -274,7 +165,7 @@ static PyObject *results(const struct sweep *sw)
 }
 
 /* K=3 or K=[1, 2, 4]; lane_change='none' or a list of rules. */
-static bool variants(PyObject *k_obj, PyObject *lane_obj, struct sweep *sw)
+static bool variants(PyObject *k_obj, PyObject *lane_obj, struct jam_sweep_config *sw)
 {
     sw->k_count = 0;
     if (!k_obj || k_obj == Py_None) {
@@ -352,22 +243,27 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
         return NULL;
     uint64_t n = n_arg.v, seeds = seeds_arg.v, steps = steps_arg.v;
     unsigned threads = (unsigned)threads_arg.v;
-    struct sweep spec = { .n = (size_t)n, .seeds = seeds, .steps = steps, .tracers = tracers };
-    spec.road = strcmp(model, "road2d") == 0;
-    bool nasch = strcmp(model, "nasch") == 0;
-    if (!spec.road && !nasch && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
+    struct jam_sweep_config spec;
+    jam_sweep_config_defaults(&spec);
+    spec.n = (size_t)n;
+    spec.seeds = seeds;
+    spec.steps = steps;
+    spec.tracers = tracers;
+    bool road = strcmp(model, "road2d") == 0, nasch = strcmp(model, "nasch") == 0;
+    if (!road && !nasch && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
         PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy, "
                      "road2d or nasch)", model);
         return NULL;
     }
     double road_p;
-    if (spec.road && p && p != Py_None)
+    if (road && p && p != Py_None)
         return ext_fail(JAM_EINVAL, "p: the braking road's sweep is not there yet; use Sim");
     if (!ext_random_args(model, vmax, p, p0, NULL, &spec.nasch, &road_p))
         return NULL;
     /* V = 1, p = 0 is rule 184: the slow model's exact sweep. */
-    spec.is_random = nasch && !jam_nasch_is_rule184(&spec.nasch);
-    if (spec.is_random) {
+    bool is_random = nasch && !jam_nasch_is_rule184(&spec.nasch);
+    spec.kind = is_random ? JAM_SWEEP_RANDOM : road ? JAM_SWEEP_ROAD : JAM_SWEEP_RING;
+    if (is_random) {
         if (steps == 0)
             return ext_fail(JAM_EINVAL, "steps: the random model has no periodic regime; "
                             "give the steps to run");
@@ -384,7 +280,6 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "warmup: time averages are the random model's");
     }
     spec.model.dual = dual;
-    jam_road_rules_defaults(&spec.rules);
     spec.rules.dual = dual;
     if (jam_rows_parse(rows, &spec.rules.rows) != JAM_OK)
         return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed, walls or periodic)");
@@ -392,11 +287,9 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "compete: unknown reading (expected occupied or moving)");
     if (n == 0)
         return ext_fail(JAM_EINVAL, "N: the ring needs at least one site");
-    if (seeds == 0)
-        return ext_fail(JAM_EINVAL, "seeds: at least 1");
-    if (!spec.road && ((k_obj && k_obj != Py_None) || (lane_obj && lane_obj != Py_None)))
+    if (!road && ((k_obj && k_obj != Py_None) || (lane_obj && lane_obj != Py_None)))
         return ext_fail(JAM_EINVAL, "K: rows need model='road2d'");
-    if (spec.road && tracers)
+    if (road && tracers)
         return ext_fail(JAM_EINVAL, "tracers: tracers follow the 1D models");
     if (!densities)
         return ext_fail(JAM_EINVAL, "densities: give the densities, e.g. "
@@ -411,55 +304,50 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
         Py_DECREF(seq);
         return ext_fail(JAM_ERANGE, "densities: more than 1000000 densities (the CLI's bound)");
     }
-    size_t variant_count = spec.road ? spec.k_count * spec.lane_count : 1;
-    spec.total = variant_count * spec.rho_count * (size_t)spec.seeds;
-    struct sweep *sw = calloc(1, sizeof *sw);
-    if (sw) {
-        *sw = spec;
-        atomic_init(&sw->refs, 1);
-        atomic_init(&sw->next, 0);
-        atomic_init(&sw->done, 0);
-        atomic_init(&sw->cancel, false);
-        sw->rhos = calloc(spec.rho_count ? spec.rho_count : 1, sizeof *sw->rhos);
-        sw->results = calloc(spec.total ? spec.total : 1, sizeof *sw->results);
-        sw->status = calloc(spec.total ? spec.total : 1, sizeof *sw->status);
-        if (spec.is_random)
-            sw->random = calloc(spec.total ? spec.total : 1, sizeof *sw->random);
-    }
-    PyObject *out = NULL;
-    if (!sw || !sw->rhos || !sw->results || !sw->status || (spec.is_random && !sw->random)) {
+    if (spec.rho_count == 0) {
         Py_DECREF(seq);
-        PyErr_Format(PyExc_MemoryError, "sweep: %zu points need more memory than there is",
-                     spec.total);
-        goto done;
+        return ext_fail(JAM_EINVAL, "densities: give at least one density");
     }
-    for (size_t i = 0; i < sw->rho_count; i++) {
-        double r;
-        if (!ext_real(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i), "densities", 0, 1, &r)) {
+    double *rhos = malloc(spec.rho_count * sizeof *rhos);
+    if (!rhos) {
+        Py_DECREF(seq);
+        return PyErr_NoMemory();
+    }
+    for (size_t i = 0; i < spec.rho_count; i++) {
+        if (!ext_real(PySequence_Fast_GET_ITEM(seq, (Py_ssize_t)i), "densities", 0, 1,
+                      &rhos[i])) {
             Py_DECREF(seq);
-            goto done;
+            free(rhos);
+            return NULL;
         }
-        sw->rhos[i] = r;
     }
     Py_DECREF(seq);
-    if (!threads) {
-        long cores = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = cores > 0 ? (unsigned)cores : 1;
-    }
-    if (threads > sw->total)
-        threads = sw->total ? (unsigned)sw->total : 1;
-    if (!run(sw, threads))
-        goto done;
+    spec.rhos = rhos;
+    jam_sweep *sw;
+    enum jam_status st = jam_sweep_create(&spec, &sw);
+    free(rhos);
+    if (st == JAM_ENOMEM)
+        return PyErr_Format(PyExc_MemoryError, "sweep: the points need more memory than there "
+                            "is");
+    if (st != JAM_OK)
+        return ext_fail(st, "sweep: a grid that cannot be");
+    /* The engine runs on its threads; this one polls for Ctrl-C. */
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = threads;
+    opt.progress = poll_interrupt;
+    struct ext_nogil g;
+    opt.ctx = &g;
+    ext_release(&g);
+    st = jam_sweep_run(sw, &opt);
+    ext_reacquire(&g);
     /* As in the CLI: a point whose regime was not found has no period;
      * only memory fails the sweep. */
-    for (size_t i = 0; i < sw->total; i++)
-        if (sw->status[i] == JAM_ENOMEM) {
-            PyErr_NoMemory();
-            goto done;
-        }
-    out = sw->is_random ? random_results(sw) : results(sw);
-done:
-    if (sw)
-        sweep_release(sw);
+    PyObject *out = NULL;
+    if (st == JAM_OK && !g.interrupted)
+        out = is_random ? random_results(sw, tracers) : results(sw, (size_t)n, tracers, road);
+    else if (st != JAM_ECANCELED && !g.interrupted)
+        ext_fail(st, "sweep: out of memory");
+    jam_sweep_destroy(sw);
     return out;
 }

@@ -5,7 +5,7 @@
 
 #include "jamscope.h"
 
-#define SWEEP_VARIANTS 16
+#define SWEEP_VARIANTS JAM_SWEEP_VARIANTS
 
 struct sweep {
     struct jam_model model;

@@ -1,26 +1,14 @@
 /*
- * Sweeps on threads: every (density, seed) point is independent and pure
- * (jam_sweep_point), so workers take the next index from an atomic counter
- * and write its own slot; the output is ordered by index, hence the same
- * for any thread count.
+ * The CLI's sweep: its grid run by the library's engine (jam_sweep_*,
+ * src/sweep_grid.c), and its rows, means and CSV.
  */
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cli.h"
 #include "sweep.h"
-
-struct work {
-    struct sweep *sw;
-    atomic_size_t next;
-    atomic_int failed;
-    pthread_mutex_t lock; /* one done() at a time */
-};
 
 size_t sweep_points(const struct sweep *sw)
 {
@@ -44,41 +32,45 @@ enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i)
                     : JAM_LANE_LEFT_FIRST;
 }
 
-
-static void *worker(void *arg)
+/* The grid as the library's sweep engine takes it. */
+static void engine_config(const struct sweep *sw, struct jam_sweep_config *c)
 {
-    struct work *w = arg;
-    struct sweep *sw = w->sw;
-    size_t total = sweep_points(sw);
-    for (;;) {
-        size_t i = atomic_fetch_add(&w->next, 1);
-        if (i >= total || atomic_load(&w->failed))
-            break;
-        if (sw->skip && sw->skip[i])
-            continue;
-        double rho = sweep_rho(sw, i);
-        uint64_t seed = 1 + i % sw->seeds;
-        const struct jam_road_rules rules = { .rows = sw->rows, .lanes = sweep_lanes(sw, i),
-                                              .dual = sw->model.dual,
-                                              .compete = sw->compete };
-        enum jam_status st;
-        if (sw->random)
-            st = jam_sweep_random_point(&sw->nasch, sw->n, rho, sw->start, seed, sw->warmup, sw->steps,
-                                        sw->tracers, &sw->random_results[i]);
-        else
-            st = sw->road ? jam_sweep_road_point(&rules, sw->n, sweep_k(sw, i), rho,
-                                                             seed, sw->steps, &sw->results[i])
-                                      : jam_sweep_point(&sw->model, sw->n, rho, seed, sw->steps,
-                                                        sw->tracers, &sw->results[i]);
-        if (st == JAM_ENOMEM) {
-            atomic_store(&w->failed, 1);
-        } else if (sw->done) {
-            pthread_mutex_lock(&w->lock);
-            sw->done(sw->done_ctx, i);
-            pthread_mutex_unlock(&w->lock);
-        }
-    }
-    return NULL;
+    jam_sweep_config_defaults(c);
+    c->kind = sw->random ? JAM_SWEEP_RANDOM : sw->road ? JAM_SWEEP_ROAD : JAM_SWEEP_RING;
+    c->model = sw->model;
+    c->rules = (struct jam_road_rules){ .rows = sw->rows, .lanes = JAM_LANE_LEFT_FIRST,
+                                        .dual = sw->model.dual, .compete = sw->compete };
+    memcpy(c->ks, sw->ks, sizeof c->ks);
+    c->k_count = sw->k_count;
+    memcpy(c->lanes, sw->lanes, sizeof c->lanes);
+    c->lane_count = sw->lane_count;
+    c->nasch = sw->nasch;
+    c->warmup = sw->warmup;
+    c->start = sw->start;
+    c->n = sw->n;
+    c->rhos = sw->rhos;
+    c->rho_count = sw->rho_count;
+    c->seeds = sw->seeds;
+    c->steps = sw->steps;
+    c->tracers = sw->tracers;
+}
+
+struct engine_ctx {
+    struct sweep *sw;
+    jam_sweep *engine;
+};
+
+/* A point done: its result into the CLI's table, then the caller's hook
+ * (the partial file), on the worker, one at a time. */
+static void point_done(void *ctx, size_t i)
+{
+    struct engine_ctx *e = ctx;
+    if (e->sw->random)
+        e->sw->random_results[i] = *jam_sweep_random_result(e->engine, i);
+    else
+        e->sw->results[i] = *jam_sweep_result(e->engine, i);
+    if (e->sw->done)
+        e->sw->done(e->sw->done_ctx, i);
 }
 
 int sweep_run(struct sweep *sw)
@@ -90,31 +82,23 @@ int sweep_run(struct sweep *sw)
         sw->random_results = calloc(total ? total : 1, sizeof *sw->random_results);
     if (!sw->results || (sw->random && !sw->random_results))
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
-    unsigned threads = sw->threads;
-    if (!threads) {
-        long cores = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = cores > 0 ? (unsigned)cores : 1;
-    }
-    if (threads > total)
-        threads = total ? (unsigned)total : 1;
-    struct work w = { .sw = sw, .lock = PTHREAD_MUTEX_INITIALIZER };
-    atomic_init(&w.next, 0);
-    atomic_init(&w.failed, 0);
-    pthread_t *ids = calloc(threads, sizeof *ids);
-    if (!ids)
-        return cli_fail(CLI_FAILED, "sweep", "out of memory");
-    unsigned started = 0;
-    for (; started < threads; started++)
-        if (pthread_create(&ids[started], NULL, worker, &w) != 0)
-            break;
-    if (started == 0)
-        worker(&w); /* no threads to be had: do it here */
-    for (unsigned i = 0; i < started; i++)
-        pthread_join(ids[i], NULL);
-    free(ids);
-    if (atomic_load(&w.failed))
-        return cli_fail(CLI_FAILED, "sweep", "out of memory");
-    return CLI_OK;
+    struct jam_sweep_config cfg;
+    engine_config(sw, &cfg);
+    struct engine_ctx e = { sw, NULL };
+    enum jam_status st = jam_sweep_create(&cfg, &e.engine);
+    if (st != JAM_OK)
+        return cli_fail(st == JAM_ENOMEM ? CLI_FAILED : CLI_USAGE, "sweep", "%s",
+                        jam_strerror(st));
+    for (size_t i = 0; sw->skip && i < total; i++)
+        if (sw->skip[i])
+            jam_sweep_skip(e.engine, i);
+    jam_sweep_on_point(e.engine, point_done, &e);
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = sw->threads;
+    st = jam_sweep_run(e.engine, &opt);
+    jam_sweep_destroy(e.engine);
+    return st == JAM_OK ? CLI_OK : cli_fail(CLI_FAILED, "sweep", "%s", jam_strerror(st));
 }
 
 void sweep_free(struct sweep *sw)
