@@ -4,7 +4,8 @@ png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 
 cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
 
-render_sources = files('density_sink.c', 'frame_moves.c', 'geometry.c', 'palette.c', 'raster.c', 'sink.c')
+render_sources = files('density_sink.c', 'frame_moves.c', 'geometry.c', 'output.c',
+                       'palette.c', 'raster.c', 'sink.c')
 render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')

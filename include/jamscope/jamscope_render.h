@@ -58,6 +58,45 @@ enum jam_status jam_sink_parts_join(jam_sink *sink, uint64_t frames);
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);
 
+/* ---- output files that never harm what is on disk -------------------- */
+
+/* Every file jamscope writes, from the CLI or Python, goes through these
+ * (render/output.c): a regular file (or a new one) is written to a file
+ * with no name in its folder (O_TMPFILE; else a named one made with
+ * O_EXCL, removed by every terminating signal) and renamed over it only
+ * when complete; a symbolic link is written through (its target
+ * replaced, the link kept); /dev/stdout, /dev/fd/N and /proc/self/fd/N
+ * write to the open descriptor as a shell's redirection would; a device,
+ * a FIFO or a socket is written directly; a folder is refused.  NULL or
+ * "-" is stdout. */
+typedef struct jam_output jam_output;
+/* Why an output failed: the text ("cannot create a file here: No such
+ * file or directory") and the system's errno (0 if none). */
+struct jam_output_error {
+    int errnum;
+    char why[320];
+};
+/* JAM_OK; JAM_EINVAL for bad input (a folder, an empty name, a file a
+ * confined command may not write); JAM_EIO; JAM_ENOMEM. */
+enum jam_status jam_output_open(const char *path, jam_output **out,
+                                struct jam_output_error *err);
+/* The stream to write. */
+FILE *jam_output_stream(jam_output *out);
+/* Flushes and, if `ok`, puts the file in place (else removes what was
+ * written); frees `out`.  JAM_OK, or JAM_EIO ("write failed: ..."). */
+enum jam_status jam_output_close(jam_output *out, bool ok, struct jam_output_error *err);
+/* Whether `path` names a regular file (or a new one) once its links are
+ * followed: a file written by rename, beside which others can be kept. */
+bool jam_output_is_file(const char *path);
+/* `path` with `suffix` added to its file name, shortened (with a hash of
+ * the whole name, the same every time) where that would pass the file
+ * system's 255 bytes; malloc'ed (NULL: out of memory). */
+char *jam_output_sibling_name(const char *path, const char *suffix);
+/* From now on this process writes only `name` in the working folder (or,
+ * for a frame pattern with '%', plain names there), never through a link:
+ * jam_output_open refuses anything else (JAM_EINVAL).  For gallery lines. */
+void jam_output_confine(const char *name);
+
 /* ---- how a figure is set ----------------------------------------------- */
 
 /* Series colours.  Okabe and Ito's eight colours for colour-blind readers

@@ -36,6 +36,8 @@ typedef struct {
 } SimObject;
 
 extern PyTypeObject ext_sim_type;
+/* jamscope._jamscope.Output: a file by the library's output rules (output.c). */
+extern PyTypeObject ext_output_type;
 
 /* Long work without the GIL: ext_release, then ext_poll between pieces
  * (it takes the GIL back every 50 ms to run signal handlers, so Ctrl-C

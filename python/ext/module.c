@@ -95,7 +95,7 @@ PyMODINIT_FUNC PyInit__jamscope(void);
 PyMODINIT_FUNC PyInit__jamscope(void)
 {
     import_array();
-    if (PyType_Ready(&ext_sim_type) < 0)
+    if (PyType_Ready(&ext_sim_type) < 0 || PyType_Ready(&ext_output_type) < 0)
         return NULL;
     PyObject *m = PyModule_Create(&module);
     if (!m)
@@ -103,6 +103,12 @@ PyMODINIT_FUNC PyInit__jamscope(void)
     Py_INCREF(&ext_sim_type);
     if (PyModule_AddObject(m, "Sim", (PyObject *)&ext_sim_type) < 0) {
         Py_DECREF(&ext_sim_type);
+        Py_DECREF(m);
+        return NULL;
+    }
+    Py_INCREF(&ext_output_type);
+    if (PyModule_AddObject(m, "Output", (PyObject *)&ext_output_type) < 0) {
+        Py_DECREF(&ext_output_type);
         Py_DECREF(m);
         return NULL;
     }

@@ -16,17 +16,36 @@ a twentieth of a second, leaving no partial file.  Bad input raises
 ValueError with the message the CLI prints; files raise OSError.
 """
 
+import contextlib as _contextlib
 import os as _os
 
 import numpy as _np
 
 from . import _jamscope
-from ._output import output_file as _output_file
 
 __all__ = ["Sim", "sweep", "check", "animate", "save_diagram", "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
+
+
+@_contextlib.contextmanager
+def _output_file(path):
+    """Yields a descriptor to write `path` through, by the CLI's rules
+    (the library's jam_output: a file appears whole when complete, a link
+    is written through, /dev/stdout is the redirection); on an exception
+    (KeyboardInterrupt too) nothing is left."""
+    path = _os.fspath(path)
+    if not path:
+        raise ValueError("path: the file name is empty")
+    # "-" is a file of that name here, not stdout as on the command line.
+    out = _jamscope.Output("./-" if path == "-" else path)
+    try:
+        yield out.fileno()
+    except BaseException:
+        out.close(False)
+        raise
+    out.close(True)
 
 
 def _format_of(path, given, allowed, what):

@@ -10,6 +10,7 @@
 
 #include "jamscope.h"
 #include "jamscope_private.h"
+#include "jamscope_render.h"
 
 /* Exit codes: bad usage or input, and a failure while working. */
 enum { CLI_OK = 0, CLI_FAILED = 1, CLI_USAGE = 2 };
@@ -184,33 +185,22 @@ int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b);
 /* Reports an unknown option or a missing argument seen by getopt_long. */
 int cli_bad_option(const char *command, int opt, char **argv);
 
-/* An output stream: stdout ("-" or NULL), a device, FIFO or open
- * descriptor written directly, or a temporary file beside the regular file
- * `path` names (through its links), renamed onto it by cli_output_close
- * only when everything was written (output.c). */
+/* An output stream by the library's rules (jam_output_*): stdout ("-" or
+ * NULL), a device, FIFO or open descriptor written directly, or a file put
+ * in place by cli_output_close only when everything was written. */
 struct cli_output {
     FILE *fp;
     const char *path;  /* as given, for messages; NULL: stdout */
-    char *target;      /* the regular file renamed onto */
-    char *tmp;         /* the temporary's name, once it has one */
-    bool nameless;     /* the temporary is an O_TMPFILE, named at close */
+    jam_output *handle;
 };
 
-/* CLI_OK, CLI_USAGE (a folder) or CLI_FAILED, printed. */
+/* CLI_OK, CLI_USAGE (a folder, an empty name) or CLI_FAILED, printed. */
 int cli_output_open(struct cli_output *out, const char *path);
 /* Whether `path` names a regular file (or a new one) once its links are
  * followed: a file written by rename, beside which others can be kept. */
 bool cli_output_is_file(const char *path);
-/* From now on this process writes only `name` in the working folder (or,
- * for a frame pattern with '%', plain names there), never through a link:
- * anything else cli_output_open refuses (CLI_USAGE).  For gallery lines. */
-void cli_output_confine(const char *name);
-/* `path` with `suffix` added to its file name, shortened (with a hash of
- * the whole name, the same every time) where that would pass the file
- * system's NAME_MAX; malloc'ed. */
-char *cli_sibling_name(const char *path, const char *suffix);
-/* Flushes and checks; on success renames into place.  With `ok` false the
- * temporary file is removed.  Returns CLI_OK or CLI_FAILED (printed). */
+/* Flushes and checks; on success puts the file in place.  With `ok` false
+ * what was written goes.  Returns CLI_OK or CLI_FAILED (printed). */
 int cli_output_close(struct cli_output *out, bool ok);
 
 /* Golly's RLE, written a row at a time (rle_out.c): the header, then

@@ -105,7 +105,7 @@ static void child(const char *dir, const struct gallery_entry *e, FILE *log)
     /* A fresh getopt for the command (glibc: optind 0 resets it). */
     optind = 0;
     cli_set_command_line(e->argc, e->argv);
-    cli_output_confine(e->output);
+    jam_output_confine(e->output);
     int rc = cli_dispatch(e->argc - 1, e->argv + 1);
     fflush(NULL);
     _exit(rc);

@@ -210,7 +210,7 @@ int sweep_progress_open(struct sweep_progress *p, struct sweep *sw, const char *
     size_t total = sweep_points(sw);
     *p = (struct sweep_progress){ .sw = sw };
     p->rows = calloc(total ? total : 1, sizeof *p->rows);
-    p->path = cli_sibling_name(output, ".partial");
+    p->path = jam_output_sibling_name(output, ".partial");
     if (!p->rows || !p->path)
         return cli_fail(CLI_FAILED, "sweep", "out of memory");
     char head[512];
