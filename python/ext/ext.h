@@ -36,6 +36,8 @@ typedef struct {
 } SimObject;
 
 extern PyTypeObject ext_sim_type;
+/* jamscope._jamscope.Output: a file by the library's output rules (output.c). */
+extern PyTypeObject ext_output_type;
 
 /* Long work without the GIL: ext_release, then ext_poll between pieces
  * (it takes the GIL back every 50 ms to run signal handlers, so Ctrl-C
@@ -99,5 +101,6 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
 
 /* Module functions. */
 PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw);
+PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw);
 
 #endif

@@ -71,6 +71,11 @@ static PyObject *version(PyObject *mod, PyObject *unused)
 }
 
 static PyMethodDef functions[] = {
+    { "check", (PyCFunction)(void (*)(void))ext_check, METH_VARARGS | METH_KEYWORDS,
+      "check(*, max_n=16, seed=1, random=True) -> list of dicts\n\n"
+      "The paper's claims, run by the library as `jamscope check` runs them: one\n"
+      "dict a row (claim, source, sizes, tried, verdict, kind, section, statement,\n"
+      "reading, example, clear, note, gallery, smallest, clearest)." },
     { "sweep", (PyCFunction)(void (*)(void))ext_sweep, METH_VARARGS | METH_KEYWORDS,
       "sweep(model='slow', N=..., densities=..., seeds=1, ...) -> dict of arrays\n\n"
       "The C half of jamscope.sweep (see there)." },
@@ -90,7 +95,7 @@ PyMODINIT_FUNC PyInit__jamscope(void);
 PyMODINIT_FUNC PyInit__jamscope(void)
 {
     import_array();
-    if (PyType_Ready(&ext_sim_type) < 0)
+    if (PyType_Ready(&ext_sim_type) < 0 || PyType_Ready(&ext_output_type) < 0)
         return NULL;
     PyObject *m = PyModule_Create(&module);
     if (!m)
@@ -98,6 +103,12 @@ PyMODINIT_FUNC PyInit__jamscope(void)
     Py_INCREF(&ext_sim_type);
     if (PyModule_AddObject(m, "Sim", (PyObject *)&ext_sim_type) < 0) {
         Py_DECREF(&ext_sim_type);
+        Py_DECREF(m);
+        return NULL;
+    }
+    Py_INCREF(&ext_output_type);
+    if (PyModule_AddObject(m, "Output", (PyObject *)&ext_output_type) < 0) {
+        Py_DECREF(&ext_output_type);
         Py_DECREF(m);
         return NULL;
     }
