@@ -41,3 +41,6 @@ row "diagram --axes speedy --worldlines 200x200" pdf diagram --axes --model spee
 row "diagram road 2000 x 8 x 2000" png diagram --model road2d --init random:rho=0.3 -N 2000 -K 8 --steps 2000
 row "animate 200 sites x 20 steps GIF" gif animate --init random:rho=0.4 -N 200 --steps 20 --size 320x180
 row "sweep 1000 sites, 19 densities x 4 seeds" csv sweep -N 1000 --densities 0.05:0.95:0.05 --seeds 4
+row "sweep 10^5 sites, 99 densities" csv sweep -N 100000 --densities 0.01:0.99:0.01
+row "sweep nasch 2000 sites x 4000 steps, 19 x 2" csv sweep --model nasch --vmax 5 --p 0.25 -N 2000 --densities 0.05:0.95:0.05 --seeds 2 -T 4000
+row "sweep road 200 x 4, 9 densities x 3 seeds" csv sweep --model road2d -K 4 -N 200 --densities 0.1:0.9:0.1 --seeds 3
