@@ -74,7 +74,7 @@ static bool canonical_double(const char *s, const char *fmt, double *out)
 static bool differs(const struct sweep *sw, const char *row, const char *want, char *why,
                     size_t len)
 {
-    char a[ROW_MAX], b[ROW_MAX], h[ROW_MAX];
+    char a[3 * ROW_MAX], b[3 * ROW_MAX], h[ROW_MAX];
     char *fa[FIELDS_MAX + 1], *fb[FIELDS_MAX + 1], *fh[FIELDS_MAX + 1];
     snprintf(a, sizeof a, "%s", row);
     snprintf(b, sizeof b, "%s", want);
@@ -86,6 +86,26 @@ static bool differs(const struct sweep *sw, const char *row, const char *want, c
             return fail(why, len, "field %zu (%s) is '%s', this point's is '%s'", k + 1,
                         k < nh ? fh[k] : "?", fa[k], fb[k]);
     return fail(why, len, "%zu fields, a row of this sweep has %zu", na, nb);
+}
+
+/* Whether `row` is `again` (the row written again from what it claims)
+ * with its own density, which must be the point's in the form `fmt`
+ * prints: read back from the shard's line (A+STEP*COUNT) the grid can be
+ * an ulp off the writer's, and print a digit off. */
+static bool same_row(const struct sweep *sw, size_t i, const char *row, const char *rho_text,
+                     const char *fmt, const char *again, char *why, size_t len)
+{
+    double rho;
+    if (!canonical_double(rho_text, fmt, &rho) || fabs(rho - sweep_rho(sw, i)) > 1e-9) {
+        char want[40];
+        snprintf(want, sizeof want, fmt, sweep_rho(sw, i));
+        return fail(why, len, "field 1 (rho) is '%s', this point's is %s", rho_text, want);
+    }
+    char mine[3 * ROW_MAX];
+    int w = snprintf(mine, sizeof mine, "%s%s", rho_text, again + strcspn(again, ","));
+    if (w < 0 || (size_t)w >= sizeof mine)
+        return fail(why, len, "longer than any row of a sweep");
+    return strcmp(mine, row) == 0 || differs(sw, row, mine, why, len);
 }
 
 static bool read_exact(struct sweep *sw, size_t i, const char *row, char *why, size_t len)
@@ -139,18 +159,8 @@ static bool read_exact(struct sweep *sw, size_t i, const char *row, char *why, s
         if (w < 0 || (size_t)w >= sizeof again)
             return fail(why, len, "longer than any row of a sweep");
     }
-    /* The density as written (read back from A+STEP*COUNT it can be an ulp
-     * off the writer's, and print one digit off). */
-    double rho;
-    if (!canonical_double(f[0], "%.12g", &rho) || fabs(rho - sweep_rho(sw, i)) > 1e-9)
-        return fail(why, len, "field 1 (rho) is '%s', this point's is %.12g", f[0],
-                    sweep_rho(sw, i));
-    char mine[3 * ROW_MAX];
-    int wr = snprintf(mine, sizeof mine, "%s%s", f[0], again + strcspn(again, ","));
-    if (wr < 0 || (size_t)wr >= sizeof mine)
-        return fail(why, len, "longer than any row of a sweep");
-    if (strcmp(mine, row) != 0)
-        return differs(sw, row, mine, why, len);
+    if (!same_row(sw, i, row, f[0], "%.12g", again, why, len))
+        return false;
     /* The exact numbers are what plots of a merge use. */
     if (sw->results)
         sw->results[i] = r;
@@ -191,19 +201,10 @@ static bool read_random(struct sweep *sw, size_t i, const char *row, char *why, 
             return fail(why, len, "fields 8 and 9 (tracer_forward, tracer_backward) are '%s' "
                         "and '%s', not two speeds (or nan,nan)", f[7], f[8]);
     }
-    /* The density as written, %.17g of the point's: read back from the
-     * shard's line (A+STEP*COUNT) it can be an ulp off the writer's. */
-    double rho;
-    if (!canonical_double(f[0], "%.17g", &rho) || fabs(rho - sweep_rho(sw, i)) > 1e-9)
-        return fail(why, len, "field 1 (rho) is '%s', this point's is %.17g", f[0],
-                    sweep_rho(sw, i));
-    char again[ROW_MAX], mine[2 * ROW_MAX];
+    char again[ROW_MAX];
     sweep_format_random(sw, i, &r, again, sizeof again);
-    int w = snprintf(mine, sizeof mine, "%s%s", f[0], again + strcspn(again, ","));
-    if (w < 0 || (size_t)w >= sizeof mine)
-        return fail(why, len, "longer than any row of a sweep");
-    if (strcmp(mine, row) != 0)
-        return differs(sw, row, mine, why, len);
+    if (!same_row(sw, i, row, f[0], "%.17g", again, why, len))
+        return false;
     if (sw->random_results)
         sw->random_results[i] = r;
     return true;
