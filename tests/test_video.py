@@ -40,15 +40,18 @@ with tempfile.TemporaryDirectory() as tmp:
     pngs = sorted(os.listdir(p("frames")))
     expect(len(pngs) == 21, f"{len(pngs)} PNG frames (10 steps x 2 + 1)")
     first, last = p("frames/" + pngs[0]), p("frames/" + pngs[-1])
+    # (13 fps with a 0.5 s hold: 6.5 images, rounded half up to 7; 7 fps
+    # with 0.3 s: 2.1 -> 2)
     for ext, codec, fps, hold in (("mp4", "h264", 60, 0.5), ("webm", "vp9", 30, 0),
-                                  ("mp4", "h264", 24, 2)):
+                                  ("mp4", "h264", 24, 2), ("mp4", "h264", 13, 0.5),
+                                  ("webm", "vp9", 7, 0.3)):
         out = p(f"v{fps}.{ext}")
         args = ["animate", *ROAD, "--fps", fps, "-o", out]
         if hold:
             args += ["--hold", hold]
         r = run(*args)
         expect(not r.stderr, f"{ext}: the libraries printed {r.stderr[:200]!r}")
-        frames = 21 + round(hold * fps)
+        frames = 21 + int(hold * fps + 0.5)
         c = subprocess.run([CHECK, out, codec, str(fps), str(frames), first, last],
                            capture_output=True, text=True)
         expect(c.returncode == 0, f"{ext} {fps} fps hold {hold}: {c.stdout}{c.stderr}")
