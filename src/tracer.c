@@ -10,7 +10,9 @@
  * the joint transient mu and period lambda (a multiple of the flow's
  * period), and the speed is S(mu + lambda) - S(mu) over lambda.
  */
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "orbit.h"
 #include "ring_internal.h"
@@ -113,4 +115,25 @@ enum jam_status jam_tracer_speed(const struct jam_model *model,
     jam_ring_destroy(o.x[1]);
     jam_ring_destroy(o.x[0]);
     return status;
+}
+
+enum jam_status jam_tracer_parse(const char *text, enum jam_direction *dir, int64_t *start,
+                                 char *why, size_t why_len)
+{
+    const char *at = strchr(text, '@');
+    size_t len = at ? (size_t)(at - text) : strlen(text);
+    if (len == 7 && strncmp(text, "forward", 7) == 0) {
+        *dir = JAM_FORWARD;
+    } else if (len == 8 && strncmp(text, "backward", 8) == 0) {
+        *dir = JAM_BACKWARD;
+    } else {
+        if (why && why_len)
+            snprintf(why, why_len, "expected forward or backward[@X], got '%s'", text);
+        return JAM_EINVAL;
+    }
+    *start = 0;
+    if (!at)
+        return JAM_OK;
+    return jam_parse_i64(at + 1, strlen(at + 1), (size_t)(at + 1 - text), -(INT64_C(1) << 62),
+                         INT64_C(1) << 62, start, why, why_len);
 }

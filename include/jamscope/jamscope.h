@@ -198,6 +198,12 @@ int64_t jam_tracer_jump_ring(const jam_ring *x, size_t y, enum jam_direction dir
 /* Makes the jump of the current step on a ring: y moves (mod N), s grows. */
 void jam_tracer_step_ring(struct jam_tracer *tracer, const jam_ring *x);
 
+/* A tracer as the CLI's --tracer and Python's tracers= give it:
+ * "forward" or "backward", with "@X" its starting site (|X| <= 2^62; 0
+ * without).  JAM_OK, or JAM_EINVAL / JAM_ERANGE with why[]. */
+enum jam_status jam_tracer_parse(const char *text, enum jam_direction *dir, int64_t *start,
+                                 char *why, size_t why_len);
+
 /* The exact asymptotic speed of a tracer started at y0 on the orbit of x0
  * (m >= 2): Brent's method over the joint state (configuration, position)
  * gives the joint transient and period, and the speed is S over one period

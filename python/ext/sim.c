@@ -114,24 +114,10 @@ static bool tracers_arg(PyObject *o, struct jam_sim_config *cfg)
             PyErr_SetString(PyExc_ValueError, "tracers: expected strings such as 'forward@5'");
             return false;
         }
-        const char *at = strchr(arg, '@');
-        size_t len = at ? (size_t)(at - arg) : strlen(arg);
         enum jam_direction dir;
-        if (len == 7 && strncmp(arg, "forward", 7) == 0) {
-            dir = JAM_FORWARD;
-        } else if (len == 8 && strncmp(arg, "backward", 8) == 0) {
-            dir = JAM_BACKWARD;
-        } else {
-            PyErr_Format(PyExc_ValueError, "tracers: expected forward or backward[@X], got '%s'",
-                         arg);
-            Py_DECREF(item);
-            return false;
-        }
-        int64_t start = 0;
+        int64_t start;
         char why[256];
-        if (at && jam_parse_i64(at + 1, strlen(at + 1), (size_t)(at + 1 - arg),
-                                -(INT64_C(1) << 62), INT64_C(1) << 62, &start, why,
-                                sizeof why) != JAM_OK) {
+        if (jam_tracer_parse(arg, &dir, &start, why, sizeof why) != JAM_OK) {
             PyErr_Format(PyExc_ValueError, "tracers: %s", why);
             Py_DECREF(item);
             return false;

@@ -136,7 +136,7 @@ def test_attributes_are_never_read_while_another_thread_steps():
     done = threading.Event()
 
     def stepper():
-        s.step(400)
+        s.step(200000)  # about half a second: the reads below meet it busy
         done.set()
 
     t = threading.Thread(target=stepper)
@@ -151,4 +151,4 @@ def test_attributes_are_never_read_while_another_thread_steps():
     m = s.m
     assert refused > 0
     assert all(mm == m for _, mm in seen)
-    assert s.t == 400
+    assert s.t == 200000

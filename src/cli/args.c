@@ -200,21 +200,10 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     case OPT_TRACER: {
         if (run->tracers == CLI_TRACERS)
             return cli_fail(CLI_USAGE, "--tracer", "at most %d tracers", CLI_TRACERS);
-        const char *at = strchr(arg, '@');
-        size_t len = at ? (size_t)(at - arg) : strlen(arg);
         enum jam_direction dir;
-        if (len == 7 && strncmp(arg, "forward", 7) == 0)
-            dir = JAM_FORWARD;
-        else if (len == 8 && strncmp(arg, "backward", 8) == 0)
-            dir = JAM_BACKWARD;
-        else
-            return cli_fail(CLI_USAGE, "--tracer", "expected forward or backward[@X], "
-                            "got '%s'", arg);
-        int64_t start = 0;
+        int64_t start;
         char why[256];
-        if (at && jam_parse_i64(at + 1, strlen(at + 1), (size_t)(at + 1 - arg),
-                                -(INT64_C(1) << 62), INT64_C(1) << 62, &start, why,
-                                sizeof why) != JAM_OK)
+        if (jam_tracer_parse(arg, &dir, &start, why, sizeof why) != JAM_OK)
             return cli_fail(CLI_USAGE, "--tracer", "%s", why);
         run->tracer_dir[run->tracers] = dir;
         run->tracer_start[run->tracers++] = start;
