@@ -102,14 +102,6 @@ enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
                                         const jam_ring *init, int64_t origin, bool cars,
                                         jam_nasch **out);
 
-/* "WxH", both sides 1..max. */
-enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
-                               uint64_t *h, char *why, size_t why_len);
-/* "A:B:STEP": densities A, A + STEP, ... up to B, at most max_count of them. */
-enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
-                                        double *first, double *step, size_t *count, char *why,
-                                        size_t why_len);
-
 #ifdef __cplusplus
 }
 #endif

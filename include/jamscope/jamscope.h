@@ -264,6 +264,14 @@ enum jam_status jam_parse_u64(const char *s, size_t len, size_t offset, uint64_t
 /* An optional '-' and decimal digits, within [min, max]. */
 enum jam_status jam_parse_i64(const char *s, size_t len, size_t offset, int64_t min,
                               int64_t max, int64_t *out, char *why, size_t why_len);
+/* "WxH", both sides 1..max. */
+enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t *w,
+                               uint64_t *h, char *why, size_t why_len);
+/* "A:B:STEP": densities A, A + STEP, ... up to B, at most max_count of them. */
+enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
+                                        double *first, double *step, size_t *count, char *why,
+                                        size_t why_len);
+
 /* A finite decimal (an optional '-', digits, '.', an exponent) or a
  * fraction P/Q of two of them; never inf or nan. */
 enum jam_status jam_parse_real(const char *s, size_t len, size_t offset, double *out,

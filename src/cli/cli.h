@@ -9,11 +9,23 @@
 #include <stdio.h>
 
 #include "jamscope.h"
-#include "jamscope_private.h"
 #include "jamscope_render.h"
 
 /* Exit codes: bad usage or input, and a failure while working. */
 enum { CLI_OK = 0, CLI_FAILED = 1, CLI_USAGE = 2 };
+
+/* A ring or a road of the public API, or NULL (out of memory): for the
+ * expressions the plots and the report build their scratch lattices in. */
+static inline jam_ring *cli_ring(size_t n)
+{
+    jam_ring *r = NULL;
+    return jam_ring_create(n, &r) == JAM_OK ? r : NULL;
+}
+static inline jam_road *cli_road(size_t n, size_t k)
+{
+    jam_road *r = NULL;
+    return jam_road_create(n, k, &r) == JAM_OK ? r : NULL;
+}
 
 /* Prints "jamscope: WHAT: WHY" and returns `code`. */
 int cli_fail(int code, const char *what, const char *fmt, ...)

@@ -390,7 +390,7 @@ static int variational_plot(size_t n, uint64_t seeds, double rho, struct jam_plo
         return cli_fail(CLI_FAILED, "plot", "out of memory");
     size_t count = seeds < max_series - 1 ? (size_t)seeds : max_series - 1;
     *store = calloc(count * (horizon + 1), sizeof(double));
-    jam_ring *x = jam_ring_new(n), *y = jam_ring_new(n);
+    jam_ring *x = cli_ring(n), *y = cli_ring(n);
     if (!*store || !x || !y) {
         jam_ring_destroy(x);
         jam_ring_destroy(y);
@@ -448,7 +448,7 @@ static int transient_plot(size_t n, uint64_t seeds, unsigned threads, struct jam
     size_t nr = sw->rho_count;
     double *mx = take(a, nr), *tr = take(a, nr), *bound = take(a, nr), *one = take(a, nr),
            *jam = take(a, nr);
-    jam_ring *ring = jam_ring_new(n);
+    jam_ring *ring = cli_ring(n);
     if (!mx || !tr || !bound || !one || !jam || !ring) {
         jam_ring_destroy(ring);
         return cli_fail(CLI_FAILED, "plot", "out of memory");

@@ -86,7 +86,7 @@ static void ring_cells(const jam_ring *x, char *out)
 static jam_ring *ring_of(const char *bits)
 {
     size_t n = strlen(bits);
-    jam_ring *x = jam_ring_new(n);
+    jam_ring *x = cli_ring(n);
     for (size_t i = 0; x && i < n; i++)
         jam_ring_set(x, i, bits[i] == '1');
     return x;
@@ -100,7 +100,7 @@ static void evolve_rows(struct rows *r, const char *bits, enum jam_rule rule, un
                         bool tracer)
 {
     const struct jam_model model = { rule, false };
-    jam_ring *x = ring_of(bits), *y = x ? jam_ring_new(jam_ring_sites(x)) : NULL;
+    jam_ring *x = ring_of(bits), *y = x ? cli_ring(jam_ring_sites(x)) : NULL;
     struct jam_tracer tr = { JAM_FORWARD, 0, 0, 0 };
     char cells[96], name[16];
     for (unsigned t = 0; x && y && jam_ring_sites(x) < sizeof cells && t <= steps; t++) {
@@ -151,8 +151,8 @@ static void ring_evolution(jam_report *rep, const char *bits, unsigned steps,
 static void dual_formula(jam_report *rep, const char *bits, const char *caption)
 {
     const struct jam_model dual = { JAM_RULE_SLOW, true };
-    jam_ring *x = ring_of(bits), *f = x ? jam_ring_new(jam_ring_sites(x)) : NULL,
-             *d = f ? jam_ring_new(jam_ring_sites(x)) : NULL;
+    jam_ring *x = ring_of(bits), *f = x ? cli_ring(jam_ring_sites(x)) : NULL,
+             *d = f ? cli_ring(jam_ring_sites(x)) : NULL;
     if (!d)
         goto done;
     jam_claim_paper_dual(x, f);
@@ -179,7 +179,7 @@ static void line_tags(jam_report *rep, const struct jam_claim_config *cfg, unsig
 {
     const struct jam_model slow = { JAM_RULE_SLOW, false };
     size_t len = strlen(cfg->bits), w = len + steps + 2;
-    jam_ring *x = jam_ring_new(w), *y = jam_ring_new(w);
+    jam_ring *x = cli_ring(w), *y = cli_ring(w);
     struct rows r = { 0 };
     size_t tag[2] = { cfg->a, cfg->b };
     char cells[128], name[16];
@@ -207,9 +207,8 @@ static void line_tags(jam_report *rep, const struct jam_claim_config *cfg, unsig
 
 static jam_road *road_of(const char *text)
 {
-    enum jam_status st;
-    char why[80];
-    return jam_road_parse(text, 0, 0, &st, why, sizeof why);
+    jam_road *r = NULL;
+    return jam_road_from_spec(text, 0, 0, &r, NULL, 0) == JAM_OK ? r : NULL;
 }
 
 static void road_rows(const jam_road *r, struct rows *out, const jam_road *other)
@@ -240,7 +239,7 @@ static void road_mirror(jam_report *rep, unsigned id, const char *text, const ch
     if (!x)
         return;
     size_t n = jam_road_sites(x), k = jam_road_rows(x);
-    jam_road *a = jam_road_new(n, k), *b = jam_road_new(n, k), *m = jam_road_new(n, k);
+    jam_road *a = cli_road(n, k), *b = cli_road(n, k), *m = cli_road(n, k);
     if (a && b && m) {
         jam_road_step(&dual, x, a, NULL);
         for (size_t y = 0; y < k; y++)
