@@ -265,6 +265,20 @@ with tempfile.TemporaryDirectory() as top:
     p = run('print', '--model', 'road2d', '--init', '@ok.txt', '-T', '0', code=0)
     check(p.out == '0011/0110  t=0\n', f'an honest pattern file still reads ({p.out.strip()})')
 
+    # ---- a sweep's CSV edited by hand, for plot --from --------------
+    if run('plot', '--help').out.count('--from'):
+        for name, text, pattern in (
+                ('formula.csv', 'rho,velocity\n0.5,=cmd|calc\n', r'line 2: a velocity'),
+                ('nan.csv', 'rho,velocity\n0.5,nan\n', r'line 2: a velocity'),
+                ('rho.csv', 'rho,velocity\n0.5x,1\n', r'line 2: not a row'),
+                ('long.csv', 'a' * 100000, r'line 1: not a sweep\'s CSV header')):
+            open(name, 'w').write(text)
+            refused(run('plot', 'fundamental', '--from', name, '-o', 'p.svg'), pattern,
+                    f'plot --from {name}', 'p.svg')
+        with open('/dev/zero', 'rb') as zero:
+            p = run('plot', 'fundamental', '--from', '-', '-o', 'p.svg', stdin=zero, timeout=30)
+        refused(p, r'-: line 1', 'plot --from - < /dev/zero (no newline, ever)', 'p.svg')
+
     # ---- numbers at the edges ----------------------------------------
     p = run('print', '--lattice', 'line', '--window', '0:5', '--init',
             'jam:m=5,at=-9223372036854775808', '-T', '1', code=0)

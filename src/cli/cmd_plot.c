@@ -528,6 +528,22 @@ static bool csv_number(const char *text, double *out)
 /* Longer than any row a sweep writes: not a sweep's CSV. */
 #define CSV_LINE_MAX 4096
 
+/* A line of at most CSV_LINE_MAX bytes into buf (CSV_LINE_MAX + 2): its
+ * length, -1 at the end, or -2 for one too long or holding a NUL byte
+ * (read no further: a stream without newlines never fills memory). */
+static long csv_line(FILE *fp, char *buf)
+{
+    if (!fgets(buf, CSV_LINE_MAX + 2, fp))
+        return -1;
+    size_t n = strlen(buf);
+    bool whole = n > 0 && buf[n - 1] == '\n';
+    /* Without its newline it is the file's last line, unless the buffer
+     * filled or a NUL byte cut it short. */
+    if (n > CSV_LINE_MAX || (!whole && !feof(fp)))
+        return -2;
+    return (long)n;
+}
+
 /* A sweep's CSV (a row a point, or a density for the random model; merged
  * shards too) as the figure's data: per density, the mean velocity and
  * flow, or the mean |speed| of the two tracers. */
@@ -538,17 +554,17 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
     FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
     if (!fp)
         return cli_fail(CLI_USAGE, path, "cannot read it: %s", strerror(errno));
-    char *line = NULL, *cols[64], first_variant[64] = "";
-    size_t cap = 0, rows = 0, room = 0;
+    char line[CSV_LINE_MAX + 2], *cols[64], first_variant[64] = "";
+    size_t rows = 0, room = 0;
     int rc = CLI_OK, ci[6] = { -1, -1, -1, -1, -1, -1 }; /* rho, v, fw, bw, K, lanes */
     double *rho = NULL, *v = NULL, *fw = NULL, *bw = NULL;
     size_t *count = NULL;
-    ssize_t got = getline(&line, &cap, fp);
-    if (got < 0) {
+    long got = csv_line(fp, line);
+    if (got == -1) {
         rc = cli_fail(CLI_USAGE, path, "empty: not a sweep's CSV");
         goto done;
     }
-    if (got > CSV_LINE_MAX || strlen(line) != (size_t)got) {
+    if (got < 0) {
         rc = cli_fail(CLI_USAGE, path, "line 1: not a sweep's CSV header");
         goto done;
     }
@@ -568,8 +584,8 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
         rc = cli_fail(CLI_USAGE, path, "no tracer columns: sweep with --tracer for this plot");
         goto done;
     }
-    for (unsigned long lineno = 2; (got = getline(&line, &cap, fp)) >= 0; lineno++) {
-        if (got > CSV_LINE_MAX || strlen(line) != (size_t)got) {
+    for (unsigned long lineno = 2; (got = csv_line(fp, line)) != -1; lineno++) {
+        if (got < 0) {
             rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
                           "or not text)", lineno);
             goto done;
@@ -664,7 +680,6 @@ static int figure_from_csv(const char *path, bool tracer, const struct jam_model
 done:
     if (fp != stdin)
         fclose(fp);
-    free(line);
     free(rho);
     free(v);
     free(fw);
