@@ -334,7 +334,7 @@ static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned width
 PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
-                              "gl", "title", "format", "hold", NULL };
+                              "gl", "title", "format", "hold", "lines", "span", "follow", NULL };
     int fd;
     struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
                    width_arg = { "width", 16, 8192, 960, false },
@@ -342,11 +342,15 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
                    substeps_arg = { "substeps", 1, 100, 4, false },
                    fps_arg = { "fps", 1, 100, 25, false };
     struct ext_real hold_arg = { "hold", 0, 600, 0, false };
-    const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif";
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&", kwlist, &fd, ext_to_u64,
-                                     &steps_arg, ext_to_u64, &width_arg, ext_to_u64, &height_arg,
-                                     ext_to_u64, &substeps_arg, ext_to_u64, &fps_arg, &view, &gl,
-                                     &title, &format, ext_to_real, &hold_arg))
+    /* The CLI's --lines, --span and --follow: the strip's views of a long ring. */
+    struct ext_u64 lines_arg = { "lines", 1, 64, 1, false },
+                   span_arg = { "span", 1, UINT64_MAX, 0, false };
+    const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif", *follow = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&O&O&z", kwlist, &fd,
+                                     ext_to_u64, &steps_arg, ext_to_u64, &width_arg, ext_to_u64,
+                                     &height_arg, ext_to_u64, &substeps_arg, ext_to_u64, &fps_arg,
+                                     &view, &gl, &title, &format, ext_to_real, &hold_arg,
+                                     ext_to_u64, &lines_arg, ext_to_u64, &span_arg, &follow))
         return NULL;
     uint64_t steps = steps_arg.v;
     unsigned width = (unsigned)width_arg.v, height = (unsigned)height_arg.v,
@@ -374,7 +378,22 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     struct jam_anim_options ao = { .width = width, .height = height, .substeps = substeps,
                                    .title = caption, .ring_view = strcmp(view, "ring") == 0,
                                    .backend = strcmp(gl, "egl") == 0 ? JAM_GL_EGL
-                                                                      : JAM_GL_OSMESA };
+                                                                      : JAM_GL_OSMESA,
+                                   .lines = (unsigned)lines_arg.v, .span = span_arg.v };
+    if (follow && strcmp(follow, "jam") == 0)
+        ao.follow = JAM_FOLLOW_JAM;
+    else if (follow && strcmp(follow, "tracer") == 0)
+        ao.follow = JAM_FOLLOW_TRACER;
+    else if (follow)
+        return PyErr_Format(PyExc_ValueError, "follow: unknown '%s' (expected jam or tracer)",
+                            follow);
+    /* As the CLI says them. */
+    if (ao.ring_view && (ao.lines > 1 || ao.span || ao.follow))
+        return ext_fail(JAM_EINVAL, "view: lines, span and follow are the strip's");
+    if (ao.follow && !ao.span)
+        return ext_fail(JAM_EINVAL, "follow: give the sites to show with span=S");
+    if (ao.follow == JAM_FOLLOW_TRACER && jam_sim_tracer_count(self->sim) == 0)
+        return ext_fail(JAM_EINVAL, "follow: there is no tracer to follow: add tracers=");
     if (!ext_sim_claim(self))
         return NULL;
     FILE *fp = room_for(self, steps) ? open_fd(fd) : NULL;

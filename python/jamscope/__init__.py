@@ -143,17 +143,27 @@ class Sim(_jamscope.Sim):
         return f"{self.model}, N = {n}, m = {m}, ρ = {m / n:.3g}"
 
     def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,
-                view="strip", gl="osmesa", title=None, hold=0.0, format=None):
+                view="strip", gl="osmesa", title=None, hold=0.0, format=None, lines=1,
+                span=None, follow=None):
         """Writes an animation of steps t..t+steps to `path`, advancing the
         Sim, drawn with OpenGL shaders off-screen as `jamscope animate`
         does: a looping GIF, an MP4 (H.264) or a WebM (VP9), by the name
         (or ``format``); ``substeps`` images a step eased between, ``fps``
         frames a second, ``hold`` seconds more of the last image, ``view``
-        "strip" or "ring", ``gl`` "osmesa" or "egl"."""
+        "strip" or "ring", ``gl`` "osmesa" or "egl".  A long ring in the
+        strip view reads as the CLI's --lines, --span and --follow make it:
+        ``lines`` strips one under the other, ``span`` sites shown, and
+        ``follow`` "jam" (the longest jam, eased) or "tracer" (the first
+        tracer) for the shown sites to follow."""
         fmt = _format_of(path, format, ("gif", "mp4", "webm"), "animate")
+        views = {"lines": lines}
+        if span is not None:
+            views["span"] = span
+        if follow is not None:
+            views["follow"] = follow
         with _output_file(path) as fd:
             self._animate(fd, steps, width=width, height=height, substeps=substeps, fps=fps,
-                          view=view, gl=gl, title=title, format=fmt, hold=hold)
+                          view=view, gl=gl, title=title, format=fmt, hold=hold, **views)
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
@@ -213,7 +223,8 @@ def check(*, max_n=16, seed=1, random=True):
     return _jamscope.check(max_n=max_n, seed=seed, random=random)
 
 
-_ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format")
+_ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format",
+              "lines", "span", "follow")
 _DIAGRAM_KEYS = ("style", "width", "height", "scale", "grid", "window", "axes", "worldlines",
                  "title", "format")
 

@@ -138,3 +138,33 @@ def test_a_line_figure_counts_the_lines_sites(tmp_path):
     words = p.stdout.split()
     assert "-40" in words and "40" in words  # sites of the window, not 0..99
     assert "sites -50..49 of the line" in p.stdout
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(lines=4), ["--lines", 4]),
+    (dict(span=200, follow="jam"), ["--span", 200, "--follow", "jam"]),
+    (dict(span=120, follow="tracer", tracers=["forward@7"]),
+     ["--span", 120, "--follow", "tracer", "--tracer", "forward@7"]),
+], ids=["lines", "follow-jam", "follow-tracer"])
+def test_animate_views_are_the_clis(cli, tmp_path, kw, args):
+    """The CLI's --lines, --span and --follow as Python's keywords: the same
+    GIF, byte for byte."""
+    common = dict(steps=6, init="random:rho=0.3,seed=4", N=2000, substeps=1, width=480,
+                  height=270)
+    jamscope.animate(tmp_path / "py.gif", **common, **kw)
+    cli("animate", "--init", common["init"], "-N", 2000, "--steps", 6, "--substeps", 1,
+        "--size", "480x270", *args, "-o", tmp_path / "cli.gif")
+    assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
+
+
+def test_animate_views_refused_as_the_cli_refuses(tmp_path):
+    sim = jamscope.Sim(init="random:rho=0.3,seed=4", N=200)
+    with pytest.raises(ValueError, match="follow: give the sites to show with span=S"):
+        sim.animate(tmp_path / "a.gif", 2, follow="jam")
+    with pytest.raises(ValueError, match="follow: there is no tracer to follow"):
+        sim.animate(tmp_path / "a.gif", 2, span=50, follow="tracer")
+    with pytest.raises(ValueError, match="view: lines, span and follow are the strip's"):
+        sim.animate(tmp_path / "a.gif", 2, view="ring", lines=2)
+    with pytest.raises(ValueError, match="lines: 65 is too large"):
+        sim.animate(tmp_path / "a.gif", 2, lines=65)
+    assert list(tmp_path.iterdir()) == []
