@@ -62,31 +62,6 @@ enum jam_status jam_line_fill_at(const struct jam_model *model, const struct jam
 enum jam_status jam_line_start_at(jam_line *line, const struct jam_init_spec *spec, uint64_t t0,
                                   char *why, size_t why_len);
 
-/* A thread's share of a ring (share.c): the ring's words [first, end) and
- * a halo of the rule's radius in words each side, copied out and stepped
- * alone, exact on its own words for up to JAM_SHARE_STEPS steps, after
- * which the halos must come again from the neighbouring shares (their
- * first and last jam_share_halo words, at the same step).  NULL where that
- * cannot work: a rule of unbounded radius, N not a multiple of 64, shares
- * narrower than the halo; or out of memory. */
-#define JAM_SHARE_STEPS 64
-typedef struct jam_share jam_share;
-jam_share *jam_share_new(const struct jam_model *model, const jam_ring *ring, size_t first,
-                         size_t end);
-void jam_share_step(jam_share *share);
-/* Its own words, the ring's first..end-1, now. */
-const uint64_t *jam_share_words(const jam_share *share);
-size_t jam_share_halo(const jam_share *share);
-/* The halo words: the ring's first-halo..first-1 and end..end+halo-1. */
-void jam_share_set_halo(jam_share *share, const uint64_t *left, const uint64_t *right);
-/* Its own words into the ring's first..end-1. */
-void jam_share_store(const jam_share *share, jam_ring *ring);
-void jam_share_destroy(jam_share *share);
-
-/* Whether a simulation can be run in shares: a ring of a multiple of 64
- * sites without tracers, of a rule with a bounded radius. */
-bool jam_sim_splits(const jam_sim *sim);
-
 /* Whether the random model's parameters leave nothing to chance (p = 0,
  * and p0 = 0 with slow-to-start), and then the orbit of x0's state (cars
  * and speeds) by Brent's method: transient, period and the total move of

@@ -20,28 +20,30 @@ struct jam_share {
     jam_ring *cur, *next;    /* words first - halo .. end + halo - 1 */
 };
 
-jam_share *jam_share_new(const struct jam_model *model, const jam_ring *ring, size_t first,
-                         size_t end)
+enum jam_status jam_share_create(const struct jam_model *model, const jam_ring *ring,
+                                 size_t first, size_t end, jam_share **out)
 {
+    *out = NULL;
     unsigned radius = jam_rule_describe(model->rule)->radius;
     size_t words = ring->words, halo = radius;
     if (radius == 0 || ring->sites % 64 || end <= first || end > words ||
         end - first < halo || words - (end - first) < halo)
-        return NULL;
+        return JAM_EINVAL;
     jam_share *s = calloc(1, sizeof *s);
     if (!s)
-        return NULL;
+        return JAM_ENOMEM;
     *s = (struct jam_share){ *model, first, end, halo, NULL, NULL };
     size_t len = end - first + 2 * halo;
     s->cur = jam_ring_new(64 * len);
     s->next = jam_ring_new(64 * len);
     if (!s->cur || !s->next) {
         jam_share_destroy(s);
-        return NULL;
+        return JAM_ENOMEM;
     }
     for (size_t i = 0; i < len; i++)
         s->cur->w[i] = ring->w[(first + words - halo + i) % words];
-    return s;
+    *out = s;
+    return JAM_OK;
 }
 
 void jam_share_step(jam_share *s)

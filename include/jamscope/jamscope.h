@@ -525,6 +525,30 @@ enum jam_status jam_road_cycle_find(const struct jam_road_rules *rules,
 enum jam_status jam_road_from_spec(const char *text, uint64_t n_given, uint64_t k_given,
                                    jam_road **road, char *why, size_t why_len);
 
+/* ---- a ring in shares, for threads --------------------------------- */
+
+/* A thread's share of a ring (share.c): the ring's words [first, end) and
+ * a halo of the rule's radius in words each side, copied out and stepped
+ * alone, exact on its own words for up to JAM_SHARE_STEPS steps, after
+ * which the halos must come again from the neighbouring shares (their
+ * first and last jam_share_halo words, at the same step): how a ring's
+ * run is split across threads (the CLI's two-thread diagram).  JAM_EINVAL
+ * where that cannot work (a rule of unbounded radius, N not a multiple of
+ * 64, shares narrower than the halo), JAM_ENOMEM. */
+#define JAM_SHARE_STEPS 64
+typedef struct jam_share jam_share;
+enum jam_status jam_share_create(const struct jam_model *model, const jam_ring *ring,
+                                 size_t first, size_t end, jam_share **out);
+void jam_share_step(jam_share *share);
+/* Its own words, the ring's first..end-1, now. */
+const uint64_t *jam_share_words(const jam_share *share);
+size_t jam_share_halo(const jam_share *share);
+/* The halo words: the ring's first-halo..first-1 and end..end+halo-1. */
+void jam_share_set_halo(jam_share *share, const uint64_t *left, const uint64_t *right);
+/* Its own words into the ring's first..end-1. */
+void jam_share_store(const jam_share *share, jam_ring *ring);
+void jam_share_destroy(jam_share *share);
+
 /* ---- density sweeps -------------------------------------------------- */
 
 /* One point of a sweep: a ring of N sites with exactly round(rho N)
@@ -919,6 +943,9 @@ const struct jam_road_rules *jam_sim_road_rules(const jam_sim *sim);
 /* The configuration shown (the 1D models: the ring, or the window), and
  * the road; NULL for the other kind.  Valid until the next step. */
 const jam_ring *jam_sim_ring(const jam_sim *sim);
+/* Whether a simulation can be run in shares: a ring of a multiple of 64
+ * sites without tracers, of a rule with a bounded radius. */
+bool jam_sim_splits(const jam_sim *sim);
 const jam_road *jam_sim_road(const jam_sim *sim);
 /* The random model's parameters (NULL for the deterministic ones), and
  * each shown site's car's speed (N bytes, 0 where there is no car;

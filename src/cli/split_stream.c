@@ -24,7 +24,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "jamscope_private.h"
 #include "jamscope_render.h"
 
 #define PARTS 2
@@ -177,8 +176,8 @@ enum split_outcome cli_split_stream(jam_sim *sim, jam_sink *sink, uint64_t steps
          * threads write one cache line. */
         sp.first[k] = (sp.words * k / PARTS) & ~(size_t)15;
         sp.end[k] = k + 1 == PARTS ? sp.words : (sp.words * (k + 1) / PARTS) & ~(size_t)15;
-        sp.share[k] = jam_share_new(jam_sim_model(sim), ring, sp.first[k], sp.end[k]);
-        ok = sp.share[k] != NULL;
+        ok = jam_share_create(jam_sim_model(sim), ring, sp.first[k], sp.end[k],
+                              &sp.share[k]) == JAM_OK;
     }
     if (ok) {
         sp.halo = jam_share_halo(sp.share[0]);
