@@ -84,3 +84,19 @@ int ext_to_real(PyObject *o, void *p)
     a->given = true;
     return 1;
 }
+
+bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max, uint64_t *out)
+{
+    *out = 0;
+    if (!o || o == Py_None)
+        return true;
+    struct ext_u64 a = { name, 0, max, 0, false };
+    if (!ext_to_u64(o, &a))
+        return false;
+    if (a.v == 0) {
+        PyErr_Format(PyExc_ValueError, "%s: %s", name, why_zero);
+        return false;
+    }
+    *out = a.v;
+    return true;
+}

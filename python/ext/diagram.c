@@ -103,22 +103,6 @@ static enum jam_status take_row(void *ctx, const double *row, size_t count)
     return JAM_OK;
 }
 
-static bool size_kw(PyObject *o, const char *name, uint64_t *out)
-{
-    *out = 0;
-    if (!o || o == Py_None)
-        return true;
-    struct ext_u64 a = { name, 0, EXT_SIDE_MAX, 0, false };
-    if (!ext_to_u64(o, &a))
-        return false;
-    if (a.v == 0) {
-        PyErr_Format(PyExc_ValueError, "%s: expected a positive number of pixels", name);
-        return false;
-    }
-    *out = a.v;
-    return true;
-}
-
 /* Ends a call that released the GIL: the exception for its outcome. */
 static PyObject *finish(SimObject *self, struct ext_nogil *g, enum jam_status st,
                         const char *why, PyObject *result)
@@ -140,7 +124,10 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
     uint64_t width, height;
     if (!PyArg_ParseTupleAndKeywords(args, kw, "O&|OO", kwlist, ext_to_u64, &steps_arg, &w_obj,
                                      &h_obj) ||
-        !size_kw(w_obj, "width", &width) || !size_kw(h_obj, "height", &height))
+        !ext_size(w_obj, "width", "expected a positive number of pixels", EXT_SIDE_MAX,
+                  &width) ||
+        !ext_size(h_obj, "height", "expected a positive number of pixels", EXT_SIDE_MAX,
+                  &height))
         return NULL;
     uint64_t steps = steps_arg.v;
     if (!self->sim)

@@ -69,6 +69,9 @@ struct ext_real {
 };
 int ext_to_real(PyObject *o, void *arg);
 bool ext_real(PyObject *o, const char *name, double lo, double hi, double *out);
+/* A size: None (0 in *out), or an integer 1..max; 0 is ValueError
+ * "NAME: why_zero". */
+bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max, uint64_t *out);
 
 /* The CLI's --steps and --width/--height bounds. */
 #define EXT_STEPS_MAX (UINT64_C(1) << 60)

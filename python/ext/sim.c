@@ -50,24 +50,6 @@ void ext_sim_unclaim(SimObject *s)
     s->busy = false;
 }
 
-/* A size: None, or an int 1..max (the CLI's -N, -K). */
-static bool size_arg(PyObject *o, const char *name, const char *why_zero, uint64_t max,
-                     uint64_t *out)
-{
-    *out = 0;
-    if (!o || o == Py_None)
-        return true;
-    struct ext_u64 a = { name, 0, max, 0, false };
-    if (!ext_to_u64(o, &a))
-        return false;
-    if (a.v == 0) {
-        PyErr_Format(PyExc_ValueError, "%s: %s", name, why_zero);
-        return false;
-    }
-    *out = a.v;
-    return true;
-}
-
 /* A pair of sites (a, b), as window=(-50, 50) or tags=(0, 9). */
 static bool pair_arg(PyObject *o, const char *name, int64_t out[2])
 {
@@ -184,8 +166,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         !road_choice("compete", compete, jam_compete_parse(compete, &cfg.compete),
                      "occupied or moving"))
         return -1;
-    if (!size_arg(n_obj, "N", "the ring needs at least one site", JAM_RING_MAX_SITES, &cfg.n) ||
-        !size_arg(k_obj, "K", "the road needs at least one row", UINT64_C(1) << 32, &cfg.k))
+    if (!ext_size(n_obj, "N", "the ring needs at least one site", JAM_RING_MAX_SITES, &cfg.n) ||
+        !ext_size(k_obj, "K", "the road needs at least one row", UINT64_C(1) << 32, &cfg.k))
         return -1;
     bool road = strcmp(model, "road2d") == 0;
     if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
@@ -233,7 +215,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     }
     uint64_t h = LINE_HORIZON_DEFAULT;
     if (horizon && horizon != Py_None &&
-        !size_arg(horizon, "horizon", "at least 1 step", EXT_STEPS_MAX, &h))
+        !ext_size(horizon, "horizon", "at least 1 step", EXT_STEPS_MAX, &h))
         return -1;
     cfg.horizon = h;
     if (!tracers_arg(tracers, &cfg))

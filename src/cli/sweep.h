@@ -59,6 +59,9 @@ void sweep_format_exact(const struct sweep *sw, size_t i, const struct jam_sweep
                         char *buf, size_t len);
 void sweep_format_random(const struct sweep *sw, size_t i, const struct jam_sweep_random *r,
                          char *buf, size_t len);
+/* Splits `text` in place at `sep` into fields[]: the count, or max + 1
+ * when there are more (sweep_rows.c). */
+size_t sweep_split(char *text, char sep, char *fields[], size_t max);
 /* Reads back point i's row (sweep_rows.c): every field is checked against
  * the sweep's grid or recomputed from the row's exact numbers, so a row
  * read is byte for byte the row the sweep writes for that result.  Fills

@@ -97,16 +97,11 @@ static enum line_read read_line(FILE *fp, char *buf, size_t len)
  * than max. */
 static size_t split_list(char *s, char *items[], size_t max)
 {
-    size_t n = 0;
-    for (;;) {
-        if (n == max || !*s || *s == ',')
+    size_t n = sweep_split(s, ',', items, max);
+    for (size_t k = 0; n <= max && k < n; k++)
+        if (!items[k][0])
             return 0;
-        items[n++] = s;
-        s = strchr(s, ',');
-        if (!s)
-            return n;
-        *s++ = '\0';
-    }
+    return n <= max ? n : 0;
 }
 
 /* ---- resuming ---------------------------------------------------------- */

@@ -38,8 +38,7 @@ static bool fail(char *why, size_t len, const char *fmt, ...)
     return false;
 }
 
-/* Splits a copy of `text` at `sep`; the count, or max + 1 for more. */
-static size_t split(char *copy, char sep, char *fields[], size_t max)
+size_t sweep_split(char *copy, char sep, char *fields[], size_t max)
 {
     size_t n = 0;
     for (char *s = copy;; s++) {
@@ -79,8 +78,8 @@ static bool differs(const struct sweep *sw, const char *row, const char *want, c
     snprintf(a, sizeof a, "%s", row);
     snprintf(b, sizeof b, "%s", want);
     snprintf(h, sizeof h, "%.*s", (int)strcspn(sweep_csv_header(sw), "\n"), sweep_csv_header(sw));
-    size_t na = split(a, ',', fa, FIELDS_MAX), nb = split(b, ',', fb, FIELDS_MAX),
-           nh = split(h, ',', fh, FIELDS_MAX);
+    size_t na = sweep_split(a, ',', fa, FIELDS_MAX), nb = sweep_split(b, ',', fb, FIELDS_MAX),
+           nh = sweep_split(h, ',', fh, FIELDS_MAX);
     for (size_t k = 0; k < na && k < nb; k++)
         if (strcmp(fa[k], fb[k]) != 0)
             return fail(why, len, "field %zu (%s) is '%s', this point's is '%s'", k + 1,
@@ -113,7 +112,7 @@ static bool read_exact(struct sweep *sw, size_t i, const char *row, char *why, s
     char copy[ROW_MAX];
     char *f[FIELDS_MAX + 1];
     snprintf(copy, sizeof copy, "%s", row);
-    size_t want = sw->tracers ? 10 : 8, n = split(copy, ',', f, FIELDS_MAX);
+    size_t want = sw->tracers ? 10 : 8, n = sweep_split(copy, ',', f, FIELDS_MAX);
     if (sw->road)
         want += 2;
     if (n != want)
@@ -128,7 +127,7 @@ static bool read_exact(struct sweep *sw, size_t i, const char *row, char *why, s
     if (!cli_canonical_u64(m_text, &r.m) || r.m != m_want)
         return fail(why, len, "field %zu (m) is '%s', this point's is %llu", 7 + t, m_text,
                     (unsigned long long)m_want);
-    if (split(num, '/', nd, 2) != 2 || !cli_canonical_u64(nd[0], &r.v_num) ||
+    if (sweep_split(num, '/', nd, 2) != 2 || !cli_canonical_u64(nd[0], &r.v_num) ||
         !cli_canonical_u64(nd[1], &r.v_den) || r.v_den == 0 ||
         r.v_num / r.v_den > sw->n || (r.v_num / r.v_den == sw->n && r.v_num % r.v_den))
         return fail(why, len, "field %zu (velocity_exact) is '%s', not a velocity NUM/DEN "
@@ -152,7 +151,7 @@ static bool read_exact(struct sweep *sw, size_t i, const char *row, char *why, s
     if (t) {
         char head[2 * ROW_MAX], *g[FIELDS_MAX + 1];
         snprintf(head, sizeof head, "%s", again);
-        if (split(head, ',', g, FIELDS_MAX) != want)
+        if (sweep_split(head, ',', g, FIELDS_MAX) != want)
             return fail(why, len, "cannot be written again");
         int w = snprintf(again, sizeof again, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%s", g[0], g[1],
                          g[2], g[3], g[4], g[5], f[6], f[7], g[8], g[9]);
@@ -172,7 +171,7 @@ static bool read_random(struct sweep *sw, size_t i, const char *row, char *why, 
     char copy[ROW_MAX];
     char *f[FIELDS_MAX + 1];
     snprintf(copy, sizeof copy, "%s", row);
-    size_t want = sw->tracers ? 9 : 7, n = split(copy, ',', f, FIELDS_MAX);
+    size_t want = sw->tracers ? 9 : 7, n = sweep_split(copy, ',', f, FIELDS_MAX);
     if (n != want)
         return fail(why, len, "%zu fields, a row of this sweep has %zu", n > FIELDS_MAX ?
                     (size_t)FIELDS_MAX + 1 : n, want);
