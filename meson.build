@@ -77,7 +77,7 @@ if install_all
   pkg.generate(jam_core_both,
     name : 'jamscope', filebase : 'jamscope',
     description : 'the traffic models of M. Blank (2000), simulated exactly: the jamscope core')
-  pkg.generate(jam_render_both,
+  pkg.generate(jam_render_shared,
     name : 'jamscope-render', filebase : 'jamscope-render',
     requires : ['jamscope'],
     description : 'jamscope sinks: PNG diagrams, cairo figures, OpenGL animations, GIFs')

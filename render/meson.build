@@ -4,8 +4,8 @@ png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 
 cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
 
-render_sources = files('density_sink.c', 'frame_moves.c', 'geometry.c', 'output.c',
-                       'palette.c', 'raster.c', 'sink.c')
+render_sources = files('density_sink.c', 'frame_moves.c', 'frame_queue.c', 'geometry.c',
+                       'output.c', 'palette.c', 'raster.c', 'run.c', 'run_split.c', 'sink.c')
 render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')
@@ -82,16 +82,22 @@ render_c_args = [
 render_map = custom_target('libjamscope-render.map', output : 'libjamscope-render.map',
   input : files('../include/jamscope/jamscope_render.h'),
   command : [find_program('python3'), export_map, '@OUTPUT@', '@INPUT@'])
-jam_render_both = both_libraries('jamscope-render', render_sources, version_h,
-  include_directories : [include_directories('.'), core_inc],
-  dependencies : render_deps + [m_dep, core_threads],
-  link_with : jam_core_both,
-  c_args : render_c_args,
+# Two targets, not both_libraries: the static one must not carry the
+# shared core along, or a program linking both static libraries takes
+# what only the renderers call from libjamscope.so.
+render_args = { 'include_directories' : [include_directories('.'), core_inc],
+  'dependencies' : render_deps + [m_dep, core_threads],
+  'c_args' : render_c_args }
+jam_render_shared = shared_library('jamscope-render', render_sources, version_h,
+  kwargs : render_args,
+  link_with : jam_core_both.get_shared_lib(),
   version : meson.project_version(), soversion : lib_soversion,
   link_args : version_script ? ['-Wl,--version-script=' + render_map.full_path()] : [],
   link_depends : render_map,
   install : install_all)
-jam_render = jam_render_both.get_static_lib()
+jam_render = static_library('jamscope-render',
+  objects : jam_render_shared.extract_all_objects(recursive : false),
+  install : install_all)
 
 render_dep = declare_dependency(
   link_with : jam_render,

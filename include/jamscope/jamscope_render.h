@@ -58,6 +58,23 @@ enum jam_status jam_sink_parts_join(jam_sink *sink, uint64_t frames);
 const char *jam_sink_error(const jam_sink *sink);
 void jam_sink_destroy(jam_sink *sink);
 
+/* ---- running a simulation into a sink ---------------------------------- */
+
+/* Where a run stopped: the simulation (jam_sim_error says why), the sink
+ * (jam_sink_error), or the progress callback. */
+enum jam_run_part { JAM_RUN_NONE, JAM_RUN_SIM, JAM_RUN_SINK, JAM_RUN_CANCELED };
+/* Frames t..t+steps of `sim` (t its current step) into `sink`, begin to
+ * end; the simulation is at t + steps after it.  With opt->threads 0 or 2
+ * on two cores, a big run draws on one thread while the other steps, or
+ * counts a ring in two halves (the same bytes as one thread); 1: all on
+ * the calling thread.  opt->progress (opt may be NULL) is called on the
+ * calling thread about every 20 ms and after the last frame with the
+ * frames done and T + 1; returning true stops the run (JAM_ECANCELED).
+ * JAM_OK, or the failing side's status with *failed (may be NULL) saying
+ * which side; the sink is not ended after a failure. */
+enum jam_status jam_sim_run(jam_sim *sim, uint64_t steps, jam_sink *sink,
+                            const struct jam_run_options *opt, enum jam_run_part *failed);
+
 /* ---- output files that never harm what is on disk -------------------- */
 
 /* Every file jamscope writes, from the CLI or Python, goes through these

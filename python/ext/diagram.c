@@ -28,40 +28,28 @@ static bool room_for(SimObject *self, uint64_t steps)
     return false;
 }
 
+static bool poll(void *ctx, uint64_t done, uint64_t total)
+{
+    (void)done;
+    (void)total;
+    return ext_poll(ctx);
+}
+
 /* Frames t..t+steps of the Sim into a sink (begin to end).  On failure
  * why[] says what went wrong; an interrupt leaves g->interrupted. */
 static enum jam_status stream(SimObject *self, uint64_t steps, jam_sink *sink,
                               struct ext_nogil *g, char *why, size_t why_len)
 {
-    jam_sim *sim = self->sim;
-    struct jam_sink_info info = { .sites = jam_sim_sites(sim), .frames = steps + 1,
-                                  .tracers = jam_sim_tracer_count(sim),
-                                  .rows = jam_sim_rows(sim) };
-    bool road = jam_sim_is_road(sim);
-    const unsigned flags = (jam_sink_uses_moving(sink) ? JAM_FRAME_MOVING : 0) |
-                           (jam_sink_uses_moves(sink) && !road ? JAM_FRAME_MOVES : 0);
-    enum jam_status st = jam_sink_begin(sink, &info);
-    for (uint64_t t = 0; st == JAM_OK; t++) {
-        if (ext_poll(g))
-            return JAM_EINVAL;
-        struct jam_frame frame;
-        if ((st = jam_sim_frame(sim, flags | (t == steps ? JAM_FRAME_LAST : 0), &frame)) !=
-            JAM_OK) {
-            sim_why(sim, why, why_len);
-            return st;
-        }
-        if ((st = jam_sink_frame(sink, &frame)) != JAM_OK)
-            break;
-        if (t == steps)
-            break;
-        if ((st = jam_sim_step(sim, 1)) != JAM_OK) {
-            sim_why(sim, why, why_len);
-            return st;
-        }
-    }
-    if (st == JAM_OK)
-        st = jam_sink_end(sink);
-    if (st != JAM_OK)
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = self->threads;
+    opt.progress = poll;
+    opt.ctx = g;
+    enum jam_run_part failed;
+    enum jam_status st = jam_sim_run(self->sim, steps, sink, &opt, &failed);
+    if (failed == JAM_RUN_SIM)
+        sim_why(self->sim, why, why_len);
+    else if (failed == JAM_RUN_SINK)
         snprintf(why, why_len, "%s", jam_sink_error(sink));
     return st;
 }

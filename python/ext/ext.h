@@ -33,6 +33,7 @@ typedef struct {
     bool line;
     uint64_t horizon;
     int64_t first;         /* the line: the window's first site */
+    unsigned threads;      /* threads=: 1 all on the caller's thread */
 } SimObject;
 
 extern PyTypeObject ext_sim_type;

@@ -159,6 +159,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     cfg.dual = dual;
     cfg.start = start.v;
     cfg.threads = (unsigned)threads.v;
+    self->threads = cfg.threads;
     if (!road_choice("rows", rows, jam_rows_parse(rows, &cfg.rows),
                      "closed, walls or periodic") ||
         !road_choice("lane_change", lanes, jam_lane_change_parse(lanes, &cfg.lane_change),

@@ -252,14 +252,6 @@ int cli_format_pick(const char *command, const char *path, const char *given, un
  * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */
 struct jam_sink;
 int cli_stream(const struct cli_run *run, struct jam_sink *sink, struct cli_output *out);
-/* The frames of steps 0..steps into the sink on two threads, each stepping
- * and counting half the ring (split_stream.c), where cli_split_possible
- * (after jam_sink_begin): a ring without tracers into a sink that counts
- * occupied cells only. */
-enum split_outcome { SPLIT_DONE, SPLIT_NOT_STARTED, SPLIT_SIM_FAILED, SPLIT_SINK_FAILED };
-bool cli_split_possible(jam_sim *sim, struct jam_sink *sink);
-enum split_outcome cli_split_stream(jam_sim *sim, struct jam_sink *sink, uint64_t steps,
-                                    bool progress);
 /* The threads cli_stream uses: --threads, else 2 on two or more cores. */
 unsigned cli_stream_threads(const struct cli_run *run);
 /* --threads 1|2 of the streaming commands. */

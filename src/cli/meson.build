@@ -21,7 +21,6 @@ cli_sources = files(
   'queue.c',
   'rle_out.c',
   'sim.c',
-  'split_stream.c',
   'stream.c',
   'sweep_mpi.c',
   'sweep_parts.c',

@@ -19,12 +19,11 @@
 #include <pthread.h>
 #include <sched.h>
 #include <stdatomic.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
 #include "jamscope_render.h"
+#include "run_internal.h"
 
 #define PARTS 2
 #define SPINS 4096
@@ -40,7 +39,8 @@ struct plan {
 struct split {
     jam_sink *sink;
     uint64_t steps;
-    bool progress;
+    struct jam_run_ticker *tk;
+    atomic_bool cancel;   /* set by share 0's thread before a meeting */
     size_t words, halo;
     jam_share *share[PARTS];
     size_t first[PARTS], end[PARTS];
@@ -48,7 +48,8 @@ struct split {
     jam_ring *full;       /* a frame gathered whole */
     struct jam_frame frame; /* frame 0's description */
     struct plan plan;
-    enum split_outcome outcome;
+    enum jam_run_part failed;
+    enum jam_status status;
     _Alignas(64) atomic_uint arrived;
     _Alignas(64) atomic_uint_fast64_t round;
 };
@@ -85,15 +86,18 @@ static void serial(struct split *sp)
         st = jam_sink_parts_join(sp->sink, p.frames);
     }
     if (st != JAM_OK) {
-        sp->outcome = SPLIT_SINK_FAILED;
+        sp->failed = JAM_RUN_SINK;
+        sp->status = st;
         sp->plan = (struct plan){ .done = true };
         return;
     }
-    uint64_t t = p.t + p.frames, pct = sp->steps / 100;
-    if (sp->progress && pct && t / pct != p.t / pct && t <= sp->steps)
-        fprintf(stderr, "\rjamscope: diagram: %3llu%%",
-                (unsigned long long)(100 * t / sp->steps));
-    sp->plan = plan_from(sp, t);
+    if (atomic_load(&sp->cancel)) {
+        sp->failed = JAM_RUN_CANCELED;
+        sp->status = JAM_ECANCELED;
+        sp->plan = (struct plan){ .done = true };
+        return;
+    }
+    sp->plan = plan_from(sp, p.t + p.frames);
 }
 
 /* The meeting: the last to come runs serial(). */
@@ -142,6 +146,9 @@ static void run_share(struct split *sp, unsigned k)
         const uint64_t *w = jam_share_words(me);
         memcpy(edge(sp, parity, k, false), w, h * sizeof *w);
         memcpy(edge(sp, parity, k, true), w + (end - first) - h, h * sizeof *w);
+        /* The caller's callback runs on the caller's thread (share 0). */
+        if (k == 0 && jam_run_ticker_now(sp->tk, p.t + p.frames, p.t + p.frames > sp->steps))
+            atomic_store(&sp->cancel, true);
         arrive(sp);
         jam_share_set_halo(me, edge(sp, parity, left, true), edge(sp, parity, right, false));
     }
@@ -154,46 +161,60 @@ static void *worker(void *arg)
     return NULL;
 }
 
-bool cli_split_possible(jam_sim *sim, jam_sink *sink)
+bool jam_run_split_possible(jam_sim *sim, jam_sink *sink)
 {
     return jam_sim_splits(sim) && jam_sink_parts_ahead(sink) > 0 &&
            !jam_sink_uses_moving(sink) && !jam_sink_uses_moves(sink);
 }
 
-enum split_outcome cli_split_stream(jam_sim *sim, jam_sink *sink, uint64_t steps, bool progress)
+enum jam_status jam_run_split(jam_sim *sim, uint64_t steps, jam_sink *sink,
+                              struct jam_run_ticker *tk, enum jam_run_part *failed)
 {
     const jam_ring *ring = jam_sim_ring(sim);
-    struct split sp = { .sink = sink, .steps = steps, .progress = progress,
-                        .words = jam_ring_word_count(ring), .outcome = SPLIT_DONE };
+    struct split sp = { .sink = sink, .steps = steps, .tk = tk,
+                        .words = jam_ring_word_count(ring), .status = JAM_OK };
     atomic_init(&sp.arrived, 0);
     atomic_init(&sp.round, 0);
-    enum split_outcome out = SPLIT_NOT_STARTED;
-    if (jam_sim_frame(sim, steps == 0 ? JAM_FRAME_LAST : 0, &sp.frame) != JAM_OK)
-        return SPLIT_SIM_FAILED;
-    bool ok = jam_ring_create(jam_ring_sites(ring), &sp.full) == JAM_OK;
-    for (unsigned k = 0; k < PARTS && ok; k++) {
+    atomic_init(&sp.cancel, false);
+    enum jam_status st = jam_sim_frame(sim, steps == 0 ? JAM_FRAME_LAST : 0, &sp.frame);
+    if (st != JAM_OK) {
+        *failed = JAM_RUN_SIM;
+        return st;
+    }
+    st = jam_ring_create(jam_ring_sites(ring), &sp.full);
+    for (unsigned k = 0; k < PARTS && st == JAM_OK; k++) {
         /* Shares on 16-word lines, as the sink's counters are: no two
          * threads write one cache line. */
         sp.first[k] = (sp.words * k / PARTS) & ~(size_t)15;
         sp.end[k] = k + 1 == PARTS ? sp.words : (sp.words * (k + 1) / PARTS) & ~(size_t)15;
-        ok = jam_share_create(jam_sim_model(sim), ring, sp.first[k], sp.end[k],
-                              &sp.share[k]) == JAM_OK;
+        st = jam_share_create(jam_sim_model(sim), ring, sp.first[k], sp.end[k], &sp.share[k]);
     }
-    if (ok) {
+    if (st == JAM_OK) {
         sp.halo = jam_share_halo(sp.share[0]);
         sp.edges = calloc(2 * PARTS * 2 * sp.halo, sizeof *sp.edges);
-        ok = sp.edges != NULL;
+        st = sp.edges ? JAM_OK : JAM_ENOMEM;
     }
     pthread_t id;
     sp.plan = plan_from(&sp, 0);
-    if (ok && pthread_create(&id, NULL, worker, &sp) == 0) {
+    bool ran = false;
+    if (st == JAM_OK && pthread_create(&id, NULL, worker, &sp) == 0) {
         run_share(&sp, 0);
         pthread_join(id, NULL);
-        out = sp.outcome;
+        ran = true;
     }
     for (unsigned k = 0; k < PARTS; k++)
         jam_share_destroy(sp.share[k]);
     jam_ring_destroy(sp.full);
     free(sp.edges);
-    return out;
+    if (!ran)
+        return JAM_ENOTSUP; /* the caller runs frame by frame */
+    if (sp.status != JAM_OK) {
+        *failed = sp.failed;
+        return sp.status;
+    }
+    /* The shares stepped copies: the simulation itself jumps to where they
+     * ended (exact, O(N) for a ring without tracers). */
+    if ((st = jam_sim_step(sim, steps)) != JAM_OK)
+        *failed = JAM_RUN_SIM;
+    return st;
 }
