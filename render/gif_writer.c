@@ -221,8 +221,7 @@ enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsign
     gif->fp = fp;
     gif->w = width;
     gif->h = height;
-    unsigned cs = fps ? (100 + fps / 2) / fps : 4;
-    gif->delay = cs < 2 ? 2 : cs; /* browsers turn 0 and 1 into 10 */
+    gif->delay = jam_gif_delay_at(fps);
     gif->prev = malloc((size_t)width * height);
     gif->cur = malloc((size_t)width * height);
     gif->first = true;

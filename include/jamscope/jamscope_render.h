@@ -348,6 +348,44 @@ typedef enum jam_status (*jam_image_fn)(void *ctx, const uint8_t *rgba, unsigned
 enum jam_status jam_gl_sink_create(const struct jam_anim_options *options, jam_image_fn fn,
                                    void *ctx, jam_sink **sink);
 
+/* ---- animations into files ------------------------------------------- */
+
+/* What jam_sim_animate writes: a GIF, an MP4 or a WebM to `fp` (the
+ * caller opens and closes it; `name` names it in messages), or one PNG a
+ * image to files named by `name`, a pattern with one %d (%05d), each
+ * through jam_output_open's rules.  `hold` (seconds, 0 to 600) shows the
+ * last image longer (not for PNG frames). */
+enum jam_anim_format { JAM_ANIM_GIF, JAM_ANIM_MP4, JAM_ANIM_WEBM, JAM_ANIM_PNG };
+struct jam_anim_output {
+    enum jam_anim_format format;
+    FILE *fp;
+    const char *name;
+    unsigned fps; /* 1 to 100 */
+    double hold;
+};
+/* Why an animation failed: the side (JAM_RUN_SIM: jam_sim_error says
+ * why), whether it was bad input, what (a file's name, an option, or ""
+ * for the animation itself) and why. */
+struct jam_anim_error {
+    enum jam_run_part part;
+    bool usage;
+    char where[4096];
+    char why[512];
+};
+/* Whether `name` is a PNG frame pattern: one %d, with an optional width. */
+bool jam_anim_pattern_ok(const char *name);
+/* The delay a GIF's frame gets at `fps`, centiseconds: GIF's unit, so a
+ * rate that is not 100 / n frames a second cannot be met exactly. */
+unsigned jam_gif_delay_at(unsigned fps);
+/* Frames t..t+steps of `sim` drawn by jam_gl_sink_create(options) into
+ * `out`; with two threads (opt, as jam_sim_run's) the images are encoded
+ * while the next are drawn.  opt->progress counts images (steps *
+ * substeps + 1 in all).  JAM_OK, or the failure with *err filled. */
+enum jam_status jam_sim_animate(jam_sim *sim, uint64_t steps,
+                                const struct jam_anim_options *options,
+                                const struct jam_anim_output *out,
+                                const struct jam_run_options *opt, struct jam_anim_error *err);
+
 /* GIF89a through giflib to fp: a looping animation with a global 256-colour
  * palette chosen for the first frame's colours (median cut), delays in
  * centiseconds (at least 2), each frame only the rectangle that changed. */
@@ -360,8 +398,7 @@ enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
 enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len);
 /* Why jam_gif_add failed: the failed write's strerror, or the encoder's. */
 const char *jam_gif_error(const jam_gif *gif);
-/* The delay each frame gets, centiseconds (GIF's unit: a rate that is not
- * 100 / n frames a second cannot be met exactly). */
+/* The delay each frame gets: jam_gif_delay_at(fps). */
 unsigned jam_gif_delay(const jam_gif *gif);
 /* Shows the last frame `centiseconds` longer (a pause before the loop
  * starts again), as one more, unchanged frame. */

@@ -281,35 +281,13 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }
 
-/* ---- animations: GL images into a GIF or a video ---- */
-
-struct gif_images {
-    jam_gif *gif;
-    jam_video *video;
-    uint8_t *last;  /* the last image, for the hold */
-    size_t bytes;
-    char why[200];
-};
-
-static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned width,
-                                  unsigned height)
-{
-    (void)width;
-    (void)height;
-    struct gif_images *im = ctx;
-    if (im->last)
-        memcpy(im->last, rgba, im->bytes);
-    enum jam_status st = im->video ? jam_video_add(im->video, rgba) : jam_gif_add(im->gif, rgba);
-    if (st != JAM_OK)
-        snprintf(im->why, sizeof im->why, "write failed: %s",
-                 im->video ? jam_video_error(im->video) : jam_gif_error(im->gif));
-    return st;
-}
+/* ---- animations: jam_sim_animate into a GIF, a video or PNG frames ---- */
 
 PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
-                              "gl", "title", "format", "hold", "lines", "span", "follow", NULL };
+                              "gl", "title", "format", "hold", "lines", "span", "follow",
+                              "pattern", NULL };
     int fd;
     struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
                    width_arg = { "width", 16, 8192, 960, false },
@@ -320,20 +298,30 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     /* The CLI's --lines, --span and --follow: the strip's views of a long ring. */
     struct ext_u64 lines_arg = { "lines", 1, 64, 1, false },
                    span_arg = { "span", 1, UINT64_MAX, 0, false };
-    const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif", *follow = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&O&O&z", kwlist, &fd,
+    const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif", *follow = NULL,
+               *pattern = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&O&O&zz", kwlist, &fd,
                                      ext_to_u64, &steps_arg, ext_to_u64, &width_arg, ext_to_u64,
                                      &height_arg, ext_to_u64, &substeps_arg, ext_to_u64, &fps_arg,
                                      &view, &gl, &title, &format, ext_to_real, &hold_arg,
-                                     ext_to_u64, &lines_arg, ext_to_u64, &span_arg, &follow))
+                                     ext_to_u64, &lines_arg, ext_to_u64, &span_arg, &follow,
+                                     &pattern))
         return NULL;
     uint64_t steps = steps_arg.v;
     unsigned width = (unsigned)width_arg.v, height = (unsigned)height_arg.v,
              substeps = (unsigned)substeps_arg.v, fps = (unsigned)fps_arg.v;
     double hold = hold_arg.v;
-    bool mp4 = strcmp(format, "mp4") == 0, webm = strcmp(format, "webm") == 0;
-    if (!mp4 && !webm && strcmp(format, "gif") != 0)
-        return ext_fail(JAM_EINVAL, "format: gif, mp4 or webm");
+    struct jam_anim_output to = { .fps = fps, .hold = hold, .name = pattern };
+    if (strcmp(format, "gif") == 0)
+        to.format = JAM_ANIM_GIF;
+    else if (strcmp(format, "mp4") == 0)
+        to.format = JAM_ANIM_MP4;
+    else if (strcmp(format, "webm") == 0)
+        to.format = JAM_ANIM_WEBM;
+    else if (strcmp(format, "png") == 0 && pattern)
+        to.format = JAM_ANIM_PNG;
+    else
+        return ext_fail(JAM_EINVAL, "format: gif, mp4, webm or png (with pattern=)");
     if (!(hold >= 0 && hold <= 600))
         return ext_fail(JAM_EINVAL, "hold: 0 to 600 seconds");
     if (!self->sim)
@@ -371,45 +359,31 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "follow: there is no tracer to follow: add tracers=");
     if (!ext_sim_claim(self))
         return NULL;
-    FILE *fp = room_for(self, steps) ? open_fd(fd) : NULL;
-    if (!fp) {
+    bool png = to.format == JAM_ANIM_PNG;
+    FILE *fp = NULL;
+    if (!room_for(self, steps) || (!png && !(fp = open_fd(fd)))) {
         ext_sim_unclaim(self);
         return NULL;
     }
-    struct gif_images im = { .bytes = (size_t)width * height * 4 };
-    char why[400] = "";
-    jam_sink *sink = NULL;
+    to.fp = fp;
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = self->threads;
+    opt.progress = poll;
     struct ext_nogil g;
+    opt.ctx = &g;
+    char why[sizeof(struct jam_anim_error)] = "";
     ext_release(&g);
-    enum jam_status st = JAM_OK;
-    if (hold > 0 && !(im.last = malloc(im.bytes)))
-        st = JAM_ENOMEM;
-    if (st == JAM_OK)
-        st = mp4 || webm ? jam_video_create(fp, mp4 ? JAM_VIDEO_MP4 : JAM_VIDEO_WEBM, width,
-                                            height, fps, &im.video, im.why, sizeof im.why)
-                         : jam_gif_create(fp, width, height, fps, &im.gif);
-    if (st == JAM_OK && (st = jam_gl_sink_create(&ao, take_image, &im, &sink)) == JAM_OK)
-        st = stream(self, steps, sink, &g, why, sizeof why);
-    else
-        snprintf(why, sizeof why, "%s", jam_strerror(st));
-    jam_sink_destroy(sink);
-    /* The pause on the last image, as the CLI's --hold. */
-    if (st == JAM_OK && hold > 0 && im.gif)
-        st = jam_gif_hold(im.gif, (unsigned)(hold * 100 + 0.5));
-    for (uint64_t k = (uint64_t)(hold * fps + 0.5); st == JAM_OK && im.video && k; k--)
-        st = jam_video_add(im.video, im.last);
-    if (im.why[0])
-        snprintf(why, sizeof why, "%s", im.why);
-    char gwhy[200];
-    if (im.gif && jam_gif_finish(im.gif, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
-        st = JAM_EIO;
-        snprintf(why, sizeof why, "%s", gwhy);
-    }
-    if (im.video && jam_video_finish(im.video, gwhy, sizeof gwhy) != JAM_OK && st == JAM_OK) {
-        st = JAM_EIO;
-        snprintf(why, sizeof why, "%s", gwhy);
-    }
-    free(im.last);
-    st = close_fp(fp, st, why, sizeof why);
+    struct jam_anim_error err;
+    enum jam_status st = jam_sim_animate(self->sim, steps, &ao, &to, &opt, &err);
+    if (st != JAM_OK && err.part == JAM_RUN_SIM)
+        sim_why(self->sim, why, sizeof why);
+    else if (st != JAM_OK && err.where[0] && strcmp(err.where, pattern ? pattern : "") != 0)
+        /* An option as Python spells it: hold, not --hold. */
+        snprintf(why, sizeof why, "%s: %s", err.where + strspn(err.where, "-"), err.why);
+    else if (st != JAM_OK)
+        snprintf(why, sizeof why, "%s", err.why);
+    if (fp)
+        st = close_fp(fp, st, why, sizeof why);
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }

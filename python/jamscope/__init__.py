@@ -154,16 +154,20 @@ class Sim(_jamscope.Sim):
         strip view reads as the CLI's --lines, --span and --follow make it:
         ``lines`` strips one under the other, ``span`` sites shown, and
         ``follow`` "jam" (the longest jam, eased) or "tracer" (the first
-        tracer) for the shown sites to follow."""
-        fmt = _format_of(path, format, ("gif", "mp4", "webm"), "animate")
-        views = {"lines": lines}
+        tracer) for the shown sites to follow.  A name with one %d
+        (``"frames/%05d.png"``) gets one PNG file an image, as the CLI's."""
+        fmt = _format_of(path, format, ("gif", "mp4", "webm", "png"), "animate")
+        opts = dict(width=width, height=height, substeps=substeps, fps=fps, view=view, gl=gl,
+                    title=title, format=fmt, hold=hold, lines=lines)
         if span is not None:
-            views["span"] = span
+            opts["span"] = span
         if follow is not None:
-            views["follow"] = follow
+            opts["follow"] = follow
+        if fmt == "png":
+            self._animate(-1, steps, pattern=_os.fspath(path), **opts)
+            return
         with _output_file(path) as fd:
-            self._animate(fd, steps, width=width, height=height, substeps=substeps, fps=fps,
-                          view=view, gl=gl, title=title, format=fmt, hold=hold, **views)
+            self._animate(fd, steps, **opts)
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,

@@ -83,6 +83,8 @@ def test_formats_by_name(tmp_path):
         sim.save_diagram(tmp_path / "d.png", steps=2, format="pdf")
     with pytest.raises(ValueError, match="writes .png, .pdf, .svg files"):
         sim.save_diagram(tmp_path / "d.gif", steps=2)
-    with pytest.raises(ValueError, match="animate writes .gif, .mp4, .webm"):
+    with pytest.raises(ValueError, match="animate writes .gif, .mp4, .webm, .png"):
+        sim.animate(tmp_path / "a.pdf", steps=2)
+    with pytest.raises(ValueError, match="PNG frames are files named by a pattern with one %d"):
         sim.animate(tmp_path / "a.png", steps=2)
     assert list(tmp_path.iterdir()) == []

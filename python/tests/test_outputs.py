@@ -168,3 +168,37 @@ def test_animate_views_refused_as_the_cli_refuses(tmp_path):
     with pytest.raises(ValueError, match="lines: 65 is too large"):
         sim.animate(tmp_path / "a.gif", 2, lines=65)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_animate_png_frames_are_the_clis(cli, tmp_path):
+    """A name with %d: one PNG an image, the CLI's files byte for byte
+    (the same animation writer), the hold refused as the CLI refuses."""
+    (tmp_path / "py").mkdir()
+    (tmp_path / "cli").mkdir()
+    common = dict(init="random:m=20,seed=3", N=60)
+    jamscope.animate(tmp_path / "py" / "%03d.png", steps=5, substeps=2, width=160, height=90,
+                     **common)
+    cli("animate", "--init", common["init"], "-N", 60, "--steps", 5, "--substeps", 2,
+        "--size", "160x90", "-o", tmp_path / "cli" / "%03d.png")
+    names = sorted(p.name for p in (tmp_path / "py").iterdir())
+    assert names == [f"{i:03d}.png" for i in range(5 * 2 + 1)]
+    assert names == sorted(p.name for p in (tmp_path / "cli").iterdir())
+    for name in names:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    with Image.open(tmp_path / "py" / "000.png") as im:
+        assert im.size == (160, 90)
+    with pytest.raises(ValueError, match="hold: a pause is a GIF's"):
+        jamscope.animate(tmp_path / "py" / "x%d.png", steps=2, hold=1, **common)
+    with pytest.raises(OSError, match="nowhere/000.png: cannot create a file here"):
+        jamscope.animate(tmp_path / "nowhere" / "%03d.png", steps=2, **common)
+    assert not list((tmp_path / "py").glob("x*"))
+
+
+@pytest.mark.parametrize("name", ["held.gif", "held.mp4"])
+def test_animate_hold_is_the_clis(cli, tmp_path, name):
+    common = dict(init="random:m=20,seed=3", N=60)
+    jamscope.animate(tmp_path / ("py-" + name), steps=4, fps=30, hold=1.5, width=160,
+                     height=90, **common)
+    cli("animate", "--init", common["init"], "-N", 60, "--steps", 4, "--fps", 30, "--hold",
+        1.5, "--size", "160x90", "-o", tmp_path / ("cli-" + name))
+    assert (tmp_path / ("py-" + name)).read_bytes() == (tmp_path / ("cli-" + name)).read_bytes()

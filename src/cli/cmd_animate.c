@@ -10,10 +10,6 @@
 #include "cli.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
-#include "queue.h"
-#if JAM_HAS_PNG
-#include <png.h>
-#endif
 
 static const char help[] =
     "usage: jamscope animate --init SPEC [OPTIONS] -o OUT.gif|OUT.mp4|OUT.webm|frames/%05d.png\n\n"
@@ -52,20 +48,8 @@ static const char help[] =
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD,
        OPT_LINES, OPT_SPAN, OPT_FOLLOW };
 
-#if JAM_HAS_OSMESA && JAM_HAS_GIF
-/* Where the images go. */
-struct images {
-    const char *pattern;  /* a PNG sequence, or NULL */
-    const char *path;     /* the GIF or video, for messages */
-    struct cli_queue *encoder; /* the encoder's thread, if there is one */
-    jam_gif *gif;
-    jam_video *video;
-    uint8_t *last;        /* the last image, for --hold (NULL: not kept) */
-    size_t bytes;
-    unsigned long index;
-    int rc;
-    unsigned long done, total; /* for the progress line */
-    bool progress;
+/* Images done, images a second and time left, on a terminal only. */
+struct ticker {
     double start;
 };
 
@@ -76,84 +60,79 @@ static double seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Frames done, frames per second and time left, on a terminal only. */
-static void progress(struct images *im)
+static bool tick(void *ctx, uint64_t done, uint64_t total)
 {
-    im->done++;
-    if (!im->progress || (im->done % 10 && im->done != im->total))
-        return;
-    double t = seconds() - im->start, fps = t > 0 ? (double)im->done / t : 0;
-    fprintf(stderr, "\rjamscope: animate: %lu/%lu frames, %.0f fps, %.0f s left   ", im->done,
-            im->total, fps, fps > 0 ? (double)(im->total - im->done) / fps : 0);
-    if (im->done == im->total)
+    struct ticker *tk = ctx;
+    double t = seconds() - tk->start, fps = t > 0 ? (double)done / t : 0;
+    fprintf(stderr, "\rjamscope: animate: %llu/%llu frames, %.0f fps, %.0f s left   ",
+            (unsigned long long)done, (unsigned long long)total, fps,
+            fps > 0 ? (double)(total - done) / fps : 0);
+    if (done == total)
         fputc('\n', stderr);
+    return false;
 }
 
-static enum jam_status encode(struct images *im, const uint8_t *rgba)
+static enum jam_anim_format anim_format(enum cli_format format)
 {
-    if (im->last)
-        memcpy(im->last, rgba, im->bytes);
-    enum jam_status st = im->video ? jam_video_add(im->video, rgba) : jam_gif_add(im->gif, rgba);
-    if (st != JAM_OK)
-        im->rc = cli_fail(CLI_FAILED, im->path, "write failed: %s",
-                          im->video ? jam_video_error(im->video) : jam_gif_error(im->gif));
-    return st;
-}
-
-/* The encoder thread's side of the queue. */
-static enum jam_status encode_slot(void *ctx, void *slot)
-{
-    return encode(ctx, slot);
-}
-
-static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned w, unsigned h)
-{
-    struct images *im = ctx;
-    progress(im);
-    if (im->encoder) {
-        /* The image to the encoder's thread; the next one is drawn
-         * meanwhile. */
-        uint8_t *slot = cli_queue_slot(im->encoder);
-        if (!slot)
-            return JAM_EIO; /* the encoder failed and said why */
-        memcpy(slot, rgba, (size_t)w * h * 4);
-        cli_queue_push(im->encoder);
-        return JAM_OK;
+    switch (format) {
+    case CLI_FORMAT_GIF:
+        return JAM_ANIM_GIF;
+    case CLI_FORMAT_MP4:
+        return JAM_ANIM_MP4;
+    case CLI_FORMAT_WEBM:
+        return JAM_ANIM_WEBM;
+    default:
+        return JAM_ANIM_PNG;
     }
-    if (im->gif || im->video)
-        return encode(im, rgba);
-#if JAM_HAS_PNG
-    char path[4096];
-    snprintf(path, sizeof path, im->pattern, im->index++);
-    struct cli_output out;
-    if ((im->rc = cli_output_open(&out, path)) != CLI_OK)
-        return JAM_EIO;
-    png_image img = { .version = PNG_IMAGE_VERSION, .width = w, .height = h,
-                      .format = PNG_FORMAT_RGBA };
-    bool ok = png_image_write_to_stdio(&img, out.fp, 0, rgba, 0, NULL) != 0;
-    png_image_free(&img);
-    if ((im->rc = cli_output_close(&out, ok)) != CLI_OK || !ok)
-        return JAM_EIO;
-    return JAM_OK;
-#else
-    (void)rgba;
-    (void)w;
-    (void)h;
-    return JAM_EIO;
-#endif
 }
-#endif
 
-/* A PNG pattern holds one %d conversion (with an optional 0-padded width). */
-static bool png_pattern(const char *s)
+/* The animation of a finished run's options into its output. */
+static int animate(struct cli_run *run, const struct jam_anim_options *ao,
+                   enum cli_format format, unsigned fps, double hold)
 {
-    const char *p = strchr(s, '%');
-    if (!p || strchr(p + 1, '%'))
-        return false;
-    p++;
-    while (*p >= '0' && *p <= '9')
-        p++;
-    return *p == 'd';
+    struct jam_anim_output to = { .format = anim_format(format), .name = run->output,
+                                  .fps = fps, .hold = hold };
+    jam_sim *sim;
+    int rc = cli_sim_open(run, &sim);
+    if (rc != CLI_OK)
+        return rc;
+    struct cli_output out = { 0 };
+    if (to.format != JAM_ANIM_PNG) {
+        if ((rc = cli_output_open(&out, run->output)) != CLI_OK) {
+            jam_sim_destroy(sim);
+            return rc;
+        }
+        to.fp = out.fp;
+        unsigned delay = jam_gif_delay_at(fps);
+        if (to.format == JAM_ANIM_GIF && delay * fps != 100)
+            cli_warn("animate", "a GIF's frame delays are whole 1/100 s: --fps %u is written "
+                     "as %g frames a second (%u/100 s each; MP4 and WebM keep any rate)",
+                     fps, 100.0 / delay, delay);
+    }
+    struct ticker ticker = { .start = seconds() };
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = run->threads;
+    if (isatty(STDERR_FILENO)) {
+        opt.progress = tick;
+        opt.ctx = &ticker;
+    }
+    struct jam_anim_error err;
+    enum jam_status st = jam_sim_animate(sim, run->steps, ao, &to, &opt, &err);
+    if (st == JAM_OK)
+        rc = CLI_OK;
+    else if (err.part == JAM_RUN_SIM)
+        rc = cli_sim_failed(sim);
+    else
+        rc = cli_fail(err.usage ? CLI_USAGE : CLI_FAILED, err.where[0] ? err.where : "animate",
+                      "%s", err.why);
+    if (to.format != JAM_ANIM_PNG) {
+        int closed = cli_output_close(&out, rc == CLI_OK);
+        if (rc == CLI_OK)
+            rc = closed;
+    }
+    jam_sim_destroy(sim);
+    return rc;
 }
 
 int cmd_animate(int argc, char **argv)
@@ -283,16 +262,8 @@ int cmd_animate(int argc, char **argv)
                                   CLI_FORMAT_BIT(WEBM),
                               CLI_FORMAT_GIF, &format)) != CLI_OK)
         return rc;
-    bool gif = format == CLI_FORMAT_GIF;
-    bool video = format == CLI_FORMAT_MP4 || format == CLI_FORMAT_WEBM;
-    if (!gif && !video && (strcmp(run.output, "-") == 0 || !png_pattern(run.output)))
-        return cli_fail(CLI_USAGE, run.output, "PNG frames are files named by a pattern with "
-                        "one %%d, such as frames/%%05d.png");
-    if (hold > 0 && !gif && !video)
-        return cli_fail(CLI_USAGE, "--hold", "a pause is a GIF's, an MP4's or a WebM's; PNG "
-                        "frames are one file an image");
 #if !JAM_HAS_VIDEO
-    if (video)
+    if (format == CLI_FORMAT_MP4 || format == CLI_FORMAT_WEBM)
         return cli_fail(CLI_USAGE, run.output, "this jamscope was built without FFmpeg's "
                         "libraries (libavcodec-dev, libavformat-dev, libswscale-dev)");
 #endif
@@ -310,77 +281,12 @@ int cmd_animate(int argc, char **argv)
     }
 #if !JAM_HAS_OSMESA || !JAM_HAS_GIF
     cli_run_release(&run);
-    (void)gif;
     return cli_fail(CLI_FAILED, "animate", "this jamscope was built without OSMesa or giflib");
 #else
     char title[96];
     cli_model_label(&run, true, title, sizeof title);
     ao.title = title;
-    struct images im = { .pattern = gif ? NULL : run.output, .path = run.output, .rc = CLI_OK,
-                         .total = (unsigned long)(run.steps * ao.substeps + 1),
-                         .progress = isatty(STDERR_FILENO), .start = seconds() };
-    struct cli_output out = { 0 };
-    if (gif || video) {
-        if ((rc = cli_output_open(&out, run.output)) != CLI_OK) {
-            cli_run_release(&run);
-            return rc;
-        }
-        char why[200] = "";
-        enum jam_status st = gif ? jam_gif_create(out.fp, ao.width, ao.height, (unsigned)fps,
-                                                  &im.gif)
-                                 : jam_video_create(out.fp, format == CLI_FORMAT_MP4
-                                                                ? JAM_VIDEO_MP4 : JAM_VIDEO_WEBM,
-                                                    ao.width, ao.height, (unsigned)fps,
-                                                    &im.video, why, sizeof why);
-        if (st != JAM_OK) {
-            cli_output_close(&out, false);
-            cli_run_release(&run);
-            return cli_fail(CLI_FAILED, "animate", "cannot start the %s%s%s",
-                            gif ? "GIF" : "video", why[0] ? ": " : "", why);
-        }
-        unsigned delay = gif ? jam_gif_delay(im.gif) : 0;
-        if (gif && delay * fps != 100)
-            cli_warn("animate", "a GIF's frame delays are whole 1/100 s: --fps %llu is written "
-                     "as %g frames a second (%u/100 s each; MP4 and WebM keep any rate)",
-                     (unsigned long long)fps, 100.0 / delay, delay);
-    }
-    im.bytes = (size_t)ao.width * ao.height * 4;
-    if (hold > 0 && !(im.last = malloc(im.bytes))) {
-        cli_output_close(&out, false);
-        cli_run_release(&run);
-        return cli_fail(CLI_FAILED, "animate", "out of memory");
-    }
-    /* With two threads, the GIF or the video is encoded while the next
-     * images are drawn (three images in flight). */
-    if ((gif || video) && cli_stream_threads(&run) >= 2)
-        im.encoder = cli_queue_start(3, im.bytes, encode_slot, &im);
-    jam_sink *sink;
-    rc = jam_gl_sink_create(&ao, take_image, &im, &sink) == JAM_OK
-             ? cli_stream(&run, sink, NULL)
-             : cli_fail(CLI_FAILED, "animate", "out of memory");
-    jam_sink_destroy(sink);
-    if (im.encoder && cli_queue_finish(im.encoder) != JAM_OK && rc == CLI_OK)
-        rc = CLI_FAILED;
-    /* The pause on the last image. */
-    if (rc == CLI_OK && hold > 0) {
-        if (gif && jam_gif_hold(im.gif, (unsigned)(hold * 100 + 0.5)) != JAM_OK)
-            rc = cli_fail(CLI_FAILED, run.output, "write failed: %s", jam_gif_error(im.gif));
-        for (uint64_t k = (uint64_t)(hold * (double)fps + 0.5); video && rc == CLI_OK && k; k--)
-            if (jam_video_add(im.video, im.last) != JAM_OK)
-                rc = cli_fail(CLI_FAILED, run.output, "write failed: %s",
-                              jam_video_error(im.video));
-    }
-    if (gif || video) {
-        char why[200];
-        bool ok = (gif ? jam_gif_finish(im.gif, why, sizeof why)
-                       : jam_video_finish(im.video, why, sizeof why)) == JAM_OK;
-        if (!ok && rc == CLI_OK && !cli_reported())
-            rc = cli_fail(CLI_FAILED, run.output, "%s", why);
-        int closed = cli_output_close(&out, ok && rc == CLI_OK);
-        if (rc == CLI_OK)
-            rc = closed;
-    }
-    free(im.last);
+    rc = animate(&run, &ao, format, (unsigned)fps, hold);
     cli_run_release(&run);
     return rc;
 #endif

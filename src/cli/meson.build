@@ -18,7 +18,6 @@ cli_sources = files(
   'format.c',
   'init_file.c',
   'output.c',
-  'queue.c',
   'rle_out.c',
   'sim.c',
   'stream.c',
