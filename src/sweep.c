@@ -7,6 +7,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "ring_internal.h"
 
@@ -184,4 +185,44 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
     }
     jam_sim_destroy(sim);
     return st;
+}
+
+/* Mean and standard error of k independent values: batch means with one
+ * value a batch. */
+static void mean_se(const double *x, size_t k, double *mean, double *se)
+{
+    struct jam_mean m;
+    jam_batch_means(x, k, (unsigned)k, &m);
+    *mean = m.mean;
+    *se = m.se;
+}
+
+void jam_sweep_random_mean(const struct jam_sweep_random *r, size_t k,
+                           struct jam_sweep_mean *out)
+{
+    double *x = calloc(4 * k + 4, sizeof *x);
+    *out = (struct jam_sweep_mean){ .velocity = NAN, .velocity_se = NAN, .flow = NAN,
+                                    .flow_se = NAN, .forward = NAN, .forward_se = NAN,
+                                    .backward = NAN, .backward_se = NAN };
+    if (!x)
+        return;
+    out->tracers = true;
+    for (size_t i = 0; i < k; i++) {
+        x[i] = r[i].velocity;
+        x[k + i] = r[i].flow;
+        x[2 * k + i] = r[i].tracer_forward;
+        x[3 * k + i] = r[i].tracer_backward;
+        out->tracers = out->tracers && r[i].tracers;
+    }
+    mean_se(x, k, &out->velocity, &out->velocity_se);
+    mean_se(x + k, k, &out->flow, &out->flow_se);
+    if (k == 1) {
+        out->velocity_se = r[0].velocity_se;
+        out->flow_se = r[0].flow_se;
+    }
+    if (out->tracers) {
+        mean_se(x + 2 * k, k, &out->forward, &out->forward_se);
+        mean_se(x + 3 * k, k, &out->backward, &out->backward_se);
+    }
+    free(x);
 }

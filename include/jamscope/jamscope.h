@@ -794,6 +794,18 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
                                        uint64_t warmup, uint64_t steps, bool tracers,
                                        struct jam_sweep_random *out);
 
+/* A random sweep's line at one density: over its `seeds` points (seeds
+ * 1..seeds), the mean of each point's time average and its standard
+ * error (over the seeds; with one seed, the run's batch-means error);
+ * the tracers' only if every point has them (else NaN, tracers false). */
+struct jam_sweep_mean {
+    double velocity, velocity_se, flow, flow_se;
+    bool tracers;
+    double forward, forward_se, backward, backward_se;
+};
+void jam_sweep_random_mean(const struct jam_sweep_random *points, size_t seeds,
+                           struct jam_sweep_mean *out);
+
 /* ---- a sweep's grid, run on threads ---------------------------------- */
 
 /* A density sweep as `jamscope sweep` runs it: for each variant (a road's

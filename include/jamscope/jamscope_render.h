@@ -136,6 +136,14 @@ struct jam_figure_style {
     double dpi;                   /* PNG pixels an inch, written as pHYs; 0: 300 */
 };
 
+/* A figure's size: "WxH" in in, cm, mm or pt, each side with its unit or
+ * the height's ("3.4x2.6in", "8.6cm", "246x180pt"), 0.5 to 100 in; "W"
+ * alone (height 0) keeps the figure's proportions.  JAM_EINVAL. */
+enum jam_status jam_parse_figure_size(const char *text, double *width_pt, double *height_pt);
+#define JAM_FIGURE_SIZE_HELP                                                  \
+    "expected WxH in in, cm, mm or pt, each 0.5 to 100 in (e.g. 3.4x2.6in, "   \
+    "8.6cm, 246x180pt)"
+
 /* ---- space-time diagrams --------------------------------------------- */
 
 enum jam_style {
@@ -260,6 +268,50 @@ struct jam_plot {
     size_t panel_count;
     const struct jam_figure_style *style; /* NULL: the defaults */
 };
+
+/* ---- the paper's plots as data ---------------------------------------- */
+
+/* `jamscope plot`'s figures, computed (render/figure_data.c): the slow
+ * model's fundamental diagram, tracer speeds, the variational principle's
+ * v(t) at one density, the transients against m; the random model's
+ * (NaSch, `random`) fundamental diagram for up to JAM_FIGURE_PS values of
+ * p, its tracers, and slow-to-start's hysteresis. */
+enum jam_figure_kind {
+    JAM_FIGURE_FUNDAMENTAL, JAM_FIGURE_TRACER, JAM_FIGURE_VARIATIONAL, JAM_FIGURE_TRANSIENT,
+    JAM_FIGURE_HYSTERESIS
+};
+const char *jam_figure_kind_name(enum jam_figure_kind kind);
+enum jam_status jam_figure_kind_from_name(const char *name, enum jam_figure_kind *kind);
+#define JAM_FIGURE_PS 6
+struct jam_figure_config {
+    enum jam_figure_kind kind;
+    bool random;                    /* NaSch (hysteresis: always) */
+    size_t n;                       /* ring sites; 0: the plot's (1000; 400, 60) */
+    uint64_t seeds;                 /* 5 (variational: 7 more below 12; transient: 4x) */
+    double rho;                     /* variational: 0.4 */
+    struct jam_nasch_params nasch;  /* V, p0; p from ps */
+    double ps[JAM_FIGURE_PS];
+    size_t p_count;                 /* 0: 0.25 (hysteresis: 1/64, with p0 0.75) */
+    uint64_t steps;                 /* random: 0 is 4 N, averaged over the second half */
+};
+void jam_figure_config_defaults(struct jam_figure_config *cfg);
+typedef struct jam_figure jam_figure;
+/* Runs what the figure needs (opt: threads, progress; may be NULL):
+ * JAM_OK; JAM_EINVAL with why[] for a figure that cannot be;
+ * JAM_ENOMEM; JAM_ECANCELED. */
+enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
+                                  const struct jam_run_options *opt, jam_figure **fig,
+                                  char *why, size_t why_len);
+/* The fundamental or tracer figure of measured points (a sweep's CSV):
+ * per density the velocity and the flow, or the forward and backward
+ * tracers' |speed|; `random`: without the paper's curves. */
+enum jam_status jam_figure_from_points(enum jam_figure_kind kind, bool random, size_t count,
+                                       const double *rho, const double *a, const double *b,
+                                       jam_figure **fig, char *why, size_t why_len);
+/* The figure's plot, its series and arrays owned by the figure (set
+ * plot->style before jam_plot_write). */
+struct jam_plot *jam_figure_plot(jam_figure *fig);
+void jam_figure_destroy(jam_figure *fig);
 
 /* Draws the plot to fp (opened and closed by the caller) in the format;
  * cairo's stream status is checked after the surface is finished.

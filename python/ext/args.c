@@ -100,3 +100,15 @@ bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max,
     *out = a.v;
     return true;
 }
+
+bool ext_figure_format(const char *name, enum jam_figure_format *ff)
+{
+    static const char *const names[] = { "png", "pdf", "svg" };
+    for (int i = 0; i < 3; i++)
+        if (strcmp(name, names[i]) == 0) {
+            *ff = (enum jam_figure_format)i;
+            return true;
+        }
+    ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
+    return false;
+}

@@ -227,13 +227,9 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     opt.window = window ? window : 1;
     opt.worldlines = worldlines;
     opt.first_site = self->first; /* the axes count the line's sites */
-    enum jam_figure_format ff = JAM_FIGURE_PNG;
-    if (strcmp(format, "pdf") == 0)
-        ff = JAM_FIGURE_PDF;
-    else if (strcmp(format, "svg") == 0)
-        ff = JAM_FIGURE_SVG;
-    else if (strcmp(format, "png") != 0)
-        return ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
+    enum jam_figure_format ff;
+    if (!ext_figure_format(format, &ff))
+        return NULL;
     if (ff != JAM_FIGURE_PNG && !axes)
         axes = 1; /* PDF and SVG are figures */
     /* PNG text: (key, value) pairs, kept alive by the list until the end. */

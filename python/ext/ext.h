@@ -74,6 +74,9 @@ bool ext_real(PyObject *o, const char *name, double lo, double hi, double *out);
  * "NAME: why_zero". */
 bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max, uint64_t *out);
 
+/* A figure's format by its name, png, pdf or svg (else ValueError). */
+bool ext_figure_format(const char *name, enum jam_figure_format *ff);
+
 /* The CLI's --steps and --width/--height bounds. */
 #define EXT_STEPS_MAX (UINT64_C(1) << 60)
 #define EXT_SIDE_MAX UINT64_C(0x7fffffff)
@@ -106,5 +109,6 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
 /* Module functions. */
 PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw);
 PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw);
+PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw);
 
 #endif

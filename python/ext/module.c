@@ -71,6 +71,11 @@ static PyObject *version(PyObject *mod, PyObject *unused)
 }
 
 static PyMethodDef functions[] = {
+    { "figure", (PyCFunction)(void (*)(void))ext_figure, METH_VARARGS | METH_KEYWORDS,
+      "figure(kind, *, fd=-1, format='png', model='slow', N=None, seeds=5, ...)\n\n"
+      "One of `jamscope plot`'s figures, computed by the library: written to fd\n"
+      "(png, pdf or svg), or with fd -1 returned as a dict of its panels and\n"
+      "series (numpy arrays)." },
     { "check", (PyCFunction)(void (*)(void))ext_check, METH_VARARGS | METH_KEYWORDS,
       "check(*, max_n=16, seed=1, random=True) -> list of dicts\n\n"
       "The paper's claims, run by the library as `jamscope check` runs them: one\n"

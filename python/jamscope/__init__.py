@@ -23,7 +23,8 @@ import numpy as _np
 
 from . import _jamscope
 
-__all__ = ["Sim", "sweep", "check", "animate", "save_diagram", "__version__"]
+__all__ = ["Sim", "sweep", "check", "plot", "plot_data", "animate", "save_diagram",
+           "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
@@ -225,6 +226,54 @@ def check(*, max_n=16, seed=1, random=True):
     clearest as configurations ({"kind": "ring" | "road" | "line",
     "bits": ..., and the line's tagged "a", "b"}).  Releases the GIL."""
     return _jamscope.check(max_n=max_n, seed=seed, random=random)
+
+
+_PLOT_KINDS = ("fundamental", "tracer", "variational", "transient", "hysteresis")
+
+
+def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
+              p0=None, steps=None, threads=0):
+    """The data of one of `jamscope plot`'s figures, computed by the same
+    library call: ``kind`` is "fundamental", "tracer", "variational",
+    "transient" or "hysteresis"; ``model="nasch"`` the random model (with
+    ``vmax``, ``p`` (one value or up to six, a series each), ``p0``
+    (slow-to-start) and ``steps``); ``N`` the ring (default 1000;
+    variational 400, transient 60), ``seeds`` the configurations a density,
+    ``density`` the variational plot's (default 0.4).
+
+    Returns ``{"title", "xlabel", "xlim", "panels": [{"ylabel", "ylim",
+    "series": [{"label", "kind", "x", "y", "lo", "hi", "colour",
+    "dashed"}]}]}``: ``kind`` is "line", "points", "band" or "errorbars";
+    x, y (and lo, hi for bands and error bars, else None) float64 arrays;
+    colour 0 is the paper's theory (black), 1.. the measured series."""
+    return _jamscope.figure(kind, **_plot_args(model, N, seeds, density, vmax, p, p0, steps,
+                                                threads))
+
+
+def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
+         p0=None, steps=None, threads=0, format=None, size=None, title=None, no_title=False,
+         xlabel=None, ylabel=None, font_size=None, palette=None, dpi=None):
+    """Writes one of `jamscope plot`'s figures to `path` (.png, .pdf or
+    .svg), byte for byte the CLI's: ``plot("fundamental", "fd.pdf")`` is
+    ``jamscope plot fundamental -o fd.pdf``.  The data keywords are
+    plot_data's; the figure's are the CLI's figure options: ``size``
+    ("3.4x2.6in", "8.6cm"), ``title`` or ``no_title``, ``xlabel``,
+    ``ylabel``, ``font_size`` (points), ``palette`` ("okabe-ito", "tab10",
+    "grey") and ``dpi`` (a PNG's)."""
+    fmt = _format_of(path, format, _DIAGRAM_FORMATS, "plot")
+    opts = _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads)
+    style = dict(size=size, title=title, no_title=bool(no_title), xlabel=xlabel,
+                 ylabel=ylabel, font_size=font_size, palette=palette, dpi=dpi)
+    opts.update({k: v for k, v in style.items() if v is not None})
+    with _output_file(path) as fd:
+        _jamscope.figure(kind, fd=fd, format=fmt, **opts)
+
+
+def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads):
+    given = dict(N=N, density=density, vmax=vmax, p=p, p0=p0, steps=steps)
+    opts = {k: v for k, v in given.items() if v is not None}
+    opts.update(model=model, seeds=seeds, threads=threads)
+    return opts
 
 
 _ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format",

@@ -13,7 +13,6 @@
 
 #include "check.h"
 #include "cli.h"
-#include "figures.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
 
@@ -342,12 +341,18 @@ static void tracer_examples(jam_report *rep)
 /* A figure of `plot`'s, drawn in place; false if it could not be made. */
 static bool inline_plot(jam_report *rep, const char *name, const char *caption)
 {
-    struct cli_figure fig;
-    int rc = cli_figure_build(name, 0, 5, 0.4, 0, &fig);
-    if (rc == CLI_OK)
-        jam_report_plot(rep, &fig.plot, caption);
-    cli_figure_release(&fig);
-    return rc == CLI_OK;
+    struct jam_figure_config cfg;
+    jam_figure_config_defaults(&cfg);
+    jam_figure *fig = NULL;
+    char why[200] = "no such figure";
+    bool ok = jam_figure_kind_from_name(name, &cfg.kind) == JAM_OK &&
+              jam_figure_create(&cfg, NULL, &fig, why, sizeof why) == JAM_OK;
+    if (ok)
+        jam_report_plot(rep, jam_figure_plot(fig), caption);
+    else if (fig == NULL)
+        cli_fail(CLI_FAILED, "report", "%s", why);
+    jam_figure_destroy(fig);
+    return ok;
 }
 
 static bool section_figures(jam_report *rep, unsigned section)

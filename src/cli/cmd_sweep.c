@@ -204,7 +204,7 @@ static int write_random_plot(FILE *fp, enum jam_figure_format format, const stru
     }
     bool exact = jam_nasch_predicted_velocity(&sw->nasch, 0.5, &v);
     for (size_t d = 0; d < nr; d++) {
-        struct sweep_mean mn;
+        struct jam_sweep_mean mn;
         sweep_random_mean(sw, d, &mn);
         y[d] = mn.velocity;
         lo[d] = mn.velocity - mn.velocity_se;

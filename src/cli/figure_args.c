@@ -7,53 +7,13 @@
 #include "cli.h"
 #include "figure_args.h"
 
-/* "3.4in", "8.6cm", "246pt", "246": a length in points. */
-static bool length_pt(const char *s, const char *end, double *pt)
-{
-    char *stop;
-    double v = strtod(s, &stop);
-    if (stop == s || !isfinite(v) || v <= 0)
-        return false;
-    size_t unit = (size_t)(end - stop);
-    double scale = unit == 0 ? 1
-                   : unit == 2 && strncmp(stop, "pt", 2) == 0 ? 1
-                   : unit == 2 && strncmp(stop, "in", 2) == 0 ? 72
-                   : unit == 2 && strncmp(stop, "cm", 2) == 0 ? 72 / 2.54
-                   : unit == 2 && strncmp(stop, "mm", 2) == 0 ? 72 / 25.4 : 0;
-    *pt = v * scale;
-    return scale > 0 && *pt >= 36 && *pt <= 72 * 100;
-}
-
 int cli_figure_option(int o, const char *arg, struct jam_figure_style *st)
 {
     switch (o) {
-    case OPT_FIG_SIZE: {
-        /* WxH, each with its unit (or H's from W's: 3.4x2.6in); "W" alone
-         * keeps the figure's proportions. */
-        const char *x = strchr(arg, 'x');
-        const char *end = arg + strlen(arg);
-        const char *unit = end;
-        while (unit > arg && ((unit[-1] >= 'a' && unit[-1] <= 'z')))
-            unit--;
-        double w, h = 0;
-        bool ok;
-        if (x) {
-            char wtext[64];
-            size_t wl = (size_t)(x - arg);
-            bool w_unit = wl > 0 && arg[wl - 1] >= 'a' && arg[wl - 1] <= 'z';
-            snprintf(wtext, sizeof wtext, "%.*s%s", (int)wl, arg, w_unit ? "" : unit);
-            ok = wl < 40 && length_pt(wtext, wtext + strlen(wtext), &w) &&
-                 length_pt(x + 1, end, &h);
-        } else {
-            ok = length_pt(arg, end, &w);
-        }
-        if (!ok)
-            return cli_fail(CLI_USAGE, "--size", "expected WxH in in, cm, mm or pt, each 0.5 to "
-                            "100 in (e.g. 3.4x2.6in, 8.6cm, 246x180pt), not '%s'", arg);
-        st->width_pt = w;
-        st->height_pt = h;
+    case OPT_FIG_SIZE:
+        if (jam_parse_figure_size(arg, &st->width_pt, &st->height_pt) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--size", "%s, not '%s'", JAM_FIGURE_SIZE_HELP, arg);
         return CLI_OK;
-    }
     case OPT_FIG_TITLE:
         st->title = arg;
         st->no_title = false;

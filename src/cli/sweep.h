@@ -75,15 +75,8 @@ bool sweep_read_row(struct sweep *sw, size_t i, const char *row, char *why, size
 int sweep_run(struct sweep *sw);
 void sweep_free(struct sweep *sw);
 
-/* The random model's per-density line: the mean over the seeds of each
- * point's time average and its standard error (over the seeds; with one
- * seed, the run's batch-means error). */
-struct sweep_mean {
-    double velocity, velocity_se, flow, flow_se;
-    bool tracers;
-    double forward, forward_se, backward, backward_se;
-};
-void sweep_random_mean(const struct sweep *sw, size_t density, struct sweep_mean *out);
+/* The random model's per-density line (jam_sweep_random_mean). */
+void sweep_random_mean(const struct sweep *sw, size_t density, struct jam_sweep_mean *out);
 /* The random sweep's CSV header, and density d's row (without newline). */
 const char *sweep_random_csv_header(const struct sweep *sw);
 void sweep_random_row(const struct sweep *sw, size_t d, char *buf, size_t len);

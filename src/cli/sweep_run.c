@@ -111,45 +111,9 @@ void sweep_free(struct sweep *sw)
     sw->random_results = NULL;
 }
 
-/* Mean and standard error of k independent values: batch means with one
- * value a batch. */
-static void mean_se(const double *x, size_t k, double *mean, double *se)
+void sweep_random_mean(const struct sweep *sw, size_t d, struct jam_sweep_mean *out)
 {
-    struct jam_mean m;
-    jam_batch_means(x, k, (unsigned)k, &m);
-    *mean = m.mean;
-    *se = m.se;
-}
-
-void sweep_random_mean(const struct sweep *sw, size_t d, struct sweep_mean *out)
-{
-    size_t k = (size_t)sw->seeds;
-    const struct jam_sweep_random *r = &sw->random_results[d * k];
-    double *x = calloc(4 * k + 4, sizeof *x);
-    *out = (struct sweep_mean){ .velocity = NAN, .velocity_se = NAN, .flow = NAN,
-                                .flow_se = NAN, .forward = NAN, .forward_se = NAN,
-                                .backward = NAN, .backward_se = NAN };
-    if (!x)
-        return;
-    out->tracers = true;
-    for (size_t i = 0; i < k; i++) {
-        x[i] = r[i].velocity;
-        x[k + i] = r[i].flow;
-        x[2 * k + i] = r[i].tracer_forward;
-        x[3 * k + i] = r[i].tracer_backward;
-        out->tracers = out->tracers && r[i].tracers;
-    }
-    mean_se(x, k, &out->velocity, &out->velocity_se);
-    mean_se(x + k, k, &out->flow, &out->flow_se);
-    if (k == 1) {
-        out->velocity_se = r[0].velocity_se;
-        out->flow_se = r[0].flow_se;
-    }
-    if (out->tracers) {
-        mean_se(x + 2 * k, k, &out->forward, &out->forward_se);
-        mean_se(x + 3 * k, k, &out->backward, &out->backward_se);
-    }
-    free(x);
+    jam_sweep_random_mean(&sw->random_results[d * sw->seeds], (size_t)sw->seeds, out);
 }
 
 const char *sweep_random_csv_header(const struct sweep *sw)
@@ -167,7 +131,7 @@ static int field(char *buf, size_t len, double x)
 
 void sweep_random_row(const struct sweep *sw, size_t d, char *buf, size_t len)
 {
-    struct sweep_mean mn;
+    struct jam_sweep_mean mn;
     sweep_random_mean(sw, d, &mn);
     const struct jam_sweep_random *r = &sw->random_results[d * sw->seeds];
     int n = snprintf(buf, len, "%.12g,%llu,%.12g,%.12g,%llu", sw->rhos[d],
