@@ -18,6 +18,7 @@
 #include "frame_moves.h"
 #include "raster.h"
 #include "sink_internal.h"
+#include "fonts.h"
 
 #define IMAGE_MAX 2048
 /* World lines beyond this many segments would be an unreadable smear. */
@@ -430,6 +431,7 @@ static enum jam_status fig_end(jam_sink *base)
     size_t count = legend_items(s, items, tracer_names);
     cairo_surface_t *probe = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
     cairo_t *pc = cairo_create(probe);
+    jam_fonts_settle();
     cairo_select_font_face(pc, FIGURE_FONT, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(pc, FIGURE_FONT_PT * k);
     unsigned lrows = legend_rows(pc, items, count, left, page_w);

@@ -7,6 +7,7 @@
 #include <strings.h>
 
 #include "figure_surface.h"
+#include "fonts.h"
 
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int len)
 {
@@ -106,6 +107,7 @@ cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format for
         cairo_scale(cr, page->dpi / 72, page->dpi / 72);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
+    jam_fonts_settle();
     cairo_select_font_face(cr, FIGURE_FONT, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, page->font);
     cairo_set_source_rgb(cr, 0, 0, 0);

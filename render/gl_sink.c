@@ -21,6 +21,7 @@
 #include "palette.h"
 #include "shaders.h"
 #include "sink_internal.h"
+#include "fonts.h"
 
 struct instance {
     float x, y;        /* cell coordinates */
@@ -258,6 +259,7 @@ static void set_caption(struct gl_sink *s, uint64_t t, double rho, double v)
     cairo_set_source_rgb(cr, 0.12, 0.12, 0.14);
     cairo_paint(cr);
     cairo_set_source_rgb(cr, 1, 1, 1);
+    jam_fonts_settle();
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, s->caption_h * 0.55);
     char text[200], view[64] = "";

@@ -6,14 +6,14 @@ cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo
 
 render_sources = files('anim_writer.c', 'density_sink.c', 'figure_data.c', 'figure_size.c',
                        'frame_moves.c', 'frame_queue.c', 'geometry.c', 'output.c', 'palette.c',
-                       'raster.c', 'run.c', 'run_split.c', 'sink.c')
+                       'raster.c', 'report_content.c', 'run.c', 'run_split.c', 'sink.c')
 render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')
   render_deps += [png_dep, dependency('zlib')]
 endif
 if cairo_dep.found()
-  render_sources += files('figure_sink.c', 'figure_surface.c', 'plot.c', 'report.c')
+  render_sources += files('figure_sink.c', 'figure_surface.c', 'fonts.c', 'plot.c', 'report.c')
   render_deps += [cairo_dep, m_dep]
   if png_dep.found()
     render_sources += files('figure_png.c')

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "figure_surface.h"
+#include "fonts.h"
 
 #define PAGE_W 595.0
 #define PAGE_H 842.0
@@ -34,6 +35,7 @@ static void page_footer(jam_report *r)
     char buf[32];
     snprintf(buf, sizeof buf, "%u", r->pages);
     cairo_save(r->cr);
+    jam_fonts_settle();
     cairo_select_font_face(r->cr, FIGURE_FONT, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(r->cr, 8);
     cairo_set_source_rgb(r->cr, 0.4, 0.4, 0.4);
@@ -88,6 +90,7 @@ unsigned jam_report_pages(const jam_report *r) { return r->pages; }
 
 static void font(jam_report *r, bool mono, bool bold, double size)
 {
+    jam_fonts_settle();
     cairo_select_font_face(r->cr, mono ? MONO_FONT : FIGURE_FONT, CAIRO_FONT_SLANT_NORMAL,
                            bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(r->cr, size);

@@ -16,6 +16,7 @@
 #include <stdio.h>
 
 #include "jamscope.h"
+#include "jamscope_claims.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -368,6 +369,16 @@ void jam_report_new_page(jam_report *report);
 unsigned jam_report_pages(const jam_report *report);
 /* Finishes the PDF and frees the report: JAM_EIO with why[] on failure. */
 enum jam_status jam_report_finish(jam_report *report, char *why, size_t why_len);
+
+/* The paper, verified (render/report_content.c): the claims as
+ * jam_claims_run left them (`count` of them, run with `opt`), set as
+ * `jamscope report` sets them: a summary table, then section by section
+ * the paper's figures recomputed, each claim's statement, reading,
+ * verdict, counterexamples and figure.  JAM_OK, or the failure with
+ * why[]. */
+enum jam_status jam_report_paper(FILE *fp, const struct jam_claims_options *opt,
+                                 const struct jam_claim *claims, unsigned count, char *why,
+                                 size_t why_len);
 
 /* ---- road animations (OpenGL in an OSMesa context) -------------------- */
 

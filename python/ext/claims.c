@@ -3,6 +3,10 @@
  * (jamscope_claims.h), each row a dict with the fields and the verdict of
  * `jamscope check`'s table.  Runs with the GIL released.
  */
+#include <errno.h>
+#include <string.h>
+#include <unistd.h>
+
 #include "ext.h"
 #include "jamscope_claims.h"
 
@@ -40,18 +44,23 @@ static PyObject *row(const struct jam_claim *c)
         "clearest", clearest);
 }
 
-PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw)
+/* check() and report(): the claims run as `check` runs them, and with
+ * fd >= 0 the report written there; the rows either way. */
+static PyObject *run_claims(PyObject *args, PyObject *kw, bool with_fd)
 {
-    (void)mod;
-    static char *kwlist[] = { "max_n", "seed", "random", NULL };
+    static char *kwlist[] = { "max_n", "seed", "random", "fd", NULL };
+    static char *check_kwlist[] = { "max_n", "seed", "random", NULL };
     struct jam_claims_options opt;
     jam_claims_options_defaults(&opt);
     struct ext_u64 max_n = { "max_n", 1, JAM_CLAIMS_MAX_N, opt.max_n, false },
                    seed = { "seed", 0, UINT64_MAX, opt.seed, false };
-    int random = opt.random;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$O&O&p", kwlist, ext_to_u64, &max_n, ext_to_u64,
-                                     &seed, &random))
+    int random = opt.random, fd = -1;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, with_fd ? "|$O&O&pi" : "|$O&O&p",
+                                     with_fd ? kwlist : check_kwlist,
+                                     ext_to_u64, &max_n, ext_to_u64, &seed, &random, &fd))
         return NULL;
+    if (with_fd && fd < 0)
+        return ext_fail(JAM_EINVAL, "fd: the report's file descriptor");
     /* As check --max-n N: the tracer claims up to min(N, 14). */
     opt.max_n = (unsigned)max_n.v;
     opt.tracer_max_n = opt.max_n < 14 ? opt.max_n : 14;
@@ -62,8 +71,27 @@ PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw)
     if (!claims)
         return ext_fail(JAM_ENOMEM, "check: out of memory");
     enum jam_status st;
+    char why[200] = "";
     Py_BEGIN_ALLOW_THREADS
     st = jam_claims_run(&opt, claims);
+    if (st != JAM_OK) {
+        snprintf(why, sizeof why, "%s", jam_strerror(st));
+    } else if (fd >= 0) {
+        int own = dup(fd);
+        FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
+        if (!fp) {
+            if (own >= 0)
+                close(own);
+            st = JAM_EIO;
+            snprintf(why, sizeof why, "cannot write the report: %s", strerror(errno));
+        } else {
+            st = jam_report_paper(fp, &opt, claims, count, why, sizeof why);
+            if (fclose(fp) != 0 && st == JAM_OK) {
+                st = JAM_EIO;
+                snprintf(why, sizeof why, "write failed: %s", strerror(errno));
+            }
+        }
+    }
     Py_END_ALLOW_THREADS
     PyObject *list = st == JAM_OK ? PyList_New(count) : NULL;
     for (unsigned i = 0; list && i < count; i++) {
@@ -75,6 +103,18 @@ PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw)
     }
     free(claims);
     if (st != JAM_OK)
-        return ext_fail(st, jam_strerror(st));
+        return ext_fail(st, why);
     return list;
+}
+
+PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw)
+{
+    (void)mod;
+    return run_claims(args, kw, false);
+}
+
+PyObject *ext_report(PyObject *mod, PyObject *args, PyObject *kw)
+{
+    (void)mod;
+    return run_claims(args, kw, true);
 }

@@ -109,6 +109,7 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
 /* Module functions. */
 PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw);
 PyObject *ext_check(PyObject *mod, PyObject *args, PyObject *kw);
+PyObject *ext_report(PyObject *mod, PyObject *args, PyObject *kw);
 PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw);
 
 #endif

@@ -71,6 +71,9 @@ static PyObject *version(PyObject *mod, PyObject *unused)
 }
 
 static PyMethodDef functions[] = {
+    { "report", (PyCFunction)(void (*)(void))ext_report, METH_VARARGS | METH_KEYWORDS,
+      "report(*, fd, max_n=16, seed=1, random=True) -> list of dicts\n\n"
+      "check()'s claims, and the report `jamscope report` writes, to fd (a PDF)." },
     { "figure", (PyCFunction)(void (*)(void))ext_figure, METH_VARARGS | METH_KEYWORDS,
       "figure(kind, *, fd=-1, format='png', model='slow', N=None, seeds=5, ...)\n\n"
       "One of `jamscope plot`'s figures, computed by the library: written to fd\n"

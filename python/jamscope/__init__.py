@@ -23,8 +23,8 @@ import numpy as _np
 
 from . import _jamscope
 
-__all__ = ["Sim", "sweep", "check", "plot", "plot_data", "animate", "save_diagram",
-           "__version__"]
+__all__ = ["Sim", "sweep", "check", "report", "plot", "plot_data", "animate",
+           "save_diagram", "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
@@ -226,6 +226,17 @@ def check(*, max_n=16, seed=1, random=True):
     clearest as configurations ({"kind": "ring" | "road" | "line",
     "bits": ..., and the line's tagged "a", "b"}).  Releases the GIL."""
     return _jamscope.check(max_n=max_n, seed=seed, random=random)
+
+
+def report(path, *, max_n=16, seed=1, random=True):
+    """Writes the paper, verified, to `path` (a PDF), byte for byte what
+    `jamscope report -o path` writes with the same options: check()'s
+    claims run, then set section by section with their statements,
+    readings, verdicts, counterexamples and figures.  Returns check()'s
+    rows."""
+    _format_of(path, None, ("pdf",), "report")
+    with _output_file(path) as fd:
+        return _jamscope.report(fd=fd, max_n=max_n, seed=seed, random=random)
 
 
 _PLOT_KINDS = ("fundamental", "tracer", "variational", "transient", "hysteresis")

@@ -39,3 +39,19 @@ def test_bad_sizes():
         jamscope.check(max_n=27)
     with pytest.raises(ValueError, match="max_n: 0 is too small"):
         jamscope.check(max_n=0)
+
+
+def test_report_is_the_clis(cli, tmp_path):
+    """jamscope.report writes `jamscope report`'s PDF, byte for byte (the
+    same library call), and returns check()'s rows."""
+    rows = jamscope.report(tmp_path / "py.pdf", max_n=6, random=False)
+    cli("report", "--max-n", 6, "--no-random", "-o", tmp_path / "cli.pdf")
+    data = (tmp_path / "py.pdf").read_bytes()
+    assert data.startswith(b"%PDF-") and len(data) > 50000
+    assert data == (tmp_path / "cli.pdf").read_bytes()
+    assert rows == jamscope.check(max_n=6, random=False)
+    with pytest.raises(ValueError, match="report writes .pdf files"):
+        jamscope.report(tmp_path / "r.png", max_n=6)
+    with pytest.raises(ValueError, match="max_n: 0 is too small"):
+        jamscope.report(tmp_path / "r.pdf", max_n=0)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cli.pdf", "py.pdf"]

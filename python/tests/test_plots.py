@@ -102,3 +102,22 @@ def test_bad_figure_options(tmp_path):
     with pytest.raises(ValueError, match="writes .png, .pdf, .svg"):
         jamscope.plot("fundamental", tmp_path / "f.gif", N=20)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_pixels_do_not_depend_on_what_came_before(cli, tmp_path):
+    """cairo resolves a font the first time it is used, with that
+    surface's options: a PNG drawn after a PDF in one process must still
+    be the CLI's PNG, byte for byte (a fresh interpreter, vector first)."""
+    import subprocess
+    import sys
+    script = (f"import jamscope\n"
+              f"jamscope.plot('transient', {str(tmp_path / 'first.pdf')!r}, N=20)\n"
+              f"jamscope.plot('transient', {str(tmp_path / 'py.png')!r}, N=20)\n"
+              f"jamscope.animate({str(tmp_path / 'py.gif')!r}, steps=3, N=40, "
+              f"init='random:m=10,seed=1', width=200, height=90)\n")
+    subprocess.run([sys.executable, "-c", script], check=True, timeout=120)
+    cli("plot", "transient", "-N", 20, "-o", tmp_path / "cli.png")
+    cli("animate", "-N", 40, "--init", "random:m=10,seed=1", "--steps", 3, "--size", "200x90",
+        "-o", tmp_path / "cli.gif")
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
