@@ -429,6 +429,26 @@ static enum jam_status random_sweep(jam_figure *fig, const struct jam_figure_con
     return run_sweep(fig, sc, densities, opt, sw, why, len);
 }
 
+/* A series of means with their errors: y, y - se, y + se. */
+struct bars {
+    double *y, *lo, *hi;
+};
+
+static bool take_bars(jam_figure *fig, size_t n, struct bars *b)
+{
+    b->y = take(fig, n);
+    b->lo = take(fig, n);
+    b->hi = take(fig, n);
+    return b->y && b->lo && b->hi;
+}
+
+static void bar(struct bars *b, size_t d, double y, double se)
+{
+    b->y[d] = y;
+    b->lo[d] = y - se;
+    b->hi[d] = y + se;
+}
+
 /* Density d's mean over the seeds. */
 static void mean_at(const jam_sweep *sw, size_t d, size_t seeds, struct jam_sweep_mean *mn)
 {
@@ -463,23 +483,21 @@ static enum jam_status hysteresis_plot(jam_figure *fig, const struct jam_figure_
         if (st != JAM_OK)
             return st;
         nr = sc.rho_count;
-        double *y = take(fig, nr), *lo = take(fig, nr), *hi = take(fig, nr);
-        if (!y || !lo || !hi) {
+        struct bars f;
+        if (!take_bars(fig, nr, &f)) {
             jam_sweep_destroy(sw);
             return nomem(why, len);
         }
         for (size_t d = 0; d < nr; d++) {
             struct jam_sweep_mean mn;
             mean_at(sw, d, (size_t)sc.seeds, &mn);
-            y[d] = mn.flow;
-            lo[d] = mn.flow - mn.flow_se;
-            hi[d] = mn.flow + mn.flow_se;
-            top = y[d] > top ? y[d] : top;
-            top = lo[d] > top ? lo[d] : top;
-            top = hi[d] > top ? hi[d] : top;
+            bar(&f, d, mn.flow, mn.flow_se);
+            top = f.y[d] > top ? f.y[d] : top;
+            top = f.lo[d] > top ? f.lo[d] : top;
+            top = f.hi[d] > top ? f.hi[d] : top;
         }
         jam_sweep_destroy(sw);
-        fig->series[j] = point(labels[j], JAM_SERIES_ERRORBARS, nr, sc.rhos, y, lo, hi,
+        fig->series[j] = point(labels[j], JAM_SERIES_ERRORBARS, nr, sc.rhos, f.y, f.lo, f.hi,
                                j ? 4u : 1u, false);
     }
     snprintf(fig->title, sizeof fig->title, "Slow-to-start: V = %u, p = %.3g, p0 = %.3g",
@@ -508,27 +526,22 @@ static enum jam_status random_tracer_plot(jam_figure *fig, const struct jam_figu
     if (st != JAM_OK)
         return st;
     const size_t nr = sc.rho_count;
-    double *y1 = take(fig, nr), *lo1 = take(fig, nr), *hi1 = take(fig, nr),
-           *y2 = take(fig, nr), *lo2 = take(fig, nr), *hi2 = take(fig, nr);
-    if (!y1 || !lo1 || !hi1 || !y2 || !lo2 || !hi2) {
+    struct bars with, against;
+    if (!take_bars(fig, nr, &with) || !take_bars(fig, nr, &against)) {
         jam_sweep_destroy(sw);
         return nomem(why, len);
     }
     for (size_t d = 0; d < nr; d++) {
         struct jam_sweep_mean mn;
         mean_at(sw, d, (size_t)sc.seeds, &mn);
-        y1[d] = mn.forward;
-        lo1[d] = mn.forward - mn.forward_se;
-        hi1[d] = mn.forward + mn.forward_se;
-        y2[d] = -mn.backward;
-        lo2[d] = -mn.backward - mn.backward_se;
-        hi2[d] = -mn.backward + mn.backward_se;
+        bar(&with, d, mn.forward, mn.forward_se);
+        bar(&against, d, -mn.backward, mn.backward_se);
     }
     jam_sweep_destroy(sw);
-    fig->series[0] = point("with the flow", JAM_SERIES_ERRORBARS, nr, sc.rhos, y1, lo1, hi1, 1,
-                           false);
-    fig->series[1] = point("against the flow", JAM_SERIES_ERRORBARS, nr, sc.rhos, y2, lo2, hi2,
-                           4, false);
+    fig->series[0] = point("with the flow", JAM_SERIES_ERRORBARS, nr, sc.rhos, with.y, with.lo,
+                           with.hi, 1, false);
+    fig->series[1] = point("against the flow", JAM_SERIES_ERRORBARS, nr, sc.rhos, against.y,
+                           against.lo, against.hi, 4, false);
     char p0[32] = "";
     if (cfg->nasch.slow_to_start)
         snprintf(p0, sizeof p0, ", p0 = %g", cfg->nasch.p0);
@@ -566,35 +579,30 @@ static enum jam_status random_plot(jam_figure *fig, const struct jam_figure_conf
         if (st != JAM_OK)
             return st;
         const size_t nr = sc.rho_count;
-        double *y1 = take(fig, nr), *lo1 = take(fig, nr), *hi1 = take(fig, nr),
-               *y2 = take(fig, nr), *lo2 = take(fig, nr), *hi2 = take(fig, nr);
-        if (!y1 || !lo1 || !hi1 || !y2 || !lo2 || !hi2) {
+        struct bars v, q;
+        if (!take_bars(fig, nr, &v) || !take_bars(fig, nr, &q)) {
             jam_sweep_destroy(sw);
             return nomem(why, len);
         }
         for (size_t d = 0; d < nr; d++) {
             struct jam_sweep_mean mn;
             mean_at(sw, d, (size_t)sc.seeds, &mn);
-            y1[d] = mn.velocity;
-            lo1[d] = mn.velocity - mn.velocity_se;
-            hi1[d] = mn.velocity + mn.velocity_se;
-            y2[d] = mn.flow;
-            lo2[d] = mn.flow - mn.flow_se;
-            hi2[d] = mn.flow + mn.flow_se;
+            bar(&v, d, mn.velocity, mn.velocity_se);
+            bar(&q, d, mn.flow, mn.flow_se);
         }
         jam_sweep_destroy(sw);
         snprintf(fig->labels[j], sizeof fig->labels[j], "p = %g", cfg->ps[j]);
-        velocity[vk++] = point(fig->labels[j], JAM_SERIES_ERRORBARS, nr, sc.rhos, y1, lo1, hi1,
-                               (unsigned)j + 1, false);
-        flow[fk++] = point(NULL, JAM_SERIES_ERRORBARS, nr, sc.rhos, y2, lo2, hi2,
+        velocity[vk++] = point(fig->labels[j], JAM_SERIES_ERRORBARS, nr, sc.rhos, v.y, v.lo,
+                               v.hi, (unsigned)j + 1, false);
+        flow[fk++] = point(NULL, JAM_SERIES_ERRORBARS, nr, sc.rhos, q.y, q.lo, q.hi,
                            (unsigned)j + 1, false);
-        double v;
-        if (jam_nasch_predicted_velocity(&sc.nasch, 0.5, &v)) {
+        double exact;
+        if (jam_nasch_predicted_velocity(&sc.nasch, 0.5, &exact)) {
             double *c1 = take(fig, cn), *c2 = take(fig, cn);
             if (!c1 || !c2)
                 return nomem(why, len);
             for (size_t i = 0; i < cn; i++) {
-                c1[i] = jam_nasch_predicted_velocity(&sc.nasch, cx[i], &v) ? v : NAN;
+                c1[i] = jam_nasch_predicted_velocity(&sc.nasch, cx[i], &exact) ? exact : NAN;
                 c2[i] = c1[i] * cx[i];
             }
             velocity[vk++] = point(j ? NULL : "exact (V = 1, or p = 0)", JAM_SERIES_LINE, cn,

@@ -3,10 +3,6 @@
  * (jamscope_claims.h), each row a dict with the fields and the verdict of
  * `jamscope check`'s table.  Runs with the GIL released.
  */
-#include <errno.h>
-#include <string.h>
-#include <unistd.h>
-
 #include "ext.h"
 #include "jamscope_claims.h"
 
@@ -70,28 +66,21 @@ static PyObject *run_claims(PyObject *args, PyObject *kw, bool with_fd)
     struct jam_claim *claims = calloc(count, sizeof *claims);
     if (!claims)
         return ext_fail(JAM_ENOMEM, "check: out of memory");
+    FILE *fp = NULL;
+    if (with_fd && !(fp = ext_open_fd(fd))) {
+        free(claims);
+        return NULL;
+    }
     enum jam_status st;
     char why[200] = "";
     Py_BEGIN_ALLOW_THREADS
     st = jam_claims_run(&opt, claims);
-    if (st != JAM_OK) {
+    if (st != JAM_OK)
         snprintf(why, sizeof why, "%s", jam_strerror(st));
-    } else if (fd >= 0) {
-        int own = dup(fd);
-        FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
-        if (!fp) {
-            if (own >= 0)
-                close(own);
-            st = JAM_EIO;
-            snprintf(why, sizeof why, "cannot write the report: %s", strerror(errno));
-        } else {
-            st = jam_report_paper(fp, &opt, claims, count, why, sizeof why);
-            if (fclose(fp) != 0 && st == JAM_OK) {
-                st = JAM_EIO;
-                snprintf(why, sizeof why, "write failed: %s", strerror(errno));
-            }
-        }
-    }
+    else if (fp)
+        st = jam_report_paper(fp, &opt, claims, count, why, sizeof why);
+    if (fp)
+        st = ext_close_fp(fp, st, why, sizeof why);
     Py_END_ALLOW_THREADS
     PyObject *list = st == JAM_OK ? PyList_New(count) : NULL;
     for (unsigned i = 0; list && i < count; i++) {

@@ -167,30 +167,6 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
 
 /* The caller's descriptor (a temporary file it renames when we succeed)
  * as a stream of our own. */
-static FILE *open_fd(int fd)
-{
-    int own = dup(fd);
-    FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
-    if (!fp && own >= 0)
-        close(own);
-    if (!fp)
-        PyErr_SetFromErrno(PyExc_OSError);
-    return fp;
-}
-
-/* Closes the stream, the write error (if any) in why[] as the CLI says it. */
-static enum jam_status close_fp(FILE *fp, enum jam_status st, char *why, size_t len)
-{
-    int bad = ferror(fp);
-    int e = errno;
-    if (fclose(fp) != 0 || bad) {
-        if (st == JAM_OK) {
-            snprintf(why, len, "write failed: %s", strerror(bad ? e : errno));
-            st = JAM_EIO;
-        }
-    }
-    return st;
-}
 
 PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
 {
@@ -256,7 +232,7 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     }
     if (!ext_sim_claim(self))
         return NULL;
-    FILE *fp = room_for(self, steps) ? open_fd(fd) : NULL;
+    FILE *fp = room_for(self, steps) ? ext_open_fd(fd) : NULL;
     if (!fp) {
         ext_sim_unclaim(self);
         return NULL;
@@ -273,7 +249,7 @@ PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
     else
         snprintf(why, sizeof why, "%s", jam_strerror(st));
     jam_sink_destroy(sink);
-    st = close_fp(fp, st, why, sizeof why);
+    st = ext_close_fp(fp, st, why, sizeof why);
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }
 
@@ -357,7 +333,7 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         return NULL;
     bool png = to.format == JAM_ANIM_PNG;
     FILE *fp = NULL;
-    if (!room_for(self, steps) || (!png && !(fp = open_fd(fd)))) {
+    if (!room_for(self, steps) || (!png && !(fp = ext_open_fd(fd)))) {
         ext_sim_unclaim(self);
         return NULL;
     }
@@ -380,6 +356,6 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     else if (st != JAM_OK)
         snprintf(why, sizeof why, "%s", err.why);
     if (fp)
-        st = close_fp(fp, st, why, sizeof why);
+        st = ext_close_fp(fp, st, why, sizeof why);
     return finish(self, &g, st, why, Py_NewRef(Py_None));
 }

@@ -74,6 +74,12 @@ bool ext_real(PyObject *o, const char *name, double lo, double hi, double *out);
  * "NAME: why_zero". */
 bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max, uint64_t *out);
 
+/* A stream of the caller's descriptor (a dup of it; OSError set on
+ * failure), and its close, the write error (if any) in why[] as the CLI
+ * says it (no GIL needed). */
+FILE *ext_open_fd(int fd);
+enum jam_status ext_close_fp(FILE *fp, enum jam_status st, char *why, size_t len);
+
 /* A figure's format by its name, png, pdf or svg (else ValueError). */
 bool ext_figure_format(const char *name, enum jam_figure_format *ff);
 

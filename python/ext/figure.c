@@ -4,7 +4,6 @@
  * or handed out as their series, numpy arrays of float64.
  */
 #include <string.h>
-#include <unistd.h>
 
 #include "ext.h"
 
@@ -187,28 +186,20 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     opt.progress = poll_figure;
     struct ext_nogil g;
     opt.ctx = &g;
+    FILE *fp = NULL;
+    if (fd >= 0 && !(fp = ext_open_fd(fd)))
+        return NULL;
     char why[400] = "";
     jam_figure *fig = NULL;
     ext_release(&g);
     enum jam_status st = jam_figure_create(&cfg, &opt, &fig, why, sizeof why);
-    if (st == JAM_OK && fd >= 0) {
-        int own = dup(fd);
-        FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
-        if (!fp) {
-            if (own >= 0)
-                close(own);
-            st = JAM_EIO;
-            snprintf(why, sizeof why, "cannot write the figure");
-        } else {
-            struct jam_plot *plot = jam_figure_plot(fig);
-            plot->style = &style;
-            st = jam_plot_write(plot, ff, fp, why, sizeof why);
-            if (fclose(fp) != 0 && st == JAM_OK) {
-                st = JAM_EIO;
-                snprintf(why, sizeof why, "write failed");
-            }
-        }
+    if (st == JAM_OK && fp) {
+        struct jam_plot *plot = jam_figure_plot(fig);
+        plot->style = &style;
+        st = jam_plot_write(plot, ff, fp, why, sizeof why);
     }
+    if (fp)
+        st = ext_close_fp(fp, st, why, sizeof why);
     ext_reacquire(&g);
     PyObject *result = NULL;
     if (g.interrupted)

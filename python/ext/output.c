@@ -114,3 +114,28 @@ PyTypeObject ext_output_type = {
     .tp_init = (initproc)output_init,
     .tp_new = PyType_GenericNew,
 };
+
+FILE *ext_open_fd(int fd)
+{
+    int own = dup(fd);
+    FILE *fp = own >= 0 ? fdopen(own, "wb") : NULL;
+    if (!fp && own >= 0)
+        close(own);
+    if (!fp)
+        PyErr_SetFromErrno(PyExc_OSError);
+    return fp;
+}
+
+/* Closes the stream, the write error (if any) in why[] as the CLI says it. */
+enum jam_status ext_close_fp(FILE *fp, enum jam_status st, char *why, size_t len)
+{
+    int bad = ferror(fp);
+    int e = errno;
+    if (fclose(fp) != 0 || bad) {
+        if (st == JAM_OK) {
+            snprintf(why, len, "write failed: %s", strerror(bad ? e : errno));
+            st = JAM_EIO;
+        }
+    }
+    return st;
+}

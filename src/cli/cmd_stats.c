@@ -526,6 +526,124 @@ done:
     return rc;
 }
 
+/* The CSV's header, or the JSON's opening up to its records. */
+static void header(FILE *fp, bool json, const struct cli_run *run, jam_sim *sim, bool tagged)
+{
+    if (json) {
+        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", ",
+                jam_sim_model_name(sim), run->model.dual ? "true" : "false",
+                run->line ? "line" : "ring");
+        if (run->nasch) {
+            const struct jam_nasch_params *np = &run->nasch_params;
+            fprintf(fp, "\"vmax\": %u, \"p\": %.12g, \"p0\": ", np->vmax, np->p);
+            if (np->slow_to_start)
+                fprintf(fp, "%.12g", np->p0);
+            else
+                fputs("null", fp);
+            fprintf(fp, ", \"seed\": %llu, ", (unsigned long long)np->seed);
+        }
+        fputs("\"init\": ", fp);
+        json_string(fp, run->init_text);
+        if (run->line)
+            fprintf(fp, ", \"window\": [%lld, %lld]", (long long)run->first,
+                    (long long)run->last);
+        fprintf(fp, ", \"N\": %llu, \"m\": %llu, \"steps\": %llu,\n  \"records\": [\n",
+                (unsigned long long)run->sites,
+                (unsigned long long)jam_sim_particles(sim),
+                (unsigned long long)run->steps);
+    } else {
+        fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
+              "longest_cluster,longest_hole_cluster", fp);
+        if (tagged)
+            fputs(",tag_left,tag_right,tag_velocity", fp);
+        for (size_t k = 0; k < run->tracers; k++) {
+            char kx[40], ks[40], kv[40];
+            tracer_key(kx, sizeof kx, k, "x");
+            tracer_key(ks, sizeof ks, k, "s");
+            tracer_key(kv, sizeof kv, k, "v");
+            fprintf(fp, ",%s,%s,%s", kx, ks, kv);
+        }
+        fputc('\n', fp);
+    }
+}
+
+/* A record a step, t = 0..T, with the time averages past the warmup;
+ * *o is the last step's observables. */
+static int records(FILE *fp, bool json, const struct cli_run *run, jam_sim *sim, bool tagged,
+                   struct averages *avg, struct jam_observables *o)
+{
+    int rc = CLI_OK;
+    int64_t tracer_s0[CLI_TRACERS] = { 0 };
+    for (uint64_t t = 0;; t++) {
+        struct tags tg = { .on = tagged };
+        if (jam_sim_observe(sim, o) != JAM_OK) {
+            rc = cli_sim_failed(sim);
+            break;
+        }
+        if (tagged) {
+            struct jam_observables between;
+            int64_t at[2];
+            if (jam_sim_tags(sim, at, &between) != JAM_OK) {
+                rc = cli_sim_failed(sim);
+                break;
+            }
+            tg.left = at[0];
+            tg.right = at[1];
+            tg.velocity = jam_observables_velocity(&between);
+        }
+        record(fp, json, t == 0, t, o, &tg, sim);
+        if (avg->on && t >= avg->warmup) {
+            jam_batches_add(&avg->velocity, jam_observables_velocity(o));
+            jam_batches_add(&avg->flow, (double)o->moves / (double)o->sites);
+        }
+        if (t == run->steps || ferror(fp))
+            break;
+        if (avg->on && t >= avg->warmup)
+            for (size_t k = 0; k < run->tracers; k++)
+                tracer_s0[k] = jam_sim_tracer(sim, k)->s;
+        if (jam_sim_step(sim, 1) != JAM_OK) {
+            rc = cli_sim_failed(sim);
+            break;
+        }
+        if (avg->on && t >= avg->warmup)
+            for (size_t k = 0; k < run->tracers; k++)
+                jam_batches_add(&avg->tracer[k],
+                                (double)(jam_sim_tracer(sim, k)->s - tracer_s0[k]));
+    }
+    return rc;
+}
+
+/* The summary: the random model's v(T), the line's, or the ring's orbit
+ * from t = 0 (x0). */
+static int summary_of(const struct cli_run *run, const struct jam_observables *o, jam_sim *x0,
+                      uint64_t limit, struct summary *sum)
+{
+    int rc = CLI_OK;
+    if (run->random) {
+        /* The random model: v(T), and the literature's value at rho. */
+        double rho = (double)o->particles / (double)o->sites, v;
+        sum->random = true;
+        sum->line_prediction = -1;
+        if (run->line && !jam_init_line_density(&run->init, &rho))
+            rho = -1;
+        if (jam_nasch_predicted_velocity(&run->nasch_params, rho, &v))
+            sum->line_prediction = v;
+        jam_observables_velocity_exact(o, &sum->final_num, &sum->final_den);
+    } else if (run->line) {
+        double rho;
+        sum->line = true;
+        sum->line_prediction = -1;
+        if (jam_init_line_density(&run->init, &rho) && rho > 0)
+            sum->line_prediction = jam_model_predicted_velocity_at(&run->model, rho);
+        jam_observables_velocity_exact(o, &sum->final_num, &sum->final_den);
+    } else {
+        jam_model_predicted_velocity(&run->model, run->sites, jam_sim_particles(x0),
+                                     &sum->pred_num, &sum->pred_den);
+        rc = summarise(x0, limit, sum);
+    }
+    return rc;
+}
+
 int cmd_stats(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -655,104 +773,13 @@ int cmd_stats(int argc, char **argv)
         goto done;
 
     FILE *fp = out.fp;
-    if (json) {
-        fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", ",
-                jam_sim_model_name(sim), run.model.dual ? "true" : "false",
-                run.line ? "line" : "ring");
-        if (run.nasch) {
-            const struct jam_nasch_params *np = &run.nasch_params;
-            fprintf(fp, "\"vmax\": %u, \"p\": %.12g, \"p0\": ", np->vmax, np->p);
-            if (np->slow_to_start)
-                fprintf(fp, "%.12g", np->p0);
-            else
-                fputs("null", fp);
-            fprintf(fp, ", \"seed\": %llu, ", (unsigned long long)np->seed);
-        }
-        fputs("\"init\": ", fp);
-        json_string(fp, run.init_text);
-        if (run.line)
-            fprintf(fp, ", \"window\": [%lld, %lld]", (long long)run.first,
-                    (long long)run.last);
-        fprintf(fp, ", \"N\": %llu, \"m\": %llu, \"steps\": %llu,\n  \"records\": [\n",
-                (unsigned long long)run.sites,
-                (unsigned long long)jam_sim_particles(sim),
-                (unsigned long long)run.steps);
-    } else {
-        fputs("t,density,velocity,free,clusters,hole_clusters,m,moves,"
-              "longest_cluster,longest_hole_cluster", fp);
-        if (tagged)
-            fputs(",tag_left,tag_right,tag_velocity", fp);
-        for (size_t k = 0; k < run.tracers; k++) {
-            char kx[40], ks[40], kv[40];
-            tracer_key(kx, sizeof kx, k, "x");
-            tracer_key(ks, sizeof ks, k, "s");
-            tracer_key(kv, sizeof kv, k, "v");
-            fprintf(fp, ",%s,%s,%s", kx, ks, kv);
-        }
-        fputc('\n', fp);
-    }
+    header(fp, json, &run, sim, tagged);
     struct jam_observables o;
-    int64_t tracer_s0[CLI_TRACERS] = { 0 };
-    for (uint64_t t = 0;; t++) {
-        struct tags tg = { .on = tagged };
-        if (jam_sim_observe(sim, &o) != JAM_OK) {
-            rc = cli_sim_failed(sim);
-            break;
-        }
-        if (tagged) {
-            struct jam_observables between;
-            int64_t at[2];
-            if (jam_sim_tags(sim, at, &between) != JAM_OK) {
-                rc = cli_sim_failed(sim);
-                break;
-            }
-            tg.left = at[0];
-            tg.right = at[1];
-            tg.velocity = jam_observables_velocity(&between);
-        }
-        record(fp, json, t == 0, t, &o, &tg, sim);
-        if (avg.on && t >= avg.warmup) {
-            jam_batches_add(&avg.velocity, jam_observables_velocity(&o));
-            jam_batches_add(&avg.flow, (double)o.moves / (double)o.sites);
-        }
-        if (t == run.steps || ferror(fp))
-            break;
-        if (avg.on && t >= avg.warmup)
-            for (size_t k = 0; k < run.tracers; k++)
-                tracer_s0[k] = jam_sim_tracer(sim, k)->s;
-        if (jam_sim_step(sim, 1) != JAM_OK) {
-            rc = cli_sim_failed(sim);
-            break;
-        }
-        if (avg.on && t >= avg.warmup)
-            for (size_t k = 0; k < run.tracers; k++)
-                jam_batches_add(&avg.tracer[k],
-                                (double)(jam_sim_tracer(sim, k)->s - tracer_s0[k]));
-    }
+    rc = records(fp, json, &run, sim, tagged, &avg, &o);
     if (json)
         fputs("\n  ],\n", fp);
-    if (rc == CLI_OK && run.random) {
-        /* The random model: v(T), and the literature's value at rho. */
-        double rho = (double)o.particles / (double)o.sites, v;
-        sum.random = true;
-        sum.line_prediction = -1;
-        if (run.line && !jam_init_line_density(&run.init, &rho))
-            rho = -1;
-        if (jam_nasch_predicted_velocity(&run.nasch_params, rho, &v))
-            sum.line_prediction = v;
-        jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
-    } else if (rc == CLI_OK && run.line) {
-        double rho;
-        sum.line = true;
-        sum.line_prediction = -1;
-        if (jam_init_line_density(&run.init, &rho) && rho > 0)
-            sum.line_prediction = jam_model_predicted_velocity_at(&run.model, rho);
-        jam_observables_velocity_exact(&o, &sum.final_num, &sum.final_den);
-    } else if (rc == CLI_OK) {
-        jam_model_predicted_velocity(&run.model, run.sites, jam_sim_particles(x0),
-                                     &sum.pred_num, &sum.pred_den);
-        rc = summarise(x0, limit, &sum);
-    }
+    if (rc == CLI_OK)
+        rc = summary_of(&run, &o, x0, limit, &sum);
     if (rc == CLI_OK)
         write_summary(fp, json, &sum, &avg, run.tracers);
     if (rc == CLI_OK && run.tracers)

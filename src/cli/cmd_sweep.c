@@ -280,16 +280,320 @@ static bool in_shard(size_t i, uint64_t shard, uint64_t shards)
 }
 
 /* What a sweep holds while it runs, released on every way out. */
-static int finish(int rc, struct sweep *sw, struct sweep_progress *progress, bool complete,
-                  char **rows, size_t total, uint8_t *skip)
+/* A sweep command: its options, then the points' rows as it goes. */
+struct sweep_cmd {
+    struct sweep sw;
+    struct jam_figure_style figure_style; /* the plot's, if one is written */
+    const char *output, *densities, *format_name;
+    uint64_t shard, shards;
+    bool merge, k_given, lanes_given, nasch, random_given, warmup_given;
+    enum cli_format file_format;
+    int first_file; /* --merge: the shards from argv[first_file] on */
+    char **rows;
+    struct sweep_progress progress;
+    uint8_t *skip;
+    size_t total;
+    char identity[512];
+    bool idle; /* an MPI rank that only computed: rank 0 writes */
+};
+
+/* --help printed: the command is done. */
+#define CMD_HELP (-1)
+
+static int done(struct sweep_cmd *c, int rc, bool complete)
 {
-    sweep_progress_close(progress, complete);
-    for (size_t i = 0; rows && i < total; i++)
-        free(rows[i]);
-    free(rows);
-    free(skip);
-    sweep_free(sw);
+    sweep_progress_close(&c->progress, complete);
+    for (size_t i = 0; c->rows && i < c->total; i++)
+        free(c->rows[i]);
+    free(c->rows);
+    free(c->skip);
+    sweep_free(&c->sw);
     return rc;
+}
+
+static int parse_option(struct sweep_cmd *c, int opt, char **argv)
+{
+    uint64_t v;
+    int rc;
+    switch (opt) {
+    case 'h':
+        fputs(help, stdout);
+        return CMD_HELP;
+    case OPT_MODEL_S:
+        c->sw.road = strcmp(optarg, "road2d") == 0;
+        c->nasch = strcmp(optarg, "nasch") == 0;
+        c->sw.model.rule = JAM_RULE_SLOW;
+        if (!c->sw.road && !c->nasch && jam_rule_from_name(optarg, &c->sw.model.rule) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow, "
+                            "speedy, road2d or nasch)", optarg);
+        break;
+    case OPT_VMAX_S:
+        if ((rc = cli_parse_vmax(optarg, &c->sw.nasch.vmax)))
+            return rc;
+        c->random_given = true;
+        break;
+    case OPT_P_S:
+    case OPT_P0_S: {
+        double p;
+        if ((rc = cli_parse_probability(opt == OPT_P_S ? "--p" : "--p0", optarg, &p)))
+            return rc;
+        if (opt == OPT_P_S) {
+            c->sw.nasch.p = p;
+        } else {
+            c->sw.nasch.p0 = p;
+            c->sw.nasch.slow_to_start = true;
+        }
+        c->random_given = true;
+        break;
+    }
+    case OPT_WARMUP_S:
+        if ((rc = cli_parse_u64("--warmup", optarg, UINT64_C(1) << 40, &c->sw.warmup)))
+            return rc;
+        c->warmup_given = true;
+        break;
+    case 'K':
+        if ((rc = parse_ks(&c->sw, optarg)) != CLI_OK)
+            return rc;
+        c->k_given = true;
+        break;
+    case OPT_LANES_S:
+        if ((rc = parse_lanes(&c->sw, optarg)) != CLI_OK)
+            return rc;
+        c->lanes_given = true;
+        break;
+    case OPT_ROWS_S:
+        if (jam_rows_parse(optarg, &c->sw.rows) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls "
+                            "or periodic)", optarg);
+        break;
+    case OPT_COMPETE_S:
+        if (jam_compete_parse(optarg, &c->sw.compete) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected "
+                            "occupied or moving)", optarg);
+        break;
+    case OPT_DUAL_S:
+        c->sw.model.dual = true;
+        break;
+    case 'N':
+        if ((rc = cli_parse_u64("-N", optarg, JAM_RING_MAX_SITES, &v)))
+            return rc;
+        if (v == 0)
+            return cli_fail(CLI_USAGE, "-N", "the ring needs at least one site");
+        c->sw.n = (size_t)v;
+        break;
+    case OPT_DENS:
+        c->densities = optarg;
+        break;
+    case OPT_SEEDS:
+        if ((rc = cli_parse_u64("--seeds", optarg, 1u << 20, &c->sw.seeds)))
+            return rc;
+        if (c->sw.seeds == 0)
+            return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
+        break;
+    case 'T':
+        if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &c->sw.steps)))
+            return rc;
+        break;
+    case OPT_TRACER_S:
+        c->sw.tracers = true;
+        break;
+    case OPT_THREADS:
+        if ((rc = cli_parse_u64("--threads", optarg, 1024, &v)))
+            return rc;
+        c->sw.threads = (unsigned)v;
+        break;
+    case OPT_SHARD:
+        if ((rc = sweep_parse_shard(optarg, &c->shard, &c->shards)))
+            return rc;
+        break;
+    case OPT_MERGE:
+        c->merge = true;
+        break;
+    case 'o':
+        c->output = optarg;
+        break;
+    case OPT_FORMAT_S:
+        c->format_name = optarg;
+        break;
+    default:
+        if ((rc = cli_figure_option(opt, optarg, &c->figure_style)) >= 0) {
+            if (rc != CLI_OK)
+                return rc;
+            break;
+        }
+        return cli_bad_option("sweep", opt, argv);
+    }
+    return CLI_OK;
+}
+
+/* The options taken together: CLI_OK or the usage error (said). */
+static int check_options(struct sweep_cmd *c, int argc, char **argv)
+{
+    int rc;
+    if (c->first_file < argc && !c->merge)
+        return cli_fail(CLI_USAGE, "sweep", "unexpected argument '%s'", argv[c->first_file]);
+    if (!c->output)
+        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg "
+                        "(- for stdout)");
+    if ((rc = cli_format_pick("sweep", c->output, c->format_name,
+                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) |
+                                  CLI_FORMAT_BIT(SVG),
+                              CLI_FORMAT_CSV, &c->file_format)) != CLI_OK)
+        return rc;
+    bool csv = c->file_format == CLI_FORMAT_CSV;
+#if !JAM_HAS_CAIRO
+    if (!csv)
+        return cli_fail(CLI_USAGE, c->output, "this jamscope was built without cairo: .csv only");
+#endif
+    if (c->random_given && !c->nasch)
+        return cli_fail(CLI_USAGE, "--model", "--vmax, --p and --p0 are the random model's "
+                        "(--model nasch)");
+    /* V = 1, p = 0 is rule 184: the slow model's exact sweep. */
+    c->sw.random = c->nasch && !jam_nasch_is_rule184(&c->sw.nasch);
+    if (c->warmup_given && !c->sw.random)
+        return cli_fail(CLI_USAGE, "--warmup", "time averages are the random model's; the "
+                        "others are measured in their periodic regime");
+    if (c->sw.random && !c->merge && (rc = random_checks(&c->sw, c->warmup_given)) != CLI_OK)
+        return rc;
+    if (!c->sw.road && (c->k_given || c->lanes_given))
+        return cli_fail(CLI_USAGE, c->k_given ? "-K" : "--lane-change", "rows and lane changes "
+                        "need --model road2d");
+    if (c->sw.road && c->sw.tracers)
+        return cli_fail(CLI_USAGE, "--tracer", "tracers follow the 1D models");
+    if (c->sw.road && !csv && c->sw.k_count * c->sw.lane_count > 1)
+        return cli_fail(CLI_USAGE, c->output, "a plot shows one K and one lane-change rule; "
+                        "the CSV holds several");
+    if (c->shard && !csv)
+        return cli_fail(CLI_USAGE, "--shard", "a shard is a .csv file, merged with --merge");
+    return CLI_OK;
+}
+
+/* The grid's points, computed (or resumed, or this shard's), into rows. */
+static int compute(struct sweep_cmd *c)
+{
+    int rc;
+    if (!c->sw.n)
+        return cli_fail(CLI_USAGE, "-N", "give the ring size");
+    if (!c->densities)
+        return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
+    if ((rc = sweep_parse_densities(&c->sw, c->densities)) != CLI_OK)
+        return rc;
+    c->total = sweep_points(&c->sw);
+    c->sw.results = calloc(c->total ? c->total : 1, sizeof *c->sw.results);
+    if (c->sw.random)
+        c->sw.random_results = calloc(c->total ? c->total : 1, sizeof *c->sw.random_results);
+    c->skip = calloc(c->total ? c->total : 1, 1);
+    if (!c->sw.results || !c->skip || (c->sw.random && !c->sw.random_results))
+        return cli_fail(CLI_FAILED, "sweep", "out of memory");
+    /* A shard leaves out the other shards' points. */
+    for (size_t i = 0; i < c->total; i++)
+        c->skip[i] = !in_shard(i, c->shard, c->shards);
+    sweep_identity(&c->sw, c->identity, sizeof c->identity);
+    char id[600];
+    if (c->shard)
+        snprintf(id, sizeof id, "shard %llu/%llu %s", (unsigned long long)c->shard,
+                 (unsigned long long)c->shards, c->identity);
+    else
+        snprintf(id, sizeof id, "%s", c->identity);
+    /* Under mpirun: this rank's points; rank 0 gathers and writes. */
+    struct sweep_mpi mpi;
+    if ((rc = sweep_mpi_begin(&mpi, &c->sw, c->skip)) != CLI_OK)
+        return rc;
+    bool resumable = cli_output_is_file(c->output) && mpi.size == 1;
+    if (resumable &&
+        (rc = sweep_progress_open(&c->progress, &c->sw, c->output, id, c->skip)) != CLI_OK)
+        return rc;
+    if (c->progress.resumed)
+        printf("sweep: resumed %zu of %zu points from %s\n", c->progress.resumed, c->total,
+               c->progress.path);
+    c->sw.skip = c->skip;
+    if ((rc = sweep_run(&c->sw)) == CLI_OK && mpi.size > 1) {
+        rc = sweep_mpi_gather(&mpi, &c->sw);
+        bool writer = mpi.rank == 0;
+        sweep_mpi_end(&mpi);
+        c->idle = !writer;
+        if (!writer || rc != CLI_OK)
+            return rc;
+    } else {
+        sweep_mpi_end(&mpi);
+    }
+    if (rc == CLI_OK && c->progress.write_errno)
+        rc = cli_fail(CLI_FAILED, c->progress.path, "write failed: %s",
+                      strerror(c->progress.write_errno));
+    if (rc != CLI_OK)
+        return rc;
+    c->rows = c->progress.rows;
+    if (!c->rows) {
+        /* Not resumable (stdout, MPI): the rows from the results (rank 0
+         * holds every point now). */
+        c->rows = calloc(c->total ? c->total : 1, sizeof *c->rows);
+        for (size_t i = 0; c->rows && i < c->total; i++) {
+            char row[512];
+            if (!in_shard(i, c->shard, c->shards))
+                continue;
+            sweep_format_row(&c->sw, i, row, sizeof row);
+            c->rows[i] = strdup(row);
+        }
+    } else {
+        c->progress.rows = NULL; /* ours now */
+    }
+    c->sw.skip = NULL;
+    return CLI_OK;
+}
+
+/* The plot's title: the model and the grid. */
+static void plot_title(const struct sweep *sw, char *title, size_t len)
+{
+    if (sw->random) {
+        char p0[32] = "";
+        if (sw->nasch.slow_to_start)
+            snprintf(p0, sizeof p0, " p0=%g", sw->nasch.p0);
+        snprintf(title, len, "nasch V=%u p=%g%s, N = %zu, %llu seed%s", sw->nasch.vmax,
+                 sw->nasch.p, p0, sw->n, (unsigned long long)sw->seeds,
+                 sw->seeds == 1 ? "" : "s");
+    } else if (sw->road) {
+        snprintf(title, len, "road2d%s, N = %zu, K = %zu, %s, %llu seed%s",
+                 sw->model.dual ? " (dual)" : "", sw->n, sw->ks[0],
+                 jam_lane_change_name(sw->lanes[0]), (unsigned long long)sw->seeds,
+                 sw->seeds == 1 ? "" : "s");
+    } else {
+        snprintf(title, len, "%s%s, N = %zu, %llu seed%s", jam_rule_name(sw->model.rule),
+                 sw->model.dual ? " (dual)" : "", sw->n, (unsigned long long)sw->seeds,
+                 sw->seeds == 1 ? "" : "s");
+    }
+}
+
+/* The CSV, the shard's CSV or the plot, to fp. */
+static bool write_result(struct sweep_cmd *c, FILE *fp)
+{
+    struct sweep *sw = &c->sw;
+    bool csv = c->file_format == CLI_FORMAT_CSV;
+    if (!c->rows)
+        return false;
+    if (csv && sw->random && !c->shard) {
+        write_random_csv(fp, sw);
+        return true;
+    }
+    if (csv) {
+        /* A shard's CSV starts with the line --merge checks it by. */
+        if (c->shard)
+            fprintf(fp, "# jamscope sweep shard %llu/%llu: %s\n", (unsigned long long)c->shard,
+                    (unsigned long long)c->shards, c->identity);
+        fputs(sweep_csv_header(sw), fp);
+        for (size_t i = 0; i < c->total; i++)
+            if (in_shard(i, c->shard, c->shards))
+                fprintf(fp, "%s\n", c->rows[i] ? c->rows[i] : "");
+        return true;
+    }
+#if JAM_HAS_CAIRO
+    char title[128];
+    plot_title(sw, title, sizeof title);
+    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(c->file_format);
+    return (sw->random ? write_random_plot(fp, format, sw, title)
+                       : write_plot(fp, format, sw, title)) == CLI_OK;
+#else
+    return false;
+#endif
 }
 
 int cmd_sweep(int argc, char **argv)
@@ -319,286 +623,37 @@ int cmd_sweep(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    static struct jam_figure_style figure_style; /* the plot's, if one is written */
-    struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
-                        .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST }, .lane_count = 1 };
-    bool k_given = false, lanes_given = false, nasch = false, random_given = false;
-    bool warmup_given = false;
-    jam_nasch_params_init(&sw.nasch);
-    const char *output = NULL, *densities = NULL, *format_name = NULL;
-    uint64_t v, shard = 0, shards = 0;
-    bool merge = false;
+    struct sweep_cmd c = { .sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
+                                   .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST },
+                                   .lane_count = 1 } };
+    jam_nasch_params_init(&c.sw.nasch);
     int opt, rc;
     opterr = 0;
-    while ((opt = getopt_long(argc, argv, ":hN:K:T:o:", longopts, NULL)) != -1) {
-        switch (opt) {
-        case 'h':
-            fputs(help, stdout);
-            return CLI_OK;
-        case OPT_MODEL_S:
-            sw.road = strcmp(optarg, "road2d") == 0;
-            nasch = strcmp(optarg, "nasch") == 0;
-            sw.model.rule = JAM_RULE_SLOW;
-            if (!sw.road && !nasch && jam_rule_from_name(optarg, &sw.model.rule) != JAM_OK)
-                return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow, "
-                                "speedy, road2d or nasch)", optarg);
-            break;
-        case OPT_VMAX_S:
-            if ((rc = cli_parse_vmax(optarg, &sw.nasch.vmax)))
-                return rc;
-            random_given = true;
-            break;
-        case OPT_P_S:
-        case OPT_P0_S: {
-            double p;
-            if ((rc = cli_parse_probability(opt == OPT_P_S ? "--p" : "--p0", optarg, &p)))
-                return rc;
-            if (opt == OPT_P_S) {
-                sw.nasch.p = p;
-            } else {
-                sw.nasch.p0 = p;
-                sw.nasch.slow_to_start = true;
-            }
-            random_given = true;
-            break;
-        }
-        case OPT_WARMUP_S:
-            if ((rc = cli_parse_u64("--warmup", optarg, UINT64_C(1) << 40, &sw.warmup)))
-                return rc;
-            warmup_given = true;
-            break;
-        case 'K':
-            if ((rc = parse_ks(&sw, optarg)) != CLI_OK)
-                return rc;
-            k_given = true;
-            break;
-        case OPT_LANES_S:
-            if ((rc = parse_lanes(&sw, optarg)) != CLI_OK)
-                return rc;
-            lanes_given = true;
-            break;
-        case OPT_ROWS_S:
-            if (jam_rows_parse(optarg, &sw.rows) != JAM_OK)
-                return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls "
-                                "or periodic)", optarg);
-            break;
-        case OPT_COMPETE_S:
-            if (jam_compete_parse(optarg, &sw.compete) != JAM_OK)
-                return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected "
-                                "occupied or moving)", optarg);
-            break;
-        case OPT_DUAL_S:
-            sw.model.dual = true;
-            break;
-        case 'N':
-            if ((rc = cli_parse_u64("-N", optarg, JAM_RING_MAX_SITES, &v)))
-                return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "-N", "the ring needs at least one site");
-            sw.n = (size_t)v;
-            break;
-        case OPT_DENS:
-            densities = optarg;
-            break;
-        case OPT_SEEDS:
-            if ((rc = cli_parse_u64("--seeds", optarg, 1u << 20, &sw.seeds)))
-                return rc;
-            if (sw.seeds == 0)
-                return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
-            break;
-        case 'T':
-            if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &sw.steps)))
-                return rc;
-            break;
-        case OPT_TRACER_S:
-            sw.tracers = true;
-            break;
-        case OPT_THREADS:
-            if ((rc = cli_parse_u64("--threads", optarg, 1024, &v)))
-                return rc;
-            sw.threads = (unsigned)v;
-            break;
-        case OPT_SHARD:
-            if ((rc = sweep_parse_shard(optarg, &shard, &shards)))
-                return rc;
-            break;
-        case OPT_MERGE:
-            merge = true;
-            break;
-        case 'o':
-            output = optarg;
-            break;
-        case OPT_FORMAT_S:
-            format_name = optarg;
-            break;
-        default:
-            if ((rc = cli_figure_option(opt, optarg, &figure_style)) >= 0) {
-                if (rc != CLI_OK)
-                    return rc;
-                break;
-            }
-            return cli_bad_option("sweep", opt, argv);
-        }
-    }
-    if (optind < argc && !merge)
-        return cli_fail(CLI_USAGE, "sweep", "unexpected argument '%s'", argv[optind]);
-    if (!output)
-        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg "
-                        "(- for stdout)");
-    enum cli_format file_format;
-    if ((rc = cli_format_pick("sweep", output, format_name,
-                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) |
-                                  CLI_FORMAT_BIT(SVG),
-                              CLI_FORMAT_CSV, &file_format)) != CLI_OK)
+    while ((opt = getopt_long(argc, argv, ":hN:K:T:o:", longopts, NULL)) != -1)
+        if ((rc = parse_option(&c, opt, argv)) != CLI_OK)
+            return rc == CMD_HELP ? CLI_OK : rc;
+    c.first_file = optind;
+    if ((rc = check_options(&c, argc, argv)) != CLI_OK)
         return rc;
-    bool csv = file_format == CLI_FORMAT_CSV;
-#if JAM_HAS_CAIRO
-    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
-#else
-    if (!csv)
-        return cli_fail(CLI_USAGE, output, "this jamscope was built without cairo: .csv only");
-#endif
-    if (random_given && !nasch)
-        return cli_fail(CLI_USAGE, "--model", "--vmax, --p and --p0 are the random model's "
-                        "(--model nasch)");
-    /* V = 1, p = 0 is rule 184: the slow model's exact sweep. */
-    sw.random = nasch && !jam_nasch_is_rule184(&sw.nasch);
-    if (warmup_given && !sw.random)
-        return cli_fail(CLI_USAGE, "--warmup", "time averages are the random model's; the "
-                        "others are measured in their periodic regime");
-    if (sw.random && !merge && (rc = random_checks(&sw, warmup_given)) != CLI_OK)
-        return rc;
-    if (!sw.road && (k_given || lanes_given))
-        return cli_fail(CLI_USAGE, k_given ? "-K" : "--lane-change", "rows and lane changes "
-                        "need --model road2d");
-    if (sw.road && sw.tracers)
-        return cli_fail(CLI_USAGE, "--tracer", "tracers follow the 1D models");
-    if (sw.road && !csv && sw.k_count * sw.lane_count > 1)
-        return cli_fail(CLI_USAGE, output, "a plot shows one K and one lane-change rule; "
-                        "the CSV holds several");
-    if (shard && !csv)
-        return cli_fail(CLI_USAGE, "--shard", "a shard is a .csv file, merged with --merge");
-    char **rows = NULL;
-    struct sweep_progress progress = { 0 };
-    uint8_t *skip = NULL;
-    size_t total = 0;
-    char identity[512] = "";
-    if (merge) {
-        if (shard || densities || sw.n)
+    if (c.merge) {
+        if (c.shard || c.densities || c.sw.n)
             return cli_fail(CLI_USAGE, "--merge", "takes only the shard files and -o (their "
                             "sweep's options are in them)");
         if (optind == argc)
             return cli_fail(CLI_USAGE, "--merge", "give the shard CSVs to merge");
-        if ((rc = sweep_merge(argv + optind, (size_t)(argc - optind), &sw, &rows)) != CLI_OK)
-            return finish(rc, &sw, &progress, false, rows, total, skip);
-        total = sweep_points(&sw);
+        rc = sweep_merge(argv + optind, (size_t)(argc - optind), &c.sw, &c.rows);
+        if (rc == CLI_OK)
+            c.total = sweep_points(&c.sw);
     } else {
-        if (!sw.n)
-            return cli_fail(CLI_USAGE, "-N", "give the ring size");
-        if (!densities)
-            return cli_fail(CLI_USAGE, "--densities", "give the densities as A:B:STEP");
-        if ((rc = sweep_parse_densities(&sw, densities)) != CLI_OK)
-            return rc;
-        total = sweep_points(&sw);
-        sw.results = calloc(total ? total : 1, sizeof *sw.results);
-        if (sw.random)
-            sw.random_results = calloc(total ? total : 1, sizeof *sw.random_results);
-        skip = calloc(total ? total : 1, 1);
-        if (!sw.results || !skip || (sw.random && !sw.random_results))
-            return finish(cli_fail(CLI_FAILED, "sweep", "out of memory"), &sw, &progress, false,
-                          rows, total, skip);
-        /* A shard leaves out the other shards' points. */
-        for (size_t i = 0; i < total; i++)
-            skip[i] = !in_shard(i, shard, shards);
-        sweep_identity(&sw, identity, sizeof identity);
-        char id[600];
-        if (shard)
-            snprintf(id, sizeof id, "shard %llu/%llu %s", (unsigned long long)shard,
-                     (unsigned long long)shards, identity);
-        else
-            snprintf(id, sizeof id, "%s", identity);
-        /* Under mpirun: this rank's points; rank 0 gathers and writes. */
-        struct sweep_mpi mpi;
-        if ((rc = sweep_mpi_begin(&mpi, &sw, skip)) != CLI_OK)
-            return finish(rc, &sw, &progress, false, rows, total, skip);
-        bool resumable = cli_output_is_file(output) && mpi.size == 1;
-        if (resumable && (rc = sweep_progress_open(&progress, &sw, output, id, skip)) != CLI_OK)
-            return finish(rc, &sw, &progress, false, rows, total, skip);
-        if (progress.resumed)
-            printf("sweep: resumed %zu of %zu points from %s\n", progress.resumed, total,
-                   progress.path);
-        sw.skip = skip;
-        if ((rc = sweep_run(&sw)) == CLI_OK && mpi.size > 1) {
-            rc = sweep_mpi_gather(&mpi, &sw);
-            bool writer = mpi.rank == 0;
-            sweep_mpi_end(&mpi);
-            if (!writer || rc != CLI_OK)
-                return finish(rc, &sw, &progress, false, rows, total, skip);
-        } else {
-            sweep_mpi_end(&mpi);
-        }
-        if (rc == CLI_OK && progress.write_errno)
-            rc = cli_fail(CLI_FAILED, progress.path, "write failed: %s",
-                          strerror(progress.write_errno));
-        if (rc != CLI_OK)
-            return finish(rc, &sw, &progress, false, rows, total, skip);
-        rows = progress.rows;
-        if (!rows) {
-            /* Not resumable (stdout, MPI): the rows from the results (rank 0
-             * holds every point now). */
-            rows = calloc(total ? total : 1, sizeof *rows);
-            for (size_t i = 0; rows && i < total; i++) {
-                char row[512];
-                if (!in_shard(i, shard, shards))
-                    continue;
-                sweep_format_row(&sw, i, row, sizeof row);
-                rows[i] = strdup(row);
-            }
-        } else {
-            progress.rows = NULL; /* ours now */
-        }
-        sw.skip = NULL;
+        rc = compute(&c);
     }
-    sw.figure = &figure_style;
+    if (rc != CLI_OK || c.idle)
+        return done(&c, rc, false);
+    c.sw.figure = &c.figure_style;
     struct cli_output out;
-    if ((rc = cli_output_open(&out, output)) != CLI_OK)
-        return finish(rc, &sw, &progress, false, rows, total, skip);
-    bool ok = rows != NULL;
-    if (csv && sw.random && !shard) {
-        if (ok)
-            write_random_csv(out.fp, &sw);
-    } else if (csv) {
-        /* A shard's CSV starts with the line --merge checks it by. */
-        if (shard)
-            fprintf(out.fp, "# jamscope sweep shard %llu/%llu: %s\n", (unsigned long long)shard,
-                    (unsigned long long)shards, identity);
-        fputs(sweep_csv_header(&sw), out.fp);
-        for (size_t i = 0; ok && i < total; i++)
-            if (in_shard(i, shard, shards))
-                fprintf(out.fp, "%s\n", rows[i] ? rows[i] : "");
-    } else {
-#if JAM_HAS_CAIRO
-        char title[128];
-        if (sw.random) {
-            char p0[32] = "";
-            if (sw.nasch.slow_to_start)
-                snprintf(p0, sizeof p0, " p0=%g", sw.nasch.p0);
-            snprintf(title, sizeof title, "nasch V=%u p=%g%s, N = %zu, %llu seed%s",
-                     sw.nasch.vmax, sw.nasch.p, p0, sw.n, (unsigned long long)sw.seeds,
-                     sw.seeds == 1 ? "" : "s");
-        } else if (sw.road)
-            snprintf(title, sizeof title, "road2d%s, N = %zu, K = %zu, %s, %llu seed%s",
-                     sw.model.dual ? " (dual)" : "", sw.n, sw.ks[0],
-                     jam_lane_change_name(sw.lanes[0]), (unsigned long long)sw.seeds,
-                     sw.seeds == 1 ? "" : "s");
-        else
-            snprintf(title, sizeof title, "%s%s, N = %zu, %llu seed%s",
-                     jam_rule_name(sw.model.rule), sw.model.dual ? " (dual)" : "", sw.n,
-                     (unsigned long long)sw.seeds, sw.seeds == 1 ? "" : "s");
-        ok = (sw.random ? write_random_plot(out.fp, format, &sw, title)
-                        : write_plot(out.fp, format, &sw, title)) == CLI_OK;
-#endif
-    }
+    if ((rc = cli_output_open(&out, c.output)) != CLI_OK)
+        return done(&c, rc, false);
+    bool ok = write_result(&c, out.fp);
     rc = cli_output_close(&out, ok);
-    return finish(ok ? rc : CLI_FAILED, &sw, &progress, ok && rc == CLI_OK, rows, total, skip);
+    return done(&c, ok ? rc : CLI_FAILED, ok && rc == CLI_OK);
 }
