@@ -402,6 +402,73 @@ static void draw_worldlines(cairo_t *cr, const struct figure_sink *s, double x0,
     cairo_stroke(cr);
 }
 
+/* The frame and the ticks in sites (x) and steps (t, downwards): one
+ * panel for a ring or the line, a road's K rows side by side. */
+static void draw_ticks(cairo_t *cr, const struct figure_sink *s, const struct figure_page *page,
+                       double left, double top, double w, double h)
+{
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.6);
+    char buf[32];
+    double n = (double)s->sites, rows = (double)s->frames;
+    double xs = jam_figure_tick_step(n), ts = jam_figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
+    xs = xs < 1 ? 1 : xs;
+    ts = ts < 1 ? 1 : ts;
+    /* Sites as they are; far from 0, counted from the first one, which the
+     * label names (ten-digit ticks would run into each other). */
+    const int64_t first = s->opt->first_site;
+    const bool offset = first > 99999 || first < -99999;
+    const double origin = offset ? 0 : (double)first;
+    const struct jam_raster_layout *lay = jam_raster_layout(s->raster);
+    const double pt_per_px = w / (double)lay->width;
+    for (size_t p = 0; p < s->rows; p++) {
+        double px = s->rows == 1 ? left
+                                 : left + (double)(p * (lay->panel_width + JAM_PANEL_GAP)) *
+                                              pt_per_px;
+        double pw = s->rows == 1 ? w : (double)lay->panel_width * pt_per_px;
+        cairo_rectangle(cr, px, top, pw, h);
+        cairo_stroke(cr);
+        /* A narrow panel gets its first site's tick only. */
+        double step = s->rows > 1 && pw < 120 ? n : xs;
+        /* Side by side, a panel's right edge is the next one's left: its
+         * ticks end at site N - 1. */
+        double last = s->rows > 1 ? n - 1 : n;
+        double prev_right = -1e9;
+        for (double v = ceil(origin / step) * step - origin; v < last + 1e-9; v += step) {
+            double x = px + (v + 0.5 < n ? v + 0.5 : v) / n * pw;
+            cairo_move_to(cr, x, top + h);
+            cairo_line_to(cr, x, top + h + 2.5);
+            cairo_stroke(cr);
+            jam_figure_format_tick(buf, sizeof buf, v + origin, step);
+            /* Kept on the page: the last label moves in rather than out. */
+            cairo_text_extents_t e;
+            cairo_text_extents(cr, buf, &e);
+            double lx = x + e.x_advance / 2 > page->width - 1 ? page->width - 1 - e.x_advance / 2 : x;
+            if (lx - e.x_advance / 2 < prev_right + 2)
+                continue; /* it would touch the one before */
+            jam_figure_text(cr, lx, top + h + 3.5, buf, 0.5, 0);
+            prev_right = lx + e.x_advance / 2;
+        }
+        if (s->rows > 1) {
+            char name[32];
+            snprintf(name, sizeof name, pw < 24 ? "%zu" : "row %zu", p);
+            jam_figure_text(cr, px + pw / 2, top - 1.5, name, 0.5, 1);
+        }
+    }
+    /* Steps likewise: a late start is counted from its first step. */
+    const uint64_t t0 = s->opt->first_step;
+    const bool t_offset = t0 > 99999;
+    const double t_origin = t_offset ? 0 : (double)t0;
+    for (double v = ceil(t_origin / ts) * ts - t_origin; v < rows - 1 + 1e-9; v += ts) {
+        double y = top + (v + 0.5) / rows * h;
+        cairo_move_to(cr, left, y);
+        cairo_line_to(cr, left - 2.5, y);
+        cairo_stroke(cr);
+        jam_figure_format_tick(buf, sizeof buf, v + t_origin, ts);
+        jam_figure_text(cr, left - 3.5, y, buf, 1, 0.5);
+    }
+}
+
 static enum jam_status fig_end(jam_sink *base)
 {
     struct figure_sink *s = (struct figure_sink *)base;
@@ -486,68 +553,11 @@ static enum jam_status fig_end(jam_sink *base)
         cairo_restore(cr);
     }
 
-    /* The frame, ticks in sites (x) and steps (t, downwards): one panel
-     * for a ring or the line, a road's K rows side by side. */
-    cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, 0.6);
-    char buf[32];
-    double n = (double)s->sites, rows = (double)s->frames;
-    double xs = jam_figure_tick_step(n), ts = jam_figure_tick_step(rows - 1 > 0 ? rows - 1 : 1);
-    xs = xs < 1 ? 1 : xs;
-    ts = ts < 1 ? 1 : ts;
-    /* Sites as they are; far from 0, counted from the first one, which the
-     * label names (ten-digit ticks would run into each other). */
+    draw_ticks(cr, s, &page, left, top, w, h);
     const int64_t first = s->opt->first_site;
     const bool offset = first > 99999 || first < -99999;
-    const double origin = offset ? 0 : (double)first;
-    const struct jam_raster_layout *lay = jam_raster_layout(s->raster);
-    const double pt_per_px = w / (double)lay->width;
-    for (size_t p = 0; p < s->rows; p++) {
-        double px = s->rows == 1 ? left
-                                 : left + (double)(p * (lay->panel_width + JAM_PANEL_GAP)) *
-                                              pt_per_px;
-        double pw = s->rows == 1 ? w : (double)lay->panel_width * pt_per_px;
-        cairo_rectangle(cr, px, top, pw, h);
-        cairo_stroke(cr);
-        /* A narrow panel gets its first site's tick only. */
-        double step = s->rows > 1 && pw < 120 ? n : xs;
-        /* Side by side, a panel's right edge is the next one's left: its
-         * ticks end at site N - 1. */
-        double last = s->rows > 1 ? n - 1 : n;
-        double prev_right = -1e9;
-        for (double v = ceil(origin / step) * step - origin; v < last + 1e-9; v += step) {
-            double x = px + (v + 0.5 < n ? v + 0.5 : v) / n * pw;
-            cairo_move_to(cr, x, top + h);
-            cairo_line_to(cr, x, top + h + 2.5);
-            cairo_stroke(cr);
-            jam_figure_format_tick(buf, sizeof buf, v + origin, step);
-            /* Kept on the page: the last label moves in rather than out. */
-            cairo_text_extents_t e;
-            cairo_text_extents(cr, buf, &e);
-            double lx = x + e.x_advance / 2 > page.width - 1 ? page.width - 1 - e.x_advance / 2 : x;
-            if (lx - e.x_advance / 2 < prev_right + 2)
-                continue; /* it would touch the one before */
-            jam_figure_text(cr, lx, top + h + 3.5, buf, 0.5, 0);
-            prev_right = lx + e.x_advance / 2;
-        }
-        if (s->rows > 1) {
-            char name[32];
-            snprintf(name, sizeof name, pw < 24 ? "%zu" : "row %zu", p);
-            jam_figure_text(cr, px + pw / 2, top - 1.5, name, 0.5, 1);
-        }
-    }
-    /* Steps likewise: a late start is counted from its first step. */
     const uint64_t t0 = s->opt->first_step;
     const bool t_offset = t0 > 99999;
-    const double t_origin = t_offset ? 0 : (double)t0;
-    for (double v = ceil(t_origin / ts) * ts - t_origin; v < rows - 1 + 1e-9; v += ts) {
-        double y = top + (v + 0.5) / rows * h;
-        cairo_move_to(cr, left, y);
-        cairo_line_to(cr, left - 2.5, y);
-        cairo_stroke(cr);
-        jam_figure_format_tick(buf, sizeof buf, v + t_origin, ts);
-        jam_figure_text(cr, left - 3.5, y, buf, 1, 0.5);
-    }
     char xlabel[64] = "site x";
     if (s->rows > 1)
         snprintf(xlabel, sizeof xlabel, "site x, in each row y = 0..%zu", s->rows - 1);

@@ -5,6 +5,9 @@
 
 #include "fonts.h"
 
+/* Held for the process: the toy faces keep what they resolved to. */
+static cairo_font_face_t *held[4];
+
 static void settle(void)
 {
     static const struct {
@@ -16,16 +19,21 @@ static void settle(void)
         { "DejaVu Sans Mono", CAIRO_FONT_WEIGHT_NORMAL },
         { "DejaVu Sans Mono", CAIRO_FONT_WEIGHT_BOLD },
     };
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-    cairo_t *cr = cairo_create(s);
+    /* An image surface's options (its metrics hinted), without making a
+     * surface: cairo numbers its surfaces per process, and an SVG names
+     * its parts by those numbers. */
+    cairo_font_options_t *options = cairo_font_options_create();
+    cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_ON);
+    cairo_matrix_t size, identity;
+    cairo_matrix_init_scale(&size, 10, 10);
+    cairo_matrix_init_identity(&identity);
     for (unsigned i = 0; i < sizeof faces / sizeof *faces; i++) {
-        cairo_text_extents_t ext;
-        cairo_select_font_face(cr, faces[i].family, CAIRO_FONT_SLANT_NORMAL, faces[i].weight);
-        cairo_set_font_size(cr, 10);
-        cairo_text_extents(cr, "x", &ext);
+        held[i] = cairo_toy_font_face_create(faces[i].family, CAIRO_FONT_SLANT_NORMAL,
+                                             faces[i].weight);
+        cairo_scaled_font_t *font = cairo_scaled_font_create(held[i], &size, &identity, options);
+        cairo_scaled_font_destroy(font);
     }
-    cairo_destroy(cr);
-    cairo_surface_destroy(s);
+    cairo_font_options_destroy(options);
 }
 
 void jam_fonts_settle(void)

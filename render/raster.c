@@ -195,75 +195,187 @@ struct raster *jam_raster_create_densities(size_t sites, size_t rows, uint64_t f
     return raster_new(&paper, sites, rows, frames, 0, &area, status, why, why_len);
 }
 
-static struct raster *raster_new(const struct jam_diagram_options *o, size_t sites,
-                                 size_t rows, uint64_t frames, size_t tracers,
-                                 const struct area_size *area, enum jam_status *status,
-                                 char *why, size_t why_len)
+/* The image's layout (size, scale, pixel format, row bytes) for the
+ * diagram, and whether its rows fit in memory; false with *status and
+ * why[] when it cannot be drawn. */
+static bool layout_for(const struct jam_diagram_options *o, size_t sites, size_t rows,
+                       uint64_t frames, size_t tracers, const struct area_size *area,
+                       struct jam_raster_layout *out, enum jam_status *status, char *why,
+                       size_t why_len)
 {
-    struct jam_raster_layout lay = { .palette = jam_palette_of(o->style), .tracers = tracers,
+    *out = (struct jam_raster_layout){ .palette = jam_palette_of(o->style), .tracers = tracers,
                                  .panels = rows ? rows : 1 };
     if (tracers > TRACER_COLOURS) {
         refuse(status, JAM_ERANGE, why, why_len, "at most 8 tracers can be drawn");
-        return NULL;
+        return false;
     }
     /* A road's flow style adds the lane-change colour; tracers follow. */
-    bool lane_colour = lay.panels > 1 && o->style == JAM_STYLE_FLOW;
-    lay.tracer_base = lay.palette->count + (lane_colour ? 1u : 0u);
-    lay.entries = lay.tracer_base + (unsigned)tracers;
+    bool lane_colour = out->panels > 1 && o->style == JAM_STYLE_FLOW;
+    out->tracer_base = out->palette->count + (lane_colour ? 1u : 0u);
+    out->entries = out->tracer_base + (unsigned)tracers;
     if (area) {
-        uint64_t gaps = (lay.panels - 1) * JAM_PANEL_GAP, total;
-        if (__builtin_mul_overflow(area->panel_width, (uint64_t)lay.panels, &total) ||
+        uint64_t gaps = (out->panels - 1) * JAM_PANEL_GAP, total;
+        if (__builtin_mul_overflow(area->panel_width, (uint64_t)out->panels, &total) ||
             total > (UINT64_C(1) << 40) || area->height > (UINT64_C(1) << 40)) {
             refuse(status, JAM_ERANGE, why, why_len, "the array would be too large");
-            return NULL;
+            return false;
         }
-        lay.width = total + gaps;
-        lay.panel_width = area->panel_width;
-        lay.height = area->height;
-        lay.scale = 0;
+        out->width = total + gaps;
+        out->panel_width = area->panel_width;
+        out->height = area->height;
+        out->scale = 0;
     } else {
-        *status = jam_diagram_geometry(o, sites, lay.panels, frames, &lay.width,
-                                       &lay.panel_width, &lay.height, &lay.scale, why,
+        *status = jam_diagram_geometry(o, sites, out->panels, frames, &out->width,
+                                       &out->panel_width, &out->height, &out->scale, why,
                                        why_len);
         if (*status != JAM_OK)
-            return NULL;
+            return false;
     }
-    lay.grid = lay.scale >= 4 && o->grid;
+    out->grid = out->scale >= 4 && o->grid;
     if (area) {
-        lay.format = RASTER_DENSITY;
-    } else if (lay.scale == 0) {
-        lay.format = lay.palette->grey && !tracers ? RASTER_GREY8 : RASTER_RGB8;
+        out->format = RASTER_DENSITY;
+    } else if (out->scale == 0) {
+        out->format = out->palette->grey && !tracers ? RASTER_GREY8 : RASTER_RGB8;
     } else if (o->style == JAM_STYLE_DENSITY) {
-        lay.format = tracers ? RASTER_RGB8 : RASTER_GREY8;
-    } else if (lay.palette->grey && !lay.grid && !tracers && lay.panels == 1) {
-        lay.format = RASTER_GREY1;
+        out->format = tracers ? RASTER_RGB8 : RASTER_GREY8;
+    } else if (out->palette->grey && !out->grid && !tracers && out->panels == 1) {
+        out->format = RASTER_GREY1;
     } else {
-        lay.format = RASTER_INDEXED;
+        out->format = RASTER_INDEXED;
     }
-    lay.bit_depth = lay.format == RASTER_GREY1 ? 1
-                    : lay.format == RASTER_INDEXED ? (lay.entries <= 2 ? 1
-                                                      : lay.entries <= 4 ? 2 : 4)
-                    : lay.format == RASTER_DENSITY ? 64 : 8;
-    uint64_t bits = lay.width * lay.bit_depth * (lay.format == RASTER_RGB8 ? 3 : 1);
-    lay.row_bytes = (size_t)((bits + 7) / 8);
+    out->bit_depth = out->format == RASTER_GREY1 ? 1
+                    : out->format == RASTER_INDEXED ? (out->entries <= 2 ? 1
+                                                      : out->entries <= 4 ? 2 : 4)
+                    : out->format == RASTER_DENSITY ? 64 : 8;
+    uint64_t bits = out->width * out->bit_depth * (out->format == RASTER_RGB8 ? 3 : 1);
+    out->row_bytes = (size_t)((bits + 7) / 8);
     /* What the rows below take, before any of it is allocated: the row
      * buffers, a byte a pixel, and the cells (cell mode) or the exact
      * accumulators (area mode); at most half the machine's memory. */
     uint64_t need = (bits + 7) / 8 * (1 + (o->grid ? 1 : 0) + (tracers ? 1 : 0)) +
-                    lay.width * (1 + (tracers ? 1 : 0)) +
-                    (lay.scale ? (uint64_t)sites * lay.panels * (o->style == JAM_STYLE_DENSITY ? 2 : 1)
-                               : lay.width * (sizeof(struct column) + 4 * sizeof(uint64_t)));
+                    out->width * (1 + (tracers ? 1 : 0)) +
+                    (out->scale ? (uint64_t)sites * out->panels * (o->style == JAM_STYLE_DENSITY ? 2 : 1)
+                               : out->width * (sizeof(struct column) + 4 * sizeof(uint64_t)));
     long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
     uint64_t half = pages > 0 && page > 0 ? (uint64_t)pages * (uint64_t)page / 2 : UINT64_MAX;
     if (need > half) {
         *status = JAM_ENOMEM;
         snprintf(why, why_len, "a %llu x %llu-pixel image needs %llu MiB for its rows, more "
                  "than half this machine's %llu MiB; use --width/--height or a smaller "
-                 "--scale", (unsigned long long)lay.width, (unsigned long long)lay.height,
+                 "--scale", (unsigned long long)out->width, (unsigned long long)out->height,
                  (unsigned long long)(need >> 20), (unsigned long long)(half >> 19));
-        return NULL;
+        return false;
     }
 
+    return true;
+}
+
+/* Cell mode: the panels' cells, the density style's windows, the grid
+ * row. */
+static bool alloc_cells(struct raster *r, const struct jam_diagram_options *o)
+{
+    const struct jam_raster_layout lay = r->lay;
+    const size_t sites = r->sites;
+    bool ok = true;
+    r->cell = calloc(sites * lay.panels, 1);
+    bool density = o->style == JAM_STYLE_DENSITY;
+    size_t span = 2 * (size_t)o->window + 1;
+    r->occ = density ? calloc(sites, 1) : NULL;
+    r->grey = density ? calloc(span + 1, 1) : NULL;
+    for (size_t c = 0; r->grey && c <= span; c++)
+        r->grey[c] = (uint8_t)((255 * (span - c) * 2 + span) / (2 * span));
+    r->grid_row = lay.grid ? calloc(lay.row_bytes + 8, 1) : NULL;
+    ok = ok && r->cell && (!density || (r->occ && r->grey)) &&
+         (!lay.grid || r->grid_row);
+    if (ok && lay.grid) {
+        memset(r->px, (int)lay.palette->grid, (size_t)lay.width);
+        pack(r, r->grid_row);
+    }
+    return ok;
+}
+
+/* Area mode: each pixel column's cells and weights, the exact
+ * accumulators, and the counters by word or in bit planes. */
+static bool alloc_area(struct raster *r, const struct jam_diagram_options *o,
+                       enum jam_status *status, char *why, size_t why_len)
+{
+    const struct jam_raster_layout lay = r->lay;
+    const size_t sites = r->sites;
+    const uint64_t frames = r->frames;
+    bool ok = true;
+    uint64_t g = gcd(sites, lay.panel_width), gh = gcd(frames, lay.height);
+    r->cell_u = lay.panel_width / g;
+    r->pix_u = sites / g;
+    r->row_u = lay.height / gh;
+    r->pixh_u = frames / gh;
+    uint64_t total;
+    if (__builtin_mul_overflow(r->pix_u, r->pixh_u, &total) || total >> 54) {
+        refuse(status, JAM_ERANGE, why, why_len,
+               "the diagram's size and the image's have too few common "
+               "factors to average exactly; choose --width/--height that "
+               "divide N and T+1");
+        return false;
+    }
+    size_t w = (size_t)lay.width;
+    r->cols = calloc(w, sizeof *r->cols);
+    for (size_t i = 0; r->cols && i < (size_t)lay.panel_width; i++) {
+        uint64_t lo = i * r->pix_u, hi = lo + r->pix_u;
+        struct column *c = &r->cols[i];
+        c->first = lo / r->cell_u;
+        c->last = (hi - 1) / r->cell_u;
+        c->w_first = c->first == c->last ? r->pix_u
+                                         : (c->first + 1) * r->cell_u - lo;
+        c->w_last = hi - c->last * r->cell_u;
+    }
+    r->h_mov = calloc(w, sizeof *r->h_mov);
+    r->h_blk = calloc(w, sizeof *r->h_blk);
+    r->a_mov = calloc(w, sizeof *r->a_mov);
+    r->a_blk = calloc(w, sizeof *r->a_blk);
+    r->blocked = calloc(r->stride, sizeof *r->blocked);
+    ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
+    /* Columns of a word or more, in styles that draw moving and
+     * blocked particles alike, are counted a word at a time (measured,
+     * 2 x 10^5 frames into 2000 columns: 256000 sites 0.36 s against
+     * 1.7 s summing each frame over the columns, 128000 sites 0.13 s
+     * against 0.51 s in planes); other columns from two frames a pixel
+     * row in bit planes, where the image has at least as many columns
+     * as the ring has words. */
+    uint64_t most = r->pixh_u / r->row_u + 1; /* frames wholly in one pixel row */
+    const struct style_palette *pal = lay.palette;
+    bool alike = pal->entry[CELL_MOVING] == pal->entry[CELL_BLOCKED] ||
+                 o->style == JAM_STYLE_DENSITY;
+    bool words = r->vp && alike && most >= 2 && sites % lay.panel_width == 0 &&
+                 r->pix_u >= 64 && r->cell_u == 1;
+    if (ok && !words && most >= 3 && lay.panel_width >= r->stride) {
+        r->planes = 64 - (unsigned)__builtin_clzll(most);
+        r->plane = calloc(2 * lay.panels * r->planes * r->stride, sizeof *r->plane);
+        r->h_plane = calloc(w, sizeof *r->h_plane);
+        ok = r->plane && r->h_plane;
+    }
+    if (ok && words) {
+        r->words = true;
+        r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
+        r->cut = calloc(r->stride, 1);
+        ok = r->wcount && r->cut;
+        for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
+            uint64_t site = j * r->pix_u;
+            if (site & 63) {
+                r->cut[site >> 6] = (uint8_t)(site & 63);
+                r->cuts = true;
+            }
+        }
+    }
+    return ok;
+}
+
+static struct raster *raster_new(const struct jam_diagram_options *o, size_t sites,
+                                 size_t rows, uint64_t frames, size_t tracers,
+                                 const struct area_size *area, enum jam_status *status,
+                                 char *why, size_t why_len)
+{
+    struct jam_raster_layout lay;
+    if (!layout_for(o, sites, rows, frames, tracers, area, &lay, status, why, why_len))
+        return NULL;
     struct raster *r = calloc(1, sizeof *r);
     if (!r) {
         refuse(status, JAM_ENOMEM, why, why_len, "out of memory");
@@ -285,85 +397,13 @@ static struct raster *raster_new(const struct jam_diagram_options *o, size_t sit
     r->mark = tracers ? calloc(lay.width + 8, 1) : NULL;
     r->scratch = tracers ? calloc(lay.row_bytes + 8, 1) : NULL;
     bool ok = r->row && r->px && (!tracers || (r->mark && r->scratch));
-    if (lay.scale) {
-        r->cell = calloc(sites * lay.panels, 1);
-        bool density = o->style == JAM_STYLE_DENSITY;
-        size_t span = 2 * (size_t)o->window + 1;
-        r->occ = density ? calloc(sites, 1) : NULL;
-        r->grey = density ? calloc(span + 1, 1) : NULL;
-        for (size_t c = 0; r->grey && c <= span; c++)
-            r->grey[c] = (uint8_t)((255 * (span - c) * 2 + span) / (2 * span));
-        r->grid_row = lay.grid ? calloc(lay.row_bytes + 8, 1) : NULL;
-        ok = ok && r->cell && (!density || (r->occ && r->grey)) &&
-             (!lay.grid || r->grid_row);
-        if (ok && lay.grid) {
-            memset(r->px, (int)lay.palette->grid, (size_t)lay.width);
-            pack(r, r->grid_row);
-        }
-    } else {
-        uint64_t g = gcd(sites, lay.panel_width), gh = gcd(frames, lay.height);
-        r->cell_u = lay.panel_width / g;
-        r->pix_u = sites / g;
-        r->row_u = lay.height / gh;
-        r->pixh_u = frames / gh;
-        uint64_t total;
-        if (__builtin_mul_overflow(r->pix_u, r->pixh_u, &total) || total >> 54) {
-            jam_raster_destroy(r);
-            refuse(status, JAM_ERANGE, why, why_len,
-                   "the diagram's size and the image's have too few common "
-                   "factors to average exactly; choose --width/--height that "
-                   "divide N and T+1");
-            return NULL;
-        }
-        size_t w = (size_t)lay.width;
-        r->cols = calloc(w, sizeof *r->cols);
-        for (size_t i = 0; r->cols && i < (size_t)lay.panel_width; i++) {
-            uint64_t lo = i * r->pix_u, hi = lo + r->pix_u;
-            struct column *c = &r->cols[i];
-            c->first = lo / r->cell_u;
-            c->last = (hi - 1) / r->cell_u;
-            c->w_first = c->first == c->last ? r->pix_u
-                                             : (c->first + 1) * r->cell_u - lo;
-            c->w_last = hi - c->last * r->cell_u;
-        }
-        r->h_mov = calloc(w, sizeof *r->h_mov);
-        r->h_blk = calloc(w, sizeof *r->h_blk);
-        r->a_mov = calloc(w, sizeof *r->a_mov);
-        r->a_blk = calloc(w, sizeof *r->a_blk);
-        r->blocked = calloc(r->stride, sizeof *r->blocked);
-        ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
-        /* Columns of a word or more, in styles that draw moving and
-         * blocked particles alike, are counted a word at a time (measured,
-         * 2 x 10^5 frames into 2000 columns: 256000 sites 0.36 s against
-         * 1.7 s summing each frame over the columns, 128000 sites 0.13 s
-         * against 0.51 s in planes); other columns from two frames a pixel
-         * row in bit planes, where the image has at least as many columns
-         * as the ring has words. */
-        uint64_t most = r->pixh_u / r->row_u + 1; /* frames wholly in one pixel row */
-        const struct style_palette *pal = lay.palette;
-        bool alike = pal->entry[CELL_MOVING] == pal->entry[CELL_BLOCKED] ||
-                     o->style == JAM_STYLE_DENSITY;
-        bool words = r->vp && alike && most >= 2 && sites % lay.panel_width == 0 &&
-                     r->pix_u >= 64 && r->cell_u == 1;
-        if (ok && !words && most >= 3 && lay.panel_width >= r->stride) {
-            r->planes = 64 - (unsigned)__builtin_clzll(most);
-            r->plane = calloc(2 * lay.panels * r->planes * r->stride, sizeof *r->plane);
-            r->h_plane = calloc(w, sizeof *r->h_plane);
-            ok = r->plane && r->h_plane;
-        }
-        if (ok && words) {
-            r->words = true;
-            r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
-            r->cut = calloc(r->stride, 1);
-            ok = r->wcount && r->cut;
-            for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
-                uint64_t site = j * r->pix_u;
-                if (site & 63) {
-                    r->cut[site >> 6] = (uint8_t)(site & 63);
-                    r->cuts = true;
-                }
-            }
-        }
+    enum jam_status too_fine = JAM_OK; /* area mode's refusal, said in why[] */
+    if (ok)
+        ok = lay.scale ? alloc_cells(r, o) : alloc_area(r, o, &too_fine, why, why_len);
+    if (too_fine != JAM_OK) {
+        *status = too_fine;
+        jam_raster_destroy(r);
+        return NULL;
     }
     if (!ok) {
         jam_raster_destroy(r);

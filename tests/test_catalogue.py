@@ -165,6 +165,11 @@ row('png-under-side', ['diagram', '--init', P, '-N', '2147483647', '--scale', '1
 row('png-libpng-user-limit', ['diagram', '--init', P, '-N', '1000001', '--scale', '1', '-o',
                               'd.png'], 0, leaves=['d.png'],
     check=lambda: png_size('d.png') == (1000001, 1))
+# Averaging exactly needs a cell-pixel ratio with few enough factors: a
+# prime ring into one column fewer, over 2^40 frames, is refused at once.
+row('area-too-few-factors', ['diagram', '--init', 'random:m=1000,seed=1', '-N', '1000003',
+                             '--steps', '1099511627775', '--width', '1000002', '--height', '3',
+                             '-o', 'd.png'], 1, r"too few common factors to average exactly")
 row('gif-over-side', ['animate', '--init', '0101', '--size', '65536x100', '-o', 'a.gif'], 2,
     r"--size: '65536' is too large \(at most 8192\)")
 row('gif-under-side', ['animate', '--init', '0101', '--size', '8192x48', '-o', 'a.gif'], 0,

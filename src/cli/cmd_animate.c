@@ -135,6 +135,92 @@ static int animate(struct cli_run *run, const struct jam_anim_options *ao,
     return rc;
 }
 
+/* An animation option into the options, the rate or the hold: CLI_OK,
+ * a usage error (said), or -1 when `opt` is not one of them. */
+static int anim_option(int opt, const char *arg, struct jam_anim_options *ao, uint64_t *fps,
+                       double *hold)
+{
+    uint64_t v;
+    int rc;
+    switch (opt) {
+    case OPT_SIZE: {
+        uint64_t w, h;
+        char why[256];
+        if (jam_parse_size(arg, strlen(arg), FRAME_SIDE_MAX, &w, &h, why,
+                           sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, "--size", "%s", why);
+        if (w < 64 || h < 48)
+            return cli_fail(CLI_USAGE, "--size", "at least 64x48 pixels");
+        ao->width = (unsigned)w;
+        ao->height = (unsigned)h;
+        return CLI_OK;
+    }
+    case OPT_FPS:
+        if ((rc = cli_parse_u64("--fps", arg, 100, fps)))
+            return rc;
+        if (*fps == 0)
+            return cli_fail(CLI_USAGE, "--fps", "at least 1 frame per second");
+        return CLI_OK;
+    case OPT_SUBSTEPS:
+        if ((rc = cli_parse_u64("--substeps", arg, 100, &v)))
+            return rc;
+        if (v == 0)
+            return cli_fail(CLI_USAGE, "--substeps", "at least 1");
+        ao->substeps = (unsigned)v;
+        return CLI_OK;
+    case OPT_VIEW:
+        if (strcmp(arg, "strip") != 0 && strcmp(arg, "ring") != 0)
+            return cli_fail(CLI_USAGE, "--view", "unknown view '%s' (expected strip or "
+                            "ring)", arg);
+        ao->ring_view = strcmp(arg, "ring") == 0;
+        return CLI_OK;
+    case OPT_GL:
+        if (strcmp(arg, "osmesa") == 0)
+            ao->backend = JAM_GL_OSMESA;
+        else if (strcmp(arg, "egl") == 0)
+            ao->backend = JAM_GL_EGL;
+        else
+            return cli_fail(CLI_USAGE, "--gl", "unknown backend '%s' (expected osmesa or "
+                            "egl)", arg);
+#if !JAM_HAS_EGL
+        if (ao->backend == JAM_GL_EGL)
+            return cli_fail(CLI_USAGE, "--gl", "this jamscope was built without EGL");
+#endif
+        return CLI_OK;
+    case OPT_LINES:
+        if ((rc = cli_parse_u64("--lines", arg, 64, &v)))
+            return rc;
+        if (v == 0)
+            return cli_fail(CLI_USAGE, "--lines", "at least 1");
+        ao->lines = (unsigned)v;
+        return CLI_OK;
+    case OPT_SPAN:
+        if ((rc = cli_parse_u64("--span", arg, UINT64_MAX, &ao->span)))
+            return rc;
+        if (ao->span == 0)
+            return cli_fail(CLI_USAGE, "--span", "at least 1 site");
+        return CLI_OK;
+    case OPT_FOLLOW:
+        if (strcmp(arg, "jam") == 0)
+            ao->follow = JAM_FOLLOW_JAM;
+        else if (strcmp(arg, "tracer") == 0)
+            ao->follow = JAM_FOLLOW_TRACER;
+        else
+            return cli_fail(CLI_USAGE, "--follow", "unknown '%s' (expected jam or tracer)",
+                            arg);
+        return CLI_OK;
+    case OPT_HOLD: {
+        char *stop;
+        *hold = strtod(arg, &stop);
+        if (stop == arg || *stop || !(*hold >= 0 && *hold <= 600))
+            return cli_fail(CLI_USAGE, "--hold", "expected seconds from 0 to 600, not '%s'",
+                            arg);
+        return CLI_OK;
+    }
+    }
+    return -1;
+}
+
 int cmd_animate(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -155,7 +241,7 @@ int cmd_animate(int argc, char **argv)
     struct cli_run run;
     cli_run_defaults(&run);
     struct jam_anim_options ao = { .width = 960, .height = 540, .substeps = 4 };
-    uint64_t fps = 25, v;
+    uint64_t fps = 25;
     double hold = 0;
     int opt, rc;
     opterr = 0;
@@ -167,85 +253,16 @@ int cmd_animate(int argc, char **argv)
         case '?':
         case ':':
             return cli_bad_option("animate", opt, argv);
-        case OPT_SIZE: {
-            uint64_t w, h;
-            char why[256];
-            if (jam_parse_size(optarg, strlen(optarg), FRAME_SIDE_MAX, &w, &h, why,
-                               sizeof why) != JAM_OK)
-                return cli_fail(CLI_USAGE, "--size", "%s", why);
-            if (w < 64 || h < 48)
-                return cli_fail(CLI_USAGE, "--size", "at least 64x48 pixels");
-            ao.width = (unsigned)w;
-            ao.height = (unsigned)h;
-            break;
-        }
-        case OPT_FPS:
-            if ((rc = cli_parse_u64("--fps", optarg, 100, &fps)))
-                return rc;
-            if (fps == 0)
-                return cli_fail(CLI_USAGE, "--fps", "at least 1 frame per second");
-            break;
-        case OPT_SUBSTEPS:
-            if ((rc = cli_parse_u64("--substeps", optarg, 100, &v)))
-                return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--substeps", "at least 1");
-            ao.substeps = (unsigned)v;
-            break;
-        case OPT_VIEW:
-            if (strcmp(optarg, "strip") != 0 && strcmp(optarg, "ring") != 0)
-                return cli_fail(CLI_USAGE, "--view", "unknown view '%s' (expected strip or "
-                                "ring)", optarg);
-            ao.ring_view = strcmp(optarg, "ring") == 0;
-            break;
-        case OPT_GL:
-            if (strcmp(optarg, "osmesa") == 0)
-                ao.backend = JAM_GL_OSMESA;
-            else if (strcmp(optarg, "egl") == 0)
-                ao.backend = JAM_GL_EGL;
-            else
-                return cli_fail(CLI_USAGE, "--gl", "unknown backend '%s' (expected osmesa or "
-                                "egl)", optarg);
-#if !JAM_HAS_EGL
-            if (ao.backend == JAM_GL_EGL)
-                return cli_fail(CLI_USAGE, "--gl", "this jamscope was built without EGL");
-#endif
-            break;
         case OPT_THREADS_A:
             if ((rc = cli_parse_stream_threads(optarg, &run.threads)))
                 return rc;
             break;
-        case OPT_LINES:
-            if ((rc = cli_parse_u64("--lines", optarg, 64, &v)))
-                return rc;
-            if (v == 0)
-                return cli_fail(CLI_USAGE, "--lines", "at least 1");
-            ao.lines = (unsigned)v;
-            break;
-        case OPT_SPAN:
-            if ((rc = cli_parse_u64("--span", optarg, UINT64_MAX, &ao.span)))
-                return rc;
-            if (ao.span == 0)
-                return cli_fail(CLI_USAGE, "--span", "at least 1 site");
-            break;
-        case OPT_FOLLOW:
-            if (strcmp(optarg, "jam") == 0)
-                ao.follow = JAM_FOLLOW_JAM;
-            else if (strcmp(optarg, "tracer") == 0)
-                ao.follow = JAM_FOLLOW_TRACER;
-            else
-                return cli_fail(CLI_USAGE, "--follow", "unknown '%s' (expected jam or tracer)",
-                                optarg);
-            break;
-        case OPT_HOLD: {
-            char *stop;
-            hold = strtod(optarg, &stop);
-            if (stop == optarg || *stop || !(hold >= 0 && hold <= 600))
-                return cli_fail(CLI_USAGE, "--hold", "expected seconds from 0 to 600, not '%s'",
-                                optarg);
-            break;
-        }
         default:
+            if ((rc = anim_option(opt, optarg, &ao, &fps, &hold)) >= 0) {
+                if (rc != CLI_OK)
+                    return rc;
+                break;
+            }
             rc = cli_run_option(&run, opt, optarg);
             if (rc != CLI_OK)
                 return rc == 1 ? cli_bad_option("animate", '?', argv) : rc;

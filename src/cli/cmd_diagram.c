@@ -167,6 +167,26 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
 #endif
 }
 
+/* --contrast none|auto|LO:HI. */
+static int parse_contrast(const char *arg, struct jam_diagram_options *dopt, bool *automatic)
+{
+    *automatic = strcmp(arg, "auto") == 0;
+    if (*automatic)
+        return CLI_OK;
+    if (strcmp(arg, "none") == 0) {
+        dopt->contrast_lo = dopt->contrast_hi = 0;
+        return CLI_OK;
+    }
+    char *mid, *end;
+    double lo = strtod(arg, &mid), hi = *mid == ':' ? strtod(mid + 1, &end) : -1;
+    if (*mid != ':' || *end || !(lo >= 0 && lo < hi && hi <= 1))
+        return cli_fail(CLI_USAGE, "--contrast", "expected none, auto or LO:HI with "
+                        "0 <= LO < HI <= 1, not '%s'", arg);
+    dopt->contrast_lo = lo;
+    dopt->contrast_hi = hi;
+    return CLI_OK;
+}
+
 int cmd_diagram(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -253,21 +273,8 @@ int cmd_diagram(int argc, char **argv)
                 return rc;
             break;
         case OPT_CONTRAST:
-            if (strcmp(optarg, "none") == 0) {
-                contrast_auto = false;
-                dopt.contrast_lo = dopt.contrast_hi = 0;
-            } else if (strcmp(optarg, "auto") == 0) {
-                contrast_auto = true;
-            } else {
-                char *mid, *end;
-                double lo = strtod(optarg, &mid), hi = *mid == ':' ? strtod(mid + 1, &end) : -1;
-                if (*mid != ':' || *end || !(lo >= 0 && lo < hi && hi <= 1))
-                    return cli_fail(CLI_USAGE, "--contrast", "expected none, auto or LO:HI with "
-                                    "0 <= LO < HI <= 1, not '%s'", optarg);
-                contrast_auto = false;
-                dopt.contrast_lo = lo;
-                dopt.contrast_hi = hi;
-            }
+            if ((rc = parse_contrast(optarg, &dopt, &contrast_auto)) != CLI_OK)
+                return rc;
             break;
         default:
             if ((rc = cli_figure_option(opt, optarg, &style)) >= 0) {

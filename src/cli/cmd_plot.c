@@ -244,6 +244,64 @@ done:
 
 #endif
 
+/* --density R: the variational plot's, strictly between 0 and 1. */
+static int parse_density(const char *arg, double *rho)
+{
+    char why[256];
+    if (jam_parse_density(arg, strlen(arg), 0, rho, why, sizeof why) != JAM_OK)
+        return cli_fail(CLI_USAGE, "--density", "%s", why);
+    if (!(*rho > 0 && *rho < 1))
+        return cli_fail(CLI_USAGE, "--density", "'%s': the plot needs a density strictly "
+                        "between 0 and 1", arg);
+    return CLI_OK;
+}
+
+/* --p P[,P...] (a series each) or --p0 P0 into the figure's config. */
+static int parse_ps(bool p, const char *text, struct jam_figure_config *cfg)
+{
+    char why[256];
+    const char *what = p ? "--p" : "--p0";
+    const size_t most = p ? JAM_FIGURE_PS : 1;
+    size_t count = 0;
+    for (const char *q = text;; count++) {
+        size_t len = strcspn(q, ",");
+        if (count == most)
+            return cli_fail(CLI_USAGE, what, "at most %zu values", most);
+        double *to = p ? &cfg->ps[count] : &cfg->nasch.p0;
+        if (jam_parse_density(q, len, (size_t)(q - text), to, why, sizeof why) != JAM_OK)
+            return cli_fail(CLI_USAGE, what, "%s", why);
+        if (!q[len])
+            break;
+        q += len + 1;
+    }
+    if (p)
+        cfg->p_count = count + 1;
+    else
+        cfg->nasch.slow_to_start = true;
+    return CLI_OK;
+}
+
+#if JAM_HAS_CAIRO
+/* The figure drawn into its output. */
+static int write_figure(jam_figure *fig, const struct jam_figure_style *style,
+                        const char *output, enum cli_format file_format)
+{
+    struct cli_output out;
+    int rc = cli_output_open(&out, output);
+    if (rc != CLI_OK)
+        return rc;
+    char why[200];
+    struct jam_plot *plot = jam_figure_plot(fig);
+    plot->style = style;
+    enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
+    bool ok = jam_plot_write(plot, format, out.fp, why, sizeof why) == JAM_OK;
+    if (!ok)
+        cli_fail(CLI_FAILED, output, "%s", why);
+    rc = cli_output_close(&out, ok);
+    return ok ? rc : CLI_FAILED;
+}
+#endif
+
 int cmd_plot(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -268,7 +326,6 @@ int cmd_plot(int argc, char **argv)
     uint64_t n = 0, v;
     struct jam_figure_config cfg;
     jam_figure_config_defaults(&cfg);
-    struct jam_nasch_params *np = &cfg.nasch;
     unsigned random_given = 0;
     unsigned threads = 0;
     const char *output = NULL, *format_name = NULL;
@@ -286,35 +343,16 @@ int cmd_plot(int argc, char **argv)
             cfg.random = strcmp(optarg, "nasch") == 0;
             break;
         case OPT_VMAX_P:
-            if ((rc = cli_parse_vmax(optarg, &np->vmax)))
+            if ((rc = cli_parse_vmax(optarg, &cfg.nasch.vmax)))
                 return rc;
             random_given |= 1;
             break;
         case OPT_P_P:
-        case OPT_P0_P: {
-            char why[256];
-            const char *what = opt == OPT_P_P ? "--p" : "--p0";
-            size_t count = 0;
-            for (const char *q = optarg;; count++) {
-                size_t len = strcspn(q, ",");
-                if (count == (opt == OPT_P_P ? JAM_FIGURE_PS : 1))
-                    return cli_fail(CLI_USAGE, what, "at most %d values",
-                                    opt == OPT_P_P ? JAM_FIGURE_PS : 1);
-                double *to = opt == OPT_P_P ? &cfg.ps[count] : &np->p0;
-                if (jam_parse_density(q, len, (size_t)(q - optarg), to, why, sizeof why) !=
-                    JAM_OK)
-                    return cli_fail(CLI_USAGE, what, "%s", why);
-                if (!q[len])
-                    break;
-                q += len + 1;
-            }
-            if (opt == OPT_P_P)
-                cfg.p_count = count + 1;
-            else
-                np->slow_to_start = true;
+        case OPT_P0_P:
+            if ((rc = parse_ps(opt == OPT_P_P, optarg, &cfg)) != CLI_OK)
+                return rc;
             random_given |= opt == OPT_P_P ? 2 : 4;
             break;
-        }
         case 'T':
             if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &cfg.steps)))
                 return rc;
@@ -337,16 +375,10 @@ int cmd_plot(int argc, char **argv)
             if (!cfg.seeds)
                 return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
             break;
-        case OPT_DENSITY_P: {
-            char why[256];
-            if (jam_parse_density(optarg, strlen(optarg), 0, &cfg.rho, why, sizeof why) !=
-                JAM_OK)
-                return cli_fail(CLI_USAGE, "--density", "%s", why);
-            if (!(cfg.rho > 0 && cfg.rho < 1))
-                return cli_fail(CLI_USAGE, "--density", "'%s': the plot needs a density "
-                                "strictly between 0 and 1", optarg);
+        case OPT_DENSITY_P:
+            if ((rc = parse_density(optarg, &cfg.rho)) != CLI_OK)
+                return rc;
             break;
-        }
         case OPT_THREADS_P:
             if ((rc = cli_parse_u64("--threads", optarg, 1024, &v)))
                 return rc;
@@ -414,19 +446,8 @@ int cmd_plot(int argc, char **argv)
                           : cli_fail(st == JAM_EINVAL ? CLI_USAGE : CLI_FAILED, "plot", "%s",
                                      why);
     }
-    struct cli_output out;
-    if (rc == CLI_OK && (rc = cli_output_open(&out, output)) == CLI_OK) {
-        char why[200];
-        struct jam_plot *plot = jam_figure_plot(fig);
-        plot->style = &style;
-        enum jam_figure_format format = (enum jam_figure_format)cli_figure_format(file_format);
-        bool ok = jam_plot_write(plot, format, out.fp, why, sizeof why) == JAM_OK;
-        if (!ok)
-            cli_fail(CLI_FAILED, output, "%s", why);
-        rc = cli_output_close(&out, ok);
-        if (!ok)
-            rc = CLI_FAILED;
-    }
+    if (rc == CLI_OK)
+        rc = write_figure(fig, &style, output, file_format);
     jam_figure_destroy(fig);
     return rc;
 #endif
