@@ -3,6 +3,8 @@
  * per-particle moves, moving masks and the paper's predicted velocities,
  * each read from the model's entry.
  */
+#include <pthread.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "rule.h"
@@ -37,6 +39,59 @@ enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule)
         }
     }
     return JAM_EINVAL;
+}
+
+/* The models by name: the rules' entries, then what is not one rule. */
+static const struct {
+    const char *name; /* NULL: the rule's own */
+    struct jam_model_entry entry;
+} models[JAM_MODEL_KINDS] = {
+    [JAM_MODEL_SLOW] = { NULL, { .has_rule = true, .rule = JAM_RULE_SLOW } },
+    [JAM_MODEL_SPEEDY] = { NULL, { .has_rule = true, .rule = JAM_RULE_SPEEDY } },
+    [JAM_MODEL_ROAD2D] = { "road2d", { .road = true } },
+    [JAM_MODEL_NASCH] = { "nasch", { .random = true } },
+};
+
+const struct jam_model_entry *jam_model_entry_of(enum jam_model_kind kind)
+{
+    return (unsigned)kind < JAM_MODEL_KINDS ? &models[kind].entry : NULL;
+}
+
+const char *jam_model_kind_name(enum jam_model_kind kind)
+{
+    if ((unsigned)kind >= JAM_MODEL_KINDS)
+        return NULL;
+    return models[kind].name ? models[kind].name : jam_rule_name(models[kind].entry.rule);
+}
+
+enum jam_status jam_model_kind_from_name(const char *name, enum jam_model_kind *kind)
+{
+    for (unsigned i = 0; name && i < JAM_MODEL_KINDS; i++)
+        if (strcmp(name, jam_model_kind_name((enum jam_model_kind)i)) == 0) {
+            *kind = (enum jam_model_kind)i;
+            return JAM_OK;
+        }
+    return JAM_EINVAL;
+}
+
+static char kind_list[128];
+
+static void make_kind_list(void)
+{
+    size_t at = 0;
+    for (unsigned i = 0; i < JAM_MODEL_KINDS; i++) {
+        const char *sep = i == 0 ? "" : i + 1 == JAM_MODEL_KINDS ? " or " : ", ";
+        int n = snprintf(kind_list + at, sizeof kind_list - at, "%s%s", sep,
+                         jam_model_kind_name((enum jam_model_kind)i));
+        at += n > 0 && (size_t)n < sizeof kind_list - at ? (size_t)n : 0;
+    }
+}
+
+const char *jam_model_kind_list(void)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, make_kind_list);
+    return kind_list;
 }
 
 void jam_model_step(const struct jam_model *model, const jam_ring *src,

@@ -64,7 +64,8 @@ struct jam_sim {
 
 void jam_sim_config_init(struct jam_sim_config *cfg)
 {
-    *cfg = (struct jam_sim_config){ .model = "slow", .lattice = "ring", .k = 1 };
+    *cfg = (struct jam_sim_config){ .model = jam_model_kind_name(JAM_MODEL_SLOW),
+                                    .lattice = "ring", .k = 1 };
     jam_nasch_params_init(&cfg->nasch);
     cfg->rows = JAM_ROWS_CLOSED;
     cfg->lane_change = JAM_LANE_LEFT_FIRST;
@@ -149,7 +150,9 @@ static uint64_t line_reach(const struct jam_sim_config *cfg)
 
 static bool is_random(const struct jam_sim_config *cfg)
 {
-    return cfg->model && strcmp(cfg->model, "nasch") == 0;
+    enum jam_model_kind kind;
+    return jam_model_kind_from_name(cfg->model, &kind) == JAM_OK &&
+           jam_model_entry_of(kind)->random;
 }
 
 /* The random model's line: a ring buffer round the window reaching V
@@ -349,13 +352,15 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
         return fail(err, "init", JAM_EINVAL, "an initial configuration is required");
     if (cfg->tracers > JAM_SIM_TRACERS)
         return fail(err, "tracers", JAM_ERANGE, "at most %d tracers", JAM_SIM_TRACERS);
-    const char *model = cfg->model ? cfg->model : "slow";
+    const char *model = cfg->model ? cfg->model : jam_model_kind_name(JAM_MODEL_SLOW);
     const char *lattice = cfg->lattice ? cfg->lattice : "ring";
-    bool road = strcmp(model, "road2d") == 0, random = is_random(cfg);
-    enum jam_rule rule = JAM_RULE_SLOW;
-    if (!road && !random && jam_rule_from_name(model, &rule) != JAM_OK)
-        return fail(err, "model", JAM_EINVAL, "unknown model '%s' (expected slow, speedy, "
-                    "road2d or nasch)", model);
+    enum jam_model_kind kind;
+    if (jam_model_kind_from_name(model, &kind) != JAM_OK)
+        return fail(err, "model", JAM_EINVAL, "unknown model '%s' (expected %s)", model,
+                    jam_model_kind_list());
+    const struct jam_model_entry *entry = jam_model_entry_of(kind);
+    bool road = entry->road, random = entry->random;
+    enum jam_rule rule = entry->has_rule ? entry->rule : JAM_RULE_SLOW;
     if (random) {
         char why[200];
         enum jam_status bad = jam_nasch_check(&cfg->nasch, why, sizeof why);
@@ -477,8 +482,8 @@ size_t jam_sim_rows(const jam_sim *sim)
 
 const char *jam_sim_model_name(const jam_sim *sim)
 {
-    return sim->lattice == LATTICE_ROAD ? "road2d"
-           : sim->nasch                 ? "nasch"
+    return sim->lattice == LATTICE_ROAD ? jam_model_kind_name(JAM_MODEL_ROAD2D)
+           : sim->nasch                 ? jam_model_kind_name(JAM_MODEL_NASCH)
                                         : jam_rule_name(sim->model.rule);
 }
 

@@ -72,7 +72,7 @@ enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t 
              (unsigned long long)seed);
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
-    cfg.model = "road2d";
+    cfg.model = jam_model_kind_name(JAM_MODEL_ROAD2D);
     cfg.n = n;
     cfg.k = k;
     cfg.init = init;
@@ -127,7 +127,7 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
                  (unsigned long long)seed);
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
-    cfg.model = "nasch";
+    cfg.model = jam_model_kind_name(JAM_MODEL_NASCH);
     cfg.n = n;
     cfg.init = init;
     cfg.nasch = *params;

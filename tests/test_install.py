@@ -92,6 +92,11 @@ with tempfile.TemporaryDirectory() as dest:
         p = run(["bash", "-c", f'source "{comp}" && COMP_WORDS=({prefix}/bin/jamscope diagram --wor) '
                  'COMP_CWORD=2 && _jamscope && echo "${COMPREPLY[@]}"'])
         expect(p.stdout.split() == ["--worldlines"], f"completion of diagram --wor: {p.stdout!r}")
+        # The models as the library's table names them (from jamscope itself).
+        p = run(["bash", "-c", f'source "{comp}" && COMP_WORDS=({prefix}/bin/jamscope print --model "") '
+                 'COMP_CWORD=3 && _jamscope && echo "${COMPREPLY[@]}"'])
+        expect(p.stdout.split() == ["slow", "speedy", "road2d", "nasch"],
+               f"completion of print --model: {p.stdout!r}")
     man = run(["man", "-l", "-P", "cat", os.path.join(prefix, "share/man/man1/jamscope.1")],
               env=dict(os.environ, MANWIDTH="100")) if shutil.which("man") else None
     if man:

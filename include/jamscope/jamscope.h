@@ -121,6 +121,27 @@ const char *jam_rule_name(enum jam_rule rule);
 /* Looks a rule up by that name. */
 enum jam_status jam_rule_from_name(const char *name, enum jam_rule *rule);
 
+/* Every model a simulation runs, as the CLI's --model and Python's model=
+ * name them: the deterministic rules of the table above, the multi-row
+ * road (section 5) and the random model (NaSch).  Whatever takes a model
+ * by name looks it up here (model.c): a new model is named in one place. */
+enum jam_model_kind { JAM_MODEL_SLOW, JAM_MODEL_SPEEDY, JAM_MODEL_ROAD2D, JAM_MODEL_NASCH };
+#define JAM_MODEL_KINDS 4
+struct jam_model_entry {
+    bool has_rule;      /* one of the deterministic 1D rules, `rule` */
+    enum jam_rule rule;
+    bool road;          /* rows and lane changes */
+    bool random;        /* seeded: V, p, p0 */
+};
+/* The entry of `kind`, or NULL. */
+const struct jam_model_entry *jam_model_entry_of(enum jam_model_kind kind);
+/* Its name ("slow", "road2d"), or NULL. */
+const char *jam_model_kind_name(enum jam_model_kind kind);
+/* Looks a model up by that name: JAM_OK or JAM_EINVAL. */
+enum jam_status jam_model_kind_from_name(const char *name, enum jam_model_kind *kind);
+/* The names for a message: "slow, speedy, road2d or nasch". */
+const char *jam_model_kind_list(void);
+
 /* One step of the model: dst = T src (or T* src).  Both rings must have
  * the same size and be distinct. */
 void jam_model_step(const struct jam_model *model, const jam_ring *src,
@@ -947,7 +968,7 @@ size_t jam_sim_rows(const jam_sim *sim);        /* K; 1 for the 1D models */
  * -1 outside. */
 int jam_sim_site(const jam_sim *sim, size_t x, size_t y);
 size_t jam_sim_particles(const jam_sim *sim);   /* m */
-const char *jam_sim_model_name(const jam_sim *sim); /* "slow", "speedy", "road2d" */
+const char *jam_sim_model_name(const jam_sim *sim); /* its jam_model_kind_name */
 bool jam_sim_is_road(const jam_sim *sim);
 bool jam_sim_is_line(const jam_sim *sim);
 const struct jam_model *jam_sim_model(const jam_sim *sim);

@@ -112,3 +112,9 @@ bool ext_figure_format(const char *name, enum jam_figure_format *ff)
     ext_fail(JAM_EINVAL, "format: expected png, pdf or svg");
     return false;
 }
+
+const struct jam_model_entry *ext_model_entry(const char *name)
+{
+    enum jam_model_kind kind;
+    return jam_model_kind_from_name(name, &kind) == JAM_OK ? jam_model_entry_of(kind) : NULL;
+}

@@ -80,6 +80,9 @@ bool ext_size(PyObject *o, const char *name, const char *why_zero, uint64_t max,
 FILE *ext_open_fd(int fd);
 enum jam_status ext_close_fp(FILE *fp, enum jam_status st, char *why, size_t len);
 
+/* A model's entry in the library's table, by its name (NULL: unknown). */
+const struct jam_model_entry *ext_model_entry(const char *name);
+
 /* A figure's format by its name, png, pdf or svg (else ValueError). */
 bool ext_figure_format(const char *name, enum jam_figure_format *ff);
 

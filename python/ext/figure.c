@@ -127,7 +127,7 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "kind", "fd", "format", "model", "N", "seeds", "density", "vmax",
                               "p", "p0", "steps", "threads", "size", "title", "no_title",
                               "xlabel", "ylabel", "font_size", "palette", "dpi", NULL };
-    const char *kind = NULL, *format = "png", *model = "slow", *size = NULL, *title = NULL,
+    const char *kind = NULL, *format = "png", *model = NULL, *size = NULL, *title = NULL,
                *xlabel = NULL, *ylabel = NULL, *palette = NULL;
     int fd = -1, no_title = 0;
     struct ext_u64 n_arg = { "N", 4, 1u << 24, 0, false },
@@ -153,10 +153,13 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     if (jam_figure_kind_from_name(kind, &cfg.kind) != JAM_OK)
         return PyErr_Format(PyExc_ValueError, "kind: unknown plot '%s' (expected fundamental, "
                             "tracer, variational, transient or hysteresis)", kind);
-    if (strcmp(model, "nasch") != 0 && strcmp(model, "slow") != 0)
-        return PyErr_Format(PyExc_ValueError, "model: the plots are of the slow model "
-                            "(default) or nasch, not '%s'", model);
-    cfg.random = strcmp(model, "nasch") == 0 || cfg.kind == JAM_FIGURE_HYSTERESIS;
+    enum jam_model_kind mk = JAM_MODEL_SLOW;
+    if ((model && jam_model_kind_from_name(model, &mk) != JAM_OK) ||
+        (mk != JAM_MODEL_SLOW && mk != JAM_MODEL_NASCH))
+        return PyErr_Format(PyExc_ValueError, "model: the plots are of the %s model (default) "
+                            "or %s, not '%s'", jam_model_kind_name(JAM_MODEL_SLOW),
+                            jam_model_kind_name(JAM_MODEL_NASCH), model);
+    cfg.random = mk == JAM_MODEL_NASCH || cfg.kind == JAM_FIGURE_HYSTERESIS;
     if (!cfg.random && (vmax_arg.given || p || p0_arg.given || steps_arg.given))
         return ext_fail(JAM_EINVAL, "model: vmax, p, p0 and steps are the random model's "
                         "(model='nasch')");

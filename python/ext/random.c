@@ -14,7 +14,8 @@ static bool probability(PyObject *o, const char *name, double *out)
 bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p0,
                      PyObject *seed, struct jam_nasch_params *params, double *road_p)
 {
-    bool nasch = strcmp(model, "nasch") == 0, road = strcmp(model, "road2d") == 0;
+    const struct jam_model_entry *entry = ext_model_entry(model);
+    bool nasch = entry && entry->random, road = entry && entry->road;
     bool given[4] = { vmax && vmax != Py_None, p && p != Py_None, p0 && p0 != Py_None,
                       seed && seed != Py_None };
     jam_nasch_params_init(params);

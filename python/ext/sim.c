@@ -128,7 +128,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
                               "threads", "vmax", "p", "p0", "seed", "init_speed", "compete",
                               NULL };
-    const char *model = "slow", *init = NULL, *lattice = "ring", *rows = "closed",
+    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *init = NULL, *lattice = "ring", *rows = "closed",
                *lanes = "left-first", *compete = "occupied";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
              *tags = NULL;
@@ -170,13 +170,13 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     if (!ext_size(n_obj, "N", "the ring needs at least one site", JAM_RING_MAX_SITES, &cfg.n) ||
         !ext_size(k_obj, "K", "the road needs at least one row", UINT64_C(1) << 32, &cfg.k))
         return -1;
-    bool road = strcmp(model, "road2d") == 0;
+    const struct jam_model_entry *entry = ext_model_entry(model);
+    bool road = entry && entry->road, random = entry && entry->random;
     if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
         return -1;
     if (init_speed) {
         /* The CLI's --init-speed 0|max: cars standing, or in free flow. */
-        if (strcmp(model, "nasch") != 0 ||
-            (strcmp(init_speed, "0") != 0 && strcmp(init_speed, "max") != 0)) {
+        if (!random || (strcmp(init_speed, "0") != 0 && strcmp(init_speed, "max") != 0)) {
             PyErr_SetString(PyExc_ValueError, "init_speed: '0' or 'max', for model='nasch'");
             return -1;
         }
@@ -236,7 +236,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
         return -1;
     }
-    self->jumps = !road && !line && cfg.tracers == 0 && strcmp(model, "nasch") != 0;
+    self->jumps = !road && !line && cfg.tracers == 0 && !random;
     self->line = line;
     self->horizon = line ? h : 0;
     self->first = line ? cfg.window_first : 0;

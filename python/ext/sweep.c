@@ -227,7 +227,7 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
                               "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
                               "warmup", "compete", NULL };
-    const char *model = "slow", *rows = "closed", *compete = "occupied";
+    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *rows = "closed", *compete = "occupied";
     struct ext_u64 n_arg = { "N", 0, JAM_RING_MAX_SITES, 0, false },
                    seeds_arg = { "seeds", 1, 1u << 20, 1, false },
                    steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
@@ -249,12 +249,13 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     spec.seeds = seeds;
     spec.steps = steps;
     spec.tracers = tracers;
-    bool road = strcmp(model, "road2d") == 0, nasch = strcmp(model, "nasch") == 0;
-    if (!road && !nasch && jam_rule_from_name(model, &spec.model.rule) != JAM_OK) {
-        PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected slow, speedy, "
-                     "road2d or nasch)", model);
-        return NULL;
-    }
+    const struct jam_model_entry *entry = ext_model_entry(model);
+    if (!entry)
+        return PyErr_Format(PyExc_ValueError, "model: unknown model '%s' (expected %s)", model,
+                            jam_model_kind_list());
+    bool road = entry->road, nasch = entry->random;
+    if (entry->has_rule)
+        spec.model.rule = entry->rule;
     double road_p;
     if (road && p && p != Py_None)
         return ext_fail(JAM_EINVAL, "p: the braking road's sweep is not there yet; use Sim");

@@ -109,14 +109,16 @@ void cli_run_defaults(struct cli_run *run)
 int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
     switch (opt) {
-    case OPT_MODEL:
-        run->road = strcmp(arg, "road2d") == 0;
-        run->nasch = strcmp(arg, "nasch") == 0;
-        run->model.rule = JAM_RULE_SLOW;
-        if (!run->road && !run->nasch && jam_rule_from_name(arg, &run->model.rule) != JAM_OK)
-            return cli_fail(CLI_USAGE, "--model",
-                            "unknown model '%s' (expected slow, speedy, road2d or nasch)", arg);
+    case OPT_MODEL: {
+        const struct jam_model_entry *e;
+        int rc = cli_parse_model(arg, &e);
+        if (rc != CLI_OK)
+            return rc;
+        run->road = e->road;
+        run->nasch = e->random;
+        run->model.rule = e->has_rule ? e->rule : JAM_RULE_SLOW;
         return CLI_OK;
+    }
     case OPT_VMAX:
         run->random_given |= RANDOM_VMAX;
         return cli_parse_vmax(arg, &run->nasch_params.vmax);
@@ -214,6 +216,23 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         return cli_parse_range("--window", arg, &run->first, &run->last);
     }
     return 1;
+}
+
+int cli_parse_model(const char *arg, const struct jam_model_entry **entry)
+{
+    enum jam_model_kind kind;
+    if (jam_model_kind_from_name(arg, &kind) != JAM_OK)
+        return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected %s)", arg,
+                        jam_model_kind_list());
+    *entry = jam_model_entry_of(kind);
+    return CLI_OK;
+}
+
+const char *cli_model_name(bool road, bool random, enum jam_rule rule)
+{
+    return road     ? jam_model_kind_name(JAM_MODEL_ROAD2D)
+           : random ? jam_model_kind_name(JAM_MODEL_NASCH)
+                    : jam_rule_name(rule);
 }
 
 int cli_parse_vmax(const char *arg, unsigned *vmax)

@@ -179,6 +179,11 @@ void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t le
  * [0, 1] (--p, --p0, named by `what`), for every command that takes them;
  * CLI_OK or CLI_USAGE, printed. */
 int cli_parse_vmax(const char *arg, unsigned *vmax);
+/* --model NAME, looked up in the library's table (the message names every
+ * model): the entry, or a usage error (said). */
+int cli_parse_model(const char *arg, const struct jam_model_entry **entry);
+/* A model's name from what the CLI keeps of it. */
+const char *cli_model_name(bool road, bool random, enum jam_rule rule);
 int cli_parse_probability(const char *what, const char *arg, double *p);
 
 /* The run's jam_sim configuration (sim.c); its strings are the run's. */

@@ -336,12 +336,16 @@ int cmd_plot(int argc, char **argv)
         case OPT_FROM_P:
             from = optarg;
             break;
-        case OPT_MODEL_P:
-            if (strcmp(optarg, "nasch") != 0 && strcmp(optarg, "slow") != 0)
-                return cli_fail(CLI_USAGE, "--model", "the plots are of the slow model "
-                                "(default) or nasch, not '%s'", optarg);
-            cfg.random = strcmp(optarg, "nasch") == 0;
+        case OPT_MODEL_P: {
+            enum jam_model_kind kind;
+            if (jam_model_kind_from_name(optarg, &kind) != JAM_OK ||
+                (kind != JAM_MODEL_SLOW && kind != JAM_MODEL_NASCH))
+                return cli_fail(CLI_USAGE, "--model", "the plots are of the %s model "
+                                "(default) or %s, not '%s'", jam_model_kind_name(JAM_MODEL_SLOW),
+                                jam_model_kind_name(JAM_MODEL_NASCH), optarg);
+            cfg.random = kind == JAM_MODEL_NASCH;
             break;
+        }
         case OPT_VMAX_P:
             if ((rc = cli_parse_vmax(optarg, &cfg.nasch.vmax)))
                 return rc;

@@ -319,14 +319,15 @@ static int parse_option(struct sweep_cmd *c, int opt, char **argv)
     case 'h':
         fputs(help, stdout);
         return CMD_HELP;
-    case OPT_MODEL_S:
-        c->sw.road = strcmp(optarg, "road2d") == 0;
-        c->nasch = strcmp(optarg, "nasch") == 0;
-        c->sw.model.rule = JAM_RULE_SLOW;
-        if (!c->sw.road && !c->nasch && jam_rule_from_name(optarg, &c->sw.model.rule) != JAM_OK)
-            return cli_fail(CLI_USAGE, "--model", "unknown model '%s' (expected slow, "
-                            "speedy, road2d or nasch)", optarg);
+    case OPT_MODEL_S: {
+        const struct jam_model_entry *e;
+        if ((rc = cli_parse_model(optarg, &e)) != CLI_OK)
+            return rc;
+        c->sw.road = e->road;
+        c->nasch = e->random;
+        c->sw.model.rule = e->has_rule ? e->rule : JAM_RULE_SLOW;
         break;
+    }
     case OPT_VMAX_S:
         if ((rc = cli_parse_vmax(optarg, &c->sw.nasch.vmax)))
             return rc;

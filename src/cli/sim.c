@@ -38,12 +38,13 @@ void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t le
         return;
     }
     if (run->road && run->road_p > 0) {
-        int k = snprintf(buf, len, "road2d p=%g", run->road_p);
+        int k = snprintf(buf, len, "%s p=%g", cli_model_name(true, false, run->model.rule),
+                         run->road_p);
         if (!brief && k > 0 && (size_t)k < len)
             snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
         return;
     }
-    snprintf(buf, len, "%s%s", run->road ? "road2d" : jam_rule_name(run->model.rule),
+    snprintf(buf, len, "%s%s", cli_model_name(run->road, false, run->model.rule),
              run->model.dual ? " (dual)" : "");
 }
 
@@ -51,7 +52,7 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
 {
     struct jam_sim_config cfg;
     jam_sim_config_init(&cfg);
-    cfg.model = run->road ? "road2d" : run->nasch ? "nasch" : jam_rule_name(run->model.rule);
+    cfg.model = cli_model_name(run->road, run->nasch, run->model.rule);
     cfg.nasch = run->nasch_params;
     cfg.road_p = run->road ? run->road_p : 0;
     cfg.lattice = run->line ? "line" : "ring";

@@ -40,7 +40,7 @@ void sweep_identity(const struct sweep *sw, char *buf, size_t len)
     int n = snprintf(buf, len,
                      "model=%s dual=%d N=%zu densities=%.17g+%.17g*%zu seeds=%llu steps=%llu "
                      "tracer=%d",
-                     sw->road ? "road2d" : sw->random ? "nasch" : jam_rule_name(sw->model.rule),
+                     cli_model_name(sw->road, sw->random, sw->model.rule),
                      sw->model.dual ? 1 : 0,
                      sw->n, sw->rhos[0], sw->rho_count > 1 ? sw->rhos[1] - sw->rhos[0] : 0.0,
                      sw->rho_count, (unsigned long long)sw->seeds,
@@ -384,8 +384,13 @@ static int sweep_from_identity(const char *identity, struct sweep *sw, char *why
                                                                   &steps) ||
         !word_u64(&s, "tracer", 0, 1, &tracer))
         return IDENTITY_BAD("seeds=1..1048576, steps=, tracer=0|1 expected");
-    sw->road = strcmp(model, "road2d") == 0;
-    sw->random = strcmp(model, "nasch") == 0;
+    enum jam_model_kind kind;
+    if (jam_model_kind_from_name(model, &kind) != JAM_OK)
+        return IDENTITY_BAD("unknown model");
+    const struct jam_model_entry *entry = jam_model_entry_of(kind);
+    sw->road = entry->road;
+    sw->random = entry->random;
+    sw->model.rule = entry->has_rule ? entry->rule : JAM_RULE_SLOW;
     sw->model.dual = dual;
     sw->n = (size_t)n;
     sw->seeds = seeds;
@@ -399,8 +404,6 @@ static int sweep_from_identity(const char *identity, struct sweep *sw, char *why
     else if (sw->road)
         rc = sw->tracers ? IDENTITY_BAD("tracers follow the 1D models") : read_road(&s, sw, why,
                                                                                   why_len);
-    else if (jam_rule_from_name(model, &sw->model.rule) != JAM_OK)
-        rc = IDENTITY_BAD("unknown model");
     if (rc == CLI_OK && *s)
         rc = IDENTITY_BAD("more words than a sweep's line has");
     return rc;
