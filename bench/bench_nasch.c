@@ -133,7 +133,7 @@ int main(int argc, char **argv)
     if (argc > 1)
         budget = atof(argv[1]);
     struct jam_nasch_params p;
-    jam_nasch_params_init(&p);
+    jam_nasch_params_defaults(&p);
 
     const size_t n1 = (size_t)1 << 20;
     printf("V = 1, p = 0.25, rho = 0.3, N = 2^20, one core (site updates/s):\n");

@@ -75,7 +75,7 @@ int main(int argc, char **argv)
             char init[64];
             snprintf(init, sizeof init, "random:rho=%g,seed=1", rhos[r]);
             struct jam_sim_config cfg;
-            jam_sim_config_init(&cfg);
+            jam_sim_config_defaults(&cfg);
             cfg.n = n;
             cfg.init = init;
             jam_sim *sim;

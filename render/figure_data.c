@@ -62,7 +62,7 @@ enum jam_status jam_figure_kind_from_name(const char *name, enum jam_figure_kind
 void jam_figure_config_defaults(struct jam_figure_config *cfg)
 {
     *cfg = (struct jam_figure_config){ .seeds = 5, .rho = 0.4 };
-    jam_nasch_params_init(&cfg->nasch);
+    jam_nasch_params_defaults(&cfg->nasch);
 }
 
 /* An array of the figure's, freed with it (NULL: out of memory). */

@@ -53,7 +53,7 @@ struct jam_nasch {
     uint64_t peek_moves;     /* its total displacement */
 };
 
-void jam_nasch_params_init(struct jam_nasch_params *params)
+void jam_nasch_params_defaults(struct jam_nasch_params *params)
 {
     *params = (struct jam_nasch_params){ .vmax = 5, .p = 0.25, .p0 = 0, .seed = 1 };
 }

@@ -75,7 +75,7 @@ static int name_index(const char *name, const char *const *names, int count)
     return -1;
 }
 
-enum jam_status jam_rows_parse(const char *name, enum jam_rows *rows)
+enum jam_status jam_rows_from_name(const char *name, enum jam_rows *rows)
 {
     int i = name_index(name, rows_names, 3);
     if (i < 0)
@@ -84,7 +84,7 @@ enum jam_status jam_rows_parse(const char *name, enum jam_rows *rows)
     return JAM_OK;
 }
 
-enum jam_status jam_lane_change_parse(const char *name, enum jam_lane_change *lanes)
+enum jam_status jam_lane_change_from_name(const char *name, enum jam_lane_change *lanes)
 {
     int i = name_index(name, lanes_names, 3);
     if (i < 0)
@@ -93,7 +93,7 @@ enum jam_status jam_lane_change_parse(const char *name, enum jam_lane_change *la
     return JAM_OK;
 }
 
-enum jam_status jam_compete_parse(const char *name, enum jam_compete *compete)
+enum jam_status jam_compete_from_name(const char *name, enum jam_compete *compete)
 {
     int i = name_index(name, compete_names, 2);
     if (i < 0)

@@ -62,11 +62,11 @@ struct jam_sim {
     struct jam_sim_error error;
 };
 
-void jam_sim_config_init(struct jam_sim_config *cfg)
+void jam_sim_config_defaults(struct jam_sim_config *cfg)
 {
     *cfg = (struct jam_sim_config){ .model = jam_model_kind_name(JAM_MODEL_SLOW),
                                     .lattice = "ring", .k = 1 };
-    jam_nasch_params_init(&cfg->nasch);
+    jam_nasch_params_defaults(&cfg->nasch);
     cfg->rows = JAM_ROWS_CLOSED;
     cfg->lane_change = JAM_LANE_LEFT_FIRST;
 }

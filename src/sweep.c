@@ -71,7 +71,7 @@ enum jam_status jam_sweep_road_point(const struct jam_road_rules *rules, size_t 
     snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)per_row,
              (unsigned long long)seed);
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = jam_model_kind_name(JAM_MODEL_ROAD2D);
     cfg.n = n;
     cfg.k = k;
@@ -126,7 +126,7 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
         snprintf(init, sizeof init, "random:m=%llu,seed=%llu", (unsigned long long)m,
                  (unsigned long long)seed);
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = jam_model_kind_name(JAM_MODEL_NASCH);
     cfg.n = n;
     cfg.init = init;

@@ -43,7 +43,7 @@ void jam_sweep_config_defaults(struct jam_sweep_config *cfg)
                                       .lanes = { JAM_LANE_LEFT_FIRST }, .lane_count = 1,
                                       .seeds = 1, .start = JAM_START_RANDOM };
     jam_road_rules_defaults(&cfg->rules);
-    jam_nasch_params_init(&cfg->nasch);
+    jam_nasch_params_defaults(&cfg->nasch);
 }
 
 void jam_run_options_defaults(struct jam_run_options *opt)

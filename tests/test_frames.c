@@ -21,7 +21,7 @@ static void check_1d(const char *model, bool dual, const char *lattice, const ch
                      uint64_t n)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = model;
     cfg.dual = dual;
     cfg.lattice = lattice;
@@ -73,7 +73,7 @@ static void check_1d(const char *model, bool dual, const char *lattice, const ch
 static void check_road(const char *init, uint64_t n, uint64_t k)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = "road2d";
     cfg.init = init;
     cfg.n = n;
@@ -102,7 +102,7 @@ static void check_road(const char *init, uint64_t n, uint64_t k)
 static void check_summary(const char *model, const char *init, uint64_t n, uint64_t k)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = model;
     cfg.init = init;
     cfg.n = n;
@@ -179,7 +179,7 @@ int main(void)
 
     /* Bad configurations say which field is at fault. */
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     jam_sim *sim = (jam_sim *)&cfg;
     struct jam_sim_error err;
     cfg.init = "01a1";

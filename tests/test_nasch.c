@@ -131,7 +131,7 @@ static void test_rings(void)
     for (int round = 0; round < 300; round++) {
         size_t n = 1 + (size_t)(next() % 300);
         struct jam_nasch_params p;
-        jam_nasch_params_init(&p);
+        jam_nasch_params_defaults(&p);
         p.vmax = vs[next() % 6];
         p.p = ps[next() % 6];
         p.slow_to_start = next() % 2;
@@ -147,7 +147,7 @@ static void test_rings(void)
     }
     /* Many words, each kernel. */
     struct jam_nasch_params p;
-    jam_nasch_params_init(&p);
+    jam_nasch_params_defaults(&p);
     p.vmax = 1;
     p.p = 0.3;
     p.slow_to_start = true;
@@ -190,7 +190,7 @@ static void test_line(void)
                             "halves:left=random:rho=0.7,right=random:rho=0.1" };
     for (int c = 0; c < 6; c++) {
         struct jam_sim_config cfg;
-        jam_sim_config_init(&cfg);
+        jam_sim_config_defaults(&cfg);
         cfg.model = "nasch";
         cfg.lattice = "line";
         cfg.init = inits[c % 3];
@@ -272,7 +272,7 @@ static void test_line(void)
 static void test_sim_ring(void)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = "nasch";
     cfg.init = "random:rho=0.45,seed=3";
     cfg.n = 777;
@@ -299,7 +299,7 @@ static void test_sim_ring(void)
     EXPECT(jam_sim_create(&cfg, &sim) == JAM_OK, "create");
     EXPECT(jam_sim_time(sim) == 40, "start");
     EXPECT(jam_sim_summary(sim, 0, &sum) == JAM_EINVAL, "no period for a random model");
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = "nasch";
     cfg.init = "random:rho=0.45,seed=3";
     cfg.n = 777;
@@ -339,7 +339,7 @@ static void test_road(void)
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         size_t n = cases[c].n, k = cases[c].k, cells = n * k;
         struct jam_sim_config cfg;
-        jam_sim_config_init(&cfg);
+        jam_sim_config_defaults(&cfg);
         cfg.model = "road2d";
         cfg.init = "random:rho=0.45,seed=4";
         cfg.n = n;
@@ -396,7 +396,7 @@ static void test_deterministic_orbit(void)
     for (int round = 0; round < 400; round++) {
         size_t n = 2 + (size_t)(next() % 13);
         struct jam_nasch_params p;
-        jam_nasch_params_init(&p);
+        jam_nasch_params_defaults(&p);
         p.vmax = 2 + (unsigned)(next() % 5);
         p.p = 0;
         p.slow_to_start = next() % 2;
@@ -410,7 +410,7 @@ static void test_deterministic_orbit(void)
         }
         init[n] = '\0';
         struct jam_sim_config cfg;
-        jam_sim_config_init(&cfg);
+        jam_sim_config_defaults(&cfg);
         cfg.model = "nasch";
         cfg.init = init;
         cfg.nasch = p;
@@ -466,7 +466,7 @@ static void test_deterministic_orbit(void)
     }
     /* With braking there is no period to find. */
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = "nasch";
     cfg.init = "0110100111";
     cfg.nasch.p = 0.1;

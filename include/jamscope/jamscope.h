@@ -53,7 +53,6 @@ typedef struct jam_ring jam_ring;
  * JAM_RING_MAX_SITES. */
 enum jam_status jam_ring_bytes(uint64_t n, size_t *bytes);
 
-jam_ring *jam_ring_new(size_t n);
 /* A ring of n >= 1 empty sites into *ring: JAM_OK, JAM_EINVAL for n = 0,
  * JAM_ERANGE above JAM_RING_MAX_SITES, JAM_ENOMEM. */
 enum jam_status jam_ring_create(size_t n, jam_ring **ring);
@@ -451,9 +450,9 @@ void jam_road_rules_defaults(struct jam_road_rules *rules);
 const char *jam_rows_name(enum jam_rows rows);
 const char *jam_lane_change_name(enum jam_lane_change lanes);
 const char *jam_compete_name(enum jam_compete compete);
-enum jam_status jam_rows_parse(const char *name, enum jam_rows *rows);
-enum jam_status jam_lane_change_parse(const char *name, enum jam_lane_change *lanes);
-enum jam_status jam_compete_parse(const char *name, enum jam_compete *compete);
+enum jam_status jam_rows_from_name(const char *name, enum jam_rows *rows);
+enum jam_status jam_lane_change_from_name(const char *name, enum jam_lane_change *lanes);
+enum jam_status jam_compete_from_name(const char *name, enum jam_compete *compete);
 
 /* Checks an N x K road's size; the bytes one road and its share of a step
  * context take. */
@@ -719,7 +718,7 @@ struct jam_nasch_params {
 };
 
 /* The textbook's V = 5, p = 0.25; no slow-to-start; seed 1. */
-void jam_nasch_params_init(struct jam_nasch_params *params);
+void jam_nasch_params_defaults(struct jam_nasch_params *params);
 /* JAM_OK, or JAM_ERANGE (V) / JAM_EINVAL (a probability), why in why[]. */
 enum jam_status jam_nasch_check(const struct jam_nasch_params *params, char *why,
                                 size_t why_len);
@@ -927,8 +926,8 @@ struct jam_sim_config {
 };
 
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
- * nasch's jam_nasch_params_init. */
-void jam_sim_config_init(struct jam_sim_config *cfg);
+ * nasch's jam_nasch_params_defaults. */
+void jam_sim_config_defaults(struct jam_sim_config *cfg);
 
 /* The sites a window of the line will hold for `cfg` (the window, its
  * light cone over the horizon, room for tracers and tagged particles):

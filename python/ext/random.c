@@ -18,7 +18,7 @@ bool ext_random_args(const char *model, PyObject *vmax, PyObject *p, PyObject *p
     bool nasch = entry && entry->random, road = entry && entry->road;
     bool given[4] = { vmax && vmax != Py_None, p && p != Py_None, p0 && p0 != Py_None,
                       seed && seed != Py_None };
-    jam_nasch_params_init(params);
+    jam_nasch_params_defaults(params);
     *road_p = 0;
     if (!nasch && !road && (given[0] || given[1] || given[2] || given[3])) {
         PyErr_SetString(PyExc_ValueError, "model: vmax, p, p0 and seed are the random models' "

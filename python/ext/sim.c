@@ -153,18 +153,18 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         return -1;
     }
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = model;
     cfg.lattice = lattice;
     cfg.dual = dual;
     cfg.start = start.v;
     cfg.threads = (unsigned)threads.v;
     self->threads = cfg.threads;
-    if (!road_choice("rows", rows, jam_rows_parse(rows, &cfg.rows),
+    if (!road_choice("rows", rows, jam_rows_from_name(rows, &cfg.rows),
                      "closed, walls or periodic") ||
-        !road_choice("lane_change", lanes, jam_lane_change_parse(lanes, &cfg.lane_change),
+        !road_choice("lane_change", lanes, jam_lane_change_from_name(lanes, &cfg.lane_change),
                      "left-first, right-first or none") ||
-        !road_choice("compete", compete, jam_compete_parse(compete, &cfg.compete),
+        !road_choice("compete", compete, jam_compete_from_name(compete, &cfg.compete),
                      "occupied or moving"))
         return -1;
     if (!ext_size(n_obj, "N", "the ring needs at least one site", JAM_RING_MAX_SITES, &cfg.n) ||

@@ -204,7 +204,7 @@ static bool variants(PyObject *k_obj, PyObject *lane_obj, struct jam_sweep_confi
         PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
         const char *s = PyUnicode_Check(item) ? PyUnicode_AsUTF8(item) : NULL;
         enum jam_lane_change l;
-        if (!s || jam_lane_change_parse(s, &l) != JAM_OK) {
+        if (!s || jam_lane_change_from_name(s, &l) != JAM_OK) {
             Py_DECREF(seq);
             PyErr_Format(PyExc_ValueError, "lane_change: unknown rule '%s' (expected left-first, "
                          "right-first or none)", s ? s : "?");
@@ -282,9 +282,9 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     }
     spec.model.dual = dual;
     spec.rules.dual = dual;
-    if (jam_rows_parse(rows, &spec.rules.rows) != JAM_OK)
+    if (jam_rows_from_name(rows, &spec.rules.rows) != JAM_OK)
         return ext_fail(JAM_EINVAL, "rows: unknown rows (expected closed, walls or periodic)");
-    if (jam_compete_parse(compete, &spec.rules.compete) != JAM_OK)
+    if (jam_compete_from_name(compete, &spec.rules.compete) != JAM_OK)
         return ext_fail(JAM_EINVAL, "compete: unknown reading (expected occupied or moving)");
     if (n == 0)
         return ext_fail(JAM_EINVAL, "N: the ring needs at least one site");

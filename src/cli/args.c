@@ -102,7 +102,7 @@ int cli_bad_option(const char *command, int opt, char **argv)
 void cli_run_defaults(struct cli_run *run)
 {
     *run = (struct cli_run){ .model = { .rule = JAM_RULE_SLOW } };
-    jam_nasch_params_init(&run->nasch_params);
+    jam_nasch_params_defaults(&run->nasch_params);
     jam_road_rules_defaults(&run->road_rules);
 }
 
@@ -158,17 +158,17 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "-K", "the road needs at least one row");
         return CLI_OK;
     case OPT_ROWS:
-        if (jam_rows_parse(arg, &run->road_rules.rows) != JAM_OK)
+        if (jam_rows_from_name(arg, &run->road_rules.rows) != JAM_OK)
             return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls or "
                             "periodic)", arg);
         return CLI_OK;
     case OPT_LANES:
-        if (jam_lane_change_parse(arg, &run->road_rules.lanes) != JAM_OK)
+        if (jam_lane_change_from_name(arg, &run->road_rules.lanes) != JAM_OK)
             return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%s' (expected "
                             "left-first, right-first or none)", arg);
         return CLI_OK;
     case OPT_COMPETE:
-        if (jam_compete_parse(arg, &run->road_rules.compete) != JAM_OK)
+        if (jam_compete_from_name(arg, &run->road_rules.compete) != JAM_OK)
             return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected occupied "
                             "or moving)", arg);
         return CLI_OK;

@@ -101,7 +101,7 @@ static int parse_lanes(struct sweep *sw, const char *text)
         enum jam_lane_change lanes;
         char word[16];
         snprintf(word, sizeof word, "%.*s", (int)(len < 15 ? len : 15), p);
-        if (len > 15 || jam_lane_change_parse(word, &lanes) != JAM_OK)
+        if (len > 15 || jam_lane_change_from_name(word, &lanes) != JAM_OK)
             return cli_fail(CLI_USAGE, "--lane-change", "unknown rule '%.*s' (expected "
                             "left-first, right-first or none)", (int)len, p);
         if (sw->lane_count == SWEEP_VARIANTS)
@@ -363,12 +363,12 @@ static int parse_option(struct sweep_cmd *c, int opt, char **argv)
         c->lanes_given = true;
         break;
     case OPT_ROWS_S:
-        if (jam_rows_parse(optarg, &c->sw.rows) != JAM_OK)
+        if (jam_rows_from_name(optarg, &c->sw.rows) != JAM_OK)
             return cli_fail(CLI_USAGE, "--rows", "unknown rows '%s' (expected closed, walls "
                             "or periodic)", optarg);
         break;
     case OPT_COMPETE_S:
-        if (jam_compete_parse(optarg, &c->sw.compete) != JAM_OK)
+        if (jam_compete_from_name(optarg, &c->sw.compete) != JAM_OK)
             return cli_fail(CLI_USAGE, "--compete", "unknown reading '%s' (expected "
                             "occupied or moving)", optarg);
         break;
@@ -627,7 +627,7 @@ int cmd_sweep(int argc, char **argv)
     struct sweep_cmd c = { .sw = { .model = { JAM_RULE_SLOW, false }, .seeds = 1, .ks = { 1 },
                                    .k_count = 1, .lanes = { JAM_LANE_LEFT_FIRST },
                                    .lane_count = 1 } };
-    jam_nasch_params_init(&c.sw.nasch);
+    jam_nasch_params_defaults(&c.sw.nasch);
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":hN:K:T:o:", longopts, NULL)) != -1)

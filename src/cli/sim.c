@@ -51,7 +51,7 @@ void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t le
 void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = cli_model_name(run->road, run->nasch, run->model.rule);
     cfg.nasch = run->nasch_params;
     cfg.road_p = run->road ? run->road_p : 0;

@@ -322,7 +322,7 @@ static int read_densities(const char **s, struct sweep *sw, char *why, size_t wh
 static int read_nasch(const char **s, struct sweep *sw, char *why, size_t why_len)
 {
     uint64_t vmax, sts, start, warmup;
-    jam_nasch_params_init(&sw->nasch);
+    jam_nasch_params_defaults(&sw->nasch);
     if (!word_u64(s, "vmax", 1, JAM_NASCH_VMAX, &vmax) || !word_double(s, "p", &sw->nasch.p) ||
         !word_double(s, "p0", &sw->nasch.p0) || !word_u64(s, "sts", 0, 1, &sts) ||
         !word_u64(s, "start", 0, 1, &start) || !word_u64(s, "warmup", 0, sw->steps, &warmup))
@@ -354,13 +354,13 @@ static int read_road(const char **s, struct sweep *sw, char *why, size_t why_len
         (sw->lane_count = split_list(buf, list, SWEEP_VARIANTS)) == 0)
         return IDENTITY_BAD("lanes=RULE,... expected (at most 16)");
     for (size_t k = 0; k < sw->lane_count; k++)
-        if (jam_lane_change_parse(list[k], &sw->lanes[k]) != JAM_OK)
+        if (jam_lane_change_from_name(list[k], &sw->lanes[k]) != JAM_OK)
             return IDENTITY_BAD("lanes: unknown lane-change rule");
-    if (!word(s, "rows", buf, sizeof buf) || jam_rows_parse(buf, &sw->rows) != JAM_OK)
+    if (!word(s, "rows", buf, sizeof buf) || jam_rows_from_name(buf, &sw->rows) != JAM_OK)
         return IDENTITY_BAD("rows=closed|walls|periodic expected");
     sw->compete = JAM_COMPETE_OCCUPIED;
     if (**s && (!word(s, "compete", buf, sizeof buf) ||
-                jam_compete_parse(buf, &sw->compete) != JAM_OK ||
+                jam_compete_from_name(buf, &sw->compete) != JAM_OK ||
                 sw->compete == JAM_COMPETE_OCCUPIED))
         return IDENTITY_BAD("compete=moving expected");
     return CLI_OK;

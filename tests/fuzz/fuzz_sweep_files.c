@@ -84,7 +84,7 @@ static void resume(const uint8_t *data, size_t size, bool random)
                         .rho_count = 9, .seeds = 2, .tracers = true, .k_count = 1,
                         .ks = { 1 }, .lane_count = 1, .random = random, .steps = 40,
                         .warmup = 20 };
-    jam_nasch_params_init(&sw.nasch);
+    jam_nasch_params_defaults(&sw.nasch);
     sw.nasch.vmax = 3;
     sw.nasch.p = 0.25;
     size_t total = sweep_points(&sw);

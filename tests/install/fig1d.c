@@ -6,7 +6,7 @@
 int main(void)
 {
     struct jam_sim_config cfg;
-    jam_sim_config_init(&cfg);
+    jam_sim_config_defaults(&cfg);
     cfg.model = "slow";
     cfg.n = 13;
     cfg.k = 1;
