@@ -94,7 +94,7 @@ enum jam_status jam_sweep_create(const struct jam_sweep_config *cfg, jam_sweep *
     size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count : 1;
     if (cfg->seeds > SIZE_MAX / cfg->rho_count / variants)
         return JAM_ERANGE;
-    size_t total = variants * cfg->rho_count * (size_t)cfg->seeds;
+    size_t total = jam_sweep_config_points(cfg);
     jam_sweep *sw = calloc(1, sizeof *sw);
     if (!sw)
         return JAM_ENOMEM;
@@ -140,28 +140,51 @@ size_t jam_sweep_points(const jam_sweep *sw)
     return sw->total;
 }
 
+size_t jam_sweep_config_points(const struct jam_sweep_config *cfg)
+{
+    size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count : 1;
+    return variants * cfg->rho_count * (size_t)cfg->seeds;
+}
+
+void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
+                            struct jam_sweep_index *out)
+{
+    const size_t per_variant = cfg->rho_count * (size_t)cfg->seeds;
+    const bool road = cfg->kind == JAM_SWEEP_ROAD;
+    out->rho = cfg->rhos[(i / cfg->seeds) % cfg->rho_count];
+    out->seed = 1 + i % cfg->seeds;
+    out->k = road ? cfg->ks[i / per_variant / cfg->lane_count] : 1;
+    out->lanes = road ? cfg->lanes[i / per_variant % cfg->lane_count] : JAM_LANE_LEFT_FIRST;
+}
+
+/* Point i by the sweep's own copy of the densities. */
+static struct jam_sweep_index point_of(const jam_sweep *sw, size_t i)
+{
+    struct jam_sweep_config cfg = sw->cfg;
+    struct jam_sweep_index at;
+    cfg.rhos = sw->rhos;
+    jam_sweep_config_point(&cfg, i, &at);
+    return at;
+}
+
 double jam_sweep_rho(const jam_sweep *sw, size_t i)
 {
-    return sw->rhos[(i / sw->cfg.seeds) % sw->cfg.rho_count];
+    return point_of(sw, i).rho;
 }
 
 uint64_t jam_sweep_seed(const jam_sweep *sw, size_t i)
 {
-    return 1 + i % sw->cfg.seeds;
+    return point_of(sw, i).seed;
 }
 
 size_t jam_sweep_k(const jam_sweep *sw, size_t i)
 {
-    if (sw->cfg.kind != JAM_SWEEP_ROAD)
-        return 1;
-    return sw->cfg.ks[i / (sw->cfg.rho_count * sw->cfg.seeds) / sw->cfg.lane_count];
+    return point_of(sw, i).k;
 }
 
 enum jam_lane_change jam_sweep_lanes(const jam_sweep *sw, size_t i)
 {
-    if (sw->cfg.kind != JAM_SWEEP_ROAD)
-        return JAM_LANE_LEFT_FIRST;
-    return sw->cfg.lanes[i / (sw->cfg.rho_count * sw->cfg.seeds) % sw->cfg.lane_count];
+    return point_of(sw, i).lanes;
 }
 
 void jam_sweep_skip(jam_sweep *sw, size_t i)

@@ -868,6 +868,18 @@ struct jam_run_options {
 };
 void jam_run_options_defaults(struct jam_run_options *opt);
 
+/* Point i of a grid as jam_sweep numbers it, without making the sweep:
+ * its density, seed, K and lane-change rule. */
+struct jam_sweep_index {
+    double rho;
+    uint64_t seed;
+    size_t k;
+    enum jam_lane_change lanes;
+};
+size_t jam_sweep_config_points(const struct jam_sweep_config *cfg);
+void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
+                            struct jam_sweep_index *out);
+
 typedef struct jam_sweep jam_sweep;
 /* JAM_OK; JAM_EINVAL / JAM_ERANGE for a grid that cannot be (no density,
  * one outside [0, 1], N or seeds 0, a random sweep without steps or with

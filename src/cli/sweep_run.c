@@ -10,28 +10,6 @@
 #include "cli.h"
 #include "sweep.h"
 
-size_t sweep_points(const struct sweep *sw)
-{
-    size_t variants = sw->road ? sw->k_count * sw->lane_count : 1;
-    return variants * sw->rho_count * (size_t)sw->seeds;
-}
-
-double sweep_rho(const struct sweep *sw, size_t i)
-{
-    return sw->rhos[(i / sw->seeds) % sw->rho_count];
-}
-
-size_t sweep_k(const struct sweep *sw, size_t i)
-{
-    return sw->road ? sw->ks[i / (sw->rho_count * sw->seeds) / sw->lane_count] : 1;
-}
-
-enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i)
-{
-    return sw->road ? sw->lanes[i / (sw->rho_count * sw->seeds) % sw->lane_count]
-                    : JAM_LANE_LEFT_FIRST;
-}
-
 /* The grid as the library's sweep engine takes it. */
 static void engine_config(const struct sweep *sw, struct jam_sweep_config *c)
 {
@@ -53,6 +31,38 @@ static void engine_config(const struct sweep *sw, struct jam_sweep_config *c)
     c->seeds = sw->seeds;
     c->steps = sw->steps;
     c->tracers = sw->tracers;
+}
+
+size_t sweep_points(const struct sweep *sw)
+{
+    struct jam_sweep_config cfg;
+    engine_config(sw, &cfg);
+    return jam_sweep_config_points(&cfg);
+}
+
+/* Point i as the engine numbers it. */
+static struct jam_sweep_index point_of(const struct sweep *sw, size_t i)
+{
+    struct jam_sweep_config cfg;
+    struct jam_sweep_index at;
+    engine_config(sw, &cfg);
+    jam_sweep_config_point(&cfg, i, &at);
+    return at;
+}
+
+double sweep_rho(const struct sweep *sw, size_t i)
+{
+    return point_of(sw, i).rho;
+}
+
+size_t sweep_k(const struct sweep *sw, size_t i)
+{
+    return point_of(sw, i).k;
+}
+
+enum jam_lane_change sweep_lanes(const struct sweep *sw, size_t i)
+{
+    return point_of(sw, i).lanes;
 }
 
 struct engine_ctx {
