@@ -29,6 +29,7 @@
 
 #include "isa.h"
 #include "jamscope_private.h"
+#include "orbit.h"
 #include "ring_internal.h"
 
 struct jam_nasch {
@@ -589,50 +590,55 @@ static jam_nasch *clone(jam_nasch *s)
     return c;
 }
 
+/* Brent's method (orbit.c) over (cars, speeds): slot 0 the tortoise,
+ * slot 1 the hare.  The model is deterministic here, so a step's time
+ * (the generator's counter) does not matter. */
+struct nasch_orbit {
+    jam_nasch *x0, *slot[2];
+};
+
+static void orbit_reset(void *ctx, int slot)
+{
+    struct nasch_orbit *o = ctx;
+    copy_state(o->slot[slot], o->x0);
+}
+
+static void orbit_step(void *ctx, int slot)
+{
+    struct nasch_orbit *o = ctx;
+    jam_nasch_step(o->slot[slot], 0);
+}
+
+static void orbit_save(void *ctx)
+{
+    struct nasch_orbit *o = ctx;
+    copy_state(o->slot[0], o->slot[1]);
+}
+
+static bool orbit_equal(void *ctx)
+{
+    struct nasch_orbit *o = ctx;
+    return same_state(o->slot[0], o->slot[1]);
+}
+
 enum jam_status jam_nasch_cycle_find(jam_nasch *x0, uint64_t max_steps, uint64_t *transient,
                                      uint64_t *period, uint64_t *moves)
 {
     if (!jam_nasch_deterministic(&x0->params))
         return JAM_EINVAL;
-    /* Brent (1980): the period by powers of two, then the transient with
-     * the hare `period` steps ahead; the state is (cars, speeds). */
-    jam_nasch *tort = clone(x0), *hare = clone(x0);
-    enum jam_status st = tort && hare ? JAM_OK : JAM_ENOMEM;
-    uint64_t power = 1, lam = 1, steps = 1, mu = 0;
-    if (st == JAM_OK)
-        jam_nasch_step(hare, 0);
-    while (st == JAM_OK && !same_state(tort, hare)) {
-        if (power == lam) {
-            copy_state(tort, hare);
-            power *= 2;
-            lam = 0;
-        }
-        jam_nasch_step(hare, steps);
-        lam++;
-        if (++steps > max_steps)
-            st = JAM_ELIMIT;
+    struct nasch_orbit o = { x0, { clone(x0), clone(x0) } };
+    enum jam_status st = o.slot[0] && o.slot[1] ? JAM_OK : JAM_ENOMEM;
+    uint64_t mu = 0;
+    if (st == JAM_OK) {
+        struct orbit_ops ops = { &o, orbit_reset, orbit_step, orbit_save, orbit_equal };
+        st = jam_orbit_find(&ops, max_steps, &mu, period);
     }
     if (st == JAM_OK) {
-        copy_state(tort, x0);
-        copy_state(hare, x0);
-        for (uint64_t i = 0; i < lam; i++)
-            jam_nasch_step(hare, i);
-        while (!same_state(tort, hare)) {
-            jam_nasch_step(tort, mu);
-            jam_nasch_step(hare, mu);
-            mu++;
-            if (++steps > max_steps + lam) {
-                st = JAM_ELIMIT;
-                break;
-            }
-        }
-    }
-    if (st == JAM_OK) {
+        /* Slot 0 holds the configuration at t = mu. */
         *transient = mu;
-        *period = lam;
-        *moves = jam_nasch_next_moves(tort, mu);
+        *moves = jam_nasch_next_moves(o.slot[0], mu);
     }
-    jam_nasch_destroy(tort);
-    jam_nasch_destroy(hare);
+    jam_nasch_destroy(o.slot[0]);
+    jam_nasch_destroy(o.slot[1]);
     return st;
 }
