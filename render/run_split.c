@@ -202,19 +202,23 @@ enum jam_status jam_run_split(jam_sim *sim, uint64_t steps, jam_sink *sink,
         pthread_join(id, NULL);
         ran = true;
     }
+    /* The shares end at t + steps: gathered, that is where the simulation
+     * goes (no second run of its own). */
+    if (ran && sp.status == JAM_OK) {
+        for (unsigned k = 0; k < PARTS; k++)
+            jam_share_store(sp.share[k], sp.full);
+        if ((st = jam_sim_jump_to(sim, steps, sp.full)) != JAM_OK) {
+            sp.status = st;
+            sp.failed = JAM_RUN_SIM;
+        }
+    }
     for (unsigned k = 0; k < PARTS; k++)
         jam_share_destroy(sp.share[k]);
     jam_ring_destroy(sp.full);
     free(sp.edges);
     if (!ran)
         return JAM_ENOTSUP; /* the caller runs frame by frame */
-    if (sp.status != JAM_OK) {
+    if (sp.status != JAM_OK)
         *failed = sp.failed;
-        return sp.status;
-    }
-    /* The shares stepped copies: the simulation itself jumps to where they
-     * ended (exact, O(N) for a ring without tracers). */
-    if ((st = jam_sim_step(sim, steps)) != JAM_OK)
-        *failed = JAM_RUN_SIM;
-    return st;
+    return sp.status;
 }

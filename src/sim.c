@@ -1026,6 +1026,16 @@ static enum jam_status step_once(jam_sim *sim)
     return JAM_OK;
 }
 
+enum jam_status jam_sim_jump_to(jam_sim *sim, uint64_t steps, const jam_ring *ring)
+{
+    if (!jam_sim_splits(sim) || jam_ring_sites(ring) != sim->n ||
+        steps > UINT64_MAX - sim->t)
+        return JAM_EINVAL;
+    jam_ring_copy(sim->cur, ring);
+    sim->t += steps;
+    return JAM_OK;
+}
+
 bool jam_sim_splits(const jam_sim *sim)
 {
     return sim->lattice == LATTICE_RING && !sim->nasch && !sim->tracers && sim->n % 64 == 0 &&

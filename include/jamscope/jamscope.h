@@ -990,6 +990,11 @@ const jam_ring *jam_sim_ring(const jam_sim *sim);
 /* Whether a simulation can be run in shares: a ring of a multiple of 64
  * sites without tracers, of a rule with a bounded radius. */
 bool jam_sim_splits(const jam_sim *sim);
+/* A run of `steps` steps done elsewhere (by shares of a simulation that
+ * splits): the simulation takes the configuration it ended in, `ring`
+ * (T^steps of the current one: not checked), and its time.  JAM_EINVAL if
+ * it does not split or the sizes differ. */
+enum jam_status jam_sim_jump_to(jam_sim *sim, uint64_t steps, const jam_ring *ring);
 const jam_road *jam_sim_road(const jam_sim *sim);
 /* The random model's parameters (NULL for the deterministic ones), and
  * each shown site's car's speed (N bytes, 0 where there is no car;

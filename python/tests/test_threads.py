@@ -9,6 +9,7 @@ import textwrap
 import threading
 import time
 
+import numpy as np
 import pytest
 
 import jamscope
@@ -101,3 +102,22 @@ def test_ctrl_c_stops_within_half_a_second(tmp_path, what):
     assert line[0] == "interrupted"
     assert float(line[1]) - sent < 0.5, float(line[1]) - sent
     assert list(tmp_path.iterdir()) == []  # no partial file, no temporary left
+
+
+@pytest.mark.parametrize("n,steps", [(1 << 16, 40), (3 * 65536, 1000)])
+def test_split_run_leaves_the_sim_where_stepping_does(tmp_path, n, steps):
+    """A big averaged diagram on two threads runs the ring in two shares
+    and hands the simulation the shares' last configuration: the same
+    state and time as stepping it, and the same PNG as one thread."""
+    two = jamscope.Sim(N=n, init="random:rho=0.4,seed=3", threads=2)
+    one = jamscope.Sim(N=n, init="random:rho=0.4,seed=3", threads=1)
+    two.save_diagram(tmp_path / "two.png", steps, width=256, height=32)
+    one.save_diagram(tmp_path / "one.png", steps, width=256, height=32)
+    ref = jamscope.Sim(N=n, init="random:rho=0.4,seed=3")
+    ref.step(steps)
+    assert two.t == one.t == ref.t == steps
+    assert np.array_equal(two.state, ref.state) and np.array_equal(one.state, ref.state)
+    assert (tmp_path / "two.png").read_bytes() == (tmp_path / "one.png").read_bytes()
+    two.step(7)
+    ref.step(7)
+    assert np.array_equal(two.state, ref.state)
