@@ -233,7 +233,8 @@ static enum jam_status found(uint64_t t, const jam_ring *y, uint64_t *transient,
  * the first t where T^t X is so, which stays so: found by stepping, then
  * by doubling and bisecting with the exact jump; the period is the
  * rotational period of T^transient X.  The dual is the same on
- * complements.  The speedy map is a rotation: transient 0.  O(N log N)
+ * complements.  A rotation (the speedy map): transient 0.  The rule's
+ * entry says which it is (its regime); a rule with neither is searched.  O(N log N)
  * word operations in all; `a` and `b` are scratch rings.
  */
 static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring *x0,
@@ -241,9 +242,10 @@ static enum jam_status cycle_fast(const struct jam_model *model, const jam_ring 
                                   uint64_t *period, jam_ring *state)
 {
     const uint64_t n = x0->sites, m = jam_ring_count(x0);
-    if (model->rule == JAM_RULE_SPEEDY)
+    const enum jam_rule_regime regime = jam_rule_describe(model->rule)->regime;
+    if (regime == JAM_REGIME_ROTATION)
         return found(0, x0, transient, period, state);
-    if (model->rule != JAM_RULE_SLOW)
+    if (regime != JAM_REGIME_FREE_FLOW)
         return JAM_EINVAL;
     /* Which pairs the periodic regime has none of (the dual: the
      * complement's, so particles and holes trade places; at 2m = N the

@@ -33,8 +33,11 @@ enum jam_status jam_line_sites(const struct jam_model *model,
     uint64_t width = (uint64_t)(o->last - o->first) + 1, total, extra;
     /* A rule of radius r: its cone grows r sites a step each side; a
      * whole-gap rule (speedy) shifts left and needs the lookahead. */
-    bool shift = jam_rule_ops_of(model->rule)->desc.whole_gap;
-    if (__builtin_add_overflow(o->steps, o->reach, &extra) ||
+    const struct jam_rule_desc *d = &jam_rule_ops_of(model->rule)->desc;
+    bool shift = d->whole_gap;
+    uint64_t cone;
+    if (__builtin_mul_overflow(o->steps, shift ? 1 : d->radius, &cone) ||
+        __builtin_add_overflow(cone, o->reach, &extra) ||
         __builtin_mul_overflow(extra, shift ? 1 : 2, &extra) ||
         __builtin_add_overflow(extra, shift ? o->reach + JAM_LINE_LOOKAHEAD : 0,
                                &extra) ||
@@ -62,7 +65,8 @@ jam_line *jam_line_new(const struct jam_model *model,
         jam_line_destroy(line);
         return NULL;
     }
-    uint64_t left = o->reach + (jam_rule_ops_of(model->rule)->desc.whole_gap ? 0 : o->steps);
+    const struct jam_rule_desc *d = &jam_rule_ops_of(model->rule)->desc;
+    uint64_t left = o->reach + (d->whole_gap ? 0 : o->steps * d->radius);
     line->origin = o->first - (int64_t)left;
     jam_init_fill_line(spec, line->origin, line->cur);
     return line;
@@ -81,13 +85,15 @@ void jam_line_step(jam_line *line)
 {
     if (line->t >= line->steps)
         return;
-    /* The slow rule: only the sites still exact after this step,
-     * [t + 1, n - 2 - t], are worth computing (the rest is outside the cone
-     * the remaining steps read), which halves the work over a run. */
+    /* A rule of radius r: only the sites still exact after this step,
+     * [r (t + 1), n - 1 - r (t + 1)], are worth computing (the rest is
+     * outside the cone the remaining steps read), which halves the work
+     * over a run. */
     size_t n = line->cur->sites, t = (size_t)line->t;
     const struct jam_rule_ops *ops = jam_rule_ops_of(line->model.rule);
-    if (!ops->desc.whole_gap && n >= 2 * t + 3) {
-        size_t first = (t + 1) / 64, end = (n - 2 - t) / 64 + 1;
+    size_t edge = (size_t)ops->desc.radius * (t + 1);
+    if (!ops->desc.whole_gap && n >= 2 * edge + 1) {
+        size_t first = edge / 64, end = (n - 1 - edge) / 64 + 1;
         ops->step_words(line->cur, line->next, line->model.dual, first, end);
     } else {
         jam_model_step(&line->model, line->cur, line->next);

@@ -76,13 +76,14 @@ enum jam_status jam_line_fill_at(const struct jam_model *model, const struct jam
     if (t > JAM_LINE_START_MAX || origin < -(INT64_C(1) << 61) || origin > INT64_C(1) << 61)
         return fail(why, why_len, JAM_ERANGE, "the step is past 2^61");
     jam_ring_clear(out);
-    if (model->rule == JAM_RULE_SPEEDY) {
+    const enum jam_rule_regime regime = jam_rule_describe(model->rule)->regime;
+    if (regime == JAM_REGIME_ROTATION) {
         for (int64_t i = 0; i < len; i++)
             if (jam_init_site(spec, origin + i + (int64_t)t))
                 out->w[i >> 6] |= UINT64_C(1) << (i & 63);
         return JAM_OK;
     }
-    if (model->rule != JAM_RULE_SLOW)
+    if (regime != JAM_REGIME_FREE_FLOW || jam_rule_describe(model->rule)->radius != 1)
         return fail(why, why_len, JAM_EINVAL, "no exact solution for this model");
     const bool flip = model->dual; /* the dual: complements in and out */
     const int64_t tt = (int64_t)t;

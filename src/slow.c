@@ -125,7 +125,8 @@ void jam_slow_displacements(const struct jam_ring *r, bool dual, uint64_t *disp,
 
 const struct jam_rule_ops jam_rule_slow = {
     .desc = { .name = "slow", .radius = 1, .whole_gap = false, .self_dual = false,
-              .capped = true, .prediction = "min(1, 1/rho - 1)", .tracer_theorem = true },
+              .capped = true, .prediction = "min(1, 1/rho - 1)", .tracer_theorem = true,
+              .regime = JAM_REGIME_FREE_FLOW, .wolfram = 184, .wolfram_dual = 226 },
     .step_words = jam_slow_step_words,
     .advance_words = jam_slow_advance_words,
     .jump = jam_slow_jump,

@@ -122,7 +122,8 @@ static void speedy_displacements(const jam_ring *r, bool dual, uint64_t *disp, s
 
 const struct jam_rule_ops jam_rule_speedy = {
     .desc = { .name = "speedy", .radius = 0, .whole_gap = true, .self_dual = true,
-              .capped = false, .prediction = "1/rho - 1", .tracer_theorem = false },
+              .capped = false, .prediction = "1/rho - 1", .tracer_theorem = false,
+              .regime = JAM_REGIME_ROTATION },
     .step_words = speedy_step_words,
     .advance_words = speedy_advance_words,
     .jump = speedy_jump,

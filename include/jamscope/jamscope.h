@@ -109,6 +109,15 @@ struct jam_rule_desc {
     bool capped;             /* the predicted velocity is min(1, 1/rho - 1), else 1/rho - 1 */
     const char *prediction;  /* that law as text */
     bool tracer_theorem;     /* Theorem tr-th predicts its tracers' speeds (not the dual's) */
+    /* What the paper proves of its orbits, which the cycle search and the
+     * line's exact start use: nothing (they search and step); a rotation
+     * (T^t X (x) = X(x + t): transient 0); or the free-flow regime of
+     * Theorem 1D-th (periodic exactly when no two particles, or no two
+     * holes, are adjacent; on the line, rule 184's exact solution). */
+    enum jam_rule_regime { JAM_REGIME_SEARCH, JAM_REGIME_ROTATION, JAM_REGIME_FREE_FLOW } regime;
+    /* Its number as an elementary cellular automaton (Wolfram's), and its
+     * dual's; 0 if it is none (a rule of radius above 1, or unbounded). */
+    unsigned wolfram, wolfram_dual;
 };
 
 /* The entry of `rule`, or NULL if there is none. */

@@ -103,8 +103,10 @@ int cmd_print(int argc, char **argv)
     struct cli_rle pattern;
     if (rle) {
         char rule[48] = "";
-        if (!run.road && !run.random && run.model.rule == JAM_RULE_SLOW)
-            snprintf(rule, sizeof rule, "W%d", run.model.dual ? 226 : 184);
+        const struct jam_rule_desc *d = jam_rule_describe(run.model.rule);
+        unsigned wolfram = run.model.dual ? d->wolfram_dual : d->wolfram;
+        if (!run.road && !run.random && wolfram)
+            snprintf(rule, sizeof rule, "W%u", wolfram);
         if (rule[0] && !run.line)
             snprintf(rule + strlen(rule), sizeof rule - strlen(rule), ":T%llu,0",
                      (unsigned long long)run.sites);
