@@ -128,8 +128,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
                               "threads", "vmax", "p", "p0", "seed", "init_speed", "compete",
                               NULL };
-    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *init = NULL, *lattice = "ring", *rows = "closed",
-               *lanes = "left-first", *compete = "occupied";
+    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *init = NULL, *lattice = "ring",
+               *rows = "closed", *lanes = "left-first", *compete = "occupied";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
              *tags = NULL;
     int dual = 0;

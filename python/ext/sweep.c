@@ -227,7 +227,8 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
                               "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
                               "warmup", "compete", NULL };
-    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *rows = "closed", *compete = "occupied";
+    const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *rows = "closed",
+               *compete = "occupied";
     struct ext_u64 n_arg = { "N", 0, JAM_RING_MAX_SITES, 0, false },
                    seeds_arg = { "seeds", 1, 1u << 20, 1, false },
                    steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },

@@ -66,6 +66,23 @@ def _format_of(path, given, allowed, what):
                      f"files (the name says which)")
 
 
+def _init_text(init):
+    """An array-like of 0/1 (bool or integers) as the init spec it stands
+    for: shape (N,) a ring's literal, (K, N) a road's rows joined by "/"."""
+    try:
+        a = _np.asarray(init)
+    except ValueError as e:
+        raise ValueError(f"init: an array of shape (N,) or (K, N): {e}") from None
+    if a.dtype != bool and not _np.issubdtype(a.dtype, _np.integer):
+        raise ValueError(f"init: an array of 0s and 1s (bool or integers), not {a.dtype}")
+    if a.ndim not in (1, 2) or a.size == 0:
+        raise ValueError(f"init: an array of shape (N,) or (K, N), not {a.shape}")
+    if a.dtype != bool and not _np.isin(a, (0, 1)).all():
+        raise ValueError("init: an array of 0s and 1s (bool or integers)")
+    rows = _np.atleast_2d(a.astype(_np.uint8))
+    return "/".join((row + ord("0")).tobytes().decode() for row in rows)
+
+
 class Sim(_jamscope.Sim):
     """One simulation of the paper's models, run in C.
 
@@ -76,7 +93,8 @@ class Sim(_jamscope.Sim):
 
     The keywords are the CLI's options: ``model`` is "slow", "speedy" or
     "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
-    "blocked:k=1" for the road, "sturmian:rho=0.4", ...); ``N`` the sites
+    "blocked:k=1" for the road, "sturmian:rho=0.4", ...) or an array of 0s and
+    1s, shape (N,) or (K, N) for the road; ``N`` the sites
     (from a literal when not given); ``K`` the road's rows.  ``lattice="line"``
     with ``window=(a, b)`` simulates sites a..b of the unbounded line exactly,
     for ``horizon`` steps (default 1000).  ``tracers`` are passive tracers
@@ -90,6 +108,12 @@ class Sim(_jamscope.Sim):
     Attributes: t (the step), N, K, m, model, lattice, window and horizon
     (the line's), and state (the configuration as a uint8 array, a copy).
     """
+
+    def __init__(self, *args, **kwargs):
+        init = kwargs.get("init")
+        if init is not None and not isinstance(init, str):
+            kwargs["init"] = _init_text(init)
+        super().__init__(*args, **kwargs)
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
