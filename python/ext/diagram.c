@@ -28,13 +28,6 @@ static bool room_for(SimObject *self, uint64_t steps)
     return false;
 }
 
-static bool poll(void *ctx, uint64_t done, uint64_t total)
-{
-    (void)done;
-    (void)total;
-    return ext_poll(ctx);
-}
-
 /* Frames t..t+steps of the Sim into a sink (begin to end).  On failure
  * why[] says what went wrong; an interrupt leaves g->interrupted. */
 static enum jam_status stream(SimObject *self, uint64_t steps, jam_sink *sink,
@@ -43,7 +36,7 @@ static enum jam_status stream(SimObject *self, uint64_t steps, jam_sink *sink,
     struct jam_run_options opt;
     jam_run_options_defaults(&opt);
     opt.threads = self->threads;
-    opt.progress = poll;
+    opt.progress = ext_poll_progress;
     opt.ctx = g;
     enum jam_run_part failed;
     enum jam_status st = jam_sim_run(self->sim, steps, sink, &opt, &failed);
@@ -164,9 +157,6 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
 }
 
 /* ---- files through the sinks ---- */
-
-/* The caller's descriptor (a temporary file it renames when we succeed)
- * as a stream of our own. */
 
 PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw)
 {
@@ -341,7 +331,7 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     struct jam_run_options opt;
     jam_run_options_defaults(&opt);
     opt.threads = self->threads;
-    opt.progress = poll;
+    opt.progress = ext_poll_progress;
     struct ext_nogil g;
     opt.ctx = &g;
     char why[sizeof(struct jam_anim_error)] = "";

@@ -51,6 +51,8 @@ struct ext_nogil {
 void ext_release(struct ext_nogil *g);
 /* True when a signal handler raised (KeyboardInterrupt): stop. */
 bool ext_poll(struct ext_nogil *g);
+/* ext_poll as jam_run_options' progress callback (ctx: the ext_nogil). */
+bool ext_poll_progress(void *ctx, uint64_t done, uint64_t total);
 void ext_reacquire(struct ext_nogil *g);
 
 /* Numbers checked as the CLI checks them (args.c), for PyArg's "O&":

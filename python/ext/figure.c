@@ -7,13 +7,6 @@
 
 #include "ext.h"
 
-static bool poll_figure(void *ctx, uint64_t done, uint64_t total)
-{
-    (void)done;
-    (void)total;
-    return ext_poll(ctx);
-}
-
 static PyObject *array_of(const double *x, size_t n)
 {
     npy_intp dims[1] = { (npy_intp)n };
@@ -186,7 +179,7 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     struct jam_run_options opt;
     jam_run_options_defaults(&opt);
     opt.threads = (unsigned)threads_arg.v;
-    opt.progress = poll_figure;
+    opt.progress = ext_poll_progress;
     struct ext_nogil g;
     opt.ctx = &g;
     FILE *fp = NULL;

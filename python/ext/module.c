@@ -58,6 +58,13 @@ bool ext_poll(struct ext_nogil *g)
     return g->interrupted;
 }
 
+bool ext_poll_progress(void *ctx, uint64_t done, uint64_t total)
+{
+    (void)done;
+    (void)total;
+    return ext_poll(ctx);
+}
+
 void ext_reacquire(struct ext_nogil *g)
 {
     PyEval_RestoreThread(g->state);

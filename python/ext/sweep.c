@@ -10,15 +10,6 @@
 
 #define VARIANTS JAM_SWEEP_VARIANTS
 
-/* Ctrl-C between the engine's looks at the caller: stop (the points under
- * way finish in the background, and free the sweep when they end). */
-static bool poll_interrupt(void *ctx, uint64_t done, uint64_t total)
-{
-    (void)done;
-    (void)total;
-    return ext_poll(ctx);
-}
-
 static bool list_arg(PyObject *o, const char *name, PyObject **seq)
 {
     *seq = PySequence_Fast(o, name);
@@ -337,7 +328,10 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     struct jam_run_options opt;
     jam_run_options_defaults(&opt);
     opt.threads = threads;
-    opt.progress = poll_interrupt;
+    /* Ctrl-C between the engine's looks at the caller: stop (the points
+     * under way finish in the background, and free the sweep when they
+     * end). */
+    opt.progress = ext_poll_progress;
     struct ext_nogil g;
     opt.ctx = &g;
     ext_release(&g);

@@ -257,8 +257,6 @@ int cli_format_pick(const char *command, const char *path, const char *given, un
  * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */
 struct jam_sink;
 int cli_stream(const struct cli_run *run, struct jam_sink *sink, struct cli_output *out);
-/* The threads cli_stream uses: --threads, else 2 on two or more cores. */
-unsigned cli_stream_threads(const struct cli_run *run);
 /* --threads 1|2 of the streaming commands. */
 int cli_parse_stream_threads(const char *text, unsigned *threads);
 

@@ -20,13 +20,6 @@ int cli_parse_stream_threads(const char *text, unsigned *threads)
     return rc;
 }
 
-unsigned cli_stream_threads(const struct cli_run *run)
-{
-    if (run->threads)
-        return run->threads;
-    return sysconf(_SC_NPROCESSORS_ONLN) >= 2 ? 2 : 1;
-}
-
 struct ticker {
     uint64_t shown; /* the percentage on the terminal, +1; 0: none yet */
 };
