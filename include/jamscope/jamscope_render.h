@@ -115,6 +115,49 @@ char *jam_output_sibling_name(const char *path, const char *suffix);
  * jam_output_open refuses anything else (JAM_EINVAL).  For gallery lines. */
 void jam_output_confine(const char *name);
 
+/* ---- formats by name (format.c) ---------------------------------------- */
+
+/* What a file's name says it holds.  The extension picks the format; the
+ * one asked for (the CLI's --format, Python's format=) picks it for a name
+ * that says none (`-`, /dev/stdout, out, run.dat), which otherwise gets
+ * the command's default.  A name that claims a format the command cannot
+ * write (.gif for a figure, .jpg for anything), or another format than the
+ * one asked for, is refused: one format is never written under another's
+ * name. */
+enum jam_format { JAM_FORMAT_TXT, JAM_FORMAT_CSV, JAM_FORMAT_JSON, JAM_FORMAT_PNG,
+                  JAM_FORMAT_PDF, JAM_FORMAT_SVG, JAM_FORMAT_GIF, JAM_FORMAT_RLE,
+                  JAM_FORMAT_MP4, JAM_FORMAT_WEBM, JAM_FORMATS };
+#define JAM_FORMAT_BIT(f) (1u << JAM_FORMAT_##f)
+/* "png"; "?" for a value out of range. */
+const char *jam_format_name(enum jam_format f);
+/* Looks a format up by its name, any case: JAM_OK or JAM_EINVAL. */
+enum jam_status jam_format_from_name(const char *name, enum jam_format *f);
+/* The extension of `path`'s last component without its dot, or NULL
+ * (none, or `path` NULL or "-"). */
+const char *jam_format_extension(const char *path);
+/* The formats of `allowed` (JAM_FORMAT_BIT's) for a message: ".png, .pdf
+ * or .svg". */
+void jam_format_list(unsigned allowed, char *buf, size_t size);
+/* A command's formats: its name for messages, the option that asks for
+ * one ("--format"), what it can write, and its default. */
+struct jam_format_rule {
+    const char *command;
+    const char *option;
+    unsigned allowed;
+    enum jam_format fallback;
+};
+/* Why a name or a format was refused; about_given: the format asked for
+ * is at fault (else the file's name). */
+struct jam_format_error {
+    bool about_given;
+    char why[200];
+};
+/* The format `rule`'s command writes to `path` when `given` (may be NULL)
+ * is asked for: JAM_OK, or JAM_EINVAL with *err saying why. */
+enum jam_status jam_format_pick(const struct jam_format_rule *rule, const char *path,
+                                const char *given, enum jam_format *out,
+                                struct jam_format_error *err);
+
 /* ---- how a figure is set ----------------------------------------------- */
 
 /* Series colours.  Okabe and Ito's eight colours for colour-blind readers

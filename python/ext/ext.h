@@ -39,6 +39,8 @@ typedef struct {
 extern PyTypeObject ext_sim_type;
 /* jamscope._jamscope.Output: a file by the library's output rules (output.c). */
 extern PyTypeObject ext_output_type;
+/* format_of(path, given, allowed, what) -> the format's name (output.c). */
+PyObject *ext_format_of(PyObject *self, PyObject *args);
 
 /* Long work without the GIL: ext_release, then ext_poll between pieces
  * (it takes the GIL back every 50 ms to run signal handlers, so Ctrl-C

@@ -94,6 +94,11 @@ static PyMethodDef functions[] = {
     { "sweep", (PyCFunction)(void (*)(void))ext_sweep, METH_VARARGS | METH_KEYWORDS,
       "sweep(model='slow', N=..., densities=..., seeds=1, ...) -> dict of arrays\n\n"
       "The C half of jamscope.sweep (see there)." },
+    { "format_of", ext_format_of, METH_VARARGS,
+      "format_of(path, given, allowed, what) -> name\n\n"
+      "The format `what` writes to `path` (str): its extension, or `given`\n"
+      "(None: allowed[0]) for a name that says none; ValueError for a name or\n"
+      "format it cannot write." },
     { "version", version, METH_NOARGS, "version() -> the C library's version" },
     { NULL, NULL, 0, NULL },
 };

@@ -139,3 +139,48 @@ enum jam_status ext_close_fp(FILE *fp, enum jam_status st, char *why, size_t len
     }
     return st;
 }
+
+/* format_of(path, given, allowed, what): the library's formats by name
+ * (jam_format_pick), allowed a sequence of names, the first the default. */
+PyObject *ext_format_of(PyObject *self, PyObject *args)
+{
+    (void)self;
+    PyObject *path, *given_obj, *allowed_seq;
+    const char *what;
+    if (!PyArg_ParseTuple(args, "UOOs", &path, &given_obj, &allowed_seq, &what))
+        return NULL;
+    const char *given = NULL;
+    if (given_obj != Py_None && !(given = PyUnicode_AsUTF8(given_obj)))
+        return NULL;
+    PyObject *allowed = PySequence_Fast(allowed_seq, "allowed: a sequence of format names");
+    if (!allowed)
+        return NULL;
+    struct jam_format_rule rule = { what, "format", 0, JAM_FORMAT_PNG };
+    for (Py_ssize_t i = 0; i < PySequence_Fast_GET_SIZE(allowed); i++) {
+        const char *name = PyUnicode_AsUTF8(PySequence_Fast_GET_ITEM(allowed, i));
+        enum jam_format f;
+        if (!name || jam_format_from_name(name, &f) != JAM_OK) {
+            Py_DECREF(allowed);
+            if (name)
+                PyErr_Format(PyExc_ValueError, "allowed: no format '%s'", name);
+            return NULL;
+        }
+        if (i == 0)
+            rule.fallback = f;
+        rule.allowed |= 1u << f;
+    }
+    Py_DECREF(allowed);
+    const char *text = PyUnicode_AsUTF8(path);
+    if (!text)
+        return NULL;
+    enum jam_format out;
+    struct jam_format_error err;
+    if (jam_format_pick(&rule, text, given, &out, &err) != JAM_OK) {
+        if (err.about_given)
+            PyErr_Format(PyExc_ValueError, "format: %s", err.why);
+        else
+            PyErr_Format(PyExc_ValueError, "%S: %s", path, err.why);
+        return NULL;
+    }
+    return PyUnicode_FromString(jam_format_name(out));
+}

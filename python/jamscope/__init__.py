@@ -50,20 +50,11 @@ def _output_file(path):
 
 
 def _format_of(path, given, allowed, what):
-    """The format a file gets: its name's extension, which `given` (if
-    any) must agree with, or for a name without one (/dev/stdout) `given`
-    or the default; a file is never written under another format's name."""
-    ext = _os.path.splitext(_os.fspath(path))[1].lower().lstrip(".")
-    if given is not None and given not in allowed:
-        raise ValueError(f"format: {what} writes {', '.join(allowed)}, not '{given}'")
-    if ext in allowed:
-        if given is not None and given != ext:
-            raise ValueError(f"{path}: a .{ext} name for {given} output; name it .{given}")
-        return ext
-    if ext == "":  # /dev/stdout, a pipe: the format asked for, or the first
-        return given if given is not None else allowed[0]
-    raise ValueError(f"{path}: {what} writes {', '.join('.' + a for a in allowed)} "
-                     f"files (the name says which)")
+    """The format a file gets, by the library's rule (the CLI's): its name's
+    extension, which `given` (if any) must agree with, or for a name that
+    says none (/dev/stdout, run.dat) `given` or the default, allowed[0]; a
+    file is never written under another format's name."""
+    return _jamscope.format_of(_os.fsdecode(_os.fspath(path)), given, allowed, what)
 
 
 def _init_text(init):

@@ -50,7 +50,7 @@ def test_report_is_the_clis(cli, tmp_path):
     assert data.startswith(b"%PDF-") and len(data) > 50000
     assert data == (tmp_path / "cli.pdf").read_bytes()
     assert rows == jamscope.check(max_n=6, random=False)
-    with pytest.raises(ValueError, match="report writes .pdf files"):
+    with pytest.raises(ValueError, match="report cannot write"):
         jamscope.report(tmp_path / "r.png", max_n=6)
     with pytest.raises(ValueError, match="max_n: 0 is too small"):
         jamscope.report(tmp_path / "r.pdf", max_n=0)

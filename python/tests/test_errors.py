@@ -79,12 +79,20 @@ def test_os_errors(tmp_path):
 
 def test_formats_by_name(tmp_path):
     sim = jamscope.Sim(init="0101")
-    with pytest.raises(ValueError, match="a .png name for pdf output"):
+    with pytest.raises(ValueError, match="the name says .png, format says pdf"):
         sim.save_diagram(tmp_path / "d.png", steps=2, format="pdf")
-    with pytest.raises(ValueError, match="writes .png, .pdf, .svg files"):
+    with pytest.raises(ValueError, match=r"save_diagram cannot write .gif files \(it writes .png, .pdf or .svg\)"):
         sim.save_diagram(tmp_path / "d.gif", steps=2)
-    with pytest.raises(ValueError, match="animate writes .gif, .mp4, .webm, .png"):
+    with pytest.raises(ValueError, match=r"animate cannot write .pdf files \(it writes .png, .gif, .mp4 or .webm\)"):
         sim.animate(tmp_path / "a.pdf", steps=2)
     with pytest.raises(ValueError, match="PNG frames are files named by a pattern with one %d"):
         sim.animate(tmp_path / "a.png", steps=2)
     assert list(tmp_path.iterdir()) == []
+    # The CLI's rule, from the same C table: a name that says no format
+    # gets the default, a format jamscope never writes is refused.
+    with pytest.raises(ValueError, match="save_diagram cannot write .JPG files"):
+        sim.save_diagram(tmp_path / "d.JPG", steps=2)
+    sim.save_diagram(tmp_path / "d.dat", steps=2)
+    assert (tmp_path / "d.dat").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    sim.save_diagram(tmp_path / "e.dat", steps=2, format="svg")
+    assert b"<svg" in (tmp_path / "e.dat").read_bytes()[:400]

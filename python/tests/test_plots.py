@@ -99,7 +99,7 @@ def test_bad_figure_options(tmp_path):
         jamscope.plot("fundamental", tmp_path / "f.png", size="huge", N=20)
     with pytest.raises(ValueError, match="palette: unknown palette"):
         jamscope.plot("fundamental", tmp_path / "f.png", palette="pink", N=20)
-    with pytest.raises(ValueError, match="writes .png, .pdf, .svg"):
+    with pytest.raises(ValueError, match=r"it writes .png, .pdf or .svg"):
         jamscope.plot("fundamental", tmp_path / "f.gif", N=20)
     assert list(tmp_path.iterdir()) == []
 

@@ -238,20 +238,15 @@ struct cli_ticker;
 struct cli_ticker *cli_ticker_start(const char *command, const char *what);
 void cli_ticker_stop(struct cli_ticker *ticker);
 
-/* Output formats (format.c). */
-enum cli_format { CLI_FORMAT_TXT, CLI_FORMAT_CSV, CLI_FORMAT_JSON, CLI_FORMAT_PNG,
-                  CLI_FORMAT_PDF, CLI_FORMAT_SVG, CLI_FORMAT_GIF, CLI_FORMAT_RLE, CLI_FORMAT_MP4,
-                  CLI_FORMAT_WEBM, CLI_FORMATS };
-#define CLI_FORMAT_BIT(f) (1u << CLI_FORMAT_##f)
-const char *cli_format_name(enum cli_format f);
+/* Output formats (format.c): the library's rule, its refusal printed. */
 /* The render library's enum jam_figure_format for png, pdf or svg. */
-int cli_figure_format(enum cli_format f);
+int cli_figure_format(enum jam_format f);
 /* The format `command` writes to `path` ("-" or NULL: stdout): --format's
  * `given` (NULL if absent), else the name's extension, else `fallback`.
  * CLI_OK, or CLI_USAGE (printed, naming the formats in `allowed`) for a
  * format it cannot write or a name that says another format. */
 int cli_format_pick(const char *command, const char *path, const char *given, unsigned allowed,
-                    enum cli_format fallback, enum cli_format *out);
+                    enum jam_format fallback, enum jam_format *out);
 
 /* Streams the run's frames into a sink (begin, frames, end); closes `out`
  * (if not NULL) with the outcome.  CLI_OK or CLI_FAILED (printed). */

@@ -72,14 +72,14 @@ static bool tick(void *ctx, uint64_t done, uint64_t total)
     return false;
 }
 
-static enum jam_anim_format anim_format(enum cli_format format)
+static enum jam_anim_format anim_format(enum jam_format format)
 {
     switch (format) {
-    case CLI_FORMAT_GIF:
+    case JAM_FORMAT_GIF:
         return JAM_ANIM_GIF;
-    case CLI_FORMAT_MP4:
+    case JAM_FORMAT_MP4:
         return JAM_ANIM_MP4;
-    case CLI_FORMAT_WEBM:
+    case JAM_FORMAT_WEBM:
         return JAM_ANIM_WEBM;
     default:
         return JAM_ANIM_PNG;
@@ -88,7 +88,7 @@ static enum jam_anim_format anim_format(enum cli_format format)
 
 /* The animation of a finished run's options into its output. */
 static int animate(struct cli_run *run, const struct jam_anim_options *ao,
-                   enum cli_format format, unsigned fps, double hold)
+                   enum jam_format format, unsigned fps, double hold)
 {
     struct jam_anim_output to = { .format = anim_format(format), .name = run->output,
                                   .fps = fps, .hold = hold };
@@ -273,14 +273,14 @@ int cmd_animate(int argc, char **argv)
     if (!run.output)
         return cli_fail(CLI_USAGE, "animate", "give the output with -o OUT.gif (- for "
                         "stdout) or -o frames/%%05d.png");
-    enum cli_format format;
+    enum jam_format format;
     if ((rc = cli_format_pick("animate", run.output, run.format,
-                              CLI_FORMAT_BIT(GIF) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(MP4) |
-                                  CLI_FORMAT_BIT(WEBM),
-                              CLI_FORMAT_GIF, &format)) != CLI_OK)
+                              JAM_FORMAT_BIT(GIF) | JAM_FORMAT_BIT(PNG) | JAM_FORMAT_BIT(MP4) |
+                                  JAM_FORMAT_BIT(WEBM),
+                              JAM_FORMAT_GIF, &format)) != CLI_OK)
         return rc;
 #if !JAM_HAS_VIDEO
-    if (format == CLI_FORMAT_MP4 || format == CLI_FORMAT_WEBM)
+    if (format == JAM_FORMAT_MP4 || format == JAM_FORMAT_WEBM)
         return cli_fail(CLI_USAGE, run.output, "this jamscope was built without FFmpeg's "
                         "libraries (libavcodec-dev, libavformat-dev, libswscale-dev)");
 #endif

@@ -123,7 +123,7 @@ static int auto_contrast(const struct cli_run *run, struct jam_diagram_options *
 }
 
 static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
-                  enum cli_format file_format)
+                  enum jam_format file_format)
 {
 #if !JAM_HAS_CAIRO
     (void)dopt;
@@ -293,15 +293,15 @@ int cmd_diagram(int argc, char **argv)
     if (!run.output)
         return cli_fail(CLI_USAGE, "diagram", "give the image file with -o FILE.png (- for "
                         "stdout)");
-    enum cli_format format;
+    enum jam_format format;
     if ((rc = cli_format_pick("diagram", run.output, run.format,
-                              CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) | CLI_FORMAT_BIT(SVG),
-                              CLI_FORMAT_PNG, &format)) != CLI_OK)
+                              JAM_FORMAT_BIT(PNG) | JAM_FORMAT_BIT(PDF) | JAM_FORMAT_BIT(SVG),
+                              JAM_FORMAT_PNG, &format)) != CLI_OK)
         return rc;
-    if (format != CLI_FORMAT_PNG && !axes)
+    if (format != JAM_FORMAT_PNG && !axes)
         return cli_fail(CLI_USAGE, run.format ? "--format" : run.output,
                         "a %s diagram is a figure: add --axes (without it, diagram writes .png)",
-                        cli_format_name(format));
+                        jam_format_name(format));
     if (styled && !axes)
         return cli_fail(CLI_USAGE, "diagram", "--size, --title, --xlabel, --ylabel, --font-size, "
                         "--palette and --dpi set a figure: add --axes");

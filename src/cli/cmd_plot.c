@@ -284,7 +284,7 @@ static int parse_ps(bool p, const char *text, struct jam_figure_config *cfg)
 #if JAM_HAS_CAIRO
 /* The figure drawn into its output. */
 static int write_figure(jam_figure *fig, const struct jam_figure_style *style,
-                        const char *output, enum cli_format file_format)
+                        const char *output, enum jam_format file_format)
 {
     struct cli_output out;
     int rc = cli_output_open(&out, output);
@@ -425,10 +425,10 @@ int cmd_plot(int argc, char **argv)
     if (!output)
         return cli_fail(CLI_USAGE, "plot", "give the output with -o FILE.png|.pdf|.svg (- for "
                         "stdout)");
-    enum cli_format file_format;
+    enum jam_format file_format;
     if ((rc = cli_format_pick("plot", output, format_name,
-                              CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) | CLI_FORMAT_BIT(SVG),
-                              CLI_FORMAT_PNG, &file_format)) != CLI_OK)
+                              JAM_FORMAT_BIT(PNG) | JAM_FORMAT_BIT(PDF) | JAM_FORMAT_BIT(SVG),
+                              JAM_FORMAT_PNG, &file_format)) != CLI_OK)
         return rc;
     if (from && cfg.kind != JAM_FIGURE_FUNDAMENTAL && cfg.kind != JAM_FIGURE_TRACER)
         return cli_fail(CLI_USAGE, "--from", "a sweep's CSV makes the fundamental or the tracer "

@@ -63,9 +63,9 @@ int cmd_print(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "print", "unexpected argument '%s'", argv[optind]);
-    enum cli_format format;
+    enum jam_format format;
     int rc = cli_format_pick("print", run.output, run.format,
-                             CLI_FORMAT_BIT(TXT) | CLI_FORMAT_BIT(RLE), CLI_FORMAT_TXT, &format);
+                             JAM_FORMAT_BIT(TXT) | JAM_FORMAT_BIT(RLE), JAM_FORMAT_TXT, &format);
     if (rc != CLI_OK)
         return rc;
     rc = cli_run_finish(&run, 2);
@@ -86,9 +86,9 @@ int cmd_print(int argc, char **argv)
     char *line = malloc(width + 1);
     /* The random model's V > 1: the cars' speeds, not just where they are. */
     const struct jam_nasch_params *np = jam_sim_nasch(sim);
-    uint8_t *speeds = np && np->vmax > 1 && !(format == CLI_FORMAT_RLE) ? malloc(run.sites) : NULL;
+    uint8_t *speeds = np && np->vmax > 1 && !(format == JAM_FORMAT_RLE) ? malloc(run.sites) : NULL;
     struct cli_output out = { 0 };
-    if (!line || (np && np->vmax > 1 && format != CLI_FORMAT_RLE && !speeds)) {
+    if (!line || (np && np->vmax > 1 && format != JAM_FORMAT_RLE && !speeds)) {
         rc = cli_fail(CLI_FAILED, "print", "out of memory");
         goto done;
     }
@@ -99,7 +99,7 @@ int cmd_print(int argc, char **argv)
      * rows a step, an empty row between steps); Golly runs the slow
      * model's as Wolfram's rule 184 (its dual as 226), on a torus for a
      * ring. */
-    const bool rle = format == CLI_FORMAT_RLE;
+    const bool rle = format == JAM_FORMAT_RLE;
     struct cli_rle pattern;
     if (rle) {
         char rule[48] = "";

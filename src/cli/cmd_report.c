@@ -65,8 +65,8 @@ int cmd_report(int argc, char **argv)
         return cli_fail(CLI_USAGE, "report", "unexpected argument '%s'", argv[optind]);
     if (!output)
         return cli_fail(CLI_USAGE, "report", "give the output with -o FILE.pdf (- for stdout)");
-    enum cli_format format;
-    if ((rc = cli_format_pick("report", output, NULL, CLI_FORMAT_BIT(PDF), CLI_FORMAT_PDF,
+    enum jam_format format;
+    if ((rc = cli_format_pick("report", output, NULL, JAM_FORMAT_BIT(PDF), JAM_FORMAT_PDF,
                               &format)) != CLI_OK)
         return rc;
 

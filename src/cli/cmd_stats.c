@@ -708,12 +708,12 @@ int cmd_stats(int argc, char **argv)
     }
     if (optind < argc)
         return cli_fail(CLI_USAGE, "stats", "unexpected argument '%s'", argv[optind]);
-    enum cli_format format;
+    enum jam_format format;
     if ((rc = cli_format_pick("stats", run.output, run.format,
-                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(JSON), CLI_FORMAT_CSV,
+                              JAM_FORMAT_BIT(CSV) | JAM_FORMAT_BIT(JSON), JAM_FORMAT_CSV,
                               &format)) != CLI_OK)
         return rc;
-    json = format == CLI_FORMAT_JSON;
+    json = format == JAM_FORMAT_JSON;
     if (run.start)
         return cli_fail(CLI_USAGE, "--start", "stats runs from t = 0 (its summary is the "
                         "orbit's); --start is for print, diagram and animate");

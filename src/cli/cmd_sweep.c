@@ -287,7 +287,7 @@ struct sweep_cmd {
     const char *output, *densities, *format_name;
     uint64_t shard, shards;
     bool merge, k_given, lanes_given, nasch, random_given, warmup_given;
-    enum cli_format file_format;
+    enum jam_format file_format;
     int first_file; /* --merge: the shards from argv[first_file] on */
     char **rows;
     struct sweep_progress progress;
@@ -437,11 +437,11 @@ static int check_options(struct sweep_cmd *c, int argc, char **argv)
         return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv|.png|.pdf|.svg "
                         "(- for stdout)");
     if ((rc = cli_format_pick("sweep", c->output, c->format_name,
-                              CLI_FORMAT_BIT(CSV) | CLI_FORMAT_BIT(PNG) | CLI_FORMAT_BIT(PDF) |
-                                  CLI_FORMAT_BIT(SVG),
-                              CLI_FORMAT_CSV, &c->file_format)) != CLI_OK)
+                              JAM_FORMAT_BIT(CSV) | JAM_FORMAT_BIT(PNG) | JAM_FORMAT_BIT(PDF) |
+                                  JAM_FORMAT_BIT(SVG),
+                              JAM_FORMAT_CSV, &c->file_format)) != CLI_OK)
         return rc;
-    bool csv = c->file_format == CLI_FORMAT_CSV;
+    bool csv = c->file_format == JAM_FORMAT_CSV;
 #if !JAM_HAS_CAIRO
     if (!csv)
         return cli_fail(CLI_USAGE, c->output, "this jamscope was built without cairo: .csv only");
@@ -568,7 +568,7 @@ static void plot_title(const struct sweep *sw, char *title, size_t len)
 static bool write_result(struct sweep_cmd *c, FILE *fp)
 {
     struct sweep *sw = &c->sw;
-    bool csv = c->file_format == CLI_FORMAT_CSV;
+    bool csv = c->file_format == JAM_FORMAT_CSV;
     if (!c->rows)
         return false;
     if (csv && sw->random && !c->shard) {
