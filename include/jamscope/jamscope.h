@@ -923,6 +923,12 @@ typedef struct jam_sim jam_sim;
 
 #define JAM_SIM_TRACERS 8
 
+/* The lattices by name, from the simulation's table: whether `name` is
+ * one ("ring", "line"), and their names for a message ("ring or line",
+ * at most `size` bytes with its NUL). */
+bool jam_sim_lattice_known(const char *name);
+void jam_sim_lattice_list(char *buf, size_t size);
+
 struct jam_sim_config {
     const char *model;     /* "slow" (default), "speedy", "road2d", "nasch" */
     const char *lattice;   /* "ring" (default) or "line" */

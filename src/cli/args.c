@@ -194,9 +194,12 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         run->format = arg;
         return CLI_OK;
     case OPT_LATTICE:
-        if (strcmp(arg, "ring") != 0 && strcmp(arg, "line") != 0)
-            return cli_fail(CLI_USAGE, "--lattice",
-                            "unknown lattice '%s' (expected ring or line)", arg);
+        if (!jam_sim_lattice_known(arg)) {
+            char list[128];
+            jam_sim_lattice_list(list, sizeof list);
+            return cli_fail(CLI_USAGE, "--lattice", "unknown lattice '%s' (expected %s)", arg,
+                            list);
+        }
         run->line = strcmp(arg, "line") == 0;
         return CLI_OK;
     case OPT_TRACER: {
