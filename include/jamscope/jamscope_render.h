@@ -115,6 +115,31 @@ char *jam_output_sibling_name(const char *path, const char *suffix);
  * jam_output_open refuses anything else (JAM_EINVAL).  For gallery lines. */
 void jam_output_confine(const char *name);
 
+/* ---- pattern files (pattern_file.c) ------------------------------------ */
+
+/* What a pattern file becomes the init spec of: a road's rows (else one
+ * row), on the line (an RLE row stands at its #CXRLE Pos) or a ring of
+ * `sites` (0: the pattern's width; more: the rest stays empty). */
+struct jam_pattern_target {
+    bool road, line;
+    uint64_t sites;
+};
+/* Why a pattern file was refused: the text, starting with the file's
+ * name where there is one, and the system's errno (0 if none). */
+struct jam_pattern_file_error {
+    int errnum;
+    char why[400];
+};
+/* `init` "@FILE" (one 0/1 row a line) or "rle:FILE" (Golly's RLE), FILE
+ * "-" for standard input: the file read, checked byte by byte as it comes
+ * (a device, a folder, a binary or an endless stream is refused at once),
+ * and *resolved the literal it stands for (malloc'ed; the caller frees
+ * it).  Any other init is not a file: JAM_OK with *resolved NULL.
+ * JAM_EINVAL for a file that is not a pattern (or cannot be opened, with
+ * errnum), JAM_EIO (a read failed), JAM_ENOMEM. */
+enum jam_status jam_pattern_file_resolve(const char *init, const struct jam_pattern_target *to,
+                                         char **resolved, struct jam_pattern_file_error *err);
+
 /* ---- formats by name (format.c) ---------------------------------------- */
 
 /* What a file's name says it holds.  The extension picks the format; the

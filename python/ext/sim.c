@@ -226,12 +226,33 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         PyErr_NoMemory();
         return -1;
     }
-    cfg.init = self->init;
-    struct jam_sim_error err = { 0 };
+    /* A pattern file (@FILE, rle:FILE) read by the library, as --init's. */
+    struct jam_pattern_target to = { road, line, cfg.n };
+    struct jam_pattern_file_error ferr;
+    char *resolved = NULL;
     enum jam_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = jam_pattern_file_resolve(self->init, &to, &resolved, &ferr);
+    Py_END_ALLOW_THREADS
+    if (st != JAM_OK) {
+        if (st == JAM_ENOMEM)
+            PyErr_NoMemory();
+        else if (ferr.errnum) {
+            PyObject *e = Py_BuildValue("(is)", ferr.errnum, ferr.why);
+            if (e) {
+                PyErr_SetObject(PyExc_OSError, e);
+                Py_DECREF(e);
+            }
+        } else
+            PyErr_Format(PyExc_ValueError, "init: %s", ferr.why);
+        return -1;
+    }
+    cfg.init = resolved ? resolved : self->init;
+    struct jam_sim_error err = { 0 };
     Py_BEGIN_ALLOW_THREADS
     st = jam_sim_create_why(&cfg, &self->sim, &err);
     Py_END_ALLOW_THREADS
+    free(resolved);
     if (st != JAM_OK) {
         fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
         return -1;

@@ -84,8 +84,10 @@ class Sim(_jamscope.Sim):
 
     The keywords are the CLI's options: ``model`` is "slow", "speedy" or
     "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
-    "blocked:k=1" for the road, "sturmian:rho=0.4", ...) or an array of 0s and
-    1s, shape (N,) or (K, N) for the road; ``N`` the sites
+    "blocked:k=1" for the road, "sturmian:rho=0.4", ...), a pattern file
+    ("rle:glider.rle", Golly's RLE, or "@rows.txt", one 0/1 row a line: the
+    CLI's --init, read by the same C code), or an array of 0s and 1s, shape
+    (N,) or (K, N) for the road; ``N`` the sites
     (from a literal when not given); ``K`` the road's rows.  ``lattice="line"``
     with ``window=(a, b)`` simulates sites a..b of the unbounded line exactly,
     for ``horizon`` steps (default 1000).  ``tracers`` are passive tracers

@@ -1,208 +1,21 @@
 /*
- * --init @FILE and --init rle:FILE: the file (- for standard input) read
- * here, the one place the CLI reads a pattern, and turned by the core's
- * parsers (pattern_text.c) into the literal it stands for, which every
- * command then runs as if it had been typed.  The file is read as a
- * stream and checked byte by byte as it comes (scan_byte).
+ * --init @FILE and --init rle:FILE: the library reads the file
+ * (jam_pattern_file_resolve) into the literal it stands for, which every
+ * command then runs as if it had been typed.
  */
-#include <errno.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-#include <sys/stat.h>
-
 #include "cli.h"
-
-/* Bytes that are neither sites nor runs (blanks, comments, the RLE
- * header) a file may hold besides 8 a site: what no honest file needs. */
-#define FILE_SLACK_BYTES ((uint64_t)16 << 20)
-
-/* The file is checked as it is read, so a stream that cannot be a pattern
- * (/dev/urandom through a FIFO, a sparse file of zeros) stops at its
- * first bad byte, and an endless one at the size a pattern can have. */
-struct scan {
-    bool rle, comment, at_start, header_done, done;
-    uint64_t line, col, cells, slack, run;
-};
-
-/* Takes one byte; NULL, or why the file stops being a pattern here. */
-static const char *scan_byte(struct scan *s, unsigned char c, char *why, size_t len)
-{
-    s->col++;
-    if (c == '\n') {
-        if (s->rle && !s->at_start && !s->comment)
-            s->header_done = true;
-        s->line++;
-        s->col = 0;
-        s->comment = false;
-        s->at_start = true;
-        s->slack++;
-        return NULL;
-    }
-    bool text = c >= 0x20 && c != 0x7f, blank = c == ' ' || c == '\t' || c == '\r';
-    if (!text && !blank && !(s->comment && c >= 0x80)) {
-        snprintf(why, len, "line %llu, column %llu: byte 0x%02x cannot be in a pattern file",
-                 (unsigned long long)s->line, (unsigned long long)s->col, c);
-        return why;
-    }
-    if (c >= 0x80 && !s->comment) {
-        snprintf(why, len, "line %llu, column %llu: byte 0x%02x outside a comment",
-                 (unsigned long long)s->line, (unsigned long long)s->col, c);
-        return why;
-    }
-    if (s->comment || blank || (c == '#' && s->at_start)) {
-        s->comment = s->comment || c == '#';
-        s->slack++;
-        return s->slack > FILE_SLACK_BYTES + 8 * s->cells
-                   ? "more blanks and comments than any pattern needs" : NULL;
-    }
-    s->at_start = false;
-    if (!s->rle) {
-        if (c != '0' && c != '1') {
-            snprintf(why, len, "line %llu, column %llu: '%c' is not a site (expected 0 or 1)",
-                     (unsigned long long)s->line, (unsigned long long)s->col, c);
-            return why;
-        }
-        s->cells++;
-    } else if (!s->header_done) {
-        s->slack++;
-    } else if (c >= '0' && c <= '9') {
-        s->run = s->run > JAM_PATTERN_MAX_CELLS ? s->run : s->run * 10 + (c - '0');
-    } else {
-        if (c == 'b' || c == '.' || c == 'o' || c == 'A')
-            s->cells += s->run ? s->run : 1;
-        else
-            s->slack++;
-        s->run = 0;
-        /* Past the largest pattern: the parser says where, from what
-         * was read. */
-        s->done = c == '!' || s->cells > JAM_PATTERN_MAX_CELLS;
-    }
-    if (s->cells > JAM_PATTERN_MAX_CELLS && !s->rle)
-        return "more sites than a pattern file may give (2^31)";
-    if (s->slack > FILE_SLACK_BYTES + 8 * s->cells)
-        return "more blanks and comments than any pattern needs";
-    return NULL;
-}
-
-static int read_all(const char *path, bool rle, char **text, size_t *len)
-{
-    bool in = strcmp(path, "-") == 0;
-    FILE *fp = in ? stdin : fopen(path, "rb");
-    if (!fp)
-        return cli_fail(CLI_USAGE, "--init", "%s: cannot open: %s", path, strerror(errno));
-    struct stat st;
-    const char *refused = NULL;
-    if (fstat(fileno(fp), &st) == 0) {
-        /* A device (/dev/zero, /dev/urandom) would be read to the size
-         * limit; a pipe or a terminal comes through standard input (-). */
-        if (S_ISDIR(st.st_mode))
-            refused = "is a folder, not a file";
-        else if (!in && (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)))
-            refused = "is a device, not a pattern file (- reads standard input)";
-    }
-    if (refused) {
-        if (!in)
-            fclose(fp);
-        return cli_fail(CLI_USAGE, "--init", "%s: %s", path, refused);
-    }
-    struct scan scan = { .rle = rle, .at_start = true, .line = 1 };
-    size_t cap = 1 << 16, n = 0;
-    char *buf = malloc(cap), why[160];
-    int rc = buf ? CLI_OK : cli_fail(CLI_FAILED, "--init", "%s: out of memory", path);
-    while (rc == CLI_OK && !scan.done) {
-        if (n == cap) {
-            char *bigger = realloc(buf, cap * 2);
-            if (!bigger) {
-                rc = cli_fail(CLI_FAILED, "--init", "%s: out of memory", path);
-                break;
-            }
-            buf = bigger;
-            cap *= 2;
-        }
-        size_t got = fread(buf + n, 1, cap - n < 65536 ? cap - n : 65536, fp);
-        if (got == 0) {
-            if (ferror(fp))
-                rc = cli_fail(CLI_USAGE, "--init", "%s: cannot read: %s", path,
-                              strerror(errno ? errno : EIO));
-            break;
-        }
-        for (size_t i = 0; i < got && !scan.done; i++, n++) {
-            const char *bad = scan_byte(&scan, (unsigned char)buf[n], why, sizeof why);
-            if (bad) {
-                rc = cli_fail(CLI_USAGE, "--init", "%s: %s", path, bad);
-                break;
-            }
-        }
-    }
-    if (!in)
-        fclose(fp);
-    if (rc != CLI_OK) {
-        free(buf);
-        return rc;
-    }
-    *text = buf;
-    *len = n;
-    return CLI_OK;
-}
-
-/* Appends `zeros` empty sites, or "@X", to a malloc'ed spec. */
-static char *extend(char *spec, size_t zeros, const char *suffix)
-{
-    size_t len = strlen(spec), more = zeros + strlen(suffix);
-    char *s = realloc(spec, len + more + 1);
-    if (!s) {
-        free(spec);
-        return NULL;
-    }
-    memset(s + len, '0', zeros);
-    strcpy(s + len + zeros, suffix);
-    return s;
-}
 
 int cli_init_resolve(struct cli_run *run)
 {
-    const char *t = run->init_text;
-    bool rows = t[0] == '@', rle = strncmp(t, "rle:", 4) == 0;
-    if (!rows && !rle)
-        return CLI_OK;
-    const char *path = rows ? t + 1 : t + 4;
-    if (!path[0])
-        return cli_fail(CLI_USAGE, "--init", "%s needs a file name (- for standard input)",
-                        rows ? "@FILE" : "rle:FILE");
-    char *text = NULL, *spec = NULL, why[256];
-    size_t len = 0;
-    int rc = read_all(path, rle, &text, &len);
-    if (rc != CLI_OK)
-        return rc;
-    struct jam_rle_info info;
-    enum jam_status st = rows ? jam_pattern_rows(text, len, &spec, why, sizeof why)
-                              : jam_pattern_rle(text, len, run->road ? 0 : 1, &info, &spec, why,
-                                                sizeof why);
-    free(text);
+    struct jam_pattern_target to = { run->road, run->line, run->sites_given };
+    struct jam_pattern_file_error err;
+    char *spec;
+    enum jam_status st = jam_pattern_file_resolve(run->init_text, &to, &spec, &err);
     if (st != JAM_OK)
-        return cli_fail(st == JAM_ENOMEM ? CLI_FAILED : CLI_USAGE, "--init", "%s: %s", path,
-                        why);
-    if (!run->road && strchr(spec, '/')) {
-        size_t n = 1;
-        for (const char *p = spec; *p; p++)
-            n += *p == '/';
-        free(spec);
-        return cli_fail(CLI_USAGE, "--init", "%s: %zu rows; rows are for --model road2d (the "
-                        "one-lane models take one)", path, n);
+        return cli_fail(st == JAM_ENOMEM ? CLI_FAILED : CLI_USAGE, "--init", "%s", err.why);
+    if (spec) {
+        run->init_owned = spec;
+        run->init_text = spec;
     }
-    /* RLE: on the line the row stands at its Pos; on a ring of -N sites it
-     * fills sites 0..W-1 and the rest stay empty. */
-    if (rle && !run->road) {
-        char at[32] = "";
-        if (run->line && info.pos_x)
-            snprintf(at, sizeof at, "@%lld", (long long)info.pos_x);
-        size_t pad = !run->line && run->sites_given > info.width
-                         ? (size_t)(run->sites_given - info.width) : 0;
-        if ((pad || at[0]) && !(spec = extend(spec, pad, at)))
-            return cli_fail(CLI_FAILED, "--init", "out of memory");
-    }
-    run->init_owned = spec;
-    run->init_text = spec;
     return CLI_OK;
 }
