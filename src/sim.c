@@ -365,6 +365,30 @@ const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i)
     return i < sim->tracers ? &sim->tracer[i] : NULL;
 }
 
+enum jam_status jam_sim_tracer_summary(jam_sim *sim, size_t i, uint64_t max_steps,
+                                       struct jam_tracer_summary *out)
+{
+    *out = (struct jam_tracer_summary){ .speed_den = 1, .predicted_den = 1 };
+    if (i >= sim->tracers)
+        return JAM_EINVAL;
+    uint64_t limit = max_steps ? max_steps : 16 * (uint64_t)sim->n * sim->k + 1024;
+    if (sim->lattice->tracer_exact) {
+        enum jam_status st = sim->lattice->tracer_exact(sim, i, limit, out);
+        if (st != JAM_OK || out->exact)
+            return st;
+    }
+    const struct jam_tracer *tr = &sim->tracer[i];
+    if (tr->t == 0)
+        return JAM_OK;
+    uint64_t a, b, mag = (uint64_t)(tr->s < 0 ? -tr->s : tr->s);
+    jam_observables_velocity_exact(&(struct jam_observables){ .particles = tr->t, .moves = mag },
+                                   &a, &b);
+    out->speed_num = tr->s < 0 ? -(int64_t)a : (int64_t)a;
+    out->speed_den = b;
+    out->have = true;
+    return JAM_OK;
+}
+
 /* The tracers' jumps of the current step, computed once. */
 static enum jam_status tracer_jumps(jam_sim *sim)
 {

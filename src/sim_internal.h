@@ -43,6 +43,10 @@ struct sim_lattice {
     /* Each shown particle's signed move in the next step into
      * sim->signed_moves (jam_sim_signed_moves does the work). */
     enum jam_status (*moves)(jam_sim *sim, size_t *count);
+    /* Optional: tracer i's exact speed from the current step and the
+     * paper's prediction (out->exact set), into a zeroed summary. */
+    enum jam_status (*tracer_exact)(jam_sim *sim, size_t i, uint64_t limit,
+                                    struct jam_tracer_summary *out);
     /* Optional: more than one step at once, exactly (*done false: step). */
     enum jam_status (*advance)(jam_sim *sim, uint64_t steps, bool *done);
     void (*set_threads)(jam_sim *sim, unsigned threads);

@@ -203,6 +203,43 @@ static enum jam_status ring_tracer_jump(jam_sim *sim, const struct jam_tracer *t
     return JAM_OK;
 }
 
+/* The joint periodic regime of tracer and flow gives its speed exactly;
+ * Theorem tr-th predicts it for the slow model. */
+static enum jam_status ring_tracer_exact(jam_sim *sim, size_t i, uint64_t limit,
+                                         struct jam_tracer_summary *out)
+{
+    if (sim->nasch)
+        return JAM_OK;
+    const struct jam_tracer *tr = &sim->tracer[i];
+    const jam_ring *x = own(sim)->cur;
+    out->exact = true;
+    enum jam_status st = jam_tracer_speed(&sim->model, x, (size_t)tr->y, tr->dir, limit,
+                                          &out->speed_num, &out->speed_den, &out->transient,
+                                          &out->period);
+    if (st == JAM_ENOMEM)
+        return st;
+    out->have = st == JAM_OK;
+    if (!out->have) {
+        out->speed_num = 0;
+        out->speed_den = 1;
+    }
+    if (!jam_rule_describe(sim->model.rule)->tracer_theorem || sim->model.dual)
+        return JAM_OK;
+    uint64_t n = sim->n, m = jam_ring_count(x);
+    if (tr->dir == JAM_FORWARD && 2 * m <= n) {
+        out->predicted = true;
+        out->predicted_num = 1;
+    } else if (tr->dir == JAM_BACKWARD) {
+        uint64_t p = n - m > m ? n - m : m, a, b;
+        jam_observables_velocity_exact(&(struct jam_observables){ .particles = m, .moves = p },
+                                       &a, &b);
+        out->predicted = true;
+        out->predicted_num = -(int64_t)a;
+        out->predicted_den = b;
+    }
+    return JAM_OK;
+}
+
 static enum jam_status ring_step(jam_sim *sim)
 {
     enum jam_status st = jam_sim_tracers_step(sim, true);
@@ -256,6 +293,7 @@ const struct sim_lattice jam_sim_ring_lattice = {
     .site = jam_sim_site_1d, .particles = jam_sim_particles_1d, .moving = ring_moving,
     .observe = ring_observe, .next_moves = ring_next_moves, .frame = jam_sim_frame_1d,
     .summary = ring_summary, .speeds = ring_speeds, .tracer_jump = ring_tracer_jump,
-    .moves = ring_moves, .advance = ring_advance, .set_threads = ring_set_threads,
+    .moves = ring_moves, .tracer_exact = ring_tracer_exact, .advance = ring_advance,
+    .set_threads = ring_set_threads,
     .splits = ring_splits, .jump_to = ring_jump_to,
 };

@@ -1065,6 +1065,26 @@ size_t jam_sim_tracer_count(const jam_sim *sim);
 /* Tracer i: its position (ring sites, or line sites), S(t) and jumps. */
 const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i);
 
+/* Tracer i's speed, and the paper's prediction where it makes one. */
+struct jam_tracer_summary {
+    bool exact;               /* the joint orbit of tracer and flow was searched (a
+                               * deterministic ring), from the current step */
+    bool have;                /* a speed: the exact one found, or else S(t)/t so far */
+    uint64_t transient, period; /* the joint orbit's, when exact and have */
+    int64_t speed_num;        /* the speed, reduced; den 1 without one */
+    uint64_t speed_den;
+    bool predicted;           /* Theorem tr-th (the slow model on a ring, not the
+                               * dual): forward 1 if rho <= 1/2, backward
+                               * -max(1, N/m - 1) */
+    int64_t predicted_num;
+    uint64_t predicted_den;
+};
+/* JAM_OK (have may still be false: no period within max_steps, 0 for
+ * jam_sim_summary's default, or no step taken yet), JAM_EINVAL (no
+ * tracer i), JAM_ENOMEM. */
+enum jam_status jam_sim_tracer_summary(jam_sim *sim, size_t i, uint64_t max_steps,
+                                       struct jam_tracer_summary *out);
+
 #ifdef __cplusplus
 }
 #endif

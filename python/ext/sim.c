@@ -443,6 +443,45 @@ failed:
     return sim_failed(self, st);
 }
 
+/* A signed fraction, or None. */
+static PyObject *signed_fraction(bool have, int64_t num, uint64_t den)
+{
+    if (!have)
+        Py_RETURN_NONE;
+    return fraction((uint64_t)(num < 0 ? -num : num), den, num < 0);
+}
+
+static PyObject *maybe_u64(bool have, uint64_t v)
+{
+    if (!have)
+        Py_RETURN_NONE;
+    return PyLong_FromUnsignedLongLong(v);
+}
+
+/* summary()'s "tracers": a dict a tracer, its exact speed (a Fraction, or
+ * None where no period was found), its joint orbit, and Theorem tr-th's
+ * prediction (None where the theorem says nothing). */
+static PyObject *tracer_summaries(const struct jam_tracer_summary *ts, size_t count)
+{
+    PyObject *list = PyList_New((Py_ssize_t)count);
+    for (size_t k = 0; list && k < count; k++) {
+        const struct jam_tracer_summary *t = &ts[k];
+        PyObject *d = PyDict_New();
+        bool exact = t->exact && t->have;
+        if (!d || !put(d, "speed", signed_fraction(t->have, t->speed_num, t->speed_den)) ||
+            !put(d, "transient", maybe_u64(exact, t->transient)) ||
+            !put(d, "period", maybe_u64(exact, t->period)) ||
+            !put(d, "predicted", signed_fraction(t->predicted, t->predicted_num,
+                                                 t->predicted_den))) {
+            Py_XDECREF(d);
+            Py_CLEAR(list);
+            break;
+        }
+        PyList_SET_ITEM(list, (Py_ssize_t)k, d);
+    }
+    return list;
+}
+
 static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "max_steps", NULL };
@@ -457,9 +496,13 @@ static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
         return NULL;
     }
     struct jam_sim_summary s;
+    struct jam_tracer_summary ts[JAM_SIM_TRACERS];
+    size_t tracers = jam_sim_tracer_count(self->sim);
     enum jam_status st;
     Py_BEGIN_ALLOW_THREADS
     st = jam_sim_summary(self->sim, max_steps, &s);
+    for (size_t k = 0; st == JAM_OK && k < tracers; k++)
+        st = jam_sim_tracer_summary(self->sim, k, max_steps, &ts[k]);
     Py_END_ALLOW_THREADS
     ext_sim_unclaim(self);
     if (st == JAM_ELIMIT) {
@@ -479,7 +522,8 @@ static PyObject *sim_summary(SimObject *self, PyObject *args, PyObject *kw)
                                  jam_sim_is_road(self->sim) ? "upper bound (Theorem 2D-th)"
                                  : jam_sim_nasch(self->sim) && jam_sim_nasch(self->sim)->vmax > 1
                                      ? "min(V, N/m - 1), the deterministic NaSch (p = 0)"
-                                     : "Theorems 1D-th and 1D-speedy-th")))
+                                     : "Theorems 1D-th and 1D-speedy-th")) &&
+        (!tracers || put(d, "tracers", tracer_summaries(ts, tracers))))
         return d;
     Py_XDECREF(d);
     return NULL;
@@ -611,7 +655,12 @@ static PyMethodDef methods[] = {
       "transient (the first t with T^t X periodic), period, velocity in the periodic\n"
       "regime and the paper's predicted_velocity, as Fractions.  Rings and roads;\n"
       "ValueError on the line, or when no period is found within max_steps\n"
-      "(0: 16 N K + 1024).  The Sim itself does not move." },
+      "(0: 16 N K + 1024).  With tracers, \"tracers\": a dict a tracer with its\n"
+      "speed (exact on a ring: a Fraction from the joint periodic regime of tracer\n"
+      "and flow, None if none is found within max_steps; else S(t)/t so far), the\n"
+      "joint orbit's transient and period, and Theorem tr-th's predicted speed\n"
+      "(None where the theorem says nothing), as `jamscope stats` gives them.\n"
+      "The Sim itself does not move." },
     { "diagram", (PyCFunction)(void (*)(void))ext_sim_diagram, METH_VARARGS | METH_KEYWORDS,
       "diagram(steps, width=None, height=None) -> numpy array\n\n"
       "The space-time diagram of rows t, t+1, ..., t+steps, advancing the Sim by\n"

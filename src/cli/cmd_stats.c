@@ -301,81 +301,47 @@ static void summary_pair(FILE *fp, bool json, bool *first, const char *key,
     *first = false;
 }
 
-/* The tracers' asymptotic speeds: exact on a ring (the joint periodic
- * regime), v(T) on the line; and the paper's prediction (Theorem tr-th,
- * for the slow model): forward 1 if rho <= 1/2 (it depends on the
- * configuration above), backward -max(1, N/m - 1). */
-static int tracer_summary(FILE *fp, bool json, const struct cli_run *run,
-                          const jam_ring *x0, const jam_sim *sim, uint64_t limit)
+/* The tracers' asymptotic speeds (jam_sim_tracer_summary): exact on a
+ * ring from t = 0 (x0, not stepped), else S(T)/T of the run (sim); and
+ * the paper's prediction (Theorem tr-th) where it makes one. */
+static int tracer_summary(FILE *fp, bool json, size_t tracers, jam_sim *x0, jam_sim *sim,
+                          uint64_t limit)
 {
     bool first = true;
     if (json)
         fputs(",\n  \"tracers\": {", fp);
-    for (size_t k = 0; k < run->tracers; k++) {
+    for (size_t k = 0; k < tracers; k++) {
         char key[64], val[64], exact[64], suffix[24] = "";
         if (k)
             snprintf(suffix, sizeof suffix, "%zu", k + 1);
-        enum jam_direction dir = run->tracer_dir[k];
-        bool have = false;
-        int64_t num = 0;
-        uint64_t den = 1;
-        if (!run->line && !run->random) {
-            uint64_t mu, lambda;
-            enum jam_status st = jam_tracer_speed(&run->model, x0,
-                                                  (size_t)run->tracer_start[k], dir,
-                                                  limit, &num, &den, &mu, &lambda);
-            if (st == JAM_ENOMEM)
-                return cli_fail(CLI_FAILED, "stats", "out of memory");
-            have = st == JAM_OK;
-            if (have) {
-                snprintf(key, sizeof key, "tracer%s_transient", suffix);
-                snprintf(val, sizeof val, "%llu", (unsigned long long)mu);
-                summary_pair(fp, json, &first, key, val, false);
-                snprintf(key, sizeof key, "tracer%s_period", suffix);
-                snprintf(val, sizeof val, "%llu", (unsigned long long)lambda);
-                summary_pair(fp, json, &first, key, val, false);
-            }
-        } else if (jam_sim_tracer(sim, k)->t > 0) {
-            const struct jam_tracer *tr = jam_sim_tracer(sim, k);
-            uint64_t a, b, mag = (uint64_t)(tr->s < 0 ? -tr->s : tr->s);
-            jam_observables_velocity_exact(&(struct jam_observables){
-                                               .particles = tr->t, .moves = mag },
-                                           &a, &b);
-            num = tr->s < 0 ? -(int64_t)a : (int64_t)a;
-            den = b;
-            have = true;
+        struct jam_tracer_summary ts;
+        enum jam_status st = jam_sim_tracer_summary(x0, k, limit, &ts);
+        if (st == JAM_OK && !ts.exact)
+            st = jam_sim_tracer_summary(sim, k, limit, &ts);
+        if (st != JAM_OK)
+            return cli_fail(CLI_FAILED, "stats", "%s", jam_strerror(st));
+        if (ts.exact && ts.have) {
+            snprintf(key, sizeof key, "tracer%s_transient", suffix);
+            snprintf(val, sizeof val, "%llu", (unsigned long long)ts.transient);
+            summary_pair(fp, json, &first, key, val, false);
+            snprintf(key, sizeof key, "tracer%s_period", suffix);
+            snprintf(val, sizeof val, "%llu", (unsigned long long)ts.period);
+            summary_pair(fp, json, &first, key, val, false);
         }
         snprintf(key, sizeof key, "tracer%s_speed", suffix);
-        snprintf(val, sizeof val, "%.12g", (double)num / (double)den);
-        summary_pair(fp, json, &first, key, have ? val : NULL, false);
+        snprintf(val, sizeof val, "%.12g", (double)ts.speed_num / (double)ts.speed_den);
+        summary_pair(fp, json, &first, key, ts.have ? val : NULL, false);
         snprintf(key, sizeof key, "tracer%s_speed_exact", suffix);
-        snprintf(exact, sizeof exact, "%lld/%llu", (long long)num, (unsigned long long)den);
-        summary_pair(fp, json, &first, key, have ? exact : NULL, true);
-
-        /* The paper's prediction, for the slow model on a ring. */
-        bool predicted = false;
-        if (!run->line && !run->random && jam_rule_describe(run->model.rule)->tracer_theorem &&
-            !run->model.dual) {
-            uint64_t n = run->sites, m = jam_ring_count(x0);
-            if (dir == JAM_FORWARD && 2 * m <= n) {
-                snprintf(val, sizeof val, "1");
-                snprintf(exact, sizeof exact, "1/1");
-                predicted = true;
-            } else if (dir == JAM_BACKWARD) {
-                uint64_t p = n - m > m ? n - m : m, a, b;
-                jam_observables_velocity_exact(&(struct jam_observables){
-                                                   .particles = m, .moves = p },
-                                               &a, &b);
-                snprintf(val, sizeof val, "%.12g", -(double)a / (double)b);
-                snprintf(exact, sizeof exact, "-%llu/%llu", (unsigned long long)a,
-                         (unsigned long long)b);
-                predicted = true;
-            }
-        }
+        snprintf(exact, sizeof exact, "%lld/%llu", (long long)ts.speed_num,
+                 (unsigned long long)ts.speed_den);
+        summary_pair(fp, json, &first, key, ts.have ? exact : NULL, true);
         snprintf(key, sizeof key, "tracer%s_predicted", suffix);
-        summary_pair(fp, json, &first, key, predicted ? val : NULL, false);
+        snprintf(val, sizeof val, "%.12g", (double)ts.predicted_num / (double)ts.predicted_den);
+        summary_pair(fp, json, &first, key, ts.predicted ? val : NULL, false);
         snprintf(key, sizeof key, "tracer%s_predicted_exact", suffix);
-        summary_pair(fp, json, &first, key, predicted ? exact : NULL, true);
+        snprintf(exact, sizeof exact, "%lld/%llu", (long long)ts.predicted_num,
+                 (unsigned long long)ts.predicted_den);
+        summary_pair(fp, json, &first, key, ts.predicted ? exact : NULL, true);
     }
     if (json)
         fputs("}", fp);
@@ -783,7 +749,7 @@ int cmd_stats(int argc, char **argv)
     if (rc == CLI_OK)
         write_summary(fp, json, &sum, &avg, run.tracers);
     if (rc == CLI_OK && run.tracers)
-        rc = tracer_summary(fp, json, &run, x0 ? jam_sim_ring(x0) : NULL, sim, limit);
+        rc = tracer_summary(fp, json, run.tracers, x0 ? x0 : sim, sim, limit);
     if (json)
         fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
