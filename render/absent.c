@@ -15,16 +15,19 @@ enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *
     *sink = NULL;
     return JAM_ENOTSUP;
 }
+
+enum jam_status jam_png_sink_create_to(const struct jam_writer *to,
+                                       const struct jam_diagram_options *options,
+                                       jam_sink **sink)
+{
+    (void)to;
+    (void)options;
+    *sink = NULL;
+    return JAM_ENOTSUP;
+}
 #endif
 
 #if !JAM_RENDER_CAIRO
-enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *format)
-{
-    (void)path;
-    (void)format;
-    return JAM_ENOTSUP;
-}
-
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len)
 {
@@ -53,6 +56,39 @@ enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **repo
     (void)fp;
     (void)title;
     *report = NULL;
+    return JAM_ENOTSUP;
+}
+
+enum jam_status jam_report_create_to(const struct jam_writer *to, const char *title,
+                                     jam_report **report)
+{
+    (void)to;
+    (void)title;
+    *report = NULL;
+    return JAM_ENOTSUP;
+}
+
+enum jam_status jam_plot_write_to(const struct jam_plot *plot, enum jam_figure_format format,
+                                  const struct jam_writer *to, char *why, size_t why_len)
+{
+    (void)plot;
+    (void)format;
+    (void)to;
+    if (why && why_len)
+        why[0] = '\0';
+    return JAM_ENOTSUP;
+}
+
+enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
+                                          enum jam_figure_format format,
+                                          const struct jam_diagram_options *options,
+                                          const char *title, jam_sink **sink)
+{
+    (void)to;
+    (void)format;
+    (void)options;
+    (void)title;
+    *sink = NULL;
     return JAM_ENOTSUP;
 }
 
@@ -108,6 +144,17 @@ enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsign
                                jam_gif **gif)
 {
     (void)fp;
+    (void)width;
+    (void)height;
+    (void)fps;
+    *gif = NULL;
+    return JAM_ENOTSUP;
+}
+
+enum jam_status jam_gif_create_to(const struct jam_writer *to, unsigned width, unsigned height,
+                                  unsigned fps, jam_gif **gif)
+{
+    (void)to;
     (void)width;
     (void)height;
     (void)fps;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "figure_surface.h"
+#include "writer_internal.h"
 
 static void on_error(png_structp png, png_const_charp msg)
 {
@@ -22,7 +23,19 @@ static void on_warning(png_structp png, png_const_charp msg)
     (void)msg;
 }
 
-enum jam_status jam_figure_png_write(cairo_surface_t *image, FILE *fp, double dpi)
+static void write_png(png_structp png, png_bytep data, size_t len)
+{
+    if (!jam_target_write(png_get_io_ptr(png), data, len))
+        png_longjmp(png, 1);
+}
+
+static void flush_png(png_structp png)
+{
+    (void)png; /* the figure's end flushes, once */
+}
+
+enum jam_status jam_figure_png_write(cairo_surface_t *image, struct jam_write_target *to,
+                                     double dpi)
 {
     const int w = cairo_image_surface_get_width(image), h = cairo_image_surface_get_height(image);
     const int stride = cairo_image_surface_get_stride(image);
@@ -36,7 +49,7 @@ enum jam_status jam_figure_png_write(cairo_surface_t *image, FILE *fp, double dp
         goto done;
     if (setjmp(png_jmpbuf(png)))
         goto done;
-    png_init_io(png, fp);
+    png_set_write_fn(png, to, write_png, flush_png);
     png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_uint_32 per_metre = (png_uint_32)(dpi / 0.0254 + 0.5);

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "writer_internal.h"
 #include "figure_surface.h"
 #include "frame_moves.h"
 #include "raster.h"
@@ -31,7 +32,7 @@ struct particle_move {
 
 struct figure_sink {
     jam_sink base;
-    FILE *fp;
+    struct jam_write_target out;
     enum jam_figure_format format;
     const struct jam_diagram_options *opt;
     struct jam_diagram_options raster_opt;
@@ -514,7 +515,7 @@ static enum jam_status fig_end(jam_sink *base)
     fixed.width_pt = page_w;
     fixed.height_pt = top + h + bottom;
     jam_figure_page(&fixed, fixed.height_pt, &page);
-    cairo_surface_t *surface = jam_figure_surface_create(s->format, s->fp, &page, title);
+    cairo_surface_t *surface = jam_figure_surface_create(s->format, &s->out, &page, title);
     cairo_t *cr = jam_figure_context(surface, s->format, &page);
 
     cairo_save(cr);
@@ -581,7 +582,7 @@ static enum jam_status fig_end(jam_sink *base)
         colour_bar(cr, s, left + w + 8 * k, top, 7 * k, h);
     cairo_destroy(cr);
     char why[200];
-    if (jam_figure_surface_finish(surface, s->format, s->fp, &page, why, sizeof why) != JAM_OK)
+    if (jam_figure_surface_finish(surface, s->format, &s->out, &page, why, sizeof why) != JAM_OK)
         return jam_sink_fail(base, JAM_EIO, "%s", why);
     return JAM_OK;
 }
@@ -609,6 +610,15 @@ enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
                                        const struct jam_diagram_options *options,
                                        const char *title, jam_sink **sink)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_figure_sink_create_to(&w, format, options, title, sink);
+}
+
+enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
+                                          enum jam_figure_format format,
+                                          const struct jam_diagram_options *options,
+                                          const char *title, jam_sink **sink)
+{
     struct figure_sink *s = calloc(1, sizeof *s);
     *sink = s ? &s->base : NULL;
     if (!s)
@@ -618,7 +628,7 @@ enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED] &&
                            !options->worldlines;
     s->base.uses_moves = options->worldlines;
-    s->fp = fp;
+    jam_target_init(&s->out, to);
     s->format = format;
     s->opt = options;
     s->title = title;

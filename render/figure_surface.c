@@ -1,35 +1,17 @@
 /* Cairo surfaces for figures (figure_surface.h). */
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
-#include <errno.h>
 #include <math.h>
 #include <string.h>
-#include <strings.h>
 
 #include "figure_surface.h"
 #include "fonts.h"
+#include "writer_internal.h"
 
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int len)
 {
-    FILE *fp = closure;
-    return fwrite(data, 1, len, fp) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
-}
-
-static const char *const palette_names[] = { "okabe-ito", "tab10", "grey" };
-
-const char *jam_palette_name(enum jam_palette p)
-{
-    return (unsigned)p < 3 ? palette_names[p] : NULL;
-}
-
-enum jam_status jam_palette_from_name(const char *name, enum jam_palette *palette)
-{
-    for (unsigned i = 0; name && i < 3; i++)
-        if (strcmp(name, palette_names[i]) == 0) {
-            *palette = (enum jam_palette)i;
-            return JAM_OK;
-        }
-    return JAM_EINVAL;
+    return jam_target_write(closure, data, len) ? CAIRO_STATUS_SUCCESS
+                                                : CAIRO_STATUS_WRITE_ERROR;
 }
 
 void jam_figure_series_rgb(enum jam_palette palette, unsigned index, double rgb[3])
@@ -76,12 +58,13 @@ const char *jam_figure_style_title(const struct jam_figure_style *style, const c
     return style && style->title ? style->title : own;
 }
 
-cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format, FILE *fp,
+cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format,
+                                           struct jam_write_target *to,
                                            const struct figure_page *page, const char *title)
 {
     cairo_surface_t *surface;
     if (format == JAM_FIGURE_PDF) {
-        surface = cairo_pdf_surface_create_for_stream(write_stream, fp, page->width,
+        surface = cairo_pdf_surface_create_for_stream(write_stream, to, page->width,
                                                       page->height);
         cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE,
                                        "2000-01-17T00:00:00");
@@ -89,7 +72,7 @@ cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format, FILE *
         if (title)
             cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title);
     } else if (format == JAM_FIGURE_SVG) {
-        surface = cairo_svg_surface_create_for_stream(write_stream, fp, page->width,
+        surface = cairo_svg_surface_create_for_stream(write_stream, to, page->width,
                                                       page->height);
     } else {
         surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24,
@@ -115,52 +98,35 @@ cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format for
 }
 
 enum jam_status jam_figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
-                                          FILE *fp, const struct figure_page *page, char *why,
+                                          struct jam_write_target *to,
+                                          const struct figure_page *page, char *why,
                                           size_t why_len)
 {
     cairo_status_t st;
-    errno = 0;
     if (format == JAM_FIGURE_PNG) {
         cairo_surface_flush(surface);
 #if JAM_RENDER_PNG
         st = cairo_surface_status(surface);
         if (st == CAIRO_STATUS_SUCCESS &&
-            jam_figure_png_write(surface, fp, page->dpi) != JAM_OK)
+            jam_figure_png_write(surface, to, page->dpi) != JAM_OK)
             st = CAIRO_STATUS_WRITE_ERROR;
 #else
         (void)page; /* no libpng: cairo's writer, without pHYs */
-        st = cairo_surface_write_to_png_stream(surface, write_stream, fp);
+        st = cairo_surface_write_to_png_stream(surface, write_stream, to);
 #endif
     } else {
         cairo_surface_finish(surface);
         st = cairo_surface_status(surface);
     }
     cairo_surface_destroy(surface);
-    if (st == CAIRO_STATUS_SUCCESS && (fflush(fp) != 0 || ferror(fp)))
+    if (st == CAIRO_STATUS_SUCCESS && !jam_target_flush(to))
         st = CAIRO_STATUS_WRITE_ERROR;
     if (st != CAIRO_STATUS_SUCCESS) {
         if (why)
             snprintf(why, why_len, "write failed: %s",
-                     st == CAIRO_STATUS_WRITE_ERROR && errno ? strerror(errno)
-                                                             : cairo_status_to_string(st));
+                     to->failed ? jam_target_why(to) : cairo_status_to_string(st));
         return JAM_EIO;
     }
-    return JAM_OK;
-}
-
-enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *format)
-{
-    const char *dot = strrchr(path, '.');
-    if (!dot)
-        return JAM_EINVAL;
-    if (strcasecmp(dot, ".png") == 0)
-        *format = JAM_FIGURE_PNG;
-    else if (strcasecmp(dot, ".pdf") == 0)
-        *format = JAM_FIGURE_PDF;
-    else if (strcasecmp(dot, ".svg") == 0)
-        *format = JAM_FIGURE_SVG;
-    else
-        return JAM_EINVAL;
     return JAM_OK;
 }
 

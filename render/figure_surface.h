@@ -33,7 +33,9 @@ const char *jam_figure_style_title(const struct jam_figure_style *style, const c
 
 /* PDF (creation date pinned, for equal bytes), SVG or an RGB image of the
  * page at its dpi. */
-cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format, FILE *fp,
+struct jam_write_target;
+cairo_surface_t *jam_figure_surface_create(enum jam_figure_format format,
+                                           struct jam_write_target *to,
                                            const struct figure_page *page, const char *title);
 /* A context on it in points, white, with the figure font set. */
 cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format format,
@@ -42,11 +44,13 @@ cairo_t *jam_figure_context(cairo_surface_t *surface, enum jam_figure_format for
  * surface, destroys it and checks cairo's status and the stream: JAM_EIO
  * with why[] on failure. */
 enum jam_status jam_figure_surface_finish(cairo_surface_t *surface, enum jam_figure_format format,
-                                          FILE *fp, const struct figure_page *page, char *why,
+                                          struct jam_write_target *to,
+                                          const struct figure_page *page, char *why,
                                           size_t why_len);
 /* The image as an RGB PNG with `dpi` in its pHYs chunk (figure_png.c;
  * libpng builds only): JAM_OK or JAM_EIO. */
-enum jam_status jam_figure_png_write(cairo_surface_t *image, FILE *fp, double dpi);
+enum jam_status jam_figure_png_write(cairo_surface_t *image, struct jam_write_target *to,
+                                     double dpi);
 /* A series colour of the palette (index 0: black, the theory's). */
 void jam_figure_series_rgb(enum jam_palette palette, unsigned index, double rgb[3]);
 

@@ -117,3 +117,17 @@ enum jam_status jam_format_pick(const struct jam_format_rule *rule, const char *
                       ext, can);
     return JAM_OK;
 }
+
+enum jam_status jam_figure_format_of(const char *path, enum jam_figure_format *format)
+{
+    enum jam_format f;
+    const char *ext = jam_format_extension(path);
+    if (!ext || jam_format_from_name(ext, &f) != JAM_OK)
+        return JAM_EINVAL;
+    switch (f) {
+    case JAM_FORMAT_PNG: *format = JAM_FIGURE_PNG; return JAM_OK;
+    case JAM_FORMAT_PDF: *format = JAM_FIGURE_PDF; return JAM_OK;
+    case JAM_FORMAT_SVG: *format = JAM_FIGURE_SVG; return JAM_OK;
+    default: return JAM_EINVAL;
+    }
+}

@@ -17,24 +17,21 @@
 #include <string.h>
 
 #include "jamscope_render.h"
+#include "writer_internal.h"
 
 struct jam_gif {
     GifFileType *g;
     uint8_t lut[32768];    /* 15-bit colour -> palette entry */
-    FILE *fp;
+    struct jam_write_target out;
     unsigned w, h, delay;
     uint8_t *prev, *cur;   /* palette indices of the last frame and this one */
     bool first, failed;
-    int write_errno;       /* the first failed write's errno */
 };
 
 static int write_out(GifFileType *g, const GifByteType *data, int len)
 {
     jam_gif *gif = g->UserData;
-    size_t n = fwrite(data, 1, (size_t)len, gif->fp);
-    if (n != (size_t)len && !gif->write_errno)
-        gif->write_errno = errno ? errno : EIO;
-    return (int)n;
+    return jam_target_write(&gif->out, data, (size_t)len) ? len : 0;
 }
 
 static unsigned key(const uint8_t *p)
@@ -212,13 +209,20 @@ static bool start(jam_gif *gif, const uint8_t *rgba)
 enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps,
                                jam_gif **out)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_gif_create_to(&w, width, height, fps, out);
+}
+
+enum jam_status jam_gif_create_to(const struct jam_writer *to, unsigned width, unsigned height,
+                                  unsigned fps, jam_gif **out)
+{
     *out = NULL;
     if (width == 0 || height == 0 || width > 65535 || height > 65535)
         return JAM_ERANGE;
     jam_gif *gif = calloc(1, sizeof *gif);
     if (!gif)
         return JAM_ENOMEM;
-    gif->fp = fp;
+    jam_target_init(&gif->out, to);
     gif->w = width;
     gif->h = height;
     gif->delay = jam_gif_delay_at(fps);
@@ -310,7 +314,7 @@ enum jam_status jam_gif_hold(jam_gif *gif, unsigned centiseconds)
 
 const char *jam_gif_error(const jam_gif *gif)
 {
-    return gif->write_errno ? strerror(gif->write_errno) : "the GIF encoder failed";
+    return gif->out.failed ? jam_target_why(&gif->out) : "the GIF encoder failed";
 }
 
 enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len)
@@ -319,11 +323,11 @@ enum jam_status jam_gif_finish(jam_gif *gif, char *why, size_t why_len)
     bool ok = !gif->failed;
     if (EGifCloseFile(gif->g, &err) == GIF_ERROR)
         ok = false;
-    if (ok && (fflush(gif->fp) != 0 || ferror(gif->fp)))
+    if (ok && !jam_target_flush(&gif->out))
         ok = false;
     if (!ok && why) {
-        if (gif->write_errno)
-            snprintf(why, why_len, "write failed: %s", strerror(gif->write_errno));
+        if (gif->out.failed)
+            snprintf(why, why_len, "write failed: %s", jam_target_why(&gif->out));
         else
             snprintf(why, why_len, "GIF write failed%s%s", err ? ": " : "",
                      err ? GifErrorString(err) : "");

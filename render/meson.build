@@ -7,7 +7,7 @@ cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo
 render_sources = files('anim_writer.c', 'density_sink.c', 'figure_data.c', 'figure_size.c',
                        'format.c', 'frame_moves.c', 'frame_queue.c', 'geometry.c', 'output.c',
                        'palette.c', 'pattern_file.c', 'raster.c', 'report_content.c', 'run.c',
-                       'run_split.c', 'sink.c')
+                       'run_split.c', 'sink.c', 'writer.c')
 render_deps = []
 if png_dep.found()
   render_sources += files('png_sink.c')

@@ -59,3 +59,22 @@ enum jam_status jam_style_from_name(const char *name, enum jam_style *style)
     }
     return JAM_EINVAL;
 }
+
+/* The figures' series palettes by name (figure_surface.c holds their
+ * colours); names are known in every build. */
+static const char *const palette_names[] = { "okabe-ito", "tab10", "grey" };
+
+const char *jam_palette_name(enum jam_palette p)
+{
+    return (unsigned)p < 3 ? palette_names[p] : NULL;
+}
+
+enum jam_status jam_palette_from_name(const char *name, enum jam_palette *palette)
+{
+    for (unsigned i = 0; name && i < 3; i++)
+        if (strcmp(name, palette_names[i]) == 0) {
+            *palette = (enum jam_palette)i;
+            return JAM_OK;
+        }
+    return JAM_EINVAL;
+}

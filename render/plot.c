@@ -12,6 +12,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "writer_internal.h"
 #include "figure_surface.h"
 
 #define HEIGHT_PT FIGURE_HEIGHT_PT  /* 2.6 in */
@@ -349,13 +350,22 @@ void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot, const struct figure
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_plot_write_to(plot, format, &w, why, why_len);
+}
+
+enum jam_status jam_plot_write_to(const struct jam_plot *plot, enum jam_figure_format format,
+                                  const struct jam_writer *to, char *why, size_t why_len)
+{
+    struct jam_write_target out;
+    jam_target_init(&out, to);
     struct figure_page page;
     jam_figure_page(plot->style, HEIGHT_PT, &page);
-    cairo_surface_t *surface = jam_figure_surface_create(format, fp, &page,
+    cairo_surface_t *surface = jam_figure_surface_create(format, &out, &page,
                                                          jam_figure_style_title(plot->style,
                                                                                 plot->title));
     cairo_t *cr = jam_figure_context(surface, format, &page);
     jam_plot_draw(cr, plot, &page);
     cairo_destroy(cr);
-    return jam_figure_surface_finish(surface, format, fp, &page, why, why_len);
+    return jam_figure_surface_finish(surface, format, &out, &page, why, why_len);
 }

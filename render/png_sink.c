@@ -17,10 +17,11 @@
 #include "raster.h"
 #include "palette.h"
 #include "sink_internal.h"
+#include "writer_internal.h"
 
 struct png_sink {
     jam_sink base;
-    FILE *fp;
+    struct jam_write_target out;
     const struct jam_diagram_options *opt;
     struct raster *raster;
     png_structp png;
@@ -136,11 +137,21 @@ static void settle(struct png_sink *s)
 
 static enum jam_status fail_png(struct png_sink *s, const char *when)
 {
-    int e = ferror(s->fp) ? errno : 0;
-    if (e)
-        return jam_sink_fail(&s->base, JAM_EIO, "write failed: %s", strerror(e));
+    if (s->out.failed)
+        return jam_sink_fail(&s->base, JAM_EIO, "write failed: %s", jam_target_why(&s->out));
     return jam_sink_fail(&s->base, JAM_EIO, "libpng %s: %s", when,
                          s->png_error[0] ? s->png_error : "failed");
+}
+
+static void write_png(png_structp png, png_bytep data, size_t len)
+{
+    if (!jam_target_write(png_get_io_ptr(png), data, len))
+        png_error(png, "write failed");
+}
+
+static void flush_png(png_structp png)
+{
+    (void)png; /* the end flushes, once */
 }
 
 static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *info)
@@ -162,7 +173,7 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
     if (setjmp(png_jmpbuf(s->png)))
         return fail_png(s, "header");
 
-    png_init_io(s->png, s->fp);
+    png_set_write_fn(s->png, &s->out, write_png, flush_png);
     /* libpng refuses images over a million pixels a side unless told. */
     png_set_user_limits(s->png, 0x7fffffff, 0x7fffffff);
     int type = l->format == RASTER_RGB8 ? PNG_COLOR_TYPE_RGB
@@ -250,9 +261,8 @@ static enum jam_status png_end(jam_sink *base)
     if (s->trial)
         settle(s);
     png_write_end(s->png, NULL);
-    if (fflush(s->fp) != 0 || ferror(s->fp))
-        return jam_sink_fail(base, JAM_EIO, "write failed: %s",
-                             strerror(errno ? errno : EIO));
+    if (!jam_target_flush(&s->out))
+        return jam_sink_fail(base, JAM_EIO, "write failed: %s", jam_target_why(&s->out));
     return JAM_OK;
 }
 
@@ -279,6 +289,14 @@ static const struct jam_sink_impl png_impl = {
 enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,
                                     jam_sink **sink)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_png_sink_create_to(&w, options, sink);
+}
+
+enum jam_status jam_png_sink_create_to(const struct jam_writer *to,
+                                       const struct jam_diagram_options *options,
+                                       jam_sink **sink)
+{
     struct png_sink *s = calloc(1, sizeof *s);
     *sink = s ? &s->base : NULL;
     if (!s)
@@ -286,7 +304,7 @@ enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *
     s->base.impl = &png_impl;
     const struct style_palette *p = jam_palette_of(options->style);
     s->base.skips_moving = p->entry[CELL_MOVING] == p->entry[CELL_BLOCKED];
-    s->fp = fp;
+    jam_target_init(&s->out, to);
     s->opt = options;
     return JAM_OK;
 }

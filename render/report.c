@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "writer_internal.h"
 #include "figure_surface.h"
 #include "fonts.h"
 
@@ -21,7 +22,7 @@
 #define MONO_FONT "DejaVu Sans Mono"
 
 struct jam_report {
-    FILE *fp;
+    struct jam_write_target out;
     cairo_surface_t *surface;
     cairo_t *cr;
     double y;        /* the top of the next line */
@@ -64,14 +65,21 @@ static void need(jam_report *r, double h)
 
 enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **report)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_report_create_to(&w, title, report);
+}
+
+enum jam_status jam_report_create_to(const struct jam_writer *to, const char *title,
+                                     jam_report **report)
+{
     jam_report *r = calloc(1, sizeof *r);
     *report = NULL;
     if (!r)
         return JAM_ENOMEM;
-    r->fp = fp;
+    jam_target_init(&r->out, to);
     r->title = title;
     r->page = (struct figure_page){ PAGE_W, PAGE_H, BODY_PT, 72 };
-    r->surface = jam_figure_surface_create(JAM_FIGURE_PDF, fp, &r->page, title);
+    r->surface = jam_figure_surface_create(JAM_FIGURE_PDF, &r->out, &r->page, title);
     r->cr = cairo_create(r->surface);
     if (cairo_status(r->cr) != CAIRO_STATUS_SUCCESS) {
         cairo_destroy(r->cr);
@@ -371,7 +379,7 @@ void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *cap
 enum jam_status jam_report_finish(jam_report *r, char *why, size_t why_len)
 {
     cairo_destroy(r->cr);
-    enum jam_status st = jam_figure_surface_finish(r->surface, JAM_FIGURE_PDF, r->fp, &r->page,
+    enum jam_status st = jam_figure_surface_finish(r->surface, JAM_FIGURE_PDF, &r->out, &r->page,
                                                    why, why_len);
     free(r);
     return st;

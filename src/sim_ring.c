@@ -208,10 +208,11 @@ static enum jam_status ring_tracer_jump(jam_sim *sim, const struct jam_tracer *t
 static enum jam_status ring_tracer_exact(jam_sim *sim, size_t i, uint64_t limit,
                                          struct jam_tracer_summary *out)
 {
-    if (sim->nasch)
+    /* V = 1 and p = 0: the random model is rule 184, the slow model's. */
+    if (sim->nasch && !jam_nasch_is_rule184(jam_nasch_params(sim->nasch)))
         return JAM_OK;
     const struct jam_tracer *tr = &sim->tracer[i];
-    const jam_ring *x = own(sim)->cur;
+    const jam_ring *x = ring_ring(sim);
     out->exact = true;
     enum jam_status st = jam_tracer_speed(&sim->model, x, (size_t)tr->y, tr->dir, limit,
                                           &out->speed_num, &out->speed_den, &out->transient,

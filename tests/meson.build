@@ -23,6 +23,11 @@ if add_languages('cpp', required : false, native : false)
                                 dependencies : render_dep), suite : 'core')
 endif
 
+if png_dep.found() and cairo_dep.found() and gif_dep.found()
+  test('writer', executable('test_writer', 'test_writer.c', dependencies : [render_dep, png_dep]),
+       suite : 'core')
+endif
+
 if png_dep.found()
   test('png', executable('test_png', 'test_png.c', dependencies : [oracle_dep, png_dep]),
        args : [jamscope_exe], suite : 'cli', timeout : 300)

@@ -76,6 +76,24 @@ enum jam_run_part { JAM_RUN_NONE, JAM_RUN_SIM, JAM_RUN_SINK, JAM_RUN_CANCELED };
 enum jam_status jam_sim_run(jam_sim *sim, uint64_t steps, jam_sink *sink,
                             const struct jam_run_options *opt, enum jam_run_part *failed);
 
+/* ---- where the bytes go (writer.c) ------------------------------------- */
+
+/* Every sink and figure writes through a writer: the caller's callback (to
+ * memory, a socket, a Python file object) or a stdio stream.  `write`
+ * takes all `len` bytes (len > 0) or returns false, with errno set where it
+ * can be (the sink then says "write failed: " and its strerror); `flush`
+ * (may be NULL) is called once when the output is complete, false on
+ * failure.  After a failure nothing more is written.  The constructors
+ * that take a FILE * write through jam_writer_of_file, byte for byte the
+ * same. */
+struct jam_writer {
+    bool (*write)(void *ctx, const void *data, size_t len);
+    bool (*flush)(void *ctx);
+    void *ctx;
+};
+/* The writer of `fp`: fwrite, and at the end fflush and ferror. */
+struct jam_writer jam_writer_of_file(FILE *fp);
+
 /* ---- output files that never harm what is on disk -------------------- */
 
 /* Every file jamscope writes, from the CLI or Python, goes through these
@@ -279,6 +297,10 @@ enum jam_status jam_diagram_geometry(const struct jam_diagram_options *options,
  * Returns NULL when out of memory. */
 enum jam_status jam_png_sink_create(FILE *fp, const struct jam_diagram_options *options,
                                     jam_sink **sink);
+/* The same, writing through `to` (copied). */
+enum jam_status jam_png_sink_create_to(const struct jam_writer *to,
+                                       const struct jam_diagram_options *options,
+                                       jam_sink **sink);
 
 /* Receives one finished row of a density array: `count` doubles, the
  * panels (a road's rows) side by side. */
@@ -387,6 +409,9 @@ void jam_figure_destroy(jam_figure *fig);
  * JAM_EIO with why[] on failure. */
 enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_format format,
                                FILE *fp, char *why, size_t why_len);
+/* The same, writing through `to`. */
+enum jam_status jam_plot_write_to(const struct jam_plot *plot, enum jam_figure_format format,
+                                  const struct jam_writer *to, char *why, size_t why_len);
 
 /* A sink that draws the space-time diagram as a figure with axes (sites,
  * steps), a title, a legend and the tracers' world lines as vector paths,
@@ -396,6 +421,11 @@ enum jam_status jam_plot_write(const struct jam_plot *plot, enum jam_figure_form
 enum jam_status jam_figure_sink_create(FILE *fp, enum jam_figure_format format,
                                        const struct jam_diagram_options *options,
                                        const char *title, jam_sink **sink);
+/* The same, writing through `to` (copied). */
+enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
+                                          enum jam_figure_format format,
+                                          const struct jam_diagram_options *options,
+                                          const char *title, jam_sink **sink);
 
 /* ---- a report: a multi-page A4 PDF (cairo) ----------------------------- */
 
@@ -406,6 +436,9 @@ typedef struct jam_report jam_report;
 
 /* A report writing to fp (opened and closed by the caller); JAM_ENOMEM. */
 enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **report);
+/* The same, writing through `to` (copied). */
+enum jam_status jam_report_create_to(const struct jam_writer *to, const char *title,
+                                     jam_report **report);
 /* A heading of level 1 (a part, on a new page) or 2 (a claim). */
 void jam_report_heading(jam_report *report, int level, const char *text);
 /* A paragraph, wrapped to the page; mono sets it in the fixed font. */
@@ -523,6 +556,9 @@ enum jam_status jam_sim_animate(jam_sim *sim, uint64_t steps,
 typedef struct jam_gif jam_gif;
 enum jam_status jam_gif_create(FILE *fp, unsigned width, unsigned height, unsigned fps,
                                jam_gif **gif);
+/* The same, writing through `to` (copied). */
+enum jam_status jam_gif_create_to(const struct jam_writer *to, unsigned width, unsigned height,
+                                  unsigned fps, jam_gif **out);
 enum jam_status jam_gif_add(jam_gif *gif, const uint8_t *rgba);
 /* Writes the trailer; errors giflib reports only at close come back here.
  * Frees the writer either way; why[] says what failed. */

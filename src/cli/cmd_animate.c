@@ -48,6 +48,7 @@ static const char help[] =
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD,
        OPT_LINES, OPT_SPAN, OPT_FOLLOW };
 
+#if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Images done, images a second and time left, on a terminal only. */
 struct ticker {
     double start;
@@ -134,6 +135,7 @@ static int animate(struct cli_run *run, const struct jam_anim_options *ao,
     jam_sim_destroy(sim);
     return rc;
 }
+#endif
 
 /* An animation option into the options, the rate or the hold: CLI_OK,
  * a usage error (said), or -1 when `opt` is not one of them. */

@@ -542,6 +542,7 @@ static int compute(struct sweep_cmd *c)
     return CLI_OK;
 }
 
+#if JAM_HAS_CAIRO
 /* The plot's title: the model and the grid. */
 static void plot_title(const struct sweep *sw, char *title, size_t len)
 {
@@ -563,6 +564,7 @@ static void plot_title(const struct sweep *sw, char *title, size_t len)
                  sw->seeds == 1 ? "" : "s");
     }
 }
+#endif
 
 /* The CSV, the shard's CSV or the plot, to fp. */
 static bool write_result(struct sweep_cmd *c, FILE *fp)
