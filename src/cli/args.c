@@ -221,6 +221,17 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
     return 1;
 }
 
+void cli_help(const char *text)
+{
+    static const char mark[] = "@MODELS@";
+    for (const char *at; (at = strstr(text, mark)); text = at + sizeof mark - 1) {
+        fwrite(text, 1, (size_t)(at - text), stdout);
+        for (int k = 0; k < JAM_MODEL_KINDS; k++)
+            printf("%s%s", k ? "|" : "", jam_model_kind_name((enum jam_model_kind)k));
+    }
+    fputs(text, stdout);
+}
+
 int cli_parse_model(const char *arg, const struct jam_model_entry **entry)
 {
     enum jam_model_kind kind;

@@ -115,7 +115,7 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "init-speed", required_argument, NULL, OPT_INIT_SPEED }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
-    "  --model slow|speedy|road2d|nasch  the model (default slow); nasch:\n"\
+    "  --model @MODELS@  the model (default slow); nasch:\n"\
     "                       Nagel-Schreckenberg, random (ring and line)\n"  \
     "  --vmax V             nasch: the speed limit, 1..20 (default 5)\n"    \
     "  --p P                nasch: braking probability (default 0.25)\n"   \
@@ -179,6 +179,9 @@ void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t le
  * [0, 1] (--p, --p0, named by `what`), for every command that takes them;
  * CLI_OK or CLI_USAGE, printed. */
 int cli_parse_vmax(const char *arg, unsigned *vmax);
+/* A command's --help on stdout, "@MODELS@" in it the library's model
+ * names ("slow|speedy|road2d|nasch"). */
+void cli_help(const char *text);
 /* --model NAME, looked up in the library's table (the message names every
  * model): the entry, or a usage error (said). */
 int cli_parse_model(const char *arg, const struct jam_model_entry **entry);

@@ -250,7 +250,7 @@ int cmd_animate(int argc, char **argv)
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts, NULL)) != -1) {
         switch (opt) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case '?':
         case ':':

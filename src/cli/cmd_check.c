@@ -42,7 +42,7 @@ int cmd_check(int argc, char **argv)
     while ((o = getopt_long(argc, argv, ":h", longopts, NULL)) != -1) {
         switch (o) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         default:
             if ((rc = check_option(o, optarg, &opt)) >= 0) {

@@ -219,7 +219,7 @@ int cmd_diagram(int argc, char **argv)
                               NULL)) != -1) {
         switch (opt) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case '?':
         case ':':

@@ -249,7 +249,7 @@ int cmd_gallery(int argc, char **argv)
     while ((opt = getopt_long(argc, argv, ":ho:j:", longopts, NULL)) != -1) {
         switch (opt) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case 'o':
             dir = optarg;

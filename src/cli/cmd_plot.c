@@ -365,7 +365,7 @@ int cmd_plot(int argc, char **argv)
             random_given |= 8;
             break;
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case 'N':
             if ((rc = cli_parse_u64("-N", optarg, 1u << 24, &n)))

@@ -52,7 +52,7 @@ int cmd_print(int argc, char **argv)
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
                               NULL)) != -1) {
         if (opt == 'h') {
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         }
         if (opt == '?' || opt == ':')

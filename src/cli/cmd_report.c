@@ -47,7 +47,7 @@ int cmd_report(int argc, char **argv)
     while ((o = getopt_long(argc, argv, ":ho:", longopts, NULL)) != -1) {
         switch (o) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case 'o':
             output = optarg;
@@ -105,7 +105,7 @@ int cmd_report(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++)
         if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         }
     return cli_fail(CLI_FAILED, "report", "this jamscope was built without cairo");

@@ -635,7 +635,7 @@ int cmd_stats(int argc, char **argv)
                               NULL)) != -1) {
         switch (opt) {
         case 'h':
-            fputs(help, stdout);
+            cli_help(help);
             return CLI_OK;
         case '?':
         case ':':

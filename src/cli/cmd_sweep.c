@@ -38,7 +38,7 @@ static const char help[] =
     "exact curve where there is one (V = 1, or p = 0).  Shards (and their\n"
     "merge), resumed runs and MPI ranks hold a random sweep's points, one\n"
     "a row (rho,seed,velocity,...), and give the same numbers as one run.\n\n"
-    "  --model slow|speedy|road2d|nasch  the model (default slow)\n"
+    "  --model @MODELS@  the model (default slow)\n"
     "  --vmax V, --p P, --p0 P0  nasch's speed limit and braking (default\n"
     "                       5 and 0.25; see jamscope print --help)\n"
     "  --warmup T0          nasch: average over t = T0..T (default T/2)\n"
@@ -317,7 +317,7 @@ static int parse_option(struct sweep_cmd *c, int opt, char **argv)
     int rc;
     switch (opt) {
     case 'h':
-        fputs(help, stdout);
+        cli_help(help);
         return CMD_HELP;
     case OPT_MODEL_S: {
         const struct jam_model_entry *e;
