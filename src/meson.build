@@ -22,6 +22,7 @@ core_sources = files(
   'share.c',
   'sim.c',
   'sim_line.c',
+  'sim_open.c',
   'sim_ring.c',
   'sim_road.c',
   'slow.c',

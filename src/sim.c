@@ -24,6 +24,7 @@ static const struct sim_lattice *const lattices[] = {
     &jam_sim_ring_lattice,
     &jam_sim_line_lattice,
     &jam_sim_road_lattice,
+    &jam_sim_open_lattice,
 };
 #define LATTICES (sizeof lattices / sizeof lattices[0])
 
@@ -423,9 +424,8 @@ enum jam_status jam_sim_tracers_step(jam_sim *sim, bool wrap)
     return JAM_OK;
 }
 
-enum jam_status jam_sim_signed_moves(jam_sim *sim, const jam_ring *src, size_t first, size_t count)
+enum jam_status jam_sim_moves_room(jam_sim *sim, size_t all)
 {
-    size_t all = jam_ring_count(src);
     if (all > sim->disp_cap) {
         uint64_t *d = realloc(sim->disp, all * sizeof *d);
         if (d)
@@ -436,6 +436,15 @@ enum jam_status jam_sim_signed_moves(jam_sim *sim, const jam_ring *src, size_t f
         sim->signed_moves = m;
         sim->disp_cap = all;
     }
+    return JAM_OK;
+}
+
+enum jam_status jam_sim_signed_moves(jam_sim *sim, const jam_ring *src, size_t first, size_t count)
+{
+    size_t all = jam_ring_count(src);
+    enum jam_status st = jam_sim_moves_room(sim, all);
+    if (st != JAM_OK)
+        return st;
     if (sim->nasch)
         jam_nasch_displacements(sim->nasch, jam_sim_step_of(sim), sim->disp, all);
     else

@@ -54,7 +54,8 @@ struct sim_lattice {
     enum jam_status (*jump_to)(jam_sim *sim, uint64_t steps, const jam_ring *ring);
 };
 
-extern const struct sim_lattice jam_sim_ring_lattice, jam_sim_line_lattice, jam_sim_road_lattice;
+extern const struct sim_lattice jam_sim_ring_lattice, jam_sim_line_lattice, jam_sim_road_lattice,
+    jam_sim_open_lattice;
 
 struct jam_sim {
     const struct sim_lattice *lattice;
@@ -90,6 +91,8 @@ bool jam_sim_is_random(const struct jam_sim_config *cfg);
 enum jam_status jam_sim_parse_init(jam_sim *sim, struct jam_sim_error *err);
 /* The tracers move by this step's jumps (wrapping on a ring of n sites). */
 enum jam_status jam_sim_tracers_step(jam_sim *sim, bool wrap);
+/* Room for `count` signed moves (and displacements). */
+enum jam_status jam_sim_moves_room(jam_sim *sim, size_t count);
 /* The signed moves of `src`'s particles first..first+count-1 (the
  * displacements of all of them, of the random model's step or the rule). */
 enum jam_status jam_sim_signed_moves(jam_sim *sim, const jam_ring *src, size_t first, size_t count);

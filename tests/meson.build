@@ -79,6 +79,8 @@ test('goldens', python, args : [files('test_goldens.py'), jamscope_exe, golden],
 if cairo_dep.found()
   test('random', python, args : [files('test_random.py'), jamscope_exe], suite : 'cli',
        timeout : 300)
+  test('open', python, args : [files('test_open.py'), jamscope_exe], suite : 'cli',
+       timeout : 300)
 endif
 mpirun = find_program('mpirun', required : false)
 test('mpi', python, suite : 'cli', timeout : 300,

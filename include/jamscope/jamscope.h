@@ -931,7 +931,7 @@ void jam_sim_lattice_list(char *buf, size_t size);
 
 struct jam_sim_config {
     const char *model;     /* "slow" (default), "speedy", "road2d", "nasch" */
-    const char *lattice;   /* "ring" (default) or "line" */
+    const char *lattice;   /* "ring" (default), "line" or "open" */
     uint64_t n;            /* sites; 0: from the literal init */
     uint64_t k;            /* rows: 1 for the 1D models; road2d: 0 from the literal */
     const char *init;      /* any init spec (copied) */
@@ -950,6 +950,7 @@ struct jam_sim_config {
     struct jam_nasch_params nasch; /* model "nasch": V, p, p0 and the dynamics' seed */
     double road_p;         /* road2d: braking probability, seeded by nasch.seed (0: none) */
     enum jam_compete compete; /* road2d: the lane change's far test */
+    double alpha, beta;    /* the open road: entry and exit probabilities, (0, 1] */
 };
 
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
@@ -1064,6 +1065,39 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
 size_t jam_sim_tracer_count(const jam_sim *sim);
 /* Tracer i: its position (ring sites, or line sites), S(t) and jumps. */
 const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i);
+
+/* The open road (lattice "open", sim_open.c): a segment of N sites fed at
+ * site 0 and drained past site N - 1, the slow model (V = 1, p = 0) or
+ * NaSch inside, every decision of a step read from the configuration at
+ * its start (parallel update, as on the ring).  Each step:
+ *   - a car enters site 0 if it is empty, with probability alpha; it
+ *     starts with speed V (it moves from the next step on);
+ *   - every car takes its NaSch step (the slow model: moves iff the site
+ *     ahead is empty); the first car sees no car ahead, and if its move
+ *     would pass the end it leaves with probability beta, else it stops on
+ *     site N - 1;
+ * the draws are jam_random_u16(seed, t, x): site -1 for the entry, site N
+ * for the exit, a car's own site for its braking, so a run is the same
+ * whatever the threads.  alpha = beta = 1 with the slow model is exact
+ * (no randomness).  The next step's flow: */
+struct jam_open_flow {
+    uint64_t entered;   /* 0 or 1: the car entering site 0 */
+    uint64_t left;      /* 0 or 1: the car leaving past site N - 1 */
+    uint64_t middle;    /* cars crossing the bond from site N/2 - 1 to N/2 */
+};
+/* JAM_OK, or JAM_EINVAL for a lattice that is not open. */
+enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out);
+/* The open road's exact stationary current where the literature has it:
+ * V = 1 (any p, no slow-to-start) is the exclusion process with parallel
+ * update, hop probability q = 1 - p, entry alpha and exit beta q (the
+ * leaving car brakes too), solved by Evans, Rajewsky and Speer (1999) and
+ * de Gier and Nienhuis (1999): with p_c = 1 - sqrt(1 - q), the current is
+ * p_c / 2 when alpha, beta q >= p_c (maximal current), else
+ * a (q - a) / (q - a^2) for a = min(alpha, beta q) (low density when
+ * alpha is the smaller, high density when the exit is).  False (and *j
+ * unset) elsewhere. */
+bool jam_open_predicted_current(const struct jam_nasch_params *model, double alpha, double beta,
+                                double *j);
 
 /* Tracer i's speed, and the paper's prediction where it makes one. */
 struct jam_tracer_summary {

@@ -200,8 +200,14 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
             return cli_fail(CLI_USAGE, "--lattice", "unknown lattice '%s' (expected %s)", arg,
                             list);
         }
+        run->lattice = arg;
         run->line = strcmp(arg, "line") == 0;
+        run->open = strcmp(arg, "open") == 0;
         return CLI_OK;
+    case OPT_ALPHA:
+        return cli_parse_rate("--alpha", arg, &run->alpha);
+    case OPT_BETA:
+        return cli_parse_rate("--beta", arg, &run->beta);
     case OPT_TRACER: {
         if (run->tracers == CLI_TRACERS)
             return cli_fail(CLI_USAGE, "--tracer", "at most %d tracers", CLI_TRACERS);
@@ -266,6 +272,15 @@ int cli_parse_probability(const char *what, const char *arg, double *p)
     char why[256];
     if (jam_parse_density(arg, strlen(arg), 0, p, why, sizeof why) != JAM_OK)
         return cli_fail(CLI_USAGE, what, "%s", why);
+    return CLI_OK;
+}
+
+int cli_parse_rate(const char *what, const char *arg, double *p)
+{
+    if (cli_parse_probability(what, arg, p) != CLI_OK)
+        return CLI_USAGE;
+    if (!(*p > 0))
+        return cli_fail(CLI_USAGE, what, "expected a probability in (0, 1], not %s", arg);
     return CLI_OK;
 }
 
@@ -340,13 +355,20 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                         "the road brakes with --p alone");
     if (run->road && run->road_p > 0 && run->model.dual)
         return cli_fail(CLI_USAGE, "--p", "the dual road does not brake");
+    if ((run->alpha > 0 || run->beta > 0) && !run->open)
+        return cli_fail(CLI_USAGE, run->alpha > 0 ? "--alpha" : "--beta",
+                        "--alpha and --beta are the open road's (--lattice open)");
+    if (run->open && !(run->alpha > 0 && run->beta > 0))
+        return cli_fail(CLI_USAGE, "--lattice", "the open road needs --alpha A and --beta B");
+    if (run->open && run->random_given == RANDOM_SEED && !run->nasch)
+        run->random_given = 0; /* the open road's entry and exit draw with it */
     if (run->random_given && !run->nasch && !run->road)
         return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --seed are the random "
                         "models' (--model nasch, or road2d with --p)");
     if (run->nasch && run->model.dual)
         return cli_fail(CLI_USAGE, "--dual", "the random model has no dual");
     run->random = (run->nasch && !jam_nasch_is_rule184(&run->nasch_params)) ||
-                  (run->road && run->road_p > 0);
+                  (run->road && run->road_p > 0) || run->open;
     if (run->start && run->road)
         return cli_fail(CLI_USAGE, "--start", "the road runs from t = 0; --start is for "
                         "rings of the slow and speedy models");

@@ -58,7 +58,10 @@ struct cli_run {
     uint64_t rows;        /* -K: the road's rows (after cli_run_finish) */
     uint64_t rows_given;
     struct jam_road_rules road_rules;
+    const char *lattice;  /* --lattice, NULL: the ring */
     bool line;            /* --lattice line */
+    bool open;            /* --lattice open: a road fed and drained */
+    double alpha, beta;   /* its --alpha and --beta; 0 when not given */
     int64_t first, last;  /* --window A:B */
     bool windowed;
     const char *init_text;
@@ -90,7 +93,7 @@ int cli_init_resolve(struct cli_run *run);
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
        OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
        OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED, OPT_INIT_SPEED,
-       OPT_COMPETE };
+       OPT_COMPETE, OPT_ALPHA, OPT_BETA };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -112,7 +115,9 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "p", required_argument, NULL, OPT_BRAKE },                   \
     { "p0", required_argument, NULL, OPT_BRAKE0 },                 \
     { "seed", required_argument, NULL, OPT_DYN_SEED },             \
-    { "init-speed", required_argument, NULL, OPT_INIT_SPEED }
+    { "init-speed", required_argument, NULL, OPT_INIT_SPEED },     \
+    { "alpha", required_argument, NULL, OPT_ALPHA },               \
+    { "beta", required_argument, NULL, OPT_BETA }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
     "  --model @MODELS@  the model (default slow); nasch:\n"\
@@ -138,8 +143,14 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "                         @FILE           a file of 0/1 rows (- stdin)\n"\
     "                         rle:FILE        Golly's RLE, its first row\n"\
     "  -N, --sites N        ring size (taken from a literal's length)\n"    \
-    "  --lattice ring|line  periodic ring of N sites (default), or the\n"   \
-    "                       unbounded line, computed exactly\n"             \
+    "  --lattice ring|line|open  periodic ring of N sites (default), the\n"\
+    "                       unbounded line, computed exactly, or an open\n" \
+    "                       road of N sites fed at site 0 and drained past\n"\
+    "                       N-1 (the slow model or nasch)\n"                 \
+    "  --alpha A, --beta B  the open road: a car enters site 0, if empty,\n" \
+    "                       with probability A; the first car leaves, if\n" \
+    "                       its move passes the end, with probability B\n"  \
+    "                       (0 < A, B <= 1; drawn with --seed)\n"            \
     "  --window A:B         the sites A..B of the line that are shown\n"    \
     "  -K, --lanes K        road2d: the number of rows\n"                  \
     "  --rows closed|walls|periodic  road2d: beyond rows 0..K-1 virtual\n"\
@@ -170,6 +181,9 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg);
 int cli_run_finish(struct cli_run *run, unsigned rings_needed);
 /* Releases the parsed init spec. */
 void cli_run_release(struct cli_run *run);
+
+/* The open road's --alpha and --beta: a probability in (0, 1]. */
+int cli_parse_rate(const char *what, const char *arg, double *p);
 
 /* The model as titles and metadata name it: "slow (dual)", "road2d",
  * "nasch V=5 p=0.25[ p0=P0]" and, unless `brief`, " seed=S" (sim.c). */

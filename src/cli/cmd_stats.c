@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "stats_open.h"
 
 static const char help[] =
     "usage: jamscope stats --init SPEC [OPTIONS]\n\n"
@@ -37,6 +38,8 @@ static const char help[] =
     "                       (default 16 N + 1024)\n"
     "  --no-cycle           skip the transient and period search\n"
     "  --tag X1,X2          follow two particles (line, slow model and dual)\n"
+    "  --profile FILE       the open road: the density of each site, averaged\n"
+    "                       over t = T0..T, as CSV (x,density)\n"
     "  --warmup T0          time averages over t = T0..T in the summary:\n"
     "                       mean_velocity, mean_flow (moves/N) and each\n"
     "                       tracer's mean speed, with standard errors by\n"
@@ -45,18 +48,20 @@ static const char help[] =
     "                       always there for the random model (T0 = 0)\n"
     "  -h, --help           this text\n";
 
-enum { OPT_CYCLE_LIMIT = 2000, OPT_NO_CYCLE, OPT_TAG, OPT_WARMUP };
+enum { OPT_CYCLE_LIMIT = 2000, OPT_NO_CYCLE, OPT_TAG, OPT_WARMUP, OPT_PROFILE };
 
 /* --warmup's time averages: velocity, flow, each tracer's jumps. */
 struct averages {
     bool on;
     uint64_t warmup;
     struct jam_batches velocity, flow, tracer[CLI_TRACERS];
+    struct open_stats open;
 };
 
 struct summary {
     bool line;           /* no cycle search; prediction from the density */
     bool random;         /* no cycle search; the literature's prediction, if any */
+    bool open;           /* the open road: no cycle search */
     double line_prediction; /* < 0: none */
     bool searched;
     enum jam_status status;
@@ -126,8 +131,7 @@ static void tracer_fields(FILE *fp, bool json, uint64_t t, const jam_sim *sim)
 }
 
 static void record(FILE *fp, bool json, bool first, uint64_t t,
-                   const struct jam_observables *o, const struct tags *tg,
-                   const jam_sim *sim)
+                   const struct jam_observables *o, const struct tags *tg, jam_sim *sim)
 {
     double density = (double)o->particles / (double)o->sites;
     double v = jam_observables_velocity(o);
@@ -143,6 +147,7 @@ static void record(FILE *fp, bool json, bool first, uint64_t t,
             fprintf(fp, ",%lld,%lld,%.12g", (long long)tg->left,
                     (long long)tg->right, tg->velocity);
         tracer_fields(fp, json, t, sim);
+        open_stats_record(fp, json, sim);
         fputc('\n', fp);
         return;
     }
@@ -161,6 +166,7 @@ static void record(FILE *fp, bool json, bool first, uint64_t t,
         fprintf(fp, ", \"tag_left\": %lld, \"tag_right\": %lld, \"tag_velocity\": %.12g",
                 (long long)tg->left, (long long)tg->right, tg->velocity);
     tracer_fields(fp, json, t, sim);
+    open_stats_record(fp, json, sim);
     fputc('}', fp);
 }
 
@@ -187,7 +193,8 @@ static void write_summary_body(FILE *fp, bool json, const struct summary *s)
     snprintf(pred, sizeof pred, "%llu/%llu", (unsigned long long)s->pred_num,
              (unsigned long long)s->pred_den);
     bool found = s->searched && s->status == JAM_OK;
-    const char *why_not = s->random ? "a random model has no period"
+    const char *why_not = s->open     ? "an open road has no period"
+                          : s->random ? "a random model has no period"
                           : s->line ? "not on the unbounded line"
                           : s->searched ? "step limit reached" : "skipped";
     if (s->line || s->random) {
@@ -281,6 +288,7 @@ static void write_averages(FILE *fp, bool json, const struct averages *a, size_t
         jam_batches_result(&a->tracer[k], &m);
         average_pair(fp, json, key, &m);
     }
+    open_stats_summary(fp, json, &a->open);
 }
 
 /* Writes one key/value pair of the tracer summary (value NULL: empty). */
@@ -498,7 +506,9 @@ static void header(FILE *fp, bool json, const struct cli_run *run, jam_sim *sim,
     if (json) {
         fprintf(fp, "{\n  \"model\": \"%s\", \"dual\": %s, \"lattice\": \"%s\", ",
                 jam_sim_model_name(sim), run->model.dual ? "true" : "false",
-                run->line ? "line" : "ring");
+                run->lattice ? run->lattice : "ring");
+        if (run->open)
+            open_stats_header(fp, json, run);
         if (run->nasch) {
             const struct jam_nasch_params *np = &run->nasch_params;
             fprintf(fp, "\"vmax\": %u, \"p\": %.12g, \"p0\": ", np->vmax, np->p);
@@ -529,6 +539,8 @@ static void header(FILE *fp, bool json, const struct cli_run *run, jam_sim *sim,
             tracer_key(kv, sizeof kv, k, "v");
             fprintf(fp, ",%s,%s,%s", kx, ks, kv);
         }
+        if (run->open)
+            open_stats_header(fp, json, run);
         fputc('\n', fp);
     }
 }
@@ -561,6 +573,7 @@ static int records(FILE *fp, bool json, const struct cli_run *run, jam_sim *sim,
         if (avg->on && t >= avg->warmup) {
             jam_batches_add(&avg->velocity, jam_observables_velocity(o));
             jam_batches_add(&avg->flow, (double)o->moves / (double)o->sites);
+            open_stats_add(&avg->open, sim);
         }
         if (t == run->steps || ferror(fp))
             break;
@@ -585,7 +598,12 @@ static int summary_of(const struct cli_run *run, const struct jam_observables *o
                       uint64_t limit, struct summary *sum)
 {
     int rc = CLI_OK;
-    if (run->random) {
+    if (run->open) {
+        /* The open road: v(T); its current is in the averages. */
+        sum->random = sum->open = true;
+        sum->line_prediction = -1;
+        jam_observables_velocity_exact(o, &sum->final_num, &sum->final_den);
+    } else if (run->random) {
         /* The random model: v(T), and the literature's value at rho. */
         double rho = (double)o->particles / (double)o->sites, v;
         sum->random = true;
@@ -618,6 +636,7 @@ int cmd_stats(int argc, char **argv)
         { "no-cycle", no_argument, NULL, OPT_NO_CYCLE },
         { "tag", required_argument, NULL, OPT_TAG },
         { "warmup", required_argument, NULL, OPT_WARMUP },
+        { "profile", required_argument, NULL, OPT_PROFILE },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -629,6 +648,7 @@ int cmd_stats(int argc, char **argv)
     int64_t tags[2];
     bool tagged = false;
     struct averages avg = { 0 };
+    const char *profile = NULL;
     int opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts,
@@ -646,6 +666,9 @@ int cmd_stats(int argc, char **argv)
             break;
         case OPT_NO_CYCLE:
             sum.searched = false;
+            break;
+        case OPT_PROFILE:
+            profile = optarg;
             break;
         case OPT_WARMUP:
             if ((rc = cli_parse_u64("--warmup", optarg, UINT64_MAX, &avg.warmup)))
@@ -696,6 +719,13 @@ int cmd_stats(int argc, char **argv)
         return road_stats(&run, json, &sum,
                           limit ? limit : 64 * run.sites * run.rows + 4096);
     }
+    if (profile && !run.open)
+        return cli_fail(CLI_USAGE, "--profile", "the profile is the open road's "
+                        "(--lattice open)");
+    enum jam_format profile_format;
+    if (profile && (rc = cli_format_pick("stats --profile", profile, NULL, JAM_FORMAT_BIT(CSV),
+                                         JAM_FORMAT_CSV, &profile_format)) != CLI_OK)
+        return rc;
     if (tagged && !run.line)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles need --lattice line");
     if (tagged && jam_rule_describe(run.model.rule)->radius != 1)
@@ -735,7 +765,8 @@ int cmd_stats(int argc, char **argv)
     /* A tracer's jumps are made between records: T - T0 of them. */
     for (size_t k = 0; k < run.tracers; k++)
         jam_batches_init(&avg.tracer[k], samples - 1, JAM_BATCHES);
-    if ((rc = cli_output_open(&out, run.output)) != CLI_OK)
+    if ((rc = open_stats_init(&avg.open, &run, samples, profile != NULL)) != CLI_OK ||
+        (rc = cli_output_open(&out, run.output)) != CLI_OK)
         goto done;
 
     FILE *fp = out.fp;
@@ -753,7 +784,10 @@ int cmd_stats(int argc, char **argv)
     if (json)
         fputs("\n}\n", fp);
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
+    if (rc == CLI_OK && profile)
+        rc = open_stats_profile(&avg.open, &run, profile);
 done:
+    open_stats_finish(&avg.open);
     jam_sim_destroy(x0);
     jam_sim_destroy(sim);
     cli_run_release(&run);

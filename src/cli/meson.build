@@ -12,6 +12,7 @@ cli_sources = files(
   'cmd_print.c',
   'cmd_report.c',
   'cmd_stats.c',
+  'stats_open.c',
   'cmd_sweep.c',
   'gallery_spec.c',
   'figure_args.c',

@@ -17,6 +17,7 @@ static const char *option_of(const char *field, const jam_sim *sim)
         { "window", "--window" },   { "tracers", "--tracer" }, { "tags", "--tag" },
         { "start", "--start" },     { "lattice", "--lattice" }, { "horizon", "--steps" },
         { "nasch", "--model" },     { "dual", "--dual" },         { "road_p", "--p" },
+        { "alpha", "--alpha" },
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (strcmp(field, names[i].field) == 0)
@@ -55,7 +56,9 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
     cfg.model = cli_model_name(run->road, run->nasch, run->model.rule);
     cfg.nasch = run->nasch_params;
     cfg.road_p = run->road ? run->road_p : 0;
-    cfg.lattice = run->line ? "line" : "ring";
+    cfg.lattice = run->lattice;
+    cfg.alpha = run->alpha;
+    cfg.beta = run->beta;
     cfg.n = run->line ? 0 : run->sites;
     cfg.k = run->road ? run->rows : 1;
     cfg.init = run->init_text;

@@ -1,0 +1,133 @@
+/*
+ * stats on the open road: per step the cars that enter and leave, and
+ * past the warmup the current through the middle bond (sites N/2 - 1 to
+ * N/2), the density of the middle half (sites N/4 .. 3N/4 - 1, away from
+ * the boundary layers) and, with --profile, the density of every site.
+ */
+#include <stdlib.h>
+
+#include "stats_open.h"
+
+int open_stats_init(struct open_stats *os, const struct cli_run *run, uint64_t samples,
+                    bool profile)
+{
+    *os = (struct open_stats){ .on = run->open, .samples = samples, .run = run };
+    if (!os->on)
+        return CLI_OK;
+    jam_batches_init(&os->current, samples, JAM_BATCHES);
+    jam_batches_init(&os->bulk, samples, JAM_BATCHES);
+    if (profile && !(os->profile = calloc(run->sites, sizeof *os->profile)))
+        return cli_fail(CLI_FAILED, "stats", "out of memory for the profile");
+    return CLI_OK;
+}
+
+void open_stats_finish(struct open_stats *os)
+{
+    free(os->profile);
+    os->profile = NULL;
+}
+
+void open_stats_header(FILE *fp, bool json, const struct cli_run *run)
+{
+    if (json)
+        fprintf(fp, "\"alpha\": %.12g, \"beta\": %.12g, ", run->alpha, run->beta);
+    else
+        fputs(",entered,left", fp);
+}
+
+void open_stats_record(FILE *fp, bool json, jam_sim *sim)
+{
+    struct jam_open_flow f;
+    if (jam_sim_open_flow(sim, &f) != JAM_OK)
+        return;
+    if (json)
+        fprintf(fp, ", \"entered\": %llu, \"left\": %llu", (unsigned long long)f.entered,
+                (unsigned long long)f.left);
+    else
+        fprintf(fp, ",%llu,%llu", (unsigned long long)f.entered, (unsigned long long)f.left);
+}
+
+/* Cars on sites a..b-1. */
+static uint64_t cars_between(const jam_ring *ring, size_t a, size_t b)
+{
+    const uint64_t *w = jam_ring_words(ring);
+    uint64_t count = 0;
+    for (size_t x = a; x < b;) {
+        size_t i = x / 64, lo = x % 64, hi = b - x < 64 - lo ? lo + (b - x) : 64;
+        uint64_t mask = (hi == 64 ? ~(uint64_t)0 : ((uint64_t)1 << hi) - 1) &
+                        ~(((uint64_t)1 << lo) - 1);
+        count += (uint64_t)__builtin_popcountll(w[i] & mask);
+        x += hi - lo;
+    }
+    return count;
+}
+
+void open_stats_add(struct open_stats *os, jam_sim *sim)
+{
+    if (!os->on)
+        return;
+    struct jam_open_flow f;
+    jam_sim_open_flow(sim, &f);
+    jam_batches_add(&os->current, (double)f.middle);
+    const jam_ring *ring = jam_sim_ring(sim);
+    size_t n = jam_ring_sites(ring), a = n / 4, b = 3 * n / 4;
+    jam_batches_add(&os->bulk, b > a ? (double)cars_between(ring, a, b) / (double)(b - a) : 0);
+    if (!os->profile)
+        return;
+    const uint64_t *w = jam_ring_words(ring);
+    for (size_t i = 0; i < jam_ring_word_count(ring); i++)
+        for (uint64_t bits = w[i]; bits; bits &= bits - 1)
+            os->profile[i * 64 + (size_t)__builtin_ctzll(bits)] += 1;
+}
+
+static void pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
+{
+    char mean[40] = "", se[40] = "";
+    if (m->batches)
+        snprintf(mean, sizeof mean, "%.12g", m->mean);
+    if (m->batches >= 2)
+        snprintf(se, sizeof se, "%.12g", m->se);
+    if (!json)
+        fprintf(fp, "# %s=%s\n# %s_se=%s\n", key, mean, key, se);
+    else
+        fprintf(fp, ", \"%s\": %s, \"%s_se\": %s", key, mean[0] ? mean : "null", key,
+                se[0] ? se : "null");
+}
+
+void open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
+{
+    const struct cli_run *run = os->run;
+    if (!os->on)
+        return;
+    struct jam_mean c, b;
+    jam_batches_result(&os->current, &c);
+    jam_batches_result(&os->bulk, &b);
+    pair(fp, json, "current", &c);
+    pair(fp, json, "bulk_density", &b);
+    struct jam_nasch_params model = run->nasch_params;
+    if (!run->nasch)
+        model = (struct jam_nasch_params){ .vmax = 1, .p = 0 };
+    double j;
+    bool exact = jam_open_predicted_current(&model, run->alpha, run->beta, &j);
+    char v[40] = "";
+    if (exact)
+        snprintf(v, sizeof v, "%.12g", j);
+    if (!json)
+        fprintf(fp, "# predicted_current=%s\n", v);
+    else
+        fprintf(fp, ", \"predicted_current\": %s", exact ? v : "null");
+}
+
+int open_stats_profile(const struct open_stats *os, const struct cli_run *run,
+                       const char *path)
+{
+    struct cli_output out;
+    int rc = cli_output_open(&out, path);
+    if (rc != CLI_OK)
+        return rc;
+    fputs("x,density\n", out.fp);
+    for (uint64_t x = 0; x < run->sites; x++)
+        fprintf(out.fp, "%llu,%.12g\n", (unsigned long long)x,
+                os->samples ? os->profile[x] / (double)os->samples : 0.0);
+    return cli_output_close(&out, true);
+}

@@ -1,0 +1,327 @@
+/*
+ * The open road: a segment of N sites fed at site 0 and drained past site
+ * N - 1 (jamscope.h, struct jam_open_flow, says the rules), with the slow
+ * model (V = 1, p = 0) or NaSch inside.  The cars are kept in order, the
+ * way nasch.c's car kernel keeps a ring's: positions and speeds, the gap
+ * a subtraction; the next step is computed once (for the frame, the
+ * observables and the flow) and then taken.
+ *
+ * With V = 1 this is the totally asymmetric exclusion process with
+ * parallel update and open boundaries, whose current Evans, Rajewsky and
+ * Speer (1999) and de Gier and Nienhuis (1999) found exactly: the tests
+ * measure it against theirs.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim_internal.h"
+
+struct open_own {
+    uint64_t seed;
+    unsigned vmax;
+    uint32_t q, q0;              /* braking: a moving car's, a standing one's */
+    uint32_t alpha, beta;        /* in units of 2^-16 */
+    size_t m;                    /* cars, in order of position */
+    uint64_t *pos;
+    uint8_t *v;
+    /* The next step (valid when peeked, for step peek_t): each car's move
+     * and whether it leaves, the cars after it, and its flow. */
+    bool peeked;
+    uint64_t peek_t;
+    uint8_t *move;
+    bool leaves, enters;
+    size_t m_next;
+    uint64_t *pos_next;
+    uint8_t *v_next;
+    struct jam_open_flow flow;
+    uint64_t moves, free;
+    jam_ring *view;              /* the cars as sites */
+    bool view_valid;
+};
+
+static struct open_own *own(const jam_sim *sim)
+{
+    return sim->lattice == &jam_sim_open_lattice ? sim->own : NULL;
+}
+
+static bool draw(const struct open_own *o, uint64_t t, int64_t x, uint32_t below)
+{
+    return jam_random_u16(o->seed, t, x) < below;
+}
+
+/* The next step from the configuration at step t. */
+static void peek(jam_sim *sim)
+{
+    struct open_own *o = own(sim);
+    uint64_t t = jam_sim_step_of(sim);
+    if (o->peeked && o->peek_t == t)
+        return;
+    const uint64_t n = sim->n, half = n / 2;
+    size_t out = 0;
+    o->enters = (o->m == 0 || o->pos[0] > 0) && draw(o, t, -1, o->alpha);
+    if (o->enters) {
+        o->pos_next[out] = 0;
+        o->v_next[out++] = (uint8_t)o->vmax;
+    }
+    o->leaves = false;
+    o->moves = o->free = 0;
+    o->flow = (struct jam_open_flow){ .entered = o->enters };
+    for (size_t i = 0; i < o->m; i++) {
+        uint64_t x = o->pos[i];
+        bool last = i + 1 == o->m;
+        uint64_t gap = last ? UINT64_MAX : o->pos[i + 1] - x - 1;
+        uint64_t w = o->v[i] + 1u < o->vmax ? o->v[i] + 1u : o->vmax;
+        w = w < gap ? w : gap;
+        if (w > 0 && draw(o, t, (int64_t)x, o->v[i] ? o->q : o->q0))
+            w--;
+        if (last && x + w >= n) {
+            if (draw(o, t, (int64_t)n, o->beta))
+                o->leaves = true;
+            else
+                w = n - 1 - x;
+        }
+        o->move[i] = (uint8_t)w;
+        o->moves += w;
+        o->free += w > 0;
+        o->flow.middle += x < half && x + w >= half;
+        if (!(last && o->leaves)) {
+            o->pos_next[out] = x + w;
+            o->v_next[out++] = (uint8_t)w;
+        }
+    }
+    o->flow.left = o->leaves;
+    o->m_next = out;
+    o->peeked = true;
+    o->peek_t = t;
+}
+
+static enum jam_status open_step(jam_sim *sim);
+
+static enum jam_status open_open(jam_sim *sim, const struct jam_sim_config *cfg,
+                                 struct jam_sim_error *err)
+{
+    enum jam_status st = jam_sim_parse_init(sim, err);
+    if (st != JAM_OK)
+        return st;
+    struct open_own *o = sim->own = calloc(1, sizeof *o);
+    if (!o)
+        return jam_sim_fail(err, "n", JAM_ENOMEM, "out of memory");
+    bool random = jam_sim_is_random(cfg);
+    if (!random && (sim->model.rule != JAM_RULE_SLOW || sim->model.dual))
+        return jam_sim_fail(err, "model", JAM_EINVAL,
+                            "the open road runs the slow model (not its dual) or nasch");
+    if (!(cfg->alpha > 0 && cfg->alpha <= 1) || !(cfg->beta > 0 && cfg->beta <= 1))
+        return jam_sim_fail(err, "alpha", JAM_EINVAL,
+                            "the open road needs entry and exit probabilities alpha and beta "
+                            "in (0, 1]");
+    if (cfg->tracers || cfg->tagged)
+        return jam_sim_fail(err, "tracers", JAM_EINVAL,
+                            "tracers and tagged particles follow the ring and the line");
+    char why[256];
+    uint64_t n;
+    size_t bytes;
+    if (jam_init_sites(&sim->init, cfg->n, &n, why, sizeof why) != JAM_OK)
+        return jam_sim_fail(err, "init", JAM_EINVAL, "%s", why);
+    if (n < 2)
+        return jam_sim_fail(err, "n", JAM_EINVAL, "an open road has at least 2 sites");
+    if (jam_ring_bytes(n, &bytes) != JAM_OK)
+        return jam_sim_fail(err, "n", JAM_ERANGE, "N=%llu is too large", (unsigned long long)n);
+    sim->n = (size_t)n;
+    o->seed = cfg->nasch.seed;
+    o->vmax = random ? cfg->nasch.vmax : 1;
+    o->q = random ? jam_probability_q16(cfg->nasch.p) : 0;
+    o->q0 = random && cfg->nasch.slow_to_start ? jam_probability_q16(cfg->nasch.p0) : o->q;
+    o->alpha = jam_probability_q16(cfg->alpha);
+    o->beta = jam_probability_q16(cfg->beta);
+    o->view = jam_ring_new(sim->n);
+    sim->moving = calloc((sim->n + 63) / 64, sizeof *sim->moving);
+    /* At most N cars, and one entering. */
+    o->pos = malloc((sim->n + 1) * sizeof *o->pos);
+    o->pos_next = malloc((sim->n + 1) * sizeof *o->pos_next);
+    o->v = calloc(sim->n + 1, 1);
+    o->v_next = calloc(sim->n + 1, 1);
+    o->move = calloc(sim->n + 1, 1);
+    if (!o->view || !sim->moving || !o->pos || !o->pos_next || !o->v || !o->v_next || !o->move)
+        return jam_sim_fail(err, "n", JAM_ENOMEM, "cannot allocate a road of %zu sites",
+                            sim->n);
+    jam_init_fill(&sim->init, o->view);
+    for (size_t x = jam_ring_next_set(o->view, 0); x < sim->n;
+         x = x + 1 < sim->n ? jam_ring_next_set(o->view, x + 1) : sim->n) {
+        o->pos[o->m] = x;
+        o->v[o->m++] = random && cfg->nasch.start_moving ? (uint8_t)o->vmax : 0;
+    }
+    o->view_valid = true;
+    /* --start: stepped there, the steps numbered from 0. */
+    sim->start = 0;
+    for (uint64_t t = 0; t < cfg->start; t++)
+        open_step(sim);
+    sim->start = cfg->start;
+    sim->t = 0;
+    return JAM_OK;
+}
+
+static void open_close(jam_sim *sim)
+{
+    struct open_own *o = own(sim);
+    if (!o)
+        return;
+    jam_ring_destroy(o->view);
+    free(o->pos);
+    free(o->pos_next);
+    free(o->v);
+    free(o->v_next);
+    free(o->move);
+    free(o);
+}
+
+static const jam_ring *open_ring(const jam_sim *sim)
+{
+    /* The view is a cache of the cars: filling it changes no state. */
+    struct open_own *o = own(sim);
+    if (!o->view_valid) {
+        jam_ring_clear(o->view);
+        uint64_t *w = jam_ring_words_mut(o->view);
+        for (size_t i = 0; i < o->m; i++)
+            w[o->pos[i] / 64] |= (uint64_t)1 << (o->pos[i] % 64);
+        o->view_valid = true;
+    }
+    return o->view;
+}
+
+static size_t open_particles(const jam_sim *sim)
+{
+    return own(sim)->m;
+}
+
+static const uint64_t *open_moving(jam_sim *sim)
+{
+    struct open_own *o = own(sim);
+    peek(sim);
+    memset(sim->moving, 0, (sim->n + 63) / 64 * sizeof *sim->moving);
+    for (size_t i = 0; i < o->m; i++)
+        if (o->move[i])
+            sim->moving[o->pos[i] / 64] |= (uint64_t)1 << (o->pos[i] % 64);
+    return sim->moving;
+}
+
+static enum jam_status open_moves(jam_sim *sim, size_t *count)
+{
+    struct open_own *o = own(sim);
+    enum jam_status st = jam_sim_moves_room(sim, o->m);
+    if (st != JAM_OK)
+        return st;
+    peek(sim);
+    for (size_t i = 0; i < o->m; i++)
+        sim->signed_moves[i] = o->move[i];
+    *count = o->m;
+    return JAM_OK;
+}
+
+static void hole_run(struct jam_observables *obs, uint64_t holes)
+{
+    if (holes < 2)
+        return;
+    obs->hole_clusters++;
+    if (holes > obs->longest_hole_cluster)
+        obs->longest_hole_cluster = holes;
+}
+
+static void car_run(struct jam_observables *obs, uint64_t cars)
+{
+    if (cars < 2)
+        return;
+    obs->clusters++;
+    if (cars > obs->longest_cluster)
+        obs->longest_cluster = cars;
+}
+
+/* Runs of the segment, clipped to it (its ends are not neighbours). */
+static enum jam_status open_observe(jam_sim *sim, struct jam_observables *obs)
+{
+    struct open_own *o = own(sim);
+    peek(sim);
+    *obs = (struct jam_observables){ .sites = sim->n, .particles = o->m, .free = o->free,
+                                     .moves = o->moves };
+    uint64_t run = 0, end = 0; /* end: the site after the last car seen */
+    for (size_t i = 0; i < o->m; i++) {
+        uint64_t x = o->pos[i];
+        if (i > 0 && x == end) {
+            run++;
+        } else {
+            car_run(obs, run);
+            run = 1;
+        }
+        hole_run(obs, x - end);
+        end = x + 1;
+    }
+    car_run(obs, run);
+    hole_run(obs, sim->n - end);
+    return JAM_OK;
+}
+
+static enum jam_status open_next_moves(jam_sim *sim, uint64_t *moves)
+{
+    peek(sim);
+    *moves = own(sim)->moves;
+    return JAM_OK;
+}
+
+enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out)
+{
+    if (!own(sim))
+        return JAM_EINVAL;
+    peek(sim);
+    *out = own(sim)->flow;
+    return JAM_OK;
+}
+
+static enum jam_status open_speeds(jam_sim *sim, uint8_t *speed)
+{
+    struct open_own *o = own(sim);
+    memset(speed, 0, sim->n);
+    for (size_t i = 0; i < o->m; i++)
+        speed[o->pos[i]] = o->v[i];
+    return JAM_OK;
+}
+
+static enum jam_status open_step(jam_sim *sim)
+{
+    struct open_own *o = own(sim);
+    peek(sim);
+    uint64_t *p = o->pos;
+    uint8_t *v = o->v;
+    o->pos = o->pos_next;
+    o->v = o->v_next;
+    o->pos_next = p;
+    o->v_next = v;
+    o->m = o->m_next;
+    o->peeked = false;
+    o->view_valid = false;
+    sim->t++;
+    return JAM_OK;
+}
+
+const struct sim_lattice jam_sim_open_lattice = {
+    .name = "open", .periodic = false,
+    .open = open_open, .close = open_close, .step = open_step, .ring = open_ring,
+    .site = jam_sim_site_1d, .particles = open_particles, .moving = open_moving,
+    .observe = open_observe, .next_moves = open_next_moves, .frame = jam_sim_frame_1d,
+    .speeds = open_speeds, .moves = open_moves,
+};
+
+bool jam_open_predicted_current(const struct jam_nasch_params *model, double alpha, double beta,
+                                double *j)
+{
+    if (model->vmax != 1 || model->slow_to_start || !(alpha > 0 && alpha <= 1) ||
+        !(beta > 0 && beta <= 1) || !(model->p >= 0 && model->p < 1))
+        return false;
+    double q = 1 - model->p, pc = 1 - sqrt(1 - q), a = alpha, b = beta * q;
+    if (a >= pc && b >= pc)
+        *j = pc / 2;
+    else {
+        double c = a < b ? a : b;
+        *j = c * (q - c) / (q - c * c);
+    }
+    return true;
+}

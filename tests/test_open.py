@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""The open road (--lattice open) as users run it.
+
+- print against an oracle written here from the rules in jamscope.h (a car
+  enters empty site 0 with probability alpha at speed V; NaSch inside; the
+  first car leaves with probability beta when its move passes the end),
+  with the draws of the documented generator (SplitMix64, keyed by seed,
+  step and site: -1 entry, N exit, the car's site for braking): byte for
+  byte, deterministic (alpha = beta = 1) and random, V = 1 and V = 3;
+- the stationary current of V = 1 against the exact solution of the
+  exclusion process with parallel update (Evans, Rajewsky and Speer 1999;
+  de Gier and Nienhuis 1999), written here from the papers, in the low
+  and high density phases and the maximal current phase;
+- stats' entered/left columns balance the cars on the road; --profile;
+- the diagram's pixels are print's configurations;
+- bad input: one line, exit 2.
+
+usage: test_open.py JAMSCOPE
+"""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from png_decode import png_pixels  # noqa: E402
+
+JAMSCOPE = sys.argv[1]
+M64 = (1 << 64) - 1
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+def run(*args, code=0):
+    p = subprocess.run([JAMSCOPE, *map(str, args)], capture_output=True, text=True)
+    check(p.returncode == code, f"{' '.join(map(str, args))}: exit {p.returncode}, "
+                                f"expected {code}: {p.stderr.strip()}")
+    return p
+
+
+def splitmix(seed, k):
+    z = (seed + k * 0x9E3779B97F4A7C15) & M64
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M64
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M64
+    return z ^ (z >> 31)
+
+
+def u16(seed, t, x):
+    key = splitmix(seed, t + 1)
+    return (splitmix(key, (x >> 2) + 1) >> (16 * (x & 3))) & 0xFFFF
+
+
+def q16(p):
+    return 0 if p <= 0 else 65536 if p >= 1 else int(p * 65536 + 0.5)
+
+
+def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1):
+    """The configurations t = 0..steps as strings, site by site."""
+    n = len(init)
+    cars = [[x, 0] for x, c in enumerate(init) if c == "1"]
+    a, b, q = q16(alpha), q16(beta), q16(p)
+    out = ["".join(init)]
+    for t in range(steps):
+        occupied = {x for x, _ in cars}
+        new = []
+        if 0 not in occupied and u16(seed, t, -1) < a:
+            new.append([0, vmax])
+        for i, (x, v) in enumerate(cars):
+            last = i + 1 == len(cars)
+            w = min(v + 1, vmax)
+            if not last:
+                w = min(w, cars[i + 1][0] - x - 1)
+            if w > 0 and u16(seed, t, x) < q:
+                w -= 1
+            if last and x + w >= n:
+                if u16(seed, t, n) < b:
+                    continue  # it leaves
+                w = n - 1 - x
+            new.append([x + w, w])
+        cars = new
+        row = ["0"] * n
+        for x, _ in cars:
+            row[x] = "1"
+        out.append("".join(row))
+    return out
+
+
+def printed(*args):
+    lines = run("print", "--lattice", "open", *args).stdout.splitlines()
+    return [line.split()[0] for line in lines]
+
+
+def test_against_oracle():
+    cases = [
+        ("0" * 12, 30, 1, 1, 1, 0.0, 1),
+        ("0110111000110110", 40, 1, 1, 1, 0.0, 1),
+        ("0" * 30, 60, 0.6, 0.4, 1, 0.0, 9),
+        ("100110101110001010011", 60, 0.8, 0.7, 1, 0.3, 4),
+        ("0" * 40, 80, 0.5, 0.6, 3, 0.25, 2),
+        ("1101101110000111010101100101", 80, 1, 0.3, 5, 0.1, 5),
+    ]
+    for init, steps, alpha, beta, vmax, p, seed in cases:
+        args = ["--init", init, "-T", steps, "--alpha", alpha, "--beta", beta, "--seed", seed]
+        if vmax > 1 or p > 0:
+            args += ["--model", "nasch", "--vmax", vmax, "--p", p]
+        got = printed(*args)
+        want = oracle(init, steps, alpha, beta, vmax, p, seed)
+        first = next((t for t, (g, w) in enumerate(zip(got, want)) if g != w), None)
+        check(got == want, f"print {init} alpha={alpha} beta={beta} V={vmax} p={p}: "
+                           f"differs from the oracle at t={first}")
+
+
+def exact_current(alpha, beta, p):
+    """Parallel-update TASEP, hop q = 1 - p, entry alpha, exit beta q."""
+    q = 1 - p
+    pc = 1 - math.sqrt(1 - q)
+    a, b = alpha, beta * q
+    if a >= pc and b >= pc:
+        return pc / 2
+    c = min(a, b)
+    return c * (q - c) / (q - c * c)
+
+
+def summary(text):
+    return {k[2:]: v for k, _, v in (line.partition("=") for line in text.splitlines()
+                                     if line.startswith("# "))}
+
+
+def test_exact_current():
+    # (alpha, beta, p, N): low density, high density, both at p = 0 and 1/2,
+    # and the maximal current phase on a long road (its current is J + O(1/N)).
+    for alpha, beta, p, n in [(0.3, 0.9, 0, 200), (0.9, 0.3, 0, 200), (0.2, 0.9, 0.5, 200),
+                              (0.9, 0.2, 0.5, 200), (0.7, 1, 0.25, 3000)]:
+        args = ["--lattice", "open", "-N", n, "--init", "random:rho=0", "-T", 200000,
+                "--warmup", 20000, "--alpha", alpha, "--beta", beta, "--seed", 3]
+        if p:
+            args += ["--model", "nasch", "--vmax", 1, "--p", p]
+        s = summary(run("stats", *args).stdout)
+        j, se = float(s["current"]), float(s["current_se"])
+        want = exact_current(alpha, beta, p)
+        check(abs(j - want) < 4 * se + 0.3 / n,
+              f"current at alpha={alpha} beta={beta} p={p}: {j} +- {se}, exact {want}")
+        check(abs(float(s["predicted_current"]) - want) < 1e-9,
+              f"predicted_current {s['predicted_current']}, the papers' {want}")
+        # The bulk density: rho = J (low density, V = 1, p = 0), 1 - J (high).
+        if p == 0:
+            rho = float(s["bulk_density"])
+            want_rho = j if alpha < beta else 1 - j
+            check(abs(rho - want_rho) < 0.01, f"bulk_density {rho}, expected {want_rho}")
+    # V > 1 has no exact current: the summary says none.
+    s = summary(run("stats", "--lattice", "open", "--model", "nasch", "-N", 50, "--init",
+                    "random:rho=0", "-T", 100, "--alpha", 0.5, "--beta", 0.5).stdout)
+    check(s["predicted_current"] == "", "a predicted current for V = 5")
+
+
+def test_stats_columns_and_profile(tmp):
+    prof = os.path.join(tmp, "profile.csv")
+    args = ["stats", "--lattice", "open", "--model", "nasch", "--vmax", 2, "-N", 60, "--init",
+            "random:rho=0.4,seed=2", "-T", 500, "--alpha", 0.6, "--beta", 0.5, "--seed", 8,
+            "--profile", prof]
+    out = run(*args).stdout.splitlines()
+    head = out[0].split(",")
+    check(head[-2:] == ["entered", "left"], f"header {head}")
+    rows = [dict(zip(head, line.split(","))) for line in out[1:] if not line.startswith("#")]
+    check(len(rows) == 501, f"{len(rows)} records")
+    for a, b in zip(rows, rows[1:]):
+        if int(b["m"]) != int(a["m"]) + int(a["entered"]) - int(a["left"]):
+            check(False, f"t={a['t']}: m {a['m']} + {a['entered']} - {a['left']} != {b['m']}")
+            break
+    check(sum(int(r["entered"]) for r in rows) > 50, "cars entered")
+    lines = open(prof).read().splitlines()
+    check(lines[0] == "x,density" and len(lines) == 61, f"profile: {lines[:2]}, {len(lines)}")
+    mean = sum(float(line.split(",")[1]) for line in lines[1:]) / 60
+    density = sum(float(r["density"]) for r in rows) / len(rows)
+    check(abs(mean - density) < 1e-9, f"profile mean {mean}, records' {density}")
+    again = os.path.join(tmp, "again.csv")
+    run(*args[:-1], again)
+    check(open(prof).read() == open(again).read(), "the profile differs between runs")
+
+
+def test_diagram(tmp):
+    png = os.path.join(tmp, "open.png")
+    args = ["--lattice", "open", "--init", "0" * 25, "-T", 40, "--alpha", 0.7, "--beta", 0.6,
+            "--seed", 5]
+    run("diagram", *args, "--scale", 1, "-o", png)
+    w, h, px = png_pixels(png)
+    rows = printed(*args)
+    check((w, h) == (25, 41), f"diagram {w}x{h}")
+    got = ["".join("1" if px[t][x] == (0, 0, 0) else "0" for x in range(w)) for t in range(h)]
+    check(got == rows, "the diagram's pixels are not print's configurations")
+
+
+def test_bad_input():
+    base = ["print", "--lattice", "open", "--init", "0101", "-T", 3]
+    for extra, what in [([], "--lattice"), (["--alpha", 0, "--beta", 1], "--alpha"),
+                        (["--alpha", 1.5, "--beta", 1], "--alpha"),
+                        (["--alpha", "nan", "--beta", 1], "--alpha"),
+                        (["--alpha", 1, "--beta", -0.1], "--beta"),
+                        (["--alpha", 1, "--beta", 1, "--model", "speedy"], "--model"),
+                        (["--alpha", 1, "--beta", 1, "--dual"], "--model"),
+                        (["--alpha", 1, "--beta", 1, "--tracer", "forward"], "--tracer"),
+                        (["--alpha", 1, "--beta", 1, "--model", "road2d"], "--lattice"),
+                        (["--alpha", 1, "--beta", 1, "--window", "0:3"], "--window")]:
+        p = run(*base, *extra, code=2)
+        line = p.stderr.strip()
+        check(line.startswith(f"jamscope: {what}: ") and "\n" not in line,
+              f"{extra}: {line!r}")
+    p = run("print", "--init", "0101", "--alpha", 0.5, code=2)
+    check("--alpha and --beta are the open road's" in p.stderr, p.stderr)
+    p = run("stats", "--init", "0101", "--profile", "p.csv", code=2)
+    check("the profile is the open road's" in p.stderr, p.stderr)
+
+
+def main():
+    test_against_oracle()
+    test_exact_current()
+    with tempfile.TemporaryDirectory() as tmp:
+        test_stats_columns_and_profile(tmp)
+        test_diagram(tmp)
+    test_bad_input()
+    if failures:
+        print(f"{len(failures)} failures")
+        return 1
+    print("open road: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
