@@ -101,6 +101,11 @@ bool jam_sim_lattice_known(const char *name)
     return false;
 }
 
+const char *jam_sim_lattice_name(const jam_sim *sim)
+{
+    return sim->lattice->name;
+}
+
 void jam_sim_lattice_list(char *buf, size_t size)
 {
     lattice_names(buf, size, false);

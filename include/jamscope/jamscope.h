@@ -927,6 +927,8 @@ typedef struct jam_sim jam_sim;
  * one ("ring", "line"), and their names for a message ("ring or line",
  * at most `size` bytes with its NUL). */
 bool jam_sim_lattice_known(const char *name);
+/* The lattice a simulation runs on, by that name. */
+const char *jam_sim_lattice_name(const jam_sim *sim);
 void jam_sim_lattice_list(char *buf, size_t size);
 
 struct jam_sim_config {

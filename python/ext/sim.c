@@ -122,12 +122,48 @@ static bool road_choice(const char *name, const char *value, enum jam_status st,
     return false;
 }
 
+/* The open road's alpha and beta (and, for the slow model, the seed its
+ * entries and exits draw with). */
+static bool open_args(bool open, bool random, PyObject *alpha, PyObject *beta, PyObject *seed,
+                      struct jam_sim_config *cfg)
+{
+    bool given = (alpha && alpha != Py_None) || (beta && beta != Py_None);
+    if (!open) {
+        if (given)
+            PyErr_SetString(PyExc_ValueError,
+                            "alpha: alpha and beta are the open road's (lattice='open')");
+        return !given;
+    }
+    PyObject *rate[2] = { alpha, beta };
+    double *out[2] = { &cfg->alpha, &cfg->beta };
+    static const char *const names[2] = { "alpha", "beta" };
+    for (int i = 0; i < 2; i++) {
+        if (!rate[i] || rate[i] == Py_None) {
+            PyErr_Format(PyExc_ValueError, "%s: the open road needs alpha and beta", names[i]);
+            return false;
+        }
+        if (!ext_real(rate[i], names[i], 0, 1, out[i]))
+            return false;
+        if (!(*out[i] > 0)) {
+            PyErr_Format(PyExc_ValueError, "%s: a probability in (0, 1]", names[i]);
+            return false;
+        }
+    }
+    if (!random && seed && seed != Py_None) {
+        struct ext_u64 s = { "seed", 0, UINT64_MAX, 0, false };
+        if (!ext_to_u64(seed, &s))
+            return false;
+        cfg->nasch.seed = s.v;
+    }
+    return true;
+}
+
 static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
                               "threads", "vmax", "p", "p0", "seed", "init_speed", "compete",
-                              NULL };
+                              "alpha", "beta", NULL };
     const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *init = NULL, *lattice = "ring",
                *rows = "closed", *lanes = "left-first", *compete = "occupied";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
@@ -137,11 +173,12 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
                    threads = { "threads", 0, 1024, 1, false };
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
     const char *init_speed = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpO&ssOOO&OOOOzs", kwlist, &model,
+    PyObject *alpha = NULL, *beta = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpO&ssOOO&OOOOzsOO", kwlist, &model,
                                      &n_obj, &k_obj, &init, &lattice, &window, &tracers, &dual,
                                      ext_to_u64, &start, &rows, &lanes, &horizon, &tags,
                                      ext_to_u64, &threads, &vmax, &p, &p0, &seed, &init_speed,
-                                     &compete))
+                                     &compete, &alpha, &beta))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -172,7 +209,10 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         return -1;
     const struct jam_model_entry *entry = ext_model_entry(model);
     bool road = entry && entry->road, random = entry && entry->random;
-    if (!ext_random_args(model, vmax, p, p0, seed, &cfg.nasch, &cfg.road_p))
+    bool open = strcmp(lattice, "open") == 0;
+    if (!ext_random_args(model, vmax, p, p0, open && !random ? NULL : seed, &cfg.nasch,
+                         &cfg.road_p) ||
+        !open_args(open, random, alpha, beta, seed, &cfg))
         return -1;
     if (init_speed) {
         /* The CLI's --init-speed 0|max: cars standing, or in free flow. */
@@ -257,7 +297,7 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
         return -1;
     }
-    self->jumps = !road && !line && cfg.tracers == 0 && !random;
+    self->jumps = !road && !line && !open && cfg.tracers == 0 && !random;
     self->line = line;
     self->horizon = line ? h : 0;
     self->first = line ? cfg.window_first : 0;
@@ -422,6 +462,10 @@ static PyObject *sim_observe(SimObject *self, PyObject *unused)
         ok = put(d, "tag_left", PyLong_FromLongLong(at[0])) &&
              put(d, "tag_right", PyLong_FromLongLong(at[1])) &&
              put(d, "tag_velocity", PyFloat_FromDouble(jam_observables_velocity(&between)));
+    struct jam_open_flow flow;
+    if (ok && jam_sim_open_flow(self->sim, &flow) == JAM_OK)
+        ok = put_u(d, "entered", flow.entered) && put_u(d, "left", flow.left) &&
+             put_u(d, "middle", flow.middle);
     for (size_t k = 0; ok && k < jam_sim_tracer_count(self->sim); k++) {
         const struct jam_tracer *tr = jam_sim_tracer(self->sim, k);
         char kx[40], ks[40], kv[40];
@@ -599,7 +643,7 @@ GETTER(get_n, PyLong_FromSize_t(jam_sim_sites(self->sim)))
 GETTER(get_k, PyLong_FromSize_t(jam_sim_rows(self->sim)))
 GETTER(get_m, PyLong_FromSize_t(jam_sim_particles(self->sim)))
 GETTER(get_model, PyUnicode_FromString(jam_sim_model_name(self->sim)))
-GETTER(get_lattice, PyUnicode_FromString(self->line ? "line" : "ring"))
+GETTER(get_lattice, PyUnicode_FromString(jam_sim_lattice_name(self->sim)))
 GETTER(get_horizon, self->line ? PyLong_FromUnsignedLongLong(self->horizon)
                                : Py_NewRef(Py_None))
 GETTER(get_window, window_pair(self))
@@ -628,7 +672,7 @@ static PyGetSetDef getset[] = {
     { "speeds", (getter)get_speeds, NULL,
       "The random model: each site's car's speed now, a new numpy uint8 array of\n"
       "shape (N,), 0 where there is no car (use state to tell); None otherwise.", NULL },
-    { "lattice", (getter)get_lattice, NULL, "'ring' or 'line'.", NULL },
+    { "lattice", (getter)get_lattice, NULL, "'ring', 'line' or 'open'.", NULL },
     { "window", (getter)get_window, NULL,
       "The line: its window's first and last sites (None on a ring).", NULL },
     { "horizon", (getter)get_horizon, NULL,

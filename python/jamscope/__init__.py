@@ -80,7 +80,7 @@ class Sim(_jamscope.Sim):
     Sim(model="slow", N=None, K=None, init=..., lattice="ring", window=None,
         tracers=None, dual=False, start=0, rows="closed",
         lane_change="left-first", horizon=None, tags=None, threads=1,
-        compete="occupied")
+        compete="occupied", alpha=None, beta=None)
 
     The keywords are the CLI's options: ``model`` is "slow", "speedy" or
     "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
@@ -97,6 +97,12 @@ class Sim(_jamscope.Sim):
     sites and more on two threads.  The road's readings: ``rows`` "closed"
     (the paper's), "walls" or "periodic"; ``compete`` "occupied" (the
     paper's (x, y-2) test) or "moving" (see jamscope print --help).
+    ``lattice="open"`` with ``alpha`` and ``beta`` (both in (0, 1]) is the
+    open road of N sites, as the CLI's --lattice open: a car enters empty
+    site 0 with probability alpha, the first car leaves past the end with
+    probability beta, the slow model or nasch inside (``seed`` draws the
+    entries and exits); observe() then has the next step's ``entered``,
+    ``left`` and ``middle`` (cars crossing the middle bond).
 
     Attributes: t (the step), N, K, m, model, lattice, window and horizon
     (the line's), and state (the configuration as a uint8 array, a copy).

@@ -1,0 +1,52 @@
+"""Sim(lattice="open"): the CLI's --lattice open, state for state, and its
+next step's flow in observe()."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import jamscope
+
+CLI = os.environ.get("JAMSCOPE_CLI", "jamscope")
+
+
+@pytest.mark.parametrize("model,extra", [("slow", {}), ("nasch", {"vmax": 3, "p": 0.2})])
+def test_open_road_is_the_clis(model, extra):
+    kw = dict(lattice="open", alpha=0.6, beta=0.5, N=40, init="random:rho=0.2,seed=4",
+              seed=7, model=model, **extra)
+    sim = jamscope.Sim(**kw)
+    assert sim.lattice == "open"
+    args = [CLI, "print", "--lattice", "open", "--alpha", "0.6", "--beta", "0.5", "-N", "40",
+            "--init", "random:rho=0.2,seed=4", "--seed", "7", "--model", model, "-T", "60"]
+    for k, v in extra.items():
+        args += [f"--{k}", str(v)]
+    r = subprocess.run(args, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = [line.split()[0] for line in r.stdout.splitlines()]
+    m = int(sim.state.sum())
+    for t, row in enumerate(rows):
+        assert "".join(map(str, sim.state)) == row, f"t={t}"
+        o = sim.observe()
+        assert o["m"] == m
+        sim.step()
+        m += o["entered"] - o["left"]
+        assert int(sim.state.sum()) == m
+
+
+def test_open_road_errors():
+    with pytest.raises(ValueError, match="alpha: the open road needs alpha and beta"):
+        jamscope.Sim(lattice="open", N=10, init="0" * 10)
+    with pytest.raises(ValueError, match=r"beta: a probability in \(0, 1\]"):
+        jamscope.Sim(lattice="open", N=10, init="0" * 10, alpha=0.5, beta=0)
+    with pytest.raises(ValueError, match="alpha"):
+        jamscope.Sim(lattice="open", N=10, init="0" * 10, alpha=float("nan"), beta=1)
+    with pytest.raises(ValueError, match="alpha and beta are the open road's"):
+        jamscope.Sim(N=10, init="0" * 10, alpha=0.5)
+    with pytest.raises(ValueError, match="the open road runs the slow model"):
+        jamscope.Sim(lattice="open", model="speedy", N=10, init="0" * 10, alpha=1, beta=1)
+    # alpha = beta = 1, the slow model: exact, the road fills as 1010...
+    sim = jamscope.Sim(lattice="open", N=8, init="0" * 8, alpha=1, beta=1)
+    sim.step(20)
+    assert sim.state.tolist() in ([1, 0] * 4, [0, 1] * 4)
+    assert np.all(sim.state[:-1] + sim.state[1:] == 1)
