@@ -356,7 +356,9 @@ enum jam_status jam_sim_summary(jam_sim *sim, uint64_t max_steps, struct jam_sim
 {
     *out = (struct jam_sim_summary){ .velocity_den = 1, .predicted_den = 1 };
     if (!sim->lattice->summary)
-        return JAM_EINVAL;
+        return jam_sim_fail(&sim->error, "lattice", JAM_EINVAL,
+                            "the %s lattice has no period; summaries are for rings and roads",
+                            sim->lattice->name);
     uint64_t limit = max_steps ? max_steps : 16 * (uint64_t)sim->n * sim->k + 1024;
     return sim->lattice->summary(sim, limit, out);
 }

@@ -50,3 +50,9 @@ def test_open_road_errors():
     sim.step(20)
     assert sim.state.tolist() in ([1, 0] * 4, [0, 1] * 4)
     assert np.all(sim.state[:-1] + sim.state[1:] == 1)
+
+
+def test_open_road_has_no_summary():
+    sim = jamscope.Sim(lattice="open", N=10, init="0" * 10, alpha=0.5, beta=0.5)
+    with pytest.raises(ValueError, match="the open lattice has no period"):
+        sim.summary()
