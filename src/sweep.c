@@ -226,3 +226,74 @@ void jam_sweep_random_mean(const struct jam_sweep_random *r, size_t k,
     }
     free(x);
 }
+
+enum jam_status jam_sweep_open_point(const struct jam_nasch_params *model, size_t n,
+                                     double alpha, double beta, uint64_t seed, uint64_t warmup,
+                                     uint64_t steps, struct jam_sweep_open *out)
+{
+    *out = (struct jam_sweep_open){ 0 };
+    if (warmup > steps || n < 2)
+        return JAM_EINVAL;
+    struct jam_sim_config cfg;
+    jam_sim_config_defaults(&cfg);
+    cfg.model = jam_model_kind_name(JAM_MODEL_NASCH);
+    cfg.lattice = "open";
+    cfg.n = n;
+    cfg.init = "random:m=0";
+    cfg.nasch = *model;
+    cfg.nasch.seed = seed;
+    cfg.alpha = alpha;
+    cfg.beta = beta;
+    cfg.threads = 1;
+    jam_sim *sim;
+    enum jam_status st = jam_sim_create(&cfg, &sim);
+    if (st != JAM_OK)
+        return st;
+    struct jam_batches c, b;
+    jam_batches_init(&c, steps - warmup + 1, JAM_BATCHES);
+    jam_batches_init(&b, steps - warmup + 1, JAM_BATCHES);
+    size_t lo = n / 4, hi = 3 * n / 4;
+    st = jam_sim_step(sim, warmup);
+    for (uint64_t t = warmup; st == JAM_OK; t++) {
+        struct jam_open_flow f;
+        if ((st = jam_sim_open_flow(sim, &f)) != JAM_OK)
+            break;
+        jam_batches_add(&c, (double)f.middle);
+        const uint64_t *w = jam_ring_words(jam_sim_ring(sim));
+        uint64_t cars = 0;
+        for (size_t x = lo; x < hi; x++)
+            cars += (w[x / 64] >> (x % 64)) & 1;
+        jam_batches_add(&b, (double)cars / (double)(hi - lo));
+        if (t == steps)
+            break;
+        st = jam_sim_step(sim, 1);
+    }
+    jam_sim_destroy(sim);
+    if (st != JAM_OK)
+        return st;
+    struct jam_mean mc, mb;
+    jam_batches_result(&c, &mc);
+    jam_batches_result(&b, &mb);
+    *out = (struct jam_sweep_open){ mc.mean, mc.batches >= 2 ? mc.se : NAN, mb.mean,
+                                    mb.batches >= 2 ? mb.se : NAN };
+    return JAM_OK;
+}
+
+void jam_sweep_open_mean(const struct jam_sweep_open *r, size_t k, struct jam_sweep_open *out)
+{
+    *out = (struct jam_sweep_open){ NAN, NAN, NAN, NAN };
+    double *x = calloc(2 * k + 2, sizeof *x);
+    if (!x)
+        return;
+    for (size_t i = 0; i < k; i++) {
+        x[i] = r[i].current;
+        x[k + i] = r[i].bulk_density;
+    }
+    mean_se(x, k, &out->current, &out->current_se);
+    mean_se(x + k, k, &out->bulk_density, &out->bulk_density_se);
+    if (k == 1) {
+        out->current_se = r[0].current_se;
+        out->bulk_density_se = r[0].bulk_density_se;
+    }
+    free(x);
+}

@@ -22,10 +22,11 @@
 
 struct jam_sweep {
     struct jam_sweep_config cfg;
-    double *rhos;
+    double *rhos, *alphas, *betas;
     size_t total;
     struct jam_sweep_result *results;
     struct jam_sweep_random *randoms;
+    struct jam_sweep_open *opens;
     uint8_t *state;                  /* per point: 0 to do, 1 done, 2 skipped */
     void (*done)(void *ctx, size_t point);
     void *done_ctx;
@@ -58,14 +59,34 @@ static void release(jam_sweep *sw)
     pthread_mutex_destroy(&sw->lock);
     pthread_cond_destroy(&sw->wake);
     free(sw->rhos);
+    free(sw->alphas);
+    free(sw->betas);
     free(sw->results);
     free(sw->randoms);
+    free(sw->opens);
     free(sw->state);
     free(sw);
 }
 
+/* An open sweep's (alpha, beta) grid: rates in (0, 1]. */
+static enum jam_status check_open(const struct jam_sweep_config *c)
+{
+    if (!c->alphas || !c->betas || !c->alpha_count || !c->beta_count || c->n < 2 ||
+        !c->seeds || !c->steps || c->warmup > c->steps ||
+        jam_nasch_check(&c->nasch, NULL, 0) != JAM_OK)
+        return JAM_EINVAL;
+    for (size_t i = 0; i < c->alpha_count + c->beta_count; i++) {
+        double r = i < c->alpha_count ? c->alphas[i] : c->betas[i - c->alpha_count];
+        if (!(r > 0 && r <= 1))
+            return JAM_ERANGE;
+    }
+    return JAM_OK;
+}
+
 static enum jam_status check_config(const struct jam_sweep_config *c)
 {
+    if (c->kind == JAM_SWEEP_OPEN)
+        return check_open(c);
     if (c->kind > JAM_SWEEP_RANDOM || !c->rhos || !c->rho_count || !c->n || !c->seeds)
         return JAM_EINVAL;
     for (size_t i = 0; i < c->rho_count; i++)
@@ -91,8 +112,10 @@ enum jam_status jam_sweep_create(const struct jam_sweep_config *cfg, jam_sweep *
     enum jam_status st = check_config(cfg);
     if (st != JAM_OK)
         return st;
-    size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count : 1;
-    if (cfg->seeds > SIZE_MAX / cfg->rho_count / variants)
+    size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count
+                      : cfg->kind == JAM_SWEEP_OPEN ? cfg->alpha_count : 1;
+    size_t across = cfg->kind == JAM_SWEEP_OPEN ? cfg->beta_count : cfg->rho_count;
+    if (cfg->seeds > SIZE_MAX / across / variants)
         return JAM_ERANGE;
     size_t total = jam_sweep_config_points(cfg);
     jam_sweep *sw = calloc(1, sizeof *sw);
@@ -100,22 +123,38 @@ enum jam_status jam_sweep_create(const struct jam_sweep_config *cfg, jam_sweep *
         return JAM_ENOMEM;
     sw->cfg = *cfg;
     sw->total = total;
-    sw->rhos = malloc(cfg->rho_count * sizeof *sw->rhos);
+    bool open = cfg->kind == JAM_SWEEP_OPEN;
+    sw->rhos = open ? NULL : malloc(cfg->rho_count * sizeof *sw->rhos);
+    sw->alphas = open ? malloc(cfg->alpha_count * sizeof *sw->alphas) : NULL;
+    sw->betas = open ? malloc(cfg->beta_count * sizeof *sw->betas) : NULL;
     sw->state = calloc(total, 1);
     if (cfg->kind == JAM_SWEEP_RANDOM)
         sw->randoms = calloc(total, sizeof *sw->randoms);
+    else if (open)
+        sw->opens = calloc(total, sizeof *sw->opens);
     else
         sw->results = calloc(total, sizeof *sw->results);
-    if (!sw->rhos || !sw->state || (!sw->randoms && !sw->results)) {
+    if ((open ? !sw->alphas || !sw->betas : !sw->rhos) || !sw->state ||
+        (!sw->randoms && !sw->results && !sw->opens)) {
         free(sw->rhos);
+        free(sw->alphas);
+        free(sw->betas);
         free(sw->state);
         free(sw->randoms);
         free(sw->results);
+        free(sw->opens);
         free(sw);
         return JAM_ENOMEM;
     }
-    memcpy(sw->rhos, cfg->rhos, cfg->rho_count * sizeof *sw->rhos);
+    if (open) {
+        memcpy(sw->alphas, cfg->alphas, cfg->alpha_count * sizeof *sw->alphas);
+        memcpy(sw->betas, cfg->betas, cfg->beta_count * sizeof *sw->betas);
+    } else {
+        memcpy(sw->rhos, cfg->rhos, cfg->rho_count * sizeof *sw->rhos);
+    }
     sw->cfg.rhos = sw->rhos;
+    sw->cfg.alphas = sw->alphas;
+    sw->cfg.betas = sw->betas;
     atomic_init(&sw->next, 0);
     atomic_init(&sw->finished, 0);
     atomic_init(&sw->stop, false);
@@ -142,6 +181,8 @@ size_t jam_sweep_points(const jam_sweep *sw)
 
 size_t jam_sweep_config_points(const struct jam_sweep_config *cfg)
 {
+    if (cfg->kind == JAM_SWEEP_OPEN)
+        return cfg->alpha_count * cfg->beta_count * (size_t)cfg->seeds;
     size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count : 1;
     return variants * cfg->rho_count * (size_t)cfg->seeds;
 }
@@ -149,8 +190,17 @@ size_t jam_sweep_config_points(const struct jam_sweep_config *cfg)
 void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
                             struct jam_sweep_index *out)
 {
+    if (cfg->kind == JAM_SWEEP_OPEN) {
+        size_t cell = i / cfg->seeds;
+        *out = (struct jam_sweep_index){ .alpha = cfg->alphas[cell / cfg->beta_count],
+                                         .beta = cfg->betas[cell % cfg->beta_count],
+                                         .seed = 1 + i % cfg->seeds, .k = 1,
+                                         .lanes = JAM_LANE_LEFT_FIRST };
+        return;
+    }
     const size_t per_variant = cfg->rho_count * (size_t)cfg->seeds;
     const bool road = cfg->kind == JAM_SWEEP_ROAD;
+    out->alpha = out->beta = 0;
     out->rho = cfg->rhos[(i / cfg->seeds) % cfg->rho_count];
     out->seed = 1 + i % cfg->seeds;
     out->k = road ? cfg->ks[i / per_variant / cfg->lane_count] : 1;
@@ -160,10 +210,8 @@ void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
 /* Point i by the sweep's own copy of the densities. */
 static struct jam_sweep_index point_of(const jam_sweep *sw, size_t i)
 {
-    struct jam_sweep_config cfg = sw->cfg;
     struct jam_sweep_index at;
-    cfg.rhos = sw->rhos;
-    jam_sweep_config_point(&cfg, i, &at);
+    jam_sweep_config_point(&sw->cfg, i, &at);
     return at;
 }
 
@@ -209,12 +257,22 @@ const struct jam_sweep_random *jam_sweep_random_result(const jam_sweep *sw, size
     return i < sw->total && sw->randoms && sw->state[i] == 1 ? &sw->randoms[i] : NULL;
 }
 
+const struct jam_sweep_open *jam_sweep_open_result(const jam_sweep *sw, size_t i)
+{
+    return i < sw->total && sw->opens && sw->state[i] == 1 ? &sw->opens[i] : NULL;
+}
+
 static enum jam_status compute(jam_sweep *sw, size_t i)
 {
     const struct jam_sweep_config *c = &sw->cfg;
     double rho = jam_sweep_rho(sw, i);
     uint64_t seed = jam_sweep_seed(sw, i);
     switch (c->kind) {
+    case JAM_SWEEP_OPEN: {
+        struct jam_sweep_index at = point_of(sw, i);
+        return jam_sweep_open_point(&c->nasch, c->n, at.alpha, at.beta, seed, c->warmup,
+                                    c->steps, &sw->opens[i]);
+    }
     case JAM_SWEEP_RANDOM:
         return jam_sweep_random_point(&c->nasch, c->n, rho, c->start, seed, c->warmup, c->steps,
                                       c->tracers, &sw->randoms[i]);

@@ -13,6 +13,9 @@
   and high density phases and the maximal current phase;
 - stats' entered/left columns balance the cars on the road; --profile;
 - the diagram's pixels are print's configurations;
+- sweep --lattice open: each grid cell is stats' run of that point (the
+  same current and bulk density), the same bytes on 1 and 2 threads, the
+  papers' current as predicted_current;
 - bad input: one line, exit 2.
 
 usage: test_open.py JAMSCOPE
@@ -196,6 +199,34 @@ def test_diagram(tmp):
     check(got == rows, "the diagram's pixels are not print's configurations")
 
 
+def test_sweep(tmp):
+    args = ["sweep", "--lattice", "open", "--alpha", "0.3:0.9:0.6", "--beta", "0.2:0.8:0.6",
+            "-N", 120, "--steps", 4000, "--model", "nasch", "--vmax", 1, "--p", 0.25]
+    one = run(*args, "--threads", 1, "-o", "-").stdout
+    two = run(*args, "--threads", 2, "-o", "-").stdout
+    check(one == two, "the open sweep differs between 1 and 2 threads")
+    lines = one.splitlines()
+    check(lines[0] == "alpha,beta,seeds,current,current_se,bulk_density,bulk_density_se,"
+                      "predicted_current", f"header {lines[0]}")
+    check(len(lines) == 5, f"{len(lines) - 1} rows for a 2 x 2 grid")
+    for line in lines[1:]:
+        alpha, beta, seeds, cur, cur_se, bulk, bulk_se, pred = line.split(",")
+        s = summary(run("stats", "--lattice", "open", "-N", 120, "--init", "random:rho=0",
+                        "-T", 4000, "--warmup", 2000, "--alpha", alpha, "--beta", beta,
+                        "--seed", 1, "--model", "nasch", "--vmax", 1, "--p", 0.25).stdout)
+        check((s["current"], s["current_se"], s["bulk_density"]) == (cur, cur_se, bulk),
+              f"sweep cell {alpha},{beta}: {cur},{cur_se},{bulk}; stats: {s['current']},"
+              f"{s['current_se']},{s['bulk_density']}")
+        want = exact_current(float(alpha), float(beta), 0.25)
+        check(abs(float(pred) - want) < 1e-9, f"predicted_current {pred}, exact {want}")
+    p = run("sweep", "--lattice", "open", "--alpha", "0:1:0.5", "--beta", "1", "-N", 10,
+            "--steps", 10, "-o", "-", code=2)
+    check("rates are in (0, 1]" in p.stderr, p.stderr)
+    p = run("sweep", "--lattice", "open", "--alpha", "1", "--beta", "1", "-N", 10,
+            "--steps", 10, "--densities", "0.1:0.2:0.1", "-o", "-", code=2)
+    check("takes no --densities" in p.stderr, p.stderr)
+
+
 def test_bad_input():
     base = ["print", "--lattice", "open", "--init", "0101", "-T", 3]
     for extra, what in [([], "--lattice"), (["--alpha", 0, "--beta", 1], "--alpha"),
@@ -223,6 +254,7 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         test_stats_columns_and_profile(tmp)
         test_diagram(tmp)
+        test_sweep(tmp)
     test_bad_input()
     if failures:
         print(f"{len(failures)} failures")

@@ -823,6 +823,24 @@ enum jam_status jam_sweep_random_point(const struct jam_nasch_params *params, si
                                        uint64_t warmup, uint64_t steps, bool tracers,
                                        struct jam_sweep_random *out);
 
+/* One point of an open road's phase diagram: a road of n sites, empty at
+ * t = 0, fed with probability alpha and drained with beta (lattice
+ * "open"), its dynamics `model` (the slow model is V = 1, p = 0) seeded
+ * with `seed`; the time averages over t = warmup..steps of the current
+ * through the middle bond and the density of the middle half (sites n/4
+ * .. 3n/4 - 1), with their batch-means standard errors. */
+struct jam_sweep_open {
+    double current, current_se;
+    double bulk_density, bulk_density_se;
+};
+enum jam_status jam_sweep_open_point(const struct jam_nasch_params *model, size_t n,
+                                     double alpha, double beta, uint64_t seed, uint64_t warmup,
+                                     uint64_t steps, struct jam_sweep_open *out);
+/* Over one (alpha, beta)'s `seeds` points: the mean of each average and
+ * its standard error over the seeds (with one seed, the run's). */
+void jam_sweep_open_mean(const struct jam_sweep_open *points, size_t seeds,
+                         struct jam_sweep_open *out);
+
 /* A random sweep's line at one density: over its `seeds` points (seeds
  * 1..seeds), the mean of each point's time average and its standard
  * error (over the seeds; with one seed, the run's batch-means error);
@@ -844,7 +862,7 @@ void jam_sweep_random_mean(const struct jam_sweep_random *points, size_t seeds,
  * variant-major, then density, then seed; its results do not depend on
  * the number of threads. */
 #define JAM_SWEEP_VARIANTS 16
-enum jam_sweep_kind { JAM_SWEEP_RING, JAM_SWEEP_ROAD, JAM_SWEEP_RANDOM };
+enum jam_sweep_kind { JAM_SWEEP_RING, JAM_SWEEP_ROAD, JAM_SWEEP_RANDOM, JAM_SWEEP_OPEN };
 struct jam_sweep_config {
     enum jam_sweep_kind kind;
     struct jam_model model;          /* a ring's rule and dual */
@@ -861,6 +879,10 @@ struct jam_sweep_config {
     uint64_t seeds;                  /* seeds 1..seeds */
     uint64_t steps;                  /* 0: to the periodic regime (not random) */
     bool tracers;
+    /* JAM_SWEEP_OPEN: the (alpha, beta) grid, alpha-major, in place of the
+     * densities (copied by create); the dynamics are `nasch`'s. */
+    const double *alphas, *betas;
+    size_t alpha_count, beta_count;
 };
 /* The slow model, K = 1 and left-first, one seed, nothing else set. */
 void jam_sweep_config_defaults(struct jam_sweep_config *cfg);
@@ -880,7 +902,8 @@ void jam_run_options_defaults(struct jam_run_options *opt);
 /* Point i of a grid as jam_sweep numbers it, without making the sweep:
  * its density, seed, K and lane-change rule. */
 struct jam_sweep_index {
-    double rho;
+    double rho;                      /* JAM_SWEEP_OPEN: 0, and alpha, beta */
+    double alpha, beta;
     uint64_t seed;
     size_t k;
     enum jam_lane_change lanes;
@@ -912,6 +935,7 @@ enum jam_status jam_sweep_run(jam_sweep *sw, const struct jam_run_options *opt);
 /* Point i's result once computed (NULL before, or of the other kind). */
 const struct jam_sweep_result *jam_sweep_result(const jam_sweep *sw, size_t i);
 const struct jam_sweep_random *jam_sweep_random_result(const jam_sweep *sw, size_t i);
+const struct jam_sweep_open *jam_sweep_open_result(const jam_sweep *sw, size_t i);
 
 /* ---- simulations ------------------------------------------------------ */
 

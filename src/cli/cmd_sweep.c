@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "sweep_open.h"
 #include "jam_config.h"
 #include "jamscope_render.h"
 #include "figure_args.h"
@@ -69,7 +70,7 @@ static const char help[] =
 
 enum { OPT_MODEL_S = 5000, OPT_DUAL_S, OPT_DENS, OPT_SEEDS, OPT_TRACER_S, OPT_THREADS,
        OPT_SHARD, OPT_MERGE, OPT_FORMAT_S, OPT_LANES_S, OPT_ROWS_S, OPT_COMPETE_S, OPT_VMAX_S, OPT_P_S,
-       OPT_P0_S, OPT_WARMUP_S };
+       OPT_P0_S, OPT_WARMUP_S, OPT_LATTICE_S, OPT_ALPHA_S, OPT_BETA_S };
 
 /* "1,2,3": the road's row counts to sweep over. */
 static int parse_ks(struct sweep *sw, const char *text)
@@ -285,6 +286,8 @@ struct sweep_cmd {
     struct sweep sw;
     struct jam_figure_style figure_style; /* the plot's, if one is written */
     const char *output, *densities, *format_name;
+    bool open;                     /* --lattice open: the (alpha, beta) grid */
+    const char *alphas, *betas;
     uint64_t shard, shards;
     bool merge, k_given, lanes_given, nasch, random_given, warmup_given;
     enum jam_format file_format;
@@ -384,6 +387,18 @@ static int parse_option(struct sweep_cmd *c, int opt, char **argv)
         break;
     case OPT_DENS:
         c->densities = optarg;
+        break;
+    case OPT_LATTICE_S:
+        if (strcmp(optarg, "open") != 0 && strcmp(optarg, "ring") != 0)
+            return cli_fail(CLI_USAGE, "--lattice", "a sweep is of rings (the default) or of "
+                            "the open road (open), not '%s'", optarg);
+        c->open = strcmp(optarg, "open") == 0;
+        break;
+    case OPT_ALPHA_S:
+        c->alphas = optarg;
+        break;
+    case OPT_BETA_S:
+        c->betas = optarg;
         break;
     case OPT_SEEDS:
         if ((rc = cli_parse_u64("--seeds", optarg, 1u << 20, &c->sw.seeds)))
@@ -599,6 +614,40 @@ static bool write_result(struct sweep_cmd *c, FILE *fp)
 #endif
 }
 
+/* --lattice open: its own grid and CSV (sweep_open.c). */
+static int open_sweep(struct sweep_cmd *c, int argc)
+{
+    if (!c->open)
+        return cli_fail(CLI_USAGE, c->alphas ? "--alpha" : "--beta",
+                        "--alpha and --beta are the open road's grid (--lattice open)");
+    const char *refused = c->merge || c->shard ? "--shard and --merge"
+                          : c->densities       ? "--densities"
+                          : c->sw.road         ? "road2d"
+                          : c->sw.tracers      ? "--tracer"
+                          : c->sw.model.dual   ? "--dual"
+                          : c->sw.model.rule != JAM_RULE_SLOW ? "the speedy model" : NULL;
+    if (refused)
+        return cli_fail(CLI_USAGE, "--lattice", "the open road's sweep takes no %s", refused);
+    if (c->first_file < argc)
+        return cli_fail(CLI_USAGE, "sweep", "unexpected argument");
+    enum jam_format format;
+    int rc;
+    if (!c->output)
+        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv (- for stdout)");
+    if ((rc = cli_format_pick("sweep --lattice open", c->output, c->format_name,
+                              JAM_FORMAT_BIT(CSV), JAM_FORMAT_CSV, &format)) != CLI_OK)
+        return rc;
+    struct sweep_open_options o = {
+        .alpha = c->alphas, .beta = c->betas, .model = c->sw.nasch, .n = c->sw.n,
+        .seeds = c->sw.seeds, .steps = c->sw.steps,
+        .warmup = c->warmup_given ? c->sw.warmup : c->sw.steps / 2, .threads = c->sw.threads,
+        .output = c->output,
+    };
+    if (!c->nasch)
+        o.model = (struct jam_nasch_params){ .vmax = 1, .p = 0, .seed = 1 };
+    return sweep_open(&o);
+}
+
 int cmd_sweep(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -623,6 +672,9 @@ int cmd_sweep(int argc, char **argv)
         { "p", required_argument, NULL, OPT_P_S },
         { "p0", required_argument, NULL, OPT_P0_S },
         { "warmup", required_argument, NULL, OPT_WARMUP_S },
+        { "lattice", required_argument, NULL, OPT_LATTICE_S },
+        { "alpha", required_argument, NULL, OPT_ALPHA_S },
+        { "beta", required_argument, NULL, OPT_BETA_S },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -636,6 +688,8 @@ int cmd_sweep(int argc, char **argv)
         if ((rc = parse_option(&c, opt, argv)) != CLI_OK)
             return rc == CMD_HELP ? CLI_OK : rc;
     c.first_file = optind;
+    if (c.open || c.alphas || c.betas)
+        return open_sweep(&c, argc);
     if ((rc = check_options(&c, argc, argv)) != CLI_OK)
         return rc;
     if (c.merge) {
