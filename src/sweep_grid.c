@@ -235,6 +235,16 @@ enum jam_lane_change jam_sweep_lanes(const jam_sweep *sw, size_t i)
     return point_of(sw, i).lanes;
 }
 
+double jam_sweep_alpha(const jam_sweep *sw, size_t i)
+{
+    return point_of(sw, i).alpha;
+}
+
+double jam_sweep_beta(const jam_sweep *sw, size_t i)
+{
+    return point_of(sw, i).beta;
+}
+
 void jam_sweep_skip(jam_sweep *sw, size_t i)
 {
     if (i < sw->total && sw->state[i] == 0)

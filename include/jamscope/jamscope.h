@@ -924,6 +924,9 @@ double jam_sweep_rho(const jam_sweep *sw, size_t i);
 uint64_t jam_sweep_seed(const jam_sweep *sw, size_t i);
 size_t jam_sweep_k(const jam_sweep *sw, size_t i);
 enum jam_lane_change jam_sweep_lanes(const jam_sweep *sw, size_t i);
+/* JAM_SWEEP_OPEN: point i's alpha and beta. */
+double jam_sweep_alpha(const jam_sweep *sw, size_t i);
+double jam_sweep_beta(const jam_sweep *sw, size_t i);
 /* Leaves point i out of the run (another shard's, or one resumed). */
 void jam_sweep_skip(jam_sweep *sw, size_t i);
 /* Calls done(ctx, i) for each point as it is computed, on a worker thread,

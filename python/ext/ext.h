@@ -39,6 +39,8 @@ typedef struct {
 extern PyTypeObject ext_sim_type;
 /* jamscope._jamscope.Output: a file by the library's output rules (output.c). */
 extern PyTypeObject ext_output_type;
+/* The open road's sweep (open_sweep.c). */
+PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw);
 /* format_of(path, given, allowed, what) -> the format's name (output.c). */
 PyObject *ext_format_of(PyObject *self, PyObject *args);
 

@@ -99,6 +99,9 @@ static PyMethodDef functions[] = {
       "The format `what` writes to `path` (str): its extension, or `given`\n"
       "(None: allowed[0]) for a name that says none; ValueError for a name or\n"
       "format it cannot write." },
+    { "open_sweep", (PyCFunction)(void (*)(void))ext_open_sweep, METH_VARARGS | METH_KEYWORDS,
+      "open_sweep(model='slow', N=..., alpha=..., beta=..., seeds=1, steps=..., ...)\n\n"
+      "The C half of jamscope.sweep(lattice='open') (see there)." },
     { "version", version, METH_NOARGS, "version() -> the C library's version" },
     { NULL, NULL, 0, NULL },
 };

@@ -196,7 +196,7 @@ class Sim(_jamscope.Sim):
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
           dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None, p=None,
-          p0=None, warmup=None, compete="occupied"):
+          p0=None, warmup=None, compete="occupied", lattice="ring", alpha=None, beta=None):
     """The fundamental diagram's sweep, as `jamscope sweep`: for every
     density and seed 1..seeds, a ring of N sites with round(rho N)
     particles (random:m=M,seed=S) run to its periodic regime (or `steps`
@@ -217,7 +217,26 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     velocity, flow, their within-run errors velocity_se and flow_se (batch
     means), m, and with tracers the mean jumps a step tracer_forward and
     tracer_backward.  Average over the seeds for the CLI's rows.
+
+    ``lattice="open"`` is `jamscope sweep --lattice open`: the open road's
+    phase diagram over the grid of ``alpha`` x ``beta`` (array-likes of
+    rates in (0, 1]), each point a road of N sites from empty with seed S
+    driving its entries, exits and braking, `steps` steps averaged over
+    t = warmup..steps (default steps // 2): one entry a point (alpha-major,
+    then beta, then seed) of alpha, beta, seed, current (cars a step
+    through the middle bond), bulk_density (sites N/4 .. 3N/4 - 1) and
+    their batch-means errors current_se and bulk_density_se.
     """
+    if lattice == "open":
+        if densities is not None or tracers or dual or K is not None:
+            raise ValueError("lattice: the open road's sweep takes alpha and beta, not "
+                             "densities, tracers, dual or K")
+        rates = [None if r is None else _np.asarray(r).ravel().tolist() for r in (alpha, beta)]
+        return _jamscope.open_sweep(model=model, N=N, alpha=rates[0], beta=rates[1],
+                                    seeds=seeds, steps=steps,
+                                    warmup=warmup, threads=threads, vmax=vmax, p=p, p0=p0)
+    if lattice != "ring":
+        raise ValueError(f"lattice: a sweep is of rings or of the open road, not {lattice!r}")
     if N is None:
         raise ValueError("N: give the ring's size")
     if densities is None:

@@ -56,3 +56,24 @@ def test_open_road_has_no_summary():
     sim = jamscope.Sim(lattice="open", N=10, init="0" * 10, alpha=0.5, beta=0.5)
     with pytest.raises(ValueError, match="the open lattice has no period"):
         sim.summary()
+
+
+def test_open_sweep_is_the_clis():
+    r = jamscope.sweep(lattice="open", N=80, alpha=[0.3, 0.9], beta=np.array([0.2, 0.8]),
+                       steps=2000, seeds=2, model="nasch", vmax=1, p=0.25)
+    assert r["alpha"].tolist() == [0.3, 0.3, 0.3, 0.3, 0.9, 0.9, 0.9, 0.9]
+    assert r["beta"].tolist() == [0.2, 0.2, 0.8, 0.8] * 2
+    assert r["seed"].tolist() == [1, 2] * 4
+    out = subprocess.run([CLI, "sweep", "--lattice", "open", "--alpha", "0.3:0.9:0.6",
+                          "--beta", "0.2:0.8:0.6", "-N", "80", "--steps", "2000", "--seeds",
+                          "2", "--model", "nasch", "--vmax", "1", "--p", "0.25", "-o", "-"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    rows = [line.split(",") for line in out.stdout.splitlines()[1:]]
+    for k, row in enumerate(rows):
+        mean = r["current"][2 * k:2 * k + 2].mean()
+        assert float(row[3]) == pytest.approx(mean, rel=1e-11)
+    with pytest.raises(ValueError, match=r"alpha: rates are in \(0, 1\]"):
+        jamscope.sweep(lattice="open", N=10, alpha=[0, 1], beta=[1], steps=10)
+    with pytest.raises(ValueError, match="steps"):
+        jamscope.sweep(lattice="open", N=10, alpha=[1], beta=[1])
