@@ -13,6 +13,9 @@ bench_nasch = executable('bench_nasch', 'bench_nasch.c',
 run_target('bench-nasch', command : [bench_nasch])
 run_target('bench-nasch-sweep', command : [find_program('bench_nasch_sweep.sh'), jamscope_exe])
 
+bench_open = executable('bench_open', 'bench_open.c', dependencies : core_dep)
+run_target('bench-open', command : [bench_open])
+
 bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
 run_target('bench-summary', command : [bench_summary])
 if png_dep.found()

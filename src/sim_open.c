@@ -45,9 +45,14 @@ static struct open_own *own(const jam_sim *sim)
     return sim->lattice == &jam_sim_open_lattice ? sim->own : NULL;
 }
 
-static bool draw(const struct open_own *o, uint64_t t, int64_t x, uint32_t below)
+/* jam_random_u16(seed, t, x) < below, from the step's key (computed once
+ * a step); certain events draw nothing. */
+static inline bool draw(uint64_t key, int64_t x, uint32_t below)
 {
-    return jam_random_u16(o->seed, t, x) < below;
+    if (below == 0 || below >= 65536)
+        return below != 0;
+    uint64_t z = jam_splitmix64(key, (uint64_t)(x >> 2) + 1);
+    return (uint32_t)((z >> (16 * (unsigned)(x & 3))) & 0xFFFFu) < below;
 }
 
 /* The next step from the configuration at step t. */
@@ -57,9 +62,9 @@ static void peek(jam_sim *sim)
     uint64_t t = jam_sim_step_of(sim);
     if (o->peeked && o->peek_t == t)
         return;
-    const uint64_t n = sim->n, half = n / 2;
+    const uint64_t n = sim->n, half = n / 2, key = jam_splitmix64(o->seed, t + 1);
     size_t out = 0;
-    o->enters = (o->m == 0 || o->pos[0] > 0) && draw(o, t, -1, o->alpha);
+    o->enters = (o->m == 0 || o->pos[0] > 0) && draw(key, -1, o->alpha);
     if (o->enters) {
         o->pos_next[out] = 0;
         o->v_next[out++] = (uint8_t)o->vmax;
@@ -73,10 +78,10 @@ static void peek(jam_sim *sim)
         uint64_t gap = last ? UINT64_MAX : o->pos[i + 1] - x - 1;
         uint64_t w = o->v[i] + 1u < o->vmax ? o->v[i] + 1u : o->vmax;
         w = w < gap ? w : gap;
-        if (w > 0 && draw(o, t, (int64_t)x, o->v[i] ? o->q : o->q0))
+        if (w > 0 && draw(key, (int64_t)x, o->v[i] ? o->q : o->q0))
             w--;
         if (last && x + w >= n) {
-            if (draw(o, t, (int64_t)n, o->beta))
+            if (draw(key, (int64_t)n, o->beta))
                 o->leaves = true;
             else
                 w = n - 1 - x;

@@ -11,6 +11,9 @@
   exclusion process with parallel update (Evans, Rajewsky and Speer 1999;
   de Gier and Nienhuis 1999), written here from the papers, in the low
   and high density phases and the maximal current phase;
+- the bulk of a long open road is a ring at the bulk density: its current
+  is the ring's flow there (V = 1: the exact ring flow of Schreckenberg et
+  al. 1995, written here; V = 5: a ring run at that density);
 - stats' entered/left columns balance the cars on the road; --profile;
 - the diagram's pixels are print's configurations;
 - sweep --lattice open: each grid cell is stats' run of that point (the
@@ -162,6 +165,37 @@ def test_exact_current():
     check(s["predicted_current"] == "", "a predicted current for V = 5")
 
 
+def ring_flow_v1(rho, p):
+    """The stationary flow of NaSch V = 1 on a ring (SSNI 1995)."""
+    q = 1 - p
+    return (1 - math.sqrt(1 - 4 * q * rho * (1 - rho))) / 2
+
+
+def test_bulk_is_a_ring():
+    for alpha, beta in [(0.2, 0.9), (0.9, 0.3)]:
+        s = summary(run("stats", "--lattice", "open", "--model", "nasch", "--vmax", 1, "--p",
+                        0.5, "-N", 400, "--init", "random:rho=0", "-T", 100000, "--warmup",
+                        20000, "--alpha", alpha, "--beta", beta, "--seed", 11).stdout)
+        j, se = float(s["current"]), float(s["current_se"])
+        rho, rho_se = float(s["bulk_density"]), float(s["bulk_density_se"])
+        want = ring_flow_v1(rho, 0.5)
+        slope = abs(ring_flow_v1(rho + 1e-4, 0.5) - want) / 1e-4
+        check(abs(j - want) < 4 * (se + slope * rho_se),
+              f"V=1 bulk at rho={rho} +- {rho_se}: current {j} +- {se}, ring flow {want}")
+    # V = 5: against a ring run at the bulk density.
+    s = summary(run("stats", "--lattice", "open", "--model", "nasch", "-N", 1000, "--init",
+                    "random:rho=0", "-T", 40000, "--warmup", 10000, "--alpha", 0.9, "--beta",
+                    0.25, "--seed", 5).stdout)
+    j, se = float(s["current"]), float(s["current_se"])
+    rho, rho_se = float(s["bulk_density"]), float(s["bulk_density_se"])
+    m = round(rho * 4000)
+    r = summary(run("stats", "--model", "nasch", "-N", 4000, "--init",
+                    f"random:m={m},seed=3", "-T", 20000, "--warmup", 5000).stdout)
+    flow, flow_se = float(r["mean_flow"]), float(r["mean_flow_se"])
+    check(abs(j - flow) < 4 * (se + flow_se) + rho_se,
+          f"V=5 bulk at rho={rho}: current {j} +- {se}, the ring's flow {flow} +- {flow_se}")
+
+
 def test_stats_columns_and_profile(tmp):
     prof = os.path.join(tmp, "profile.csv")
     args = ["stats", "--lattice", "open", "--model", "nasch", "--vmax", 2, "-N", 60, "--init",
@@ -251,6 +285,7 @@ def test_bad_input():
 def main():
     test_against_oracle()
     test_exact_current()
+    test_bulk_is_a_ring()
     with tempfile.TemporaryDirectory() as tmp:
         test_stats_columns_and_profile(tmp)
         test_diagram(tmp)
