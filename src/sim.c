@@ -178,6 +178,8 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
     sim->model = (struct jam_model){ rule, cfg->dual };
     sim->rules = (struct jam_road_rules){ cfg->rows, cfg->lane_change, cfg->dual, cfg->compete };
     sim->road_p = road ? cfg->road_p : 0;
+    sim->random = random;
+    sim->params = cfg->nasch;
     sim->start = cfg->start;
     sim->k = 1;
     sim->init_text = strdup(cfg->init);
@@ -244,7 +246,7 @@ size_t jam_sim_rows(const jam_sim *sim)
 const char *jam_sim_model_name(const jam_sim *sim)
 {
     return sim->lattice->rows ? jam_model_kind_name(JAM_MODEL_ROAD2D)
-           : sim->nasch       ? jam_model_kind_name(JAM_MODEL_NASCH)
+           : sim->random      ? jam_model_kind_name(JAM_MODEL_NASCH)
                               : jam_rule_name(sim->model.rule);
 }
 
@@ -275,12 +277,12 @@ const jam_ring *jam_sim_ring(const jam_sim *sim)
 
 const struct jam_nasch_params *jam_sim_nasch(const jam_sim *sim)
 {
-    return sim->nasch ? jam_nasch_params(sim->nasch) : NULL;
+    return sim->nasch ? jam_nasch_params(sim->nasch) : sim->random ? &sim->params : NULL;
 }
 
 enum jam_status jam_sim_speeds(jam_sim *sim, uint8_t *speed)
 {
-    if (!sim->nasch || !sim->lattice->speeds)
+    if (!sim->random || !sim->lattice->speeds)
         return JAM_EINVAL;
     return sim->lattice->speeds(sim, speed);
 }

@@ -69,6 +69,8 @@ struct jam_sim {
     size_t n, k;                  /* sites shown, rows */
     uint64_t start, t;            /* the first step, steps taken since */
     jam_nasch *nasch;             /* the random model: its ring, or the line's buffer */
+    bool random;                  /* the model is the random one (nasch) */
+    struct jam_nasch_params params; /* its parameters, as configured */
     uint64_t *moving;             /* the shown sites' moving (road: changing) mask */
     size_t tracers;
     struct jam_tracer tracer[JAM_SIM_TRACERS];

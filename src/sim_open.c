@@ -4,7 +4,12 @@
  * model (V = 1, p = 0) or NaSch inside.  The cars are kept in order, the
  * way nasch.c's car kernel keeps a ring's: positions and speeds, the gap
  * a subtraction; the next step is computed once (for the frame, the
- * observables and the flow) and then taken.
+ * observables and the flow) and then taken.  With V = 1 (the slow model,
+ * NaSch V = 1) the road steps on its words instead, 64 sites at a time as
+ * the ring's V = 1 kernel does (nasch.c): a car moves iff the site ahead
+ * is empty and it does not brake, the exit a virtual site beyond the end,
+ * occupied when the exit draw says it is closed; the two kernels give the
+ * same road (the tests hold both against one oracle).
  *
  * With V = 1 this is the totally asymmetric exclusion process with
  * parallel update and open boundaries, whose current Evans, Rajewsky and
@@ -15,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ring_internal.h"
 #include "sim_internal.h"
 
 struct open_own {
@@ -38,6 +44,13 @@ struct open_own {
     uint64_t moves, free;
     jam_ring *view;              /* the cars as sites */
     bool view_valid;
+    /* V = 1: the words.  view is the road (always valid), next its next
+     * step; moved the cars that moved in the last step (speed 1), movers
+     * the next step's. */
+    bool words;
+    jam_ring *next;
+    uint64_t *moved, *moved_next, *movers;
+    bool listed;                 /* pos and m list the view's cars */
 };
 
 static struct open_own *own(const jam_sim *sim)
@@ -55,6 +68,73 @@ static inline bool draw(uint64_t key, int64_t x, uint32_t below)
     return (uint32_t)((z >> (16 * (unsigned)(x & 3))) & 0xFFFFu) < below;
 }
 
+/* The cars of the view in o->pos (V = 1, where the words are the road). */
+static void list_cars(struct open_own *o)
+{
+    if (o->listed)
+        return;
+    const uint64_t *w = jam_ring_words(o->view);
+    o->m = 0;
+    for (size_t i = 0; i < jam_ring_word_count(o->view); i++)
+        for (uint64_t bits = w[i]; bits; bits &= bits - 1)
+            o->pos[o->m++] = 64 * i + (size_t)__builtin_ctzll(bits);
+    o->listed = true;
+}
+
+/* The next step on the words (V = 1). */
+static void peek_words(jam_sim *sim, uint64_t t)
+{
+    struct open_own *o = own(sim);
+    const uint64_t n = sim->n, key = jam_splitmix64(o->seed, t + 1);
+    const uint64_t *x = jam_ring_words(o->view);
+    const size_t words = jam_ring_word_count(o->view), last = (size_t)(n - 1);
+    const bool sts = o->q0 != o->q;
+    bool exit_closed = !draw(key, (int64_t)n, o->beta);
+    uint64_t *mv = o->movers, moves = 0;
+    /* Who may move: the site ahead is empty (the last word's last site
+     * looks at the exit). */
+    for (size_t i = 0; i + 1 < words; i++)
+        mv[i] = x[i] & ~((x[i] >> 1) | (x[i + 1] << 63));
+    mv[words - 1] = x[words - 1] & ~((x[words - 1] >> 1) |
+                                     (uint64_t)exit_closed << (last % 64));
+    if (o->q || o->q0)
+        for (size_t i = 0; i < words; i++) {
+            if (!mv[i])
+                continue;
+            uint64_t b = jam_random_brake_word(key, (int64_t)(64 * i), o->q);
+            if (sts)
+                b = (o->moved[i] & b) |
+                    (~o->moved[i] & jam_random_brake_word(key, (int64_t)(64 * i), o->q0));
+            mv[i] &= ~b;
+        }
+    uint64_t *nw = jam_ring_words_mut(o->next), *arrived = o->moved_next;
+    nw[0] = (x[0] & ~mv[0]) | (mv[0] << 1);
+    arrived[0] = mv[0] << 1;
+    for (size_t i = 1; i < words; i++) {
+        uint64_t arrive = (mv[i] << 1) | (mv[i - 1] >> 63);
+        nw[i] = (x[i] & ~mv[i]) | arrive;
+        arrived[i] = arrive;
+        moves += (uint64_t)__builtin_popcountll(mv[i]);
+    }
+    moves += (uint64_t)__builtin_popcountll(mv[0]);
+    /* The car that passed the end has left. */
+    nw[words - 1] &= o->view->last_mask;
+    arrived[words - 1] &= o->view->last_mask;
+    o->moves = moves;
+    o->enters = !(x[0] & 1) && draw(key, -1, o->alpha);
+    if (o->enters) {
+        nw[0] |= 1;
+        o->moved_next[0] |= 1; /* it starts at speed V = 1 */
+    }
+    size_t half = (size_t)(n / 2) - 1;
+    o->leaves = (o->movers[last / 64] >> (last % 64)) & 1;
+    o->free = o->moves;
+    o->flow = (struct jam_open_flow){ .entered = o->enters, .left = o->leaves,
+                                      .middle = (o->movers[half / 64] >> (half % 64)) & 1 };
+    o->peeked = true;
+    o->peek_t = t;
+}
+
 /* The next step from the configuration at step t. */
 static void peek(jam_sim *sim)
 {
@@ -62,6 +142,10 @@ static void peek(jam_sim *sim)
     uint64_t t = jam_sim_step_of(sim);
     if (o->peeked && o->peek_t == t)
         return;
+    if (o->words) {
+        peek_words(sim, t);
+        return;
+    }
     const uint64_t n = sim->n, half = n / 2, key = jam_splitmix64(o->seed, t + 1);
     size_t out = 0;
     o->enters = (o->m == 0 || o->pos[0] > 0) && draw(key, -1, o->alpha);
@@ -157,6 +241,20 @@ static enum jam_status open_open(jam_sim *sim, const struct jam_sim_config *cfg,
         o->v[o->m++] = random && cfg->nasch.start_moving ? (uint8_t)o->vmax : 0;
     }
     o->view_valid = true;
+    o->listed = true;
+    if (o->vmax == 1) {
+        size_t words = jam_ring_word_count(o->view);
+        o->words = true;
+        o->next = jam_ring_new(sim->n);
+        o->moved = calloc(words, sizeof *o->moved);
+        o->moved_next = calloc(words, sizeof *o->moved_next);
+        o->movers = calloc(words, sizeof *o->movers);
+        if (!o->next || !o->moved || !o->moved_next || !o->movers)
+            return jam_sim_fail(err, "n", JAM_ENOMEM, "cannot allocate a road of %zu sites",
+                                sim->n);
+        if (random && cfg->nasch.start_moving)
+            memcpy(o->moved, jam_ring_words(o->view), words * sizeof *o->moved);
+    }
     /* --start: stepped there, the steps numbered from 0. */
     sim->start = 0;
     for (uint64_t t = 0; t < cfg->start; t++)
@@ -172,6 +270,10 @@ static void open_close(jam_sim *sim)
     if (!o)
         return;
     jam_ring_destroy(o->view);
+    jam_ring_destroy(o->next);
+    free(o->moved);
+    free(o->moved_next);
+    free(o->movers);
     free(o->pos);
     free(o->pos_next);
     free(o->v);
@@ -196,13 +298,16 @@ static const jam_ring *open_ring(const jam_sim *sim)
 
 static size_t open_particles(const jam_sim *sim)
 {
-    return own(sim)->m;
+    struct open_own *o = own(sim);
+    return o->words ? jam_ring_count(o->view) : o->m;
 }
 
 static const uint64_t *open_moving(jam_sim *sim)
 {
     struct open_own *o = own(sim);
     peek(sim);
+    if (o->words)
+        return o->movers;
     memset(sim->moving, 0, (sim->n + 63) / 64 * sizeof *sim->moving);
     for (size_t i = 0; i < o->m; i++)
         if (o->move[i])
@@ -213,12 +318,15 @@ static const uint64_t *open_moving(jam_sim *sim)
 static enum jam_status open_moves(jam_sim *sim, size_t *count)
 {
     struct open_own *o = own(sim);
+    if (o->words)
+        list_cars(o);
     enum jam_status st = jam_sim_moves_room(sim, o->m);
     if (st != JAM_OK)
         return st;
     peek(sim);
     for (size_t i = 0; i < o->m; i++)
-        sim->signed_moves[i] = o->move[i];
+        sim->signed_moves[i] = o->words ? (o->movers[o->pos[i] / 64] >> (o->pos[i] % 64)) & 1
+                                        : o->move[i];
     *count = o->m;
     return JAM_OK;
 }
@@ -245,6 +353,8 @@ static void car_run(struct jam_observables *obs, uint64_t cars)
 static enum jam_status open_observe(jam_sim *sim, struct jam_observables *obs)
 {
     struct open_own *o = own(sim);
+    if (o->words)
+        list_cars(o);
     peek(sim);
     *obs = (struct jam_observables){ .sites = sim->n, .particles = o->m, .free = o->free,
                                      .moves = o->moves };
@@ -285,15 +395,51 @@ static enum jam_status open_speeds(jam_sim *sim, uint8_t *speed)
 {
     struct open_own *o = own(sim);
     memset(speed, 0, sim->n);
+    if (o->words)
+        list_cars(o);
     for (size_t i = 0; i < o->m; i++)
-        speed[o->pos[i]] = o->v[i];
+        speed[o->pos[i]] = o->words ? (o->moved[o->pos[i] / 64] >> (o->pos[i] % 64)) & 1
+                                    : o->v[i];
     return JAM_OK;
 }
 
 static enum jam_status open_step(jam_sim *sim)
 {
     struct open_own *o = own(sim);
-    peek(sim);
+    if (!o->words)
+        peek(sim);
+    if (o->words && !o->peeked && !sim->random) {
+        /* The slow model: the ring's kernel, then its two ends, where a
+         * ring wraps and the open road feeds and drains:
+         *   site 0:     stays (x0 and x1) or a car enters (not x0, alpha);
+         *   site N - 1: stays (x_{N-1} and the exit closed) or arrives. */
+        const uint64_t n = sim->n, key = jam_splitmix64(o->seed, jam_sim_step_of(sim) + 1);
+        const uint64_t *x = jam_ring_words(o->view);
+        uint64_t *nw = jam_ring_words_mut(o->next);
+        bool x0 = x[0] & 1, x1 = (x[1 / 64] >> 1) & 1;
+        bool xl = (x[(n - 1) / 64] >> ((n - 1) % 64)) & 1;
+        bool xk = (x[(n - 2) / 64] >> ((n - 2) % 64)) & 1;
+        bool first = (x0 && x1) || (!x0 && draw(key, -1, o->alpha));
+        bool last = (xl && !draw(key, (int64_t)n, o->beta)) || (xk && !xl);
+        jam_model_step(&sim->model, o->view, o->next);
+        nw[0] = (nw[0] & ~(uint64_t)1) | (uint64_t)first;
+        nw[(n - 1) / 64] = (nw[(n - 1) / 64] & ~((uint64_t)1 << ((n - 1) % 64))) |
+                           (uint64_t)last << ((n - 1) % 64);
+    }
+    if (o->words) {
+        if (o->peeked || sim->random) {
+            peek(sim);
+        }
+        jam_ring *r = o->view;
+        o->view = o->next;
+        o->next = r;
+        uint64_t *m = o->moved;
+        o->moved = o->moved_next;
+        o->moved_next = m;
+        o->listed = o->peeked = false;
+        sim->t++;
+        return JAM_OK;
+    }
     uint64_t *p = o->pos;
     uint8_t *v = o->v;
     o->pos = o->pos_next;

@@ -67,11 +67,19 @@ def q16(p):
 
 
 def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1):
-    """The configurations t = 0..steps as strings, site by site."""
+    """The configurations t = 0..steps as print shows them (V > 1: each
+    car's speed, '.' an empty site)."""
     n = len(init)
     cars = [[x, 0] for x, c in enumerate(init) if c == "1"]
     a, b, q = q16(alpha), q16(beta), q16(p)
-    out = ["".join(init)]
+    def show(cars):
+        """print's format: 0/1 for V = 1, else each car's speed and '.'."""
+        row = ["0" if vmax == 1 else "."] * n
+        for x, v in cars:
+            row[x] = "1" if vmax == 1 else "0123456789abcdefghijk"[v]
+        return "".join(row)
+
+    out = [show(cars)]
     for t in range(steps):
         occupied = {x for x, _ in cars}
         new = []
@@ -90,10 +98,7 @@ def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1):
                 w = n - 1 - x
             new.append([x + w, w])
         cars = new
-        row = ["0"] * n
-        for x, _ in cars:
-            row[x] = "1"
-        out.append("".join(row))
+        out.append(show(cars))
     return out
 
 

@@ -26,7 +26,11 @@ def test_open_road_is_the_clis(model, extra):
     rows = [line.split()[0] for line in r.stdout.splitlines()]
     m = int(sim.state.sum())
     for t, row in enumerate(rows):
-        assert "".join(map(str, sim.state)) == row, f"t={t}"
+        if model == "nasch":  # print shows each car's speed, '.' an empty site
+            assert "".join("." if c == 0 else str(v) for c, v in zip(sim.state, sim.speeds)) \
+                == row, f"t={t}"
+        else:
+            assert "".join(map(str, sim.state)) == row, f"t={t}"
         o = sim.observe()
         assert o["m"] == m
         sim.step()
