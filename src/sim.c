@@ -164,6 +164,9 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
                                     road, &lattice, err);
     if (st != JAM_OK)
         return st;
+    if ((cfg->zone_count || cfg->ramp_count) && !lattice->zones)
+        return jam_sim_fail(err, cfg->zone_count ? "zones" : "ramps", JAM_EINVAL,
+                            "bottlenecks and on-ramps are the open road's");
     if (!road && cfg->k > 1)
         return jam_sim_fail(err, "k", JAM_EINVAL, "rows need the road2d model");
     if (cfg->road_p != 0 && (!road || cfg->dual || !(cfg->road_p > 0 && cfg->road_p <= 1)))

@@ -18,6 +18,7 @@ struct sim_lattice {
     const char *name;   /* the configuration's lattice: "ring", "line" */
     bool rows;          /* for the models with rows (road2d) */
     bool periodic;      /* its frames wrap */
+    bool zones;         /* takes bottlenecks and on-ramps (the open road) */
     /* Checks what the configuration asks of this lattice and builds it:
      * n, k, own; the 1D lattices parse the init spec first
      * (jam_sim_parse_init).  On failure sim is destroyed by the caller. */

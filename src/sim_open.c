@@ -23,7 +23,22 @@
 #include "ring_internal.h"
 #include "sim_internal.h"
 
+/* A zone with its thresholds, a ramp with its. */
+struct zone {
+    uint64_t first, last;
+    unsigned vmax;
+    uint32_t q, q0;
+};
+struct ramp {
+    uint64_t site;
+    uint32_t rate;
+};
+
 struct open_own {
+    struct zone zone[JAM_OPEN_ZONES];
+    size_t zones;
+    struct ramp ramp[JAM_OPEN_ZONES];
+    size_t ramps;
     uint64_t seed;
     unsigned vmax;
     uint32_t q, q0;              /* braking: a moving car's, a standing one's */
@@ -135,6 +150,36 @@ static void peek_words(jam_sim *sim, uint64_t t)
     o->peek_t = t;
 }
 
+/* The zone of site x, or NULL. */
+static const struct zone *zone_of(const struct open_own *o, uint64_t x)
+{
+    for (size_t z = 0; z < o->zones; z++)
+        if (x >= o->zone[z].first && x <= o->zone[z].last)
+            return &o->zone[z];
+    return NULL;
+}
+
+/* The ramps' cars into the next step's (ordered) cars. */
+static void ramps_enter(struct open_own *o, uint64_t key)
+{
+    for (size_t k = 0; k < o->ramps; k++) {
+        uint64_t x = o->ramp[k].site;
+        size_t at = 0;
+        while (at < o->m_next && o->pos_next[at] < x)
+            at++;
+        if ((at < o->m_next && o->pos_next[at] == x) ||
+            !draw(key, -2 - (int64_t)k, o->ramp[k].rate))
+            continue;
+        memmove(o->pos_next + at + 1, o->pos_next + at, (o->m_next - at) * sizeof *o->pos_next);
+        memmove(o->v_next + at + 1, o->v_next + at, o->m_next - at);
+        o->pos_next[at] = x;
+        o->v_next[at] = 0;
+        o->m_next++;
+        o->flow.entered++;
+        o->flow.ramped++;
+    }
+}
+
 /* The next step from the configuration at step t. */
 static void peek(jam_sim *sim)
 {
@@ -160,9 +205,11 @@ static void peek(jam_sim *sim)
         uint64_t x = o->pos[i];
         bool last = i + 1 == o->m;
         uint64_t gap = last ? UINT64_MAX : o->pos[i + 1] - x - 1;
-        uint64_t w = o->v[i] + 1u < o->vmax ? o->v[i] + 1u : o->vmax;
+        const struct zone *z = o->zones ? zone_of(o, x) : NULL;
+        unsigned vmax = z ? z->vmax : o->vmax;
+        uint64_t w = o->v[i] + 1u < vmax ? o->v[i] + 1u : vmax;
         w = w < gap ? w : gap;
-        if (w > 0 && draw(key, (int64_t)x, o->v[i] ? o->q : o->q0))
+        if (w > 0 && draw(key, (int64_t)x, o->v[i] ? (z ? z->q : o->q) : (z ? z->q0 : o->q0)))
             w--;
         if (last && x + w >= n) {
             if (draw(key, (int64_t)n, o->beta))
@@ -181,11 +228,60 @@ static void peek(jam_sim *sim)
     }
     o->flow.left = o->leaves;
     o->m_next = out;
+    ramps_enter(o, key);
     o->peeked = true;
     o->peek_t = t;
 }
 
 static enum jam_status open_step(jam_sim *sim);
+
+/* The configuration's zones and ramps, checked: on the road, zones apart,
+ * ramps on distinct sites inside it. */
+static enum jam_status zones_and_ramps(struct open_own *o, const struct jam_sim_config *cfg,
+                                       uint64_t n, bool random, struct jam_sim_error *err)
+{
+    if (cfg->zone_count > JAM_OPEN_ZONES || cfg->ramp_count > JAM_OPEN_ZONES)
+        return jam_sim_fail(err, cfg->zone_count > JAM_OPEN_ZONES ? "zones" : "ramps",
+                            JAM_ERANGE, "at most %d bottlenecks and %d on-ramps",
+                            JAM_OPEN_ZONES, JAM_OPEN_ZONES);
+    for (size_t k = 0; k < cfg->zone_count; k++) {
+        const struct jam_open_zone *z = &cfg->zones[k];
+        if (z->first > z->last || z->last >= n)
+            return jam_sim_fail(err, "zones", JAM_EINVAL,
+                                "the zone %llu:%llu is not on the road's sites 0..%llu",
+                                (unsigned long long)z->first, (unsigned long long)z->last,
+                                (unsigned long long)(n - 1));
+        for (size_t j = 0; j < k; j++)
+            if (z->first <= cfg->zones[j].last && cfg->zones[j].first <= z->last)
+                return jam_sim_fail(err, "zones", JAM_EINVAL,
+                                    "the zones %llu:%llu and %llu:%llu overlap",
+                                    (unsigned long long)cfg->zones[j].first,
+                                    (unsigned long long)cfg->zones[j].last,
+                                    (unsigned long long)z->first, (unsigned long long)z->last);
+        if (z->vmax > JAM_NASCH_VMAX || (z->has_p && !(z->p >= 0 && z->p <= 1)) ||
+            (!random && (z->vmax > 1 || (z->has_p && z->p > 0))))
+            return jam_sim_fail(err, "zones", JAM_EINVAL,
+                                random ? "a zone's vmax is 1..%d and its p in [0, 1]"
+                                       : "the slow model's zones are nasch's: use --model "
+                                         "nasch (V = %d at most)", JAM_NASCH_VMAX);
+        uint32_t q = z->has_p ? jam_probability_q16(z->p) : o->q;
+        o->zone[o->zones++] = (struct zone){ z->first, z->last, z->vmax ? z->vmax : o->vmax, q,
+                                             z->has_p ? q : o->q0 };
+    }
+    for (size_t k = 0; k < cfg->ramp_count; k++) {
+        const struct jam_open_ramp *r = &cfg->ramps[k];
+        if (r->site == 0 || r->site >= n || !(r->rate > 0 && r->rate <= 1))
+            return jam_sim_fail(err, "ramps", JAM_EINVAL,
+                                "a ramp is at a site 1..%llu with a rate in (0, 1]",
+                                (unsigned long long)(n - 1));
+        for (size_t j = 0; j < k; j++)
+            if (cfg->ramps[j].site == r->site)
+                return jam_sim_fail(err, "ramps", JAM_EINVAL, "two ramps at site %llu",
+                                    (unsigned long long)r->site);
+        o->ramp[o->ramps++] = (struct ramp){ r->site, jam_probability_q16(r->rate) };
+    }
+    return JAM_OK;
+}
 
 static enum jam_status open_open(jam_sim *sim, const struct jam_sim_config *cfg,
                                  struct jam_sim_error *err)
@@ -242,7 +338,9 @@ static enum jam_status open_open(jam_sim *sim, const struct jam_sim_config *cfg,
     }
     o->view_valid = true;
     o->listed = true;
-    if (o->vmax == 1) {
+    if ((st = zones_and_ramps(o, cfg, sim->n, random, err)) != JAM_OK)
+        return st;
+    if (o->vmax == 1 && !o->zones && !o->ramps) {
         size_t words = jam_ring_word_count(o->view);
         o->words = true;
         o->next = jam_ring_new(sim->n);
@@ -454,7 +552,7 @@ static enum jam_status open_step(jam_sim *sim)
 }
 
 const struct sim_lattice jam_sim_open_lattice = {
-    .name = "open", .periodic = false,
+    .name = "open", .periodic = false, .zones = true,
     .open = open_open, .close = open_close, .step = open_step, .ring = open_ring,
     .site = jam_sim_site_1d, .particles = open_particles, .moving = open_moving,
     .observe = open_observe, .next_moves = open_next_moves, .frame = jam_sim_frame_1d,

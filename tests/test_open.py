@@ -7,6 +7,8 @@
   with the draws of the documented generator (SplitMix64, keyed by seed,
   step and site: -1 entry, N exit, the car's site for braking): byte for
   byte, deterministic (alpha = beta = 1) and random, V = 1 and V = 3;
+- bottlenecks (--zone) and on-ramps (--ramp) against the same oracle, the
+  cars conserved up to what entered and left;
 - the stationary current of V = 1 against the exact solution of the
   exclusion process with parallel update (Evans, Rajewsky and Speer 1999;
   de Gier and Nienhuis 1999), written here from the papers, in the low
@@ -66,7 +68,7 @@ def q16(p):
     return 0 if p <= 0 else 65536 if p >= 1 else int(p * 65536 + 0.5)
 
 
-def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1):
+def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1, zones=(), ramps=()):
     """The configurations t = 0..steps as print shows them (V > 1: each
     car's speed, '.' an empty site)."""
     n = len(init)
@@ -87,16 +89,26 @@ def oracle(init, steps, alpha, beta, vmax=1, p=0.0, seed=1):
             new.append([0, vmax])
         for i, (x, v) in enumerate(cars):
             last = i + 1 == len(cars)
-            w = min(v + 1, vmax)
+            # A zone (first, last, vmax or None, p or None): its rules on its sites.
+            zv, zq = vmax, q
+            for z0, z1, zvmax, zp in zones:
+                if z0 <= x <= z1:
+                    zv = zvmax or vmax
+                    zq = q16(zp) if zp is not None else q
+            w = min(v + 1, zv)
             if not last:
                 w = min(w, cars[i + 1][0] - x - 1)
-            if w > 0 and u16(seed, t, x) < q:
+            if w > 0 and u16(seed, t, x) < zq:
                 w -= 1
             if last and x + w >= n:
                 if u16(seed, t, n) < b:
                     continue  # it leaves
                 w = n - 1 - x
             new.append([x + w, w])
+        for k, (site, rate) in enumerate(ramps):
+            if site not in {x for x, _ in new} and u16(seed, t, -2 - k) < q16(rate):
+                new.append([site, 0])
+                new.sort()
         cars = new
         out.append(show(cars))
     return out
@@ -125,6 +137,44 @@ def test_against_oracle():
         first = next((t for t, (g, w) in enumerate(zip(got, want)) if g != w), None)
         check(got == want, f"print {init} alpha={alpha} beta={beta} V={vmax} p={p}: "
                            f"differs from the oracle at t={first}")
+
+
+def test_zones_and_ramps():
+    """A bottleneck and two on-ramps against the oracle, and the cars
+    conserved up to what entered (ramps too) and left."""
+    init = "0" * 60
+    zones = [(20, 29, 2, 0.5), (40, 44, None, 0.9)]
+    ramps = [(10, 0.3), (35, 0.6)]
+    args = ["--init", init, "-T", 120, "--alpha", 0.7, "--beta", 0.5, "--seed", 6,
+            "--model", "nasch", "--vmax", 4, "--p", 0.1, "--zone", "20:29:vmax=2,p=0.5",
+            "--zone", "40:44:p=0.9", "--ramp", "10:0.3", "--ramp", "35:0.6"]
+    got = printed(*args)
+    want = oracle(init, 120, 0.7, 0.5, 4, 0.1, 6, zones, ramps)
+    first = next((t for t, (g, w) in enumerate(zip(got, want)) if g != w), None)
+    check(got == want, f"zones and ramps: differ from the oracle at t={first}")
+    out = run("stats", "--lattice", "open", *args).stdout.splitlines()
+    head = out[0].split(",")
+    rows = [dict(zip(head, line.split(","))) for line in out[1:] if not line.startswith("#")]
+    bad = [a["t"] for a, b in zip(rows, rows[1:])
+           if int(b["m"]) != int(a["m"]) + int(a["entered"]) - int(a["left"])]
+    check(not bad, f"cars not conserved with ramps at t={bad[:3]}")
+    # A zone of the slow model that only nasch has, and zones and ramps that cannot be.
+    base = ["print", "--lattice", "open", "--init", "0" * 20, "--alpha", 1, "--beta", 1]
+    for extra, what, says in [
+            (["--zone", "5:30:vmax=1", "--model", "nasch"], "--zone", "not on the road"),
+            (["--zone", "5:9:p=0.5", "--zone", "8:12:p=0.2", "--model", "nasch"], "--zone",
+             "overlap"),
+            (["--zone", "5:9:vmax=3"], "--zone", "use --model nasch"),
+            (["--zone", "5:9:speed=3"], "--zone", "unknown"),
+            (["--ramp", "0:0.5"], "--ramp", "at a site 1..19"),
+            (["--ramp", "20:0.5"], "--ramp", "at a site 1..19"),
+            (["--ramp", "5:0"], "--ramp", "(0, 1]"),
+            (["--ramp", "5:0.5", "--ramp", "5:0.2"], "--ramp", "two ramps at site 5")]:
+        p = run(*base, *extra, code=2)
+        check(p.stderr.startswith(f"jamscope: {what}: ") and says in p.stderr,
+              f"{extra}: {p.stderr.strip()!r}")
+    p = run("print", "--init", "0101", "--ramp", "2:0.5", code=2)
+    check("on-ramps are the open road's" in p.stderr, p.stderr)
 
 
 def exact_current(alpha, beta, p):
@@ -289,6 +339,7 @@ def test_bad_input():
 
 def main():
     test_against_oracle()
+    test_zones_and_ramps()
     test_exact_current()
     test_bulk_is_a_ring()
     with tempfile.TemporaryDirectory() as tmp:

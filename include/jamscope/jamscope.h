@@ -958,6 +958,25 @@ bool jam_sim_lattice_known(const char *name);
 const char *jam_sim_lattice_name(const jam_sim *sim);
 void jam_sim_lattice_list(char *buf, size_t size);
 
+/* The open road's bottlenecks and on-ramps (at most JAM_OPEN_ZONES of each):
+ * a zone is sites first..last where cars go by their own speed limit
+ * (vmax 0: the road's) and braking probability (has_p false: the road's)
+ * -- a car takes the rules of the site it stands on at the start of the
+ * step; a ramp at site x (1 <= x < N) puts a car, at speed 0, on site x
+ * after the step if no car stands there, with probability `rate` (its
+ * draw: site -2 - k for ramp k). */
+#define JAM_OPEN_ZONES 8
+struct jam_open_zone {
+    uint64_t first, last;
+    unsigned vmax;
+    bool has_p;
+    double p;
+};
+struct jam_open_ramp {
+    uint64_t site;
+    double rate;
+};
+
 struct jam_sim_config {
     const char *model;     /* "slow" (default), "speedy", "road2d", "nasch" */
     const char *lattice;   /* "ring" (default), "line" or "open" */
@@ -980,6 +999,10 @@ struct jam_sim_config {
     double road_p;         /* road2d: braking probability, seeded by nasch.seed (0: none) */
     enum jam_compete compete; /* road2d: the lane change's far test */
     double alpha, beta;    /* the open road: entry and exit probabilities, (0, 1] */
+    struct jam_open_zone zones[JAM_OPEN_ZONES]; /* the open road's, zone_count of them */
+    size_t zone_count;
+    struct jam_open_ramp ramps[JAM_OPEN_ZONES];
+    size_t ramp_count;
 };
 
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
@@ -1105,6 +1128,8 @@ const struct jam_tracer *jam_sim_tracer(const jam_sim *sim, size_t i);
  *     ahead is empty); the first car sees no car ahead, and if its move
  *     would pass the end it leaves with probability beta, else it stops on
  *     site N - 1;
+ * (struct jam_open_zone and jam_open_ramp add bottlenecks and on-ramps;
+ * `entered` counts a ramp's cars too);
  * the draws are jam_random_u16(seed, t, x): site -1 for the entry, site N
  * for the exit, a car's own site for its braking, so a run is the same
  * whatever the threads.  alpha = beta = 1 with the slow model is exact
@@ -1113,6 +1138,7 @@ struct jam_open_flow {
     uint64_t entered;   /* 0 or 1: the car entering site 0 */
     uint64_t left;      /* 0 or 1: the car leaving past site N - 1 */
     uint64_t middle;    /* cars crossing the bond from site N/2 - 1 to N/2 */
+    uint64_t ramped;    /* of the entered, those from on-ramps */
 };
 /* JAM_OK, or JAM_EINVAL for a lattice that is not open. */
 enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out);

@@ -158,12 +158,73 @@ static bool open_args(bool open, bool random, PyObject *alpha, PyObject *beta, P
     return true;
 }
 
+/* zones=[(first, last, vmax, p)] (None: the road's) and ramps=[(site,
+ * rate)], the CLI's --zone and --ramp; the library checks them. */
+static bool zone_args(PyObject *zones, PyObject *ramps, struct jam_sim_config *cfg)
+{
+    PyObject *lists[2] = { zones, ramps };
+    for (int which = 0; which < 2; which++) {
+        PyObject *o = lists[which];
+        const char *name = which ? "ramps" : "zones";
+        if (!o || o == Py_None)
+            continue;
+        PyObject *seq = PySequence_Fast(o, which ? "ramps: a list of (site, rate)"
+                                                 : "zones: a list of (first, last, vmax, p)");
+        if (!seq)
+            return false;
+        Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+        bool ok = n <= JAM_OPEN_ZONES;
+        if (!ok)
+            PyErr_Format(PyExc_ValueError, "%s: at most %d", name, JAM_OPEN_ZONES);
+        for (Py_ssize_t i = 0; ok && i < n; i++) {
+            PyObject *item = PySequence_Fast_GET_ITEM(seq, i);
+            Py_ssize_t want = which ? 2 : 4;
+            PyObject *t = PySequence_Check(item) ? PySequence_Tuple(item) : NULL;
+            ok = t && PyTuple_GET_SIZE(t) == want;
+            if (!ok) {
+                PyErr_Clear();
+                PyErr_Format(PyExc_ValueError, which ? "ramps: each a (site, rate)"
+                                                     : "zones: each a (first, last, vmax, p)");
+                Py_XDECREF(t);
+                break;
+            }
+            struct ext_u64 a = { name, 0, UINT64_MAX, 0, false }, b = a;
+            if (which) {
+                struct jam_open_ramp *r = &cfg->ramps[cfg->ramp_count];
+                ok = ext_to_u64(PyTuple_GET_ITEM(t, 0), &a) &&
+                     ext_real(PyTuple_GET_ITEM(t, 1), name, 0, 1, &r->rate);
+                r->site = a.v;
+                cfg->ramp_count += ok;
+            } else {
+                struct jam_open_zone *z = &cfg->zones[cfg->zone_count];
+                *z = (struct jam_open_zone){ 0 };
+                struct ext_u64 v = { "zones", 1, JAM_NASCH_VMAX, 0, false };
+                PyObject *vo = PyTuple_GET_ITEM(t, 2), *po = PyTuple_GET_ITEM(t, 3);
+                ok = ext_to_u64(PyTuple_GET_ITEM(t, 0), &a) &&
+                     ext_to_u64(PyTuple_GET_ITEM(t, 1), &b) &&
+                     (vo == Py_None || ext_to_u64(vo, &v)) &&
+                     (po == Py_None || ext_real(po, name, 0, 1, &z->p));
+                z->first = a.v;
+                z->last = b.v;
+                z->vmax = vo == Py_None ? 0 : (unsigned)v.v;
+                z->has_p = po != Py_None;
+                cfg->zone_count += ok;
+            }
+            Py_DECREF(t);
+        }
+        Py_DECREF(seq);
+        if (!ok)
+            return false;
+    }
+    return true;
+}
+
 static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
                               "dual", "start", "rows", "lane_change", "horizon", "tags",
                               "threads", "vmax", "p", "p0", "seed", "init_speed", "compete",
-                              "alpha", "beta", NULL };
+                              "alpha", "beta", "zones", "ramps", NULL };
     const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *init = NULL, *lattice = "ring",
                *rows = "closed", *lanes = "left-first", *compete = "occupied";
     PyObject *n_obj = NULL, *k_obj = NULL, *window = NULL, *tracers = NULL, *horizon = NULL,
@@ -173,12 +234,12 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
                    threads = { "threads", 0, 1024, 1, false };
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *seed = NULL;
     const char *init_speed = NULL;
-    PyObject *alpha = NULL, *beta = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpO&ssOOO&OOOOzsOO", kwlist, &model,
+    PyObject *alpha = NULL, *beta = NULL, *zones = NULL, *ramps = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sOOzsOOpO&ssOOO&OOOOzsOOOO", kwlist, &model,
                                      &n_obj, &k_obj, &init, &lattice, &window, &tracers, &dual,
                                      ext_to_u64, &start, &rows, &lanes, &horizon, &tags,
                                      ext_to_u64, &threads, &vmax, &p, &p0, &seed, &init_speed,
-                                     &compete, &alpha, &beta))
+                                     &compete, &alpha, &beta, &zones, &ramps))
         return -1;
     if (self->sim) {
         PyErr_SetString(PyExc_RuntimeError, "a Sim is made once");
@@ -212,7 +273,8 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     bool open = strcmp(lattice, "open") == 0;
     if (!ext_random_args(model, vmax, p, p0, open && !random ? NULL : seed, &cfg.nasch,
                          &cfg.road_p) ||
-        !open_args(open, random, alpha, beta, seed, &cfg))
+        !open_args(open, random, alpha, beta, seed, &cfg) ||
+        !zone_args(zones, ramps, &cfg))
         return -1;
     if (init_speed) {
         /* The CLI's --init-speed 0|max: cars standing, or in free flow. */

@@ -81,3 +81,28 @@ def test_open_sweep_is_the_clis():
         jamscope.sweep(lattice="open", N=10, alpha=[0, 1], beta=[1], steps=10)
     with pytest.raises(ValueError, match="steps"):
         jamscope.sweep(lattice="open", N=10, alpha=[1], beta=[1])
+
+
+def test_zones_and_ramps_are_the_clis():
+    kw = dict(lattice="open", alpha=0.7, beta=0.5, init="0" * 60, seed=6, model="nasch",
+              vmax=4, p=0.1, zones=[(20, 29, 2, 0.5), (40, 44, None, 0.9)],
+              ramps=[(10, 0.3), (35, 0.6)])
+    sim = jamscope.Sim(**kw)
+    r = subprocess.run([CLI, "print", "--lattice", "open", "--alpha", "0.7", "--beta", "0.5",
+                        "--init", "0" * 60, "--seed", "6", "--model", "nasch", "--vmax", "4",
+                        "--p", "0.1", "--zone", "20:29:vmax=2,p=0.5", "--zone", "40:44:p=0.9",
+                        "--ramp", "10:0.3", "--ramp", "35:0.6", "-T", "80"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    for t, line in enumerate(r.stdout.splitlines()):
+        row = line.split()[0]
+        assert "".join("." if c == 0 else str(v) for c, v in zip(sim.state, sim.speeds)) \
+            == row, f"t={t}"
+        sim.step()
+    with pytest.raises(ValueError, match="zones: the zone 5:70 is not on the road"):
+        jamscope.Sim(lattice="open", N=20, init="0" * 20, alpha=1, beta=1, model="nasch",
+                     zones=[(5, 70, 2, None)])
+    with pytest.raises(ValueError, match="ramps: bottlenecks and on-ramps are the open road's"):
+        jamscope.Sim(N=20, init="0" * 20, ramps=[(3, 0.5)])
+    with pytest.raises(ValueError, match="zones: each a"):
+        jamscope.Sim(lattice="open", N=20, init="0" * 20, alpha=1, beta=1, zones=[(1, 2)])

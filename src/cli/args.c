@@ -106,6 +106,65 @@ void cli_run_defaults(struct cli_run *run)
     jam_road_rules_defaults(&run->road_rules);
 }
 
+/* --zone X0:X1:vmax=V,p=P (either or both). */
+static int parse_zone(struct cli_run *run, const char *arg)
+{
+    if (run->zone_count == JAM_OPEN_ZONES)
+        return cli_fail(CLI_USAGE, "--zone", "at most %d zones", JAM_OPEN_ZONES);
+    struct jam_open_zone z = { 0 };
+    char range[64], rest[128];
+    const char *colon = strchr(arg, ':'), *second = colon ? strchr(colon + 1, ':') : NULL;
+    if (!second || (size_t)(second - arg) >= sizeof range || strlen(second + 1) >= sizeof rest)
+        return cli_fail(CLI_USAGE, "--zone", "expected X0:X1:vmax=V or X0:X1:p=P, got '%s'",
+                        arg);
+    memcpy(range, arg, (size_t)(second - arg));
+    range[second - arg] = '\0';
+    strcpy(rest, second + 1);
+    int64_t a, b;
+    if (cli_parse_range("--zone", range, &a, &b) != CLI_OK)
+        return CLI_USAGE;
+    if (a < 0)
+        return cli_fail(CLI_USAGE, "--zone", "sites start at 0, not %lld", (long long)a);
+    z.first = (uint64_t)a;
+    z.last = (uint64_t)b;
+    for (char *save = NULL, *kv = strtok_r(rest, ",", &save); kv;
+         kv = strtok_r(NULL, ",", &save)) {
+        if (strncmp(kv, "vmax=", 5) == 0) {
+            if (cli_parse_vmax(kv + 5, &z.vmax) != CLI_OK)
+                return CLI_USAGE;
+        } else if (strncmp(kv, "p=", 2) == 0) {
+            if (cli_parse_probability("--zone", kv + 2, &z.p) != CLI_OK)
+                return CLI_USAGE;
+            z.has_p = true;
+        } else {
+            return cli_fail(CLI_USAGE, "--zone", "unknown '%s' (expected vmax=V or p=P)", kv);
+        }
+    }
+    if (!z.vmax && !z.has_p)
+        return cli_fail(CLI_USAGE, "--zone", "give the zone's vmax=V or p=P");
+    run->zones[run->zone_count++] = z;
+    return CLI_OK;
+}
+
+/* --ramp X:A. */
+static int parse_ramp(struct cli_run *run, const char *arg)
+{
+    if (run->ramp_count == JAM_OPEN_ZONES)
+        return cli_fail(CLI_USAGE, "--ramp", "at most %d ramps", JAM_OPEN_ZONES);
+    const char *colon = strchr(arg, ':');
+    char site[32];
+    if (!colon || (size_t)(colon - arg) >= sizeof site)
+        return cli_fail(CLI_USAGE, "--ramp", "expected X:A, got '%s'", arg);
+    memcpy(site, arg, (size_t)(colon - arg));
+    site[colon - arg] = '\0';
+    struct jam_open_ramp r;
+    if (cli_parse_u64("--ramp", site, UINT64_MAX, &r.site) != CLI_OK ||
+        cli_parse_rate("--ramp", colon + 1, &r.rate) != CLI_OK)
+        return CLI_USAGE;
+    run->ramps[run->ramp_count++] = r;
+    return CLI_OK;
+}
+
 int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
     switch (opt) {
@@ -206,6 +265,10 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         return CLI_OK;
     case OPT_ALPHA:
         return cli_parse_rate("--alpha", arg, &run->alpha);
+    case OPT_ZONE:
+        return parse_zone(run, arg);
+    case OPT_RAMP:
+        return parse_ramp(run, arg);
     case OPT_BETA:
         return cli_parse_rate("--beta", arg, &run->beta);
     case OPT_TRACER: {
@@ -355,6 +418,9 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                         "the road brakes with --p alone");
     if (run->road && run->road_p > 0 && run->model.dual)
         return cli_fail(CLI_USAGE, "--p", "the dual road does not brake");
+    if ((run->zone_count || run->ramp_count) && !run->open)
+        return cli_fail(CLI_USAGE, run->zone_count ? "--zone" : "--ramp",
+                        "bottlenecks and on-ramps are the open road's (--lattice open)");
     if ((run->alpha > 0 || run->beta > 0) && !run->open)
         return cli_fail(CLI_USAGE, run->alpha > 0 ? "--alpha" : "--beta",
                         "--alpha and --beta are the open road's (--lattice open)");

@@ -62,6 +62,10 @@ struct cli_run {
     bool line;            /* --lattice line */
     bool open;            /* --lattice open: a road fed and drained */
     double alpha, beta;   /* its --alpha and --beta; 0 when not given */
+    struct jam_open_zone zones[JAM_OPEN_ZONES]; /* --zone, repeated */
+    size_t zone_count;
+    struct jam_open_ramp ramps[JAM_OPEN_ZONES]; /* --ramp, repeated */
+    size_t ramp_count;
     int64_t first, last;  /* --window A:B */
     bool windowed;
     const char *init_text;
@@ -93,7 +97,7 @@ int cli_init_resolve(struct cli_run *run);
 enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
        OPT_WINDOW, OPT_TRACER, OPT_ROWS_K, OPT_ROWS, OPT_LANES, OPT_START,
        OPT_FORMAT_OUT, OPT_VMAX, OPT_BRAKE, OPT_BRAKE0, OPT_DYN_SEED, OPT_INIT_SPEED,
-       OPT_COMPETE, OPT_ALPHA, OPT_BETA };
+       OPT_COMPETE, OPT_ALPHA, OPT_BETA, OPT_ZONE, OPT_RAMP };
 #define CLI_TRACERS 8
 #define CLI_RUN_LONG_OPTIONS                                       \
     { "model", required_argument, NULL, OPT_MODEL },               \
@@ -117,7 +121,9 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     { "seed", required_argument, NULL, OPT_DYN_SEED },             \
     { "init-speed", required_argument, NULL, OPT_INIT_SPEED },     \
     { "alpha", required_argument, NULL, OPT_ALPHA },               \
-    { "beta", required_argument, NULL, OPT_BETA }
+    { "beta", required_argument, NULL, OPT_BETA },                 \
+    { "zone", required_argument, NULL, OPT_ZONE },                 \
+    { "ramp", required_argument, NULL, OPT_RAMP }
 #define CLI_RUN_SHORT_OPTIONS "N:K:T:o:"
 #define CLI_RUN_HELP                                                        \
     "  --model @MODELS@  the model (default slow); nasch:\n"\
@@ -151,6 +157,12 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "                       with probability A; the first car leaves, if\n" \
     "                       its move passes the end, with probability B\n"  \
     "                       (0 < A, B <= 1; drawn with --seed)\n"            \
+    "  --zone X0:X1:vmax=V,p=P  the open road: sites X0..X1 a bottleneck\n"   \
+    "                       with its own speed limit and/or braking (a car\n" \
+    "                       takes the rules of its site; repeat for more)\n"\
+    "  --ramp X:A           the open road: an on-ramp at site X: after each\n"\
+    "                       step a car appears there, if it is empty, with\n"\
+    "                       probability A (repeat for more)\n"             \
     "  --window A:B         the sites A..B of the line that are shown\n"    \
     "  -K, --lanes K        road2d: the number of rows\n"                  \
     "  --rows closed|walls|periodic  road2d: beyond rows 0..K-1 virtual\n"\
