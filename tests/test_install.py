@@ -97,6 +97,10 @@ with tempfile.TemporaryDirectory() as dest:
                  'COMP_CWORD=3 && _jamscope && echo "${COMPREPLY[@]}"'])
         expect(p.stdout.split() == ["slow", "speedy", "road2d", "nasch"],
                f"completion of print --model: {p.stdout!r}")
+        p = run(["bash", "-c", f'source "{comp}" && COMP_WORDS=({prefix}/bin/jamscope print --lattice "") '
+                 'COMP_CWORD=3 && _jamscope && echo "${COMPREPLY[@]}"'])
+        expect(p.stdout.split() == ["ring", "line", "open"],
+               f"completion of print --lattice: {p.stdout!r}")
     man = run(["man", "-l", "-P", "cat", os.path.join(prefix, "share/man/man1/jamscope.1")],
               env=dict(os.environ, MANWIDTH="100")) if shutil.which("man") else None
     if man:
