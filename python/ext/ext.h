@@ -39,6 +39,9 @@ typedef struct {
 extern PyTypeObject ext_sim_type;
 /* jamscope._jamscope.Output: a file by the library's output rules (output.c). */
 extern PyTypeObject ext_output_type;
+/* Runs a sweep on its threads with the GIL released, Ctrl-C stopping it
+ * (*interrupted, the exception set) (sweep.c). */
+enum jam_status ext_sweep_run(jam_sweep *sw, unsigned threads, bool *interrupted);
 /* The open road's sweep (open_sweep.c). */
 PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw);
 /* format_of(path, given, allowed, what) -> the format's name (output.c). */

@@ -134,19 +134,12 @@ PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     if (st != JAM_OK)
         return ext_fail(st, st == JAM_ENOMEM ? "sweep: out of memory" : "sweep: a grid that "
                                                                         "cannot be");
-    struct jam_run_options opt;
-    jam_run_options_defaults(&opt);
-    opt.threads = (unsigned)threads_arg.v;
-    opt.progress = ext_poll_progress;
-    struct ext_nogil g;
-    opt.ctx = &g;
-    ext_release(&g);
-    st = jam_sweep_run(sw, &opt);
-    ext_reacquire(&g);
+    bool interrupted;
+    st = ext_sweep_run(sw, (unsigned)threads_arg.v, &interrupted);
     PyObject *out = NULL;
-    if (st == JAM_OK && !g.interrupted)
+    if (st == JAM_OK && !interrupted)
         out = columns(sw);
-    else if (st != JAM_ECANCELED && !g.interrupted)
+    else if (st != JAM_ECANCELED && !interrupted)
         ext_fail(st, "sweep: out of memory");
     jam_sweep_destroy(sw);
     return out;

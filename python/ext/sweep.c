@@ -212,6 +212,24 @@ static bool variants(PyObject *k_obj, PyObject *lane_obj, struct jam_sweep_confi
     return true;
 }
 
+enum jam_status ext_sweep_run(jam_sweep *sw, unsigned threads, bool *interrupted)
+{
+    /* The engine runs on its threads; this one polls for Ctrl-C between
+     * the engine's looks at the caller: stop (the points under way finish
+     * in the background, and free the sweep when they end). */
+    struct jam_run_options opt;
+    jam_run_options_defaults(&opt);
+    opt.threads = threads;
+    opt.progress = ext_poll_progress;
+    struct ext_nogil g;
+    opt.ctx = &g;
+    ext_release(&g);
+    enum jam_status st = jam_sweep_run(sw, &opt);
+    ext_reacquire(&g);
+    *interrupted = g.interrupted;
+    return st;
+}
+
 PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
 {
     (void)mod;
@@ -324,25 +342,14 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
                             "is");
     if (st != JAM_OK)
         return ext_fail(st, "sweep: a grid that cannot be");
-    /* The engine runs on its threads; this one polls for Ctrl-C. */
-    struct jam_run_options opt;
-    jam_run_options_defaults(&opt);
-    opt.threads = threads;
-    /* Ctrl-C between the engine's looks at the caller: stop (the points
-     * under way finish in the background, and free the sweep when they
-     * end). */
-    opt.progress = ext_poll_progress;
-    struct ext_nogil g;
-    opt.ctx = &g;
-    ext_release(&g);
-    st = jam_sweep_run(sw, &opt);
-    ext_reacquire(&g);
+    bool interrupted;
+    st = ext_sweep_run(sw, threads, &interrupted);
     /* As in the CLI: a point whose regime was not found has no period;
      * only memory fails the sweep. */
     PyObject *out = NULL;
-    if (st == JAM_OK && !g.interrupted)
+    if (st == JAM_OK && !interrupted)
         out = is_random ? random_results(sw, tracers) : results(sw, (size_t)n, tracers, road);
-    else if (st != JAM_ECANCELED && !g.interrupted)
+    else if (st != JAM_ECANCELED && !interrupted)
         ext_fail(st, "sweep: out of memory");
     jam_sweep_destroy(sw);
     return out;

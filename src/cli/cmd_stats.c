@@ -248,19 +248,6 @@ static void write_summary_body(FILE *fp, bool json, const struct summary *s)
             ratio(s->pred_num, s->pred_den), pred);
 }
 
-static void average_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
-{
-    char mean[40] = "", se[40] = "";
-    if (m->batches)
-        snprintf(mean, sizeof mean, "%.12g", m->mean);
-    if (m->batches >= 2)
-        snprintf(se, sizeof se, "%.12g", m->se);
-    if (!json)
-        fprintf(fp, "# %s=%s\n# %s_se=%s\n", key, mean, key, se);
-    else
-        fprintf(fp, ", \"%s\": %s, \"%s_se\": %s", key, mean[0] ? mean : "null", key,
-                se[0] ? se : "null");
-}
 
 /* The time averages of --warmup, after the summary (JSON: in it). */
 static void write_averages(FILE *fp, bool json, const struct averages *a, size_t tracers)
@@ -276,8 +263,8 @@ static void write_averages(FILE *fp, bool json, const struct averages *a, size_t
         fprintf(fp, ", \"warmup\": %llu, \"batches\": %llu, \"batch_size\": %llu",
                 (unsigned long long)a->warmup, (unsigned long long)v.batches,
                 (unsigned long long)v.batch_size);
-    average_pair(fp, json, "mean_velocity", &v);
-    average_pair(fp, json, "mean_flow", &f);
+    stats_pair(fp, json, "mean_velocity", &v);
+    stats_pair(fp, json, "mean_flow", &f);
     for (size_t k = 0; k < tracers; k++) {
         char key[48];
         struct jam_mean m;
@@ -286,7 +273,7 @@ static void write_averages(FILE *fp, bool json, const struct averages *a, size_t
         else
             snprintf(key, sizeof key, "tracer_mean_speed");
         jam_batches_result(&a->tracer[k], &m);
-        average_pair(fp, json, key, &m);
+        stats_pair(fp, json, key, &m);
     }
     open_stats_summary(fp, json, &a->open);
 }

@@ -80,7 +80,7 @@ void open_stats_add(struct open_stats *os, jam_sim *sim)
             os->profile[i * 64 + (size_t)__builtin_ctzll(bits)] += 1;
 }
 
-static void pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
+void stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
 {
     char mean[40] = "", se[40] = "";
     if (m->batches)
@@ -102,8 +102,8 @@ void open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
     struct jam_mean c, b;
     jam_batches_result(&os->current, &c);
     jam_batches_result(&os->bulk, &b);
-    pair(fp, json, "current", &c);
-    pair(fp, json, "bulk_density", &b);
+    stats_pair(fp, json, "current", &c);
+    stats_pair(fp, json, "bulk_density", &b);
     struct jam_nasch_params model = run->nasch_params;
     if (!run->nasch)
         model = (struct jam_nasch_params){ .vmax = 1, .p = 0 };

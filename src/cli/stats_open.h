@@ -25,6 +25,9 @@ void open_stats_record(FILE *fp, bool json, jam_sim *sim);
 void open_stats_add(struct open_stats *os, jam_sim *sim);
 /* current, bulk_density (with standard errors) and predicted_current. */
 void open_stats_summary(FILE *fp, bool json, const struct open_stats *os);
+/* A time average and its standard error, "# KEY=mean" and "# KEY_se=se"
+ * (empty when there are too few batches), or their JSON pairs. */
+void stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m);
 /* --profile FILE: x,density, one row a site. */
 int open_stats_profile(const struct open_stats *os, const struct cli_run *run,
                        const char *path);
