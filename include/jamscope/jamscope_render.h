@@ -369,7 +369,8 @@ struct jam_plot {
  * p, its tracers, and slow-to-start's hysteresis. */
 enum jam_figure_kind {
     JAM_FIGURE_FUNDAMENTAL, JAM_FIGURE_TRACER, JAM_FIGURE_VARIATIONAL, JAM_FIGURE_TRANSIENT,
-    JAM_FIGURE_HYSTERESIS
+    JAM_FIGURE_HYSTERESIS,
+    JAM_FIGURE_PROFILE  /* the open road's density profiles, in its three phases' cases */
 };
 const char *jam_figure_kind_name(enum jam_figure_kind kind);
 enum jam_status jam_figure_kind_from_name(const char *name, enum jam_figure_kind *kind);
@@ -383,7 +384,8 @@ struct jam_figure_config {
     struct jam_nasch_params nasch;  /* V, p0; p from ps */
     double ps[JAM_FIGURE_PS];
     size_t p_count;                 /* 0: 0.25 (hysteresis: 1/64, with p0 0.75) */
-    uint64_t steps;                 /* random: 0 is 4 N, averaged over the second half */
+    uint64_t steps;                 /* random: 0 is 4 N, averaged over the second half
+                                     * (profile: 0 is 200 N, the slow model too) */
 };
 void jam_figure_config_defaults(struct jam_figure_config *cfg);
 typedef struct jam_figure jam_figure;

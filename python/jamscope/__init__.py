@@ -288,7 +288,8 @@ def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p
               p0=None, steps=None, threads=0):
     """The data of one of `jamscope plot`'s figures, computed by the same
     library call: ``kind`` is "fundamental", "tracer", "variational",
-    "transient" or "hysteresis"; ``model="nasch"`` the random model (with
+    "transient", "hysteresis" or "profile" (the open road's density
+    profiles in its three phases' cases); ``model="nasch"`` the random model (with
     ``vmax``, ``p`` (one value or up to six, a series each), ``p0``
     (slow-to-start) and ``steps``); ``N`` the ring (default 1000;
     variational 400, transient 60), ``seeds`` the configurations a density,

@@ -106,3 +106,16 @@ def test_zones_and_ramps_are_the_clis():
         jamscope.Sim(N=20, init="0" * 20, ramps=[(3, 0.5)])
     with pytest.raises(ValueError, match="zones: each a"):
         jamscope.Sim(lattice="open", N=20, init="0" * 20, alpha=1, beta=1, zones=[(1, 2)])
+
+
+def test_profile_figure():
+    """plot profile: the slow model's three cases, against the exact bulk
+    densities of the exclusion process (p = 0: low density J = a/(1 + a),
+    high density 1 - b/(1 + b)) and the coexistence line's ramp."""
+    d = jamscope.plot_data("profile", N=120, seeds=2)
+    lo, hi, co = (np.asarray(s["y"]) for s in d["panels"][0]["series"])
+    mid = slice(30, 90)
+    assert lo[mid].mean() == pytest.approx(0.3 / 1.3, abs=0.01)
+    assert hi[mid].mean() == pytest.approx(1 - 0.3 / 1.3, abs=0.01)
+    assert co[90:].mean() - co[:30].mean() > 0.3
+    assert d["xlim"] == (0, 119) or list(d["xlim"]) == [0, 119]

@@ -16,15 +16,19 @@
 #include "figure_args.h"
 
 static const char help[] =
-    "usage: jamscope plot fundamental|tracer|variational|transient|hysteresis [OPTIONS]\n"
-    "                     -o FILE\n\n"
+    "usage: jamscope plot fundamental|tracer|variational|transient|hysteresis|profile\n"
+    "                     [OPTIONS] -o FILE\n\n"
     "  fundamental  velocity and flow against density, with the paper's curves\n"
     "  tracer       forward and backward tracer speed against density\n"
     "  variational  v(t) of many configurations of one density\n"
     "  transient    the transient against the number of particles m\n"
     "  hysteresis   nasch: the flow from a homogeneous start and from a jam\n"
     "               (slow-to-start; default V = 5, p = 1/64, p0 = 0.75, the\n"
-    "               values of Barlovic et al. 1998)\n\n"
+    "               values of Barlovic et al. 1998)\n"
+    "  profile      the open road's density along it: low density (alpha 0.3,\n"
+    "               beta 0.7), high density (0.7, 0.3) and the coexistence\n"
+    "               line (0.3, 0.3), whose wandering domain wall averages to a\n"
+    "               ramp (default N = 200, --steps 200 N, the second half)\n\n"
     "  -N, --sites N      ring size (default 1000; variational 400, transient 60)\n"
     "  --seeds S          configurations per density (default 5)\n"
     "  --density R        variational: the density (default 0.4)\n"
@@ -405,21 +409,23 @@ int cmd_plot(int argc, char **argv)
     }
     if (optind >= argc)
         return cli_fail(CLI_USAGE, "plot", "name the plot: fundamental, tracer, variational, "
-                        "transient or hysteresis");
+                        "transient, hysteresis or profile");
     const char *name = argv[optind];
     if (jam_figure_kind_from_name(name, &cfg.kind) != JAM_OK)
         return cli_fail(CLI_USAGE, "plot", "unknown plot '%s' (expected fundamental, tracer, "
-                        "variational, transient or hysteresis)", name);
+                        "variational, transient, hysteresis or profile)", name);
     if (optind + 1 < argc)
         return cli_fail(CLI_USAGE, "plot", "unexpected argument '%s'", argv[optind + 1]);
     cfg.n = (size_t)n;
     /* Slow-to-start's, whatever --model says. */
     cfg.random = cfg.random || cfg.kind == JAM_FIGURE_HYSTERESIS;
+    if (cfg.kind == JAM_FIGURE_PROFILE && !cfg.random)
+        random_given &= ~8; /* the open road's steps, whatever the model */
     if (random_given && !cfg.random)
         return cli_fail(CLI_USAGE, "--model", "--vmax, --p, --p0 and --steps are the random "
                         "model's (--model nasch)");
     if (cfg.random && cfg.kind != JAM_FIGURE_FUNDAMENTAL && cfg.kind != JAM_FIGURE_TRACER &&
-        cfg.kind != JAM_FIGURE_HYSTERESIS)
+        cfg.kind != JAM_FIGURE_HYSTERESIS && cfg.kind != JAM_FIGURE_PROFILE)
         return cli_fail(CLI_USAGE, "--model", "the random model has the fundamental, tracer "
                         "and hysteresis plots; %s is the paper's slow model's", name);
     if (!output)

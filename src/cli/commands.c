@@ -18,7 +18,7 @@ static const struct {
     { "diagram", cmd_diagram, "the space-time diagram: PNG, or a figure with --axes" },
     { "animate", cmd_animate, "the road as an animation (OpenGL): GIF or PNG frames" },
     { "sweep", cmd_sweep, "velocity over densities and seeds: CSV or a plot" },
-    { "plot", cmd_plot, "fundamental, tracer, variational, transient, hysteresis" },
+    { "plot", cmd_plot, "fundamental, tracer, variational, transient, hysteresis, profile" },
     { "check", cmd_check, "verify the paper's claims on every small ring" },
     { "report", cmd_report, "the paper, verified: check's claims and figures as a PDF" },
     { "gallery", cmd_gallery, "render a gallery (gallery/README.md: the paper's figures)" },
