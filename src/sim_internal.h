@@ -1,6 +1,6 @@
 /*
  * What sim.c shares with the lattices' files (sim_ring.c, sim_line.c,
- * sim_road.c): the simulation object, and the table entry each lattice
+ * sim_road.c, sim_open.c): the simulation object, and the table entry each lattice
  * fills.  sim.c holds what every lattice does alike (the configuration's
  * checks, the tracers, the 1D frame, the step loop) and never asks which
  * lattice it has; a lattice's own state lives in its file, behind `own`.
@@ -15,7 +15,7 @@
 #include "jamscope_private.h"
 
 struct sim_lattice {
-    const char *name;   /* the configuration's lattice: "ring", "line" */
+    const char *name;   /* the configuration's lattice: "ring", "line", "open" */
     bool rows;          /* for the models with rows (road2d) */
     bool periodic;      /* its frames wrap */
     bool zones;         /* takes bottlenecks and on-ramps (the open road) */

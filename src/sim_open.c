@@ -9,7 +9,10 @@
  * the ring's V = 1 kernel does (nasch.c): a car moves iff the site ahead
  * is empty and it does not brake, the exit a virtual site beyond the end,
  * occupied when the exit draw says it is closed; the two kernels give the
- * same road (the tests hold both against one oracle).
+ * same road (the tests hold both against one oracle).  The slow model
+ * needs no next step computed when no one looks: it takes the ring's own
+ * word kernel and then sets the two sites where a ring and an open road
+ * differ, 0 and N - 1.  Zones and ramps walk the cars.
  *
  * With V = 1 this is the totally asymmetric exclusion process with
  * parallel update and open boundaries, whose current Evans, Rajewsky and

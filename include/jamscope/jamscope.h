@@ -951,8 +951,8 @@ typedef struct jam_sim jam_sim;
 #define JAM_SIM_TRACERS 8
 
 /* The lattices by name, from the simulation's table: whether `name` is
- * one ("ring", "line"), and their names for a message ("ring or line",
- * at most `size` bytes with its NUL). */
+ * one ("ring", "line", "open"), and their names for a message ("ring,
+ * line or open", at most `size` bytes with its NUL). */
 bool jam_sim_lattice_known(const char *name);
 /* The lattice a simulation runs on, by that name. */
 const char *jam_sim_lattice_name(const jam_sim *sim);
