@@ -615,6 +615,33 @@ static int summary_of(const struct cli_run *run, const struct jam_observables *o
     return rc;
 }
 
+/* --tag X1,X2: two distinct sites. */
+static int parse_tag(char *arg, int64_t tags[2])
+{
+    char *comma = strchr(arg, ',');
+    if (!comma)
+        return cli_fail(CLI_USAGE, "--tag", "expected X1,X2, got '%s'", arg);
+    *comma = ':';
+    int rc = cli_parse_range("--tag", arg, &tags[0], &tags[1]);
+    *comma = ',';
+    if (rc)
+        return rc;
+    if (tags[0] == tags[1])
+        return cli_fail(CLI_USAGE, "--tag", "the two particles must differ");
+    return CLI_OK;
+}
+
+/* --profile FILE: the open road's, a .csv (or a name that says none). */
+static int check_profile(const char *profile, const struct cli_run *run)
+{
+    if (!run->open)
+        return cli_fail(CLI_USAGE, "--profile", "the profile is the open road's "
+                        "(--lattice open)");
+    enum jam_format format;
+    return cli_format_pick("stats --profile", profile, NULL, JAM_FORMAT_BIT(CSV),
+                           JAM_FORMAT_CSV, &format);
+}
+
 int cmd_stats(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -662,20 +689,11 @@ int cmd_stats(int argc, char **argv)
                 return rc;
             avg.on = true;
             break;
-        case OPT_TAG: {
-            char *comma = strchr(optarg, ',');
-            if (!comma)
-                return cli_fail(CLI_USAGE, "--tag", "expected X1,X2, got '%s'", optarg);
-            *comma = ':';
-            rc = cli_parse_range("--tag", optarg, &tags[0], &tags[1]);
-            *comma = ',';
-            if (rc)
+        case OPT_TAG:
+            if ((rc = parse_tag(optarg, tags)) != CLI_OK)
                 return rc;
-            if (tags[0] == tags[1])
-                return cli_fail(CLI_USAGE, "--tag", "the two particles must differ");
             tagged = true;
             break;
-        }
         default:
             rc = cli_run_option(&run, opt, optarg);
             if (rc != CLI_OK)
@@ -706,12 +724,7 @@ int cmd_stats(int argc, char **argv)
         return road_stats(&run, json, &sum,
                           limit ? limit : 64 * run.sites * run.rows + 4096);
     }
-    if (profile && !run.open)
-        return cli_fail(CLI_USAGE, "--profile", "the profile is the open road's "
-                        "(--lattice open)");
-    enum jam_format profile_format;
-    if (profile && (rc = cli_format_pick("stats --profile", profile, NULL, JAM_FORMAT_BIT(CSV),
-                                         JAM_FORMAT_CSV, &profile_format)) != CLI_OK)
+    if (profile && (rc = check_profile(profile, &run)) != CLI_OK)
         return rc;
     if (tagged && !run.line)
         return cli_fail(CLI_USAGE, "--tag", "tagged particles need --lattice line");
