@@ -84,6 +84,19 @@ size_t jam_ring_count(const jam_ring *ring)
     return count;
 }
 
+size_t jam_ring_count_range(const jam_ring *ring, size_t a, size_t b)
+{
+    size_t count = 0;
+    for (size_t x = a; x < b;) {
+        size_t lo = x % 64, hi = b - x < 64 - lo ? lo + (b - x) : 64;
+        uint64_t mask = (hi == 64 ? ~(uint64_t)0 : ((uint64_t)1 << hi) - 1) &
+                        ~(((uint64_t)1 << lo) - 1);
+        count += (size_t)__builtin_popcountll(ring->w[x / 64] & mask);
+        x += hi - lo;
+    }
+    return count;
+}
+
 void jam_ring_copy(jam_ring *dst, const jam_ring *src)
 {
     memcpy(dst->w, src->w, src->words * sizeof(uint64_t));

@@ -335,25 +335,13 @@ static enum jam_status line_tracer_jump(jam_sim *sim, const struct jam_tracer *t
     return JAM_OK;
 }
 
-/* Particles of `ring` on sites 0..end-1. */
-static size_t count_below(const jam_ring *ring, size_t end)
-{
-    const uint64_t *w = jam_ring_words(ring);
-    size_t count = 0;
-    for (size_t i = 0; i < end / 64; i++)
-        count += (size_t)__builtin_popcountll(w[i]);
-    if (end % 64)
-        count += (size_t)__builtin_popcountll(w[end / 64] & (((uint64_t)1 << (end % 64)) - 1));
-    return count;
-}
-
 /* Taken from the whole buffer, where a speedy particle finds the one
  * ahead of it beyond the window. */
 static enum jam_status line_moves(jam_sim *sim, size_t *count)
 {
     const jam_ring *src = line_buffer(sim);
     size_t off = window_offset(sim);
-    size_t first = count_below(src, off), m = jam_ring_count(own(sim)->view);
+    size_t first = jam_ring_count_range(src, 0, off), m = jam_ring_count(own(sim)->view);
     if (m && jam_rule_describe(sim->model.rule)->whole_gap &&
         jam_ring_next_set(src, off + sim->n) == jam_ring_sites(src))
         return jam_sim_fail(&sim->error, "model", JAM_ELIMIT,

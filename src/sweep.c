@@ -259,11 +259,8 @@ enum jam_status jam_sweep_open_point(const struct jam_nasch_params *model, size_
         if ((st = jam_sim_open_flow(sim, &f)) != JAM_OK)
             break;
         jam_batches_add(&c, (double)f.middle);
-        const uint64_t *w = jam_ring_words(jam_sim_ring(sim));
-        uint64_t cars = 0;
-        for (size_t x = lo; x < hi; x++)
-            cars += (w[x / 64] >> (x % 64)) & 1;
-        jam_batches_add(&b, (double)cars / (double)(hi - lo));
+        jam_batches_add(&b, (double)jam_ring_count_range(jam_sim_ring(sim), lo, hi) /
+                                (double)(hi - lo));
         if (t == steps)
             break;
         st = jam_sim_step(sim, 1);

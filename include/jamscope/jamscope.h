@@ -69,6 +69,8 @@ void jam_ring_set(jam_ring *ring, size_t x, bool occupied);
 void jam_ring_clear(jam_ring *ring);
 /* Number of occupied sites. */
 size_t jam_ring_count(const jam_ring *ring);
+/* Particles on sites a..b-1 (a <= b <= N). */
+size_t jam_ring_count_range(const jam_ring *ring, size_t a, size_t b);
 /* Copies src into dst; both must have the same size. */
 void jam_ring_copy(jam_ring *dst, const jam_ring *src);
 bool jam_ring_equal(const jam_ring *a, const jam_ring *b);

@@ -47,21 +47,6 @@ void open_stats_record(FILE *fp, bool json, jam_sim *sim)
         fprintf(fp, ",%llu,%llu", (unsigned long long)f.entered, (unsigned long long)f.left);
 }
 
-/* Cars on sites a..b-1. */
-static uint64_t cars_between(const jam_ring *ring, size_t a, size_t b)
-{
-    const uint64_t *w = jam_ring_words(ring);
-    uint64_t count = 0;
-    for (size_t x = a; x < b;) {
-        size_t i = x / 64, lo = x % 64, hi = b - x < 64 - lo ? lo + (b - x) : 64;
-        uint64_t mask = (hi == 64 ? ~(uint64_t)0 : ((uint64_t)1 << hi) - 1) &
-                        ~(((uint64_t)1 << lo) - 1);
-        count += (uint64_t)__builtin_popcountll(w[i] & mask);
-        x += hi - lo;
-    }
-    return count;
-}
-
 void open_stats_add(struct open_stats *os, jam_sim *sim)
 {
     if (!os->on)
@@ -71,7 +56,7 @@ void open_stats_add(struct open_stats *os, jam_sim *sim)
     jam_batches_add(&os->current, (double)f.middle);
     const jam_ring *ring = jam_sim_ring(sim);
     size_t n = jam_ring_sites(ring), a = n / 4, b = 3 * n / 4;
-    jam_batches_add(&os->bulk, b > a ? (double)cars_between(ring, a, b) / (double)(b - a) : 0);
+    jam_batches_add(&os->bulk, b > a ? (double)jam_ring_count_range(ring, a, b) / (double)(b - a) : 0);
     if (!os->profile)
         return;
     const uint64_t *w = jam_ring_words(ring);
