@@ -243,7 +243,15 @@ enum jam_status jam_sim_animate(jam_sim *sim, uint64_t steps, const struct jam_a
         run.progress = progress;
         run.ctx = &w;
     }
-    if ((st = jam_gl_sink_create(ao, take_image, &w, &sink)) != JAM_OK) {
+    /* The road's bottlenecks and ramps, as the simulation has them. */
+    struct jam_anim_options with_marks = *ao;
+    struct jam_sim_mark marks[JAM_SIM_MARKS];
+    if (!ao->mark_count) {
+        size_t count = jam_sim_marks(sim, marks, JAM_SIM_MARKS);
+        with_marks.marks = marks;
+        with_marks.mark_count = count < JAM_SIM_MARKS ? count : JAM_SIM_MARKS;
+    }
+    if ((st = jam_gl_sink_create(&with_marks, take_image, &w, &sink)) != JAM_OK) {
         err->part = JAM_RUN_SINK;
         fail(err, NULL, "%s", jam_strerror(st));
     } else if ((st = jam_sim_run(sim, steps, sink, &run, &err->part)) != JAM_OK &&

@@ -20,31 +20,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "jamscope_render.h"
+#include "figure_internal.h"
 
-/* The figures' symbols in UTF-8 (cairo sets them in DejaVu Sans). */
-#define SYM_RHO "\xcf\x81"
-#define SYM_MINUS "\xe2\x88\x92"
-#define SYM_LE "\xe2\x89\xa4"
-#define SYM_ALPHA "\xce\xb1"
-#define SYM_BETA "\xce\xb2"
 #define LABEL_DENSITY "density " SYM_RHO
 #define LABEL_FLOW "flow q = " SYM_RHO "v"
 
-#define SERIES 24
-/* The most a figure takes: the random model's six p, nine arrays each. */
-#define ARRAYS 64
-
-struct jam_figure {
-    struct jam_plot plot;
-    struct jam_plot_series series[SERIES];
-    double *arrays[ARRAYS];
-    char title[96];
-    char labels[JAM_FIGURE_PS][48];
-};
-
 static const char *const kind_names[] = { "fundamental", "tracer", "variational", "transient",
-                                          "hysteresis", "profile" };
+                                          "hysteresis", "profile", "phase" };
 
 const char *jam_figure_kind_name(enum jam_figure_kind kind)
 {
@@ -67,19 +49,28 @@ void jam_figure_config_defaults(struct jam_figure_config *cfg)
     jam_nasch_params_defaults(&cfg->nasch);
 }
 
-/* An array of the figure's, freed with it (NULL: out of memory). */
-static double *take(jam_figure *fig, size_t count)
+double *jam_figure_take(jam_figure *fig, size_t count)
 {
-    for (int i = 0; i < ARRAYS; i++)
+    for (int i = 0; i < FIGURE_ARRAYS; i++)
         if (!fig->arrays[i])
             return fig->arrays[i] = calloc(count ? count : 1, sizeof(double));
     return NULL;
 }
 
-static enum jam_status nomem(char *why, size_t len)
+enum jam_status jam_figure_nomem(char *why, size_t len)
 {
     snprintf(why, len, "out of memory");
     return JAM_ENOMEM;
+}
+
+static double *take(jam_figure *fig, size_t count)
+{
+    return jam_figure_take(fig, count);
+}
+
+static enum jam_status nomem(char *why, size_t len)
+{
+    return jam_figure_nomem(why, len);
 }
 
 /* The paper's velocity for density rho (slow: min(1, 1/rho - 1); speedy:
@@ -629,108 +620,6 @@ static enum jam_status random_plot(jam_figure *fig, const struct jam_figure_conf
     return JAM_OK;
 }
 
-/* One open road's density profile: each site's occupancy averaged over
- * t = steps/2 .. steps and the seeds, into y. */
-static enum jam_status profile_of(const struct jam_nasch_params *model, size_t n, double alpha,
-                                  double beta, uint64_t steps, uint64_t seeds, double *y)
-{
-    struct jam_sim_config c;
-    jam_sim_config_defaults(&c);
-    c.model = jam_model_kind_name(JAM_MODEL_NASCH);
-    c.lattice = "open";
-    c.n = n;
-    c.init = "random:m=0";
-    c.nasch = *model;
-    c.alpha = alpha;
-    c.beta = beta;
-    c.threads = 1;
-    uint64_t samples = 0;
-    for (uint64_t s = 1; s <= seeds; s++) {
-        c.nasch.seed = s;
-        jam_sim *sim;
-        enum jam_status st = jam_sim_create(&c, &sim);
-        if (st != JAM_OK)
-            return st;
-        st = jam_sim_step(sim, steps / 2);
-        for (uint64_t t = steps / 2; st == JAM_OK && t <= steps; t++) {
-            const jam_ring *r = jam_sim_ring(sim);
-            const uint64_t *w = jam_ring_words(r);
-            for (size_t i = 0; i < jam_ring_word_count(r); i++)
-                for (uint64_t bits = w[i]; bits; bits &= bits - 1)
-                    y[64 * i + (size_t)__builtin_ctzll(bits)] += 1;
-            samples++;
-            if (t < steps)
-                st = jam_sim_step(sim, 1);
-        }
-        jam_sim_destroy(sim);
-        if (st != JAM_OK)
-            return st;
-    }
-    for (size_t x = 0; x < n; x++)
-        y[x] /= (double)samples;
-    return JAM_OK;
-}
-
-/* The open road's density profiles in its three phases' standard cases:
- * low density (alpha 0.3, beta 0.7: flat at the entry's density, a
- * boundary layer at the exit), high density (0.7, 0.3: the mirror) and
- * the coexistence line (0.3, 0.3), where the domain wall between the two
- * wanders over the whole road and its average is a ramp. */
-static enum jam_status profile_plot(jam_figure *fig, const struct jam_figure_config *cfg,
-                                    char *why, size_t len)
-{
-    /* The phases' names are the slow model's; the others' phase lines lie
-     * elsewhere, and their curves are named by the rates alone. */
-    static const struct {
-        double alpha, beta;
-        const char *phase, *rates;
-    } cases[] = { { 0.3, 0.7, "low density (" SYM_ALPHA " 0.3, " SYM_BETA " 0.7)",
-                    SYM_ALPHA " 0.3, " SYM_BETA " 0.7" },
-                  { 0.7, 0.3, "high density (" SYM_ALPHA " 0.7, " SYM_BETA " 0.3)",
-                    SYM_ALPHA " 0.7, " SYM_BETA " 0.3" },
-                  { 0.3, 0.3, "coexistence (" SYM_ALPHA " = " SYM_BETA " = 0.3)",
-                    SYM_ALPHA " = " SYM_BETA " = 0.3" } };
-    size_t n = cfg->n ? cfg->n : 200;
-    uint64_t steps = cfg->steps ? cfg->steps : 200 * (uint64_t)n;
-    struct jam_nasch_params model = { .vmax = 1, .p = 0, .seed = 1 };
-    if (cfg->random) {
-        model = cfg->nasch;
-        model.p = cfg->ps[0];
-    }
-    double *x = take(fig, n);
-    if (!x)
-        return nomem(why, len);
-    for (size_t i = 0; i < n; i++)
-        x[i] = (double)i;
-    for (size_t k = 0; k < 3; k++) {
-        double *y = take(fig, n);
-        if (!y)
-            return nomem(why, len);
-        enum jam_status st = profile_of(&model, n, cases[k].alpha, cases[k].beta, steps,
-                                        cfg->seeds, y);
-        if (st != JAM_OK) {
-            snprintf(why, len, "%s", jam_strerror(st));
-            return st;
-        }
-        fig->series[k] = point(cfg->random ? cases[k].rates : cases[k].phase, JAM_SERIES_LINE,
-                               n, x, y, NULL, NULL, (unsigned)k + 1, cfg->random && k == 2);
-    }
-    if (cfg->random)
-        snprintf(fig->title, sizeof fig->title, "open road, NaSch V = %u, p = %g, N = %zu",
-                 model.vmax, model.p, n);
-    else
-        snprintf(fig->title, sizeof fig->title, "open road, slow model, N = %zu", n);
-    struct jam_plot *plot = &fig->plot;
-    /* Room above 1 for the legend, clear of the high-density line. */
-    plot->panels[0] = (struct jam_plot_panel){ "density", 0, 1.3, fig->series, 3, false, false };
-    plot->panel_count = 1;
-    plot->title = fig->title;
-    plot->xlabel = "site x";
-    plot->xmin = 0;
-    plot->xmax = (double)(n - 1);
-    return JAM_OK;
-}
-
 enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
                                   const struct jam_run_options *opt, jam_figure **out,
                                   char *why, size_t len)
@@ -745,7 +634,8 @@ enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
     }
     const bool random = cfg->random || cfg->kind == JAM_FIGURE_HYSTERESIS;
     if (random && cfg->kind != JAM_FIGURE_FUNDAMENTAL && cfg->kind != JAM_FIGURE_TRACER &&
-        cfg->kind != JAM_FIGURE_HYSTERESIS && cfg->kind != JAM_FIGURE_PROFILE) {
+        cfg->kind != JAM_FIGURE_HYSTERESIS && cfg->kind != JAM_FIGURE_PROFILE &&
+        cfg->kind != JAM_FIGURE_PHASE) {
         snprintf(why, len, "the random model has the fundamental, tracer and hysteresis plots; "
                  "%s is the paper's slow model's", jam_figure_kind_name(cfg->kind));
         return JAM_EINVAL;
@@ -771,7 +661,10 @@ enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
         st = hysteresis_plot(fig, cfg, opt, why, len);
         break;
     case JAM_FIGURE_PROFILE:
-        st = profile_plot(fig, cfg, why, len);
+        st = jam_figure_profile_plot(fig, cfg, why, len);
+        break;
+    case JAM_FIGURE_PHASE:
+        st = jam_figure_phase_plot(fig, cfg, opt, why, len);
         break;
     default:
         st = !random                          ? sweep_plot(fig, cfg, opt, why, len)
@@ -795,7 +688,7 @@ void jam_figure_destroy(jam_figure *fig)
 {
     if (!fig)
         return;
-    for (int i = 0; i < ARRAYS; i++)
+    for (int i = 0; i < FIGURE_ARRAYS; i++)
         free(fig->arrays[i]);
     free(fig);
 }

@@ -69,5 +69,9 @@ void jam_figure_format_tick(char *buf, size_t len, double v, double step);
  * report's figures). */
 #define FIGURE_HEIGHT_PT 187.0
 void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot, const struct figure_page *page);
+/* A plot of maps (plot_map.c): its page, from the style or its own size,
+ * and its drawing. */
+void jam_plot_map_page(const struct jam_plot *plot, struct figure_page *page);
+void jam_plot_map_draw(cairo_t *cr, const struct jam_plot *plot, const struct figure_page *page);
 
 #endif

@@ -72,6 +72,7 @@ struct gl_sink {
     struct {
         GLint rect, text;
     } cap_u;
+    struct jam_sim_mark marks[JAM_SIM_MARKS]; /* opt.marks, copied */
 };
 
 static const float quad[] = { -0.5f, -0.5f, 0.5f, -0.5f, -0.5f, 0.5f, 0.5f, 0.5f };
@@ -321,6 +322,64 @@ static void line_rect(const struct gl_sink *s, unsigned l, float band[4])
     band[3] = s->road_px[3] - s->band_step * (float)l;
 }
 
+/* The marks under the strip, each line's share of them: a bar a cell
+ * long per site, a little below the road (row 0 is its bottom), drawn
+ * with the car program as one long rounded rectangle. */
+static void draw_marks(struct gl_sink *s, unsigned w, unsigned h)
+{
+    if (s->opt.ring_view || !s->opt.mark_count)
+        return;
+    const float n = (float)s->sites, lane_px = (s->road_px[3] - s->road_px[1]) / (float)s->rows;
+    const float thick = lane_px * 0.3f < 3 ? 3 : lane_px * 0.3f;
+    const float y = -0.5f - (2.0f + thick / 2) / lane_px;
+    s->api.Uniform2f(s->car_u.cells, (float)s->per_line, (float)s->rows);
+    s->api.Uniform1i(s->car_u.ring_view, 0);
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+    s->api.EnableVertexAttribArray(1);
+    s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+    s->api.VertexAttribDivisor(1, 1);
+    s->api.EnableVertexAttribArray(2);
+    s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+                               (void *)(2 * sizeof(float)));
+    s->api.VertexAttribDivisor(2, 1);
+    for (size_t i = 0; i < s->opt.mark_count; i++) {
+        const struct jam_sim_mark *m = &s->marks[i];
+        const bool ramp = m->kind == JAM_MARK_RAMP;
+        float ra = fmodf(fmodf((float)m->first - (float)s->start, n) + n, n);
+        float rb = ra + (float)(m->last - m->first) + 1;
+        for (unsigned l = 0; l < s->lines; l++) {
+            float first = (float)l * (float)s->per_line;
+            float lo = ra > first ? ra : first, hi = rb;
+            hi = hi < first + (float)s->per_line ? hi : first + (float)s->per_line;
+            hi = hi < (float)s->span ? hi : (float)s->span;
+            if (!(lo < hi))
+                continue;
+            float len = hi - lo, band[4];
+            line_rect(s, l, band);
+            float ndc[4] = { band[0] / (float)w * 2 - 1, band[1] / (float)h * 2 - 1,
+                             band[2] / (float)w * 2 - 1, band[3] / (float)h * 2 - 1 };
+            s->api.Uniform4fv(s->car_u.area, 1, ndc);
+            s->api.Uniform2f(s->car_u.car_size, len - 0.1f, thick / lane_px);
+            s->api.Uniform2f(s->car_u.car_pixels, (len - 0.1f) * s->cell_px, thick);
+            /* Amber for a ramp (the row-changing cars' colour), Okabe and
+             * Ito's reddish purple for a bottleneck: apart from the cars'
+             * blue and red and from the asphalt. */
+            struct instance bar = { (lo + hi) / 2 - first - 0.5f, y, ramp ? 1.0f : 0.8f,
+                                    ramp ? 0.75f : 0.475f, ramp ? 0.0f : 0.655f };
+            s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)sizeof bar, &bar, GL_STREAM_DRAW);
+            s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
+            s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
+            s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, 1);
+            s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+            s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+            s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+                                       (void *)(2 * sizeof(float)));
+        }
+    }
+    s->api.DisableVertexAttribArray(1);
+    s->api.DisableVertexAttribArray(2);
+}
+
 static enum jam_status render(struct gl_sink *s, float a)
 {
     const unsigned w = s->opt.width, h = s->opt.height;
@@ -370,6 +429,9 @@ static enum jam_status render(struct gl_sink *s, float a)
     s->api.Uniform2f(s->car_u.viewport, (float)w, (float)h);
     s->api.Uniform3fv(s->car_u.ring, 1, s->ring);
     s->api.Uniform1f(s->car_u.lane_px, s->ring_lane);
+    draw_marks(s, w, h);
+    s->api.Uniform2f(s->car_u.cells, s->opt.ring_view ? n : (float)s->per_line, (float)s->rows);
+    s->api.Uniform2f(s->car_u.car_size, 0.82f, s->opt.ring_view ? 0.62f : wide);
     if (s->opt.ring_view) {
         /* Cars as long as their arc at the annulus' middle, as wide as a
          * row allows. */
@@ -601,6 +663,11 @@ enum jam_status jam_gl_sink_create(const struct jam_anim_options *options, jam_i
     s->base.impl = &gl_impl;
     s->base.uses_moves = true;
     s->opt = *options;
+    s->opt.mark_count = options->mark_count < JAM_SIM_MARKS ? options->mark_count
+                                                            : JAM_SIM_MARKS;
+    if (s->opt.mark_count)
+        memcpy(s->marks, options->marks, s->opt.mark_count * sizeof *s->marks);
+    s->opt.marks = s->marks;
     if (s->opt.substeps == 0)
         s->opt.substeps = 1;
     s->fn = fn;

@@ -4,7 +4,7 @@ png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 
 cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
 
-render_sources = files('anim_writer.c', 'density_sink.c', 'figure_data.c', 'figure_size.c',
+render_sources = files('anim_writer.c', 'density_sink.c', 'figure_data.c', 'figure_open.c', 'figure_size.c',
                        'format.c', 'frame_moves.c', 'frame_queue.c', 'geometry.c', 'output.c',
                        'palette.c', 'pattern_file.c', 'raster.c', 'report_content.c', 'run.c',
                        'run_split.c', 'sink.c', 'writer.c')
@@ -14,7 +14,8 @@ if png_dep.found()
   render_deps += [png_dep, dependency('zlib')]
 endif
 if cairo_dep.found()
-  render_sources += files('figure_sink.c', 'figure_surface.c', 'fonts.c', 'plot.c', 'report.c')
+  render_sources += files('figure_sink.c', 'figure_surface.c', 'fonts.c', 'plot.c', 'plot_map.c',
+                       'report.c')
   render_deps += [cairo_dep, m_dep]
   if png_dep.found()
     render_sources += files('figure_png.c')

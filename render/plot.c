@@ -320,6 +320,10 @@ static void draw_panel(cairo_t *cr, const struct jam_plot *plot, const struct ja
 
 void jam_plot_draw(cairo_t *cr, const struct jam_plot *plot, const struct figure_page *page)
 {
+    if (plot->map_count) {
+        jam_plot_map_draw(cr, plot, page);
+        return;
+    }
     /* Margins in the text's size, so a larger font keeps its room. */
     const double k = page->font / FIGURE_FONT_PT;
     const char *title = jam_figure_style_title(plot->style, plot->title);
@@ -360,7 +364,10 @@ enum jam_status jam_plot_write_to(const struct jam_plot *plot, enum jam_figure_f
     struct jam_write_target out;
     jam_target_init(&out, to);
     struct figure_page page;
-    jam_figure_page(plot->style, HEIGHT_PT, &page);
+    if (plot->map_count)
+        jam_plot_map_page(plot, &page);
+    else
+        jam_figure_page(plot->style, HEIGHT_PT, &page);
     cairo_surface_t *surface = jam_figure_surface_create(format, &out, &page,
                                                          jam_figure_style_title(plot->style,
                                                                                 plot->title));

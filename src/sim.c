@@ -303,6 +303,11 @@ int jam_sim_site_1d(const jam_sim *sim, size_t x, size_t y)
     return jam_ring_get(jam_sim_ring(sim), x);
 }
 
+size_t jam_sim_marks(const jam_sim *sim, struct jam_sim_mark *out, size_t cap)
+{
+    return sim->lattice->marks ? sim->lattice->marks(sim, out, cap) : 0;
+}
+
 size_t jam_sim_particles(const jam_sim *sim)
 {
     return sim->lattice->particles(sim);

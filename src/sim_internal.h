@@ -48,6 +48,8 @@ struct sim_lattice {
      * paper's prediction (out->exact set), into a zeroed summary. */
     enum jam_status (*tracer_exact)(jam_sim *sim, size_t i, uint64_t limit,
                                     struct jam_tracer_summary *out);
+    /* Optional: the marks a viewer draws (jam_sim_marks). */
+    size_t (*marks)(const jam_sim *sim, struct jam_sim_mark *out, size_t cap);
     /* Optional: more than one step at once, exactly (*done false: step). */
     enum jam_status (*advance)(jam_sim *sim, uint64_t steps, bool *done);
     void (*set_threads)(jam_sim *sim, unsigned threads);

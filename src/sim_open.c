@@ -554,12 +554,25 @@ static enum jam_status open_step(jam_sim *sim)
     return JAM_OK;
 }
 
+static size_t open_marks(const jam_sim *sim, struct jam_sim_mark *out, size_t cap)
+{
+    const struct open_own *o = own(sim);
+    size_t k = 0;
+    for (size_t i = 0; i < o->zones; i++, k++)
+        if (k < cap)
+            out[k] = (struct jam_sim_mark){ JAM_MARK_ZONE, o->zone[i].first, o->zone[i].last };
+    for (size_t i = 0; i < o->ramps; i++, k++)
+        if (k < cap)
+            out[k] = (struct jam_sim_mark){ JAM_MARK_RAMP, o->ramp[i].site, o->ramp[i].site };
+    return k;
+}
+
 const struct sim_lattice jam_sim_open_lattice = {
     .name = "open", .periodic = false, .zones = true,
     .open = open_open, .close = open_close, .step = open_step, .ring = open_ring,
     .site = jam_sim_site_1d, .particles = open_particles, .moving = open_moving,
     .observe = open_observe, .next_moves = open_next_moves, .frame = jam_sim_frame_1d,
-    .speeds = open_speeds, .moves = open_moves,
+    .speeds = open_speeds, .moves = open_moves, .marks = open_marks,
 };
 
 bool jam_open_predicted_current(const struct jam_nasch_params *model, double alpha, double beta,

@@ -4,7 +4,8 @@ draws L road bands; --span S --follow jam centres the view on the jam, so
 the cars along a band are the jam's (counted from the pixels: m - 1
 blocked red ones and the free one at its head blue, against the init
 spec); --follow tracer keeps the tracer in the middle; cars are longer
-than they are wide; bad combinations exit 2.
+than they are wide; an open road's ramp and bottleneck are marked at
+their sites; bad combinations exit 2.
 
     test_anim_views.py JAMSCOPE
 """
@@ -102,6 +103,27 @@ with tempfile.TemporaryDirectory() as d:
         at = sum(orange) / len(orange) if orange else -1
         expect(w / 3 < at < 2 * w / 3, f"--follow tracer, t={t}: the tracer at x = {at:.0f} "
                f"of {w}")
+
+    # An open road's on-ramp and bottleneck, marked under the strip: an
+    # amber bar at the ramp's site, a purple one along the zone's sites.
+    run("--lattice", "open", "--model", "nasch", "--alpha", 1, "--beta", 1, "--init", "0" * 40,
+        "--steps", 0,
+        "--size", "800x200", "--ramp", "10:0.5", "--zone", "25:34:vmax=2", "-o", frame)
+    w, h, px = png_pixels(first)
+    cell = (w - 16) / 40
+
+    def span_of(test):
+        xs = [x for y in range(h) for x in range(w) if test(px[y][x])]
+        return (min(xs), max(xs)) if xs else (-1, -1)
+
+    amber = span_of(lambda p: p[0] > 200 and 150 < p[1] < 210 and p[2] < 60)
+    purple = span_of(lambda p: p[0] > 170 and 90 < p[1] < 150 and p[2] > 130)
+    expect(abs((amber[0] + amber[1]) / 2 - (8 + 10.5 * cell)) < cell / 2,
+           f"the ramp's mark at x {amber}, site 10 at {8 + 10.5 * cell:.0f}")
+    expect(abs(purple[0] - (8 + 25 * cell)) < cell / 2 and
+           abs(purple[1] - (8 + 35 * cell)) < cell / 2,
+           f"the zone's mark at x {purple}, sites 25..34 at {8 + 25 * cell:.0f}.."
+           f"{8 + 35 * cell:.0f}")
 
     for args in (["--view", "ring", "--lines", 2], ["--follow", "jam"],
                  ["--span", 10, "--follow", "tracer"], ["--lines", 0], ["--follow", "car"]):

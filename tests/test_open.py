@@ -21,6 +21,8 @@
 - sweep --lattice open: each grid cell is stats' run of that point (the
   same current and bulk density), the same bytes on 1 and 2 threads, the
   papers' current as predicted_current;
+- plot phase: --from a sweep's CSV is the figure of sweeping; viridis cells;
+  CSVs that are no open sweep's grid, exit 2 with one line;
 - bad input: one line, exit 2.
 
 usage: test_open.py JAMSCOPE
@@ -296,10 +298,11 @@ def test_sweep(tmp):
     check(one == two, "the open sweep differs between 1 and 2 threads")
     lines = one.splitlines()
     check(lines[0] == "alpha,beta,seeds,current,current_se,bulk_density,bulk_density_se,"
-                      "predicted_current", f"header {lines[0]}")
+                      "predicted_current,N,vmax,p,p0", f"header {lines[0]}")
     check(len(lines) == 5, f"{len(lines) - 1} rows for a 2 x 2 grid")
     for line in lines[1:]:
-        alpha, beta, seeds, cur, cur_se, bulk, bulk_se, pred = line.split(",")
+        alpha, beta, seeds, cur, cur_se, bulk, bulk_se, pred, n, vmax, p, p0 = line.split(",")
+        check((n, vmax, p, p0) == ("120", "1", "0.25", ""), f"the run's model: {line}")
         s = summary(run("stats", "--lattice", "open", "-N", 120, "--init", "random:rho=0",
                         "-T", 4000, "--warmup", 2000, "--alpha", alpha, "--beta", beta,
                         "--seed", 1, "--model", "nasch", "--vmax", 1, "--p", 0.25).stdout)
@@ -314,6 +317,47 @@ def test_sweep(tmp):
     p = run("sweep", "--lattice", "open", "--alpha", "1", "--beta", "1", "-N", 10,
             "--steps", 10, "--densities", "0.1:0.2:0.1", "-o", "-", code=2)
     check("takes no --densities" in p.stderr, p.stderr)
+
+
+def test_phase(tmp):
+    """plot phase: from a sweep's CSV the same figure as sweeping itself;
+    its PNG's cells in viridis (the largest current exactly its top
+    colour, #fde725); a CSV that is no open sweep's grid: exit 2, one line."""
+    grid = ["--alpha", "0.2:1:0.2", "--beta", "0.2:1:0.2"]
+    model = ["--model", "nasch", "--vmax", 1, "--p", 0.25, "-N", 60, "--seeds", 2]
+    csv = os.path.join(tmp, "phase.csv")
+    run("sweep", "--lattice", "open", *grid, *model, "--steps", 6000, "-o", csv)
+    direct, again = os.path.join(tmp, "direct.png"), os.path.join(tmp, "again.png")
+    run("plot", "phase", *grid, *model, "-T", 6000, "-o", direct)
+    run("plot", "phase", "--from", csv, "-o", again)
+    with open(direct, "rb") as a, open(again, "rb") as b:
+        check(a.read() == b.read(), "plot phase --from differs from plot phase")
+    w, h, px = png_pixels(direct)
+    check(w == 2100, f"phase diagram {w} px wide, not 7 in at 300 dpi")
+    colours = {c for row in px for c in row}
+    check((0xfd, 0xe7, 0x25) in colours, "no cell at viridis' top colour")
+    with open(csv) as f:
+        rows = f.read().splitlines()
+    bad = {"none.csv": "alpha,beta\n", "short.csv": "\n".join(rows[:-1]) + "\n",
+           "twice.csv": "\n".join(rows + rows[1:2]) + "\n",
+           "nan.csv": "\n".join(rows[:2] + [rows[2].replace(rows[2].split(",")[3], "nan", 1)]
+                                 + rows[3:]) + "\n",
+           "long.csv": rows[0] + "\n" + "1" * 5000 + "\n",
+           "rate.csv": "\n".join(rows[:1] + ["1.5" + rows[1][3:]] + rows[2:]) + "\n"}
+    for name, text in bad.items():
+        path = os.path.join(tmp, name)
+        with open(path, "w") as f:
+            f.write(text)
+        p = run("plot", "phase", "--from", path, "-o", os.path.join(tmp, "x.png"), code=2)
+        line = p.stderr.strip()
+        check(line.startswith(f"jamscope: {path}: ") and "\n" not in line, f"{name}: {line!r}")
+        check(not os.path.exists(os.path.join(tmp, "x.png")), f"{name}: wrote a figure")
+    for args, what in [(["plot", "profile", "--alpha", "0.5"], "--alpha"),
+                       (["plot", "phase", "--beta", "0:1:0.5"], "--beta"),
+                       (["plot", "phase", "--from", csv, "--alpha", "0.5"], "--alpha"),
+                       (["plot", "phase", "--p", "0.5"], "--model")]:
+        p = run(*args, "-o", os.path.join(tmp, "x.png"), code=2)
+        check(p.stderr.startswith(f"jamscope: {what}: "), f"{args}: {p.stderr.strip()!r}")
 
 
 def test_bad_input():
@@ -346,6 +390,7 @@ def main():
         test_stats_columns_and_profile(tmp)
         test_diagram(tmp)
         test_sweep(tmp)
+        test_phase(tmp)
     test_bad_input()
     if failures:
         print(f"{len(failures)} failures")

@@ -1144,6 +1144,17 @@ struct jam_open_flow {
 };
 /* JAM_OK, or JAM_EINVAL for a lattice that is not open. */
 enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out);
+/* What a viewer marks on the road: the open road's bottlenecks (sites
+ * first..last) and on-ramps (first = last, the ramp's site), zones first,
+ * in the order given.  Writes at most `cap` into out and returns how many
+ * there are (0 on a lattice without). */
+enum jam_mark_kind { JAM_MARK_ZONE, JAM_MARK_RAMP };
+struct jam_sim_mark {
+    enum jam_mark_kind kind;
+    uint64_t first, last;
+};
+#define JAM_SIM_MARKS (2 * JAM_OPEN_ZONES)
+size_t jam_sim_marks(const jam_sim *sim, struct jam_sim_mark *out, size_t cap);
 /* The open road's exact stationary current where the literature has it:
  * V = 1 (any p, no slow-to-start) is the exclusion process with parallel
  * update, hop probability q = 1 - p, entry alpha and exit beta q (the

@@ -348,16 +348,37 @@ struct jam_plot_panel {
     bool legend_low;          /* the legend bottom left, not top right */
 };
 
+/* A colour map over a grid of cells (the open road's phase diagram), with
+ * its colour bar: viridis for a sequential scale, blue-white-red about 0
+ * for a diverging one (greys in the grey palette).  Cells without a value
+ * are light grey. */
+enum jam_map_scale { JAM_MAP_SEQUENTIAL, JAM_MAP_DIVERGING };
+struct jam_plot_map {
+    const char *title;                 /* above the map: what its colour is */
+    size_t columns, rows;
+    const double *x, *y;               /* the cells' centres, increasing */
+    const double *z;                   /* rows x columns from y[0], row-major; NaN: none */
+    double zmin, zmax;                 /* the colour bar's range; equal: the data's */
+    enum jam_map_scale scale;          /* diverging: symmetric about 0 */
+    const struct jam_plot_series *lines; /* lines over the map (phase boundaries) */
+    size_t line_count;
+};
+
 /* A figure of one or two panels sharing the x axis (the second, a third
  * of the height, for residuals), sized for a column of a paper: 3.4 x 2.6
  * inches (PDF and SVG in points; PNG at 300 dpi).  Text is set by cairo
- * in DejaVu Sans. */
+ * in DejaVu Sans.  With maps, the figure is instead a grid of them,
+ * map_columns wide, sharing xlabel and ylabel, two columns of a paper
+ * wide (7 in), the first map's labelled lines in a legend under them. */
 struct jam_plot {
     const char *title, *xlabel;
     double xmin, xmax;
     struct jam_plot_panel panels[2];
     size_t panel_count;
     const struct jam_figure_style *style; /* NULL: the defaults */
+    const struct jam_plot_map *maps;
+    size_t map_count, map_columns;     /* map_columns 0: two */
+    const char *ylabel;                /* the maps' y axis */
 };
 
 /* ---- the paper's plots as data ---------------------------------------- */
@@ -370,7 +391,8 @@ struct jam_plot {
 enum jam_figure_kind {
     JAM_FIGURE_FUNDAMENTAL, JAM_FIGURE_TRACER, JAM_FIGURE_VARIATIONAL, JAM_FIGURE_TRANSIENT,
     JAM_FIGURE_HYSTERESIS,
-    JAM_FIGURE_PROFILE  /* the open road's density profiles, in its three phases' cases */
+    JAM_FIGURE_PROFILE, /* the open road's density profiles, in its three phases' cases */
+    JAM_FIGURE_PHASE    /* the open road's phase diagram over its entry and exit rates */
 };
 const char *jam_figure_kind_name(enum jam_figure_kind kind);
 enum jam_status jam_figure_kind_from_name(const char *name, enum jam_figure_kind *kind);
@@ -385,7 +407,12 @@ struct jam_figure_config {
     double ps[JAM_FIGURE_PS];
     size_t p_count;                 /* 0: 0.25 (hysteresis: 1/64, with p0 0.75) */
     uint64_t steps;                 /* random: 0 is 4 N, averaged over the second half
-                                     * (profile: 0 is 200 N, the slow model too) */
+                                     * (profile: 0 is 200 N, phase: 100 N, the slow
+                                     * model too) */
+    /* phase: the grid of entry and exit rates, copied (none: 0.05 to 1 in
+     * steps of 0.05 each), N 0: 400 */
+    const double *alphas, *betas;
+    size_t alpha_count, beta_count;
 };
 void jam_figure_config_defaults(struct jam_figure_config *cfg);
 typedef struct jam_figure jam_figure;
@@ -401,6 +428,16 @@ enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
 enum jam_status jam_figure_from_points(enum jam_figure_kind kind, bool random, size_t count,
                                        const double *rho, const double *a, const double *b,
                                        jam_figure **fig, char *why, size_t why_len);
+/* The phase diagram of an open road of n sites whose dynamics are `model`
+ * (NULL: not known) from measured points (a sweep's CSV): point i at
+ * alpha[i], beta[i] with its current, current_se and bulk density.  The
+ * points must fill the grid of their alphas and betas, each once (at most
+ * 1000 values each).  Exact panels where the model has them (V = 1). */
+enum jam_status jam_figure_from_phase(const struct jam_nasch_params *model, size_t n,
+                                      size_t count, const double *alpha, const double *beta,
+                                      const double *current, const double *current_se,
+                                      const double *bulk_density, jam_figure **fig, char *why,
+                                      size_t why_len);
 /* The figure's plot, its series and arrays owned by the figure (set
  * plot->style before jam_plot_write). */
 struct jam_plot *jam_figure_plot(jam_figure *fig);
@@ -498,6 +535,12 @@ struct jam_anim_options {
     unsigned lines;
     uint64_t span;
     enum jam_follow { JAM_FOLLOW_NONE, JAM_FOLLOW_TRACER, JAM_FOLLOW_JAM } follow;
+    /* Stretches drawn under the strip (copied; at most JAM_SIM_MARKS):
+     * bottlenecks as a purple bar along them, on-ramps as an amber one.
+     * jam_sim_animate fills them from the simulation (jam_sim_marks) when
+     * none are given. */
+    const struct jam_sim_mark *marks;
+    size_t mark_count;
 };
 
 /* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */

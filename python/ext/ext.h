@@ -41,6 +41,9 @@ extern PyTypeObject ext_sim_type;
 extern PyTypeObject ext_output_type;
 /* Runs a sweep on its threads with the GIL released, Ctrl-C stopping it
  * (*interrupted, the exception set) (sweep.c). */
+/* A sequence of 1 to `most` rates in (0, 1], malloc'ed; NULL with the
+ * error set (None: "give the open road's rates"). */
+double *ext_rates(PyObject *o, const char *name, size_t most, size_t *count);
 enum jam_status ext_sweep_run(jam_sweep *sw, unsigned threads, bool *interrupted);
 /* The open road's sweep (open_sweep.c). */
 PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw);

@@ -3,6 +3,7 @@
  * (jam_figure_create) written to a file as `jamscope plot` writes them,
  * or handed out as their series, numpy arrays of float64.
  */
+#include <stdlib.h>
 #include <string.h>
 
 #include "ext.h"
@@ -37,10 +38,54 @@ static PyObject *series_dict(const struct jam_plot_series *s)
     return d;
 }
 
+static const char *const map_scales[] = { "sequential", "diverging" };
+
+/* One map as a dict: title, x, y, z (rows x columns: z[i, j] at y[i],
+ * x[j]), zlim, scale and the lines over it. */
+static PyObject *map_dict(const struct jam_plot_map *m)
+{
+    PyObject *x = array_of(m->x, m->columns), *y = array_of(m->y, m->rows);
+    npy_intp dims[2] = { (npy_intp)m->rows, (npy_intp)m->columns };
+    PyObject *z = PyArray_SimpleNew(2, dims, NPY_FLOAT64), *lines = PyList_New(0);
+    if (z)
+        memcpy(PyArray_DATA((PyArrayObject *)z), m->z, m->rows * m->columns * sizeof *m->z);
+    for (size_t i = 0; lines && i < m->line_count; i++) {
+        PyObject *d = series_dict(&m->lines[i]);
+        if (!d || PyList_Append(lines, d) != 0)
+            Py_CLEAR(lines);
+        Py_XDECREF(d);
+    }
+    PyObject *d = NULL;
+    if (x && y && z && lines)
+        d = Py_BuildValue("{s:z,s:O,s:O,s:O,s:(dd),s:s,s:O}", "title", m->title, "x", x, "y",
+                          y, "z", z, "zlim", m->zmin, m->zmax, "scale", map_scales[m->scale],
+                          "lines", lines);
+    Py_XDECREF(x);
+    Py_XDECREF(y);
+    Py_XDECREF(z);
+    Py_XDECREF(lines);
+    return d;
+}
+
 /* The plot as a dict: title, xlabel, xlim, and its panels (ylabel,
- * ylim, series). */
+ * ylim, series); a plot of maps has ylabel and maps instead. */
 static PyObject *plot_dict(const struct jam_plot *plot)
 {
+    if (plot->map_count) {
+        PyObject *maps = PyList_New(0);
+        for (size_t i = 0; maps && i < plot->map_count; i++) {
+            PyObject *d = map_dict(&plot->maps[i]);
+            if (!d || PyList_Append(maps, d) != 0)
+                Py_CLEAR(maps);
+            Py_XDECREF(d);
+        }
+        if (!maps)
+            return NULL;
+        PyObject *d = Py_BuildValue("{s:s,s:s,s:s,s:O}", "title", plot->title, "xlabel",
+                                    plot->xlabel, "ylabel", plot->ylabel, "maps", maps);
+        Py_DECREF(maps);
+        return d;
+    }
     PyObject *panels = PyList_New(0);
     for (size_t p = 0; panels && p < plot->panel_count; p++) {
         const struct jam_plot_panel *panel = &plot->panels[p];
@@ -119,7 +164,8 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     (void)mod;
     static char *kwlist[] = { "kind", "fd", "format", "model", "N", "seeds", "density", "vmax",
                               "p", "p0", "steps", "threads", "size", "title", "no_title",
-                              "xlabel", "ylabel", "font_size", "palette", "dpi", NULL };
+                              "xlabel", "ylabel", "font_size", "palette", "dpi", "alpha",
+                              "beta", NULL };
     const char *kind = NULL, *format = "png", *model = NULL, *size = NULL, *title = NULL,
                *xlabel = NULL, *ylabel = NULL, *palette = NULL;
     int fd = -1, no_title = 0;
@@ -132,20 +178,21 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     struct ext_real rho_arg = { "density", 0, 1, 0.4, false },
                     p0_arg = { "p0", 0, 1, 0, false },
                     font_arg = { "font_size", 4, 30, 7.5, false };
-    PyObject *p = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|$issO&O&O&O&OO&O&O&zzpzzO&zO&", kwlist,
+    PyObject *p = NULL, *alpha = NULL, *beta = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|$issO&O&O&O&OO&O&O&zzpzzO&zO&OO", kwlist,
                                      &kind, &fd, &format, &model, ext_to_u64, &n_arg,
                                      ext_to_u64, &seeds_arg, ext_to_real, &rho_arg, ext_to_u64,
                                      &vmax_arg, &p, ext_to_real, &p0_arg, ext_to_u64,
                                      &steps_arg, ext_to_u64, &threads_arg, &size, &title,
                                      &no_title, &xlabel, &ylabel, ext_to_real, &font_arg,
-                                     &palette, ext_to_u64, &dpi_arg))
+                                     &palette, ext_to_u64, &dpi_arg, &alpha, &beta))
         return NULL;
     struct jam_figure_config cfg;
     jam_figure_config_defaults(&cfg);
     if (jam_figure_kind_from_name(kind, &cfg.kind) != JAM_OK)
         return PyErr_Format(PyExc_ValueError, "kind: unknown plot '%s' (expected fundamental, "
-                            "tracer, variational, transient or hysteresis)", kind);
+                            "tracer, variational, transient, hysteresis, profile or phase)",
+                            kind);
     enum jam_model_kind mk = JAM_MODEL_SLOW;
     if ((model && jam_model_kind_from_name(model, &mk) != JAM_OK) ||
         (mk != JAM_MODEL_SLOW && mk != JAM_MODEL_NASCH))
@@ -153,7 +200,8 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
                             "or %s, not '%s'", jam_model_kind_name(JAM_MODEL_SLOW),
                             jam_model_kind_name(JAM_MODEL_NASCH), model);
     cfg.random = mk == JAM_MODEL_NASCH || cfg.kind == JAM_FIGURE_HYSTERESIS;
-    if (!cfg.random && (vmax_arg.given || p || p0_arg.given || steps_arg.given))
+    const bool open = cfg.kind == JAM_FIGURE_PROFILE || cfg.kind == JAM_FIGURE_PHASE;
+    if (!cfg.random && (vmax_arg.given || p || p0_arg.given || (steps_arg.given && !open)))
         return ext_fail(JAM_EINVAL, "model: vmax, p, p0 and steps are the random model's "
                         "(model='nasch')");
     if (rho_arg.given && !(rho_arg.v > 0 && rho_arg.v < 1))
@@ -176,6 +224,23 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     enum jam_figure_format ff;
     if (!ext_figure_format(format, &ff))
         return NULL;
+    if ((alpha && alpha != Py_None) || (beta && beta != Py_None)) {
+        if (cfg.kind != JAM_FIGURE_PHASE)
+            return ext_fail(JAM_EINVAL, "alpha, beta: the rates are the phase plot's");
+    }
+    double *alphas = alpha && alpha != Py_None ? ext_rates(alpha, "alpha", 1000,
+                                                           &cfg.alpha_count)
+                                               : NULL;
+    if (alpha && alpha != Py_None && !alphas)
+        return NULL;
+    double *betas = beta && beta != Py_None ? ext_rates(beta, "beta", 1000, &cfg.beta_count)
+                                            : NULL;
+    if (beta && beta != Py_None && !betas) {
+        free(alphas);
+        return NULL;
+    }
+    cfg.alphas = alphas;
+    cfg.betas = betas;
     struct jam_run_options opt;
     jam_run_options_defaults(&opt);
     opt.threads = (unsigned)threads_arg.v;
@@ -183,12 +248,17 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     struct ext_nogil g;
     opt.ctx = &g;
     FILE *fp = NULL;
-    if (fd >= 0 && !(fp = ext_open_fd(fd)))
+    if (fd >= 0 && !(fp = ext_open_fd(fd))) {
+        free(alphas);
+        free(betas);
         return NULL;
+    }
     char why[400] = "";
     jam_figure *fig = NULL;
     ext_release(&g);
     enum jam_status st = jam_figure_create(&cfg, &opt, &fig, why, sizeof why);
+    free(alphas);
+    free(betas);
     if (st == JAM_OK && fp) {
         struct jam_plot *plot = jam_figure_plot(fig);
         plot->style = &style;

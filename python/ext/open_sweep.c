@@ -8,8 +8,7 @@
 
 #include "ext.h"
 
-/* A sequence of rates in (0, 1], malloc'ed. */
-static double *rates(PyObject *o, const char *name, size_t *count)
+double *ext_rates(PyObject *o, const char *name, size_t most, size_t *count)
 {
     if (!o || o == Py_None) {
         PyErr_Format(PyExc_ValueError, "%s: give the open road's rates, e.g. "
@@ -20,12 +19,12 @@ static double *rates(PyObject *o, const char *name, size_t *count)
     if (!seq)
         return NULL;
     Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
-    double *out = n > 0 && n <= 100000 ? malloc((size_t)n * sizeof *out) : NULL;
+    double *out = n > 0 && (size_t)n <= most ? malloc((size_t)n * sizeof *out) : NULL;
     if (!out) {
         Py_DECREF(seq);
-        if (n > 0 && n <= 100000)
+        if (n > 0 && (size_t)n <= most)
             return (double *)PyErr_NoMemory();
-        PyErr_Format(PyExc_ValueError, "%s: 1 to 100000 rates", name);
+        PyErr_Format(PyExc_ValueError, "%s: 1 to %zu rates", name, most);
         return NULL;
     }
     for (Py_ssize_t i = 0; i < n; i++)
@@ -119,8 +118,8 @@ PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw)
             return NULL;
         spec.warmup = w.v;
     }
-    double *alphas = rates(alpha, "alpha", &spec.alpha_count);
-    double *betas = alphas ? rates(beta, "beta", &spec.beta_count) : NULL;
+    double *alphas = ext_rates(alpha, "alpha", 100000, &spec.alpha_count);
+    double *betas = alphas ? ext_rates(beta, "beta", 100000, &spec.beta_count) : NULL;
     if (!betas) {
         free(alphas);
         return NULL;

@@ -285,11 +285,14 @@ _PLOT_KINDS = ("fundamental", "tracer", "variational", "transient", "hysteresis"
 
 
 def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
-              p0=None, steps=None, threads=0):
+              p0=None, steps=None, threads=0, alpha=None, beta=None):
     """The data of one of `jamscope plot`'s figures, computed by the same
     library call: ``kind`` is "fundamental", "tracer", "variational",
     "transient", "hysteresis" or "profile" (the open road's density
-    profiles in its three phases' cases); ``model="nasch"`` the random model (with
+    profiles in its three phases' cases) or "phase" (its phase diagram over
+    the entry and exit rates ``alpha`` and ``beta``, array-likes of rates
+    in (0, 1], default 0.05 to 1 in steps of 0.05; N default 400, steps
+    100 N); ``model="nasch"`` the random model (with
     ``vmax``, ``p`` (one value or up to six, a series each), ``p0``
     (slow-to-start) and ``steps``); ``N`` the ring (default 1000;
     variational 400, transient 60), ``seeds`` the configurations a density,
@@ -299,14 +302,19 @@ def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p
     "series": [{"label", "kind", "x", "y", "lo", "hi", "colour",
     "dashed"}]}]}``: ``kind`` is "line", "points", "band" or "errorbars";
     x, y (and lo, hi for bands and error bars, else None) float64 arrays;
-    colour 0 is the paper's theory (black), 1.. the measured series."""
+    colour 0 is the paper's theory (black), 1.. the measured series.  The
+    phase diagram is maps instead of panels: ``{"title", "xlabel", "ylabel",
+    "maps": [{"title", "x", "y", "z", "zlim", "scale", "lines"}]}`` with
+    ``z[i, j]`` the value at ``y[i]`` (beta), ``x[j]`` (alpha); ``lines``
+    are series (the phase boundaries)."""
     return _jamscope.figure(kind, **_plot_args(model, N, seeds, density, vmax, p, p0, steps,
-                                                threads))
+                                                threads, alpha, beta))
 
 
 def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
          p0=None, steps=None, threads=0, format=None, size=None, title=None, no_title=False,
-         xlabel=None, ylabel=None, font_size=None, palette=None, dpi=None):
+         xlabel=None, ylabel=None, font_size=None, palette=None, dpi=None, alpha=None,
+         beta=None):
     """Writes one of `jamscope plot`'s figures to `path` (.png, .pdf or
     .svg), byte for byte the CLI's: ``plot("fundamental", "fd.pdf")`` is
     ``jamscope plot fundamental -o fd.pdf``.  The data keywords are
@@ -315,7 +323,7 @@ def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, 
     ``ylabel``, ``font_size`` (points), ``palette`` ("okabe-ito", "tab10",
     "grey") and ``dpi`` (a PNG's)."""
     fmt = _format_of(path, format, _DIAGRAM_FORMATS, "plot")
-    opts = _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads)
+    opts = _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha, beta)
     style = dict(size=size, title=title, no_title=bool(no_title), xlabel=xlabel,
                  ylabel=ylabel, font_size=font_size, palette=palette, dpi=dpi)
     opts.update({k: v for k, v in style.items() if v is not None})
@@ -323,9 +331,12 @@ def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, 
         _jamscope.figure(kind, fd=fd, format=fmt, **opts)
 
 
-def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads):
+def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha=None, beta=None):
     given = dict(N=N, density=density, vmax=vmax, p=p, p0=p0, steps=steps)
     opts = {k: v for k, v in given.items() if v is not None}
+    for name, rates in (("alpha", alpha), ("beta", beta)):
+        if rates is not None:
+            opts[name] = _np.asarray(rates, dtype=float).ravel().tolist()
     opts.update(model=model, seeds=seeds, threads=threads)
     return opts
 

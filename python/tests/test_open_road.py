@@ -1,6 +1,7 @@
 """Sim(lattice="open"): the CLI's --lattice open, state for state, and its
 next step's flow in observe()."""
 import os
+import re
 import subprocess
 
 import numpy as np
@@ -119,3 +120,117 @@ def test_profile_figure():
     assert hi[mid].mean() == pytest.approx(1 - 0.3 / 1.3, abs=0.01)
     assert co[90:].mean() - co[:30].mean() > 0.3
     assert d["xlim"] == (0, 119) or list(d["xlim"]) == [0, 119]
+
+
+def exact_current(alpha, beta, p):
+    """The stationary current of the exclusion process with parallel
+    update, hop probability q = 1 - p, entry alpha and exit beta q (our
+    exit: the car leaves with beta once its move, made with q, passes the
+    end), written from Evans, Rajewsky and Speer 1999 (J. Stat. Phys. 95)
+    and de Gier and Nienhuis 1999 (Phys. Rev. E 59): maximal current
+    (1 - sqrt p)/2 where both rates reach 1 - sqrt p, else
+    c (q - c)/(q - c^2) for c the smaller of alpha and beta q."""
+    q = 1 - p
+    a, b, crit = alpha, beta * q, 1 - np.sqrt(p)
+    if a >= crit and b >= crit:
+        return crit / 2
+    c = min(a, b)
+    return c * (q - c) / (q - c * c)
+
+
+def distance_to_polyline(x, y, xs, ys):
+    best = np.inf
+    for i in range(len(xs) - 1):
+        ax, ay, bx, by = xs[i], ys[i], xs[i + 1], ys[i + 1]
+        if not np.all(np.isfinite([ax, ay, bx, by])):
+            continue
+        dx, dy = bx - ax, by - ay
+        u = np.clip(((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy), 0, 1)
+        best = min(best, np.hypot(x - ax - u * dx, y - ay - u * dy))
+    return best
+
+
+def test_phase_figure_is_the_sweep_and_the_exact_solution():
+    """plot phase: each map cell is its (alpha, beta)'s sweep (mean over the
+    seeds), oriented z[i, j] at beta y[i], alpha x[j]; the exact map is the
+    papers' current computed here; the residual is their difference in
+    standard errors; the exact boundaries meet at (1 - sqrt p, (1 - sqrt p)/q);
+    the measured boundaries lie near the exact ones."""
+    p, n, seeds, steps = 0.25, 200, 2, 40000
+    alphas, betas = np.round(np.arange(0.1, 1.01, 0.1), 10), np.round(
+        np.arange(0.15, 1.01, 0.1), 10)
+    d = jamscope.plot_data("phase", model="nasch", vmax=1, p=p, N=n, seeds=seeds, steps=steps,
+                           alpha=alphas, beta=betas)
+    assert d["xlabel"] == "entry rate α" and d["ylabel"] == "exit rate β"
+    measured, exact, density, residual = d["maps"]
+    assert measured["z"].shape == (len(betas), len(alphas))
+    assert np.array_equal(measured["x"], alphas) and np.array_equal(measured["y"], betas)
+    sw = jamscope.sweep(lattice="open", model="nasch", vmax=1, p=p, N=n, alpha=alphas,
+                        beta=betas, seeds=seeds, steps=steps)
+    cur = sw["current"].reshape(len(alphas), len(betas), seeds)
+    rho = sw["bulk_density"].reshape(len(alphas), len(betas), seeds)
+    se = cur.std(axis=2, ddof=1) / np.sqrt(seeds)
+    for i, b in enumerate(betas):
+        for j, a in enumerate(alphas):
+            assert measured["z"][i, j] == pytest.approx(cur[j, i].mean(), abs=1e-12)
+            assert density["z"][i, j] == pytest.approx(rho[j, i].mean(), abs=1e-12)
+            assert exact["z"][i, j] == pytest.approx(exact_current(a, b, p), abs=1e-12)
+            if se[j, i] > 1e-9:
+                want = (cur[j, i].mean() - exact_current(a, b, p)) / se[j, i]
+                assert residual["z"][i, j] == pytest.approx(want, rel=1e-6)
+    assert residual["scale"] == "diverging" and residual["zlim"] == (-4.0, 4.0)
+    q, crit = 1 - p, 1 - np.sqrt(p)
+    lines = measured["lines"]
+    assert [ln["label"] for ln in lines][0] == "exact phase boundaries"
+    ex = lines[0]
+    assert ex["dashed"] and ex["colour"] == 0
+    # Its segments: the coexistence line alpha = beta q from the origin to
+    # the corner (crit, crit / q), and from there the maximal-current
+    # phase's edges up (alpha = crit) and right (beta q = crit), to beyond
+    # the map.
+    segments = []
+    for i in range(len(ex["x"]) - 1):
+        a, b = (ex["x"][i], ex["y"][i]), (ex["x"][i + 1], ex["y"][i + 1])
+        if np.all(np.isfinite(a + b)):
+            segments.append((a, b))
+    assert len(segments) == 3
+    corner = pytest.approx((crit, crit / q), abs=1e-12)
+    assert segments[0] == ((0, 0), corner)
+    ups = [s for s in segments[1:] if s[0] == corner]
+    assert len(ups) == 2
+    assert any(s[1][0] == pytest.approx(crit) and s[1][1] >= 1 for s in ups)
+    assert any(s[1][1] == pytest.approx(crit / q) and s[1][0] >= 1 for s in ups)
+    # Every measured boundary point within a grid step (0.1) of an exact
+    # boundary: the plateau's edge lies a little inside the phases.
+    pts = [(x, y) for x, y in zip(lines[1]["x"], lines[1]["y"]) if np.isfinite(x)]
+    assert len(pts) > 10
+    far = [(x, y) for x, y in pts if distance_to_polyline(x, y, ex["x"], ex["y"]) > 0.1]
+    assert not far, far
+
+
+def test_phase_figure_bad_rates():
+    with pytest.raises(ValueError, match="alpha: rates are in"):
+        jamscope.plot_data("phase", alpha=[0, 0.5])
+    with pytest.raises(ValueError, match="beta: nan is not a number"):
+        jamscope.plot_data("phase", beta=[0.5, float("nan")])
+    with pytest.raises(ValueError, match="increasing"):
+        jamscope.plot_data("phase", alpha=[0.5, 0.2])
+    with pytest.raises(ValueError, match="the rates are the phase plot's"):
+        jamscope.plot_data("profile", alpha=[0.5])
+    with pytest.raises(ValueError, match="alpha: 1 to 1000 rates"):
+        jamscope.plot_data("phase", alpha=np.linspace(0.001, 1, 1001))
+
+
+def test_phase_plot_is_the_clis(cli, tmp_path):
+    rates = "0.2:1:0.2"
+    kw = dict(model="nasch", vmax=1, p=0.25, N=50, seeds=2, steps=2000,
+              alpha=[0.2, 0.4, 0.6, 0.8, 1.0], beta=[0.2, 0.4, 0.6, 0.8, 1.0])
+    jamscope.plot("phase", tmp_path / "py.svg", **kw)
+    cli("plot", "phase", "--model", "nasch", "--vmax", 1, "--p", 0.25, "-N", 50, "--seeds", 2,
+        "-T", 2000, "--alpha", rates, "--beta", rates, "-o", tmp_path / "cli.svg")
+    assert svg_bytes(tmp_path / "py.svg") == svg_bytes(tmp_path / "cli.svg")
+
+
+def svg_bytes(path):
+    # cairo numbers its surfaces per process.
+    return re.sub(rb"surface\d+", b"surface", path.read_bytes())

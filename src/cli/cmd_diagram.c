@@ -122,6 +122,26 @@ static int auto_contrast(const struct cli_run *run, struct jam_diagram_options *
     return rc;
 }
 
+/* An open road's title: its model, length and rates, its bottlenecks and
+ * ramps (what is left of the start, empty, says nothing). */
+static void open_title(const struct cli_run *run, const char *model, char *title, size_t len)
+{
+    int at = snprintf(title, len, "%s, open road of %llu sites, \xce\xb1 = %g, \xce\xb2 = %g",
+                      model, (unsigned long long)run->sites, run->alpha, run->beta);
+    for (size_t i = 0; i < run->zone_count && at > 0 && (size_t)at < len; i++) {
+        const struct jam_open_zone *z = &run->zones[i];
+        at += snprintf(title + at, len - (size_t)at, "; sites %llu-%llu",
+                       (unsigned long long)z->first, (unsigned long long)z->last);
+        if (z->vmax && at > 0 && (size_t)at < len)
+            at += snprintf(title + at, len - (size_t)at, " V = %u", z->vmax);
+        if (z->has_p && at > 0 && (size_t)at < len)
+            at += snprintf(title + at, len - (size_t)at, " p = %g", z->p);
+    }
+    for (size_t i = 0; i < run->ramp_count && at > 0 && (size_t)at < len; i++)
+        at += snprintf(title + at, len - (size_t)at, "; ramp at %llu: %g",
+                       (unsigned long long)run->ramps[i].site, run->ramps[i].rate);
+}
+
 static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
                   enum jam_format file_format)
 {
@@ -150,6 +170,8 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     else if (run->line)
         snprintf(title, sizeof title, "%s, sites %lld..%lld of the line", model,
                  (long long)run->first, (long long)run->last);
+    else if (run->open)
+        open_title(run, model, title, sizeof title);
     else
         snprintf(title, sizeof title, "%s, N = %llu, m = %zu, \xcf\x81 = %.3g", model,
                  (unsigned long long)run->sites, m, (double)m / (double)run->sites);

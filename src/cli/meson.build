@@ -18,6 +18,7 @@ cli_sources = files(
   'format.c',
   'init_file.c',
   'output.c',
+  'plot_from.c',
   'rle_out.c',
   'sim.c',
   'stats_open.c',

@@ -4,7 +4,8 @@
  * (JAM_SWEEP_OPEN) on every core, and its CSV: one row a grid cell,
  * alpha,beta,seeds,current,current_se,bulk_density,bulk_density_se (the
  * mean over seeds 1..S and its standard error), then predicted_current
- * where the literature has it (V = 1).
+ * where the literature has it (V = 1), and the run's N,vmax,p,p0 (p0
+ * empty without slow-to-start), for plot phase --from.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -46,7 +47,7 @@ static void write_csv(FILE *fp, const struct sweep_open_options *o, const jam_sw
                       const double *alphas, size_t na, const double *betas, size_t nb)
 {
     fputs("alpha,beta,seeds,current,current_se,bulk_density,bulk_density_se,"
-          "predicted_current\n", fp);
+          "predicted_current,N,vmax,p,p0\n", fp);
     struct jam_sweep_open *cell = calloc(o->seeds, sizeof *cell);
     for (size_t a = 0; cell && a < na; a++)
         for (size_t b = 0; b < nb; b++) {
@@ -62,6 +63,9 @@ static void write_csv(FILE *fp, const struct sweep_open_options *o, const jam_sw
             field(fp, mean.bulk_density);
             field(fp, mean.bulk_density_se);
             field(fp, exact ? j : NAN);
+            fprintf(fp, ",%zu,%u", o->n, o->model.vmax);
+            field(fp, o->model.p);
+            field(fp, o->model.slow_to_start ? o->model.p0 : NAN);
             fputc('\n', fp);
         }
     free(cell);
