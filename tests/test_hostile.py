@@ -136,6 +136,59 @@ with tempfile.TemporaryDirectory() as top:
     open('bad.csv', 'wb').write('\n'.join(rows[:2]).encode() + b'\n0.1,1\x00,1\n')
     refused(merge('bad.csv', 's2.csv'), r'bad\.csv:3', 'a row with a NUL byte', 'm.csv')
 
+    # The open road's shards: the same checks, its own sweep line and rows.
+    O = ['--lattice', 'open', '-N', '30', '--model', 'nasch', '--vmax', '1', '--p', '0.25',
+         '--alpha', '0.25:1:0.25', '--beta', '0.5:1:0.5', '--seeds', '2', '--steps', '400']
+    run('sweep', *O, '-o', 'owhole.csv', code=0)
+    for i in (1, 2):
+        run('sweep', *O, '--shard', f'{i}/2', '-o', f'o{i}.csv', code=0)
+    p = merge('o2.csv', 'o1.csv')
+    check(p.returncode == 0 and open('m.csv').read() == open('owhole.csv').read(),
+          'open shards merge into the unsharded CSV byte for byte')
+    os.unlink('m.csv')
+    head = open('o1.csv').read().split('\n')[0]
+    ident = head.split(': ', 1)[1]
+    grid = 'alpha=0.25+0.25*4'
+    assert grid in ident, ident
+    for old_, new_ in ((grid, 'alpha=1.0000000000000001e-05+1.0000000000000001e-05*100000'),
+                       (grid, 'alpha=nan+0.25*4'), (grid, 'alpha=0.5+0.25*4'),
+                       ('N=30', 'N=1'), ('seeds=2', 'seeds=0'), ('vmax=1', 'vmax=0'),
+                       ('p=0.25', 'p=2'), ('steps=400', 'steps=400 extra=1'),
+                       ('warmup=200', 'warmup=401')):
+        edit('o1.csv', 'bad.csv', 0, old_, new_)
+        edit('o2.csv', 'bad2.csv', 0, old_, new_)
+        refused(merge('bad.csv', 'bad2.csv'), r'bad\.csv', f'an open sweep line with {new_}',
+                'm.csv')
+    # A line claiming 10^6 cells for a file of 4 rows: refused on the rows,
+    # with nothing allocated for the claim.
+    for src, dst in (('o1.csv', 'bad.csv'), ('o2.csv', 'bad2.csv')):
+        edit(src, dst, 0, 'alpha=0.25+0.25*4 beta=0.5+0.5*2',
+             'alpha=0.001+0.001*1000 beta=0.001+0.001*1000')
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    p = merge('bad.csv', 'bad2.csv')
+    after = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    refused(p, r'bad\.csv', 'an open line claiming 10^6 cells for 4 rows', 'm.csv')
+    check(after < 200 * 1024, f'... in no more memory than the file ({after} KiB peak)')
+    orows = open('o1.csv').read().split('\n')
+    cells = orows[2].split(',')
+    for k, value, name in ((0, '0.3', 'another alpha'), (3, 'nan', 'NaN as current'),
+                           (3, '=1+1', 'a formula as current'), (3, '-0.1', 'a negative current'),
+                           (3, cells[3] + '0', 'a current not as printed'),
+                           (5, '1.5', 'a density above 1'), (7, '0.5', 'another prediction'),
+                           (8, '31', 'another N'), (10, '0.5', 'another p')):
+        c = list(cells)
+        c[k] = value
+        open('bad.csv', 'w').write('\n'.join(orows[:2] + [','.join(c)] + orows[3:]))
+        refused(merge('bad.csv', 'o2.csv'), r'bad\.csv:3: ', f'an open row with {name}', 'm.csv')
+    open('bad.csv', 'w').write('\n'.join(orows[:-1] + [orows[2], '']))
+    refused(merge('bad.csv', 'o2.csv'), r'bad\.csv:\d+: holds more than', 'an extra open row',
+            'm.csv')
+    open('bad.csv', 'w').write('\n'.join(orows)[:-5])
+    refused(merge('bad.csv', 'o2.csv'), r'bad\.csv', 'a torn open shard', 'm.csv')
+    refused(merge('o1.csv', 'o1.csv'), r'given twice', 'an open shard twice', 'm.csv')
+    refused(merge('o1.csv'), r'missing', 'an open shard missing', 'm.csv')
+    refused(merge('o1.csv', 's2.csv'), r's2\.csv', 'an open shard with a density one', 'm.csv')
+
     # Roads and the random model: their rows are checked too.
     R = ['--model', 'road2d', '-K', '1,2', '--lane-change', 'left-first,none', '-N', '12',
          '--densities', '0.25:0.75:0.25']

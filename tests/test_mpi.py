@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Sweeps on MPI: `mpirun -n 1`, `-n 2` and `-n 3` (oversubscribed on two
 cores, as root with the flags OpenMPI asks for there) write the CSV and the
-plot the plain run writes, byte for byte.  Skipped (exit 77) when jamscope
+plot the plain run writes, byte for byte: the density sweeps, and the open
+road's (alpha, beta) grid and its phase diagram.  Skipped (exit 77) when jamscope
 was built without MPI.
 
 usage: test_mpi.py JAMSCOPE MPI_BUILT [MPIRUN]
@@ -23,7 +24,11 @@ with tempfile.TemporaryDirectory() as d:
     # The random model too: its numbers do not depend on the ranks.
     R = ['sweep', '--model', 'nasch', '-N', '2000', '--densities', '0.05:0.65:0.1', '--seeds',
          '3', '-T', '400', '--tracer']
-    for name, args in (('det', A), ('rand', R)):
+    # The open road's (alpha, beta) grid, its points shared by the ranks.
+    O = ['sweep', '--lattice', 'open', '-N', '200', '--model', 'nasch', '--vmax', '1', '--p',
+         '0.25', '--alpha', '0.1:1:0.15', '--beta', '0.1:1:0.3', '--seeds', '3', '--steps',
+         '2000']
+    for name, args in (('det', A), ('rand', R), ('open', O)):
         subprocess.run([J] + args + ['-o', f'plain-{name}.csv'], check=True)
         subprocess.run([J] + args + ['-o', f'plain-{name}.svg'], check=True)
         for n in (1, 2, 3):

@@ -332,6 +332,13 @@ def test_phase(tmp):
     run("plot", "phase", "--from", csv, "-o", again)
     with open(direct, "rb") as a, open(again, "rb") as b:
         check(a.read() == b.read(), "plot phase --from differs from plot phase")
+    swept = os.path.join(tmp, "swept.png")
+    run("sweep", "--lattice", "open", *grid, *model, "--steps", 6000, "-o", swept)
+    with open(direct, "rb") as a, open(swept, "rb") as b:
+        check(a.read() == b.read(), "sweep -o phase.png differs from plot phase")
+    p = run("sweep", "--lattice", "open", *grid, *model, "--steps", 60, "--shard", "1/2",
+            "-o", os.path.join(tmp, "s.png"), code=2)
+    check(p.stderr.startswith("jamscope: --shard: "), p.stderr)
     w, h, px = png_pixels(direct)
     check(w == 2100, f"phase diagram {w} px wide, not 7 in at 300 dpi")
     colours = {c for row in px for c in row}

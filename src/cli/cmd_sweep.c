@@ -39,6 +39,12 @@ static const char help[] =
     "exact curve where there is one (V = 1, or p = 0).  Shards (and their\n"
     "merge), resumed runs and MPI ranks hold a random sweep's points, one\n"
     "a row (rho,seed,velocity,...), and give the same numbers as one run.\n\n"
+    "The open road (--lattice open -N L --alpha A:B:STEP --beta A:B:STEP,\n"
+    "--steps T required): for every (alpha, beta) and seed a road from empty,\n"
+    "averaged over t = T0..T; FILE.csv gets one row a cell, alpha,beta,seeds,\n"
+    "current,current_se,bulk_density,bulk_density_se,predicted_current,N,vmax,\n"
+    "p,p0; FILE.png|.pdf|.svg its phase diagram (plot phase's).  Its shards\n"
+    "hold cells (all their seeds), merged as the others are.\n\n"
     "  --model @MODELS@  the model (default slow)\n"
     "  --vmax V, --p P, --p0 P0  nasch's speed limit and braking (default\n"
     "                       5 and 0.25; see jamscope print --help)\n"
@@ -57,6 +63,8 @@ static const char help[] =
     "  -T, --steps T        measure after T steps instead of the periodic regime\n"
     "  --tracer             also the tracers' exact speeds from site 0\n"
     "  --threads J          worker threads (default: all cores)\n"
+    "  --lattice open       the open road's grid, over:\n"
+    "  --alpha A:B:STEP, --beta A:B:STEP  its entry and exit rates (or one)\n"
     "  a plot (-o .png|.pdf|.svg) also takes:\n"
     CLI_FIGURE_HELP
     "  --shard I/N          only the I-th of N shards (points i with i mod N =\n"
@@ -614,13 +622,40 @@ static bool write_result(struct sweep_cmd *c, FILE *fp)
 #endif
 }
 
+#define OPEN_FORMATS                                                                    \
+    (JAM_FORMAT_BIT(CSV) | JAM_FORMAT_BIT(PNG) | JAM_FORMAT_BIT(PDF) | JAM_FORMAT_BIT(SVG))
+
+/* --merge of an open road's shards, told by their first line. */
+static int open_merge(struct sweep_cmd *c, int argc, char **argv, bool *open)
+{
+    char id[1024];
+    *open = false;
+    if (!c->merge || c->first_file >= argc ||
+        !sweep_shard_identity(argv[c->first_file], id, sizeof id) ||
+        !sweep_open_is_shard(id))
+        return CLI_OK;
+    *open = true;
+    if (c->shard || c->densities || c->sw.n)
+        return cli_fail(CLI_USAGE, "--merge", "takes only the shard files and -o (their "
+                        "sweep's options are in them)");
+    if (!c->output)
+        return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv (- for stdout)");
+    enum jam_format format;
+    int rc = cli_format_pick("sweep --merge", c->output, c->format_name, OPEN_FORMATS,
+                             JAM_FORMAT_CSV, &format);
+    if (rc != CLI_OK)
+        return rc;
+    return sweep_open_merge(argv + c->first_file, (size_t)(argc - c->first_file), c->output,
+                            format, &c->figure_style);
+}
+
 /* --lattice open: its own grid and CSV (sweep_open.c). */
 static int open_sweep(struct sweep_cmd *c, int argc)
 {
     if (!c->open)
         return cli_fail(CLI_USAGE, c->alphas ? "--alpha" : "--beta",
                         "--alpha and --beta are the open road's grid (--lattice open)");
-    const char *refused = c->merge || c->shard ? "--shard and --merge"
+    const char *refused = c->merge             ? "--merge (the shards say what they are)"
                           : c->densities       ? "--densities"
                           : c->sw.road         ? "road2d"
                           : c->sw.tracers      ? "--tracer"
@@ -635,13 +670,14 @@ static int open_sweep(struct sweep_cmd *c, int argc)
     if (!c->output)
         return cli_fail(CLI_USAGE, "sweep", "give the output with -o FILE.csv (- for stdout)");
     if ((rc = cli_format_pick("sweep --lattice open", c->output, c->format_name,
-                              JAM_FORMAT_BIT(CSV), JAM_FORMAT_CSV, &format)) != CLI_OK)
+                              OPEN_FORMATS, JAM_FORMAT_CSV, &format)) != CLI_OK)
         return rc;
     struct sweep_open_options o = {
         .alpha = c->alphas, .beta = c->betas, .model = c->sw.nasch, .n = c->sw.n,
         .seeds = c->sw.seeds, .steps = c->sw.steps,
         .warmup = c->warmup_given ? c->sw.warmup : c->sw.steps / 2, .threads = c->sw.threads,
-        .output = c->output,
+        .shard = c->shard, .shards = c->shards, .output = c->output, .format = format,
+        .style = &c->figure_style,
     };
     if (!c->nasch)
         o.model = (struct jam_nasch_params){ .vmax = 1, .p = 0, .seed = 1 };
@@ -690,6 +726,9 @@ int cmd_sweep(int argc, char **argv)
     c.first_file = optind;
     if (c.open || c.alphas || c.betas)
         return open_sweep(&c, argc);
+    bool open;
+    if ((rc = open_merge(&c, argc, argv, &open)) != CLI_OK || open)
+        return rc;
     if ((rc = check_options(&c, argc, argv)) != CLI_OK)
         return rc;
     if (c.merge) {

@@ -11,13 +11,17 @@
 
 int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip)
 {
+    return sweep_mpi_begin_points(mpi, sweep_points(sw), skip);
+}
+
+int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip)
+{
     *mpi = (struct sweep_mpi){ 0, 1 };
     int provided;
     if (MPI_Init_thread(NULL, NULL, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
         return cli_fail(CLI_FAILED, "sweep", "MPI_Init failed");
     MPI_Comm_rank(MPI_COMM_WORLD, &mpi->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &mpi->size);
-    size_t total = sweep_points(sw);
     for (size_t i = 0; mpi->size > 1 && i < total; i++)
         skip[i] = skip[i] || i % (size_t)mpi->size != (size_t)mpi->rank;
     return CLI_OK;
@@ -25,8 +29,11 @@ int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip
 
 /* Rank 0 gets every rank's points of an array of `total` results of
  * `rsize` bytes each (point i on rank i mod size). */
-static int gather(const struct sweep_mpi *mpi, void *base, size_t rsize, size_t total)
+int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsize,
+                            size_t total)
 {
+    if (mpi->size == 1)
+        return CLI_OK;
     unsigned char *results = base;
     const size_t p = (size_t)mpi->size;
     size_t mine = 0;
@@ -75,9 +82,10 @@ int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
         return CLI_OK;
     /* Each rank's points, in order, as bytes (one binary on every rank). */
     const size_t total = sweep_points(sw);
-    int rc = gather(mpi, sw->results, sizeof *sw->results, total);
+    int rc = sweep_mpi_gather_points(mpi, sw->results, sizeof *sw->results, total);
     if (rc == CLI_OK && sw->random)
-        rc = gather(mpi, sw->random_results, sizeof *sw->random_results, total);
+        rc = sweep_mpi_gather_points(mpi, sw->random_results, sizeof *sw->random_results,
+                                     total);
     return rc;
 }
 
@@ -93,8 +101,24 @@ void sweep_mpi_end(struct sweep_mpi *mpi)
 int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip)
 {
     (void)sw;
+    return sweep_mpi_begin_points(mpi, 0, skip);
+}
+
+int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip)
+{
+    (void)total;
     (void)skip;
     *mpi = (struct sweep_mpi){ 0, 1 };
+    return CLI_OK;
+}
+
+int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsize,
+                            size_t total)
+{
+    (void)mpi;
+    (void)base;
+    (void)rsize;
+    (void)total;
     return CLI_OK;
 }
 

@@ -19,5 +19,10 @@ int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip
 /* After sweep_run: every rank's results into rank 0's sw->results. */
 int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw);
 void sweep_mpi_end(struct sweep_mpi *mpi);
+/* The same for any grid of `total` points, their results `rsize` bytes
+ * each at base (the open road's sweep). */
+int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip);
+int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsize,
+                            size_t total);
 
 #endif

@@ -483,7 +483,8 @@ static int read_head(struct part *p, char *identity, size_t identity_len, char *
 
 /* The shard's rows, each checked against its point of the sweep; no more
  * are read than the shard can have. */
-static int read_rows(struct part *p, struct sweep *sw, uint64_t shards, size_t total)
+static int read_rows(struct part *p, const struct sweep_shape *shape, uint64_t shards,
+                     size_t total)
 {
     size_t expect = total / shards + (p->index - 1 < total % shards ? 1 : 0);
     char line[ROW_MAX + 2], at[600], why[400];
@@ -495,7 +496,7 @@ static int read_rows(struct part *p, struct sweep *sw, uint64_t shards, size_t t
                             "shard %llu/%llu has %zu", expect, (unsigned long long)p->index,
                             (unsigned long long)shards, expect);
         size_t i = p->row_count * shards + (p->index - 1);
-        if (!sweep_read_row(sw, i, line, why, sizeof why))
+        if (!shape->read_row(shape->ctx, i, line, why, sizeof why))
             return cli_fail(CLI_USAGE, where(p, at, sizeof at), "%s", why);
         if (p->row_count % 64 == 0) {
             char **grown = realloc(p->rows, (p->row_count + 64) * sizeof *grown);
@@ -543,7 +544,22 @@ static uint64_t first_missing(const struct part *parts, size_t count)
     return want;
 }
 
-int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
+bool sweep_shard_identity(const char *path, char *identity, size_t len)
+{
+    FILE *fp = fopen(path, "r");
+    char line[1024];
+    static const char prefix[] = "# jamscope sweep shard ";
+    bool ok = fp && read_line(fp, line, sizeof line) == LINE_OK &&
+              strncmp(line, prefix, sizeof prefix - 1) == 0 && strstr(line, ": ");
+    if (ok)
+        snprintf(identity, len, "%s", strstr(line, ": ") + 2);
+    if (fp)
+        fclose(fp);
+    return ok;
+}
+
+int sweep_merge_rows(char **paths, size_t count, const struct sweep_shape *shape,
+                     char ***rows_out, size_t *total_out)
 {
     struct part *parts = calloc(count, sizeof *parts);
     char identity[1024] = "", header[512] = "";
@@ -557,16 +573,16 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
         if (k == 0) {
             snprintf(identity, sizeof identity, "%s", id);
             snprintf(header, sizeof header, "%s", head);
-            if (sweep_from_identity(identity, sw, why, sizeof why) != CLI_OK) {
+            if (shape->from_identity(shape->ctx, identity, why, sizeof why) != CLI_OK) {
                 rc = cli_fail(CLI_USAGE, paths[0], "its sweep line cannot be read: %s", why);
                 break;
             }
-            const char *want = sweep_csv_header(sw);
+            const char *want = shape->header(shape->ctx);
             if (strlen(header) + 1 != strlen(want) || strncmp(header, want, strlen(header))) {
                 rc = cli_fail(CLI_USAGE, paths[0], "line 2 is not the CSV header of its sweep");
                 break;
             }
-            total = sweep_points(sw);
+            total = shape->rows(shape->ctx);
         } else if (parts[k].count != parts[0].count) {
             rc = cli_fail(CLI_USAGE, paths[k], "one of %llu shards, and %s one of %llu",
                           (unsigned long long)parts[k].count, paths[0],
@@ -581,7 +597,7 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
                               (unsigned long long)parts[k].index,
                               (unsigned long long)parts[k].count, paths[j]);
         if (rc == CLI_OK)
-            rc = read_rows(&parts[k], sw, parts[0].count, total);
+            rc = read_rows(&parts[k], shape, parts[0].count, total);
     }
     uint64_t shards = rc == CLI_OK ? parts[0].count : 0;
     if (rc == CLI_OK && count < shards)
@@ -591,19 +607,12 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
     /* Every point's row is in hand now: what is allocated is what was
      * read, whatever the header claims. */
     char **rows = NULL;
-    if (rc == CLI_OK) {
-        rows = calloc(total ? total : 1, sizeof *rows);
-        sw->results = calloc(total ? total : 1, sizeof *sw->results);
-        if (sw->random)
-            sw->random_results = calloc(total ? total : 1, sizeof *sw->random_results);
-        if (!rows || !sw->results || (sw->random && !sw->random_results))
-            rc = cli_fail(CLI_FAILED, "sweep", "out of memory");
-    }
+    if (rc == CLI_OK && !(rows = calloc(total ? total : 1, sizeof *rows)))
+        rc = cli_fail(CLI_FAILED, "sweep", "out of memory");
     for (size_t k = 0; rc == CLI_OK && k < count; k++) {
         struct part *p = &parts[k];
         for (size_t r = 0; r < p->row_count; r++) {
             size_t i = r * shards + (p->index - 1);
-            sweep_read_row(sw, i, p->rows[r], NULL, 0);
             rows[i] = p->rows[r];
             p->rows[r] = NULL;
         }
@@ -617,6 +626,53 @@ int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
         free(rows);
         return rc;
     }
+    *rows_out = rows;
+    *total_out = total;
+    return CLI_OK;
+}
+
+/* The density sweep as merging sees it. */
+static int density_identity(void *ctx, const char *identity, char *why, size_t len)
+{
+    return sweep_from_identity(identity, ctx, why, len);
+}
+
+static const char *density_header(void *ctx)
+{
+    return sweep_csv_header(ctx);
+}
+
+static size_t density_rows(void *ctx)
+{
+    return sweep_points(ctx);
+}
+
+static bool density_row(void *ctx, size_t i, const char *row, char *why, size_t len)
+{
+    return sweep_read_row(ctx, i, row, why, len);
+}
+
+int sweep_merge(char **paths, size_t count, struct sweep *sw, char ***rows_out)
+{
+    const struct sweep_shape shape = { sw, density_identity, density_header, density_rows,
+                                       density_row };
+    size_t total;
+    char **rows;
+    int rc = sweep_merge_rows(paths, count, &shape, &rows, &total);
+    if (rc != CLI_OK)
+        return rc;
+    sw->results = calloc(total ? total : 1, sizeof *sw->results);
+    if (sw->random)
+        sw->random_results = calloc(total ? total : 1, sizeof *sw->random_results);
+    if (!sw->results || (sw->random && !sw->random_results)) {
+        for (size_t i = 0; i < total; i++)
+            free(rows[i]);
+        free(rows);
+        return cli_fail(CLI_FAILED, "sweep", "out of memory");
+    }
+    /* Read once more, now into the results. */
+    for (size_t i = 0; i < total; i++)
+        sweep_read_row(sw, i, rows[i], NULL, 0);
     *rows_out = rows;
     return CLI_OK;
 }
