@@ -25,6 +25,7 @@ static const struct sim_lattice *const lattices[] = {
     &jam_sim_line_lattice,
     &jam_sim_road_lattice,
     &jam_sim_open_lattice,
+    &jam_sim_open_road_lattice,
 };
 #define LATTICES (sizeof lattices / sizeof lattices[0])
 
@@ -301,6 +302,11 @@ int jam_sim_site_1d(const jam_sim *sim, size_t x, size_t y)
 {
     (void)y;
     return jam_ring_get(jam_sim_ring(sim), x);
+}
+
+enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out)
+{
+    return sim->lattice->flow ? sim->lattice->flow(sim, out) : JAM_EINVAL;
 }
 
 size_t jam_sim_marks(const jam_sim *sim, struct jam_sim_mark *out, size_t cap)

@@ -48,6 +48,9 @@ struct sim_lattice {
      * paper's prediction (out->exact set), into a zeroed summary. */
     enum jam_status (*tracer_exact)(jam_sim *sim, size_t i, uint64_t limit,
                                     struct jam_tracer_summary *out);
+    /* Optional: the next step's flow through an open road's ends and
+     * middle (jam_sim_open_flow). */
+    enum jam_status (*flow)(jam_sim *sim, struct jam_open_flow *out);
     /* Optional: the marks a viewer draws (jam_sim_marks). */
     size_t (*marks)(const jam_sim *sim, struct jam_sim_mark *out, size_t cap);
     /* Optional: more than one step at once, exactly (*done false: step). */
@@ -58,7 +61,7 @@ struct sim_lattice {
 };
 
 extern const struct sim_lattice jam_sim_ring_lattice, jam_sim_line_lattice, jam_sim_road_lattice,
-    jam_sim_open_lattice;
+    jam_sim_open_lattice, jam_sim_open_road_lattice;
 
 struct jam_sim {
     const struct sim_lattice *lattice;

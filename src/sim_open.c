@@ -483,10 +483,8 @@ static enum jam_status open_next_moves(jam_sim *sim, uint64_t *moves)
     return JAM_OK;
 }
 
-enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out)
+static enum jam_status open_flow(jam_sim *sim, struct jam_open_flow *out)
 {
-    if (!own(sim))
-        return JAM_EINVAL;
     peek(sim);
     *out = own(sim)->flow;
     return JAM_OK;
@@ -572,7 +570,7 @@ const struct sim_lattice jam_sim_open_lattice = {
     .open = open_open, .close = open_close, .step = open_step, .ring = open_ring,
     .site = jam_sim_site_1d, .particles = open_particles, .moving = open_moving,
     .observe = open_observe, .next_moves = open_next_moves, .frame = jam_sim_frame_1d,
-    .speeds = open_speeds, .moves = open_moves, .marks = open_marks,
+    .speeds = open_speeds, .moves = open_moves, .marks = open_marks, .flow = open_flow,
 };
 
 bool jam_open_predicted_current(const struct jam_nasch_params *model, double alpha, double beta,

@@ -290,6 +290,8 @@ test('check-refutes', python, suite : 'check', timeout : 3600,
 test('check-n20', python, suite : 'check', timeout : 600,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.20 ', '--',
              'check', '--max-n', '20', '--seed', '7', '--no-random'])
+test('open-long', python, suite : 'long', timeout : 3600,
+     args : [files('test_open_long.py'), jamscope_exe])
 test('check-n24', python, suite : 'long', timeout : 7200,
      args : [cli, jamscope_exe, '--stdout-re', 'N=1\\.\\.24 ', '--',
              'check', '--max-n', '24', '--seed', '11'])

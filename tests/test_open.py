@@ -367,6 +367,94 @@ def test_phase(tmp):
         check(p.stderr.startswith(f"jamscope: {what}: "), f"{args}: {p.stderr.strip()!r}")
 
 
+def road_oracle(n, k, steps, alphas, betas, seed):
+    """road2d on the open segment, written from the paper's verbal rule
+    (section 5; left first, closed rows: rows beyond 0..K-1 full and never
+    moving) and the documented ends: before each step row y's entrance
+    (site -1) holds a car with probability alpha_y (draw at site -1 - y),
+    its exit (site N) is shut with probability 1 - beta_y (draw at N + y);
+    a car at N - 1 that moves forward leaves; the entrance's car moves into
+    site 0 if it is empty.  The rows as print shows them, t = 0..steps."""
+    rows = [[False] * n for _ in range(k)]
+    a = [q16(x) for x in alphas]
+    b = [q16(x) for x in betas]
+    out = ["/".join("".join("1" if c else "0" for c in r) for r in rows)]
+    for t in range(steps):
+        entry = [u16(seed, t, -1 - y) < a[y] for y in range(k)]
+        shut = [not u16(seed, t, n + y) < b[y] for y in range(k)]
+
+        def occ(x, y):
+            if y < 0 or y >= k:
+                return True
+            if x == -1:
+                return entry[y]
+            if x == n:
+                return shut[y]
+            return rows[y][x]
+
+        new = [[False] * n for _ in range(k)]
+        for y in range(k):
+            for x in range(n):
+                if not rows[y][x]:
+                    continue
+                if not occ(x + 1, y):
+                    if x + 1 < n:
+                        new[y][x + 1] = True
+                elif not occ(x, y + 1) and not occ(x - 1, y + 1):
+                    new[y + 1][x] = True
+                elif not occ(x, y - 1) and not occ(x - 1, y - 1) and not occ(x, y - 2):
+                    new[y - 1][x] = True
+                else:
+                    new[y][x] = True
+            if entry[y] and not rows[y][0]:
+                new[y][0] = True
+        rows = new
+        out.append("/".join("".join("1" if c else "0" for c in r) for r in rows))
+    return out
+
+
+def test_open_road2d(tmp):
+    """road2d on an open segment: print against road_oracle, with row
+    changes happening; one rate for all rows or one a row; stats' entered
+    and left balance the cars; K = 1 with alpha = beta = 1 is the 1D slow
+    model's open road."""
+    changed = 0
+    for seed, alphas, betas in [(1, [0.6, 0.6, 0.6], [0.4, 0.4, 0.4]),
+                                (2, [1, 0.3, 0.8], [0.2, 1, 0.5]),
+                                (3, [0.9, 0.9, 0.9], [0.1, 0.1, 0.1])]:
+        same = len(set(alphas)) == 1 and len(set(betas)) == 1
+        rates = (["--alpha", alphas[0], "--beta", betas[0]] if same else
+                 ["--alpha", ",".join(map(str, alphas)), "--beta", ",".join(map(str, betas))])
+        got = printed("--model", "road2d", "--lattice", "open", "-N", 12, "-K", 3, "--init",
+                      "random:rho=0", "-T", 60, "--seed", seed, *rates)
+        want = road_oracle(12, 3, 60, alphas, betas, seed)
+        check(got == want, f"road2d open, seed {seed}: print differs from the oracle at t = "
+                           f"{next((t for t, (g, w) in enumerate(zip(got, want)) if g != w), -1)}")
+        st = run("stats", "--model", "road2d", "--lattice", "open", "-N", 12, "-K", 3,
+                 "--init", "random:rho=0", "-T", 60, "--seed", seed, *rates).stdout
+        lines = [l.split(",") for l in st.splitlines() if l and not l.startswith("#")]
+        head, recs = lines[0], lines[1:]
+        m, ent, lft, ll = (head.index(c) for c in ("m", "entered", "left", "lane_left"))
+        changed += sum(int(r[ll]) for r in recs)
+        check(all(int(recs[t + 1][m]) == int(recs[t][m]) + int(recs[t][ent]) - int(recs[t][lft])
+                  for t in range(len(recs) - 1)),
+              f"road2d open, seed {seed}: m(t+1) = m(t) + entered - left fails")
+    check(changed > 0, "no car changed rows: the oracle's lane changes went untested")
+    one = printed("--model", "road2d", "--lattice", "open", "-N", 15, "-K", 1, "--init",
+                  "random:rho=0", "-T", 30, "--alpha", 1, "--beta", 1)
+    ring = printed("--lattice", "open", "-N", 15, "--init", "random:rho=0", "-T", 30,
+                   "--alpha", 1, "--beta", 1)
+    check(one == ring, "road2d with K = 1 is not the 1D open road")
+    for args, what in [(["--alpha", "0.5,0.5", "--beta", 1], "--alpha"),
+                       (["--alpha", 1, "--beta", "1,1,1,1"], "--beta"),
+                       (["--alpha", 1, "--beta", 1, "--p", 0.5], "--p"),
+                       (["--alpha", 1, "--beta", 1, "--dual"], "--dual")]:
+        p = run("print", "--model", "road2d", "--lattice", "open", "-N", 8, "-K", 3, "--init",
+                "random:rho=0", "-T", 2, *args, code=2)
+        check(p.stderr.startswith(f"jamscope: {what}: ") and p.stderr.count("\n") == 1,
+              f"{args}: {p.stderr.strip()!r}")
+
+
 def test_bad_input():
     base = ["print", "--lattice", "open", "--init", "0101", "-T", 3]
     for extra, what in [([], "--lattice"), (["--alpha", 0, "--beta", 1], "--alpha"),
@@ -376,7 +464,6 @@ def test_bad_input():
                         (["--alpha", 1, "--beta", 1, "--model", "speedy"], "--model"),
                         (["--alpha", 1, "--beta", 1, "--dual"], "--model"),
                         (["--alpha", 1, "--beta", 1, "--tracer", "forward"], "--tracer"),
-                        (["--alpha", 1, "--beta", 1, "--model", "road2d"], "--lattice"),
                         (["--alpha", 1, "--beta", 1, "--window", "0:3"], "--window")]:
         p = run(*base, *extra, code=2)
         line = p.stderr.strip()
@@ -398,6 +485,7 @@ def main():
         test_diagram(tmp)
         test_sweep(tmp)
         test_phase(tmp)
+        test_open_road2d(tmp)
     test_bad_input()
     if failures:
         print(f"{len(failures)} failures")

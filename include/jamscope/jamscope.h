@@ -1001,6 +1001,10 @@ struct jam_sim_config {
     double road_p;         /* road2d: braking probability, seeded by nasch.seed (0: none) */
     enum jam_compete compete; /* road2d: the lane change's far test */
     double alpha, beta;    /* the open road: entry and exit probabilities, (0, 1] */
+    /* road2d on the open road: each row's own (k of each, copied), or NULL
+     * for alpha and beta in every row */
+    const double *row_alpha, *row_beta;
+    size_t row_alpha_count, row_beta_count;
     struct jam_open_zone zones[JAM_OPEN_ZONES]; /* the open road's, zone_count of them */
     size_t zone_count;
     struct jam_open_ramp ramps[JAM_OPEN_ZONES];

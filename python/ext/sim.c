@@ -122,10 +122,36 @@ static bool road_choice(const char *name, const char *value, enum jam_status st,
     return false;
 }
 
-/* The open road's alpha and beta (and, for the slow model, the seed its
- * entries and exits draw with). */
+/* road2d's rates a row: at most this many. */
+#define ROW_RATES 1024
+
+/* A sequence of rates, one a row, into rows[0..ROW_RATES). */
+static bool row_rates(PyObject *o, const char *name, double *rows, size_t *count)
+{
+    PyObject *seq = PySequence_Fast(o, name);
+    if (!seq)
+        return false;
+    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+    bool ok = n >= 1 && n <= ROW_RATES;
+    if (!ok)
+        PyErr_Format(PyExc_ValueError, "%s: 1 to %d rates, one a row", name, ROW_RATES);
+    for (Py_ssize_t i = 0; ok && i < n; i++) {
+        ok = ext_real(PySequence_Fast_GET_ITEM(seq, i), name, 0, 1, &rows[i]);
+        if (ok && !(rows[i] > 0)) {
+            PyErr_Format(PyExc_ValueError, "%s: a probability in (0, 1]", name);
+            ok = false;
+        }
+    }
+    Py_DECREF(seq);
+    *count = (size_t)n;
+    return ok;
+}
+
+/* The open road's alpha and beta, numbers or (road2d) a rate a row in
+ * rows[2][ROW_RATES] (and, for the slow model, the seed its entries and
+ * exits draw with). */
 static bool open_args(bool open, bool random, PyObject *alpha, PyObject *beta, PyObject *seed,
-                      struct jam_sim_config *cfg)
+                      double (*rows)[ROW_RATES], struct jam_sim_config *cfg)
 {
     bool given = (alpha && alpha != Py_None) || (beta && beta != Py_None);
     if (!open) {
@@ -141,6 +167,15 @@ static bool open_args(bool open, bool random, PyObject *alpha, PyObject *beta, P
         if (!rate[i] || rate[i] == Py_None) {
             PyErr_Format(PyExc_ValueError, "%s: the open road needs alpha and beta", names[i]);
             return false;
+        }
+        if (!PyNumber_Check(rate[i]) && PySequence_Check(rate[i])) {
+            size_t count;
+            if (!row_rates(rate[i], names[i], rows[i], &count))
+                return false;
+            *out[i] = rows[i][0];
+            *(i ? &cfg->row_beta : &cfg->row_alpha) = rows[i];
+            *(i ? &cfg->row_beta_count : &cfg->row_alpha_count) = count;
+            continue;
         }
         if (!ext_real(rate[i], names[i], 0, 1, out[i]))
             return false;
@@ -271,9 +306,10 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     const struct jam_model_entry *entry = ext_model_entry(model);
     bool road = entry && entry->road, random = entry && entry->random;
     bool open = strcmp(lattice, "open") == 0;
+    double rates[2][ROW_RATES];
     if (!ext_random_args(model, vmax, p, p0, open && !random ? NULL : seed, &cfg.nasch,
                          &cfg.road_p) ||
-        !open_args(open, random, alpha, beta, seed, &cfg) ||
+        !open_args(open, random, alpha, beta, seed, rates, &cfg) ||
         !zone_args(zones, ramps, &cfg))
         return -1;
     if (init_speed) {
@@ -474,6 +510,10 @@ static PyObject *observe_road(SimObject *self)
               put_u(d, "lane_left", o.left) && put_u(d, "lane_right", o.right) &&
               PyDict_SetItemString(d, "row_density", rd) == 0 &&
               PyDict_SetItemString(d, "row_velocity", rv) == 0;
+    struct jam_open_flow flow;
+    if (ok && jam_sim_open_flow(self->sim, &flow) == JAM_OK)
+        ok = put_u(d, "entered", flow.entered) && put_u(d, "left", flow.left) &&
+             put_u(d, "middle", flow.middle);
     if (!ok)
         Py_CLEAR(d);
 done:

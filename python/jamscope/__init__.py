@@ -102,7 +102,10 @@ class Sim(_jamscope.Sim):
     site 0 with probability alpha, the first car leaves past the end with
     probability beta, the slow model or nasch inside (``seed`` draws the
     entries and exits); observe() then has the next step's ``entered``,
-    ``left`` and ``middle`` (cars crossing the middle bond).
+    ``left`` and ``middle`` (cars crossing the middle bond).  With
+    ``model="road2d"`` every row is fed and drained so (the paper's rule
+    at the ends, see the README), ``alpha`` and ``beta`` one rate for all
+    rows or a sequence of K, one a row.
 
     Attributes: t (the step), N, K, m, model, lattice, window and horizon
     (the line's), and state (the configuration as a uint8 array, a copy).

@@ -234,3 +234,25 @@ def test_phase_plot_is_the_clis(cli, tmp_path):
 def svg_bytes(path):
     # cairo numbers its surfaces per process.
     return re.sub(rb"surface\d+", b"surface", path.read_bytes())
+
+
+def test_open_road2d_is_the_clis(cli):
+    """road2d on the open road: a rate a row as a list, state for state the
+    CLI's, the cars conserved up to what entered and left."""
+    kw = dict(model="road2d", lattice="open", N=14, K=3, init="random:rho=0.2,seed=2",
+              alpha=[0.9, 0.4, 0.7], beta=[0.3, 1, 0.6], seed=5)
+    sim = jamscope.Sim(**kw)
+    out = cli("print", "--model", "road2d", "--lattice", "open", "-N", 14, "-K", 3, "--init",
+              "random:rho=0.2,seed=2", "--alpha", "0.9,0.4,0.7", "--beta", "0.3,1,0.6",
+              "--seed", 5, "-T", 40).stdout
+    for t, line in enumerate(out.splitlines()):
+        want = [[int(c) for c in row] for row in line.split()[0].split("/")]
+        assert sim.state.astype(int).tolist() == want, f"t={t}"
+        o = sim.observe()
+        m = int(sim.state.sum())
+        sim.step()
+        assert int(sim.state.sum()) == m + o["entered"] - o["left"]
+    with pytest.raises(ValueError, match="alpha: one rate for every row, or 3"):
+        jamscope.Sim(**{**kw, "alpha": [0.5, 0.5]})
+    with pytest.raises(ValueError, match="beta: a probability in"):
+        jamscope.Sim(**{**kw, "beta": [0.5, 0, 0.5]})

@@ -165,6 +165,32 @@ static int parse_ramp(struct cli_run *run, const char *arg)
     return CLI_OK;
 }
 
+/* --alpha A or A,A,... (road2d's rows): the first rate, and the list. */
+static int parse_rates(const char *what, const char *arg, double *first, double *rows,
+                       size_t *count)
+{
+    *count = 0;
+    for (const char *at = arg;;) {
+        size_t len = strcspn(at, ",");
+        char one[64];
+        if (*count == CLI_ROW_RATES)
+            return cli_fail(CLI_USAGE, what, "at most %d rates, one a row", CLI_ROW_RATES);
+        if (len >= sizeof one)
+            return cli_fail(CLI_USAGE, what, "'%.*s...' is not a probability", 20, at);
+        snprintf(one, sizeof one, "%.*s", (int)len, at);
+        if (cli_parse_rate(what, one, &rows[*count]) != CLI_OK)
+            return CLI_USAGE;
+        (*count)++;
+        if (!at[len])
+            break;
+        at += len + 1;
+    }
+    *first = rows[0];
+    if (*count == 1)
+        *count = 0; /* one rate: every row's */
+    return CLI_OK;
+}
+
 int cli_run_option(struct cli_run *run, int opt, const char *arg)
 {
     switch (opt) {
@@ -264,13 +290,14 @@ int cli_run_option(struct cli_run *run, int opt, const char *arg)
         run->open = strcmp(arg, "open") == 0;
         return CLI_OK;
     case OPT_ALPHA:
-        return cli_parse_rate("--alpha", arg, &run->alpha);
+        return parse_rates("--alpha", arg, &run->alpha, run->row_alpha,
+                           &run->row_alpha_count);
     case OPT_ZONE:
         return parse_zone(run, arg);
     case OPT_RAMP:
         return parse_ramp(run, arg);
     case OPT_BETA:
-        return cli_parse_rate("--beta", arg, &run->beta);
+        return parse_rates("--beta", arg, &run->beta, run->row_beta, &run->row_beta_count);
     case OPT_TRACER: {
         if (run->tracers == CLI_TRACERS)
             return cli_fail(CLI_USAGE, "--tracer", "at most %d tracers", CLI_TRACERS);
@@ -426,6 +453,9 @@ int cli_run_finish(struct cli_run *run, unsigned rings_needed)
                         "--alpha and --beta are the open road's (--lattice open)");
     if (run->open && !(run->alpha > 0 && run->beta > 0))
         return cli_fail(CLI_USAGE, "--lattice", "the open road needs --alpha A and --beta B");
+    if ((run->row_alpha_count || run->row_beta_count) && !run->road)
+        return cli_fail(CLI_USAGE, run->row_alpha_count ? "--alpha" : "--beta",
+                        "a rate a row is road2d's (--model road2d); one rate here");
     if (run->open && run->random_given == RANDOM_SEED && !run->nasch)
         run->random_given = 0; /* the open road's entry and exit draw with it */
     if (run->random_given && !run->nasch && !run->road)

@@ -62,6 +62,10 @@ struct cli_run {
     bool line;            /* --lattice line */
     bool open;            /* --lattice open: a road fed and drained */
     double alpha, beta;   /* its --alpha and --beta; 0 when not given */
+    /* road2d: --alpha A,A,... and --beta B,B,..., a rate a row */
+#define CLI_ROW_RATES 64
+    double row_alpha[CLI_ROW_RATES], row_beta[CLI_ROW_RATES];
+    size_t row_alpha_count, row_beta_count;
     struct jam_open_zone zones[JAM_OPEN_ZONES]; /* --zone, repeated */
     size_t zone_count;
     struct jam_open_ramp ramps[JAM_OPEN_ZONES]; /* --ramp, repeated */
@@ -156,7 +160,9 @@ enum { OPT_MODEL = 1000, OPT_DUAL, OPT_INIT, OPT_STEPS, OPT_SITES, OPT_LATTICE,
     "  --alpha A, --beta B  the open road: a car enters site 0, if empty,\n" \
     "                       with probability A; the first car leaves, if\n" \
     "                       its move passes the end, with probability B\n"  \
-    "                       (0 < A, B <= 1; drawn with --seed)\n"            \
+    "                       (0 < A, B <= 1; drawn with --seed); road2d:\n"   \
+    "                       each row fed and drained so, or A,A,... and\n"  \
+    "                       B,B,... a rate a row\n"                          \
     "  --zone X0:X1:vmax=V,p=P  the open road: sites X0..X1 a bottleneck\n"   \
     "                       with its own speed limit and/or braking (a car\n" \
     "                       takes the rules of its site; repeat for more)\n"\

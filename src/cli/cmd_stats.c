@@ -370,12 +370,18 @@ static int summarise(jam_sim *x0, uint64_t limit, struct summary *s)
 /* stats for the road: the 1D columns (along x, runs along each row), then
  * lane_left,lane_right and row<y>_density,row<y>_velocity. */
 static int road_stats(struct cli_run *run, bool json, const struct summary *sum_opts,
-                      uint64_t limit)
+                      uint64_t limit, uint64_t warmup, const char *profile)
 {
     jam_sim *sim;
     int rc = cli_sim_open(run, &sim);
     if (rc != CLI_OK)
         return rc;
+    /* An open road's flow through its ends and middle, past the warmup. */
+    struct open_stats os;
+    if ((rc = open_stats_init(&os, run, run->steps - warmup + 1, profile != NULL)) != CLI_OK) {
+        jam_sim_destroy(sim);
+        return rc;
+    }
     const size_t k = (size_t)run->rows;
     const uint64_t n = run->sites;
     uint64_t *rp = calloc(k, sizeof *rp), *rf = calloc(k, sizeof *rf);
@@ -398,6 +404,11 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
                 jam_lane_change_name(run->road_rules.lanes),
                 jam_compete_name(run->road_rules.compete));
         json_string(fp, run->init_text);
+        if (run->open) {
+            fputs(", ", fp);
+            open_stats_header(fp, json, run);
+            fprintf(fp, "\"lattice\": \"open\"");
+        }
         fprintf(fp, ", \"N\": %llu, \"K\": %zu, \"m\": %zu, \"steps\": %llu,\n  \"records\": [\n",
                 (unsigned long long)n, k, jam_sim_particles(sim),
                 (unsigned long long)run->steps);
@@ -406,6 +417,8 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
               "longest_hole_cluster,lane_left,lane_right", fp);
         for (size_t y = 0; y < k; y++)
             fprintf(fp, ",row%zu_density,row%zu_velocity", y, y);
+        if (run->open)
+            open_stats_header(fp, json, run);
         fputc('\n', fp);
     }
     struct jam_road_observables o;
@@ -424,6 +437,8 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
             for (size_t y = 0; y < k; y++)
                 fprintf(fp, ",%.12g,%.12g", (double)rp[y] / (double)n,
                         rp[y] ? (double)rf[y] / (double)rp[y] : 0.0);
+            if (run->open)
+                open_stats_record(fp, json, sim);
             fputc('\n', fp);
         } else {
             fprintf(fp, "%s    {\"t\": %llu, \"density\": %.12g, \"velocity\": %.12g, "
@@ -443,8 +458,13 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
             for (size_t y = 0; y < k; y++)
                 fprintf(fp, "%s%.12g", y ? ", " : "",
                         rp[y] ? (double)rf[y] / (double)rp[y] : 0.0);
-            fputs("]}", fp);
+            fputc(']', fp);
+            if (run->open)
+                open_stats_record(fp, json, sim);
+            fputc('}', fp);
         }
+        if (t >= warmup)
+            open_stats_add(&os, sim);
         if (t == run->steps || ferror(fp))
             break;
         jam_sim_step(sim, 1);
@@ -471,6 +491,11 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
     }
     if (rc == CLI_OK) {
         write_summary(fp, json, &sum, NULL, 0);
+        if (run->open && !json)
+            fprintf(fp, "# warmup=%llu\n", (unsigned long long)warmup);
+        else if (run->open)
+            fprintf(fp, ", \"warmup\": %llu", (unsigned long long)warmup);
+        open_stats_summary(fp, json, &os);
         if (run->random && json)
             fputs("\n}\n", fp);
         else if (json)
@@ -479,7 +504,10 @@ static int road_stats(struct cli_run *run, bool json, const struct summary *sum_
             fputs("# prediction=upper bound (Theorem 2D-th)\n", fp);
     }
     rc = cli_output_close(&out, rc == CLI_OK) == CLI_OK ? rc : CLI_FAILED;
+    if (rc == CLI_OK && profile)
+        rc = open_stats_profile(&os, run, profile);
 done:
+    open_stats_finish(&os);
     free(rp);
     free(rf);
     jam_sim_destroy(x0);
@@ -715,14 +743,17 @@ int cmd_stats(int argc, char **argv)
         return cli_fail(CLI_USAGE, "--warmup", "T0=%llu is past the last step T=%llu",
                         (unsigned long long)avg.warmup, (unsigned long long)run.steps);
     if (run.road) {
-        if (avg.on)
-            return cli_fail(CLI_USAGE, "--warmup", "time averages are for the 1D models");
+        if (avg.on && !run.open)
+            return cli_fail(CLI_USAGE, "--warmup", "time averages are for the 1D models and "
+                            "the open road");
         if (tagged)
             return cli_fail(CLI_USAGE, "--tag", "tagged particles follow the 1D models");
+        if (profile && (rc = check_profile(profile, &run)) != CLI_OK)
+            return rc;
         if ((rc = cli_run_finish(&run, 9)) != CLI_OK)
             return rc;
-        return road_stats(&run, json, &sum,
-                          limit ? limit : 64 * run.sites * run.rows + 4096);
+        return road_stats(&run, json, &sum, limit ? limit : 64 * run.sites * run.rows + 4096,
+                          avg.warmup, profile);
     }
     if (profile && (rc = check_profile(profile, &run)) != CLI_OK)
         return rc;

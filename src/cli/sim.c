@@ -17,7 +17,8 @@ static const char *option_of(const char *field, const jam_sim *sim)
         { "window", "--window" },   { "tracers", "--tracer" }, { "tags", "--tag" },
         { "start", "--start" },     { "lattice", "--lattice" }, { "horizon", "--steps" },
         { "nasch", "--model" },     { "dual", "--dual" },         { "road_p", "--p" },
-        { "alpha", "--alpha" },     { "zones", "--zone" },      { "ramps", "--ramp" },
+        { "alpha", "--alpha" },     { "beta", "--beta" },       { "zones", "--zone" },
+        { "ramps", "--ramp" },
     };
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
         if (strcmp(field, names[i].field) == 0)
@@ -59,6 +60,10 @@ void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
     cfg.lattice = run->lattice;
     cfg.alpha = run->alpha;
     cfg.beta = run->beta;
+    cfg.row_alpha = run->row_alpha_count ? run->row_alpha : NULL;
+    cfg.row_alpha_count = run->row_alpha_count;
+    cfg.row_beta = run->row_beta_count ? run->row_beta : NULL;
+    cfg.row_beta_count = run->row_beta_count;
     memcpy(cfg.zones, run->zones, sizeof cfg.zones);
     cfg.zone_count = run->zone_count;
     memcpy(cfg.ramps, run->ramps, sizeof cfg.ramps);

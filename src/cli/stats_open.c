@@ -54,15 +54,23 @@ void open_stats_add(struct open_stats *os, jam_sim *sim)
     struct jam_open_flow f;
     jam_sim_open_flow(sim, &f);
     jam_batches_add(&os->current, (double)f.middle);
-    const jam_ring *ring = jam_sim_ring(sim);
-    size_t n = jam_ring_sites(ring), a = n / 4, b = 3 * n / 4;
-    jam_batches_add(&os->bulk, b > a ? (double)jam_ring_count_range(ring, a, b) / (double)(b - a) : 0);
-    if (!os->profile)
-        return;
-    const uint64_t *w = jam_ring_words(ring);
-    for (size_t i = 0; i < jam_ring_word_count(ring); i++)
-        for (uint64_t bits = w[i]; bits; bits &= bits - 1)
-            os->profile[i * 64 + (size_t)__builtin_ctzll(bits)] += 1;
+    /* The road's rows, or the one ring: the middle half of each, and for
+     * the profile each site's cars over the rows, averaged. */
+    const jam_road *road = jam_sim_road(sim);
+    size_t rows = road ? jam_road_rows(road) : 1;
+    size_t n = jam_sim_sites(sim), a = n / 4, b = 3 * n / 4;
+    uint64_t bulk = 0;
+    for (size_t y = 0; y < rows; y++) {
+        const jam_ring *ring = road ? jam_road_row(road, y) : jam_sim_ring(sim);
+        bulk += b > a ? jam_ring_count_range(ring, a, b) : 0;
+        if (!os->profile)
+            continue;
+        const uint64_t *w = jam_ring_words(ring);
+        for (size_t i = 0; i < jam_ring_word_count(ring); i++)
+            for (uint64_t bits = w[i]; bits; bits &= bits - 1)
+                os->profile[i * 64 + (size_t)__builtin_ctzll(bits)] += 1.0 / (double)rows;
+    }
+    jam_batches_add(&os->bulk, b > a ? (double)bulk / (double)((b - a) * rows) : 0);
 }
 
 void stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
@@ -93,7 +101,8 @@ void open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
     if (!run->nasch)
         model = (struct jam_nasch_params){ .vmax = 1, .p = 0 };
     double j;
-    bool exact = jam_open_predicted_current(&model, run->alpha, run->beta, &j);
+    /* The literature's current is a single lane's. */
+    bool exact = !run->road && jam_open_predicted_current(&model, run->alpha, run->beta, &j);
     char v[40] = "";
     if (exact)
         snprintf(v, sizeof v, "%.12g", j);
