@@ -217,8 +217,10 @@ static void colour_bar(cairo_t *cr, const struct jam_plot_map *m, double x, doub
         double rgb[3];
         colour_at(m->scale, palette, (i + 0.5) / strips, rgb);
         cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+        /* Each strip a hair taller, under the next one drawn. */
         double ya = y0 + h - h * (i + 1) / strips, yb = y0 + h - h * i / strips;
-        cairo_rectangle(cr, x, ya - (i + 1 < strips ? 0.3 : 0), w, yb - ya + (i + 1 < strips ? 0.3 : 0));
+        double hair = i + 1 < strips ? 0.3 : 0;
+        cairo_rectangle(cr, x, ya - hair, w, yb - ya + hair);
         cairo_fill(cr);
     }
     cairo_set_source_rgb(cr, 0, 0, 0);

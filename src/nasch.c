@@ -284,7 +284,8 @@ static inline uint64_t car_step_one(const struct car_step *c, uint64_t x, uint64
  * the gaps, the speeds and the same generator in 64-bit lanes. */
 JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint64_t *pos,
                                             const uint8_t *v, uint64_t *pos_next,
-                                            uint8_t *v_next, size_t count, uint64_t *moves)
+                                            uint8_t *v_next, size_t count, uint64_t *moves,
+                                            uint64_t *movers)
 {
     const __m512i one = _mm512_set1_epi64(1), n = _mm512_set1_epi64((long long)c->n);
     const __m512i vmax = _mm512_set1_epi64((long long)c->vmax);
@@ -294,6 +295,7 @@ JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint
     const __m512i q = _mm512_set1_epi64(c->q), q0 = _mm512_set1_epi64(c->q0);
     const __m512i low16 = _mm512_set1_epi64(0xFFFF), three = _mm512_set1_epi64(3);
     __m512i sum = _mm512_setzero_si512();
+    uint64_t moving = 0;
     size_t i = 0;
     for (; i + 8 <= count; i += 8) {
         __m512i x = _mm512_loadu_si512(pos + i), a = _mm512_loadu_si512(pos + i + 1);
@@ -312,6 +314,7 @@ JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint
         __mmask8 brake = _mm512_cmplt_epu64_mask(u, qq) &
                          _mm512_cmpgt_epu64_mask(w, _mm512_setzero_si512());
         w = _mm512_mask_sub_epi64(w, brake, w, one);
+        moving += (uint64_t)__builtin_popcount(_mm512_cmpgt_epu64_mask(w, _mm512_setzero_si512()));
         __m512i np = _mm512_add_epi64(x, w);
         np = _mm512_mask_sub_epi64(np, _mm512_cmpge_epu64_mask(np, n), np, n);
         _mm512_storeu_si512(pos_next + i, np);
@@ -319,6 +322,7 @@ JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint
         sum = _mm512_add_epi64(sum, w);
     }
     *moves += (uint64_t)_mm512_reduce_add_epi64(sum);
+    *movers += moving;
     return i;
 }
 #endif
@@ -332,19 +336,41 @@ static uint64_t cars_step(jam_nasch *s, uint64_t t)
     };
     const uint64_t *pos = s->pos;
     const uint8_t *v = s->v;
-    uint64_t moves = 0;
+    uint64_t moves = 0, movers = 0;
     size_t i = 0;
     if (m == 0)
         return 0;
 #if JAM_ISA_DISPATCH
     if (jam_isa_active() == JAM_ISA_AVX512)
-        i = cars_avx512(&c, pos, v, s->pos_next, s->v_next, m - 1, &moves);
+        i = cars_avx512(&c, pos, v, s->pos_next, s->v_next, m - 1, &moves, &movers);
 #endif
     for (; i + 1 < m; i++)
         moves += car_step_one(&c, pos[i], pos[i + 1], v[i], &s->pos_next[i], &s->v_next[i]);
     /* The last car's next is the first, round the ring. */
     moves += car_step_one(&c, pos[m - 1], pos[0], v[m - 1], &s->pos_next[m - 1],
                           &s->v_next[m - 1]);
+    return moves;
+}
+
+uint64_t jam_nasch_cars_open(uint64_t key, unsigned vmax, uint32_t q, uint32_t q0,
+                             const uint64_t *pos, const uint8_t *v, size_t count,
+                             uint64_t *pos_next, uint8_t *v_next, uint64_t *movers)
+{
+    /* A stretch that never wraps: n past any site. */
+    const struct car_step c = { .n = UINT64_MAX, .key = key, .origin = 0, .vmax = vmax,
+                                .q = q, .q0 = q0 };
+    uint64_t moves = 0, moving = 0;
+    size_t i = 0;
+#if JAM_ISA_DISPATCH
+    if (jam_isa_active() == JAM_ISA_AVX512)
+        i = cars_avx512(&c, pos, v, pos_next, v_next, count, &moves, &moving);
+#endif
+    for (; i < count; i++) {
+        uint64_t w = car_step_one(&c, pos[i], pos[i + 1], v[i], &pos_next[i], &v_next[i]);
+        moves += w;
+        moving += w > 0;
+    }
+    *movers = moving;
     return moves;
 }
 

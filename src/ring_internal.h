@@ -114,6 +114,15 @@ enum jam_status jam_slow_jump(struct jam_ring *ring, bool dual, uint64_t t);
 uint64_t jam_random_step_key(uint64_t seed, uint64_t t);
 uint64_t jam_random_brake_word(uint64_t key, int64_t x0, uint32_t q);
 
+/* NaSch's step of cars 0..count-1 of an ordered stretch that does not wrap
+ * (the open road's), car i's leader at pos[i + 1] (pos[count] is read),
+ * braking with q (q0 standing) drawn from step key `key` at each car's
+ * site: the ring's kernel (AVX-512 where there is one).  The sites moved
+ * in all; *movers the cars that moved. */
+uint64_t jam_nasch_cars_open(uint64_t key, unsigned vmax, uint32_t q, uint32_t q0,
+                             const uint64_t *pos, const uint8_t *v, size_t count,
+                             uint64_t *pos_next, uint8_t *v_next, uint64_t *movers);
+
 void jam_fraction_reduce(uint64_t p, uint64_t q, uint64_t *num, uint64_t *den);
 
 #endif

@@ -204,7 +204,32 @@ static void peek(jam_sim *sim)
     o->leaves = false;
     o->moves = o->free = 0;
     o->flow = (struct jam_open_flow){ .entered = o->enters };
-    for (size_t i = 0; i < o->m; i++) {
+    size_t first = 0;
+    if (!o->zones && o->m > 1) {
+        /* Every car but the first (the last in the array) has its leader
+         * on the road: the ring's car kernel, then the middle bond's
+         * crossings, found round the middle (cars keep their order and
+         * move at most V). */
+        const size_t k = o->m - 1;
+        uint64_t movers;
+        o->moves = jam_nasch_cars_open(key, o->vmax, o->q, o->q0, o->pos, o->v, k,
+                                       o->pos_next + out, o->v_next + out, &movers);
+        o->free = movers;
+        memcpy(o->move, o->v_next + out, k);
+        size_t lo = 0, hi = k;
+        while (lo < hi) {
+            size_t mid = (lo + hi) / 2;
+            if (o->pos[mid] < half)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        for (size_t i = lo; i-- > 0 && o->pos_next[out + i] >= half;)
+            o->flow.middle++;
+        out += k;
+        first = k;
+    }
+    for (size_t i = first; i < o->m; i++) {
         uint64_t x = o->pos[i];
         bool last = i + 1 == o->m;
         uint64_t gap = last ? UINT64_MAX : o->pos[i + 1] - x - 1;

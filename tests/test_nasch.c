@@ -9,7 +9,10 @@
  *    and the cars), and each vector width of each;
  *  - windows of the line against the oracle on a ring wide enough that its
  *    wrap never reaches them, at origins that are not multiples of 64;
- *  - jam_sim's frames and observables against the same oracle.
+ *  - jam_sim's frames and observables against the same oracle;
+ *  - the open road's car kernel (jam_nasch_cars_open, the ring's) at each
+ *    vector width against NaSch's rules written here, with the oracle's
+ *    draws.
  * The statistics against the literature are tests/test_nasch_stats.c.
  */
 #include <stdlib.h>
@@ -19,6 +22,7 @@
 #include "jamscope.h"
 #include "jamscope_private.h"
 #include "oracle.h"
+#include "ring_internal.h"
 
 static uint64_t rng = 0x9E3779B97F4A7C15u;
 static uint64_t next(void)
@@ -477,9 +481,58 @@ static void test_deterministic_orbit(void)
     jam_sim_destroy(sim);
 }
 
+/* jam_nasch_cars_open: ordered cars of a stretch that never wraps, at
+ * every vector width, against the four rules with the oracle's draws. */
+static void test_cars_open(void)
+{
+    enum jam_isa best = jam_isa_best();
+    const size_t m = 203;
+    uint64_t pos[204], want_pos[203], got_pos[203];
+    uint8_t v[203], want_v[203], got_v[203];
+    for (int round = 0; round < 20; round++) {
+        const unsigned vmax = 1 + (unsigned)(next() % 9);
+        const uint32_t q = (uint32_t)(next() % 65537);
+        const uint32_t q0 = round % 2 ? q : (uint32_t)(next() % 65537);
+        const uint64_t seed = next(), t = next() % 1000;
+        uint64_t x = next() % 1000;
+        for (size_t i = 0; i <= m; i++) {
+            pos[i] = x;
+            x += 1 + next() % 8;
+            if (i < m)
+                v[i] = (uint8_t)(next() % (vmax + 1));
+        }
+        uint64_t want_moves = 0, want_movers = 0;
+        for (size_t i = 0; i < m; i++) {
+            uint64_t gap = pos[i + 1] - pos[i] - 1, w = v[i] + 1u < vmax ? v[i] + 1u : vmax;
+            w = w < gap ? w : gap;
+            if (w > 0 && oracle_random_u16(seed, t, (int64_t)pos[i]) < (v[i] ? q : q0))
+                w--;
+            want_pos[i] = pos[i] + w;
+            want_v[i] = (uint8_t)w;
+            want_moves += w;
+            want_movers += w > 0;
+        }
+        for (int isa = JAM_ISA_BASELINE; isa <= (int)best; isa++) {
+            jam_isa_limit((enum jam_isa)isa);
+            uint64_t movers = 0;
+            uint64_t moves = jam_nasch_cars_open(jam_random_step_key(seed, t), vmax, q, q0, pos,
+                                                 v, m, got_pos, got_v, &movers);
+            EXPECT(moves == want_moves && movers == want_movers &&
+                       memcmp(got_pos, want_pos, sizeof got_pos) == 0 &&
+                       memcmp(got_v, want_v, sizeof got_v) == 0,
+                   "open cars kernel, round %d, %s: moves %llu/%llu, movers %llu/%llu", round,
+                   jam_isa_name((enum jam_isa)isa), (unsigned long long)moves,
+                   (unsigned long long)want_moves, (unsigned long long)movers,
+                   (unsigned long long)want_movers);
+        }
+        jam_isa_limit(best);
+    }
+}
+
 int main(void)
 {
     test_generator();
+    test_cars_open();
     test_rings();
     test_line();
     test_sim_ring();

@@ -34,9 +34,13 @@ def test_open_road_is_the_clis(model, extra):
             assert "".join(map(str, sim.state)) == row, f"t={t}"
         o = sim.observe()
         assert o["m"] == m
+        right = int(sim.state[20:].sum())
         sim.step()
         m += o["entered"] - o["left"]
         assert int(sim.state.sum()) == m
+        # The cars that crossed the middle bond (19 -> 20): those now right
+        # of it, less those there before, with the one that left.
+        assert o["middle"] == int(sim.state[20:].sum()) - right + o["left"], f"t={t}"
 
 
 def test_open_road_errors():

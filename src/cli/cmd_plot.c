@@ -302,8 +302,9 @@ int cmd_plot(int argc, char **argv)
 #else
     jam_figure *fig = NULL;
     if (from) {
+        bool tracer = cfg.kind == JAM_FIGURE_TRACER;
         rc = cfg.kind == JAM_FIGURE_PHASE ? plot_from_phase(from, &fig)
-                                           : plot_from_points(from, cfg.kind == JAM_FIGURE_TRACER, &fig);
+                                          : plot_from_points(from, tracer, &fig);
     } else {
         struct jam_run_options ro;
         jam_run_options_defaults(&ro);
