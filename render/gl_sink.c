@@ -322,6 +322,20 @@ static void line_rect(const struct gl_sink *s, unsigned l, float band[4])
     band[3] = s->road_px[3] - s->band_step * (float)l;
 }
 
+/* The instance buffer as the car program reads it: the cell and the
+ * colour of each instance, one an instance. */
+static void bind_instances(struct gl_sink *s)
+{
+    s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
+    s->api.EnableVertexAttribArray(1);
+    s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
+    s->api.VertexAttribDivisor(1, 1);
+    s->api.EnableVertexAttribArray(2);
+    s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
+                               (void *)(2 * sizeof(float)));
+    s->api.VertexAttribDivisor(2, 1);
+}
+
 /* The marks under the strip, each line's share of them: a bar a cell
  * long per site, a little below the road (row 0 is its bottom), drawn
  * with the car program as one long rounded rectangle. */
@@ -334,14 +348,6 @@ static void draw_marks(struct gl_sink *s, unsigned w, unsigned h)
     const float y = -0.5f - (2.0f + thick / 2) / lane_px;
     s->api.Uniform2f(s->car_u.cells, (float)s->per_line, (float)s->rows);
     s->api.Uniform1i(s->car_u.ring_view, 0);
-    s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
-    s->api.EnableVertexAttribArray(1);
-    s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-    s->api.VertexAttribDivisor(1, 1);
-    s->api.EnableVertexAttribArray(2);
-    s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
-                               (void *)(2 * sizeof(float)));
-    s->api.VertexAttribDivisor(2, 1);
     for (size_t i = 0; i < s->opt.mark_count; i++) {
         const struct jam_sim_mark *m = &s->marks[i];
         const bool ramp = m->kind == JAM_MARK_RAMP;
@@ -366,14 +372,12 @@ static void draw_marks(struct gl_sink *s, unsigned w, unsigned h)
              * blue and red and from the asphalt. */
             struct instance bar = { (lo + hi) / 2 - first - 0.5f, y, ramp ? 1.0f : 0.8f,
                                     ramp ? 0.75f : 0.475f, ramp ? 0.0f : 0.655f };
+            s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
             s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)sizeof bar, &bar, GL_STREAM_DRAW);
+            bind_instances(s);
             s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
             s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
             s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, 1);
-            s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
-            s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-            s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
-                                       (void *)(2 * sizeof(float)));
         }
     }
     s->api.DisableVertexAttribArray(1);
@@ -480,13 +484,7 @@ static enum jam_status render(struct gl_sink *s, float a)
         s->api.BindBuffer(GL_ARRAY_BUFFER, s->inst_vbo);
         s->api.BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(count * sizeof(struct instance)),
                           s->inst + s->cars, GL_STREAM_DRAW);
-        s->api.EnableVertexAttribArray(1);
-        s->api.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(struct instance), NULL);
-        s->api.VertexAttribDivisor(1, 1);
-        s->api.EnableVertexAttribArray(2);
-        s->api.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(struct instance),
-                                   (void *)(2 * sizeof(float)));
-        s->api.VertexAttribDivisor(2, 1);
+        bind_instances(s);
         s->api.BindBuffer(GL_ARRAY_BUFFER, s->quad_vbo);
         s->api.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, NULL);
         s->api.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, (GLsizei)count);

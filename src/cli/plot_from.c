@@ -66,6 +66,24 @@ static long csv_line(FILE *fp, char *buf)
     return (long)n;
 }
 
+/* The next row of a CSV after its header: 1 with it in line, 0 at the
+ * end, or a code printed (a line too long or not text).  Blank lines and
+ * comments are passed over. */
+static int next_row(FILE *fp, char *line, const char *path, unsigned long *lineno)
+{
+    for (;;) {
+        long got = csv_line(fp, line);
+        ++*lineno;
+        if (got == -1)
+            return 0;
+        if (got < 0)
+            return -cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
+                             "or not text)", *lineno);
+        if (line[0] && line[0] != '\n' && line[0] != '#')
+            return 1;
+    }
+}
+
 /* A sweep's CSV (a row a point, or a density for the random model; merged
  * shards too) as the figure's data: per density, the mean velocity and
  * flow, or the mean |speed| of the two tracers. */
@@ -104,14 +122,12 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
         rc = cli_fail(CLI_USAGE, path, "no tracer columns: sweep with --tracer for this plot");
         goto done;
     }
-    for (unsigned long lineno = 2; (got = csv_line(fp, line)) != -1; lineno++) {
-        if (got < 0) {
-            rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
-                          "or not text)", lineno);
+    unsigned long lineno = 1;
+    for (int more; (more = next_row(fp, line, path, &lineno)) != 0;) {
+        if (more < 0) {
+            rc = -more;
             goto done;
         }
-        if (!line[0] || line[0] == '\n' || line[0] == '#')
-            continue;
         int n = split(line, cols, 64);
         int need = ci[0] > ci[1] ? ci[0] : ci[1];
         for (int i = 2; i < 6; i++)
@@ -281,14 +297,12 @@ int plot_from_phase(const char *path, jam_figure **fig)
                           "no %s column", phase_names[c]);
             goto done;
         }
-    for (unsigned long lineno = 2; (got = csv_line(fp, line)) != -1; lineno++) {
-        if (got < 0) {
-            rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
-                          "or not text)", lineno);
+    unsigned long lineno = 1;
+    for (int more; (more = next_row(fp, line, path, &lineno)) != 0;) {
+        if (more < 0) {
+            rc = -more;
             goto done;
         }
-        if (!line[0] || line[0] == '\n' || line[0] == '#')
-            continue;
         if (rows.count == PHASE_ROWS_MAX) {
             rc = cli_fail(CLI_USAGE, path, "more than %d points", PHASE_ROWS_MAX);
             goto done;
