@@ -756,9 +756,21 @@ static PyObject *sim_repr(SimObject *self)
         return PyUnicode_FromString("<jamscope.Sim (not made)>");
     if (self->busy)
         return PyUnicode_FromString("<jamscope.Sim (busy in another thread)>");
-    return PyUnicode_FromFormat("<jamscope.Sim model=%s init=%s N=%zu K=%zu t=%llu>",
+    /* The random model's parameters too: two Sims that print alike are
+     * the same run. */
+    char random[160] = "";
+    const struct jam_nasch_params *np = jam_sim_nasch(self->sim);
+    if (np) {
+        int at = snprintf(random, sizeof random, " vmax=%u p=%.6g", np->vmax, np->p);
+        if (np->slow_to_start && at > 0 && (size_t)at < sizeof random)
+            at += snprintf(random + at, sizeof random - (size_t)at, " p0=%.6g", np->p0);
+        if (at > 0 && (size_t)at < sizeof random)
+            snprintf(random + at, sizeof random - (size_t)at, " seed=%llu",
+                     (unsigned long long)np->seed);
+    }
+    return PyUnicode_FromFormat("<jamscope.Sim model=%s init=%s N=%zu K=%zu%s t=%llu>",
                                 jam_sim_model_name(self->sim), self->init,
-                                jam_sim_sites(self->sim), jam_sim_rows(self->sim),
+                                jam_sim_sites(self->sim), jam_sim_rows(self->sim), random,
                                 (unsigned long long)jam_sim_time(self->sim));
 }
 
@@ -787,17 +799,17 @@ static PyGetSetDef getset[] = {
 
 static PyMethodDef methods[] = {
     { "step", (PyCFunction)(void (*)(void))sim_step, METH_VARARGS | METH_KEYWORDS,
-      "step(steps=1)\n\nAdvances `steps` steps.  A ring without tracers jumps there exactly\n"
+      "step($self, /, steps=1)\n--\n\nAdvances `steps` steps.  A ring without tracers jumps there exactly\n"
       "in O(N); other lattices step, releasing the GIL; Ctrl-C interrupts." },
     { "observe", (PyCFunction)sim_observe, METH_NOARGS,
-      "observe() -> dict\n\nThe current step's record, keyed as `jamscope stats`' CSV\n"
+      "observe($self, /)\n--\n\nThe current step's record (a dict), keyed as `jamscope stats`' CSV\n"
       "columns: t, density, velocity, free, clusters, hole_clusters, m, moves,\n"
       "longest_cluster, longest_hole_cluster; velocity_exact (a Fraction); tracer_x,\n"
       "tracer_s, tracer_v (tracer2_x, ... for more); tag_left, tag_right,\n"
       "tag_velocity; the road: lane_left, lane_right and row_density, row_velocity\n"
       "(arrays of K)." },
     { "summary", (PyCFunction)(void (*)(void))sim_summary, METH_VARARGS | METH_KEYWORDS,
-      "summary(max_steps=0) -> dict\n\nThe exact summary of the orbit from the current step:\n"
+      "summary($self, /, max_steps=0)\n--\n\nThe exact summary (a dict) of the orbit from the current step:\n"
       "transient (the first t with T^t X periodic), period, velocity in the periodic\n"
       "regime and the paper's predicted_velocity, as Fractions.  Rings and roads;\n"
       "ValueError on the line, or when no period is found within max_steps\n"
@@ -808,8 +820,9 @@ static PyMethodDef methods[] = {
       "(None where the theorem says nothing), as `jamscope stats` gives them.\n"
       "The Sim itself does not move." },
     { "diagram", (PyCFunction)(void (*)(void))ext_sim_diagram, METH_VARARGS | METH_KEYWORDS,
-      "diagram(steps, width=None, height=None) -> numpy array\n\n"
-      "The space-time diagram of rows t, t+1, ..., t+steps, advancing the Sim by\n"
+      "diagram($self, /, steps, width=None, height=None)\n--\n\n"
+      "A numpy array: "
+      "the space-time diagram of rows t, t+1, ..., t+steps, advancing the Sim by\n"
       "`steps`.  Without a size: the exact cells, uint8 of shape (steps+1, N), or\n"
       "(steps+1, K, N) for the road.  With width and/or height (a missing one is N,\n"
       "or steps+1): float64 densities of shape (height, width) (road: (height, K,\n"

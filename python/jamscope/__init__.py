@@ -4,12 +4,16 @@ analysis of traffic flows* (2000), simulated exactly in C.
 Every model runs in the C library (libjamscope); this package hands its
 configurations and diagrams to numpy, its exact velocities as Fractions,
 and writes the command line's files (PNG diagrams, figures, GIFs) through
-the same C code::
+the same C code (the tests run this example):
 
-    import jamscope
-    sim = jamscope.Sim(model="slow", init="0011011100010")
-    d = sim.diagram(steps=7)          # uint8 (8, 13), the paper's Fig. 1D-ex-fig
-    sim.summary()                     # {'transient': 4, 'period': 13, ...}
+>>> import jamscope
+>>> sim = jamscope.Sim(model="slow", init="0011011100010")
+>>> s = sim.summary()                 # the orbit from t = 0, exactly
+>>> s["transient"], s["period"], s["velocity"]
+(5, 13, Fraction(1, 1))
+>>> d = sim.diagram(steps=7)          # the paper's Fig. 1D-ex-fig (a)
+>>> d.shape, d.dtype.name, sim.t
+((8, 13), 'uint8', 7)
 
 Long calls release the GIL and stop on Ctrl-C (KeyboardInterrupt) within
 a twentieth of a second, leaving no partial file.  Bad input raises
@@ -77,45 +81,93 @@ def _init_text(init):
 class Sim(_jamscope.Sim):
     """One simulation of the paper's models, run in C.
 
-    Sim(model="slow", N=None, K=None, init=..., lattice="ring", window=None,
-        tracers=None, dual=False, start=0, rows="closed",
-        lane_change="left-first", horizon=None, tags=None, threads=1,
-        compete="occupied", alpha=None, beta=None)
+    Every keyword is the CLI's option of that name (``jamscope print
+    --help``); all are keyword-only.
 
-    The keywords are the CLI's options: ``model`` is "slow", "speedy" or
-    "road2d"; ``init`` any init spec ("0011011100010", "random:rho=0.3,seed=1",
-    "blocked:k=1" for the road, "sturmian:rho=0.4", ...), a pattern file
-    ("rle:glider.rle", Golly's RLE, or "@rows.txt", one 0/1 row a line: the
-    CLI's --init, read by the same C code), or an array of 0s and 1s, shape
-    (N,) or (K, N) for the road; ``N`` the sites
-    (from a literal when not given); ``K`` the road's rows.  ``lattice="line"``
-    with ``window=(a, b)`` simulates sites a..b of the unbounded line exactly,
-    for ``horizon`` steps (default 1000).  ``tracers`` are passive tracers
-    such as ``["forward@5", "backward"]`` (their positions are in observe());
-    ``tags=(a, b)`` follows two particles of the line.  ``start`` begins a
-    ring at that step, computed at once.  ``threads=2`` steps rings of 2^20
-    sites and more on two threads.  The road's readings: ``rows`` "closed"
-    (the paper's), "walls" or "periodic"; ``compete`` "occupied" (the
-    paper's (x, y-2) test) or "moving" (see jamscope print --help).
-    ``lattice="open"`` with ``alpha`` and ``beta`` (both in (0, 1]) is the
-    open road of N sites, as the CLI's --lattice open: a car enters empty
-    site 0 with probability alpha, the first car leaves past the end with
-    probability beta, the slow model or nasch inside (``seed`` draws the
-    entries and exits); observe() then has the next step's ``entered``,
-    ``left`` and ``middle`` (cars crossing the middle bond).  With
-    ``model="road2d"`` every row is fed and drained so (the paper's rule
-    at the ends, see the README), ``alpha`` and ``beta`` one rate for all
-    rows or a sequence of K, one a row.
+    Parameters
+    ----------
+    model : str, default "slow"
+        "slow" (rule 184), "speedy", "road2d" (the multi-row road of section
+        5) or "nasch" (Nagel-Schreckenberg, the random model).
+    N : int, optional
+        The sites; taken from a literal ``init`` when not given.
+    K : int, optional
+        The road's rows (``model="road2d"``); taken from a literal.
+    init : str or array-like
+        The initial configuration: any init spec ("0011011100010",
+        "random:rho=0.3,seed=1", "random:m=M,seed=S", "jam:m=M",
+        "sturmian:rho=0.4", "blocked:k=1" for the road, ...), a pattern file
+        ("rle:glider.rle", Golly's RLE; "@rows.txt", one 0/1 row a line, read
+        by the CLI's own C code), or an array of 0s and 1s (bool or integers)
+        of shape (N,), or (K, N) for the road.
+    lattice : str, default "ring"
+        "ring" (periodic), "line" (the unbounded line, computed exactly in
+        ``window``) or "open" (a road fed at site 0 and drained past N - 1).
+    window : (int, int), optional
+        The line's shown sites a..b (``lattice="line"``, required there).
+    tracers : list of str, optional
+        Passive tracers, e.g. ``["forward@5", "backward"]``; observe() has
+        their positions.
+    dual : bool, default False
+        Run the dual map T*Y = (T Y*)*.
+    start : int, default 0
+        Begin a ring at this step, computed at once.
+    rows : str, default "closed"
+        The road beyond rows 0..K-1: "closed" (the paper's), "walls" or
+        "periodic".
+    lane_change : str, default "left-first"
+        The road's rule: "left-first", "right-first" or "none".
+    horizon : int, optional
+        The line's steps (default 1000).
+    tags : (int, int), optional
+        Two particles of the line followed (slow model).
+    threads : int, default 1
+        2 (or 0) steps rings of 2^20 sites and more on two threads.
+    vmax : int, optional
+        nasch: the speed limit V (default 5).
+    p : float, optional
+        nasch: the braking probability (default 0.25); road2d: braking (0:
+        none).
+    p0 : float, optional
+        nasch: a standing car brakes with p0 (slow-to-start; default: p).
+    seed : int, optional
+        The dynamics' seed (default 1): nasch's braking, road2d's with p, the
+        open road's entries and exits.
+    init_speed : str, optional
+        nasch: "0" (cars standing, the default) or "max" (min(V, gap)).
+    compete : str, default "occupied"
+        The road's (x, y-2) test: "occupied" (the paper's) or "moving".
+    alpha, beta : float or sequence of floats, optional
+        The open road's entry and exit probabilities, in (0, 1] (required
+        there): a car enters empty site 0 with probability alpha, the first
+        car leaves past the end with probability beta.  road2d: one rate for
+        every row or a sequence of K, one a row.
+    zones : list of (int, int, int or None, float or None), optional
+        The open road's bottlenecks (first, last, vmax, p), the CLI's --zone.
+    ramps : list of (int, float), optional
+        The open road's on-ramps (site, rate), the CLI's --ramp.
 
     Attributes: t (the step), N, K, m, model, lattice, window and horizon
-    (the line's), and state (the configuration as a uint8 array, a copy).
+    (the line's), state (the configuration as a uint8 array, a copy),
+    speeds (nasch's), random (nasch's parameters, or None).  On the open
+    road observe() also has the next step's ``entered``, ``left`` and
+    ``middle`` (cars crossing the middle bond).
     """
 
-    def __init__(self, *args, **kwargs):
-        init = kwargs.get("init")
+    def __init__(self, *, model="slow", N=None, K=None, init=None, lattice="ring",
+                 window=None, tracers=None, dual=False, start=0, rows="closed",
+                 lane_change="left-first", horizon=None, tags=None, threads=1, vmax=None,
+                 p=None, p0=None, seed=None, init_speed=None, compete="occupied", alpha=None,
+                 beta=None, zones=None, ramps=None):
         if init is not None and not isinstance(init, str):
-            kwargs["init"] = _init_text(init)
-        super().__init__(*args, **kwargs)
+            init = _init_text(init)
+        given = dict(model=model, N=N, K=K, init=init, lattice=lattice, window=window,
+                     tracers=tracers, dual=dual, start=start, rows=rows,
+                     lane_change=lane_change, horizon=horizon, tags=tags, threads=threads,
+                     vmax=vmax, p=p, p0=p0, seed=seed, init_speed=init_speed,
+                     compete=compete, alpha=alpha, beta=beta, zones=zones, ramps=ramps)
+        # None is "not given", as the C type reads a missing keyword.
+        super().__init__(**{k: v for k, v in given.items() if v is not None})
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
