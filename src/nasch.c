@@ -538,6 +538,35 @@ const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t)
     return s->movers;
 }
 
+enum jam_status jam_nasch_set_speeds(jam_nasch *s, const uint8_t *speed)
+{
+    /* Checked whole before anything changes. */
+    if (s->cars) {
+        for (size_t i = 0; i < s->m; i++)
+            if (speed[s->pos[i]] > s->params.vmax)
+                return JAM_ERANGE;
+        for (size_t i = 0; i < s->m; i++)
+            s->v[i] = speed[s->pos[i]];
+    } else {
+        /* V = 1: a car's speed is whether it moved, the words' `moved`. */
+        const uint64_t *w = jam_ring_words(s->cur);
+        for (size_t i = 0; i < s->cur->words; i++)
+            for (uint64_t bits = w[i]; bits; bits &= bits - 1)
+                if (speed[64 * i + (size_t)__builtin_ctzll(bits)] > 1)
+                    return JAM_ERANGE;
+        for (size_t i = 0; i < s->cur->words; i++) {
+            uint64_t moved = 0;
+            for (uint64_t bits = w[i]; bits; bits &= bits - 1) {
+                unsigned j = (unsigned)__builtin_ctzll(bits);
+                moved |= (uint64_t)(speed[64 * i + j] > 0) << j;
+            }
+            s->moved[i] = moved;
+        }
+    }
+    s->peeked = false;
+    return JAM_OK;
+}
+
 void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count)
 {
     peek(s, t);

@@ -291,6 +291,17 @@ enum jam_status jam_sim_speeds(jam_sim *sim, uint8_t *speed)
     return sim->lattice->speeds(sim, speed);
 }
 
+enum jam_status jam_sim_set_speeds(jam_sim *sim, const uint8_t *speed)
+{
+    if (!sim->random || !sim->lattice->set_speeds)
+        return JAM_EINVAL;
+    for (size_t x = 0; x < sim->n; x++)
+        if (speed[x] && !jam_sim_site(sim, x, 0))
+            return JAM_EINVAL;
+    sim->jumps_known = false;
+    return sim->lattice->set_speeds(sim, speed);
+}
+
 int jam_sim_site(const jam_sim *sim, size_t x, size_t y)
 {
     if (x >= sim->n || y >= sim->k)

@@ -36,8 +36,10 @@ struct sim_lattice {
     enum jam_status (*next_moves)(jam_sim *sim, uint64_t *moves);
     enum jam_status (*frame)(jam_sim *sim, unsigned flags, struct jam_frame *frame);
     enum jam_status (*summary)(jam_sim *sim, uint64_t limit, struct jam_sim_summary *out);
-    /* The random model's speeds of the shown sites (NULL: no speeds). */
+    /* The random model's speeds of the shown sites (NULL: no speeds), and
+     * setting them (NULL: not settable; speeds at empty sites are 0). */
     enum jam_status (*speeds)(jam_sim *sim, uint8_t *speed);
+    enum jam_status (*set_speeds)(jam_sim *sim, const uint8_t *speed);
     /* A tracer's jump this step and where it is shown (1D lattices). */
     enum jam_status (*tracer_jump)(jam_sim *sim, const struct jam_tracer *tr, int64_t *jump,
                                    int64_t *shown);

@@ -527,6 +527,28 @@ static enum jam_status open_speeds(jam_sim *sim, uint8_t *speed)
     return JAM_OK;
 }
 
+static enum jam_status open_set_speeds(jam_sim *sim, const uint8_t *speed)
+{
+    struct open_own *o = own(sim);
+    if (o->words)
+        list_cars(o);
+    /* V = 1: a car's speed is whether it moved (the words' `moved`). */
+    const unsigned top = o->words ? 1 : o->vmax;
+    for (size_t i = 0; i < o->m; i++)
+        if (speed[o->pos[i]] > top)
+            return JAM_ERANGE;
+    if (o->words)
+        memset(o->moved, 0, jam_ring_word_count(o->view) * sizeof *o->moved);
+    for (size_t i = 0; i < o->m; i++) {
+        if (o->words)
+            o->moved[o->pos[i] / 64] |= (uint64_t)(speed[o->pos[i]] > 0) << (o->pos[i] % 64);
+        else
+            o->v[i] = speed[o->pos[i]];
+    }
+    o->peeked = false;
+    return JAM_OK;
+}
+
 static enum jam_status open_step(jam_sim *sim)
 {
     struct open_own *o = own(sim);
@@ -595,7 +617,8 @@ const struct sim_lattice jam_sim_open_lattice = {
     .open = open_open, .close = open_close, .step = open_step, .ring = open_ring,
     .site = jam_sim_site_1d, .particles = open_particles, .moving = open_moving,
     .observe = open_observe, .next_moves = open_next_moves, .frame = jam_sim_frame_1d,
-    .speeds = open_speeds, .moves = open_moves, .marks = open_marks, .flow = open_flow,
+    .speeds = open_speeds, .set_speeds = open_set_speeds, .moves = open_moves,
+    .marks = open_marks, .flow = open_flow,
 };
 
 bool jam_open_predicted_current(const struct jam_nasch_params *model, double alpha, double beta,

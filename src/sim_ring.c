@@ -101,6 +101,11 @@ static enum jam_status ring_speeds(jam_sim *sim, uint8_t *speed)
     return JAM_OK;
 }
 
+static enum jam_status ring_set_speeds(jam_sim *sim, const uint8_t *speed)
+{
+    return jam_nasch_set_speeds(sim->nasch, speed);
+}
+
 static const uint64_t *ring_moving(jam_sim *sim)
 {
     if (sim->nasch)
@@ -293,7 +298,8 @@ const struct sim_lattice jam_sim_ring_lattice = {
     .open = ring_open, .close = ring_close, .step = ring_step, .ring = ring_ring,
     .site = jam_sim_site_1d, .particles = jam_sim_particles_1d, .moving = ring_moving,
     .observe = ring_observe, .next_moves = ring_next_moves, .frame = jam_sim_frame_1d,
-    .summary = ring_summary, .speeds = ring_speeds, .tracer_jump = ring_tracer_jump,
+    .summary = ring_summary, .speeds = ring_speeds, .set_speeds = ring_set_speeds,
+    .tracer_jump = ring_tracer_jump,
     .moves = ring_moves, .tracer_exact = ring_tracer_exact, .advance = ring_advance,
     .set_threads = ring_set_threads,
     .splits = ring_splits, .jump_to = ring_jump_to,

@@ -776,6 +776,10 @@ const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t);
 void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count);
 /* Each site's car's speed now (L bytes; 0 where there is no car). */
 void jam_nasch_speeds(jam_nasch *s, uint8_t *speed);
+/* Each car's speed from speed[site] (N bytes, read at the cars' sites),
+ * 0..V (V = 1: 0 or 1, whether it moved); JAM_ERANGE, nothing changed,
+ * for one above. */
+enum jam_status jam_nasch_set_speeds(jam_nasch *s, const uint8_t *speed);
 
 /* ---- time averages ---------------------------------------------------- */
 
@@ -1075,6 +1079,11 @@ const jam_road *jam_sim_road(const jam_sim *sim);
  * JAM_EINVAL for the deterministic models). */
 const struct jam_nasch_params *jam_sim_nasch(const jam_sim *sim);
 enum jam_status jam_sim_speeds(jam_sim *sim, uint8_t *speed);
+/* The random model on a ring or an open road: each car's speed from
+ * speed[x] (N bytes; a speed at an empty site must be 0), 0..V; the run
+ * goes on from these speeds.  JAM_EINVAL elsewhere or for a speed at an
+ * empty site, JAM_ERANGE for one above V; nothing changes then. */
+enum jam_status jam_sim_set_speeds(jam_sim *sim, const uint8_t *speed);
 /* The last step's, frame's or observation's failure: the config field it
  * concerns ("tracers", "model", "horizon") and why, in one line. */
 const struct jam_sim_error *jam_sim_error(const jam_sim *sim);

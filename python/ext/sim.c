@@ -706,6 +706,34 @@ static PyObject *get_speeds(SimObject *self, void *closure)
     return a;
 }
 
+/* _set_speeds(speeds): N speeds, uint8 (checked by the caller's wrapper
+ * for shape and range; the library checks the cars). */
+static PyObject *sim_set_speeds(SimObject *self, PyObject *arg)
+{
+    PyArrayObject *a = (PyArrayObject *)PyArray_FROMANY(arg, NPY_UINT8, 1, 1,
+                                                        NPY_ARRAY_C_CONTIGUOUS |
+                                                            NPY_ARRAY_ALIGNED);
+    if (!a)
+        return NULL;
+    if (!ready(self)) {
+        Py_DECREF(a);
+        return NULL;
+    }
+    enum jam_status st = JAM_EINVAL;
+    if ((size_t)PyArray_DIM(a, 0) == jam_sim_sites(self->sim))
+        st = jam_sim_set_speeds(self->sim, PyArray_DATA(a));
+    ext_sim_unclaim(self);
+    Py_DECREF(a);
+    if (st == JAM_ERANGE)
+        return PyErr_Format(PyExc_ValueError, "init_speed: a speed above vmax (V = 1: 0 or 1, "
+                            "whether the car moved)");
+    if (st != JAM_OK)
+        return PyErr_Format(PyExc_ValueError, "init_speed: one speed a site (%zu of them), 0 "
+                            "where there is no car, for model='nasch' on a ring or an open "
+                            "road", jam_sim_sites(self->sim));
+    Py_RETURN_NONE;
+}
+
 static PyObject *params_dict(SimObject *self)
 {
     const struct jam_nasch_params *np = jam_sim_nasch(self->sim);
@@ -832,6 +860,8 @@ static PyMethodDef methods[] = {
     { "_save_diagram", (PyCFunction)(void (*)(void))ext_sim_save_diagram,
       METH_VARARGS | METH_KEYWORDS,
       "_save_diagram(fd, steps, format, ...): the C half of jamscope.Sim.save_diagram." },
+    { "_set_speeds", (PyCFunction)sim_set_speeds, METH_O,
+      "_set_speeds(speeds): the C half of Sim(init_speed=array)." },
     { "_animate", (PyCFunction)(void (*)(void))ext_sim_animate, METH_VARARGS | METH_KEYWORDS,
       "_animate(fd, steps, ...): the C half of jamscope.Sim.animate." },
     { NULL, NULL, 0, NULL },

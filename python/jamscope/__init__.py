@@ -78,6 +78,28 @@ def _init_text(init):
     return "/".join((row + ord("0")).tobytes().decode() for row in rows)
 
 
+def _speed_array(speeds, state):
+    """init_speed as N speeds: a number for every car, or an array-like of
+    shape (N,) of integers (0 where there is no car)."""
+    if isinstance(speeds, (bool, _np.bool_)):
+        raise ValueError("init_speed: '0', 'max', a speed or an array of speeds, not a bool")
+    a = _np.asarray(speeds)
+    if a.ndim == 0:
+        if not (_np.issubdtype(a.dtype, _np.integer) and a >= 0):
+            raise ValueError(f"init_speed: a non-negative integer speed, not {speeds!r}")
+        if a > 255:
+            raise ValueError("init_speed: a speed above vmax")
+        return _np.where(state.ravel() > 0, a, 0).astype(_np.uint8)
+    if a.shape != (state.size,) or not _np.issubdtype(a.dtype, _np.integer):
+        raise ValueError(f"init_speed: an integer array of shape ({state.size},), one speed "
+                         f"a site, not {a.dtype} {a.shape}")
+    if (a < 0).any() or (a > 255).any():
+        raise ValueError("init_speed: speeds from 0 to vmax")
+    if (a[state.ravel() == 0] != 0).any():
+        raise ValueError("init_speed: a speed where there is no car")
+    return a.astype(_np.uint8)
+
+
 class Sim(_jamscope.Sim):
     """One simulation of the paper's models, run in C.
 
@@ -133,8 +155,10 @@ class Sim(_jamscope.Sim):
     seed : int, optional
         The dynamics' seed (default 1): nasch's braking, road2d's with p, the
         open road's entries and exits.
-    init_speed : str, optional
-        nasch: "0" (cars standing, the default) or "max" (min(V, gap)).
+    init_speed : str, int or array-like, optional
+        nasch: "0" (cars standing, the default), "max" (min(V, gap)), a
+        speed for every car (0..V), or an integer array of shape (N,), each
+        site's car's speed (0 where there is none), as ``speeds`` reads them.
     compete : str, default "occupied"
         The road's (x, y-2) test: "occupied" (the paper's) or "moving".
     alpha, beta : float or sequence of floats, optional
@@ -161,6 +185,11 @@ class Sim(_jamscope.Sim):
                  beta=None, zones=None, ramps=None):
         if init is not None and not isinstance(init, str):
             init = _init_text(init)
+        speeds = None
+        if init_speed is not None and not isinstance(init_speed, str):
+            # A number (every car's) or an array (each site's car's): set
+            # once the cars are placed.
+            speeds, init_speed = init_speed, None
         given = dict(model=model, N=N, K=K, init=init, lattice=lattice, window=window,
                      tracers=tracers, dual=dual, start=start, rows=rows,
                      lane_change=lane_change, horizon=horizon, tags=tags, threads=threads,
@@ -168,6 +197,8 @@ class Sim(_jamscope.Sim):
                      compete=compete, alpha=alpha, beta=beta, zones=zones, ramps=ramps)
         # None is "not given", as the C type reads a missing keyword.
         super().__init__(**{k: v for k, v in given.items() if v is not None})
+        if speeds is not None:
+            self._set_speeds(_speed_array(speeds, self.state))
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
