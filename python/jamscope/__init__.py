@@ -100,6 +100,14 @@ def _speed_array(speeds, state):
     return a.astype(_np.uint8)
 
 
+def _restore(made, speeds, steps):
+    """A Sim from its keywords, its init speeds and the steps it took."""
+    sim = Sim(**made) if speeds is None else Sim(init_speed=speeds, **made)
+    if steps:
+        sim.step(steps)
+    return sim
+
+
 class Sim(_jamscope.Sim):
     """One simulation of the paper's models, run in C.
 
@@ -196,9 +204,36 @@ class Sim(_jamscope.Sim):
                      vmax=vmax, p=p, p0=p0, seed=seed, init_speed=init_speed,
                      compete=compete, alpha=alpha, beta=beta, zones=zones, ramps=ramps)
         # None is "not given", as the C type reads a missing keyword.
-        super().__init__(**{k: v for k, v in given.items() if v is not None})
+        made = {k: v for k, v in given.items() if v is not None}
+        super().__init__(**made)
         if speeds is not None:
-            self._set_speeds(_speed_array(speeds, self.state))
+            speeds = _speed_array(speeds, self.state)
+            self._set_speeds(speeds)
+        # What made it, for copies and pickles.
+        self._made = (made, speeds, self.t)
+
+    def __reduce__(self):
+        """A copy or a pickle is the Sim made again from its keywords and
+        stepped to the same t (the generator is keyed by the step, so the
+        random models are the same run): exact, and as fast as stepping
+        (a ring without tracers jumps there)."""
+        made, speeds, t0 = self._made
+        return (_restore, (made, speeds, self.t - t0))
+
+    def _repr_png_(self):
+        """Jupyter's picture of a Sim: the space-time diagram of its next
+        steps (at most 400; a wide ring area-averaged to 800 pixels), drawn
+        from a copy, so showing a Sim does not move it."""
+        import copy
+        import tempfile
+        twin = copy.copy(self)
+        steps = max(16, min(400, self.N))
+        size = {} if self.N * self.K <= 800 else dict(width=800)
+        with tempfile.TemporaryDirectory() as d:
+            path = _os.path.join(d, "sim.png")
+            twin.save_diagram(path, steps, **size)
+            with open(path, "rb") as f:
+                return f.read()
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
