@@ -19,7 +19,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
@@ -256,8 +255,7 @@ static bool layout_for(const struct jam_diagram_options *o, size_t sites, size_t
                     out->width * (1 + (tracers ? 1 : 0)) +
                     (out->scale ? (uint64_t)sites * out->panels * (o->style == JAM_STYLE_DENSITY ? 2 : 1)
                                : out->width * (sizeof(struct column) + 4 * sizeof(uint64_t)));
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    uint64_t half = pages > 0 && page > 0 ? (uint64_t)pages * (uint64_t)page / 2 : UINT64_MAX;
+    uint64_t have = jam_physical_memory(), half = have ? have / 2 : UINT64_MAX;
     if (need > half) {
         *status = JAM_ENOMEM;
         snprintf(why, why_len, "a %llu x %llu-pixel image needs %llu MiB for its rows, more "

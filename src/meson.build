@@ -7,6 +7,7 @@ core_sources = files(
   'init_spec.c',
   'isa.c',
   'jump.c',
+  'memory.c',
   'parse.c',
   'pattern_text.c',
   'line.c',

@@ -170,6 +170,16 @@ enum jam_status jam_sim_create_why(const struct jam_sim_config *cfg, jam_sim **o
                             "bottlenecks and on-ramps are the open road's");
     if (!road && cfg->k > 1)
         return jam_sim_fail(err, "k", JAM_EINVAL, "rows need the road2d model");
+    /* The least a lattice of this size holds (its bits, their next step
+     * and the moving mask), against the machine, before any of it is
+     * allocated: an overcommitted allocation fails only when touched. */
+    double least = (double)cfg->n * (double)(road && cfg->k ? cfg->k : 1) / 8 * 3;
+    uint64_t have = jam_physical_memory();
+    if (have && least > (double)have)
+        return jam_sim_fail(err, cfg->k > 1 ? "k" : "n", JAM_ENOMEM, "%zu x %llu sites need "
+                            "%.0f MiB at least, more than this machine's %llu MiB", cfg->n,
+                            (unsigned long long)(road && cfg->k ? cfg->k : 1), least / 1048576,
+                            (unsigned long long)(have >> 20));
     if (cfg->road_p != 0 && (!road || cfg->dual || !(cfg->road_p > 0 && cfg->road_p <= 1)))
         return jam_sim_fail(err, "road_p", JAM_EINVAL, "braking on the road: road2d, not dual, "
                             "p in [0, 1]");

@@ -1015,6 +1015,10 @@ struct jam_sim_config {
     size_t ramp_count;
 };
 
+/* This machine's physical memory in bytes (0 if the system does not say):
+ * what a simulation or an array may take, checked before allocating. */
+uint64_t jam_physical_memory(void);
+
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
  * nasch's jam_nasch_params_defaults. */
 void jam_sim_config_defaults(struct jam_sim_config *cfg);

@@ -128,10 +128,18 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
     if (!height)
         height = steps + 1;
     uint64_t nrows = exact ? steps + 1 : height, ncols = exact ? n : width;
-    if ((double)nrows * (double)k * (double)ncols > 1e15) {
+    /* At most half the machine: numpy's allocation is overcommitted, and
+     * filling it past the memory would end in the OOM killer. */
+    double bytes = (double)nrows * (double)k * (double)ncols * (exact ? 1 : 8);
+    uint64_t have = jam_physical_memory();
+    if (bytes > (have ? (double)have / 2 : 1e15)) {
         ext_sim_unclaim(self);
-        return ext_fail(JAM_ERANGE, "the array would be too large; give a smaller width "
-                        "and height");
+        char why[200];
+        snprintf(why, sizeof why, "steps, width, height: the array would take %.0f MiB, more "
+                 "than half this machine's %llu MiB; give a smaller width and height (or "
+                 "fewer steps)", bytes / 1048576, (unsigned long long)(have >> 20));
+        PyErr_SetString(PyExc_ValueError, why);
+        return NULL;
     }
     npy_intp dims[3] = { (npy_intp)nrows, (npy_intp)(road ? k : ncols), (npy_intp)ncols };
     PyObject *a = PyArray_SimpleNew(road ? 3 : 2, dims, exact ? NPY_UINT8 : NPY_FLOAT64);

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import jamscope
+from reference import nasch_step
 
 
 def speed_row(state, speeds):
@@ -121,41 +122,6 @@ def test_init_speed(cli):
         jamscope.Sim(model="nasch", init_speed="fast", **kw)
 
 
-M64 = (1 << 64) - 1
-
-
-def _mix(seed, k):
-    z = (seed + k * 0x9E3779B97F4A7C15) & M64
-    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M64
-    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M64
-    return z ^ (z >> 31)
-
-
-def _u16(seed, t, x):
-    """The documented generator: SplitMix64 keyed by seed and step, four
-    sites to a draw."""
-    return (_mix(_mix(seed, t + 1), (x >> 2) + 1) >> (16 * (x & 3))) & 0xFFFF
-
-
-def _nasch_step(state, speeds, t, vmax, p, seed, p0=None):
-    """NaSch's four rules on a ring, all at once, written here (p0: a
-    standing car's braking, slow-to-start)."""
-    n = len(state)
-    cars = [x for x in range(n) if state[x]]
-    q = int(p * 65536 + 0.5)
-    q0 = q if p0 is None else int(p0 * 65536 + 0.5)
-    new_state, new_speeds = np.zeros(n, np.uint8), np.zeros(n, np.uint8)
-    for i, x in enumerate(cars):
-        ahead = cars[(i + 1) % len(cars)]
-        gap = (ahead - x - 1) % n if len(cars) > 1 else n - 1
-        v = min(int(speeds[x]) + 1, vmax, gap)
-        if v > 0 and _u16(seed, t, x) < (q if speeds[x] else q0):
-            v -= 1
-        new_state[(x + v) % n] = 1
-        new_speeds[(x + v) % n] = v
-    return new_state, new_speeds
-
-
 def test_init_speed_array_and_number():
     """init_speed as each site's car's speed (or one for all): the run goes
     on from those speeds, step for step NaSch's rules written here."""
@@ -169,7 +135,7 @@ def test_init_speed_array_and_number():
         assert (sim.speeds == want_v).all()
         s, v = state.copy(), want_v.astype(np.uint8)
         for t in range(30):
-            s, v = _nasch_step(s, v, t, 4, 0.3, 9)
+            s, v = nasch_step(s, v, t, 4, 0.3, 9)
             sim.step()
             assert (sim.state == s).all() and (sim.speeds == v).all(), f"t={t + 1}"
     for bad, match in ((5, "above vmax"), (-1, "non-negative"), (speeds[:-1], "shape"),
@@ -187,6 +153,6 @@ def test_init_speed_array_and_number():
     sim = jamscope.Sim(init_speed=moved, **kw1)
     s, v = state.copy(), moved.astype(np.uint8)
     for t in range(30):
-        s, v = _nasch_step(s, v, t, 1, 0.1, 3, p0=0.9)
+        s, v = nasch_step(s, v, t, 1, 0.1, 3, p0=0.9)
         sim.step()
         assert (sim.state == s).all() and (sim.speeds == v).all(), f"V = 1, t={t + 1}"

@@ -4,7 +4,6 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cli.h"
 
@@ -384,15 +383,8 @@ int cli_parse_range(const char *what, const char *text, int64_t *a, int64_t *b)
 
 static uint64_t physical_memory(void)
 {
-    long pages = sysconf(_SC_PHYS_PAGES);
-    long page = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || page <= 0)
-        return 0;
-    return (uint64_t)pages * (uint64_t)page;
+    return jam_physical_memory();
 }
-
-/* Physical memory in bytes, or 0 if the system does not say. */
-static uint64_t physical_memory(void);
 
 /* The road: sizes from the spec (or -N, -K), checked against memory; the
  * road itself is built from the spec by jam_sim. */
