@@ -317,7 +317,8 @@ class Sim(_jamscope.Sim):
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
           dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None, p=None,
-          p0=None, warmup=None, compete="occupied", lattice="ring", alpha=None, beta=None):
+          p0=None, warmup=None, compete="occupied", lattice="ring", alpha=None, beta=None,
+          executor=None):
     """The fundamental diagram's sweep, as `jamscope sweep`: for every
     density and seed 1..seeds, a ring of N sites with round(rho N)
     particles (random:m=M,seed=S) run to its periodic regime (or `steps`
@@ -347,7 +348,19 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     then beta, then seed) of alpha, beta, seed, current (cars a step
     through the middle bond), bulk_density (sites N/4 .. 3N/4 - 1) and
     their batch-means errors current_se and bulk_density_se.
+
+    ``executor`` (any object with ``submit(fn, *args)`` returning a future:
+    a ``concurrent.futures`` executor, a ``dask.distributed.Client``) runs
+    the grid in parts there, the densities (or the alphas) split among its
+    tasks, each part a sweep of its own: the same arrays, point for point
+    and bit for bit, as the sweep in this process.
     """
+    if executor is not None:
+        kw = dict(model=model, N=N, densities=densities, seeds=seeds, steps=steps,
+                  tracers=tracers, dual=dual, K=K, lane_change=lane_change, rows=rows,
+                  threads=threads, vmax=vmax, p=p, p0=p0, warmup=warmup, compete=compete,
+                  lattice=lattice, alpha=alpha, beta=beta)
+        return _sweep_on(executor, kw)
     if lattice == "open":
         if densities is not None or tracers or dual or K is not None:
             raise ValueError("lattice: the open road's sweep takes alpha and beta, not "
@@ -373,6 +386,38 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
                            steps=steps, tracers=bool(tracers), dual=bool(dual), K=K,
                            lane_change=lane_change, rows=rows, threads=threads, vmax=vmax,
                            p=p, p0=p0, warmup=warmup, compete=compete)
+
+
+def _sweep_part(kw):
+    """One part of a sweep on an executor's worker."""
+    return sweep(**kw)
+
+
+def _sweep_on(executor, kw):
+    """The sweep in parts on `executor`: its outer axis (the densities, or
+    the open road's alphas) in chunks, each chunk a sweep, joined in the
+    grid's order: variants, then the outer axis, then the inner points
+    (the seeds; the open road's betas and seeds)."""
+    opened = kw["lattice"] == "open"
+    outer = "alpha" if opened else "densities"
+    if kw[outer] is None or kw.get("seeds") is None:
+        return sweep(**kw)  # the sweep's own error names what is missing
+    values = _np.asarray(kw[outer]).ravel()
+    if values.size == 0:
+        return sweep(**kw)
+    inner = int(kw["seeds"]) * (_np.asarray(kw["beta"]).size if opened else 1)
+    chunks = [c for c in _np.array_split(values, min(values.size, 32)) if c.size]
+    futures = [executor.submit(_sweep_part, {**kw, outer: c.tolist()}) for c in chunks]
+    results = [f.result() for f in futures]
+    joined = {}
+    for key, first in results[0].items():
+        parts = []
+        for c, r in zip(chunks, results):
+            a = _np.asarray(r[key], dtype=object) if isinstance(r[key], list) else r[key]
+            parts.append(a.reshape(-1, c.size, inner))  # variants x chunk x inner
+        whole = _np.concatenate(parts, axis=1).reshape(-1)
+        joined[key] = whole.tolist() if isinstance(first, list) else whole
+    return joined
 
 
 def check(*, max_n=16, seed=1, random=True):

@@ -1,0 +1,57 @@
+"""jamscope.sweep(executor=...): the grid in parts on an executor's
+workers gives the in-process sweep's arrays, bit for bit: on a pool of two
+worker processes (concurrent.futures), and on a local Dask cluster of two
+worker processes (Debian's python3-distributed; skipped without it), for
+the exact ring, the road's variants, the random model with tracers and
+the open road's (alpha, beta) grid."""
+
+import concurrent.futures as cf
+
+import numpy as np
+import pytest
+
+import jamscope
+
+SWEEPS = [
+    dict(N=60, densities=np.linspace(0.05, 0.95, 19), seeds=3, tracers=True),
+    dict(model="road2d", N=24, densities=np.linspace(0.1, 0.9, 9), seeds=2, K=[1, 2],
+         lane_change=["left-first", "none"]),
+    dict(model="nasch", N=200, densities=np.linspace(0.05, 0.6, 12), seeds=3, steps=300,
+         vmax=4, p=0.2, tracers=True),
+    dict(model="nasch", lattice="open", N=80, alpha=np.linspace(0.1, 1, 7),
+         beta=[0.2, 0.5, 0.9], seeds=2, steps=800, vmax=1, p=0.25),
+]
+
+
+def same(a, b):
+    assert a.keys() == b.keys()
+    for k in a:
+        x, y = a[k], b[k]
+        assert type(x) is type(y), k
+        if isinstance(x, np.ndarray) and x.dtype != object:
+            assert x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes(), k
+        else:
+            assert list(x) == list(y), k
+
+
+@pytest.mark.parametrize("kw", SWEEPS, ids=["ring", "road", "nasch", "open"])
+def test_process_pool(kw):
+    with cf.ProcessPoolExecutor(2) as ex:
+        same(jamscope.sweep(**kw), jamscope.sweep(executor=ex, **kw))
+
+
+def test_dask_cluster():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        for kw in SWEEPS:
+            same(jamscope.sweep(**kw), jamscope.sweep(executor=client, **kw))
+
+
+def test_errors_are_the_sweeps():
+    with cf.ThreadPoolExecutor(2) as ex:
+        with pytest.raises(ValueError, match="densities"):
+            jamscope.sweep(N=10, executor=ex)
+        with pytest.raises(ValueError, match="densities"):
+            jamscope.sweep(N=10, densities=[0.5, 2], executor=ex)
