@@ -115,7 +115,8 @@ enum jam_status jam_sweep_create(const struct jam_sweep_config *cfg, jam_sweep *
     size_t variants = cfg->kind == JAM_SWEEP_ROAD ? cfg->k_count * cfg->lane_count
                       : cfg->kind == JAM_SWEEP_OPEN ? cfg->alpha_count : 1;
     size_t across = cfg->kind == JAM_SWEEP_OPEN ? cfg->beta_count : cfg->rho_count;
-    if (cfg->seeds > SIZE_MAX / across / variants)
+    if (cfg->seeds > SIZE_MAX / across / variants ||
+        (cfg->seed_first && cfg->seeds - 1 > UINT64_MAX - cfg->seed_first))
         return JAM_ERANGE;
     size_t total = jam_sweep_config_points(cfg);
     jam_sweep *sw = calloc(1, sizeof *sw);
@@ -187,6 +188,11 @@ size_t jam_sweep_config_points(const struct jam_sweep_config *cfg)
     return variants * cfg->rho_count * (size_t)cfg->seeds;
 }
 
+static uint64_t first_seed(const struct jam_sweep_config *cfg)
+{
+    return cfg->seed_first ? cfg->seed_first : 1;
+}
+
 void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
                             struct jam_sweep_index *out)
 {
@@ -194,7 +200,8 @@ void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
         size_t cell = i / cfg->seeds;
         *out = (struct jam_sweep_index){ .alpha = cfg->alphas[cell / cfg->beta_count],
                                          .beta = cfg->betas[cell % cfg->beta_count],
-                                         .seed = 1 + i % cfg->seeds, .k = 1,
+                                         .seed = first_seed(cfg) + i % cfg->seeds,
+                                         .k = 1,
                                          .lanes = JAM_LANE_LEFT_FIRST };
         return;
     }
@@ -202,7 +209,7 @@ void jam_sweep_config_point(const struct jam_sweep_config *cfg, size_t i,
     const bool road = cfg->kind == JAM_SWEEP_ROAD;
     out->alpha = out->beta = 0;
     out->rho = cfg->rhos[(i / cfg->seeds) % cfg->rho_count];
-    out->seed = 1 + i % cfg->seeds;
+    out->seed = first_seed(cfg) + i % cfg->seeds;
     out->k = road ? cfg->ks[i / per_variant / cfg->lane_count] : 1;
     out->lanes = road ? cfg->lanes[i / per_variant % cfg->lane_count] : JAM_LANE_LEFT_FIRST;
 }

@@ -882,7 +882,8 @@ struct jam_sweep_config {
     size_t n;                        /* sites a ring (a road's row) */
     const double *rhos;              /* the densities, copied by create */
     size_t rho_count;
-    uint64_t seeds;                  /* seeds 1..seeds */
+    uint64_t seeds;                  /* seeds 1..seeds (from seed_first on) */
+    uint64_t seed_first;             /* the first seed; 0: 1 */
     uint64_t steps;                  /* 0: to the periodic regime (not random) */
     bool tracers;
     /* JAM_SWEEP_OPEN: the (alpha, beta) grid, alpha-major, in place of the

@@ -81,17 +81,18 @@ PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw)
 {
     (void)mod;
     static char *kwlist[] = { "model", "N", "alpha", "beta", "seeds", "steps", "warmup",
-                              "threads", "vmax", "p", "p0", NULL };
+                              "threads", "vmax", "p", "p0", "seed_first", NULL };
     const char *model = jam_model_kind_name(JAM_MODEL_SLOW);
     struct ext_u64 n_arg = { "N", 2, JAM_RING_MAX_SITES, 0, false },
                    seeds_arg = { "seeds", 1, 1u << 20, 1, false },
                    steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
                    threads_arg = { "threads", 0, 1024, 0, false };
     PyObject *alpha = NULL, *beta = NULL, *warmup = NULL, *vmax = NULL, *p = NULL, *p0 = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sO&OOO&O&OO&OOO", kwlist, &model,
+    struct ext_u64 first_arg = { "seeds", 0, UINT64_MAX, 0, false };
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sO&OOO&O&OO&OOOO&", kwlist, &model,
                                      ext_to_u64, &n_arg, &alpha, &beta, ext_to_u64, &seeds_arg,
                                      ext_to_u64, &steps_arg, &warmup, ext_to_u64, &threads_arg,
-                                     &vmax, &p, &p0))
+                                     &vmax, &p, &p0, ext_to_u64, &first_arg))
         return NULL;
     if (!n_arg.given)
         return ext_fail(JAM_EINVAL, "N: give the open road's length");
@@ -110,6 +111,7 @@ PyObject *ext_open_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     spec.kind = JAM_SWEEP_OPEN;
     spec.n = (size_t)n_arg.v;
     spec.seeds = seeds_arg.v;
+    spec.seed_first = first_arg.v;
     spec.steps = steps_arg.v;
     spec.warmup = spec.steps / 2;
     if (warmup && warmup != Py_None) {

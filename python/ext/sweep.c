@@ -235,7 +235,7 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     (void)mod;
     static char *kwlist[] = { "model", "N", "densities", "seeds", "steps", "tracers", "dual",
                               "K", "lane_change", "rows", "threads", "vmax", "p", "p0",
-                              "warmup", "compete", NULL };
+                              "warmup", "compete", "seed_first", NULL };
     const char *model = jam_model_kind_name(JAM_MODEL_SLOW), *rows = "closed",
                *compete = "occupied";
     struct ext_u64 n_arg = { "N", 0, JAM_RING_MAX_SITES, 0, false },
@@ -245,11 +245,12 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     PyObject *densities = NULL, *k_obj = NULL, *lane_obj = NULL;
     int tracers = 0, dual = 0;
     PyObject *vmax = NULL, *p = NULL, *p0 = NULL, *warmup = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sO&OO&O&ppOOsO&OOOOs", kwlist, &model,
+    struct ext_u64 first_arg = { "seeds", 0, UINT64_MAX, 0, false };
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "|$sO&OO&O&ppOOsO&OOOOsO&", kwlist, &model,
                                      ext_to_u64, &n_arg, &densities, ext_to_u64, &seeds_arg,
                                      ext_to_u64, &steps_arg, &tracers, &dual, &k_obj, &lane_obj,
                                      &rows, ext_to_u64, &threads_arg, &vmax, &p, &p0, &warmup,
-                                     &compete))
+                                     &compete, ext_to_u64, &first_arg))
         return NULL;
     uint64_t n = n_arg.v, seeds = seeds_arg.v, steps = steps_arg.v;
     unsigned threads = (unsigned)threads_arg.v;
@@ -257,6 +258,7 @@ PyObject *ext_sweep(PyObject *mod, PyObject *args, PyObject *kw)
     jam_sweep_config_defaults(&spec);
     spec.n = (size_t)n;
     spec.seeds = seeds;
+    spec.seed_first = first_arg.v;
     spec.steps = steps;
     spec.tracers = tracers;
     const struct jam_model_entry *entry = ext_model_entry(model);

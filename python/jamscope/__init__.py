@@ -349,26 +349,65 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     through the middle bond), bulk_density (sites N/4 .. 3N/4 - 1) and
     their batch-means errors current_se and bulk_density_se.
 
+    ``seeds`` is a count S (the seeds 1..S, as the CLI's) or a sequence of
+    seeds (``range(100, 110)``, ``[3, 7, 11]``): each point once for each,
+    in the order given.
+
     ``executor`` (any object with ``submit(fn, *args)`` returning a future:
     a ``concurrent.futures`` executor, a ``dask.distributed.Client``) runs
     the grid in parts there, the densities (or the alphas) split among its
     tasks, each part a sweep of its own: the same arrays, point for point
     and bit for bit, as the sweep in this process.
     """
+    kw = dict(model=model, N=N, densities=densities, seeds=seeds, steps=steps,
+              tracers=tracers, dual=dual, K=K, lane_change=lane_change, rows=rows,
+              threads=threads, vmax=vmax, p=p, p0=p0, warmup=warmup, compete=compete,
+              lattice=lattice, alpha=alpha, beta=beta)
     if executor is not None:
-        kw = dict(model=model, N=N, densities=densities, seeds=seeds, steps=steps,
-                  tracers=tracers, dual=dual, K=K, lane_change=lane_change, rows=rows,
-                  threads=threads, vmax=vmax, p=p, p0=p0, warmup=warmup, compete=compete,
-                  lattice=lattice, alpha=alpha, beta=beta)
         return _sweep_on(executor, kw)
+    if not _is_count(seeds):
+        return _sweep_seeds(kw)
+    return _sweep_here(**kw)
+
+
+def _is_count(seeds):
+    return seeds is None or isinstance(seeds, (int, _np.integer)) or (
+        isinstance(seeds, (float, str)))
+
+
+def _sweep_seeds(kw):
+    """A sweep over a sequence of seeds: one sweep a seed (its first seed
+    that one), joined along the seeds, in the order given."""
+    try:
+        given = [int(s) for s in _np.asarray(kw["seeds"], dtype=object).ravel()]
+    except (TypeError, ValueError):
+        raise ValueError("seeds: a count, or a sequence of non-negative integer seeds") from None
+    # Below 2^63: the seed column is int64.
+    if not given or any(s < 0 or s >= 2**63 for s in given) or any(
+            not float(s).is_integer() for s in _np.asarray(kw["seeds"], dtype=object).ravel()):
+        raise ValueError("seeds: a count, or a sequence of integer seeds from 0 to 2^63 - 1")
+    parts = [_sweep_here(**{**kw, "seeds": 1}, _seed_first=s) for s in given]
+    joined = {}
+    for key, first in parts[0].items():
+        cols = [_np.asarray(r[key], dtype=object) if isinstance(r[key], list) else r[key]
+                for r in parts]
+        whole = _np.stack(cols, axis=-1).reshape(-1)  # each point's seeds in a row
+        joined[key] = whole.tolist() if isinstance(first, list) else whole
+    return joined
+
+
+def _sweep_here(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
+                dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None,
+                p=None, p0=None, warmup=None, compete="occupied", lattice="ring", alpha=None,
+                beta=None, _seed_first=0):
     if lattice == "open":
         if densities is not None or tracers or dual or K is not None:
             raise ValueError("lattice: the open road's sweep takes alpha and beta, not "
                              "densities, tracers, dual or K")
         rates = [None if r is None else _np.asarray(r).ravel().tolist() for r in (alpha, beta)]
         return _jamscope.open_sweep(model=model, N=N, alpha=rates[0], beta=rates[1],
-                                    seeds=seeds, steps=steps,
-                                    warmup=warmup, threads=threads, vmax=vmax, p=p, p0=p0)
+                                    seeds=seeds, steps=steps, warmup=warmup, threads=threads,
+                                    vmax=vmax, p=p, p0=p0, seed_first=_seed_first)
     if lattice != "ring":
         raise ValueError(f"lattice: a sweep is of rings or of the open road, not {lattice!r}")
     if N is None:
@@ -385,7 +424,8 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     return _jamscope.sweep(model=model, N=N, densities=rhos.ravel().tolist(), seeds=seeds,
                            steps=steps, tracers=bool(tracers), dual=bool(dual), K=K,
                            lane_change=lane_change, rows=rows, threads=threads, vmax=vmax,
-                           p=p, p0=p0, warmup=warmup, compete=compete)
+                           p=p, p0=p0, warmup=warmup, compete=compete,
+                           seed_first=_seed_first)
 
 
 def _sweep_part(kw):
@@ -405,7 +445,8 @@ def _sweep_on(executor, kw):
     values = _np.asarray(kw[outer]).ravel()
     if values.size == 0:
         return sweep(**kw)
-    inner = int(kw["seeds"]) * (_np.asarray(kw["beta"]).size if opened else 1)
+    seeds = kw["seeds"] if _is_count(kw["seeds"]) else _np.asarray(kw["seeds"]).size
+    inner = int(seeds) * (_np.asarray(kw["beta"]).size if opened else 1)
     chunks = [c for c in _np.array_split(values, min(values.size, 32)) if c.size]
     futures = [executor.submit(_sweep_part, {**kw, outer: c.tolist()}) for c in chunks]
     results = [f.result() for f in futures]

@@ -55,3 +55,22 @@ def test_errors_are_the_sweeps():
             jamscope.sweep(N=10, executor=ex)
         with pytest.raises(ValueError, match="densities"):
             jamscope.sweep(N=10, densities=[0.5, 2], executor=ex)
+
+
+def test_seed_lists():
+    """seeds as a sequence: each point once a seed, in the order given, the
+    same numbers as the count's seeds (1..S) where they meet; on an
+    executor too."""
+    kw = dict(model="nasch", N=120, densities=[0.1, 0.3, 0.5], steps=300, vmax=3, p=0.3)
+    count = jamscope.sweep(seeds=4, **kw)
+    listed = jamscope.sweep(seeds=[4, 2], **kw)
+    assert list(listed["seed"]) == [4, 2] * 3
+    for k in ("velocity", "flow", "velocity_se"):
+        assert (listed[k][0::2] == count[k][3::4]).all() and (listed[k][1::2] == count[k][1::4]).all()
+    far = jamscope.sweep(seeds=range(2**62, 2**62 + 2), **kw)
+    assert list(far["seed"]) == [2**62, 2**62 + 1] * 3
+    with cf.ThreadPoolExecutor(2) as ex:
+        same(listed, jamscope.sweep(seeds=[4, 2], executor=ex, **kw))
+    for bad in ([-1], [], [1.5], ["x"], [2**63]):
+        with pytest.raises(ValueError, match="seeds"):
+            jamscope.sweep(seeds=bad, **kw)
