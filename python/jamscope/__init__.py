@@ -327,10 +327,10 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
 
     Returns a dict of numpy arrays, one entry per point (variants, then
     densities, then seeds), keyed as the CLI's CSV columns: density (also
-    as rho), seed, velocity, flow, transient and period (-1 where no period
+    as rho, the same array: the CLI's CSV names the column rho), seed, velocity, flow, transient and period (-1 where no period
     was found), m, velocity_exact (Fractions), tracer_forward and
     tracer_backward (with tracers=True; nan where unmeasured), K and
-    lane_change (roads).  Runs on all cores (threads=0) with the GIL
+    lane_change (roads; an array of str).  Runs on all cores (threads=0) with the GIL
     released; Ctrl-C interrupts.
 
     ``model="nasch"`` (with vmax, p, p0 as the CLI's) is random: each
@@ -421,11 +421,14 @@ def _sweep_here(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=
         raise ValueError("densities: more than 1000000 densities (the CLI's bound)")
     # Each number goes to C as it is, which checks it (no int() or float()
     # rounding a 2.5 or dropping an imaginary part on the way).
-    return _jamscope.sweep(model=model, N=N, densities=rhos.ravel().tolist(), seeds=seeds,
+    r = _jamscope.sweep(model=model, N=N, densities=rhos.ravel().tolist(), seeds=seeds,
                            steps=steps, tracers=bool(tracers), dual=bool(dual), K=K,
                            lane_change=lane_change, rows=rows, threads=threads, vmax=vmax,
                            p=p, p0=p0, warmup=warmup, compete=compete,
                            seed_first=_seed_first)
+    if "lane_change" in r:  # an array, as every column is
+        r["lane_change"] = _np.array(r["lane_change"], dtype=str)
+    return r
 
 
 def _sweep_part(kw):

@@ -52,3 +52,15 @@ def test_nasch_repr_names_its_parameters():
                           seed=4))
     assert "vmax=3 p=0.1 p0=0.5 seed=4" in r and r.endswith("t=0>"), r
     assert "vmax" not in repr(jamscope.Sim(N=20, init="random:rho=0.3"))
+
+
+def test_sweep_columns_are_arrays():
+    """Every column a numpy array, as the docstring says (lane_change too);
+    rho is density under the CLI's name, the same array."""
+    import numpy as np
+    r = jamscope.sweep(model="road2d", N=12, densities=[0.25, 0.5], K=[1, 2],
+                       lane_change=["none", "left-first"])
+    for key, value in r.items():
+        assert isinstance(value, np.ndarray), key
+    assert r["lane_change"].dtype.kind == "U" and r["density"] is r["rho"]
+    assert list(r["lane_change"][:2]) == ["none", "none"]
