@@ -57,6 +57,8 @@ struct ext_nogil {
     PyThreadState *state;
     struct timespec next;
     bool interrupted;
+    PyObject *progress;   /* this thread's progress hook (a new reference), or NULL */
+    bool finished;        /* the hook has seen done == total */
 };
 void ext_release(struct ext_nogil *g);
 /* True when a signal handler raised (KeyboardInterrupt): stop. */

@@ -37,9 +37,25 @@ static void later(struct timespec *t)
     }
 }
 
+/* The progress hook of the calling thread (jamscope's progress=), set
+ * around a call by _progress(hook): called as hook(done, total) with the
+ * GIL held, about every 20 ms; raising stops the call. */
+static _Thread_local PyObject *thread_hook;
+
+static PyObject *set_progress(PyObject *mod, PyObject *hook)
+{
+    (void)mod;
+    PyObject *old = thread_hook;
+    thread_hook = hook == Py_None ? NULL : Py_NewRef(hook);
+    Py_XDECREF(old);
+    Py_RETURN_NONE;
+}
+
 void ext_release(struct ext_nogil *g)
 {
     g->interrupted = false;
+    g->finished = false;
+    g->progress = thread_hook ? Py_NewRef(thread_hook) : NULL;
     later(&g->next);
     g->state = PyEval_SaveThread();
 }
@@ -60,14 +76,35 @@ bool ext_poll(struct ext_nogil *g)
 
 bool ext_poll_progress(void *ctx, uint64_t done, uint64_t total)
 {
-    (void)done;
-    (void)total;
-    return ext_poll(ctx);
+    struct ext_nogil *g = ctx;
+    if (!g->progress)
+        return ext_poll(g);
+    /* The hook on the poll's schedule, and at the end. */
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    bool due = (done == total && !g->finished) || now.tv_sec > g->next.tv_sec ||
+               (now.tv_sec == g->next.tv_sec && now.tv_nsec >= g->next.tv_nsec);
+    if (!due || g->interrupted)
+        return g->interrupted;
+    g->finished = g->finished || done == total;
+    PyEval_RestoreThread(g->state);
+    g->interrupted = PyErr_CheckSignals() != 0;
+    if (!g->interrupted) {
+        PyObject *r = PyObject_CallFunction(g->progress, "KK", (unsigned long long)done,
+                                            (unsigned long long)total);
+        /* A hook that raises stops the call, its exception the call's. */
+        g->interrupted = !r;
+        Py_XDECREF(r);
+    }
+    g->state = PyEval_SaveThread();
+    later(&g->next);
+    return g->interrupted;
 }
 
 void ext_reacquire(struct ext_nogil *g)
 {
     PyEval_RestoreThread(g->state);
+    Py_CLEAR(g->progress);
 }
 
 static PyObject *version(PyObject *mod, PyObject *unused)
@@ -78,6 +115,8 @@ static PyObject *version(PyObject *mod, PyObject *unused)
 }
 
 static PyMethodDef functions[] = {
+    { "_progress", (PyCFunction)set_progress, METH_O,
+      "_progress(hook): the calling thread's progress hook, hook(done, total), or None." },
     { "report", (PyCFunction)(void (*)(void))ext_report, METH_VARARGS | METH_KEYWORDS,
       "report(*, fd, max_n=16, seed=1, random=True) -> list of dicts\n\n"
       "check()'s claims, and the report `jamscope report` writes, to fd (a PDF)." },

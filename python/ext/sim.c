@@ -433,11 +433,13 @@ static PyObject *sim_step(SimObject *self, PyObject *args, PyObject *kw)
     enum jam_status st = JAM_OK;
     struct ext_nogil g;
     ext_release(&g);
-    for (uint64_t done = 0; done < steps && st == JAM_OK && !ext_poll(&g);) {
+    for (uint64_t done = 0; done < steps && st == JAM_OK && !ext_poll_progress(&g, done, steps);) {
         uint64_t now = steps - done < piece ? steps - done : piece;
         st = jam_sim_step(self->sim, now);
         done += now;
     }
+    if (st == JAM_OK && !g.interrupted)
+        ext_poll_progress(&g, steps, steps);
     ext_reacquire(&g);
     ext_sim_unclaim(self);
     if (g.interrupted)

@@ -61,6 +61,45 @@ def _format_of(path, given, allowed, what):
     return _jamscope.format_of(_os.fsdecode(_os.fspath(path)), given, allowed, what)
 
 
+class _Bar:
+    """progress=True: a line on stderr, rewritten as the call goes."""
+
+    def __init__(self, label):
+        import sys
+        self.label, self.out, self.shown = label, sys.stderr, False
+
+    def __call__(self, done, total):
+        pct = 100.0 * done / total if total else 100.0
+        self.out.write(f"\r{self.label}: {pct:5.1f}% ({done}/{total})")
+        self.out.flush()
+        self.shown = True
+
+    def close(self):
+        if self.shown:
+            self.out.write("\n")
+            self.out.flush()
+
+
+@_contextlib.contextmanager
+def _progress(progress, label):
+    """The calling thread's progress hook for one call: None or False
+    nothing, True a line on stderr, a callable called as f(done, total)
+    about every 20 ms and at the end (raising in it stops the call)."""
+    if progress is None or progress is False:
+        yield
+        return
+    hook = _Bar(label) if progress is True else progress
+    if not callable(hook):
+        raise TypeError("progress: True, False, None or a callable f(done, total)")
+    _jamscope._progress(hook)
+    try:
+        yield
+    finally:
+        _jamscope._progress(None)
+        if isinstance(hook, _Bar):
+            hook.close()
+
+
 def _init_text(init):
     """An array-like of 0/1 (bool or integers) as the init spec it stands
     for: shape (N,) a ring's literal, (K, N) a road's rows joined by "/"."""
@@ -235,6 +274,27 @@ class Sim(_jamscope.Sim):
             with open(path, "rb") as f:
                 return f.read()
 
+    def step(self, steps=1, *, progress=None):
+        """Advances `steps` steps.  A ring without tracers jumps there
+        exactly in O(N); other lattices step, releasing the GIL; Ctrl-C
+        interrupts.  ``progress``: True shows a line on stderr, a callable
+        is called as ``progress(done, total)`` (steps) about every 20 ms."""
+        with _progress(progress, "step"):
+            super().step(steps)
+
+    def diagram(self, steps, width=None, height=None, *, progress=None):
+        """The space-time diagram of rows t, t+1, ..., t+steps as a numpy
+        array, advancing the Sim by `steps`.  Without a size: the exact
+        cells, uint8 of shape (steps+1, N), or (steps+1, K, N) for the
+        road.  With width and/or height (a missing one is N, or steps+1):
+        float64 densities of shape (height, width) (road: (height, K,
+        width)), each the exact area-weighted share of occupied cells under
+        the pixel, computed streaming (memory: the array and one row).
+        Releases the GIL; Ctrl-C interrupts; ``progress`` as step's (the
+        rows done)."""
+        with _progress(progress, "diagram"):
+            return super().diagram(steps, width, height)
+
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
                      title=None, format=None):
@@ -318,7 +378,7 @@ class Sim(_jamscope.Sim):
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
           dual=False, K=None, lane_change=None, rows="closed", threads=0, vmax=None, p=None,
           p0=None, warmup=None, compete="occupied", lattice="ring", alpha=None, beta=None,
-          executor=None):
+          executor=None, progress=None):
     """The fundamental diagram's sweep, as `jamscope sweep`: for every
     density and seed 1..seeds, a ring of N sites with round(rho N)
     particles (random:m=M,seed=S) run to its periodic regime (or `steps`
@@ -353,6 +413,10 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     seeds (``range(100, 110)``, ``[3, 7, 11]``): each point once for each,
     in the order given.
 
+    ``progress``: True shows a line on stderr as the points are done, a
+    callable is called as ``progress(done, total)`` about every 20 ms (the
+    points done; raising in it stops the sweep).
+
     ``executor`` (any object with ``submit(fn, *args)`` returning a future:
     a ``concurrent.futures`` executor, a ``dask.distributed.Client``) runs
     the grid in parts there, the densities (or the alphas) split among its
@@ -365,9 +429,10 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
               lattice=lattice, alpha=alpha, beta=beta)
     if executor is not None:
         return _sweep_on(executor, kw)
-    if not _is_count(seeds):
-        return _sweep_seeds(kw)
-    return _sweep_here(**kw)
+    with _progress(progress, "sweep"):
+        if not _is_count(seeds):
+            return _sweep_seeds(kw)
+        return _sweep_here(**kw)
 
 
 def _is_count(seeds):

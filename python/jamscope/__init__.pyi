@@ -3,7 +3,7 @@
 import os
 from concurrent.futures import Executor
 from fractions import Fraction
-from typing import Any, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -14,6 +14,7 @@ _Path = Union[str, os.PathLike[str]]
 _Init = Union[str, npt.ArrayLike]
 _Rates = Union[float, Sequence[float], npt.ArrayLike]
 _Seeds = Union[int, Sequence[int], range, npt.ArrayLike]
+_Progress = Union[None, bool, Callable[[int, int], Any]]
 
 class Sim:
     t: int
@@ -40,11 +41,11 @@ class Sim:
                  alpha: Optional[_Rates] = ..., beta: Optional[_Rates] = ...,
                  zones: Optional[Sequence[Tuple[int, int, Optional[int], Optional[float]]]] = ...,
                  ramps: Optional[Sequence[Tuple[int, float]]] = ...) -> None: ...
-    def step(self, steps: int = ...) -> None: ...
+    def step(self, steps: int = ..., *, progress: _Progress = ...) -> None: ...
     def observe(self) -> dict[str, Any]: ...
     def summary(self, max_steps: int = ...) -> dict[str, Any]: ...
-    def diagram(self, steps: int, width: Optional[int] = ...,
-                height: Optional[int] = ...) -> npt.NDArray[Any]: ...
+    def diagram(self, steps: int, width: Optional[int] = ..., height: Optional[int] = ..., *,
+                progress: _Progress = ...) -> npt.NDArray[Any]: ...
     def save_diagram(self, path: _Path, steps: int, *, style: str = ...,
                      width: Optional[int] = ..., height: Optional[int] = ...,
                      scale: Optional[int] = ..., grid: bool = ..., window: int = ...,
@@ -66,7 +67,8 @@ def sweep(model: str = ..., N: Optional[int] = ..., densities: Optional[npt.Arra
           p0: Optional[float] = ..., warmup: Optional[int] = ..., compete: str = ...,
           lattice: str = ..., alpha: Optional[npt.ArrayLike] = ...,
           beta: Optional[npt.ArrayLike] = ...,
-          executor: Optional[Executor] = ...) -> dict[str, Any]: ...
+          executor: Optional[Executor] = ...,
+          progress: _Progress = ...) -> dict[str, Any]: ...
 def check(*, max_n: int = ..., seed: int = ..., random: bool = ...) -> list[dict[str, Any]]: ...
 def report(path: _Path, *, max_n: int = ..., seed: int = ...,
            random: bool = ...) -> list[dict[str, Any]]: ...
