@@ -37,6 +37,9 @@ if have_python and install_all
          env : py_env, depends : jamscope_ext, suite : 'python', timeout : 600,
          # The GIL and Ctrl-C tests time a second thread: alone on the cores.
          is_parallel : false)
+    test('python-docs', py, args : [files('../tests/test_python_docs.py'),
+                                    meson.project_source_root(), python_tree],
+         depends : jamscope_ext, suite : 'python', timeout : 300)
     if get_option('b_sanitize') == 'none'
       test('python-pip', py, args : [files('../tests/test_pip.py'), meson.project_source_root(),
                                      jamscope_exe.full_path()],

@@ -218,11 +218,28 @@ class Sim(_jamscope.Sim):
     ramps : list of (int, float), optional
         The open road's on-ramps (site, rate), the CLI's --ramp.
 
-    Attributes: t (the step), N, K, m, model, lattice, window and horizon
-    (the line's), state (the configuration as a uint8 array, a copy),
-    speeds (nasch's), random (nasch's parameters, or None).  On the open
-    road observe() also has the next step's ``entered``, ``left`` and
-    ``middle`` (cars crossing the middle bond).
+    Attributes
+    ----------
+    t : int
+        The step: the steps taken (plus ``start``).
+    N, K, m : int
+        The sites (the line's window's width), the rows, the particles.
+    model, lattice : str
+        As given.
+    window, horizon
+        The line's window and steps (None elsewhere).
+    state : numpy.ndarray
+        The configuration, uint8 of shape (N,) or (K, N), a new copy.
+    speeds : numpy.ndarray or None
+        nasch: each site's car's speed now (0 where there is none).
+    random : dict or None
+        nasch's parameters (vmax, p, p0, seed, init_speed_max).
+
+    Notes
+    -----
+    On the open road observe() also has the next step's ``entered``,
+    ``left`` and ``middle`` (cars crossing the middle bond), and copies and
+    pickles of a Sim are the same run (see ``__reduce__``).
     """
 
     def __init__(self, *, model="slow", N=None, K=None, init=None, lattice="ring",
