@@ -8,6 +8,8 @@ sites, 10^4 - 1 steps), best of 3 wall-clock runs each, in one run.
   CLI diagram      `jamscope diagram --scale 1`: the same cells into a 1-bit PNG
   numpy rule 184   a plain np.roll loop writing the same array
   Sim.diagram WxH  area-averaged into 1000 x 1000 float64 instead
+  Sim(init=array)  a ring of 10^7 sites from a numpy array, against the
+                   same ring from its literal string (issue 35: no slower)
 
 Prints figures and ratios; never passes or fails on time.
 """
@@ -77,6 +79,12 @@ def main():
     print(f"  Sim.diagram 1000x1000 float64   {t_area:7.3f} s")
     print(f"ratios: Sim.diagram / CLI = {t_sim / t_cli:.2f}x (target <= 1.5x); "
           f"numpy / Sim.diagram = {t_np / t_sim:.1f}x")
+    bits = (np.random.default_rng(1).random(10**7) < 0.3).astype(np.uint8)
+    text = (bits + ord("0")).tobytes().decode()
+    t_text = best(lambda: jamscope.Sim(init=text))
+    t_array = best(lambda: jamscope.Sim(init=bits))
+    print(f"Sim(init=...) of 10^7 sites, best of 3: string {t_text:.3f} s, array "
+          f"{t_array:.3f} s: array / string = {t_array / t_text:.2f}x (target <= 1)")
 
 
 if __name__ == "__main__":

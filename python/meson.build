@@ -39,7 +39,7 @@ if have_python and install_all
          is_parallel : false)
     test('python-docs', py, args : [files('../tests/test_python_docs.py'),
                                     meson.project_source_root(), python_tree],
-         depends : jamscope_ext, suite : 'python', timeout : 300)
+         env : py_env, depends : jamscope_ext, suite : 'python', timeout : 300)
     if get_option('b_sanitize') == 'none'
       test('python-pip', py, args : [files('../tests/test_pip.py'), meson.project_source_root(),
                                      jamscope_exe.full_path()],
