@@ -123,11 +123,28 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
     }
     size_t n = jam_sim_sites(self->sim), k = jam_sim_rows(self->sim);
     bool road = jam_sim_is_road(self->sim), exact = !width && !height;
-    if (!width)
-        width = n;
-    if (!height)
-        height = steps + 1;
-    uint64_t nrows = exact ? steps + 1 : height, ncols = exact ? n : width;
+    uint64_t nrows = steps + 1, ncols = n;
+    if (!exact) {
+        /* The pixels save_diagram (and the CLI's --width/--height) would
+         * draw, so the array and the image are one rule: the cells at the
+         * largest integer scale that fits, or area-averaged into exactly
+         * the size (a missing side following the aspect).  A road's width
+         * is its image's, the panels and the rules between them. */
+        struct jam_diagram_options fit;
+        jam_diagram_options_defaults(&fit);
+        fit.width = width;
+        fit.height = height;
+        uint64_t total, panel;
+        unsigned scale;
+        char why[300];
+        if (jam_diagram_geometry(&fit, n, road ? k : 1, steps + 1, &total, &panel, &nrows,
+                                 &scale, why, sizeof why) != JAM_OK) {
+            ext_sim_unclaim(self);
+            PyErr_Format(PyExc_ValueError, "steps, width, height: %s", why);
+            return NULL;
+        }
+        ncols = panel;
+    }
     /* At most half the machine: numpy's allocation is overcommitted, and
      * filling it past the memory would end in the OOM killer. */
     double bytes = (double)nrows * (double)k * (double)ncols * (exact ? 1 : 8);
@@ -156,7 +173,7 @@ PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw)
     if (exact) {
         st = cells(self, steps, PyArray_DATA((PyArrayObject *)a), &g, why, sizeof why);
     } else {
-        st = jam_density_sink_create(width, height, take_row, &rows, &sink);
+        st = jam_density_sink_create(ncols, nrows, take_row, &rows, &sink);
         if (st == JAM_OK)
             st = stream(self, steps, sink, &g, why, sizeof why);
         jam_sink_destroy(sink);

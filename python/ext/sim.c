@@ -837,7 +837,8 @@ static PyMethodDef methods[] = {
       "longest_cluster, longest_hole_cluster; velocity_exact (a Fraction); tracer_x,\n"
       "tracer_s, tracer_v (tracer2_x, ... for more); tag_left, tag_right,\n"
       "tag_velocity; the road: lane_left, lane_right and row_density, row_velocity\n"
-      "(arrays of K)." },
+      "(arrays of K).  Each describes the configuration at t and the step t -> t+1\n"
+      "(moves: its jumps, the sum of speeds after it), as the CLI's rows do." },
     { "summary", (PyCFunction)(void (*)(void))sim_summary, METH_VARARGS | METH_KEYWORDS,
       "summary($self, /, max_steps=0)\n--\n\nThe exact summary (a dict) of the orbit from the current step:\n"
       "transient (the first t with T^t X periodic), period, velocity in the periodic\n"

@@ -26,9 +26,10 @@ import os as _os
 import numpy as _np
 
 from . import _jamscope
+from ._results import Animation, SweepResult, sweep_result as _sweep_result
 
 __all__ = ["Sim", "sweep", "check", "report", "plot", "plot_data", "animate",
-           "save_diagram", "__version__"]
+           "save_diagram", "SweepResult", "Animation", "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
@@ -231,13 +232,18 @@ class Sim(_jamscope.Sim):
     state : numpy.ndarray
         The configuration, uint8 of shape (N,) or (K, N), a new copy.
     speeds : numpy.ndarray or None
-        nasch: each site's car's speed now (0 where there is none).
+        nasch: each site's car's speed now (0 where there is none): NaSch's
+        state v(t), the jump each car made in the step into t.
     random : dict or None
         nasch's parameters (vmax, p, p0, seed, init_speed_max).
 
     Notes
     -----
-    On the open road observe() also has the next step's ``entered``,
+    One rule for the time of an observable: observe() at t describes the
+    configuration at t and the step t -> t+1 leaving it, as the rows of
+    `jamscope stats` do, so ``observe()["moves"]`` (and ``velocity``) at
+    t is the sum of ``speeds`` at t+1, while ``speeds`` at t are the
+    jumps into t.  On the open road observe() also has the next step's ``entered``,
     ``left`` and ``middle`` (cars crossing the middle bond), and copies and
     pickles of a Sim are the same run (see ``__reduce__``).
     """
@@ -303,10 +309,17 @@ class Sim(_jamscope.Sim):
         """The space-time diagram of rows t, t+1, ..., t+steps as a numpy
         array, advancing the Sim by `steps`.  Without a size: the exact
         cells, uint8 of shape (steps+1, N), or (steps+1, K, N) for the
-        road.  With width and/or height (a missing one is N, or steps+1):
-        float64 densities of shape (height, width) (road: (height, K,
-        width)), each the exact area-weighted share of occupied cells under
-        the pixel, computed streaming (memory: the array and one row).
+        road.  With width and/or height: the pixels save_diagram (and
+        `jamscope diagram --width/--height`) draws, as float64 occupied
+        shares of shape (rows, columns) (road: (rows, K, columns), the
+        columns of each row's panel, width being the image's with its K
+        panels and the 2-pixel rules between them).  One rule for both:
+        the cells at the largest integer scale that fits inside width x
+        height (a missing side is no bound), each cell s x s entries of 0
+        or 1; or, if not even one pixel a cell fits, exactly width x height
+        (a missing side following the aspect), each entry the exact
+        area-weighted share of occupied cells under the pixel, computed
+        streaming (memory: the array and one row).
         Releases the GIL; Ctrl-C interrupts; ``progress`` as step's (the
         rows done)."""
         with _progress(progress, "diagram"):
@@ -377,7 +390,10 @@ class Sim(_jamscope.Sim):
         ``lines`` strips one under the other, ``span`` sites shown, and
         ``follow`` "jam" (the longest jam, eased) or "tracer" (the first
         tracer) for the shown sites to follow.  A name with one %d
-        (``"frames/%05d.png"``) gets one PNG file an image, as the CLI's."""
+        (``"frames/%05d.png"``) gets one PNG file an image, as the CLI's.
+
+        Returns an `Animation` of the file, which a notebook shows inline
+        (the GIF as an image, the video playing)."""
         fmt = _format_of(path, format, ("gif", "mp4", "webm", "png"), "animate")
         opts = dict(width=width, height=height, substeps=substeps, fps=fps, view=view, gl=gl,
                     title=title, format=fmt, hold=hold, lines=lines)
@@ -387,9 +403,10 @@ class Sim(_jamscope.Sim):
             opts["follow"] = follow
         if fmt == "png":
             self._animate(-1, steps, pattern=_os.fspath(path), **opts)
-            return
-        with _output_file(path) as fd:
-            self._animate(fd, steps, **opts)
+        else:
+            with _output_file(path) as fd:
+                self._animate(fd, steps, **opts)
+        return Animation(path, fmt)
 
 
 def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
@@ -402,9 +419,12 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
     steps), measured there.  ``model="road2d"`` sweeps roads of K rows (K
     an int or a list; ``lane_change`` a rule or a list of them).
 
-    Returns a dict of numpy arrays, one entry per point (variants, then
-    densities, then seeds), keyed as the CLI's CSV columns: density (also
-    as rho, the same array: the CLI's CSV names the column rho), seed, velocity, flow, transient and period (-1 where no period
+    Returns a `SweepResult`: a dict of numpy arrays, one entry per point
+    (variants, then densities, then seeds), keyed as the CLI's CSV
+    columns, whose ``to_pandas()`` and ``to_xarray()`` give a DataFrame
+    and a Dataset with the grid as index and coordinates.  The columns:
+    density (also as rho, the same array: the CLI's CSV names the column
+    rho), seed, velocity, flow, transient and period (-1 where no period
     was found), m, velocity_exact (Fractions), tracer_forward and
     tracer_backward (with tracers=True; nan where unmeasured), K and
     lane_change (roads; an array of str).  Runs on all cores (threads=0) with the GIL
@@ -445,11 +465,11 @@ def sweep(model="slow", N=None, densities=None, seeds=1, steps=0, tracers=False,
               threads=threads, vmax=vmax, p=p, p0=p0, warmup=warmup, compete=compete,
               lattice=lattice, alpha=alpha, beta=beta)
     if executor is not None:
-        return _sweep_on(executor, kw)
+        return _sweep_result(_sweep_on(executor, kw), lattice)
     with _progress(progress, "sweep"):
         if not _is_count(seeds):
-            return _sweep_seeds(kw)
-        return _sweep_here(**kw)
+            return _sweep_result(_sweep_seeds(kw), lattice)
+        return _sweep_result(_sweep_here(**kw), lattice)
 
 
 def _is_count(seeds):
@@ -460,13 +480,14 @@ def _is_count(seeds):
 def _sweep_seeds(kw):
     """A sweep over a sequence of seeds: one sweep a seed (its first seed
     that one), joined along the seeds, in the order given."""
+    raw = _np.asarray(kw["seeds"], dtype=object).ravel()
     try:
-        given = [int(s) for s in _np.asarray(kw["seeds"], dtype=object).ravel()]
+        given = [int(s) for s in raw]
     except (TypeError, ValueError):
         raise ValueError("seeds: a count, or a sequence of non-negative integer seeds") from None
     # Below 2^63: the seed column is int64.
     if not given or any(s < 0 or s >= 2**63 for s in given) or any(
-            not float(s).is_integer() for s in _np.asarray(kw["seeds"], dtype=object).ravel()):
+            not float(s).is_integer() for s in raw):
         raise ValueError("seeds: a count, or a sequence of integer seeds from 0 to 2^63 - 1")
     parts = [_sweep_here(**{**kw, "seeds": 1}, _seed_first=s) for s in given]
     joined = {}
@@ -642,9 +663,9 @@ _DIAGRAM_KEYS = ("style", "width", "height", "scale", "grid", "window", "axes", 
 def animate(path, *, steps, **kwargs):
     """A GIF in one call: ``animate("road.gif", steps=40, model="road2d",
     N=40, K=3, init="random:rho=0.35,seed=2", fps=12)``.  The Sim's keywords
-    and Sim.animate's are both accepted."""
+    and Sim.animate's are both accepted; returns the `Animation`."""
     anim = {k: kwargs.pop(k) for k in _ANIM_KEYS if k in kwargs}
-    Sim(**kwargs).animate(path, steps, **anim)
+    return Sim(**kwargs).animate(path, steps, **anim)
 
 
 def save_diagram(path, *, steps, **kwargs):

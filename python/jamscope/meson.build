@@ -11,7 +11,7 @@ jamscope_ext = py.extension_module('_jamscope', ext_sources, version_h,
   # The static libraries' symbols stay inside the extension.
   link_args : cc.get_supported_link_arguments('-Wl,--exclude-libs,ALL'),
   install : true, subdir : 'jamscope')
-py_sources = ['__init__.py', '__init__.pyi', 'py.typed']
+py_sources = ['__init__.py', '__init__.pyi', '_results.py', 'py.typed']
 py.install_sources(py_sources, subdir : 'jamscope')
 foreach f : py_sources
   configure_file(input : f, output : f, copy : true)

@@ -88,7 +88,9 @@ def test_road_densities_per_row():
     kw = dict(model="road2d", N=24, K=3, init="random:rho=0.5,seed=3")
     cells = jamscope.Sim(**kw).diagram(23)
     assert cells.shape == (24, 3, 24)
-    got = jamscope.Sim(**kw).diagram(23, width=8, height=6)
+    # width is the image's, as save_diagram's: 3 panels of 8 and 2 rules
+    # of JAM_PANEL_GAP = 2 pixels between them.
+    got = jamscope.Sim(**kw).diagram(23, width=3 * 8 + 2 * 2, height=6)
     assert got.shape == (6, 3, 8)
     for y in range(3):
         want = exact_area(cells[:, y, :], 6, 8)
