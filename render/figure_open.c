@@ -21,21 +21,10 @@
 static enum jam_status profile_of(const struct jam_nasch_params *model, size_t n, double alpha,
                                   double beta, uint64_t steps, uint64_t seeds, double *y)
 {
-    struct jam_sim_config c;
-    jam_sim_config_defaults(&c);
-    c.model = jam_model_kind_name(JAM_MODEL_NASCH);
-    c.lattice = "open";
-    c.n = n;
-    c.init = "random:m=0";
-    c.nasch = *model;
-    c.alpha = alpha;
-    c.beta = beta;
-    c.threads = 1;
     uint64_t samples = 0;
     for (uint64_t s = 1; s <= seeds; s++) {
-        c.nasch.seed = s;
         jam_sim *sim;
-        enum jam_status st = jam_sim_create(&c, &sim);
+        enum jam_status st = jam_sim_open_create(model, n, alpha, beta, s, &sim);
         if (st != JAM_OK)
             return st;
         st = jam_sim_step(sim, steps / 2);

@@ -229,3 +229,17 @@ enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_co
     *count = (size_t)n;
     return JAM_OK;
 }
+
+enum jam_status jam_parse_rates(const char *s, size_t len, size_t max_count, double *first,
+                                double *step, size_t *count, char *why, size_t why_len)
+{
+    *count = 1;
+    *step = 0;
+    enum jam_status st = memchr(s, ':', len)
+                             ? jam_parse_density_steps(s, len, max_count, first, step, count,
+                                                       why, why_len)
+                             : jam_parse_density(s, len, 0, first, why, why_len);
+    if (st == JAM_OK && !(*first > 0))
+        return fail(JAM_EINVAL, why, why_len, "rates are in (0, 1]: start above 0");
+    return st;
+}

@@ -636,3 +636,20 @@ bool jam_open_predicted_current(const struct jam_nasch_params *model, double alp
     }
     return true;
 }
+
+enum jam_status jam_sim_open_create(const struct jam_nasch_params *model, size_t n,
+                                    double alpha, double beta, uint64_t seed, jam_sim **sim)
+{
+    struct jam_sim_config c;
+    jam_sim_config_defaults(&c);
+    c.model = jam_model_kind_name(JAM_MODEL_NASCH);
+    c.lattice = "open";
+    c.n = n;
+    c.init = "random:m=0";
+    c.nasch = *model;
+    c.nasch.seed = seed;
+    c.alpha = alpha;
+    c.beta = beta;
+    c.threads = 1;
+    return jam_sim_create(&c, sim);
+}

@@ -234,19 +234,8 @@ enum jam_status jam_sweep_open_point(const struct jam_nasch_params *model, size_
     *out = (struct jam_sweep_open){ 0 };
     if (warmup > steps || n < 2)
         return JAM_EINVAL;
-    struct jam_sim_config cfg;
-    jam_sim_config_defaults(&cfg);
-    cfg.model = jam_model_kind_name(JAM_MODEL_NASCH);
-    cfg.lattice = "open";
-    cfg.n = n;
-    cfg.init = "random:m=0";
-    cfg.nasch = *model;
-    cfg.nasch.seed = seed;
-    cfg.alpha = alpha;
-    cfg.beta = beta;
-    cfg.threads = 1;
     jam_sim *sim;
-    enum jam_status st = jam_sim_create(&cfg, &sim);
+    enum jam_status st = jam_sim_open_create(model, n, alpha, beta, seed, &sim);
     if (st != JAM_OK)
         return st;
     struct jam_batches c, b;

@@ -302,6 +302,10 @@ enum jam_status jam_parse_size(const char *s, size_t len, uint64_t max, uint64_t
 enum jam_status jam_parse_density_steps(const char *s, size_t len, size_t max_count,
                                         double *first, double *step, size_t *count, char *why,
                                         size_t why_len);
+/* The open road's rates: one rate in (0, 1] (*count = 1, *step = 0), or
+ * A:B:STEP as jam_parse_density_steps with A above 0. */
+enum jam_status jam_parse_rates(const char *s, size_t len, size_t max_count, double *first,
+                                double *step, size_t *count, char *why, size_t why_len);
 
 /* A finite decimal (an optional '-', digits, '.', an exponent) or a
  * fraction P/Q of two of them; never inf or nan. */
@@ -1162,6 +1166,11 @@ struct jam_open_flow {
 };
 /* JAM_OK, or JAM_EINVAL for a lattice that is not open. */
 enum jam_status jam_sim_open_flow(jam_sim *sim, struct jam_open_flow *out);
+/* The open road the sweeps and figures measure: n sites from empty, no
+ * zones or ramps, `model` inside (its seed replaced by `seed`), one
+ * thread.  As jam_sim_create. */
+enum jam_status jam_sim_open_create(const struct jam_nasch_params *model, size_t n,
+                                    double alpha, double beta, uint64_t seed, jam_sim **sim);
 /* What a viewer marks on the road: the open road's bottlenecks (sites
  * first..last) and on-ramps (first = last, the ramp's site), zones first,
  * in the order given.  Writes at most `cap` into out and returns how many

@@ -128,23 +128,12 @@ static bool road_choice(const char *name, const char *value, enum jam_status st,
 /* A sequence of rates, one a row, into rows[0..ROW_RATES). */
 static bool row_rates(PyObject *o, const char *name, double *rows, size_t *count)
 {
-    PyObject *seq = PySequence_Fast(o, name);
-    if (!seq)
+    double *given = ext_rates(o, name, ROW_RATES, count);
+    if (!given)
         return false;
-    Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
-    bool ok = n >= 1 && n <= ROW_RATES;
-    if (!ok)
-        PyErr_Format(PyExc_ValueError, "%s: 1 to %d rates, one a row", name, ROW_RATES);
-    for (Py_ssize_t i = 0; ok && i < n; i++) {
-        ok = ext_real(PySequence_Fast_GET_ITEM(seq, i), name, 0, 1, &rows[i]);
-        if (ok && !(rows[i] > 0)) {
-            PyErr_Format(PyExc_ValueError, "%s: a probability in (0, 1]", name);
-            ok = false;
-        }
-    }
-    Py_DECREF(seq);
-    *count = (size_t)n;
-    return ok;
+    memcpy(rows, given, *count * sizeof *rows);
+    free(given);
+    return true;
 }
 
 /* The open road's alpha and beta, numbers or (road2d) a rate a row in

@@ -258,5 +258,5 @@ def test_open_road2d_is_the_clis(cli):
         assert int(sim.state.sum()) == m + o["entered"] - o["left"]
     with pytest.raises(ValueError, match="alpha: one rate for every row, or 3"):
         jamscope.Sim(**{**kw, "alpha": [0.5, 0.5]})
-    with pytest.raises(ValueError, match="beta: a probability in"):
+    with pytest.raises(ValueError, match=r"beta: rates are in \(0, 1\]"):
         jamscope.Sim(**{**kw, "beta": [0.5, 0, 0.5]})

@@ -107,15 +107,9 @@ static int parse_rates(bool alpha, const char *text, double *r, struct jam_figur
     double first, step = 0;
     size_t count = 1;
     char why[256];
-    enum jam_status st = strchr(text, ':')
-                             ? jam_parse_density_steps(text, strlen(text), 1000, &first, &step,
-                                                       &count, why, sizeof why)
-                             : jam_parse_density(text, strlen(text), 0, &first, why,
-                                                 sizeof why);
-    if (st != JAM_OK)
+    if (jam_parse_rates(text, strlen(text), 1000, &first, &step, &count, why, sizeof why) !=
+        JAM_OK)
         return cli_fail(CLI_USAGE, what, "%s", why);
-    if (!(first > 0))
-        return cli_fail(CLI_USAGE, what, "rates are in (0, 1]: start above 0");
     for (size_t i = 0; i < count; i++)
         r[i] = first + (double)i * step;
     if (alpha) {

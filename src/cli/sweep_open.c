@@ -58,18 +58,9 @@ static int parse_rates(const char *what, const char *text, double *first, double
                        size_t *count)
 {
     char why[256];
-    *count = 1;
-    *step = 0;
-    /* One rate, or A:B:STEP. */
-    enum jam_status st = strchr(text, ':')
-                             ? jam_parse_density_steps(text, strlen(text), 100000, first,
-                                                       step, count, why, sizeof why)
-                             : jam_parse_density(text, strlen(text), 0, first, why,
-                                                 sizeof why);
-    if (st != JAM_OK)
+    if (jam_parse_rates(text, strlen(text), 100000, first, step, count, why, sizeof why) !=
+        JAM_OK)
         return cli_fail(CLI_USAGE, what, "%s", why);
-    if (!(*first > 0))
-        return cli_fail(CLI_USAGE, what, "rates are in (0, 1]: start above 0");
     return CLI_OK;
 }
 
