@@ -428,6 +428,16 @@ enum jam_status jam_figure_create(const struct jam_figure_config *cfg,
 enum jam_status jam_figure_from_points(enum jam_figure_kind kind, bool random, size_t count,
                                        const double *rho, const double *a, const double *b,
                                        jam_figure **fig, char *why, size_t why_len);
+/* A sweep's CSV read back into a figure (plot --from): the density
+ * sweep's (a row a point, or a density for the random model; merged
+ * shards too) as JAM_FIGURE_FUNDAMENTAL or JAM_FIGURE_TRACER, per density
+ * the mean velocity and flow or the mean |speed| of the two tracers; the
+ * open sweep's (sweep --lattice open) as JAM_FIGURE_PHASE.  Every line is
+ * checked: its length, its fields finite and in range, the grid they
+ * fill.  JAM_EINVAL with why[] for what is not such a CSV (or another
+ * kind), JAM_ENOMEM. */
+enum jam_status jam_figure_from_csv(FILE *fp, enum jam_figure_kind kind, jam_figure **fig,
+                                    char *why, size_t why_len);
 /* The phase diagram of an open road of n sites whose dynamics are `model`
  * (NULL: not known) from measured points (a sweep's CSV): point i at
  * alpha[i], beta[i] with its current, current_se and bulk density.  The

@@ -5,6 +5,7 @@
  */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "ext.h"
 
@@ -165,7 +166,7 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     static char *kwlist[] = { "kind", "fd", "format", "model", "N", "seeds", "density", "vmax",
                               "p", "p0", "steps", "threads", "size", "title", "no_title",
                               "xlabel", "ylabel", "font_size", "palette", "dpi", "alpha",
-                              "beta", NULL };
+                              "beta", "from_csv", NULL };
     const char *kind = NULL, *format = "png", *model = NULL, *size = NULL, *title = NULL,
                *xlabel = NULL, *ylabel = NULL, *palette = NULL;
     int fd = -1, no_title = 0;
@@ -178,15 +179,26 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     struct ext_real rho_arg = { "density", 0, 1, 0.4, false },
                     p0_arg = { "p0", 0, 1, 0, false },
                     font_arg = { "font_size", 4, 30, 7.5, false };
-    PyObject *p = NULL, *alpha = NULL, *beta = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|$issO&O&O&O&OO&O&O&zzpzzO&zO&OO", kwlist,
+    PyObject *p = NULL, *alpha = NULL, *beta = NULL, *from_csv = NULL;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "s|$issO&O&O&O&OO&O&O&zzpzzO&zO&OOO&", kwlist,
                                      &kind, &fd, &format, &model, ext_to_u64, &n_arg,
                                      ext_to_u64, &seeds_arg, ext_to_real, &rho_arg, ext_to_u64,
                                      &vmax_arg, &p, ext_to_real, &p0_arg, ext_to_u64,
                                      &steps_arg, ext_to_u64, &threads_arg, &size, &title,
                                      &no_title, &xlabel, &ylabel, ext_to_real, &font_arg,
-                                     &palette, ext_to_u64, &dpi_arg, &alpha, &beta))
+                                     &palette, ext_to_u64, &dpi_arg, &alpha, &beta,
+                                     PyUnicode_FSConverter, &from_csv))
         return NULL;
+    /* The CSV's path, copied so that no return below has it to free. */
+    char csv[PATH_MAX] = "";
+    if (from_csv) {
+        bool fits = (size_t)PyBytes_GET_SIZE(from_csv) < sizeof csv;
+        if (fits)
+            memcpy(csv, PyBytes_AS_STRING(from_csv), (size_t)PyBytes_GET_SIZE(from_csv) + 1);
+        Py_DECREF(from_csv);
+        if (!fits)
+            return ext_fail(JAM_EINVAL, "from_csv: a path longer than PATH_MAX");
+    }
     struct jam_figure_config cfg;
     jam_figure_config_defaults(&cfg);
     if (jam_figure_kind_from_name(kind, &cfg.kind) != JAM_OK)
@@ -225,9 +237,20 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     if (!ext_figure_format(format, &ff))
         return NULL;
     if ((alpha && alpha != Py_None) || (beta && beta != Py_None)) {
-        if (cfg.kind != JAM_FIGURE_PHASE)
-            return ext_fail(JAM_EINVAL, "alpha, beta: the rates are the phase plot's");
+        if (cfg.kind != JAM_FIGURE_PHASE || csv[0])
+            return ext_fail(JAM_EINVAL, "alpha, beta: the rates are the phase plot's, when it "
+                            "sweeps (not with from_csv)");
     }
+    /* A regular file only: a FIFO would block the open with the GIL held,
+     * a device never end. */
+    FILE *in = NULL;
+    struct stat sb;
+    if (csv[0] && stat(csv, &sb) != 0)
+        return PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
+    if (csv[0] && !S_ISREG(sb.st_mode))
+        return PyErr_Format(PyExc_ValueError, "from_csv: %s is not a regular file", csv);
+    if (csv[0] && !(in = fopen(csv, "r")))
+        return PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
     double *alphas = alpha && alpha != Py_None ? ext_rates(alpha, "alpha", 1000,
                                                            &cfg.alpha_count)
                                                : NULL;
@@ -251,12 +274,25 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     if (fd >= 0 && !(fp = ext_open_fd(fd))) {
         free(alphas);
         free(betas);
+        if (in)
+            fclose(in);
         return NULL;
     }
     char why[400] = "";
     jam_figure *fig = NULL;
     ext_release(&g);
-    enum jam_status st = jam_figure_create(&cfg, &opt, &fig, why, sizeof why);
+    enum jam_status st = in ? jam_figure_from_csv(in, cfg.kind, &fig, why, sizeof why)
+                            : jam_figure_create(&cfg, &opt, &fig, why, sizeof why);
+    /* What is wrong with a CSV is named by its path, as the CLI names it. */
+    char named[sizeof why + PATH_MAX + 4];
+    const char *message = why;
+    if (in) {
+        fclose(in);
+        if (st == JAM_EINVAL) {
+            snprintf(named, sizeof named, "%s: %s", csv, why);
+            message = named;
+        }
+    }
     free(alphas);
     free(betas);
     if (st == JAM_OK && fp) {
@@ -271,7 +307,7 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
     if (g.interrupted)
         result = NULL;
     else if (st != JAM_OK)
-        ext_fail(st, why);
+        ext_fail(st, message);
     else
         result = fd >= 0 ? Py_NewRef(Py_None) : plot_dict(jam_figure_plot(fig));
     jam_figure_destroy(fig);

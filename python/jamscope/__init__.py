@@ -598,7 +598,7 @@ _PLOT_KINDS = ("fundamental", "tracer", "variational", "transient", "hysteresis"
 
 
 def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
-              p0=None, steps=None, threads=0, alpha=None, beta=None):
+              p0=None, steps=None, threads=0, alpha=None, beta=None, from_csv=None):
     """The data of one of `jamscope plot`'s figures, computed by the same
     library call: ``kind`` is "fundamental", "tracer", "variational",
     "transient", "hysteresis" or "profile" (the open road's density
@@ -609,7 +609,11 @@ def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p
     ``vmax``, ``p`` (one value or up to six, a series each), ``p0``
     (slow-to-start) and ``steps``); ``N`` the ring (default 1000;
     variational 400, transient 60), ``seeds`` the configurations a density,
-    ``density`` the variational plot's (default 0.4).
+    ``density`` the variational plot's (default 0.4).  ``from_csv`` (a
+    path) reads a sweep's CSV instead of running, as ``jamscope plot
+    --from``: `jamscope sweep`'s (or merged shards') for "fundamental" and
+    "tracer", `sweep --lattice open`'s for "phase"; a file that is not
+    one is a ValueError naming it and the line.
 
     Returns ``{"title", "xlabel", "xlim", "panels": [{"ylabel", "ylim",
     "series": [{"label", "kind", "x", "y", "lo", "hi", "colour",
@@ -621,22 +625,24 @@ def plot_data(kind, *, model="slow", N=None, seeds=5, density=None, vmax=None, p
     ``z[i, j]`` the value at ``y[i]`` (beta), ``x[j]`` (alpha); ``lines``
     are series (the phase boundaries)."""
     return _jamscope.figure(kind, **_plot_args(model, N, seeds, density, vmax, p, p0, steps,
-                                                threads, alpha, beta))
+                                                threads, alpha, beta, from_csv))
 
 
 def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, p=None,
          p0=None, steps=None, threads=0, format=None, size=None, title=None, no_title=False,
          xlabel=None, ylabel=None, font_size=None, palette=None, dpi=None, alpha=None,
-         beta=None):
+         beta=None, from_csv=None):
     """Writes one of `jamscope plot`'s figures to `path` (.png, .pdf or
     .svg), byte for byte the CLI's: ``plot("fundamental", "fd.pdf")`` is
     ``jamscope plot fundamental -o fd.pdf``.  The data keywords are
     plot_data's; the figure's are the CLI's figure options: ``size``
     ("3.4x2.6in", "8.6cm"), ``title`` or ``no_title``, ``xlabel``,
     ``ylabel``, ``font_size`` (points), ``palette`` ("okabe-ito", "tab10",
-    "grey") and ``dpi`` (a PNG's)."""
+    "grey") and ``dpi`` (a PNG's).  ``from_csv``: the figure of a sweep's
+    CSV, as plot_data's and ``jamscope plot --from``."""
     fmt = _format_of(path, format, _DIAGRAM_FORMATS, "plot")
-    opts = _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha, beta)
+    opts = _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha, beta,
+                      from_csv)
     style = dict(size=size, title=title, no_title=bool(no_title), xlabel=xlabel,
                  ylabel=ylabel, font_size=font_size, palette=palette, dpi=dpi)
     opts.update({k: v for k, v in style.items() if v is not None})
@@ -644,8 +650,10 @@ def plot(kind, path, *, model="slow", N=None, seeds=5, density=None, vmax=None, 
         _jamscope.figure(kind, fd=fd, format=fmt, **opts)
 
 
-def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha=None, beta=None):
-    given = dict(N=N, density=density, vmax=vmax, p=p, p0=p0, steps=steps)
+def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha=None, beta=None,
+               from_csv=None):
+    given = dict(N=N, density=density, vmax=vmax, p=p, p0=p0, steps=steps,
+                 from_csv=None if from_csv is None else _os.fspath(from_csv))
     opts = {k: v for k, v in given.items() if v is not None}
     for name, rates in (("alpha", alpha), ("beta", beta)):
         if rates is not None:

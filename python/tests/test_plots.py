@@ -2,6 +2,7 @@
 call (the same SVG, but for cairo's per-process surface numbers), and the
 data checked against the paper's formulas computed here."""
 
+import os
 import re
 from fractions import Fraction
 
@@ -121,3 +122,67 @@ def test_pixels_do_not_depend_on_what_came_before(cli, tmp_path):
         "-o", tmp_path / "cli.gif")
     assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
     assert (tmp_path / "py.gif").read_bytes() == (tmp_path / "cli.gif").read_bytes()
+
+
+@pytest.mark.parametrize("kind,sweep", [
+    ("fundamental", ["-N", 120, "--densities", "0.1:0.9:0.2", "--seeds", 2]),
+    ("tracer", ["-N", 120, "--densities", "0.1:0.9:0.2", "--tracer"]),
+    ("fundamental", ["--model", "nasch", "-N", 120, "--densities", "0.1:0.9:0.4", "--seeds", 2,
+                     "-T", 200]),
+    ("phase", ["--lattice", "open", "-N", 40, "-T", 200, "--alpha", "0.25:1:0.25", "--beta",
+               "0.5:1:0.5"]),
+], ids=["fundamental", "tracer", "nasch", "phase"])
+def test_plot_from_csv_is_the_clis(cli, tmp_path, kind, sweep):
+    cli("sweep", *sweep, "-o", tmp_path / "s.csv")
+    jamscope.plot(kind, tmp_path / "py.svg", from_csv=tmp_path / "s.csv", title="T")
+    cli("plot", kind, "--from", tmp_path / "s.csv", "--title", "T", "-o", tmp_path / "cli.svg")
+    assert svg(tmp_path / "py.svg") == svg(tmp_path / "cli.svg")
+    data = jamscope.plot_data(kind, from_csv=str(tmp_path / "s.csv"))
+    if kind == "phase":
+        z = data["maps"][0]["z"]
+        assert z.shape == (2, 4) and np.all(z > 0)
+        return
+    pts = [s for s in data["panels"][0]["series"] if s["kind"] == "points"][0]
+    rows = np.genfromtxt(tmp_path / "s.csv", delimiter=",", names=True)
+    rhos = sorted(set(rows["rho"]))
+    assert np.allclose(pts["x"], rhos)
+    if kind == "fundamental":
+        # Per density the mean velocity over the seeds, read here from the CSV.
+        assert np.allclose(pts["y"], [rows["velocity"][rows["rho"] == r].mean() for r in rhos])
+
+
+@pytest.mark.parametrize("text,match", [
+    ("", "empty: not a sweep's CSV"),
+    ("x,y\n", "not a sweep's CSV: no rho and velocity columns"),
+    ("rho,velocity\n0.5,abc\n", "line 2: a velocity or tracer speed that is not a finite"),
+    ("rho,velocity\n1.5,0.2\n", "line 2: not a row of this sweep"),
+    ("rho,velocity\n" + "9" * 5000 + "\n", "line 2: not a row of a sweep's CSV"),
+    ("rho,velocity\n0.5,nan\n", "line 2: a velocity or tracer speed that is not a finite"),
+    ("rho,velocity\n0.5,0\x00,1\n", "line 2: not a row"),
+])
+def test_hostile_csv_is_named(tmp_path, text, match):
+    path = tmp_path / "bad.csv"
+    path.write_bytes(text.encode())
+    with pytest.raises(ValueError, match=re.escape(str(path)) + ": " + re.escape(match)):
+        jamscope.plot_data("fundamental", from_csv=path)
+    assert not (tmp_path / "out.png").exists()
+    with pytest.raises(ValueError):
+        jamscope.plot("fundamental", tmp_path / "out.png", from_csv=path)
+    assert not (tmp_path / "out.png").exists()
+
+
+def test_csv_that_is_not_a_file(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        jamscope.plot_data("fundamental", from_csv=tmp_path / "none.csv")
+    with pytest.raises(ValueError, match="not a regular file"):
+        jamscope.plot_data("fundamental", from_csv=tmp_path)
+    with pytest.raises(ValueError, match="not a regular file"):
+        jamscope.plot_data("fundamental", from_csv="/dev/zero")
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match="not a regular file"):
+        jamscope.plot_data("phase", from_csv=fifo)
+    with pytest.raises(ValueError, match="not with from_csv"):
+        jamscope.plot_data("phase", from_csv=tmp_path / "x.csv", alpha=[0.5])
+    with pytest.raises(ValueError, match="not variational"):
+        jamscope.plot_data("variational", from_csv=__file__)

@@ -14,7 +14,6 @@
 #include "jam_config.h"
 #include "jamscope_render.h"
 #include "figure_args.h"
-#include "plot_from.h"
 
 static const char help[] =
     "usage: jamscope plot fundamental|tracer|variational|transient|hysteresis|profile|\n"
@@ -140,6 +139,25 @@ static int write_figure(jam_figure *fig, const struct jam_figure_style *style,
         cli_fail(CLI_FAILED, output, "%s", why);
     rc = cli_output_close(&out, ok);
     return ok ? rc : CLI_FAILED;
+}
+#endif
+
+#if JAM_HAS_CAIRO
+/* plot --from FILE.csv (- for stdin), read by the library: what is wrong
+ * with the file is the user's to mend (2), the rest a failure (1). */
+static int plot_from(const char *path, enum jam_figure_kind kind, jam_figure **fig)
+{
+    FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+    if (!fp)
+        return cli_fail(CLI_USAGE, path, "cannot read it: %s", strerror(errno));
+    char why[300];
+    enum jam_status st = jam_figure_from_csv(fp, kind, fig, why, sizeof why);
+    if (fp != stdin)
+        fclose(fp);
+    if (st == JAM_OK)
+        return CLI_OK;
+    return st == JAM_EINVAL ? cli_fail(CLI_USAGE, path, "%s", why)
+                            : cli_fail(CLI_FAILED, "plot", "%s", why);
 }
 #endif
 
@@ -296,9 +314,7 @@ int cmd_plot(int argc, char **argv)
 #else
     jam_figure *fig = NULL;
     if (from) {
-        bool tracer = cfg.kind == JAM_FIGURE_TRACER;
-        rc = cfg.kind == JAM_FIGURE_PHASE ? plot_from_phase(from, &fig)
-                                          : plot_from_points(from, tracer, &fig);
+        rc = plot_from(from, cfg.kind, &fig);
     } else {
         struct jam_run_options ro;
         jam_run_options_defaults(&ro);

@@ -18,7 +18,6 @@ cli_sources = files(
   'format.c',
   'init_file.c',
   'output.c',
-  'plot_from.c',
   'rle_out.c',
   'sim.c',
   'stats_open.c',

@@ -1,15 +1,30 @@
 /*
- * jamscope plot --from FILE.csv: a sweep's CSV read back into a figure's
- * points.  The files are the user's, so every line is checked: its
- * length, its fields as finite numbers in range, the grid they fill.
+ * A sweep's CSV read back into a figure (plot --from, Python's
+ * plot(from_csv=)).  The files are the user's, so every line is checked:
+ * its length, its fields as finite numbers in range, the grid they fill.
  */
-#include <errno.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
-#include "plot_from.h"
+#include "jamscope_render.h"
+
+static enum jam_status bad(char *why, size_t len, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(why, len, fmt, ap);
+    va_end(ap);
+    return JAM_EINVAL;
+}
+
+static enum jam_status bad_nomem(char *why, size_t len)
+{
+    snprintf(why, len, "out of memory");
+    return JAM_ENOMEM;
+}
 
 /* Column `name` of a CSV header split at commas, or -1. */
 static int column(char *const *cols, int count, const char *name)
@@ -67,43 +82,43 @@ static long csv_line(FILE *fp, char *buf)
 }
 
 /* The next row of a CSV after its header: 1 with it in line, 0 at the
- * end, or a code printed (a line too long or not text).  Blank lines and
+ * end, or -1 with why[] (a line too long or not text).  Blank lines and
  * comments are passed over. */
-static int next_row(FILE *fp, char *line, const char *path, unsigned long *lineno)
+static int next_row(FILE *fp, char *line, unsigned long *lineno, char *why, size_t len)
 {
     for (;;) {
         long got = csv_line(fp, line);
         ++*lineno;
         if (got == -1)
             return 0;
-        if (got < 0)
-            return -cli_fail(CLI_USAGE, path, "line %lu: not a row of a sweep's CSV (too long, "
-                             "or not text)", *lineno);
+        if (got < 0) {
+            bad(why, len, "line %lu: not a row of a sweep's CSV (too long, or not text)",
+                *lineno);
+            return -1;
+        }
         if (line[0] && line[0] != '\n' && line[0] != '#')
             return 1;
     }
 }
 
-/* A sweep's CSV (a row a point, or a density for the random model; merged
- * shards too) as the figure's data: per density, the mean velocity and
- * flow, or the mean |speed| of the two tracers. */
-int plot_from_points(const char *path, bool tracer, jam_figure **fig)
+/* A density sweep's CSV as the figure's data: per density, the mean
+ * velocity and flow, or the mean |speed| of the two tracers. */
+static enum jam_status from_points(FILE *fp, bool tracer, jam_figure **fig, char *why,
+                                   size_t len)
 {
-    FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
-    if (!fp)
-        return cli_fail(CLI_USAGE, path, "cannot read it: %s", strerror(errno));
     char line[CSV_LINE_MAX + 2], *cols[64], first_variant[64] = "";
     size_t rows = 0, room = 0;
-    int rc = CLI_OK, ci[6] = { -1, -1, -1, -1, -1, -1 }; /* rho, v, fw, bw, K, lanes */
+    enum jam_status rc = JAM_OK;
+    int ci[6] = { -1, -1, -1, -1, -1, -1 }; /* rho, v, fw, bw, K, lanes */
     double *rho = NULL, *v = NULL, *fw = NULL, *bw = NULL;
     size_t *count = NULL;
     long got = csv_line(fp, line);
     if (got == -1) {
-        rc = cli_fail(CLI_USAGE, path, "empty: not a sweep's CSV");
+        rc = bad(why, len, "empty: not a sweep's CSV");
         goto done;
     }
     if (got < 0) {
-        rc = cli_fail(CLI_USAGE, path, "line 1: not a sweep's CSV header");
+        rc = bad(why, len, "line 1: not a sweep's CSV header");
         goto done;
     }
     int nc = split(line, cols, 64);
@@ -114,18 +129,18 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
     if (ci[0] < 0 && (ci[0] = column(cols, nc, "density")) < 0)
         ci[0] = -1;
     if (ci[0] < 0 || ci[1] < 0) {
-        rc = cli_fail(CLI_USAGE, path, "not a sweep's CSV: no rho and velocity columns");
+        rc = bad(why, len, "not a sweep's CSV: no rho and velocity columns");
         goto done;
     }
     const bool random = column(cols, nc, "seeds") >= 0;
     if (tracer && (ci[2] < 0 || ci[3] < 0)) {
-        rc = cli_fail(CLI_USAGE, path, "no tracer columns: sweep with --tracer for this plot");
+        rc = bad(why, len, "no tracer columns: sweep with --tracer for this plot");
         goto done;
     }
     unsigned long lineno = 1;
-    for (int more; (more = next_row(fp, line, path, &lineno)) != 0;) {
+    for (int more; (more = next_row(fp, line, &lineno, why, len)) != 0;) {
         if (more < 0) {
-            rc = -more;
+            rc = JAM_EINVAL;
             goto done;
         }
         int n = split(line, cols, 64);
@@ -134,7 +149,7 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
             need = ci[i] > need ? ci[i] : need;
         double r = NAN;
         if (n <= need || !cols[ci[0]][0] || !csv_number(cols[ci[0]], &r) || !(r >= 0 && r <= 1)) {
-            rc = cli_fail(CLI_USAGE, path, "line %lu: not a row of this sweep", lineno);
+            rc = bad(why, len, "line %lu: not a row of this sweep", lineno);
             goto done;
         }
         /* One road variant a plot: the first K and lane-change rule. */
@@ -145,7 +160,7 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
             if (!first_variant[0])
                 snprintf(first_variant, sizeof first_variant, "%s", variant);
             else if (strcmp(variant, first_variant) != 0) {
-                rc = cli_fail(CLI_USAGE, path, "a plot shows one K and lane-change rule; this "
+                rc = bad(why, len, "a plot shows one K and lane-change rule; this "
                               "CSV holds several (sweep one variant)");
                 goto done;
             }
@@ -169,7 +184,7 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
                 if (c)
                     count = c;
                 if (!g[0] || !g[1] || !g[2] || !g[3] || !c) {
-                    rc = cli_fail(CLI_FAILED, "plot", "out of memory");
+                    rc = bad_nomem(why, len);
                     goto done;
                 }
             }
@@ -181,7 +196,7 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
         double vel, f = 0, b = 0;
         if (!csv_number(cols[ci[1]], &vel) || vel < 0 ||
             (tracer && (!csv_number(cols[ci[2]], &f) || !csv_number(cols[ci[3]], &b)))) {
-            rc = cli_fail(CLI_USAGE, path, "line %lu: a velocity or tracer speed that is not a "
+            rc = bad(why, len, "line %lu: a velocity or tracer speed that is not a "
                           "finite number", lineno);
             goto done;
         }
@@ -193,7 +208,7 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
         count[k]++;
     }
     if (!rows) {
-        rc = cli_fail(CLI_USAGE, path, "no rows");
+        rc = bad(why, len, "no rows");
         goto done;
     }
     for (size_t k = 0; k < rows; k++) {
@@ -201,15 +216,9 @@ int plot_from_points(const char *path, bool tracer, jam_figure **fig)
         fw[k] = tracer ? bw[k] / (double)count[k] : v[k] / (double)count[k] * rho[k];
         v[k] = mean;
     }
-    char why[200];
-    enum jam_status st = jam_figure_from_points(tracer ? JAM_FIGURE_TRACER
-                                                       : JAM_FIGURE_FUNDAMENTAL,
-                                                random, rows, rho, v, fw, fig, why, sizeof why);
-    if (st != JAM_OK)
-        rc = cli_fail(CLI_FAILED, "plot", "%s", why);
+    rc = jam_figure_from_points(tracer ? JAM_FIGURE_TRACER : JAM_FIGURE_FUNDAMENTAL, random,
+                                rows, rho, v, fw, fig, why, len);
 done:
-    if (fp != stdin)
-        fclose(fp);
     free(rho);
     free(v);
     free(fw);
@@ -272,17 +281,15 @@ static bool phase_model(const struct phase_rows *r, const int *ci,
     return true;
 }
 
-int plot_from_phase(const char *path, jam_figure **fig)
+static enum jam_status from_phase(FILE *fp, jam_figure **fig, char *why, size_t len)
 {
-    FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
-    if (!fp)
-        return cli_fail(CLI_USAGE, path, "cannot read it: %s", strerror(errno));
     char line[CSV_LINE_MAX + 2], *cols[64];
     struct phase_rows rows = { 0 };
-    int rc = CLI_OK, ci[PH_COLUMNS];
+    enum jam_status rc = JAM_OK;
+    int ci[PH_COLUMNS];
     long got = csv_line(fp, line);
     if (got < 0) {
-        rc = cli_fail(CLI_USAGE, path, got == -1 ? "empty: not an open sweep's CSV"
+        rc = bad(why, len, "%s", got == -1 ? "empty: not an open sweep's CSV"
                                                  : "line 1: not an open sweep's CSV header");
         goto done;
     }
@@ -293,26 +300,26 @@ int plot_from_phase(const char *path, jam_figure **fig)
     }
     for (int c = PH_ALPHA; c <= PH_RHO; c++)
         if (ci[c] < 0) {
-            rc = cli_fail(CLI_USAGE, path, "not an open road's sweep (sweep --lattice open): "
+            rc = bad(why, len, "not an open road's sweep (sweep --lattice open): "
                           "no %s column", phase_names[c]);
             goto done;
         }
     unsigned long lineno = 1;
-    for (int more; (more = next_row(fp, line, path, &lineno)) != 0;) {
+    for (int more; (more = next_row(fp, line, &lineno, why, len)) != 0;) {
         if (more < 0) {
-            rc = -more;
+            rc = JAM_EINVAL;
             goto done;
         }
         if (rows.count == PHASE_ROWS_MAX) {
-            rc = cli_fail(CLI_USAGE, path, "more than %d points", PHASE_ROWS_MAX);
+            rc = bad(why, len, "more than %d points", PHASE_ROWS_MAX);
             goto done;
         }
         if (!phase_grow(&rows)) {
-            rc = cli_fail(CLI_FAILED, "plot", "out of memory");
+            rc = bad_nomem(why, len);
             goto done;
         }
         if (split(line, cols, 64) <= need) {
-            rc = cli_fail(CLI_USAGE, path, "line %lu: fewer fields than the header", lineno);
+            rc = bad(why, len, "line %lu: fewer fields than the header", lineno);
             goto done;
         }
         for (int c = 0; c < PH_COLUMNS; c++) {
@@ -322,7 +329,7 @@ int plot_from_phase(const char *path, jam_figure **fig)
             bool ok = ci[c] < 0 || (c > PH_RHO && !cols[ci[c]][0]) ||
                       (cols[ci[c]][0] && csv_number(cols[ci[c]], &x));
             if (!ok) {
-                rc = cli_fail(CLI_USAGE, path, "line %lu: %s is not a finite number", lineno,
+                rc = bad(why, len, "line %lu: %s is not a finite number", lineno,
                               phase_names[c]);
                 goto done;
             }
@@ -333,17 +340,23 @@ int plot_from_phase(const char *path, jam_figure **fig)
     struct jam_nasch_params model;
     size_t n = 0;
     bool known = rows.count && phase_model(&rows, ci, &model, &n);
-    char why[200];
-    enum jam_status st = jam_figure_from_phase(known ? &model : NULL, n, rows.count,
-                                               rows.v[PH_ALPHA], rows.v[PH_BETA],
-                                               rows.v[PH_J], rows.v[PH_JSE], rows.v[PH_RHO],
-                                               fig, why, sizeof why);
-    if (st != JAM_OK)
-        rc = cli_fail(st == JAM_EINVAL ? CLI_USAGE : CLI_FAILED, path, "%s", why);
+    rc = jam_figure_from_phase(known ? &model : NULL, n, rows.count, rows.v[PH_ALPHA],
+                               rows.v[PH_BETA], rows.v[PH_J], rows.v[PH_JSE], rows.v[PH_RHO],
+                               fig, why, len);
 done:
-    if (fp != stdin)
-        fclose(fp);
     for (int c = 0; c < PH_COLUMNS; c++)
         free(rows.v[c]);
     return rc;
+}
+
+enum jam_status jam_figure_from_csv(FILE *fp, enum jam_figure_kind kind, jam_figure **fig,
+                                    char *why, size_t why_len)
+{
+    *fig = NULL;
+    if (kind == JAM_FIGURE_PHASE)
+        return from_phase(fp, fig, why, why_len);
+    if (kind == JAM_FIGURE_FUNDAMENTAL || kind == JAM_FIGURE_TRACER)
+        return from_points(fp, kind == JAM_FIGURE_TRACER, fig, why, why_len);
+    return bad(why, why_len, "a sweep's CSV makes the fundamental, the tracer or the phase "
+               "plot, not %s", jam_figure_kind_name(kind));
 }
