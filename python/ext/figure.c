@@ -160,6 +160,36 @@ static bool style_args(const char *size, const char *title, int no_title, const 
     return true;
 }
 
+/* from_csv's path (PyUnicode_FSConverter's bytes, released here) into
+ * csv[PATH_MAX], so that no later return has it to free. */
+static bool csv_path(PyObject *from_csv, char *csv)
+{
+    if (!from_csv)
+        return true;
+    bool fits = (size_t)PyBytes_GET_SIZE(from_csv) < PATH_MAX;
+    if (fits)
+        memcpy(csv, PyBytes_AS_STRING(from_csv), (size_t)PyBytes_GET_SIZE(from_csv) + 1);
+    Py_DECREF(from_csv);
+    if (!fits)
+        ext_fail(JAM_EINVAL, "from_csv: a path longer than PATH_MAX");
+    return fits;
+}
+
+/* A regular file only: a FIFO would block the open with the GIL held, a
+ * device never end. */
+static FILE *open_csv(const char *csv)
+{
+    struct stat sb;
+    if (stat(csv, &sb) != 0)
+        return (FILE *)PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
+    if (!S_ISREG(sb.st_mode))
+        return (FILE *)PyErr_Format(PyExc_ValueError, "from_csv: %s is not a regular file", csv);
+    FILE *in = fopen(csv, "r");
+    if (!in)
+        PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
+    return in;
+}
+
 PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
 {
     (void)mod;
@@ -189,16 +219,9 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
                                      &palette, ext_to_u64, &dpi_arg, &alpha, &beta,
                                      PyUnicode_FSConverter, &from_csv))
         return NULL;
-    /* The CSV's path, copied so that no return below has it to free. */
     char csv[PATH_MAX] = "";
-    if (from_csv) {
-        bool fits = (size_t)PyBytes_GET_SIZE(from_csv) < sizeof csv;
-        if (fits)
-            memcpy(csv, PyBytes_AS_STRING(from_csv), (size_t)PyBytes_GET_SIZE(from_csv) + 1);
-        Py_DECREF(from_csv);
-        if (!fits)
-            return ext_fail(JAM_EINVAL, "from_csv: a path longer than PATH_MAX");
-    }
+    if (!csv_path(from_csv, csv))
+        return NULL;
     struct jam_figure_config cfg;
     jam_figure_config_defaults(&cfg);
     if (jam_figure_kind_from_name(kind, &cfg.kind) != JAM_OK)
@@ -241,16 +264,9 @@ PyObject *ext_figure(PyObject *mod, PyObject *args, PyObject *kw)
             return ext_fail(JAM_EINVAL, "alpha, beta: the rates are the phase plot's, when it "
                             "sweeps (not with from_csv)");
     }
-    /* A regular file only: a FIFO would block the open with the GIL held,
-     * a device never end. */
     FILE *in = NULL;
-    struct stat sb;
-    if (csv[0] && stat(csv, &sb) != 0)
-        return PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
-    if (csv[0] && !S_ISREG(sb.st_mode))
-        return PyErr_Format(PyExc_ValueError, "from_csv: %s is not a regular file", csv);
-    if (csv[0] && !(in = fopen(csv, "r")))
-        return PyErr_SetFromErrnoWithFilename(PyExc_OSError, csv);
+    if (csv[0] && !(in = open_csv(csv)))
+        return NULL;
     double *alphas = alpha && alpha != Py_None ? ext_rates(alpha, "alpha", 1000,
                                                            &cfg.alpha_count)
                                                : NULL;

@@ -161,6 +161,103 @@ static int plot_from(const char *path, enum jam_figure_kind kind, jam_figure **f
 }
 #endif
 
+/* What plot's options gather. */
+struct plot_cmd {
+    struct jam_figure_config cfg;
+    struct jam_figure_style style;
+    double rates[2][1000];
+    const char *from, *output, *format_name;
+    uint64_t n;
+    unsigned random_given, threads;
+};
+
+/* --help printed: stop with CLI_OK. */
+#define PLOT_HELPED (-1)
+
+/* One option into c: CLI_OK, PLOT_HELPED, or a code printed. */
+static int parse_option(struct plot_cmd *c, int opt, char **argv)
+{
+    uint64_t v;
+    int rc;
+    switch (opt) {
+    case OPT_FROM_P:
+        c->from = optarg;
+        break;
+    case OPT_ALPHA_P:
+    case OPT_BETA_P:
+        if ((rc = parse_rates(opt == OPT_ALPHA_P, optarg,
+                              c->rates[opt == OPT_ALPHA_P ? 0 : 1], &c->cfg)) != CLI_OK)
+            return rc;
+        break;
+    case OPT_MODEL_P: {
+        enum jam_model_kind kind;
+        if (jam_model_kind_from_name(optarg, &kind) != JAM_OK ||
+            (kind != JAM_MODEL_SLOW && kind != JAM_MODEL_NASCH))
+            return cli_fail(CLI_USAGE, "--model", "the plots are of the %s model "
+                            "(default) or %s, not '%s'", jam_model_kind_name(JAM_MODEL_SLOW),
+                            jam_model_kind_name(JAM_MODEL_NASCH), optarg);
+        c->cfg.random = kind == JAM_MODEL_NASCH;
+        break;
+    }
+    case OPT_VMAX_P:
+        if ((rc = cli_parse_vmax(optarg, &c->cfg.nasch.vmax)))
+            return rc;
+        c->random_given |= 1;
+        break;
+    case OPT_P_P:
+    case OPT_P0_P:
+        if ((rc = parse_ps(opt == OPT_P_P, optarg, &c->cfg)) != CLI_OK)
+            return rc;
+        c->random_given |= opt == OPT_P_P ? 2 : 4;
+        break;
+    case 'T':
+        if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &c->cfg.steps)))
+            return rc;
+        if (!c->cfg.steps)
+            return cli_fail(CLI_USAGE, "--steps", "at least one step");
+        c->random_given |= 8;
+        break;
+    case 'h':
+        cli_help(help);
+        return PLOT_HELPED;
+    case 'N':
+        if ((rc = cli_parse_u64("-N", optarg, 1u << 24, &c->n)))
+            return rc;
+        if (c->n < 4)
+            return cli_fail(CLI_USAGE, "-N", "at least 4 sites");
+        break;
+    case OPT_SEEDS_P:
+        if ((rc = cli_parse_u64("--seeds", optarg, 1000, &c->cfg.seeds)))
+            return rc;
+        if (!c->cfg.seeds)
+            return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
+        break;
+    case OPT_DENSITY_P:
+        if ((rc = parse_density(optarg, &c->cfg.rho)) != CLI_OK)
+            return rc;
+        break;
+    case OPT_THREADS_P:
+        if ((rc = cli_parse_u64("--threads", optarg, 1024, &v)))
+            return rc;
+        c->threads = (unsigned)v;
+        break;
+    case 'o':
+        c->output = optarg;
+        break;
+    case OPT_FORMAT_P:
+        c->format_name = optarg;
+        break;
+    default:
+        if ((rc = cli_figure_option(opt, optarg, &c->style)) >= 0) {
+            if (rc != CLI_OK)
+                return rc;
+            break;
+        }
+        return cli_bad_option("plot", opt, argv);
+    }
+    return CLI_OK;
+}
+
 int cmd_plot(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -182,95 +279,18 @@ int cmd_plot(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    struct jam_figure_style style = { 0 };
-    double rates[2][1000];
-    const char *from = NULL;
-    uint64_t n = 0, v;
-    struct jam_figure_config cfg;
-    jam_figure_config_defaults(&cfg);
-    unsigned random_given = 0;
-    unsigned threads = 0;
-    const char *output = NULL, *format_name = NULL;
+    struct plot_cmd pc = { .n = 0 };
+    jam_figure_config_defaults(&pc.cfg);
     int opt, rc;
     opterr = 0;
-    while ((opt = getopt_long(argc, argv, ":hN:o:T:", longopts, NULL)) != -1) {
-        switch (opt) {
-        case OPT_FROM_P:
-            from = optarg;
-            break;
-        case OPT_ALPHA_P:
-        case OPT_BETA_P:
-            if ((rc = parse_rates(opt == OPT_ALPHA_P, optarg,
-                                  rates[opt == OPT_ALPHA_P ? 0 : 1], &cfg)) != CLI_OK)
-                return rc;
-            break;
-        case OPT_MODEL_P: {
-            enum jam_model_kind kind;
-            if (jam_model_kind_from_name(optarg, &kind) != JAM_OK ||
-                (kind != JAM_MODEL_SLOW && kind != JAM_MODEL_NASCH))
-                return cli_fail(CLI_USAGE, "--model", "the plots are of the %s model "
-                                "(default) or %s, not '%s'", jam_model_kind_name(JAM_MODEL_SLOW),
-                                jam_model_kind_name(JAM_MODEL_NASCH), optarg);
-            cfg.random = kind == JAM_MODEL_NASCH;
-            break;
-        }
-        case OPT_VMAX_P:
-            if ((rc = cli_parse_vmax(optarg, &cfg.nasch.vmax)))
-                return rc;
-            random_given |= 1;
-            break;
-        case OPT_P_P:
-        case OPT_P0_P:
-            if ((rc = parse_ps(opt == OPT_P_P, optarg, &cfg)) != CLI_OK)
-                return rc;
-            random_given |= opt == OPT_P_P ? 2 : 4;
-            break;
-        case 'T':
-            if ((rc = cli_parse_u64("--steps", optarg, UINT64_C(1) << 40, &cfg.steps)))
-                return rc;
-            if (!cfg.steps)
-                return cli_fail(CLI_USAGE, "--steps", "at least one step");
-            random_given |= 8;
-            break;
-        case 'h':
-            cli_help(help);
-            return CLI_OK;
-        case 'N':
-            if ((rc = cli_parse_u64("-N", optarg, 1u << 24, &n)))
-                return rc;
-            if (n < 4)
-                return cli_fail(CLI_USAGE, "-N", "at least 4 sites");
-            break;
-        case OPT_SEEDS_P:
-            if ((rc = cli_parse_u64("--seeds", optarg, 1000, &cfg.seeds)))
-                return rc;
-            if (!cfg.seeds)
-                return cli_fail(CLI_USAGE, "--seeds", "at least one seed");
-            break;
-        case OPT_DENSITY_P:
-            if ((rc = parse_density(optarg, &cfg.rho)) != CLI_OK)
-                return rc;
-            break;
-        case OPT_THREADS_P:
-            if ((rc = cli_parse_u64("--threads", optarg, 1024, &v)))
-                return rc;
-            threads = (unsigned)v;
-            break;
-        case 'o':
-            output = optarg;
-            break;
-        case OPT_FORMAT_P:
-            format_name = optarg;
-            break;
-        default:
-            if ((rc = cli_figure_option(opt, optarg, &style)) >= 0) {
-                if (rc != CLI_OK)
-                    return rc;
-                break;
-            }
-            return cli_bad_option("plot", opt, argv);
-        }
-    }
+    while ((opt = getopt_long(argc, argv, ":hN:o:T:", longopts, NULL)) != -1)
+        if ((rc = parse_option(&pc, opt, argv)) != CLI_OK)
+            return rc == PLOT_HELPED ? CLI_OK : rc;
+    struct jam_figure_config cfg = pc.cfg; /* its rates stay in pc */
+    struct jam_figure_style style = pc.style;
+    const char *from = pc.from, *output = pc.output, *format_name = pc.format_name;
+    unsigned random_given = pc.random_given, threads = pc.threads;
+    const uint64_t n = pc.n;
     if (optind >= argc)
         return cli_fail(CLI_USAGE, "plot", "name the plot: fundamental, tracer, variational, "
                         "transient, hysteresis, profile or phase");

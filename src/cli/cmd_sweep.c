@@ -657,7 +657,7 @@ static int open_sweep(struct sweep_cmd *c, int argc)
                         "--alpha and --beta are the open road's grid (--lattice open)");
     const char *refused = c->merge             ? "--merge (the shards say what they are)"
                           : c->densities       ? "--densities"
-                          : c->sw.road         ? "road2d"
+                          : c->sw.road         ? jam_model_kind_name(JAM_MODEL_ROAD2D)
                           : c->sw.tracers      ? "--tracer"
                           : c->sw.model.dual   ? "--dual"
                           : c->sw.model.rule != JAM_RULE_SLOW ? "the speedy model" : NULL;
