@@ -16,7 +16,7 @@ static const char *const names[JAM_FORMATS] = {
     [JAM_FORMAT_TXT] = "txt", [JAM_FORMAT_CSV] = "csv", [JAM_FORMAT_JSON] = "json",
     [JAM_FORMAT_PNG] = "png", [JAM_FORMAT_PDF] = "pdf", [JAM_FORMAT_SVG] = "svg",
     [JAM_FORMAT_GIF] = "gif", [JAM_FORMAT_RLE] = "rle", [JAM_FORMAT_MP4] = "mp4",
-    [JAM_FORMAT_WEBM] = "webm",
+    [JAM_FORMAT_WEBM] = "webm", [JAM_FORMAT_HTML] = "html",
 };
 
 /* Formats (and containers) jamscope never writes: a name ending so is not
@@ -24,7 +24,7 @@ static const char *const names[JAM_FORMATS] = {
 static const char *const foreign[] = {
     "jpg", "jpeg", "jpe", "jfif", "tif", "tiff", "bmp", "webp", "avif", "heic", "jxl",
     "apng", "ico", "ppm", "pgm", "pbm", "pnm", "xpm", "eps", "ps", "emf", "wmf",
-    "m4v", "mkv", "avi", "mov", "mpg", "mpeg", "ogv", "flv", "html", "htm", "xml",
+    "m4v", "mkv", "avi", "mov", "mpg", "mpeg", "ogv", "flv", "xml",
     "yaml", "yml", "tsv", "xls", "xlsx", "ods", "parquet", "npy", "npz", "h5", "hdf5", "mat",
     "gz", "xz", "bz2", "zst", "zip", "tar", "7z", "mc", "tex", "md", "doc", "docx",
 };
@@ -37,6 +37,10 @@ const char *jam_format_name(enum jam_format f)
 /* 1: one of ours; -1: a format we never write; 0: a name that says none. */
 static int lookup(const char *name, enum jam_format *out)
 {
+    if (strcasecmp(name, "htm") == 0) {
+        *out = JAM_FORMAT_HTML;
+        return 1;
+    }
     for (int f = 0; f < JAM_FORMATS; f++)
         if (strcasecmp(name, names[f]) == 0) {
             *out = (enum jam_format)f;

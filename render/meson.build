@@ -15,7 +15,7 @@ if png_dep.found()
 endif
 if cairo_dep.found()
   render_sources += files('figure_sink.c', 'figure_surface.c', 'fonts.c', 'plot.c', 'plot_map.c',
-                       'report.c')
+                       'report.c', 'report_html.c')
   render_deps += [cairo_dep, m_dep]
   if png_dep.found()
     render_sources += files('figure_png.c')

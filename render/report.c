@@ -1,7 +1,8 @@
 /*
  * The report: an A4 PDF that text flows through page by page.  One cursor
  * (the y of the next line) on one cairo context; whatever does not fit on
- * what is left of the page starts the next one.  The PDF's creation date
+ * what is left of the page starts the next one.  The same calls make a web
+ * page instead (report_html.c) when the report is made as one.  The PDF's creation date
  * is pinned, as for every figure, so equal reports are equal bytes.
  */
 #include <cairo-pdf.h>
@@ -11,6 +12,7 @@
 #include "writer_internal.h"
 #include "figure_surface.h"
 #include "fonts.h"
+#include "report_html.h"
 
 #define PAGE_W 595.0
 #define PAGE_H 842.0
@@ -29,6 +31,7 @@ struct jam_report {
     unsigned pages;
     const char *title;
     struct figure_page page;
+    struct report_html *html; /* the web page instead of the PDF, or NULL */
 };
 
 static void page_footer(jam_report *r)
@@ -48,6 +51,8 @@ static void page_footer(jam_report *r)
 
 void jam_report_new_page(jam_report *r)
 {
+    if (r->html)
+        return;
     if (r->y > MARGIN) {
         cairo_show_page(r->cr);
         r->pages++;
@@ -92,6 +97,28 @@ enum jam_status jam_report_create_to(const struct jam_writer *to, const char *ti
     page_footer(r);
     *report = r;
     return JAM_OK;
+}
+
+enum jam_status jam_report_create_html_to(const struct jam_writer *to, const char *title,
+                                          jam_report **report)
+{
+    jam_report *r = calloc(1, sizeof *r);
+    *report = NULL;
+    if (!r || !(r->html = report_html_create(title))) {
+        free(r);
+        return JAM_ENOMEM;
+    }
+    jam_target_init(&r->out, to);
+    r->title = title;
+    r->pages = 1;
+    *report = r;
+    return JAM_OK;
+}
+
+void jam_report_anchor(jam_report *r, const char *id)
+{
+    if (r->html)
+        report_html_anchor(r->html, id);
 }
 
 unsigned jam_report_pages(const jam_report *r) { return r->pages; }
@@ -168,6 +195,10 @@ static double flow(cairo_t *cr, const char *text, double x, double y0, double wi
 
 void jam_report_heading(jam_report *r, int level, const char *text)
 {
+    if (r->html) {
+        report_html_heading(r->html, level, text);
+        return;
+    }
     double size = level == 1 ? 16 : 11.5;
     if (level == 1)
         jam_report_new_page(r);
@@ -208,6 +239,10 @@ static void paragraph(jam_report *r, const char *text, bool mono, bool bold, dou
 
 void jam_report_text(jam_report *r, const char *text, bool mono)
 {
+    if (r->html) {
+        report_html_text(r->html, text, mono);
+        return;
+    }
     double black[3] = { 0, 0, 0 };
     paragraph(r, text, mono, false, black);
 }
@@ -218,6 +253,10 @@ static const double kind_rgb[3][3] = {
 
 void jam_report_verdict(jam_report *r, const char *text, int kind)
 {
+    if (r->html) {
+        report_html_verdict(r->html, text, kind);
+        return;
+    }
     double rgb[3];
     memcpy(rgb, kind_rgb[kind < 0 || kind > 2 ? 2 : kind], sizeof rgb);
     paragraph(r, text, false, true, rgb);
@@ -226,6 +265,10 @@ void jam_report_verdict(jam_report *r, const char *text, int kind)
 void jam_report_table(jam_report *r, size_t rows, size_t cols, const double *widths,
                       const char *const *cells, const int *row_kind)
 {
+    if (r->html) {
+        report_html_table(r->html, rows, cols, widths, cells, row_kind);
+        return;
+    }
     const double size = 7.5, lead = size * 1.3, pad = 3;
     for (size_t i = 0; i < rows; i++) {
         font(r, false, i == 0, size);
@@ -314,6 +357,10 @@ static void draw_grid(cairo_t *cr, const struct jam_report_grid *g, double x, do
 void jam_report_grids(jam_report *r, const struct jam_report_grid *grids, size_t count,
                       const char *caption)
 {
+    if (r->html) {
+        report_html_grids(r->html, grids, count, caption);
+        return;
+    }
     /* The caption stays with the last row of grids. */
     double caption_h = 0;
     if (caption) {
@@ -357,6 +404,10 @@ void jam_report_grids(jam_report *r, const struct jam_report_grid *grids, size_t
 
 void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *caption)
 {
+    if (r->html) {
+        report_html_plot(r->html, plot, caption);
+        return;
+    }
     /* One column, 1.4 times the paper's size so its text reads at 10 pt. */
     const double scale = 1.4;
     need(r, FIGURE_HEIGHT_PT * scale + 4);
@@ -378,6 +429,11 @@ void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *cap
 
 enum jam_status jam_report_finish(jam_report *r, char *why, size_t why_len)
 {
+    if (r->html) {
+        enum jam_status st = report_html_finish(r->html, &r->out, why, why_len);
+        free(r);
+        return st;
+    }
     cairo_destroy(r->cr);
     enum jam_status st = jam_figure_surface_finish(r->surface, JAM_FIGURE_PDF, &r->out, &r->page,
                                                    why, why_len);

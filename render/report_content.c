@@ -447,6 +447,8 @@ static bool write_report(jam_report *rep, const struct jam_claims_options *opt,
 
     bool drawn[4] = { false, false, false, false };
     for (unsigned section = 2; section <= 6; section++) {
+        snprintf(buf, sizeof buf, "section-%u", section);
+        jam_report_anchor(rep, buf);
         jam_report_heading(rep, 1, section_title[section]);
         if (!section_figures(rep, section))
             return false;
@@ -454,6 +456,8 @@ static bool write_report(jam_report *rep, const struct jam_claims_options *opt,
             const struct jam_claim *c = &claims[k];
             if (c->section != section)
                 continue;
+            jam_claim_anchor(claims, k, buf, sizeof buf);
+            jam_report_anchor(rep, buf);
             jam_report_heading(rep, 2, c->text);
             jam_report_text(rep, c->statement ? c->statement : c->source, false);
             if (c->reading) {
@@ -491,13 +495,71 @@ static bool write_report(jam_report *rep, const struct jam_claims_options *opt,
 }
 
 
+/* A source's label: "Theorem 1D-th" -> "1D-th"; a longer source as a
+ * whole ("proof of tr-th" -> "proof-of-tr-th"); only id characters. */
+static void source_label(const char *source, char *out, size_t len)
+{
+    static const char *const kinds[] = { "Theorem ", "Lemma ", "Prop. ", "Proposition ",
+                                         "Corollary ", "Remark ", "eq. " };
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        size_t k = strlen(kinds[i]);
+        if (strncmp(source, kinds[i], k) == 0 && !strchr(source + k, ' ')) {
+            source += k;
+            break;
+        }
+    }
+    size_t n = 0;
+    for (const char *s = source; *s && n + 1 < len; s++) {
+        char c = *s;
+        if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+            c == '-')
+            out[n++] = c;
+        else if ((c == ' ' || c == ',' || c == '.') && n && out[n - 1] != '-')
+            out[n++] = '-';
+    }
+    while (n && out[n - 1] == '-')
+        n--;
+    if (len)
+        out[n] = '\0';
+}
+
+void jam_claim_anchor(const struct jam_claim *claims, unsigned i, char *id, size_t len)
+{
+    char mine[96], other[96];
+    source_label(claims[i].source, mine, sizeof mine);
+    unsigned before = 0;
+    for (unsigned j = 0; j < i; j++) {
+        source_label(claims[j].source, other, sizeof other);
+        before += strcmp(mine, other) == 0;
+    }
+    if (before)
+        snprintf(id, len, "%s-%u", mine[0] ? mine : "claim", before + 1);
+    else
+        snprintf(id, len, "%s", mine[0] ? mine : "claim");
+}
+
 enum jam_status jam_report_paper(FILE *fp, const struct jam_claims_options *opt,
                                  const struct jam_claim *claims, unsigned count, char *why,
                                  size_t why_len)
 {
+    struct jam_writer w = jam_writer_of_file(fp);
+    return jam_report_paper_to(&w, JAM_FORMAT_PDF, opt, claims, count, why, why_len);
+}
+
+enum jam_status jam_report_paper_to(const struct jam_writer *to, enum jam_format format,
+                                    const struct jam_claims_options *opt,
+                                    const struct jam_claim *claims, unsigned count, char *why,
+                                    size_t why_len)
+{
     jam_report *rep;
+    const char *title = "jamscope: the paper, verified";
+    if (format != JAM_FORMAT_PDF && format != JAM_FORMAT_HTML) {
+        snprintf(why, why_len, "the report is a PDF or an HTML page");
+        return JAM_EINVAL;
+    }
     snprintf(why, why_len, "out of memory");
-    if (jam_report_create(fp, "jamscope: the paper, verified", &rep) != JAM_OK)
+    if ((format == JAM_FORMAT_HTML ? jam_report_create_html_to(to, title, &rep)
+                                   : jam_report_create_to(to, title, &rep)) != JAM_OK)
         return JAM_ENOMEM;
     bool ok = write_report(rep, opt, claims, count);
     enum jam_status st = jam_report_finish(rep, why, why_len);

@@ -169,7 +169,7 @@ enum jam_status jam_pattern_file_resolve(const char *init, const struct jam_patt
  * name. */
 enum jam_format { JAM_FORMAT_TXT, JAM_FORMAT_CSV, JAM_FORMAT_JSON, JAM_FORMAT_PNG,
                   JAM_FORMAT_PDF, JAM_FORMAT_SVG, JAM_FORMAT_GIF, JAM_FORMAT_RLE,
-                  JAM_FORMAT_MP4, JAM_FORMAT_WEBM, JAM_FORMATS };
+                  JAM_FORMAT_MP4, JAM_FORMAT_WEBM, JAM_FORMAT_HTML, JAM_FORMATS };
 #define JAM_FORMAT_BIT(f) (1u << JAM_FORMAT_##f)
 /* "png"; "?" for a value out of range. */
 const char *jam_format_name(enum jam_format f);
@@ -488,6 +488,13 @@ enum jam_status jam_report_create(FILE *fp, const char *title, jam_report **repo
 /* The same, writing through `to` (copied). */
 enum jam_status jam_report_create_to(const struct jam_writer *to, const char *title,
                                      jam_report **report);
+/* A report that is one self-contained HTML page (inline SVG figures, a
+ * table of contents, light and dark themes) instead of the PDF. */
+enum jam_status jam_report_create_html_to(const struct jam_writer *to, const char *title,
+                                          jam_report **report);
+/* Names the next heading (letters, digits, '-', '_', '.'): its anchor in
+ * the HTML page (page.html#id); the PDF has none. */
+void jam_report_anchor(jam_report *report, const char *id);
 /* A heading of level 1 (a part, on a new page) or 2 (a claim). */
 void jam_report_heading(jam_report *report, int level, const char *text);
 /* A paragraph, wrapped to the page; mono sets it in the fixed font. */
@@ -529,6 +536,16 @@ enum jam_status jam_report_finish(jam_report *report, char *why, size_t why_len)
 enum jam_status jam_report_paper(FILE *fp, const struct jam_claims_options *opt,
                                  const struct jam_claim *claims, unsigned count, char *why,
                                  size_t why_len);
+/* The same through `to`, as JAM_FORMAT_PDF or JAM_FORMAT_HTML (the page,
+ * every claim an anchor named by jam_claim_anchor). */
+enum jam_status jam_report_paper_to(const struct jam_writer *to, enum jam_format format,
+                                    const struct jam_claims_options *opt,
+                                    const struct jam_claim *claims, unsigned count, char *why,
+                                    size_t why_len);
+/* Claim i's anchor in the HTML report: its source's label (var-pr-unb,
+ * 1D-th), then -2, -3, ... for the later claims of the same source.
+ * Writes at most len bytes (NUL included) into id. */
+void jam_claim_anchor(const struct jam_claim *claims, unsigned i, char *id, size_t len);
 
 /* ---- road animations (OpenGL in an OSMesa context) -------------------- */
 

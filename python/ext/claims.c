@@ -44,16 +44,17 @@ static PyObject *row(const struct jam_claim *c)
  * fd >= 0 the report written there; the rows either way. */
 static PyObject *run_claims(PyObject *args, PyObject *kw, bool with_fd)
 {
-    static char *kwlist[] = { "max_n", "seed", "random", "fd", NULL };
+    static char *kwlist[] = { "max_n", "seed", "random", "fd", "html", NULL };
     static char *check_kwlist[] = { "max_n", "seed", "random", NULL };
     struct jam_claims_options opt;
     jam_claims_options_defaults(&opt);
     struct ext_u64 max_n = { "max_n", 1, JAM_CLAIMS_MAX_N, opt.max_n, false },
                    seed = { "seed", 0, UINT64_MAX, opt.seed, false };
-    int random = opt.random, fd = -1;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, with_fd ? "|$O&O&pi" : "|$O&O&p",
+    int random = opt.random, fd = -1, html = 0;
+    if (!PyArg_ParseTupleAndKeywords(args, kw, with_fd ? "|$O&O&pip" : "|$O&O&p",
                                      with_fd ? kwlist : check_kwlist,
-                                     ext_to_u64, &max_n, ext_to_u64, &seed, &random, &fd))
+                                     ext_to_u64, &max_n, ext_to_u64, &seed, &random, &fd,
+                                     &html))
         return NULL;
     if (with_fd && fd < 0)
         return ext_fail(JAM_EINVAL, "fd: the report's file descriptor");
@@ -77,8 +78,11 @@ static PyObject *run_claims(PyObject *args, PyObject *kw, bool with_fd)
     st = jam_claims_run(&opt, claims);
     if (st != JAM_OK)
         snprintf(why, sizeof why, "%s", jam_strerror(st));
-    else if (fp)
-        st = jam_report_paper(fp, &opt, claims, count, why, sizeof why);
+    else if (fp) {
+        struct jam_writer to = jam_writer_of_file(fp);
+        st = jam_report_paper_to(&to, html ? JAM_FORMAT_HTML : JAM_FORMAT_PDF, &opt, claims,
+                                 count, why, sizeof why);
+    }
     if (fp)
         st = ext_close_fp(fp, st, why, sizeof why);
     Py_END_ALLOW_THREADS

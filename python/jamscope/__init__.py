@@ -583,15 +583,18 @@ def check(*, max_n=16, seed=1, random=True):
     return _jamscope.check(max_n=max_n, seed=seed, random=random)
 
 
-def report(path, *, max_n=16, seed=1, random=True):
-    """Writes the paper, verified, to `path` (a PDF), byte for byte what
-    `jamscope report -o path` writes with the same options: check()'s
-    claims run, then set section by section with their statements,
-    readings, verdicts, counterexamples and figures.  Returns check()'s
-    rows."""
-    _format_of(path, None, ("pdf",), "report")
+def report(path, *, max_n=16, seed=1, random=True, format=None):
+    """Writes the paper, verified, to `path`, byte for byte what `jamscope
+    report -o path` writes with the same options: check()'s claims run,
+    then set section by section with their statements, readings, verdicts,
+    counterexamples and figures.  A .pdf is the PDF; a .html (or
+    ``format="html"``) one self-contained web page with a table of
+    contents, every claim an anchor (``report.html#var-pr-unb``) and the
+    figures as inline SVG.  Returns check()'s rows."""
+    fmt = _format_of(path, format, ("pdf", "html"), "report")
     with _output_file(path) as fd:
-        return _jamscope.report(fd=fd, max_n=max_n, seed=seed, random=random)
+        return _jamscope.report(fd=fd, max_n=max_n, seed=seed, random=random,
+                                html=fmt == "html")
 
 
 _PLOT_KINDS = ("fundamental", "tracer", "variational", "transient", "hysteresis")
