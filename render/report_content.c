@@ -14,6 +14,9 @@
 
 #include "jamscope_render.h"
 
+static void cited_anchors(jam_report *rep, const struct jam_claim *claims, unsigned count,
+                          unsigned k);
+
 static jam_ring *new_ring(size_t n)
 {
     jam_ring *r;
@@ -458,6 +461,7 @@ static bool write_report(jam_report *rep, const struct jam_claims_options *opt,
                 continue;
             jam_claim_anchor(claims, k, buf, sizeof buf);
             jam_report_anchor(rep, buf);
+            cited_anchors(rep, claims, count, k);
             jam_report_heading(rep, 2, c->text);
             jam_report_text(rep, c->statement ? c->statement : c->source, false);
             if (c->reading) {
@@ -521,6 +525,63 @@ static void source_label(const char *source, char *out, size_t len)
         n--;
     if (len)
         out[n] = '\0';
+}
+
+/* The paper's label cited at p ("Proposition var-pr" -> "var-pr"): its
+ * length in label[], or 0 where p cites none. */
+static size_t cited_label(const char *p, char *label, size_t len)
+{
+    static const char *const kinds[] = { "Theorem ", "Lemma ", "Proposition ", "Prop. ",
+                                         "Corollary " };
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        size_t kl = strlen(kinds[i]), n = 0;
+        if (strncmp(p, kinds[i], kl) != 0)
+            continue;
+        for (const char *q = p + kl; n + 1 < len && *q; q++) {
+            char c = *q;
+            if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '-'))
+                break;
+            label[n++] = c;
+        }
+        while (n && label[n - 1] == '-')
+            n--;
+        label[n] = '\0';
+        return n >= 3 && strchr(label, '-') ? n : 0;
+    }
+    return 0;
+}
+
+/* Whether `text`, up to `end` (NULL: all of it), cites `label`. */
+static bool cites(const char *text, const char *end, const char *label)
+{
+    char other[64];
+    for (const char *p = text; p && *p && (!end || p < end); p++)
+        if (cited_label(p, other, sizeof other) && strcmp(other, label) == 0)
+            return true;
+    return false;
+}
+
+/* The labels claim k's statement cites that no claim has as its source
+ * and nothing before cites ("and Proposition var-pr"): more anchors of
+ * k's heading, so that every statement the paper labels can be linked. */
+static void cited_anchors(jam_report *rep, const struct jam_claim *claims, unsigned count,
+                          unsigned k)
+{
+    const char *text = claims[k].statement;
+    char label[64], source[96];
+    for (const char *p = text; p && *p; p++) {
+        if (!cited_label(p, label, sizeof label) || cites(text, p, label))
+            continue;
+        bool taken = false;
+        for (unsigned c = 0; c < count && !taken; c++) {
+            source_label(claims[c].source, source, sizeof source);
+            taken = strcmp(source, label) == 0 || (c < k && cites(claims[c].statement, NULL,
+                                                                   label));
+        }
+        if (!taken)
+            jam_report_anchor(rep, label);
+    }
 }
 
 void jam_claim_anchor(const struct jam_claim *claims, unsigned i, char *id, size_t len)

@@ -313,6 +313,17 @@ if cairo_dep.found() and osmesa_dep.found() and gif_dep.found() and png_dep.foun
                meson.project_source_root() / 'gallery' / 'README.md', golden])
 endif
 
+# The report and the gallery as web pages in Debian's Chromium (selenium
+# and chromedriver, run by the Debian Python that sees python3-selenium;
+# skipped where they are missing).
+web_python = import('python').find_installation(required : false)
+if cairo_dep.found() and web_python.found()
+  test('web', web_python, suite : 'gallery', timeout : 600,
+       args : [files('test_web.py'), jamscope_exe,
+               meson.project_source_root() / 'gallery' / 'README.md',
+               files('paper-labels.txt'), files('check-verdicts.txt')])
+endif
+
 # The gallery's spec: commands, errors that name the line and column.
 specs = meson.current_source_dir() / 'gallery-specs'
 spec_out = meson.current_build_dir() / 'gallery-spec-out'
@@ -328,6 +339,7 @@ gallery_bad = {
   'bad-command' : 'bad-command.md:4: broken.txt: --init: invalid character .a. at position 3',
   'bad-output-path' : 'bad-output-path.md:2:1: the output name is a plain file name',
   'bad-duplicate' : 'bad-duplicate.md:3:1: another command already writes this file',
+  'bad-index' : 'bad-index.md:2:1: index.html is the gallery.s own page',
 }
 foreach name, re : gallery_bad
   test('gallery-spec-' + name, python, suite : 'cli',

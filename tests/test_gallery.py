@@ -245,12 +245,15 @@ try:
             continue
         check(pixels(committed) == pixels(path(name)),
               f'images/{name} is current (run: meson compile -C build gallery)')
-    # The committed report is what the code writes now, byte for byte.
-    check('](report.pdf)' in text, 'the gallery links the report')
-    committed = os.path.join(os.path.dirname(README), 'report.pdf')
-    check(os.path.exists(committed) and open(committed, 'rb').read() ==
-          open(path('report.pdf'), 'rb').read(),
-          'report.pdf is current (run: build/jamscope report -o gallery/report.pdf)')
+    # The committed reports are what the code writes now, byte for byte.
+    for report in ('report.pdf', 'report.html'):
+        check(f']({report})' in text, f'the gallery links {report}')
+        committed = os.path.join(os.path.dirname(README), report)
+        check(os.path.exists(committed) and open(committed, 'rb').read() ==
+              open(path(report), 'rb').read(),
+              f'{report} is current (run: build/jamscope report -o gallery/{report})')
+    # And its web page (tests/test_web.py opens it in a browser).
+    check(os.path.exists(path('index.html')), 'the gallery writes index.html')
     # The top-level README shows some of them.
     top = open(os.path.join(os.path.dirname(README), '..', 'README.md')).read()
     top_shown = re.findall(r'\]\(gallery/images/([^)]+)\)', top)

@@ -547,6 +547,18 @@ enum jam_status jam_report_paper_to(const struct jam_writer *to, enum jam_format
  * Writes at most len bytes (NUL included) into id. */
 void jam_claim_anchor(const struct jam_claim *claims, unsigned i, char *id, size_t len);
 
+/* The gallery's web page (jamscope gallery's DIR/index.html) from its spec,
+ * the Markdown of gallery/README.md: headings, paragraphs, the commands'
+ * fenced blocks, pipe tables, images and links as HTML, images/NAME read
+ * as NAME (the files the gallery renders beside the page); an image
+ * NAME.gif with NAME.webm or NAME.mp4 beside it (has(ctx, name), may be
+ * NULL) plays as a <video> with the GIF as its fallback.  The spec's text
+ * is escaped, and a link survives only when it is http(s) or names a file
+ * of the folder.  JAM_OK, JAM_ENOMEM, or JAM_EIO with why[]. */
+enum jam_status jam_gallery_page(const char *markdown, size_t len,
+                                 bool (*has)(void *ctx, const char *name), void *ctx,
+                                 const struct jam_writer *to, char *why, size_t why_len);
+
 /* ---- road animations (OpenGL in an OSMesa context) -------------------- */
 
 struct jam_anim_options {

@@ -26,8 +26,11 @@ static const char help[] =
     "usage: jamscope gallery [OPTIONS] -o DIR GALLERY.md\n\n"
     "Renders a gallery: runs every jamscope command in the ```sh blocks of\n"
     "GALLERY.md (each writes one file with -o NAME) inside DIR, several at a\n"
-    "time, and lists what it made.  gallery/README.md in jamscope's sources\n"
-    "is the paper's gallery.\n\n"
+    "time, and lists what it made; then DIR/index.html, GALLERY.md as a web\n"
+    "page beside the files (every image with the command that made it, the\n"
+    "videos playing with their GIF as the fallback), to open from disk or\n"
+    "any web server.  gallery/README.md in jamscope's sources is the\n"
+    "paper's gallery.\n\n"
     "  -o, --output DIR     the folder to render into (made if missing)\n"
     "  -j, --jobs J         commands run at once (default: the cores)\n"
     "  --images DIR         then copy the files GALLERY.md shows as\n"
@@ -158,6 +161,42 @@ out:
     return rc;
 }
 
+/* has() of the page: a file the gallery made. */
+static bool made(void *ctx, const char *name)
+{
+    const struct gallery_spec *spec = ctx;
+    for (size_t i = 0; i < spec->count; i++)
+        if (strcmp(spec->entries[i].output, name) == 0)
+            return true;
+    return false;
+}
+
+/* DIR/index.html: the spec as a web page beside what it made. */
+static int write_page(const char *text, size_t len, const struct gallery_spec *spec,
+                      const char *dir)
+{
+    size_t n = strlen(dir) + sizeof "/index.html";
+    char *path = malloc(n);
+    if (!path)
+        return cli_fail(CLI_FAILED, "gallery", "out of memory");
+    snprintf(path, n, "%s/index.html", dir);
+    struct cli_output o;
+    int rc = cli_output_open(&o, path);
+    if (rc == CLI_OK) {
+        char why[200];
+        struct jam_writer to = jam_writer_of_file(o.fp);
+        bool ok = jam_gallery_page(text, len, made, (void *)spec, &to, why, sizeof why) ==
+                  JAM_OK;
+        if (!ok)
+            cli_fail(CLI_FAILED, path, "%s", why);
+        rc = cli_output_close(&o, ok);
+        if (rc == CLI_OK && !ok)
+            rc = CLI_FAILED;
+    }
+    free(path);
+    return rc;
+}
+
 static int run_gallery(const char *path, const struct gallery_spec *spec, const char *dir,
                        unsigned jobs, const char *images)
 {
@@ -280,8 +319,8 @@ int cmd_gallery(int argc, char **argv)
     struct gallery_spec spec;
     char why[256];
     int parsed = gallery_spec_parse(text, len, &spec, why, sizeof why);
-    free(text);
     if (parsed != 0) {
+        free(text);
         /* why is "LINE:COLUMN: reason": the place joins the file's name. */
         char where[300];
         const char *reason = strstr(why, ": ");
@@ -290,6 +329,7 @@ int cmd_gallery(int argc, char **argv)
         return cli_fail(CLI_USAGE, where, "%s", reason ? reason + 2 : why);
     }
     if (spec.count == 0) {
+        free(text);
         gallery_spec_free(&spec);
         return cli_fail(CLI_USAGE, path, "no jamscope commands in its ```sh blocks");
     }
@@ -298,6 +338,9 @@ int cmd_gallery(int argc, char **argv)
         rc = make_folder(images);
     if (rc == CLI_OK)
         rc = run_gallery(path, &spec, dir, (unsigned)jobs, images);
+    if (rc == CLI_OK)
+        rc = write_page(text, len, &spec, dir);
+    free(text);
     gallery_spec_free(&spec);
     return rc;
 }

@@ -124,6 +124,9 @@ static int finish_command(struct parser *p)
     if (!bad && !valid_name(output, strlen(output)))
         bad = "the output name is a plain file name (letters, digits, '.', '_', '-', '%'; "
               "not starting with '.')";
+    if (!bad && strcmp(output, "index.html") == 0)
+        bad = "index.html is the gallery's own page (jamscope gallery writes it): name the "
+              "file otherwise";
     for (size_t i = 0; !bad && i < spec->count; i++)
         if (strcmp(spec->entries[i].output, output) == 0)
             bad = "another command already writes this file";
