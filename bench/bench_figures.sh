@@ -1,7 +1,8 @@
 #!/bin/sh
 # Sweeps and figures: a 100-density x 10-seed sweep on N = 10^5 with 1 and
-# 2 threads (the ratio), and a 1000 x 1000-cell figure as PDF and SVG (time
-# and size).  Prints figures; passes or fails nothing.
+# 2 threads (the ratio), a 1000 x 1000-cell figure as PDF and SVG (time
+# and size), and the report as PDF and as HTML (time, size, the ratio).
+# Prints figures; passes or fails nothing.
 #   bench_figures.sh JAMSCOPE [N]
 set -eu
 jamscope=$1
@@ -25,3 +26,9 @@ for fmt in pdf svg png; do
     awk -v a="$t0" -v b="$t1" -v f="$fmt" -v z="$size" 'BEGIN {
         printf "figure of 1000 x 1000 cells with 2 tracers as %s: %.3f s, %d bytes\n", f, b - a, z }'
 done
+t0=$(now); "$jamscope" report -o "$dir/report.pdf"; t1=$(now)
+"$jamscope" report -o "$dir/report.html"; t2=$(now)
+awk -v a="$t0" -v b="$t1" -v c="$t2" -v p="$(wc -c < "$dir/report.pdf")" \
+    -v h="$(wc -c < "$dir/report.html")" 'BEGIN {
+    printf "report: PDF %.2f s, %d bytes; HTML %.2f s, %d bytes; HTML/PDF time %.2fx\n",
+           b - a, p, c - b, h, (c - b) / (b - a) }'

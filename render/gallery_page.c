@@ -67,7 +67,7 @@ static void image(struct page *pg, const char *alt, size_t alt_n, const char *ur
 {
     char src[512];
     if (!target(url, n, src, sizeof src)) {
-        html_escaped_n(&pg->out, alt, alt_n, false);
+        jam_html_escaped_n(&pg->out, alt, alt_n, false);
         return;
     }
     pg->images++;
@@ -81,19 +81,22 @@ static void image(struct page *pg, const char *alt, size_t alt_n, const char *ur
     for (int k = 0; gif && k < 2; k++) {
         snprintf(video, sizeof video, "%s%s", stem, kinds[k][0]);
         if (pg->has && pg->has(pg->ctx, video)) {
-            if (!any)
-                html_put(&pg->out, "<video controls loop preload=\"auto\">");
+            if (!any) {
+                jam_html_put(&pg->out, "<video controls loop preload=\"auto\" aria-label=\"");
+                jam_html_escaped_n(&pg->out, alt, alt_n, false);
+                jam_html_put(&pg->out, "\">");
+            }
             any = true;
-            html_putf(&pg->out, "<source src=\"%s\" type=\"%s\">", video, kinds[k][1]);
+            jam_html_putf(&pg->out, "<source src=\"%s\" type=\"%s\">", video, kinds[k][1]);
         }
     }
-    html_put(&pg->out, "<img src=\"");
-    html_escaped(&pg->out, src, false);
-    html_put(&pg->out, "\" alt=\"");
-    html_escaped_n(&pg->out, alt, alt_n, false);
-    html_put(&pg->out, "\">");
+    jam_html_put(&pg->out, "<img src=\"");
+    jam_html_escaped(&pg->out, src, false);
+    jam_html_put(&pg->out, "\" alt=\"");
+    jam_html_escaped_n(&pg->out, alt, alt_n, false);
+    jam_html_put(&pg->out, "\">");
     if (any)
-        html_put(&pg->out, "</video>");
+        jam_html_put(&pg->out, "</video>");
 }
 
 /* The end of a [...](...) starting at s[0] == '[': sets the text and the
@@ -144,9 +147,9 @@ static void inline_text(struct page *pg, const char *s, size_t n)
         if (p[0] == '`') {
             const char *end = memchr(p + 1, '`', left - 1);
             if (end) {
-                html_put(&pg->out, "<code>");
-                html_escaped_n(&pg->out, p + 1, (size_t)(end - p - 1), true);
-                html_put(&pg->out, "</code>");
+                jam_html_put(&pg->out, "<code>");
+                jam_html_escaped_n(&pg->out, p + 1, (size_t)(end - p - 1), true);
+                jam_html_put(&pg->out, "</code>");
                 i += (size_t)(end - p) + 1;
                 continue;
             }
@@ -161,26 +164,26 @@ static void inline_text(struct page *pg, const char *s, size_t n)
             char href[512];
             bool ok = target(url, url_n, href, sizeof href);
             if (ok) {
-                html_put(&pg->out, "<a href=\"");
-                html_escaped(&pg->out, href, false);
-                html_put(&pg->out, "\">");
+                jam_html_put(&pg->out, "<a href=\"");
+                jam_html_escaped(&pg->out, href, false);
+                jam_html_put(&pg->out, "\">");
             }
             inline_text(pg, p + 1, text_n);
             if (ok)
-                html_put(&pg->out, "</a>");
+                jam_html_put(&pg->out, "</a>");
             i += used;
             continue;
         }
         bool opens = p[0] == '*' && (i == 0 || !word_char(s[i - 1]));
         size_t stars = opens && left > 1 && p[1] == '*' ? 2 : 1;
         if (opens && (used = emphasis(p, left, stars))) {
-            html_put(&pg->out, stars == 2 ? "<strong>" : "<em>");
+            jam_html_put(&pg->out, stars == 2 ? "<strong>" : "<em>");
             inline_text(pg, p + stars, used - 2 * stars);
-            html_put(&pg->out, stars == 2 ? "</strong>" : "</em>");
+            jam_html_put(&pg->out, stars == 2 ? "</strong>" : "</em>");
             i += used;
             continue;
         }
-        html_escaped_n(&pg->out, p, 1, p[0] == '\n'); /* a line break is a space */
+        jam_html_escaped_n(&pg->out, p, 1, p[0] == '\n'); /* a line break is a space */
         i++;
     }
 }
@@ -238,34 +241,34 @@ static size_t table(struct page *pg, const struct line *lines, size_t count)
     while (rows < count && lines[rows].n && lines[rows].s[0] == '|')
         rows++;
     bool head = rows >= 2 && separator(lines[1]);
-    html_put(&pg->out, "<table>\n");
+    jam_html_put(&pg->out, "<table>\n");
     for (size_t r = 0; r < rows; r++) {
         if (head && r == 1)
             continue;
         struct line c[16];
         size_t k = cells(lines[r], c, 16);
         const char *tag = head && r == 0 ? "th" : "td";
-        html_put(&pg->out, "<tr>");
+        jam_html_put(&pg->out, "<tr>");
         for (size_t j = 0; j < k; j++) {
-            html_putf(&pg->out, "<%s>", tag);
+            jam_html_putf(&pg->out, "<%s>", tag);
             inline_text(pg, c[j].s, c[j].n);
-            html_putf(&pg->out, "</%s>", tag);
+            jam_html_putf(&pg->out, "</%s>", tag);
         }
-        html_put(&pg->out, "</tr>\n");
+        jam_html_put(&pg->out, "</tr>\n");
     }
-    html_put(&pg->out, "</table>\n");
+    jam_html_put(&pg->out, "</table>\n");
     return rows;
 }
 
 static size_t fence(struct page *pg, const struct line *lines, size_t count)
 {
     size_t i = 1;
-    html_put(&pg->out, "<pre><code>");
+    jam_html_put(&pg->out, "<pre><code>");
     for (; i < count && !starts(lines[i].s, lines[i].n, "```"); i++) {
-        html_escaped_n(&pg->out, lines[i].s, lines[i].n, true);
-        html_put(&pg->out, "\n");
+        jam_html_escaped_n(&pg->out, lines[i].s, lines[i].n, true);
+        jam_html_put(&pg->out, "\n");
     }
-    html_put(&pg->out, "</code></pre>\n");
+    jam_html_put(&pg->out, "</code></pre>\n");
     return i < count ? i + 1 : i;
 }
 
@@ -290,9 +293,9 @@ static void heading(struct page *pg, struct line l, size_t level)
     while (k && id[k - 1] == '-')
         k--;
     id[k] = '\0';
-    html_putf(&pg->out, "<h%zu id=\"%s\">", level, k ? id : "section");
+    jam_html_putf(&pg->out, "<h%zu id=\"%s\">", level, k ? id : "section");
     inline_text(pg, text, n);
-    html_putf(&pg->out, "</h%zu>\n", level);
+    jam_html_putf(&pg->out, "</h%zu>\n", level);
 }
 
 static const char style[] =
@@ -328,8 +331,8 @@ enum jam_status jam_gallery_page(const char *markdown, size_t len,
             title = first;
             break;
         }
-    html_page_head(&pg.out, title, style);
-    html_put(&pg.out, "<main>\n");
+    jam_html_page_head(&pg.out, title, style);
+    jam_html_put(&pg.out, "<main>\n");
     for (size_t i = 0; i < count;) {
         struct line l = lines[i];
         size_t level = 0;
@@ -353,13 +356,13 @@ enum jam_status jam_gallery_page(const char *markdown, size_t len,
             if (j == i)
                 j = i + 1;
             /* Its lines are one text: `code` and links may span them. */
-            html_put(&pg.out, "<p>");
+            jam_html_put(&pg.out, "<p>");
             inline_text(&pg, l.s, (size_t)(lines[j - 1].s + lines[j - 1].n - l.s));
-            html_put(&pg.out, "</p>\n");
+            jam_html_put(&pg.out, "</p>\n");
             i = j;
         }
     }
-    html_put(&pg.out, "</main>\n</body>\n</html>\n");
+    jam_html_put(&pg.out, "</main>\n</body>\n</html>\n");
     free(lines);
     enum jam_status st = JAM_OK;
     struct jam_write_target out;

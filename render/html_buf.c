@@ -10,7 +10,7 @@
 #include "html_buf.h"
 #include "jamscope.h"
 
-void html_put_n(struct html_buf *b, const char *s, size_t n)
+void jam_html_put_n(struct html_buf *b, const char *s, size_t n)
 {
     if (b->oom)
         return;
@@ -31,9 +31,9 @@ void html_put_n(struct html_buf *b, const char *s, size_t n)
     b->p[b->len] = '\0';
 }
 
-void html_put(struct html_buf *b, const char *s) { html_put_n(b, s, strlen(s)); }
+void jam_html_put(struct html_buf *b, const char *s) { jam_html_put_n(b, s, strlen(s)); }
 
-void html_putf(struct html_buf *b, const char *fmt, ...)
+void jam_html_putf(struct html_buf *b, const char *fmt, ...)
 {
     char small[512];
     va_list ap;
@@ -43,7 +43,7 @@ void html_putf(struct html_buf *b, const char *fmt, ...)
     if (n < 0)
         return;
     if ((size_t)n < sizeof small) {
-        html_put_n(b, small, (size_t)n);
+        jam_html_put_n(b, small, (size_t)n);
         return;
     }
     char *big = malloc((size_t)n + 1);
@@ -54,26 +54,26 @@ void html_putf(struct html_buf *b, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(big, (size_t)n + 1, fmt, ap);
     va_end(ap);
-    html_put_n(b, big, (size_t)n);
+    jam_html_put_n(b, big, (size_t)n);
     free(big);
 }
 
-void html_escaped_n(struct html_buf *b, const char *s, size_t n, bool pre)
+void jam_html_escaped_n(struct html_buf *b, const char *s, size_t n, bool pre)
 {
     for (size_t i = 0; i < n && s[i]; i++)
         switch (s[i]) {
-        case '&': html_put(b, "&amp;"); break;
-        case '<': html_put(b, "&lt;"); break;
-        case '>': html_put(b, "&gt;"); break;
-        case '"': html_put(b, "&quot;"); break;
-        case '\n': html_put(b, pre ? "\n" : "<br>"); break;
-        default: html_put_n(b, s + i, 1);
+        case '&': jam_html_put(b, "&amp;"); break;
+        case '<': jam_html_put(b, "&lt;"); break;
+        case '>': jam_html_put(b, "&gt;"); break;
+        case '"': jam_html_put(b, "&quot;"); break;
+        case '\n': jam_html_put(b, pre ? "\n" : "<br>"); break;
+        default: jam_html_put_n(b, s + i, 1);
         }
 }
 
-void html_escaped(struct html_buf *b, const char *s, bool pre)
+void jam_html_escaped(struct html_buf *b, const char *s, bool pre)
 {
-    html_escaped_n(b, s, strlen(s), pre);
+    jam_html_escaped_n(b, s, strlen(s), pre);
 }
 
 static const char theme[] =
@@ -103,16 +103,18 @@ static const char theme[] =
     "img,video,svg{max-width:100%;height:auto}\n"
     "figcaption{color:var(--muted);font-size:.9rem}\n";
 
-void html_page_head(struct html_buf *b, const char *title, const char *css)
+void jam_html_page_head(struct html_buf *b, const char *title, const char *css)
 {
-    html_put(b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    jam_html_put(b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
              "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+             /* No icon to fetch: a web server's 404 for it is a console error. */
+             "<link rel=\"icon\" href=\"data:,\">\n"
              "<meta name=\"generator\" content=\"jamscope ");
-    html_put(b, jam_version());
-    html_put(b, "\">\n<title>");
-    html_escaped(b, title, false);
-    html_put(b, "</title>\n<style>\n");
-    html_put(b, theme);
-    html_put(b, css);
-    html_put(b, "</style>\n</head>\n<body>\n");
+    jam_html_put(b, jam_version());
+    jam_html_put(b, "\">\n<title>");
+    jam_html_escaped(b, title, false);
+    jam_html_put(b, "</title>\n<style>\n");
+    jam_html_put(b, theme);
+    jam_html_put(b, css);
+    jam_html_put(b, "</style>\n</head>\n<body>\n");
 }

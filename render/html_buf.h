@@ -12,18 +12,18 @@ struct html_buf {
     bool oom;     /* an allocation failed: later writes are dropped */
 };
 
-void html_put_n(struct html_buf *b, const char *s, size_t n);
-void html_put(struct html_buf *b, const char *s);
+void jam_html_put_n(struct html_buf *b, const char *s, size_t n);
+void jam_html_put(struct html_buf *b, const char *s);
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
-void html_putf(struct html_buf *b, const char *fmt, ...);
+void jam_html_putf(struct html_buf *b, const char *fmt, ...);
 /* Text with & < > " escaped; '\n' as <br> unless pre. */
-void html_escaped(struct html_buf *b, const char *s, bool pre);
-void html_escaped_n(struct html_buf *b, const char *s, size_t n, bool pre);
+void jam_html_escaped(struct html_buf *b, const char *s, bool pre);
+void jam_html_escaped_n(struct html_buf *b, const char *s, size_t n, bool pre);
 /* The page's start up to and including <body>: charset, viewport, the
  * generator, the title and the shared theme (light and dark from the
  * reader's setting) with `css` after it. */
-void html_page_head(struct html_buf *b, const char *title, const char *css);
+void jam_html_page_head(struct html_buf *b, const char *title, const char *css);
 
 #endif

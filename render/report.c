@@ -104,7 +104,7 @@ enum jam_status jam_report_create_html_to(const struct jam_writer *to, const cha
 {
     jam_report *r = calloc(1, sizeof *r);
     *report = NULL;
-    if (!r || !(r->html = report_html_create(title))) {
+    if (!r || !(r->html = jam_report_html_create(title))) {
         free(r);
         return JAM_ENOMEM;
     }
@@ -118,7 +118,7 @@ enum jam_status jam_report_create_html_to(const struct jam_writer *to, const cha
 void jam_report_anchor(jam_report *r, const char *id)
 {
     if (r->html)
-        report_html_anchor(r->html, id);
+        jam_report_html_anchor(r->html, id);
 }
 
 unsigned jam_report_pages(const jam_report *r) { return r->pages; }
@@ -196,7 +196,7 @@ static double flow(cairo_t *cr, const char *text, double x, double y0, double wi
 void jam_report_heading(jam_report *r, int level, const char *text)
 {
     if (r->html) {
-        report_html_heading(r->html, level, text);
+        jam_report_html_heading(r->html, level, text);
         return;
     }
     double size = level == 1 ? 16 : 11.5;
@@ -240,7 +240,7 @@ static void paragraph(jam_report *r, const char *text, bool mono, bool bold, dou
 void jam_report_text(jam_report *r, const char *text, bool mono)
 {
     if (r->html) {
-        report_html_text(r->html, text, mono);
+        jam_report_html_text(r->html, text, mono);
         return;
     }
     double black[3] = { 0, 0, 0 };
@@ -254,7 +254,7 @@ static const double kind_rgb[3][3] = {
 void jam_report_verdict(jam_report *r, const char *text, int kind)
 {
     if (r->html) {
-        report_html_verdict(r->html, text, kind);
+        jam_report_html_verdict(r->html, text, kind);
         return;
     }
     double rgb[3];
@@ -266,7 +266,7 @@ void jam_report_table(jam_report *r, size_t rows, size_t cols, const double *wid
                       const char *const *cells, const int *row_kind)
 {
     if (r->html) {
-        report_html_table(r->html, rows, cols, widths, cells, row_kind);
+        jam_report_html_table(r->html, rows, cols, widths, cells, row_kind);
         return;
     }
     const double size = 7.5, lead = size * 1.3, pad = 3;
@@ -358,7 +358,7 @@ void jam_report_grids(jam_report *r, const struct jam_report_grid *grids, size_t
                       const char *caption)
 {
     if (r->html) {
-        report_html_grids(r->html, grids, count, caption);
+        jam_report_html_grids(r->html, grids, count, caption);
         return;
     }
     /* The caption stays with the last row of grids. */
@@ -405,7 +405,7 @@ void jam_report_grids(jam_report *r, const struct jam_report_grid *grids, size_t
 void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *caption)
 {
     if (r->html) {
-        report_html_plot(r->html, plot, caption);
+        jam_report_html_plot(r->html, plot, caption);
         return;
     }
     /* One column, 1.4 times the paper's size so its text reads at 10 pt. */
@@ -430,7 +430,7 @@ void jam_report_plot(jam_report *r, const struct jam_plot *plot, const char *cap
 enum jam_status jam_report_finish(jam_report *r, char *why, size_t why_len)
 {
     if (r->html) {
-        enum jam_status st = report_html_finish(r->html, &r->out, why, why_len);
+        enum jam_status st = jam_report_html_finish(r->html, &r->out, why, why_len);
         free(r);
         return st;
     }

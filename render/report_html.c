@@ -23,7 +23,7 @@ struct report_html {
     bool in_part;       /* the table of contents has a part's list open */
 };
 
-struct report_html *report_html_create(const char *title)
+struct report_html *jam_report_html_create(const char *title)
 {
     struct report_html *h = calloc(1, sizeof *h);
     if (!h)
@@ -36,7 +36,7 @@ struct report_html *report_html_create(const char *title)
     return h;
 }
 
-void report_html_anchor(struct report_html *h, const char *id)
+void jam_report_html_anchor(struct report_html *h, const char *id)
 {
     /* Ids are the caller's names: letters, digits, '-', '_', '.'. */
     if (h->anchors == sizeof h->anchor / sizeof h->anchor[0])
@@ -51,7 +51,7 @@ void report_html_anchor(struct report_html *h, const char *id)
     h->anchors += n > 0;
 }
 
-void report_html_heading(struct report_html *h, int level, const char *text)
+void jam_report_html_heading(struct report_html *h, int level, const char *text)
 {
     char id[128];
     if (h->anchors)
@@ -60,32 +60,32 @@ void report_html_heading(struct report_html *h, int level, const char *text)
         snprintf(id, sizeof id, "h%u", h->headings + 1);
     h->headings++;
     int tag = level == 1 ? 2 : 3;
-    html_putf(&h->body, "<h%d id=\"%s\">", tag, id);
+    jam_html_putf(&h->body, "<h%d id=\"%s\">", tag, id);
     /* Its other names: targets inside it. */
     for (unsigned a = 1; a < h->anchors; a++)
-        html_putf(&h->body, "<span id=\"%s\"></span>", h->anchor[a]);
+        jam_html_putf(&h->body, "<span id=\"%s\"></span>", h->anchor[a]);
     h->anchors = 0;
-    html_escaped(&h->body, text, false);
-    html_putf(&h->body, "</h%d>\n", tag);
+    jam_html_escaped(&h->body, text, false);
+    jam_html_putf(&h->body, "</h%d>\n", tag);
     if (level == 1) {
         if (h->in_part)
-            html_put(&h->toc, "</ol></li>\n");
-        html_putf(&h->toc, "<li><a href=\"#%s\">", id);
-        html_escaped(&h->toc, text, false);
-        html_put(&h->toc, "</a><ol>\n");
+            jam_html_put(&h->toc, "</ol></li>\n");
+        jam_html_putf(&h->toc, "<li><a href=\"#%s\">", id);
+        jam_html_escaped(&h->toc, text, false);
+        jam_html_put(&h->toc, "</a><ol>\n");
         h->in_part = true;
     } else {
-        html_putf(&h->toc, "<li><a href=\"#%s\">", id);
-        html_escaped(&h->toc, text, false);
-        html_put(&h->toc, "</a></li>\n");
+        jam_html_putf(&h->toc, "<li><a href=\"#%s\">", id);
+        jam_html_escaped(&h->toc, text, false);
+        jam_html_put(&h->toc, "</a></li>\n");
     }
 }
 
-void report_html_text(struct report_html *h, const char *text, bool mono)
+void jam_report_html_text(struct report_html *h, const char *text, bool mono)
 {
-    html_put(&h->body, mono ? "<pre>" : "<p>");
-    html_escaped(&h->body, text, mono);
-    html_put(&h->body, mono ? "</pre>\n" : "</p>\n");
+    jam_html_put(&h->body, mono ? "<pre>" : "<p>");
+    jam_html_escaped(&h->body, text, mono);
+    jam_html_put(&h->body, mono ? "</pre>\n" : "</p>\n");
 }
 
 /* A mark beside the colour, so a verdict reads without colour too. */
@@ -93,41 +93,41 @@ static const char *const kind_mark[3] = { "\xe2\x9c\x93", "\xe2\x9c\x97", "\xe2\
 
 static int kind_of(int kind) { return kind < 0 || kind > 2 ? 2 : kind; }
 
-void report_html_verdict(struct report_html *h, const char *text, int kind)
+void jam_report_html_verdict(struct report_html *h, const char *text, int kind)
 {
     int k = kind_of(kind);
-    html_putf(&h->body, "<p class=\"verdict k%d\"><span class=\"mark\" aria-hidden=\"true\">%s</span> ",
+    jam_html_putf(&h->body, "<p class=\"verdict k%d\"><span class=\"mark\" aria-hidden=\"true\">%s</span> ",
          k, kind_mark[k]);
-    html_escaped(&h->body, text, false);
-    html_put(&h->body, "</p>\n");
+    jam_html_escaped(&h->body, text, false);
+    jam_html_put(&h->body, "</p>\n");
 }
 
-void report_html_table(struct report_html *h, size_t rows, size_t cols, const double *widths,
+void jam_report_html_table(struct report_html *h, size_t rows, size_t cols, const double *widths,
                        const char *const *cells, const int *row_kind)
 {
-    html_put(&h->body, "<table>\n<colgroup>");
+    jam_html_put(&h->body, "<table>\n<colgroup>");
     for (size_t j = 0; j < cols; j++)
-        html_putf(&h->body, "<col style=\"width:%.0f%%\">", widths[j] * 100);
-    html_put(&h->body, "</colgroup>\n");
+        jam_html_putf(&h->body, "<col style=\"width:%.0f%%\">", widths[j] * 100);
+    jam_html_put(&h->body, "</colgroup>\n");
     for (size_t i = 0; i < rows; i++) {
         if (i == 0)
-            html_put(&h->body, "<thead>");
+            jam_html_put(&h->body, "<thead>");
         if (i == 1)
-            html_put(&h->body, "<tbody>\n");
-        html_put(&h->body, "<tr>");
+            jam_html_put(&h->body, "<tbody>\n");
+        jam_html_put(&h->body, "<tr>");
         for (size_t j = 0; j < cols; j++) {
             int kind = row_kind && i > 0 && j + 1 == cols ? row_kind[i] : -1;
             const char *cell = i == 0 ? "th" : "td";
             if (kind >= 0)
-                html_putf(&h->body, "<%s class=\"k%d\">", cell, kind_of(kind));
+                jam_html_putf(&h->body, "<%s class=\"k%d\">", cell, kind_of(kind));
             else
-                html_putf(&h->body, "<%s>", cell);
-            html_escaped(&h->body, cells[i * cols + j], false);
-            html_putf(&h->body, "</%s>", cell);
+                jam_html_putf(&h->body, "<%s>", cell);
+            jam_html_escaped(&h->body, cells[i * cols + j], false);
+            jam_html_putf(&h->body, "</%s>", cell);
         }
-        html_put(&h->body, i == 0 ? "</tr></thead>\n" : "</tr>\n");
+        jam_html_put(&h->body, i == 0 ? "</tr></thead>\n" : "</tr>\n");
     }
-    html_put(&h->body, rows > 1 ? "</tbody></table>\n" : "</table>\n");
+    jam_html_put(&h->body, rows > 1 ? "</tbody></table>\n" : "</table>\n");
 }
 
 /* The PDF's cell colours: empty, particle, marked particle, marked hole. */
@@ -145,45 +145,45 @@ static void grid_svg(struct report_html *h, const struct jam_report_grid *g)
     size_t title_w = g->label ? strlen(g->label) * 6 : 0;
     if (title_w > w)
         w = title_w;
-    html_putf(&h->body, "<svg class=\"grid\" viewBox=\"0 0 %zu %zu\" width=\"%zu\" height=\"%zu\" "
+    jam_html_putf(&h->body, "<svg class=\"grid\" viewBox=\"0 0 %zu %zu\" width=\"%zu\" height=\"%zu\" "
          "role=\"img\" aria-label=\"", w + 1, ht + 1, w + 1, ht + 1);
-    html_escaped(&h->body, g->label ? g->label : "space-time grid", false);
-    html_put(&h->body, "\">");
+    jam_html_escaped(&h->body, g->label ? g->label : "space-time grid", false);
+    jam_html_put(&h->body, "\">");
     if (g->label) {
-        html_put(&h->body, "<text x=\"0\" y=\"10\">");
-        html_escaped(&h->body, g->label, false);
-        html_put(&h->body, "</text>");
+        jam_html_put(&h->body, "<text x=\"0\" y=\"10\">");
+        jam_html_escaped(&h->body, g->label, false);
+        jam_html_put(&h->body, "</text>");
     }
     for (size_t i = 0; i < g->rows; i++) {
         if (g->row_labels) {
-            html_putf(&h->body, "<text class=\"rl\" x=\"%zu\" y=\"%zu\">", label_w - 4,
+            jam_html_putf(&h->body, "<text class=\"rl\" x=\"%zu\" y=\"%zu\">", label_w - 4,
                  top + i * cell + cell - 2);
-            html_escaped(&h->body, g->row_labels[i], false);
-            html_put(&h->body, "</text>");
+            jam_html_escaped(&h->body, g->row_labels[i], false);
+            jam_html_put(&h->body, "</text>");
         }
         const char *row = g->cells[i];
         for (size_t j = 0; row[j]; j++) {
             int k = row[j] >= '0' && row[j] <= '3' ? row[j] - '0' : 0;
-            html_putf(&h->body, "<rect x=\"%zu\" y=\"%zu\" width=\"%u\" height=\"%u\" fill=\"%s\"/>",
+            jam_html_putf(&h->body, "<rect x=\"%zu\" y=\"%zu\" width=\"%u\" height=\"%u\" fill=\"%s\"/>",
                  label_w + j * cell, top + i * cell, cell, cell, cell_fill[k]);
         }
     }
-    html_put(&h->body, "</svg>\n");
+    jam_html_put(&h->body, "</svg>\n");
 }
 
-void report_html_grids(struct report_html *h, const struct jam_report_grid *grids,
+void jam_report_html_grids(struct report_html *h, const struct jam_report_grid *grids,
                        size_t count, const char *caption)
 {
-    html_put(&h->body, "<figure class=\"grids\"><div class=\"row\">\n");
+    jam_html_put(&h->body, "<figure class=\"grids\"><div class=\"row\">\n");
     for (size_t i = 0; i < count; i++)
         grid_svg(h, &grids[i]);
-    html_put(&h->body, "</div>");
+    jam_html_put(&h->body, "</div>");
     if (caption) {
-        html_put(&h->body, "<figcaption>");
-        html_escaped(&h->body, caption, false);
-        html_put(&h->body, "</figcaption>");
+        jam_html_put(&h->body, "<figcaption>");
+        jam_html_escaped(&h->body, caption, false);
+        jam_html_put(&h->body, "</figcaption>");
     }
-    html_put(&h->body, "</figure>\n");
+    jam_html_put(&h->body, "</figure>\n");
 }
 
 /* ---- plots: cairo's SVG, made one element of the page ---- */
@@ -191,7 +191,7 @@ void report_html_grids(struct report_html *h, const struct jam_report_grid *grid
 static bool collect(void *ctx, const void *data, size_t len)
 {
     struct html_buf *b = ctx;
-    html_put_n(b, data, len);
+    jam_html_put_n(b, data, len);
     return !b->oom;
 }
 
@@ -213,11 +213,11 @@ static void adopt_svg(struct html_buf *out, const char *svg, unsigned figure, co
         sscanf(box, "viewBox=\"0 0 %lf %lf\"", &w, &hgt) != 2)
         return;
     /* 1.4 times the paper's size, as in the PDF, in pixels of 0.75 pt. */
-    html_putf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 %g %g\" "
+    jam_html_putf(out, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 %g %g\" "
               "width=\"%.0f\" height=\"%.0f\" role=\"img\" aria-label=\"", w, hgt,
               w * 1.4 * 4 / 3, hgt * 1.4 * 4 / 3);
-    html_escaped(out, label, false);
-    html_put(out, "\">");
+    jam_html_escaped(out, label, false);
+    jam_html_put(out, "\">");
     long surfaces[16];
     size_t known = 0;
     char prefix[16];
@@ -229,8 +229,8 @@ static void adopt_svg(struct html_buf *out, const char *svg, unsigned figure, co
             if (strncmp(p, refs[r], strlen(refs[r])) == 0)
                 matched = strlen(refs[r]);
         if (matched) {
-            html_put_n(out, p, matched);
-            html_put(out, prefix);
+            jam_html_put_n(out, p, matched);
+            jam_html_put(out, prefix);
             p += matched;
             if (strncmp(p, "surface", 7) == 0) {
                 char *end;
@@ -240,23 +240,23 @@ static void adopt_svg(struct html_buf *out, const char *svg, unsigned figure, co
                     k++;
                 if (k == known && known < sizeof surfaces / sizeof surfaces[0])
                     surfaces[known++] = s;
-                html_putf(out, "surface%zu", k + 1);
+                jam_html_putf(out, "surface%zu", k + 1);
                 p = end;
             }
             continue;
         }
-        html_put_n(out, p, 1);
+        jam_html_put_n(out, p, 1);
         p++;
     }
 }
 
-void report_html_plot(struct report_html *h, const struct jam_plot *plot, const char *caption)
+void jam_report_html_plot(struct report_html *h, const struct jam_plot *plot, const char *caption)
 {
     struct html_buf svg = { 0 };
     struct jam_writer w = { collect, no_flush, &svg };
     char why[200];
     h->figures++;
-    html_put(&h->body, "<figure class=\"plot\">");
+    jam_html_put(&h->body, "<figure class=\"plot\">");
     if (jam_plot_write_to(plot, JAM_FIGURE_SVG, &w, why, sizeof why) == JAM_OK && svg.p)
         adopt_svg(&h->body, svg.p, h->figures,
                   caption ? caption : plot->title ? plot->title : "figure");
@@ -264,11 +264,11 @@ void report_html_plot(struct report_html *h, const struct jam_plot *plot, const 
         h->body.oom = true;
     free(svg.p);
     if (caption) {
-        html_put(&h->body, "<figcaption>");
-        html_escaped(&h->body, caption, false);
-        html_put(&h->body, "</figcaption>");
+        jam_html_put(&h->body, "<figcaption>");
+        jam_html_escaped(&h->body, caption, false);
+        jam_html_put(&h->body, "</figcaption>");
     }
-    html_put(&h->body, "</figure>\n");
+    jam_html_put(&h->body, "</figure>\n");
 }
 
 /* The report's own rules, after the shared theme. */
@@ -285,20 +285,20 @@ static const char style[] =
     "svg.grid rect{stroke:#bfbfbf;stroke-width:.3}\n"
     "nav ol{padding-left:1.2rem}nav li{margin:.15rem 0}\n";
 
-enum jam_status report_html_finish(struct report_html *h, struct jam_write_target *out,
+enum jam_status jam_report_html_finish(struct report_html *h, struct jam_write_target *out,
                                    char *why, size_t why_len)
 {
     struct html_buf page = { 0 };
-    html_page_head(&page, h->title, style);
-    html_put(&page, "<header><h1>");
-    html_escaped(&page, h->title, false);
-    html_put(&page, "</h1></header>\n<nav aria-label=\"Contents\"><h2>Contents</h2>\n<ol>\n");
-    html_put_n(&page, h->toc.p ? h->toc.p : "", h->toc.len);
+    jam_html_page_head(&page, h->title, style);
+    jam_html_put(&page, "<header><h1>");
+    jam_html_escaped(&page, h->title, false);
+    jam_html_put(&page, "</h1></header>\n<nav aria-label=\"Contents\"><h2>Contents</h2>\n<ol>\n");
+    jam_html_put_n(&page, h->toc.p ? h->toc.p : "", h->toc.len);
     if (h->in_part)
-        html_put(&page, "</ol></li>\n");
-    html_put(&page, "</ol>\n</nav>\n<main>\n");
-    html_put_n(&page, h->body.p ? h->body.p : "", h->body.len);
-    html_put(&page, "</main>\n</body>\n</html>\n");
+        jam_html_put(&page, "</ol></li>\n");
+    jam_html_put(&page, "</ol>\n</nav>\n<main>\n");
+    jam_html_put_n(&page, h->body.p ? h->body.p : "", h->body.len);
+    jam_html_put(&page, "</main>\n</body>\n</html>\n");
     enum jam_status st = JAM_OK;
     if (page.oom || h->body.oom || h->toc.oom) {
         snprintf(why, why_len, "out of memory");
@@ -308,11 +308,11 @@ enum jam_status report_html_finish(struct report_html *h, struct jam_write_targe
         st = JAM_EIO;
     }
     free(page.p);
-    report_html_destroy(h);
+    jam_report_html_destroy(h);
     return st;
 }
 
-void report_html_destroy(struct report_html *h)
+void jam_report_html_destroy(struct report_html *h)
 {
     if (!h)
         return;

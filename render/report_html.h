@@ -6,19 +6,19 @@
 
 struct report_html;
 
-struct report_html *report_html_create(const char *title);
-void report_html_anchor(struct report_html *h, const char *id);
-void report_html_heading(struct report_html *h, int level, const char *text);
-void report_html_text(struct report_html *h, const char *text, bool mono);
-void report_html_verdict(struct report_html *h, const char *text, int kind);
-void report_html_table(struct report_html *h, size_t rows, size_t cols, const double *widths,
+struct report_html *jam_report_html_create(const char *title);
+void jam_report_html_anchor(struct report_html *h, const char *id);
+void jam_report_html_heading(struct report_html *h, int level, const char *text);
+void jam_report_html_text(struct report_html *h, const char *text, bool mono);
+void jam_report_html_verdict(struct report_html *h, const char *text, int kind);
+void jam_report_html_table(struct report_html *h, size_t rows, size_t cols, const double *widths,
                        const char *const *cells, const int *row_kind);
-void report_html_grids(struct report_html *h, const struct jam_report_grid *grids,
+void jam_report_html_grids(struct report_html *h, const struct jam_report_grid *grids,
                        size_t count, const char *caption);
-void report_html_plot(struct report_html *h, const struct jam_plot *plot, const char *caption);
+void jam_report_html_plot(struct report_html *h, const struct jam_plot *plot, const char *caption);
 /* Writes the page to out and frees h: JAM_OK, JAM_ENOMEM or JAM_EIO. */
-enum jam_status report_html_finish(struct report_html *h, struct jam_write_target *out,
+enum jam_status jam_report_html_finish(struct report_html *h, struct jam_write_target *out,
                                    char *why, size_t why_len);
-void report_html_destroy(struct report_html *h);
+void jam_report_html_destroy(struct report_html *h);
 
 #endif

@@ -91,9 +91,11 @@ try:
     render(b)
     print(listing.splitlines()[-1])
 
-    # Every command made its file and nothing else; the two renders agree.
+    # Every command made its file and nothing else (but the gallery's own
+    # page, index.html); the two renders agree.
     made = sorted(os.listdir(a))
-    check(made == sorted(outputs), 'the gallery made exactly its commands\' files')
+    check(made == sorted(outputs + ['index.html']),
+          'the gallery made exactly its commands\' files and index.html')
     check(sorted(os.listdir(b)) == made, 'both renders made the same files')
     for name in made:
         same = open(os.path.join(a, name), 'rb').read() == open(os.path.join(b, name), 'rb').read()

@@ -289,6 +289,40 @@ with tempfile.TemporaryDirectory() as top:
     p = run('gallery', '-o', 'gal', 'spec.md')
     check(p.returncode == 2 and not os.path.exists(victim),
           f'a link planted in the gallery folder is not written through ({p.err.strip()[:100]})')
+    os.unlink(os.path.join('gal', 'ok.txt'))
+    os.symlink(victim, os.path.join('gal', 'index.html'))
+    p = run('gallery', '-o', 'gal', 'spec.md')
+    check(p.returncode == 2 and not os.path.exists(victim) and one_line(p),
+          f'a link planted as the gallery\'s index.html is refused ({p.err.strip()[:100]})')
+    os.unlink(os.path.join('gal', 'index.html'))
+    # The page is the spec's text, escaped; its links stay in the folder.
+    open('spec.md', 'w').write(
+        '# <script>alert(1)</script>\n\nA <img src=x onerror=alert(1)> "quoted" & more,\n'
+        '[run](javascript:alert(1)) [up](../victim.txt) [abs](/etc/passwd) '
+        '[web](https://example.org/a?b=1&c="2") [in](ok.txt" onclick="x) '
+        '![ok](images/ok.png) `<b>` ![y](../y.png) ![j](javascript:alert(1))\n\n'
+        '| <i>a</i> | b |\n|---|---|\n| x | [y](../y.png) |\n\n'
+        '```sh\njamscope diagram --init 0011 -T 2 -o ok.png\n```\n')
+    p = run('gallery', '-o', 'gal', 'spec.md')
+    for image in ('images/ok.txt" onload="x', 'images/../y.png', 'images/a b.png'):
+        bad = ('# g\n\n![pic](' + image + ')\n\n```sh\n'
+               'jamscope print --init 0011 -T 2 -o ok.txt\n```\n')
+        open('spec2.md', 'w').write(bad)
+        p2 = run('gallery', '-o', 'gal2', 'spec2.md')
+        check(p2.returncode == 2 and one_line(p2) and not os.path.exists('gal2'),
+              f'the image link {image!r} is refused before anything runs ({p2.err.strip()[:90]})')
+    page = open(os.path.join('gal', 'index.html'), encoding='utf-8').read() if \
+        p.returncode == 0 else ''
+    body = page[page.find('<body>'):]
+    check(p.returncode == 0 and '<script' not in body and '<img src=x' not in body and
+          'onerror' not in body.replace('onerror=alert(1)&gt;', '') and
+          'javascript:' not in body.replace('[run](javascript:', '') and
+          'href="../' not in body and 'href="/' not in body and 'src="../' not in body and
+          'onclick="' not in body and '<i>' not in body and '<b>' not in body and
+          '<img src="ok.png" alt="ok">' in body and '&lt;script&gt;' in body and
+          body.count('<img') == 1,
+          f'a hostile spec\'s page is its text escaped, links inside the folder '
+          f'({p.returncode}: {body[:300]!r})')
 
     # ---- pattern files -------------------------------------------------
     with open('/dev/urandom', 'rb') as rnd:

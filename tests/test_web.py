@@ -118,6 +118,11 @@ def page_checks(d, url, name, expect_videos):
             # says so (the viewport meta); otherwise at 980 px, shrunk.
             layout = d.execute_script("return document.documentElement.clientWidth")
             check(layout == width, f"{where}: laid out {layout} px wide")
+            unnamed = d.execute_script("""
+                return [...document.querySelectorAll('img, video, svg[role=img]')]
+                  .filter(e => !(e.getAttribute(e.tagName == 'IMG' ? 'alt' : 'aria-label')
+                                 || '').trim()).map(e => e.outerHTML.slice(0, 80));""")
+            check(not unnamed, f"{where}: images without alt text: {unnamed[:3]}")
             wide = too_wide(d)
             check(not wide, f"{where}: wider than the viewport: {wide}")
             errs = console_errors(d)
@@ -133,6 +138,20 @@ def page_checks(d, url, name, expect_videos):
         check(light[1] > dark[1] + 50,
               f"{name} at {width} px: the dark theme is not darker ({light[1]:.0f} "
               f"against {dark[1]:.0f})")
+
+
+def serve(folder):
+    """A static web server of `folder` on a free port, in a thread."""
+    import functools
+    import http.server
+    import threading
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+    handler = functools.partial(Quiet, directory=folder)
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
 
 
 def squash(text):
@@ -237,13 +256,24 @@ def main():
         check("jamscope diagram --init 0011011100010" in index_text,
               "index.html shows the commands")
         d = browser()
+        server = serve(out)
         try:
+            # From a static web server as from disk.
+            view(d, 1280, "light")
+            d.get(f"http://127.0.0.1:{server.server_address[1]}/index.html")
+            st = media_ready(d)
+            errs = console_errors(d)
+            check(st["images"] > 0 and not st["broken"] and
+                  all(v[1] >= 2 and v[2] > 0 for v in st["videos"]) and
+                  len(st["videos"]) == gifs_with_video and not errs,
+                  f"index.html over http: {st['broken'][:3]} {st['videos'][:2]} {errs[:2]}")
             page_checks(d, "file://" + index, "index.html", gifs_with_video)
             page_checks(d, "file://" + html, "report.html", 0)
             report_checks(d, "file://" + html, os.path.join(out, "report.pdf"), paper,
                           verdicts)
         finally:
             d.quit()
+            server.shutdown()
     print(f"{len(problems)} problems" if problems else "web pages: all checks passed")
     return 1 if problems else 0
 

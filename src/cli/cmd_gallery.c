@@ -171,30 +171,41 @@ static bool made(void *ctx, const char *name)
     return false;
 }
 
-/* DIR/index.html: the spec as a web page beside what it made. */
+/* DIR/index.html: the spec as a web page beside what it made, written
+ * as the commands write theirs: by a child in DIR confined to that one
+ * name, so a link planted there is refused, never written through. */
 static int write_page(const char *text, size_t len, const struct gallery_spec *spec,
                       const char *dir)
 {
-    size_t n = strlen(dir) + sizeof "/index.html";
-    char *path = malloc(n);
-    if (!path)
-        return cli_fail(CLI_FAILED, "gallery", "out of memory");
-    snprintf(path, n, "%s/index.html", dir);
-    struct cli_output o;
-    int rc = cli_output_open(&o, path);
-    if (rc == CLI_OK) {
-        char why[200];
-        struct jam_writer to = jam_writer_of_file(o.fp);
-        bool ok = jam_gallery_page(text, len, made, (void *)spec, &to, why, sizeof why) ==
-                  JAM_OK;
-        if (!ok)
-            cli_fail(CLI_FAILED, path, "%s", why);
-        rc = cli_output_close(&o, ok);
-        if (rc == CLI_OK && !ok)
-            rc = CLI_FAILED;
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0)
+        return cli_fail(CLI_FAILED, "gallery", "cannot start a process: %s", strerror(errno));
+    if (pid == 0) {
+        if (chdir(dir) != 0)
+            _exit(CLI_FAILED);
+        jam_output_confine("index.html");
+        struct cli_output o;
+        int rc = cli_output_open(&o, "index.html");
+        if (rc == CLI_OK) {
+            char why[200];
+            struct jam_writer to = jam_writer_of_file(o.fp);
+            bool ok = jam_gallery_page(text, len, made, (void *)spec, &to, why, sizeof why) ==
+                      JAM_OK;
+            if (!ok)
+                cli_fail(CLI_FAILED, "index.html", "%s", why);
+            rc = cli_output_close(&o, ok);
+            if (rc == CLI_OK && !ok)
+                rc = CLI_FAILED;
+        }
+        fflush(NULL);
+        _exit(rc);
     }
-    free(path);
-    return rc;
+    int status;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return cli_fail(CLI_FAILED, "gallery", "wait failed: %s", strerror(errno));
+    return WIFEXITED(status) ? WEXITSTATUS(status) : CLI_FAILED;
 }
 
 static int run_gallery(const char *path, const struct gallery_spec *spec, const char *dir,
