@@ -13,7 +13,7 @@
 #include "jamscope_render.h"
 #include "run_internal.h"
 #if JAM_RENDER_PNG
-#include <png.h>
+#include "png_frame.h"
 #endif
 
 /* GIF images in flight with the encoder's thread. */
@@ -26,7 +26,9 @@ struct writer {
     jam_gif *gif;
     jam_video *video;
     uint8_t *last;   /* the last image, for the hold (NULL: not kept) */
+    uint8_t *image;  /* without the encoder's thread: the image as it takes it */
     size_t bytes;
+    unsigned width, height;
     unsigned long index; /* the next PNG file's number */
     /* The caller's progress, counted in images. */
     const struct jam_run_options *opt;
@@ -43,6 +45,8 @@ static void fail(struct jam_anim_error *err, const char *where, const char *fmt,
     snprintf(err->why, sizeof err->why, fmt, what);
 }
 
+static enum jam_status write_png(struct writer *w, const uint8_t *pixels, unsigned channels);
+
 static enum jam_status encode(struct writer *w, const uint8_t *rgba)
 {
     if (w->last)
@@ -57,11 +61,15 @@ static enum jam_status encode(struct writer *w, const uint8_t *rgba)
 /* The encoder thread's side of the queue. */
 static enum jam_status encode_slot(void *ctx, void *slot)
 {
-    return encode(ctx, slot);
+    struct writer *w = ctx;
+    if (w->out->format == JAM_ANIM_PNG) /* packed, its channels after it */
+        return write_png(w, slot, ((const uint8_t *)slot)[w->bytes]);
+    return encode(w, slot);
 }
 
-static enum jam_status write_png(struct writer *w, const uint8_t *rgba, unsigned width,
-                                 unsigned height)
+/* One image as the next file of the pattern (on the encoder's thread when
+ * there are two: the next images are drawn while it is compressed). */
+static enum jam_status write_png(struct writer *w, const uint8_t *pixels, unsigned channels)
 {
 #if JAM_RENDER_PNG
     char path[4096];
@@ -74,41 +82,65 @@ static enum jam_status write_png(struct writer *w, const uint8_t *rgba, unsigned
         fail(w->err, path, "%s", oe.why);
         return st;
     }
-    png_image img = { .version = PNG_IMAGE_VERSION, .width = width, .height = height,
-                      .format = PNG_FORMAT_RGBA };
-    bool ok = png_image_write_to_stdio(&img, jam_output_stream(file), 0, rgba, 0, NULL) != 0;
-    png_image_free(&img);
+    char why[200];
+    bool ok = jam_png_frame_write(jam_output_stream(file), pixels, channels, w->width,
+                                  w->height, w->out->png_level ? w->out->png_level : -1, why,
+                                  sizeof why) == JAM_OK;
     if ((st = jam_output_close(file, ok, &oe)) != JAM_OK || !ok) {
-        fail(w->err, path, "%s", ok ? oe.why : "write failed");
+        fail(w->err, path, "%s", ok ? oe.why : why);
         return JAM_EIO;
     }
     return JAM_OK;
 #else
-    (void)rgba;
-    (void)width;
-    (void)height;
+    (void)pixels;
+    (void)channels;
     fail(w->err, w->out->name, "%s", "this jamscope was built without libpng");
     return JAM_ENOTSUP;
 #endif
+}
+
+/* The image top row first (OpenGL hands it last row first). */
+static void copy_image(const struct writer *w, uint8_t *dst, const uint8_t *rgba)
+{
+    const size_t row = (size_t)w->width * 4;
+    for (unsigned y = 0; y < w->height; y++)
+        memcpy(dst + (size_t)y * row, rgba + (size_t)(w->height - 1 - y) * row, row);
+}
+
+/* The image as the encoder takes it, into dst (w->bytes + 1): PNG frames
+ * packed to RGB where opaque, their channels in the last byte. */
+static void prepare(const struct writer *w, uint8_t *dst, const uint8_t *rgba)
+{
+#if JAM_RENDER_PNG
+    if (w->out->format == JAM_ANIM_PNG) {
+        bool rgb = jam_png_frame_pack(dst, rgba, w->width, w->height, true);
+        if (!rgb)
+            copy_image(w, dst, rgba);
+        dst[w->bytes] = rgb ? 3 : 4;
+        return;
+    }
+#endif
+    copy_image(w, dst, rgba);
 }
 
 static enum jam_status take_image(void *ctx, const uint8_t *rgba, unsigned width,
                                   unsigned height)
 {
     struct writer *w = ctx;
+    (void)width; /* the animation's, as w has them */
+    (void)height;
     if (w->encoder) {
         /* The image to the encoder's thread; the next one is drawn
          * meanwhile. */
         uint8_t *slot = jam_frame_queue_slot(w->encoder);
         if (!slot)
             return JAM_EIO; /* the encoder failed and said why */
-        memcpy(slot, rgba, w->bytes);
+        prepare(w, slot, rgba);
         jam_frame_queue_push(w->encoder);
         return JAM_OK;
     }
-    if (w->gif || w->video)
-        return encode(w, rgba);
-    return write_png(w, rgba, width, height);
+    prepare(w, w->image, rgba);
+    return encode_slot(w, w->image);
 }
 
 /* The run's progress in frames, handed on in images (the last frame is
@@ -137,6 +169,20 @@ bool jam_anim_pattern_ok(const char *name)
     return *p == 'd';
 }
 
+/* With two threads the images are encoded while the next ones are drawn;
+ * with one, each in turn from w->image.  Either way an image is as
+ * prepare() leaves it: w->bytes and a byte more. */
+static enum jam_status encoder(struct writer *w)
+{
+    if (jam_run_threads(w->opt) >= 2)
+        w->encoder = jam_frame_queue_start(ENCODER_SLOTS, w->bytes + 1, encode_slot, w);
+    if (!w->encoder && !(w->image = malloc(w->bytes + 1))) {
+        snprintf(w->err->why, sizeof w->err->why, "out of memory");
+        return JAM_ENOMEM;
+    }
+    return JAM_OK;
+}
+
 static enum jam_status start(struct writer *w, const struct jam_anim_options *ao)
 {
     const struct jam_anim_output *out = w->out;
@@ -156,7 +202,12 @@ static enum jam_status start(struct writer *w, const struct jam_anim_options *ao
                  "are one file an image");
             return JAM_EINVAL;
         }
-        return JAM_OK;
+        if (out->png_level < 0 || out->png_level > 9) {
+            err->usage = true;
+            fail(err, "--png-level", "%s", "zlib's levels, 1 (fastest) to 9 (smallest)");
+            return JAM_EINVAL;
+        }
+        return encoder(w);
     }
     if (!(out->hold >= 0 && out->hold <= 600)) {
         err->usage = true;
@@ -178,11 +229,7 @@ static enum jam_status start(struct writer *w, const struct jam_anim_options *ao
         snprintf(err->why, sizeof err->why, "out of memory");
         return JAM_ENOMEM;
     }
-    /* With two threads, the GIF or the video is encoded while the next
-     * images are drawn. */
-    if (jam_run_threads(w->opt) >= 2)
-        w->encoder = jam_frame_queue_start(ENCODER_SLOTS, w->bytes, encode_slot, w);
-    return JAM_OK;
+    return encoder(w);
 }
 
 /* The pause on the last image. */
@@ -213,6 +260,7 @@ static enum jam_status finish(struct writer *w, enum jam_status st)
         st = JAM_EIO;
     }
     free(w->last);
+    free(w->image);
     return st;
 }
 
@@ -232,6 +280,7 @@ enum jam_status jam_sim_animate(jam_sim *sim, uint64_t steps, const struct jam_a
         return JAM_ERANGE;
     }
     struct writer w = { .out = out, .err = err, .bytes = (size_t)ao->width * ao->height * 4,
+                        .width = ao->width, .height = ao->height,
                         .opt = opt, .substeps = ao->substeps,
                         .images = steps * ao->substeps + 1 };
     enum jam_status st = start(&w, ao);
@@ -245,6 +294,7 @@ enum jam_status jam_sim_animate(jam_sim *sim, uint64_t steps, const struct jam_a
     }
     /* The road's bottlenecks and ramps, as the simulation has them. */
     struct jam_anim_options with_marks = *ao;
+    with_marks.bottom_up = true; /* prepare() turns them as it copies */
     struct jam_sim_mark marks[JAM_SIM_MARKS];
     if (!ao->mark_count) {
         size_t count = jam_sim_marks(sim, marks, JAM_SIM_MARKS);

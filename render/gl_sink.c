@@ -506,6 +506,8 @@ static enum jam_status render(struct gl_sink *s, float a)
     s->api.ReadPixels(0, 0, (GLsizei)w, (GLsizei)h, GL_RGBA, GL_UNSIGNED_BYTE, s->buffer);
     if (s->api.GetError() != GL_NO_ERROR)
         return jam_sink_fail(&s->base, JAM_EINVAL, "OpenGL failed while drawing");
+    if (s->opt.bottom_up)
+        return s->fn(s->ctx, s->buffer, w, h);
     for (unsigned y = 0; y < h; y++) /* bottom-up to top-down */
         memcpy(s->flipped + (size_t)y * w * 4, s->buffer + (size_t)(h - 1 - y) * w * 4,
                (size_t)w * 4);

@@ -10,7 +10,7 @@ render_sources = files('anim_writer.c', 'density_sink.c', 'figure_csv.c', 'figur
                        'run_split.c', 'sink.c', 'writer.c')
 render_deps = []
 if png_dep.found()
-  render_sources += files('png_sink.c')
+  render_sources += files('png_frame.c', 'png_sink.c')
   render_deps += [png_dep, dependency('zlib')]
 endif
 if cairo_dep.found()

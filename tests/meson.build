@@ -17,6 +17,10 @@ endforeach
 
 test('frames', executable('test_frames', 'test_frames.c', dependencies : [render_dep, m_dep]),
      suite : 'core')
+if png_dep.found()
+  test('png-frame', executable('test_png_frame', 'test_png_frame.c',
+                               dependencies : [render_dep, png_dep]), suite : 'core')
+endif
 
 if add_languages('cpp', required : false, native : false)
   test('header-cpp', executable('test_header_cpp', 'test_header.cpp',

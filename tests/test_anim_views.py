@@ -129,6 +129,32 @@ with tempfile.TemporaryDirectory() as d:
                  ["--span", 10, "--follow", "tracer"], ["--lines", 0], ["--follow", "car"]):
         run("--init", "jam:m=5", "-N", 50, *args, "-o", frame, code=2)
 
+    # PNG frames at any --png-level, on one thread or two, are the same
+    # pixels (as RGB: the frames are opaque); level 9 makes smaller files.
+    road = ["--model", "road2d", "--init", "random:rho=0.3,seed=2", "-N", 40, "-K", 3,
+            "--steps", 3, "--substeps", 2, "--size", "320x180"]
+    seen = {}
+    for tag, args in (("default", []), ("1", ["--png-level", 1]), ("9", ["--png-level", 9]),
+                      ("one thread", ["--threads", 1])):
+        os.makedirs(os.path.join(d, tag), exist_ok=True)
+        run(*road, *args, "-o", os.path.join(d, tag, "f%02d.png"))
+        files = sorted(os.listdir(os.path.join(d, tag)))
+        seen[tag] = ([png_pixels(os.path.join(d, tag, f)) for f in files],
+                     sum(os.path.getsize(os.path.join(d, tag, f)) for f in files))
+        with open(os.path.join(d, tag, files[0]), "rb") as f:
+            head = f.read(26)
+        expect(len(files) == 7 and head[25] == 2,
+               f"PNG frames at {tag}: {len(files)} files, colour type {head[25]} (2 is RGB)")
+    for tag in ("1", "9", "one thread"):
+        expect(seen[tag][0] == seen["default"][0], f"PNG frames at {tag}: other pixels")
+    expect(seen["9"][1] < seen["1"][1],
+           f"--png-level 9 ({seen['9'][1]} bytes) is not smaller than 1 ({seen['1'][1]})")
+    for bad in (0, 10, "x", -1):
+        run(*road, "--png-level", bad, "-o", os.path.join(d, "x%02d.png"), code=2)
+    run(*road, "--png-level", 5, "-o", os.path.join(d, "x.gif"), code=2)
+    expect(not os.path.exists(os.path.join(d, "x.gif")) and
+           not os.path.exists(os.path.join(d, "x00.png")), "a refused --png-level wrote")
+
 for pr in problems:
     print(pr)
 print(f"{len(problems)} problems")

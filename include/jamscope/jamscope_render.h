@@ -580,6 +580,9 @@ struct jam_anim_options {
      * none are given. */
     const struct jam_sim_mark *marks;
     size_t mark_count;
+    /* The images as OpenGL reads them, last row first (for a consumer
+     * that copies them anyway and can turn them on the way). */
+    bool bottom_up;
 };
 
 /* Receives each rendered image, top row first, 4 bytes (RGBA) a pixel. */
@@ -610,6 +613,7 @@ struct jam_anim_output {
     const char *name;
     unsigned fps; /* 1 to 100 */
     double hold;
+    int png_level; /* PNG frames: zlib's level 1..9; 0: the default, 3 */
 };
 /* Why an animation failed: the side (JAM_RUN_SIM: jam_sim_error says
  * why), whether it was bad input, what (a file's name, an option, or ""

@@ -274,7 +274,7 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "fd", "steps", "width", "height", "substeps", "fps", "view",
                               "gl", "title", "format", "hold", "lines", "span", "follow",
-                              "pattern", NULL };
+                              "pattern", "png_level", NULL };
     int fd;
     struct ext_u64 steps_arg = { "steps", 0, EXT_STEPS_MAX, 0, false },
                    width_arg = { "width", 16, 8192, 960, false },
@@ -284,21 +284,23 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
     struct ext_real hold_arg = { "hold", 0, 600, 0, false };
     /* The CLI's --lines, --span and --follow: the strip's views of a long ring. */
     struct ext_u64 lines_arg = { "lines", 1, 64, 1, false },
-                   span_arg = { "span", 1, UINT64_MAX, 0, false };
+                   span_arg = { "span", 1, UINT64_MAX, 0, false },
+                   level_arg = { "png_level", 1, 9, 0, false };
     const char *view = "strip", *gl = "osmesa", *title = NULL, *format = "gif", *follow = NULL,
                *pattern = NULL;
-    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&O&O&zz", kwlist, &fd,
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "iO&|$O&O&O&O&sszsO&O&O&zzO&", kwlist, &fd,
                                      ext_to_u64, &steps_arg, ext_to_u64, &width_arg, ext_to_u64,
                                      &height_arg, ext_to_u64, &substeps_arg, ext_to_u64, &fps_arg,
                                      &view, &gl, &title, &format, ext_to_real, &hold_arg,
                                      ext_to_u64, &lines_arg, ext_to_u64, &span_arg, &follow,
-                                     &pattern))
+                                     &pattern, ext_to_u64, &level_arg))
         return NULL;
     uint64_t steps = steps_arg.v;
     unsigned width = (unsigned)width_arg.v, height = (unsigned)height_arg.v,
              substeps = (unsigned)substeps_arg.v, fps = (unsigned)fps_arg.v;
     double hold = hold_arg.v;
-    struct jam_anim_output to = { .fps = fps, .hold = hold, .name = pattern };
+    struct jam_anim_output to = { .fps = fps, .hold = hold, .name = pattern,
+                                  .png_level = (int)level_arg.v };
     if (strcmp(format, "gif") == 0)
         to.format = JAM_ANIM_GIF;
     else if (strcmp(format, "mp4") == 0)
@@ -309,6 +311,8 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         to.format = JAM_ANIM_PNG;
     else
         return ext_fail(JAM_EINVAL, "format: gif, mp4, webm or png (with pattern=)");
+    if (level_arg.given && to.format != JAM_ANIM_PNG)
+        return ext_fail(JAM_EINVAL, "png_level: the PNG frames' (a name with %d)");
     if (!(hold >= 0 && hold <= 600))
         return ext_fail(JAM_EINVAL, "hold: 0 to 600 seconds");
     if (!self->sim)

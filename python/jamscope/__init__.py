@@ -379,7 +379,7 @@ class Sim(_jamscope.Sim):
 
     def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,
                 view="strip", gl="osmesa", title=None, hold=0.0, format=None, lines=1,
-                span=None, follow=None):
+                span=None, follow=None, png_level=None):
         """Writes an animation of steps t..t+steps to `path`, advancing the
         Sim, drawn with OpenGL shaders off-screen as `jamscope animate`
         does: a looping GIF, an MP4 (H.264) or a WebM (VP9), by the name
@@ -390,7 +390,8 @@ class Sim(_jamscope.Sim):
         ``lines`` strips one under the other, ``span`` sites shown, and
         ``follow`` "jam" (the longest jam, eased) or "tracer" (the first
         tracer) for the shown sites to follow.  A name with one %d
-        (``"frames/%05d.png"``) gets one PNG file an image, as the CLI's.
+        (``"frames/%05d.png"``) gets one PNG file an image, as the CLI's,
+        at zlib level ``png_level`` (1 fastest to 9 smallest; default 3).
 
         Returns an `Animation` of the file, which a notebook shows inline
         (the GIF as an image, the video playing)."""
@@ -401,6 +402,8 @@ class Sim(_jamscope.Sim):
             opts["span"] = span
         if follow is not None:
             opts["follow"] = follow
+        if png_level is not None:
+            opts["png_level"] = png_level
         if fmt == "png":
             self._animate(-1, steps, pattern=_os.fspath(path), **opts)
         else:
@@ -666,7 +669,7 @@ def _plot_args(model, N, seeds, density, vmax, p, p0, steps, threads, alpha=None
 
 
 _ANIM_KEYS = ("width", "height", "substeps", "fps", "view", "gl", "title", "hold", "format",
-              "lines", "span", "follow")
+              "lines", "span", "follow", "png_level")
 _DIAGRAM_KEYS = ("style", "width", "height", "scale", "grid", "window", "axes", "worldlines",
                  "title", "format")
 

@@ -179,3 +179,19 @@ def test_frames_show_their_first(tmp_path):
     html = anim._repr_html_()
     assert base64.b64decode(html.split("base64,")[1].split('"')[0]) == (
         tmp_path / "f000.png").read_bytes()
+
+
+def test_png_level(tmp_path):
+    from PIL import Image
+    kw = dict(N=24, init="random:m=9,seed=2", width=64, height=32, substeps=1)
+    jamscope.animate(str(tmp_path / "a%02d.png"), steps=3, **kw)
+    jamscope.animate(str(tmp_path / "b%02d.png"), steps=3, png_level=9, **kw)
+    for i in range(4):
+        a, b = Image.open(tmp_path / f"a{i:02d}.png"), Image.open(tmp_path / f"b{i:02d}.png")
+        assert a.mode == "RGB" and a.tobytes() == b.convert("RGB").tobytes()
+    with pytest.raises(ValueError, match="png_level"):
+        jamscope.animate(str(tmp_path / "c.gif"), steps=3, png_level=3, **kw)
+    for bad in (0, 10, -1, 2.5):
+        with pytest.raises((ValueError, TypeError), match="png_level"):
+            jamscope.animate(str(tmp_path / "d%02d.png"), steps=3, png_level=bad, **kw)
+    assert not list(tmp_path.glob("c.gif")) and not list(tmp_path.glob("d*.png"))

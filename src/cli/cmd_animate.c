@@ -26,6 +26,8 @@ static const char help[] =
     "                       whole 1/100 s, so it says which rate it can keep)\n"
     "  --hold S             show the last frame S seconds longer (GIF, MP4,\n"
     "                       WebM): a pause before the loop starts again\n"
+    "  --png-level L        PNG frames: zlib's level, 1 (fastest) to 9\n"
+    "                       (smallest; default 3, ~1.8x the size of 9)\n"
     "  --substeps S         images per model step (default 4)\n"
     "  --view strip|ring    the road as a straight band (default) or bent into\n"
     "                       an annulus, one ring per row (row 0 outermost)\n"
@@ -46,7 +48,7 @@ static const char help[] =
 #define FRAME_SIDE_MAX 8192u
 
 enum { OPT_SIZE = 7000, OPT_FPS, OPT_SUBSTEPS, OPT_VIEW, OPT_GL, OPT_THREADS_A, OPT_HOLD,
-       OPT_LINES, OPT_SPAN, OPT_FOLLOW };
+       OPT_LINES, OPT_SPAN, OPT_FOLLOW, OPT_PNG_LEVEL };
 
 #if JAM_HAS_OSMESA && JAM_HAS_GIF
 /* Images done, images a second and time left, on a terminal only. */
@@ -89,10 +91,10 @@ static enum jam_anim_format anim_format(enum jam_format format)
 
 /* The animation of a finished run's options into its output. */
 static int animate(struct cli_run *run, const struct jam_anim_options *ao,
-                   enum jam_format format, unsigned fps, double hold)
+                   enum jam_format format, unsigned fps, double hold, int png_level)
 {
     struct jam_anim_output to = { .format = anim_format(format), .name = run->output,
-                                  .fps = fps, .hold = hold };
+                                  .fps = fps, .hold = hold, .png_level = png_level };
     jam_sim *sim;
     int rc = cli_sim_open(run, &sim);
     if (rc != CLI_OK)
@@ -140,7 +142,7 @@ static int animate(struct cli_run *run, const struct jam_anim_options *ao,
 /* An animation option into the options, the rate or the hold: CLI_OK,
  * a usage error (said), or -1 when `opt` is not one of them. */
 static int anim_option(int opt, const char *arg, struct jam_anim_options *ao, uint64_t *fps,
-                       double *hold)
+                       double *hold, int *png_level)
 {
     uint64_t v;
     int rc;
@@ -211,6 +213,14 @@ static int anim_option(int opt, const char *arg, struct jam_anim_options *ao, ui
             return cli_fail(CLI_USAGE, "--follow", "unknown '%s' (expected jam or tracer)",
                             arg);
         return CLI_OK;
+    case OPT_PNG_LEVEL:
+        if ((rc = cli_parse_u64("--png-level", arg, 9, &v)))
+            return rc;
+        if (v == 0)
+            return cli_fail(CLI_USAGE, "--png-level", "zlib's levels, 1 (fastest) to 9 "
+                            "(smallest)");
+        *png_level = (int)v;
+        return CLI_OK;
     case OPT_HOLD: {
         char *stop;
         *hold = strtod(arg, &stop);
@@ -237,6 +247,7 @@ int cmd_animate(int argc, char **argv)
         { "lines", required_argument, NULL, OPT_LINES },
         { "span", required_argument, NULL, OPT_SPAN },
         { "follow", required_argument, NULL, OPT_FOLLOW },
+        { "png-level", required_argument, NULL, OPT_PNG_LEVEL },
         { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
@@ -245,7 +256,7 @@ int cmd_animate(int argc, char **argv)
     struct jam_anim_options ao = { .width = 960, .height = 540, .substeps = 4 };
     uint64_t fps = 25;
     double hold = 0;
-    int opt, rc;
+    int png_level = 0, opt, rc;
     opterr = 0;
     while ((opt = getopt_long(argc, argv, ":h" CLI_RUN_SHORT_OPTIONS, longopts, NULL)) != -1) {
         switch (opt) {
@@ -260,7 +271,7 @@ int cmd_animate(int argc, char **argv)
                 return rc;
             break;
         default:
-            if ((rc = anim_option(opt, optarg, &ao, &fps, &hold)) >= 0) {
+            if ((rc = anim_option(opt, optarg, &ao, &fps, &hold, &png_level)) >= 0) {
                 if (rc != CLI_OK)
                     return rc;
                 break;
@@ -305,7 +316,11 @@ int cmd_animate(int argc, char **argv)
     char title[96];
     cli_model_label(&run, true, title, sizeof title);
     ao.title = title;
-    rc = animate(&run, &ao, format, (unsigned)fps, hold);
+    if (png_level && format != JAM_FORMAT_PNG) {
+        cli_run_release(&run);
+        return cli_fail(CLI_USAGE, "--png-level", "the PNG frames' (-o frames/%%05d.png)");
+    }
+    rc = animate(&run, &ao, format, (unsigned)fps, hold, png_level);
     cli_run_release(&run);
     return rc;
 #endif
