@@ -161,7 +161,7 @@ static enum jam_status from_points(FILE *fp, bool tracer, jam_figure **fig, char
                 snprintf(first_variant, sizeof first_variant, "%s", variant);
             else if (strcmp(variant, first_variant) != 0) {
                 rc = bad(why, len, "a plot shows one K and lane-change rule; this "
-                              "CSV holds several (sweep one variant)");
+                         "CSV holds several (sweep one variant)");
                 goto done;
             }
         }
@@ -197,7 +197,7 @@ static enum jam_status from_points(FILE *fp, bool tracer, jam_figure **fig, char
         if (!csv_number(cols[ci[1]], &vel) || vel < 0 ||
             (tracer && (!csv_number(cols[ci[2]], &f) || !csv_number(cols[ci[3]], &b)))) {
             rc = bad(why, len, "line %lu: a velocity or tracer speed that is not a "
-                          "finite number", lineno);
+                     "finite number", lineno);
             goto done;
         }
         v[k] += vel;
@@ -290,7 +290,7 @@ static enum jam_status from_phase(FILE *fp, jam_figure **fig, char *why, size_t 
     long got = csv_line(fp, line);
     if (got < 0) {
         rc = bad(why, len, "%s", got == -1 ? "empty: not an open sweep's CSV"
-                                                 : "line 1: not an open sweep's CSV header");
+                                            : "line 1: not an open sweep's CSV header");
         goto done;
     }
     int nc = split(line, cols, 64), need = 0;
@@ -301,7 +301,7 @@ static enum jam_status from_phase(FILE *fp, jam_figure **fig, char *why, size_t 
     for (int c = PH_ALPHA; c <= PH_RHO; c++)
         if (ci[c] < 0) {
             rc = bad(why, len, "not an open road's sweep (sweep --lattice open): "
-                          "no %s column", phase_names[c]);
+                     "no %s column", phase_names[c]);
             goto done;
         }
     unsigned long lineno = 1;
