@@ -2,9 +2,13 @@
  * jam_sim_run: a simulation's frames into a sink.  On two or more cores
  * the simulation runs ahead in the calling thread while a second thread
  * hands frames to the sink (encoding PNG rows, drawing with GL), through a
- * short queue of frame copies: memory stays O(N) (PIPE_DEPTH frames), and
+ * short queue of frame copies: memory stays O(N) (PIPE_DEPTH slots), and
  * the sink sees the same frames in the same order, so the output is the
- * same bytes either way.
+ * same bytes either way.  A slot holds as many frames as fit in
+ * BATCH_BYTES: a small ring's frame is a microsecond of work, and handing
+ * each over alone cost more than the work, and far more on a loaded
+ * machine, where a waiting side sleeps (measured, N = 1000, 10^6 steps,
+ * --style flow, with another job on both cores: 22 s a frame a slot).
  *
  * A sink that counts occupied cells only (the averaged diagram) costs about
  * a step a frame, no more than a frame's copy: a ring's run into one is
@@ -20,6 +24,8 @@
 #include "run_internal.h"
 
 #define PIPE_DEPTH 4
+#define BATCH_BYTES (256u << 10)
+#define BATCH_MAX 256
 /* Below this many cells a second thread costs more than it saves. */
 #define PIPE_MIN_CELLS (UINT64_C(1) << 20)
 
@@ -37,6 +43,16 @@ struct pipe {
     struct jam_frame_queue *queue;
     size_t words;
     jam_sink *sink;
+    size_t record;    /* bytes of one frame's struct slot and arrays */
+    size_t batch;     /* frames a slot holds */
+    unsigned char *open; /* the slot being filled, or NULL */
+    size_t filled;    /* frames in it */
+};
+
+/* A queue slot: how many frames, then that many records. */
+struct batch {
+    size_t count;
+    _Alignas(64) unsigned char records[];
 };
 
 /* The frame, copied: the simulation's buffers change with the next step. */
@@ -62,22 +78,34 @@ static void copy_frame(struct slot *s, const struct jam_frame *f, size_t words)
     s->frame.tracers = f->tracer_count ? s->tracers : NULL;
 }
 
-static enum jam_status take_frame(void *ctx, void *slot)
+static enum jam_status take_frames(void *ctx, void *slot)
 {
     struct pipe *p = ctx;
-    return jam_sink_frame(p->sink, &((struct slot *)slot)->frame);
+    const struct batch *b = slot;
+    enum jam_status st = JAM_OK;
+    for (size_t i = 0; i < b->count && st == JAM_OK; i++)
+        st = jam_sink_frame(p->sink,
+                            &((const struct slot *)(b->records + i * p->record))->frame);
+    return st;
 }
 
-/* Hands a frame over (or to the sink directly, without a pipe). */
-static enum jam_status emit(struct pipe *p, jam_sink *sink, const struct jam_frame *f)
+/* Hands a frame over (or to the sink directly, without a pipe); the slot
+ * goes when it is full or the frame is the last. */
+static enum jam_status emit(struct pipe *p, jam_sink *sink, const struct jam_frame *f,
+                            bool last)
 {
     if (!p->queue)
         return jam_sink_frame(sink, f);
-    struct slot *s = jam_frame_queue_slot(p->queue);
-    if (!s)
+    if (!p->open && !(p->open = jam_frame_queue_slot(p->queue)))
         return JAM_EIO; /* the sink failed; it says why */
-    copy_frame(s, f, p->words);
-    jam_frame_queue_push(p->queue);
+    struct batch *b = (struct batch *)p->open;
+    copy_frame((struct slot *)(b->records + p->filled * p->record), f, p->words);
+    b->count = ++p->filled;
+    if (p->filled == p->batch || last) {
+        jam_frame_queue_push(p->queue);
+        p->open = NULL;
+        p->filled = 0;
+    }
     return JAM_OK;
 }
 
@@ -129,7 +157,7 @@ static enum jam_status frame_by_frame(jam_sim *sim, uint64_t steps, jam_sink *si
             *failed = JAM_RUN_SIM;
             return st;
         }
-        if ((st = emit(pipe, sink, &frame)) != JAM_OK) {
+        if ((st = emit(pipe, sink, &frame, t == steps)) != JAM_OK) {
             *failed = JAM_RUN_SINK;
             return st;
         }
@@ -182,9 +210,15 @@ enum jam_status jam_sim_run(jam_sim *sim, uint64_t steps, jam_sink *sink,
         pipe.words = road ? jam_road_stride(jam_sim_road(sim)) * rows
                           : jam_ring_word_count(jam_sim_ring(sim));
         size_t moves = flags & JAM_FRAME_MOVES ? info.sites * sizeof(int64_t) : 0;
-        pipe.queue = jam_frame_queue_start(PIPE_DEPTH, sizeof(struct slot) +
-                                           ARRAYS * pipe.words * sizeof(uint64_t) + moves,
-                                           take_frame, &pipe);
+        /* Records stay 64-byte aligned, as their arrays of words like. */
+        pipe.record = (sizeof(struct slot) + ARRAYS * pipe.words * sizeof(uint64_t) + moves +
+                       63) & ~(size_t)63;
+        pipe.batch = BATCH_BYTES / pipe.record;
+        pipe.batch = pipe.batch < 1 ? 1 : pipe.batch > BATCH_MAX ? BATCH_MAX : pipe.batch;
+        if (pipe.batch > frames)
+            pipe.batch = (size_t)frames;
+        pipe.queue = jam_frame_queue_start(PIPE_DEPTH, sizeof(struct batch) +
+                                           pipe.batch * pipe.record, take_frames, &pipe);
     }
     /* The sink's thread, if there is one, takes the second core: two
      * threads stepping besides it were slower (measured, 2^22 sites: 3.2 s
