@@ -59,7 +59,6 @@ static bool target(const char *url, size_t n, char *out, size_t len)
     return true;
 }
 
-static void inline_text(struct page *pg, const char *s, size_t n);
 
 /* ![alt](NAME): a GIF with a video of its name beside it plays as the
  * video, the GIF its fallback. */
