@@ -277,6 +277,7 @@ static enum jam_status fig_begin(jam_sink *base, const struct jam_sink_info *inf
                                   why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
+    base->counts_words = jam_raster_counts_words(s->raster);
     const struct jam_raster_layout *l = jam_raster_layout(s->raster);
     s->image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)l->width, (int)l->height);
     if (cairo_surface_status(s->image) != CAIRO_STATUS_SUCCESS)

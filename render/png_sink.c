@@ -163,6 +163,7 @@ static enum jam_status png_begin(jam_sink *base, const struct jam_sink_info *inf
                               &st, why, sizeof why);
     if (!s->raster)
         return jam_sink_fail(base, st, "%s", why);
+    base->counts_words = jam_raster_counts_words(s->raster);
     const struct jam_raster_layout *l = jam_raster_layout(s->raster);
 
     s->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, s, on_png_error,

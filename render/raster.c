@@ -82,6 +82,40 @@ static void words_count_vp(const uint64_t *w, const uint8_t *cut, uint32_t *acc,
     else
         words_count_whole_vp(w, acc, n);
 }
+/* words_count_cut_vp of occ & mov into mv and of occ & ~mov into bk, in
+ * one pass over the two rows (cut NULL: no edge cuts a word): the styles
+ * that draw moving and blocked particles apart, at about the cost of the
+ * one count of the styles that do not. */
+__attribute__((target("avx512f,avx512bw,avx512vpopcntdq"))) static void
+words_count_split_vp(const uint64_t *occ, const uint64_t *mov, const uint8_t *cut,
+                     uint32_t *mv, uint32_t *bk, size_t n)
+{
+    const __m512i ones = _mm512_set1_epi64(-1);
+    const __m128i none = _mm_setzero_si128(); /* a cut at 0: none */
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        __m512i x = _mm512_loadu_si512(occ + i), m = _mm512_loadu_si512(mov + i);
+        __m512i xm = _mm512_and_si512(x, m), xb = _mm512_andnot_si512(m, x);
+        __m128i c8 = cut ? _mm_loadl_epi64((const __m128i *)(cut + i)) : none;
+        __m512i left = _mm512_sllv_epi64(ones, _mm512_cvtepu8_epi64(c8));
+        __m512i cm = _mm512_add_epi64(_mm512_slli_epi64(_mm512_popcnt_epi64(xm), 16),
+                                      _mm512_popcnt_epi64(_mm512_andnot_si512(left, xm)));
+        __m512i cb = _mm512_add_epi64(_mm512_slli_epi64(_mm512_popcnt_epi64(xb), 16),
+                                      _mm512_popcnt_epi64(_mm512_andnot_si512(left, xb)));
+        __m256i a = _mm256_loadu_si256((const __m256i *)(mv + i));
+        _mm256_storeu_si256((__m256i *)(mv + i), _mm256_add_epi32(a, _mm512_cvtepi64_epi32(cm)));
+        a = _mm256_loadu_si256((const __m256i *)(bk + i));
+        _mm256_storeu_si256((__m256i *)(bk + i), _mm256_add_epi32(a, _mm512_cvtepi64_epi32(cb)));
+    }
+    for (; i < n; i++) {
+        uint64_t xm = occ[i] & mov[i], xb = occ[i] & ~mov[i];
+        uint64_t left = cut ? ~(~UINT64_C(0) << cut[i]) : 0;
+        mv[i] += ((uint32_t)__builtin_popcountll(xm) << 16) +
+                 (uint32_t)__builtin_popcountll(xm & left);
+        bk[i] += ((uint32_t)__builtin_popcountll(xb) << 16) +
+                 (uint32_t)__builtin_popcountll(xb & left);
+    }
+}
 #else
 #define JAM_VPOPCNT 0
 #endif
@@ -135,7 +169,9 @@ struct raster {
      * summed per column once a pixel row, or every WORDS_MAX_FRAMES
      * frames, before the 16-bit halves of wcount can overflow. */
     bool words;
-    uint32_t *wcount;           /* [panel][word]: set bits << 16 | left of the cut */
+    bool wsplit;                /* moving and blocked apart: wcount's two sets */
+    uint32_t *wcount;           /* [moving or occupied, blocked][panel][word]:
+                                 * set bits << 16 | left of the cut */
     uint8_t *cut;               /* [word] */
     bool cuts;                  /* some edge cuts a word */
     uint64_t wcounted;
@@ -331,18 +367,18 @@ static bool alloc_area(struct raster *r, const struct jam_diagram_options *o,
     r->a_blk = calloc(w, sizeof *r->a_blk);
     r->blocked = calloc(r->stride, sizeof *r->blocked);
     ok = ok && r->cols && r->h_mov && r->h_blk && r->a_mov && r->a_blk && r->blocked;
-    /* Columns of a word or more, in styles that draw moving and
-     * blocked particles alike, are counted a word at a time (measured,
+    /* Columns of a word or more are counted a word at a time (measured,
      * 2 x 10^5 frames into 2000 columns: 256000 sites 0.36 s against
      * 1.7 s summing each frame over the columns, 128000 sites 0.13 s
-     * against 0.51 s in planes); other columns from two frames a pixel
+     * against 0.51 s in planes), in two sets where moving and blocked
+     * particles are drawn apart; other columns from two frames a pixel
      * row in bit planes, where the image has at least as many columns
      * as the ring has words. */
     uint64_t most = r->pixh_u / r->row_u + 1; /* frames wholly in one pixel row */
     const struct style_palette *pal = lay.palette;
     bool alike = pal->entry[CELL_MOVING] == pal->entry[CELL_BLOCKED] ||
                  o->style == JAM_STYLE_DENSITY;
-    bool words = r->vp && alike && most >= 2 && sites % lay.panel_width == 0 &&
+    bool words = r->vp && most >= 2 && sites % lay.panel_width == 0 &&
                  r->pix_u >= 64 && r->cell_u == 1;
     if (ok && !words && most >= 3 && lay.panel_width >= r->stride) {
         r->planes = 64 - (unsigned)__builtin_clzll(most);
@@ -352,7 +388,8 @@ static bool alloc_area(struct raster *r, const struct jam_diagram_options *o,
     }
     if (ok && words) {
         r->words = true;
-        r->wcount = calloc(lay.panels * r->stride, sizeof *r->wcount);
+        r->wsplit = !alike;
+        r->wcount = calloc((r->wsplit ? 2 : 1) * lay.panels * r->stride, sizeof *r->wcount);
         r->cut = calloc(r->stride, 1);
         ok = r->wcount && r->cut;
         for (size_t j = 0; ok && j <= (size_t)lay.panel_width; j++) {
@@ -813,13 +850,36 @@ static void planes_flush(struct raster *r)
     r->planes_split = false;
 }
 
-static void words_add(struct raster *r, size_t panel, const uint64_t *occ)
+/* A frame's row counted: occ, or with mov its moving and blocked sets. */
+static void words_add(struct raster *r, size_t panel, const uint64_t *occ, const uint64_t *mov)
 {
 #if JAM_VPOPCNT
-    words_count_vp(occ, r->cuts ? r->cut : NULL, r->wcount + panel * r->stride, r->stride);
+    uint32_t *wc = r->wcount + panel * r->stride;
+    const uint8_t *cut = r->cuts ? r->cut : NULL;
+    if (mov)
+        words_count_split_vp(occ, mov, cut, wc, wc + r->panels * r->stride, r->stride);
+    else
+        words_count_vp(occ, cut, wc, r->stride);
 #else
-    (void)r, (void)panel, (void)occ;
+    (void)r, (void)panel, (void)occ, (void)mov;
 #endif
+}
+
+/* One panel's word counts into its accumulator row, and cleared. */
+static void words_flush_one(const struct raster *r, uint32_t *wc, uint64_t *a)
+{
+    for (size_t i = 0; i < (size_t)r->panel_w; i++) {
+        uint64_t first = i * r->pix_u, end = first + r->pix_u;
+        uint64_t ka = (first + 63) / 64, kb = end / 64, total = 0;
+        for (uint64_t k = ka; k < kb; k++)
+            total += wc[k] >> 16;
+        if (first & 63) /* the cut word's bits from the edge up */
+            total += (wc[first >> 6] >> 16) - (wc[first >> 6] & 0xffff);
+        if (end & 63)
+            total += wc[end >> 6] & 0xffff;
+        a[i] += r->row_u * total;
+    }
+    memset(wc, 0, r->stride * sizeof *wc);
 }
 
 static void words_flush(struct raster *r)
@@ -827,20 +887,10 @@ static void words_flush(struct raster *r)
     if (!r->wcounted)
         return;
     for (size_t pn = 0; pn < r->panels; pn++) {
-        const uint32_t *wc = r->wcount + pn * r->stride;
-        uint64_t *a = r->a_mov + pn * r->pitch;
-        for (size_t i = 0; i < (size_t)r->panel_w; i++) {
-            uint64_t first = i * r->pix_u, end = first + r->pix_u;
-            uint64_t ka = (first + 63) / 64, kb = end / 64, total = 0;
-            for (uint64_t k = ka; k < kb; k++)
-                total += wc[k] >> 16;
-            if (first & 63) /* the cut word's bits from the edge up */
-                total += (wc[first >> 6] >> 16) - (wc[first >> 6] & 0xffff);
-            if (end & 63)
-                total += wc[end >> 6] & 0xffff;
-            a[i] += r->row_u * total;
-        }
-        memset(r->wcount + pn * r->stride, 0, r->stride * sizeof *r->wcount);
+        words_flush_one(r, r->wcount + pn * r->stride, r->a_mov + pn * r->pitch);
+        if (r->wsplit)
+            words_flush_one(r, r->wcount + (r->panels + pn) * r->stride,
+                            r->a_blk + pn * r->pitch);
     }
     r->wcounted = 0;
 }
@@ -920,11 +970,11 @@ static void mark_tracers(struct raster *r, const struct jam_frame *f)
 }
 
 /* Whether the next frame is counted a word at a time: it lies wholly
- * inside the open pixel row, and moving and blocked particles look alike. */
-static bool words_fit(const struct raster *r, bool split)
+ * inside the open pixel row. */
+static bool words_fit(const struct raster *r)
 {
     uint64_t end = (r->seen + 1) * r->row_u;
-    return r->words && !split && end <= (r->rows_out + 1) * r->pixh_u;
+    return r->words && end <= (r->rows_out + 1) * r->pixh_u;
 }
 
 static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
@@ -938,9 +988,10 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
                  r->opt->style != JAM_STYLE_DENSITY;
     uint64_t start = r->seen * r->row_u, end = start + r->row_u;
     const uint64_t open_end = (r->rows_out + 1) * r->pixh_u; /* of the open pixel row */
-    if (words_fit(r, split)) {
+    if (words_fit(r)) {
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++)
-            words_add(r, pn, f->occupied + pn * f->stride);
+            words_add(r, pn, f->occupied + pn * f->stride,
+                      split ? f->moving + pn * f->stride : NULL);
         words_counted(r);
         mark_tracers(r, f);
         return end == open_end ? area_emit(r, emit, ctx) : JAM_OK;
@@ -1008,9 +1059,15 @@ enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *f,
 
 /* Frames in parts: runs of frames wholly inside the open pixel row, whose
  * words threads count at once into their own counters (jam_sink_parts). */
+bool jam_raster_counts_words(const struct raster *r)
+{
+    return r->words || r->planes;
+}
+
 uint64_t jam_raster_parts_ahead(const struct raster *r)
 {
-    if (r->panels != 1 || r->seen >= r->frames || !words_fit(r, false))
+    /* Parts carry occupancy only. */
+    if (r->panels != 1 || r->seen >= r->frames || r->wsplit || !words_fit(r))
         return 0;
     uint64_t n = (r->rows_out + 1) * r->pixh_u / r->row_u - r->seen;
     if (n > r->frames - r->seen)

@@ -61,6 +61,9 @@ enum jam_status jam_raster_frame(struct raster *r, const struct jam_frame *frame
  * the next frames can be; a share of their words counted (any thread, at
  * once with others on other words); that many frames done. */
 uint64_t jam_raster_parts_ahead(const struct raster *r);
+/* Whether a frame is counted a word at a time, or in bit planes: a few
+ * word operations a word, in every style. */
+bool jam_raster_counts_words(const struct raster *r);
 void jam_raster_frame_part(struct raster *r, const uint64_t *words, size_t first, size_t end);
 enum jam_status jam_raster_parts_join(struct raster *r, uint64_t frames, raster_emit emit,
                                       void *ctx);

@@ -22,6 +22,7 @@
 #include "frame_queue.h"
 #include "jamscope_render.h"
 #include "run_internal.h"
+#include "sink_internal.h"
 
 #define PIPE_DEPTH 4
 #define BATCH_BYTES (256u << 10)
@@ -199,12 +200,16 @@ enum jam_status jam_sim_run(jam_sim *sim, uint64_t steps, jam_sink *sink,
     /* The second thread, for runs big enough to gain from it. */
     struct pipe pipe = { .sink = sink };
     uint64_t cells = frames * info.sites * rows;
-    /* Only a sink that draws moves or the moving mask (flow colours, GL
-     * cars, world lines) costs more a frame than copying the frame over:
-     * measured, 2^20 sites x 2^15 steps into 1024^2, the paper style 0.29 s
-     * in one thread against 0.40 s with the copies, the flow style 2.20 s
-     * against 1.91 s. */
-    const bool heavy = jam_sink_uses_moving(sink) || jam_sink_uses_moves(sink);
+    /* Only a sink that draws moves or the moving mask (GL cars, world
+     * lines, flow colours summed a pixel column at a time) costs more a
+     * frame than copying the frame over: measured, 2^20 sites x 2^15 steps
+     * into 1024^2, the paper style 0.29 s in one thread against 0.40 s
+     * with the copies.  One that counts the mask's words does not (flow,
+     * N = 1000, 10^6 steps into 1000 x 2000: 0.15 s in one thread, 0.28 s
+     * with the copies; N = 10^6, 10^4 steps into 2000^2: 0.27 s, 1.0 s with
+     * another job on both cores). */
+    const bool heavy = (jam_sink_uses_moving(sink) && !sink->counts_words) ||
+                       jam_sink_uses_moves(sink);
     const bool big = threads >= 2 && cells >= PIPE_MIN_CELLS && frames > 1;
     if (big && heavy) {
         pipe.words = road ? jam_road_stride(jam_sim_road(sim)) * rows

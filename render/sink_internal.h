@@ -24,6 +24,10 @@ struct jam_sink {
     enum jam_status status;  /* the first failure, JAM_OK until then */
     bool skips_moving;       /* draws no difference between moving and blocked */
     bool uses_moves;         /* draws each particle's move */
+    /* Known once begun: a frame costs a few word operations a word of it,
+     * moving mask and all (counted, not drawn), so a second thread to take
+     * it costs more than it saves (jam_sim_run). */
+    bool counts_words;
     char error[256];
 };
 

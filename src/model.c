@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "isa.h"
 #include "rule.h"
 
 static const struct jam_rule_ops *const table[] = {
@@ -180,14 +181,32 @@ double jam_model_predicted_velocity_at(const struct jam_model *model, double rho
     return jam_rule_ops_of(model->rule)->desc.capped && v > 1 ? 1 : v;
 }
 
+/* The particles whose target site (ahead; behind for the slow dual) is
+ * empty, a word at a time from the word and its neighbour: the interior
+ * without the ring's wrap, vectorised, the two end words through it. */
+JAM_KERNEL_BODY moving_interior_body(const uint64_t *restrict w, uint64_t *restrict out,
+                                     size_t words, bool back)
+{
+    if (back)
+        for (size_t i = 1; i + 1 < words; i++)
+            out[i] = w[i] & ~((w[i] << 1) | (w[i - 1] >> 63));
+    else
+        for (size_t i = 1; i + 1 < words; i++)
+            out[i] = w[i] & ~((w[i] >> 1) | (w[i + 1] << 63));
+}
+JAM_ISA_VARIANTS(moving_interior, (const uint64_t *restrict w, uint64_t *restrict out,
+                                   size_t words, bool back), (w, out, words, back))
+
 void jam_model_moving(const struct jam_model *model, const jam_ring *ring,
                       uint64_t *out)
 {
     /* Slow particles and speedy ones move iff the site ahead is empty; the
      * slow dual's iff the site behind is. */
     bool back = jam_rule_moves_back(model);
-    for (size_t i = 0; i < ring->words; i++) {
-        uint64_t target = back ? ring_left_word(ring, i) : ring_right_word(ring, i);
-        out[i] = ring->w[i] & ~target;
+    moving_interior(ring->w, out, ring->words, back);
+    const size_t ends[2] = { 0, ring->words - 1 };
+    for (size_t e = 0; e < (ring->words > 1 ? 2u : 1u); e++) {
+        size_t i = ends[e];
+        out[i] = ring->w[i] & ~(back ? ring_left_word(ring, i) : ring_right_word(ring, i));
     }
 }
