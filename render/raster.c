@@ -865,8 +865,10 @@ static void words_add(struct raster *r, size_t panel, const uint64_t *occ, const
 #endif
 }
 
-/* One panel's word counts into its accumulator row, and cleared. */
-static void words_flush_one(const struct raster *r, uint32_t *wc, uint64_t *a)
+/* One panel's word counts into its accumulator row, each frame weighing
+ * `weight` units of time, and cleared unless `keep`. */
+static void words_flush_one(const struct raster *r, uint32_t *wc, uint64_t *a, uint64_t weight,
+                            bool keep)
 {
     for (size_t i = 0; i < (size_t)r->panel_w; i++) {
         uint64_t first = i * r->pix_u, end = first + r->pix_u;
@@ -877,22 +879,29 @@ static void words_flush_one(const struct raster *r, uint32_t *wc, uint64_t *a)
             total += (wc[first >> 6] >> 16) - (wc[first >> 6] & 0xffff);
         if (end & 63)
             total += wc[end >> 6] & 0xffff;
-        a[i] += r->row_u * total;
+        a[i] += weight * total;
     }
-    memset(wc, 0, r->stride * sizeof *wc);
+    if (!keep)
+        memset(wc, 0, r->stride * sizeof *wc);
 }
 
-static void words_flush(struct raster *r)
+static void words_flush_weighing(struct raster *r, uint64_t weight, bool keep)
 {
     if (!r->wcounted)
         return;
     for (size_t pn = 0; pn < r->panels; pn++) {
-        words_flush_one(r, r->wcount + pn * r->stride, r->a_mov + pn * r->pitch);
+        words_flush_one(r, r->wcount + pn * r->stride, r->a_mov + pn * r->pitch, weight, keep);
         if (r->wsplit)
             words_flush_one(r, r->wcount + (r->panels + pn) * r->stride,
-                            r->a_blk + pn * r->pitch);
+                            r->a_blk + pn * r->pitch, weight, keep);
     }
     r->wcounted = 0;
+}
+
+/* The frames counted, each a whole frame's time. */
+static void words_flush(struct raster *r)
+{
+    words_flush_weighing(r, r->row_u, false);
 }
 
 /* One more frame counted a word at a time; flushed before overflow. */
@@ -977,6 +986,32 @@ static bool words_fit(const struct raster *r)
     return r->words && end <= (r->rows_out + 1) * r->pixh_u;
 }
 
+/* A frame across the open pixel row's end, counted a word at a time once
+ * and added to each row it reaches with the time it spends there. */
+static enum jam_status words_straddle(struct raster *r, const struct jam_frame *f, bool split,
+                                      raster_emit emit, void *ctx)
+{
+    words_flush(r);
+    for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++)
+        words_add(r, pn, f->occupied + pn * f->stride,
+                  split ? f->moving + pn * f->stride : NULL);
+    uint64_t start = r->seen * r->row_u, end = start + r->row_u;
+    while (start < end) {
+        mark_tracers(r, f);
+        uint64_t pix_end = (r->rows_out + 1) * r->pixh_u;
+        uint64_t seg = (end < pix_end ? end : pix_end) - start;
+        start += seg;
+        r->wcounted = 1;
+        words_flush_weighing(r, seg, start < end);
+        if (start == pix_end) {
+            enum jam_status st = area_emit(r, emit, ctx);
+            if (st != JAM_OK)
+                return st;
+        }
+    }
+    return JAM_OK;
+}
+
 static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
                                   raster_emit emit, void *ctx)
 {
@@ -996,6 +1031,8 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
         mark_tracers(r, f);
         return end == open_end ? area_emit(r, emit, ctx) : JAM_OK;
     }
+    if (r->words)
+        return words_straddle(r, f, split, emit, ctx);
     if (r->planes && end <= open_end) {
         /* Wholly inside the open pixel row: counted in the planes. */
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {

@@ -475,12 +475,14 @@ static void downsampling(void)
     /* Flow's three colours, averaged exactly, over many frames a pixel row
      * and over few; over columns of a word and more, counted a word at a
      * time in two sets, with column edges inside words (300 sites a
-     * column) and on word boundaries (256). */
+     * column) and on word boundaries (256), and frames across a pixel
+     * row's end (101 frames into 20 rows). */
     static const struct {
         const char *n, *steps, *w, *h;
     } flows[] = { { "120", "2999", "120", "6" }, { "90", "700", "45", "13" },
                   { "70", "60", "35", "20" }, { "70", "30", "35", "62" },
-                  { "3000", "99", "10", "20" }, { "16384", "1023", "64", "32" } };
+                  { "3000", "99", "10", "20" }, { "16384", "1023", "64", "32" },
+                  { "3000", "100", "10", "20" } };
     for (size_t c = 0; c < sizeof flows / sizeof flows[0]; c++) {
         char what[96];
         snprintf(what, sizeof what, "flow N=%s T=%s into %sx%s", flows[c].n, flows[c].steps,
