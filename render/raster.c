@@ -761,12 +761,21 @@ static void stretch(const struct jam_diagram_options *o, uint64_t *am, uint64_t 
     *ab = want - *am;
 }
 
+/* The rounded blend (2v + total) / (2 total), v the colour-weighted area:
+ * the quotient estimated in double (within 1e-13 of the true one: n <
+ * 2^63, q <= 255) and set right by one comparison, as exact as dividing
+ * and a third of its time (three a pixel). */
 static uint8_t blend(uint8_t hole, uint8_t mov, uint8_t blk, uint64_t am,
-                     uint64_t ab, uint64_t total)
+                     uint64_t ab, uint64_t total, double inv)
 {
     uint64_t v = (uint64_t)hole * (total - am - ab) + (uint64_t)mov * am +
                  (uint64_t)blk * ab;
-    return (uint8_t)((2 * v + total) / (2 * total));
+    uint64_t n = 2 * v + total, d = 2 * total, q = (uint64_t)((double)n * inv);
+    if (q * d > n)
+        q--;
+    else if ((q + 1) * d <= n)
+        q++;
+    return (uint8_t)q;
 }
 
 /*
@@ -807,18 +816,39 @@ planes_add_vp(uint64_t *base, size_t stride, unsigned planes, const uint64_t *oc
     }
     return k;
 }
+
+/* planes_add_vp of occ & mov into the planes at mv and of occ & ~mov into
+ * those at bk, in one pass: the two rows loaded once, the two chains run
+ * side by side. */
+__attribute__((target("avx512f"))) static size_t
+planes_add_split_vp(uint64_t *mv, uint64_t *bk, size_t stride, unsigned planes,
+                    const uint64_t *occ, const uint64_t *mov)
+{
+    size_t k = 0;
+    for (; k + 8 <= stride; k += 8) {
+        __m512i x = _mm512_loadu_si512(occ + k), m = _mm512_loadu_si512(mov + k);
+        __m512i cm = _mm512_and_si512(x, m), cb = _mm512_andnot_si512(m, x);
+        uint64_t *wm = mv + k, *wb = bk + k;
+        for (unsigned p = 0; p < planes && _mm512_test_epi64_mask(_mm512_or_si512(cm, cb),
+                                                                   _mm512_or_si512(cm, cb));
+             p++, wm += stride, wb += stride) {
+            __m512i a = _mm512_loadu_si512(wm), b = _mm512_loadu_si512(wb);
+            _mm512_storeu_si512(wm, _mm512_xor_si512(a, cm));
+            _mm512_storeu_si512(wb, _mm512_xor_si512(b, cb));
+            cm = _mm512_and_si512(a, cm);
+            cb = _mm512_and_si512(b, cb);
+        }
+    }
+    return k;
+}
 #endif
 
-/* Adds one to the count of every set bit of occ (& mov, & ~mov). */
-static void planes_add(struct raster *r, unsigned set, size_t panel, const uint64_t *occ,
-                       const uint64_t *mov, bool moving)
+/* Adds one to the count of every set bit of occ (& mov, & ~mov), in
+ * words k and on. */
+static void planes_add_from(struct raster *r, unsigned set, size_t panel, const uint64_t *occ,
+                            const uint64_t *mov, bool moving, size_t k)
 {
     uint64_t *base = plane_at(r, set, panel, 0);
-    size_t k = 0;
-#if JAM_VPOPCNT
-    if (r->vp)
-        k = planes_add_vp(base, r->stride, r->planes, occ, mov, moving);
-#endif
     for (; k < r->stride; k++) {
         uint64_t c = mov ? occ[k] & (moving ? mov[k] : ~mov[k]) : occ[k];
         /* A binary counter's increment, 64 cells at once: the carry dies
@@ -831,16 +861,58 @@ static void planes_add(struct raster *r, unsigned set, size_t panel, const uint6
     }
 }
 
+/* a[i] += weight for every set bit i of the plane, i < n. */
+static void plane_bits_add(const uint64_t *plane, uint64_t *a, size_t n, uint64_t weight)
+{
+    for (size_t k = 0; k * 64 < n; k++) {
+        uint64_t x = plane[k];
+        size_t m = n - k * 64 < 64 ? n - k * 64 : 64;
+        for (size_t b = 0; b < m; b++)
+            a[k * 64 + b] += weight & (UINT64_C(0) - ((x >> b) & 1));
+    }
+}
+
+static void planes_add(struct raster *r, unsigned set, size_t panel, const uint64_t *occ,
+                       const uint64_t *mov, bool moving)
+{
+    size_t k = 0;
+#if JAM_VPOPCNT
+    if (r->vp)
+        k = planes_add_vp(plane_at(r, set, panel, 0), r->stride, r->planes, occ, mov, moving);
+#endif
+    planes_add_from(r, set, panel, occ, mov, moving, k);
+}
+
+/* planes_add of the moving and the blocked particles at once. */
+static void planes_add_split(struct raster *r, size_t panel, const uint64_t *occ,
+                             const uint64_t *mov)
+{
+    size_t k = 0;
+#if JAM_VPOPCNT
+    if (r->vp)
+        k = planes_add_split_vp(plane_at(r, 0, panel, 0), plane_at(r, 1, panel, 0), r->stride,
+                                r->planes, occ, mov);
+#endif
+    planes_add_from(r, 0, panel, occ, mov, true, k);
+    planes_add_from(r, 1, panel, occ, mov, false, k);
+}
+
 static void planes_flush(struct raster *r)
 {
     if (!r->counted)
         return;
+    /* A cell a column, a unit wide (N = W): the column's sum is its bit. */
+    const bool bits = r->cell_u == 1 && r->pix_u == 1;
     for (unsigned set = 0; set < (r->planes_split ? 2u : 1u); set++) {
         uint64_t *acc = set ? r->a_blk : r->a_mov;
         for (size_t pn = 0; pn < r->panels; pn++)
             for (unsigned p = 0; p < r->planes; p++) {
-                horizontal(r, plane_at(r, set, pn, p), r->h_plane);
                 uint64_t weight = r->row_u << p, *a = acc + pn * r->pitch;
+                if (bits) {
+                    plane_bits_add(plane_at(r, set, pn, p), a, (size_t)r->panel_w, weight);
+                    continue;
+                }
+                horizontal(r, plane_at(r, set, pn, p), r->h_plane);
                 for (size_t i = 0; i < (size_t)r->panel_w; i++)
                     a[i] += weight * r->h_plane[i];
             }
@@ -931,6 +1003,7 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
                 out[j++] = (double)(r->a_mov[i] + r->a_blk[i]) / (double)total;
     }
     const bool contrast = r->opt->contrast_hi > r->opt->contrast_lo;
+    const double inv = 1.0 / (2.0 * (double)total);
     for (size_t i = 0; i < w && r->lay.format != RASTER_DENSITY; i++) {
         uint64_t am = r->a_mov[i], ab = r->a_blk[i];
         if (contrast && total)
@@ -950,11 +1023,11 @@ static enum jam_status area_emit(struct raster *r, raster_emit emit, void *ctx)
             r->row[3 * i + 1] = c->g;
             r->row[3 * i + 2] = c->b;
         } else if (r->lay.format == RASTER_GREY8) {
-            r->row[i] = blend(hole->r, mov->r, blk->r, am, ab, total);
+            r->row[i] = blend(hole->r, mov->r, blk->r, am, ab, total, inv);
         } else {
-            r->row[3 * i] = blend(hole->r, mov->r, blk->r, am, ab, total);
-            r->row[3 * i + 1] = blend(hole->g, mov->g, blk->g, am, ab, total);
-            r->row[3 * i + 2] = blend(hole->b, mov->b, blk->b, am, ab, total);
+            r->row[3 * i] = blend(hole->r, mov->r, blk->r, am, ab, total, inv);
+            r->row[3 * i + 1] = blend(hole->g, mov->g, blk->g, am, ab, total, inv);
+            r->row[3 * i + 2] = blend(hole->b, mov->b, blk->b, am, ab, total, inv);
         }
     }
     memset(r->a_mov, 0, w * sizeof *r->a_mov);
@@ -1038,9 +1111,10 @@ static enum jam_status area_frame(struct raster *r, const struct jam_frame *f,
         for (size_t pn = 0; pn < r->panels && pn < f->rows; pn++) {
             const uint64_t *occ = f->occupied + pn * f->stride;
             const uint64_t *mov = split ? f->moving + pn * f->stride : NULL;
-            planes_add(r, 0, pn, occ, mov, true);
             if (split)
-                planes_add(r, 1, pn, occ, mov, false);
+                planes_add_split(r, pn, occ, mov);
+            else
+                planes_add(r, 0, pn, occ, NULL, true);
         }
         r->counted++;
         r->planes_split |= split;
