@@ -10,13 +10,29 @@
  * R, and a run of zeros is a hole cluster where ~X & L & ~R.  Only the
  * longest lengths need the runs themselves, walked word by word.
  */
+#include <string.h>
+
+#include "isa.h"
 #include "rule.h"
 
+/*
+ * The longest runs, in two ways.  Exactly, a run at a time (runs_walk),
+ * which costs a few operations a run; and a word at a time (runs_windows):
+ * bit b of S_L(x) is set where L ones start at bit b of x (S_2j = S_j &
+ * S_j >> j, and S_(k+d) = S_k & S_k >> d for d <= k), so "a run longer
+ * than the best so far" is a handful of shifts of a word, eight words at
+ * once in vector registers, and the best rises a few times a scan.  That
+ * sees runs inside 64-site windows only: the ring's words and the windows
+ * straddling each pair of them, consecutive windows overlapping by 32
+ * sites, so every run shorter than 32 lies whole in one; and every longer
+ * run has at least 32 of its sites in one.  So a window maximum below 32
+ * is the ring's, and one of 32 or more is refined by the walk.
+ */
 /* The longest runs of ones and of zeros on the ring (the caller has
- * excluded m = 0 and m = N): one pass over the words, a run at a time
+ * excluded m = 0 and m = N), exactly: one pass over the words, a run at a time
  * inside a word (count-trailing-zeros), runs that cross words added up,
  * and the last run joined to the first when the wrap makes them one. */
-static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
+static void runs_walk(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
 {
     uint64_t best[2] = { 0, 0 }, cur = 0, head = 0;
     const unsigned first = ring_bit(r, 0);
@@ -56,21 +72,193 @@ static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
     *zeros = best[0];
 }
 
+
+#define WINDOW_EXACT 32
+
+/* S_(len) = S_k & S_k >> d for the target len = best + 1 <= 64. */
+struct run_test {
+    unsigned k, d;
+};
+
+static inline struct run_test run_test_of(uint64_t best)
+{
+    uint64_t len = best + 1;
+    unsigned k = 1;
+    while (2 * (uint64_t)k <= len)
+        k *= 2;
+    return (struct run_test){ k, (unsigned)(len - k) };
+}
+
+static inline uint64_t runs_of(uint64_t x, struct run_test t)
+{
+    for (unsigned j = 1; j < t.k; j *= 2)
+        x &= x >> j;
+    return x & (x >> t.d);
+}
+
+/* Raises *best to the longest run of ones inside x, up to WINDOW_EXACT. */
+static inline void window_max(uint64_t x, uint64_t *best)
+{
+    while (*best < WINDOW_EXACT && runs_of(x, run_test_of(*best)))
+        ++*best;
+}
+
+typedef uint64_t u64x8 __attribute__((vector_size(64)));
+
+/* S_len of 8 windows at once, in place (by pointer: a vector argument's
+ * ABI differs between the variants). */
+static inline __attribute__((always_inline)) void runs_of8(u64x8 *x, struct run_test t)
+{
+    for (unsigned j = 1; j < t.k; j *= 2)
+        *x &= *x >> j;
+    *x &= *x >> t.d;
+}
+
+static inline __attribute__((always_inline)) bool any_set(const u64x8 *x)
+{
+    uint64_t any = 0;
+    for (unsigned j = 0; j < 8; j++)
+        any |= (*x)[j];
+    return any != 0;
+}
+
+/* The windows' longest runs of ones (flip: of zeros), capped at
+ * WINDOW_EXACT; N >= 128. */
+/* The windows of words i .. i + n - 1 (and below them) into best[]. */
+static inline __attribute__((always_inline)) void
+windows_refine(const uint64_t *w, size_t i, size_t n, uint64_t best[2])
+{
+    for (size_t j = i; j < i + n; j++) {
+        uint64_t v = j ? (w[j - 1] >> 32) | (w[j] << 32) : 0;
+        window_max(w[j], &best[0]);
+        window_max(~w[j], &best[1]);
+        if (j) {
+            window_max(v, &best[0]);
+            window_max(~v, &best[1]);
+        }
+    }
+}
+
+#define CHUNK_BLOCKS 4
+
+JAM_KERNEL_BODY runs_windows_body(const jam_ring *ring, uint64_t *best_ones, uint64_t *best_zeros)
+{
+    const uint64_t *w = ring->w;
+    const size_t nw = ring->words;
+    uint64_t best[2] = { 0, 0 };
+    /* Words 1 .. nw - 2 and the windows straddling words i - 1 and i,
+     * eight at a time, tested CHUNK_BLOCKS blocks at once with the best
+     * at the chunk's start (a lane's extraction costs more than its test)
+     * and the chunk refined a window at a time when any passes. */
+    windows_refine(w, 0, 1, best);
+    size_t i = 1;
+    struct run_test t1 = run_test_of(best[0]), t0 = run_test_of(best[1]);
+    for (; i + 8 * CHUNK_BLOCKS + 1 <= nw; i += 8 * CHUNK_BLOCKS) {
+        u64x8 any = { 0 };
+        for (size_t b = 0; b < CHUNK_BLOCKS; b++) {
+            u64x8 a, lo;
+            memcpy(&a, w + i + 8 * b, sizeof a);
+            memcpy(&lo, w + i + 8 * b - 1, sizeof lo);
+            u64x8 v = (lo >> 32) | (a << 32), na = ~a, nv = ~v;
+            runs_of8(&a, t1);
+            runs_of8(&v, t1);
+            runs_of8(&na, t0);
+            runs_of8(&nv, t0);
+            any |= a | v | na | nv;
+        }
+        if (!any_set(&any))
+            continue;
+        windows_refine(w, i, 8 * CHUNK_BLOCKS, best);
+        t1 = run_test_of(best[0]);
+        t0 = run_test_of(best[1]);
+    }
+    /* The rest, and the end of the ring round to its start, through the
+     * wrap-aware sites word (N >= 128: no window meets itself). */
+    const int64_t n = (int64_t)ring->sites;
+    if (i + 1 < nw)
+        windows_refine(w, i, nw - 1 - i, best);
+    const int64_t tail[3] = { 64 * (int64_t)(nw - 1) - 32, n - 64, n - 32 };
+    for (unsigned k = 0; k < 3; k++) {
+        uint64_t x = ring_sites_word(ring, tail[k]);
+        window_max(x, &best[0]);
+        window_max(~x, &best[1]);
+    }
+    *best_ones = best[0];
+    *best_zeros = best[1];
+}
+JAM_ISA_VARIANTS(runs_windows, (const jam_ring *ring, uint64_t *best_ones, uint64_t *best_zeros),
+                 (ring, best_ones, best_zeros))
+
+static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
+{
+    if (r->sites >= 128) {
+        runs_windows(r, ones, zeros);
+        if (*ones < WINDOW_EXACT && *zeros < WINDOW_EXACT)
+            return;
+    }
+    runs_walk(r, ones, zeros);
+}
+
+/* The counts, a word at a time from each word and its neighbours. */
+struct counts {
+    uint64_t m, runs, clusters, hole_clusters;
+};
+
+static inline void count_word(struct counts *c, uint64_t x, uint64_t l, uint64_t r,
+                              uint64_t valid)
+{
+    c->m += (uint64_t)__builtin_popcountll(x);
+    c->runs += (uint64_t)__builtin_popcountll(x & ~l);
+    c->clusters += (uint64_t)__builtin_popcountll(x & ~l & r);
+    c->hole_clusters += (uint64_t)__builtin_popcountll(~x & l & ~r & valid);
+}
+
+JAM_KERNEL_BODY count_words_isa_body(const jam_ring *ring, struct counts *out)
+{
+    const uint64_t *w = ring->w;
+    const size_t nw = ring->words;
+    struct counts c = { 0 };
+    for (size_t i = 1; i + 1 < nw; i++)
+        count_word(&c, w[i], (w[i] << 1) | (w[i - 1] >> 63), (w[i] >> 1) | (w[i + 1] << 63),
+                   ~UINT64_C(0));
+    count_word(&c, w[0], ring_left_word(ring, 0), ring_right_word(ring, 0),
+               nw == 1 ? ring->last_mask : ~UINT64_C(0));
+    if (nw > 1)
+        count_word(&c, w[nw - 1], ring_left_word(ring, nw - 1), ring_right_word(ring, nw - 1),
+                   ring->last_mask);
+    *out = c;
+}
+JAM_ISA_VARIANTS(count_words_isa, (const jam_ring *ring, struct counts *out), (ring, out))
+
+#if JAM_ISA_DISPATCH
+/* With AVX-512's vector popcount (Zen 4 and later, Ice Lake and later) the
+ * four popcounts a word vectorise: measured, 10^7 sites, 280 us a count
+ * with the scalar instruction. */
+JAM_TARGET_AVX512 __attribute__((target("avx512vpopcntdq"))) static void
+count_words_vp(const jam_ring *ring, struct counts *out)
+{
+    count_words_isa_body(ring, out);
+}
+#endif
+
+static void count_words(const jam_ring *ring, struct counts *out)
+{
+#if JAM_ISA_DISPATCH
+    if (jam_isa_active() == JAM_ISA_AVX512 && __builtin_cpu_supports("avx512vpopcntdq")) {
+        count_words_vp(ring, out);
+        return;
+    }
+#endif
+    count_words_isa(ring, out);
+}
+
 void jam_observe(const struct jam_model *model, const jam_ring *ring,
                  struct jam_observables *out)
 {
     const uint64_t n = ring->sites;
-    uint64_t m = 0, runs = 0, clusters = 0, hole_clusters = 0;
-    for (size_t i = 0; i < ring->words; i++) {
-        uint64_t x = ring->w[i];
-        uint64_t l = ring_left_word(ring, i);
-        uint64_t r = ring_right_word(ring, i);
-        uint64_t valid = i == ring->words - 1 ? ring->last_mask : ~(uint64_t)0;
-        m += (uint64_t)__builtin_popcountll(x);
-        runs += (uint64_t)__builtin_popcountll(x & ~l);
-        clusters += (uint64_t)__builtin_popcountll(x & ~l & r);
-        hole_clusters += (uint64_t)__builtin_popcountll(~x & l & ~r & valid);
-    }
+    struct counts c;
+    count_words(ring, &c);
+    const uint64_t m = c.m;
 
     *out = (struct jam_observables){ .sites = n, .particles = m };
     if (m == 0 || m == n) {
@@ -82,13 +270,13 @@ void jam_observe(const struct jam_model *model, const jam_ring *ring,
         return;
     }
 
-    out->clusters = clusters;
-    out->hole_clusters = hole_clusters;
+    out->clusters = c.clusters;
+    out->hole_clusters = c.hole_clusters;
     /* Slow particles and their dual move one site when their target is
      * empty; a speedy particle moves iff the site ahead is empty, and all
      * of them together cross every empty site once. */
-    out->free = runs;
-    out->moves = jam_rule_ops_of(model->rule)->desc.whole_gap ? n - m : runs;
+    out->free = c.runs;
+    out->moves = jam_rule_ops_of(model->rule)->desc.whole_gap ? n - m : c.runs;
     longest_runs(ring, &out->longest_cluster, &out->longest_hole_cluster);
     if (out->longest_cluster < 2)
         out->longest_cluster = 0;

@@ -92,6 +92,54 @@ static void compare(size_t n, double rho, uint64_t seed, unsigned steps)
     free(want);
 }
 
+/* One run of L equal sites at every offset s (across word edges and round
+ * the wrap) in a background with no run longer than 2, and beside it a
+ * second run of L - 1 or L + 1: the word-window search for the longest runs
+ * (exact below 32 sites, refined above) against the oracle, for ones and
+ * for zeros, at lengths around 31, 32 and 64. */
+static void runs_placed(size_t n)
+{
+    static const size_t lengths[] = { 2, 3, 5, 15, 16, 17, 30, 31, 32, 33, 34, 63, 64, 65, 100 };
+    jam_ring *r = jam_ring_new(n);
+    uint8_t *x = malloc(n);
+    if (!r || !x)
+        abort();
+    const struct jam_model *model = &models[0];
+    for (size_t li = 0; li < sizeof lengths / sizeof lengths[0]; li++) {
+        size_t len = lengths[li];
+        if (2 * len + 8 > n)
+            continue;
+        for (int value = 0; value <= 1; value++)
+            for (size_t s = 0; s < n; s += (s % 64 < 3 || s % 64 > 60 || s + 70 > n) ? 1 : 7) {
+                for (size_t i = 0; i < n; i++) /* 110110...: runs of 2 and 1 */
+                    x[i] = (uint8_t)((i % 3 != 2) == (value == 1) ? 0 : 1);
+                for (size_t i = 0; i < len; i++)
+                    x[(s + i) % n] = (uint8_t)value;
+                x[(s + len) % n] = (uint8_t)!value;
+                x[(s + n - 1) % n] = (uint8_t)!value;
+                size_t other = s + len + 1 + n / 3, olen = len + (s % 2 ? 1 : -1);
+                for (size_t i = 0; i < olen && other + i + 2 < s + n; i++)
+                    x[(other + i) % n] = (uint8_t)value;
+                jam_ring_clear(r);
+                for (size_t i = 0; i < n; i++)
+                    if (x[i])
+                        jam_ring_set(r, i, true);
+                struct jam_observables fast, slow;
+                jam_observe(model, r, &fast);
+                oracle_observe(model, x, n, &slow);
+                EXPECT(same_obs(&fast, &slow),
+                       "runs placed: N=%zu run of %zu %ds at %zu: longest %llu/%llu, "
+                       "holes %llu/%llu", n, len, value, s,
+                       (unsigned long long)fast.longest_cluster,
+                       (unsigned long long)slow.longest_cluster,
+                       (unsigned long long)fast.longest_hole_cluster,
+                       (unsigned long long)slow.longest_hole_cluster);
+            }
+    }
+    jam_ring_destroy(r);
+    free(x);
+}
+
 /* The seeded sweep: for seeds 1..32 run 200 steps of each model on a ring
  * of 1000 sites and add the final states' hashes.  A changed constant means
  * changed dynamics; JAM_SWEEP_SEED=s prints one seed's hashes to bisect. */
@@ -138,6 +186,10 @@ int main(void)
             for (long d = -1; d <= 1; d++)
                 compare((size_t)((long)(64 * k) + d), 0.2 + 0.6 * (double)(k % 4) / 3.0,
                         seed++, 25);
+        for (size_t n = 120; n <= 200; n += 8)
+            runs_placed(n + n % 3);
+        runs_placed(1000);
+        runs_placed(1024);
         /* Densities near 1/2 over long runs, through the whole transient. */
         compare(257, 0.5, 99, 400);
         compare(1000, 0.55, 100, 600);

@@ -37,17 +37,33 @@ def check(ok, what):
         print("FAIL:", what)
 
 
-def browser():
+def browser(home):
+    """Chromium headless through chromedriver, with a profile of its own in
+    `home` (CI's HOME may be unset or read-only) and no proxy between the
+    test and chromedriver (both on loopback); tried twice, since a browser
+    that fails to start on a loaded machine usually starts the next time."""
     from selenium import webdriver
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
-    o = Options()
-    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-              "--disable-dev-shm-usage", "--window-size=1280,900"):
-        o.add_argument(a)
-    o.binary_location = shutil.which("chromium") or shutil.which("chromium-browser")
-    o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=o)
+    for var in ("http_proxy", "https_proxy", "HTTP_PROXY", "HTTPS_PROXY", "all_proxy",
+                "ALL_PROXY"):
+        os.environ.pop(var, None)
+    os.environ["HOME"] = home
+    os.environ.setdefault("XDG_RUNTIME_DIR", home)
+    for attempt in (1, 2):
+        o = Options()
+        for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                  "--disable-dev-shm-usage", "--window-size=1280,900", "--no-first-run",
+                  "--no-proxy-server", f"--user-data-dir={home}/profile{attempt}"):
+            o.add_argument(a)
+        o.binary_location = shutil.which("chromium") or shutil.which("chromium-browser")
+        o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+        try:
+            return webdriver.Chrome(service=Service(shutil.which("chromedriver")), options=o)
+        except Exception as e:  # selenium's own kinds, and OSError
+            print(f"the browser did not start (attempt {attempt}): {str(e)[:300]}")
+            if attempt == 2:
+                raise
 
 
 def view(d, width, theme):
@@ -255,7 +271,7 @@ def main():
               "index.html links the report")
         check("jamscope diagram --init 0011011100010" in index_text,
               "index.html shows the commands")
-        d = browser()
+        d = browser(tmp)
         server = serve(out)
         try:
             # From a static web server as from disk.
