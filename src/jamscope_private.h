@@ -81,4 +81,11 @@ enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
 }
 #endif
 
+/* The runs of ones round a ring (as of particles, but every run, of
+ * length 1 too): how many, and the longest (N when all are ones). */
+void jam_ring_ones_runs(const jam_ring *ring, uint64_t *runs, uint64_t *longest);
+/* A NaSch configuration's observables from its cars' gaps (the car kernel,
+ * 2 <= cars < N): false where the caller must observe its ring. */
+bool jam_nasch_observe(jam_nasch *s, uint64_t t, struct jam_observables *out);
+
 #endif

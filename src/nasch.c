@@ -52,6 +52,8 @@ struct jam_nasch {
     bool peeked;             /* the next step is computed, for step `peek_t` */
     uint64_t peek_t;
     uint64_t peek_moves;     /* its total displacement */
+    uint64_t *gap_zero;      /* jam_nasch_observe's bits, room for gap_words */
+    size_t gap_words;
 };
 
 void jam_nasch_params_defaults(struct jam_nasch_params *params)
@@ -374,11 +376,28 @@ uint64_t jam_nasch_cars_open(uint64_t key, unsigned vmax, uint32_t q, uint32_t q
     return moves;
 }
 
+/* The cars in site order (from the head) a word at a time, each word
+ * written once: a car's read-modify-write of its word cost a step's time
+ * again (measured, 2 x 10^5 cars on 10^6 sites). */
 static void cars_to_ring(const jam_nasch *s, const uint64_t *pos, jam_ring *ring)
 {
-    memset(ring->w, 0, ring->words * sizeof *ring->w);
-    for (size_t i = 0; i < s->m; i++)
-        ring->w[pos[i] >> 6] |= UINT64_C(1) << (pos[i] & 63);
+    size_t word = 0;
+    uint64_t acc = 0;
+    for (size_t k = 0; k < s->m; k++) {
+        size_t i = k + s->head < s->m ? k + s->head : k + s->head - s->m;
+        size_t wi = (size_t)(pos[i] >> 6);
+        if (wi != word) {
+            ring->w[word] = acc;
+            for (size_t j = word + 1; j < wi; j++)
+                ring->w[j] = 0;
+            word = wi;
+            acc = 0;
+        }
+        acc |= UINT64_C(1) << (pos[i] & 63);
+    }
+    ring->w[word] = acc;
+    for (size_t j = word + 1; j < ring->words; j++)
+        ring->w[j] = 0;
 }
 
 /* ---- the model -------------------------------------------------------- */
@@ -460,6 +479,7 @@ void jam_nasch_destroy(jam_nasch *s)
     free(s->pos_next);
     free(s->v);
     free(s->v_next);
+    free(s->gap_zero);
     free(s);
 }
 
@@ -523,6 +543,80 @@ uint64_t jam_nasch_next_moves(jam_nasch *s, uint64_t t)
 {
     peek(s, t);
     return s->peek_moves;
+}
+
+/* Car i's gap to car i + 1 (the last's to the first, round the ring):
+ * bit i of zero set where there is none, and the gaps of two sites or
+ * more counted and their longest found, in one pass over the positions. */
+JAM_KERNEL_BODY gaps_body(const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
+                          uint64_t *holes, uint64_t *widest)
+{
+    uint64_t h = 0, most = 0;
+    for (size_t k = 0; k * 64 < m; k++) {
+        size_t end = m - k * 64 < 64 ? m - k * 64 : 64;
+        uint64_t bits = 0;
+        for (size_t j = 0; j < end; j++) {
+            size_t i = k * 64 + j;
+            uint64_t x = pos[i], a = i + 1 < m ? pos[i + 1] : pos[0];
+            uint64_t gap = a - x - 1 + (a <= x ? n : 0);
+            bits |= (uint64_t)(gap == 0) << j;
+            h += gap >= 2;
+            most = gap > most ? gap : most;
+        }
+        zero[k] = bits;
+    }
+    *holes = h;
+    *widest = most;
+}
+JAM_ISA_VARIANTS(gaps, (const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
+                        uint64_t *holes, uint64_t *widest),
+                 (pos, m, n, zero, holes, widest))
+
+/* A cluster is a run of cars with no gap between them: k gapless cars in
+ * a row are a cluster of k + 1, so the clusters and their longest length
+ * are the runs of ones of the gapless bits, round the cars as the cars go
+ * round the ring; a hole cluster is a gap of two sites or more.  The cars
+ * are a fortieth of the ring's sites at density 0.2, V = 5: their gaps
+ * cost less than drawing the ring and observing it (measured, 2 x 10^5
+ * cars on 10^6 sites, 60 us against 350 us). */
+bool jam_nasch_observe(jam_nasch *s, uint64_t t, struct jam_observables *out)
+{
+    if (!s->cars || s->m < 2 || s->m >= s->n)
+        return false;
+    const size_t words = (s->m + 63) / 64;
+    if (words > s->gap_words) {
+        uint64_t *bits = realloc(s->gap_zero, words * sizeof *bits);
+        if (!bits)
+            return false;
+        s->gap_zero = bits;
+        s->gap_words = words;
+    }
+    uint64_t holes, widest, runs, longest;
+    gaps(s->pos, s->m, s->n, s->gap_zero, &holes, &widest);
+    struct jam_ring bits = { .sites = s->m, .words = words, .w = s->gap_zero,
+                             .last_mask = s->m % 64 ? (UINT64_C(1) << (s->m % 64)) - 1
+                                                    : ~UINT64_C(0) };
+    jam_ring_ones_runs(&bits, &runs, &longest);
+    *out = (struct jam_observables){
+        .sites = s->n, .particles = s->m, .clusters = runs, .hole_clusters = holes,
+        .longest_cluster = runs ? longest + 1 : 0, .longest_hole_cluster = widest >= 2 ? widest : 0,
+        .free = jam_nasch_next_movers(s, t), .moves = jam_nasch_next_moves(s, t),
+    };
+    return true;
+}
+
+uint64_t jam_nasch_next_movers(jam_nasch *s, uint64_t t)
+{
+    peek(s, t);
+    uint64_t count = 0;
+    if (s->cars) {
+        for (size_t i = 0; i < s->m; i++)
+            count += s->v_next[i] != 0;
+        return count;
+    }
+    for (size_t i = 0; i < s->cur->words; i++)
+        count += (uint64_t)__builtin_popcountll(s->movers[i] & s->cur->w[i]);
+    return count;
 }
 
 /* The next step's movers as a mask of the current configuration. */

@@ -189,14 +189,61 @@ JAM_KERNEL_BODY runs_windows_body(const jam_ring *ring, uint64_t *best_ones, uin
 JAM_ISA_VARIANTS(runs_windows, (const jam_ring *ring, uint64_t *best_ones, uint64_t *best_zeros),
                  (ring, best_ones, best_zeros))
 
+/* The exact longest run of ones, a word at a time, from a best that is
+ * already some run's length: `cur` the ones reaching the word from below,
+ * `head` the run from site 0 (joined to the last by the wrap); inside a
+ * word only a run longer than the best can matter, and with the best at
+ * 32 or more (the windows' refinement) that test is rarely passed. */
+struct run_scan {
+    uint64_t best, cur, head;
+    bool in_head;
+};
+
+static inline void scan_word(struct run_scan *s, uint64_t x, unsigned nb, uint64_t valid)
+{
+    if (x == valid) {
+        s->cur += nb;
+        return;
+    }
+    uint64_t low = (uint64_t)__builtin_ctzll(~x);
+    uint64_t high = (uint64_t)__builtin_clzll(~(x << (64 - nb)));
+    if (s->in_head) {
+        s->head = s->cur + low;
+        s->in_head = false;
+    } else if (s->cur + low > s->best) {
+        s->best = s->cur + low;
+    }
+    while (s->best < nb && runs_of(x, run_test_of(s->best)))
+        s->best++;
+    s->cur = high;
+}
+
+JAM_KERNEL_BODY runs_scan_body(const jam_ring *ring, uint64_t *ones, uint64_t *zeros)
+{
+    struct run_scan o = { .best = *ones, .in_head = true }, z = { .best = *zeros, .in_head = true };
+    const size_t nw = ring->words;
+    for (size_t i = 0; i < nw; i++) {
+        const bool last = i + 1 == nw;
+        const uint64_t valid = last ? ring->last_mask : ~UINT64_C(0), x = ring->w[i];
+        const unsigned nb = last ? (unsigned)(ring->sites - 64 * i) : 64;
+        scan_word(&o, x, nb, valid);
+        scan_word(&z, ~x & valid, nb, valid);
+    }
+    *ones = o.cur + o.head > o.best ? o.cur + o.head : o.best;
+    *zeros = z.cur + z.head > z.best ? z.cur + z.head : z.best;
+}
+JAM_ISA_VARIANTS(runs_scan, (const jam_ring *ring, uint64_t *ones, uint64_t *zeros),
+                 (ring, ones, zeros))
+
 static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
 {
-    if (r->sites >= 128) {
-        runs_windows(r, ones, zeros);
-        if (*ones < WINDOW_EXACT && *zeros < WINDOW_EXACT)
-            return;
+    if (r->sites < 128) {
+        runs_walk(r, ones, zeros);
+        return;
     }
-    runs_walk(r, ones, zeros);
+    runs_windows(r, ones, zeros);
+    if (*ones >= WINDOW_EXACT || *zeros >= WINDOW_EXACT)
+        runs_scan(r, ones, zeros);
 }
 
 /* The counts, a word at a time from each word and its neighbours. */
@@ -282,6 +329,20 @@ void jam_observe(const struct jam_model *model, const jam_ring *ring,
         out->longest_cluster = 0;
     if (out->longest_hole_cluster < 2)
         out->longest_hole_cluster = 0;
+}
+
+void jam_ring_ones_runs(const jam_ring *ring, uint64_t *runs, uint64_t *longest)
+{
+    struct counts c;
+    count_words(ring, &c);
+    if (c.m == 0 || c.m == ring->sites) {
+        *runs = c.m != 0;
+        *longest = c.m;
+        return;
+    }
+    uint64_t zeros;
+    *runs = c.runs;
+    longest_runs(ring, longest, &zeros);
 }
 
 enum jam_status jam_observe_segment(const struct jam_model *model,

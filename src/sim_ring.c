@@ -123,8 +123,17 @@ static enum jam_status ring_moves(jam_sim *sim, size_t *count)
 
 static enum jam_status ring_observe(jam_sim *sim, struct jam_observables *obs)
 {
+    if (sim->nasch && jam_nasch_observe(sim->nasch, jam_sim_step_of(sim), obs))
+        return JAM_OK;
     jam_observe(&sim->model, ring_ring(sim), obs);
-    return sim->nasch ? jam_sim_observe_random(sim, obs) : JAM_OK;
+    if (sim->nasch) {
+        /* The next step's moves, from the kernel's own step (computed
+         * once, and taken by the step that follows). */
+        const uint64_t t = jam_sim_step_of(sim);
+        obs->free = jam_nasch_next_movers(sim->nasch, t);
+        obs->moves = jam_nasch_next_moves(sim->nasch, t);
+    }
+    return JAM_OK;
 }
 
 static enum jam_status ring_next_moves(jam_sim *sim, uint64_t *moves)

@@ -24,6 +24,9 @@
 #include "oracle.h"
 #include "ring_internal.h"
 
+/* Steps whose observables came from the cars' gaps (jam_nasch_observe). */
+static uint64_t observed;
+
 static uint64_t rng = 0x9E3779B97F4A7C15u;
 static uint64_t next(void)
 {
@@ -68,7 +71,7 @@ static void compare_run(const struct jam_nasch_params *params, size_t n, double 
                         uint64_t steps, bool cars, int64_t origin)
 {
     int8_t *v = malloc(n), *w = malloc(n);
-    uint8_t *speed = malloc(n);
+    uint8_t *speed = malloc(n), *occ = malloc(n);
     uint64_t *disp = malloc(n * sizeof *disp), *got = malloc(n * sizeof *got);
     jam_ring *ring = jam_ring_new(n);
     uint32_t q = (uint32_t)(rho * 4294967295.0);
@@ -107,7 +110,28 @@ static void compare_run(const struct jam_nasch_params *params, size_t n, double 
             moved += moves;
             i++;
         }
-        (void)moved;
+        /* The observables from the cars' gaps, against the oracle's of the
+         * sites and the oracle's moves. */
+        struct jam_observables o, want;
+        if (jam_nasch_observe(s, t, &o)) {
+            for (size_t x = 0; x < n; x++)
+                occ[x] = v[x] >= 0;
+            const struct jam_model slow = { JAM_RULE_SLOW, false };
+            oracle_observe(&slow, occ, n, &want);
+            want.free = moved;
+            want.moves = total;
+            EXPECT(memcmp(&o, &want, sizeof o) == 0,
+                   "N=%zu V=%u t=%llu: observables (clusters %llu/%llu, longest %llu/%llu, "
+                   "holes %llu/%llu, longest hole %llu/%llu, free %llu/%llu)", n, params->vmax,
+                   (unsigned long long)t, (unsigned long long)o.clusters,
+                   (unsigned long long)want.clusters, (unsigned long long)o.longest_cluster,
+                   (unsigned long long)want.longest_cluster, (unsigned long long)o.hole_clusters,
+                   (unsigned long long)want.hole_clusters,
+                   (unsigned long long)o.longest_hole_cluster,
+                   (unsigned long long)want.longest_hole_cluster, (unsigned long long)o.free,
+                   (unsigned long long)want.free);
+            observed++;
+        }
         jam_nasch_step(s, t);
         memcpy(v, w, n);
         const jam_ring *r = jam_nasch_ring(s);
@@ -124,6 +148,7 @@ static void compare_run(const struct jam_nasch_params *params, size_t n, double 
     free(v);
     free(w);
     free(speed);
+    free(occ);
     free(disp);
     free(got);
 }
@@ -162,6 +187,9 @@ static void test_rings(void)
     p.p = 0.25;
     p.slow_to_start = false;
     compare_run(&p, 5003, 0.15, 300, false, -128);
+    /* Dense: clusters of hundreds of cars, their gapless bits in many words. */
+    compare_run(&p, 4000, 0.9, 200, false, 0);
+    compare_run(&p, 4001, 0.6, 200, false, 0);
     /* Each vector width: the brakes are compared 32 at a time on AVX-512. */
     enum jam_isa best = jam_isa_best();
     for (int isa = JAM_ISA_BASELINE; isa <= (int)best; isa++) {
@@ -176,6 +204,8 @@ static void test_rings(void)
         p.slow_to_start = false;
     }
     jam_isa_limit(best);
+    EXPECT(observed > 1000, "observables from the gaps in %llu steps",
+           (unsigned long long)observed);
     /* A model that is not one. */
     p.vmax = 0;
     jam_nasch *s;

@@ -773,9 +773,10 @@ void jam_nasch_step(jam_nasch *s, uint64_t t);
 /* The configuration now (valid until the next step) and its cars. */
 const jam_ring *jam_nasch_ring(jam_nasch *s);
 size_t jam_nasch_cars(const jam_nasch *s);
-/* The step from t: its total displacement, its movers (a mask of the
- * current configuration), each car's move in site order. */
+/* The step from t: its total displacement, how many cars move, its movers
+ * (a mask of the current configuration), each car's move in site order. */
 uint64_t jam_nasch_next_moves(jam_nasch *s, uint64_t t);
+uint64_t jam_nasch_next_movers(jam_nasch *s, uint64_t t);
 const uint64_t *jam_nasch_movers(jam_nasch *s, uint64_t t);
 void jam_nasch_displacements(jam_nasch *s, uint64_t t, uint64_t *disp, size_t count);
 /* Each site's car's speed now (L bytes; 0 where there is no car). */
