@@ -548,7 +548,7 @@ uint64_t jam_nasch_next_moves(jam_nasch *s, uint64_t t)
 /* Car i's gap to car i + 1 (the last's to the first, round the ring):
  * bit i of zero set where there is none, and the gaps of two sites or
  * more counted and their longest found, in one pass over the positions. */
-JAM_KERNEL_BODY gaps_body(const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
+JAM_KERNEL_BODY gaps_isa_body(const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
                           uint64_t *holes, uint64_t *widest)
 {
     uint64_t h = 0, most = 0;
@@ -568,9 +568,55 @@ JAM_KERNEL_BODY gaps_body(const uint64_t *pos, size_t m, uint64_t n, uint64_t *z
     *holes = h;
     *widest = most;
 }
-JAM_ISA_VARIANTS(gaps, (const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
-                        uint64_t *holes, uint64_t *widest),
+JAM_ISA_VARIANTS(gaps_isa, (const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero,
+                            uint64_t *holes, uint64_t *widest),
                  (pos, m, n, zero, holes, widest))
+
+#if JAM_ISA_DISPATCH
+/* gaps eight cars a vector, the gapless bits straight from the compare's
+ * mask: the compiler's version of the loop stayed scalar (1.2 ns a car). */
+JAM_TARGET_AVX512 static void gaps_avx512(const uint64_t *pos, size_t m, uint64_t n,
+                                          uint64_t *zero, uint64_t *holes, uint64_t *widest)
+{
+    const __m512i one = _mm512_set1_epi64(1), two = _mm512_set1_epi64(2);
+    const __m512i nn = _mm512_set1_epi64((long long)n);
+    __m512i most = _mm512_setzero_si512();
+    uint64_t h = 0;
+    size_t i = 0;
+    memset(zero, 0, ((m + 63) / 64) * sizeof *zero);
+    for (; i + 9 <= m; i += 8) {
+        __m512i x = _mm512_loadu_si512(pos + i), a = _mm512_loadu_si512(pos + i + 1);
+        __m512i gap = _mm512_sub_epi64(_mm512_sub_epi64(a, x), one);
+        gap = _mm512_mask_add_epi64(gap, _mm512_cmple_epu64_mask(a, x), gap, nn);
+        uint64_t z = (uint64_t)_mm512_cmpeq_epi64_mask(gap, _mm512_setzero_si512());
+        zero[i >> 6] |= z << (i & 63);
+        h += (uint64_t)__builtin_popcount(_mm512_cmpge_epu64_mask(gap, two));
+        most = _mm512_max_epu64(most, gap);
+    }
+    uint64_t w = (uint64_t)_mm512_reduce_max_epu64(most);
+    for (; i < m; i++) {
+        uint64_t x = pos[i], a = i + 1 < m ? pos[i + 1] : pos[0];
+        uint64_t gap = a - x - 1 + (a <= x ? n : 0);
+        zero[i >> 6] |= (uint64_t)(gap == 0) << (i & 63);
+        h += gap >= 2;
+        w = gap > w ? gap : w;
+    }
+    *holes = h;
+    *widest = w;
+}
+#endif
+
+static void gaps(const uint64_t *pos, size_t m, uint64_t n, uint64_t *zero, uint64_t *holes,
+                 uint64_t *widest)
+{
+#if JAM_ISA_DISPATCH
+    if (jam_isa_active() == JAM_ISA_AVX512) {
+        gaps_avx512(pos, m, n, zero, holes, widest);
+        return;
+    }
+#endif
+    gaps_isa(pos, m, n, zero, holes, widest);
+}
 
 /* A cluster is a run of cars with no gap between them: k gapless cars in
  * a row are a cluster of k + 1, so the clusters and their longest length
