@@ -3,7 +3,7 @@
 # baselines measured in the same run and the ratios: the README's
 # performance section is this run's output (about ten minutes).  Passes or
 # fails nothing.  The benchmark programs come in the environment (empty:
-# not built here): BENCH_STEP BENCH_SUMMARY BENCH_NASCH BENCH_STREAM BENCH_PNG
+# not built here): BENCH_STEP BENCH_SUMMARY BENCH_STATS BENCH_NASCH BENCH_STREAM BENCH_PNG
 # BENCH_ANIM.
 #   bench_all.sh JAMSCOPE GALLERY_README
 set -eu
@@ -26,6 +26,7 @@ printf "machine: %s (family %s, model %s), %s cores\n" \
     "$(sed -n 's/^model[[:space:]]*: //p' /proc/cpuinfo | head -n 1)" "$(nproc)"
 run "ring kernels (bench_step)" "${BENCH_STEP:-}"
 run "exact summary and random rings (bench_summary)" "${BENCH_SUMMARY:-}"
+run "observables each step against stepping (bench_stats)" "${BENCH_STATS:-}"
 run "the random model's kernels (bench_nasch)" "${BENCH_NASCH:-}"
 section "a random sweep on one thread and on two (bench_nasch_sweep.sh)"
 sh "$here/bench_nasch_sweep.sh" "$jamscope"

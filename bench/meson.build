@@ -18,6 +18,8 @@ run_target('bench-open', command : [bench_open])
 
 bench_summary = executable('bench_summary', 'bench_summary.c', dependencies : core_dep)
 run_target('bench-summary', command : [bench_summary])
+bench_stats = executable('bench_stats', 'bench_stats.c', dependencies : core_dep)
+run_target('bench-stats', command : [bench_stats])
 if png_dep.found()
   bench_stream = executable('bench_stream', 'bench_stream.c', dependencies : core_dep)
   run_target('bench-stream', command : [bench_stream, jamscope_exe])
@@ -32,6 +34,7 @@ if png_dep.found()
   run_target('bench-png', command : [bench_png])
 endif
 
+run_target('bench-styles', command : [find_program('bench_styles.sh'), jamscope_exe])
 run_target('bench-figures', command : [find_program('bench_figures.sh'), jamscope_exe])
 run_target('bench-video', command : [find_program('bench_video.sh'), jamscope_exe])
 
@@ -50,6 +53,7 @@ run_target('bench-sweep-parts', command : [find_program('bench_sweep_parts.sh'),
 
 # Everything above, in one run.
 bench_env = {'BENCH_STEP' : bench_step.full_path(), 'BENCH_SUMMARY' : bench_summary.full_path(),
+             'BENCH_STATS' : bench_stats.full_path(),
              'BENCH_NASCH' : bench_nasch.full_path()}
 if png_dep.found()
   bench_env += {'BENCH_STREAM' : bench_stream.full_path(), 'BENCH_PNG' : bench_png.full_path()}

@@ -218,22 +218,22 @@ static inline void scan_word(struct run_scan *s, uint64_t x, unsigned nb, uint64
     s->cur = high;
 }
 
-JAM_KERNEL_BODY runs_scan_body(const jam_ring *ring, uint64_t *ones, uint64_t *zeros)
+/* Of ones or of zeros (flip), from *best. */
+JAM_KERNEL_BODY runs_scan_body(const jam_ring *ring, bool flip, uint64_t *best)
 {
-    struct run_scan o = { .best = *ones, .in_head = true }, z = { .best = *zeros, .in_head = true };
+    struct run_scan o = { .best = *best, .in_head = true };
     const size_t nw = ring->words;
+    const uint64_t flip_mask = flip ? ~UINT64_C(0) : 0;
     for (size_t i = 0; i < nw; i++) {
         const bool last = i + 1 == nw;
-        const uint64_t valid = last ? ring->last_mask : ~UINT64_C(0), x = ring->w[i];
+        const uint64_t valid = last ? ring->last_mask : ~UINT64_C(0);
         const unsigned nb = last ? (unsigned)(ring->sites - 64 * i) : 64;
-        scan_word(&o, x, nb, valid);
-        scan_word(&z, ~x & valid, nb, valid);
+        scan_word(&o, (ring->w[i] ^ flip_mask) & valid, nb, valid);
     }
-    *ones = o.cur + o.head > o.best ? o.cur + o.head : o.best;
-    *zeros = z.cur + z.head > z.best ? z.cur + z.head : z.best;
+    *best = o.cur + o.head > o.best ? o.cur + o.head : o.best;
 }
-JAM_ISA_VARIANTS(runs_scan, (const jam_ring *ring, uint64_t *ones, uint64_t *zeros),
-                 (ring, ones, zeros))
+JAM_ISA_VARIANTS(runs_scan, (const jam_ring *ring, bool flip, uint64_t *best),
+                 (ring, flip, best))
 
 static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
 {
@@ -242,8 +242,10 @@ static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
         return;
     }
     runs_windows(r, ones, zeros);
-    if (*ones >= WINDOW_EXACT || *zeros >= WINDOW_EXACT)
-        runs_scan(r, ones, zeros);
+    if (*ones >= WINDOW_EXACT)
+        runs_scan(r, false, ones);
+    if (*zeros >= WINDOW_EXACT)
+        runs_scan(r, true, zeros);
 }
 
 /* The counts, a word at a time from each word and its neighbours. */
