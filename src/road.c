@@ -31,6 +31,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isa.h"
 #include "ring_internal.h"
 
 /* K rows of N sites: the words of all rows, and each row as a ring over
@@ -328,6 +329,69 @@ static uint64_t far_competitors(const struct jam_road_rules *rules, const struct
     return row->w[i] & ring_right_word(row, i);
 }
 
+/* A row's moves on the words away from its ends (1 .. st - 2, no wrap):
+ * each neighbour word from the word and the one beside it, and the
+ * rules' choices hoisted out of the loop, so it vectorises in each ISA
+ * variant (the wrap-aware word accessors per word did not). */
+struct row_words {
+    const uint64_t *x, *up, *dn, *far; /* far: the row two across, NULL: far_all */
+    uint64_t far_all;
+    bool far_moving, lanes, left_first;
+    uint64_t *f, *lm, *rm;
+};
+
+JAM_KERNEL_BODY row_interior_body(const struct row_words *m, size_t end)
+{
+    const uint64_t *restrict x = m->x, *restrict up = m->up, *restrict dn = m->dn;
+    const uint64_t *restrict far = m->far;
+    uint64_t *restrict f = m->f, *restrict lm = m->lm, *restrict rm = m->rm;
+    const uint64_t far_all = m->far_all;
+    const bool far_moving = m->far_moving, lanes = m->lanes, left_first = m->left_first;
+    for (size_t i = 1; i < end; i++) {
+        uint64_t xi = x[i], ahead = (xi >> 1) | (x[i + 1] << 63), blocked = xi & ahead;
+        f[i] = xi & ~ahead;
+        uint64_t left_free = ~up[i] & ~((up[i] << 1) | (up[i - 1] >> 63));
+        uint64_t right_free = ~dn[i] & ~((dn[i] << 1) | (dn[i - 1] >> 63));
+        uint64_t rival = !far ? far_all
+                         : far_moving ? far[i] & ((far[i] >> 1) | (far[i + 1] << 63))
+                                      : far[i];
+        if (!lanes) {
+            lm[i] = rm[i] = 0;
+        } else if (left_first) {
+            lm[i] = blocked & left_free;
+            rm[i] = blocked & ~lm[i] & right_free & ~rival;
+        } else {
+            rm[i] = blocked & right_free;
+            lm[i] = blocked & ~rm[i] & left_free & ~rival;
+        }
+    }
+}
+JAM_ISA_VARIANTS(row_interior, (const struct row_words *m, size_t end), (m, end))
+
+/* Where a row's particles go: onward, from the row's moves f shifted one
+ * site, and from the rows below and above; words 1 .. st - 2, no wrap. */
+/* from: bit 0 the row below sends, bit 1 the row above. */
+JAM_KERNEL_BODY arrive_interior_body(const uint64_t *x, const uint64_t *f, const uint64_t *lm,
+                                     const uint64_t *rm, const uint64_t *lm_in,
+                                     const uint64_t *rm_in, uint64_t inv, uint64_t *out,
+                                     size_t end, unsigned from)
+{
+    const uint64_t below = from & 1 ? ~UINT64_C(0) : 0, above = from & 2 ? ~UINT64_C(0) : 0;
+    const uint64_t *restrict xx = x, *restrict ff = f, *restrict l = lm, *restrict r = rm;
+    const uint64_t *restrict li = lm_in, *restrict ri = rm_in;
+    uint64_t *restrict o = out;
+    for (size_t i = 1; i < end; i++) {
+        uint64_t stay = xx[i] & ~ff[i] & ~l[i] & ~r[i];
+        o[i] = (((ff[i] << 1) | (ff[i - 1] >> 63)) | stay | (li[i] & below) | (ri[i] & above)) ^
+               inv;
+    }
+}
+JAM_ISA_VARIANTS(arrive_interior, (const uint64_t *x, const uint64_t *f, const uint64_t *lm,
+                                   const uint64_t *rm, const uint64_t *lm_in,
+                                   const uint64_t *rm_in, uint64_t inv, uint64_t *out,
+                                   size_t end, unsigned from),
+                 (x, f, lm, rm, lm_in, rm_in, inv, out, end, from))
+
 /* The step, with braking: a particle that could move forward stays when
  * its number is below q (0: never). */
 static void road_step(jam_road_context *c, const struct jam_road_rules *rules, uint32_t q,
@@ -351,7 +415,20 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
         bool dn2_real = y >= 2 || rules->rows == JAM_ROWS_PERIODIC;
         uint64_t *f = c->f + y * st, *lm = c->lm + y * st, *rm = c->rm + y * st;
         uint64_t key = q ? jam_random_step_key(jam_splitmix64(seed, y + 1), t) : 0;
-        for (size_t i = 0; i < st; i++) {
+        /* Deterministic: the words between the ends at once. */
+        const bool interior = !q && st >= 3;
+        if (interior) {
+            const struct jam_ring *rival = left_first ? &dn2 : &up2;
+            const bool real = left_first ? dn2_real : up2_real;
+            struct row_words rw = {
+                .x = xr.w, .up = up.w, .dn = dn.w, .far = real ? rival->w : NULL,
+                .far_all = far_competitors(rules, rival, false, 0),
+                .far_moving = rules->compete != JAM_COMPETE_OCCUPIED, .lanes = lanes,
+                .left_first = left_first, .f = f, .lm = lm, .rm = rm,
+            };
+            row_interior(&rw, st - 1);
+        }
+        for (size_t i = 0; i < st; i = interior && i == 0 ? st - 1 : i + 1) {
             uint64_t x = xr.w[i], ahead = ring_right_word(&xr, i);
             uint64_t blocked = x & ahead;
             f[i] = x & ~ahead;
@@ -386,7 +463,11 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
         bool from_above = y + 1 < k || rules->rows == JAM_ROWS_PERIODIC;
         const uint64_t *lm_in = c->lm + below * st, *rm_in = c->rm + above * st;
         uint64_t *out = dst->w + y * st;
-        for (size_t i = 0; i < st; i++) {
+        const bool interior = st >= 3;
+        if (interior)
+            arrive_interior(x, fr.w, lm, rm, lm_in, rm_in, inv, out, st - 1,
+                            (from_below ? 1u : 0u) | (from_above ? 2u : 0u));
+        for (size_t i = 0; i < st; i = interior && i == 0 ? st - 1 : i + 1) {
             uint64_t stay = x[i] & ~fr.w[i] & ~lm[i] & ~rm[i];
             uint64_t v = ring_left_word(&fr, i) | stay | (from_below ? lm_in[i] : 0) |
                          (from_above ? rm_in[i] : 0);
