@@ -34,7 +34,7 @@ enum { R_BOUND, R_MIRROR1, R_MIRROR2, R_MIRROR3, R_MIRROR3N, R_CLAIMS };
 enum {
     C_TRANSIENT, C_PERIOD, C_VELOCITY, C_FREE, C_CLUSTER, C_MOVES,
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
-    C_LONGEST, C_SINGLE, C_DUAL_FORMULA,
+    C_LONGEST, C_SINGLE, C_FREE_TIME, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
     C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_DEPENDS, C_TR_RANGE,
     C_RD_CONSERVE, C_RD_XK,
@@ -89,6 +89,7 @@ static const struct jam_claim templates[C_COUNT] = {
     [C_PERIOD2] = { .text = "slow: N = 2m has a period-2 configuration", .source = "Remark after 1D-th", .kind = JAM_CLAIM_MATH },
     [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = JAM_CLAIM_MEASURED, .reading = TRANSIENT_READING },
     [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "one cluster: m >= 2 particles in a row, the rest empty; " TRANSIENT_READING },
+    [C_FREE_TIME] = { .text = "slow: rho <= 1/2, all free after min(m, m~) steps", .source = "proof of 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "m~: the longest run of empty sites of X; all free: no particle has a particle ahead (at rho <= 1/2 the periodic regime, so the time is the transient)" },
     [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = JAM_CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
     [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = JAM_CLAIM_MATH, .on_line = true, .reading = LINE_READING },
     [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
@@ -116,6 +117,7 @@ static const struct { unsigned section; const char *statement, *gallery; } about
     [C_VELOCITY] = { 2, "Theorem 1D-th: in the periodic regime the average velocity is min(1, N/m - 1).", "fig-av-speed-den.png" },
     [C_PERIOD2] = { 2, "Remark after Theorem 1D-th: for N = 2m the smallest period is 2: there is an X with T^2 X = X.", NULL },
     [C_SINGLE] = { 2, "After Theorem 1D-th: the estimate min(m, N-m) of the transient is exact, attained by a configuration of one cluster of m < N-m particles.", "fig-1d-ex-a.png" },
+    [C_FREE_TIME] = { 2, "Proof of Theorem 1D-th, the induction it rests on: for m <= N/2 particles, after at most t_c = min(m, m~) iterations all particles are free, m~ the length of the largest cluster of empty places.", NULL },
     [C_LONGEST] = { 2, "Measured here (the paper's exactness claim, read over all configurations): the longest transient over the configurations of N sites and m particles.", NULL },
     [C_FREE] = { 2, "Lemma cluster-length and Proposition var-pr: the number of free particles, and so the average velocity, never decreases (up to the moment it takes its maximal value).", "fig-1d-ex-b.png" },
     [C_CLUSTER] = { 2, "Lemma cluster-length: the length of a cluster of particles cannot grow (traffic jams cannot appear from nothing).", "fig-1d-ex-b.png" },
@@ -150,7 +152,7 @@ static const char *const road_statement[R_CLAIMS] = {
 
 enum jam_claim_topic jam_claim_topic(unsigned id)
 {
-    if (id == C_SINGLE)
+    if (id == C_SINGLE || id == C_FREE_TIME)
         return JAM_TOPIC_RING;
     if (id == C_DUAL_FORMULA)
         return JAM_TOPIC_DUAL_FORMULA;
@@ -460,6 +462,18 @@ static void orbit_claims(struct ctx *c, const jam_ring *x, bool dual)
         c->period2 = true;
     struct jam_observables o;
     jam_observe(&slow, x, &o);
+    if (m >= 1 && 2 * m <= n) {
+        /* At rho <= 1/2 the periodic regime is the all-free one (velocity
+         * 1), so the time to it is the transient. */
+        uint64_t holes = o.longest_hole_cluster ? o.longest_hole_cluster : 1;
+        uint64_t tc = min_u64(m, holes);
+        tried(c, C_FREE_TIME);
+        if (mu > tc)
+            refute_ring(c, C_FREE_TIME, x, 2 * m < n,
+                        "all free at t=%llu, min(m, m~) = %llu (m~ = %llu)",
+                        (unsigned long long)mu, (unsigned long long)tc,
+                        (unsigned long long)holes);
+    }
     if (m >= 2 && m < n - m && o.clusters == 1 && o.free == 1) {
         tried(c, C_SINGLE);
         if (mu != m)

@@ -53,6 +53,33 @@ def transient(x, step=slow):
     return seen[x]
 
 
+def all_free(x):
+    """No particle has a particle on the site ahead."""
+    n = len(x)
+    return not any(x[i] and x[(i + 1) % n] for i in range(n))
+
+
+def free_time(x):
+    """The first t at which every particle of T^t x is free."""
+    t = 0
+    while not all_free(x):
+        x = slow(x)
+        t += 1
+    return t
+
+
+def longest_empty_run(x):
+    """The longest run of empty sites round the ring."""
+    n = len(x)
+    if not any(x):
+        return n
+    best = run = 0
+    for i in range(2 * n):
+        run = run + 1 if not x[i % n] else 0
+        best = max(best, min(run, n))
+    return best
+
+
 def clusters(x):
     """Runs of >= 2 particles round the ring."""
     n = len(x)

@@ -68,6 +68,20 @@ def check_single(example, clear):
     assert not clear or ring_clear(x)
 
 
+def check_free_time(example, clear):
+    m = re.fullmatch(r"N=(\d+) m=(\d+) ([01]+): all free at t=(\d+), min\(m, m~\) = (\d+) "
+                     r"\(m~ = (\d+)\)", example)
+    x = bits(m[3])
+    count, t, holes = sum(x), ref.free_time(x), ref.longest_empty_run(x)
+    assert len(x) == int(m[1]) and count == int(m[2]), "N, m"
+    assert 2 * count <= len(x), "rho > 1/2"
+    assert holes == int(m[6]) and min(count, holes) == int(m[5]), f"m~ = {holes}"
+    assert t == int(m[4]) and t > min(count, holes), f"all free at {t}"
+    assert t <= min(count, len(x) - count), "Theorem 1D-th itself fails"
+    if clear:
+        assert ring_clear(x) and 2 * count < len(x), "not clear (rho = 1/2)"
+
+
 def check_dual_formula(example, clear):
     m = re.fullmatch(r"N=(\d+) m=(\d+) ([01]+): the formula gives ([01]+) \((\d+) particles?\), "
                      r"T\* gives ([01]+)", example)
@@ -124,6 +138,8 @@ def check_examples(claim, verdict):
         try:
             if claim.startswith("slow: one cluster"):
                 check_single(example, clear)
+            elif claim.startswith("slow: rho <= 1/2, all free"):
+                check_free_time(example, clear)
             elif claim.startswith("slow: eq. 1D-map-dual"):
                 check_dual_formula(example, clear)
             elif claim.startswith("line: tagged velocity never decreases"):
