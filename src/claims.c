@@ -34,7 +34,7 @@ enum { R_BOUND, R_MIRROR1, R_MIRROR2, R_MIRROR3, R_MIRROR3N, R_CLAIMS };
 enum {
     C_TRANSIENT, C_PERIOD, C_VELOCITY, C_FREE, C_CLUSTER, C_MOVES,
     C_DUAL_REL, C_DUAL_THEOREM, C_SPEEDY_V, C_SPEEDY_DUAL, C_PERIOD2,
-    C_LONGEST, C_SINGLE, C_FREE_TIME, C_DUAL_FORMULA,
+    C_LONGEST, C_SINGLE, C_FREE_TIME, C_ALTERNATIVE, C_PERIOD2_ALL, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
     C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_DEPENDS, C_TR_RANGE,
     C_RD_CONSERVE, C_RD_XK,
@@ -90,6 +90,8 @@ static const struct jam_claim templates[C_COUNT] = {
     [C_LONGEST] = { .text = "slow: longest transient = min(m, N-m) - 1", .source = "measured here", .kind = JAM_CLAIM_MEASURED, .reading = TRANSIENT_READING },
     [C_SINGLE] = { .text = "slow: one cluster, m < N-m, has transient m", .source = "paper, after 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "one cluster: m >= 2 particles in a row, the rest empty; " TRANSIENT_READING },
     [C_FREE_TIME] = { .text = "slow: rho <= 1/2, all free after min(m, m~) steps", .source = "proof of 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "m~: the longest run of empty sites of X; all free: no particle has a particle ahead (at rho <= 1/2 the periodic regime, so the time is the transient)" },
+    [C_ALTERNATIVE] = { .text = "slow: limit cycle: no clusters or no hole clusters", .source = "Corollary after 1D-th", .kind = JAM_CLAIM_MATH, .reading = "clusters: runs of 2 or more particles; hole clusters: runs of 2 or more empty sites; on T^t X for t at the transient" },
+    [C_PERIOD2_ALL] = { .text = "slow: N = 2m, every orbit's smallest period is 2", .source = "Remark after 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "the remark read strongly: the smallest period of the periodic regime of every X with N = 2m (the row above reads it as the paper writes it, one such X)" },
     [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = JAM_CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
     [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = JAM_CLAIM_MATH, .on_line = true, .reading = LINE_READING },
     [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
@@ -117,6 +119,8 @@ static const struct { unsigned section; const char *statement, *gallery; } about
     [C_VELOCITY] = { 2, "Theorem 1D-th: in the periodic regime the average velocity is min(1, N/m - 1).", "fig-av-speed-den.png" },
     [C_PERIOD2] = { 2, "Remark after Theorem 1D-th: for N = 2m the smallest period is 2: there is an X with T^2 X = X.", NULL },
     [C_SINGLE] = { 2, "After Theorem 1D-th: the estimate min(m, N-m) of the transient is exact, attained by a configuration of one cluster of m < N-m particles.", "fig-1d-ex-a.png" },
+    [C_ALTERNATIVE] = { 2, "Corollary after Theorem 1D-th: either the flow consists of only free particles (there are no clusters of particles), or there are no clusters of empty places.", "fig-1d-ex-a.png" },
+    [C_PERIOD2_ALL] = { 2, "Remark after Theorem 1D-th, read strongly: for N = 2m the smallest period (in time) of the periodic configuration is equal to 2, for every initial configuration.", NULL },
     [C_FREE_TIME] = { 2, "Proof of Theorem 1D-th, the induction it rests on: for m <= N/2 particles, after at most t_c = min(m, m~) iterations all particles are free, m~ the length of the largest cluster of empty places.", NULL },
     [C_LONGEST] = { 2, "Measured here (the paper's exactness claim, read over all configurations): the longest transient over the configurations of N sites and m particles.", NULL },
     [C_FREE] = { 2, "Lemma cluster-length and Proposition var-pr: the number of free particles, and so the average velocity, never decreases (up to the moment it takes its maximal value).", "fig-1d-ex-b.png" },
@@ -460,7 +464,19 @@ static void orbit_claims(struct ctx *c, const jam_ring *x, bool dual)
         c->max_mu[m] = mu;
     if (2 * m == n && lambda == 2)
         c->period2 = true;
+    if (2 * m == n) {
+        tried(c, C_PERIOD2_ALL);
+        if (lambda != 2)
+            refute(c, C_PERIOD2_ALL, x, "smallest period %llu", (unsigned long long)lambda);
+    }
     struct jam_observables o;
+    /* c->a is T^mu x, from free_after. */
+    tried(c, C_ALTERNATIVE);
+    jam_observe(&slow, c->a, &o);
+    if (f == UINT64_MAX || (o.clusters && o.hole_clusters))
+        refute(c, C_ALTERNATIVE, x, "at t=%llu: %llu clusters and %llu hole clusters",
+               (unsigned long long)mu, (unsigned long long)o.clusters,
+               (unsigned long long)o.hole_clusters);
     jam_observe(&slow, x, &o);
     if (m >= 1 && 2 * m <= n) {
         /* At rho <= 1/2 the periodic regime is the all-free one (velocity
