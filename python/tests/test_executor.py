@@ -6,6 +6,7 @@ the exact ring, the road's variants, the random model with tracers and
 the open road's (alpha, beta) grid."""
 
 import concurrent.futures as cf
+import multiprocessing
 
 import numpy as np
 import pytest
@@ -36,7 +37,12 @@ def same(a, b):
 
 @pytest.mark.parametrize("kw", SWEEPS, ids=["ring", "road", "nasch", "open"])
 def test_process_pool(kw):
-    with cf.ProcessPoolExecutor(2) as ex:
+    # Workers from a fork server, not forks of this process: earlier tests
+    # leave sweeps' detached worker threads running here (a stopped sweep's
+    # points finish on their own), and a fork taken while one of them holds
+    # an allocator lock never gets it (seen under AddressSanitizer: the
+    # suite hung here for 20 minutes).  Python 3.14 makes this the default.
+    with cf.ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("forkserver")) as ex:
         same(jamscope.sweep(**kw), jamscope.sweep(executor=ex, **kw))
 
 
