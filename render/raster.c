@@ -957,23 +957,24 @@ static void words_flush_one(const struct raster *r, uint32_t *wc, uint64_t *a, u
         memset(wc, 0, r->stride * sizeof *wc);
 }
 
+/* Every panel's word counts, each frame weighing `weight`. */
 static void words_flush_weighing(struct raster *r, uint64_t weight, bool keep)
 {
-    if (!r->wcounted)
-        return;
     for (size_t pn = 0; pn < r->panels; pn++) {
         words_flush_one(r, r->wcount + pn * r->stride, r->a_mov + pn * r->pitch, weight, keep);
         if (r->wsplit)
             words_flush_one(r, r->wcount + (r->panels + pn) * r->stride,
                             r->a_blk + pn * r->pitch, weight, keep);
     }
-    r->wcounted = 0;
 }
 
 /* The frames counted, each a whole frame's time. */
 static void words_flush(struct raster *r)
 {
+    if (!r->wcounted)
+        return;
     words_flush_weighing(r, r->row_u, false);
+    r->wcounted = 0;
 }
 
 /* One more frame counted a word at a time; flushed before overflow. */
@@ -1074,7 +1075,6 @@ static enum jam_status words_straddle(struct raster *r, const struct jam_frame *
         uint64_t pix_end = (r->rows_out + 1) * r->pixh_u;
         uint64_t seg = (end < pix_end ? end : pix_end) - start;
         start += seg;
-        r->wcounted = 1;
         words_flush_weighing(r, seg, start < end);
         if (start == pix_end) {
             enum jam_status st = area_emit(r, emit, ctx);

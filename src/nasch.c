@@ -52,6 +52,7 @@ struct jam_nasch {
     bool peeked;             /* the next step is computed, for step `peek_t` */
     uint64_t peek_t;
     uint64_t peek_moves;     /* its total displacement */
+    uint64_t peek_movers;    /* how many cars move in it */
     uint64_t *gap_zero;      /* jam_nasch_observe's bits, room for gap_words */
     size_t gap_words;
 };
@@ -267,10 +268,17 @@ struct car_step {
 
 /* Car i of `count` whose next car is at `ahead` (no branches on the
  * random numbers: they are unpredictable). */
+/* The empty sites from a car at x to the next car, at `ahead`, round a
+ * ring of n sites. */
+static inline uint64_t gap_to(uint64_t x, uint64_t ahead, uint64_t n)
+{
+    return ahead - x - 1 + (ahead <= x ? n : 0);
+}
+
 static inline uint64_t car_step_one(const struct car_step *c, uint64_t x, uint64_t ahead,
                                     uint8_t v, uint64_t *x_next, uint8_t *v_next)
 {
-    uint64_t gap = ahead - x - 1 + (ahead <= x ? c->n : 0);
+    uint64_t gap = gap_to(x, ahead, c->n);
     uint64_t w = v + 1u < c->vmax ? v + 1u : c->vmax;
     w = w < gap ? w : gap;
     uint32_t qq = v ? c->q : c->q0;
@@ -329,7 +337,9 @@ JAM_TARGET_AVX512 static size_t cars_avx512(const struct car_step *c, const uint
 }
 #endif
 
-static uint64_t cars_step(jam_nasch *s, uint64_t t)
+/* The cars' step from t: the total displacement, and in *movers how many
+ * cars move. */
+static uint64_t cars_step(jam_nasch *s, uint64_t t, uint64_t *movers_out)
 {
     const size_t m = s->m;
     const struct car_step c = {
@@ -340,17 +350,21 @@ static uint64_t cars_step(jam_nasch *s, uint64_t t)
     const uint8_t *v = s->v;
     uint64_t moves = 0, movers = 0;
     size_t i = 0;
+    *movers_out = 0;
     if (m == 0)
         return 0;
 #if JAM_ISA_DISPATCH
     if (jam_isa_active() == JAM_ISA_AVX512)
         i = cars_avx512(&c, pos, v, s->pos_next, s->v_next, m - 1, &moves, &movers);
 #endif
-    for (; i + 1 < m; i++)
-        moves += car_step_one(&c, pos[i], pos[i + 1], v[i], &s->pos_next[i], &s->v_next[i]);
-    /* The last car's next is the first, round the ring. */
-    moves += car_step_one(&c, pos[m - 1], pos[0], v[m - 1], &s->pos_next[m - 1],
-                          &s->v_next[m - 1]);
+    for (; i < m; i++) {
+        /* The last car's next is the first, round the ring. */
+        uint64_t w = car_step_one(&c, pos[i], pos[i + 1 < m ? i + 1 : 0], v[i],
+                                  &s->pos_next[i], &s->v_next[i]);
+        moves += w;
+        movers += w > 0;
+    }
+    *movers_out = movers;
     return moves;
 }
 
@@ -447,9 +461,7 @@ enum jam_status jam_nasch_create_kernel(const struct jam_nasch_params *params,
         for (size_t x = jam_ring_next_set(init, 0); x < s->n; x = jam_ring_next_set(init, x + 1))
             s->pos[k++] = x;
         for (size_t i = 0; params->start_moving && i < s->m; i++) {
-            uint64_t ahead = s->pos[(i + 1) % s->m];
-            uint64_t gap = ahead > s->pos[i] ? ahead - s->pos[i] - 1
-                                             : ahead + s->n - s->pos[i] - 1;
+            uint64_t gap = gap_to(s->pos[i], s->pos[(i + 1) % s->m], s->n);
             s->v[i] = (uint8_t)(gap < params->vmax ? gap : params->vmax);
         }
     }
@@ -493,7 +505,13 @@ static void peek(jam_nasch *s, uint64_t t)
 {
     if (s->peeked && s->peek_t == t)
         return;
-    s->peek_moves = s->cars ? cars_step(s, t) : words_step(s, t);
+    if (s->cars) {
+        s->peek_moves = cars_step(s, t, &s->peek_movers);
+    } else {
+        /* At V = 1 each mover moves one site. */
+        s->peek_moves = words_step(s, t);
+        s->peek_movers = s->peek_moves;
+    }
     s->peeked = true;
     s->peek_t = t;
 }
@@ -557,8 +575,7 @@ JAM_KERNEL_BODY gaps_isa_body(const uint64_t *pos, size_t m, uint64_t n, uint64_
         uint64_t bits = 0;
         for (size_t j = 0; j < end; j++) {
             size_t i = k * 64 + j;
-            uint64_t x = pos[i], a = i + 1 < m ? pos[i + 1] : pos[0];
-            uint64_t gap = a - x - 1 + (a <= x ? n : 0);
+            uint64_t gap = gap_to(pos[i], pos[i + 1 < m ? i + 1 : 0], n);
             bits |= (uint64_t)(gap == 0) << j;
             h += gap >= 2;
             most = gap > most ? gap : most;
@@ -595,8 +612,7 @@ JAM_TARGET_AVX512 static void gaps_avx512(const uint64_t *pos, size_t m, uint64_
     }
     uint64_t w = (uint64_t)_mm512_reduce_max_epu64(most);
     for (; i < m; i++) {
-        uint64_t x = pos[i], a = i + 1 < m ? pos[i + 1] : pos[0];
-        uint64_t gap = a - x - 1 + (a <= x ? n : 0);
+        uint64_t gap = gap_to(pos[i], pos[i + 1 < m ? i + 1 : 0], n);
         zero[i >> 6] |= (uint64_t)(gap == 0) << (i & 63);
         h += gap >= 2;
         w = gap > w ? gap : w;
@@ -654,15 +670,7 @@ bool jam_nasch_observe(jam_nasch *s, uint64_t t, struct jam_observables *out)
 uint64_t jam_nasch_next_movers(jam_nasch *s, uint64_t t)
 {
     peek(s, t);
-    uint64_t count = 0;
-    if (s->cars) {
-        for (size_t i = 0; i < s->m; i++)
-            count += s->v_next[i] != 0;
-        return count;
-    }
-    for (size_t i = 0; i < s->cur->words; i++)
-        count += (uint64_t)__builtin_popcountll(s->movers[i] & s->cur->w[i]);
-    return count;
+    return s->peek_movers;
 }
 
 /* The next step's movers as a mask of the current configuration. */

@@ -8,7 +8,7 @@
  * >= 2) and of free particles are popcounts of neighbour patterns, one word
  * at a time: a run of ones starts where X & ~L, it is a cluster where also
  * R, and a run of zeros is a hole cluster where ~X & L & ~R.  Only the
- * longest lengths need the runs themselves, walked word by word.
+ * longest lengths need more (below).
  */
 #include <string.h>
 
@@ -16,63 +16,17 @@
 #include "rule.h"
 
 /*
- * The longest runs, in two ways.  Exactly, a run at a time (runs_walk),
- * which costs a few operations a run; and a word at a time (runs_windows):
- * bit b of S_L(x) is set where L ones start at bit b of x (S_2j = S_j &
- * S_j >> j, and S_(k+d) = S_k & S_k >> d for d <= k), so "a run longer
- * than the best so far" is a handful of shifts of a word, eight words at
- * once in vector registers, and the best rises a few times a scan.  That
- * sees runs inside 64-site windows only: the ring's words and the windows
- * straddling each pair of them, consecutive windows overlapping by 32
- * sites, so every run shorter than 32 lies whole in one; and every longer
- * run has at least 32 of its sites in one.  So a window maximum below 32
- * is the ring's, and one of 32 or more is refined by the walk.
+ * The longest runs.  Bit b of S_L(x) is set where L ones start at bit b
+ * of x (S_2j = S_j & S_j >> j, and S_(k+d) = S_k & S_k >> d for d <= k),
+ * so "a run longer than the best so far" is a handful of shifts of a
+ * word, and the best rises a few times a scan.  runs_windows tests 64-site
+ * windows eight at a time in vector registers: the ring's words and the
+ * windows straddling each pair of them, consecutive windows overlapping by
+ * 32 sites, so every run shorter than 32 lies whole in one, and every
+ * longer run has at least 32 of its sites in one.  So a window maximum
+ * below 32 is the ring's; one of 32 or more, and a ring too short for the
+ * windows, is made exact by runs_scan, which joins runs across words.
  */
-/* The longest runs of ones and of zeros on the ring (the caller has
- * excluded m = 0 and m = N), exactly: one pass over the words, a run at a time
- * inside a word (count-trailing-zeros), runs that cross words added up,
- * and the last run joined to the first when the wrap makes them one. */
-static void runs_walk(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
-{
-    uint64_t best[2] = { 0, 0 }, cur = 0, head = 0;
-    const unsigned first = ring_bit(r, 0);
-    unsigned val = first;
-    bool in_head = true;
-    for (size_t i = 0; i < r->words; i++) {
-        const unsigned nb = i + 1 < r->words ? 64 : (unsigned)(r->sites - 64 * i);
-        const uint64_t w = r->w[i];
-        for (unsigned pos = 0; pos < nb;) {
-            uint64_t rest = w >> pos;
-            unsigned b = (unsigned)(rest & 1);
-            uint64_t other = b ? ~rest : rest; /* its lowest one: the next other value */
-            unsigned len = other ? (unsigned)__builtin_ctzll(other) : 64 - pos;
-            if (len > nb - pos)
-                len = nb - pos;
-            if (b == val) {
-                cur += len;
-            } else {
-                if (in_head)
-                    head = cur;
-                else if (cur > best[val])
-                    best[val] = cur;
-                in_head = false;
-                val = b;
-                cur = len;
-            }
-            pos += len;
-        }
-    }
-    if (val == first)
-        cur += head;
-    else if (head > best[first])
-        best[first] = head;
-    if (cur > best[val])
-        best[val] = cur;
-    *ones = best[1];
-    *zeros = best[0];
-}
-
-
 #define WINDOW_EXACT 32
 
 /* S_(len) = S_k & S_k >> d for the target len = best + 1 <= 64. */
@@ -122,8 +76,6 @@ static inline __attribute__((always_inline)) bool any_set(const u64x8 *x)
     return any != 0;
 }
 
-/* The windows' longest runs of ones (flip: of zeros), capped at
- * WINDOW_EXACT; N >= 128. */
 /* The windows of words i .. i + n - 1 (and below them) into best[]. */
 static inline __attribute__((always_inline)) void
 windows_refine(const uint64_t *w, size_t i, size_t n, uint64_t best[2])
@@ -141,6 +93,8 @@ windows_refine(const uint64_t *w, size_t i, size_t n, uint64_t best[2])
 
 #define CHUNK_BLOCKS 4
 
+/* The windows' longest runs of ones and of zeros, capped at WINDOW_EXACT;
+ * N >= 128. */
 JAM_KERNEL_BODY runs_windows_body(const jam_ring *ring, uint64_t *best_ones, uint64_t *best_zeros)
 {
     const uint64_t *w = ring->w;
@@ -190,7 +144,7 @@ JAM_ISA_VARIANTS(runs_windows, (const jam_ring *ring, uint64_t *best_ones, uint6
                  (ring, best_ones, best_zeros))
 
 /* The exact longest run of ones, a word at a time, from a best that is
- * already some run's length: `cur` the ones reaching the word from below,
+ * already some run's length (or 0): `cur` the ones reaching the word from below,
  * `head` the run from site 0 (joined to the last by the wrap); inside a
  * word only a run longer than the best can matter, and with the best at
  * 32 or more (the windows' refinement) that test is rarely passed. */
@@ -235,16 +189,17 @@ JAM_KERNEL_BODY runs_scan_body(const jam_ring *ring, bool flip, uint64_t *best)
 JAM_ISA_VARIANTS(runs_scan, (const jam_ring *ring, bool flip, uint64_t *best),
                  (ring, flip, best))
 
+/* The longest runs of ones and of zeros; the caller has excluded m = 0
+ * and m = N, so both values occur. */
 static void longest_runs(const jam_ring *r, uint64_t *ones, uint64_t *zeros)
 {
-    if (r->sites < 128) {
-        runs_walk(r, ones, zeros);
-        return;
-    }
-    runs_windows(r, ones, zeros);
-    if (*ones >= WINDOW_EXACT)
+    const bool windows = r->sites >= 128;
+    *ones = *zeros = 0;
+    if (windows)
+        runs_windows(r, ones, zeros);
+    if (!windows || *ones >= WINDOW_EXACT)
         runs_scan(r, false, ones);
-    if (*zeros >= WINDOW_EXACT)
+    if (!windows || *zeros >= WINDOW_EXACT)
         runs_scan(r, true, zeros);
 }
 

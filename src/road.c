@@ -392,6 +392,13 @@ JAM_ISA_VARIANTS(arrive_interior, (const uint64_t *x, const uint64_t *f, const u
                                    size_t end, unsigned from),
                  (x, f, lm, rm, lm_in, rm_in, inv, out, end, from))
 
+/* The next word a row's per-word loop takes: with its interior done by
+ * the kernels above, only the two end words. */
+static inline size_t next_word(size_t i, bool interior, size_t st)
+{
+    return interior && i == 0 ? st - 1 : i + 1;
+}
+
 /* The step, with braking: a particle that could move forward stays when
  * its number is below q (0: never). */
 static void road_step(jam_road_context *c, const struct jam_road_rules *rules, uint32_t q,
@@ -428,7 +435,7 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
             };
             row_interior(&rw, st - 1);
         }
-        for (size_t i = 0; i < st; i = interior && i == 0 ? st - 1 : i + 1) {
+        for (size_t i = 0; i < st; i = next_word(i, interior, st)) {
             uint64_t x = xr.w[i], ahead = ring_right_word(&xr, i);
             uint64_t blocked = x & ahead;
             f[i] = x & ~ahead;
@@ -467,7 +474,7 @@ static void road_step(jam_road_context *c, const struct jam_road_rules *rules, u
         if (interior)
             arrive_interior(x, fr.w, lm, rm, lm_in, rm_in, inv, out, st - 1,
                             (from_below ? 1u : 0u) | (from_above ? 2u : 0u));
-        for (size_t i = 0; i < st; i = interior && i == 0 ? st - 1 : i + 1) {
+        for (size_t i = 0; i < st; i = next_word(i, interior, st)) {
             uint64_t stay = x[i] & ~fr.w[i] & ~lm[i] & ~rm[i];
             uint64_t v = ring_left_word(&fr, i) | stay | (from_below ? lm_in[i] : 0) |
                          (from_above ? rm_in[i] : 0);
