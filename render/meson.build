@@ -7,7 +7,8 @@ cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo
 render_sources = files('anim_writer.c', 'density_sink.c', 'figure_csv.c', 'figure_data.c', 'figure_open.c', 'figure_size.c',
                        'format.c', 'frame_moves.c', 'gallery_page.c', 'html_buf.c', 'frame_queue.c', 'geometry.c', 'output.c',
                        'palette.c', 'pattern_file.c', 'raster.c', 'report_content.c', 'run.c',
-                       'run_split.c', 'sink.c', 'writer.c')
+                       'run_split.c', 'sink.c', 'sweep_identity.c', 'sweep_rows.c',
+                       'sweep_shards.c', 'sweep_table.c', 'writer.c')
 render_deps = []
 if png_dep.found()
   render_sources += files('png_frame.c', 'png_sink.c')

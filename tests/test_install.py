@@ -134,8 +134,23 @@ with tempfile.TemporaryDirectory() as dest:
         v = min(Fraction(1), 1 / rho - 1)
         expect(line == f"rho={d / 10:.1f} m={10 * d} velocity={v.numerator}/{v.denominator}",
                f"a sweep's point through the library: {line}, Theorem 1D-th says {v}")
+    # A sweep in shards, written and merged through the sweep table: the
+    # CLI's CSV byte for byte.
+    render_flags = run(["pkg-config", "--cflags", "--libs", "jamscope-render"], env=env).stdout.split()
+    exe = f"{dest}/sweep_table"
+    run(["cc", "-std=c11", "-Wall", "-Werror", f"{source}/tests/install/sweep_table.c", "-o", exe]
+        + sanitize + render_flags)
+    os.makedirs(f"{dest}/shards", exist_ok=True)
+    out = run([exe, f"{dest}/shards"], env=dict(os.environ, LD_LIBRARY_PATH=libdir)).stdout
+    cli = run([f"{build}/jamscope", "sweep", "-N", "60", "--densities", "0.1:0.9:0.1",
+               "--seeds", "2", "-o", "-"]).stdout
+    expect(out == cli and out.count("\n") == 19,
+           f"the merged shards through the library:\n{out[:300]}\nthe CLI's sweep:\n{cli[:300]}")
+    shard = open(f"{dest}/shards/part2.csv").read().splitlines()
+    expect(shard[0].startswith("# jamscope sweep shard 2/3: model=slow dual=0 N=60 ")
+           and len(shard) == 2 + 6, f"shard 2/3 through the library: {shard[:3]}")
     if shutil.which("c++"):
-        flags = run(["pkg-config", "--cflags", "--libs", "jamscope-render"], env=env).stdout.split()
+        flags = render_flags
         cxx = f"{dest}/render"
         run(["c++", "-Wall", "-Werror", f"{source}/tests/install/render.cpp", "-o", cxx]
             + sanitize + flags)

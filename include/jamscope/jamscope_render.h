@@ -476,6 +476,89 @@ enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
                                           const struct jam_diagram_options *options,
                                           const char *title, jam_sink **sink);
 
+/* ---- a sweep's table: its CSV, its shards, its partial file ----------- */
+
+/* What `jamscope sweep` writes of a jam_sweep grid, and reads back
+ * (sweep_table.c, sweep_rows.c, sweep_shards.c).  Its rows are the
+ * points' (variants, densities, seeds; a random sweep's shards and
+ * partial files too), a random sweep's CSV has one a density (the means
+ * over its seeds), and an open sweep's one a cell (alpha, beta: the means
+ * over its seeds).  A table of shard I/N holds the points (an open
+ * sweep's cells) i with i mod N = I - 1; its CSV starts with the line
+ * "# jamscope sweep shard I/N: IDENTITY" that a merge checks it by.
+ *
+ * Shards and partial files come from other jobs and other people: every
+ * number in them is checked before it is used or anything is allocated
+ * for it, and a row is taken only if it is the row this sweep writes for
+ * the result it claims, byte for byte. */
+typedef struct jam_sweep_table jam_sweep_table;
+/* Why a table call failed, as the CLI prints it ("jamscope: WHAT: WHY"):
+ * JAM_EINVAL for a bad file or grid, JAM_EIO and JAM_ENOMEM otherwise. */
+struct jam_sweep_error {
+    char what[256];
+    char why[512];
+};
+/* A table for cfg's grid (copied; shards 0: the whole grid).  An open
+ * sweep's line names its rates as first+STEP*COUNT: alpha_step and
+ * beta_step are the steps its rates were made with (their first two's
+ * difference when 0). */
+enum jam_status jam_sweep_table_create(const struct jam_sweep_config *cfg, uint64_t shard,
+                                       uint64_t shards, jam_sweep_table **out,
+                                       struct jam_sweep_error *err);
+void jam_sweep_table_set_rate_steps(jam_sweep_table *t, double alpha_step, double beta_step);
+void jam_sweep_table_destroy(jam_sweep_table *t);
+/* The grid (a merge's, read from its shards' line), and its points. */
+const struct jam_sweep_config *jam_sweep_table_config(const jam_sweep_table *t);
+size_t jam_sweep_table_points(const jam_sweep_table *t);
+/* Whether point i is this table's shard's, and whether it is held
+ * (computed, resumed or read back). */
+bool jam_sweep_table_mine(const jam_sweep_table *t, size_t i);
+bool jam_sweep_table_has(const jam_sweep_table *t, size_t i);
+/* The sweep's line: its options, every number to the last bit. */
+const char *jam_sweep_table_identity(const jam_sweep_table *t);
+/* Point i's result, computed elsewhere (a worker, another MPI rank), or
+ * taken from the sweep engine once it is done there; it also goes to the
+ * partial file if one is open.  One call at a time. */
+void jam_sweep_table_put(jam_sweep_table *t, size_t i, const struct jam_sweep_result *exact,
+                         const struct jam_sweep_random *random,
+                         const struct jam_sweep_open *open);
+void jam_sweep_table_take(jam_sweep_table *t, const jam_sweep *sw, size_t i);
+/* Point i's result once held (NULL before, or of the other kind); a
+ * density's means over its seeds (random); an open cell's. */
+const struct jam_sweep_result *jam_sweep_table_result(const jam_sweep_table *t, size_t i);
+const struct jam_sweep_random *jam_sweep_table_random(const jam_sweep_table *t, size_t i);
+void jam_sweep_table_mean(const jam_sweep_table *t, size_t density, struct jam_sweep_mean *out);
+const struct jam_sweep_open *jam_sweep_table_cell(const jam_sweep_table *t, size_t cell);
+/* OUT.partial beside `output` (a regular file's name): opened, never
+ * through a link, and locked (one process at a time runs a sweep into an
+ * output); the rows an interrupted run of this sweep left there are held
+ * again (*resumed of them; a row torn by the interruption is redone), and
+ * from now on every point put is written there at once.  JAM_EINVAL for
+ * a partial file of another sweep, a link or a file in use. */
+enum jam_status jam_sweep_table_resume(jam_sweep_table *t, const char *output,
+                                       size_t *resumed, struct jam_sweep_error *err);
+const char *jam_sweep_table_partial_path(const jam_sweep_table *t);
+/* JAM_EIO if a row could not be written to the partial file (the sweep
+ * is not complete then: its rows are not all safe there). */
+enum jam_status jam_sweep_table_partial_error(const jam_sweep_table *t,
+                                              struct jam_sweep_error *err);
+/* Closes the partial file, removed (while still locked) once the output
+ * is `complete`. */
+void jam_sweep_table_close_partial(jam_sweep_table *t, bool complete);
+/* The CSV of what the table holds: a shard's (its line, the point rows)
+ * or the whole sweep's. */
+enum jam_status jam_sweep_table_write_csv(const jam_sweep_table *t, FILE *fp);
+/* Whether `path` is a shard (its first line), and of an open sweep. */
+bool jam_sweep_shard_is_open(const char *path);
+/* The shards' CSVs read back: one sweep's (its line the same in each),
+ * each shard once, each complete, every row checked against its point.
+ * The table holds every point (cell) and writes the unsharded CSV. */
+enum jam_status jam_sweep_table_merge(const char *const *paths, size_t count,
+                                      jam_sweep_table **out, struct jam_sweep_error *err);
+/* "I/N" with 1 <= I <= N <= 2^32 - 1. */
+enum jam_status jam_sweep_parse_shard(const char *text, uint64_t *index, uint64_t *count,
+                                      char *why, size_t why_len);
+
 /* ---- a report: a multi-page A4 PDF (cairo) ----------------------------- */
 
 /* Text flows down the page and onto new pages as it fills them; a figure

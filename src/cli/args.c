@@ -1,5 +1,4 @@
 /* Failing with one line, parsing numbers, and the shared model options. */
-#include <errno.h>
 #include <getopt.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -62,19 +61,6 @@ void cli_warn(const char *what, const char *fmt, ...)
     va_start(ap, fmt);
     report(what, fmt, ap);
     va_end(ap);
-}
-
-bool cli_canonical_u64(const char *s, uint64_t *out)
-{
-    if (!s[0] || (s[0] == '0' && s[1]) || strspn(s, "0123456789") != strlen(s) ||
-        strlen(s) > 20)
-        return false;
-    errno = 0;
-    unsigned long long v = strtoull(s, NULL, 10);
-    if (errno)
-        return false;
-    *out = v;
-    return true;
 }
 
 int cli_parse_u64(const char *what, const char *text, uint64_t max,

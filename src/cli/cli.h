@@ -42,9 +42,6 @@ bool cli_reported(void);
  * prints why (naming `what`) and returns CLI_USAGE. */
 int cli_parse_u64(const char *what, const char *text, uint64_t max,
                   uint64_t *out);
-/* Whether `text` is a number as %llu prints it (digits, no sign, no
- * leading zero) that fits; sets *out. */
-bool cli_canonical_u64(const char *text, uint64_t *out);
 
 /* The options every simulating command takes. */
 struct cli_run {

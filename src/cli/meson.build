@@ -23,9 +23,5 @@ cli_sources = files(
   'stats_open.c',
   'stream.c',
   'sweep_mpi.c',
-  'sweep_open.c',
-  'sweep_parts.c',
-  'sweep_rows.c',
-  'sweep_run.c',
   'ticker.c',
 )

@@ -9,12 +9,7 @@
 #if JAM_HAS_MPI
 #include <mpi.h>
 
-int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip)
-{
-    return sweep_mpi_begin_points(mpi, sweep_points(sw), skip);
-}
-
-int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip)
+int sweep_mpi_begin(struct sweep_mpi *mpi)
 {
     *mpi = (struct sweep_mpi){ 0, 1 };
     int provided;
@@ -22,9 +17,13 @@ int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip)
         return cli_fail(CLI_FAILED, "sweep", "MPI_Init failed");
     MPI_Comm_rank(MPI_COMM_WORLD, &mpi->rank);
     MPI_Comm_size(MPI_COMM_WORLD, &mpi->size);
+    return CLI_OK;
+}
+
+void sweep_mpi_share(const struct sweep_mpi *mpi, size_t total, uint8_t *skip)
+{
     for (size_t i = 0; mpi->size > 1 && i < total; i++)
         skip[i] = skip[i] || i % (size_t)mpi->size != (size_t)mpi->rank;
-    return CLI_OK;
 }
 
 /* Rank 0 gets every rank's points of an array of `total` results of
@@ -76,19 +75,6 @@ int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsiz
     return rc == MPI_SUCCESS ? CLI_OK : cli_fail(CLI_FAILED, "sweep", "MPI_Gatherv failed");
 }
 
-int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
-{
-    if (mpi->size == 1)
-        return CLI_OK;
-    /* Each rank's points, in order, as bytes (one binary on every rank). */
-    const size_t total = sweep_points(sw);
-    int rc = sweep_mpi_gather_points(mpi, sw->results, sizeof *sw->results, total);
-    if (rc == CLI_OK && sw->random)
-        rc = sweep_mpi_gather_points(mpi, sw->random_results, sizeof *sw->random_results,
-                                     total);
-    return rc;
-}
-
 void sweep_mpi_end(struct sweep_mpi *mpi)
 {
     (void)mpi;
@@ -98,18 +84,17 @@ void sweep_mpi_end(struct sweep_mpi *mpi)
         MPI_Finalize();
 }
 #else
-int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip)
+int sweep_mpi_begin(struct sweep_mpi *mpi)
 {
-    (void)sw;
-    return sweep_mpi_begin_points(mpi, 0, skip);
-}
-
-int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip)
-{
-    (void)total;
-    (void)skip;
     *mpi = (struct sweep_mpi){ 0, 1 };
     return CLI_OK;
+}
+
+void sweep_mpi_share(const struct sweep_mpi *mpi, size_t total, uint8_t *skip)
+{
+    (void)mpi;
+    (void)total;
+    (void)skip;
 }
 
 int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsize,
@@ -119,13 +104,6 @@ int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsiz
     (void)base;
     (void)rsize;
     (void)total;
-    return CLI_OK;
-}
-
-int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw)
-{
-    (void)mpi;
-    (void)sw;
     return CLI_OK;
 }
 

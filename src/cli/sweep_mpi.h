@@ -8,21 +8,21 @@
 #ifndef JAM_CLI_SWEEP_MPI_H
 #define JAM_CLI_SWEEP_MPI_H
 
-#include "sweep.h"
+#include <stddef.h>
+#include <stdint.h>
 
 struct sweep_mpi {
     int rank, size;  /* 0 and 1 without MPI */
 };
 
-/* Joins the MPI job (if any); marks the other ranks' points in skip. */
-int sweep_mpi_begin(struct sweep_mpi *mpi, const struct sweep *sw, uint8_t *skip);
-/* After sweep_run: every rank's results into rank 0's sw->results. */
-int sweep_mpi_gather(const struct sweep_mpi *mpi, struct sweep *sw);
-void sweep_mpi_end(struct sweep_mpi *mpi);
-/* The same for any grid of `total` points, their results `rsize` bytes
- * each at base (the open road's sweep). */
-int sweep_mpi_begin_points(struct sweep_mpi *mpi, size_t total, uint8_t *skip);
+/* Joins the MPI job (if any). */
+int sweep_mpi_begin(struct sweep_mpi *mpi);
+/* Marks the other ranks' points of `total` in skip. */
+void sweep_mpi_share(const struct sweep_mpi *mpi, size_t total, uint8_t *skip);
+/* Rank 0 gets every rank's points of an array of `total` results of
+ * `rsize` bytes each at base (point i on rank i mod size). */
 int sweep_mpi_gather_points(const struct sweep_mpi *mpi, void *base, size_t rsize,
                             size_t total);
+void sweep_mpi_end(struct sweep_mpi *mpi);
 
 #endif

@@ -1,25 +1,26 @@
 /*
- * Fuzz target: the sweep files other jobs and people hand us (sweep_parts.c,
- * sweep_rows.c).  The first byte picks what the rest is:
+ * Fuzz target: the sweep files other jobs and people hand us (the
+ * library's sweep table: render/sweep_shards.c, sweep_rows.c,
+ * sweep_identity.c), through the public calls only.  The first byte picks
+ * what the rest is:
  *   0 mod 3: up to four shard CSVs, separated by lines "----", merged;
  *   1 mod 3: OUT.partial of a small exact sweep (N=30, 9 densities,
  *            2 seeds, tracers), resumed;
  *   2 mod 3: OUT.partial of a small random sweep (nasch, tracers).
  * What must hold for every input: no crash or sanitizer report; a merge
- * either fails with CLI_USAGE or CLI_FAILED, or gives every point's row,
- * each one read back again as its point's and free of anything but the
- * characters numbers and rule names use; a resume takes exactly the rows
- * it marks as done, and only such rows.
+ * either fails with JAM_EINVAL or JAM_ENOMEM, or holds every point (every
+ * open cell) and writes a CSV free of anything but the characters numbers
+ * and rule names use; a resume holds exactly the points it counts, and
+ * writes such rows.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "cli.h"
 #include "fuzz.h"
-#include "sweep.h"
-#include "sweep_parts.h"
+#include "jamscope.h"
+#include "jamscope_render.h"
 
 #define PARTS_MAX 4
 
@@ -35,16 +36,27 @@ static void write_file(const char *path, const uint8_t *data, size_t len)
     fclose(fp);
 }
 
-/* Rows carry digits, signs, '.', 'e', ',', '/', 'nan' and rule names. */
-static void check_row(const char *row)
+/* The CSV's rows (after its header) carry digits, signs, '.', 'e', ',',
+ * '/', 'nan' and rule names. */
+static void check_csv(const jam_sweep_table *t)
 {
-    if (strspn(row, "0123456789.,+-/eanfilrtghsdpo") != strlen(row))
+    char *text = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&text, &len);
+    if (!fp || jam_sweep_table_write_csv(t, fp) != JAM_OK)
         abort();
+    fclose(fp);
+    const char *rows = strchr(text, '\n');
+    for (const char *s = rows ? rows + 1 : text; *s; s++)
+        if (*s != '\n' && !strchr("0123456789.,+-/eanfilrtghsdpo", *s))
+            abort();
+    free(text);
 }
 
 static void merge(const uint8_t *data, size_t size)
 {
-    char *paths[PARTS_MAX], names[PARTS_MAX][96];
+    const char *paths[PARTS_MAX];
+    char names[PARTS_MAX][96];
     size_t count = 0, start = 0;
     for (size_t i = 0; i <= size && count < PARTS_MAX; i++) {
         bool cut = i == size || (i + 6 <= size && memcmp(data + i, "\n----\n", 6) == 0);
@@ -57,66 +69,68 @@ static void merge(const uint8_t *data, size_t size)
         start = i + 6;
         i += 5;
     }
-    struct sweep sw = { .seeds = 1 };
-    char **rows = NULL;
-    int rc = sweep_merge(paths, count, &sw, &rows);
-    if (rc != CLI_OK && rc != CLI_USAGE && rc != CLI_FAILED)
+    jam_sweep_table *t = NULL;
+    struct jam_sweep_error err;
+    enum jam_status st = jam_sweep_table_merge(paths, count, &t, &err);
+    if (st != JAM_OK && st != JAM_EINVAL && st != JAM_ENOMEM)
         abort();
-    if (rc == CLI_OK) {
-        size_t total = sweep_points(&sw);
-        for (size_t i = 0; i < total; i++) {
-            if (!rows[i])
-                abort();
-            check_row(rows[i]);
-            if (!sweep_read_row(&sw, i, rows[i], NULL, 0))
-                abort();
-            free(rows[i]);
+    if (st == JAM_OK) {
+        const struct jam_sweep_config *cfg = jam_sweep_table_config(t);
+        if (cfg->kind == JAM_SWEEP_OPEN) {
+            for (size_t c = 0; c < cfg->alpha_count * cfg->beta_count; c++)
+                if (!jam_sweep_table_cell(t, c))
+                    abort();
+        } else {
+            for (size_t i = 0; i < jam_sweep_table_points(t); i++)
+                if (!jam_sweep_table_has(t, i))
+                    abort();
         }
-        free(rows);
+        check_csv(t);
     }
-    sweep_free(&sw);
+    jam_sweep_table_destroy(t);
 }
 
 static void resume(const uint8_t *data, size_t size, bool random)
 {
-    static double rhos[9] = { 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9 };
-    struct sweep sw = { .model = { JAM_RULE_SLOW, false }, .n = 30, .rhos = rhos,
-                        .rho_count = 9, .seeds = 2, .tracers = true, .k_count = 1,
-                        .ks = { 1 }, .lane_count = 1, .random = random, .steps = 40,
-                        .warmup = 20 };
-    jam_nasch_params_defaults(&sw.nasch);
-    sw.nasch.vmax = 3;
-    sw.nasch.p = 0.25;
-    size_t total = sweep_points(&sw);
-    struct jam_sweep_result results[18];
-    struct jam_sweep_random randoms[18];
-    uint8_t skip[18] = { 0 };
-    sw.results = results;
-    sw.random_results = random ? randoms : NULL;
-    char out[96], partial[128], id[512];
+    static const double rhos[9] = { 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9 };
+    struct jam_sweep_config cfg;
+    jam_sweep_config_defaults(&cfg);
+    cfg.kind = random ? JAM_SWEEP_RANDOM : JAM_SWEEP_RING;
+    cfg.n = 30;
+    cfg.rhos = rhos;
+    cfg.rho_count = 9;
+    cfg.seeds = 2;
+    cfg.tracers = true;
+    cfg.steps = 40;
+    cfg.warmup = 20;
+    cfg.nasch.vmax = 3;
+    cfg.nasch.p = 0.25;
+    jam_sweep_table *t = NULL;
+    struct jam_sweep_error err;
+    if (jam_sweep_table_create(&cfg, 0, 0, &t, &err) != JAM_OK)
+        abort();
+    char out[96], partial[128];
     snprintf(out, sizeof out, "%s/out.csv", folder);
     snprintf(partial, sizeof partial, "%s.partial", out);
     write_file(partial, data, size);
-    sweep_identity(&sw, id, sizeof id);
-    struct sweep_progress p;
-    int rc = sweep_progress_open(&p, &sw, out, id, skip);
-    if (rc == CLI_OK) {
-        for (size_t i = 0; i < total; i++) {
-            if (!!skip[i] != !!p.rows[i])
-                abort();
-            if (p.rows[i]) {
-                check_row(p.rows[i]);
-                if (!sweep_read_row(&sw, i, p.rows[i], NULL, 0))
-                    abort();
-            }
-        }
-    } else if (rc != CLI_USAGE && rc != CLI_FAILED) {
+    size_t resumed = 0, held = 0;
+    enum jam_status st = jam_sweep_table_resume(t, out, &resumed, &err);
+    if (st == JAM_OK) {
+        for (size_t i = 0; i < jam_sweep_table_points(t); i++)
+            held += jam_sweep_table_has(t, i);
+        if (held != resumed)
+            abort();
+        /* Only the held points' rows: a shard-free table's CSV of a
+         * random sweep is its means, so write the exact one's. */
+        if (!random && held == jam_sweep_table_points(t))
+            check_csv(t);
+    } else if (st != JAM_EINVAL && st != JAM_EIO && st != JAM_ENOMEM) {
         abort();
     }
-    sweep_progress_close(&p, true);
+    jam_sweep_table_close_partial(t, true);
+    jam_sweep_table_destroy(t);
     unlink(partial);
 }
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     if (size < 1 || size > 1 << 16)
