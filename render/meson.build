@@ -4,10 +4,11 @@ png_dep = dependency('libpng', version : '>=1.6', required : get_option('png'))
 
 cairo_dep = dependency('cairo', version : '>=1.16', required : get_option('cairo'))
 
-render_sources = files('anim_writer.c', 'density_sink.c', 'figure_csv.c', 'figure_data.c', 'figure_open.c', 'figure_size.c',
+render_sources = files('anim_writer.c', 'density_sink.c', 'error.c', 'figure_csv.c', 'figure_data.c', 'figure_open.c', 'figure_size.c',
                        'format.c', 'frame_moves.c', 'gallery_page.c', 'html_buf.c', 'frame_queue.c', 'geometry.c', 'output.c',
                        'palette.c', 'pattern_file.c', 'raster.c', 'report_content.c', 'run.c',
-                       'run_split.c', 'sink.c', 'sweep_identity.c', 'sweep_rows.c',
+                       'run_split.c', 'sink.c', 'stats_open.c', 'stats_road.c', 'stats_table.c',
+                       'sweep_identity.c', 'sweep_rows.c',
                        'sweep_shards.c', 'sweep_table.c', 'writer.c')
 render_deps = []
 if png_dep.found()

@@ -25,9 +25,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "error_internal.h"
 #include "sweep_table_internal.h"
 
-#define FAIL jam_sweep_fail
+#define FAIL jam_error_set
 
 /* How reading a line ended. */
 enum line_read { LINE_OK, LINE_END, LINE_TORN, LINE_BAD };
@@ -72,7 +73,7 @@ enum jam_status jam_sweep_parse_shard(const char *text, uint64_t *index, uint64_
 
 /* Opens OUT.partial for reading and writing, never through a link, and
  * takes its lock: one process at a time runs a sweep into an output. */
-static enum jam_status open_partial(const char *path, int *fd_out, struct jam_sweep_error *err)
+static enum jam_status open_partial(const char *path, int *fd_out, struct jam_error *err)
 {
     for (int tries = 0; tries < 8; tries++) {
         int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_NOCTTY | O_CLOEXEC, 0666);
@@ -107,7 +108,7 @@ static enum jam_status open_partial(const char *path, int *fd_out, struct jam_sw
 
 /* Reads back the rows an earlier, interrupted run of this sweep left. */
 static enum jam_status read_partial(jam_sweep_table *t, int fd, const char *head,
-                                    size_t *resumed, struct jam_sweep_error *err)
+                                    size_t *resumed, struct jam_error *err)
 {
     int copy = dup(fd);
     FILE *old = copy >= 0 ? fdopen(copy, "r") : NULL;
@@ -148,7 +149,7 @@ static enum jam_status read_partial(jam_sweep_table *t, int fd, const char *head
 }
 
 enum jam_status jam_sweep_table_resume(jam_sweep_table *t, const char *output,
-                                       size_t *resumed, struct jam_sweep_error *err)
+                                       size_t *resumed, struct jam_error *err)
 {
     *resumed = 0;
     if (t->cfg.kind == JAM_SWEEP_OPEN || t->partial_path)
@@ -190,7 +191,7 @@ const char *jam_sweep_table_partial_path(const jam_sweep_table *t)
 }
 
 enum jam_status jam_sweep_table_partial_error(const jam_sweep_table *t,
-                                              struct jam_sweep_error *err)
+                                              struct jam_error *err)
 {
     if (!t->partial_errno)
         return JAM_OK;
@@ -252,7 +253,7 @@ static const char *where(const struct part *p, char *buf, size_t len)
 /* A shard's first two lines: "# jamscope sweep shard I/N: IDENTITY" and
  * the CSV header. */
 static enum jam_status read_head(struct part *p, char *identity, size_t identity_len,
-                                 char *header, size_t header_len, struct jam_sweep_error *err)
+                                 char *header, size_t header_len, struct jam_error *err)
 {
     char line[1024], at[600];
     if (!(p->fp = fopen(p->path, "r")))
@@ -282,7 +283,7 @@ static enum jam_status read_head(struct part *p, char *identity, size_t identity
 /* The shard's rows, each checked against its row of the sweep; no more
  * are read than the shard can have. */
 static enum jam_status read_rows(struct part *p, jam_sweep_table *t, uint64_t shards,
-                                 struct jam_sweep_error *err)
+                                 struct jam_error *err)
 {
     size_t total = jam_sweep_table_rows(t);
     size_t expect = total / shards + (p->index - 1 < total % shards ? 1 : 0);
@@ -347,7 +348,7 @@ static uint64_t first_missing(const struct part *parts, size_t count)
 /* Part k's first lines against the first part's: one sweep's, once. */
 static enum jam_status check_part(struct part *parts, size_t k, const char *const *paths,
                                   jam_sweep_table **t, const char *id, const char *head,
-                                  struct jam_sweep_error *err)
+                                  struct jam_error *err)
 {
     char why[300];
     if (k == 0) {
@@ -377,7 +378,7 @@ static enum jam_status check_part(struct part *parts, size_t k, const char *cons
 
 /* Every row read, now held: what is allocated is what was read. */
 static enum jam_status hold_rows(jam_sweep_table *t, struct part *parts, size_t count,
-                                 struct jam_sweep_error *err)
+                                 struct jam_error *err)
 {
     if (!jam_sweep_table_alloc(t, true))
         return FAIL(err, JAM_ENOMEM, "sweep", "out of memory");
@@ -392,7 +393,7 @@ static enum jam_status hold_rows(jam_sweep_table *t, struct part *parts, size_t 
 }
 
 enum jam_status jam_sweep_table_merge(const char *const *paths, size_t count,
-                                      jam_sweep_table **out, struct jam_sweep_error *err)
+                                      jam_sweep_table **out, struct jam_error *err)
 {
     *out = NULL;
     if (!count)

@@ -8,24 +8,11 @@
  */
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "error_internal.h"
 #include "sweep_table_internal.h"
-
-enum jam_status jam_sweep_fail(struct jam_sweep_error *err, enum jam_status st,
-                               const char *what, const char *fmt, ...)
-{
-    if (err) {
-        snprintf(err->what, sizeof err->what, "%s", what);
-        va_list ap;
-        va_start(ap, fmt);
-        vsnprintf(err->why, sizeof err->why, fmt, ap);
-        va_end(ap);
-    }
-    return st;
-}
 
 static double *copy_of(const double *v, size_t n)
 {
@@ -115,7 +102,7 @@ bool jam_sweep_table_alloc(jam_sweep_table *t, bool read_back)
 
 enum jam_status jam_sweep_table_create(const struct jam_sweep_config *cfg, uint64_t shard,
                                        uint64_t shards, jam_sweep_table **out,
-                                       struct jam_sweep_error *err)
+                                       struct jam_error *err)
 {
     *out = NULL;
     /* The engine checks the grid when it runs it; a table needs its
@@ -123,14 +110,14 @@ enum jam_status jam_sweep_table_create(const struct jam_sweep_config *cfg, uint6
     bool open = cfg->kind == JAM_SWEEP_OPEN;
     if (open ? !cfg->alphas || !cfg->betas || !cfg->alpha_count || !cfg->beta_count
              : !cfg->rhos || !cfg->rho_count || cfg->kind > JAM_SWEEP_OPEN)
-        return jam_sweep_fail(err, JAM_EINVAL, "sweep", "%s", jam_strerror(JAM_EINVAL));
+        return jam_error_set(err, JAM_EINVAL, "sweep", "%s", jam_strerror(JAM_EINVAL));
     if (!cfg->seeds || !cfg->n || jam_sweep_config_points(cfg) == 0)
-        return jam_sweep_fail(err, JAM_EINVAL, "sweep", "%s", jam_strerror(JAM_EINVAL));
+        return jam_error_set(err, JAM_EINVAL, "sweep", "%s", jam_strerror(JAM_EINVAL));
     if (shards && (!shard || shard > shards))
-        return jam_sweep_fail(err, JAM_EINVAL, "--shard", "shards are 1/N .. N/N");
+        return jam_error_set(err, JAM_EINVAL, "--shard", "shards are 1/N .. N/N");
     jam_sweep_table *t = calloc(1, sizeof *t);
     if (!t)
-        return jam_sweep_fail(err, JAM_ENOMEM, "sweep", "out of memory");
+        return jam_error_set(err, JAM_ENOMEM, "sweep", "out of memory");
     t->cfg = *cfg;
     t->shard = shards ? shard : 0;
     t->shards = shards;
@@ -143,7 +130,7 @@ enum jam_status jam_sweep_table_create(const struct jam_sweep_config *cfg, uint6
     t->points = jam_sweep_config_points(&t->cfg);
     if ((open ? !t->alphas || !t->betas : !t->rhos) || !jam_sweep_table_alloc(t, false)) {
         jam_sweep_table_destroy(t);
-        return jam_sweep_fail(err, JAM_ENOMEM, "sweep", "out of memory");
+        return jam_error_set(err, JAM_ENOMEM, "sweep", "out of memory");
     }
     if (open)
         jam_sweep_table_set_rate_steps(t, 0, 0);

@@ -64,9 +64,4 @@ bool jam_sweep_read_row(jam_sweep_table *t, size_t i, const char *row, bool keep
  * points yet: JAM_OK, or JAM_EINVAL with why[]. */
 enum jam_status jam_sweep_table_from_identity(const char *identity, jam_sweep_table **out,
                                               char *why, size_t len);
-/* Sets err and returns st. */
-enum jam_status jam_sweep_fail(struct jam_sweep_error *err, enum jam_status st,
-                               const char *what, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-
 #endif

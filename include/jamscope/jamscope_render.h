@@ -76,6 +76,15 @@ enum jam_run_part { JAM_RUN_NONE, JAM_RUN_SIM, JAM_RUN_SINK, JAM_RUN_CANCELED };
 enum jam_status jam_sim_run(jam_sim *sim, uint64_t steps, jam_sink *sink,
                             const struct jam_run_options *opt, enum jam_run_part *failed);
 
+/* Why a call that reads or writes files failed (the sweep table, the
+ * stats table), as the CLI prints it: "jamscope: WHAT: WHY".  Bad input
+ * (a file, a grid, an option) is JAM_EINVAL; JAM_EIO and JAM_ENOMEM are
+ * failures while working. */
+struct jam_error {
+    char what[256];
+    char why[512];
+};
+
 /* ---- where the bytes go (writer.c) ------------------------------------- */
 
 /* Every sink and figure writes through a writer: the caller's callback (to
@@ -476,6 +485,39 @@ enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
                                           const struct jam_diagram_options *options,
                                           const char *title, jam_sink **sink);
 
+/* ---- a run's observables, step by step: `jamscope stats` ------------ */
+
+/* One record a step t = 0..steps of `sim` (its observables, tracers,
+ * tagged particles, a road's rows, an open road's flow), then the summary
+ * (stats_table.c, stats_road.c, stats_open.c): the transient and period
+ * of x0's orbit (x0 the same configuration, not stepped; NULL on the line
+ * and for the random models), the velocities and the paper's prediction,
+ * the time averages and the tracers' speeds, as CSV ('# key=value' lines
+ * after the records) or JSON.  cfg is what both were made from. */
+struct jam_stats_options {
+    bool json;
+    uint64_t steps;
+    bool averages;        /* time averages over t = warmup..steps (always
+                           * for the random models) */
+    uint64_t warmup;
+    bool search;          /* the exact transient and period (default) */
+    uint64_t cycle_limit; /* 0: 16 N + 1024 (a road: 64 N K + 4096) */
+    double *profile;      /* the open road: N sites' densities past the
+                           * warmup, filled in; or NULL */
+    void (*searching)(void *ctx, bool started); /* around the exact search */
+    void *ctx;
+};
+void jam_stats_options_defaults(struct jam_stats_options *o);
+/* The column of tracer k (from 0) for `what` (x, s, v): tracer_x, then
+ * tracer2_x, ... (the table's, and Python's observe() keys). */
+void jam_stats_tracer_key(char *buf, size_t len, size_t k, const char *what);
+/* JAM_OK; a failure of sim (its status, with err->what empty:
+ * jam_sim_error says why); JAM_EIO if fp failed (ferror; err not set:
+ * the stream's close says why); JAM_ENOMEM. */
+enum jam_status jam_stats_write(const struct jam_sim_config *cfg, jam_sim *sim, jam_sim *x0,
+                                const struct jam_stats_options *o, FILE *fp,
+                                struct jam_error *err);
+
 /* ---- a sweep's table: its CSV, its shards, its partial file ----------- */
 
 /* What `jamscope sweep` writes of a jam_sweep grid, and reads back
@@ -492,19 +534,13 @@ enum jam_status jam_figure_sink_create_to(const struct jam_writer *to,
  * for it, and a row is taken only if it is the row this sweep writes for
  * the result it claims, byte for byte. */
 typedef struct jam_sweep_table jam_sweep_table;
-/* Why a table call failed, as the CLI prints it ("jamscope: WHAT: WHY"):
- * JAM_EINVAL for a bad file or grid, JAM_EIO and JAM_ENOMEM otherwise. */
-struct jam_sweep_error {
-    char what[256];
-    char why[512];
-};
 /* A table for cfg's grid (copied; shards 0: the whole grid).  An open
  * sweep's line names its rates as first+STEP*COUNT: alpha_step and
  * beta_step are the steps its rates were made with (their first two's
  * difference when 0). */
 enum jam_status jam_sweep_table_create(const struct jam_sweep_config *cfg, uint64_t shard,
                                        uint64_t shards, jam_sweep_table **out,
-                                       struct jam_sweep_error *err);
+                                       struct jam_error *err);
 void jam_sweep_table_set_rate_steps(jam_sweep_table *t, double alpha_step, double beta_step);
 void jam_sweep_table_destroy(jam_sweep_table *t);
 /* The grid (a merge's, read from its shards' line), and its points. */
@@ -536,12 +572,12 @@ const struct jam_sweep_open *jam_sweep_table_cell(const jam_sweep_table *t, size
  * from now on every point put is written there at once.  JAM_EINVAL for
  * a partial file of another sweep, a link or a file in use. */
 enum jam_status jam_sweep_table_resume(jam_sweep_table *t, const char *output,
-                                       size_t *resumed, struct jam_sweep_error *err);
+                                       size_t *resumed, struct jam_error *err);
 const char *jam_sweep_table_partial_path(const jam_sweep_table *t);
 /* JAM_EIO if a row could not be written to the partial file (the sweep
  * is not complete then: its rows are not all safe there). */
 enum jam_status jam_sweep_table_partial_error(const jam_sweep_table *t,
-                                              struct jam_sweep_error *err);
+                                              struct jam_error *err);
 /* Closes the partial file, removed (while still locked) once the output
  * is `complete`. */
 void jam_sweep_table_close_partial(jam_sweep_table *t, bool complete);
@@ -554,7 +590,7 @@ bool jam_sweep_shard_is_open(const char *path);
  * each shard once, each complete, every row checked against its point.
  * The table holds every point (cell) and writes the unsharded CSV. */
 enum jam_status jam_sweep_table_merge(const char *const *paths, size_t count,
-                                      jam_sweep_table **out, struct jam_sweep_error *err);
+                                      jam_sweep_table **out, struct jam_error *err);
 /* "I/N" with 1 <= I <= N <= 2^32 - 1. */
 enum jam_status jam_sweep_parse_shard(const char *text, uint64_t *index, uint64_t *count,
                                       char *why, size_t why_len);

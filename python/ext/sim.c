@@ -515,13 +515,6 @@ done:
     return d;
 }
 
-static void tracer_key(char *buf, size_t len, size_t k, const char *what)
-{
-    if (k == 0)
-        snprintf(buf, len, "tracer_%s", what);
-    else
-        snprintf(buf, len, "tracer%zu_%s", k + 1, what);
-}
 
 static PyObject *sim_observe(SimObject *self, PyObject *unused)
 {
@@ -562,9 +555,9 @@ static PyObject *sim_observe(SimObject *self, PyObject *unused)
     for (size_t k = 0; ok && k < jam_sim_tracer_count(self->sim); k++) {
         const struct jam_tracer *tr = jam_sim_tracer(self->sim, k);
         char kx[40], ks[40], kv[40];
-        tracer_key(kx, sizeof kx, k, "x");
-        tracer_key(ks, sizeof ks, k, "s");
-        tracer_key(kv, sizeof kv, k, "v");
+        jam_stats_tracer_key(kx, sizeof kx, k, "x");
+        jam_stats_tracer_key(ks, sizeof ks, k, "s");
+        jam_stats_tracer_key(kv, sizeof kv, k, "v");
         ok = put(d, kx, PyLong_FromLongLong(tr->y)) && put(d, ks, PyLong_FromLongLong(tr->s));
         if (ok && t > 0)
             ok = put(d, kv, PyFloat_FromDouble((double)tr->s / (double)t));

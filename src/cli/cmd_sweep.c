@@ -123,7 +123,7 @@ static int parse_lanes(struct jam_sweep_config *cfg, const char *text)
 }
 
 /* A table call's failure, said: bad input exits 2, the rest 1. */
-static int table_fail(enum jam_status st, const struct jam_sweep_error *err)
+static int table_fail(enum jam_status st, const struct jam_error *err)
 {
     return cli_fail(st == JAM_EINVAL || st == JAM_ERANGE ? CLI_USAGE : CLI_FAILED, err->what,
                     "%s", err->why);
@@ -416,7 +416,7 @@ static int run_points(jam_sweep_table *t, unsigned threads, const char *resume_f
         return rc;
     /* Under mpirun the ranks share the points: nothing is resumed. */
     size_t resumed = 0;
-    struct jam_sweep_error err;
+    struct jam_error err;
     enum jam_status st = JAM_OK;
     if (mpi.size == 1 && resume_from && jam_sweep_table_config(t)->kind != JAM_SWEEP_OPEN &&
         (st = jam_sweep_table_resume(t, resume_from, &resumed, &err)) != JAM_OK)
@@ -694,7 +694,7 @@ static int compute(struct sweep_cmd *c, bool *writer)
     c->cfg.rhos = rhos;
     c->cfg.rho_count = count;
     c->cfg.rules.dual = c->cfg.model.dual;
-    struct jam_sweep_error err;
+    struct jam_error err;
     enum jam_status st = jam_sweep_table_create(&c->cfg, c->shard, c->shards, &c->table, &err);
     free(rhos);
     c->cfg.rhos = NULL;
@@ -723,7 +723,7 @@ static int open_merge(struct sweep_cmd *c, int argc, char **argv, bool *open)
                              JAM_FORMAT_CSV, &c->file_format);
     if (rc != CLI_OK)
         return rc;
-    struct jam_sweep_error err;
+    struct jam_error err;
     enum jam_status st = jam_sweep_table_merge((const char *const *)argv + c->first_file,
                                                (size_t)(argc - c->first_file), &c->table, &err);
     if (st != JAM_OK)
@@ -789,7 +789,7 @@ static int open_sweep(struct sweep_cmd *c, int argc)
     cfg->alpha_count = count[0];
     cfg->betas = rates + count[0];
     cfg->beta_count = count[1];
-    struct jam_sweep_error err;
+    struct jam_error err;
     enum jam_status st = jam_sweep_table_create(cfg, c->shard, c->shards, &c->table, &err);
     free(rates);
     if (st != JAM_OK)
@@ -817,7 +817,7 @@ static int sweep(struct sweep_cmd *c, int argc, char **argv)
         if (c->shard || c->densities || c->cfg.n)
             return cli_fail(CLI_USAGE, "--merge", "takes only the shard files and -o (their "
                             "sweep's options are in them)");
-        struct jam_sweep_error err;
+        struct jam_error err;
         enum jam_status st = jam_sweep_table_merge((const char *const *)argv + c->first_file,
                                                    (size_t)(argc - c->first_file), &c->table,
                                                    &err);

@@ -20,7 +20,6 @@ cli_sources = files(
   'output.c',
   'rle_out.c',
   'sim.c',
-  'stats_open.c',
   'stream.c',
   'sweep_mpi.c',
   'ticker.c',

@@ -2,40 +2,42 @@
  * stats on the open road: per step the cars that enter and leave, and
  * past the warmup the current through the middle bond (sites N/2 - 1 to
  * N/2), the density of the middle half (sites N/4 .. 3N/4 - 1, away from
- * the boundary layers) and, with --profile, the density of every site.
+ * the boundary layers) and, when asked, the density of every site.
  */
 #include <stdlib.h>
 
-#include "stats_open.h"
+#include "error_internal.h"
+#include "stats_internal.h"
 
-int open_stats_init(struct open_stats *os, const struct cli_run *run, uint64_t samples,
-                    bool profile)
+enum jam_status jam_open_stats_init(struct open_stats *os, const struct stats_run *run,
+                                    uint64_t samples, struct jam_error *err)
 {
     *os = (struct open_stats){ .on = run->open, .samples = samples, .run = run };
     if (!os->on)
-        return CLI_OK;
+        return JAM_OK;
     jam_batches_init(&os->current, samples, JAM_BATCHES);
     jam_batches_init(&os->bulk, samples, JAM_BATCHES);
-    if (profile && !(os->profile = calloc(run->sites, sizeof *os->profile)))
-        return cli_fail(CLI_FAILED, "stats", "out of memory for the profile");
-    return CLI_OK;
+    if (run->o->profile && !(os->profile = calloc(run->sites ? run->sites : 1,
+                                                  sizeof *os->profile)))
+        return jam_error_set(err, JAM_ENOMEM, "stats", "out of memory for the profile");
+    return JAM_OK;
 }
 
-void open_stats_finish(struct open_stats *os)
+void jam_open_stats_finish(struct open_stats *os)
 {
     free(os->profile);
     os->profile = NULL;
 }
 
-void open_stats_header(FILE *fp, bool json, const struct cli_run *run)
+void jam_open_stats_header(FILE *fp, const struct stats_run *run)
 {
-    if (json)
-        fprintf(fp, "\"alpha\": %.12g, \"beta\": %.12g, ", run->alpha, run->beta);
+    if (run->json)
+        fprintf(fp, "\"alpha\": %.12g, \"beta\": %.12g, ", run->cfg->alpha, run->cfg->beta);
     else
         fputs(",entered,left", fp);
 }
 
-void open_stats_record(FILE *fp, bool json, jam_sim *sim)
+void jam_open_stats_record(FILE *fp, bool json, jam_sim *sim)
 {
     struct jam_open_flow f;
     if (jam_sim_open_flow(sim, &f) != JAM_OK)
@@ -47,7 +49,7 @@ void open_stats_record(FILE *fp, bool json, jam_sim *sim)
         fprintf(fp, ",%llu,%llu", (unsigned long long)f.entered, (unsigned long long)f.left);
 }
 
-void open_stats_add(struct open_stats *os, jam_sim *sim)
+void jam_open_stats_add(struct open_stats *os, jam_sim *sim)
 {
     if (!os->on)
         return;
@@ -73,7 +75,7 @@ void open_stats_add(struct open_stats *os, jam_sim *sim)
     jam_batches_add(&os->bulk, b > a ? (double)bulk / (double)((b - a) * rows) : 0);
 }
 
-void stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
+void jam_stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
 {
     char mean[40] = "", se[40] = "";
     if (m->batches)
@@ -87,22 +89,23 @@ void stats_pair(FILE *fp, bool json, const char *key, const struct jam_mean *m)
                 se[0] ? se : "null");
 }
 
-void open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
+void jam_open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
 {
-    const struct cli_run *run = os->run;
     if (!os->on)
         return;
+    const struct stats_run *run = os->run;
     struct jam_mean c, b;
     jam_batches_result(&os->current, &c);
     jam_batches_result(&os->bulk, &b);
-    stats_pair(fp, json, "current", &c);
-    stats_pair(fp, json, "bulk_density", &b);
-    struct jam_nasch_params model = run->nasch_params;
+    jam_stats_pair(fp, json, "current", &c);
+    jam_stats_pair(fp, json, "bulk_density", &b);
+    struct jam_nasch_params model = run->cfg->nasch;
     if (!run->nasch)
         model = (struct jam_nasch_params){ .vmax = 1, .p = 0 };
     double j;
     /* The literature's current is a single lane's. */
-    bool exact = !run->road && jam_open_predicted_current(&model, run->alpha, run->beta, &j);
+    bool exact = !run->road &&
+                 jam_open_predicted_current(&model, run->cfg->alpha, run->cfg->beta, &j);
     char v[40] = "";
     if (exact)
         snprintf(v, sizeof v, "%.12g", j);
@@ -112,16 +115,25 @@ void open_stats_summary(FILE *fp, bool json, const struct open_stats *os)
         fprintf(fp, ", \"predicted_current\": %s", exact ? v : "null");
 }
 
-int open_stats_profile(const struct open_stats *os, const struct cli_run *run,
-                       const char *path)
+void jam_open_stats_profile(const struct open_stats *os)
 {
-    struct cli_output out;
-    int rc = cli_output_open(&out, path);
-    if (rc != CLI_OK)
-        return rc;
-    fputs("x,density\n", out.fp);
-    for (uint64_t x = 0; x < run->sites; x++)
-        fprintf(out.fp, "%llu,%.12g\n", (unsigned long long)x,
-                os->samples ? os->profile[x] / (double)os->samples : 0.0);
-    return cli_output_close(&out, true);
+    if (!os->on || !os->profile || !os->run->o->profile)
+        return;
+    for (size_t x = 0; x < os->run->sites; x++)
+        os->run->o->profile[x] = os->samples ? os->profile[x] / (double)os->samples : 0.0;
+}
+
+void jam_stats_json_string(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(fp, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(fp, "\\u%04x", c);
+        else
+            fputc(c, fp);
+    }
+    fputc('"', fp);
 }
