@@ -34,6 +34,11 @@ typedef struct {
     uint64_t horizon;
     int64_t first;         /* the line: the window's first site */
     unsigned threads;      /* threads=: 1 all on the caller's thread */
+    /* What it was made from (save_stats runs it again from t = 0): the
+     * names, the spec and the rates a row are the Sim's own copies. */
+    struct jam_sim_config cfg;
+    char *model, *lattice, *spec;
+    double *row_rates;
 } SimObject;
 
 extern PyTypeObject ext_sim_type;
@@ -122,6 +127,7 @@ void ext_unpack(const uint64_t *bits, size_t n, uint8_t *out);
 PyObject *ext_sim_diagram(SimObject *self, PyObject *args, PyObject *kw);
 PyObject *ext_sim_save_diagram(SimObject *self, PyObject *args, PyObject *kw);
 PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw);
+PyObject *ext_sim_stats(SimObject *self, PyObject *args, PyObject *kw);
 
 /* The random models' keywords (random.c): vmax, p, p0, seed (NULL or
  * None: not given) into the params (nasch) or road_p (road2d); false with

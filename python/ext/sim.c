@@ -243,6 +243,32 @@ static bool zone_args(PyObject *zones, PyObject *ramps, struct jam_sim_config *c
     return true;
 }
 
+/* The configuration kept for save_stats, with copies of what it points
+ * to (the spec as resolved from a pattern file, the rates a row). */
+static bool keep_config(SimObject *self, const struct jam_sim_config *cfg, const char *model,
+                        const char *lattice, const char *resolved)
+{
+    self->cfg = *cfg;
+    self->model = strdup(model);
+    self->lattice = strdup(lattice);
+    self->spec = strdup(resolved ? resolved : self->init);
+    size_t na = cfg->row_alpha_count, nb = cfg->row_beta_count;
+    if (na + nb)
+        self->row_rates = malloc((na + nb) * sizeof *self->row_rates);
+    if (!self->model || !self->lattice || !self->spec || (na + nb && !self->row_rates))
+        return false;
+    if (na)
+        memcpy(self->row_rates, cfg->row_alpha, na * sizeof *self->row_rates);
+    if (nb)
+        memcpy(self->row_rates + na, cfg->row_beta, nb * sizeof *self->row_rates);
+    self->cfg.model = self->model;
+    self->cfg.lattice = self->lattice;
+    self->cfg.init = self->spec;
+    self->cfg.row_alpha = na ? self->row_rates : NULL;
+    self->cfg.row_beta = nb ? self->row_rates + na : NULL;
+    return true;
+}
+
 static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
 {
     static char *kwlist[] = { "model", "N", "K", "init", "lattice", "window", "tracers",
@@ -379,9 +405,15 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
     Py_BEGIN_ALLOW_THREADS
     st = jam_sim_create_why(&cfg, &self->sim, &err);
     Py_END_ALLOW_THREADS
-    free(resolved);
     if (st != JAM_OK) {
+        free(resolved);
         fail_field(st, err.field ? err.field : "", err.why[0] ? err.why : jam_strerror(st));
+        return -1;
+    }
+    bool kept = keep_config(self, &cfg, model, lattice, resolved);
+    free(resolved);
+    if (!kept) {
+        PyErr_NoMemory();
         return -1;
     }
     self->jumps = !road && !line && !open && cfg.tracers == 0 && !random;
@@ -395,6 +427,10 @@ static void sim_dealloc(SimObject *self)
 {
     jam_sim_destroy(self->sim);
     free(self->init);
+    free(self->model);
+    free(self->lattice);
+    free(self->spec);
+    free(self->row_rates);
     Py_TYPE(self)->tp_free((PyObject *)self);
 }
 
@@ -842,6 +878,9 @@ static PyMethodDef methods[] = {
       "width)), each the exact area-weighted share of occupied cells under the\n"
       "pixel, computed streaming (memory: the array and one row).  Releases the\n"
       "GIL; Ctrl-C interrupts." },
+    { "_stats", (PyCFunction)(void (*)(void))ext_sim_stats, METH_VARARGS | METH_KEYWORDS,
+      "_stats(fd, steps, json, warmup, search, cycle_limit): the C half of "
+      "jamscope.Sim.save_stats." },
     { "_save_diagram", (PyCFunction)(void (*)(void))ext_sim_save_diagram,
       METH_VARARGS | METH_KEYWORDS,
       "_save_diagram(fd, steps, format, ...): the C half of jamscope.Sim.save_diagram." },

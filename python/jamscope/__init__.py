@@ -29,7 +29,7 @@ from . import _jamscope
 from ._results import Animation, SweepResult, sweep_result as _sweep_result
 
 __all__ = ["Sim", "sweep", "check", "report", "plot", "plot_data", "animate",
-           "save_diagram", "SweepResult", "Animation", "__version__"]
+           "save_diagram", "save_stats", "SweepResult", "Animation", "__version__"]
 __version__ = _jamscope.version()
 
 _DIAGRAM_FORMATS = ("png", "pdf", "svg")
@@ -324,6 +324,38 @@ class Sim(_jamscope.Sim):
         rows done)."""
         with _progress(progress, "diagram"):
             return super().diagram(steps, width, height)
+
+    def save_stats(self, path, steps, *, warmup=None, cycle=True, cycle_limit=None,
+                   format=None):
+        """Writes `jamscope stats` of this Sim's configuration to `path`:
+        one record a step t = 0..steps, then the summary, as CSV (a
+        ``# key=value`` line each) or JSON, byte for byte the CLI's.
+
+        The table runs from t = 0 on simulations made again from the Sim's
+        keywords; the Sim itself does not move.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            A .csv or .json file (or ``format`` for a name that says
+            none), written whole or not at all.
+        steps : int
+            The last step T of the records.
+        warmup : int, optional
+            Time averages over t = warmup..T in the summary (the CLI's
+            ``--warmup``; always there for the random models).
+        cycle : bool, default True
+            Search for the exact transient and period (``--no-cycle``
+            when False).
+        cycle_limit : int, optional
+            Give the search up after this many steps (``--cycle-limit``).
+        format : {"csv", "json"}, optional
+            The format, where the name does not say it.
+        """
+        fmt = _format_of(path, format, ("csv", "json"), "save_stats")
+        with _output_file(path) as fd:
+            self._stats(fd, steps, fmt == "json", warmup, bool(cycle),
+                        0 if cycle_limit is None else cycle_limit)
 
     def save_diagram(self, path, steps, *, style="paper", width=None, height=None,
                      scale=None, grid=False, window=4, axes=False, worldlines=False,
@@ -680,6 +712,15 @@ def animate(path, *, steps, **kwargs):
     and Sim.animate's are both accepted; returns the `Animation`."""
     anim = {k: kwargs.pop(k) for k in _ANIM_KEYS if k in kwargs}
     return Sim(**kwargs).animate(path, steps, **anim)
+
+
+def save_stats(path, *, steps, **kwargs):
+    """The stats table in one call: ``save_stats("s.csv", steps=20,
+    init="0011011100010")``, as ``jamscope stats``.  The Sim's keywords and
+    Sim.save_stats's are both accepted."""
+    opts = {k: kwargs.pop(k) for k in ("warmup", "cycle", "cycle_limit", "format")
+            if k in kwargs}
+    Sim(**kwargs).save_stats(path, steps, **opts)
 
 
 def save_diagram(path, *, steps, **kwargs):

@@ -1,7 +1,7 @@
 # The extension and the package's Python files land together in
 # build/python/jamscope, so PYTHONPATH=build/python imports the built tree.
 ext_sources = files('../ext/args.c', '../ext/arrays.c', '../ext/claims.c', '../ext/diagram.c',
-                    '../ext/figure.c', '../ext/module.c', '../ext/output.c', '../ext/random.c', '../ext/sim.c',
+                    '../ext/figure.c', '../ext/module.c', '../ext/output.c', '../ext/random.c', '../ext/sim.c', '../ext/stats.c',
                     '../ext/open_sweep.c', '../ext/sweep.c')
 jamscope_ext = py.extension_module('_jamscope', ext_sources, version_h,
   dependencies : [py_dep, core_dep, render_dep, threads_dep],
