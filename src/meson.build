@@ -22,6 +22,7 @@ core_sources = files(
   'road_init.c',
   'share.c',
   'sim.c',
+  'sim_label.c',
   'sim_line.c',
   'sim_open.c',
   'sim_ring.c',

@@ -1028,6 +1028,14 @@ uint64_t jam_physical_memory(void);
 /* Defaults: slow, ring, K = 1, closed rows, left first, no tracers;
  * nasch's jam_nasch_params_defaults. */
 void jam_sim_config_defaults(struct jam_sim_config *cfg);
+/* What a simulation of `cfg` is called (sim_label.c): the model's label
+ * ("slow (dual)", "nasch V=5 p=0.25 p0=0.5", a braking road's "road2d
+ * p=0.1"; with the seed of a random one unless `brief`), as PNG metadata
+ * and animation captions say it; and the title of a figure of `sim`
+ * (made from cfg): its label, N, m and rho, the line's window, the road's
+ * K, the open road's rates, zones and ramps. */
+void jam_sim_label(const struct jam_sim_config *cfg, bool brief, char *buf, size_t len);
+void jam_sim_title(const struct jam_sim_config *cfg, const jam_sim *sim, char *buf, size_t len);
 
 /* The sites a window of the line will hold for `cfg` (the window, its
  * light cone over the horizon, room for tracers and tagged particles):

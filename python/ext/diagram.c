@@ -327,8 +327,12 @@ PyObject *ext_sim_animate(SimObject *self, PyObject *args, PyObject *kw)
         return ext_fail(JAM_EINVAL, "view: expected strip or ring");
     if (strcmp(gl, "osmesa") != 0 && strcmp(gl, "egl") != 0)
         return ext_fail(JAM_EINVAL, "gl: expected osmesa or egl");
-    char caption[64];
-    snprintf(caption, sizeof caption, "%s", title ? title : jam_sim_model_name(self->sim));
+    /* The CLI's caption: the model's brief label. */
+    char caption[96];
+    if (title)
+        snprintf(caption, sizeof caption, "%s", title);
+    else
+        jam_sim_label(&self->cfg, true, caption, sizeof caption);
     struct jam_anim_options ao = { .width = width, .height = height, .substeps = substeps,
                                    .title = caption, .ring_view = strcmp(view, "ring") == 0,
                                    .backend = strcmp(gl, "egl") == 0 ? JAM_GL_EGL

@@ -845,6 +845,30 @@ static PyGetSetDef getset[] = {
     { NULL, NULL, NULL, NULL, NULL },
 };
 
+/* _label(brief), _title(): what the Sim is called, as the CLI calls it. */
+static PyObject *sim_label(SimObject *self, PyObject *args)
+{
+    int brief = 0;
+    if (!PyArg_ParseTuple(args, "|p", &brief))
+        return NULL;
+    if (!self->sim)
+        return ext_fail(JAM_EINVAL, "this Sim was not made");
+    char buf[160];
+    jam_sim_label(&self->cfg, brief, buf, sizeof buf);
+    return PyUnicode_FromString(buf);
+}
+
+static PyObject *sim_title(SimObject *self, PyObject *unused)
+{
+    (void)unused;
+    if (!ready(self))
+        return NULL;
+    char buf[160];
+    jam_sim_title(&self->cfg, self->sim, buf, sizeof buf);
+    ext_sim_unclaim(self);
+    return PyUnicode_FromString(buf);
+}
+
 static PyMethodDef methods[] = {
     { "step", (PyCFunction)(void (*)(void))sim_step, METH_VARARGS | METH_KEYWORDS,
       "step($self, /, steps=1)\n--\n\nAdvances `steps` steps.  A ring without tracers jumps there exactly\n"
@@ -878,6 +902,10 @@ static PyMethodDef methods[] = {
       "width)), each the exact area-weighted share of occupied cells under the\n"
       "pixel, computed streaming (memory: the array and one row).  Releases the\n"
       "GIL; Ctrl-C interrupts." },
+    { "_label", (PyCFunction)sim_label, METH_VARARGS,
+      "_label(brief=False): the model's label, as the CLI's metadata and captions say it." },
+    { "_title", (PyCFunction)sim_title, METH_NOARGS,
+      "_title(): the title the CLI gives a figure of this Sim." },
     { "_stats", (PyCFunction)(void (*)(void))ext_sim_stats, METH_VARARGS | METH_KEYWORDS,
       "_stats(fd, steps, json, warmup, search, cycle_limit): the C half of "
       "jamscope.Sim.save_stats." },

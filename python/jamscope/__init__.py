@@ -378,7 +378,7 @@ class Sim(_jamscope.Sim):
         text = [
             ("Software", f"jamscope {__version__}"),
             ("Title", "space-time diagram"),
-            ("Model", self.model),
+            ("Model", self._label()),
             ("N", str(self.N)),
             ("T", str(steps)),
             ("Style", style),
@@ -392,22 +392,7 @@ class Sim(_jamscope.Sim):
                                worldlines=worldlines, title=title, text=text)
 
     def _default_title(self):
-        m, n, k = self.m, self.N, self.K
-        if self.random:  # as the CLI's titles name the random model
-            r = self.random
-            name = f"nasch V={r['vmax']} p={r['p']:g}"
-            if r["p0"] is not None:
-                name += f" p0={r['p0']:g}"
-            if self.lattice == "line":
-                a, b = self.window
-                return f"{name}, sites {a}..{b} of the line"
-            return f"{name}, N = {n}, m = {m}, ρ = {m / n:.3g}"
-        if self.model == "road2d":
-            return f"road2d, N = {n}, K = {k}, m = {m}, ρ = {m / (n * k):.3g}"
-        if self.lattice == "line":
-            a, b = self.window
-            return f"{self.model}, sites {a}..{b} of the line"
-        return f"{self.model}, N = {n}, m = {m}, ρ = {m / n:.3g}"
+        return self._title()  # the CLI's title for this Sim (the library's)
 
     def animate(self, path, steps, *, width=960, height=540, substeps=4, fps=25,
                 view="strip", gl="osmesa", title=None, hold=0.0, format=None, lines=1,

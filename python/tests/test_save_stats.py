@@ -86,3 +86,40 @@ def test_refused_as_the_cli_refuses(tmp_path):
     with pytest.raises(ValueError):
         sim.save_stats(tmp_path / "d.csv", -1)
     assert not any(tmp_path.iterdir())  # nothing half-written
+
+
+# What a Sim is called comes from the library (jam_sim_title, jam_sim_label),
+# as the CLI's: each picture is made in a fresh process, since cairo numbers
+# its surfaces per process.
+TITLED = [
+    (dict(lattice="open", alpha=0.3, beta=0.6, N=50, init="random:m=10,seed=1"),
+     ["--lattice", "open", "--alpha", "0.3", "--beta", "0.6", "-N", "50"], 100),
+    (dict(model="road2d", K=2, N=30, init="random:m=12,seed=2", dual=True),
+     ["--model", "road2d", "-K", "2", "-N", "30", "--dual"], 20),
+    (dict(model="nasch", p0=0.3, N=60, init="random:m=12,seed=2"),
+     ["--model", "nasch", "--p0", "0.3", "-N", "60"], 20),
+]
+
+
+@pytest.mark.parametrize("case", range(len(TITLED)))
+def test_figure_titles_are_the_clis(cli, tmp_path, case):
+    import subprocess
+    import sys
+    kw, args, steps = TITLED[case]
+    mine = tmp_path / "py.svg"
+    code = (f"import jamscope; jamscope.Sim(**{kw!r}).save_diagram({str(mine)!r}, {steps})")
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
+    theirs = tmp_path / "cli.svg"
+    cli("diagram", "--init", kw["init"], "--steps", steps, "--axes", *args, "-o", theirs)
+    assert mine.read_bytes() == theirs.read_bytes()
+
+
+def test_labels_are_the_clis():
+    sim = jamscope.Sim(model="nasch", vmax=3, p=0.2, p0=0.4, seed=7, N=50,
+                       init="random:m=5,seed=1")
+    assert sim._label() == "nasch V=3 p=0.2 p0=0.4 seed=7"
+    assert sim._label(True) == "nasch V=3 p=0.2 p0=0.4"
+    road = jamscope.Sim(model="road2d", K=2, N=10, p=0.1, init="random:m=4,seed=1")
+    assert road._label(True) == "road2d p=0.1"
+    assert jamscope.Sim(init="0011011100010", dual=True)._title() == \
+        "slow (dual), N = 13, m = 6, ρ = 0.462"

@@ -122,26 +122,6 @@ static int auto_contrast(const struct cli_run *run, struct jam_diagram_options *
     return rc;
 }
 
-/* An open road's title: its model, length and rates, its bottlenecks and
- * ramps (what is left of the start, empty, says nothing). */
-static void open_title(const struct cli_run *run, const char *model, char *title, size_t len)
-{
-    int at = snprintf(title, len, "%s, open road of %llu sites, \xce\xb1 = %g, \xce\xb2 = %g",
-                      model, (unsigned long long)run->sites, run->alpha, run->beta);
-    for (size_t i = 0; i < run->zone_count && at > 0 && (size_t)at < len; i++) {
-        const struct jam_open_zone *z = &run->zones[i];
-        at += snprintf(title + at, len - (size_t)at, "; sites %llu-%llu",
-                       (unsigned long long)z->first, (unsigned long long)z->last);
-        if (z->vmax && at > 0 && (size_t)at < len)
-            at += snprintf(title + at, len - (size_t)at, " V = %u", z->vmax);
-        if (z->has_p && at > 0 && (size_t)at < len)
-            at += snprintf(title + at, len - (size_t)at, " p = %g", z->p);
-    }
-    for (size_t i = 0; i < run->ramp_count && at > 0 && (size_t)at < len; i++)
-        at += snprintf(title + at, len - (size_t)at, "; ramp at %llu: %g",
-                       (unsigned long long)run->ramps[i].site, run->ramps[i].rate);
-}
-
 static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
                   enum jam_format file_format)
 {
@@ -158,23 +138,11 @@ static int figure(const struct cli_run *run, struct jam_diagram_options *dopt,
     int rc = cli_sim_open(run, &sim);
     if (rc != CLI_OK)
         return rc;
-    size_t m = jam_sim_particles(sim);
+    char title[160];
+    struct jam_sim_config cfg;
+    cli_run_config(run, &cfg);
+    jam_sim_title(&cfg, sim, title, sizeof title);
     jam_sim_destroy(sim);
-    char title[160], model[96];
-    cli_model_label(run, true, model, sizeof model);
-    if (run->road)
-        snprintf(title, sizeof title, "road2d%s, N = %llu, K = %llu, m = %zu, \xcf\x81 = %.3g",
-                 run->model.dual ? " (dual)" : "", (unsigned long long)run->sites,
-                 (unsigned long long)run->rows, m,
-                 (double)m / ((double)run->sites * (double)run->rows));
-    else if (run->line)
-        snprintf(title, sizeof title, "%s, sites %lld..%lld of the line", model,
-                 (long long)run->first, (long long)run->last);
-    else if (run->open)
-        open_title(run, model, title, sizeof title);
-    else
-        snprintf(title, sizeof title, "%s, N = %llu, m = %zu, \xcf\x81 = %.3g", model,
-                 (unsigned long long)run->sites, m, (double)m / (double)run->sites);
     struct cli_output out;
     if ((rc = cli_output_open(&out, run->output)) != CLI_OK)
         return rc;

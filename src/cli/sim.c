@@ -30,24 +30,9 @@ static const char *option_of(const char *field, const jam_sim *sim)
 
 void cli_model_label(const struct cli_run *run, bool brief, char *buf, size_t len)
 {
-    const struct jam_nasch_params *np = &run->nasch_params;
-    if (run->nasch) {
-        int k = snprintf(buf, len, "nasch V=%u p=%g", np->vmax, np->p);
-        if (np->slow_to_start && k > 0 && (size_t)k < len)
-            k += snprintf(buf + k, len - (size_t)k, " p0=%g", np->p0);
-        if (!brief && k > 0 && (size_t)k < len)
-            snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
-        return;
-    }
-    if (run->road && run->road_p > 0) {
-        int k = snprintf(buf, len, "%s p=%g", cli_model_name(true, false, run->model.rule),
-                         run->road_p);
-        if (!brief && k > 0 && (size_t)k < len)
-            snprintf(buf + k, len - (size_t)k, " seed=%llu", (unsigned long long)np->seed);
-        return;
-    }
-    snprintf(buf, len, "%s%s", cli_model_name(run->road, false, run->model.rule),
-             run->model.dual ? " (dual)" : "");
+    struct jam_sim_config cfg;
+    cli_run_config(run, &cfg);
+    jam_sim_label(&cfg, brief, buf, len);
 }
 
 void cli_run_config(const struct cli_run *run, struct jam_sim_config *cfg_out)
