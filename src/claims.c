@@ -93,10 +93,10 @@ static const struct jam_claim templates[C_COUNT] = {
     [C_ALTERNATIVE] = { .text = "slow: limit cycle: no clusters or no hole clusters", .source = "Corollary after 1D-th", .kind = JAM_CLAIM_MATH, .reading = "clusters: runs of 2 or more particles; hole clusters: runs of 2 or more empty sites; on T^t X for t at the transient" },
     [C_PERIOD2_ALL] = { .text = "slow: N = 2m, every orbit's smallest period is 2", .source = "Remark after 1D-th", .kind = JAM_CLAIM_PAPER, .reading = "the remark read strongly: the smallest period of the periodic regime of every X with N = 2m (the row above reads it as the paper writes it, one such X)" },
     [C_DUAL_FORMULA] = { .text = "slow: eq. 1D-map-dual as printed is T*", .source = "eq. 1D-map-dual", .kind = JAM_CLAIM_PAPER, .reading = "the formula's x_{i-1}, x_{i+1} taken round the ring; T* Y = (T Y*)*" },
-    [C_UNB_VELOCITY] = { .text = "line: Sturmian v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = JAM_CLAIM_MATH, .on_line = true, .reading = LINE_READING },
-    [C_UNB_TRANSIENT] = { .text = "line: Sturmian transient <= 1/(2|1/2-rho|)", .source = "proof of 1D-unb-th", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = LINE_READING },
+    [C_UNB_VELOCITY] = { .text = "line: regular X, v -> min(1, 1/rho-1), rho!=1/2", .source = "Theorem 1D-unb-th", .kind = JAM_CLAIM_MATH, .on_line = true, .reading = LINE_READING },
+    [C_UNB_TRANSIENT] = { .text = "line: transient <= D/|1-2rho|, phi(N) = D/N", .source = "proof of 1D-unb-th", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = LINE_READING "; phi(N) = D/N: D = 1 for a Sturmian X, 1 plus the largest change an insertion makes to an interval's count" },
     [C_UNB_HALF] = { .text = "line: rho = 1/2, tagged velocity -> 1", .source = "Theorem 1D-unb-half-th", .kind = JAM_CLAIM_MATH, .on_line = true },
-    [C_UNB_REGULAR] = { .text = "line: Sturmian stays regular, phi(N) = 1/N", .source = "Lemma ref-inv", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = "regular: every interval of up to 80 sites holds rho L particles, give or take 1" },
+    [C_UNB_REGULAR] = { .text = "line: regular X stays regular, phi(N) = D/N", .source = "Lemma ref-inv", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = "regular: every interval of up to 80 sites (40 with an insertion) holds rho L particles, give or take D (1 for a Sturmian X)" },
     [C_UNB_MONOTONE] = { .text = "line: tagged velocity never decreases", .source = "Prop. var-pr-unb", .kind = JAM_CLAIM_PAPER, .on_line = true, .reading = "V of the subconfiguration between tags at a < b: the free particles of sites a..b-1 over its particles; the tags follow their particles" },
     [C_TR_FORWARD] = { .text = "tracer: forward speed 1 for rho <= 1/2", .source = "Theorem tr-th", .kind = JAM_CLAIM_MATH, .reading = TRACER_READING },
     [C_TR_BACKWARD] = { .text = "tracer: backward speed -max(1, 1/rho - 1)", .source = "Theorem tr-th", .kind = JAM_CLAIM_MATH, .reading = TRACER_READING },
@@ -129,10 +129,10 @@ static const struct { unsigned section; const char *statement, *gallery; } about
     [C_DUAL_REL] = { 2, "Lemma dual-def: TX = (T* X*)*, X* the complement of X.", "dual-dual.png" },
     [C_DUAL_THEOREM] = { 2, "Corollary cor-dual: all results for the map T hold true also for the dual map and vice versa.", "dual-dual.png" },
     [C_DUAL_FORMULA] = { 2, "Eq. 1D-map-dual: the dual map written out, (T*X)_i = 0 if x_i = 1 and x_{i+1} = 0, or x_i = 0 and x_{i-1} = 1; 1 otherwise.", "dual-dual.png" },
-    [C_UNB_VELOCITY] = { 3, "Theorem 1D-unb-th: if X satisfies the regularity assumption with rho != 1/2, after finitely many iterations the average velocity becomes min(1, 1/rho - 1).", "line-sturmian-0.4.png" },
-    [C_UNB_TRANSIENT] = { 3, "Proof of Theorem 1D-unb-th: the number of iterations needed is estimated by 1/(2|1/2 - rho|).", "line-sturmian-0.6.png" },
+    [C_UNB_VELOCITY] = { 3, "Theorem 1D-unb-th: if X satisfies the regularity assumption with rho != 1/2, after finitely many iterations the average velocity becomes min(1, 1/rho - 1) (checked on Sturmian X, which are already settled, and on Sturmian backgrounds with a jam, a hole cluster or a dense block inserted, which have to move).", "line-sturmian-0.4.png" },
+    [C_UNB_TRANSIENT] = { 3, "Proof of Theorem 1D-unb-th: all particles are free after at most t_c <= phi^{-1}(1/2 - rho)/2 iterations (rho < 1/2; the dual above); for phi(N) = D/N that is D/|1 - 2 rho|, and 1/(2|1/2 - rho|) for a Sturmian X (D = 1).", "line-sturmian-0.6.png" },
     [C_UNB_MONOTONE] = { 3, "Proposition var-pr-unb: for any two particles at x'(t) < x''(t), the average velocity of the subconfiguration between them increases monotonically with t up to the moment (maybe infinite) when it takes its maximal value.", NULL },
-    [C_UNB_REGULAR] = { 3, "Lemma ref-inv: if X satisfies the regularity assumption, so does T^t X for every t > 0 (checked with phi(N) = 1/N on Sturmian configurations).", "line-sturmian-0.4.png" },
+    [C_UNB_REGULAR] = { 3, "Lemma ref-inv: if X satisfies the regularity assumption, so does T^t X for every t > 0, with the same phi (checked with phi(N) = 1/N on Sturmian configurations and phi(N) = D/N on Sturmian backgrounds with insertions).", "line-sturmian-0.4.png" },
     [C_UNB_HALF] = { 3, "Theorem 1D-unb-half-th: for a regular configuration of density 1/2, the average velocity between two tagged particles tends to 1.", "line-sturmian-0.5.png" },
     [C_SPEEDY_V] = { 4, "Theorem 1D-speedy-th: for speedy particles the average velocity is N/m - 1 at every step (on a ring of N sites with 0 < m < N particles).", "fig-1d-ex-speedy-a.png" },
     [C_SPEEDY_DUAL] = { 4, "Theorem 1D-speedy-th: the dual map is T X* = (T X)*, i.e. T* X* = T X*.", "fig-1d-ex-speedy-b.png" },
@@ -690,6 +690,152 @@ static bool sturmian_claims(struct jam_claim *claims)
             }
         }
     }
+    return true;
+}
+
+/* Theorem 1D-unb-th, its transient estimate and Lemma ref-inv on inputs
+ * that have to move: a Sturmian background of density rho with a jam, a
+ * hole cluster or a dense block (110 repeated) written over sites
+ * 0..L-1.  Such an X is regular with phi(N) = D/N, D = 1 plus the largest
+ * change the insertion makes to the count of an interval (a Sturmian
+ * window of N sites holds rho N particles to within 1), so the proof's
+ * estimate t_c <= phi^{-1}(|1/2 - rho|)/2 is D/|1 - 2 rho|.  A window
+ * wide enough for everything the insertion sets moving is watched until
+ * no cluster is left (rho < 1/2; no hole cluster above 1/2). */
+enum { MOVE_T = 1500, MOVE_W = 1600, MOVE_LEN = 40 };
+static const char *const move_kinds[] = { "a jam", "a hole cluster", "a dense block (110)" };
+
+struct moving {
+    double rho;
+    int kind;
+    unsigned len;
+    long d;                   /* D of phi(N) = D/N */
+    uint64_t settled;         /* the first t from which it stays settled */
+    uint64_t longest;         /* the longest transient so far, and its input */
+    double longest_bound;
+    char longest_text[160];
+};
+
+/* The input's words for messages. */
+static void moving_text(const struct moving *mv, char *buf, size_t len)
+{
+    snprintf(buf, len, "sturmian:rho=%g,phase=0.31 with %s of %u sites at 0", mv->rho,
+             move_kinds[mv->kind], mv->len);
+}
+
+/* Whether T^t X keeps the regularity of X (phi(N) = D/N) on every
+ * interval of up to MOVE_LEN sites the insertion can have reached. */
+static bool moving_regular(const struct moving *mv, const jam_ring *buf, size_t off,
+                           uint64_t t, int *at, int *len, int *count)
+{
+    static int prefix[2 * MOVE_W + 2];
+    int64_t lo = -(int64_t)t - MOVE_LEN, hi = (int64_t)(mv->len + t + MOVE_LEN);
+    lo = lo < -MOVE_W ? -MOVE_W : lo;
+    hi = hi > MOVE_W ? MOVE_W : hi;
+    size_t width = (size_t)(hi - lo + 1);
+    prefix[0] = 0;
+    for (size_t i = 0; i < width; i++)
+        prefix[i + 1] = prefix[i] + jam_ring_get(buf, off + (size_t)(lo - -MOVE_W) + i);
+    for (int l = 1; l <= MOVE_LEN; l++)
+        for (size_t s0 = 0; s0 + (size_t)l <= width; s0++) {
+            double d = prefix[s0 + (size_t)l] - prefix[s0] - mv->rho * l;
+            if (fabs(d) > (double)mv->d + 1e-9) {
+                *at = (int)(lo + (int64_t)s0);
+                *len = l;
+                *count = prefix[s0 + (size_t)l] - prefix[s0];
+                return false;
+            }
+        }
+    return true;
+}
+
+/* One input run: its settling time into mv, the ref-inv row tried. */
+static bool moving_run(struct jam_claim *claims, struct moving *mv)
+{
+    const struct jam_model model = { JAM_RULE_SLOW, false };
+    char spec_text[80], text[160];
+    snprintf(spec_text, sizeof spec_text, "sturmian:rho=%.17g,phase=0.31", mv->rho);
+    moving_text(mv, text, sizeof text);
+    struct jam_init_spec spec;
+    jam_init_parse(spec_text, &spec, NULL, 0);
+    struct jam_line_options lo = { -MOVE_W, MOVE_W, MOVE_T, 0 };
+    jam_line *line = jam_line_new(&model, &spec, &lo);
+    if (!line)
+        return false;
+    long p = 0, pmax = 0, pmin = 0;
+    for (unsigned x = 0; x < mv->len; x++) {
+        const jam_ring *buf = jam_line_buffer(line);
+        size_t i = (size_t)((int64_t)x - jam_line_origin(line));
+        bool want = mv->kind == 0 ? true : mv->kind == 1 ? false : x % 3 != 2;
+        p += (long)want - (long)jam_ring_get(buf, i);
+        pmax = p > pmax ? p : pmax;
+        pmin = p < pmin ? p : pmin;
+        jam_line_put(line, x, want);
+    }
+    mv->d = 1 + pmax - pmin;
+    bool below = mv->rho < 0.5, regular = true;
+    uint64_t last_bad = 0;
+    bool ever_bad = false;
+    for (uint64_t t = 0; t <= MOVE_T; t++) {
+        const jam_ring *buf = jam_line_buffer(line);
+        size_t off = (size_t)(-MOVE_W - jam_line_origin(line));
+        struct jam_observables o;
+        jam_observe_segment(&model, buf, off, 2 * MOVE_W + 1, &o);
+        if (below ? o.clusters != 0 : o.hole_clusters != 0) {
+            last_bad = t;
+            ever_bad = true;
+        }
+        int at, len, count;
+        if (regular && t % 100 == 0 && !moving_regular(mv, buf, off, t, &at, &len, &count)) {
+            regular = false;
+            refute_line(claims, C_UNB_REGULAR, true, "%s (D = %ld): %d particles in the %d "
+                        "sites from %d at t=%llu", text, mv->d, count, len, at,
+                        (unsigned long long)t);
+        }
+        if (t < MOVE_T)
+            jam_line_step(line);
+    }
+    jam_line_destroy(line);
+    jam_init_finish(&spec);
+    tried_line(claims, C_UNB_REGULAR, 2 * MOVE_W + 1);
+    mv->settled = ever_bad ? last_bad + 1 : 0;
+    return true;
+}
+
+static bool moving_claims(struct jam_claim *claims)
+{
+    static const unsigned lengths[] = { 12, 40 };
+    struct moving best = { 0 };
+    for (int k = 1; k <= 39; k += 2)
+        for (int kind = 0; kind < 3; kind++)
+            for (size_t l = 0; l < 2; l++) {
+                struct moving mv = { .rho = k / 40.0, .kind = kind, .len = lengths[l] };
+                if (!moving_run(claims, &mv))
+                    return false;
+                char text[160];
+                moving_text(&mv, text, sizeof text);
+                double bound = (double)mv.d / fabs(1 - 2 * mv.rho);
+                tried_line(claims, C_UNB_VELOCITY, 2 * MOVE_W + 1);
+                if (mv.settled >= MOVE_T)
+                    refute_line(claims, C_UNB_VELOCITY, true, "%s: not settled in %d steps",
+                                text, MOVE_T);
+                tried_line(claims, C_UNB_TRANSIENT, 2 * MOVE_W + 1);
+                if ((double)mv.settled > bound)
+                    refute_line(claims, C_UNB_TRANSIENT, true, "%s (D = %ld): settles at "
+                                "t=%llu, the estimate D/|1 - 2 rho| is %.1f", text, mv.d,
+                                (unsigned long long)mv.settled, bound);
+                if (mv.settled > best.longest) {
+                    best.longest = mv.settled;
+                    best.longest_bound = bound;
+                    snprintf(best.longest_text, sizeof best.longest_text, "%s", text);
+                }
+            }
+    const int ids[] = { C_UNB_VELOCITY, C_UNB_TRANSIENT };
+    for (size_t i = 0; i < 2; i++)
+        snprintf(claims[ids[i]].note, sizeof claims[ids[i]].note,
+                 "on 120 inputs that move (Sturmian backgrounds with jams, hole clusters and "
+                 "dense blocks): the longest transient %llu steps (%s; its estimate %.1f)",
+                 (unsigned long long)best.longest, best.longest_text, best.longest_bound);
     return true;
 }
 
@@ -1419,7 +1565,7 @@ enum jam_status jam_claims_run(const struct jam_claims_options *opt, struct jam_
         return JAM_ENOMEM;
     if (opt->random && !random_rings(claims, opt->seed))
         return JAM_ENOMEM;
-    return sturmian_claims(claims) && tagged_claims(claims) && tracer_claims(claims, opt) &&
+    return sturmian_claims(claims) && moving_claims(claims) && tagged_claims(claims) && tracer_claims(claims, opt) &&
                    road_claims(claims)
                ? JAM_OK
                : JAM_ENOMEM;

@@ -21,6 +21,10 @@ jam_road *jam_road_new(size_t n, size_t k);
 jam_line *jam_line_new(const struct jam_model *model, const struct jam_init_spec *spec,
                        const struct jam_line_options *options);
 jam_stepper *jam_stepper_new(const struct jam_model *model, unsigned threads);
+/* Changes site x of the line before its first step (the claims insert
+ * jams and holes into a regular background): false once it has stepped
+ * or for a site outside its buffer. */
+bool jam_line_put(jam_line *line, int64_t x, bool occupied);
 /* A road from a spec, or NULL with *status and why[]. */
 jam_road *jam_road_parse(const char *text, uint64_t n_given, uint64_t k_given,
                          enum jam_status *status, char *why, size_t why_len);

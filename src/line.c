@@ -105,6 +105,15 @@ void jam_line_step(jam_line *line)
 }
 
 uint64_t jam_line_time(const jam_line *line) { return line->t; }
+bool jam_line_put(jam_line *line, int64_t x, bool occupied)
+{
+    int64_t i = x - line->origin;
+    if (line->t || i < 0 || (uint64_t)i >= jam_ring_sites(line->cur))
+        return false;
+    jam_ring_set(line->cur, (size_t)i, occupied);
+    return true;
+}
+
 const jam_ring *jam_line_buffer(const jam_line *line) { return line->cur; }
 int64_t jam_line_origin(const jam_line *line) { return line->origin; }
 

@@ -6,6 +6,8 @@ Standard library only.
   T* (Lemma dual-def): T*Y = (T Y*)*
   eq. 1D-map-dual as printed: (T*x)_i = 0 iff x_i = 1, x_{i+1} = 0 or
                       x_i = 0, x_{i-1} = 1 (indices round the ring)
+  Sturmian (section 3): site x holds a particle iff floor((x+1) rho + phase)
+                      - floor(x rho + phase) = 1
   the line (section 3): the slow rule on Z, all empty outside the pattern;
                       V between tagged particles at a < b: the free
                       particles of sites a..b-1 over the particles there
@@ -20,6 +22,7 @@ Standard library only.
                       (else it moves left into (x, y-1)); virtual rows
                       never move.
 """
+import math
 from fractions import Fraction
 
 
@@ -146,3 +149,37 @@ def mirror_fails(rows, boundary="closed", compete="occupied"):
     a = road_step(rows, boundary, compete, is_dual=True)
     b = road_mirror(road_step(road_mirror(rows), boundary, compete))
     return a != b
+
+
+def sturmian_site(x, rho, phase):
+    return 1 if math.floor((x + 1) * rho + phase) - math.floor(x * rho + phase) else 0
+
+
+def inserted_settle(rho, phase, kind, length, steps):
+    """A Sturmian background with sites 0..length-1 overwritten ("jam": all
+    occupied, "holes": all empty, "dense": 110 repeated), run `steps` steps
+    of the slow rule on the line: (D, the first t from which no cluster is
+    left (rho < 1/2; no hole cluster above), D = 1 + the largest change of
+    an interval's count).  A window wide enough that every site the
+    insertion can reach by `steps` is exact (the light cone: a site
+    depends on its two neighbours)."""
+    lo, hi = -2 * steps - 4, length + 2 * steps + 4
+    x = [sturmian_site(i, rho, phase) for i in range(lo, hi + 1)]
+    p = pmax = pmin = 0
+    for i in range(length):
+        want = {"jam": 1, "holes": 0, "dense": 1 if i % 3 != 2 else 0}[kind]
+        p += want - x[i - lo]
+        pmax, pmin = max(pmax, p), min(pmin, p)
+        x[i - lo] = want
+    d = 1 + pmax - pmin
+    bad = 1 if rho < 0.5 else 0
+    settled = 0
+    for t in range(steps + 1):
+        # The sites the insertion can have reached, all exact at t.
+        a, b = -t - 2 - lo, length + t + 2 - lo
+        if any(x[i] == bad and x[i + 1] == bad for i in range(a, b)):
+            settled = t + 1
+        # The slow rule; the two end sites are outside the cone and kept.
+        x = [x[0]] + [1 if (x[i] and x[i + 1]) or (not x[i] and x[i - 1]) else 0
+                      for i in range(1, len(x) - 1)] + [x[-1]]
+    return d, settled

@@ -126,6 +126,27 @@ def check_mirror(label, example, clear):
         assert n >= 3 and 0 < count < n * k, "not clear"
 
 
+KINDS = {"a jam": "jam", "a hole cluster": "holes", "a dense block (110)": "dense"}
+
+
+def check_moving(claim, verdict):
+    """The longest transient a section 3 row reports on its moving inputs,
+    recomputed: the input's D, its settling time, and the estimate
+    D/|1 - 2 rho| it stays within (a problem, or None)."""
+    m = re.search(r"the longest transient (\d+) steps \(sturmian:rho=([0-9.]+),phase=([0-9.]+) "
+                  r"with (.*) of (\d+) sites at 0; its estimate ([0-9.]+)\)", verdict)
+    if not m:
+        return f"{claim}: no longest transient of inputs that move in {verdict!r}"
+    rho, phase, length = float(m[2]), float(m[3]), int(m[5])
+    d, settled = ref.inserted_settle(rho, phase, KINDS[m[4]], length, int(m[1]) + 20)
+    estimate = d / abs(1 - 2 * rho)
+    if settled != int(m[1]) or f"{estimate:.1f}" != m[6]:
+        return f"{claim}: the reference settles at {settled} (D = {d}, estimate {estimate:.1f})"
+    if not 50 <= settled <= estimate:
+        return f"{claim}: the inputs barely move, or pass the estimate: {settled} > {estimate}"
+    return None
+
+
 def check_examples(claim, verdict):
     """Recomputes the row's counterexamples; returns a problem or None."""
     found = re.fullmatch(r"contradicted \((.*?)\)(?: \(clear: (.*)\))?", verdict)
@@ -181,11 +202,15 @@ def main():
     recomputed = 0
     for claim, (_, verdict) in got.items():
         problem = check_examples(claim, verdict)
+        if not problem and claim.startswith(("line: regular X, v", "line: transient <=")):
+            problem = check_moving(claim, verdict)
+            recomputed += not problem
         recomputed += verdict.startswith("contradicted") and not problem
         if problem:
             print(f"{claim}: {problem}")
             problems += 1
-    print(f"{len(got)} rows, {recomputed} counterexamples recomputed, {problems} problems")
+    print(f"{len(got)} rows, {recomputed} counterexamples and transients recomputed, "
+          f"{problems} problems")
     return 1 if problems or not got else 0
 
 

@@ -70,7 +70,7 @@ static void merge(const uint8_t *data, size_t size)
         i += 5;
     }
     jam_sweep_table *t = NULL;
-    struct jam_sweep_error err;
+    struct jam_error err;
     enum jam_status st = jam_sweep_table_merge(paths, count, &t, &err);
     if (st != JAM_OK && st != JAM_EINVAL && st != JAM_ENOMEM)
         abort();
@@ -106,7 +106,7 @@ static void resume(const uint8_t *data, size_t size, bool random)
     cfg.nasch.vmax = 3;
     cfg.nasch.p = 0.25;
     jam_sweep_table *t = NULL;
-    struct jam_sweep_error err;
+    struct jam_error err;
     if (jam_sweep_table_create(&cfg, 0, 0, &t, &err) != JAM_OK)
         abort();
     char out[96], partial[128];

@@ -23,7 +23,7 @@ int main(int argc, char **argv)
     cfg.rhos = rhos;
     cfg.rho_count = 9;
     cfg.seeds = 2;
-    struct jam_sweep_error err;
+    struct jam_error err;
     char paths[3][512];
     const char *names[3];
     for (unsigned s = 1; s <= 3; s++) {
