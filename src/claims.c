@@ -37,7 +37,7 @@ enum {
     C_LONGEST, C_SINGLE, C_FREE_TIME, C_ALTERNATIVE, C_PERIOD2_ALL, C_DUAL_FORMULA,
     C_UNB_VELOCITY, C_UNB_TRANSIENT, C_UNB_HALF, C_UNB_REGULAR, C_UNB_MONOTONE,
     C_TR_FORWARD, C_TR_BACKWARD, C_TR_EXAMPLES, C_TR_DEPENDS, C_TR_RANGE,
-    C_RD_CONSERVE, C_RD_XK,
+    C_RD_CONSERVE, C_RD_XK, C_RD_XK_RULES, C_RD_XK_BOTH,
     /* The road's claims under each reading (enum reading), R_CLAIMS apiece:
      * the bound, then the mirror for K = 1, K = 2, K >= 3, K >= 3 and N >= 3. */
     C_RD_FIRST,
@@ -105,6 +105,8 @@ static const struct jam_claim templates[C_COUNT] = {
     [C_TR_RANGE] = { .text = "tracer: forward, rho > 1/2, speed in [1, 2]", .source = "measured here", .kind = JAM_CLAIM_MEASURED, .reading = TRACER_READING },
     [C_RD_CONSERVE] = { .text = "road2d: particles conserved, one per site", .source = "section 5 (all rules)", .kind = JAM_CLAIM_MATH, .on_road = true, .reading = "every rule the road offers: rows closed, walls or periodic, three lane changes, both far tests, T and T*" },
     [C_RD_XK] = { .text = "road2d: X_k period 2, v = 1/(2k+1)", .source = "proof of 2D-th", .kind = JAM_CLAIM_MATH, .on_road = true },
+    [C_RD_XK_RULES] = { .text = "road2d, every rule: X_k period 2, v = 1/(2k+1)", .source = "remark after 2D-th", .kind = JAM_CLAIM_PAPER, .on_road = true, .reading = "every rule the road offers: rows closed, walls or periodic, three lane changes, both far tests" },
+    [C_RD_XK_BOTH] = { .text = "road2d, every rule: full rows in 0101 ones, 1/(k+1)", .source = "remark after 2D-th", .kind = JAM_CLAIM_MATH, .on_road = true, .reading = "X_k with row K-1 alternating too (the rows next to the full ones, either side): period 2 under every rule the road offers" },
     ROAD_ROWS("", "Theorem 2D-th", "the paper's: virtual rows full, never moving, and counted in the (x,y-2) test"),
     ROAD_ROWS(" walls", "Theorem 2D-th", "walls: virtual rows full and never moving; they pass the (x,y-2) test"),
     ROAD_ROWS(" periodic", "Theorem 2D-th", "periodic rows: row K-1 next to row 0"),
@@ -138,6 +140,8 @@ static const struct { unsigned section; const char *statement, *gallery; } about
     [C_SPEEDY_DUAL] = { 4, "Theorem 1D-speedy-th: the dual map is T X* = (T X)*, i.e. T* X* = T X*.", "fig-1d-ex-speedy-b.png" },
     [C_RD_CONSERVE] = { 5, "Section 5: the road's rule moves particles forward or across rows, one particle a site (our reading of its words keeps every target unique).", "road-random.png" },
     [C_RD_XK] = { 5, "Proof of Theorem 2D-th: the configuration X_k (k full rows under one alternating row, the rest empty) is periodic with period 2 and velocity 1/(2k+1).", "road-xk-1.png" },
+    [C_RD_XK_RULES] = { 5, "Remark after Theorem 2D-th: for other rules of row changing, periodic boundary conditions between the boundary rows, etc., as long as a particle can follow its row when the next place is free, the example X_k of the proof remains generic.", NULL },
+    [C_RD_XK_BOTH] = { 5, "Our example for the remark: with periodic rows the full rows of X_k leave across the wrap; with an alternating row on both sides of the k full rows no particle can change rows under any rule, the full rows stand and the alternating ones move, period 2, velocity 1/(k+1), low at low density.", NULL },
     [C_TR_FORWARD] = { 6, "Theorem tr-th: for density rho <= 1/2 the forward tracer's speed tends to 1.", "fig-tracer-speed.png" },
     [C_TR_BACKWARD] = { 6, "Theorem tr-th: the backward tracer's speed tends to -max(1, 1/rho - 1).", "fig-tracer-speed.png" },
     [C_TR_EXAMPLES] = { 6, "Proof of Theorem tr-th, N = 8, m = 6: from 01011111 the forward tracer's speed tends to 1; from 01111011 its motion is periodic with jumps 2, 2, 1 and speed 5/3.", "tracer-n8-b.png" },
@@ -1518,6 +1522,91 @@ static bool road_claims(struct jam_claim *claims)
     return true;
 }
 
+/* Whether x (X_k, or with `both` alternating row K-1 too) is of period 2
+ * under `rules` with velocity 1/(2k+1) (1/(k+1) with both). */
+static bool xk_holds(const struct jam_road_rules *rules, jam_road *x, size_t k0, bool both,
+                     bool *ok)
+{
+    size_t n = jam_road_sites(x), k = jam_road_rows(x);
+    jam_road *a = jam_road_new(n, k), *b = jam_road_new(n, k);
+    struct jam_road_moves mv;
+    bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
+    if (!a || !b || !have_moves) {
+        jam_road_destroy(a);
+        jam_road_destroy(b);
+        if (have_moves)
+            jam_road_moves_finish(&mv);
+        return false;
+    }
+    jam_road_copy(a, x);
+    *ok = true;
+    for (int t = 0; t < 2 && *ok; t++) {
+        jam_road_step(rules, a, b, &mv);
+        struct jam_road_observables o;
+        jam_road_observe(rules, a, &mv, &o, NULL, NULL);
+        *ok = o.forward * (both ? k0 + 1 : 2 * k0 + 1) == o.particles &&
+              o.left == 0 && o.right == 0;
+        jam_road_copy(a, b);
+    }
+    *ok = *ok && jam_road_equal(a, x);
+    jam_road_moves_finish(&mv);
+    jam_road_destroy(a);
+    jam_road_destroy(b);
+    return true;
+}
+
+/* The remark closing section 5: X_k (and, where it fails, full rows
+ * between two alternating rows) under every rule the road offers. */
+static bool xk_rule_claims(struct jam_claim *claims)
+{
+    char spec[32], what[160];
+    unsigned xk_fails = 0, periodic_fails = 0;
+    for (int v = 0; v < 18; v++) {
+        bool variant_fails = false;
+        struct jam_road_rules rules = { (enum jam_rows)(v / 6),
+                                        (enum jam_lane_change)((v / 2) % 3), false,
+                                        (enum jam_compete)(v % 2) };
+        for (size_t k0 = 1; k0 <= 3; k0++)
+            for (size_t k = k0 + 2; k <= 6; k++)
+                for (size_t n = 2; n <= 24; n += 2) {
+                    snprintf(spec, sizeof spec, "blocked:k=%zu", k0);
+                    enum jam_status st;
+                    jam_road *x = jam_road_parse(spec, n, k, &st, NULL, 0);
+                    if (!x)
+                        return false;
+                    for (int both = 0; both < 2; both++) {
+                        if (both)
+                            for (size_t i = 0; i < n; i++)
+                                jam_road_set(x, i, k - 1, jam_road_get(x, i, k0));
+                        bool ok;
+                        if (!xk_holds(&rules, x, k0, both, &ok)) {
+                            jam_road_destroy(x);
+                            return false;
+                        }
+                        int id = both ? C_RD_XK_BOTH : C_RD_XK_RULES;
+                        road_tried(claims, id, n, k);
+                        snprintf(what, sizeof what, "%s rows, %s, far test %s: not period 2 "
+                                 "at 1/(%s)", jam_rows_name(rules.rows),
+                                 jam_lane_change_name(rules.lanes),
+                                 jam_compete_name(rules.compete), both ? "k+1" : "2k+1");
+                        if (!ok)
+                            road_refute(claims, id, x, true, what);
+                        variant_fails |= !ok && !both;
+                    }
+                    jam_road_destroy(x);
+                }
+        xk_fails += variant_fails;
+        periodic_fails += variant_fails && rules.rows == JAM_ROWS_PERIODIC;
+    }
+    snprintf(claims[C_RD_XK_BOTH].note, sizeof claims[C_RD_XK_BOTH].note,
+             "the paper's X_k is of period 2 at 1/(2k+1) under %u of the 18 rules; %s%u it "
+             "is not under%s; with its full rows between two alternating rows it is under "
+             "all 18", 18 - xk_fails, xk_fails == periodic_fails ? "the " : "", xk_fails,
+             xk_fails == periodic_fails ? " have periodic rows, where row 0 borders the "
+                                          "empty row K-1" : "");
+    return true;
+}
+
 void jam_claims_options_defaults(struct jam_claims_options *opt)
 {
     *opt = (struct jam_claims_options){ .max_n = 16, .tracer_max_n = 14, .seed = 1,
@@ -1566,7 +1655,7 @@ enum jam_status jam_claims_run(const struct jam_claims_options *opt, struct jam_
     if (opt->random && !random_rings(claims, opt->seed))
         return JAM_ENOMEM;
     return sturmian_claims(claims) && moving_claims(claims) && tagged_claims(claims) && tracer_claims(claims, opt) &&
-                   road_claims(claims)
+                   road_claims(claims) && xk_rule_claims(claims)
                ? JAM_OK
                : JAM_ENOMEM;
 }

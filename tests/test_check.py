@@ -147,6 +147,23 @@ def check_moving(claim, verdict):
     return None
 
 
+def check_xk_rules(example, clear):
+    m = re.fullmatch(r"N=(\d+) K=(\d+) ([01/]+): (closed|walls|periodic) rows, left-first, "
+                     r"far test (occupied|moving): not period 2 at 1/\(2k\+1\)", example)
+    rows = tuple(tuple(r) for r in road_rows(m[3]))
+    k0 = sum(1 for r in rows if all(r))
+    assert len(rows[0]) == int(m[1]) and len(rows) == int(m[2])
+    assert all(all(rows[y]) for y in range(k0)), "not X_k's full rows"
+    assert rows[k0] == tuple(x % 2 for x in range(len(rows[0]))), "not X_k's alternating row"
+    assert not any(map(any, rows[k0 + 1:])), "not X_k's empty rows"
+    one = ref.road_step(rows, m[4], m[5])
+    two = ref.road_step(one, m[4], m[5])
+    moved = sum(a != b for ra, rb in zip(rows, one) for a, b in zip(ra, rb))
+    assert two != rows or moved * (2 * k0 + 1) != 2 * sum(map(sum, rows)), "X_k holds there"
+    if clear:
+        assert len(rows[0]) >= 3
+
+
 def check_examples(claim, verdict):
     """Recomputes the row's counterexamples; returns a problem or None."""
     found = re.fullmatch(r"contradicted \((.*?)\)(?: \(clear: (.*)\))?", verdict)
@@ -167,6 +184,8 @@ def check_examples(claim, verdict):
                 check_monotone(example, clear)
             elif mirror:
                 check_mirror(mirror[1] or "", example, clear)
+            elif claim.startswith("road2d, every rule: X_k"):
+                check_xk_rules(example, clear)
             else:
                 return f"no reference check for its counterexample {example!r}"
         except (AssertionError, TypeError) as e:

@@ -24,7 +24,7 @@ def test_rows_are_the_clis(cli, max_n, random):
     args = ["check", "--max-n", max_n] + ([] if random else ["--no-random"])
     table = cli(*args).stdout.split("\n\n")[0].splitlines()[1:]
     rows = jamscope.check(max_n=max_n, random=random)
-    assert len(rows) == len(table) == 49
+    assert len(rows) == len(table) == 51
     for row, line in zip(rows, table):
         assert cli_line(row) == line
     assert {r["verdict"] for r in rows} <= {"holds", "confirmed", "contradicted", "differs"}
