@@ -848,15 +848,18 @@ static bool moving_claims(struct jam_claim *claims)
  * each step's value.  Returns false if out of memory. */
 typedef bool (*tag_visit)(void *ctx, uint64_t t, const struct jam_observables *o);
 
-static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t last,
-                        int64_t x1, int64_t x2, uint64_t steps, tag_visit visit,
-                        void *ctx)
+static bool follow_tags_into(const struct jam_init_spec *spec, const char *insert,
+                             int64_t first, int64_t last, int64_t x1, int64_t x2,
+                             uint64_t steps, tag_visit visit, void *ctx)
 {
     const struct jam_model model = { JAM_RULE_SLOW, false };
     struct jam_line_options lo = { first, last, steps, steps + 2 };
     jam_line *line = jam_line_new(&model, spec, &lo);
     if (!line)
         return false;
+    /* The insertion's 0s and 1s over sites 0.. of the spec's X. */
+    for (size_t i = 0; insert && insert[i]; i++)
+        jam_line_put(line, (int64_t)i, insert[i] == '1');
     int64_t tag[2] = { x1, x2 };
     for (uint64_t t = 0; t <= steps; t++) {
         const jam_ring *buf = jam_line_buffer(line);
@@ -875,12 +878,23 @@ static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t
     return true;
 }
 
-struct half_ctx { double last; };
+static bool follow_tags(const struct jam_init_spec *spec, int64_t first, int64_t last,
+                        int64_t x1, int64_t x2, uint64_t steps, tag_visit visit,
+                        void *ctx)
+{
+    return follow_tags_into(spec, NULL, first, last, x1, x2, steps, visit, ctx);
+}
+
+/* The velocity between the tags at the last step, and the first t from
+ * which it stays 1. */
+struct half_ctx { double last; uint64_t settled; };
 
 static bool half_visit(void *ctx, uint64_t t, const struct jam_observables *o)
 {
-    (void)t;
-    ((struct half_ctx *)ctx)->last = jam_observables_velocity(o);
+    struct half_ctx *h = ctx;
+    h->last = jam_observables_velocity(o);
+    if (h->last != 1.0)
+        h->settled = t + 1;
     return true;
 }
 
@@ -956,6 +970,63 @@ static void monotone_verdict(struct jam_claim *claims, const char *text, unsigne
 /* Theorem 1D-unb-half-th on regular configurations of density 1/2, and
  * Proposition var-pr-unb on every small configuration of an empty line and
  * every pair of its particles. */
+/* Theorem 1D-unb-half-th on regular inputs of density 1/2 that are not
+ * periodic and have to move: a Sturmian background of density 1/2 with
+ * a block of the same density written over sites 0.. (a jam and its
+ * holes either way round, dense and sparse thirds), two tags either side
+ * of it watched until the velocity between them is 1. */
+static bool half_moving_claims(struct jam_claim *claims)
+{
+    static const char *const blocks[] = { "a jam of %zu, then as many holes",
+                                          "%zu holes, then a jam as long",
+                                          "%zu sites of 110, then as many of 100" };
+    static const unsigned lengths[] = { 10, 40 };
+    static const char *const backgrounds[] = { "sturmian:rho=0.5", "sturmian:rho=0.5,phase=0.5" };
+    uint64_t longest = 0;
+    char longest_text[160] = "";
+    for (size_t g = 0; g < 2; g++)
+        for (size_t b = 0; b < 3; b++)
+            for (size_t l = 0; l < 2; l++) {
+                char insert[256] = "";
+                size_t n = 0, len = lengths[l];
+                for (size_t i = 0; i < 2 * len; i++)
+                    insert[n++] = b == 0   ? (i < len ? '1' : '0')
+                                  : b == 1 ? (i < len ? '0' : '1')
+                                           : (i < len ? (i % 3 != 2 ? '1' : '0')
+                                                      : (i % 3 == 0 ? '1' : '0'));
+                insert[n] = '\0';
+                struct jam_init_spec spec;
+                jam_init_parse(backgrounds[g], &spec, NULL, 0);
+                int64_t x1 = -200, x2 = (int64_t)(2 * len) + 200;
+                while (!jam_init_site(&spec, x1))
+                    x1++;
+                while (!jam_init_site(&spec, x2))
+                    x2++;
+                struct half_ctx h = { 0 };
+                bool followed = follow_tags_into(&spec, insert, x1, x2, x1, x2, 2000, half_visit,
+                                                 &h);
+                jam_init_finish(&spec);
+                if (!followed)
+                    return false;
+                char text[160], block[64];
+                snprintf(block, sizeof block, blocks[b], len);
+                snprintf(text, sizeof text, "%s with %s at 0", backgrounds[g], block);
+                tried_line(claims, C_UNB_HALF, (size_t)(x2 - x1 + 1));
+                if (h.last != 1.0)
+                    refute_line(claims, C_UNB_HALF, true, "%s, tags %lld,%lld: velocity %.6f at "
+                                "t=2000", text, (long long)x1, (long long)x2, h.last);
+                if (h.settled > longest) {
+                    longest = h.settled;
+                    snprintf(longest_text, sizeof longest_text, "%s", text);
+                }
+            }
+    snprintf(claims[C_UNB_HALF].note, sizeof claims[C_UNB_HALF].note,
+             "on 12 inputs that are not periodic and move (Sturmian backgrounds of density 1/2 "
+             "with blocks of density 1/2 inserted): velocity 1 between the tags from t = %llu "
+             "at the latest (%s)", (unsigned long long)longest, longest_text);
+    return true;
+}
+
 static bool tagged_claims(struct jam_claim *claims)
 {
     static const char *halves[] = {
@@ -983,6 +1054,8 @@ static bool tagged_claims(struct jam_claim *claims)
                         halves[i], (long long)x1, (long long)x2, h.last);
     }
 
+    if (!half_moving_claims(claims))
+        return false;
     char text[32];
     for (unsigned len = 2; len <= 10; len++)
         for (unsigned bits = 0; bits < 1u << len; bits++) {

@@ -183,3 +183,39 @@ def inserted_settle(rho, phase, kind, length, steps):
         x = [x[0]] + [1 if (x[i] and x[i + 1]) or (not x[i] and x[i - 1]) else 0
                       for i in range(1, len(x) - 1)] + [x[-1]]
     return d, settled
+
+
+def half_settle(phase, block, length, steps):
+    """Theorem 1D-unb-half-th's moving inputs: a Sturmian background of
+    density 1/2 with 2*length sites from 0 overwritten by `block` ("jam":
+    a jam then as many holes; "holes": the other way round; "thirds":
+    110 repeated, then 100 repeated), tags at the first particles from
+    -200 and from 2*length + 200; the first t from which the velocity
+    between them (free particles of sites a..b-1 over the particles
+    there) stays 1, within `steps`."""
+    def inserted(i):
+        if block == "jam":
+            return 1 if i < length else 0
+        if block == "holes":
+            return 0 if i < length else 1
+        return (1 if i % 3 != 2 else 0) if i < length else (1 if i % 3 == 0 else 0)
+    lo, hi = -200 - 2 * steps - 4, 2 * length + 200 + 2 * steps + 4
+    x = [sturmian_site(i, 0.5, phase) for i in range(lo, hi + 1)]
+    for i in range(2 * length):
+        x[i - lo] = inserted(i)
+    tags = []
+    for start in (-200, 2 * length + 200):
+        while not x[start - lo]:
+            start += 1
+        tags.append(start)
+    settled = 0
+    for t in range(steps + 1):
+        a, b = tags[0] - lo, tags[1] - lo
+        inside = [i for i in range(a, b) if x[i]]
+        free = sum(1 for i in inside if not x[i + 1])
+        if free != len(inside):
+            settled = t + 1
+        tags = [p + (0 if x[p + 1 - lo] else 1) for p in tags]
+        x = [x[0]] + [1 if (x[i] and x[i + 1]) or (not x[i] and x[i - 1]) else 0
+                      for i in range(1, len(x) - 1)] + [x[-1]]
+    return settled

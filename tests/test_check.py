@@ -164,6 +164,25 @@ def check_xk_rules(example, clear):
         assert len(rows[0]) >= 3
 
 
+BLOCKS = {"a jam of {}, then as many holes": "jam", "{} holes, then a jam as long": "holes",
+          "{} sites of 110, then as many of 100": "thirds"}
+
+
+def check_half(claim, verdict):
+    """The latest time to velocity 1 Theorem 1D-unb-half-th's row reports
+    on its moving inputs, recomputed (a problem, or None)."""
+    m = re.search(r"velocity 1 between the tags from t = (\d+) at the latest "
+                  r"\(sturmian:rho=0\.5(,phase=0\.5)? with (.*) at 0\)\)$", verdict)
+    if not m:
+        return f"{claim}: no latest time of inputs that move in {verdict!r}"
+    length = int(re.search(r"\d+", m[3])[0])
+    block = BLOCKS[m[3].replace(str(length), "{}", 1)]
+    settled = ref.half_settle(0.5 if m[2] else 0.0, block, length, int(m[1]) + 20)
+    if settled != int(m[1]) or settled < 20:
+        return f"{claim}: the reference reaches velocity 1 at t = {settled}"
+    return None
+
+
 def check_examples(claim, verdict):
     """Recomputes the row's counterexamples; returns a problem or None."""
     found = re.fullmatch(r"contradicted \((.*?)\)(?: \(clear: (.*)\))?", verdict)
@@ -223,6 +242,9 @@ def main():
         problem = check_examples(claim, verdict)
         if not problem and claim.startswith(("line: regular X, v", "line: transient <=")):
             problem = check_moving(claim, verdict)
+            recomputed += not problem
+        if not problem and claim.startswith("line: rho = 1/2, tagged velocity"):
+            problem = check_half(claim, verdict)
             recomputed += not problem
         recomputed += verdict.startswith("contradicted") and not problem
         if problem:
