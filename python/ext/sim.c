@@ -243,6 +243,33 @@ static bool zone_args(PyObject *zones, PyObject *ramps, struct jam_sim_config *c
     return true;
 }
 
+/* A pattern file (@FILE, rle:FILE) read by the library, as --init's:
+ * *resolved its literal (malloc'ed) or NULL for a spec; false with the
+ * exception set (OSError for the file, ValueError for its contents). */
+static bool resolve_init(const char *init, bool road, bool line, uint64_t n, char **resolved)
+{
+    struct jam_pattern_target to = { road, line, n };
+    struct jam_pattern_file_error ferr;
+    enum jam_status st;
+    Py_BEGIN_ALLOW_THREADS
+    st = jam_pattern_file_resolve(init, &to, resolved, &ferr);
+    Py_END_ALLOW_THREADS
+    if (st == JAM_OK)
+        return true;
+    if (st == JAM_ENOMEM) {
+        PyErr_NoMemory();
+    } else if (ferr.errnum) {
+        PyObject *e = Py_BuildValue("(is)", ferr.errnum, ferr.why);
+        if (e) {
+            PyErr_SetObject(PyExc_OSError, e);
+            Py_DECREF(e);
+        }
+    } else {
+        PyErr_Format(PyExc_ValueError, "init: %s", ferr.why);
+    }
+    return false;
+}
+
 /* The configuration kept for save_stats, with copies of what it points
  * to (the spec as resolved from a pattern file, the rates a row). */
 static bool keep_config(SimObject *self, const struct jam_sim_config *cfg, const char *model,
@@ -379,27 +406,10 @@ static int sim_init(SimObject *self, PyObject *args, PyObject *kw)
         PyErr_NoMemory();
         return -1;
     }
-    /* A pattern file (@FILE, rle:FILE) read by the library, as --init's. */
-    struct jam_pattern_target to = { road, line, cfg.n };
-    struct jam_pattern_file_error ferr;
     char *resolved = NULL;
-    enum jam_status st;
-    Py_BEGIN_ALLOW_THREADS
-    st = jam_pattern_file_resolve(self->init, &to, &resolved, &ferr);
-    Py_END_ALLOW_THREADS
-    if (st != JAM_OK) {
-        if (st == JAM_ENOMEM)
-            PyErr_NoMemory();
-        else if (ferr.errnum) {
-            PyObject *e = Py_BuildValue("(is)", ferr.errnum, ferr.why);
-            if (e) {
-                PyErr_SetObject(PyExc_OSError, e);
-                Py_DECREF(e);
-            }
-        } else
-            PyErr_Format(PyExc_ValueError, "init: %s", ferr.why);
+    if (!resolve_init(self->init, road, line, cfg.n, &resolved))
         return -1;
-    }
+    enum jam_status st;
     cfg.init = resolved ? resolved : self->init;
     struct jam_sim_error err = { 0 };
     Py_BEGIN_ALLOW_THREADS
