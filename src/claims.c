@@ -1487,6 +1487,39 @@ static bool first_of_turns(uint64_t bits, size_t n, size_t k)
     return true;
 }
 
+/* Whether x (X_k, or with `both` alternating row K-1 too) is of period 2
+ * under `rules` with velocity 1/(2k+1) (1/(k+1) with both). */
+static bool xk_holds(const struct jam_road_rules *rules, jam_road *x, size_t k0, bool both,
+                     bool *ok)
+{
+    size_t n = jam_road_sites(x), k = jam_road_rows(x);
+    jam_road *a = jam_road_new(n, k), *b = jam_road_new(n, k);
+    struct jam_road_moves mv;
+    bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
+    if (!a || !b || !have_moves) {
+        jam_road_destroy(a);
+        jam_road_destroy(b);
+        if (have_moves)
+            jam_road_moves_finish(&mv);
+        return false;
+    }
+    jam_road_copy(a, x);
+    *ok = true;
+    for (int t = 0; t < 2 && *ok; t++) {
+        jam_road_step(rules, a, b, &mv);
+        struct jam_road_observables o;
+        jam_road_observe(rules, a, &mv, &o, NULL, NULL);
+        *ok = o.forward * (both ? k0 + 1 : 2 * k0 + 1) == o.particles &&
+              o.left == 0 && o.right == 0;
+        jam_road_copy(a, b);
+    }
+    *ok = *ok && jam_road_equal(a, x);
+    jam_road_moves_finish(&mv);
+    jam_road_destroy(a);
+    jam_road_destroy(b);
+    return true;
+}
+
 static bool road_claims(struct jam_claim *claims)
 {
     struct jam_road_rules paper;
@@ -1565,66 +1598,16 @@ static bool road_claims(struct jam_claim *claims)
                 snprintf(spec, sizeof spec, "blocked:k=%zu", k0);
                 enum jam_status st;
                 jam_road *x = jam_road_parse(spec, n, k, &st, NULL, 0);
-                jam_road *a = x ? jam_road_new(n, k) : NULL;
-                struct jam_road_moves mv;
-                bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
-                if (!x || !a || !have_moves) {
+                bool ok;
+                if (!x || !xk_holds(&paper, x, k0, false, &ok)) {
                     jam_road_destroy(x);
-                    jam_road_destroy(a);
-                    if (have_moves)
-                        jam_road_moves_finish(&mv);
                     return false;
-                }
-                uint64_t mu = 0, lambda = 0;
-                jam_road_cycle_find(&paper, x, 4096, &mu, &lambda);
-                bool ok = mu == 0 && lambda == 2;
-                for (int t = 0; t < 2 && ok; t++) {
-                    jam_road_step(&paper, x, a, &mv);
-                    struct jam_road_observables o;
-                    jam_road_observe(&paper, x, &mv, &o, NULL, NULL);
-                    ok = o.forward * (2 * k0 + 1) == o.particles;
-                    jam_road_copy(x, a);
                 }
                 road_tried(claims, C_RD_XK, n, k);
                 if (!ok)
                     road_refute(claims, C_RD_XK, x, true, "not period 2 at 1/(2k+1)");
-                jam_road_moves_finish(&mv);
                 jam_road_destroy(x);
-                jam_road_destroy(a);
             }
-    return true;
-}
-
-/* Whether x (X_k, or with `both` alternating row K-1 too) is of period 2
- * under `rules` with velocity 1/(2k+1) (1/(k+1) with both). */
-static bool xk_holds(const struct jam_road_rules *rules, jam_road *x, size_t k0, bool both,
-                     bool *ok)
-{
-    size_t n = jam_road_sites(x), k = jam_road_rows(x);
-    jam_road *a = jam_road_new(n, k), *b = jam_road_new(n, k);
-    struct jam_road_moves mv;
-    bool have_moves = jam_road_moves_init(&mv, n, k) == JAM_OK;
-    if (!a || !b || !have_moves) {
-        jam_road_destroy(a);
-        jam_road_destroy(b);
-        if (have_moves)
-            jam_road_moves_finish(&mv);
-        return false;
-    }
-    jam_road_copy(a, x);
-    *ok = true;
-    for (int t = 0; t < 2 && *ok; t++) {
-        jam_road_step(rules, a, b, &mv);
-        struct jam_road_observables o;
-        jam_road_observe(rules, a, &mv, &o, NULL, NULL);
-        *ok = o.forward * (both ? k0 + 1 : 2 * k0 + 1) == o.particles &&
-              o.left == 0 && o.right == 0;
-        jam_road_copy(a, b);
-    }
-    *ok = *ok && jam_road_equal(a, x);
-    jam_road_moves_finish(&mv);
-    jam_road_destroy(a);
-    jam_road_destroy(b);
     return true;
 }
 

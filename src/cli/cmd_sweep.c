@@ -386,7 +386,8 @@ static int gather(const struct sweep_mpi *mpi, jam_sweep_table *t, const jam_swe
         if (!jam_sweep_table_mine(t, i) || jam_sweep_table_has(t, i))
             continue;
         const void *r = base + i * rsize;
-        jam_sweep_table_put(t, i, kind <= JAM_SWEEP_ROAD ? r : NULL,
+        bool exact = kind == JAM_SWEEP_RING || kind == JAM_SWEEP_ROAD;
+        jam_sweep_table_put(t, i, exact ? r : NULL,
                             kind == JAM_SWEEP_RANDOM ? r : NULL, kind == JAM_SWEEP_OPEN ? r : NULL);
     }
     free(base);
@@ -481,7 +482,7 @@ static int random_checks(struct jam_sweep_config *cfg, bool warmup_given)
 /* A sweep command: its options, then its table. */
 struct sweep_cmd {
     struct jam_sweep_config cfg;
-    bool road, nasch, tracers_given;
+    bool road, nasch;
     unsigned threads;
     struct jam_figure_style figure_style; /* the plot's, if one is written */
     const char *output, *densities, *format_name;
